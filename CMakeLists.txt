@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(glint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
+option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(GLINT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/glint/plugins)
+
+include(cmake/Dependencies.cmake)
+
+# Warnings for our code only. Never -ffast-math / -Ofast: they delete the isfinite() guards that
+# keep NaN rays away from Embree (numerics.md §0 item 10).
+add_library(glint_warnings INTERFACE)
+target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual
+                       # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O3
+                       # (GCC bug 105329); it is not about our code.
+                       -Wno-restrict)
+if(GLINT_WERROR)
+  target_compile_options(glint_warnings INTERFACE -Werror)
+endif()
+if(GLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE GLINT_CORE_SOURCES CONFIGURE_DEPENDS
+     src/core/*.cpp src/scene/*.cpp src/plugin/*.cpp src/accel/*.cpp src/geometry/*.cpp
+     src/render/*.cpp src/image/*.cpp)
+add_library(glint_core STATIC ${GLINT_CORE_SOURCES})
+target_include_directories(glint_core PUBLIC include PRIVATE src)
+target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(glint_core
+  PUBLIC Imath::Imath
+  PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenImageIO::OpenImageIO PkgConfig::OCIO
+          ${CMAKE_DL_LIBS})
+
+file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(glint ${GLINT_CLI_SOURCES})
+target_include_directories(glint PRIVATE src)
+target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb)
+
+# The OCIO config ships next to the binary so an installed or built glint finds it unaided.
+add_custom_command(TARGET glint POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/glint/ocio
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio
+          ${CMAKE_BINARY_DIR}/share/glint/ocio/config.ocio)
+file(MAKE_DIRECTORY ${GLINT_PLUGIN_DIR})
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,68 @@
+#pragma once
+// Stage 4, commit: render-space geometry -> Embree scenes, and the ray queries on them.
+// Every rtc* call of glint lives in src/accel/.
+#include "glint/accel/ray.h"
+#include "glint/render/integrator.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+struct SphereRecord {
+    Vec3d center;
+    double radius = 1.0;
+    std::uint32_t material = 0;
+};
+
+struct PlaneRecord {
+    Vec3d point;
+    Vec3d normal; // unit
+    std::uint32_t material = 0;
+};
+
+struct MeshRecord {
+    std::vector<Vec3f> vertices;
+    std::vector<std::uint32_t> indices; // three per triangle
+    std::uint32_t material = 0;
+};
+
+// The shapes of one Embree scene: the top level, or one prototype that instances place.
+struct GeometrySet {
+    std::vector<SphereRecord> spheres;
+    std::vector<PlaneRecord> planes;
+    std::vector<MeshRecord> meshes;
+    bool empty() const { return spheres.empty() && planes.empty() && meshes.empty(); }
+};
+
+struct InstanceRecord {
+    std::uint32_t prototype = 0;
+    Mat4d object_to_render; // row vectors
+};
+
+enum class BuildQuality { low, medium, high };
+
+struct AccelOptions {
+    BuildQuality quality = BuildQuality::medium;
+    // RTC_SCENE_FLAG_ROBUST: watertight triangle tests (numerics.md §0 item 4).
+    bool robust = true;
+};
+
+class AccelScene final : public SceneQueries {
+  public:
+    AccelScene(const AccelOptions& options, GeometrySet top, std::vector<GeometrySet> prototypes,
+               std::vector<InstanceRecord> instances);
+    ~AccelScene() override;
+    AccelScene(const AccelScene&) = delete;
+    AccelScene& operator=(const AccelScene&) = delete;
+
+    Hit intersect(const Ray& ray, RayCounters& counters) const override;
+    bool occluded(const Ray& ray, RayCounters& counters) const override;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace glint

@@ -1,0 +1,51 @@
+#pragma once
+// Rays and hit records in render space (world space minus the render origin, see
+// render_space.h). Directions need not be unit length.
+#include "glint/core/math.h"
+
+#include <cstdint>
+#include <limits>
+
+namespace glint {
+
+constexpr std::uint32_t k_invalid_id = std::numeric_limits<std::uint32_t>::max();
+
+// Identifies one primitive: which geometry, which primitive in it, under which instance.
+struct PrimitiveRef {
+    std::uint32_t geom = k_invalid_id;
+    std::uint32_t prim = k_invalid_id;
+    std::uint32_t inst = k_invalid_id;
+    bool valid() const { return geom != k_invalid_id; }
+    friend bool operator==(const PrimitiveRef&, const PrimitiveRef&) = default;
+};
+
+struct Ray {
+    Vec3f origin;
+    Vec3f direction;
+    float tnear = 0.0f;
+    float tfar = std::numeric_limits<float>::infinity();
+    // The primitive the ray leaves from; analytic shapes use it to reject their own surface
+    // exactly instead of relying on an epsilon (numerics.md §0 item 3).
+    PrimitiveRef origin_primitive;
+};
+
+struct Hit {
+    float t = std::numeric_limits<float>::infinity();
+    Vec3f position;          // on the surface, computed from the primitive, not from o + t·d
+    Vec3f geometric_normal;  // unit length, outward as the shape defines it
+    float position_error = 0; // absolute bound on |position - exact surface point| per axis
+    std::uint32_t material = 0;
+    PrimitiveRef primitive;
+    bool valid() const { return primitive.valid(); }
+};
+
+// Returns the origin for a ray leaving `hit` in `direction`: the hit point pushed along the
+// geometric normal, to the side the ray goes, by its error bound (pbrt-v4 OffsetRayOrigin).
+Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction);
+
+// A ray is valid for Embree when every field is finite, the direction is non-zero, the origin is
+// below Embree's 1.844e18 limit and 0 <= tnear <= tfar (numerics.md §0 item 6: Debian's Embree
+// aborts the process otherwise).
+bool is_valid_ray(const Ray& ray);
+
+} // namespace glint

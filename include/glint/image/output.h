@@ -1,0 +1,40 @@
+#pragma once
+// Stage 6, output: the scene-linear film to files. EXR keeps scene-linear values (float or half,
+// with chromaticities and render settings in the header); PNG/JPEG/TIFF are display-referred,
+// produced by an OpenColorIO display/view transform of the same buffer. Every file is written to
+// a temporary name in its folder, flushed to disk, then renamed: a crash never leaves a
+// half-written image under the final name.
+#include "glint/image/film.h"
+
+#include <map>
+#include <string>
+
+namespace glint {
+
+struct ColorSettings {
+    std::string ocio_config; // path to an OCIO config
+    std::string display;     // empty = the config's default display
+    std::string view;        // empty = the display's default view
+};
+
+struct OutputSettings {
+    bool half_float = false; // EXR pixel type
+    ColorSettings color;
+    // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
+    std::map<std::string, std::string> metadata;
+};
+
+enum class OutputKind { exr, display };
+
+// By extension: .exr -> exr; .png, .jpg, .jpeg, .tif, .tiff -> display. Throws Error(scene) for
+// anything else.
+OutputKind output_kind(const std::string& path);
+
+// Throws Error(output) when the file cannot be written, Error(scene) for a bad OCIO config,
+// display or view.
+void write_image(const Film& film, const std::string& path, const OutputSettings& settings);
+
+// Applies the display/view transform to a copy of the film (exposed for tests and `glint diff`).
+std::vector<float> display_transform(const Film& film, const ColorSettings& color);
+
+} // namespace glint

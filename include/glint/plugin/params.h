@@ -1,0 +1,50 @@
+#pragma once
+// Plugin parameters: the schema a plugin declares (name, type, default, range, one-line doc) and
+// the validated values its factory receives. The schema is also the plugin's documentation.
+#include "glint/core/color.h"
+#include "glint/core/math.h"
+
+#include <limits>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+enum class ParamType { number, integer, boolean, color, vec3, string };
+
+const char* to_string(ParamType type);
+
+using ParamValue = std::variant<double, long long, bool, Color, Vec3d, std::string>;
+
+struct ParamSpec {
+    std::string name;
+    ParamType type = ParamType::number;
+    ParamValue default_value = 0.0;
+    // Inclusive range for number and integer (and every band of a color); ignored otherwise.
+    double min = -std::numeric_limits<double>::infinity();
+    double max = std::numeric_limits<double>::infinity();
+    std::string doc;
+};
+
+// Validated parameters: every name of the schema is present (given or defaulted), types match.
+class ParamValues {
+  public:
+    void set(const std::string& name, ParamValue value) { m_values[name] = std::move(value); }
+
+    double number(const std::string& name) const { return std::get<double>(at(name)); }
+    long long integer(const std::string& name) const { return std::get<long long>(at(name)); }
+    bool boolean(const std::string& name) const { return std::get<bool>(at(name)); }
+    Color color(const std::string& name) const { return std::get<Color>(at(name)); }
+    Vec3d vec3(const std::string& name) const { return std::get<Vec3d>(at(name)); }
+    const std::string& string(const std::string& name) const {
+        return std::get<std::string>(at(name));
+    }
+
+  private:
+    const ParamValue& at(const std::string& name) const;
+    std::map<std::string, ParamValue> m_values;
+};
+
+} // namespace glint

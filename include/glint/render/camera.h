@@ -1,0 +1,32 @@
+#pragma once
+// The pinhole camera of the course notes (and an orthographic one). Camera space looks down −z
+// with the view plane at z = −1: a point (x, y) on it has y = tan(fov/2)·ŷ and x = aspect·y·x̂ for
+// normalised image coordinates x̂, ŷ ∈ [−1, 1]. Image coordinates are pixels, (0, 0) at the
+// top-left corner, so pixel (c, r)'s centre is (c + 0.5, r + 0.5).
+#include "glint/accel/ray.h"
+#include "glint/scene/scene_desc.h"
+
+namespace glint {
+
+class Camera {
+  public:
+    // Rays are generated in render space, whose origin is `render_origin` in world space.
+    Camera(const CameraDesc& desc, int width, int height, const Vec3d& render_origin);
+
+    // A ray through image position (px, py) in pixels; direction is unit length.
+    Ray generate(double px, double py) const;
+
+    const Vec3d& forward() const { return m_forward; }
+    const Vec3d& right() const { return m_right; }
+    const Vec3d& up() const { return m_up; }
+
+  private:
+    CameraType m_type;
+    Vec3d m_origin; // render space
+    Vec3d m_forward, m_right, m_up;
+    double m_half_height; // tan(fov/2) for perspective, height/2 for orthographic
+    double m_aspect;
+    double m_width, m_height;
+};
+
+} // namespace glint

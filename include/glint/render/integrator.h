@@ -1,0 +1,54 @@
+#pragma once
+// What an integrator plugin implements, and the services the renderer offers it: ray queries
+// against the committed scene, the material and light tables, the background.
+#include "glint/accel/ray.h"
+#include "glint/core/color.h"
+#include "glint/render/light.h"
+#include "glint/render/material.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+struct RayCounters {
+    std::uint64_t camera = 0;
+    std::uint64_t shadow = 0;
+    std::uint64_t secondary = 0;
+    std::uint64_t invalid = 0; // rejected before reaching Embree (non-finite, degenerate)
+
+    RayCounters& operator+=(const RayCounters& o) {
+        camera += o.camera;
+        shadow += o.shadow;
+        secondary += o.secondary;
+        invalid += o.invalid;
+        return *this;
+    }
+};
+
+class SceneQueries {
+  public:
+    virtual ~SceneQueries() = default;
+    // Closest hit; an invalid ray (see is_valid_ray) is counted and reported as a miss.
+    virtual Hit intersect(const Ray& ray, RayCounters& counters) const = 0;
+    // True if anything lies between tnear and tfar.
+    virtual bool occluded(const Ray& ray, RayCounters& counters) const = 0;
+};
+
+struct ShadingScene {
+    const SceneQueries* queries = nullptr;
+    const std::vector<std::unique_ptr<Material>>* materials = nullptr;
+    const std::vector<std::unique_ptr<Light>>* lights = nullptr;
+    Color background;
+};
+
+class Integrator {
+  public:
+    virtual ~Integrator() = default;
+    // Radiance arriving along a camera ray (scene-linear).
+    virtual Color radiance(const Ray& ray, const ShadingScene& scene,
+                           RayCounters& counters) const = 0;
+};
+
+} // namespace glint

@@ -1,0 +1,42 @@
+#pragma once
+// Everything a render needs, built from a validated SceneDesc: instantiated plugins, committed
+// Embree geometry, the camera. Render space is world space shifted so the camera sits at the
+// origin, so float precision follows the viewer (architecture: numerics).
+#include "glint/accel/accel_scene.h"
+#include "glint/plugin/registry.h"
+#include "glint/render/camera.h"
+#include "glint/scene/scene_desc.h"
+
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+struct RenderScene {
+    ImageDesc image;
+    Vec3d render_origin;
+    std::unique_ptr<Camera> camera;
+    std::unique_ptr<AccelScene> accel;
+    std::vector<std::unique_ptr<Material>> materials;
+    std::vector<std::unique_ptr<Light>> lights;
+    std::unique_ptr<Integrator> integrator;
+    Color background;
+
+    ShadingScene shading() const {
+        return ShadingScene{accel.get(), &materials, &lights, background};
+    }
+};
+
+// Splits shapes into Embree-ready render-space geometry (stage: commit, no rtc calls here).
+struct RenderGeometry {
+    GeometrySet top;
+    std::vector<GeometrySet> prototypes;
+    std::vector<InstanceRecord> instances;
+};
+RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin);
+
+std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
+                                                const PluginRegistry& registry,
+                                                const AccelOptions& options);
+
+} // namespace glint

@@ -1,0 +1,22 @@
+#pragma once
+// Stage 1, load: scene text -> IR. Resolves `include:` (paths relative to the including file),
+// detects include cycles, and merges included sections into one document.
+#include "glint/scene/ir.h"
+
+#include <string>
+
+namespace glint {
+
+// Parses one YAML/JSON text; `file_name` is used for locations only.
+ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name);
+
+// Loads a scene file and its includes. Throws Error(missing_file) when a file cannot be read and
+// Error(scene) for syntax errors or conflicting includes.
+ir::NodePtr load_scene_file(const std::string& path);
+
+// Applies one `--set key.path=value` override to a loaded document. The path's parent must exist
+// (an override that matches nothing is an error); the last key may be new, so that a defaulted
+// parameter can be set, and validation then rejects it if it is misspelt.
+void apply_override(ir::Node& document, const std::string& assignment);
+
+} // namespace glint

@@ -1,0 +1,96 @@
+#pragma once
+// Stage 2's result: a validated, typed scene description in world space (double precision).
+// Every reference is resolved to an index and every plugin's parameters have been checked
+// against its schema, so instantiation cannot fail on user input.
+#include "glint/core/color.h"
+#include "glint/core/error.h"
+#include "glint/core/math.h"
+#include "glint/plugin/params.h"
+#include "glint/scene/ir.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct ImageDesc {
+    int width = 640;
+    int height = 480;
+    int samples_per_pixel = 1;
+};
+
+enum class CameraType { perspective, orthographic };
+
+struct CameraDesc {
+    CameraType type = CameraType::perspective;
+    Vec3d position{0.0, 0.0, 0.0};
+    Vec3d look_at{0.0, 0.0, -1.0};
+    Vec3d up{0.0, 1.0, 0.0};
+    double fov_degrees = 45.0;   // vertical field of view (perspective)
+    double height = 2.0;         // height of the view in world units (orthographic)
+    std::optional<double> aspect; // width / height; defaults to the image's
+};
+
+struct PluginDesc {
+    std::string type;
+    std::string name; // the scene's name for it, or "" for anonymous ones
+    ParamValues params;
+    SourceLoc loc;
+};
+
+enum class ShapeKind { sphere, plane, polygon, mesh, instance };
+
+struct ShapeDesc {
+    ShapeKind kind = ShapeKind::sphere;
+    SourceLoc loc;
+    Mat4d transform; // object -> world (row vectors), identity by default
+    std::uint32_t material = 0;
+
+    // sphere
+    Vec3d center{0.0};
+    double radius = 1.0;
+    // plane
+    Vec3d point{0.0};
+    Vec3d normal{0.0, 1.0, 0.0};
+    // polygon (vertices) and mesh (vertices + triangles)
+    std::vector<Vec3d> vertices;
+    std::vector<std::uint32_t> indices; // three per triangle
+    // instance: index into SceneDesc::definitions
+    std::uint32_t definition = 0;
+};
+
+// A named, reusable group of shapes placed by instances.
+struct DefinitionDesc {
+    std::string name;
+    SourceLoc loc;
+    std::vector<ShapeDesc> shapes;
+};
+
+struct SceneDesc {
+    std::string file;
+    ImageDesc image;
+    CameraDesc camera;
+    Color background{0.0f};
+    std::vector<PluginDesc> materials; // index 0 is the default material
+    std::vector<PluginDesc> lights;
+    PluginDesc integrator;
+    std::vector<DefinitionDesc> definitions;
+    std::vector<ShapeDesc> shapes;
+};
+
+class PluginRegistry;
+
+// Validates a loaded document against the scene format and the plugins' schemas; throws
+// Error(scene) listing every problem found, each with its file:line:col.
+SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry);
+
+} // namespace glint
+
+namespace glint {
+// Stages 1 and 2 together: load the file and its includes, apply `--set` overrides in order,
+// validate. Throws Error with every problem found.
+SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
+                     const PluginRegistry& registry);
+} // namespace glint

@@ -1,0 +1,260 @@
+#include "glint/accel/accel_scene.h"
+
+#include "glint/core/error.h"
+#include "intersect_context.h"
+#include "user_geometry.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <string>
+
+namespace glint {
+
+namespace {
+
+// Fixed geometry IDs inside every Embree scene, so a hit's geomID says what it hit.
+constexpr unsigned k_sphere_geom = 0;
+constexpr unsigned k_plane_geom = 1;
+constexpr unsigned k_first_mesh_geom = 2;
+
+constexpr double k_float_epsilon = 1.0 / 16777216.0; // 2^-24, float unit roundoff
+
+void record_device_error(void* user, RTCError code, const char* message) {
+    auto* last = static_cast<std::string*>(user);
+    *last = "Embree error " + std::to_string(static_cast<int>(code)) + ": " +
+            (message ? message : "(no message)");
+}
+
+RTCBuildQuality to_embree(BuildQuality q) {
+    switch (q) {
+    case BuildQuality::low: return RTC_BUILD_QUALITY_LOW;
+    case BuildQuality::medium: return RTC_BUILD_QUALITY_MEDIUM;
+    case BuildQuality::high: return RTC_BUILD_QUALITY_HIGH;
+    }
+    return RTC_BUILD_QUALITY_MEDIUM;
+}
+
+} // namespace
+
+struct AccelScene::Impl {
+    RTCDevice device = nullptr;
+    RTCScene top_scene = nullptr;
+    std::vector<RTCScene> prototype_scenes;
+    GeometrySet top;
+    std::vector<GeometrySet> prototypes;
+    std::vector<InstanceRecord> instances;
+    std::vector<Mat4d> render_to_object; // inverse of each instance's transform
+    unsigned first_instance_geom = 0;
+    std::string last_error;
+
+    ~Impl() {
+        for (RTCScene s : prototype_scenes) rtcReleaseScene(s);
+        if (top_scene) rtcReleaseScene(top_scene);
+        if (device) rtcReleaseDevice(device);
+    }
+
+    void check(const char* what) {
+        const RTCError code = rtcGetDeviceError(device);
+        if (code != RTC_ERROR_NONE || !last_error.empty()) {
+            throw Error(ErrorKind::render, std::string(what) + ": " +
+                                               (last_error.empty() ? "Embree error " +
+                                                                         std::to_string(code)
+                                                                   : last_error));
+        }
+    }
+
+    RTCScene build_scene(const GeometrySet& set, const AccelOptions& options) {
+        RTCScene scene = rtcNewScene(device);
+        rtcSetSceneBuildQuality(scene, to_embree(options.quality));
+        rtcSetSceneFlags(scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+        if (!set.spheres.empty()) accel::attach_spheres(device, scene, set.spheres, k_sphere_geom);
+        if (!set.planes.empty()) accel::attach_planes(device, scene, set.planes, k_plane_geom);
+        for (std::size_t i = 0; i < set.meshes.size(); ++i) {
+            const MeshRecord& mesh = set.meshes[i];
+            RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+            auto* vertices = static_cast<float*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        3 * sizeof(float), mesh.vertices.size()));
+            auto* indices = static_cast<unsigned*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                        3 * sizeof(unsigned), mesh.indices.size() / 3));
+            check("allocating a mesh");
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+                for (int k = 0; k < 3; ++k) vertices[3 * v + k] = mesh.vertices[v][k];
+            for (std::size_t k = 0; k < mesh.indices.size(); ++k) indices[k] = mesh.indices[k];
+            rtcCommitGeometry(g);
+            rtcAttachGeometryByID(scene, g, k_first_mesh_geom + static_cast<unsigned>(i));
+            rtcReleaseGeometry(g);
+        }
+        return scene;
+    }
+
+    Hit make_hit(const Ray& ray, const RTCRayHit& rh) const;
+};
+
+AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
+                       std::vector<GeometrySet> prototypes, std::vector<InstanceRecord> instances)
+    : m_impl(std::make_unique<Impl>()) {
+    Impl& s = *m_impl;
+    s.top = std::move(top);
+    s.prototypes = std::move(prototypes);
+    s.instances = std::move(instances);
+    s.device = rtcNewDevice(nullptr);
+    if (!s.device) throw Error(ErrorKind::render, "cannot create an Embree device");
+    rtcSetDeviceErrorFunction(s.device, record_device_error, &s.last_error);
+
+    for (const GeometrySet& proto : s.prototypes) {
+        RTCScene scene = s.build_scene(proto, options);
+        rtcCommitScene(scene);
+        s.prototype_scenes.push_back(scene);
+    }
+    s.top_scene = s.build_scene(s.top, options);
+    s.first_instance_geom = k_first_mesh_geom + static_cast<unsigned>(s.top.meshes.size());
+    for (std::size_t i = 0; i < s.instances.size(); ++i) {
+        const InstanceRecord& inst = s.instances[i];
+        s.render_to_object.push_back(inst.object_to_render.inverse());
+        RTCGeometry g = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(g, s.prototype_scenes.at(inst.prototype));
+        rtcSetGeometryTimeStepCount(g, 1);
+        // Imath's row-vector matrix, read row by row, is the column-major form of the
+        // column-vector matrix Embree expects.
+        float xfm[16];
+        for (int k = 0; k < 16; ++k) xfm[k] = static_cast<float>(inst.object_to_render.getValue()[k]);
+        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(s.top_scene, g, s.first_instance_geom + static_cast<unsigned>(i));
+        rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(s.top_scene);
+    s.check("building the acceleration structure");
+}
+
+AccelScene::~AccelScene() = default;
+
+namespace {
+
+RTCRayHit to_embree(const Ray& ray) {
+    RTCRayHit rh{};
+    rh.ray.org_x = ray.origin.x;
+    rh.ray.org_y = ray.origin.y;
+    rh.ray.org_z = ray.origin.z;
+    rh.ray.dir_x = ray.direction.x;
+    rh.ray.dir_y = ray.direction.y;
+    rh.ray.dir_z = ray.direction.z;
+    rh.ray.tnear = ray.tnear;
+    rh.ray.tfar = ray.tfar;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.flags = 0;
+    rh.ray.time = 0.0f;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
+void init_context(accel::IntersectContext& ctx, const Ray& ray) {
+    rtcInitIntersectContext(&ctx.base);
+    ctx.skip_geom = ray.origin_primitive.geom;
+    ctx.skip_prim = ray.origin_primitive.prim;
+    ctx.skip_inst = ray.origin_primitive.inst;
+}
+
+} // namespace
+
+Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
+    Hit hit;
+    hit.t = rh.ray.tfar;
+    hit.primitive = PrimitiveRef{rh.hit.geomID, rh.hit.primID, rh.hit.instID[0]};
+
+    const GeometrySet* set = &top;
+    const Mat4d* to_render = nullptr;
+    const Mat4d* to_object = nullptr;
+    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
+        const unsigned index = rh.hit.instID[0] - first_instance_geom;
+        set = &prototypes[instances[index].prototype];
+        to_render = &instances[index].object_to_render;
+        to_object = &render_to_object[index];
+    }
+    Vec3d o = to_double(ray.origin);
+    Vec3d d = to_double(ray.direction);
+    if (to_object) {
+        o = transform_point(*to_object, o);
+        d = transform_vector(*to_object, d);
+    }
+    const double t = rh.ray.tfar;
+
+    Vec3d p, n;
+    double magnitude = 0.0;  // largest coordinate the hit point's rounding scales with
+    double ulps = 2.0;       // error of the float hit point, in units of eps·magnitude
+    if (rh.hit.geomID == k_sphere_geom) {
+        const SphereRecord& s = set->spheres[rh.hit.primID];
+        // Re-project onto the surface (pbrt-v4 Sphere::BasicIntersect): removes the error that
+        // grows with t along o + t·d.
+        const Vec3d radial = o + d * t - s.center;
+        n = radial / radial.length();
+        p = s.center + n * s.radius;
+        hit.material = s.material;
+    } else if (rh.hit.geomID == k_plane_geom) {
+        const PlaneRecord& pl = set->planes[rh.hit.primID];
+        p = o + d * t;
+        p -= pl.normal * pl.normal.dot(p - pl.point); // project onto the plane
+        n = pl.normal;
+        hit.material = pl.material;
+    } else {
+        const MeshRecord& mesh = set->meshes[rh.hit.geomID - k_first_mesh_geom];
+        const std::uint32_t* tri = &mesh.indices[3 * rh.hit.primID];
+        const Vec3d v0 = to_double(mesh.vertices[tri[0]]);
+        const Vec3d v1 = to_double(mesh.vertices[tri[1]]);
+        const Vec3d v2 = to_double(mesh.vertices[tri[2]]);
+        const double u = rh.hit.u, v = rh.hit.v;
+        // Barycentric hit point (Wächter & Binder, RTG ch. 6): its error does not grow with t.
+        p = v0 * (1.0 - u - v) + v1 * u + v2 * v;
+        n = (v1 - v0).cross(v2 - v0);
+        const double len = n.length();
+        n = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);
+        for (const Vec3d& vert : {v0, v1, v2})
+            magnitude = std::max(magnitude, max_abs_component(to_render ? transform_point(*to_render, vert) : vert));
+        // Embree's float triangle test and instance transform round at this scale; 32 eps is the
+        // offset measured to clear it at every scale (numerics.md §2, Embree path tracer).
+        ulps = 32.0;
+        hit.material = mesh.material;
+    }
+    if (to_render) {
+        p = transform_point(*to_render, p);
+        n = transform_normal(*to_object, n).normalized();
+    }
+    magnitude = std::max(magnitude, max_abs_component(p));
+    hit.position = to_float(p);
+    hit.geometric_normal = to_float(n);
+    hit.position_error = static_cast<float>(ulps * k_float_epsilon * magnitude);
+    return hit;
+}
+
+Hit AccelScene::intersect(const Ray& ray, RayCounters& counters) const {
+    if (!is_valid_ray(ray)) {
+        ++counters.invalid;
+        return Hit{};
+    }
+    RTCRayHit rh = to_embree(ray);
+    accel::IntersectContext ctx;
+    init_context(ctx, ray);
+    rtcIntersect1(m_impl->top_scene, &ctx.base, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return Hit{};
+    return m_impl->make_hit(ray, rh);
+}
+
+bool AccelScene::occluded(const Ray& ray, RayCounters& counters) const {
+    ++counters.shadow;
+    if (!is_valid_ray(ray)) {
+        ++counters.invalid;
+        return false;
+    }
+    RTCRay r = to_embree(ray).ray;
+    accel::IntersectContext ctx;
+    init_context(ctx, ray);
+    rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
+    return r.tfar < 0.0f;
+}
+
+} // namespace glint

@@ -1,0 +1,144 @@
+#include "user_geometry.h"
+
+#include "glint/geometry/analytic.h"
+#include "intersect_context.h"
+
+#include <cmath>
+#include <limits>
+
+namespace glint::accel {
+
+namespace {
+
+constexpr float k_float_epsilon = 1.0f / 8388608.0f; // 2^-23
+// Plane bounds: "infinite" within the coordinate limit the validator enforces (1e15), which is
+// far inside Embree's 1.844e18 limit on bounds.
+constexpr float k_plane_extent = 4e15f;
+
+struct SphereShape {
+    using Record = SphereRecord;
+    static double intersect(const Record& s, const Vec3d& o, const Vec3d& d, double tnear,
+                            double tfar, bool from_surface) {
+        return intersect_sphere(o, d, s.center, s.radius, tnear, tfar, from_surface);
+    }
+    static Vec3d normal_at(const Record& s, const Vec3d& o, const Vec3d& d, double t) {
+        return (o + d * t - s.center) / s.radius;
+    }
+    static RTCBounds bounds(const Record& s) {
+        // Pad by a few float ulps of the largest coordinate: the box is rounded to float and
+        // the double-precision test must never be culled by it.
+        const double size = max_abs_component(s.center) + s.radius;
+        const double pad = 4.0 * k_float_epsilon * size;
+        const double r = s.radius + pad;
+        return RTCBounds{static_cast<float>(s.center.x - r), static_cast<float>(s.center.y - r),
+                         static_cast<float>(s.center.z - r), 0.0f,
+                         static_cast<float>(s.center.x + r), static_cast<float>(s.center.y + r),
+                         static_cast<float>(s.center.z + r), 0.0f};
+    }
+};
+
+struct PlaneShape {
+    using Record = PlaneRecord;
+    static double intersect(const Record& p, const Vec3d& o, const Vec3d& d, double tnear,
+                            double tfar, bool from_surface) {
+        return intersect_plane(o, d, p.point, p.normal, tnear, tfar, from_surface);
+    }
+    static Vec3d normal_at(const Record& p, const Vec3d&, const Vec3d&, double) {
+        return p.normal;
+    }
+    static RTCBounds bounds(const Record& p) {
+        float lo[3], hi[3];
+        for (int i = 0; i < 3; ++i) {
+            // An axis-aligned plane is flat along its normal axis; pad by float rounding.
+            const bool flat = p.normal[(i + 1) % 3] == 0.0 && p.normal[(i + 2) % 3] == 0.0;
+            const double pad = 4.0 * k_float_epsilon * std::fabs(p.point[i]) + 1e-30;
+            lo[i] = flat ? static_cast<float>(p.point[i] - pad) : -k_plane_extent;
+            hi[i] = flat ? static_cast<float>(p.point[i] + pad) : k_plane_extent;
+        }
+        return RTCBounds{lo[0], lo[1], lo[2], 0.0f, hi[0], hi[1], hi[2], 0.0f};
+    }
+};
+
+template <class Shape>
+void bounds_callback(const RTCBoundsFunctionArguments* args) {
+    const auto* records = static_cast<const typename Shape::Record*>(args->geometryUserPtr);
+    *args->bounds_o = Shape::bounds(records[args->primID]);
+}
+
+template <class Shape, bool occlusion>
+void hit_callback(const int* valid, void* user, RTCIntersectContext* context, unsigned geom_id,
+                  unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
+    const auto* records = static_cast<const typename Shape::Record*>(user);
+    const auto& record = records[prim_id];
+    const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
+    for (unsigned i = 0; i < n; ++i) {
+        if (!valid[i]) continue;
+        const Vec3d o(RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i),
+                      RTCRayN_org_z(rays, n, i));
+        const Vec3d d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i),
+                      RTCRayN_dir_z(rays, n, i));
+        float& tfar = RTCRayN_tfar(rays, n, i);
+        const double t =
+            Shape::intersect(record, o, d, RTCRayN_tnear(rays, n, i), tfar, from_surface);
+        if (!std::isfinite(t)) continue;
+        if constexpr (occlusion) {
+            tfar = -std::numeric_limits<float>::infinity();
+        } else {
+            // Hits are exchanged as float; keep the nearest float at or above the double t so a
+            // later candidate at the same float distance does not replace this one spuriously.
+            const float tf = static_cast<float>(t);
+            if (!(tf <= tfar)) continue;
+            tfar = tf;
+            const Vec3d ng = Shape::normal_at(record, o, d, t);
+            RTCHitN_Ng_x(hits, n, i) = static_cast<float>(ng.x);
+            RTCHitN_Ng_y(hits, n, i) = static_cast<float>(ng.y);
+            RTCHitN_Ng_z(hits, n, i) = static_cast<float>(ng.z);
+            RTCHitN_u(hits, n, i) = 0.0f;
+            RTCHitN_v(hits, n, i) = 0.0f;
+            RTCHitN_primID(hits, n, i) = prim_id;
+            RTCHitN_geomID(hits, n, i) = geom_id;
+            RTCHitN_instID(hits, n, i, 0) = context->instID[0];
+        }
+    }
+}
+
+template <class Shape>
+void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+    hit_callback<Shape, false>(args->valid, args->geometryUserPtr, args->context, args->geomID,
+                               args->primID, RTCRayHitN_RayN(args->rayhit, args->N),
+                               RTCRayHitN_HitN(args->rayhit, args->N), args->N);
+}
+
+template <class Shape>
+void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+    hit_callback<Shape, true>(args->valid, args->geometryUserPtr, args->context, args->geomID,
+                              args->primID, args->ray, nullptr, args->N);
+}
+
+template <class Shape>
+void attach(RTCDevice device, RTCScene scene, const std::vector<typename Shape::Record>& records,
+            unsigned geom_id) {
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(records.size()));
+    rtcSetGeometryUserData(geometry, const_cast<typename Shape::Record*>(records.data()));
+    rtcSetGeometryBoundsFunction(geometry, bounds_callback<Shape>, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, intersect_callback<Shape>);
+    rtcSetGeometryOccludedFunction(geometry, occluded_callback<Shape>);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(scene, geometry, geom_id);
+    rtcReleaseGeometry(geometry);
+}
+
+} // namespace
+
+void attach_spheres(RTCDevice device, RTCScene scene, const std::vector<SphereRecord>& spheres,
+                    unsigned geom_id) {
+    attach<SphereShape>(device, scene, spheres, geom_id);
+}
+
+void attach_planes(RTCDevice device, RTCScene scene, const std::vector<PlaneRecord>& planes,
+                   unsigned geom_id) {
+    attach<PlaneShape>(device, scene, planes, geom_id);
+}
+
+} // namespace glint::accel

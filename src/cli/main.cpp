@@ -1,0 +1,130 @@
+// glint's command line: the only place that prints to the terminal and chooses exit codes.
+#include "exit_codes.h"
+#include "options.h"
+#include "stderr_logger.h"
+
+#include "glint/image/output.h"
+#include "glint/plugin/registry.h"
+#include "glint/render/renderer.h"
+#include "glint/scene/scene_desc.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+namespace glint::cli {
+
+namespace {
+
+// The OCIO config: --ocio, else $OCIO, else the one shipped next to the binary.
+std::string find_ocio_config(const Options& o) {
+    if (!o.ocio.empty()) return o.ocio;
+    if (const char* env = std::getenv("OCIO"); env && *env) return env;
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return (exe.parent_path().parent_path() / "share/glint/ocio/config.ocio").string();
+}
+
+std::string default_output(const std::string& scene) {
+    return std::filesystem::path(scene).stem().string() + ".exr";
+}
+
+std::string format_count(std::uint64_t n) {
+    std::ostringstream s;
+    s << n;
+    return s.str();
+}
+
+int run_render(const Options& o, StderrLogger& log) {
+    PluginRegistry registry;
+    register_builtins(registry);
+    SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    if (o.command == Command::check) {
+        log.info(o.scene + ": ok (" + std::to_string(scene.shapes.size()) + " shapes, " +
+                 std::to_string(scene.lights.size()) + " lights)");
+        return k_exit_ok;
+    }
+    if (o.width) scene.image.width = *o.width;
+    if (o.height) scene.image.height = *o.height;
+    if (o.spp) scene.image.samples_per_pixel = *o.spp;
+
+    std::vector<std::string> outputs = o.outputs;
+    if (outputs.empty()) outputs.push_back(default_output(o.scene));
+    OutputSettings settings;
+    settings.half_float = o.half;
+    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
+    bool needs_ocio = false;
+    for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
+    if (needs_ocio && !std::filesystem::exists(settings.color.ocio_config))
+        throw Error(ErrorKind::missing_file,
+                    "OCIO config \"" + settings.color.ocio_config + "\": does not exist");
+
+    auto render_scene = build_render_scene(scene, registry, AccelOptions{});
+    RenderOptions ro;
+    ro.threads = o.threads.value_or(0);
+    ro.seed = o.seed.value_or(0);
+    log.info("rendering " + o.scene + " at " + std::to_string(scene.image.width) + "x" +
+             std::to_string(scene.image.height) + ", " +
+             std::to_string(scene.image.samples_per_pixel) + " spp");
+    RenderResult result = render(*render_scene, ro);
+    const RenderStats& st = result.stats;
+    const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
+    std::ostringstream summary;
+    summary.precision(3);
+    summary << "rendered in " << st.seconds << " s: " << format_count(st.rays.camera)
+            << " camera, " << format_count(st.rays.shadow) << " shadow, "
+            << format_count(st.rays.secondary) << " secondary rays ("
+            << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
+            << " Mrays/s)";
+    log.info(summary.str());
+    if (st.rays.invalid > 0)
+        log.warn(format_count(st.rays.invalid) + " rays with non-finite or degenerate values were "
+                                                 "rejected before Embree");
+    if (st.nonfinite_samples > 0)
+        log.warn(format_count(st.nonfinite_samples) + " non-finite samples were left out, first at "
+                 "pixel " + std::to_string(st.first_nonfinite_x) + "," +
+                 std::to_string(st.first_nonfinite_y));
+
+    settings.metadata = {{"scene", o.scene},
+                         {"spp", std::to_string(scene.image.samples_per_pixel)},
+                         {"seed", std::to_string(ro.seed)},
+                         {"integrator", scene.integrator.type}};
+    for (const std::string& out : outputs) {
+        write_image(result.film, out, settings);
+        log.info("wrote " + out);
+    }
+    return k_exit_ok;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    bool quiet = false;
+    for (int i = 1; i < argc; ++i)
+        quiet = quiet || std::string(argv[i]) == "-q" || std::string(argv[i]) == "--quiet";
+    StderrLogger log(quiet);
+    try {
+        const Options o = parse_options(argc, argv);
+        switch (o.command) {
+        case Command::help: std::fputs(help_text(), stdout); return k_exit_ok;
+        case Command::version: std::printf("glint %s\n", GLINT_VERSION_STRING); return k_exit_ok;
+        case Command::render:
+        case Command::check: return run_render(o, log);
+        }
+    } catch (const Error& e) {
+        for (const Diagnostic& d : e.diagnostics()) log.error(d.format());
+        const std::size_t n = e.diagnostics().size();
+        if (n > 1) log.error(std::to_string(n) + " errors");
+        return exit_code_for(e.kind());
+    } catch (const std::exception& e) {
+        log.error(std::string("error: internal: ") + e.what());
+        return k_exit_render_failure;
+    }
+    return k_exit_ok;
+}
+
+} // namespace glint::cli
+
+int main(int argc, char** argv) { return glint::cli::main(argc, argv); }

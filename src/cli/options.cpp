@@ -1,0 +1,112 @@
+#include "options.h"
+
+#include "glint/core/error.h"
+
+#include <charconv>
+
+namespace glint::cli {
+
+namespace {
+
+int parse_int(const std::string& flag, const std::string& text, int min, int max) {
+    int value = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || value < min || value > max)
+        throw Error(ErrorKind::scene, "option " + flag + ": expected an integer in [" +
+                                          std::to_string(min) + ", " + std::to_string(max) +
+                                          "], got \"" + text + "\"");
+    return value;
+}
+
+} // namespace
+
+const char* help_text() {
+    return R"(glint — a Whitted/Hall ray tracer on Embree
+
+Usage:
+  glint render SCENE [options]    render a scene file (YAML or JSON)
+  glint check SCENE [--set ...]   validate a scene without rendering
+  glint --version                 print the version
+  glint --help                    print this help
+
+Output:
+  -o, --output FILE     write FILE; repeatable. .exr is scene-linear; .png, .jpg, .tif are
+                        display-referred through OpenColorIO. Default: SCENE's name + .exr
+  --half                write EXR as half floats (default: 32-bit float)
+  --ocio PATH           OpenColorIO config (default: $OCIO, else the config shipped with glint)
+  --display NAME        OCIO display for PNG/JPEG/TIFF (default: the config's default)
+  --view NAME           OCIO view (default: the display's default; shipped: Standard,
+                        "ACES 1.0 - SDR Video", Raw)
+
+Scene overrides:
+  --width W, --height H image resolution in pixels
+  --spp N               samples per pixel
+  --set KEY.PATH=VALUE  override any scene value (YAML syntax), e.g. --set camera.fov=30;
+                        repeatable; a path that matches nothing is an error
+
+Execution:
+  --threads N           render threads (default 0 = all cores)
+  --seed N              sampling seed (default 0)
+  -q, --quiet           only warnings and errors on stderr
+
+Exit codes: 0 ok, 1 render failure, 2 usage or scene error, 3 missing input file,
+4 cannot write output.
+)";
+}
+
+Options parse_options(int argc, char** argv) {
+    Options o;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        o.command = Command::help;
+        return o;
+    }
+    std::size_t i = 0;
+    const std::string& first = args[0];
+    if (first == "--help" || first == "-h" || first == "help") {
+        o.command = Command::help;
+        return o;
+    }
+    if (first == "--version") {
+        o.command = Command::version;
+        return o;
+    }
+    if (first == "render") o.command = Command::render;
+    else if (first == "check") o.command = Command::check;
+    else
+        throw Error(ErrorKind::scene, "unknown command \"" + first +
+                                          "\" (expected render, check, --help or --version)");
+    ++i;
+
+    auto value = [&](const std::string& flag) -> std::string {
+        if (i + 1 >= args.size()) throw Error(ErrorKind::scene, "option " + flag + ": missing value");
+        return args[++i];
+    };
+    for (; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "-o" || a == "--output") o.outputs.push_back(value(a));
+        else if (a == "--set") o.overrides.push_back(value(a));
+        else if (a == "--width") o.width = parse_int(a, value(a), 1, 65536);
+        else if (a == "--height") o.height = parse_int(a, value(a), 1, 65536);
+        else if (a == "--spp") o.spp = parse_int(a, value(a), 1, 65536);
+        else if (a == "--threads") o.threads = parse_int(a, value(a), 0, 4096);
+        else if (a == "--seed") o.seed = static_cast<unsigned>(parse_int(a, value(a), 0, 2147483647));
+        else if (a == "--ocio") o.ocio = value(a);
+        else if (a == "--display") o.display = value(a);
+        else if (a == "--view") o.view = value(a);
+        else if (a == "--half") o.half = true;
+        else if (a == "-q" || a == "--quiet") o.quiet = true;
+        else if (a == "-h" || a == "--help") o.command = Command::help;
+        else if (!a.empty() && a[0] == '-')
+            throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
+        else if (o.scene.empty()) o.scene = a;
+        else throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
+    }
+    if (o.command != Command::help && o.scene.empty())
+        throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
+    if (o.command == Command::check && !o.outputs.empty())
+        throw Error(ErrorKind::scene, "option -o: not used by glint check");
+    return o;
+}
+
+} // namespace glint::cli

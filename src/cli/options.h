@@ -1,0 +1,28 @@
+#pragma once
+// Command-line parsing for `glint render`, `glint check` and the global flags.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+enum class Command { render, check, help, version };
+
+struct Options {
+    Command command = Command::help;
+    std::string scene;
+    std::vector<std::string> outputs;
+    std::vector<std::string> overrides; // --set key.path=value, in order
+    std::optional<int> width, height, spp, threads;
+    std::optional<unsigned> seed;
+    std::string ocio, display, view;
+    bool half = false;
+    bool quiet = false;
+};
+
+// Throws glint::Error(scene) with a usage message on bad arguments.
+Options parse_options(int argc, char** argv);
+
+const char* help_text();
+
+} // namespace glint::cli

@@ -1,0 +1,155 @@
+#include "glint/image/output.h"
+
+#include "glint/core/error.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <unistd.h>
+
+namespace OCIO = OCIO_NAMESPACE;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace glint {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// Temporary sibling of `path` that keeps its extension, so OpenImageIO picks the same format.
+std::string temporary_name(const std::string& path) {
+    const std::filesystem::path p(path);
+    const std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                             p.extension().string();
+    return (p.parent_path() / name).string();
+}
+
+void fsync_path(const std::string& path, bool directory) {
+    const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
+void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels,
+                      OIIO::TypeDesc pixel_type) {
+    const std::string tmp = temporary_name(path);
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        throw Error(ErrorKind::output, "output \"" + path + "\": no image writer for this format (" +
+                                           OIIO::geterror() + ")");
+    if (!out->open(tmp, spec))
+        throw Error(ErrorKind::output, "output \"" + path + "\": cannot open for writing (" +
+                                           out->geterror() + ")");
+    const bool written = out->write_image(pixel_type, pixels);
+    const bool closed = out->close();
+    if (!written || !closed) {
+        const std::string why = out->geterror();
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::output, "output \"" + path + "\": write failed (" + why + ")");
+    }
+    fsync_path(tmp, false);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::output, "output \"" + path + "\": cannot rename into place (" + why + ")");
+    }
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    fsync_path(parent.empty() ? "." : parent.string(), true);
+}
+
+OCIO::ConstConfigRcPtr load_config(const std::string& path) {
+    try {
+        return OCIO::Config::CreateFromFile(path.c_str());
+    } catch (const OCIO::Exception& e) {
+        throw Error(ErrorKind::scene, "OCIO config \"" + path + "\": " + e.what());
+    }
+}
+
+} // namespace
+
+OutputKind output_kind(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".exr") return OutputKind::exr;
+    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff")
+        return OutputKind::display;
+    throw Error(ErrorKind::scene, "output \"" + path + "\": unsupported extension \"" + ext +
+                                      "\" (expected .exr, .png, .jpg, .jpeg, .tif or .tiff)");
+}
+
+std::vector<float> display_transform(const Film& film, const ColorSettings& color) {
+    OCIO::ConstConfigRcPtr config = load_config(color.ocio_config);
+    const char* display = color.display.empty() ? config->getDefaultDisplay() : color.display.c_str();
+    bool display_known = false;
+    for (int i = 0; i < config->getNumDisplays(); ++i)
+        display_known = display_known || std::strcmp(config->getDisplay(i), display) == 0;
+    if (!display_known)
+        throw Error(ErrorKind::scene, "display \"" + std::string(display) +
+                                          "\": not in the OCIO config \"" + color.ocio_config + "\"");
+    const char* view = color.view.empty() ? config->getDefaultView(display) : color.view.c_str();
+    bool view_known = false;
+    for (int i = 0; i < config->getNumViews(display); ++i)
+        view_known = view_known || std::strcmp(config->getView(display, i), view) == 0;
+    if (!view_known) {
+        std::string views;
+        for (int i = 0; i < config->getNumViews(display); ++i)
+            views += std::string(views.empty() ? "" : ", ") + config->getView(display, i);
+        throw Error(ErrorKind::scene, "view \"" + std::string(view) + "\": not a view of display \"" +
+                                          display + "\" (expected one of: " + views + ")");
+    }
+    std::vector<float> pixels = film.rgb;
+    try {
+        auto processor = config->getProcessor(OCIO::ROLE_SCENE_LINEAR, display, view,
+                                              OCIO::TRANSFORM_DIR_FORWARD);
+        OCIO::PackedImageDesc desc(pixels.data(), film.width, film.height, 3);
+        processor->getDefaultCPUProcessor()->apply(desc);
+    } catch (const OCIO::Exception& e) {
+        throw Error(ErrorKind::scene, std::string("OCIO display transform: ") + e.what());
+    }
+    return pixels;
+}
+
+void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+        throw Error(ErrorKind::output, "output \"" + path + "\": folder \"" + parent.string() +
+                                           "\" does not exist");
+
+    if (output_kind(path) == OutputKind::exr) {
+        OIIO::ImageSpec spec(film.width, film.height, 3,
+                             settings.half_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+        spec.attribute("compression", "zip");
+        // Rec.709 / sRGB primaries and D65 white: red, green, blue, white as (x, y) pairs.
+        const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+        spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
+        spec.attribute("oiio:ColorSpace", "lin_rec709");
+        for (const auto& [key, value] : settings.metadata) spec.attribute("glint:" + key, value);
+        spec.attribute("Software", "glint " GLINT_VERSION_STRING);
+        write_atomically(path, spec, film.rgb.data(), OIIO::TypeDesc::FLOAT);
+        return;
+    }
+
+    const std::vector<float> display = display_transform(film, settings.color);
+    const std::string ext = lower_extension(path);
+    const bool sixteen = ext == ".tif" || ext == ".tiff";
+    OIIO::ImageSpec spec(film.width, film.height, 3,
+                         sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    spec.attribute("Software", "glint " GLINT_VERSION_STRING);
+    if (ext == ".jpg" || ext == ".jpeg") spec.attribute("CompressionQuality", 95);
+    // OpenImageIO quantises the display-referred floats (clamped to [0, 1], rounded to nearest).
+    write_atomically(path, spec, display.data(), OIIO::TypeDesc::FLOAT);
+}
+
+} // namespace glint

@@ -1,0 +1,35 @@
+#include "glint/render/camera.h"
+
+#include <cmath>
+
+namespace glint {
+
+Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& render_origin)
+    : m_type(desc.type), m_origin(desc.position - render_origin), m_width(width),
+      m_height(height) {
+    // Orthonormal basis from position / look_at / up (right-handed, camera looks down −z).
+    m_forward = (desc.look_at - desc.position).normalized();
+    m_right = m_forward.cross(desc.up).normalized();
+    m_up = m_right.cross(m_forward);
+    m_aspect = desc.aspect.value_or(static_cast<double>(width) / static_cast<double>(height));
+    m_half_height = desc.type == CameraType::perspective ? std::tan(radians(desc.fov_degrees) / 2.0)
+                                                         : desc.height / 2.0;
+}
+
+Ray Camera::generate(double px, double py) const {
+    const double ndc_x = 2.0 * px / m_width - 1.0;  // −1 at the left edge, +1 at the right
+    const double ndc_y = 1.0 - 2.0 * py / m_height; // +1 at the top edge, −1 at the bottom
+    const double y = m_half_height * ndc_y;
+    const double x = m_aspect * m_half_height * ndc_x;
+    Ray ray;
+    if (m_type == CameraType::perspective) {
+        ray.origin = to_float(m_origin);
+        ray.direction = to_float((m_right * x + m_up * y + m_forward).normalized());
+    } else {
+        ray.origin = to_float(m_origin + m_right * x + m_up * y);
+        ray.direction = to_float(m_forward);
+    }
+    return ray;
+}
+
+} // namespace glint

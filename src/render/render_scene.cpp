@@ -1,0 +1,108 @@
+#include "glint/render/render_scene.h"
+
+#include "glint/geometry/transform.h"
+
+namespace glint {
+
+namespace {
+
+Mat4d render_transform(const Mat4d& object_to_world, const Vec3d& render_origin) {
+    return object_to_world * translation(-render_origin);
+}
+
+// Adds one shape to `set` with its transform baked in, in double before rounding to float.
+// Returns false when the shape needs an instance instead (a sphere under a non-similarity
+// transform is an ellipsoid, which only its own object space can describe).
+bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render) {
+    const Mat4d normal_matrix = object_to_render.inverse();
+    switch (shape.kind) {
+    case ShapeKind::sphere: {
+        double scale = 1.0;
+        if (!is_similarity(object_to_render, scale)) return false;
+        set.spheres.push_back(SphereRecord{transform_point(object_to_render, shape.center),
+                                           shape.radius * scale, shape.material});
+        return true;
+    }
+    case ShapeKind::plane: {
+        const Vec3d n = transform_normal(normal_matrix, shape.normal).normalized();
+        set.planes.push_back(PlaneRecord{transform_point(object_to_render, shape.point), n,
+                                         shape.material});
+        return true;
+    }
+    case ShapeKind::polygon:
+    case ShapeKind::mesh: {
+        MeshRecord mesh;
+        mesh.material = shape.material;
+        mesh.indices = shape.indices;
+        for (const Vec3d& v : shape.vertices)
+            mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
+        set.meshes.push_back(std::move(mesh));
+        return true;
+    }
+    case ShapeKind::instance: return false;
+    }
+    return false;
+}
+
+} // namespace
+
+RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin) {
+    RenderGeometry out;
+    // One prototype per definition, in object space.
+    for (const DefinitionDesc& def : scene.definitions) {
+        GeometrySet proto;
+        for (const ShapeDesc& shape : def.shapes) {
+            if (!add_baked(proto, shape, shape.transform)) {
+                // Ellipsoid inside a definition: instances are single-level, so bake the sphere
+                // as a unit sphere is impossible here; reject clearly.
+                throw Error(ErrorKind::scene, shape.loc,
+                            "definition \"" + def.name +
+                                "\": a sphere inside a definition must have a transform that "
+                                "keeps it round (uniform scale, rotation, translation)");
+            }
+        }
+        out.prototypes.push_back(std::move(proto));
+    }
+    for (const ShapeDesc& shape : scene.shapes) {
+        const Mat4d to_render = render_transform(shape.transform, render_origin);
+        if (shape.kind == ShapeKind::instance) {
+            out.instances.push_back(InstanceRecord{shape.definition, to_render});
+        } else if (!add_baked(out.top, shape, to_render)) {
+            // A non-uniformly scaled sphere: its own prototype, placed by an instance.
+            GeometrySet proto;
+            ShapeDesc local = shape;
+            local.transform = Mat4d();
+            add_baked(proto, local, local.transform);
+            out.instances.push_back(
+                InstanceRecord{static_cast<std::uint32_t>(out.prototypes.size()), to_render});
+            out.prototypes.push_back(std::move(proto));
+        }
+    }
+    return out;
+}
+
+std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
+                                                const PluginRegistry& registry,
+                                                const AccelOptions& options) {
+    auto rs = std::make_unique<RenderScene>();
+    rs->image = scene.image;
+    rs->background = scene.background;
+    rs->render_origin = scene.camera.position;
+    rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
+                                          rs->render_origin);
+    const CreateContext ctx{rs->render_origin};
+    for (const PluginDesc& m : scene.materials)
+        rs->materials.push_back(registry.find(PluginKind::material, m.type)->make_material(m.params, ctx));
+    for (const PluginDesc& l : scene.lights)
+        rs->lights.push_back(registry.find(PluginKind::light, l.type)->make_light(l.params, ctx));
+    rs->integrator = registry.find(PluginKind::integrator, scene.integrator.type)
+                         ->make_integrator(scene.integrator.params, ctx);
+
+    RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
+    rs->accel = std::make_unique<AccelScene>(options, std::move(geometry.top),
+                                             std::move(geometry.prototypes),
+                                             std::move(geometry.instances));
+    return rs;
+}
+
+} // namespace glint

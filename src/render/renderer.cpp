@@ -1,0 +1,112 @@
+#include "glint/render/renderer.h"
+
+#include "glint/render/sampler.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <mutex>
+#include <xmmintrin.h>
+#include <pmmintrin.h>
+
+namespace glint {
+
+namespace {
+
+// Flush denormals to zero in every render thread (Embree's recommendation; numerics.md §0
+// item 10). It changes only results below 1e-38.
+void enable_ftz_daz() {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+Color shade_pixel(const RenderScene& scene, const ShadingScene& shading, int x, int y,
+                  std::uint32_t seed, RenderStats& stats) {
+    const auto spp = static_cast<std::uint32_t>(scene.image.samples_per_pixel);
+    const auto pixel_index = static_cast<std::uint32_t>(y * scene.image.width + x);
+    double sum[3] = {0.0, 0.0, 0.0};
+    std::uint32_t finite = 0;
+    for (std::uint32_t s = 0; s < spp; ++s) {
+        const SamplePoint sp = pixel_sample(pixel_index, s, spp, seed);
+        Ray ray = scene.camera->generate(x + sp.x, y + sp.y);
+        ++stats.rays.camera;
+        const Color c = scene.integrator->radiance(ray, shading, stats.rays);
+        if (!c.is_finite()) {
+            if (stats.nonfinite_samples++ == 0) {
+                stats.first_nonfinite_x = x;
+                stats.first_nonfinite_y = y;
+            }
+            continue;
+        }
+        for (int b = 0; b < 3; ++b) sum[b] += c[b];
+        ++finite;
+    }
+    if (finite == 0) return Color(0.0f);
+    return Color(static_cast<float>(sum[0] / finite), static_cast<float>(sum[1] / finite),
+                 static_cast<float>(sum[2] / finite));
+}
+
+} // namespace
+
+Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats) {
+    enable_ftz_daz();
+    return shade_pixel(scene, scene.shading(), x, y, seed, stats);
+}
+
+RenderResult render(const RenderScene& scene, const RenderOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const int width = scene.image.width, height = scene.image.height;
+    const int tile = options.tile_size > 0 ? options.tile_size : 32;
+    const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
+    const int tile_count = tiles_x * tiles_y;
+
+    RenderResult result{Film(width, height), RenderStats{}};
+    const ShadingScene shading = scene.shading();
+    std::mutex merge_mutex;
+    int tiles_done = 0;
+
+    auto render_tiles = [&](const tbb::blocked_range<int>& range) {
+        enable_ftz_daz();
+        for (int t = range.begin(); t != range.end(); ++t) {
+            RenderStats local;
+            const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
+            const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    result.film.set_pixel(x, y, shade_pixel(scene, shading, x, y, options.seed, local));
+
+            std::lock_guard<std::mutex> lock(merge_mutex);
+            RenderStats& total = result.stats;
+            total.rays += local.rays;
+            if (local.nonfinite_samples > 0) {
+                // Keep the first bad pixel in scan order, whatever order tiles finish in.
+                const long long mine = static_cast<long long>(local.first_nonfinite_y) * width +
+                                       local.first_nonfinite_x;
+                const long long theirs = static_cast<long long>(total.first_nonfinite_y) * width +
+                                         total.first_nonfinite_x;
+                if (total.nonfinite_samples == 0 || mine < theirs) {
+                    total.first_nonfinite_x = local.first_nonfinite_x;
+                    total.first_nonfinite_y = local.first_nonfinite_y;
+                }
+                total.nonfinite_samples += local.nonfinite_samples;
+            }
+            ++tiles_done;
+            if (options.progress) options.progress(tiles_done, tile_count);
+        }
+    };
+
+    const int concurrency =
+        options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(concurrency);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), render_tiles);
+    });
+
+    result.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+} // namespace glint

@@ -1,0 +1,27 @@
+#include "glint/scene/ir.h"
+
+namespace glint::ir {
+
+const MapEntry* Node::find(const std::string& key) const {
+    for (const MapEntry& e : entries)
+        if (e.key == key) return &e;
+    return nullptr;
+}
+
+MapEntry* Node::find(const std::string& key) {
+    for (MapEntry& e : entries)
+        if (e.key == key) return &e;
+    return nullptr;
+}
+
+std::string Node::describe() const {
+    switch (kind) {
+    case NodeKind::null: return "nothing";
+    case NodeKind::sequence: return "a list of " + std::to_string(items.size());
+    case NodeKind::map: return "a map";
+    case NodeKind::scalar: break;
+    }
+    return "\"" + scalar + "\"";
+}
+
+} // namespace glint::ir

@@ -1,0 +1,17 @@
+#include "glint/scene/loader.h"
+#include "glint/scene/scene_desc.h"
+
+namespace glint {
+
+SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
+                     const PluginRegistry& registry) {
+    ir::NodePtr document = load_scene_file(path);
+    for (const std::string& assignment : overrides) {
+        if (document->kind != ir::NodeKind::map)
+            throw Error(ErrorKind::scene, document->loc, "scene: not a map (expected scene sections)");
+        apply_override(*document, assignment);
+    }
+    return validate_scene(*document, registry);
+}
+
+} // namespace glint

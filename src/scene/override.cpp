@@ -1,0 +1,84 @@
+// `--set key.path=value`: edits the loaded IR before validation, so overridden values are checked
+// exactly like values written in the file.
+#include "glint/scene/loader.h"
+
+#include <charconv>
+
+namespace glint {
+
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+    std::vector<std::string> parts;
+    std::string current;
+    for (char c : path) {
+        if (c == '.') {
+            parts.push_back(current);
+            current.clear();
+        } else {
+            current += c;
+        }
+    }
+    parts.push_back(current);
+    return parts;
+}
+
+bool parse_index(const std::string& text, std::size_t& index) {
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), index);
+    return result.ec == std::errc() && result.ptr == text.data() + text.size();
+}
+
+} // namespace
+
+void apply_override(ir::Node& document, const std::string& assignment) {
+    const SourceLoc where{"--set " + assignment, 0, 0};
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+        throw Error(ErrorKind::scene, where, "override: expected key.path=value");
+    const std::string path = assignment.substr(0, equals);
+    const std::vector<std::string> parts = split_path(path);
+    for (const std::string& part : parts)
+        if (part.empty())
+            throw Error(ErrorKind::scene, where, "override \"" + path + "\": empty path segment");
+
+    ir::NodePtr value = parse_yaml_text(assignment.substr(equals + 1), "--set " + path);
+
+    ir::Node* node = &document;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const bool last = i + 1 == parts.size();
+        const std::string& part = parts[i];
+        if (node->kind == ir::NodeKind::map) {
+            ir::MapEntry* entry = node->find(part);
+            if (!entry) {
+                if (!last)
+                    throw Error(ErrorKind::scene, where,
+                                "override \"" + path + "\": matches nothing (no \"" + part + "\")");
+                node->entries.push_back(ir::MapEntry{part, value->loc, value});
+                return;
+            }
+            if (last) {
+                entry->value = value;
+                return;
+            }
+            node = entry->value.get();
+        } else if (node->kind == ir::NodeKind::sequence) {
+            std::size_t index = 0;
+            if (!parse_index(part, index) || index >= node->items.size())
+                throw Error(ErrorKind::scene, where,
+                            "override \"" + path + "\": matches nothing (\"" + part +
+                                "\" is not an index below " + std::to_string(node->items.size()) +
+                                ")");
+            if (last) {
+                node->items[index] = value;
+                return;
+            }
+            node = node->items[index].get();
+        } else {
+            throw Error(ErrorKind::scene, where,
+                        "override \"" + path + "\": matches nothing (\"" + part +
+                            "\" is inside a single value)");
+        }
+    }
+}
+
+} // namespace glint

@@ -1,0 +1,506 @@
+// Stage 2, validate: IR -> SceneDesc. Reads every section with ObjectReader so that unknown keys,
+// wrong types and out-of-range values are all reported, each with file:line:col.
+#include "glint/geometry/polygon.h"
+#include "glint/geometry/transform.h"
+#include "glint/plugin/registry.h"
+#include "glint/scene/scene_desc.h"
+#include "object_reader.h"
+#include "validate_plugin.h"
+
+#include <cmath>
+#include <map>
+
+namespace glint {
+
+namespace {
+
+constexpr int k_scene_format_version = 1;
+// Embree drops primitives whose bounds exceed +-1.844e18 (numerics.md §0 item 6); we keep every
+// coordinate and size well inside that, so padded bounds stay representable.
+constexpr double k_max_coordinate = 1e15;
+constexpr long long k_max_pixels = 1LL << 28; // 16384 x 16384
+
+class SceneValidator {
+  public:
+    SceneValidator(const PluginRegistry& registry, Diagnostics& diagnostics)
+        : m_registry(registry), m_diagnostics(diagnostics) {}
+
+    SceneDesc run(const ir::Node& document);
+
+  private:
+    void read_image(const ir::Node& node, SceneDesc& scene);
+    void read_camera(const ir::Node& node, SceneDesc& scene);
+    void read_materials(const ir::Node& node, SceneDesc& scene);
+    void read_definitions(const ir::Node& node, SceneDesc& scene);
+    void read_lights(const ir::Node& node, SceneDesc& scene);
+    std::optional<ShapeDesc> read_shape(const ir::Node& node, const std::string& context,
+                                        const SceneDesc& scene, bool inside_definition);
+    Mat4d read_transform(const ir::Node& node, const std::string& context);
+    std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
+    void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
+
+    const PluginRegistry& m_registry;
+    Diagnostics& m_diagnostics;
+    std::map<std::string, std::uint32_t> m_material_index;
+    std::map<std::string, std::uint32_t> m_definition_index;
+};
+
+SceneDesc SceneValidator::run(const ir::Node& document) {
+    SceneDesc scene;
+    scene.file = document.loc.file;
+    ObjectReader top(document, "scene", m_diagnostics);
+    if (!top.is_map()) return scene;
+
+    const ir::Node* version = top.get("glint");
+    if (!version) {
+        m_diagnostics.error(document.loc, "scene key \"glint\": missing (expected the format "
+                                          "version, glint: 1, at the top of the file)");
+    } else if (auto v = read_number(*version, "scene key \"glint\"", m_diagnostics)) {
+        // Version upgrades would run here on the IR; version 1 is the only one so far.
+        if (*v != k_scene_format_version)
+            m_diagnostics.error(version->loc, "scene key \"glint\": unsupported format version "
+                                              "(expected 1, got " + version->scalar + ")");
+    }
+
+    // Defaults that exist even when a section is absent.
+    PluginDesc default_material;
+    default_material.type = "diffuse";
+    default_material.name = "<default>";
+    default_material.params.set("color", Color(0.8f));
+    scene.materials.push_back(default_material);
+
+    if (const ir::Node* n = top.get("image")) read_image(*n, scene);
+    if (const ir::Node* n = top.get("camera")) read_camera(*n, scene);
+    scene.background = top.color("background", Color(0.0f), 0.0, 1e18);
+    if (const ir::Node* n = top.get("materials")) read_materials(*n, scene);
+
+    {
+        static const ir::Node empty_map = [] {
+            ir::Node n;
+            n.kind = ir::NodeKind::map;
+            return n;
+        }();
+        const ir::Node* n = top.get("integrator");
+        ObjectReader reader(n ? *n : empty_map, "integrator", m_diagnostics);
+        if (reader.is_map()) {
+            if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry, "direct"))
+                scene.integrator = std::move(*desc);
+        }
+    }
+
+    if (const ir::Node* n = top.get("definitions")) read_definitions(*n, scene);
+    if (const ir::Node* n = top.get("lights")) read_lights(*n, scene);
+    if (const ir::Node* n = top.get("shapes")) {
+        if (n->kind != ir::NodeKind::sequence) {
+            m_diagnostics.error(n->loc, "scene key \"shapes\": not a list (expected a list of "
+                                        "shapes, got " + n->describe() + ")");
+        } else {
+            for (std::size_t i = 0; i < n->items.size(); ++i) {
+                auto shape =
+                    read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", scene, false);
+                if (shape) scene.shapes.push_back(std::move(*shape));
+            }
+        }
+    }
+    top.finish();
+    return scene;
+}
+
+void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
+    ObjectReader r(node, "image", m_diagnostics);
+    if (!r.is_map()) return;
+    if (const ir::Node* res = r.get("resolution")) {
+        if (res->kind != ir::NodeKind::sequence || res->items.size() != 2) {
+            r.error("resolution", "not a resolution (expected [width, height], got " +
+                                      res->describe() + ")");
+        } else {
+            int wh[2] = {scene.image.width, scene.image.height};
+            for (int i = 0; i < 2; ++i) {
+                const std::string subject = r.subject("resolution") + "[" + std::to_string(i) + "]";
+                auto v = read_number(*res->items[i], subject, m_diagnostics);
+                if (!v) continue;
+                if (std::floor(*v) != *v || *v < 1 || *v > 65536) {
+                    m_diagnostics.error(res->items[i]->loc,
+                                        subject + ": out of range (expected an integer in "
+                                                  "[1, 65536], got " + res->items[i]->scalar + ")");
+                    continue;
+                }
+                wh[i] = static_cast<int>(*v);
+            }
+            if (static_cast<long long>(wh[0]) * wh[1] > k_max_pixels) {
+                r.error("resolution", "too large (expected at most " +
+                                          std::to_string(k_max_pixels) + " pixels, got " +
+                                          std::to_string(static_cast<long long>(wh[0]) * wh[1]) +
+                                          ")");
+            } else {
+                scene.image.width = wh[0];
+                scene.image.height = wh[1];
+            }
+        }
+    }
+    scene.image.samples_per_pixel = r.integer("spp", 1, 1, 65536);
+    r.finish();
+}
+
+void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
+    ObjectReader r(node, "camera", m_diagnostics);
+    if (!r.is_map()) return;
+    CameraDesc& cam = scene.camera;
+    const std::string type = r.string("type", "perspective");
+    if (type == "perspective") {
+        cam.type = CameraType::perspective;
+        // Open interval: 0 and 180 degrees have no finite image plane.
+        const double fov = r.number("fov", cam.fov_degrees, -1e300, 1e300);
+        if (!(fov > 0.0 && fov < 180.0))
+            r.error("fov", "out of range (expected degrees in (0, 180), got " +
+                               std::to_string(fov) + ")");
+        else
+            cam.fov_degrees = fov;
+    } else if (type == "orthographic") {
+        cam.type = CameraType::orthographic;
+        cam.height = r.positive_number("height", cam.height, k_max_coordinate);
+    } else {
+        r.error("type", "unknown camera type \"" + type +
+                            "\" (expected one of: orthographic, perspective)");
+    }
+    cam.position = r.vec3("position", cam.position);
+    cam.look_at = r.vec3("look_at", cam.look_at);
+    cam.up = r.vec3("up", cam.up);
+    check_coordinate(r, "position", cam.position);
+    check_coordinate(r, "look_at", cam.look_at);
+    if (r.has("aspect")) cam.aspect = r.positive_number("aspect", 1.0, 1e6);
+    const Vec3d forward = cam.look_at - cam.position;
+    if (forward.length() == 0.0) {
+        r.error("look_at", "equals the camera position (expected a point to look at)");
+    } else if (cam.up.length() == 0.0 || forward.normalized().cross(cam.up.normalized()).length() <
+                                              1e-9) {
+        r.error("up", "parallel to the viewing direction or zero (expected a vector that is not "
+                      "parallel to look_at - position)");
+    }
+    r.finish();
+}
+
+void SceneValidator::read_materials(const ir::Node& node, SceneDesc& scene) {
+    if (node.kind != ir::NodeKind::map) {
+        m_diagnostics.error(node.loc, "scene key \"materials\": not a map (expected name: "
+                                      "{type: ...} entries, got " + node.describe() + ")");
+        return;
+    }
+    for (const ir::MapEntry& entry : node.entries) {
+        ObjectReader r(*entry.value, "material \"" + entry.key + "\"", m_diagnostics);
+        if (!r.is_map()) continue;
+        auto desc = validate_plugin(r, PluginKind::material, m_registry);
+        if (!desc) continue;
+        desc->name = entry.key;
+        m_material_index[entry.key] = static_cast<std::uint32_t>(scene.materials.size());
+        scene.materials.push_back(std::move(*desc));
+    }
+}
+
+void SceneValidator::read_lights(const ir::Node& node, SceneDesc& scene) {
+    if (node.kind != ir::NodeKind::sequence) {
+        m_diagnostics.error(node.loc, "scene key \"lights\": not a list (expected a list of "
+                                      "lights, got " + node.describe() + ")");
+        return;
+    }
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+        ObjectReader r(*node.items[i], "lights[" + std::to_string(i) + "]", m_diagnostics);
+        if (!r.is_map()) continue;
+        if (auto desc = validate_plugin(r, PluginKind::light, m_registry))
+            scene.lights.push_back(std::move(*desc));
+    }
+}
+
+void SceneValidator::read_definitions(const ir::Node& node, SceneDesc& scene) {
+    if (node.kind != ir::NodeKind::map) {
+        m_diagnostics.error(node.loc, "scene key \"definitions\": not a map (expected name: "
+                                      "shape entries, got " + node.describe() + ")");
+        return;
+    }
+    for (const ir::MapEntry& entry : node.entries) {
+        const std::string context = "definition \"" + entry.key + "\"";
+        DefinitionDesc def;
+        def.name = entry.key;
+        def.loc = entry.key_loc;
+        const ir::Node& value = *entry.value;
+        const ir::MapEntry* type = value.kind == ir::NodeKind::map ? value.find("type") : nullptr;
+        if (type && type->value->kind == ir::NodeKind::scalar && type->value->scalar == "group") {
+            ObjectReader r(value, context, m_diagnostics);
+            r.get("type");
+            const ir::Node* shapes = r.get("shapes");
+            if (!shapes || shapes->kind != ir::NodeKind::sequence || shapes->items.empty()) {
+                r.error("shapes", "missing or empty (expected a list of shapes)");
+            } else {
+                for (std::size_t i = 0; i < shapes->items.size(); ++i) {
+                    auto s = read_shape(*shapes->items[i],
+                                        context + " shapes[" + std::to_string(i) + "]", scene, true);
+                    if (s) def.shapes.push_back(std::move(*s));
+                }
+            }
+            r.finish();
+        } else if (auto s = read_shape(value, context, scene, true)) {
+            def.shapes.push_back(std::move(*s));
+        }
+        m_definition_index[entry.key] = static_cast<std::uint32_t>(scene.definitions.size());
+        scene.definitions.push_back(std::move(def));
+    }
+}
+
+void SceneValidator::check_coordinate(ObjectReader& r, const std::string& key, const Vec3d& v) {
+    if (max_abs_component(v) > k_max_coordinate)
+        r.error(key, "out of range (expected coordinates within +-1e15)");
+}
+
+std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::string& key) {
+    std::vector<Vec3d> points;
+    const ir::Node* list = r.get(key);
+    if (!list) {
+        r.error(key, "missing (expected a list of [x, y, z] points)");
+        return points;
+    }
+    if (list->kind != ir::NodeKind::sequence) {
+        r.error(key, "not a list (expected a list of [x, y, z] points, got " + list->describe() +
+                         ")");
+        return points;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+        auto p = read_vec3(*list->items[i], r.subject(key) + "[" + std::to_string(i) + "]",
+                           m_diagnostics);
+        if (!p) {
+            ok = false;
+            continue;
+        }
+        if (max_abs_component(*p) > k_max_coordinate) {
+            m_diagnostics.error(list->items[i]->loc,
+                                r.subject(key) + "[" + std::to_string(i) +
+                                    "]: out of range (expected coordinates within +-1e15)");
+            ok = false;
+        }
+        points.push_back(*p);
+    }
+    if (!ok) points.clear();
+    return points;
+}
+
+Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& context) {
+    Mat4d m; // identity
+    const std::string subject = context + " key \"transform\"";
+    if (node.kind != ir::NodeKind::sequence) {
+        m_diagnostics.error(node.loc, subject + ": not a list (expected a list of operations "
+                                                "such as {translate: [x, y, z]}, got " +
+                                                node.describe() + ")");
+        return m;
+    }
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+        const ir::Node& op = *node.items[i];
+        const std::string op_subject = subject + "[" + std::to_string(i) + "]";
+        if (op.kind != ir::NodeKind::map || op.entries.size() != 1) {
+            m_diagnostics.error(op.loc, op_subject + ": not an operation (expected a map with one "
+                                                     "of translate, rotate, scale, matrix)");
+            continue;
+        }
+        const ir::MapEntry& e = op.entries[0];
+        const ir::Node& v = *e.value;
+        const std::string value_subject = op_subject + " " + e.key;
+        if (e.key == "translate") {
+            if (auto t = read_vec3(v, value_subject, m_diagnostics)) m = m * translation(*t);
+        } else if (e.key == "scale") {
+            std::optional<Vec3d> s;
+            if (v.kind == ir::NodeKind::scalar) {
+                if (auto u = read_number(v, value_subject, m_diagnostics)) s = Vec3d(*u);
+            } else {
+                s = read_vec3(v, value_subject, m_diagnostics);
+            }
+            if (!s) continue;
+            if (s->x == 0.0 || s->y == 0.0 || s->z == 0.0) {
+                m_diagnostics.error(v.loc, value_subject + ": zero scale (expected non-zero "
+                                                           "factors; the shape would vanish)");
+                continue;
+            }
+            m = m * scaling(*s);
+        } else if (e.key == "rotate") {
+            if (v.kind == ir::NodeKind::sequence) {
+                // Euler angles in degrees, applied about x, then y, then z (as POV-Ray).
+                if (auto r = read_vec3(v, value_subject, m_diagnostics))
+                    m = m * rotation({1, 0, 0}, r->x) * rotation({0, 1, 0}, r->y) *
+                        rotation({0, 0, 1}, r->z);
+            } else {
+                ObjectReader r(v, value_subject, m_diagnostics);
+                if (!r.is_map()) continue;
+                auto axis = r.required_vec3("axis");
+                const double angle = r.number("angle", 0.0, -1e6, 1e6);
+                r.finish();
+                if (!axis) continue;
+                if (axis->length() == 0.0) {
+                    r.error("axis", "zero vector (expected a rotation axis)");
+                    continue;
+                }
+                m = m * rotation(*axis, angle);
+            }
+        } else if (e.key == "matrix") {
+            // Written as four rows of the column-vector matrix [R t; 0 0 0 1], as in maths
+            // texts; Imath stores the transpose.
+            if (v.kind != ir::NodeKind::sequence || v.items.size() != 4) {
+                m_diagnostics.error(v.loc, value_subject + ": not a matrix (expected 4 rows of 4 "
+                                                           "numbers, got " + v.describe() + ")");
+                continue;
+            }
+            Mat4d mm;
+            bool ok = true;
+            for (int row = 0; row < 4 && ok; ++row) {
+                const ir::Node& rn = *v.items[row];
+                if (rn.kind != ir::NodeKind::sequence || rn.items.size() != 4) {
+                    m_diagnostics.error(rn.loc, value_subject + " row " + std::to_string(row) +
+                                                    ": expected 4 numbers, got " + rn.describe());
+                    ok = false;
+                    break;
+                }
+                for (int col = 0; col < 4; ++col) {
+                    auto x = read_number(*rn.items[col], value_subject, m_diagnostics);
+                    if (!x) ok = false;
+                    else mm[col][row] = *x;
+                }
+            }
+            if (!ok) continue;
+            if (mm[0][3] != 0 || mm[1][3] != 0 || mm[2][3] != 0 || mm[3][3] != 1) {
+                m_diagnostics.error(v.loc, value_subject + ": not affine (expected the last row "
+                                                           "to be [0, 0, 0, 1])");
+                continue;
+            }
+            if (std::fabs(mm.determinant()) < 1e-300 || !std::isfinite(mm.determinant())) {
+                m_diagnostics.error(v.loc, value_subject + ": singular (expected an invertible "
+                                                           "matrix)");
+                continue;
+            }
+            m = m * mm;
+        } else {
+            m_diagnostics.error(e.key_loc, op_subject + ": unknown operation \"" + e.key +
+                                               "\" (expected one of: matrix, rotate, scale, "
+                                               "translate)");
+        }
+    }
+    return m;
+}
+
+std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const std::string& ctx,
+                                                    const SceneDesc& scene,
+                                                    bool inside_definition) {
+    ObjectReader r(node, ctx, m_diagnostics);
+    if (!r.is_map()) return std::nullopt;
+    auto type = r.required_string("type");
+    if (!type) return std::nullopt;
+    ShapeDesc shape;
+    shape.loc = node.loc;
+    const std::size_t errors_before = m_diagnostics.list().size();
+
+    if (const ir::Node* t = r.get("transform")) shape.transform = read_transform(*t, ctx);
+    const std::string material = r.string("material", "");
+    if (!material.empty()) {
+        auto it = m_material_index.find(material);
+        if (it == m_material_index.end()) {
+            std::string names;
+            for (const auto& [name, index] : m_material_index)
+                names += (names.empty() ? "" : ", ") + name;
+            r.error("material", "unknown material \"" + material + "\" (expected one of: " +
+                                    (names.empty() ? "<none defined>" : names) + ")");
+        } else {
+            shape.material = it->second;
+        }
+    }
+
+    if (*type == "sphere") {
+        shape.kind = ShapeKind::sphere;
+        shape.center = r.vec3("center", Vec3d(0.0));
+        check_coordinate(r, "center", shape.center);
+        shape.radius = r.positive_number("radius", 1.0, k_max_coordinate);
+    } else if (*type == "plane") {
+        shape.kind = ShapeKind::plane;
+        shape.point = r.vec3("point", Vec3d(0.0));
+        check_coordinate(r, "point", shape.point);
+        shape.normal = r.vec3("normal", Vec3d(0.0, 1.0, 0.0));
+        if (shape.normal.length() == 0.0) r.error("normal", "zero vector (expected a direction)");
+        else shape.normal.normalize();
+    } else if (*type == "polygon") {
+        shape.kind = ShapeKind::polygon;
+        shape.vertices = read_points(r, "vertices");
+        if (!shape.vertices.empty()) {
+            Triangulation tri = triangulate_polygon(shape.vertices);
+            if (!tri.problem.empty()) r.error("vertices", "polygon " + tri.problem);
+            shape.indices = std::move(tri.indices);
+        }
+    } else if (*type == "mesh") {
+        shape.kind = ShapeKind::mesh;
+        shape.vertices = read_points(r, "vertices");
+        const ir::Node* tris = r.get("triangles");
+        if (!tris || tris->kind != ir::NodeKind::sequence || tris->items.empty()) {
+            r.error("triangles", "missing or empty (expected a list of [i, j, k] vertex indices)");
+        } else {
+            for (std::size_t i = 0; i < tris->items.size(); ++i) {
+                const ir::Node& t = *tris->items[i];
+                const std::string subject =
+                    r.subject("triangles") + "[" + std::to_string(i) + "]";
+                if (t.kind != ir::NodeKind::sequence || t.items.size() != 3) {
+                    m_diagnostics.error(t.loc, subject + ": not a triangle (expected 3 vertex "
+                                                         "indices, got " + t.describe() + ")");
+                    continue;
+                }
+                for (const auto& item : t.items) {
+                    auto index = read_number(*item, subject, m_diagnostics);
+                    if (!index) continue;
+                    if (std::floor(*index) != *index || *index < 0 ||
+                        *index >= static_cast<double>(shape.vertices.size())) {
+                        m_diagnostics.error(item->loc,
+                                            subject + ": vertex index out of range (expected an "
+                                                      "integer in [0, " +
+                                                std::to_string(shape.vertices.size()) + "), got " +
+                                                item->scalar + ")");
+                        continue;
+                    }
+                    shape.indices.push_back(static_cast<std::uint32_t>(*index));
+                }
+            }
+        }
+    } else if (*type == "instance") {
+        shape.kind = ShapeKind::instance;
+        if (inside_definition) {
+            r.error("type", "instance inside a definition (instances cannot be nested; Embree "
+                            "is built for one instance level)");
+        }
+        if (auto of = r.required_string("of")) {
+            auto it = m_definition_index.find(*of);
+            if (it == m_definition_index.end()) {
+                std::string names;
+                for (const auto& [name, index] : m_definition_index)
+                    names += (names.empty() ? "" : ", ") + name;
+                r.error("of", "unknown definition \"" + *of + "\" (expected one of: " +
+                                  (names.empty() ? "<none defined>" : names) + ")");
+            } else {
+                shape.definition = it->second;
+            }
+        }
+        if (r.has("material"))
+            r.error("material", "not allowed on an instance (the definition's shapes carry "
+                                "their materials)");
+    } else {
+        r.error("type", "unknown shape type \"" + *type +
+                            "\" (expected one of: instance, mesh, plane, polygon, sphere)");
+        return std::nullopt;
+    }
+    (void)scene;
+    r.finish();
+    if (m_diagnostics.list().size() != errors_before) return std::nullopt;
+    return shape;
+}
+
+} // namespace
+
+SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry) {
+    Diagnostics diagnostics;
+    SceneValidator validator(registry, diagnostics);
+    SceneDesc scene = validator.run(document);
+    diagnostics.throw_if_any(ErrorKind::scene);
+    return scene;
+}
+
+} // namespace glint

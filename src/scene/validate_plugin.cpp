@@ -1,0 +1,66 @@
+#include "validate_plugin.h"
+
+namespace glint {
+
+std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
+                                          const PluginRegistry& registry,
+                                          const std::string& fallback_type) {
+    std::optional<std::string> type;
+    if (!fallback_type.empty() && !reader.has("type")) {
+        reader.get("type");
+        type = fallback_type;
+    } else {
+        type = reader.required_string("type");
+    }
+    if (!type) return std::nullopt;
+    const PluginInfo* info = registry.find(kind, *type);
+    if (!info) {
+        std::string available;
+        for (const std::string& t : registry.types(kind))
+            available += (available.empty() ? "" : ", ") + t;
+        reader.error("type", std::string("unknown ") + to_string(kind) + " type \"" + *type +
+                                 "\" (expected one of: " + available + ")");
+        return std::nullopt;
+    }
+    PluginDesc desc;
+    desc.type = *type;
+    desc.loc = reader.node().loc;
+    for (const ParamSpec& spec : info->params) {
+        switch (spec.type) {
+        case ParamType::number:
+            desc.params.set(spec.name, reader.number(spec.name, std::get<double>(spec.default_value),
+                                                     spec.min, spec.max));
+            break;
+        case ParamType::integer:
+            desc.params.set(spec.name,
+                            static_cast<long long>(reader.integer(
+                                spec.name, static_cast<int>(std::get<long long>(spec.default_value)),
+                                static_cast<int>(std::max(spec.min, -2147483647.0)),
+                                static_cast<int>(std::min(spec.max, 2147483647.0)))));
+            break;
+        case ParamType::boolean:
+            desc.params.set(spec.name, reader.boolean(spec.name, std::get<bool>(spec.default_value)));
+            break;
+        case ParamType::color:
+            desc.params.set(spec.name, reader.color(spec.name, std::get<Color>(spec.default_value),
+                                                    spec.min, spec.max));
+            break;
+        case ParamType::vec3: {
+            Vec3d v = reader.vec3(spec.name, std::get<Vec3d>(spec.default_value));
+            if (max_abs_component(v) > spec.max)
+                reader.error(spec.name, "out of range (every component must be within +-" +
+                                            std::to_string(spec.max) + ")");
+            desc.params.set(spec.name, v);
+            break;
+        }
+        case ParamType::string:
+            desc.params.set(spec.name,
+                            reader.string(spec.name, std::get<std::string>(spec.default_value)));
+            break;
+        }
+    }
+    reader.finish();
+    return desc;
+}
+
+} // namespace glint

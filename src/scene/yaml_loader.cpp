@@ -1,0 +1,186 @@
+// YAML (and therefore JSON) text -> IR, keeping yaml-cpp's line/column for every node.
+#include "glint/scene/loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace glint {
+
+namespace {
+
+SourceLoc loc_of(const YAML::Mark& mark, const std::string& file) {
+    // yaml-cpp counts from 0; editors and compilers count from 1.
+    return SourceLoc{file, mark.line + 1, mark.column + 1};
+}
+
+ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics) {
+    auto node = std::make_shared<ir::Node>();
+    node->loc = loc_of(yaml.Mark(), file);
+    switch (yaml.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null: node->kind = ir::NodeKind::null; break;
+    case YAML::NodeType::Scalar:
+        node->kind = ir::NodeKind::scalar;
+        node->scalar = yaml.Scalar();
+        node->quoted = yaml.Tag() == "!"; // yaml-cpp tags quoted scalars with the non-specific "!"
+        break;
+    case YAML::NodeType::Sequence:
+        node->kind = ir::NodeKind::sequence;
+        for (const YAML::Node& item : yaml) node->items.push_back(convert(item, file, diagnostics));
+        break;
+    case YAML::NodeType::Map:
+        node->kind = ir::NodeKind::map;
+        for (const auto& pair : yaml) {
+            ir::MapEntry entry;
+            entry.key_loc = loc_of(pair.first.Mark(), file);
+            if (!pair.first.IsScalar()) {
+                diagnostics.error(entry.key_loc, "map key: must be a plain name (got a " +
+                                                     std::string(pair.first.IsMap() ? "map"
+                                                                                    : "list") +
+                                                     ")");
+                continue;
+            }
+            entry.key = pair.first.Scalar();
+            if (const ir::MapEntry* earlier = node->find(entry.key)) {
+                diagnostics.error(entry.key_loc, "key \"" + entry.key +
+                                                     "\": duplicate (first written at " +
+                                                     earlier->key_loc.to_string() + ")");
+                continue;
+            }
+            entry.value = convert(pair.second, file, diagnostics);
+            node->entries.push_back(std::move(entry));
+        }
+        break;
+    }
+    return node;
+}
+
+std::string read_file(const std::string& path, const SourceLoc& requested_at) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        const std::string what = std::filesystem::exists(path) ? "cannot be read" : "does not exist";
+        throw Error(ErrorKind::missing_file, requested_at, "scene file \"" + path + "\": " + what);
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Sections whose entries are lists are concatenated across includes; named maps are merged with
+// a clash being an error; single-valued sections may be written in one file only.
+bool is_list_section(const std::string& key) { return key == "shapes" || key == "lights"; }
+bool is_named_section(const std::string& key) {
+    return key == "materials" || key == "definitions";
+}
+
+void merge_into(ir::Node& target, const ir::Node& source, Diagnostics& diagnostics) {
+    for (const ir::MapEntry& entry : source.entries) {
+        if (entry.key == "include" || entry.key == "glint") continue;
+        ir::MapEntry* existing = target.find(entry.key);
+        if (!existing) {
+            target.entries.push_back(entry);
+            continue;
+        }
+        ir::Node& mine = *existing->value;
+        const ir::Node& theirs = *entry.value;
+        if (is_list_section(entry.key) && mine.kind == ir::NodeKind::sequence &&
+            theirs.kind == ir::NodeKind::sequence) {
+            mine.items.insert(mine.items.end(), theirs.items.begin(), theirs.items.end());
+        } else if (is_named_section(entry.key) && mine.kind == ir::NodeKind::map &&
+                   theirs.kind == ir::NodeKind::map) {
+            for (const ir::MapEntry& named : theirs.entries) {
+                if (const ir::MapEntry* clash = mine.find(named.key)) {
+                    diagnostics.error(named.key_loc, entry.key + " \"" + named.key +
+                                                         "\": defined twice (also at " +
+                                                         clash->key_loc.to_string() + ")");
+                } else {
+                    mine.entries.push_back(named);
+                }
+            }
+        } else {
+            diagnostics.error(entry.key_loc, "section \"" + entry.key +
+                                                 "\": written in two files (also at " +
+                                                 existing->key_loc.to_string() + ")");
+        }
+    }
+}
+
+constexpr int k_max_include_depth = 32;
+
+ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& requested_at,
+                           std::vector<std::string>& stack) {
+    const std::string canonical = std::filesystem::weakly_canonical(path).string();
+    for (const std::string& open : stack) {
+        if (open == canonical)
+            throw Error(ErrorKind::scene, requested_at,
+                        "include \"" + path.string() + "\": include cycle (the file includes itself)");
+    }
+    if (stack.size() >= k_max_include_depth)
+        throw Error(ErrorKind::scene, requested_at,
+                    "include \"" + path.string() + "\": includes nested deeper than " +
+                        std::to_string(k_max_include_depth));
+
+    ir::NodePtr document = parse_yaml_text(read_file(path.string(), requested_at), path.string());
+    if (document->kind != ir::NodeKind::map) return document; // validation reports it
+
+    const ir::MapEntry* include = document->find("include");
+    if (!include) return document;
+
+    std::vector<const ir::Node*> targets;
+    if (include->value->kind == ir::NodeKind::sequence) {
+        for (const auto& item : include->value->items) targets.push_back(item.get());
+    } else {
+        targets.push_back(include->value.get());
+    }
+    Diagnostics diagnostics;
+    auto merged = std::make_shared<ir::Node>(*document);
+    merged->entries.clear();
+    for (const ir::MapEntry& entry : document->entries)
+        if (entry.key != "include") merged->entries.push_back(entry);
+
+    stack.push_back(canonical);
+    for (const ir::Node* target : targets) {
+        if (target->kind != ir::NodeKind::scalar) {
+            diagnostics.error(target->loc, "include: expected a file name, got " + target->describe());
+            continue;
+        }
+        const std::filesystem::path included = path.parent_path() / target->scalar;
+        ir::NodePtr child = load_recursive(included, target->loc, stack);
+        if (child->kind != ir::NodeKind::map) {
+            diagnostics.error(child->loc, "included file \"" + target->scalar +
+                                              "\": expected a map of scene sections, got " +
+                                              child->describe());
+            continue;
+        }
+        merge_into(*merged, *child, diagnostics);
+    }
+    stack.pop_back();
+    diagnostics.throw_if_any();
+    return merged;
+}
+
+} // namespace
+
+ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(ErrorKind::scene, loc_of(e.mark, file_name), "syntax: " + e.msg);
+    }
+    Diagnostics diagnostics;
+    ir::NodePtr node = convert(root, file_name, diagnostics);
+    if (root.IsNull()) node->loc = SourceLoc{file_name, 1, 1};
+    diagnostics.throw_if_any();
+    return node;
+}
+
+ir::NodePtr load_scene_file(const std::string& path) {
+    std::vector<std::string> stack;
+    return load_recursive(path, SourceLoc{path, 0, 0}, stack);
+}
+
+} // namespace glint

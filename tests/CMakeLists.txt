@@ -1,0 +1,17 @@
+include(GoogleTest)
+file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
+add_executable(glint_tests ${GLINT_TEST_SOURCES})
+target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
+                      OpenImageIO::OpenImageIO PkgConfig::OCIO)
+target_compile_definitions(glint_tests PRIVATE
+  GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GLINT_BINARY="$<TARGET_FILE:glint>"
+  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio")
+add_dependencies(glint_tests glint)
+gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+# Every scene in scenes/ must validate against docs/scene.schema.json (Debian's python3-jsonschema).
+add_test(NAME scene_schema
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_schema.py
+                 ${CMAKE_SOURCE_DIR}/docs/scene.schema.json ${CMAKE_SOURCE_DIR}/scenes)
