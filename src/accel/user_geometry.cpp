@@ -3,6 +3,7 @@
 #include "glint/geometry/analytic.h"
 #include "intersect_context.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -78,8 +79,14 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         const Vec3d d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i),
                       RTCRayN_dir_z(rays, n, i));
         float& tfar = RTCRayN_tfar(rays, n, i);
-        const double t =
-            Shape::intersect(record, o, d, RTCRayN_tnear(rays, n, i), tfar, from_surface);
+        double tnear = RTCRayN_tnear(rays, n, i);
+        if (from_surface) {
+            // The origin is the float-rounded hit point, uncertain by a few ulps of its largest
+            // coordinate. A chord shorter than that cannot be told from a ray leaving the
+            // surface tangentially, so it is not a hit (numerics.md §7 case 8 at 1e4).
+            tnear = std::max(tnear, 8.0 * k_float_epsilon * max_abs_component(o) / d.length());
+        }
+        const double t = Shape::intersect(record, o, d, tnear, tfar, from_surface);
         if (!std::isfinite(t)) continue;
         if constexpr (occlusion) {
             tfar = -std::numeric_limits<float>::infinity();

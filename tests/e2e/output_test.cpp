@@ -1,0 +1,126 @@
+// Output files through the real CLI: EXR is scene-linear with its header, the PNG is exactly the
+// OCIO display transform of the EXR, failed writes leave no file, exit codes are as documented.
+#include "glint/image/output.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
+
+int run(const std::string& args) {
+    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("glint_test_" + name + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<float> read_pixels(const std::string& path, OIIO::ImageSpec& spec,
+                               OIIO::TypeDesc type) {
+    auto in = OIIO::ImageInput::open(path);
+    EXPECT_TRUE(in) << path;
+    if (!in) return {};
+    spec = in->spec();
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (type == OIIO::TypeDesc::UINT8) {
+        std::vector<unsigned char> bytes(pixels.size());
+        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data());
+        for (std::size_t i = 0; i < bytes.size(); ++i) pixels[i] = bytes[i];
+    } else {
+        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+    }
+    return pixels;
+}
+
+} // namespace
+
+TEST(Output, PngIsTheOcioDisplayTransformOfTheExr) {
+    const fs::path dir = fresh_dir("png");
+    const std::string exr = (dir / "a.exr").string(), png = (dir / "a.png").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 64 --height 36 --spp 1 -o " + exr + " -o " + png),
+              0);
+    OIIO::ImageSpec exr_spec, png_spec;
+    Film film(64, 36);
+    film.rgb = read_pixels(exr, exr_spec, OIIO::TypeDesc::FLOAT);
+    const std::vector<float> png_values = read_pixels(png, png_spec, OIIO::TypeDesc::UINT8);
+    ASSERT_EQ(png_spec.width, 64);
+    ASSERT_EQ(png_spec.nchannels, 3);
+    const std::vector<float> display =
+        display_transform(film, ColorSettings{GLINT_OCIO_CONFIG, "", ""});
+    int mismatches = 0;
+    for (std::size_t i = 0; i < display.size(); ++i) {
+        const float expected = std::floor(std::clamp(display[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+        if (std::fabs(expected - png_values[i]) > 0.0f) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0);
+    fs::remove_all(dir);
+}
+
+TEST(Output, ExrIsFloatWithChromaticitiesAndSettings) {
+    const fs::path dir = fresh_dir("exr");
+    const std::string exr = (dir / "b.exr").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 16 --height 9 --spp 2 -o " + exr), 0);
+    auto in = OIIO::ImageInput::open(exr);
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.format, OIIO::TypeDesc::FLOAT);
+    EXPECT_EQ(spec.get_string_attribute("glint:spp"), "2");
+    const OIIO::ParamValue* chroma = spec.find_attribute("chromaticities");
+    ASSERT_NE(chroma, nullptr);
+    EXPECT_FLOAT_EQ(static_cast<const float*>(chroma->data())[0], 0.64f);
+    EXPECT_FLOAT_EQ(static_cast<const float*>(chroma->data())[7], 0.3290f);
+    in->close();
+    // Nothing but the output itself is left in the folder (the temporary was renamed).
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+    EXPECT_EQ(files, 1);
+    fs::remove_all(dir);
+}
+
+TEST(Output, HalfFloatOnRequest) {
+    const fs::path dir = fresh_dir("half");
+    const std::string exr = (dir / "c.exr").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 8 --height 8 --half -o " + exr), 0);
+    auto in = OIIO::ImageInput::open(exr);
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
+    fs::remove_all(dir);
+}
+
+TEST(Output, UnwritableFolderExitsFourAndLeavesNothing) {
+    const fs::path dir = fresh_dir("unwritable");
+    const std::string target = (dir / "missing-folder" / "x.exr").string();
+    EXPECT_EQ(run("render " + k_scene + " --width 8 --height 8 -o " + target), 4);
+    EXPECT_FALSE(fs::exists(target));
+    fs::remove_all(dir);
+}
+
+TEST(Output, ExitCodes) {
+    EXPECT_EQ(run("--version"), 0);
+    EXPECT_EQ(run("--help"), 0);
+    EXPECT_EQ(run("render"), 2);                              // missing SCENE
+    EXPECT_EQ(run("frobnicate"), 2);                          // unknown command
+    EXPECT_EQ(run("render " + k_scene + " --spp 0"), 2);      // out-of-range option
+    EXPECT_EQ(run("render " + k_scene + " -o out.bmp"), 2);   // unsupported output format
+    EXPECT_EQ(run("render /nonexistent/scene.yaml"), 3);      // missing input
+    EXPECT_EQ(run("check " + k_scene), 0);
+    EXPECT_EQ(run("render " + k_scene + " --width 8 --height 8 --view Nope -o /tmp/glint_v.png"),
+              2); // unknown OCIO view
+    EXPECT_FALSE(fs::exists("/tmp/glint_v.png"));
+}

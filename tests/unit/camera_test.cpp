@@ -1,0 +1,110 @@
+// Camera rays against the course-notes formula: y = tan(fov/2), x = aspect·y, view plane at
+// z = −1, a ray through each pixel centre, row 0 at the top.
+#include "glint/render/camera.h"
+#include "glint/render/sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+using namespace glint;
+
+TEST(Camera, PerspectiveRaysThroughPixelCentres) {
+    CameraDesc desc;
+    desc.fov_degrees = 60.0;
+    const int w = 7, h = 5;
+    Camera cam(desc, w, h, Vec3d(0.0));
+    const double ty = std::tan(radians(30.0));
+    const double aspect = double(w) / h;
+    for (int r = 0; r < h; ++r) {
+        for (int c = 0; c < w; ++c) {
+            const Ray ray = cam.generate(c + 0.5, r + 0.5);
+            const double y = ty * (1.0 - 2.0 * (r + 0.5) / h);
+            const double x = aspect * ty * (2.0 * (c + 0.5) / w - 1.0);
+            const Vec3d expected = Vec3d(x, y, -1.0).normalized();
+            EXPECT_NEAR(ray.direction.x, expected.x, 1e-7);
+            EXPECT_NEAR(ray.direction.y, expected.y, 1e-7);
+            EXPECT_NEAR(ray.direction.z, expected.z, 1e-7);
+            EXPECT_EQ(ray.origin, Vec3f(0.0f));
+        }
+    }
+    // The image edges span exactly the field of view.
+    const Ray top = cam.generate(w / 2.0, 0.0);
+    EXPECT_NEAR(std::atan2(top.direction.y, -top.direction.z), radians(30.0), 1e-7);
+}
+
+TEST(Camera, LookAtBasisAndExplicitAspect) {
+    CameraDesc desc;
+    desc.position = {10, 0, 0};
+    desc.look_at = {0, 0, 0}; // looking down -x: right is -z... (forward × up)
+    desc.fov_degrees = 90.0;
+    desc.aspect = 2.0;
+    Camera cam(desc, 100, 100, desc.position);
+    EXPECT_NEAR(cam.forward().x, -1.0, 1e-15);
+    EXPECT_NEAR(cam.right().z, -1.0, 1e-15);
+    EXPECT_NEAR(cam.up().y, 1.0, 1e-15);
+    // Right edge centre: x = aspect·tan(45°) = 2 along right, 1 along forward.
+    const Ray ray = cam.generate(100.0, 50.0);
+    const Vec3d expected = Vec3d(-1.0, 0.0, -2.0).normalized();
+    EXPECT_NEAR(ray.direction.x, expected.x, 1e-7);
+    EXPECT_NEAR(ray.direction.z, expected.z, 1e-7);
+    // Render space: the camera sits at the origin.
+    EXPECT_EQ(ray.origin, Vec3f(0.0f));
+}
+
+TEST(Camera, Orthographic) {
+    CameraDesc desc;
+    desc.type = CameraType::orthographic;
+    desc.height = 4.0;
+    Camera cam(desc, 200, 100, Vec3d(0.0));
+    const Ray corner = cam.generate(0.0, 0.0);
+    EXPECT_NEAR(corner.origin.x, -4.0, 1e-6); // aspect 2, half height 2
+    EXPECT_NEAR(corner.origin.y, 2.0, 1e-6);
+    EXPECT_EQ(corner.direction, Vec3f(0, 0, -1));
+}
+
+TEST(Sampler, OneSampleIsThePixelCentre) {
+    const SamplePoint p = pixel_sample(123, 0, 1, 0);
+    EXPECT_EQ(p.x, 0.5);
+    EXPECT_EQ(p.y, 0.5);
+}
+
+TEST(Sampler, PermutationIsABijection) {
+    for (std::uint32_t length : {1u, 2u, 3u, 7u, 16u, 100u, 1000u}) {
+        std::set<std::uint32_t> seen;
+        for (std::uint32_t i = 0; i < length; ++i) seen.insert(permute_index(i, length, 0xabcdu));
+        EXPECT_EQ(seen.size(), length);
+        EXPECT_LT(*seen.rbegin(), length);
+    }
+}
+
+TEST(Sampler, StratifiedInTwoDimensionsAndEachProjection) {
+    for (std::uint32_t spp : {4u, 9u, 16u, 64u}) {
+        const auto m = static_cast<std::uint32_t>(std::sqrt(double(spp)));
+        std::set<std::pair<int, int>> cells;
+        std::set<int> xs, ys;
+        for (std::uint32_t s = 0; s < spp; ++s) {
+            const SamplePoint p = pixel_sample(42, s, spp, 7);
+            ASSERT_GE(p.x, 0.0);
+            ASSERT_LT(p.x, 1.0);
+            ASSERT_GE(p.y, 0.0);
+            ASSERT_LT(p.y, 1.0);
+            cells.insert({int(p.x * m), int(p.y * m)});
+            xs.insert(int(p.x * spp));
+            ys.insert(int(p.y * spp));
+        }
+        EXPECT_EQ(cells.size(), spp) << spp; // one sample per m×m cell
+        EXPECT_EQ(xs.size(), spp) << spp;    // N-rooks in x
+        EXPECT_EQ(ys.size(), spp) << spp;    // and in y
+    }
+}
+
+TEST(Sampler, DependsOnlyOnPixelSampleAndSeed) {
+    const SamplePoint a = pixel_sample(5, 3, 16, 1);
+    const SamplePoint b = pixel_sample(5, 3, 16, 1);
+    const SamplePoint c = pixel_sample(6, 3, 16, 1);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_NE(a.x, c.x);
+}
