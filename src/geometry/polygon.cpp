@@ -49,25 +49,46 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices) {
         result.problem = "has " + std::to_string(n) + " vertices (expected at least 3)";
         return result;
     }
-    const Vec3d normal = newell_normal(vertices);
+    // The supporting plane: vertex 0, the vertex farthest from it, and the vertex farthest from
+    // the line through those two. Unlike the Newell normal this is defined for outlines whose
+    // signed areas cancel (a bow-tie), so such outlines are reported as self-intersecting.
+    const Vec3d& a = vertices[0];
+    std::size_t far_vertex = 0, wide_vertex = 0;
     double extent = 0.0;
-    for (const Vec3d& p : vertices) extent = std::max(extent, (p - vertices[0]).length());
-    const double area2 = normal.length();
-    if (!(area2 > 1e-12 * extent * extent)) {
-        result.problem = "has zero area (its vertices are collinear or repeated)";
+    for (std::size_t i = 1; i < n; ++i) {
+        const double d = (vertices[i] - a).length();
+        if (d > extent) {
+            extent = d;
+            far_vertex = i;
+        }
+    }
+    Vec3d plane_normal(0.0);
+    for (std::size_t i = 1; i < n; ++i) {
+        const Vec3d c = (vertices[far_vertex] - a).cross(vertices[i] - a);
+        if (c.length() > plane_normal.length()) {
+            plane_normal = c;
+            wide_vertex = i;
+        }
+    }
+    if (!(plane_normal.length() > 1e-12 * extent * extent)) {
+        result.problem = "has zero area (all its vertices are collinear or repeated)";
         return result;
     }
-    const Vec3d unit = normal / area2;
-    const double plane_d = unit.dot(vertices[0]);
+    const Vec3d unit_plane = plane_normal.normalized();
     for (std::size_t i = 0; i < n; ++i) {
-        const double distance = std::fabs(unit.dot(vertices[i]) - plane_d);
+        const double distance = std::fabs(unit_plane.dot(vertices[i] - a));
         if (distance > 1e-6 * extent) {
             std::ostringstream s;
-            s << "is not planar (vertex " << i << " is " << distance << " from the polygon's plane)";
+            s << "is not planar (vertex " << i << " is " << distance
+              << " from the plane of vertices 0, " << far_vertex << ", " << wide_vertex << ")";
             result.problem = s.str();
             return result;
         }
     }
+    // Orientation follows the winding (Newell's normal); for a cancelling outline any works,
+    // since the crossing test below rejects it.
+    const Vec3d newell = newell_normal(vertices);
+    const Vec3d unit = newell.dot(unit_plane) < 0.0 ? -unit_plane : unit_plane;
 
     // Project onto the plane of the two axes other than the normal's dominant one, keeping the
     // orientation counter-clockwise so that ears have positive cross products.
@@ -92,6 +113,11 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices) {
                 return result;
             }
         }
+    }
+
+    if (!(newell.length() > 1e-12 * extent * extent)) {
+        result.problem = "has zero area";
+        return result;
     }
 
     std::vector<std::uint32_t> remaining(n);

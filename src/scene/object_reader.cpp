@@ -6,13 +6,14 @@
 
 namespace glint {
 
-namespace {
-
 std::string format_number(double v) {
     std::ostringstream s;
+    s.precision(15);
     s << v;
     return s.str();
 }
+
+namespace {
 
 std::string range_text(double min, double max) {
     if (std::isinf(min) && std::isinf(max)) return "a finite number";
@@ -80,7 +81,10 @@ ObjectReader::ObjectReader(const ir::Node& node, std::string context, Diagnostic
                               ")");
 }
 
-bool ObjectReader::has(const std::string& key) const { return m_node.find(key) != nullptr; }
+bool ObjectReader::has(const std::string& key) {
+    m_known.insert(key);
+    return m_node.find(key) != nullptr;
+}
 
 const ir::Node* ObjectReader::get(const std::string& key) {
     // Every key asked about is a known key of this object, present or not.

@@ -13,6 +13,9 @@
 
 namespace glint {
 
+// Shortest round-trip text of a number, as messages print values ("180", "1e+15").
+std::string format_number(double v);
+
 // Value readers for a single node; `subject` names it in messages ("camera key \"fov\"").
 std::optional<double> read_number(const ir::Node& node, const std::string& subject,
                                   Diagnostics& diagnostics);
@@ -31,7 +34,8 @@ class ObjectReader {
     const std::string& context() const { return m_context; }
     Diagnostics& diagnostics() { return m_diagnostics; }
 
-    bool has(const std::string& key) const;
+    // Like get(), `has` marks `key` as a known key of the object.
+    bool has(const std::string& key);
     // The value of `key` (marked used), or nullptr.
     const ir::Node* get(const std::string& key);
     // The location of `key`'s value, or of the object when it is absent.

@@ -51,6 +51,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     ObjectReader top(document, "scene", m_diagnostics);
     if (!top.is_map()) return scene;
 
+    top.get("include"); // consumed by the loader; named here so it is listed as a known key
     const ir::Node* version = top.get("glint");
     if (!version) {
         m_diagnostics.error(document.loc, "scene key \"glint\": missing (expected the format "
@@ -147,13 +148,19 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     if (!r.is_map()) return;
     CameraDesc& cam = scene.camera;
     const std::string type = r.string("type", "perspective");
+    // Each type has one size key; the other one is named as wrong rather than as unknown.
+    const char* own = type == "orthographic" ? "height" : "fov";
+    const char* other = type == "orthographic" ? "fov" : "height";
+    if (r.has(other) && (type == "perspective" || type == "orthographic"))
+        r.error(other, std::string("not used by a ") + type + " camera (expected \"" + own +
+                           "\")");
     if (type == "perspective") {
         cam.type = CameraType::perspective;
         // Open interval: 0 and 180 degrees have no finite image plane.
         const double fov = r.number("fov", cam.fov_degrees, -1e300, 1e300);
         if (!(fov > 0.0 && fov < 180.0))
             r.error("fov", "out of range (expected degrees in (0, 180), got " +
-                               std::to_string(fov) + ")");
+                               format_number(fov) + ")");
         else
             cam.fov_degrees = fov;
     } else if (type == "orthographic") {
@@ -247,8 +254,14 @@ void SceneValidator::read_definitions(const ir::Node& node, SceneDesc& scene) {
 }
 
 void SceneValidator::check_coordinate(ObjectReader& r, const std::string& key, const Vec3d& v) {
-    if (max_abs_component(v) > k_max_coordinate)
-        r.error(key, "out of range (expected coordinates within +-1e15)");
+    for (int i = 0; i < 3; ++i) {
+        if (std::fabs(v[i]) > k_max_coordinate) {
+            m_diagnostics.error(r.loc(key), r.subject(key) + "[" + std::to_string(i) +
+                                                "]: out of range (expected a coordinate within "
+                                                "+-1e+15, got " + format_number(v[i]) + ")");
+            return;
+        }
+    }
 }
 
 std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::string& key) {
@@ -274,7 +287,7 @@ std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::strin
         if (max_abs_component(*p) > k_max_coordinate) {
             m_diagnostics.error(list->items[i]->loc,
                                 r.subject(key) + "[" + std::to_string(i) +
-                                    "]: out of range (expected coordinates within +-1e15)");
+                                    "]: out of range (expected coordinates within +-1e+15)");
             ok = false;
         }
         points.push_back(*p);

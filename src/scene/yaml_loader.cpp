@@ -58,11 +58,13 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
     return node;
 }
 
-std::string read_file(const std::string& path, const SourceLoc& requested_at) {
+std::string read_file(const std::string& path, const SourceLoc& requested_at, bool included) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    if (!in || std::filesystem::is_directory(path)) {
         const std::string what = std::filesystem::exists(path) ? "cannot be read" : "does not exist";
-        throw Error(ErrorKind::missing_file, requested_at, "scene file \"" + path + "\": " + what);
+        throw Error(ErrorKind::missing_file, requested_at,
+                    std::string(included ? "included file" : "scene file") + " \"" + path +
+                        "\": " + what);
     }
     std::ostringstream text;
     text << in.rdbuf();
@@ -113,17 +115,22 @@ constexpr int k_max_include_depth = 32;
 ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& requested_at,
                            std::vector<std::string>& stack) {
     const std::string canonical = std::filesystem::weakly_canonical(path).string();
-    for (const std::string& open : stack) {
-        if (open == canonical)
-            throw Error(ErrorKind::scene, requested_at,
-                        "include \"" + path.string() + "\": include cycle (the file includes itself)");
+    for (std::size_t i = 0; i < stack.size(); ++i) {
+        if (stack[i] != canonical) continue;
+        std::string chain;
+        for (std::size_t j = i; j < stack.size(); ++j)
+            chain += std::filesystem::path(stack[j]).filename().string() + " -> ";
+        chain += std::filesystem::path(canonical).filename().string();
+        throw Error(ErrorKind::scene, requested_at,
+                    "include \"" + path.string() + "\": include cycle (" + chain + ")");
     }
     if (stack.size() >= k_max_include_depth)
         throw Error(ErrorKind::scene, requested_at,
                     "include \"" + path.string() + "\": includes nested deeper than " +
                         std::to_string(k_max_include_depth));
 
-    ir::NodePtr document = parse_yaml_text(read_file(path.string(), requested_at), path.string());
+    ir::NodePtr document =
+        parse_yaml_text(read_file(path.string(), requested_at, !stack.empty()), path.string());
     if (document->kind != ir::NodeKind::map) return document; // validation reports it
 
     const ir::MapEntry* include = document->find("include");
@@ -154,6 +161,13 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
                                               "\": expected a map of scene sections, got " +
                                               child->describe());
             continue;
+        }
+        // An included file need not repeat the version key, but if it does it must agree.
+        if (const ir::MapEntry* version = child->find("glint")) {
+            const ir::Node& v = *version->value;
+            if (v.kind != ir::NodeKind::scalar || v.scalar != "1")
+                diagnostics.error(v.loc, "included file key \"glint\": unsupported format version "
+                                         "(expected 1, got " + v.describe() + ")");
         }
         merge_into(*merged, *child, diagnostics);
     }

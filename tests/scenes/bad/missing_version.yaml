@@ -1,0 +1,3 @@
+# Bad: the "glint" format version is missing.
+shapes:
+  - {type: sphere, radius: 1}

@@ -1,0 +1,5 @@
+# Bad: unknown shape type "cube".
+glint: 1
+shapes:
+  - type: cube
+    size: 1

@@ -1,0 +1,356 @@
+// Golden tests for bad input: every malformed scene in tests/scenes/bad/ must be rejected with the
+// exact diagnostics (file:line:col: error: message), all of them, and the right ErrorKind; `--set`
+// overrides are checked like values written in the file; the CLI maps the errors to exit codes.
+#include "glint/core/error.h"
+#include "glint/plugin/registry.h"
+#include "glint/scene/scene_desc.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+using namespace glint;
+
+namespace {
+
+const std::string k_bad_dir = std::string(GLINT_SOURCE_DIR) + "/tests/scenes/bad";
+const std::string k_default_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
+
+const char* kind_name(ErrorKind kind) {
+    switch (kind) {
+    case ErrorKind::render: return "render";
+    case ErrorKind::scene: return "scene";
+    case ErrorKind::missing_file: return "missing_file";
+    case ErrorKind::output: return "output";
+    }
+    return "?";
+}
+
+// Replaces every "{dir}" with the directory of the bad scenes and "{file}" with the case's file.
+std::string expand(std::string text, const std::string& file) {
+    const auto replace_all = [&text](const std::string& from, const std::string& to) {
+        for (std::size_t at = text.find(from); at != std::string::npos;
+             at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+    };
+    replace_all("{file}", file);
+    replace_all("{dir}", k_bad_dir);
+    return text;
+}
+
+struct BadCase {
+    const char* name; // tests/scenes/bad/<name>.yaml
+    ErrorKind kind;
+    std::vector<std::string> expected; // every diagnostic, in order, with {file} and {dir}
+};
+
+std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.name; }
+
+struct Outcome {
+    bool threw = false;
+    ErrorKind kind = ErrorKind::render;
+    std::vector<std::string> diagnostics;
+};
+
+Outcome load(const std::string& path, const std::vector<std::string>& overrides = {}) {
+    PluginRegistry registry;
+    register_builtins(registry);
+    Outcome outcome;
+    try {
+        (void)load_scene(path, overrides, registry);
+    } catch (const Error& e) {
+        outcome.threw = true;
+        outcome.kind = e.kind();
+        for (const Diagnostic& d : e.diagnostics()) outcome.diagnostics.push_back(d.format());
+    }
+    return outcome;
+}
+
+const std::vector<BadCase> k_cases = {
+    {"unknown_top_key",
+     ErrorKind::scene,
+     {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: background, camera, "
+      "definitions, glint, image, include, integrator, lights, materials, shapes)"}},
+    {"unknown_camera_key",
+     ErrorKind::scene,
+     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, height, "
+      "look_at, position, type, up)"}},
+    {"fov_180",
+     ErrorKind::scene,
+     {"{file}:5:8: error: camera key \"fov\": out of range (expected degrees in (0, 180), got "
+      "180)"}},
+    {"polygon_bowtie",
+     ErrorKind::scene,
+     {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is self-intersecting (edge 0 "
+      "crosses edge 2)"}},
+    {"polygon_nonplanar",
+     ErrorKind::scene,
+     {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is not planar (vertex 1 is "
+      "0.408248 from the plane of vertices 0, 2, 3)"}},
+    {"missing_version",
+     ErrorKind::scene,
+     {"{file}:2:1: error: scene key \"glint\": missing (expected the format version, glint: 1, "
+      "at the top of the file)"}},
+    {"version_2",
+     ErrorKind::scene,
+     {"{file}:2:8: error: scene key \"glint\": unsupported format version (expected 1, got 2)"}},
+    {"yaml_syntax", ErrorKind::scene, {"{file}:4:47: error: syntax: illegal flow end"}},
+    {"duplicate_key",
+     ErrorKind::scene,
+     {"{file}:6:3: error: key \"fov\": duplicate (first written at {file}:4:3)"}},
+    {"radius_string",
+     ErrorKind::scene,
+     {"{file}:5:13: error: shapes[0] key \"radius\": not a number (expected a finite number, got "
+      "\"big\")"}},
+    {"radius_negative",
+     ErrorKind::scene,
+     {"{file}:5:13: error: shapes[0] key \"radius\": out of range (expected a number > 0 and <= "
+      "1e+15, got -2)"}},
+    {"coordinate_nan",
+     ErrorKind::scene,
+     {"{file}:5:17: error: shapes[0] key \"center\"[1]: not a number (expected a finite number, "
+      "got \".nan\")"}},
+    {"coordinate_huge",
+     ErrorKind::scene,
+     {"{file}:5:13: error: shapes[0] key \"center\"[0]: out of range (expected a coordinate "
+      "within +-1e+15, got 1e+300)"}},
+    {"vec3_two_components",
+     ErrorKind::scene,
+     {"{file}:4:13: error: camera key \"position\": not a vector (expected a list of 3 numbers, "
+      "got a list of 2)"}},
+    {"look_at_equals_position",
+     ErrorKind::scene,
+     {"{file}:5:12: error: camera key \"look_at\": equals the camera position (expected a point "
+      "to look at)"}},
+    {"resolution_non_integer",
+     ErrorKind::scene,
+     {"{file}:4:16: error: image key \"resolution\"[0]: out of range (expected an integer in "
+      "[1, 65536], got 640.5)"}},
+    {"unknown_shape_type",
+     ErrorKind::scene,
+     {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
+      "instance, mesh, plane, polygon, sphere)"}},
+    {"unknown_material_type",
+     ErrorKind::scene,
+     {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
+      "(expected one of: diffuse)"}},
+    {"undefined_material",
+     ErrorKind::scene,
+     {"{file}:6:41: error: shapes[0] key \"material\": unknown material \"blue\" (expected one "
+      "of: red)"}},
+    {"undefined_definition",
+     ErrorKind::scene,
+     {"{file}:6:26: error: shapes[0] key \"of\": unknown definition \"rock\" (expected one of: "
+      "pebble)"}},
+    {"instance_in_definition",
+     ErrorKind::scene,
+     {"{file}:9:16: error: definition \"pile\" shapes[1] key \"type\": instance inside a "
+      "definition (instances cannot be nested; Embree is built for one instance level)"}},
+    {"mesh_index_out_of_range",
+     ErrorKind::scene,
+     {"{file}:6:24: error: shapes[0] key \"triangles\"[0]: vertex index out of range (expected "
+      "an integer in [0, 3), got 3)"}},
+    {"polygon_self_intersecting",
+     ErrorKind::scene,
+     {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is self-intersecting (edge 0 "
+      "crosses edge 2)"}},
+    {"polygon_collinear",
+     ErrorKind::scene,
+     {"{file}:5:15: error: shapes[0] key \"vertices\": polygon has zero area (all its vertices "
+      "are collinear or repeated)"}},
+    {"zero_scale",
+     ErrorKind::scene,
+     {"{file}:6:17: error: shapes[0] key \"transform\"[0] scale: zero scale (expected non-zero "
+      "factors; the shape would vanish)"}},
+    {"unknown_transform_op",
+     ErrorKind::scene,
+     {"{file}:7:10: error: shapes[0] key \"transform\"[1]: unknown operation \"shear\" (expected "
+      "one of: matrix, rotate, scale, translate)"}},
+    {"include_missing",
+     ErrorKind::missing_file,
+     {"{file}:3:10: error: included file \"{dir}/no_such_file.yaml\": does not exist"}},
+    {"cycle_a",
+     ErrorKind::scene,
+     {"{dir}/cycle_b.yaml:2:10: error: include \"{dir}/cycle_a.yaml\": include cycle (cycle_a.yaml "
+      "-> cycle_b.yaml -> cycle_a.yaml)"}},
+    {"several_errors",
+     ErrorKind::scene,
+     {"{file}:5:8: error: image key \"spp\": out of range (expected an integer in [1, 65536], "
+      "got 0)",
+      "{file}:7:8: error: camera key \"fov\": not a number (expected a finite number, got "
+      "\"abc\")",
+      "{file}:9:28: error: shapes[0] key \"radius\": out of range (expected a number > 0 and <= "
+      "1e+15, got -1)",
+      "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
+      "radius, transform, type)",
+      "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"torus\" (expected one "
+      "of: instance, mesh, plane, polygon, sphere)",
+      "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
+};
+
+class BadScene : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScene, ReportsExactDiagnostics) {
+    const BadCase& c = GetParam();
+    const std::string file = k_bad_dir + "/" + c.name + ".yaml";
+    const Outcome outcome = load(file);
+    ASSERT_TRUE(outcome.threw) << file << " was accepted";
+    EXPECT_EQ(kind_name(outcome.kind), std::string(kind_name(c.kind)));
+
+    std::vector<std::string> expected;
+    for (const std::string& e : c.expected) expected.push_back(expand(e, file));
+    EXPECT_EQ(outcome.diagnostics.size(), expected.size());
+    for (std::size_t i = 0; i < std::max(outcome.diagnostics.size(), expected.size()); ++i) {
+        const std::string got = i < outcome.diagnostics.size() ? outcome.diagnostics[i] : "<none>";
+        const std::string want = i < expected.size() ? expected[i] : "<none>";
+        EXPECT_EQ(got, want) << "diagnostic " << i;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Golden, BadScene, ::testing::ValuesIn(k_cases),
+                         [](const ::testing::TestParamInfo<BadCase>& param_info) {
+                             return std::string(param_info.param.name);
+                         });
+
+TEST(BadSceneFile, MissingSceneFileIsMissingFile) {
+    const std::string file = k_bad_dir + "/does_not_exist.yaml";
+    const Outcome outcome = load(file);
+    ASSERT_TRUE(outcome.threw);
+    EXPECT_EQ(kind_name(outcome.kind), std::string("missing_file"));
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              file + ": error: scene file \"" + file + "\": does not exist");
+}
+
+// --- `--set` overrides -------------------------------------------------------------------------
+
+TEST(SceneOverride, PathThatMatchesNothingIsReported) {
+    const Outcome outcome = load(k_default_scene, {"cameraa.fov=3"});
+    ASSERT_TRUE(outcome.threw);
+    EXPECT_EQ(kind_name(outcome.kind), std::string("scene"));
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set cameraa.fov=3: error: override \"cameraa.fov\": matches nothing (no "
+              "\"cameraa\")");
+}
+
+TEST(SceneOverride, IndexPastTheEndIsReported) {
+    const Outcome outcome = load(k_default_scene, {"shapes.9.radius=1"});
+    ASSERT_TRUE(outcome.threw);
+    EXPECT_EQ(kind_name(outcome.kind), std::string("scene"));
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set shapes.9.radius=1: error: override \"shapes.9.radius\": matches nothing "
+              "(\"9\" is not an index below 7)");
+}
+
+TEST(SceneOverride, PathIntoASingleValueIsReported) {
+    const Outcome outcome = load(k_default_scene, {"camera.fov.x=1"});
+    ASSERT_TRUE(outcome.threw);
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set camera.fov.x=1: error: override \"camera.fov.x\": matches nothing (\"x\" is "
+              "inside a single value)");
+}
+
+TEST(SceneOverride, ValueOfTheWrongTypeIsReported) {
+    const Outcome outcome = load(k_default_scene, {"camera.fov=abc"});
+    ASSERT_TRUE(outcome.threw);
+    EXPECT_EQ(kind_name(outcome.kind), std::string("scene"));
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set camera.fov:1:1: error: camera key \"fov\": not a number (expected a finite "
+              "number, got \"abc\")");
+}
+
+TEST(SceneOverride, ValueOutOfRangeIsReported) {
+    const Outcome outcome = load(k_default_scene, {"shapes.1.radius=-1"});
+    ASSERT_TRUE(outcome.threw);
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set shapes.1.radius:1:1: error: shapes[1] key \"radius\": out of range (expected "
+              "a number > 0 and <= 1e+15, got -1)");
+}
+
+TEST(SceneOverride, ValidOverrideChangesTheValue) {
+    PluginRegistry registry;
+    register_builtins(registry);
+    const SceneDesc plain = load_scene(k_default_scene, {}, registry);
+    EXPECT_DOUBLE_EQ(plain.camera.fov_degrees, 40.0);
+    const SceneDesc scene = load_scene(k_default_scene, {"camera.fov=30"}, registry);
+    EXPECT_DOUBLE_EQ(scene.camera.fov_degrees, 30.0);
+}
+
+TEST(SceneOverride, LaterOverridesWin) {
+    PluginRegistry registry;
+    register_builtins(registry);
+    const SceneDesc scene =
+        load_scene(k_default_scene, {"camera.fov=30", "camera.fov=50"}, registry);
+    EXPECT_DOUBLE_EQ(scene.camera.fov_degrees, 50.0);
+}
+
+// --- the real CLI ------------------------------------------------------------------------------
+
+struct CliResult {
+    int exit_code = -1;
+    std::string stderr_text;
+};
+
+// Runs `glint check FILE`, capturing stderr only (stdout is discarded).
+CliResult run_check(const std::string& file) {
+    const std::string command =
+        std::string("'") + GLINT_BINARY + "' check '" + file + "' 2>&1 >/dev/null";
+    CliResult result;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) return result;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.stderr_text.append(buffer, n);
+    const int status = ::pclose(pipe);
+    if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    return result;
+}
+
+TEST(BadSceneCli, SceneErrorExitsTwoWithLocatedMessage) {
+    const std::string file = k_bad_dir + "/radius_negative.yaml";
+    const CliResult r = run_check(file);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    // The error line starts the line (no timestamp), as compilers print it.
+    EXPECT_EQ(r.stderr_text, file + ":5:13: error: shapes[0] key \"radius\": out of range "
+                                    "(expected a number > 0 and <= 1e+15, got -2)\n");
+}
+
+TEST(BadSceneCli, AllErrorsOfAFileArePrinted) {
+    const std::string file = k_bad_dir + "/several_errors.yaml";
+    const CliResult r = run_check(file);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    for (const char* where : {":5:8: ", ":7:8: ", ":9:28: ", ":9:32: ", ":10:12: ", ":11:27: "})
+        EXPECT_NE(r.stderr_text.find(file + where + "error: "), std::string::npos)
+            << where << " missing from:\n"
+            << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find("6 errors"), std::string::npos) << r.stderr_text;
+}
+
+TEST(BadSceneCli, MissingIncludeExitsThree) {
+    const std::string file = k_bad_dir + "/include_missing.yaml";
+    const CliResult r = run_check(file);
+    EXPECT_EQ(r.exit_code, 3) << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(file + ":3:10: error: included file \"" + k_bad_dir +
+                                 "/no_such_file.yaml\": does not exist"),
+              std::string::npos)
+        << r.stderr_text;
+}
+
+TEST(BadSceneCli, MissingSceneFileExitsThree) {
+    const std::string file = k_bad_dir + "/does_not_exist.yaml";
+    const CliResult r = run_check(file);
+    EXPECT_EQ(r.exit_code, 3) << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find("scene file \"" + file + "\": does not exist"), std::string::npos)
+        << r.stderr_text;
+}
+
+} // namespace
