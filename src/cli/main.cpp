@@ -62,6 +62,7 @@ int run_render(const Options& o, StderrLogger& log) {
                     "OCIO config \"" + settings.color.ocio_config + "\": does not exist");
 
     auto render_scene = build_render_scene(scene, registry, AccelOptions{});
+    for (const std::string& warning : render_scene->warnings) log.warn(warning);
     RenderOptions ro;
     ro.threads = o.threads.value_or(0);
     ro.seed = o.seed.value_or(0);

@@ -2,6 +2,8 @@
 
 #include "glint/geometry/transform.h"
 
+#include <cmath>
+
 namespace glint {
 
 namespace {
@@ -44,6 +46,22 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     return false;
 }
 
+// numerics.md §0 item 5 and §7 case 7: a shape smaller than ~1e3 float ulps of its distance
+// from the camera cannot be resolved in float, whatever the offsets do.
+void check_precision(const ShapeDesc& shape, const Mat4d& to_render,
+                     std::vector<std::string>& warnings) {
+    if (shape.kind != ShapeKind::sphere) return;
+    const Vec3d centre = transform_point(to_render, shape.center);
+    double scale = 1.0;
+    if (!is_similarity(to_render, scale)) scale = 1.0;
+    const float distance = static_cast<float>(max_abs_component(centre));
+    const double ulp = std::nextafter(distance, INFINITY) - distance;
+    if (shape.radius * scale < 1e3 * ulp)
+        warnings.push_back(shape.loc.to_string() + ": sphere of radius " +
+                           std::to_string(shape.radius * scale) + " is below 1000 float ulps of " +
+                           "its distance from the camera; expect precision artefacts");
+}
+
 } // namespace
 
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin) {
@@ -52,19 +70,14 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
     for (const DefinitionDesc& def : scene.definitions) {
         GeometrySet proto;
         for (const ShapeDesc& shape : def.shapes) {
-            if (!add_baked(proto, shape, shape.transform)) {
-                // Ellipsoid inside a definition: instances are single-level, so bake the sphere
-                // as a unit sphere is impossible here; reject clearly.
-                throw Error(ErrorKind::scene, shape.loc,
-                            "definition \"" + def.name +
-                                "\": a sphere inside a definition must have a transform that "
-                                "keeps it round (uniform scale, rotation, translation)");
-            }
+            // Validation rejected spheres that a definition's transform would make ellipsoids.
+            add_baked(proto, shape, shape.transform);
         }
         out.prototypes.push_back(std::move(proto));
     }
     for (const ShapeDesc& shape : scene.shapes) {
         const Mat4d to_render = render_transform(shape.transform, render_origin);
+        check_precision(shape, to_render, out.warnings);
         if (shape.kind == ShapeKind::instance) {
             out.instances.push_back(InstanceRecord{shape.definition, to_render});
         } else if (!add_baked(out.top, shape, to_render)) {
@@ -99,6 +112,7 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                          ->make_integrator(scene.integrator.params, ctx);
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
+    rs->warnings = std::move(geometry.warnings);
     rs->accel = std::make_unique<AccelScene>(options, std::move(geometry.top),
                                              std::move(geometry.prototypes),
                                              std::move(geometry.instances));

@@ -34,7 +34,7 @@ class SceneValidator {
     void read_definitions(const ir::Node& node, SceneDesc& scene);
     void read_lights(const ir::Node& node, SceneDesc& scene);
     std::optional<ShapeDesc> read_shape(const ir::Node& node, const std::string& context,
-                                        const SceneDesc& scene, bool inside_definition);
+                                        bool inside_definition);
     Mat4d read_transform(const ir::Node& node, const std::string& context);
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
     void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
@@ -98,7 +98,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         } else {
             for (std::size_t i = 0; i < n->items.size(); ++i) {
                 auto shape =
-                    read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", scene, false);
+                    read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", false);
                 if (shape) scene.shapes.push_back(std::move(*shape));
             }
         }
@@ -240,12 +240,12 @@ void SceneValidator::read_definitions(const ir::Node& node, SceneDesc& scene) {
             } else {
                 for (std::size_t i = 0; i < shapes->items.size(); ++i) {
                     auto s = read_shape(*shapes->items[i],
-                                        context + " shapes[" + std::to_string(i) + "]", scene, true);
+                                        context + " shapes[" + std::to_string(i) + "]", true);
                     if (s) def.shapes.push_back(std::move(*s));
                 }
             }
             r.finish();
-        } else if (auto s = read_shape(value, context, scene, true)) {
+        } else if (auto s = read_shape(value, context, true)) {
             def.shapes.push_back(std::move(*s));
         }
         m_definition_index[entry.key] = static_cast<std::uint32_t>(scene.definitions.size());
@@ -397,7 +397,6 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
 }
 
 std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const std::string& ctx,
-                                                    const SceneDesc& scene,
                                                     bool inside_definition) {
     ObjectReader r(node, ctx, m_diagnostics);
     if (!r.is_map()) return std::nullopt;
@@ -500,7 +499,14 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
                             "\" (expected one of: instance, mesh, plane, polygon, sphere)");
         return std::nullopt;
     }
-    (void)scene;
+    double scale = 1.0;
+    if (inside_definition && shape.kind == ShapeKind::sphere &&
+        !is_similarity(shape.transform, scale)) {
+        // Outside definitions such a sphere becomes an ellipsoid through its own Embree
+        // instance; inside one it would need a second instance level, which Embree lacks here.
+        r.error("transform", "turns the sphere into an ellipsoid, which is not supported inside a "
+                             "definition (expected uniform scale, rotation and translation only)");
+    }
     r.finish();
     if (m_diagnostics.list().size() != errors_before) return std::nullopt;
     return shape;

@@ -181,3 +181,20 @@ lights: [{type: point, position: [3, 5, 2], intensity: 1}]
     const Color c = render_pixel(*rs, 13, 6, 0, stats);
     EXPECT_EQ(c, full.film.pixel(13, 6));
 }
+
+TEST(EndToEnd, WarnsWhenASphereIsBelowFloatResolutionFromTheCamera) {
+    // numerics.md §7 case 7: r = 1e-4 at 1e6 from the camera is 1.6e-3 float ulps across.
+    auto far = test::render_scene(R"(glint: 1
+camera: {position: [0, 0, 0], look_at: [0, 0, -1]}
+shapes: [{type: sphere, center: [0, 0, -1e6], radius: 1e-4}, {type: sphere, center: [0, 0, -10]}]
+)");
+    ASSERT_EQ(far->warnings.size(), 1u);
+    EXPECT_EQ(far->warnings[0], "test.yaml:3:10: sphere of radius 0.000100 is below 1000 float "
+                                "ulps of its distance from the camera; expect precision artefacts");
+    // The same sphere with the camera beside it is fine: render space follows the camera.
+    auto near = test::render_scene(R"(glint: 1
+camera: {position: [0, 0, -999999.9], look_at: [0, 0, -1e6]}
+shapes: [{type: sphere, center: [0, 0, -1e6], radius: 1e-4}]
+)");
+    EXPECT_TRUE(near->warnings.empty());
+}

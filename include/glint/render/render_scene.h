@@ -21,6 +21,7 @@ struct RenderScene {
     std::vector<std::unique_ptr<Light>> lights;
     std::unique_ptr<Integrator> integrator;
     Color background;
+    std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
         return ShadingScene{accel.get(), &materials, &lights, background};
@@ -32,6 +33,7 @@ struct RenderGeometry {
     GeometrySet top;
     std::vector<GeometrySet> prototypes;
     std::vector<InstanceRecord> instances;
+    std::vector<std::string> warnings;
 };
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin);
 
