@@ -1,6 +1,7 @@
 #include "glint/render/render_scene.h"
 
 #include "glint/geometry/transform.h"
+#include "glint/plugin/instantiate.h"
 
 #include <cmath>
 
@@ -103,13 +104,10 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
-    const CreateContext ctx{rs->render_origin};
-    for (const PluginDesc& m : scene.materials)
-        rs->materials.push_back(registry.find(PluginKind::material, m.type)->make_material(m.params, ctx));
-    for (const PluginDesc& l : scene.lights)
-        rs->lights.push_back(registry.find(PluginKind::light, l.type)->make_light(l.params, ctx));
-    rs->integrator = registry.find(PluginKind::integrator, scene.integrator.type)
-                         ->make_integrator(scene.integrator.params, ctx);
+    ShadingObjects shading = instantiate_plugins(scene, registry, CreateContext{rs->render_origin});
+    rs->materials = std::move(shading.materials);
+    rs->lights = std::move(shading.lights);
+    rs->integrator = std::move(shading.integrator);
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
     rs->warnings = std::move(geometry.warnings);
