@@ -49,6 +49,12 @@ int run_render(const Options& o, StderrLogger& log) {
     if (o.width) scene.image.width = *o.width;
     if (o.height) scene.image.height = *o.height;
     if (o.spp) scene.image.samples_per_pixel = *o.spp;
+    constexpr long long k_max_pixels = 1LL << 28; // the scene format's limit (validate.cpp)
+    if (static_cast<long long>(scene.image.width) * scene.image.height > k_max_pixels)
+        throw Error(ErrorKind::scene, "options --width/--height: " +
+                                          std::to_string(scene.image.width) + "x" +
+                                          std::to_string(scene.image.height) +
+                                          " is too large (expected at most 2^28 pixels)");
 
     std::vector<std::string> outputs = o.outputs;
     if (outputs.empty()) outputs.push_back(default_output(o.scene));

@@ -97,7 +97,7 @@ void register_builtins(PluginRegistry& registry) {
     point.type = "point";
     point.doc = "Point light without distance falloff (POV-Ray's default light_source).";
     point.params = {
-        {"position", ParamType::vec3, Vec3d(0.0), -1e18, 1e18, "world position"},
+        {"position", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "world position"},
         {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j"},
     };
     point.make_light = [](const ParamValues& p, const CreateContext& ctx) {

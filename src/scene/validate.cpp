@@ -152,7 +152,7 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     const char* own = type == "orthographic" ? "height" : "fov";
     const char* other = type == "orthographic" ? "fov" : "height";
     if (r.has(other) && (type == "perspective" || type == "orthographic"))
-        r.error(other, std::string("not used by a ") + type + " camera (expected \"" + own +
+        r.error(other, std::string("not used by ") + (type == "orthographic" ? "an " : "a ") + type + " camera (expected \"" + own +
                            "\")");
     if (type == "perspective") {
         cam.type = CameraType::perspective;
@@ -317,7 +317,14 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
         const ir::Node& v = *e.value;
         const std::string value_subject = op_subject + " " + e.key;
         if (e.key == "translate") {
-            if (auto t = read_vec3(v, value_subject, m_diagnostics)) m = m * translation(*t);
+            if (auto t = read_vec3(v, value_subject, m_diagnostics)) {
+                if (max_abs_component(*t) > k_max_coordinate) {
+                    m_diagnostics.error(v.loc, value_subject + ": out of range (expected "
+                                                               "components within +-1e+15)");
+                    continue;
+                }
+                m = m * translation(*t);
+            }
         } else if (e.key == "scale") {
             std::optional<Vec3d> s;
             if (v.kind == ir::NodeKind::scalar) {
@@ -335,12 +342,21 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
         } else if (e.key == "rotate") {
             if (v.kind == ir::NodeKind::sequence) {
                 // Euler angles in degrees, applied about x, then y, then z (as POV-Ray).
-                if (auto r = read_vec3(v, value_subject, m_diagnostics))
+                if (auto r = read_vec3(v, value_subject, m_diagnostics)) {
+                    if (max_abs_component(*r) > 1e6) {
+                        m_diagnostics.error(v.loc, value_subject + ": out of range (expected "
+                                                                   "angles within +-1e+06 degrees)");
+                        continue;
+                    }
                     m = m * rotation({1, 0, 0}, r->x) * rotation({0, 1, 0}, r->y) *
                         rotation({0, 0, 1}, r->z);
+                }
+            } else if (v.kind != ir::NodeKind::map) {
+                m_diagnostics.error(v.loc, value_subject + ": not a rotation (expected [rx, ry, rz] "
+                                                           "in degrees or {axis: [x, y, z], angle: "
+                                                           "degrees}, got " + v.describe() + ")");
             } else {
                 ObjectReader r(v, value_subject, m_diagnostics);
-                if (!r.is_map()) continue;
                 auto axis = r.required_vec3("axis");
                 const double angle = r.number("angle", 0.0, -1e6, 1e6);
                 r.finish();
@@ -407,8 +423,11 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     const std::size_t errors_before = m_diagnostics.list().size();
 
     if (const ir::Node* t = r.get("transform")) shape.transform = read_transform(*t, ctx);
+    const bool has_material = r.has("material");
     const std::string material = r.string("material", "");
-    if (!material.empty()) {
+    if (has_material && material.empty()) {
+        r.error("material", "empty name (expected the name of a material)");
+    } else if (has_material) {
         auto it = m_material_index.find(material);
         if (it == m_material_index.end()) {
             std::string names;
@@ -435,17 +454,23 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         else shape.normal.normalize();
     } else if (*type == "polygon") {
         shape.kind = ShapeKind::polygon;
+        const std::size_t before = m_diagnostics.list().size();
         shape.vertices = read_points(r, "vertices");
-        if (!shape.vertices.empty()) {
+        if (m_diagnostics.list().size() == before) {
             Triangulation tri = triangulate_polygon(shape.vertices);
             if (!tri.problem.empty()) r.error("vertices", "polygon " + tri.problem);
             shape.indices = std::move(tri.indices);
         }
     } else if (*type == "mesh") {
         shape.kind = ShapeKind::mesh;
+        const std::size_t before = m_diagnostics.list().size();
         shape.vertices = read_points(r, "vertices");
         const ir::Node* tris = r.get("triangles");
-        if (!tris || tris->kind != ir::NodeKind::sequence || tris->items.empty()) {
+        if (m_diagnostics.list().size() != before) {
+            // Vertex errors are reported; indices into a broken vertex list would only repeat them.
+        } else if (shape.vertices.empty()) {
+            r.error("vertices", "empty (expected a list of [x, y, z] points)");
+        } else if (!tris || tris->kind != ir::NodeKind::sequence || tris->items.empty()) {
             r.error("triangles", "missing or empty (expected a list of [i, j, k] vertex indices)");
         } else {
             for (std::size_t i = 0; i < tris->items.size(); ++i) {

@@ -48,8 +48,8 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
         case ParamType::vec3: {
             Vec3d v = reader.vec3(spec.name, std::get<Vec3d>(spec.default_value));
             if (max_abs_component(v) > spec.max)
-                reader.error(spec.name, "out of range (every component must be within +-" +
-                                            std::to_string(spec.max) + ")");
+                reader.error(spec.name, "out of range (expected components within +-" +
+                                            format_number(spec.max) + ")");
             desc.params.set(spec.name, v);
             break;
         }

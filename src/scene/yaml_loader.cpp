@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,18 +89,27 @@ void merge_into(ir::Node& target, const ir::Node& source, Diagnostics& diagnosti
         }
         ir::Node& mine = *existing->value;
         const ir::Node& theirs = *entry.value;
-        if (is_list_section(entry.key) && mine.kind == ir::NodeKind::sequence &&
-            theirs.kind == ir::NodeKind::sequence) {
+        const bool list = is_list_section(entry.key), named = is_named_section(entry.key);
+        if ((list || named) && theirs.kind != (list ? ir::NodeKind::sequence : ir::NodeKind::map)) {
+            diagnostics.error(theirs.loc, "section \"" + entry.key + "\": not a " +
+                                              (list ? "list" : "map") + " (expected a " +
+                                              (list ? "list" : "map") + ", got " +
+                                              theirs.describe() + ")");
+        } else if ((list || named) && mine.kind != theirs.kind) {
+            diagnostics.error(mine.loc, "section \"" + entry.key + "\": not a " +
+                                            (list ? "list" : "map") + " (expected a " +
+                                            (list ? "list" : "map") + ", got " + mine.describe() +
+                                            ")");
+        } else if (list) {
             mine.items.insert(mine.items.end(), theirs.items.begin(), theirs.items.end());
-        } else if (is_named_section(entry.key) && mine.kind == ir::NodeKind::map &&
-                   theirs.kind == ir::NodeKind::map) {
-            for (const ir::MapEntry& named : theirs.entries) {
-                if (const ir::MapEntry* clash = mine.find(named.key)) {
-                    diagnostics.error(named.key_loc, entry.key + " \"" + named.key +
-                                                         "\": defined twice (also at " +
-                                                         clash->key_loc.to_string() + ")");
+        } else if (named) {
+            for (const ir::MapEntry& item : theirs.entries) {
+                if (const ir::MapEntry* clash = mine.find(item.key)) {
+                    diagnostics.error(item.key_loc, entry.key + " \"" + item.key +
+                                                        "\": defined twice (also at " +
+                                                        clash->key_loc.to_string() + ")");
                 } else {
-                    mine.entries.push_back(named);
+                    mine.entries.push_back(item);
                 }
             }
         } else {
@@ -165,7 +175,7 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
         // An included file need not repeat the version key, but if it does it must agree.
         if (const ir::MapEntry* version = child->find("glint")) {
             const ir::Node& v = *version->value;
-            if (v.kind != ir::NodeKind::scalar || v.scalar != "1")
+            if (v.kind != ir::NodeKind::scalar || v.quoted || std::strtod(v.scalar.c_str(), nullptr) != 1.0)
                 diagnostics.error(v.loc, "included file key \"glint\": unsupported format version "
                                          "(expected 1, got " + v.describe() + ")");
         }

@@ -71,6 +71,26 @@ Outcome load(const std::string& path, const std::vector<std::string>& overrides 
 }
 
 const std::vector<BadCase> k_cases = {
+    {"polygon_empty",
+     ErrorKind::scene,
+     {"{file}:4:31: error: shapes[0] key \"vertices\": polygon has 0 vertices (expected at least "
+      "3)"}},
+    {"material_empty_name",
+     ErrorKind::scene,
+     {"{file}:4:30: error: shapes[0] key \"material\": empty name (expected the name of a "
+      "material)"}},
+    {"rotate_scalar",
+     ErrorKind::scene,
+     {"{file}:5:26: error: shapes[0] key \"transform\"[0] rotate: not a rotation (expected [rx, "
+      "ry, rz] in degrees or {axis: [x, y, z], angle: degrees}, got \"45\")"}},
+    {"translate_huge",
+     ErrorKind::scene,
+     {"{file}:5:29: error: shapes[0] key \"transform\"[0] translate: out of range (expected "
+      "components within +-1e+15)"}},
+    {"camera_height_on_perspective",
+     ErrorKind::scene,
+     {"{file}:5:11: error: camera key \"height\": not used by a perspective camera (expected "
+      "\"fov\")"}},
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: background, camera, "
@@ -354,3 +374,12 @@ TEST(BadSceneCli, MissingSceneFileExitsThree) {
 }
 
 } // namespace
+
+TEST(SceneOverride, IncludeCannotBeOverridden) {
+    const Outcome outcome = load(k_default_scene, {"include=x.yaml"});
+    ASSERT_TRUE(outcome.threw);
+    ASSERT_EQ(outcome.diagnostics.size(), 1u);
+    EXPECT_EQ(outcome.diagnostics[0],
+              "--set include=x.yaml: error: override \"include\": includes are resolved before "
+              "overrides (expected a scene value, not include)");
+}
