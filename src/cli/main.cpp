@@ -56,6 +56,24 @@ int run_render(const Options& o, StderrLogger& log) {
                                           std::to_string(scene.image.height) +
                                           " is too large (expected at most 2^28 pixels)");
 
+    if (o.pixel) {
+        const auto [px, py] = *o.pixel;
+        if (px >= scene.image.width || py >= scene.image.height)
+            throw Error(ErrorKind::scene, "option --pixel: " + std::to_string(px) + "," +
+                                              std::to_string(py) + " is outside the " +
+                                              std::to_string(scene.image.width) + "x" +
+                                              std::to_string(scene.image.height) + " image");
+        auto render_scene = build_render_scene(scene, registry, AccelOptions{});
+        RenderStats stats;
+        const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
+        std::printf("pixel %d,%d: %.9g %.9g %.9g (%llu camera, %llu shadow, %llu secondary rays)\n",
+                    px, py, static_cast<double>(c[0]), static_cast<double>(c[1]),
+                    static_cast<double>(c[2]), static_cast<unsigned long long>(stats.rays.camera),
+                    static_cast<unsigned long long>(stats.rays.shadow),
+                    static_cast<unsigned long long>(stats.rays.secondary));
+        return k_exit_ok;
+    }
+
     std::vector<std::string> outputs = o.outputs;
     if (outputs.empty()) outputs.push_back(default_output(o.scene));
     OutputSettings settings;

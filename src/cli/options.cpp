@@ -47,6 +47,8 @@ Scene overrides:
 Execution:
   --threads N           render threads (default 0 = all cores)
   --seed N              sampling seed (default 0)
+  --pixel X,Y           render only pixel (X, Y) (column, row from the top) and print its
+                        scene-linear value on stdout; writes no file
   -q, --quiet           only warnings and errors on stderr
 
 Exit codes: 0 ok, 1 render failure, 2 usage or scene error, 3 missing input file,
@@ -91,7 +93,14 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--spp") o.spp = parse_int(a, value(a), 1, 65536);
         else if (a == "--threads") o.threads = parse_int(a, value(a), 0, 4096);
         else if (a == "--seed") o.seed = static_cast<unsigned>(parse_int(a, value(a), 0, 2147483647));
-        else if (a == "--ocio") o.ocio = value(a);
+        else if (a == "--pixel") {
+            const std::string v = value(a);
+            const std::size_t comma = v.find(',');
+            if (comma == std::string::npos)
+                throw Error(ErrorKind::scene, "option --pixel: expected x,y, got \"" + v + "\"");
+            o.pixel = std::make_pair(parse_int(a, v.substr(0, comma), 0, 65535),
+                                     parse_int(a, v.substr(comma + 1), 0, 65535));
+        } else if (a == "--ocio") o.ocio = value(a);
         else if (a == "--display") o.display = value(a);
         else if (a == "--view") o.view = value(a);
         else if (a == "--half") o.half = true;

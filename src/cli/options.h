@@ -15,6 +15,7 @@ struct Options {
     std::vector<std::string> overrides; // --set key.path=value, in order
     std::optional<int> width, height, spp, threads;
     std::optional<unsigned> seed;
+    std::optional<std::pair<int, int>> pixel; // --pixel x,y: render and print one pixel
     std::string ocio, display, view;
     bool half = false;
     bool quiet = false;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
@@ -123,4 +124,40 @@ TEST(Output, ExitCodes) {
     EXPECT_EQ(run("render " + k_scene + " --width 8 --height 8 --view Nope -o /tmp/glint_v.png"),
               2); // unknown OCIO view
     EXPECT_FALSE(fs::exists("/tmp/glint_v.png"));
+}
+
+TEST(Output, ThreadCountDoesNotChangeTheFile) {
+    // The acceptance case through the CLI: --threads 1 and --threads 2 give identical pixels.
+    const fs::path dir = fresh_dir("threads");
+    const std::string one = (dir / "one.exr").string(), two = (dir / "two.exr").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 96 --height 54 --threads 1 -o " + one), 0);
+    ASSERT_EQ(run("render " + k_scene + " --width 96 --height 54 --threads 2 -o " + two), 0);
+    OIIO::ImageSpec a_spec, b_spec;
+    const std::vector<float> a = read_pixels(one, a_spec, OIIO::TypeDesc::FLOAT);
+    const std::vector<float> b = read_pixels(two, b_spec, OIIO::TypeDesc::FLOAT);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+    fs::remove_all(dir);
+}
+
+TEST(Output, PixelOptionPrintsTheRenderedValue) {
+    const fs::path dir = fresh_dir("pixel");
+    const std::string exr = (dir / "p.exr").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 40 --height 20 -o " + exr), 0);
+    OIIO::ImageSpec spec;
+    const std::vector<float> image = read_pixels(exr, spec, OIIO::TypeDesc::FLOAT);
+    const std::string cmd = std::string(GLINT_BINARY) + " render " + k_scene +
+                            " --width 40 --height 20 --pixel 13,11 2>/dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    char line[512] = {};
+    ASSERT_NE(std::fgets(line, sizeof line, pipe), nullptr);
+    EXPECT_EQ(pclose(pipe), 0);
+    float r = 0, g = 0, b = 0;
+    ASSERT_EQ(std::sscanf(line, "pixel 13,11: %f %f %f", &r, &g, &b), 3) << line;
+    const std::size_t i = (11 * 40 + 13) * 3;
+    EXPECT_EQ(r, image[i]);
+    EXPECT_EQ(g, image[i + 1]);
+    EXPECT_EQ(b, image[i + 2]);
+    fs::remove_all(dir);
 }
