@@ -35,7 +35,8 @@ endif()
 file(GLOB_RECURSE GLINT_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/scene/*.cpp src/plugin/*.cpp src/accel/*.cpp src/geometry/*.cpp
      src/render/*.cpp src/image/*.cpp)
-add_library(glint_core STATIC ${GLINT_CORE_SOURCES})
+# Shared, so that plugins (dlopen'ed shared libraries) and the executables use one copy of it.
+add_library(glint_core SHARED ${GLINT_CORE_SOURCES})
 target_include_directories(glint_core PUBLIC include PRIVATE src)
 target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(glint_core
@@ -54,6 +55,20 @@ add_custom_command(TARGET glint POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio
           ${CMAKE_BINARY_DIR}/share/glint/ocio/config.ocio)
 file(MAKE_DIRECTORY ${GLINT_PLUGIN_DIR})
+
+# One shared library per plugin: plugins/<kind>/<type>.cpp -> lib/glint/plugins/<type>.so.
+file(GLOB GLINT_PLUGIN_SOURCES CONFIGURE_DEPENDS plugins/*/*.cpp)
+set(GLINT_PLUGIN_TARGETS "")
+foreach(source ${GLINT_PLUGIN_SOURCES})
+  get_filename_component(type ${source} NAME_WE)
+  add_library(glint_plugin_${type} MODULE ${source})
+  set_target_properties(glint_plugin_${type} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${type} LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_DIR}
+    CXX_VISIBILITY_PRESET hidden)
+  target_link_libraries(glint_plugin_${type} PRIVATE glint_core glint_warnings)
+  list(APPEND GLINT_PLUGIN_TARGETS glint_plugin_${type})
+endforeach()
+add_dependencies(glint ${GLINT_PLUGIN_TARGETS})
 
 enable_testing()
 add_subdirectory(tests)

@@ -7,7 +7,8 @@ target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLINT_BINARY="$<TARGET_FILE:glint>"
-  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio")
+  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
+  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}")
 add_dependencies(glint_tests glint)
 gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 

@@ -1,6 +1,7 @@
 // glint's command line: the only place that prints to the terminal and chooses exit codes.
 #include "exit_codes.h"
 #include "options.h"
+#include "plugin_docs.h"
 #include "stderr_logger.h"
 
 #include "glint/image/output.h"
@@ -18,12 +19,16 @@ namespace glint::cli {
 
 namespace {
 
+std::string executable_path() {
+    std::error_code ec;
+    return std::filesystem::read_symlink("/proc/self/exe", ec).string();
+}
+
 // The OCIO config: --ocio, else $OCIO, else the one shipped next to the binary.
 std::string find_ocio_config(const Options& o) {
     if (!o.ocio.empty()) return o.ocio;
     if (const char* env = std::getenv("OCIO"); env && *env) return env;
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::filesystem::path exe = executable_path();
     return (exe.parent_path().parent_path() / "share/glint/ocio/config.ocio").string();
 }
 
@@ -37,10 +42,23 @@ std::string format_count(std::uint64_t n) {
     return s.str();
 }
 
+int run_plugins(const Options& o) {
+    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    register_builtins(registry);
+    const std::string text = o.markdown ? plugin_markdown(registry) : plugin_listing(registry, o.scene);
+    std::fputs(text.c_str(), stdout);
+    return k_exit_ok;
+}
+
 int run_render(const Options& o, StderrLogger& log) {
-    PluginRegistry registry;
+    PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
     SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    const std::vector<std::string> loaded = registry.loaded_files();
+    std::string plugins;
+    for (const std::string& file : loaded)
+        plugins += (plugins.empty() ? "" : ", ") + std::filesystem::path(file).stem().string();
+    log.info("plugins loaded: " + (plugins.empty() ? std::string("none") : plugins));
     if (o.command == Command::check) {
         log.info(o.scene + ": ok (" + std::to_string(scene.shapes.size()) + " shapes, " +
                  std::to_string(scene.lights.size()) + " lights)");
@@ -113,6 +131,7 @@ int run_render(const Options& o, StderrLogger& log) {
                  std::to_string(st.first_nonfinite_y));
 
     settings.metadata = {{"scene", o.scene},
+                         {"plugins", plugins},
                          {"spp", std::to_string(scene.image.samples_per_pixel)},
                          {"seed", std::to_string(ro.seed)},
                          {"integrator", scene.integrator.type}};
@@ -135,6 +154,7 @@ int main(int argc, char** argv) {
         switch (o.command) {
         case Command::help: std::fputs(help_text(), stdout); return k_exit_ok;
         case Command::version: std::printf("glint %s\n", GLINT_VERSION_STRING); return k_exit_ok;
+        case Command::plugins: return run_plugins(o);
         case Command::render:
         case Command::check: return run_render(o, log);
         }

@@ -26,6 +26,8 @@ const char* help_text() {
 Usage:
   glint render SCENE [options]    render a scene file (YAML or JSON)
   glint check SCENE [--set ...]   validate a scene without rendering
+  glint plugins [NAME]            list the plugins and their parameters (--markdown: as
+                                  docs/plugins.md)
   glint --version                 print the version
   glint --help                    print this help
 
@@ -75,6 +77,7 @@ Options parse_options(int argc, char** argv) {
     }
     if (first == "render") o.command = Command::render;
     else if (first == "check") o.command = Command::check;
+    else if (first == "plugins") o.command = Command::plugins;
     else
         throw Error(ErrorKind::scene, "unknown command \"" + first +
                                           "\" (expected render, check, --help or --version)");
@@ -105,13 +108,14 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--view") o.view = value(a);
         else if (a == "--half") o.half = true;
         else if (a == "-q" || a == "--quiet") o.quiet = true;
+        else if (a == "--markdown" && o.command == Command::plugins) o.markdown = true;
         else if (a == "-h" || a == "--help") o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
         else if (o.scene.empty()) o.scene = a;
         else throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
     }
-    if (o.command != Command::help && o.scene.empty())
+    if (o.command != Command::help && o.command != Command::plugins && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::check && !o.outputs.empty())
         throw Error(ErrorKind::scene, "option -o: not used by glint check");

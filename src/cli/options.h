@@ -6,7 +6,7 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, help, version };
+enum class Command { render, check, plugins, help, version };
 
 struct Options {
     Command command = Command::help;
@@ -18,6 +18,7 @@ struct Options {
     std::optional<std::pair<int, int>> pixel; // --pixel x,y: render and print one pixel
     std::string ocio, display, view;
     bool half = false;
+    bool markdown = false; // glint plugins --markdown
     bool quiet = false;
 };
 

@@ -17,28 +17,6 @@ class DiffuseMaterial final : public Material {
     Color m_color;
 };
 
-// A point light without distance falloff, like POV-Ray's default light_source (no fade):
-// the irradiance factor is I·(N·L) whatever the distance.
-class PointLight final : public Light {
-  public:
-    PointLight(const Vec3f& position, const Color& intensity)
-        : m_position(position), m_intensity(intensity) {}
-
-    LightSample sample(const Vec3f& position) const override {
-        Vec3f to_light = m_position - position;
-        const float distance = to_light.length();
-        LightSample s;
-        s.distance = distance;
-        s.direction = distance > 0.0f ? to_light / distance : Vec3f(0.0f, 1.0f, 0.0f);
-        s.intensity = m_intensity;
-        return s;
-    }
-
-  private:
-    Vec3f m_position;
-    Color m_intensity;
-};
-
 // Direct lighting: background where nothing is hit; otherwise Σ_j I_j·k_dr·(N·L_j) over the
 // lights that are not shadowed (the diffuse term of Whitted/Hall with one shadow ray per light).
 class DirectIntegrator final : public Integrator {
@@ -86,31 +64,18 @@ void register_builtins(PluginRegistry& registry) {
     diffuse.type = "diffuse";
     diffuse.doc = "Placeholder Lambertian material (replaced by the shading plugins).";
     diffuse.params = {{"color", ParamType::color, Color(0.8f), 0.0, 1e6,
-                       "diffuse reflectance k_dr·F_dr, linear RGB"}};
+                       "diffuse reflectance k_dr·F_dr, linear RGB", {}, false}};
     diffuse.make_material = [](const ParamValues& p, const CreateContext&) {
         return std::make_unique<DiffuseMaterial>(p.color("color"));
     };
     registry.add(std::move(diffuse));
 
-    PluginInfo point;
-    point.kind = PluginKind::light;
-    point.type = "point";
-    point.doc = "Point light without distance falloff (POV-Ray's default light_source).";
-    point.params = {
-        {"position", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "world position"},
-        {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j"},
-    };
-    point.make_light = [](const ParamValues& p, const CreateContext& ctx) {
-        return std::make_unique<PointLight>(to_float(p.vec3("position") - ctx.render_origin),
-                                            p.color("intensity"));
-    };
-    registry.add(std::move(point));
-
     PluginInfo direct;
     direct.kind = PluginKind::integrator;
     direct.type = "direct";
     direct.doc = "Placeholder direct lighting: N·L from every light, hard shadows, background.";
-    direct.params = {{"shadows", ParamType::boolean, true, 0, 0, "trace one shadow ray per light"}};
+    direct.params = {
+        {"shadows", ParamType::boolean, true, 0, 0, "trace one shadow ray per light", {}, false}};
     direct.make_integrator = [](const ParamValues& p, const CreateContext&) {
         return std::make_unique<DirectIntegrator>(p.boolean("shadows"));
     };

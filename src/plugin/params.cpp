@@ -1,7 +1,5 @@
 #include "glint/plugin/params.h"
 
-#include "glint/core/error.h"
-
 namespace glint {
 
 const char* to_string(ParamType type) {
@@ -14,14 +12,6 @@ const char* to_string(ParamType type) {
     case ParamType::string: return "string";
     }
     return "?";
-}
-
-const ParamValue& ParamValues::at(const std::string& name) const {
-    auto it = m_values.find(name);
-    // A plugin asking for a parameter it did not declare is a programming error in the plugin.
-    if (it == m_values.end())
-        throw Error(ErrorKind::render, "plugin asked for undeclared parameter \"" + name + "\"");
-    return it->second;
 }
 
 } // namespace glint

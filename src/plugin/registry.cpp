@@ -1,6 +1,26 @@
 #include "glint/plugin/registry.h"
 
+#include "glint/core/error.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
 namespace glint {
+
+namespace {
+
+// Type names are plain identifiers, so no scene value can turn into a path.
+bool is_type_name(const std::string& s) {
+    if (s.empty() || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    });
+}
+
+} // namespace
 
 const char* to_string(PluginKind kind) {
     switch (kind) {
@@ -12,21 +32,141 @@ const char* to_string(PluginKind kind) {
     return "?";
 }
 
+PluginRegistry::PluginRegistry(std::vector<std::string> plugin_dirs)
+    : m_dirs(std::move(plugin_dirs)) {}
+
+// Plugin libraries stay loaded until the process ends: objects they created may outlive the
+// registry, and unloading code that still has live objects is undefined behaviour.
+PluginRegistry::~PluginRegistry() = default;
+
 void PluginRegistry::add(PluginInfo info) {
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
     auto key = std::make_pair(info.kind, info.type);
     m_plugins[key] = std::move(info);
 }
 
+const PluginInfo* PluginRegistry::load_file(const std::string& path,
+                                            const std::string& expected_type) const {
+    if (auto it = m_by_file.find(path); it != m_by_file.end()) return it->second;
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = ::dlerror();
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": cannot be loaded (" +
+                                          (why ? why : "unknown dlopen error") + ")");
+    }
+    m_handles.push_back(handle);
+    using Entry = const PluginDescriptor* (*)();
+    auto entry = reinterpret_cast<Entry>(::dlsym(handle, GLINT_PLUGIN_ENTRY_NAME));
+    if (!entry)
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": not a glint plugin (no " +
+                                          GLINT_PLUGIN_ENTRY_NAME + " entry point)");
+    const PluginDescriptor* d = entry();
+    if (!d || d->abi_version != k_plugin_abi_version)
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": built for plugin ABI version " +
+                                          (d ? std::to_string(d->abi_version) : "?") +
+                                          " (expected " + std::to_string(k_plugin_abi_version) +
+                                          "; rebuild it against this glint)");
+    if (!d->type || expected_type != d->type)
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": declares type \"" +
+                                          (d->type ? d->type : "") + "\" (expected \"" +
+                                          expected_type + "\", its file name)");
+    const bool factory_ok = (d->kind == PluginKind::material && d->make_material) ||
+                            (d->kind == PluginKind::light && d->make_light) ||
+                            (d->kind == PluginKind::integrator && d->make_integrator);
+    if (!factory_ok)
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": has no factory for its kind " +
+                                          to_string(d->kind));
+    PluginInfo info;
+    info.kind = d->kind;
+    info.type = d->type;
+    info.doc = d->doc ? d->doc : "";
+    if (d->params) info.params = *d->params;
+    info.file = path;
+    info.make_material = d->make_material;
+    info.make_light = d->make_light;
+    info.make_integrator = d->make_integrator;
+    auto key = std::make_pair(info.kind, info.type);
+    auto [it, inserted] = m_plugins.emplace(key, std::move(info));
+    if (!inserted && it->second.file != path) {
+        // A plugin of this kind and type was found earlier (a built-in or an earlier folder).
+        m_by_file[path] = &it->second;
+        return &it->second;
+    }
+    m_by_file[path] = &it->second;
+    m_load_order.push_back(path);
+    return &it->second;
+}
+
 const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& type) const {
-    auto it = m_plugins.find({kind, type});
-    return it == m_plugins.end() ? nullptr : &it->second;
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
+    if (auto it = m_plugins.find({kind, type}); it != m_plugins.end()) return &it->second;
+    if (!is_type_name(type)) return nullptr;
+    for (const std::string& dir : m_dirs) {
+        const std::string path = (std::filesystem::path(dir) / (type + ".so")).string();
+        if (!std::filesystem::is_regular_file(path)) continue;
+        const PluginInfo* info = load_file(path, type);
+        if (info->kind != kind)
+            throw Error(ErrorKind::scene, "plugin \"" + path + "\": is a " + to_string(info->kind) +
+                                              " plugin (expected a " + to_string(kind) + ")");
+        return info;
+    }
+    return nullptr;
+}
+
+std::vector<std::string> PluginRegistry::plugin_files() const {
+    std::vector<std::string> files;
+    for (const std::string& dir : m_dirs) {
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+            const std::filesystem::path& p = entry.path();
+            if (p.extension() == ".so" && is_type_name(p.stem().string()))
+                files.push_back(p.string());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<const PluginInfo*> PluginRegistry::all() const {
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
+    for (const std::string& file : plugin_files())
+        load_file(file, std::filesystem::path(file).stem().string());
+    std::vector<const PluginInfo*> out;
+    for (const auto& [key, info] : m_plugins) out.push_back(&info);
+    return out;
 }
 
 std::vector<std::string> PluginRegistry::types(PluginKind kind) const {
     std::vector<std::string> names;
-    for (const auto& [key, info] : m_plugins)
-        if (key.first == kind) names.push_back(key.second);
+    for (const PluginInfo* info : all())
+        if (info->kind == kind) names.push_back(info->type);
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
     return names;
+}
+
+std::vector<std::string> PluginRegistry::loaded_files() const {
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
+    return m_load_order;
+}
+
+std::vector<std::string> default_plugin_dirs(const std::string& executable_path) {
+    std::vector<std::string> dirs;
+    if (const char* env = std::getenv("GLINT_PLUGIN_PATH"); env && *env) {
+        std::string paths(env);
+        std::size_t start = 0;
+        while (start <= paths.size()) {
+            const std::size_t colon = paths.find(':', start);
+            const std::string dir =
+                paths.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+            if (!dir.empty()) dirs.push_back(dir);
+            if (colon == std::string::npos) break;
+            start = colon + 1;
+        }
+    }
+    const std::filesystem::path exe(executable_path);
+    dirs.push_back((exe.parent_path().parent_path() / "lib" / "glint" / "plugins").string());
+    return dirs;
 }
 
 } // namespace glint

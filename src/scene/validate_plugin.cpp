@@ -1,5 +1,7 @@
 #include "validate_plugin.h"
 
+#include <algorithm>
+
 namespace glint {
 
 std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
@@ -13,11 +15,20 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
         type = reader.required_string("type");
     }
     if (!type) return std::nullopt;
-    const PluginInfo* info = registry.find(kind, *type);
+    const PluginInfo* info = nullptr;
+    std::string available;
+    try {
+        info = registry.find(kind, *type);
+        if (!info)
+            for (const std::string& t : registry.types(kind))
+                available += (available.empty() ? "" : ", ") + t;
+    } catch (const Error& e) {
+        // A broken plugin file: report it where the scene asked for it.
+        reader.error("type", std::string(to_string(kind)) + " type \"" + *type + "\": " +
+                                 e.diagnostics().front().message);
+        return std::nullopt;
+    }
     if (!info) {
-        std::string available;
-        for (const std::string& t : registry.types(kind))
-            available += (available.empty() ? "" : ", ") + t;
         reader.error("type", std::string("unknown ") + to_string(kind) + " type \"" + *type +
                                  "\" (expected one of: " + available + ")");
         return std::nullopt;
@@ -47,16 +58,25 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
             break;
         case ParamType::vec3: {
             Vec3d v = reader.vec3(spec.name, std::get<Vec3d>(spec.default_value));
-            if (max_abs_component(v) > spec.max)
+            if (spec.nonzero && v.length() == 0.0)
+                reader.error(spec.name, "zero vector (expected a direction)");
+            else if (max_abs_component(v) > spec.max)
                 reader.error(spec.name, "out of range (expected components within +-" +
                                             format_number(spec.max) + ")");
             desc.params.set(spec.name, v);
             break;
         }
-        case ParamType::string:
-            desc.params.set(spec.name,
-                            reader.string(spec.name, std::get<std::string>(spec.default_value)));
+        case ParamType::string: {
+            std::string v = reader.string(spec.name, std::get<std::string>(spec.default_value));
+            if (!spec.choices.empty() &&
+                std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {
+                std::string list;
+                for (const std::string& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+                reader.error(spec.name, "unknown value \"" + v + "\" (expected one of: " + list + ")");
+            }
+            desc.params.set(spec.name, std::move(v));
             break;
+        }
         }
     }
     reader.finish();

@@ -57,7 +57,7 @@ struct Outcome {
 };
 
 Outcome load(const std::string& path, const std::vector<std::string>& overrides = {}) {
-    PluginRegistry registry;
+    PluginRegistry registry({GLINT_PLUGIN_DIR});
     register_builtins(registry);
     Outcome outcome;
     try {
@@ -297,7 +297,7 @@ TEST(SceneOverride, ValueOutOfRangeIsReported) {
 }
 
 TEST(SceneOverride, ValidOverrideChangesTheValue) {
-    PluginRegistry registry;
+    PluginRegistry registry({GLINT_PLUGIN_DIR});
     register_builtins(registry);
     const SceneDesc plain = load_scene(k_default_scene, {}, registry);
     EXPECT_DOUBLE_EQ(plain.camera.fov_degrees, 40.0);
@@ -306,7 +306,7 @@ TEST(SceneOverride, ValidOverrideChangesTheValue) {
 }
 
 TEST(SceneOverride, LaterOverridesWin) {
-    PluginRegistry registry;
+    PluginRegistry registry({GLINT_PLUGIN_DIR});
     register_builtins(registry);
     const SceneDesc scene =
         load_scene(k_default_scene, {"camera.fov=30", "camera.fov=50"}, registry);

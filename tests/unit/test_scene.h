@@ -11,13 +11,14 @@
 
 namespace glint::test {
 
+// Built-ins plus the plugins built next to the tests.
 inline const PluginRegistry& builtin_registry() {
-    static const PluginRegistry registry = [] {
-        PluginRegistry r;
-        register_builtins(r);
+    static const PluginRegistry* registry = [] {
+        auto* r = new PluginRegistry({GLINT_PLUGIN_DIR});
+        register_builtins(*r);
         return r;
     }();
-    return registry;
+    return *registry;
 }
 
 inline SceneDesc scene_desc(const std::string& yaml) {

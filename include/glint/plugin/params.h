@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -26,6 +27,8 @@ struct ParamSpec {
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     std::string doc;
+    std::vector<std::string> choices; // string parameters: the allowed values (empty = any)
+    bool nonzero = false;             // vec3 parameters: the zero vector is rejected
 };
 
 // Validated parameters: every name of the schema is present (given or defaulted), types match.
@@ -43,7 +46,13 @@ class ParamValues {
     }
 
   private:
-    const ParamValue& at(const std::string& name) const;
+    // Header-only so that plugins need nothing from glint's library to read their parameters.
+    const ParamValue& at(const std::string& name) const {
+        auto it = m_values.find(name);
+        // Validation fills every declared name; asking for another one is a bug in the plugin.
+        if (it == m_values.end()) throw std::out_of_range("undeclared plugin parameter " + name);
+        return it->second;
+    }
     std::map<std::string, ParamValue> m_values;
 };
 

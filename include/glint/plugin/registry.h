@@ -1,33 +1,25 @@
 #pragma once
-// The plugin registry: type name -> kind, parameter schema and factory. Built-in plugins register
-// through the same table as shared-library ones, explicitly (register_builtins), never through
-// static initialisers. The registry is owned by the RenderContext, not global.
-#include "glint/plugin/params.h"
-#include "glint/render/integrator.h"
+// The plugin registry: type name -> kind, parameter schema and factory. Built-ins are added
+// explicitly (register_builtins); shared-library plugins are loaded with dlopen by type name on
+// first use, only from the registry's plugin folders, so a scene can never name a file to load
+// code from. The registry is owned by whoever renders (no global state).
+#include "glint/plugin/plugin_abi.h"
 
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace glint {
-
-enum class PluginKind { material, light, texture, integrator };
-
-const char* to_string(PluginKind kind);
-
-// Where render space is: world position = render position + render_origin. Factories of plugins
-// that hold positions (lights) subtract it.
-struct CreateContext {
-    Vec3d render_origin;
-};
 
 struct PluginInfo {
     PluginKind kind = PluginKind::material;
     std::string type;
     std::string doc;
     std::vector<ParamSpec> params;
+    std::string file; // the shared library it came from; empty for built-ins
     std::function<std::unique_ptr<Material>(const ParamValues&, const CreateContext&)> make_material;
     std::function<std::unique_ptr<Light>(const ParamValues&, const CreateContext&)> make_light;
     std::function<std::unique_ptr<Integrator>(const ParamValues&, const CreateContext&)>
@@ -36,17 +28,49 @@ struct PluginInfo {
 
 class PluginRegistry {
   public:
+    // `plugin_dirs` are searched in order for <type>.so.
+    explicit PluginRegistry(std::vector<std::string> plugin_dirs = {});
+    ~PluginRegistry();
+    PluginRegistry(const PluginRegistry&) = delete;
+    PluginRegistry& operator=(const PluginRegistry&) = delete;
+
     void add(PluginInfo info);
-    // nullptr if no plugin of that kind and type exists.
+
+    // The plugin of that kind and type, loading <type>.so on first use; nullptr if there is none.
+    // Throws Error(scene) naming the file when a plugin file is broken (no entry point, other ABI
+    // version, other kind, type name different from the file name).
     const PluginInfo* find(PluginKind kind, const std::string& type) const;
-    // Sorted type names of one kind, for "unknown type" messages and `glint plugins`.
+
+    // Sorted type names of one kind: built-ins and every plugin file in the folders (this loads
+    // each file's descriptor; used for "unknown type" messages and `glint plugins`).
     std::vector<std::string> types(PluginKind kind) const;
 
+    // Every plugin of every kind, loading all plugin files; for `glint plugins`.
+    std::vector<const PluginInfo*> all() const;
+
+    // Shared-library files loaded so far, in load order (for the render log and stats).
+    std::vector<std::string> loaded_files() const;
+
+    const std::vector<std::string>& plugin_dirs() const { return m_dirs; }
+
   private:
-    std::map<std::pair<PluginKind, std::string>, PluginInfo> m_plugins;
+    const PluginInfo* load_file(const std::string& path, const std::string& expected_type) const;
+    std::vector<std::string> plugin_files() const;
+
+    std::vector<std::string> m_dirs;
+    mutable std::recursive_mutex m_mutex;
+    mutable std::map<std::pair<PluginKind, std::string>, PluginInfo> m_plugins;
+    mutable std::map<std::string, const PluginInfo*> m_by_file;
+    mutable std::vector<std::string> m_load_order;
+    mutable std::vector<void*> m_handles;
 };
 
-// Registers the built-in placeholder shading (diffuse material, point light, direct integrator).
+// Registers the built-in placeholder shading (diffuse material, direct integrator); lights and
+// everything else are shared-library plugins.
 void register_builtins(PluginRegistry& registry);
+
+// The default plugin folders: $GLINT_PLUGIN_PATH (colon-separated) first, then
+// <folder of the executable>/../lib/glint/plugins.
+std::vector<std::string> default_plugin_dirs(const std::string& executable_path);
 
 } // namespace glint

@@ -1,0 +1,52 @@
+#pragma once
+// The contract between glint and a plugin shared library. A plugin is one .cpp under
+// plugins/<kind>/, built to lib/glint/plugins/<type>.so, exporting one C entry point,
+// glint_plugin_descriptor(), that returns its descriptor. The loader checks the ABI version and
+// the kind before using anything else in it. Plugins are built with the same compiler and
+// headers as glint (the descriptor carries C++ types), so the ABI version changes whenever any
+// type reachable from it changes.
+#include "glint/plugin/params.h"
+#include "glint/render/integrator.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+constexpr std::uint32_t k_plugin_abi_version = 1;
+
+enum class PluginKind { material, light, texture, integrator };
+
+const char* to_string(PluginKind kind);
+
+// Where render space is: world position = render position + render_origin. Factories of plugins
+// that hold positions (lights) subtract it.
+struct CreateContext {
+    Vec3d render_origin;
+};
+
+struct PluginDescriptor {
+    std::uint32_t abi_version = k_plugin_abi_version;
+    PluginKind kind = PluginKind::material;
+    const char* type = "";
+    const char* doc = "";
+    const std::vector<ParamSpec>* params = nullptr;
+    // Exactly the factory of `kind` is set.
+    std::unique_ptr<Material> (*make_material)(const ParamValues&, const CreateContext&) = nullptr;
+    std::unique_ptr<Light> (*make_light)(const ParamValues&, const CreateContext&) = nullptr;
+    std::unique_ptr<Integrator> (*make_integrator)(const ParamValues&,
+                                                   const CreateContext&) = nullptr;
+};
+
+} // namespace glint
+
+// The entry point's name, looked up with dlsym.
+#define GLINT_PLUGIN_ENTRY_NAME "glint_plugin_descriptor"
+// Defines the entry point of a plugin: GLINT_PLUGIN(descriptor_expression)
+#define GLINT_PLUGIN(descriptor)                                                                   \
+    extern "C" __attribute__((visibility("default"))) const glint::PluginDescriptor*              \
+    glint_plugin_descriptor() {                                                                    \
+        static const glint::PluginDescriptor d = (descriptor);                                     \
+        return &d;                                                                                 \
+    }

@@ -1,0 +1,50 @@
+// Directional light (POV-Ray's `parallel`): the same direction and intensity everywhere, shadow
+// rays of unbounded length. POV-Ray stops parallel-light shadow rays at the plane through its
+// light position; glint has no position for this light, so objects "behind" it still shadow.
+#include "glint/plugin/plugin_abi.h"
+
+namespace {
+
+using namespace glint;
+
+class DirectionalLight final : public Light {
+  public:
+    DirectionalLight(const Vec3f& towards_light, const Color& intensity)
+        : m_towards_light(towards_light), m_intensity(intensity) {}
+
+    LightSample sample(const Vec3f&) const override {
+        LightSample s;
+        s.direction = m_towards_light;
+        s.intensity = m_intensity;
+        return s; // distance stays +infinity
+    }
+
+  private:
+    Vec3f m_towards_light;
+    Color m_intensity;
+};
+
+const std::vector<ParamSpec> k_params = {
+    {"direction", ParamType::vec3, Vec3d(0.0, -1.0, 0.0), -1e15, 1e15,
+     "direction the light travels in (need not be unit length, must not be zero)", {}, true},
+    {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
+};
+
+std::unique_ptr<Light> make(const ParamValues& p, const CreateContext&) {
+    const Vec3d d = p.vec3("direction"); // validated non-zero
+    return std::make_unique<DirectionalLight>(to_float(-d.normalized()), p.color("intensity"));
+}
+
+PluginDescriptor descriptor() {
+    PluginDescriptor d;
+    d.kind = PluginKind::light;
+    d.type = "directional";
+    d.doc = "Directional light: one direction everywhere, no falloff (POV-Ray's parallel).";
+    d.params = &k_params;
+    d.make_light = make;
+    return d;
+}
+
+} // namespace
+
+GLINT_PLUGIN(descriptor())
