@@ -11,7 +11,12 @@ namespace {
 class DiffuseMaterial final : public Material {
   public:
     explicit DiffuseMaterial(const Color& color) : m_color(color) {}
-    SurfaceResponse at(const SurfacePoint&) const override { return SurfaceResponse{m_color}; }
+    SurfaceResponse at(const SurfacePoint&) const override {
+        SurfaceResponse r;
+        r.ambient = m_color;
+        r.diffuse = m_color;
+        return r;
+    }
 
   private:
     Color m_color;

@@ -108,6 +108,7 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
+    for (const auto& m : rs->materials) rs->has_transmission = rs->has_transmission || m->transmits();
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
     rs->warnings = std::move(geometry.warnings);

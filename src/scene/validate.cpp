@@ -84,7 +84,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         const ir::Node* n = top.get("integrator");
         ObjectReader reader(n ? *n : empty_map, "integrator", m_diagnostics);
         if (reader.is_map()) {
-            if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry, "direct"))
+            if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry, "whitted"))
                 scene.integrator = std::move(*desc);
         }
     }

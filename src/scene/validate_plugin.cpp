@@ -37,6 +37,7 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
     desc.type = *type;
     desc.loc = reader.node().loc;
     for (const ParamSpec& spec : info->params) {
+        if (reader.has(spec.name)) desc.params.mark_given(spec.name);
         switch (spec.type) {
         case ParamType::number:
             desc.params.set(spec.name, reader.number(spec.name, std::get<double>(spec.default_value),

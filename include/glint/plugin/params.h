@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -35,6 +36,10 @@ struct ParamSpec {
 class ParamValues {
   public:
     void set(const std::string& name, ParamValue value) { m_values[name] = std::move(value); }
+    // Whether the scene wrote the parameter (rather than taking the schema default); presets
+    // fill in only what was not written.
+    void mark_given(const std::string& name) { m_given.insert(name); }
+    bool given(const std::string& name) const { return m_given.count(name) != 0; }
 
     double number(const std::string& name) const { return std::get<double>(at(name)); }
     long long integer(const std::string& name) const { return std::get<long long>(at(name)); }
@@ -54,6 +59,7 @@ class ParamValues {
         return it->second;
     }
     std::map<std::string, ParamValue> m_values;
+    std::set<std::string> m_given;
 };
 
 } // namespace glint

@@ -41,6 +41,9 @@ struct ShadingScene {
     const std::vector<std::unique_ptr<Material>>* materials = nullptr;
     const std::vector<std::unique_ptr<Light>>* lights = nullptr;
     Color background;
+    // Some material transmits: integrators need refraction rays, a medium stack and attenuated
+    // shadow rays only then.
+    bool has_transmission = false;
 };
 
 class Integrator {

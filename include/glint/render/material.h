@@ -1,9 +1,19 @@
 #pragma once
 // What a material plugin implements. The call is coarse (architecture: plugins): a material is
-// asked once per hit for its coefficients at that point, never once per light per term. The
-// shading issue extends SurfaceResponse with the remaining Whitted/Hall coefficients.
+// asked once per hit for the coefficients of Hall's illumination model at that point; the
+// integrator evaluates the per-light and recursive terms from them:
+//
+//   I = k_sr Σ_j I_j F(θ_h,j) (N·H_j)^n            specular reflection of lights
+//     + k_st Σ_j I_j (1 − F(θ_j)) (T·L_j)^n'       specular transmission of lights
+//     + k_dr F_dr Σ_j I_j (N·L_j)                  diffuse
+//     + k_sr F(θ_R) I_R T^Δ                        mirror reflection of the scene
+//     + k_st (1 − F(θ_T)) I_T T^Δ                  refraction through the surface
+//     + k_dr F_dr I_a                              ambient
+//
+// (Hall & Greenberg, "A Testbed for Realistic Image Synthesis", IEEE CG&A 3(8), 1983.)
 #include "glint/core/color.h"
 #include "glint/core/math.h"
+#include "glint/render/fresnel.h"
 
 namespace glint {
 
@@ -14,13 +24,24 @@ struct SurfacePoint {
 };
 
 struct SurfaceResponse {
-    Color diffuse; // k_dr·F_dr: diffuse reflectance of light sources and ambient light
+    Color ambient;                     // multiplies the ambient light I_a (k_dr·F_dr for Hall)
+    Color diffuse;                     // k_dr·F_dr
+    Color specular;                    // k_sr: light highlights and the mirror ray
+    float specular_exponent = 50.0f;   // n, on N·H (Blinn's half vector)
+    Color transmission;                // k_st: transmitted highlights and the refracted ray
+    float transmission_exponent = 50.0f; // n', on T·L (T: the refracted view ray)
+    Fresnel fresnel;                   // F; transmission uses 1 − F
+    double ior = 1.0;                  // index of the medium behind the surface
+    Color transmittance{1.0f};         // of that medium, per unit distance (Beer–Lambert)
 };
 
 class Material {
   public:
     virtual ~Material() = default;
     virtual SurfaceResponse at(const SurfacePoint& point) const = 0;
+    // True if the material can ever transmit light (k_st > 0): the renderer then traces
+    // refraction and attenuated shadow rays, which opaque scenes never pay for.
+    virtual bool transmits() const { return false; }
 };
 
 } // namespace glint

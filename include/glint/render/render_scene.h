@@ -21,10 +21,11 @@ struct RenderScene {
     std::vector<std::unique_ptr<Light>> lights;
     std::unique_ptr<Integrator> integrator;
     Color background;
+    bool has_transmission = false;
     std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
-        return ShadingScene{accel.get(), &materials, &lights, background};
+        return ShadingScene{accel.get(), &materials, &lights, background, has_transmission};
     }
 };
 
