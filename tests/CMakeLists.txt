@@ -1,4 +1,15 @@
 include(GoogleTest)
+
+# Broken plugins for the loader's error tests, in a folder of their own.
+set(GLINT_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+set(GLINT_TEST_PLUGINS "")
+foreach(name bad_abi misnamed not_a_plugin)
+  add_library(glint_test_plugin_${name} MODULE plugins/${name}.cpp)
+  set_target_properties(glint_test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+                        LIBRARY_OUTPUT_DIRECTORY ${GLINT_TEST_PLUGIN_DIR})
+  target_link_libraries(glint_test_plugin_${name} PRIVATE glint_core)
+  list(APPEND GLINT_TEST_PLUGINS glint_test_plugin_${name})
+endforeach()
 file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
@@ -8,8 +19,9 @@ target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLINT_BINARY="$<TARGET_FILE:glint>"
   GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
-  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}")
-add_dependencies(glint_tests glint)
+  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}"
+  GLINT_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}")
+add_dependencies(glint_tests glint ${GLINT_TEST_PLUGINS})
 gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 # Every scene in scenes/ must validate against docs/scene.schema.json (Debian's python3-jsonschema).

@@ -1,0 +1,17 @@
+// A plugin whose declared type differs from its file name: the loader must reject it.
+#include "glint/plugin/plugin_abi.h"
+
+namespace {
+std::unique_ptr<glint::Material> make(const glint::ParamValues&, const glint::CreateContext&) {
+    return nullptr;
+}
+glint::PluginDescriptor descriptor() {
+    glint::PluginDescriptor d;
+    d.kind = glint::PluginKind::material;
+    d.type = "something_else";
+    d.make_material = make;
+    return d;
+}
+} // namespace
+
+GLINT_PLUGIN(descriptor())

@@ -1,0 +1,121 @@
+// Fresnel, refraction and Beer–Lambert against the reference values of numerics.md §3 and §7
+// (cases 12–17 and 19).
+#include "glint/render/fresnel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace glint;
+
+namespace {
+double deg(double d) { return radians(d); }
+
+// Transmittance from the amplitude coefficients, computed independently of the reflectance.
+double transmittance_from_amplitudes(double cos_i, double eta) {
+    const double sin2_t = (1.0 - cos_i * cos_i) / (eta * eta);
+    const double cos_t = std::sqrt(1.0 - sin2_t);
+    const double t_perp = 2.0 * cos_i / (cos_i + eta * cos_t);
+    const double t_par = 2.0 * cos_i / (eta * cos_i + cos_t);
+    return (eta * cos_t / cos_i) * (t_perp * t_perp + t_par * t_par) / 2.0;
+}
+} // namespace
+
+TEST(Fresnel, CanonicalDielectricValues) {
+    EXPECT_NEAR(fresnel_dielectric(1.0, 1.5), 0.04, 1e-12);            // ((n−1)/(n+1))²
+    EXPECT_NEAR(fresnel_dielectric(std::cos(deg(45)), 1.5), 0.0502399, 1e-6);
+    const double brewster = std::atan(1.5);                           // R∥ = 0 there
+    EXPECT_NEAR(fresnel_dielectric(std::cos(brewster), 1.5), 0.0739645, 1e-6);
+    EXPECT_EQ(fresnel_dielectric(0.0, 1.5), 1.0);                      // grazing
+    EXPECT_NEAR(fresnel_dielectric(1.0, 1000.0), 0.996008, 1e-6);
+}
+
+TEST(Fresnel, TendsToOneAtGrazingIncidence) {
+    double previous = 0.0;
+    for (double angle = 60.0; angle < 90.0; angle += 0.5) {
+        const double f = fresnel_dielectric(std::cos(deg(angle)), 1.5);
+        EXPECT_GT(f, previous);
+        previous = f;
+    }
+    EXPECT_NEAR(fresnel_dielectric(std::cos(deg(89.99)), 1.5), 0.998986, 1e-6);
+}
+
+TEST(Fresnel, IorOneIsNoInterfaceEvenAtCosZero) {
+    for (double c : {-1.0, -0.5, 0.0, 1e-30, 0.3, 1.0}) {
+        EXPECT_EQ(fresnel_dielectric(c, 1.0), 0.0) << c; // the textbook form is 0/0 at c = 0
+        EXPECT_TRUE(std::isfinite(fresnel_schlick(c, 1.0)));
+    }
+    // Refraction through eta = 1 is the identity.
+    const Vec3d d = Vec3d(0.3, -0.9, 0.1).normalized();
+    const auto t = refract(d, {0, 1, 0}, 1.0);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR((*t - d).length(), 0.0, 1e-15);
+}
+
+TEST(Fresnel, ReflectancePlusTransmittanceIsOne) {
+    for (double eta : {1.0001, 1.33, 1.5, 2.42, 1e3}) {
+        for (int i = 1; i < 1000; ++i) {
+            const double cos_i = i / 1000.0;
+            const double r = fresnel_dielectric(cos_i, eta);
+            EXPECT_NEAR(r + transmittance_from_amplitudes(cos_i, eta), 1.0, 1e-12) << eta;
+        }
+    }
+}
+
+TEST(Fresnel, TotalInternalReflectionBeyondTheCriticalAngle) {
+    const double eta = 1.0 / 1.5; // glass to air
+    const double critical = std::asin(eta);
+    EXPECT_NEAR(critical, deg(41.810315), 1e-8);
+    EXPECT_EQ(fresnel_dielectric(std::cos(critical + 1e-7), eta), 1.0);
+    EXPECT_EQ(fresnel_dielectric(std::cos(critical + 1e-4), eta), 1.0);
+    const double below = fresnel_dielectric(std::cos(critical - 1e-7), eta);
+    EXPECT_GT(below, 0.99);
+    EXPECT_LE(below, 1.0);
+    // Arriving from inside (cos < 0, eta from the outside's view) is the same interface.
+    EXPECT_EQ(fresnel_dielectric(-std::cos(critical + 1e-4), 1.5), 1.0);
+    // No refracted ray past the critical angle.
+    const Vec3d d(std::sin(critical + 1e-4), -std::cos(critical + 1e-4), 0.0);
+    EXPECT_FALSE(refract(d, {0, 1, 0}, eta).has_value());
+    // Schlick must keep TIR (it uses cosθt into the less dense medium).
+    EXPECT_EQ(fresnel_schlick(std::cos(critical + 1e-4), eta), 1.0);
+}
+
+TEST(Fresnel, SnellsLaw) {
+    const double theta = deg(30);
+    const Vec3d d(std::sin(theta), -std::cos(theta), 0.0);
+    const auto t = refract(d, {0, 1, 0}, 1.5);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(std::sin(theta) - 1.5 * t->x, 0.0, 1e-12);
+    EXPECT_LT(t->y, 0.0);
+}
+
+TEST(Fresnel, Conductor) {
+    EXPECT_NEAR(fresnel_conductor(1.0, 0.2, 3.0), 0.923372, 1e-6);
+    for (double c : {0.1, 0.5, 0.9})
+        EXPECT_NEAR(fresnel_conductor(c, 1.5, 0.0), fresnel_dielectric(c, 1.5), 1e-12);
+    EXPECT_NEAR(fresnel_conductor(0.0, 0.2, 3.0), 1.0, 1e-12);
+}
+
+TEST(Fresnel, SchlickErrorBound) {
+    // numerics.md §3: Schlick's maximum error for glass is 0.036.
+    double worst = 0.0;
+    for (int i = 0; i <= 1000; ++i) {
+        const double c = i / 1000.0;
+        worst = std::max(worst, std::fabs(fresnel_schlick(c, 1.5) - fresnel_dielectric(c, 1.5)));
+    }
+    EXPECT_NEAR(worst, 0.036, 0.002);
+}
+
+TEST(BeerLambert, EdgeValues) {
+    const double inf = INFINITY;
+    EXPECT_EQ(transmittance_over(Color(1.0f), inf), Color(1.0f));  // σ = 0, d = ∞
+    EXPECT_EQ(transmittance_over(Color(0.5f), inf), Color(0.0f));  // σ > 0, d = ∞
+    EXPECT_EQ(transmittance_over(Color(0.5f), 0.0), Color(1.0f));  // d = 0
+    EXPECT_EQ(transmittance_over(Color(0.0f), 0.0), Color(1.0f));  // opaque, no path
+    EXPECT_EQ(transmittance_over(Color(0.0f), 1.0), Color(0.0f));  // σ = ∞
+    EXPECT_NEAR(transmittance_over(Color(0.5f), 1e-30)[0], 1.0, 1e-7); // tiny path
+    const Color t = transmittance_over(Color(0.5f, 0.25f, 0.9f), 3.0);
+    EXPECT_NEAR(t[0], 0.125, 1e-7);
+    EXPECT_NEAR(t[1], 0.015625, 1e-8);
+    EXPECT_NEAR(t[2], std::pow(0.9, 3.0), 1e-7);
+}
