@@ -28,3 +28,9 @@ gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY
 add_test(NAME scene_schema
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_schema.py
                  ${CMAKE_SOURCE_DIR}/docs/scene.schema.json ${CMAKE_SOURCE_DIR}/scenes)
+
+# docs/plugins.md and the plugin part of docs/scene.schema.json are generated from the plugins'
+# schemas (tools/dev docs); this fails when they are stale.
+add_test(NAME plugin_docs_current
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/plugin_docs.py $<TARGET_FILE:glint>
+                 ${CMAKE_SOURCE_DIR} --check)

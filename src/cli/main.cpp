@@ -45,7 +45,9 @@ std::string format_count(std::uint64_t n) {
 int run_plugins(const Options& o) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    const std::string text = o.markdown ? plugin_markdown(registry) : plugin_listing(registry, o.scene);
+    const std::string text = o.markdown ? plugin_markdown(registry)
+                             : o.schema ? plugin_json_schema(registry, k_default_integrator)
+                                        : plugin_listing(registry, o.scene);
     std::fputs(text.c_str(), stdout);
     return k_exit_ok;
 }

@@ -27,7 +27,7 @@ Usage:
   glint render SCENE [options]    render a scene file (YAML or JSON)
   glint check SCENE [--set ...]   validate a scene without rendering
   glint plugins [NAME]            list the plugins and their parameters (--markdown: as
-                                  docs/plugins.md)
+                                  docs/plugins.md; --schema: as JSON Schema $defs)
   glint --version                 print the version
   glint --help                    print this help
 
@@ -109,6 +109,7 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--half") o.half = true;
         else if (a == "-q" || a == "--quiet") o.quiet = true;
         else if (a == "--markdown" && o.command == Command::plugins) o.markdown = true;
+        else if (a == "--schema" && o.command == Command::plugins) o.schema = true;
         else if (a == "-h" || a == "--help") o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");

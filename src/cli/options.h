@@ -19,6 +19,7 @@ struct Options {
     std::string ocio, display, view;
     bool half = false;
     bool markdown = false; // glint plugins --markdown
+    bool schema = false;   // glint plugins --schema
     bool quiet = false;
 };
 

@@ -3,6 +3,7 @@
 #include "glint/core/error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace glint::cli {
@@ -57,7 +58,119 @@ std::vector<const PluginInfo*> sorted(const PluginRegistry& registry) {
     return all;
 }
 
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string json_number(double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+}
+
+std::string json_range(const ParamSpec& p, double lo, double hi) {
+    std::string out;
+    if (std::isfinite(lo)) out += ", \"minimum\": " + json_number(lo);
+    if (std::isfinite(hi)) out += ", \"maximum\": " + json_number(hi);
+    (void)p;
+    return out;
+}
+
+std::string json_value(const ParamValue& v) {
+    if (auto d = std::get_if<double>(&v)) return json_number(*d);
+    if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
+    if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (auto c = std::get_if<Color>(&v)) {
+        if ((*c)[0] == (*c)[1] && (*c)[1] == (*c)[2]) return json_number((*c)[0]);
+        return "[" + json_number((*c)[0]) + ", " + json_number((*c)[1]) + ", " +
+               json_number((*c)[2]) + "]";
+    }
+    if (auto p = std::get_if<Vec3d>(&v))
+        return "[" + json_number(p->x) + ", " + json_number(p->y) + ", " + json_number(p->z) + "]";
+    return json_string(std::get<std::string>(v));
+}
+
+std::string json_param(const ParamSpec& p) {
+    std::string type;
+    switch (p.type) {
+    case ParamType::number: type = "\"type\": \"number\"" + json_range(p, p.min, p.max); break;
+    case ParamType::integer: type = "\"type\": \"integer\"" + json_range(p, p.min, p.max); break;
+    case ParamType::boolean: type = "\"type\": \"boolean\""; break;
+    case ParamType::string: {
+        type = "\"type\": \"string\"";
+        if (!p.choices.empty()) {
+            type += ", \"enum\": [";
+            for (std::size_t i = 0; i < p.choices.size(); ++i)
+                type += (i ? ", " : "") + json_string(p.choices[i]);
+            type += "]";
+        }
+        break;
+    }
+    case ParamType::color: {
+        const std::string item = "{\"type\": \"number\"" + json_range(p, p.min, p.max) + "}";
+        type = "\"oneOf\": [" + item + ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
+               "\"items\": " + item + "}]";
+        break;
+    }
+    case ParamType::vec3:
+        type = "\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, \"items\": {\"type\": "
+               "\"number\"" + json_range(p, -p.max, p.max) + "}";
+        break;
+    }
+    return json_string(p.name) + ": {\"title\": " + json_string(p.name) + ", \"description\": " +
+           json_string(p.doc) + ", \"default\": " + json_value(p.default_value) + ", " + type + "}";
+}
+
 } // namespace
+
+std::string plugin_json_schema(const PluginRegistry& registry,
+                               const std::string& default_integrator) {
+    const std::vector<const PluginInfo*> all = sorted(registry);
+    std::ostringstream out;
+    out << "{\n";
+    bool first = true;
+    for (PluginKind kind : {PluginKind::material, PluginKind::light, PluginKind::integrator}) {
+        const std::string k = to_string(kind);
+        std::vector<const PluginInfo*> of_kind;
+        for (const PluginInfo* info : all)
+            if (info->kind == kind) of_kind.push_back(info);
+        for (const PluginInfo* info : of_kind) {
+            out << (first ? "" : ",\n") << "  " << json_string(info->type + "_" + k)
+                << ": {\"title\": " << json_string(info->type + " " + k) << ", \"description\": "
+                << json_string(info->doc)
+                << ", \"type\": \"object\", \"additionalProperties\": false, \"properties\": {"
+                << "\"type\": {\"const\": " << json_string(info->type) << "}";
+            for (const ParamSpec& p : info->params) out << ", " << json_param(p);
+            out << "}}";
+            first = false;
+        }
+        std::string names, branches;
+        for (const PluginInfo* info : of_kind) {
+            names += (names.empty() ? "" : ", ") + json_string(info->type);
+            const bool is_default = kind == PluginKind::integrator && info->type == default_integrator;
+            const std::string match =
+                is_default ? "{\"anyOf\": [{\"not\": {\"required\": [\"type\"]}}, {\"properties\": "
+                             "{\"type\": {\"const\": " + json_string(info->type) + "}}}]}"
+                           : "{\"properties\": {\"type\": {\"const\": " + json_string(info->type) + "}}}";
+            branches += std::string(branches.empty() ? "" : ", ") + "{\"if\": " + match +
+                        ", \"then\": {\"$ref\": \"#/$defs/" + info->type + "_" + k + "\"}}";
+        }
+        out << ",\n  " << json_string(k) << ": {\"title\": " << json_string(k)
+            << ", \"description\": " << json_string("A " + k + "; `type` selects the plugin (see docs/plugins.md).")
+            << ", \"type\": \"object\""
+            << (kind == PluginKind::integrator ? "" : ", \"required\": [\"type\"]")
+            << ", \"properties\": {\"type\": {\"enum\": [" << names << "]}}, \"allOf\": ["
+            << branches << "]}";
+    }
+    out << "\n}\n";
+    return out.str();
+}
 
 std::string plugin_listing(const PluginRegistry& registry, const std::string& name) {
     std::ostringstream out;

@@ -84,7 +84,8 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         const ir::Node* n = top.get("integrator");
         ObjectReader reader(n ? *n : empty_map, "integrator", m_diagnostics);
         if (reader.is_map()) {
-            if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry, "whitted"))
+            if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry,
+                                              k_default_integrator))
                 scene.integrator = std::move(*desc);
         }
     }

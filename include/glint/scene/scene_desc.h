@@ -82,6 +82,9 @@ struct SceneDesc {
 
 class PluginRegistry;
 
+// The integrator of a scene that names none.
+inline constexpr const char* k_default_integrator = "whitted";
+
 // Validates a loaded document against the scene format and the plugins' schemas; throws
 // Error(scene) listing every problem found, each with its file:line:col.
 SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry);
