@@ -187,6 +187,8 @@ std::string plugin_listing(const PluginRegistry& registry, const std::string& na
     if (!found)
         throw Error(ErrorKind::scene, "plugin \"" + name + "\": not found in built-ins or in the "
                                                           "plugin folders");
+    for (const auto& [file, why] : registry.broken_files())
+        out << "not loaded: " << why << "\n";
     return out.str();
 }
 

@@ -129,8 +129,14 @@ std::vector<std::string> PluginRegistry::plugin_files() const {
 
 std::vector<const PluginInfo*> PluginRegistry::all() const {
     std::lock_guard<std::recursive_mutex> lock(m_mutex);
-    for (const std::string& file : plugin_files())
-        load_file(file, std::filesystem::path(file).stem().string());
+    for (const std::string& file : plugin_files()) {
+        try {
+            load_file(file, std::filesystem::path(file).stem().string());
+        } catch (const Error& e) {
+            // A broken file must not hide the working ones; it is reported by broken_files().
+            m_broken[file] = e.diagnostics().front().message;
+        }
+    }
     std::vector<const PluginInfo*> out;
     for (const auto& [key, info] : m_plugins) out.push_back(&info);
     return out;
@@ -143,6 +149,11 @@ std::vector<std::string> PluginRegistry::types(PluginKind kind) const {
     std::sort(names.begin(), names.end());
     names.erase(std::unique(names.begin(), names.end()), names.end());
     return names;
+}
+
+std::map<std::string, std::string> PluginRegistry::broken_files() const {
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
+    return m_broken;
 }
 
 std::vector<std::string> PluginRegistry::loaded_files() const {

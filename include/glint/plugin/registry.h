@@ -45,8 +45,11 @@ class PluginRegistry {
     // each file's descriptor; used for "unknown type" messages and `glint plugins`).
     std::vector<std::string> types(PluginKind kind) const;
 
-    // Every plugin of every kind, loading all plugin files; for `glint plugins`.
+    // Every plugin of every kind, loading all plugin files; files that fail to load are skipped
+    // and listed by broken_files(). For `glint plugins` and "unknown type" messages.
     std::vector<const PluginInfo*> all() const;
+    // File -> why it could not be loaded, for the files all() skipped.
+    std::map<std::string, std::string> broken_files() const;
 
     // Shared-library files loaded so far, in load order (for the render log and stats).
     std::vector<std::string> loaded_files() const;
@@ -63,6 +66,7 @@ class PluginRegistry {
     mutable std::map<std::string, const PluginInfo*> m_by_file;
     mutable std::vector<std::string> m_load_order;
     mutable std::vector<void*> m_handles;
+    mutable std::map<std::string, std::string> m_broken;
 };
 
 // Registers the built-in placeholder shading (diffuse material, direct integrator); lights and
