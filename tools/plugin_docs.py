@@ -10,7 +10,7 @@ import pathlib
 import subprocess
 import sys
 
-PLUGIN_KINDS = ("material", "light", "integrator")
+PLUGIN_KINDS = ("material", "light", "texture", "integrator")
 
 
 def run(binary, *args):

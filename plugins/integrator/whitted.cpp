@@ -111,8 +111,8 @@ class WhittedIntegrator final : public Integrator {
             const double travelled = h.valid() ? h.t : shadow.tfar;
             s = s * transmittance_over(media.current().transmittance, travelled);
             if (!h.valid()) return s;
-            SurfacePoint sp{h.position, h.geometric_normal, -shadow.direction};
-            const SurfaceResponse r = (*scene.materials)[h.material]->at(sp);
+            const SurfaceResponse r = (*scene.materials)[h.material]->at(
+                scene.surface_point(h, h.geometric_normal, -shadow.direction));
             if (r.transmission.max_band() <= 0.0f) return Color(0.0f); // opaque blocker
             const Interface in = interface_at(h, shadow, r, media);
             const double cos_i = std::fabs(h.geometric_normal.dot(shadow.direction));
@@ -140,7 +140,7 @@ class WhittedIntegrator final : public Integrator {
         if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
         const Vec3d nd = to_double(n);
         const Vec3f v = to_float(-d);
-        const SurfaceResponse r = (*scene.materials)[hit.material]->at({hit.position, n, v});
+        const SurfaceResponse r = (*scene.materials)[hit.material]->at(scene.surface_point(hit, n, v));
         const Interface in = interface_at(hit, ray, r, media);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
         const Color f = fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);

@@ -10,27 +10,45 @@ namespace {
 
 using namespace glint;
 
+// The textured coefficients are evaluated per hit; everything else is fixed at creation.
 class HallMaterial final : public Material {
   public:
-    explicit HallMaterial(const SurfaceResponse& response) : m_response(response) {}
-    SurfaceResponse at(const SurfacePoint&) const override { return m_response; }
-    bool transmits() const override { return m_response.transmission.max_band() > 0.0f; }
+    HallMaterial(const SurfaceResponse& fixed, float k_dr, TexturePtr color, TexturePtr specular,
+                 TexturePtr transmission, bool may_transmit)
+        : m_fixed(fixed), m_k_dr(k_dr), m_color(std::move(color)), m_specular(std::move(specular)),
+          m_transmission(std::move(transmission)), m_may_transmit(may_transmit) {}
+
+    SurfaceResponse at(const SurfacePoint& point) const override {
+        SurfaceResponse r = m_fixed;
+        const Color diffuse = m_color->eval(point.texture) * m_k_dr;
+        r.ambient = diffuse; // Hall's ambient term is k_dr·F_dr·I_a
+        r.diffuse = diffuse;
+        r.specular = m_specular->eval(point.texture);
+        r.transmission = m_may_transmit ? m_transmission->eval(point.texture) : Color(0.0f);
+        return r;
+    }
+    bool transmits() const override { return m_may_transmit; }
 
   private:
-    SurfaceResponse m_response;
+    SurfaceResponse m_fixed;
+    float m_k_dr;
+    TexturePtr m_color, m_specular, m_transmission;
+    bool m_may_transmit;
 };
 
 const std::vector<ParamSpec> k_params = {
     {"preset", ParamType::string, std::string("matte"), 0, 0,
      "starting values: matte, plastic, mirror, glass, metal",
      {"matte", "plastic", "mirror", "glass", "metal"}, false},
-    {"color", ParamType::color, Color(0.8f), 0.0, 1.0, "F_dr: diffuse colour, linear RGB", {}, false},
+    {"color", ParamType::color, Color(0.8f), 0.0, 1.0, "F_dr: diffuse colour, linear RGB (or a texture)",
+     {}, false, true},
     {"diffuse", ParamType::number, 1.0, 0.0, 1.0, "k_dr: diffuse (and ambient) weight", {}, false},
     {"specular", ParamType::color, Color(0.0f), 0.0, 1.0,
-     "k_sr: weight of light highlights and of the mirror ray", {}, false},
+     "k_sr: weight of light highlights and of the mirror ray (or a texture)", {}, false, true},
     {"exponent", ParamType::number, 50.0, 0.0, 1e6, "n: highlight exponent on N·H", {}, false},
     {"transmission", ParamType::color, Color(0.0f), 0.0, 1.0,
-     "k_st: weight of transmitted highlights and of the refracted ray", {}, false},
+     "k_st: weight of transmitted highlights and of the refracted ray (or a texture)", {}, false,
+     true},
     {"transmission_exponent", ParamType::number, 50.0, 0.0, 1e6,
      "n': transmitted-highlight exponent on T·L", {}, false},
     {"fresnel", ParamType::string, std::string("dielectric"), 0, 0,
@@ -68,12 +86,7 @@ std::unique_ptr<Material> make(const ParamValues& given, const CreateContext&) {
         if (!given.given(name)) p.set(name, value);
 
     SurfaceResponse r;
-    const Color diffuse = p.color("color") * static_cast<float>(p.number("diffuse"));
-    r.ambient = diffuse; // Hall's ambient term is k_dr·F_dr·I_a
-    r.diffuse = diffuse;
-    r.specular = p.color("specular");
     r.specular_exponent = static_cast<float>(p.number("exponent"));
-    r.transmission = p.color("transmission");
     r.transmission_exponent = static_cast<float>(p.number("transmission_exponent"));
     r.ior = p.number("ior");
     r.transmittance = p.color("transmittance");
@@ -85,7 +98,12 @@ std::unique_ptr<Material> make(const ParamValues& given, const CreateContext&) {
     r.fresnel.constant = p.color("reflectance");
     r.fresnel.eta = p.color("eta");
     r.fresnel.k = p.color("k");
-    return std::make_unique<HallMaterial>(r);
+    // A textured transmission may transmit somewhere; a plain one only if it is above 0.
+    const bool may_transmit = p.is_texture("transmission") ||
+                              p.color("transmission").max_band() > 0.0f;
+    return std::make_unique<HallMaterial>(r, static_cast<float>(p.number("diffuse")),
+                                          p.texture("color"), p.texture("specular"),
+                                          p.texture("transmission"), may_transmit);
 }
 
 PluginDescriptor descriptor() {

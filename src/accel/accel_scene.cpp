@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -195,12 +196,20 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         n = radial / radial.length();
         p = s.center + n * s.radius;
         hit.material = s.material;
+        hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
+        hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
     } else if (rh.hit.geomID == k_plane_geom) {
         const PlaneRecord& pl = set->planes[rh.hit.primID];
         p = o + d * t;
         p -= pl.normal * pl.normal.dot(p - pl.point); // project onto the plane
         n = pl.normal;
         hit.material = pl.material;
+        // In-plane coordinates on a fixed tangent basis (the axis least aligned with n first).
+        const Vec3d axis = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+        const Vec3d t1 = (axis - n * n.dot(axis)).normalized();
+        const Vec3d t2 = n.cross(t1);
+        hit.u = static_cast<float>((p - pl.point).dot(t1));
+        hit.v = static_cast<float>((p - pl.point).dot(t2));
     } else {
         const MeshRecord& mesh = set->meshes[rh.hit.geomID - k_first_mesh_geom];
         const std::uint32_t* tri = &mesh.indices[3 * rh.hit.primID];
@@ -210,6 +219,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         const double u = rh.hit.u, v = rh.hit.v;
         // Barycentric hit point (Wächter & Binder, RTG ch. 6): its error does not grow with t.
         p = v0 * (1.0 - u - v) + v1 * u + v2 * v;
+        hit.u = rh.hit.u;
+        hit.v = rh.hit.v;
         n = (v1 - v0).cross(v2 - v0);
         const double len = n.length();
         n = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);

@@ -115,7 +115,8 @@ std::string json_param(const ParamSpec& p) {
     case ParamType::color: {
         const std::string item = "{\"type\": \"number\"" + json_range(p, p.min, p.max) + "}";
         type = "\"oneOf\": [" + item + ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
-               "\"items\": " + item + "}]";
+               "\"items\": " + item + "}" +
+               (p.texturable ? ", {\"$ref\": \"#/$defs/texture\"}" : "") + "]";
         break;
     }
     case ParamType::vec3:
@@ -135,7 +136,8 @@ std::string plugin_json_schema(const PluginRegistry& registry,
     std::ostringstream out;
     out << "{\n";
     bool first = true;
-    for (PluginKind kind : {PluginKind::material, PluginKind::light, PluginKind::integrator}) {
+    for (PluginKind kind :
+         {PluginKind::material, PluginKind::light, PluginKind::texture, PluginKind::integrator}) {
         const std::string k = to_string(kind);
         std::vector<const PluginInfo*> of_kind;
         for (const PluginInfo* info : all)
@@ -181,7 +183,8 @@ std::string plugin_listing(const PluginRegistry& registry, const std::string& na
         out << to_string(info->kind) << " " << info->type << " ("
             << (info->file.empty() ? "built in" : info->file) << ")\n  " << info->doc << "\n";
         for (const ParamSpec& p : info->params)
-            out << "    " << p.name << ": " << to_string(p.type) << " = " << value_text(p.default_value)
+            out << "    " << p.name << ": " << to_string(p.type) << (p.texturable ? " or texture" : "")
+            << " = " << value_text(p.default_value)
                 << "  (" << range_text(p) << ")  " << p.doc << "\n";
     }
     if (!found)
@@ -212,7 +215,8 @@ std::string plugin_markdown(const PluginRegistry& registry) {
         }
         out << "| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n";
         for (const ParamSpec& p : info->params)
-            out << "| `" << p.name << "` | " << to_string(p.type) << " | `"
+            out << "| `" << p.name << "` | " << to_string(p.type)
+                << (p.texturable ? " or texture" : "") << " | `"
                 << value_text(p.default_value) << "` | " << range_text(p) << " | " << p.doc
                 << " |\n";
     }

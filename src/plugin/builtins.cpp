@@ -35,7 +35,7 @@ class DirectIntegrator final : public Integrator {
 
         Vec3f n = hit.geometric_normal;
         if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
-        SurfacePoint point{hit.position, n, -ray.direction.normalized()};
+        const SurfacePoint point = scene.surface_point(hit, n, -ray.direction.normalized());
         const SurfaceResponse response = (*scene.materials)[hit.material]->at(point);
 
         Color sum;

@@ -13,14 +13,30 @@ const PluginInfo& lookup(const PluginRegistry& registry, PluginKind kind, const 
     return *info;
 }
 
+// Replaces every texture description among `params` by the texture it describes (depth first,
+// so textures of textures work), leaving plain values alone.
+ParamValues with_textures(const ParamValues& params, const PluginRegistry& registry,
+                          const CreateContext& context, const SourceLoc& loc) {
+    ParamValues out = params;
+    for (auto& [name, value] : out.values()) {
+        auto desc = std::get_if<TextureDescPtr>(&value);
+        if (!desc) continue;
+        const PluginDesc tex{(*desc)->type, "", (*desc)->params, loc};
+        const ParamValues inner = with_textures(tex.params, registry, context, loc);
+        value = TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
+    }
+    return out;
+}
+
 } // namespace
 
 ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry& registry,
                                    const CreateContext& context) {
     ShadingObjects out;
     for (const PluginDesc& m : scene.materials)
-        out.materials.push_back(
-            lookup(registry, PluginKind::material, m).make_material(m.params, context));
+        out.materials.push_back(lookup(registry, PluginKind::material, m)
+                                    .make_material(with_textures(m.params, registry, context, m.loc),
+                                                   context));
     for (const PluginDesc& l : scene.lights)
         out.lights.push_back(lookup(registry, PluginKind::light, l).make_light(l.params, context));
     out.integrator = lookup(registry, PluginKind::integrator, scene.integrator)

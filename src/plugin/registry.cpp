@@ -72,7 +72,8 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
                                           expected_type + "\", its file name)");
     const bool factory_ok = (d->kind == PluginKind::material && d->make_material) ||
                             (d->kind == PluginKind::light && d->make_light) ||
-                            (d->kind == PluginKind::integrator && d->make_integrator);
+                            (d->kind == PluginKind::integrator && d->make_integrator) ||
+                            (d->kind == PluginKind::texture && d->make_texture);
     if (!factory_ok)
         throw Error(ErrorKind::scene, "plugin \"" + path + "\": has no factory for its kind " +
                                           to_string(d->kind));
@@ -85,6 +86,7 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
     info.make_material = d->make_material;
     info.make_light = d->make_light;
     info.make_integrator = d->make_integrator;
+    info.make_texture = d->make_texture;
     auto key = std::make_pair(info.kind, info.type);
     auto [it, inserted] = m_plugins.emplace(key, std::move(info));
     if (!inserted && it->second.file != path) {

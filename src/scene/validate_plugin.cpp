@@ -53,10 +53,27 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
         case ParamType::boolean:
             desc.params.set(spec.name, reader.boolean(spec.name, std::get<bool>(spec.default_value)));
             break;
-        case ParamType::color:
+        case ParamType::color: {
+            const ir::Node* node = reader.has(spec.name) ? reader.get(spec.name) : nullptr;
+            if (node && node->kind == ir::NodeKind::map) {
+                if (!spec.texturable) {
+                    reader.error(spec.name, "not a color (expected a number or [r, g, b]; this "
+                                            "parameter takes no texture)");
+                    break;
+                }
+                ObjectReader texture_reader(*node, reader.subject(spec.name), reader.diagnostics());
+                if (auto tex = validate_plugin(texture_reader, PluginKind::texture, registry)) {
+                    auto td = std::make_shared<TextureDesc>();
+                    td->type = tex->type;
+                    td->params = std::move(tex->params);
+                    desc.params.set(spec.name, TextureDescPtr(std::move(td)));
+                }
+                break;
+            }
             desc.params.set(spec.name, reader.color(spec.name, std::get<Color>(spec.default_value),
                                                     spec.min, spec.max));
             break;
+        }
         case ParamType::vec3: {
             Vec3d v = reader.vec3(spec.name, std::get<Vec3d>(spec.default_value));
             if (spec.nonzero && v.length() == 0.0)

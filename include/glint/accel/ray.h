@@ -35,6 +35,9 @@ struct Hit {
     Vec3f geometric_normal;  // unit length, outward as the shape defines it
     float position_error = 0; // absolute bound on |position - exact surface point| per axis
     std::uint32_t material = 0;
+    // Surface parameterisation: spheres (longitude, colatitude)/(2π, π) in object space, planes
+    // and polygons their in-plane coordinates, meshes the triangle's barycentrics.
+    float u = 0.0f, v = 0.0f;
     PrimitiveRef primitive;
     bool valid() const { return primitive.valid(); }
 };

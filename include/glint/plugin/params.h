@@ -3,9 +3,11 @@
 // the validated values its factory receives. The schema is also the plugin's documentation.
 #include "glint/core/color.h"
 #include "glint/core/math.h"
+#include "glint/render/texture.h"
 
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -18,7 +20,13 @@ enum class ParamType { number, integer, boolean, color, vec3, string };
 
 const char* to_string(ParamType type);
 
-using ParamValue = std::variant<double, long long, bool, Color, Vec3d, std::string>;
+struct TextureDesc;
+class Texture;
+using TextureDescPtr = std::shared_ptr<const TextureDesc>; // a validated, not yet built texture
+using TexturePtr = std::shared_ptr<const Texture>;         // a built texture
+
+using ParamValue =
+    std::variant<double, long long, bool, Color, Vec3d, std::string, TextureDescPtr, TexturePtr>;
 
 struct ParamSpec {
     std::string name;
@@ -30,6 +38,7 @@ struct ParamSpec {
     std::string doc;
     std::vector<std::string> choices; // string parameters: the allowed values (empty = any)
     bool nonzero = false;             // vec3 parameters: the zero vector is rejected
+    bool texturable = false;          // color parameters: a texture may be given instead
 };
 
 // Validated parameters: every name of the schema is present (given or defaulted), types match.
@@ -49,6 +58,17 @@ class ParamValues {
     const std::string& string(const std::string& name) const {
         return std::get<std::string>(at(name));
     }
+    // A texturable colour: the built texture, or the plain colour wrapped as a constant one.
+    TexturePtr texture(const std::string& name) const {
+        const ParamValue& v = at(name);
+        if (auto t = std::get_if<TexturePtr>(&v)) return *t;
+        return std::make_shared<ConstantTexture>(std::get<Color>(v));
+    }
+    bool is_texture(const std::string& name) const {
+        return std::holds_alternative<TexturePtr>(at(name));
+    }
+    // For the instantiate stage, which replaces texture descriptions by built textures.
+    std::map<std::string, ParamValue>& values() { return m_values; }
 
   private:
     // Header-only so that plugins need nothing from glint's library to read their parameters.
@@ -60,6 +80,11 @@ class ParamValues {
     }
     std::map<std::string, ParamValue> m_values;
     std::set<std::string> m_given;
+};
+
+struct TextureDesc {
+    std::string type;
+    ParamValues params;
 };
 
 } // namespace glint

@@ -7,6 +7,7 @@
 // type reachable from it changes.
 #include "glint/plugin/params.h"
 #include "glint/render/integrator.h"
+#include "glint/render/texture.h"
 
 #include <cstdint>
 #include <memory>
@@ -37,6 +38,7 @@ struct PluginDescriptor {
     std::unique_ptr<Light> (*make_light)(const ParamValues&, const CreateContext&) = nullptr;
     std::unique_ptr<Integrator> (*make_integrator)(const ParamValues&,
                                                    const CreateContext&) = nullptr;
+    std::unique_ptr<Texture> (*make_texture)(const ParamValues&, const CreateContext&) = nullptr;
 };
 
 } // namespace glint

@@ -24,6 +24,7 @@ struct PluginInfo {
     std::function<std::unique_ptr<Light>(const ParamValues&, const CreateContext&)> make_light;
     std::function<std::unique_ptr<Integrator>(const ParamValues&, const CreateContext&)>
         make_integrator;
+    std::function<std::unique_ptr<Texture>(const ParamValues&, const CreateContext&)> make_texture;
 };
 
 class PluginRegistry {

@@ -44,6 +44,12 @@ struct ShadingScene {
     // Some material transmits: integrators need refraction rays, a medium stack and attenuated
     // shadow rays only then.
     bool has_transmission = false;
+    Vec3d render_origin; // world = render + render_origin, for textures
+
+    SurfacePoint surface_point(const Hit& hit, const Vec3f& normal, const Vec3f& outgoing) const {
+        return SurfacePoint{hit.position, normal, outgoing,
+                            TextureContext{to_double(hit.position) + render_origin, hit.u, hit.v}};
+    }
 };
 
 class Integrator {

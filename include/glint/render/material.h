@@ -14,13 +14,15 @@
 #include "glint/core/color.h"
 #include "glint/core/math.h"
 #include "glint/render/fresnel.h"
+#include "glint/render/texture.h"
 
 namespace glint {
 
 struct SurfacePoint {
-    Vec3f position;
+    Vec3f position; // render space
     Vec3f normal;   // unit, facing the incoming ray
     Vec3f outgoing; // unit, towards where the ray came from
+    TextureContext texture; // world position and uv, for textures
 };
 
 struct SurfaceResponse {

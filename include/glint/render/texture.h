@@ -1,0 +1,30 @@
+#pragma once
+// What a texture plugin implements: a colour at a surface point. Any material colour parameter
+// marked texturable takes either a colour or a texture ({type: checker, ...}).
+#include "glint/core/color.h"
+#include "glint/core/math.h"
+
+namespace glint {
+
+struct TextureContext {
+    Vec3d position; // world space
+    float u = 0.0f, v = 0.0f; // surface parameterisation of the shape (see docs/plugins.md)
+};
+
+class Texture {
+  public:
+    virtual ~Texture() = default;
+    virtual Color eval(const TextureContext& context) const = 0;
+};
+
+// A plain colour seen through the texture interface.
+class ConstantTexture final : public Texture {
+  public:
+    explicit ConstantTexture(const Color& c) : m_color(c) {}
+    Color eval(const TextureContext&) const override { return m_color; }
+
+  private:
+    Color m_color;
+};
+
+} // namespace glint

@@ -1,0 +1,68 @@
+// Texture `checker`: alternating colours on unit cells of `size`. `solid` (default) uses the
+// world position, (⌊x⌋ + ⌊y⌋ + ⌊z⌋) mod 2 with POV-Ray's small tolerance added to each
+// coordinate so that a plane at an integer coordinate does not flicker (POV-Ray 3.7 checker
+// pattern); `uv` uses the surface parameterisation, (⌊u⌋ + ⌊v⌋) mod 2.
+#include "glint/plugin/plugin_abi.h"
+
+#include <cmath>
+
+namespace {
+
+using namespace glint;
+
+constexpr double k_tolerance = 1e-4; // POV-Ray's SMALL_TOLERANCE in its checker pattern
+
+class CheckerTexture final : public Texture {
+  public:
+    CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv)
+        : m_even(std::move(even)), m_odd(std::move(odd)), m_inv_size(1.0 / size), m_uv(uv) {}
+
+    Color eval(const TextureContext& c) const override {
+        long long cell = 0;
+        if (m_uv) {
+            cell = static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
+        } else {
+            const Vec3d p = c.position * m_inv_size;
+            cell = static_cast<long long>(std::floor(p.x + k_tolerance) +
+                                          std::floor(p.y + k_tolerance) +
+                                          std::floor(p.z + k_tolerance));
+        }
+        return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
+    }
+
+  private:
+    TexturePtr m_even, m_odd;
+    double m_inv_size;
+    bool m_uv;
+};
+
+const std::vector<ParamSpec> k_params = {
+    {"color1", ParamType::color, Color(1.0f), 0.0, 1e6, "colour of the cell containing the origin",
+     {}, false, true},
+    {"color2", ParamType::color, Color(0.0f), 0.0, 1e6, "colour of the neighbouring cells", {},
+     false, true},
+    {"size", ParamType::number, 1.0, 1e-9, 1e15, "cell size (world units, or uv units)", {}, false,
+     false},
+    {"mapping", ParamType::string, std::string("solid"), 0, 0,
+     "solid: cubes in world space; uv: squares in the surface parameterisation", {"solid", "uv"},
+     false, false},
+};
+
+std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
+    return std::make_unique<CheckerTexture>(p.texture("color1"), p.texture("color2"),
+                                            p.number("size"), p.string("mapping") == "uv");
+}
+
+PluginDescriptor descriptor() {
+    PluginDescriptor d;
+    d.kind = PluginKind::texture;
+    d.type = "checker";
+    d.doc = "Checker: two colours (or textures) alternating on cubes (solid) or uv squares.";
+    d.params = &k_params;
+    d.make_texture = make;
+    return d;
+}
+
+} // namespace
+
+GLINT_PLUGIN(descriptor())

@@ -1,0 +1,75 @@
+// Texture plugins through a material's colour parameter, against the closed-form pattern.
+#include "../unit/test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace glint;
+
+namespace {
+
+Film render_text(const std::string& yaml) {
+    auto scene = test::render_scene(yaml);
+    return render(*scene, RenderOptions{}).film;
+}
+
+std::string plane_with(const std::string& color) {
+    return "glint: 1\nimage: {resolution: [33, 33]}\n"
+           "camera: {type: orthographic, height: 2, position: [0.3, 0.2, 5], look_at: [0.3, 0.2, 0]}\n"
+           "materials: {m: {type: hall, diffuse: 0.5, color: " + color + "}}\n"
+           "shapes: [{type: plane, normal: [0, 0, 1], material: m}]\n"
+           "lights: [{type: directional, direction: [0, 0, -1], intensity: 2}]\n";
+}
+
+} // namespace
+
+TEST(Textures, SolidCheckerOnAPlane) {
+    const Film f = render_text(plane_with(
+        "{type: checker, color1: [1, 0.5, 0.25], color2: [0, 0.1, 0.2], size: 0.5}"));
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            const double x = 0.3 + (c + 0.5) / 16.5 - 1.0, y = 0.2 + 1.0 - (r + 0.5) / 16.5;
+            const long long cell = static_cast<long long>(std::floor(x / 0.5 + 1e-4) +
+                                                          std::floor(y / 0.5 + 1e-4) +
+                                                          std::floor(0.0 + 1e-4));
+            const Color expected = (cell & 1) ? Color(0, 0.1f, 0.2f) : Color(1, 0.5f, 0.25f);
+            // pixel = k_dr · texture · I · (N·L) = 0.5 · texture · 2
+            for (int b = 0; b < 3; ++b) EXPECT_NEAR(f.pixel(c, r)[b], expected[b], 1e-6f);
+        }
+}
+
+TEST(Textures, TexturesNestAndConstantIsNeutral) {
+    // A checker whose first colour is itself a checker; with identical constant colours the
+    // pattern disappears.
+    const Film nested = render_text(plane_with(
+        "{type: checker, size: 1, color2: 0, color1: {type: checker, size: 0.25, color1: 1, "
+        "color2: 0.5}}"));
+    // (0.3, 0.2): outer cell 0 (even) -> inner checker, whose cell ⌊1.2⌋ + ⌊0.8⌋ = 1 is odd -> 0.5;
+    // pixel = k_dr · 0.5 · I = 0.5.
+    EXPECT_NEAR(nested.pixel(16, 16)[0], 0.5f, 1e-6f);
+    const Film flat = render_text(plane_with(
+        "{type: checker, color1: {type: constant, color: 0.7}, color2: 0.7}"));
+    for (int c = 0; c < 33; c += 4) EXPECT_NEAR(flat.pixel(c, c)[0], 0.7f, 1e-6f);
+}
+
+TEST(Textures, OnlyTexturableParametersTakeTextures) {
+    try {
+        test::scene_desc("glint: 1\nlights: [{type: point, intensity: {type: checker}}]\n");
+        FAIL() << "a texture on a light intensity must be rejected";
+    } catch (const Error& e) {
+        ASSERT_EQ(e.diagnostics().size(), 1u);
+        EXPECT_EQ(e.diagnostics()[0].format(),
+                  "test.yaml:2:35: error: lights[0] key \"intensity\": not a color (expected a "
+                  "number or [r, g, b]; this parameter takes no texture)");
+    }
+    try {
+        test::scene_desc("glint: 1\nmaterials: {m: {type: hall, color: {type: checker, sise: 2}}}\n");
+        FAIL() << "a misspelt texture parameter must be rejected";
+    } catch (const Error& e) {
+        ASSERT_EQ(e.diagnostics().size(), 1u);
+        EXPECT_EQ(e.diagnostics()[0].format(),
+                  "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
+                  "(expected one of: color1, color2, mapping, size, type)");
+    }
+}
