@@ -24,7 +24,62 @@ struct Medium {
     std::uint32_t material = k_invalid_id; // the object whose inside this is; invalid = outside
     double ior = 1.0;
     Color transmittance{1.0f};
+    // A POV-Ray interior: fade instead of Beer–Lambert, applied where POV-Ray applies it.
+    bool povray = false;
+    double fade_distance = 0.0, fade_power = 0.0;
+    Color fade_color{0.0f};
 };
+
+// POV-Ray's interior fade over distance d (povray-3.7.md §4.4): exponential for
+// fade_power >= 1000, else Cf + (1 − Cf)/(1 + (d/fd)^p); fade_distance within 1e-10 of 0 is off.
+Color povray_fade(const Medium& m, double d) {
+    if (!(std::fabs(m.fade_distance) > 1e-10)) return Color(1.0f);
+    Color out;
+    for (int b = 0; b < Color::k_bands; ++b) {
+        const double cf = m.fade_color[b];
+        out[b] = static_cast<float>(
+            m.fade_power >= 1000.0
+                ? std::exp(-(1.0 - cf) * d / m.fade_distance)
+                : cf + (1.0 - cf) / (1.0 + std::pow(d / m.fade_distance, m.fade_power)));
+    }
+    return out;
+}
+
+// Attenuation over a segment of length d inside `m`. Physical media attenuate every path;
+// POV-Ray interiors attenuate only shadow rays (and only with fade_power > 0) here, and light
+// refracted out at the far surface in trace_povray (§4.4).
+Color segment_transmittance(const Medium& m, double d, bool shadow_ray) {
+    if (!m.povray) return transmittance_over(m.transmittance, d);
+    if (shadow_ray && m.fade_power > 0.0) return povray_fade(m, d);
+    return Color(1.0f);
+}
+
+// POV-Ray's metallic tint factor F_m(θ) (povray-3.7.md §3.1).
+double povray_metallic_fresnel(double theta) {
+    const double x = 2.0 * theta / k_pi - 1.12;
+    return std::clamp(0.014567225 / (x * x) - 0.011612903, 0.0, 1.0);
+}
+
+// 1 + m·(1 − F_m(θ))·(C − 1): highlights and reflections tinted by the pigment.
+Color povray_tint(float metallic, const Color& pigment, double cos_theta) {
+    if (metallic == 0.0f) return Color(1.0f);
+    const double f = povray_metallic_fresnel(std::acos(std::clamp(cos_theta, -1.0, 1.0)));
+    Color out;
+    for (int b = 0; b < Color::k_bands; ++b)
+        out[b] = static_cast<float>(1.0 + metallic * (1.0 - f) * (pigment[b] - 1.0));
+    return out;
+}
+
+// POV-Ray's Fresnel (povray-3.7.md §3.3): n = n_t/n_i, c = cosθi, g = √(n² + c² − 1),
+// F = ½ (g−c)²/(g+c)² [1 + (c(g+c) − 1)²/(c(g−c) + 1)²], 1 when n² + c² − 1 ≤ 0.
+double povray_fresnel(double c, double n) {
+    const double g2 = n * n + c * c - 1.0;
+    if (g2 <= 0.0) return 1.0;
+    const double g = std::sqrt(g2);
+    const double a = (g - c) / (g + c);
+    const double b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+    return std::clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
+}
 
 // The media a ray is inside, innermost last. Fixed capacity: deeper nesting than this is
 // treated as leaving the outermost one (documented in docs/plugins.md).
@@ -86,7 +141,8 @@ class WhittedIntegrator final : public Integrator {
         const bool entering = hit.geometric_normal.dot(ray.direction) < 0.0f;
         const double n_i = media.current().ior;
         if (entering) {
-            const Medium inside{hit.material, r.ior, r.transmittance};
+            const Medium inside{hit.material, r.ior, r.transmittance, r.is_povray,
+                                r.povray.fade_distance, r.povray.fade_power, r.povray.fade_color};
             return {true, r.ior / n_i, n_i, media.entered(inside)};
         }
         const double n_t = media.outside_of(hit.material).ior;
@@ -109,15 +165,23 @@ class WhittedIntegrator final : public Integrator {
             ++counters.shadow;
             const Hit h = scene.queries->intersect(shadow, counters);
             const double travelled = h.valid() ? h.t : shadow.tfar;
-            s = s * transmittance_over(media.current().transmittance, travelled);
+            s = s * segment_transmittance(media.current(), travelled, true);
             if (!h.valid()) return s;
             const SurfaceResponse r = (*scene.materials)[h.material]->at(
                 scene.surface_point(h, h.geometric_normal, -shadow.direction));
-            if (r.transmission.max_band() <= 0.0f) return Color(0.0f); // opaque blocker
             const Interface in = interface_at(h, shadow, r, media);
-            const double cos_i = std::fabs(h.geometric_normal.dot(shadow.direction));
-            const Color f = fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
-            s = s * r.transmission * (Color(1.0f) + f * -1.0f);
+            if (r.is_povray) {
+                // POV-Ray: f·C + t at every crossing, no Fresnel; opaque without filter/transmit.
+                const PovrayFinish& pf = r.povray;
+                if (pf.filter <= 0.0f && pf.transmit <= 0.0f) return Color(0.0f);
+                s = s * (pf.pigment * pf.filter + Color(pf.transmit));
+            } else {
+                if (r.transmission.max_band() <= 0.0f) return Color(0.0f); // opaque blocker
+                const double cos_i = std::fabs(h.geometric_normal.dot(shadow.direction));
+                const Color f =
+                    fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
+                s = s * r.transmission * (Color(1.0f) + f * -1.0f);
+            }
             if (s.max_band() <= 0.0f) return Color(0.0f);
             media = in.beyond;
             shadow.origin = offset_ray_origin(h, shadow.direction);
@@ -131,8 +195,8 @@ class WhittedIntegrator final : public Integrator {
                 float weight, const MediumStack& media) const {
         const Hit hit = scene.queries->intersect(ray, counters);
         // The segment just travelled lies in the current medium (T_r^Δ, T_t^Δ of the model).
-        const Color along = transmittance_over(media.current().transmittance,
-                                               hit.valid() ? double(hit.t) : INFINITY);
+        const Color along = segment_transmittance(media.current(),
+                                                  hit.valid() ? double(hit.t) : INFINITY, false);
         if (!hit.valid()) return scene.background * along;
 
         const Vec3d d = to_double(ray.direction).normalized();
@@ -142,6 +206,8 @@ class WhittedIntegrator final : public Integrator {
         const Vec3f v = to_float(-d);
         const SurfaceResponse r = (*scene.materials)[hit.material]->at(scene.surface_point(hit, n, v));
         const Interface in = interface_at(hit, ray, r, media);
+        if (r.is_povray)
+            return along * trace_povray(ray, hit, r, in, d, n, scene, counters, depth, weight, media);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
         const Color f = fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
         const bool transmits = scene.has_transmission && r.transmission.max_band() > 0.0f;
@@ -205,6 +271,114 @@ class WhittedIntegrator final : public Integrator {
             }
         }
         return result * along;
+    }
+
+    // POV-Ray 3.7's bounce (povray-3.7.md §3.1 and §3.5) for a hit on a `povray` material:
+    // local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
+    // (neither scaled by N·L or α), reflectivity constant/falloff/Fresnel with metallic tint and
+    // exponent, transmission F_t = f·C + t at every crossing (× (1 − ρ) with conserve_energy),
+    // fade only on light refracted out, TIR as a 100 % mirror ray replacing reflection, ior-1
+    // continuation that does not use up depth, and the adc rule on the luminance of F_t.
+    Color trace_povray(const Ray& ray, const Hit& hit, const SurfaceResponse& r,
+                       const Interface& in, const Vec3d& d, const Vec3f& n,
+                       const ShadingScene& scene, RayCounters& counters, int depth, float weight,
+                       const MediumStack& media) const {
+        const PovrayFinish& pf = r.povray;
+        const Color& c = pf.pigment;
+        const float alpha = 1.0f - pf.filter - pf.transmit;
+        const Vec3d nd = to_double(n);
+        const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
+
+        Color result;
+        if (m_terms.ambient) result += c * pf.ambient * m_ambient * alpha;
+        result += c * pf.emission * alpha;
+        const Vec3f rv = to_float(reflect(d, nd)); // mirrored view ray
+        for (const auto& light : *scene.lights) {
+            const LightSample ls = light->sample(hit.position);
+            const float cos_l = n.dot(ls.direction);
+            if (cos_l < 1e-10f || ls.intensity.max_band() <= 0.0f) continue; // back-facing light
+            const Color light_in =
+                m_terms.shadows ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, media)
+                                : ls.intensity;
+            if (light_in.max_band() <= 0.0f) continue;
+            if (m_terms.diffuse && pf.diffuse > 0.0f)
+                result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
+            if (!m_terms.highlights) continue;
+            const Color tint = povray_tint(pf.metallic, c, cos_l);
+            if (pf.phong > 0.0f) {
+                const float cos_r = rv.dot(ls.direction);
+                if (cos_r > 0.0f && !(pf.phong_size >= 60.0f && cos_r <= 0.0008f))
+                    result += light_in * tint * (pf.phong * std::pow(cos_r, pf.phong_size));
+            }
+            if (pf.specular > 0.0f) {
+                const Vec3f h = (ls.direction - to_float(d)).normalized();
+                const float cos_h = n.dot(h);
+                if (cos_h > 0.0f)
+                    result += light_in * tint * (pf.specular * std::pow(cos_h, 1.0f / pf.roughness));
+            }
+        }
+
+        // Reflectivity ρ (§3.3).
+        Color rho;
+        float rho_weight = 0.0f;
+        if (pf.reflection_fresnel) {
+            const float f = static_cast<float>(povray_fresnel(cos_i, in.relative_ior));
+            rho = pf.reflection_max * f + pf.reflection_min * (1.0f - f);
+        } else {
+            const float k = static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
+            rho = pf.reflection_max * k + pf.reflection_min * (1.0f - k);
+        }
+        rho = rho * povray_tint(pf.reflection_metallic, c, cos_i);
+        rho_weight = pf.reflection_fresnel
+                         ? rho.max_band()
+                         : std::max(pf.reflection_max.max_band(), pf.reflection_min.max_band());
+
+        // Transmission (§3.4, §3.5, §4).
+        Color ft = c * pf.filter + Color(pf.transmit);
+        if (pf.conserve_energy)
+            for (int b = 0; b < Color::k_bands; ++b) ft[b] *= std::min(1.0f, 1.0f - rho[b]);
+        const float tau = std::fabs(0.297f * ft[0] + 0.589f * ft[1] + 0.114f * ft[2]);
+        bool total_internal = false;
+        if (m_terms.refraction && scene.has_transmission && tau > m_bailout) {
+            // Fade applies to what is refracted out of the object the ray was inside.
+            const Color fade = in.entering ? Color(1.0f) : povray_fade(media.current(), hit.t);
+            const float child_weight = weight * std::max({ft[0], ft[1], ft[2]});
+            const double eta = 1.0 / in.relative_ior; // Heckbert's η = n_i / n_t
+            Ray t;
+            t.origin_primitive = hit.primitive;
+            if (std::fabs(eta - 1.0) < 1e-10) {
+                // ior 1: the ray continues straight on and does not use up depth.
+                t.direction = ray.direction;
+                t.origin = offset_ray_origin(hit, t.direction);
+                ++counters.secondary;
+                result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond);
+            } else if (depth < m_max_depth && child_weight >= m_bailout) {
+                const std::optional<Vec3d> refracted = refract(d, nd, in.relative_ior);
+                total_internal = !refracted;
+                t.direction = to_float(refracted ? *refracted : reflect(d, nd));
+                t.origin = offset_ray_origin(hit, t.direction);
+                ++counters.secondary;
+                const Color traced = trace(t, scene, counters, depth + 1, child_weight,
+                                           refracted ? in.beyond : media);
+                // TIR: the mirror ray at 100 %, not filtered by F_t.
+                result += total_internal ? fade * traced : fade * ft * traced;
+            }
+        }
+        if (m_terms.reflection && !total_internal && rho.max_band() > 0.0f && depth < m_max_depth &&
+            weight * rho_weight >= m_bailout) {
+            Ray reflected;
+            reflected.direction = to_float(reflect(d, nd));
+            reflected.origin = offset_ray_origin(hit, reflected.direction);
+            reflected.origin_primitive = hit.primitive;
+            ++counters.secondary;
+            Color lr = trace(reflected, scene, counters, depth + 1, weight * rho_weight, media);
+            if (pf.reflection_exponent != 1.0f) {
+                const float e = 1.0f / pf.reflection_exponent;
+                for (int b = 0; b < Color::k_bands; ++b) lr[b] = std::pow(std::max(0.0f, lr[b]), e);
+            }
+            result += rho * lr;
+        }
+        return result;
     }
 
     int m_max_depth;

@@ -25,6 +25,29 @@ struct SurfacePoint {
     TextureContext texture; // world position and uv, for textures
 };
 
+// POV-Ray 3.7's pigment/finish/interior (povray-3.7.md §3–4), for materials that reproduce
+// POV-Ray exactly; the integrator then follows POV-Ray's bounce algorithm (§3.5) for the hit.
+struct PovrayFinish {
+    Color pigment{1.0f};   // C
+    float filter = 0.0f;   // f
+    float transmit = 0.0f; // t
+    Color ambient{0.1f};   // k_a (× the ambient light)
+    Color emission{0.0f};
+    float diffuse = 0.6f, brilliance = 1.0f;
+    float phong = 0.0f, phong_size = 40.0f;
+    float specular = 0.0f, roughness = 0.05f;
+    float metallic = 0.0f; // highlight tint
+    Color reflection_min{0.0f}, reflection_max{0.0f};
+    float reflection_falloff = 1.0f;
+    bool reflection_fresnel = false;
+    float reflection_metallic = 0.0f;
+    float reflection_exponent = 1.0f;
+    bool conserve_energy = false;
+    // interior
+    double fade_distance = 0.0, fade_power = 0.0;
+    Color fade_color{0.0f};
+};
+
 struct SurfaceResponse {
     Color ambient;                     // multiplies the ambient light I_a (k_dr·F_dr for Hall)
     Color diffuse;                     // k_dr·F_dr
@@ -35,6 +58,8 @@ struct SurfaceResponse {
     Fresnel fresnel;                   // F; transmission uses 1 − F
     double ior = 1.0;                  // index of the medium behind the surface
     Color transmittance{1.0f};         // of that medium, per unit distance (Beer–Lambert)
+    bool is_povray = false;            // use `povray` (and ior) with POV-Ray's semantics instead
+    PovrayFinish povray;
 };
 
 class Material {
