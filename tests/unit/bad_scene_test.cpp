@@ -157,7 +157,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_material_type",
      ErrorKind::scene,
      {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
-      "(expected one of: diffuse, hall)"}},
+      "(expected one of: diffuse, hall, povray)"}},
     {"undefined_material",
      ErrorKind::scene,
      {"{file}:6:41: error: shapes[0] key \"material\": unknown material \"blue\" (expected one "

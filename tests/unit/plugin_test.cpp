@@ -68,13 +68,13 @@ TEST(Plugins, WrongKind) {
 TEST(Plugins, UnknownTypeListsTheWorkingOnes) {
     // Broken files in the folder are skipped in the list, not reported instead of it.
     const std::string expected = "p.yaml:2:23: error: material \"e\" key \"type\": unknown "
-                                 "material type \"velvet\" (expected one of: diffuse, hall)";
+                                 "material type \"velvet\" (expected one of: diffuse, hall, povray)";
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {e: {type: velvet}}\n"),
               std::vector<std::string>{expected});
     // A path is never a type name.
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {e: {type: ../lib/hall}}\n")[0],
               "p.yaml:2:23: error: material \"e\" key \"type\": unknown material type "
-              "\"../lib/hall\" (expected one of: diffuse, hall)");
+              "\"../lib/hall\" (expected one of: diffuse, hall, povray)");
     EXPECT_EQ(errors_of("glint: 1\nlights: [{type: sun}]\n")[0],
               "p.yaml:2:17: error: lights[0] key \"type\": unknown light type \"sun\" (expected "
               "one of: directional, point, spot)");
