@@ -1,5 +1,5 @@
-# Showcase: glass spheres with coloured absorption, a mirror, a metal and a plastic sphere over
-# a floor, lit by a point light and a spot light, with ambient light.
+# Showcase: glass spheres with coloured absorption (Beer–Lambert), a mirror, a gold (conductor
+# Fresnel) and a plastic sphere over a checker floor; a point light and a spot light, ambient light.
 glint: 1
 
 image:
@@ -12,7 +12,12 @@ background: [0.35, 0.45, 0.6]
 integrator: {type: whitted, max_depth: 8, ambient: [0.08, 0.08, 0.1]}
 
 materials:
-  floor: {type: hall, preset: plastic, color: [0.75, 0.72, 0.68], exponent: 40}
+  floor:
+    type: hall
+    preset: plastic
+    specular: 0.5
+    exponent: 40
+    color: {type: checker, size: 0.75, color1: [0.8, 0.78, 0.74], color2: [0.12, 0.12, 0.14]}
   red_glass: {type: hall, preset: glass, ior: 1.5, transmittance: [0.9, 0.35, 0.3]}
   green_glass: {type: hall, preset: glass, ior: 1.33, transmittance: [0.55, 0.9, 0.6]}
   mirror: {type: hall, preset: mirror, reflectance: [0.9, 0.9, 0.9]}
