@@ -83,7 +83,7 @@ int run_render(const Options& o, StderrLogger& log) {
                                               std::to_string(py) + " is outside the " +
                                               std::to_string(scene.image.width) + "x" +
                                               std::to_string(scene.image.height) + " image");
-        auto render_scene = build_render_scene(scene, registry, AccelOptions{});
+        auto render_scene = build_render_scene(scene, registry, AccelOptions{}, find_ocio_config(o));
         RenderStats stats;
         const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
         std::printf("pixel %d,%d: %.9g %.9g %.9g (%llu camera, %llu shadow, %llu secondary rays)\n",
@@ -105,7 +105,8 @@ int run_render(const Options& o, StderrLogger& log) {
         throw Error(ErrorKind::missing_file,
                     "OCIO config \"" + settings.color.ocio_config + "\": does not exist");
 
-    auto render_scene = build_render_scene(scene, registry, AccelOptions{});
+    auto render_scene =
+        build_render_scene(scene, registry, AccelOptions{}, settings.color.ocio_config);
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
     RenderOptions ro;
     ro.threads = o.threads.value_or(0);

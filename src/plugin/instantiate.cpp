@@ -21,9 +21,17 @@ ParamValues with_textures(const ParamValues& params, const PluginRegistry& regis
     for (auto& [name, value] : out.values()) {
         auto desc = std::get_if<TextureDescPtr>(&value);
         if (!desc) continue;
-        const PluginDesc tex{(*desc)->type, "", (*desc)->params, loc};
-        const ParamValues inner = with_textures(tex.params, registry, context, loc);
-        value = TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
+        const SourceLoc& at = (*desc)->loc.file.empty() ? loc : (*desc)->loc;
+        const PluginDesc tex{(*desc)->type, "", (*desc)->params, at};
+        const ParamValues inner = with_textures(tex.params, registry, context, at);
+        try {
+            value = TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
+        } catch (const Error& e) {
+            // Factories know what failed (a missing image, ...) but not where the scene asked.
+            if (!e.diagnostics().empty() && e.diagnostics().front().loc.file.empty())
+                throw Error(e.kind(), at, e.diagnostics().front().message);
+            throw;
+        }
     }
     return out;
 }

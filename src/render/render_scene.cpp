@@ -4,6 +4,7 @@
 #include "glint/plugin/instantiate.h"
 
 #include <cmath>
+#include <filesystem>
 
 namespace glint {
 
@@ -97,14 +98,18 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
 
 std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                                                 const PluginRegistry& registry,
-                                                const AccelOptions& options) {
+                                                const AccelOptions& options,
+                                                const std::string& ocio_config) {
     auto rs = std::make_unique<RenderScene>();
     rs->image = scene.image;
     rs->background = scene.background;
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
-    ShadingObjects shading = instantiate_plugins(scene, registry, CreateContext{rs->render_origin});
+    const CreateContext context{rs->render_origin,
+                                std::filesystem::path(scene.file).parent_path().string(),
+                                ocio_config};
+    ShadingObjects shading = instantiate_plugins(scene, registry, context);
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);

@@ -66,6 +66,7 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                     auto td = std::make_shared<TextureDesc>();
                     td->type = tex->type;
                     td->params = std::move(tex->params);
+                    td->loc = tex->loc;
                     desc.params.set(spec.name, TextureDescPtr(std::move(td)));
                 }
                 break;

@@ -3,7 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace OCIO = OCIO_NAMESPACE;
+namespace OIIO = OIIO_NAMESPACE;
 
 using namespace glint;
 
@@ -71,5 +79,62 @@ TEST(Textures, OnlyTexturableParametersTakeTextures) {
         EXPECT_EQ(e.diagnostics()[0].format(),
                   "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
                   "(expected one of: color1, color2, mapping, size, type)");
+    }
+}
+
+TEST(Textures, ImageTextureIsConvertedToSceneLinearByOcio) {
+    // A 2×2 sRGB PNG on the unit square of a plane: with the closest filter every pixel shows
+    // its texel, decoded by the shipped OCIO config's srgb_texture -> scene_linear.
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("glint_tex_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+    const unsigned char texels[2][2][3] = {{{255, 0, 0}, {0, 255, 0}}, {{0, 0, 255}, {128, 64, 32}}};
+    {
+        auto out = OIIO::ImageOutput::create((dir / "t.png").string());
+        ASSERT_TRUE(out);
+        ASSERT_TRUE(out->open((dir / "t.png").string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels));
+        out->close();
+    }
+    const std::string yaml =
+        "glint: 1\nimage: {resolution: [32, 32]}\n"
+        "camera: {type: orthographic, height: 1, position: [0.5, 0.5, 5], look_at: [0.5, 0.5, 0]}\n"
+        "materials: {m: {type: hall, color: {type: image, file: " + (dir / "t.png").string() +
+        ", filter: closest, wrap: clamp}}}\n"
+        "shapes: [{type: plane, normal: [0, 0, 1], material: m}]\n"
+        "lights: [{type: directional, direction: [0, 0, -1]}]\n";
+    auto scene = build_render_scene(test::scene_desc(yaml), test::builtin_registry(), AccelOptions{},
+                                    GLINT_OCIO_CONFIG);
+    const Film f = render(*scene, RenderOptions{}).film;
+    auto config = OCIO::Config::CreateFromFile(GLINT_OCIO_CONFIG);
+    auto to_linear = config->getProcessor("srgb_texture", "scene_linear")->getDefaultCPUProcessor();
+    for (int r = 0; r < 32; r += 5)
+        for (int c = 0; c < 32; c += 5) {
+            // Plane uv = (x, y); OpenImageIO's t runs down the image.
+            const double u = (c + 0.5) / 32.0, v = 1.0 - (r + 0.5) / 32.0;
+            const int col = std::min(1, int(u * 2)), row = std::min(1, int(v * 2));
+            float rgb[3] = {texels[row][col][0] / 255.0f, texels[row][col][1] / 255.0f,
+                            texels[row][col][2] / 255.0f};
+            to_linear->applyRGB(rgb);
+            for (int b = 0; b < 3; ++b) EXPECT_NEAR(f.pixel(c, r)[b], rgb[b], 1e-5f) << c << "," << r;
+        }
+    // A second scene reuses the cached linear texture.
+    int cached = 0;
+    for (const auto& e : fs::directory_iterator(dir / "cache" / "glint" / "textures"))
+        cached += e.path().extension() == ".exr" ? 1 : 0;
+    EXPECT_EQ(cached, 1);
+    fs::remove_all(dir);
+}
+
+TEST(Textures, MissingImageIsAMissingInputWithItsLocation) {
+    try {
+        auto s = test::render_scene("glint: 1\nmaterials:\n  m: {type: hall, color: {type: image, "
+                                    "file: /nonexistent/t.png}}\n");
+        FAIL() << "a missing image must be an error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::missing_file);
+        EXPECT_EQ(e.diagnostics().at(0).format(),
+                  "test.yaml:3:26: error: image texture \"/nonexistent/t.png\": does not exist");
     }
 }

@@ -2,6 +2,7 @@
 // Plugin parameters: the schema a plugin declares (name, type, default, range, one-line doc) and
 // the validated values its factory receives. The schema is also the plugin's documentation.
 #include "glint/core/color.h"
+#include "glint/core/error.h"
 #include "glint/core/math.h"
 #include "glint/render/texture.h"
 
@@ -85,6 +86,7 @@ class ParamValues {
 struct TextureDesc {
     std::string type;
     ParamValues params;
+    SourceLoc loc; // where the scene wrote it
 };
 
 } // namespace glint

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace glint {
@@ -25,6 +26,8 @@ const char* to_string(PluginKind kind);
 // that hold positions (lights) subtract it.
 struct CreateContext {
     Vec3d render_origin;
+    std::string scene_directory; // relative asset paths (image textures) start here
+    std::string ocio_config;     // the OpenColorIO config in use, for colour conversion
 };
 
 struct PluginDescriptor {

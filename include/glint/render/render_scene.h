@@ -39,8 +39,10 @@ struct RenderGeometry {
 };
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin);
 
+// `ocio_config` is the OpenColorIO config that textures convert to scene-linear with.
 std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                                                 const PluginRegistry& registry,
-                                                const AccelOptions& options);
+                                                const AccelOptions& options,
+                                                const std::string& ocio_config = "");
 
 } // namespace glint

@@ -1,0 +1,171 @@
+// Texture `image`: an image file looked up by (u, v) through OpenImageIO's TextureSystem
+// (tiled, MIP-mapped, filtered), after conversion to scene-linear by OpenColorIO. The
+// conversion happens once: the file is read, converted with the config's processor from its
+// colour space to scene_linear, and written as a linear, MIP-mapped float texture
+// (ImageBufAlgo::make_texture) into a cache folder, keyed by the file's path, size, time,
+// colour space and config, so a second render reuses it. Only scenes with an image texture
+// create a TextureSystem. Without ray differentials lookups use the finest MIP level.
+#include "glint/core/error.h"
+#include "glint/plugin/plugin_abi.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/texture.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <unistd.h>
+
+namespace OCIO = OCIO_NAMESPACE;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+fs::path cache_folder() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return fs::path(xdg) / "glint" / "textures";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return fs::path(home) / ".cache" / "glint" / "textures";
+    return fs::temp_directory_path() / ("glint-textures-" + std::to_string(::getuid()));
+}
+
+// Integer images are sRGB-encoded unless the file says otherwise; float images are linear.
+std::string guess_colorspace(const OIIO::ImageSpec& spec) {
+    const std::string declared = spec.get_string_attribute("oiio:ColorSpace");
+    if (declared == "sRGB") return "srgb_texture";
+    if (declared == "Linear" || declared == "linear") return "lin_rec709";
+    return spec.format.is_floating_point() ? "lin_rec709" : "srgb_texture";
+}
+
+// Makes (or finds) the linear MIP-mapped copy of `source` and returns its path.
+std::string linear_texture(const fs::path& source, const std::string& colorspace_param,
+                           const std::string& ocio_config) {
+    OIIO::ImageBuf input(source.string());
+    if (!input.init_spec(source.string(), 0, 0))
+        throw Error(ErrorKind::missing_file,
+                    "image texture \"" + source.string() + "\": cannot be read (" +
+                        input.geterror() + ")");
+    const std::string colorspace =
+        colorspace_param == "auto" ? guess_colorspace(input.spec()) : colorspace_param;
+    const std::size_t key = std::hash<std::string>{}(
+        fs::weakly_canonical(source).string() + "|" + std::to_string(fs::file_size(source)) + "|" +
+        std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" +
+        colorspace + "|" + ocio_config);
+    const fs::path folder = cache_folder();
+    const fs::path cached = folder / (std::to_string(key) + ".exr");
+    if (fs::exists(cached)) return cached.string();
+
+    if (!input.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
+                                                 "\": cannot be read (" + input.geterror() + ")");
+    // RGB, or a grey image's one channel replicated; alpha is not used.
+    const std::vector<int> order =
+        input.nchannels() >= 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 0, 0};
+    OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(input, 3, order);
+    try {
+        auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
+        auto processor = config->getProcessor(colorspace.c_str(), OCIO::ROLE_SCENE_LINEAR)
+                             ->getDefaultCPUProcessor();
+        const OIIO::ImageSpec& spec = rgb.spec();
+        OCIO::PackedImageDesc desc(rgb.localpixels(), spec.width, spec.height, 3);
+        processor->apply(desc);
+    } catch (const OCIO::Exception& e) {
+        throw Error(ErrorKind::scene, "image texture \"" + source.string() + "\": colour space \"" +
+                                          colorspace + "\": " + e.what());
+    }
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    // Written under a temporary name and renamed: concurrent renders never see half a file.
+    const fs::path tmp = folder / (std::to_string(key) + ".tmp" + std::to_string(::getpid()) + ".exr");
+    OIIO::ImageSpec config(rgb.spec());
+    config.format = OIIO::TypeDesc::FLOAT;
+    if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, tmp.string(),
+                                          config))
+        throw Error(ErrorKind::output, "image texture \"" + source.string() +
+                                           "\": cannot write its cache file " + tmp.string() +
+                                           " (" + OIIO::geterror() + ")");
+    fs::rename(tmp, cached, ec);
+    if (ec) throw Error(ErrorKind::output, "image texture cache " + cached.string() + ": " + ec.message());
+    return cached.string();
+}
+
+class ImageTexture final : public Texture {
+  public:
+    ImageTexture(const std::string& file, double scale, OIIO::TextureOpt::Wrap wrap,
+                 OIIO::TextureOpt::InterpMode interp)
+        : m_system(OIIO::TextureSystem::create(false)), m_file(file), m_scale(float(scale)) {
+        m_options.swrap = m_options.twrap = wrap;
+        m_options.interpmode = interp;
+        m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
+    }
+    ~ImageTexture() override { OIIO::TextureSystem::destroy(m_system); }
+    ImageTexture(const ImageTexture&) = delete;
+    ImageTexture& operator=(const ImageTexture&) = delete;
+
+    Color eval(const TextureContext& c) const override {
+        float rgb[3] = {0.0f, 0.0f, 0.0f};
+        OIIO::TextureOpt options = m_options; // per call: lookups run on every render thread
+        m_system->texture(m_file, options, c.u * m_scale, c.v * m_scale, 0, 0, 0, 0, 3, rgb);
+        return Color(rgb[0], rgb[1], rgb[2]);
+    }
+
+  private:
+    OIIO::TextureSystem* m_system;
+    OIIO::ustring m_file;
+    float m_scale;
+    OIIO::TextureOpt m_options;
+};
+
+const std::vector<ParamSpec> k_params = {
+    {"file", ParamType::string, std::string(""), 0, 0,
+     "image file (any format OpenImageIO reads), relative to the scene file's folder", {}, false,
+     false},
+    {"colorspace", ParamType::string, std::string("auto"), 0, 0,
+     "colour space of the file in the OCIO config; auto: sRGB for integer files, linear for float",
+     {}, false, false},
+    {"scale", ParamType::number, 1.0, 1e-9, 1e9, "uv are multiplied by this (repeats)", {}, false,
+     false},
+    {"wrap", ParamType::string, std::string("periodic"), 0, 0, "outside [0, 1]: periodic, clamp, black",
+     {"periodic", "clamp", "black"}, false, false},
+    {"filter", ParamType::string, std::string("bilinear"), 0, 0, "closest, bilinear, bicubic",
+     {"closest", "bilinear", "bicubic"}, false, false},
+};
+
+std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
+    const std::string& file = p.string("file");
+    if (file.empty()) throw Error(ErrorKind::scene, "image texture: key \"file\" is missing");
+    fs::path path(file);
+    if (path.is_relative() && !ctx.scene_directory.empty()) path = fs::path(ctx.scene_directory) / path;
+    if (!fs::is_regular_file(path))
+        throw Error(ErrorKind::missing_file, "image texture \"" + path.string() + "\": does not exist");
+    const std::string& w = p.string("wrap");
+    const std::string& f = p.string("filter");
+    return std::make_unique<ImageTexture>(
+        linear_texture(path, p.string("colorspace"), ctx.ocio_config), p.number("scale"),
+        w == "clamp" ? OIIO::TextureOpt::WrapClamp
+        : w == "black" ? OIIO::TextureOpt::WrapBlack
+                       : OIIO::TextureOpt::WrapPeriodic,
+        f == "closest" ? OIIO::TextureOpt::InterpClosest
+        : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
+                         : OIIO::TextureOpt::InterpBilinear);
+}
+
+PluginDescriptor descriptor() {
+    PluginDescriptor d;
+    d.kind = PluginKind::texture;
+    d.type = "image";
+    d.doc = "Image file through OpenImageIO's TextureSystem, converted to scene-linear by "
+            "OpenColorIO (cached linear MIP-mapped copy).";
+    d.params = &k_params;
+    d.make_texture = make;
+    return d;
+}
+
+} // namespace
+
+GLINT_PLUGIN(descriptor())
