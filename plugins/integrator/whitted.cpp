@@ -90,7 +90,8 @@ class MediumStack {
     // The medium a ray is in after leaving `material` (the one below it on the stack).
     const Medium& outside_of(std::uint32_t material) const {
         for (std::size_t i = m_size; i-- > 1;)
-            if (m_items[i].material == material) return i + 1 == m_size ? m_items[i - 1] : current();
+            if (m_items[i].material == material)
+                return i + 1 == m_size ? m_items[i - 1] : current();
         return current(); // leaving something we never entered: numerically tangent hits
     }
     MediumStack entered(const Medium& m) const {
@@ -121,7 +122,8 @@ struct Terms {
 class WhittedIntegrator final : public Integrator {
   public:
     WhittedIntegrator(int max_depth, double adc_bailout, const Color& ambient, const Terms& terms)
-        : m_max_depth(max_depth), m_bailout(static_cast<float>(adc_bailout)), m_ambient(ambient), m_terms(terms) {}
+        : m_max_depth(max_depth), m_bailout(static_cast<float>(adc_bailout)), m_ambient(ambient),
+          m_terms(terms) {}
 
     Color radiance(const Ray& ray, const ShadingScene& scene,
                    RayCounters& counters) const override {
@@ -141,8 +143,10 @@ class WhittedIntegrator final : public Integrator {
         const bool entering = hit.geometric_normal.dot(ray.direction) < 0.0f;
         const double n_i = media.current().ior;
         if (entering) {
-            const Medium inside{hit.material, r.ior, r.transmittance, r.is_povray,
-                                r.povray.fade_distance, r.povray.fade_power, r.povray.fade_color};
+            const Medium inside{hit.material,           r.ior,
+                                r.transmittance,        r.is_povray,
+                                r.povray.fade_distance, r.povray.fade_power,
+                                r.povray.fade_color};
             return {true, r.ior / n_i, n_i, media.entered(inside)};
         }
         const double n_t = media.outside_of(hit.material).ior;
@@ -158,7 +162,8 @@ class WhittedIntegrator final : public Integrator {
         // Stop just short of the light, relative to its distance (pbrt ShadowEpsilon).
         shadow.tfar = ls.distance * (1.0f - 1e-4f);
         shadow.origin_primitive = from.primitive;
-        if (!scene.has_transmission) return scene.queries->occluded(shadow, counters) ? Color(0.0f) : Color(1.0f);
+        if (!scene.has_transmission)
+            return scene.queries->occluded(shadow, counters) ? Color(0.0f) : Color(1.0f);
 
         Color s(1.0f);
         for (int crossing = 0; crossing < 64; ++crossing) {
@@ -195,8 +200,8 @@ class WhittedIntegrator final : public Integrator {
                 float weight, const MediumStack& media) const {
         const Hit hit = scene.queries->intersect(ray, counters);
         // The segment just travelled lies in the current medium (T_r^Δ, T_t^Δ of the model).
-        const Color along = segment_transmittance(media.current(),
-                                                  hit.valid() ? double(hit.t) : INFINITY, false);
+        const Color along =
+            segment_transmittance(media.current(), hit.valid() ? double(hit.t) : INFINITY, false);
         if (!hit.valid()) return scene.background * along;
 
         const Vec3d d = to_double(ray.direction).normalized();
@@ -204,10 +209,12 @@ class WhittedIntegrator final : public Integrator {
         if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
         const Vec3d nd = to_double(n);
         const Vec3f v = to_float(-d);
-        const SurfaceResponse r = (*scene.materials)[hit.material]->at(scene.surface_point(hit, n, v));
+        const SurfaceResponse r =
+            (*scene.materials)[hit.material]->at(scene.surface_point(hit, n, v));
         const Interface in = interface_at(hit, ray, r, media);
         if (r.is_povray)
-            return along * trace_povray(ray, hit, r, in, d, n, scene, counters, depth, weight, media);
+            return along *
+                   trace_povray(ray, hit, r, in, d, n, scene, counters, depth, weight, media);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
         const Color f = fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
         const bool transmits = scene.has_transmission && r.transmission.max_band() > 0.0f;
@@ -227,9 +234,10 @@ class WhittedIntegrator final : public Integrator {
             // The shadow ray leaves on the light's side: inside the object when the light is
             // behind a transmitting surface.
             const MediumStack& shadow_media = front ? media : in.beyond;
-            const Color light_in = m_terms.shadows
-                                       ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, shadow_media)
-                                       : ls.intensity;
+            const Color light_in =
+                m_terms.shadows
+                    ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, shadow_media)
+                    : ls.intensity;
             if (light_in.max_band() <= 0.0f) continue;
             if (front) {
                 if (m_terms.diffuse) result += light_in * r.diffuse * cos_l;
@@ -242,7 +250,8 @@ class WhittedIntegrator final : public Integrator {
                 }
             } else {
                 const float cos_t = std::max(0.0f, to_float(*refracted).dot(ls.direction));
-                const Color ft = fresnel_reflectance(r.fresnel, -cos_l, in.relative_ior, in.outside_ior);
+                const Color ft =
+                    fresnel_reflectance(r.fresnel, -cos_l, in.relative_ior, in.outside_ior);
                 result += light_in * r.transmission * (Color(1.0f) + ft * -1.0f) *
                           std::pow(cos_t, r.transmission_exponent);
             }
@@ -298,8 +307,9 @@ class WhittedIntegrator final : public Integrator {
             const float cos_l = n.dot(ls.direction);
             if (cos_l < 1e-10f || ls.intensity.max_band() <= 0.0f) continue; // back-facing light
             const Color light_in =
-                m_terms.shadows ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, media)
-                                : ls.intensity;
+                m_terms.shadows
+                    ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, media)
+                    : ls.intensity;
             if (light_in.max_band() <= 0.0f) continue;
             if (m_terms.diffuse && pf.diffuse > 0.0f)
                 result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
@@ -314,7 +324,8 @@ class WhittedIntegrator final : public Integrator {
                 const Vec3f h = (ls.direction - to_float(d)).normalized();
                 const float cos_h = n.dot(h);
                 if (cos_h > 0.0f)
-                    result += light_in * tint * (pf.specular * std::pow(cos_h, 1.0f / pf.roughness));
+                    result +=
+                        light_in * tint * (pf.specular * std::pow(cos_h, 1.0f / pf.roughness));
             }
         }
 
@@ -325,7 +336,8 @@ class WhittedIntegrator final : public Integrator {
             const float f = static_cast<float>(povray_fresnel(cos_i, in.relative_ior));
             rho = pf.reflection_max * f + pf.reflection_min * (1.0f - f);
         } else {
-            const float k = static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
+            const float k =
+                static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
             rho = pf.reflection_max * k + pf.reflection_min * (1.0f - k);
         }
         rho = rho * povray_tint(pf.reflection_metallic, c, cos_i);
@@ -388,21 +400,58 @@ class WhittedIntegrator final : public Integrator {
 };
 
 const std::vector<ParamSpec> k_params = {
-    {"max_depth", ParamType::integer, 5LL, 0, 256,
-     "bounces of mirror/refracted rays; 0 = local shading only", {}, false},
-    {"adc_bailout", ParamType::number, 1.0 / 255.0, 0.0, 1.0,
-     "a secondary ray whose accumulated weight is below this is not traced (0 = off)", {}, false},
-    {"ambient", ParamType::color, Color(0.0f), 0.0, 1e18, "I_a: ambient light, linear RGB", {}, false},
+    {"max_depth",
+     ParamType::integer,
+     5LL,
+     0,
+     256,
+     "bounces of mirror/refracted rays; 0 = local shading only",
+     {},
+     false},
+    {"adc_bailout",
+     ParamType::number,
+     1.0 / 255.0,
+     0.0,
+     1.0,
+     "a secondary ray whose accumulated weight is below this is not traced (0 = off)",
+     {},
+     false},
+    {"ambient",
+     ParamType::color,
+     Color(0.0f),
+     0.0,
+     1e18,
+     "I_a: ambient light, linear RGB",
+     {},
+     false},
     {"highlights", ParamType::boolean, true, 0, 0, "term k_sr·Σ I_j F (N·H)^n", {}, false},
-    {"transmitted_highlights", ParamType::boolean, true, 0, 0, "term k_st·Σ I_j (1−F) (T·L)^n'",
-     {}, false},
+    {"transmitted_highlights",
+     ParamType::boolean,
+     true,
+     0,
+     0,
+     "term k_st·Σ I_j (1−F) (T·L)^n'",
+     {},
+     false},
     {"diffuse", ParamType::boolean, true, 0, 0, "term k_dr F_dr Σ I_j (N·L)", {}, false},
     {"reflection", ParamType::boolean, true, 0, 0, "term k_sr F I_R T^Δ (mirror rays)", {}, false},
-    {"refraction", ParamType::boolean, true, 0, 0, "term k_st (1−F) I_T T^Δ (refracted rays)", {},
+    {"refraction",
+     ParamType::boolean,
+     true,
+     0,
+     0,
+     "term k_st (1−F) I_T T^Δ (refracted rays)",
+     {},
      false},
     {"ambient_term", ParamType::boolean, true, 0, 0, "term k_dr F_dr I_a", {}, false},
-    {"shadows", ParamType::boolean, true, 0, 0, "trace shadow rays (off: every light is visible)",
-     {}, false},
+    {"shadows",
+     ParamType::boolean,
+     true,
+     0,
+     0,
+     "trace shadow rays (off: every light is visible)",
+     {},
+     false},
 };
 
 std::unique_ptr<Integrator> make(const ParamValues& p, const CreateContext&) {
@@ -415,15 +464,12 @@ std::unique_ptr<Integrator> make(const ParamValues& p, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::integrator;
-    d.type = "whitted";
-    d.doc = "Whitted ray tracing of Hall's model: shadow rays, mirror and refracted rays with a "
-            "depth cap and adaptive cut-off, medium stack, Beer–Lambert attenuation; every term "
-            "switchable.";
-    d.params = &k_params;
-    d.make_integrator = make;
-    return d;
+    return integrator_plugin(
+        "whitted",
+        "Whitted ray tracing of Hall's model: shadow rays, mirror and refracted rays with a "
+        "depth cap and adaptive cut-off, medium stack, Beer–Lambert attenuation; every term "
+        "switchable.",
+        k_params, make);
 }
 
 } // namespace

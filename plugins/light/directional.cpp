@@ -25,8 +25,14 @@ class DirectionalLight final : public Light {
 };
 
 const std::vector<ParamSpec> k_params = {
-    {"direction", ParamType::vec3, Vec3d(0.0, -1.0, 0.0), -1e15, 1e15,
-     "direction the light travels in (need not be unit length, must not be zero)", {}, true},
+    {"direction",
+     ParamType::vec3,
+     Vec3d(0.0, -1.0, 0.0),
+     -1e15,
+     1e15,
+     "direction the light travels in (need not be unit length, must not be zero)",
+     {},
+     true},
     {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
 };
 
@@ -36,13 +42,10 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::light;
-    d.type = "directional";
-    d.doc = "Directional light: one direction everywhere, no falloff (POV-Ray's parallel).";
-    d.params = &k_params;
-    d.make_light = make;
-    return d;
+    return light_plugin(
+        "directional",
+        "Directional light: one direction everywhere, no falloff (POV-Ray's parallel).", k_params,
+        make);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // Point light. Distance falloff: none (POV-Ray's default light_source), POV-Ray's fade
 // (I·2 / (1 + (d/fade_distance)^fade_power), povray-3.7.md §2) or physical inverse square.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/light_falloff.h"
 
 #include <cmath>
 
@@ -30,12 +31,12 @@ class PointLight final : public Light {
   private:
     double attenuation(double d) const {
         switch (m_falloff) {
-        case Falloff::none: return 1.0;
+        case Falloff::none:
+            return 1.0;
         case Falloff::pov_fade:
-            // POV-Ray applies its fade only when fade_power > 0 and |fade_distance| > 1e-10.
-            if (!(m_fade_power > 0.0) || !(m_fade_distance > 1e-10)) return 1.0;
-            return 2.0 / (1.0 + std::pow(d / m_fade_distance, m_fade_power));
-        case Falloff::inverse_square: return d > 0.0 ? 1.0 / (d * d) : 0.0;
+            return povray_light_fade(d, m_fade_distance, m_fade_power);
+        case Falloff::inverse_square:
+            return d > 0.0 ? 1.0 / (d * d) : 0.0;
         }
         return 1.0;
     }
@@ -49,11 +50,20 @@ class PointLight final : public Light {
 const std::vector<ParamSpec> k_params = {
     {"position", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "world position", {}},
     {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
-    {"falloff", ParamType::string, std::string("none"), 0, 0,
+    {"falloff",
+     ParamType::string,
+     std::string("none"),
+     0,
+     0,
      "distance falloff: none, pov (POV-Ray fade), inverse_square",
      {"none", "pov", "inverse_square"}},
-    {"fade_distance", ParamType::number, 1.0, 0.0, 1e15,
-     "pov falloff: distance at which the factor is 1", {}},
+    {"fade_distance",
+     ParamType::number,
+     1.0,
+     0.0,
+     1e15,
+     "pov falloff: distance at which the factor is 1",
+     {}},
     {"fade_power", ParamType::number, 2.0, 0.0, 1e3, "pov falloff: exponent", {}},
 };
 
@@ -68,13 +78,9 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::light;
-    d.type = "point";
-    d.doc = "Point light; no falloff by default (as POV-Ray), or POV-Ray fade, or 1/d².";
-    d.params = &k_params;
-    d.make_light = make;
-    return d;
+    return light_plugin(
+        "point", "Point light; no falloff by default (as POV-Ray), or POV-Ray fade, or 1/d².",
+        k_params, make);
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // u = (cosθ − cos falloff)/(cos radius − cos falloff) between the two cones, and 0 outside the
 // falloff cone. Optional POV-Ray distance fade as for point lights.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/light_falloff.h"
 
 #include <cmath>
 
@@ -16,9 +17,9 @@ class SpotLight final : public Light {
               double falloff_deg, double tightness, bool fade, double fade_distance,
               double fade_power)
         : m_position(position), m_axis(axis), m_intensity(intensity),
-          m_cos_radius(std::cos(radians(radius_deg))), m_cos_falloff(std::cos(radians(falloff_deg))),
-          m_tightness(tightness), m_fade(fade), m_fade_distance(fade_distance),
-          m_fade_power(fade_power) {}
+          m_cos_radius(std::cos(radians(radius_deg))),
+          m_cos_falloff(std::cos(radians(falloff_deg))), m_tightness(tightness), m_fade(fade),
+          m_fade_distance(fade_distance), m_fade_power(fade_power) {}
 
     LightSample sample(const Vec3f& position) const override {
         const Vec3f to_light = m_position - position;
@@ -26,8 +27,8 @@ class SpotLight final : public Light {
         LightSample s;
         s.distance = distance;
         s.direction = distance > 0.0f ? to_light / distance : m_axis;
-        s.intensity = m_intensity * static_cast<float>(cone(-s.direction.dot(m_axis)) *
-                                                       fade(distance));
+        s.intensity =
+            m_intensity * static_cast<float>(cone(-s.direction.dot(m_axis)) * fade(distance));
         return s;
     }
 
@@ -44,8 +45,7 @@ class SpotLight final : public Light {
         return factor;
     }
     double fade(double d) const {
-        if (!m_fade || !(m_fade_power > 0.0) || !(m_fade_distance > 1e-10)) return 1.0;
-        return 2.0 / (1.0 + std::pow(d / m_fade_distance, m_fade_power));
+        return m_fade ? povray_light_fade(d, m_fade_distance, m_fade_power) : 1.0;
     }
 
     Vec3f m_position, m_axis;
@@ -59,32 +59,45 @@ const std::vector<ParamSpec> k_params = {
     {"position", ParamType::vec3, Vec3d(0.0, 1.0, 0.0), -1e15, 1e15, "world position", {}},
     {"point_at", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "the point the cone's axis aims at", {}},
     {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
-    {"radius", ParamType::number, 30.0, 0.0, 90.0, "half-angle of the full-intensity cone, degrees", {}},
-    {"falloff", ParamType::number, 45.0, 0.0, 90.0, "half-angle where the light reaches 0, degrees", {}},
+    {"radius",
+     ParamType::number,
+     30.0,
+     0.0,
+     90.0,
+     "half-angle of the full-intensity cone, degrees",
+     {}},
+    {"falloff",
+     ParamType::number,
+     45.0,
+     0.0,
+     90.0,
+     "half-angle where the light reaches 0, degrees",
+     {}},
     {"tightness", ParamType::number, 0.0, 0.0, 1e4, "exponent k of the cosθ^k factor", {}},
     {"fade", ParamType::boolean, false, 0, 0, "apply POV-Ray's distance fade", {}},
-    {"fade_distance", ParamType::number, 1.0, 0.0, 1e15, "fade: distance at which the factor is 1", {}},
+    {"fade_distance",
+     ParamType::number,
+     1.0,
+     0.0,
+     1e15,
+     "fade: distance at which the factor is 1",
+     {}},
     {"fade_power", ParamType::number, 2.0, 0.0, 1e3, "fade: exponent", {}},
 };
 
 std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
     Vec3d axis = p.vec3("point_at") - p.vec3("position");
     if (axis.length() == 0.0) axis = Vec3d(0.0, -1.0, 0.0);
-    return std::make_unique<SpotLight>(to_float(p.vec3("position") - ctx.render_origin),
-                                       to_float(axis.normalized()), p.color("intensity"),
-                                       p.number("radius"), std::max(p.number("radius"), p.number("falloff")),
-                                       p.number("tightness"), p.boolean("fade"),
-                                       p.number("fade_distance"), p.number("fade_power"));
+    return std::make_unique<SpotLight>(
+        to_float(p.vec3("position") - ctx.render_origin), to_float(axis.normalized()),
+        p.color("intensity"), p.number("radius"), std::max(p.number("radius"), p.number("falloff")),
+        p.number("tightness"), p.boolean("fade"), p.number("fade_distance"),
+        p.number("fade_power"));
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::light;
-    d.type = "spot";
-    d.doc = "Spot light with POV-Ray's radius/falloff/tightness cone.";
-    d.params = &k_params;
-    d.make_light = make;
-    return d;
+    return light_plugin("spot", "Spot light with POV-Ray's radius/falloff/tightness cone.",
+                        k_params, make);
 }
 
 } // namespace

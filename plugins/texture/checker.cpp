@@ -20,7 +20,8 @@ class CheckerTexture final : public Texture {
     Color eval(const TextureContext& c) const override {
         long long cell = 0;
         if (m_uv) {
-            cell = static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
+            cell =
+                static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
         } else {
             const Vec3d p = c.position * m_inv_size;
             cell = static_cast<long long>(std::floor(p.x + k_tolerance) +
@@ -37,15 +38,42 @@ class CheckerTexture final : public Texture {
 };
 
 const std::vector<ParamSpec> k_params = {
-    {"color1", ParamType::color, Color(1.0f), 0.0, 1e6, "colour of the cell containing the origin",
-     {}, false, true},
-    {"color2", ParamType::color, Color(0.0f), 0.0, 1e6, "colour of the neighbouring cells", {},
-     false, true},
-    {"size", ParamType::number, 1.0, 1e-9, 1e15, "cell size (world units, or uv units)", {}, false,
+    {"color1",
+     ParamType::color,
+     Color(1.0f),
+     0.0,
+     1e6,
+     "colour of the cell containing the origin",
+     {},
+     false,
+     true},
+    {"color2",
+     ParamType::color,
+     Color(0.0f),
+     0.0,
+     1e6,
+     "colour of the neighbouring cells",
+     {},
+     false,
+     true},
+    {"size",
+     ParamType::number,
+     1.0,
+     1e-9,
+     1e15,
+     "cell size (world units, or uv units)",
+     {},
+     false,
      false},
-    {"mapping", ParamType::string, std::string("solid"), 0, 0,
-     "solid: cubes in world space; uv: squares in the surface parameterisation", {"solid", "uv"},
-     false, false},
+    {"mapping",
+     ParamType::string,
+     std::string("solid"),
+     0,
+     0,
+     "solid: cubes in world space; uv: squares in the surface parameterisation",
+     {"solid", "uv"},
+     false,
+     false},
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
@@ -54,13 +82,9 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::texture;
-    d.type = "checker";
-    d.doc = "Checker: two colours (or textures) alternating on cubes (solid) or uv squares.";
-    d.params = &k_params;
-    d.make_texture = make;
-    return d;
+    return texture_plugin(
+        "checker", "Checker: two colours (or textures) alternating on cubes (solid) or uv squares.",
+        k_params, make);
 }
 
 } // namespace

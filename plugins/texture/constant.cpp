@@ -15,13 +15,7 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::texture;
-    d.type = "constant";
-    d.doc = "Constant: one colour everywhere.";
-    d.params = &k_params;
-    d.make_texture = make;
-    return d;
+    return texture_plugin("constant", "Constant: one colour everywhere.", k_params, make);
 }
 
 } // namespace

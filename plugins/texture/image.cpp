@@ -47,15 +47,14 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
                            const std::string& ocio_config) {
     OIIO::ImageBuf input(source.string());
     if (!input.init_spec(source.string(), 0, 0))
-        throw Error(ErrorKind::missing_file,
-                    "image texture \"" + source.string() + "\": cannot be read (" +
-                        input.geterror() + ")");
+        throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
+                                                 "\": cannot be read (" + input.geterror() + ")");
     const std::string colorspace =
         colorspace_param == "auto" ? guess_colorspace(input.spec()) : colorspace_param;
     const std::size_t key = std::hash<std::string>{}(
         fs::weakly_canonical(source).string() + "|" + std::to_string(fs::file_size(source)) + "|" +
-        std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" +
-        colorspace + "|" + ocio_config);
+        std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" + colorspace +
+        "|" + ocio_config);
     const fs::path folder = cache_folder();
     const fs::path cached = folder / (std::to_string(key) + ".exr");
     if (fs::exists(cached)) return cached.string();
@@ -81,7 +80,8 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
     std::error_code ec;
     fs::create_directories(folder, ec);
     // Written under a temporary name and renamed: concurrent renders never see half a file.
-    const fs::path tmp = folder / (std::to_string(key) + ".tmp" + std::to_string(::getpid()) + ".exr");
+    const fs::path tmp =
+        folder / (std::to_string(key) + ".tmp" + std::to_string(::getpid()) + ".exr");
     OIIO::ImageSpec config(rgb.spec());
     config.format = OIIO::TypeDesc::FLOAT;
     if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, tmp.string(),
@@ -90,7 +90,9 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
                                            "\": cannot write its cache file " + tmp.string() +
                                            " (" + OIIO::geterror() + ")");
     fs::rename(tmp, cached, ec);
-    if (ec) throw Error(ErrorKind::output, "image texture cache " + cached.string() + ": " + ec.message());
+    if (ec)
+        throw Error(ErrorKind::output,
+                    "image texture cache " + cached.string() + ": " + ec.message());
     return cached.string();
 }
 
@@ -122,48 +124,80 @@ class ImageTexture final : public Texture {
 };
 
 const std::vector<ParamSpec> k_params = {
-    {"file", ParamType::string, std::string(""), 0, 0,
-     "image file (any format OpenImageIO reads), relative to the scene file's folder", {}, false,
+    {"file",
+     ParamType::string,
+     std::string(""),
+     0,
+     0,
+     "image file (any format OpenImageIO reads), relative to the scene file's folder",
+     {},
+     false,
      false},
-    {"colorspace", ParamType::string, std::string("auto"), 0, 0,
+    {"colorspace",
+     ParamType::string,
+     std::string("auto"),
+     0,
+     0,
      "colour space of the file in the OCIO config; auto: sRGB for integer files, linear for float",
-     {}, false, false},
-    {"scale", ParamType::number, 1.0, 1e-9, 1e9, "uv are multiplied by this (repeats)", {}, false,
+     {},
+     false,
      false},
-    {"wrap", ParamType::string, std::string("periodic"), 0, 0, "outside [0, 1]: periodic, clamp, black",
-     {"periodic", "clamp", "black"}, false, false},
-    {"filter", ParamType::string, std::string("bilinear"), 0, 0, "closest, bilinear, bicubic",
-     {"closest", "bilinear", "bicubic"}, false, false},
+    {"scale",
+     ParamType::number,
+     1.0,
+     1e-9,
+     1e9,
+     "uv are multiplied by this (repeats)",
+     {},
+     false,
+     false},
+    {"wrap",
+     ParamType::string,
+     std::string("periodic"),
+     0,
+     0,
+     "outside [0, 1]: periodic, clamp, black",
+     {"periodic", "clamp", "black"},
+     false,
+     false},
+    {"filter",
+     ParamType::string,
+     std::string("bilinear"),
+     0,
+     0,
+     "closest, bilinear, bicubic",
+     {"closest", "bilinear", "bicubic"},
+     false,
+     false},
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     const std::string& file = p.string("file");
     if (file.empty()) throw Error(ErrorKind::scene, "image texture: key \"file\" is missing");
     fs::path path(file);
-    if (path.is_relative() && !ctx.scene_directory.empty()) path = fs::path(ctx.scene_directory) / path;
+    if (path.is_relative() && !ctx.scene_directory.empty())
+        path = fs::path(ctx.scene_directory) / path;
     if (!fs::is_regular_file(path))
-        throw Error(ErrorKind::missing_file, "image texture \"" + path.string() + "\": does not exist");
+        throw Error(ErrorKind::missing_file,
+                    "image texture \"" + path.string() + "\": does not exist");
     const std::string& w = p.string("wrap");
     const std::string& f = p.string("filter");
     return std::make_unique<ImageTexture>(
         linear_texture(path, p.string("colorspace"), ctx.ocio_config), p.number("scale"),
-        w == "clamp" ? OIIO::TextureOpt::WrapClamp
+        w == "clamp"   ? OIIO::TextureOpt::WrapClamp
         : w == "black" ? OIIO::TextureOpt::WrapBlack
                        : OIIO::TextureOpt::WrapPeriodic,
-        f == "closest" ? OIIO::TextureOpt::InterpClosest
+        f == "closest"   ? OIIO::TextureOpt::InterpClosest
         : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
                          : OIIO::TextureOpt::InterpBilinear);
 }
 
 PluginDescriptor descriptor() {
-    PluginDescriptor d;
-    d.kind = PluginKind::texture;
-    d.type = "image";
-    d.doc = "Image file through OpenImageIO's TextureSystem, converted to scene-linear by "
-            "OpenColorIO (cached linear MIP-mapped copy).";
-    d.params = &k_params;
-    d.make_texture = make;
-    return d;
+    return texture_plugin(
+        "image",
+        "Image file through OpenImageIO's TextureSystem, converted to scene-linear by "
+        "OpenColorIO (cached linear MIP-mapped copy).",
+        k_params, make);
 }
 
 } // namespace

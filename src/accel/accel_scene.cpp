@@ -29,9 +29,12 @@ void record_device_error(void* user, RTCError code, const char* message) {
 
 RTCBuildQuality to_embree(BuildQuality q) {
     switch (q) {
-    case BuildQuality::low: return RTC_BUILD_QUALITY_LOW;
-    case BuildQuality::medium: return RTC_BUILD_QUALITY_MEDIUM;
-    case BuildQuality::high: return RTC_BUILD_QUALITY_HIGH;
+    case BuildQuality::low:
+        return RTC_BUILD_QUALITY_LOW;
+    case BuildQuality::medium:
+        return RTC_BUILD_QUALITY_MEDIUM;
+    case BuildQuality::high:
+        return RTC_BUILD_QUALITY_HIGH;
     }
     return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -58,10 +61,10 @@ struct AccelScene::Impl {
     void check(const char* what) {
         const RTCError code = rtcGetDeviceError(device);
         if (code != RTC_ERROR_NONE || !last_error.empty()) {
-            throw Error(ErrorKind::render, std::string(what) + ": " +
-                                               (last_error.empty() ? "Embree error " +
-                                                                         std::to_string(code)
-                                                                   : last_error));
+            throw Error(
+                ErrorKind::render,
+                std::string(what) + ": " +
+                    (last_error.empty() ? "Embree error " + std::to_string(code) : last_error));
         }
     }
 
@@ -121,7 +124,8 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
         // Imath's row-vector matrix, read row by row, is the column-major form of the
         // column-vector matrix Embree expects.
         float xfm[16];
-        for (int k = 0; k < 16; ++k) xfm[k] = static_cast<float>(inst.object_to_render.getValue()[k]);
+        for (int k = 0; k < 16; ++k)
+            xfm[k] = static_cast<float>(inst.object_to_render.getValue()[k]);
         rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm);
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(s.top_scene, g, s.first_instance_geom + static_cast<unsigned>(i));
@@ -186,8 +190,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     const double t = rh.ray.tfar;
 
     Vec3d p, n;
-    double magnitude = 0.0;  // largest coordinate the hit point's rounding scales with
-    double ulps = 2.0;       // error of the float hit point, in units of eps·magnitude
+    double magnitude = 0.0; // largest coordinate the hit point's rounding scales with
+    double ulps = 2.0;      // error of the float hit point, in units of eps·magnitude
     if (rh.hit.geomID == k_sphere_geom) {
         const SphereRecord& s = set->spheres[rh.hit.primID];
         // Re-project onto the surface (pbrt-v4 Sphere::BasicIntersect): removes the error that
@@ -225,7 +229,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         const double len = n.length();
         n = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);
         for (const Vec3d& vert : {v0, v1, v2})
-            magnitude = std::max(magnitude, max_abs_component(to_render ? transform_point(*to_render, vert) : vert));
+            magnitude = std::max(
+                magnitude, max_abs_component(to_render ? transform_point(*to_render, vert) : vert));
         // Embree's float triangle test and instance transform round at this scale; 32 eps is the
         // offset measured to clear it at every scale (numerics.md §2, Embree path tracer).
         ulps = 32.0;

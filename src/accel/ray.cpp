@@ -25,8 +25,7 @@ bool is_valid_ray(const Ray& ray) {
     if (!is_finite(ray.origin) || !is_finite(ray.direction)) return false;
     for (int i = 0; i < 3; ++i)
         if (std::fabs(ray.origin[i]) >= k_embree_limit) return false;
-    if (ray.direction.x == 0.0f && ray.direction.y == 0.0f && ray.direction.z == 0.0f)
-        return false;
+    if (ray.direction.x == 0.0f && ray.direction.y == 0.0f && ray.direction.z == 0.0f) return false;
     if (std::isnan(ray.tnear) || std::isnan(ray.tfar)) return false;
     return ray.tnear >= 0.0f && ray.tnear <= ray.tfar;
 }

@@ -44,9 +44,7 @@ struct PlaneShape {
                             double tfar, bool from_surface) {
         return intersect_plane(o, d, p.point, p.normal, tnear, tfar, from_surface);
     }
-    static Vec3d normal_at(const Record& p, const Vec3d&, const Vec3d&, double) {
-        return p.normal;
-    }
+    static Vec3d normal_at(const Record& p, const Vec3d&, const Vec3d&, double) { return p.normal; }
     static RTCBounds bounds(const Record& p) {
         float lo[3], hi[3];
         for (int i = 0; i < 3; ++i) {
@@ -60,8 +58,7 @@ struct PlaneShape {
     }
 };
 
-template <class Shape>
-void bounds_callback(const RTCBoundsFunctionArguments* args) {
+template <class Shape> void bounds_callback(const RTCBoundsFunctionArguments* args) {
     const auto* records = static_cast<const typename Shape::Record*>(args->geometryUserPtr);
     *args->bounds_o = Shape::bounds(records[args->primID]);
 }
@@ -109,15 +106,13 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
     }
 }
 
-template <class Shape>
-void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+template <class Shape> void intersect_callback(const RTCIntersectFunctionNArguments* args) {
     hit_callback<Shape, false>(args->valid, args->geometryUserPtr, args->context, args->geomID,
                                args->primID, RTCRayHitN_RayN(args->rayhit, args->N),
                                RTCRayHitN_HitN(args->rayhit, args->N), args->N);
 }
 
-template <class Shape>
-void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+template <class Shape> void occluded_callback(const RTCOccludedFunctionNArguments* args) {
     hit_callback<Shape, true>(args->valid, args->geometryUserPtr, args->context, args->geomID,
                               args->primID, args->ray, nullptr, args->N);
 }

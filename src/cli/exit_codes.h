@@ -14,10 +14,14 @@ enum ExitCode : int {
 
 inline int exit_code_for(ErrorKind kind) {
     switch (kind) {
-    case ErrorKind::render: return k_exit_render_failure;
-    case ErrorKind::scene: return k_exit_usage_or_scene;
-    case ErrorKind::missing_file: return k_exit_missing_input;
-    case ErrorKind::output: return k_exit_output;
+    case ErrorKind::render:
+        return k_exit_render_failure;
+    case ErrorKind::scene:
+        return k_exit_usage_or_scene;
+    case ErrorKind::missing_file:
+        return k_exit_missing_input;
+    case ErrorKind::output:
+        return k_exit_output;
     }
     return k_exit_render_failure;
 }

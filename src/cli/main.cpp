@@ -71,10 +71,10 @@ int run_render(const Options& o, StderrLogger& log) {
     if (o.spp) scene.image.samples_per_pixel = *o.spp;
     constexpr long long k_max_pixels = 1LL << 28; // the scene format's limit (validate.cpp)
     if (static_cast<long long>(scene.image.width) * scene.image.height > k_max_pixels)
-        throw Error(ErrorKind::scene, "options --width/--height: " +
-                                          std::to_string(scene.image.width) + "x" +
-                                          std::to_string(scene.image.height) +
-                                          " is too large (expected at most 2^28 pixels)");
+        throw Error(ErrorKind::scene,
+                    "options --width/--height: " + std::to_string(scene.image.width) + "x" +
+                        std::to_string(scene.image.height) +
+                        " is too large (expected at most 2^28 pixels)");
 
     if (o.pixel) {
         const auto [px, py] = *o.pixel;
@@ -83,7 +83,8 @@ int run_render(const Options& o, StderrLogger& log) {
                                               std::to_string(py) + " is outside the " +
                                               std::to_string(scene.image.width) + "x" +
                                               std::to_string(scene.image.height) + " image");
-        auto render_scene = build_render_scene(scene, registry, AccelOptions{}, find_ocio_config(o));
+        auto render_scene =
+            build_render_scene(scene, registry, AccelOptions{}, find_ocio_config(o));
         RenderStats stats;
         const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
         std::printf("pixel %d,%d: %.9g %.9g %.9g (%llu camera, %llu shadow, %llu secondary rays)\n",
@@ -119,19 +120,19 @@ int run_render(const Options& o, StderrLogger& log) {
     const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
     std::ostringstream summary;
     summary.precision(3);
-    summary << "rendered in " << st.seconds << " s: " << format_count(st.rays.camera)
-            << " camera, " << format_count(st.rays.shadow) << " shadow, "
-            << format_count(st.rays.secondary) << " secondary rays ("
-            << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
-            << " Mrays/s)";
+    summary << "rendered in " << st.seconds << " s: " << format_count(st.rays.camera) << " camera, "
+            << format_count(st.rays.shadow) << " shadow, " << format_count(st.rays.secondary)
+            << " secondary rays ("
+            << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0) << " Mrays/s)";
     log.info(summary.str());
     if (st.rays.invalid > 0)
         log.warn(format_count(st.rays.invalid) + " rays with non-finite or degenerate values were "
                                                  "rejected before Embree");
     if (st.nonfinite_samples > 0)
-        log.warn(format_count(st.nonfinite_samples) + " non-finite samples were left out, first at "
-                 "pixel " + std::to_string(st.first_nonfinite_x) + "," +
-                 std::to_string(st.first_nonfinite_y));
+        log.warn(format_count(st.nonfinite_samples) +
+                 " non-finite samples were left out, first at "
+                 "pixel " +
+                 std::to_string(st.first_nonfinite_x) + "," + std::to_string(st.first_nonfinite_y));
 
     settings.metadata = {{"scene", o.scene},
                          {"plugins", plugins},
@@ -155,11 +156,17 @@ int main(int argc, char** argv) {
     try {
         const Options o = parse_options(argc, argv);
         switch (o.command) {
-        case Command::help: std::fputs(help_text(), stdout); return k_exit_ok;
-        case Command::version: std::printf("glint %s\n", GLINT_VERSION_STRING); return k_exit_ok;
-        case Command::plugins: return run_plugins(o);
+        case Command::help:
+            std::fputs(help_text(), stdout);
+            return k_exit_ok;
+        case Command::version:
+            std::printf("glint %s\n", GLINT_VERSION_STRING);
+            return k_exit_ok;
+        case Command::plugins:
+            return run_plugins(o);
         case Command::render:
-        case Command::check: return run_render(o, log);
+        case Command::check:
+            return run_render(o, log);
         }
     } catch (const Error& e) {
         for (const Diagnostic& d : e.diagnostics()) log.error(d.format());
@@ -175,4 +182,6 @@ int main(int argc, char** argv) {
 
 } // namespace glint::cli
 
-int main(int argc, char** argv) { return glint::cli::main(argc, argv); }
+int main(int argc, char** argv) {
+    return glint::cli::main(argc, argv);
+}

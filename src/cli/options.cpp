@@ -75,27 +75,38 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::version;
         return o;
     }
-    if (first == "render") o.command = Command::render;
-    else if (first == "check") o.command = Command::check;
-    else if (first == "plugins") o.command = Command::plugins;
+    if (first == "render")
+        o.command = Command::render;
+    else if (first == "check")
+        o.command = Command::check;
+    else if (first == "plugins")
+        o.command = Command::plugins;
     else
         throw Error(ErrorKind::scene, "unknown command \"" + first +
                                           "\" (expected render, check, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
-        if (i + 1 >= args.size()) throw Error(ErrorKind::scene, "option " + flag + ": missing value");
+        if (i + 1 >= args.size())
+            throw Error(ErrorKind::scene, "option " + flag + ": missing value");
         return args[++i];
     };
     for (; i < args.size(); ++i) {
         const std::string& a = args[i];
-        if (a == "-o" || a == "--output") o.outputs.push_back(value(a));
-        else if (a == "--set") o.overrides.push_back(value(a));
-        else if (a == "--width") o.width = parse_int(a, value(a), 1, 65536);
-        else if (a == "--height") o.height = parse_int(a, value(a), 1, 65536);
-        else if (a == "--spp") o.spp = parse_int(a, value(a), 1, 65536);
-        else if (a == "--threads") o.threads = parse_int(a, value(a), 0, 4096);
-        else if (a == "--seed") o.seed = static_cast<unsigned>(parse_int(a, value(a), 0, 2147483647));
+        if (a == "-o" || a == "--output")
+            o.outputs.push_back(value(a));
+        else if (a == "--set")
+            o.overrides.push_back(value(a));
+        else if (a == "--width")
+            o.width = parse_int(a, value(a), 1, 65536);
+        else if (a == "--height")
+            o.height = parse_int(a, value(a), 1, 65536);
+        else if (a == "--spp")
+            o.spp = parse_int(a, value(a), 1, 65536);
+        else if (a == "--threads")
+            o.threads = parse_int(a, value(a), 0, 4096);
+        else if (a == "--seed")
+            o.seed = static_cast<unsigned>(parse_int(a, value(a), 0, 2147483647));
         else if (a == "--pixel") {
             const std::string v = value(a);
             const std::size_t comma = v.find(',');
@@ -103,18 +114,28 @@ Options parse_options(int argc, char** argv) {
                 throw Error(ErrorKind::scene, "option --pixel: expected x,y, got \"" + v + "\"");
             o.pixel = std::make_pair(parse_int(a, v.substr(0, comma), 0, 65535),
                                      parse_int(a, v.substr(comma + 1), 0, 65535));
-        } else if (a == "--ocio") o.ocio = value(a);
-        else if (a == "--display") o.display = value(a);
-        else if (a == "--view") o.view = value(a);
-        else if (a == "--half") o.half = true;
-        else if (a == "-q" || a == "--quiet") o.quiet = true;
-        else if (a == "--markdown" && o.command == Command::plugins) o.markdown = true;
-        else if (a == "--schema" && o.command == Command::plugins) o.schema = true;
-        else if (a == "-h" || a == "--help") o.command = Command::help;
+        } else if (a == "--ocio")
+            o.ocio = value(a);
+        else if (a == "--display")
+            o.display = value(a);
+        else if (a == "--view")
+            o.view = value(a);
+        else if (a == "--half")
+            o.half = true;
+        else if (a == "-q" || a == "--quiet")
+            o.quiet = true;
+        else if (a == "--markdown" && o.command == Command::plugins)
+            o.markdown = true;
+        else if (a == "--schema" && o.command == Command::plugins)
+            o.schema = true;
+        else if (a == "-h" || a == "--help")
+            o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
-        else if (o.scene.empty()) o.scene = a;
-        else throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
+        else if (o.scene.empty())
+            o.scene = a;
+        else
+            throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
     }
     if (o.command != Command::help && o.command != Command::plugins && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");

@@ -44,7 +44,8 @@ std::string range_text(const ParamSpec& spec) {
         for (const std::string& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
         return list.empty() ? "any" : list;
     }
-    case ParamType::boolean: return "true, false";
+    case ParamType::boolean:
+        return "true, false";
     }
     return "";
 }
@@ -99,9 +100,15 @@ std::string json_value(const ParamValue& v) {
 std::string json_param(const ParamSpec& p) {
     std::string type;
     switch (p.type) {
-    case ParamType::number: type = "\"type\": \"number\"" + json_range(p, p.min, p.max); break;
-    case ParamType::integer: type = "\"type\": \"integer\"" + json_range(p, p.min, p.max); break;
-    case ParamType::boolean: type = "\"type\": \"boolean\""; break;
+    case ParamType::number:
+        type = "\"type\": \"number\"" + json_range(p, p.min, p.max);
+        break;
+    case ParamType::integer:
+        type = "\"type\": \"integer\"" + json_range(p, p.min, p.max);
+        break;
+    case ParamType::boolean:
+        type = "\"type\": \"boolean\"";
+        break;
     case ParamType::string: {
         type = "\"type\": \"string\"";
         if (!p.choices.empty()) {
@@ -114,18 +121,21 @@ std::string json_param(const ParamSpec& p) {
     }
     case ParamType::color: {
         const std::string item = "{\"type\": \"number\"" + json_range(p, p.min, p.max) + "}";
-        type = "\"oneOf\": [" + item + ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
-               "\"items\": " + item + "}" +
-               (p.texturable ? ", {\"$ref\": \"#/$defs/texture\"}" : "") + "]";
+        type = "\"oneOf\": [" + item +
+               ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
+               "\"items\": " +
+               item + "}" + (p.texturable ? ", {\"$ref\": \"#/$defs/texture\"}" : "") + "]";
         break;
     }
     case ParamType::vec3:
         type = "\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, \"items\": {\"type\": "
-               "\"number\"" + json_range(p, -p.max, p.max) + "}";
+               "\"number\"" +
+               json_range(p, -p.max, p.max) + "}";
         break;
     }
-    return json_string(p.name) + ": {\"title\": " + json_string(p.name) + ", \"description\": " +
-           json_string(p.doc) + ", \"default\": " + json_value(p.default_value) + ", " + type + "}";
+    return json_string(p.name) + ": {\"title\": " + json_string(p.name) +
+           ", \"description\": " + json_string(p.doc) +
+           ", \"default\": " + json_value(p.default_value) + ", " + type + "}";
 }
 
 } // namespace
@@ -144,8 +154,8 @@ std::string plugin_json_schema(const PluginRegistry& registry,
             if (info->kind == kind) of_kind.push_back(info);
         for (const PluginInfo* info : of_kind) {
             out << (first ? "" : ",\n") << "  " << json_string(info->type + "_" + k)
-                << ": {\"title\": " << json_string(info->type + " " + k) << ", \"description\": "
-                << json_string(info->doc)
+                << ": {\"title\": " << json_string(info->type + " " + k)
+                << ", \"description\": " << json_string(info->doc)
                 << ", \"type\": \"object\", \"additionalProperties\": false, \"properties\": {"
                 << "\"type\": {\"const\": " << json_string(info->type) << "}";
             for (const ParamSpec& p : info->params) out << ", " << json_param(p);
@@ -155,16 +165,20 @@ std::string plugin_json_schema(const PluginRegistry& registry,
         std::string names, branches;
         for (const PluginInfo* info : of_kind) {
             names += (names.empty() ? "" : ", ") + json_string(info->type);
-            const bool is_default = kind == PluginKind::integrator && info->type == default_integrator;
+            const bool is_default =
+                kind == PluginKind::integrator && info->type == default_integrator;
             const std::string match =
-                is_default ? "{\"anyOf\": [{\"not\": {\"required\": [\"type\"]}}, {\"properties\": "
-                             "{\"type\": {\"const\": " + json_string(info->type) + "}}}]}"
-                           : "{\"properties\": {\"type\": {\"const\": " + json_string(info->type) + "}}}";
+                is_default
+                    ? "{\"anyOf\": [{\"not\": {\"required\": [\"type\"]}}, {\"properties\": "
+                      "{\"type\": {\"const\": " +
+                          json_string(info->type) + "}}}]}"
+                    : "{\"properties\": {\"type\": {\"const\": " + json_string(info->type) + "}}}";
             branches += std::string(branches.empty() ? "" : ", ") + "{\"if\": " + match +
                         ", \"then\": {\"$ref\": \"#/$defs/" + info->type + "_" + k + "\"}}";
         }
         out << ",\n  " << json_string(k) << ": {\"title\": " << json_string(k)
-            << ", \"description\": " << json_string("A " + k + "; `type` selects the plugin (see docs/plugins.md).")
+            << ", \"description\": "
+            << json_string("A " + k + "; `type` selects the plugin (see docs/plugins.md).")
             << ", \"type\": \"object\""
             << (kind == PluginKind::integrator ? "" : ", \"required\": [\"type\"]")
             << ", \"properties\": {\"type\": {\"enum\": [" << names << "]}}, \"allOf\": ["
@@ -183,15 +197,15 @@ std::string plugin_listing(const PluginRegistry& registry, const std::string& na
         out << to_string(info->kind) << " " << info->type << " ("
             << (info->file.empty() ? "built in" : info->file) << ")\n  " << info->doc << "\n";
         for (const ParamSpec& p : info->params)
-            out << "    " << p.name << ": " << to_string(p.type) << (p.texturable ? " or texture" : "")
-            << " = " << value_text(p.default_value)
+            out << "    " << p.name << ": " << to_string(p.type)
+                << (p.texturable ? " or texture" : "") << " = " << value_text(p.default_value)
                 << "  (" << range_text(p) << ")  " << p.doc << "\n";
     }
     if (!found)
-        throw Error(ErrorKind::scene, "plugin \"" + name + "\": not found in built-ins or in the "
-                                                          "plugin folders");
-    for (const auto& [file, why] : registry.broken_files())
-        out << "not loaded: " << why << "\n";
+        throw Error(ErrorKind::scene, "plugin \"" + name +
+                                          "\": not found in built-ins or in the "
+                                          "plugin folders");
+    for (const auto& [file, why] : registry.broken_files()) out << "not loaded: " << why << "\n";
     return out.str();
 }
 
@@ -216,9 +230,8 @@ std::string plugin_markdown(const PluginRegistry& registry) {
         out << "| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n";
         for (const ParamSpec& p : info->params)
             out << "| `" << p.name << "` | " << to_string(p.type)
-                << (p.texturable ? " or texture" : "") << " | `"
-                << value_text(p.default_value) << "` | " << range_text(p) << " | " << p.doc
-                << " |\n";
+                << (p.texturable ? " or texture" : "") << " | `" << value_text(p.default_value)
+                << "` | " << range_text(p) << " | " << p.doc << " |\n";
     }
     return out.str();
 }

@@ -14,6 +14,7 @@ std::string plugin_markdown(const PluginRegistry& registry);
 
 // The plugin part of docs/scene.schema.json: a JSON object of JSON Schema $defs, one per plugin
 // ("<type>_<kind>") and one per kind ("material", "light", "integrator") that dispatches on type.
-std::string plugin_json_schema(const PluginRegistry& registry, const std::string& default_integrator);
+std::string plugin_json_schema(const PluginRegistry& registry,
+                               const std::string& default_integrator);
 
 } // namespace glint::cli

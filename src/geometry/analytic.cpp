@@ -38,8 +38,8 @@ double intersect_sphere(const Vec3d& o, const Vec3d& d, const Vec3d& c, double r
     return first != k_miss ? first : accept(t1, tnear, tfar);
 }
 
-double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n,
-                       double tnear, double tfar, bool from_surface) {
+double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n, double tnear,
+                       double tfar, bool from_surface) {
     if (from_surface) return k_miss;
     const double denom = n.dot(d);
     if (denom == 0.0) return k_miss; // parallel: a ray in the plane sees it edge-on

@@ -37,9 +37,8 @@ Mat4d rotation(const Vec3d& axis, double degrees) {
 }
 
 bool is_similarity(const Mat4d& m, double& scale) {
-    const Vec3d rows[3] = {{m[0][0], m[0][1], m[0][2]},
-                           {m[1][0], m[1][1], m[1][2]},
-                           {m[2][0], m[2][1], m[2][2]}};
+    const Vec3d rows[3] = {
+        {m[0][0], m[0][1], m[0][2]}, {m[1][0], m[1][1], m[1][2]}, {m[2][0], m[2][1], m[2][2]}};
     const double s = rows[0].length();
     constexpr double tol = 1e-9;
     for (int i = 0; i < 3; ++i) {

@@ -29,8 +29,8 @@ std::string lower_extension(const std::string& path) {
 // Temporary sibling of `path` that keeps its extension, so OpenImageIO picks the same format.
 std::string temporary_name(const std::string& path) {
     const std::filesystem::path p(path);
-    const std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                             p.extension().string();
+    const std::string name =
+        "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
     return (p.parent_path() / name).string();
 }
 
@@ -46,11 +46,12 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, cons
     const std::string tmp = temporary_name(path);
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
-        throw Error(ErrorKind::output, "output \"" + path + "\": no image writer for this format (" +
+        throw Error(ErrorKind::output, "output \"" + path +
+                                           "\": no image writer for this format (" +
                                            OIIO::geterror() + ")");
     if (!out->open(tmp, spec))
-        throw Error(ErrorKind::output, "output \"" + path + "\": cannot open for writing (" +
-                                           out->geterror() + ")");
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": cannot open for writing (" + out->geterror() + ")");
     const bool written = out->write_image(pixel_type, pixels);
     const bool closed = out->close();
     if (!written || !closed) {
@@ -64,7 +65,8 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, cons
         const std::string why = std::strerror(errno);
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output, "output \"" + path + "\": cannot rename into place (" + why + ")");
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": cannot rename into place (" + why + ")");
     }
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     fsync_path(parent.empty() ? "." : parent.string(), true);
@@ -91,13 +93,15 @@ OutputKind output_kind(const std::string& path) {
 
 std::vector<float> display_transform(const Film& film, const ColorSettings& color) {
     OCIO::ConstConfigRcPtr config = load_config(color.ocio_config);
-    const char* display = color.display.empty() ? config->getDefaultDisplay() : color.display.c_str();
+    const char* display =
+        color.display.empty() ? config->getDefaultDisplay() : color.display.c_str();
     bool display_known = false;
     for (int i = 0; i < config->getNumDisplays(); ++i)
         display_known = display_known || std::strcmp(config->getDisplay(i), display) == 0;
     if (!display_known)
         throw Error(ErrorKind::scene, "display \"" + std::string(display) +
-                                          "\": not in the OCIO config \"" + color.ocio_config + "\"");
+                                          "\": not in the OCIO config \"" + color.ocio_config +
+                                          "\"");
     const char* view = color.view.empty() ? config->getDefaultView(display) : color.view.c_str();
     bool view_known = false;
     for (int i = 0; i < config->getNumViews(display); ++i)
@@ -106,8 +110,9 @@ std::vector<float> display_transform(const Film& film, const ColorSettings& colo
         std::string views;
         for (int i = 0; i < config->getNumViews(display); ++i)
             views += std::string(views.empty() ? "" : ", ") + config->getView(display, i);
-        throw Error(ErrorKind::scene, "view \"" + std::string(view) + "\": not a view of display \"" +
-                                          display + "\" (expected one of: " + views + ")");
+        throw Error(ErrorKind::scene, "view \"" + std::string(view) +
+                                          "\": not a view of display \"" + display +
+                                          "\" (expected one of: " + views + ")");
     }
     std::vector<float> pixels = film.rgb;
     try {
@@ -124,15 +129,16 @@ std::vector<float> display_transform(const Film& film, const ColorSettings& colo
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
-        throw Error(ErrorKind::output, "output \"" + path + "\": folder \"" + parent.string() +
-                                           "\" does not exist");
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": folder \"" + parent.string() + "\" does not exist");
 
     if (output_kind(path) == OutputKind::exr) {
         OIIO::ImageSpec spec(film.width, film.height, 3,
                              settings.half_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
         spec.attribute("compression", "zip");
         // Rec.709 / sRGB primaries and D65 white: red, green, blue, white as (x, y) pairs.
-        const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+        const float chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
+                                         0.15f, 0.06f, 0.3127f, 0.3290f};
         spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
         spec.attribute("oiio:ColorSpace", "lin_rec709");
         for (const auto& [key, value] : settings.metadata) spec.attribute("glint:" + key, value);

@@ -68,8 +68,14 @@ void register_builtins(PluginRegistry& registry) {
     diffuse.kind = PluginKind::material;
     diffuse.type = "diffuse";
     diffuse.doc = "Placeholder Lambertian material (replaced by the shading plugins).";
-    diffuse.params = {{"color", ParamType::color, Color(0.8f), 0.0, 1e6,
-                       "diffuse reflectance k_dr·F_dr, linear RGB", {}, false}};
+    diffuse.params = {{"color",
+                       ParamType::color,
+                       Color(0.8f),
+                       0.0,
+                       1e6,
+                       "diffuse reflectance k_dr·F_dr, linear RGB",
+                       {},
+                       false}};
     diffuse.make_material = [](const ParamValues& p, const CreateContext&) {
         return std::make_unique<DiffuseMaterial>(p.color("color"));
     };

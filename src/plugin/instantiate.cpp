@@ -25,7 +25,8 @@ ParamValues with_textures(const ParamValues& params, const PluginRegistry& regis
         const PluginDesc tex{(*desc)->type, "", (*desc)->params, at};
         const ParamValues inner = with_textures(tex.params, registry, context, at);
         try {
-            value = TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
+            value =
+                TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
         } catch (const Error& e) {
             // Factories know what failed (a missing image, ...) but not where the scene asked.
             if (!e.diagnostics().empty() && e.diagnostics().front().loc.file.empty())
@@ -42,9 +43,9 @@ ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry&
                                    const CreateContext& context) {
     ShadingObjects out;
     for (const PluginDesc& m : scene.materials)
-        out.materials.push_back(lookup(registry, PluginKind::material, m)
-                                    .make_material(with_textures(m.params, registry, context, m.loc),
-                                                   context));
+        out.materials.push_back(
+            lookup(registry, PluginKind::material, m)
+                .make_material(with_textures(m.params, registry, context, m.loc), context));
     for (const PluginDesc& l : scene.lights)
         out.lights.push_back(lookup(registry, PluginKind::light, l).make_light(l.params, context));
     out.integrator = lookup(registry, PluginKind::integrator, scene.integrator)

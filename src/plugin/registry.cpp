@@ -24,10 +24,14 @@ bool is_type_name(const std::string& s) {
 
 const char* to_string(PluginKind kind) {
     switch (kind) {
-    case PluginKind::material: return "material";
-    case PluginKind::light: return "light";
-    case PluginKind::texture: return "texture";
-    case PluginKind::integrator: return "integrator";
+    case PluginKind::material:
+        return "material";
+    case PluginKind::light:
+        return "light";
+    case PluginKind::texture:
+        return "texture";
+    case PluginKind::integrator:
+        return "integrator";
     }
     return "?";
 }
@@ -75,8 +79,8 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
                             (d->kind == PluginKind::integrator && d->make_integrator) ||
                             (d->kind == PluginKind::texture && d->make_texture);
     if (!factory_ok)
-        throw Error(ErrorKind::scene, "plugin \"" + path + "\": has no factory for its kind " +
-                                          to_string(d->kind));
+        throw Error(ErrorKind::scene,
+                    "plugin \"" + path + "\": has no factory for its kind " + to_string(d->kind));
     PluginInfo info;
     info.kind = d->kind;
     info.type = d->type;

@@ -5,8 +5,7 @@
 namespace glint {
 
 Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& render_origin)
-    : m_type(desc.type), m_origin(desc.position - render_origin), m_width(width),
-      m_height(height) {
+    : m_type(desc.type), m_origin(desc.position - render_origin), m_width(width), m_height(height) {
     // Orthonormal basis from position / look_at / up (right-handed, camera looks down −z).
     m_forward = (desc.look_at - desc.position).normalized();
     m_right = m_forward.cross(desc.up).normalized();

@@ -7,7 +7,9 @@
 namespace glint {
 
 namespace {
-double safe_sqrt(double x) { return std::sqrt(std::max(0.0, x)); }
+double safe_sqrt(double x) {
+    return std::sqrt(std::max(0.0, x));
+}
 } // namespace
 
 double fresnel_dielectric(double cos_i, double eta) {
@@ -60,9 +62,12 @@ double fresnel_schlick(double cos_i, double eta) {
 
 Color fresnel_reflectance(const Fresnel& f, double cos_i, double relative_ior, double outside_ior) {
     switch (f.model) {
-    case FresnelModel::constant: return f.constant;
-    case FresnelModel::dielectric: return Color(static_cast<float>(fresnel_dielectric(cos_i, relative_ior)));
-    case FresnelModel::schlick: return Color(static_cast<float>(fresnel_schlick(cos_i, relative_ior)));
+    case FresnelModel::constant:
+        return f.constant;
+    case FresnelModel::dielectric:
+        return Color(static_cast<float>(fresnel_dielectric(cos_i, relative_ior)));
+    case FresnelModel::schlick:
+        return Color(static_cast<float>(fresnel_schlick(cos_i, relative_ior)));
     case FresnelModel::conductor: {
         Color r;
         for (int b = 0; b < Color::k_bands; ++b)
@@ -86,9 +91,12 @@ Color transmittance_over(const Color& per_unit, double distance) {
     Color out;
     for (int b = 0; b < Color::k_bands; ++b) {
         const double t = per_unit[b];
-        if (t >= 1.0 || distance <= 0.0) out[b] = 1.0f;       // clear medium, or no path
-        else if (t <= 0.0 || std::isinf(distance)) out[b] = 0.0f; // opaque, or endless path
-        else out[b] = static_cast<float>(std::exp(distance * std::log(t)));
+        if (t >= 1.0 || distance <= 0.0)
+            out[b] = 1.0f; // clear medium, or no path
+        else if (t <= 0.0 || std::isinf(distance))
+            out[b] = 0.0f; // opaque, or endless path
+        else
+            out[b] = static_cast<float>(std::exp(distance * std::log(t)));
     }
     return out;
 }

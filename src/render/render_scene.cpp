@@ -29,8 +29,8 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     }
     case ShapeKind::plane: {
         const Vec3d n = transform_normal(normal_matrix, shape.normal).normalized();
-        set.planes.push_back(PlaneRecord{transform_point(object_to_render, shape.point), n,
-                                         shape.material});
+        set.planes.push_back(
+            PlaneRecord{transform_point(object_to_render, shape.point), n, shape.material});
         return true;
     }
     case ShapeKind::polygon:
@@ -43,7 +43,8 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         set.meshes.push_back(std::move(mesh));
         return true;
     }
-    case ShapeKind::instance: return false;
+    case ShapeKind::instance:
+        return false;
     }
     return false;
 }
@@ -106,20 +107,20 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
-    const CreateContext context{rs->render_origin,
-                                std::filesystem::path(scene.file).parent_path().string(),
-                                ocio_config};
+    const CreateContext context{
+        rs->render_origin, std::filesystem::path(scene.file).parent_path().string(), ocio_config};
     ShadingObjects shading = instantiate_plugins(scene, registry, context);
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
-    for (const auto& m : rs->materials) rs->has_transmission = rs->has_transmission || m->transmits();
+    for (const auto& m : rs->materials)
+        rs->has_transmission = rs->has_transmission || m->transmits();
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
     rs->warnings = std::move(geometry.warnings);
-    rs->accel = std::make_unique<AccelScene>(options, std::move(geometry.top),
-                                             std::move(geometry.prototypes),
-                                             std::move(geometry.instances));
+    rs->accel =
+        std::make_unique<AccelScene>(options, std::move(geometry.top),
+                                     std::move(geometry.prototypes), std::move(geometry.instances));
     return rs;
 }
 

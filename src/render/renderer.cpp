@@ -8,8 +8,8 @@
 
 #include <chrono>
 #include <mutex>
-#include <xmmintrin.h>
 #include <pmmintrin.h>
+#include <xmmintrin.h>
 
 namespace glint {
 
@@ -75,7 +75,8 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options) {
             const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
             for (int y = y0; y < y1; ++y)
                 for (int x = x0; x < x1; ++x)
-                    result.film.set_pixel(x, y, shade_pixel(scene, shading, x, y, options.seed, local));
+                    result.film.set_pixel(x, y,
+                                          shade_pixel(scene, shading, x, y, options.seed, local));
 
             std::lock_guard<std::mutex> lock(merge_mutex);
             RenderStats& total = result.stats;
@@ -100,9 +101,8 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options) {
     const int concurrency =
         options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(concurrency);
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), render_tiles);
-    });
+    arena.execute(
+        [&] { tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), render_tiles); });
 
     result.stats.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

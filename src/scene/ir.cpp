@@ -16,10 +16,14 @@ MapEntry* Node::find(const std::string& key) {
 
 std::string Node::describe() const {
     switch (kind) {
-    case NodeKind::null: return "nothing";
-    case NodeKind::sequence: return "a list of " + std::to_string(items.size());
-    case NodeKind::map: return "a map";
-    case NodeKind::scalar: break;
+    case NodeKind::null:
+        return "nothing";
+    case NodeKind::sequence:
+        return "a list of " + std::to_string(items.size());
+    case NodeKind::map:
+        return "a map";
+    case NodeKind::scalar:
+        break;
     }
     return "\"" + scalar + "\"";
 }

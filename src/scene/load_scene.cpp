@@ -8,7 +8,8 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     ir::NodePtr document = load_scene_file(path);
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
-            throw Error(ErrorKind::scene, document->loc, "scene: not a map (expected scene sections)");
+            throw Error(ErrorKind::scene, document->loc,
+                        "scene: not a map (expected scene sections)");
         apply_override(*document, assignment);
     }
     return validate_scene(*document, registry);

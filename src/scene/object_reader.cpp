@@ -40,9 +40,8 @@ std::optional<double> read_number(const ir::Node& node, const std::string& subje
             return std::nullopt;
         }
     }
-    diagnostics.error(node.loc,
-                      subject + ": not a number (expected a finite number, got " + node.describe() +
-                          ")");
+    diagnostics.error(node.loc, subject + ": not a number (expected a finite number, got " +
+                                    node.describe() + ")");
     return std::nullopt;
 }
 
@@ -57,8 +56,10 @@ std::optional<Vec3d> read_vec3(const ir::Node& node, const std::string& subject,
     bool ok = true;
     for (int i = 0; i < 3; ++i) {
         auto c = read_number(*node.items[i], subject + "[" + std::to_string(i) + "]", diagnostics);
-        if (c) v[i] = *c;
-        else ok = false;
+        if (c)
+            v[i] = *c;
+        else
+            ok = false;
     }
     return ok ? std::optional<Vec3d>(v) : std::nullopt;
 }
@@ -66,8 +67,8 @@ std::optional<Vec3d> read_vec3(const ir::Node& node, const std::string& subject,
 std::optional<std::string> read_string(const ir::Node& node, const std::string& subject,
                                        Diagnostics& diagnostics) {
     if (node.kind != ir::NodeKind::scalar) {
-        diagnostics.error(node.loc,
-                          subject + ": not a name (expected a string, got " + node.describe() + ")");
+        diagnostics.error(node.loc, subject + ": not a name (expected a string, got " +
+                                        node.describe() + ")");
         return std::nullopt;
     }
     return node.scalar;
@@ -76,9 +77,8 @@ std::optional<std::string> read_string(const ir::Node& node, const std::string& 
 ObjectReader::ObjectReader(const ir::Node& node, std::string context, Diagnostics& diagnostics)
     : m_node(node), m_context(std::move(context)), m_diagnostics(diagnostics) {
     if (node.kind != ir::NodeKind::map)
-        diagnostics.error(node.loc,
-                          m_context + ": not a map (expected a map of keys, got " + node.describe() +
-                              ")");
+        diagnostics.error(node.loc, m_context + ": not a map (expected a map of keys, got " +
+                                        node.describe() + ")");
 }
 
 bool ObjectReader::has(const std::string& key) {
@@ -187,9 +187,10 @@ Color ObjectReader::color(const std::string& key, const Color& fallback, double 
                              m_diagnostics);
         if (!v) return fallback;
         if (*v < min || *v > max) {
-            m_diagnostics.error(node->items[i]->loc,
-                                subject(key) + "[" + std::to_string(i) + "]: out of range (expected " +
-                                    range_text(min, max) + ", got " + format_number(*v) + ")");
+            m_diagnostics.error(node->items[i]->loc, subject(key) + "[" + std::to_string(i) +
+                                                         "]: out of range (expected " +
+                                                         range_text(min, max) + ", got " +
+                                                         format_number(*v) + ")");
             return fallback;
         }
         c[i] = static_cast<float>(*v);
@@ -229,9 +230,9 @@ void ObjectReader::finish() {
         if (known.empty()) {
             for (const std::string& k : m_known) known += (known.empty() ? "" : ", ") + k;
         }
-        m_diagnostics.error(e.key_loc, m_context + " key \"" + e.key + "\": unknown" +
-                                           (known.empty() ? std::string()
-                                                          : " (expected one of: " + known + ")"));
+        m_diagnostics.error(
+            e.key_loc, m_context + " key \"" + e.key + "\": unknown" +
+                           (known.empty() ? std::string() : " (expected one of: " + known + ")"));
     }
 }
 

@@ -43,8 +43,9 @@ void apply_override(ir::Node& document, const std::string& assignment) {
 
     if (parts[0] == "include")
         throw Error(ErrorKind::scene, where,
-                    "override \"" + path + "\": includes are resolved before overrides (expected "
-                                           "a scene value, not include)");
+                    "override \"" + path +
+                        "\": includes are resolved before overrides (expected "
+                        "a scene value, not include)");
 
     ir::NodePtr value = parse_yaml_text(assignment.substr(equals + 1), "--set " + path);
 

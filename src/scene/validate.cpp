@@ -60,7 +60,8 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         // Version upgrades would run here on the IR; version 1 is the only one so far.
         if (*v != k_scene_format_version)
             m_diagnostics.error(version->loc, "scene key \"glint\": unsupported format version "
-                                              "(expected 1, got " + version->scalar + ")");
+                                              "(expected 1, got " +
+                                                  version->scalar + ")");
     }
 
     // Defaults that exist even when a section is absent.
@@ -85,7 +86,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         ObjectReader reader(n ? *n : empty_map, "integrator", m_diagnostics);
         if (reader.is_map()) {
             if (auto desc = validate_plugin(reader, PluginKind::integrator, m_registry,
-                                              k_default_integrator))
+                                            k_default_integrator))
                 scene.integrator = std::move(*desc);
         }
     }
@@ -95,11 +96,11 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     if (const ir::Node* n = top.get("shapes")) {
         if (n->kind != ir::NodeKind::sequence) {
             m_diagnostics.error(n->loc, "scene key \"shapes\": not a list (expected a list of "
-                                        "shapes, got " + n->describe() + ")");
+                                        "shapes, got " +
+                                            n->describe() + ")");
         } else {
             for (std::size_t i = 0; i < n->items.size(); ++i) {
-                auto shape =
-                    read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", false);
+                auto shape = read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", false);
                 if (shape) scene.shapes.push_back(std::move(*shape));
             }
         }
@@ -113,8 +114,8 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
     if (!r.is_map()) return;
     if (const ir::Node* res = r.get("resolution")) {
         if (res->kind != ir::NodeKind::sequence || res->items.size() != 2) {
-            r.error("resolution", "not a resolution (expected [width, height], got " +
-                                      res->describe() + ")");
+            r.error("resolution",
+                    "not a resolution (expected [width, height], got " + res->describe() + ")");
         } else {
             int wh[2] = {scene.image.width, scene.image.height};
             for (int i = 0; i < 2; ++i) {
@@ -123,8 +124,10 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
                 if (!v) continue;
                 if (std::floor(*v) != *v || *v < 1 || *v > 65536) {
                     m_diagnostics.error(res->items[i]->loc,
-                                        subject + ": out of range (expected an integer in "
-                                                  "[1, 65536], got " + res->items[i]->scalar + ")");
+                                        subject +
+                                            ": out of range (expected an integer in "
+                                            "[1, 65536], got " +
+                                            res->items[i]->scalar + ")");
                     continue;
                 }
                 wh[i] = static_cast<int>(*v);
@@ -153,15 +156,15 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     const char* own = type == "orthographic" ? "height" : "fov";
     const char* other = type == "orthographic" ? "fov" : "height";
     if (r.has(other) && (type == "perspective" || type == "orthographic"))
-        r.error(other, std::string("not used by ") + (type == "orthographic" ? "an " : "a ") + type + " camera (expected \"" + own +
-                           "\")");
+        r.error(other, std::string("not used by ") + (type == "orthographic" ? "an " : "a ") +
+                           type + " camera (expected \"" + own + "\")");
     if (type == "perspective") {
         cam.type = CameraType::perspective;
         // Open interval: 0 and 180 degrees have no finite image plane.
         const double fov = r.number("fov", cam.fov_degrees, -1e300, 1e300);
         if (!(fov > 0.0 && fov < 180.0))
-            r.error("fov", "out of range (expected degrees in (0, 180), got " +
-                               format_number(fov) + ")");
+            r.error("fov",
+                    "out of range (expected degrees in (0, 180), got " + format_number(fov) + ")");
         else
             cam.fov_degrees = fov;
     } else if (type == "orthographic") {
@@ -180,8 +183,8 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     const Vec3d forward = cam.look_at - cam.position;
     if (forward.length() == 0.0) {
         r.error("look_at", "equals the camera position (expected a point to look at)");
-    } else if (cam.up.length() == 0.0 || forward.normalized().cross(cam.up.normalized()).length() <
-                                              1e-9) {
+    } else if (cam.up.length() == 0.0 ||
+               forward.normalized().cross(cam.up.normalized()).length() < 1e-9) {
         r.error("up", "parallel to the viewing direction or zero (expected a vector that is not "
                       "parallel to look_at - position)");
     }
@@ -191,7 +194,8 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_materials(const ir::Node& node, SceneDesc& scene) {
     if (node.kind != ir::NodeKind::map) {
         m_diagnostics.error(node.loc, "scene key \"materials\": not a map (expected name: "
-                                      "{type: ...} entries, got " + node.describe() + ")");
+                                      "{type: ...} entries, got " +
+                                          node.describe() + ")");
         return;
     }
     for (const ir::MapEntry& entry : node.entries) {
@@ -208,7 +212,8 @@ void SceneValidator::read_materials(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_lights(const ir::Node& node, SceneDesc& scene) {
     if (node.kind != ir::NodeKind::sequence) {
         m_diagnostics.error(node.loc, "scene key \"lights\": not a list (expected a list of "
-                                      "lights, got " + node.describe() + ")");
+                                      "lights, got " +
+                                          node.describe() + ")");
         return;
     }
     for (std::size_t i = 0; i < node.items.size(); ++i) {
@@ -222,7 +227,8 @@ void SceneValidator::read_lights(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_definitions(const ir::Node& node, SceneDesc& scene) {
     if (node.kind != ir::NodeKind::map) {
         m_diagnostics.error(node.loc, "scene key \"definitions\": not a map (expected name: "
-                                      "shape entries, got " + node.describe() + ")");
+                                      "shape entries, got " +
+                                          node.describe() + ")");
         return;
     }
     for (const ir::MapEntry& entry : node.entries) {
@@ -259,7 +265,8 @@ void SceneValidator::check_coordinate(ObjectReader& r, const std::string& key, c
         if (std::fabs(v[i]) > k_max_coordinate) {
             m_diagnostics.error(r.loc(key), r.subject(key) + "[" + std::to_string(i) +
                                                 "]: out of range (expected a coordinate within "
-                                                "+-1e+15, got " + format_number(v[i]) + ")");
+                                                "+-1e+15, got " +
+                                                format_number(v[i]) + ")");
             return;
         }
     }
@@ -273,8 +280,8 @@ std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::strin
         return points;
     }
     if (list->kind != ir::NodeKind::sequence) {
-        r.error(key, "not a list (expected a list of [x, y, z] points, got " + list->describe() +
-                         ")");
+        r.error(key,
+                "not a list (expected a list of [x, y, z] points, got " + list->describe() + ")");
         return points;
     }
     bool ok = true;
@@ -301,9 +308,10 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
     Mat4d m; // identity
     const std::string subject = context + " key \"transform\"";
     if (node.kind != ir::NodeKind::sequence) {
-        m_diagnostics.error(node.loc, subject + ": not a list (expected a list of operations "
-                                                "such as {translate: [x, y, z]}, got " +
-                                                node.describe() + ")");
+        m_diagnostics.error(node.loc, subject +
+                                          ": not a list (expected a list of operations "
+                                          "such as {translate: [x, y, z]}, got " +
+                                          node.describe() + ")");
         return m;
     }
     for (std::size_t i = 0; i < node.items.size(); ++i) {
@@ -345,17 +353,20 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
                 // Euler angles in degrees, applied about x, then y, then z (as POV-Ray).
                 if (auto r = read_vec3(v, value_subject, m_diagnostics)) {
                     if (max_abs_component(*r) > 1e6) {
-                        m_diagnostics.error(v.loc, value_subject + ": out of range (expected "
-                                                                   "angles within +-1e+06 degrees)");
+                        m_diagnostics.error(v.loc, value_subject +
+                                                       ": out of range (expected "
+                                                       "angles within +-1e+06 degrees)");
                         continue;
                     }
                     m = m * rotation({1, 0, 0}, r->x) * rotation({0, 1, 0}, r->y) *
                         rotation({0, 0, 1}, r->z);
                 }
             } else if (v.kind != ir::NodeKind::map) {
-                m_diagnostics.error(v.loc, value_subject + ": not a rotation (expected [rx, ry, rz] "
-                                                           "in degrees or {axis: [x, y, z], angle: "
-                                                           "degrees}, got " + v.describe() + ")");
+                m_diagnostics.error(v.loc, value_subject +
+                                               ": not a rotation (expected [rx, ry, rz] "
+                                               "in degrees or {axis: [x, y, z], angle: "
+                                               "degrees}, got " +
+                                               v.describe() + ")");
             } else {
                 ObjectReader r(v, value_subject, m_diagnostics);
                 auto axis = r.required_vec3("axis");
@@ -372,8 +383,10 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
             // Written as four rows of the column-vector matrix [R t; 0 0 0 1], as in maths
             // texts; Imath stores the transpose.
             if (v.kind != ir::NodeKind::sequence || v.items.size() != 4) {
-                m_diagnostics.error(v.loc, value_subject + ": not a matrix (expected 4 rows of 4 "
-                                                           "numbers, got " + v.describe() + ")");
+                m_diagnostics.error(v.loc, value_subject +
+                                               ": not a matrix (expected 4 rows of 4 "
+                                               "numbers, got " +
+                                               v.describe() + ")");
                 continue;
             }
             Mat4d mm;
@@ -388,8 +401,10 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
                 }
                 for (int col = 0; col < 4; ++col) {
                     auto x = read_number(*rn.items[col], value_subject, m_diagnostics);
-                    if (!x) ok = false;
-                    else mm[col][row] = *x;
+                    if (!x)
+                        ok = false;
+                    else
+                        mm[col][row] = *x;
                 }
             }
             if (!ok) continue;
@@ -451,8 +466,10 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         shape.point = r.vec3("point", Vec3d(0.0));
         check_coordinate(r, "point", shape.point);
         shape.normal = r.vec3("normal", Vec3d(0.0, 1.0, 0.0));
-        if (shape.normal.length() == 0.0) r.error("normal", "zero vector (expected a direction)");
-        else shape.normal.normalize();
+        if (shape.normal.length() == 0.0)
+            r.error("normal", "zero vector (expected a direction)");
+        else
+            shape.normal.normalize();
     } else if (*type == "polygon") {
         shape.kind = ShapeKind::polygon;
         const std::size_t before = m_diagnostics.list().size();
@@ -476,11 +493,12 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         } else {
             for (std::size_t i = 0; i < tris->items.size(); ++i) {
                 const ir::Node& t = *tris->items[i];
-                const std::string subject =
-                    r.subject("triangles") + "[" + std::to_string(i) + "]";
+                const std::string subject = r.subject("triangles") + "[" + std::to_string(i) + "]";
                 if (t.kind != ir::NodeKind::sequence || t.items.size() != 3) {
-                    m_diagnostics.error(t.loc, subject + ": not a triangle (expected 3 vertex "
-                                                         "indices, got " + t.describe() + ")");
+                    m_diagnostics.error(t.loc, subject +
+                                                   ": not a triangle (expected 3 vertex "
+                                                   "indices, got " +
+                                                   t.describe() + ")");
                     continue;
                 }
                 for (const auto& item : t.items) {
@@ -489,8 +507,9 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
                     if (std::floor(*index) != *index || *index < 0 ||
                         *index >= static_cast<double>(shape.vertices.size())) {
                         m_diagnostics.error(item->loc,
-                                            subject + ": vertex index out of range (expected an "
-                                                      "integer in [0, " +
+                                            subject +
+                                                ": vertex index out of range (expected an "
+                                                "integer in [0, " +
                                                 std::to_string(shape.vertices.size()) + "), got " +
                                                 item->scalar + ")");
                         continue;

@@ -24,8 +24,8 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                 available += (available.empty() ? "" : ", ") + t;
     } catch (const Error& e) {
         // A broken plugin file: report it where the scene asked for it.
-        reader.error("type", std::string(to_string(kind)) + " type \"" + *type + "\": " +
-                                 e.diagnostics().front().message);
+        reader.error("type", std::string(to_string(kind)) + " type \"" + *type +
+                                 "\": " + e.diagnostics().front().message);
         return std::nullopt;
     }
     if (!info) {
@@ -40,18 +40,20 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
         if (reader.has(spec.name)) desc.params.mark_given(spec.name);
         switch (spec.type) {
         case ParamType::number:
-            desc.params.set(spec.name, reader.number(spec.name, std::get<double>(spec.default_value),
-                                                     spec.min, spec.max));
+            desc.params.set(
+                spec.name,
+                reader.number(spec.name, std::get<double>(spec.default_value), spec.min, spec.max));
             break;
         case ParamType::integer:
-            desc.params.set(spec.name,
-                            static_cast<long long>(reader.integer(
-                                spec.name, static_cast<int>(std::get<long long>(spec.default_value)),
-                                static_cast<int>(std::max(spec.min, -2147483647.0)),
-                                static_cast<int>(std::min(spec.max, 2147483647.0)))));
+            desc.params.set(
+                spec.name, static_cast<long long>(reader.integer(
+                               spec.name, static_cast<int>(std::get<long long>(spec.default_value)),
+                               static_cast<int>(std::max(spec.min, -2147483647.0)),
+                               static_cast<int>(std::min(spec.max, 2147483647.0)))));
             break;
         case ParamType::boolean:
-            desc.params.set(spec.name, reader.boolean(spec.name, std::get<bool>(spec.default_value)));
+            desc.params.set(spec.name,
+                            reader.boolean(spec.name, std::get<bool>(spec.default_value)));
             break;
         case ParamType::color: {
             const ir::Node* node = reader.has(spec.name) ? reader.get(spec.name) : nullptr;
@@ -91,7 +93,8 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                 std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {
                 std::string list;
                 for (const std::string& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
-                reader.error(spec.name, "unknown value \"" + v + "\" (expected one of: " + list + ")");
+                reader.error(spec.name,
+                             "unknown value \"" + v + "\" (expected one of: " + list + ")");
             }
             desc.params.set(spec.name, std::move(v));
             break;

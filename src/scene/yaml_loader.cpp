@@ -22,7 +22,9 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
     node->loc = loc_of(yaml.Mark(), file);
     switch (yaml.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: node->kind = ir::NodeKind::null; break;
+    case YAML::NodeType::Null:
+        node->kind = ir::NodeKind::null;
+        break;
     case YAML::NodeType::Scalar:
         node->kind = ir::NodeKind::scalar;
         node->scalar = yaml.Scalar();
@@ -38,10 +40,9 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
             ir::MapEntry entry;
             entry.key_loc = loc_of(pair.first.Mark(), file);
             if (!pair.first.IsScalar()) {
-                diagnostics.error(entry.key_loc, "map key: must be a plain name (got a " +
-                                                     std::string(pair.first.IsMap() ? "map"
-                                                                                    : "list") +
-                                                     ")");
+                diagnostics.error(entry.key_loc,
+                                  "map key: must be a plain name (got a " +
+                                      std::string(pair.first.IsMap() ? "map" : "list") + ")");
                 continue;
             }
             entry.key = pair.first.Scalar();
@@ -62,7 +63,8 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
 std::string read_file(const std::string& path, const SourceLoc& requested_at, bool included) {
     std::ifstream in(path, std::ios::binary);
     if (!in || std::filesystem::is_directory(path)) {
-        const std::string what = std::filesystem::exists(path) ? "cannot be read" : "does not exist";
+        const std::string what =
+            std::filesystem::exists(path) ? "cannot be read" : "does not exist";
         throw Error(ErrorKind::missing_file, requested_at,
                     std::string(included ? "included file" : "scene file") + " \"" + path +
                         "\": " + what);
@@ -74,7 +76,9 @@ std::string read_file(const std::string& path, const SourceLoc& requested_at, bo
 
 // Sections whose entries are lists are concatenated across includes; named maps are merged with
 // a clash being an error; single-valued sections may be written in one file only.
-bool is_list_section(const std::string& key) { return key == "shapes" || key == "lights"; }
+bool is_list_section(const std::string& key) {
+    return key == "shapes" || key == "lights";
+}
 bool is_named_section(const std::string& key) {
     return key == "materials" || key == "definitions";
 }
@@ -161,7 +165,8 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
     stack.push_back(canonical);
     for (const ir::Node* target : targets) {
         if (target->kind != ir::NodeKind::scalar) {
-            diagnostics.error(target->loc, "include: expected a file name, got " + target->describe());
+            diagnostics.error(target->loc,
+                              "include: expected a file name, got " + target->describe());
             continue;
         }
         const std::filesystem::path included = path.parent_path() / target->scalar;
@@ -175,9 +180,11 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
         // An included file need not repeat the version key, but if it does it must agree.
         if (const ir::MapEntry* version = child->find("glint")) {
             const ir::Node& v = *version->value;
-            if (v.kind != ir::NodeKind::scalar || v.quoted || std::strtod(v.scalar.c_str(), nullptr) != 1.0)
+            if (v.kind != ir::NodeKind::scalar || v.quoted ||
+                std::strtod(v.scalar.c_str(), nullptr) != 1.0)
                 diagnostics.error(v.loc, "included file key \"glint\": unsupported format version "
-                                         "(expected 1, got " + v.describe() + ")");
+                                         "(expected 1, got " +
+                                             v.describe() + ")");
         }
         merge_into(*merged, *child, diagnostics);
     }

@@ -16,27 +16,27 @@ std::string plane_scene(const std::string& lights, const std::string& extra = ""
     return "glint: 1\nimage: {resolution: [33, 33]}\n"
            "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
            "materials: {white: {type: hall, color: 1}}\n"
-           "shapes:\n  - {type: plane, normal: [0, 0, 1], material: white}\n" + extra +
-           "lights:\n" + lights;
+           "shapes:\n  - {type: plane, normal: [0, 0, 1], material: white}\n" +
+           extra + "lights:\n" + lights;
 }
 
-Film render_text(const std::string& yaml) {
-    auto scene = test::render_scene(yaml);
-    return render(*scene, RenderOptions{}).film;
+double px(int c) {
+    return (c + 0.5) / 16.5 - 1.0;
 }
-
-double px(int c) { return (c + 0.5) / 16.5 - 1.0; }
-double py(int r) { return 1.0 - (r + 0.5) / 16.5; }
+double py(int r) {
+    return 1.0 - (r + 0.5) / 16.5;
+}
 
 } // namespace
 
 TEST(Lights, PointFalloffs) {
     // Light 2 above the centre: at the centre N·L = 1 and d = 2.
-    const Film none = render_text(plane_scene("  - {type: point, position: [0, 0, 2], intensity: 3}\n"));
-    const Film pov = render_text(plane_scene(
+    const Film none =
+        test::render_film(plane_scene("  - {type: point, position: [0, 0, 2], intensity: 3}\n"));
+    const Film pov = test::render_film(plane_scene(
         "  - {type: point, position: [0, 0, 2], intensity: 3, falloff: pov, fade_distance: 1, "
         "fade_power: 2}\n"));
-    const Film square = render_text(plane_scene(
+    const Film square = test::render_film(plane_scene(
         "  - {type: point, position: [0, 0, 2], intensity: 3, falloff: inverse_square}\n"));
     EXPECT_NEAR(none.pixel(16, 16)[0], 3.0f, 1e-6f);
     EXPECT_NEAR(pov.pixel(16, 16)[0], 3.0f * 2.0f / (1.0f + 4.0f), 1e-6f); // I·2/(1 + (d/fd)^p)
@@ -49,7 +49,7 @@ TEST(Lights, PointFalloffs) {
 
 TEST(Lights, SpotConeMatchesPovRaysCurve) {
     // Spot 1 above the plane aiming straight down: cosθ = 1/d for the pixel at distance d.
-    const Film f = render_text(plane_scene(
+    const Film f = test::render_film(plane_scene(
         "  - {type: spot, position: [0, 0, 1], point_at: [0, 0, 0], radius: 20, falloff: 40, "
         "tightness: 3, intensity: 2}\n"));
     const double cos_r = std::cos(radians(20)), cos_f = std::cos(radians(40));
@@ -79,7 +79,8 @@ TEST(Lights, SpotConeMatchesPovRaysCurve) {
 }
 
 TEST(Lights, DirectionalIsTheSameEverywhere) {
-    const Film f = render_text(plane_scene("  - {type: directional, direction: [0, -1, -1], intensity: 2}\n"));
+    const Film f = test::render_film(
+        plane_scene("  - {type: directional, direction: [0, -1, -1], intensity: 2}\n"));
     for (int c : {0, 16, 32}) EXPECT_NEAR(f.pixel(c, c)[0], 2.0 * std::sqrt(0.5), 1e-6);
 }
 
@@ -97,14 +98,15 @@ TEST(Lights, ShadowsThroughATransmittingSheetAreAttenuatedByItsTransmission) {
         s.replace(s.find("position: [0, 0, 5]"), 19, "position: [0, 0, 0.5]");
         return s;
     };
-    const Film clear = render_text(scene_with("{type: hall, diffuse: 0, transmission: 0.25, ior: 1}"));
+    const Film clear =
+        test::render_film(scene_with("{type: hall, diffuse: 0, transmission: 0.25, ior: 1}"));
     EXPECT_NEAR(clear.pixel(16, 16)[0], 0.25f, 1e-6f);
-    const Film tinted = render_text(scene_with(
-        "{type: hall, diffuse: 0, transmission: [0.5, 0.25, 1], ior: 1}"));
+    const Film tinted = test::render_film(
+        scene_with("{type: hall, diffuse: 0, transmission: [0.5, 0.25, 1], ior: 1}"));
     EXPECT_NEAR(tinted.pixel(16, 16)[0], 0.5f, 1e-6f);
     EXPECT_NEAR(tinted.pixel(16, 16)[1], 0.25f, 1e-6f);
     EXPECT_NEAR(tinted.pixel(16, 16)[2], 1.0f, 1e-6f);
-    const Film opaque = render_text(scene_with("{type: hall, color: 0.5}"));
+    const Film opaque = test::render_film(scene_with("{type: hall, color: 0.5}"));
     EXPECT_EQ(opaque.pixel(16, 16)[0], 0.0f);
 }
 
@@ -112,13 +114,13 @@ TEST(Lights, ShadowThroughGlassIncludesFresnelAndAbsorption) {
     // A glass slab (ior 1.5, T = 0.5 per unit, thickness 1) above the plane, light straight
     // above: the shadow ray crosses two interfaces at normal incidence, (1 − 0.04)² , and one
     // unit of glass, 0.5.
-    std::string s = plane_scene(
-        "  - {type: point, position: [0, 0, 5], intensity: 1}\n",
-        "  - {type: plane, point: [0, 0, 2], normal: [0, 0, 1], material: glass}\n"
-        "  - {type: plane, point: [0, 0, 1], normal: [0, 0, -1], material: glass}\n");
+    std::string s =
+        plane_scene("  - {type: point, position: [0, 0, 5], intensity: 1}\n",
+                    "  - {type: plane, point: [0, 0, 2], normal: [0, 0, 1], material: glass}\n"
+                    "  - {type: plane, point: [0, 0, 1], normal: [0, 0, -1], material: glass}\n");
     s.replace(s.find("materials: {"), 12,
               "materials: {glass: {type: hall, preset: glass, transmittance: 0.5}, ");
     s.replace(s.find("position: [0, 0, 5]"), 19, "position: [0, 0, 0.5]");
-    const Film f = render_text(s);
+    const Film f = test::render_film(s);
     EXPECT_NEAR(f.pixel(16, 16)[0], 0.96f * 0.96f * 0.5f, 1e-6f);
 }

@@ -115,11 +115,11 @@ TEST(Output, UnwritableFolderExitsFourAndLeavesNothing) {
 TEST(Output, ExitCodes) {
     EXPECT_EQ(run("--version"), 0);
     EXPECT_EQ(run("--help"), 0);
-    EXPECT_EQ(run("render"), 2);                              // missing SCENE
-    EXPECT_EQ(run("frobnicate"), 2);                          // unknown command
-    EXPECT_EQ(run("render " + k_scene + " --spp 0"), 2);      // out-of-range option
-    EXPECT_EQ(run("render " + k_scene + " -o out.bmp"), 2);   // unsupported output format
-    EXPECT_EQ(run("render /nonexistent/scene.yaml"), 3);      // missing input
+    EXPECT_EQ(run("render"), 2);                            // missing SCENE
+    EXPECT_EQ(run("frobnicate"), 2);                        // unknown command
+    EXPECT_EQ(run("render " + k_scene + " --spp 0"), 2);    // out-of-range option
+    EXPECT_EQ(run("render " + k_scene + " -o out.bmp"), 2); // unsupported output format
+    EXPECT_EQ(run("render /nonexistent/scene.yaml"), 3);    // missing input
     EXPECT_EQ(run("check " + k_scene), 0);
     EXPECT_EQ(run("render " + k_scene + " --width 8 --height 8 --view Nope -o /tmp/glint_v.png"),
               2); // unknown OCIO view

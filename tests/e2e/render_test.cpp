@@ -41,8 +41,8 @@ shapes: [{type: sphere, center: [0, 0, -10], radius: 2}]
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const Ray ray = camera.generate(x + 0.5, y + 0.5);
-            const double angle = std::acos(std::min(1.0, double(-ray.direction.z) /
-                                                             double(ray.direction.length())));
+            const double angle =
+                std::acos(std::min(1.0, double(-ray.direction.z) / double(ray.direction.length())));
             if (std::fabs(angle - half_angle) < 1e-6) continue; // on the rim to float precision
             ++checked;
             const bool covered = angle < half_angle;
@@ -91,11 +91,18 @@ std::string far_scene(double offset) {
                std::to_string(z + offset) + "]";
     };
     return "glint: 1\nimage: {resolution: [96, 64]}\n"
-           "camera: {position: " + at(0, 2, 6) + ", look_at: " + at(0, 0.5, 0) + ", fov: 50}\n"
+           "camera: {position: " +
+           at(0, 2, 6) + ", look_at: " + at(0, 0.5, 0) +
+           ", fov: 50}\n"
            "shapes:\n"
-           "  - {type: plane, point: " + at(0, 0, 0) + ", normal: [0, 1, 0]}\n"
-           "  - {type: sphere, center: " + at(0, 1, 0) + ", radius: 1}\n"
-           "lights: [{type: point, position: " + at(3, 5, 2) + ", intensity: 1}]\n";
+           "  - {type: plane, point: " +
+           at(0, 0, 0) +
+           ", normal: [0, 1, 0]}\n"
+           "  - {type: sphere, center: " +
+           at(0, 1, 0) +
+           ", radius: 1}\n"
+           "lights: [{type: point, position: " +
+           at(3, 5, 2) + ", intensity: 1}]\n";
 }
 
 } // namespace
@@ -116,10 +123,9 @@ TEST(EndToEnd, SphereAndPlaneFarFromTheOriginHaveNoAcneOrHoles) {
         for (int x = 0; x < 96; ++x) {
             const Ray ray = camera.generate(x + 0.5, y + 0.5);
             const Vec3d d = to_double(ray.direction);
-            const double t_sphere =
-                intersect_sphere(origin, d, centre, 1.0, 0.0, INFINITY, false);
-            const double t_plane = intersect_plane(origin, d, Vec3d(offset), Vec3d(0, 1, 0), 0.0,
-                                                   INFINITY, false);
+            const double t_sphere = intersect_sphere(origin, d, centre, 1.0, 0.0, INFINITY, false);
+            const double t_plane =
+                intersect_plane(origin, d, Vec3d(offset), Vec3d(0, 1, 0), 0.0, INFINITY, false);
             if (!std::isfinite(t_plane) || t_sphere < t_plane) continue;
             const Vec3d p = origin + d * t_plane;
             const Vec3d to_light = light - p;
@@ -161,8 +167,7 @@ lights: [{type: point, position: [3, 5, 2], intensity: 1}]
     RenderResult odd_tiles = render_text(scene, 2, 7);
     ASSERT_EQ(one.film.rgb.size(), two.film.rgb.size());
     EXPECT_EQ(std::memcmp(one.film.rgb.data(), two.film.rgb.data(), one.film.rgb.size() * 4), 0);
-    EXPECT_EQ(std::memcmp(one.film.rgb.data(), odd_tiles.film.rgb.data(),
-                          one.film.rgb.size() * 4),
+    EXPECT_EQ(std::memcmp(one.film.rgb.data(), odd_tiles.film.rgb.data(), one.film.rgb.size() * 4),
               0);
     EXPECT_EQ(one.stats.rays.camera, 75u * 41u * 9u);
     EXPECT_EQ(one.stats.rays.shadow, two.stats.rays.shadow);

@@ -11,32 +11,21 @@ using namespace glint;
 
 namespace {
 
-RenderResult render_text(const std::string& yaml) {
-    auto scene = test::render_scene(yaml);
-    return render(*scene, RenderOptions{});
-}
-
 // Orthographic camera at z = 5 looking down −z over a 2×2 view, 33×33 pixels: pixel (16, 16)'s
 // ray is the z axis.
 const std::string k_ortho = "glint: 1\nimage: {resolution: [33, 33]}\n"
                             "camera: {type: orthographic, height: 2, position: [0, 0, 5], "
                             "look_at: [0, 0, 0]}\n";
 
-void expect_color(const Color& c, float r, float g, float b, float tolerance = 1e-6f) {
-    EXPECT_NEAR(c[0], r, tolerance);
-    EXPECT_NEAR(c[1], g, tolerance);
-    EXPECT_NEAR(c[2], b, tolerance);
-}
-
 } // namespace
 
 TEST(Shading, DiffuseSphereLitHeadOnIsKdTimesColourTimesIntensity) {
-    const RenderResult r = render_text(k_ortho + R"(
+    const RenderResult r = test::render_result(k_ortho + R"(
 materials: {m: {type: hall, color: [0.5, 0.6, 0.7], diffuse: 0.8}}
 shapes: [{type: sphere, radius: 1, material: m}]
 lights: [{type: point, position: [0, 0, 1000], intensity: 2}]
 )");
-    expect_color(r.film.pixel(16, 16), 0.8f * 0.5f * 2, 0.8f * 0.6f * 2, 0.8f * 0.7f * 2);
+    test::expect_color(r.film.pixel(16, 16), 0.8f * 0.5f * 2, 0.8f * 0.6f * 2, 0.8f * 0.7f * 2);
 }
 
 TEST(Shading, AmbientOnlyWhenLightsAreOff) {
@@ -45,12 +34,14 @@ materials: {m: {type: hall, color: [0.5, 0.6, 0.7], diffuse: 0.8}}
 shapes: [{type: sphere, radius: 1, material: m}]
 )";
     const RenderResult on =
-        render_text(scene + "integrator: {type: whitted, ambient: [0.2, 0.3, 0.4]}\n");
-    expect_color(on.film.pixel(16, 16), 0.8f * 0.5f * 0.2f, 0.8f * 0.6f * 0.3f, 0.8f * 0.7f * 0.4f);
-    expect_color(on.film.pixel(20, 20), 0.8f * 0.5f * 0.2f, 0.8f * 0.6f * 0.3f, 0.8f * 0.7f * 0.4f);
-    const RenderResult off = render_text(
+        test::render_result(scene + "integrator: {type: whitted, ambient: [0.2, 0.3, 0.4]}\n");
+    test::expect_color(on.film.pixel(16, 16), 0.8f * 0.5f * 0.2f, 0.8f * 0.6f * 0.3f,
+                       0.8f * 0.7f * 0.4f);
+    test::expect_color(on.film.pixel(20, 20), 0.8f * 0.5f * 0.2f, 0.8f * 0.6f * 0.3f,
+                       0.8f * 0.7f * 0.4f);
+    const RenderResult off = test::render_result(
         scene + "integrator: {type: whitted, ambient: [0.2, 0.3, 0.4], ambient_term: false}\n");
-    expect_color(off.film.pixel(16, 16), 0, 0, 0);
+    test::expect_color(off.film.pixel(16, 16), 0, 0, 0);
 }
 
 TEST(Shading, MirrorReflectionOfTheScene) {
@@ -59,19 +50,20 @@ TEST(Shading, MirrorReflectionOfTheScene) {
 materials: {m: {type: hall, preset: mirror, specular: 0.9, reflectance: 0.7}}
 shapes: [{type: plane, normal: [0, 0, 1], material: m}]
 )";
-    const RenderResult on = render_text(scene);
-    expect_color(on.film.pixel(3, 20), 0.63f, 0.315f, 0.1575f);
-    const RenderResult off = render_text(scene + "integrator: {type: whitted, reflection: false}\n");
-    expect_color(off.film.pixel(3, 20), 0, 0, 0);
+    const RenderResult on = test::render_result(scene);
+    test::expect_color(on.film.pixel(3, 20), 0.63f, 0.315f, 0.1575f);
+    const RenderResult off =
+        test::render_result(scene + "integrator: {type: whitted, reflection: false}\n");
+    test::expect_color(off.film.pixel(3, 20), 0, 0, 0);
 }
 
 TEST(Shading, FresnelAtNormalIncidenceInARender) {
     // A dielectric (ior 1.5) mirror seen head-on: k_sr·F(0°) = ((n−1)/(n+1))² = 0.04.
-    const RenderResult r = render_text(k_ortho + R"(background: 1
+    const RenderResult r = test::render_result(k_ortho + R"(background: 1
 materials: {m: {type: hall, diffuse: 0, specular: 1, ior: 1.5}}
 shapes: [{type: plane, normal: [0, 0, 1], material: m}]
 )");
-    expect_color(r.film.pixel(16, 16), 0.04f, 0.04f, 0.04f);
+    test::expect_color(r.film.pixel(16, 16), 0.04f, 0.04f, 0.04f);
 }
 
 TEST(Shading, SlabTransmitsTToTheThickness) {
@@ -84,13 +76,14 @@ shapes:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: slab}
   - {type: plane, point: [0, 0, -0.75], normal: [0, 0, -1], material: slab}
 )";
-    const RenderResult on = render_text(scene);
-    expect_color(on.film.pixel(16, 16), std::pow(0.5f, 0.75f), std::pow(0.8f, 0.75f),
-                 std::pow(0.9f, 0.75f));
-    expect_color(on.film.pixel(0, 32), std::pow(0.5f, 0.75f), std::pow(0.8f, 0.75f),
-                 std::pow(0.9f, 0.75f));
-    const RenderResult off = render_text(scene + "integrator: {type: whitted, refraction: false}\n");
-    expect_color(off.film.pixel(16, 16), 0, 0, 0);
+    const RenderResult on = test::render_result(scene);
+    test::expect_color(on.film.pixel(16, 16), std::pow(0.5f, 0.75f), std::pow(0.8f, 0.75f),
+                       std::pow(0.9f, 0.75f));
+    test::expect_color(on.film.pixel(0, 32), std::pow(0.5f, 0.75f), std::pow(0.8f, 0.75f),
+                       std::pow(0.9f, 0.75f));
+    const RenderResult off =
+        test::render_result(scene + "integrator: {type: whitted, refraction: false}\n");
+    test::expect_color(off.film.pixel(16, 16), 0, 0, 0);
 }
 
 TEST(Shading, TransmittedHighlightFollowsTheRefractedRay) {
@@ -100,21 +93,22 @@ materials: {m: {type: hall, diffuse: 0, transmission: 0.5, transmission_exponent
 shapes: [{type: plane, normal: [0, 0, 1], material: m}]
 lights: [{type: point, position: [0, 0, -10], intensity: 3}]
 )";
-    const RenderResult on = render_text(scene);
-    expect_color(on.film.pixel(16, 16), 1.5f, 1.5f, 1.5f);
+    const RenderResult on = test::render_result(scene);
+    test::expect_color(on.film.pixel(16, 16), 1.5f, 1.5f, 1.5f);
     // Pixel (0, 16) looks down x = −(1 − 1/33): T·L = 10 / sqrt(x² + 100).
     const double x = -1.0 + 1.0 / 33.0;
-    const float expected = static_cast<float>(1.5 * std::pow(10.0 / std::sqrt(x * x + 100.0), 10.0));
-    expect_color(on.film.pixel(0, 16), expected, expected, expected, 2e-6f);
+    const float expected =
+        static_cast<float>(1.5 * std::pow(10.0 / std::sqrt(x * x + 100.0), 10.0));
+    test::expect_color(on.film.pixel(0, 16), expected, expected, expected, 2e-6f);
     const RenderResult off =
-        render_text(scene + "integrator: {type: whitted, transmitted_highlights: false}\n");
-    expect_color(off.film.pixel(16, 16), 0, 0, 0);
+        test::render_result(scene + "integrator: {type: whitted, transmitted_highlights: false}\n");
+    test::expect_color(off.film.pixel(16, 16), 0, 0, 0);
 }
 
 TEST(Shading, HighlightPeaksInTheMirrorDirection) {
     // Camera and light symmetric about the y axis over the plane y = 0: the highlight's peak is
     // at the origin, where the camera looks, and equals I·k_sr·F there (N·H = 1).
-    const RenderResult r = render_text(R"(glint: 1
+    const RenderResult r = test::render_result(R"(glint: 1
 image: {resolution: [101, 101]}
 camera: {position: [0, 2, 4], look_at: [0, 0, 0], fov: 30}
 materials: {m: {type: hall, diffuse: 0, specular: 0.5, fresnel: constant, reflectance: 1, exponent: 5000}}
@@ -156,14 +150,14 @@ lights:
     const std::string base = "integrator: {type: whitted, max_depth: 0, ambient: 0.1";
     const std::vector<std::string> terms = {"ambient_term", "diffuse", "highlights",
                                             "transmitted_highlights"};
-    const RenderResult all = render_text(scene + base + "}\n");
+    const RenderResult all = test::render_result(scene + base + "}\n");
     std::vector<Film> only;
     for (const std::string& term : terms) {
         std::string flags;
         for (const std::string& other : terms)
             if (other != term) flags += ", " + other + ": false";
-        only.push_back(render_text(scene + base + flags + "}\n").film);
-        const Film without = render_text(scene + base + ", " + term + ": false}\n").film;
+        only.push_back(test::render_result(scene + base + flags + "}\n").film);
+        const Film without = test::render_result(scene + base + ", " + term + ": false}\n").film;
         float nonzero = 0.0f;
         for (std::size_t i = 0; i < all.film.rgb.size(); ++i) {
             EXPECT_NEAR(all.film.rgb[i] - without.rgb[i], only.back().rgb[i], 2e-6f) << term;
@@ -184,11 +178,14 @@ materials: {g: {type: hall, preset: glass}}
 shapes: [{type: sphere, radius: 0.9, material: g}]
 lights: [{type: point, position: [0, 3, 3]}]
 )";
-    const RenderResult zero = render_text(scene + "integrator: {type: whitted, max_depth: 0}\n");
+    const RenderResult zero =
+        test::render_result(scene + "integrator: {type: whitted, max_depth: 0}\n");
     EXPECT_EQ(zero.stats.rays.secondary, 0u);
-    const RenderResult one = render_text(scene + "integrator: {type: whitted, max_depth: 1}\n");
+    const RenderResult one =
+        test::render_result(scene + "integrator: {type: whitted, max_depth: 1}\n");
     EXPECT_GT(one.stats.rays.secondary, 0u);
-    EXPECT_LE(one.stats.rays.secondary, 2u * 33u * 33u); // at most a mirror and a refracted ray per hit
+    EXPECT_LE(one.stats.rays.secondary,
+              2u * 33u * 33u); // at most a mirror and a refracted ray per hit
 }
 
 TEST(Shading, DiffuseOnlySceneUsesNoTransmissionMachinery) {
@@ -200,9 +197,12 @@ TEST(Shading, DiffuseOnlySceneUsesNoTransmissionMachinery) {
 materials: {m: {type: hall}}
 shapes: [{type: sphere, radius: 1, material: m}, {type: plane, point: [0, 0, -1], normal: [0, 0, 1], material: m}]
 lights: [{type: point, position: [0, 3, 3]}]
-)", "t.yaml"), registry);
+)",
+                                                           "t.yaml"),
+                                          registry);
     std::vector<std::string> loaded;
-    for (const std::string& f : registry.loaded_files()) loaded.push_back(std::filesystem::path(f).stem());
+    for (const std::string& f : registry.loaded_files())
+        loaded.push_back(std::filesystem::path(f).stem());
     // In the order validation meets them: materials, integrator, lights.
     EXPECT_EQ(loaded, (std::vector<std::string>{"hall", "whitted", "point"}));
     auto rs = build_render_scene(desc, registry, AccelOptions{});

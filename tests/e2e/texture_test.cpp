@@ -17,15 +17,13 @@ using namespace glint;
 
 namespace {
 
-Film render_text(const std::string& yaml) {
-    auto scene = test::render_scene(yaml);
-    return render(*scene, RenderOptions{}).film;
-}
-
 std::string plane_with(const std::string& color) {
     return "glint: 1\nimage: {resolution: [33, 33]}\n"
-           "camera: {type: orthographic, height: 2, position: [0.3, 0.2, 5], look_at: [0.3, 0.2, 0]}\n"
-           "materials: {m: {type: hall, diffuse: 0.5, color: " + color + "}}\n"
+           "camera: {type: orthographic, height: 2, position: [0.3, 0.2, 5], look_at: [0.3, 0.2, "
+           "0]}\n"
+           "materials: {m: {type: hall, diffuse: 0.5, color: " +
+           color +
+           "}}\n"
            "shapes: [{type: plane, normal: [0, 0, 1], material: m}]\n"
            "lights: [{type: directional, direction: [0, 0, -1], intensity: 2}]\n";
 }
@@ -33,14 +31,13 @@ std::string plane_with(const std::string& color) {
 } // namespace
 
 TEST(Textures, SolidCheckerOnAPlane) {
-    const Film f = render_text(plane_with(
-        "{type: checker, color1: [1, 0.5, 0.25], color2: [0, 0.1, 0.2], size: 0.5}"));
+    const Film f = test::render_film(
+        plane_with("{type: checker, color1: [1, 0.5, 0.25], color2: [0, 0.1, 0.2], size: 0.5}"));
     for (int r = 0; r < 33; ++r)
         for (int c = 0; c < 33; ++c) {
             const double x = 0.3 + (c + 0.5) / 16.5 - 1.0, y = 0.2 + 1.0 - (r + 0.5) / 16.5;
-            const long long cell = static_cast<long long>(std::floor(x / 0.5 + 1e-4) +
-                                                          std::floor(y / 0.5 + 1e-4) +
-                                                          std::floor(0.0 + 1e-4));
+            const long long cell = static_cast<long long>(
+                std::floor(x / 0.5 + 1e-4) + std::floor(y / 0.5 + 1e-4) + std::floor(0.0 + 1e-4));
             const Color expected = (cell & 1) ? Color(0, 0.1f, 0.2f) : Color(1, 0.5f, 0.25f);
             // pixel = k_dr · texture · I · (N·L) = 0.5 · texture · 2
             for (int b = 0; b < 3; ++b) EXPECT_NEAR(f.pixel(c, r)[b], expected[b], 1e-6f);
@@ -50,14 +47,14 @@ TEST(Textures, SolidCheckerOnAPlane) {
 TEST(Textures, TexturesNestAndConstantIsNeutral) {
     // A checker whose first colour is itself a checker; with identical constant colours the
     // pattern disappears.
-    const Film nested = render_text(plane_with(
+    const Film nested = test::render_film(plane_with(
         "{type: checker, size: 1, color2: 0, color1: {type: checker, size: 0.25, color1: 1, "
         "color2: 0.5}}"));
     // (0.3, 0.2): outer cell 0 (even) -> inner checker, whose cell ⌊1.2⌋ + ⌊0.8⌋ = 1 is odd -> 0.5;
     // pixel = k_dr · 0.5 · I = 0.5.
     EXPECT_NEAR(nested.pixel(16, 16)[0], 0.5f, 1e-6f);
-    const Film flat = render_text(plane_with(
-        "{type: checker, color1: {type: constant, color: 0.7}, color2: 0.7}"));
+    const Film flat = test::render_film(
+        plane_with("{type: checker, color1: {type: constant, color: 0.7}, color2: 0.7}"));
     for (int c = 0; c < 33; c += 4) EXPECT_NEAR(flat.pixel(c, c)[0], 0.7f, 1e-6f);
 }
 
@@ -72,7 +69,8 @@ TEST(Textures, OnlyTexturableParametersTakeTextures) {
                   "number or [r, g, b]; this parameter takes no texture)");
     }
     try {
-        test::scene_desc("glint: 1\nmaterials: {m: {type: hall, color: {type: checker, sise: 2}}}\n");
+        test::scene_desc(
+            "glint: 1\nmaterials: {m: {type: hall, color: {type: checker, sise: 2}}}\n");
         FAIL() << "a misspelt texture parameter must be rejected";
     } catch (const Error& e) {
         ASSERT_EQ(e.diagnostics().size(), 1u);
@@ -89,23 +87,26 @@ TEST(Textures, ImageTextureIsConvertedToSceneLinearByOcio) {
     const fs::path dir = fs::temp_directory_path() / ("glint_tex_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
-    const unsigned char texels[2][2][3] = {{{255, 0, 0}, {0, 255, 0}}, {{0, 0, 255}, {128, 64, 32}}};
+    const unsigned char texels[2][2][3] = {{{255, 0, 0}, {0, 255, 0}},
+                                           {{0, 0, 255}, {128, 64, 32}}};
     {
         auto out = OIIO::ImageOutput::create((dir / "t.png").string());
         ASSERT_TRUE(out);
-        ASSERT_TRUE(out->open((dir / "t.png").string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(
+            out->open((dir / "t.png").string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8)));
         ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels));
         out->close();
     }
     const std::string yaml =
         "glint: 1\nimage: {resolution: [32, 32]}\n"
         "camera: {type: orthographic, height: 1, position: [0.5, 0.5, 5], look_at: [0.5, 0.5, 0]}\n"
-        "materials: {m: {type: hall, color: {type: image, file: " + (dir / "t.png").string() +
+        "materials: {m: {type: hall, color: {type: image, file: " +
+        (dir / "t.png").string() +
         ", filter: closest, wrap: clamp}}}\n"
         "shapes: [{type: plane, normal: [0, 0, 1], material: m}]\n"
         "lights: [{type: directional, direction: [0, 0, -1]}]\n";
-    auto scene = build_render_scene(test::scene_desc(yaml), test::builtin_registry(), AccelOptions{},
-                                    GLINT_OCIO_CONFIG);
+    auto scene = build_render_scene(test::scene_desc(yaml), test::builtin_registry(),
+                                    AccelOptions{}, GLINT_OCIO_CONFIG);
     const Film f = render(*scene, RenderOptions{}).film;
     auto config = OCIO::Config::CreateFromFile(GLINT_OCIO_CONFIG);
     auto to_linear = config->getProcessor("srgb_texture", "scene_linear")->getDefaultCPUProcessor();
@@ -117,7 +118,8 @@ TEST(Textures, ImageTextureIsConvertedToSceneLinearByOcio) {
             float rgb[3] = {texels[row][col][0] / 255.0f, texels[row][col][1] / 255.0f,
                             texels[row][col][2] / 255.0f};
             to_linear->applyRGB(rgb);
-            for (int b = 0; b < 3; ++b) EXPECT_NEAR(f.pixel(c, r)[b], rgb[b], 1e-5f) << c << "," << r;
+            for (int b = 0; b < 3; ++b)
+                EXPECT_NEAR(f.pixel(c, r)[b], rgb[b], 1e-5f) << c << "," << r;
         }
     // A second scene reuses the cached linear texture.
     int cached = 0;

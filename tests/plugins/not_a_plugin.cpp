@@ -1,2 +1,4 @@
 // A shared library without glint's entry point.
-extern "C" int not_a_plugin_marker() { return 42; }
+extern "C" int not_a_plugin_marker() {
+    return 42;
+}

@@ -13,7 +13,8 @@ namespace {
 
 std::unique_ptr<RenderScene> scene_with(const std::string& shapes) {
     return test::render_scene("glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
-                              "shapes:\n" + shapes);
+                              "shapes:\n" +
+                              shapes);
 }
 
 Vec3f random_unit(std::mt19937& rng) {

@@ -144,8 +144,8 @@ TEST(Sphere, TangentRayFromSurfaceDoesNotHitItself) {
 }
 
 TEST(Plane, ClosedForm) {
-    const double t = intersect_plane({0, 5, 0}, Vec3d(1, -1, 0), {0, 0, 0}, {0, 1, 0}, 0.0, inf,
-                                     false);
+    const double t =
+        intersect_plane({0, 5, 0}, Vec3d(1, -1, 0), {0, 0, 0}, {0, 1, 0}, 0.0, inf, false);
     EXPECT_DOUBLE_EQ(t, 5.0);
     EXPECT_EQ(intersect_plane({0, 5, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}, 0.0, inf, false), inf);
     EXPECT_EQ(intersect_plane({0, 5, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, 0.0, inf, false), inf);

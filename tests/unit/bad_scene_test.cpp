@@ -22,10 +22,14 @@ const std::string k_default_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/def
 
 const char* kind_name(ErrorKind kind) {
     switch (kind) {
-    case ErrorKind::render: return "render";
-    case ErrorKind::scene: return "scene";
-    case ErrorKind::missing_file: return "missing_file";
-    case ErrorKind::output: return "output";
+    case ErrorKind::render:
+        return "render";
+    case ErrorKind::scene:
+        return "scene";
+    case ErrorKind::missing_file:
+        return "missing_file";
+    case ErrorKind::output:
+        return "output";
     }
     return "?";
 }
@@ -48,7 +52,9 @@ struct BadCase {
     std::vector<std::string> expected; // every diagnostic, in order, with {file} and {dir}
 };
 
-std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.name; }
+std::ostream& operator<<(std::ostream& os, const BadCase& c) {
+    return os << c.name;
+}
 
 struct Outcome {
     bool threw = false;
@@ -329,7 +335,8 @@ CliResult run_check(const std::string& file) {
     if (!pipe) return result;
     char buffer[4096];
     std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.stderr_text.append(buffer, n);
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        result.stderr_text.append(buffer, n);
     const int status = ::pclose(pipe);
     if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
     return result;

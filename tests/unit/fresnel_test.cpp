@@ -9,7 +9,9 @@
 using namespace glint;
 
 namespace {
-double deg(double d) { return radians(d); }
+double deg(double d) {
+    return radians(d);
+}
 
 // Transmittance from the amplitude coefficients, computed independently of the reflectance.
 double transmittance_from_amplitudes(double cos_i, double eta) {
@@ -22,11 +24,11 @@ double transmittance_from_amplitudes(double cos_i, double eta) {
 } // namespace
 
 TEST(Fresnel, CanonicalDielectricValues) {
-    EXPECT_NEAR(fresnel_dielectric(1.0, 1.5), 0.04, 1e-12);            // ((n−1)/(n+1))²
+    EXPECT_NEAR(fresnel_dielectric(1.0, 1.5), 0.04, 1e-12); // ((n−1)/(n+1))²
     EXPECT_NEAR(fresnel_dielectric(std::cos(deg(45)), 1.5), 0.0502399, 1e-6);
-    const double brewster = std::atan(1.5);                           // R∥ = 0 there
+    const double brewster = std::atan(1.5); // R∥ = 0 there
     EXPECT_NEAR(fresnel_dielectric(std::cos(brewster), 1.5), 0.0739645, 1e-6);
-    EXPECT_EQ(fresnel_dielectric(0.0, 1.5), 1.0);                      // grazing
+    EXPECT_EQ(fresnel_dielectric(0.0, 1.5), 1.0); // grazing
     EXPECT_NEAR(fresnel_dielectric(1.0, 1000.0), 0.996008, 1e-6);
 }
 
@@ -108,11 +110,11 @@ TEST(Fresnel, SchlickErrorBound) {
 
 TEST(BeerLambert, EdgeValues) {
     const double inf = INFINITY;
-    EXPECT_EQ(transmittance_over(Color(1.0f), inf), Color(1.0f));  // σ = 0, d = ∞
-    EXPECT_EQ(transmittance_over(Color(0.5f), inf), Color(0.0f));  // σ > 0, d = ∞
-    EXPECT_EQ(transmittance_over(Color(0.5f), 0.0), Color(1.0f));  // d = 0
-    EXPECT_EQ(transmittance_over(Color(0.0f), 0.0), Color(1.0f));  // opaque, no path
-    EXPECT_EQ(transmittance_over(Color(0.0f), 1.0), Color(0.0f));  // σ = ∞
+    EXPECT_EQ(transmittance_over(Color(1.0f), inf), Color(1.0f));      // σ = 0, d = ∞
+    EXPECT_EQ(transmittance_over(Color(0.5f), inf), Color(0.0f));      // σ > 0, d = ∞
+    EXPECT_EQ(transmittance_over(Color(0.5f), 0.0), Color(1.0f));      // d = 0
+    EXPECT_EQ(transmittance_over(Color(0.0f), 0.0), Color(1.0f));      // opaque, no path
+    EXPECT_EQ(transmittance_over(Color(0.0f), 1.0), Color(0.0f));      // σ = ∞
     EXPECT_NEAR(transmittance_over(Color(0.5f), 1e-30)[0], 1.0, 1e-7); // tiny path
     const Color t = transmittance_over(Color(0.5f, 0.25f, 0.9f), 3.0);
     EXPECT_NEAR(t[0], 0.125, 1e-7);

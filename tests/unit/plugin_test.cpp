@@ -38,7 +38,9 @@ TEST(Plugins, WrongAbiVersionNamesTheFile) {
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {a: {type: bad_abi}}\n"),
               std::vector<std::string>{
                   "p.yaml:2:23: error: material \"a\" key \"type\": material type \"bad_abi\": "
-                  "plugin \"" + k_test_plugins + "/bad_abi.so\": built for plugin ABI version 999 "
+                  "plugin \"" +
+                  k_test_plugins +
+                  "/bad_abi.so\": built for plugin ABI version 999 "
                   "(expected 1; rebuild it against this glint)"});
 }
 
@@ -46,29 +48,36 @@ TEST(Plugins, TypeMustMatchTheFileName) {
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {b: {type: misnamed}}\n"),
               std::vector<std::string>{
                   "p.yaml:2:23: error: material \"b\" key \"type\": material type \"misnamed\": "
-                  "plugin \"" + k_test_plugins + "/misnamed.so\": declares type \"something_else\" "
+                  "plugin \"" +
+                  k_test_plugins +
+                  "/misnamed.so\": declares type \"something_else\" "
                   "(expected \"misnamed\", its file name)"});
 }
 
 TEST(Plugins, LibraryWithoutEntryPoint) {
-    EXPECT_EQ(errors_of("glint: 1\nmaterials: {g: {type: not_a_plugin}}\n"),
-              std::vector<std::string>{
-                  "p.yaml:2:23: error: material \"g\" key \"type\": material type \"not_a_plugin\": "
-                  "plugin \"" + k_test_plugins + "/not_a_plugin.so\": not a glint plugin (no "
-                  "glint_plugin_descriptor entry point)"});
+    EXPECT_EQ(
+        errors_of("glint: 1\nmaterials: {g: {type: not_a_plugin}}\n"),
+        std::vector<std::string>{
+            "p.yaml:2:23: error: material \"g\" key \"type\": material type \"not_a_plugin\": "
+            "plugin \"" +
+            k_test_plugins +
+            "/not_a_plugin.so\": not a glint plugin (no "
+            "glint_plugin_descriptor entry point)"});
 }
 
 TEST(Plugins, WrongKind) {
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {c: {type: point}}\n"),
               std::vector<std::string>{
                   "p.yaml:2:23: error: material \"c\" key \"type\": material type \"point\": "
-                  "plugin \"" + k_plugins + "/point.so\": is a light plugin (expected a material)"});
+                  "plugin \"" +
+                  k_plugins + "/point.so\": is a light plugin (expected a material)"});
 }
 
 TEST(Plugins, UnknownTypeListsTheWorkingOnes) {
     // Broken files in the folder are skipped in the list, not reported instead of it.
-    const std::string expected = "p.yaml:2:23: error: material \"e\" key \"type\": unknown "
-                                 "material type \"velvet\" (expected one of: diffuse, hall, povray)";
+    const std::string expected =
+        "p.yaml:2:23: error: material \"e\" key \"type\": unknown "
+        "material type \"velvet\" (expected one of: diffuse, hall, povray)";
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {e: {type: velvet}}\n"),
               std::vector<std::string>{expected});
     // A path is never a type name.
@@ -91,8 +100,9 @@ TEST(Plugins, UnknownParameterAndBadValues) {
                   "p.yaml:3:19: error: material \"d\" key \"colour\": unknown (expected one of: "
                   "color, diffuse, eta, exponent, fresnel, ior, k, preset, reflectance, specular, "
                   "transmission, transmission_exponent, transmittance, type)"}));
-    EXPECT_EQ(errors_of("glint: 1\nlights: [{type: directional, direction: [0, 0, 0]}]\n")[0],
-              "p.yaml:2:41: error: lights[0] key \"direction\": zero vector (expected a direction)");
+    EXPECT_EQ(
+        errors_of("glint: 1\nlights: [{type: directional, direction: [0, 0, 0]}]\n")[0],
+        "p.yaml:2:41: error: lights[0] key \"direction\": zero vector (expected a direction)");
     EXPECT_EQ(errors_of("glint: 1\nintegrator: {max_depth: 2.5}\n")[0],
               "p.yaml:2:25: error: integrator key \"max_depth\": out of range (expected an integer "
               "in [0, 256], got 2.5)");
@@ -103,7 +113,8 @@ TEST(Plugins, LoadedOnFirstUseOnly) {
     register_builtins(registry);
     EXPECT_TRUE(registry.loaded_files().empty());
     validate_scene(*parse_yaml_text("glint: 1\nintegrator: {type: direct}\n"
-                                    "materials: {m: {type: diffuse}}\n", "p.yaml"),
+                                    "materials: {m: {type: diffuse}}\n",
+                                    "p.yaml"),
                    registry);
     EXPECT_TRUE(registry.loaded_files().empty()); // built-ins only
     validate_scene(*parse_yaml_text("glint: 1\nlights: [{type: spot}]\n", "p.yaml"), registry);
@@ -120,11 +131,11 @@ TEST(Plugins, PresetsFillOnlyWhatTheSceneDidNotWrite) {
     const PluginDesc& m = s.materials.at(1);
     EXPECT_TRUE(m.params.given("ior"));
     EXPECT_FALSE(m.params.given("transmission"));
-    const auto material = registry.find(PluginKind::material, "hall")
-                              ->make_material(m.params, CreateContext{});
+    const auto material =
+        registry.find(PluginKind::material, "hall")->make_material(m.params, CreateContext{});
     const SurfaceResponse r = material->at({});
-    EXPECT_EQ(r.ior, 1.33);                    // written
-    EXPECT_EQ(r.transmission, Color(1.0f));    // from the preset
-    EXPECT_EQ(r.diffuse, Color(0.0f));         // from the preset
+    EXPECT_EQ(r.ior, 1.33);                 // written
+    EXPECT_EQ(r.transmission, Color(1.0f)); // from the preset
+    EXPECT_EQ(r.diffuse, Color(0.0f));      // from the preset
     EXPECT_TRUE(material->transmits());
 }

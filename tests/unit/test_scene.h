@@ -6,6 +6,8 @@
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <string>
 
@@ -30,11 +32,26 @@ inline std::unique_ptr<RenderScene> render_scene(const std::string& yaml) {
     return build_render_scene(scene_desc(yaml), builtin_registry(), AccelOptions{});
 }
 
+inline RenderResult render_result(const std::string& yaml) {
+    auto scene = render_scene(yaml);
+    return render(*scene, RenderOptions{});
+}
+
+inline Film render_film(const std::string& yaml) {
+    return render_result(yaml).film;
+}
+
 inline Ray make_ray(const Vec3f& o, const Vec3f& d) {
     Ray r;
     r.origin = o;
     r.direction = d;
     return r;
+}
+
+inline void expect_color(const Color& c, double r, double g, double b, double tolerance = 2e-6) {
+    EXPECT_NEAR(c[0], r, tolerance);
+    EXPECT_NEAR(c[1], g, tolerance);
+    EXPECT_NEAR(c[2], b, tolerance);
 }
 
 } // namespace glint::test

@@ -31,8 +31,8 @@ struct Ray {
 
 struct Hit {
     float t = std::numeric_limits<float>::infinity();
-    Vec3f position;          // on the surface, computed from the primitive, not from o + t·d
-    Vec3f geometric_normal;  // unit length, outward as the shape defines it
+    Vec3f position;           // on the surface, computed from the primitive, not from o + t·d
+    Vec3f geometric_normal;   // unit length, outward as the shape defines it
     float position_error = 0; // absolute bound on |position - exact surface point| per axis
     std::uint32_t material = 0;
     // Surface parameterisation: spheres (longitude, colatitude)/(2π, π) in object space, planes

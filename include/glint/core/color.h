@@ -1,6 +1,6 @@
 #pragma once
-// Scene-linear colour, three bands (linear Rec.709 primaries unless the OCIO config says otherwise).
-// A named type so that a spectral mode can change the band count in one place.
+// Scene-linear colour, three bands (linear Rec.709 primaries unless the OCIO config says
+// otherwise). A named type so that a spectral mode can change the band count in one place.
 #include <algorithm>
 #include <cmath>
 

@@ -16,9 +16,13 @@ using Mat4d = Imath::M44d;
 
 constexpr double k_pi = 3.14159265358979323846;
 
-inline double radians(double degrees) { return degrees * (k_pi / 180.0); }
+inline double radians(double degrees) {
+    return degrees * (k_pi / 180.0);
+}
 
-inline Vec3d to_double(const Vec3f& v) { return {v.x, v.y, v.z}; }
+inline Vec3d to_double(const Vec3f& v) {
+    return {v.x, v.y, v.z};
+}
 inline Vec3f to_float(const Vec3d& v) {
     return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
 }

@@ -19,7 +19,7 @@ double intersect_sphere(const Vec3d& o, const Vec3d& d, const Vec3d& c, double r
                         double tfar, bool from_surface);
 
 // Ray against the plane n·(p − q) = 0. A ray leaving the plane itself never hits it again.
-double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n,
-                       double tnear, double tfar, bool from_surface);
+double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n, double tnear,
+                       double tfar, bool from_surface);
 
 } // namespace glint

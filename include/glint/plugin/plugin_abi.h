@@ -44,13 +44,52 @@ struct PluginDescriptor {
     std::unique_ptr<Texture> (*make_texture)(const ParamValues&, const CreateContext&) = nullptr;
 };
 
+// Descriptor builders, so a plugin states only what is its own.
+inline PluginDescriptor describe(PluginKind kind, const char* type, const char* doc,
+                                 const std::vector<ParamSpec>& params) {
+    PluginDescriptor d;
+    d.kind = kind;
+    d.type = type;
+    d.doc = doc;
+    d.params = &params;
+    return d;
+}
+inline PluginDescriptor material_plugin(const char* type, const char* doc,
+                                        const std::vector<ParamSpec>& params,
+                                        decltype(PluginDescriptor::make_material) make) {
+    PluginDescriptor d = describe(PluginKind::material, type, doc, params);
+    d.make_material = make;
+    return d;
+}
+inline PluginDescriptor light_plugin(const char* type, const char* doc,
+                                     const std::vector<ParamSpec>& params,
+                                     decltype(PluginDescriptor::make_light) make) {
+    PluginDescriptor d = describe(PluginKind::light, type, doc, params);
+    d.make_light = make;
+    return d;
+}
+inline PluginDescriptor texture_plugin(const char* type, const char* doc,
+                                       const std::vector<ParamSpec>& params,
+                                       decltype(PluginDescriptor::make_texture) make) {
+    PluginDescriptor d = describe(PluginKind::texture, type, doc, params);
+    d.make_texture = make;
+    return d;
+}
+inline PluginDescriptor integrator_plugin(const char* type, const char* doc,
+                                          const std::vector<ParamSpec>& params,
+                                          decltype(PluginDescriptor::make_integrator) make) {
+    PluginDescriptor d = describe(PluginKind::integrator, type, doc, params);
+    d.make_integrator = make;
+    return d;
+}
+
 } // namespace glint
 
 // The entry point's name, looked up with dlsym.
 #define GLINT_PLUGIN_ENTRY_NAME "glint_plugin_descriptor"
 // Defines the entry point of a plugin: GLINT_PLUGIN(descriptor_expression)
 #define GLINT_PLUGIN(descriptor)                                                                   \
-    extern "C" __attribute__((visibility("default"))) const glint::PluginDescriptor*              \
+    extern "C" __attribute__((visibility("default"))) const glint::PluginDescriptor*               \
     glint_plugin_descriptor() {                                                                    \
         static const glint::PluginDescriptor d = (descriptor);                                     \
         return &d;                                                                                 \

@@ -20,7 +20,8 @@ struct PluginInfo {
     std::string doc;
     std::vector<ParamSpec> params;
     std::string file; // the shared library it came from; empty for built-ins
-    std::function<std::unique_ptr<Material>(const ParamValues&, const CreateContext&)> make_material;
+    std::function<std::unique_ptr<Material>(const ParamValues&, const CreateContext&)>
+        make_material;
     std::function<std::unique_ptr<Light>(const ParamValues&, const CreateContext&)> make_light;
     std::function<std::unique_ptr<Integrator>(const ParamValues&, const CreateContext&)>
         make_integrator;

@@ -39,7 +39,9 @@ Color fresnel_reflectance(const Fresnel& f, double cos_i, double relative_ior, d
 // Heckbert's form.
 std::optional<Vec3d> refract(const Vec3d& d, const Vec3d& n, double eta);
 
-inline Vec3d reflect(const Vec3d& d, const Vec3d& n) { return d - n * (2.0 * d.dot(n)); }
+inline Vec3d reflect(const Vec3d& d, const Vec3d& n) {
+    return d - n * (2.0 * d.dot(n));
+}
 
 // Beer–Lambert: transmittance per unit distance raised to the distance, T^Δ, per band, with the
 // defined edge values T^0 = 1, 1^∞ = 1, T^∞ = 0 for T < 1 and 0^Δ = 0 for Δ > 0 (numerics.md §7

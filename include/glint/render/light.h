@@ -8,9 +8,9 @@
 namespace glint {
 
 struct LightSample {
-    Vec3f direction;  // unit, from the shading point towards the light
+    Vec3f direction; // unit, from the shading point towards the light
     float distance = std::numeric_limits<float>::infinity(); // to the light, along direction
-    Color intensity;  // I_j before shadowing
+    Color intensity;                                         // I_j before shadowing
 };
 
 class Light {

@@ -19,9 +19,9 @@
 namespace glint {
 
 struct SurfacePoint {
-    Vec3f position; // render space
-    Vec3f normal;   // unit, facing the incoming ray
-    Vec3f outgoing; // unit, towards where the ray came from
+    Vec3f position;         // render space
+    Vec3f normal;           // unit, facing the incoming ray
+    Vec3f outgoing;         // unit, towards where the ray came from
     TextureContext texture; // world position and uv, for textures
 };
 
@@ -49,16 +49,16 @@ struct PovrayFinish {
 };
 
 struct SurfaceResponse {
-    Color ambient;                     // multiplies the ambient light I_a (k_dr·F_dr for Hall)
-    Color diffuse;                     // k_dr·F_dr
-    Color specular;                    // k_sr: light highlights and the mirror ray
-    float specular_exponent = 50.0f;   // n, on N·H (Blinn's half vector)
-    Color transmission;                // k_st: transmitted highlights and the refracted ray
+    Color ambient;                       // multiplies the ambient light I_a (k_dr·F_dr for Hall)
+    Color diffuse;                       // k_dr·F_dr
+    Color specular;                      // k_sr: light highlights and the mirror ray
+    float specular_exponent = 50.0f;     // n, on N·H (Blinn's half vector)
+    Color transmission;                  // k_st: transmitted highlights and the refracted ray
     float transmission_exponent = 50.0f; // n', on T·L (T: the refracted view ray)
-    Fresnel fresnel;                   // F; transmission uses 1 − F
-    double ior = 1.0;                  // index of the medium behind the surface
-    Color transmittance{1.0f};         // of that medium, per unit distance (Beer–Lambert)
-    bool is_povray = false;            // use `povray` (and ior) with POV-Ray's semantics instead
+    Fresnel fresnel;                     // F; transmission uses 1 − F
+    double ior = 1.0;                    // index of the medium behind the surface
+    Color transmittance{1.0f};           // of that medium, per unit distance (Beer–Lambert)
+    bool is_povray = false;              // use `povray` (and ior) with POV-Ray's semantics instead
     PovrayFinish povray;
 };
 

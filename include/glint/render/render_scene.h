@@ -25,8 +25,8 @@ struct RenderScene {
     std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
-        return ShadingScene{accel.get(), &materials, &lights, background, has_transmission,
-                            render_origin};
+        return ShadingScene{accel.get(), &materials,       &lights,
+                            background,  has_transmission, render_origin};
     }
 };
 

@@ -10,8 +10,8 @@
 namespace glint {
 
 struct RenderOptions {
-    int threads = 0;      // 0 = every core TBB may use
-    int tile_size = 32;   // pixels per tile side
+    int threads = 0;    // 0 = every core TBB may use
+    int tile_size = 32; // pixels per tile side
     std::uint32_t seed = 0;
     // Called after each finished tile with (tiles done, tiles total); may be called from any
     // render thread, but never concurrently.

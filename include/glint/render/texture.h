@@ -7,7 +7,7 @@
 namespace glint {
 
 struct TextureContext {
-    Vec3d position; // world space
+    Vec3d position;           // world space
     float u = 0.0f, v = 0.0f; // surface parameterisation of the shape (see docs/plugins.md)
 };
 

@@ -24,10 +24,10 @@ struct MapEntry {
 struct Node {
     NodeKind kind = NodeKind::null;
     SourceLoc loc;
-    std::string scalar;                         // kind == scalar
-    bool quoted = false;                        // scalar written in quotes: always a string
-    std::vector<std::shared_ptr<Node>> items;   // kind == sequence
-    std::vector<MapEntry> entries;              // kind == map, in file order
+    std::string scalar;                       // kind == scalar
+    bool quoted = false;                      // scalar written in quotes: always a string
+    std::vector<std::shared_ptr<Node>> items; // kind == sequence
+    std::vector<MapEntry> entries;            // kind == map, in file order
 
     const MapEntry* find(const std::string& key) const;
     MapEntry* find(const std::string& key);

@@ -28,8 +28,8 @@ struct CameraDesc {
     Vec3d position{0.0, 0.0, 0.0};
     Vec3d look_at{0.0, 0.0, -1.0};
     Vec3d up{0.0, 1.0, 0.0};
-    double fov_degrees = 45.0;   // vertical field of view (perspective)
-    double height = 2.0;         // height of the view in world units (orthographic)
+    double fov_degrees = 45.0;    // vertical field of view (perspective)
+    double height = 2.0;          // height of the view in world units (orthographic)
     std::optional<double> aspect; // width / height; defaults to the image's
 };
 
