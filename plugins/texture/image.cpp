@@ -4,7 +4,8 @@
 // colour space to scene_linear, and written as a linear, MIP-mapped float texture
 // (ImageBufAlgo::make_texture) into a cache folder, keyed by the file's path, size, time,
 // colour space and config, so a second render reuses it. Only scenes with an image texture
-// create a TextureSystem. Without ray differentials lookups use the finest MIP level.
+// touch OpenImageIO's (shared) TextureSystem. Without ray differentials lookups use the finest MIP
+// level.
 #include "glint/core/error.h"
 #include "glint/plugin/plugin_abi.h"
 
@@ -100,11 +101,14 @@ class ImageTexture final : public Texture {
   public:
     ImageTexture(const std::string& file, double scale, OIIO::TextureOpt::Wrap wrap,
                  OIIO::TextureOpt::InterpMode interp)
-        : m_system(OIIO::TextureSystem::create(false)), m_file(file), m_scale(float(scale)) {
+        : m_system(OIIO::TextureSystem::create(true)), m_file(file), m_scale(float(scale)) {
         m_options.swrap = m_options.twrap = wrap;
         m_options.interpmode = interp;
         m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
     }
+    // OpenImageIO's shared TextureSystem: one tile cache for every image texture of the process
+    // (a private one per texture would not share memory, and destroying a private one trips a
+    // new/delete size mismatch inside OpenImageIO 2.4 under AddressSanitizer).
     ~ImageTexture() override { OIIO::TextureSystem::destroy(m_system); }
     ImageTexture(const ImageTexture&) = delete;
     ImageTexture& operator=(const ImageTexture&) = delete;
