@@ -1,5 +1,6 @@
 # Showcase: glass spheres with coloured absorption (Beer–Lambert), a mirror, a gold (conductor
-# Fresnel) and a plastic sphere over a checker floor; a point light and a spot light, ambient light.
+# Fresnel) and a plastic sphere over a checker floor; point, spot and back lights, ambient light:
+# all six terms of Hall's model are visible (the back light's transmitted highlights included).
 glint: 1
 
 image:
@@ -18,7 +19,7 @@ materials:
     specular: 0.5
     exponent: 40
     color: {type: checker, size: 0.75, color1: [0.8, 0.78, 0.74], color2: [0.12, 0.12, 0.14]}
-  red_glass: {type: hall, preset: glass, ior: 1.5, transmittance: [0.9, 0.35, 0.3]}
+  red_glass: {type: hall, preset: glass, ior: 1.5, transmittance: [0.9, 0.35, 0.3], transmission_exponent: 150}
   green_glass: {type: hall, preset: glass, ior: 1.33, transmittance: [0.55, 0.9, 0.6]}
   mirror: {type: hall, preset: mirror, reflectance: [0.9, 0.9, 0.9]}
   gold: {type: hall, preset: metal, eta: [0.18, 0.42, 1.37], k: [3.42, 2.35, 1.77]}
@@ -35,3 +36,5 @@ shapes:
 lights:
   - {type: point, position: [-4, 7, 5], intensity: [0.85, 0.85, 0.8]}
   - {type: spot, position: [4, 6, 4], point_at: [1.5, 0, 0.5], radius: 18, falloff: 30, intensity: [0.5, 0.45, 0.4]}
+  # Behind the glass as seen from the camera: its transmitted highlights show through the spheres.
+  - {type: point, position: [-3.4, 0.6, -5.5], intensity: [0.8, 0.8, 0.9]}
