@@ -1,4 +1,5 @@
 // glint's command line: the only place that prints to the terminal and chooses exit codes.
+#include "diff_command.h"
 #include "exit_codes.h"
 #include "options.h"
 #include "plugin_docs.h"
@@ -164,6 +165,8 @@ int main(int argc, char** argv) {
             return k_exit_ok;
         case Command::plugins:
             return run_plugins(o);
+        case Command::diff:
+            return run_diff(o, find_ocio_config(o), log);
         case Command::render:
         case Command::check:
             return run_render(o, log);

@@ -3,6 +3,7 @@
 #include "glint/core/error.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace glint::cli {
 
@@ -18,6 +19,16 @@ int parse_int(const std::string& flag, const std::string& text, int min, int max
     return value;
 }
 
+double parse_number(const std::string& flag, const std::string& text) {
+    double value = 0.0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(value >= 0.0) ||
+        !std::isfinite(value))
+        throw Error(ErrorKind::scene,
+                    "option " + flag + ": expected a number >= 0, got \"" + text + "\"");
+    return value;
+}
+
 } // namespace
 
 const char* help_text() {
@@ -28,6 +39,8 @@ Usage:
   glint check SCENE [--set ...]   validate a scene without rendering
   glint plugins [NAME]            list the plugins and their parameters (--markdown: as
                                   docs/plugins.md; --schema: as JSON Schema $defs)
+  glint diff A B [options]        compare two images (exit 0 within tolerance, 1 over,
+                                  2 cannot compare)
   glint --version                 print the version
   glint --help                    print this help
 
@@ -52,6 +65,14 @@ Execution:
   --pixel X,Y           render only pixel (X, Y) (column, row from the top) and print its
                         scene-linear value on stdout; writes no file
   -q, --quiet           only warnings and errors on stderr
+
+Image comparison (glint diff):
+  --threshold T         a pixel differs when a channel differs by more than T (1e-3)
+  --max-fraction F      pass when at most F of the pixels differ (0.005) ...
+  --max-rmse R          ... and the RMSE is at most R (1e-3)
+  --tolerances FILE     the three as YAML: {threshold: T, max_fraction: F, max_rmse: R}
+  --heatmap OUT         write an image of the difference (log scale around T)
+  --json                print the metrics as one JSON object
 
 Exit codes: 0 ok, 1 render failure, 2 usage or scene error, 3 missing input file,
 4 cannot write output.
@@ -81,9 +102,12 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::check;
     else if (first == "plugins")
         o.command = Command::plugins;
+    else if (first == "diff")
+        o.command = Command::diff;
     else
-        throw Error(ErrorKind::scene, "unknown command \"" + first +
-                                          "\" (expected render, check, --help or --version)");
+        throw Error(ErrorKind::scene,
+                    "unknown command \"" + first +
+                        "\" (expected render, check, plugins, diff, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -128,17 +152,33 @@ Options parse_options(int argc, char** argv) {
             o.markdown = true;
         else if (a == "--schema" && o.command == Command::plugins)
             o.schema = true;
+        else if (o.command == Command::diff && a == "--threshold")
+            o.threshold = parse_number(a, value(a));
+        else if (o.command == Command::diff && a == "--max-fraction")
+            o.max_fraction = parse_number(a, value(a));
+        else if (o.command == Command::diff && a == "--max-rmse")
+            o.max_rmse = parse_number(a, value(a));
+        else if (o.command == Command::diff && a == "--tolerances")
+            o.tolerances = value(a);
+        else if (o.command == Command::diff && a == "--heatmap")
+            o.heatmap = value(a);
+        else if (o.command == Command::diff && a == "--json")
+            o.json = true;
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
         else if (o.scene.empty())
             o.scene = a;
+        else if (o.command == Command::diff && o.second.empty())
+            o.second = a;
         else
             throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
     }
     if (o.command != Command::help && o.command != Command::plugins && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
+    if (o.command == Command::diff && o.second.empty())
+        throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");
     if (o.command == Command::check && !o.outputs.empty())
         throw Error(ErrorKind::scene, "option -o: not used by glint check");
     return o;

@@ -6,7 +6,7 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, plugins, help, version };
+enum class Command { render, check, plugins, diff, help, version };
 
 struct Options {
     Command command = Command::help;
@@ -20,6 +20,11 @@ struct Options {
     bool half = false;
     bool markdown = false; // glint plugins --markdown
     bool schema = false;   // glint plugins --schema
+    // glint diff A B
+    std::string second;
+    std::optional<double> threshold, max_fraction, max_rmse;
+    std::string tolerances, heatmap;
+    bool json = false;
     bool quiet = false;
 };
 

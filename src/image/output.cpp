@@ -147,7 +147,8 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         return;
     }
 
-    const std::vector<float> display = display_transform(film, settings.color);
+    const std::vector<float> display =
+        settings.data ? film.rgb : display_transform(film, settings.color);
     const std::string ext = lower_extension(path);
     const bool sixteen = ext == ".tif" || ext == ".tiff";
     OIIO::ImageSpec spec(film.width, film.height, 3,

@@ -161,3 +161,18 @@ TEST(Output, PixelOptionPrintsTheRenderedValue) {
     EXPECT_EQ(b, image[i + 2]);
     fs::remove_all(dir);
 }
+
+TEST(Output, DiffExitCodes) {
+    const fs::path dir = fresh_dir("diff");
+    const std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string();
+    ASSERT_EQ(run("render " + k_scene + " --width 32 --height 18 -o " + a), 0);
+    ASSERT_EQ(run("render " + k_scene + " --width 32 --height 18 --spp 1 -o " + b), 0);
+    EXPECT_EQ(run("diff " + a + " " + a), 0);
+    EXPECT_EQ(run("diff " + a + " " + b + " --heatmap " + (dir / "h.png").string()), 1);
+    EXPECT_TRUE(fs::exists(dir / "h.png"));
+    EXPECT_EQ(run("diff " + a + " " + b + " --threshold 10 --max-rmse 10"), 0);
+    EXPECT_EQ(run("diff " + a + " " + (dir / "nothing.exr").string()), 2);
+    ASSERT_EQ(run("render " + k_scene + " --width 16 --height 18 -o " + b), 0);
+    EXPECT_EQ(run("diff " + a + " " + b), 2); // sizes differ
+    fs::remove_all(dir);
+}

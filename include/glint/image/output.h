@@ -22,6 +22,9 @@ struct OutputSettings {
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;
+    // The film holds display-ready data (a heat map, a plot): PNG/JPEG/TIFF get its values
+    // quantised as they are, without a colour transform.
+    bool data = false;
 };
 
 enum class OutputKind { exr, display };

@@ -1,0 +1,112 @@
+#include "glint/image/compare.h"
+
+#include "glint/core/error.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace OCIO = OCIO_NAMESPACE;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace glint {
+
+namespace {
+
+bool declared_linear(const OIIO::ImageSpec& spec) {
+    const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+    if (cs == "linear" || cs == "Linear" || cs == "scene_linear") return true;
+    return spec.get_float_attribute("oiio:Gamma", 0.0f) == 1.0f;
+}
+
+} // namespace
+
+Film read_linear_image(const std::string& path, const std::string& ocio_config) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        throw Error(ErrorKind::missing_file,
+                    "image \"" + path + "\": cannot be read (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec spec = in->spec();
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+        throw Error(ErrorKind::missing_file,
+                    "image \"" + path + "\": cannot be read (" + in->geterror() + ")");
+    Film film(spec.width, spec.height);
+    for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p)
+        for (int c = 0; c < 3; ++c)
+            film.rgb[p * 3 + c] = pixels[p * spec.nchannels + std::min(c, spec.nchannels - 1)];
+    if (!spec.format.is_floating_point() && !declared_linear(spec)) {
+        try {
+            auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
+            auto cpu = config->getProcessor("srgb_texture", OCIO::ROLE_SCENE_LINEAR)
+                           ->getDefaultCPUProcessor();
+            OCIO::PackedImageDesc desc(film.rgb.data(), film.width, film.height, 3);
+            cpu->apply(desc);
+        } catch (const OCIO::Exception& e) {
+            throw Error(ErrorKind::scene, "image \"" + path +
+                                              "\": decoding sRGB with the OCIO "
+                                              "config \"" +
+                                              ocio_config + "\": " + e.what());
+        }
+    }
+    return film;
+}
+
+DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& tolerance) {
+    if (a.width != b.width || a.height != b.height)
+        throw Error(ErrorKind::scene, "images differ in size: " + std::to_string(a.width) + "x" +
+                                          std::to_string(a.height) + " and " +
+                                          std::to_string(b.width) + "x" + std::to_string(b.height));
+    DiffMetrics m;
+    m.width = a.width;
+    m.height = a.height;
+    const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
+    double sum_sq = 0.0, worst = -1.0;
+    std::size_t over = 0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        bool differs = false;
+        for (int c = 0; c < 3; ++c) {
+            const double d = std::fabs(double(a.rgb[p * 3 + c]) - double(b.rgb[p * 3 + c]));
+            m.max_abs[c] = std::max(m.max_abs[c], d);
+            m.mean_abs[c] += d;
+            sum_sq += d * d;
+            differs = differs || d > tolerance.threshold || std::isnan(d);
+            if (d > worst) {
+                worst = d;
+                m.worst_x = static_cast<int>(p % a.width);
+                m.worst_y = static_cast<int>(p / a.width);
+            }
+        }
+        over += differs ? 1 : 0;
+    }
+    for (double& mean : m.mean_abs) mean /= double(pixels);
+    const double mse = sum_sq / (3.0 * double(pixels));
+    m.rmse = std::sqrt(mse);
+    m.psnr = mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY;
+    m.fraction_over = double(over) / double(pixels);
+    m.pass = m.fraction_over <= tolerance.max_fraction && m.rmse <= tolerance.max_rmse;
+    return m;
+}
+
+Film difference_heatmap(const Film& a, const Film& b, double threshold) {
+    Film out(a.width, a.height);
+    // Piecewise-linear ramp over log10(d / threshold) from −1 to +1.
+    const Color ramp[] = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}};
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            double d = 0.0;
+            for (int c = 0; c < 3; ++c)
+                d = std::max(d, double(std::fabs(a.pixel(x, y)[c] - b.pixel(x, y)[c])));
+            const double s =
+                d > 0.0 ? std::clamp((std::log10(d / threshold) + 1.0) / 2.0, 0.0, 1.0) : 0.0;
+            const double pos = s * 4.0;
+            const int i = std::min(3, static_cast<int>(pos));
+            const float f = static_cast<float>(pos - i);
+            out.set_pixel(x, y, ramp[i] * (1.0f - f) + ramp[i + 1] * f);
+        }
+    return out;
+}
+
+} // namespace glint
