@@ -34,7 +34,7 @@ endif()
 
 file(GLOB_RECURSE GLINT_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/scene/*.cpp src/plugin/*.cpp src/accel/*.cpp src/geometry/*.cpp
-     src/render/*.cpp src/image/*.cpp)
+     src/render/*.cpp src/image/*.cpp src/io/*.cpp)
 # Shared, so that plugins (dlopen'ed shared libraries) and the executables use one copy of it.
 add_library(glint_core SHARED ${GLINT_CORE_SOURCES})
 target_include_directories(glint_core PUBLIC include PRIVATE src)

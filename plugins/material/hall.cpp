@@ -126,7 +126,7 @@ const std::vector<ParamSpec> k_params = {
 };
 
 // Preset values: each overrides the schema default of a parameter the scene did not write.
-const std::map<std::string, std::map<std::string, ParamValue>> k_presets = {
+const PresetTable k_presets = {
     {"matte", {}},
     {"plastic", {{"specular", Color(1.0f)}, {"exponent", 100.0}}},
     {"mirror",
@@ -147,11 +147,8 @@ const std::map<std::string, std::map<std::string, ParamValue>> k_presets = {
       {"exponent", 200.0}}},
 };
 
-std::unique_ptr<Material> make(const ParamValues& given, const CreateContext&) {
-    ParamValues p = given;
-    for (const auto& [name, value] : k_presets.at(given.string("preset")))
-        if (!given.given(name)) p.set(name, value);
-
+// Validation has already applied the preset (k_presets) to the parameters.
+std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
     SurfaceResponse r;
     r.specular_exponent = static_cast<float>(p.number("exponent"));
     r.transmission_exponent = static_cast<float>(p.number("transmission_exponent"));
@@ -174,11 +171,13 @@ std::unique_ptr<Material> make(const ParamValues& given, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    return material_plugin(
+    PluginDescriptor d = material_plugin(
         "hall",
         "Every coefficient of Hall's illumination model with a selectable Fresnel model; "
         "presets matte, plastic, mirror, glass, metal.",
         k_params, make);
+    d.presets = &k_presets;
+    return d;
 }
 
 } // namespace

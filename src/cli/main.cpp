@@ -6,6 +6,7 @@
 #include "stderr_logger.h"
 
 #include "glint/image/output.h"
+#include "glint/io/pov_export.h"
 #include "glint/plugin/registry.h"
 #include "glint/render/renderer.h"
 #include "glint/scene/scene_desc.h"
@@ -50,6 +51,20 @@ int run_plugins(const Options& o) {
                              : o.schema ? plugin_json_schema(registry, k_default_integrator)
                                         : plugin_listing(registry, o.scene);
     std::fputs(text.c_str(), stdout);
+    return k_exit_ok;
+}
+
+int run_export_pov(const Options& o, StderrLogger& log) {
+    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    register_builtins(registry);
+    const SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    const PovExport pov = export_pov(scene);
+    for (const std::string& w : pov.warnings) log.warn(w);
+    if (o.strict && !pov.warnings.empty())
+        throw Error(ErrorKind::scene, "export-pov --strict: " + std::to_string(pov.warnings.size()) +
+                                          " terms cannot be expressed in POV-Ray (see the warnings)");
+    write_text_atomically(o.outputs[0], pov.sdl);
+    log.info("wrote " + o.outputs[0]);
     return k_exit_ok;
 }
 
@@ -167,6 +182,8 @@ int main(int argc, char** argv) {
             return run_plugins(o);
         case Command::diff:
             return run_diff(o, find_ocio_config(o), log);
+        case Command::export_pov:
+            return run_export_pov(o, log);
         case Command::render:
         case Command::check:
             return run_render(o, log);

@@ -41,6 +41,8 @@ Usage:
                                   docs/plugins.md; --schema: as JSON Schema $defs)
   glint diff A B [options]        compare two images (exit 0 within tolerance, 1 over,
                                   2 cannot compare)
+  glint export-pov SCENE -o F.pov the scene as POV-Ray 3.7 SDL; warns about terms POV-Ray
+                                  cannot express (--strict: refuses, exit 2)
   glint --version                 print the version
   glint --help                    print this help
 
@@ -104,10 +106,12 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::plugins;
     else if (first == "diff")
         o.command = Command::diff;
+    else if (first == "export-pov")
+        o.command = Command::export_pov;
     else
         throw Error(ErrorKind::scene,
                     "unknown command \"" + first +
-                        "\" (expected render, check, plugins, diff, --help or --version)");
+                        "\" (expected render, check, plugins, diff, export-pov, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -164,6 +168,8 @@ Options parse_options(int argc, char** argv) {
             o.heatmap = value(a);
         else if (o.command == Command::diff && a == "--json")
             o.json = true;
+        else if (o.command == Command::export_pov && a == "--strict")
+            o.strict = true;
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
@@ -179,6 +185,8 @@ Options parse_options(int argc, char** argv) {
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::diff && o.second.empty())
         throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");
+    if (o.command == Command::export_pov && o.outputs.size() != 1)
+        throw Error(ErrorKind::scene, "glint export-pov needs exactly one -o FILE.pov");
     if (o.command == Command::check && !o.outputs.empty())
         throw Error(ErrorKind::scene, "option -o: not used by glint check");
     return o;

@@ -6,7 +6,7 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, plugins, diff, help, version };
+enum class Command { render, check, plugins, diff, export_pov, help, version };
 
 struct Options {
     Command command = Command::help;
@@ -25,6 +25,7 @@ struct Options {
     std::optional<double> threshold, max_fraction, max_rmse;
     std::string tolerances, heatmap;
     bool json = false;
+    bool strict = false; // glint export-pov --strict
     bool quiet = false;
 };
 

@@ -232,6 +232,16 @@ std::string plugin_markdown(const PluginRegistry& registry) {
             out << "| `" << p.name << "` | " << to_string(p.type)
                 << (p.texturable ? " or texture" : "") << " | `" << value_text(p.default_value)
                 << "` | " << range_text(p) << " | " << p.doc << " |\n";
+        if (!info->presets.empty()) {
+            out << "\nPresets (`preset`), applied to the parameters a scene does not write:\n\n";
+            for (const auto& [name, values] : info->presets) {
+                std::string list;
+                for (const auto& [key, value] : values)
+                    list += (list.empty() ? "" : ", ") + ("`" + key + ": " + value_text(value) + "`");
+                out << "- `" << name << "`: " << (list.empty() ? "the schema defaults" : list)
+                    << "\n";
+            }
+        }
     }
     return out.str();
 }

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -71,6 +72,27 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, cons
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     fsync_path(parent.empty() ? "." : parent.string(), true);
 }
+
+} // namespace
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = temporary_name(path);
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        if (!out.flush())
+            throw Error(ErrorKind::output, "output \"" + path + "\": cannot be written");
+    }
+    fsync_path(tmp, false);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::output, "output \"" + path + "\": cannot rename into place (" + why + ")");
+    }
+}
+
+namespace {
 
 OCIO::ConstConfigRcPtr load_config(const std::string& path) {
     try {

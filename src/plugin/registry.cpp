@@ -86,6 +86,7 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
     info.type = d->type;
     info.doc = d->doc ? d->doc : "";
     if (d->params) info.params = *d->params;
+    if (d->presets) info.presets = *d->presets;
     info.file = path;
     info.make_material = d->make_material;
     info.make_light = d->make_light;

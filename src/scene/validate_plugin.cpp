@@ -101,6 +101,13 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
         }
         }
     }
+    if (!info->presets.empty()) {
+        // The selected preset's values replace the defaults of what the scene did not write.
+        const auto preset = info->presets.find(desc.params.string("preset"));
+        if (preset != info->presets.end())
+            for (const auto& [name, value] : preset->second)
+                if (!desc.params.given(name)) desc.params.set(name, value);
+    }
     reader.finish();
     return desc;
 }

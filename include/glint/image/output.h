@@ -37,6 +37,9 @@ OutputKind output_kind(const std::string& path);
 // display or view.
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings);
 
+// Writes a text file the same way (temporary name in the folder, fsync, rename).
+void write_text_atomically(const std::string& path, const std::string& text);
+
 // Applies the display/view transform to a copy of the film (exposed for tests and `glint diff`).
 std::vector<float> display_transform(const Film& film, const ColorSettings& color);
 

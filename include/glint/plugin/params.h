@@ -65,6 +65,7 @@ class ParamValues {
         if (auto t = std::get_if<TexturePtr>(&v)) return *t;
         return std::make_shared<ConstantTexture>(std::get<Color>(v));
     }
+    const ParamValue& value(const std::string& name) const { return at(name); }
     bool is_texture(const std::string& name) const {
         return std::holds_alternative<TexturePtr>(at(name));
     }

@@ -10,6 +10,7 @@
 #include "glint/render/texture.h"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,12 +31,18 @@ struct CreateContext {
     std::string ocio_config;     // the OpenColorIO config in use, for colour conversion
 };
 
+// Named sets of parameter values: the string parameter "preset" selects one, and its values
+// replace the schema defaults of the parameters the scene did not write (validation applies
+// them, so factories, exporters and docs all see the resolved values).
+using PresetTable = std::map<std::string, std::map<std::string, ParamValue>>;
+
 struct PluginDescriptor {
     std::uint32_t abi_version = k_plugin_abi_version;
     PluginKind kind = PluginKind::material;
     const char* type = "";
     const char* doc = "";
     const std::vector<ParamSpec>* params = nullptr;
+    const PresetTable* presets = nullptr; // optional
     // Exactly the factory of `kind` is set.
     std::unique_ptr<Material> (*make_material)(const ParamValues&, const CreateContext&) = nullptr;
     std::unique_ptr<Light> (*make_light)(const ParamValues&, const CreateContext&) = nullptr;

@@ -19,6 +19,7 @@ struct PluginInfo {
     std::string type;
     std::string doc;
     std::vector<ParamSpec> params;
+    PresetTable presets;
     std::string file; // the shared library it came from; empty for built-ins
     std::function<std::unique_ptr<Material>(const ParamValues&, const CreateContext&)>
         make_material;

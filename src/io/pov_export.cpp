@@ -1,0 +1,291 @@
+#include "glint/io/pov_export.h"
+
+#include "glint/geometry/transform.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace glint {
+
+namespace {
+
+std::string num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+std::string vec(const Vec3d& v) { return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">"; }
+std::string rgb(const Color& c) {
+    return "rgb <" + num(c[0]) + ", " + num(c[1]) + ", " + num(c[2]) + ">";
+}
+std::string identifier(const std::string& prefix, const std::string& name, std::size_t index) {
+    std::string id = prefix + std::to_string(index) + "_";
+    for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return id;
+}
+// POV-Ray's `matrix` takes the row-vector form p' = p·M, which is Imath's layout.
+std::string matrix(const Mat4d& m) {
+    return "matrix <" + num(m[0][0]) + ", " + num(m[0][1]) + ", " + num(m[0][2]) + ", " +
+           num(m[1][0]) + ", " + num(m[1][1]) + ", " + num(m[1][2]) + ", " + num(m[2][0]) + ", " +
+           num(m[2][1]) + ", " + num(m[2][2]) + ", " + num(m[3][0]) + ", " + num(m[3][1]) + ", " +
+           num(m[3][2]) + ">";
+}
+bool is_identity(const Mat4d& m) { return m == Mat4d(); }
+
+class Exporter {
+  public:
+    explicit Exporter(const SceneDesc& s) : m_scene(s) {}
+    PovExport run();
+
+  private:
+    void warn(const SourceLoc& loc, const std::string& what, const std::string& why) {
+        m_out.warnings.push_back(loc.to_string() + ": " + what + ": " + why);
+    }
+    std::string pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
+                        const std::string& filter_transmit);
+    void material(std::size_t index, const PluginDesc& m, std::ostream& os);
+    void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent);
+
+    const SceneDesc& m_scene;
+    PovExport m_out;
+    std::vector<std::string> m_material_ids;
+};
+
+std::string Exporter::pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
+                              const std::string& filter_transmit) {
+    const ParamValue& v = p.value(key);
+    if (auto c = std::get_if<Color>(&v))
+        return "pigment { rgb <" + num((*c)[0]) + ", " + num((*c)[1]) + ", " + num((*c)[2]) + ">" +
+               filter_transmit + " }";
+    if (auto t = std::get_if<TextureDescPtr>(&v)) {
+        const TextureDesc& td = **t;
+        if (td.type == "constant")
+            return "pigment { " + rgb(td.params.color("color")) + filter_transmit + " }";
+        if (td.type == "checker" && td.params.string("mapping") == "solid" &&
+            !td.params.is_texture("color1") && !td.params.is_texture("color2") &&
+            std::holds_alternative<Color>(td.params.value("color1")) &&
+            std::holds_alternative<Color>(td.params.value("color2"))) {
+            // POV-Ray's checker is the same solid pattern (with its 1e-4 tolerance).
+            const std::string ft = filter_transmit.empty() ? "" : filter_transmit;
+            return "pigment { checker " + rgb(td.params.color("color1")) + ft + ", " +
+                   rgb(td.params.color("color2")) + ft + " scale " +
+                   num(td.params.number("size")) + " }";
+        }
+        warn(td.loc, "material \"" + m.name + "\" " + key,
+             "texture \"" + td.type + "\" has no POV-Ray equivalent here; exported as grey 0.5");
+        return "pigment { rgb 0.5" + filter_transmit + " }";
+    }
+    return "pigment { rgb 1 }";
+}
+
+void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os) {
+    const std::string id = identifier("M", m.name.empty() ? "default" : m.name, index);
+    m_material_ids.push_back(id);
+    const ParamValues& p = m.params;
+    std::string pig, finish, interior;
+    if (m.type == "povray") {
+        const std::string ft = " filter " + num(p.number("filter")) + " transmit " +
+                               num(p.number("transmit"));
+        pig = pigment(p, "pigment", m, ft);
+        const bool fresnel = p.boolean("fresnel");
+        const Color rmax = p.color("reflection");
+        const Color rmin = p.given("reflection_min") ? p.color("reflection_min")
+                           : fresnel                 ? Color(0.0f)
+                                                     : rmax;
+        finish = "ambient " + rgb(p.color("ambient")) + " emission " + rgb(p.color("emission")) +
+                 " diffuse " + num(p.number("diffuse")) + " brilliance " +
+                 num(p.number("brilliance")) + " phong " + num(p.number("phong")) +
+                 " phong_size " + num(p.number("phong_size")) + " specular " +
+                 num(p.number("specular")) + " roughness " + num(p.number("roughness")) +
+                 " metallic " + num(p.number("metallic")) + " reflection { " + rgb(rmin) + ", " +
+                 rgb(rmax) + " falloff " + num(p.number("reflection_falloff")) +
+                 (fresnel ? " fresnel on" : "") + " metallic " +
+                 num(p.number("reflection_metallic")) + " exponent " +
+                 num(p.number("reflection_exponent")) + " }" +
+                 (p.boolean("conserve_energy") ? " conserve_energy" : "");
+        interior = "ior " + num(p.number("ior")) + " fade_distance " +
+                   num(p.number("fade_distance")) + " fade_power " + num(p.number("fade_power")) +
+                   " fade_color " + rgb(p.color("fade_color"));
+    } else if (m.type == "hall") {
+        const std::string what = "material \"" + m.name + "\"";
+        const double kd = p.number("diffuse");
+        const Color ks = std::holds_alternative<Color>(p.value("specular")) ? p.color("specular")
+                                                                             : Color(0.5f);
+        const Color kt = std::holds_alternative<Color>(p.value("transmission"))
+                             ? p.color("transmission")
+                             : Color(0.0f);
+        const std::string fresnel = p.string("fresnel");
+        const double ior = p.number("ior");
+        const bool transmits = kt.max_band() > 0.0f;
+        const double t = (kt[0] + kt[1] + kt[2]) / 3.0;
+        pig = pigment(p, "color", m, transmits ? " transmit " + num(t) : "");
+        if (transmits && (kt[0] != kt[1] || kt[1] != kt[2]))
+            warn(m.loc, what, "coloured transmission exported as its mean (POV-Ray transmit is grey)");
+        // Hall's ambient k_dr·F_dr·I_a is POV-Ray's α·C·k_a·ambient_light with k_a = k_dr.
+        finish = "ambient " + num(kd) + " emission 0 diffuse " + num(kd) + " brilliance 1";
+        if (ks.max_band() > 0.0f) {
+            finish += " phong 0 specular " + num(ks.max_band()) + " roughness " +
+                      num(1.0 / std::max(1e-6, p.number("exponent")));
+            warn(m.loc, what, "highlights are Fresnel-weighted in glint, not in POV-Ray");
+            if (fresnel == "dielectric" || fresnel == "schlick") {
+                finish += " reflection { 0, " + rgb(ks) + " fresnel on }";
+                if (fresnel == "schlick")
+                    warn(m.loc, what, "Schlick's Fresnel exported as POV-Ray's exact Fresnel");
+            } else if (fresnel == "constant") {
+                finish += " reflection { " + rgb(ks * p.color("reflectance")) + " }";
+            } else {
+                const Color eta = p.color("eta"), k = p.color("k");
+                Color r0;
+                for (int b = 0; b < 3; ++b)
+                    r0[b] = static_cast<float>(((eta[b] - 1) * (eta[b] - 1) + k[b] * k[b]) /
+                                               ((eta[b] + 1) * (eta[b] + 1) + k[b] * k[b]));
+                finish += " reflection { " + rgb(ks * r0) + ", " + rgb(ks) + " falloff 5 }";
+                warn(m.loc, what, "conductor Fresnel approximated by a falloff-5 reflection from R0");
+            }
+        } else {
+            finish += " phong 0 specular 0 reflection { 0 }";
+        }
+        if (transmits) {
+            finish += " conserve_energy";
+            warn(m.loc, what, "transmitted highlights (k_st (T·L)^n') have no POV-Ray equivalent");
+            warn(m.loc, what, "Fresnel-weighted transmission is approximated by conserve_energy");
+        }
+        interior = "ior " + num(transmits || fresnel == "dielectric" ? ior : 1.0);
+        const Color tr = p.color("transmittance");
+        if (transmits && tr.max_band() < 1.0f) {
+            // Beer–Lambert T^d = exp(d ln T) is fade_power 1001: exp(−(1 − Cf) d / fd).
+            double worst = 0.0;
+            for (int b = 0; b < 3; ++b)
+                worst = std::max(worst, -std::log(std::max(1e-30, double(tr[b]))));
+            const double fd = 1.0 / worst;
+            Color cf;
+            for (int b = 0; b < 3; ++b)
+                cf[b] = static_cast<float>(1.0 + fd * std::log(std::max(1e-30, double(tr[b]))));
+            interior += " fade_distance " + num(fd) + " fade_power 1001 fade_color " + rgb(cf);
+            warn(m.loc, what, "Beer–Lambert on internal reflections is not applied by POV-Ray "
+                              "(its fade acts on light refracted out only)");
+        }
+    } else { // built-in diffuse
+        pig = pigment(p, "color", m, "");
+        finish = "ambient 1 emission 0 diffuse 1 brilliance 1 phong 0 specular 0 reflection { 0 }";
+    }
+    os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }\n";
+    os << "#declare " << id << "_I = interior { " << (interior.empty() ? "ior 1" : interior) << " }\n";
+}
+
+void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent) {
+    const std::string tex = s.kind == ShapeKind::instance
+                                ? ""
+                                : " texture { " + m_material_ids.at(s.material) + "_T } interior { " +
+                                      m_material_ids.at(s.material) + "_I }";
+    const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
+    switch (s.kind) {
+    case ShapeKind::sphere:
+        os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << tex << xfm << " }\n";
+        break;
+    case ShapeKind::plane:
+        os << indent << "plane { " << vec(s.normal) << ", " << num(s.normal.dot(s.point)) << tex
+           << xfm << " }\n";
+        break;
+    case ShapeKind::polygon:
+    case ShapeKind::mesh:
+        // Polygons as the triangles glint renders, so both renderers see the same surface.
+        os << indent << "mesh {\n";
+        for (std::size_t i = 0; i + 2 < s.indices.size(); i += 3)
+            os << indent << "  triangle { " << vec(s.vertices[s.indices[i]]) << ", "
+               << vec(s.vertices[s.indices[i + 1]]) << ", " << vec(s.vertices[s.indices[i + 2]])
+               << " }\n";
+        os << indent << " " << tex << xfm << "\n" << indent << "}\n";
+        break;
+    case ShapeKind::instance:
+        os << indent << "object { D" << s.definition << xfm << " }\n";
+        break;
+    }
+}
+
+PovExport Exporter::run() {
+    std::ostringstream os;
+    const PluginDesc& integ = m_scene.integrator;
+    int max_depth = 5;
+    double bailout = 1.0 / 255.0;
+    Color ambient(0.0f);
+    if (integ.type == "whitted") {
+        max_depth = static_cast<int>(integ.params.integer("max_depth"));
+        bailout = integ.params.number("adc_bailout");
+        ambient = integ.params.color("ambient");
+    } else {
+        m_out.warnings.push_back(integ.loc.to_string() + ": integrator \"" + integ.type +
+                                 "\": exported as POV-Ray's recursive tracer");
+    }
+    os << "// Exported by glint " GLINT_VERSION_STRING " from " << m_scene.file << "\n"
+       << "// Render: povray +I<this> +W" << m_scene.image.width << " +H" << m_scene.image.height
+       << " -D -A -GA +FN16 File_Gamma=1.0\n"
+       << "#version 3.7;\n"
+       << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1
+       << " adc_bailout " << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
+       << "background { " << rgb(m_scene.background) << " }\n";
+
+    // Camera: explicit vectors (povray-3.7.md §1, option A).
+    const CameraDesc& c = m_scene.camera;
+    const double aspect = c.aspect.value_or(double(m_scene.image.width) / m_scene.image.height);
+    const Vec3d f = (c.look_at - c.position).normalized();
+    const Vec3d r = f.cross(c.up).normalized();
+    const Vec3d u = r.cross(f);
+    if (c.type == CameraType::perspective) {
+        const double h = 2.0 * std::tan(radians(c.fov_degrees) / 2.0);
+        os << "camera { perspective location " << vec(c.position) << " direction " << vec(f)
+           << " right " << vec(r * (h * aspect)) << " up " << vec(u * h) << " }\n";
+    } else {
+        os << "camera { orthographic location " << vec(c.position) << " direction " << vec(f)
+           << " right " << vec(r * (c.height * aspect)) << " up " << vec(u * c.height) << " }\n";
+    }
+
+    for (const PluginDesc& l : m_scene.lights) {
+        const ParamValues& p = l.params;
+        const std::string what = "light \"" + l.type + "\"";
+        if (l.type == "point") {
+            os << "light_source { " << vec(p.vec3("position")) << " color " << rgb(p.color("intensity"));
+            const std::string& falloff = p.string("falloff");
+            if (falloff == "pov")
+                os << " fade_distance " << num(p.number("fade_distance")) << " fade_power "
+                   << num(p.number("fade_power"));
+            else if (falloff == "inverse_square")
+                warn(l.loc, what, "1/d² falloff has no POV-Ray equivalent; exported without fade");
+            os << " }\n";
+        } else if (l.type == "spot") {
+            os << "light_source { " << vec(p.vec3("position")) << " color " << rgb(p.color("intensity"))
+               << " spotlight point_at " << vec(p.vec3("point_at")) << " radius "
+               << num(p.number("radius")) << " falloff " << num(std::max(p.number("radius"), p.number("falloff")))
+               << " tightness " << num(p.number("tightness"));
+            if (p.boolean("fade"))
+                os << " fade_distance " << num(p.number("fade_distance")) << " fade_power "
+                   << num(p.number("fade_power"));
+            os << " }\n";
+        } else if (l.type == "directional") {
+            const Vec3d d = p.vec3("direction").normalized();
+            os << "light_source { " << vec(d * -1e6) << " color " << rgb(p.color("intensity"))
+               << " parallel point_at <0, 0, 0> }\n";
+            warn(l.loc, what, "POV-Ray's parallel light stops shadow rays 1e6 away (glint: unbounded)");
+        } else {
+            warn(l.loc, what, "no POV-Ray equivalent; left out");
+        }
+    }
+
+    for (std::size_t i = 0; i < m_scene.materials.size(); ++i) material(i, m_scene.materials[i], os);
+    for (std::size_t i = 0; i < m_scene.definitions.size(); ++i) {
+        os << "#declare D" << i << " = union {\n";
+        for (const ShapeDesc& s : m_scene.definitions[i].shapes) shape(s, os, "  ");
+        os << "}\n";
+    }
+    for (const ShapeDesc& s : m_scene.shapes) shape(s, os, "");
+    m_out.sdl = os.str();
+    return m_out;
+}
+
+} // namespace
+
+PovExport export_pov(const SceneDesc& scene) { return Exporter(scene).run(); }
+
+} // namespace glint
