@@ -21,7 +21,8 @@ namespace {
 using namespace glint;
 
 struct Medium {
-    std::uint32_t material = k_invalid_id; // the object whose inside this is; invalid = outside
+    std::uint64_t object = ~std::uint64_t(0); // whose inside this is (Hit::object); ~0 = outside
+    std::uint32_t material = k_invalid_id;
     double ior = 1.0;
     Color transmittance{1.0f};
     // A POV-Ray interior: fade instead of Beer–Lambert, applied where POV-Ray applies it.
@@ -87,30 +88,40 @@ class MediumStack {
   public:
     MediumStack() { m_items[0] = Medium{}; }
     const Medium& current() const { return m_items[m_size - 1]; }
-    // The medium a ray is in after leaving `material` (the one below it on the stack).
-    const Medium& outside_of(std::uint32_t material) const {
-        for (std::size_t i = m_size; i-- > 1;)
-            if (m_items[i].material == material)
-                return i + 1 == m_size ? m_items[i - 1] : current();
-        return current(); // leaving something we never entered: numerically tangent hits
+    bool contains(std::uint64_t object) const { return find(object, k_invalid_id) != 0; }
+    // The medium a ray is in after leaving `object` (the one below it if it is innermost). A
+    // solid left without having been entered (a slab written as two planes, whose second
+    // half-space contains the camera) leaves the innermost medium of the same material.
+    const Medium& outside_of(std::uint64_t object, std::uint32_t material) const {
+        const std::size_t i = find(object, material);
+        if (i == 0) return current();
+        return i + 1 == m_size ? m_items[i - 1] : current();
     }
     MediumStack entered(const Medium& m) const {
         MediumStack s = *this;
         if (s.m_size < s.m_items.size()) s.m_items[s.m_size++] = m;
         return s;
     }
-    MediumStack left(std::uint32_t material) const {
+    MediumStack left(std::uint64_t object, std::uint32_t material) const {
         MediumStack s = *this;
-        for (std::size_t i = s.m_size; i-- > 1;) {
-            if (s.m_items[i].material != material) continue;
-            for (std::size_t j = i; j + 1 < s.m_size; ++j) s.m_items[j] = s.m_items[j + 1];
-            --s.m_size;
-            break;
-        }
+        const std::size_t i = find(object, material);
+        if (i == 0) return s;
+        for (std::size_t j = i; j + 1 < s.m_size; ++j) s.m_items[j] = s.m_items[j + 1];
+        --s.m_size;
         return s;
     }
 
   private:
+    // Index of the innermost entry of `object`, else of `material` (k_invalid_id: none); 0 if
+    // neither is on the stack (index 0 is the outside).
+    std::size_t find(std::uint64_t object, std::uint32_t material) const {
+        for (std::size_t i = m_size; i-- > 1;)
+            if (m_items[i].object == object) return i;
+        for (std::size_t i = m_size; i-- > 1;)
+            if (material != k_invalid_id && m_items[i].material == material) return i;
+        return 0;
+    }
+
     std::array<Medium, 16> m_items;
     std::size_t m_size = 1;
 };
@@ -138,19 +149,22 @@ class WhittedIntegrator final : public Integrator {
         MediumStack beyond;  // the stack on the far side
     };
 
+    // Analytic solids say by their outward normal whether the ray enters them; for meshes,
+    // crossing an object the ray is not inside enters it and crossing one it is inside leaves it
+    // (parity per object, POV-Ray's interior list), whatever the triangles' winding.
     static Interface interface_at(const Hit& hit, const Ray& ray, const SurfaceResponse& r,
                                   const MediumStack& media) {
-        const bool entering = hit.geometric_normal.dot(ray.direction) < 0.0f;
+        const bool entering = hit.oriented ? hit.geometric_normal.dot(ray.direction) < 0.0f
+                                           : !media.contains(hit.object);
         const double n_i = media.current().ior;
         if (entering) {
-            const Medium inside{hit.material,           r.ior,
-                                r.transmittance,        r.is_povray,
-                                r.povray.fade_distance, r.povray.fade_power,
-                                r.povray.fade_color};
+            const Medium inside{hit.object,          hit.material,       r.ior,
+                                r.transmittance,     r.is_povray,        r.povray.fade_distance,
+                                r.povray.fade_power, r.povray.fade_color};
             return {true, r.ior / n_i, n_i, media.entered(inside)};
         }
-        const double n_t = media.outside_of(hit.material).ior;
-        return {false, n_t / n_i, n_i, media.left(hit.material)};
+        const double n_t = media.outside_of(hit.object, hit.material).ior;
+        return {false, n_t / n_i, n_i, media.left(hit.object, hit.material)};
     }
 
     // Light arriving at `origin_hit` from a light sample, after shadowing.

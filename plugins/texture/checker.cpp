@@ -1,7 +1,8 @@
 // Texture `checker`: alternating colours on unit cells of `size`. `solid` (default) uses the
-// world position, (⌊x⌋ + ⌊y⌋ + ⌊z⌋) mod 2 with POV-Ray's small tolerance added to each
-// coordinate so that a plane at an integer coordinate does not flicker (POV-Ray 3.7 checker
-// pattern); `uv` uses the surface parameterisation, (⌊u⌋ + ⌊v⌋) mod 2.
+// world position, (⌊x⌋ + ⌊y⌋ + ⌊z⌋) mod 2, as POV-Ray 3.7's checker pattern does (measured:
+// POV-Ray adds no tolerance; points 1e-6 past a cell edge already take the next cell);
+// `uv` uses the surface parameterisation, (⌊u⌋ + ⌊v⌋) mod 2. Hit points on planes are
+// projected exactly onto the plane, so a plane at an integer coordinate does not flicker.
 #include "glint/plugin/plugin_abi.h"
 
 #include <cmath>
@@ -9,8 +10,6 @@
 namespace {
 
 using namespace glint;
-
-constexpr double k_tolerance = 1e-4; // POV-Ray's SMALL_TOLERANCE in its checker pattern
 
 class CheckerTexture final : public Texture {
   public:
@@ -24,9 +23,7 @@ class CheckerTexture final : public Texture {
                 static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
         } else {
             const Vec3d p = c.position * m_inv_size;
-            cell = static_cast<long long>(std::floor(p.x + k_tolerance) +
-                                          std::floor(p.y + k_tolerance) +
-                                          std::floor(p.z + k_tolerance));
+            cell = static_cast<long long>(std::floor(p.x) + std::floor(p.y) + std::floor(p.z));
         }
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
     }

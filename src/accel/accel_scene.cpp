@@ -242,6 +242,11 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     }
     magnitude = std::max(magnitude, max_abs_component(p));
     hit.position = to_float(p);
+    hit.precise_position = p;
+    hit.oriented = rh.hit.geomID < k_first_mesh_geom;
+    const std::uint64_t within = hit.oriented ? rh.hit.primID : 0xFFFFFFFFu;
+    hit.object = (std::uint64_t(rh.hit.instID[0] + 1u) << 40) ^
+                 (std::uint64_t(rh.hit.geomID) << 32) ^ within;
     hit.geometric_normal = to_float(n);
     hit.position_error = static_cast<float>(ulps * k_float_epsilon * magnitude);
     return hit;

@@ -64,18 +64,20 @@ int run_diff(const Options& o, const std::string& ocio_config, StderrLogger& log
             write_image(difference_heatmap(a, b, t.threshold), o.heatmap, settings);
         }
         if (o.json) {
-            std::printf("{\"width\": %d, \"height\": %d, \"max_abs\": [%s, %s, %s], "
-                        "\"mean_abs\": [%s, %s, %s], \"rmse\": %s, \"psnr\": %s, "
-                        "\"fraction_over\": %s, \"threshold\": %s, \"max_fraction\": %s, "
-                        "\"max_rmse\": %s, \"worst\": [%d, %d], \"pass\": %s}\n",
-                        m.width, m.height, json_number(m.max_abs[0]).c_str(),
-                        json_number(m.max_abs[1]).c_str(), json_number(m.max_abs[2]).c_str(),
-                        json_number(m.mean_abs[0]).c_str(), json_number(m.mean_abs[1]).c_str(),
-                        json_number(m.mean_abs[2]).c_str(), json_number(m.rmse).c_str(),
-                        json_number(m.psnr).c_str(), json_number(m.fraction_over).c_str(),
-                        json_number(t.threshold).c_str(), json_number(t.max_fraction).c_str(),
-                        json_number(t.max_rmse).c_str(), m.worst_x, m.worst_y,
-                        m.pass ? "true" : "false");
+            std::printf(
+                "{\"width\": %d, \"height\": %d, \"max_abs\": [%s, %s, %s], "
+                "\"mean_abs\": [%s, %s, %s], \"rmse\": %s, \"psnr\": %s, "
+                "\"fraction_over\": %s, \"threshold\": %s, \"max_fraction\": %s, "
+                "\"max_rmse\": %s, \"worst\": [%d, %d], \"peak\": [%s, %s], \"pass\": %s}\n",
+                m.width, m.height, json_number(m.max_abs[0]).c_str(),
+                json_number(m.max_abs[1]).c_str(), json_number(m.max_abs[2]).c_str(),
+                json_number(m.mean_abs[0]).c_str(), json_number(m.mean_abs[1]).c_str(),
+                json_number(m.mean_abs[2]).c_str(), json_number(m.rmse).c_str(),
+                json_number(m.psnr).c_str(), json_number(m.fraction_over).c_str(),
+                json_number(t.threshold).c_str(), json_number(t.max_fraction).c_str(),
+                json_number(t.max_rmse).c_str(), m.worst_x, m.worst_y,
+                json_number(m.peak_a).c_str(), json_number(m.peak_b).c_str(),
+                m.pass ? "true" : "false");
         } else {
             std::printf("%dx%d\n", m.width, m.height);
             std::printf("max abs   %.6g %.6g %.6g\n", m.max_abs[0], m.max_abs[1], m.max_abs[2]);

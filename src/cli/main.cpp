@@ -5,6 +5,7 @@
 #include "plugin_docs.h"
 #include "stderr_logger.h"
 
+#include "glint/image/compare.h"
 #include "glint/image/output.h"
 #include "glint/io/pov_export.h"
 #include "glint/plugin/registry.h"
@@ -54,6 +55,18 @@ int run_plugins(const Options& o) {
     return k_exit_ok;
 }
 
+int run_convert(const Options& o, StderrLogger& log) {
+    OutputSettings settings;
+    settings.half_float = o.half;
+    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
+    const Film film = read_linear_image(o.scene, settings.color.ocio_config);
+    for (const std::string& out : o.outputs) {
+        write_image(film, out, settings);
+        log.info("wrote " + out);
+    }
+    return k_exit_ok;
+}
+
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
@@ -61,8 +74,9 @@ int run_export_pov(const Options& o, StderrLogger& log) {
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
-        throw Error(ErrorKind::scene, "export-pov --strict: " + std::to_string(pov.warnings.size()) +
-                                          " terms cannot be expressed in POV-Ray (see the warnings)");
+        throw Error(ErrorKind::scene,
+                    "export-pov --strict: " + std::to_string(pov.warnings.size()) +
+                        " terms cannot be expressed in POV-Ray (see the warnings)");
     write_text_atomically(o.outputs[0], pov.sdl);
     log.info("wrote " + o.outputs[0]);
     return k_exit_ok;
@@ -184,6 +198,8 @@ int main(int argc, char** argv) {
             return run_diff(o, find_ocio_config(o), log);
         case Command::export_pov:
             return run_export_pov(o, log);
+        case Command::convert:
+            return run_convert(o, log);
         case Command::render:
         case Command::check:
             return run_render(o, log);

@@ -41,6 +41,8 @@ Usage:
                                   docs/plugins.md; --schema: as JSON Schema $defs)
   glint diff A B [options]        compare two images (exit 0 within tolerance, 1 over,
                                   2 cannot compare)
+  glint convert IN -o OUT         re-encode an image: read as scene-linear (like glint diff),
+                                  write like glint render (EXR linear, PNG through OCIO)
   glint export-pov SCENE -o F.pov the scene as POV-Ray 3.7 SDL; warns about terms POV-Ray
                                   cannot express (--strict: refuses, exit 2)
   glint --version                 print the version
@@ -108,10 +110,12 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::diff;
     else if (first == "export-pov")
         o.command = Command::export_pov;
+    else if (first == "convert")
+        o.command = Command::convert;
     else
-        throw Error(ErrorKind::scene,
-                    "unknown command \"" + first +
-                        "\" (expected render, check, plugins, diff, export-pov, --help or --version)");
+        throw Error(ErrorKind::scene, "unknown command \"" + first +
+                                          "\" (expected render, check, plugins, diff, export-pov, "
+                                          "convert, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -185,6 +189,9 @@ Options parse_options(int argc, char** argv) {
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::diff && o.second.empty())
         throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");
+    if (o.command == Command::convert && o.outputs.empty())
+        throw Error(ErrorKind::scene,
+                    "glint convert needs -o OUT (usage: glint convert IN -o OUT)");
     if (o.command == Command::export_pov && o.outputs.size() != 1)
         throw Error(ErrorKind::scene, "glint export-pov needs exactly one -o FILE.pov");
     if (o.command == Command::check && !o.outputs.empty())

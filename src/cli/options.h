@@ -6,7 +6,7 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, plugins, diff, export_pov, help, version };
+enum class Command { render, check, plugins, diff, export_pov, convert, help, version };
 
 struct Options {
     Command command = Command::help;

@@ -168,11 +168,12 @@ std::string plugin_json_schema(const PluginRegistry& registry,
             const bool is_default =
                 kind == PluginKind::integrator && info->type == default_integrator;
             const std::string match =
-                is_default
-                    ? "{\"anyOf\": [{\"not\": {\"required\": [\"type\"]}}, {\"properties\": "
-                      "{\"type\": {\"const\": " +
-                          json_string(info->type) + "}}}]}"
-                    : "{\"properties\": {\"type\": {\"const\": " + json_string(info->type) + "}}}";
+                is_default ? "{\"anyOf\": [{\"not\": {\"required\": [\"type\"]}}, {\"properties\": "
+                             "{\"type\": {\"const\": " +
+                                 json_string(info->type) + "}}}]}"
+                           // "required": a missing type must not select this branch vacuously.
+                           : "{\"required\": [\"type\"], \"properties\": {\"type\": {\"const\": " +
+                                 json_string(info->type) + "}}}";
             branches += std::string(branches.empty() ? "" : ", ") + "{\"if\": " + match +
                         ", \"then\": {\"$ref\": \"#/$defs/" + info->type + "_" + k + "\"}}";
         }
@@ -237,7 +238,8 @@ std::string plugin_markdown(const PluginRegistry& registry) {
             for (const auto& [name, values] : info->presets) {
                 std::string list;
                 for (const auto& [key, value] : values)
-                    list += (list.empty() ? "" : ", ") + ("`" + key + ": " + value_text(value) + "`");
+                    list +=
+                        (list.empty() ? "" : ", ") + ("`" + key + ": " + value_text(value) + "`");
                 out << "- `" << name << "`: " << (list.empty() ? "the schema defaults" : list)
                     << "\n";
             }

@@ -68,6 +68,8 @@ DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& to
     for (std::size_t p = 0; p < pixels; ++p) {
         bool differs = false;
         for (int c = 0; c < 3; ++c) {
+            m.peak_a = std::max(m.peak_a, double(a.rgb[p * 3 + c]));
+            m.peak_b = std::max(m.peak_b, double(b.rgb[p * 3 + c]));
             const double d = std::fabs(double(a.rgb[p * 3 + c]) - double(b.rgb[p * 3 + c]));
             m.max_abs[c] = std::max(m.max_abs[c], d);
             m.mean_abs[c] += d;

@@ -88,7 +88,8 @@ void write_text_atomically(const std::string& path, const std::string& text) {
         const std::string why = std::strerror(errno);
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output, "output \"" + path + "\": cannot rename into place (" + why + ")");
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": cannot rename into place (" + why + ")");
     }
 }
 

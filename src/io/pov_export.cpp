@@ -16,7 +16,9 @@ std::string num(double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
-std::string vec(const Vec3d& v) { return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">"; }
+std::string vec(const Vec3d& v) {
+    return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">";
+}
 std::string rgb(const Color& c) {
     return "rgb <" + num(c[0]) + ", " + num(c[1]) + ", " + num(c[2]) + ">";
 }
@@ -32,7 +34,9 @@ std::string matrix(const Mat4d& m) {
            num(m[2][1]) + ", " + num(m[2][2]) + ", " + num(m[3][0]) + ", " + num(m[3][1]) + ", " +
            num(m[3][2]) + ">";
 }
-bool is_identity(const Mat4d& m) { return m == Mat4d(); }
+bool is_identity(const Mat4d& m) {
+    return m == Mat4d();
+}
 
 class Exporter {
   public:
@@ -67,11 +71,11 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key, cons
             !td.params.is_texture("color1") && !td.params.is_texture("color2") &&
             std::holds_alternative<Color>(td.params.value("color1")) &&
             std::holds_alternative<Color>(td.params.value("color2"))) {
-            // POV-Ray's checker is the same solid pattern (with its 1e-4 tolerance).
+            // POV-Ray's checker is the same solid pattern.
             const std::string ft = filter_transmit.empty() ? "" : filter_transmit;
             return "pigment { checker " + rgb(td.params.color("color1")) + ft + ", " +
-                   rgb(td.params.color("color2")) + ft + " scale " +
-                   num(td.params.number("size")) + " }";
+                   rgb(td.params.color("color2")) + ft + " scale " + num(td.params.number("size")) +
+                   " }";
         }
         warn(td.loc, "material \"" + m.name + "\" " + key,
              "texture \"" + td.type + "\" has no POV-Ray equivalent here; exported as grey 0.5");
@@ -86,33 +90,32 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
     const ParamValues& p = m.params;
     std::string pig, finish, interior;
     if (m.type == "povray") {
-        const std::string ft = " filter " + num(p.number("filter")) + " transmit " +
-                               num(p.number("transmit"));
+        const std::string ft =
+            " filter " + num(p.number("filter")) + " transmit " + num(p.number("transmit"));
         pig = pigment(p, "pigment", m, ft);
         const bool fresnel = p.boolean("fresnel");
         const Color rmax = p.color("reflection");
         const Color rmin = p.given("reflection_min") ? p.color("reflection_min")
                            : fresnel                 ? Color(0.0f)
                                                      : rmax;
-        finish = "ambient " + rgb(p.color("ambient")) + " emission " + rgb(p.color("emission")) +
-                 " diffuse " + num(p.number("diffuse")) + " brilliance " +
-                 num(p.number("brilliance")) + " phong " + num(p.number("phong")) +
-                 " phong_size " + num(p.number("phong_size")) + " specular " +
-                 num(p.number("specular")) + " roughness " + num(p.number("roughness")) +
-                 " metallic " + num(p.number("metallic")) + " reflection { " + rgb(rmin) + ", " +
-                 rgb(rmax) + " falloff " + num(p.number("reflection_falloff")) +
-                 (fresnel ? " fresnel on" : "") + " metallic " +
-                 num(p.number("reflection_metallic")) + " exponent " +
-                 num(p.number("reflection_exponent")) + " }" +
-                 (p.boolean("conserve_energy") ? " conserve_energy" : "");
+        finish =
+            "ambient " + rgb(p.color("ambient")) + " emission " + rgb(p.color("emission")) +
+            " diffuse " + num(p.number("diffuse")) + " brilliance " + num(p.number("brilliance")) +
+            " phong " + num(p.number("phong")) + " phong_size " + num(p.number("phong_size")) +
+            " specular " + num(p.number("specular")) + " roughness " + num(p.number("roughness")) +
+            " metallic " + num(p.number("metallic")) + " reflection { " + rgb(rmin) + ", " +
+            rgb(rmax) + " falloff " + num(p.number("reflection_falloff")) +
+            (fresnel ? " fresnel on" : "") + " metallic " + num(p.number("reflection_metallic")) +
+            " exponent " + num(p.number("reflection_exponent")) + " }" +
+            (p.boolean("conserve_energy") ? " conserve_energy" : "");
         interior = "ior " + num(p.number("ior")) + " fade_distance " +
                    num(p.number("fade_distance")) + " fade_power " + num(p.number("fade_power")) +
                    " fade_color " + rgb(p.color("fade_color"));
     } else if (m.type == "hall") {
         const std::string what = "material \"" + m.name + "\"";
         const double kd = p.number("diffuse");
-        const Color ks = std::holds_alternative<Color>(p.value("specular")) ? p.color("specular")
-                                                                             : Color(0.5f);
+        const Color ks =
+            std::holds_alternative<Color>(p.value("specular")) ? p.color("specular") : Color(0.5f);
         const Color kt = std::holds_alternative<Color>(p.value("transmission"))
                              ? p.color("transmission")
                              : Color(0.0f);
@@ -122,7 +125,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         const double t = (kt[0] + kt[1] + kt[2]) / 3.0;
         pig = pigment(p, "color", m, transmits ? " transmit " + num(t) : "");
         if (transmits && (kt[0] != kt[1] || kt[1] != kt[2]))
-            warn(m.loc, what, "coloured transmission exported as its mean (POV-Ray transmit is grey)");
+            warn(m.loc, what,
+                 "coloured transmission exported as its mean (POV-Ray transmit is grey)");
         // Hall's ambient k_dr·F_dr·I_a is POV-Ray's α·C·k_a·ambient_light with k_a = k_dr.
         finish = "ambient " + num(kd) + " emission 0 diffuse " + num(kd) + " brilliance 1";
         if (ks.max_band() > 0.0f) {
@@ -142,7 +146,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
                     r0[b] = static_cast<float>(((eta[b] - 1) * (eta[b] - 1) + k[b] * k[b]) /
                                                ((eta[b] + 1) * (eta[b] + 1) + k[b] * k[b]));
                 finish += " reflection { " + rgb(ks * r0) + ", " + rgb(ks) + " falloff 5 }";
-                warn(m.loc, what, "conductor Fresnel approximated by a falloff-5 reflection from R0");
+                warn(m.loc, what,
+                     "conductor Fresnel approximated by a falloff-5 reflection from R0");
             }
         } else {
             finish += " phong 0 specular 0 reflection { 0 }";
@@ -164,26 +169,29 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
             for (int b = 0; b < 3; ++b)
                 cf[b] = static_cast<float>(1.0 + fd * std::log(std::max(1e-30, double(tr[b]))));
             interior += " fade_distance " + num(fd) + " fade_power 1001 fade_color " + rgb(cf);
-            warn(m.loc, what, "Beer–Lambert on internal reflections is not applied by POV-Ray "
-                              "(its fade acts on light refracted out only)");
+            warn(m.loc, what,
+                 "Beer–Lambert on internal reflections is not applied by POV-Ray "
+                 "(its fade acts on light refracted out only)");
         }
     } else { // built-in diffuse
         pig = pigment(p, "color", m, "");
         finish = "ambient 1 emission 0 diffuse 1 brilliance 1 phong 0 specular 0 reflection { 0 }";
     }
     os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }\n";
-    os << "#declare " << id << "_I = interior { " << (interior.empty() ? "ior 1" : interior) << " }\n";
+    os << "#declare " << id << "_I = interior { " << (interior.empty() ? "ior 1" : interior)
+       << " }\n";
 }
 
 void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent) {
     const std::string tex = s.kind == ShapeKind::instance
                                 ? ""
-                                : " texture { " + m_material_ids.at(s.material) + "_T } interior { " +
-                                      m_material_ids.at(s.material) + "_I }";
+                                : " texture { " + m_material_ids.at(s.material) +
+                                      "_T } interior { " + m_material_ids.at(s.material) + "_I }";
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
-        os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << tex << xfm << " }\n";
+        os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << tex << xfm
+           << " }\n";
         break;
     case ShapeKind::plane:
         os << indent << "plane { " << vec(s.normal) << ", " << num(s.normal.dot(s.point)) << tex
@@ -197,7 +205,11 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
             os << indent << "  triangle { " << vec(s.vertices[s.indices[i]]) << ", "
                << vec(s.vertices[s.indices[i + 1]]) << ", " << vec(s.vertices[s.indices[i + 2]])
                << " }\n";
-        os << indent << " " << tex << xfm << "\n" << indent << "}\n";
+        // A closed mesh is a solid for POV-Ray only with an inside_vector; without it rays
+        // never enter its interior and refraction differs. Polygons stay open surfaces.
+        os << indent << " " << (s.kind == ShapeKind::mesh ? "inside_vector <0, 0, 1>" : "") << tex
+           << xfm << "\n"
+           << indent << "}\n";
         break;
     case ShapeKind::instance:
         os << indent << "object { D" << s.definition << xfm << " }\n";
@@ -223,8 +235,8 @@ PovExport Exporter::run() {
        << "// Render: povray +I<this> +W" << m_scene.image.width << " +H" << m_scene.image.height
        << " -D -A -GA +FN16 File_Gamma=1.0\n"
        << "#version 3.7;\n"
-       << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1
-       << " adc_bailout " << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
+       << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1 << " adc_bailout "
+       << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
        << "background { " << rgb(m_scene.background) << " }\n";
 
     // Camera: explicit vectors (povray-3.7.md §1, option A).
@@ -246,7 +258,8 @@ PovExport Exporter::run() {
         const ParamValues& p = l.params;
         const std::string what = "light \"" + l.type + "\"";
         if (l.type == "point") {
-            os << "light_source { " << vec(p.vec3("position")) << " color " << rgb(p.color("intensity"));
+            os << "light_source { " << vec(p.vec3("position")) << " color "
+               << rgb(p.color("intensity"));
             const std::string& falloff = p.string("falloff");
             if (falloff == "pov")
                 os << " fade_distance " << num(p.number("fade_distance")) << " fade_power "
@@ -255,10 +268,11 @@ PovExport Exporter::run() {
                 warn(l.loc, what, "1/d² falloff has no POV-Ray equivalent; exported without fade");
             os << " }\n";
         } else if (l.type == "spot") {
-            os << "light_source { " << vec(p.vec3("position")) << " color " << rgb(p.color("intensity"))
-               << " spotlight point_at " << vec(p.vec3("point_at")) << " radius "
-               << num(p.number("radius")) << " falloff " << num(std::max(p.number("radius"), p.number("falloff")))
-               << " tightness " << num(p.number("tightness"));
+            os << "light_source { " << vec(p.vec3("position")) << " color "
+               << rgb(p.color("intensity")) << " spotlight point_at " << vec(p.vec3("point_at"))
+               << " radius " << num(p.number("radius")) << " falloff "
+               << num(std::max(p.number("radius"), p.number("falloff"))) << " tightness "
+               << num(p.number("tightness"));
             if (p.boolean("fade"))
                 os << " fade_distance " << num(p.number("fade_distance")) << " fade_power "
                    << num(p.number("fade_power"));
@@ -267,13 +281,15 @@ PovExport Exporter::run() {
             const Vec3d d = p.vec3("direction").normalized();
             os << "light_source { " << vec(d * -1e6) << " color " << rgb(p.color("intensity"))
                << " parallel point_at <0, 0, 0> }\n";
-            warn(l.loc, what, "POV-Ray's parallel light stops shadow rays 1e6 away (glint: unbounded)");
+            warn(l.loc, what,
+                 "POV-Ray's parallel light stops shadow rays 1e6 away (glint: unbounded)");
         } else {
             warn(l.loc, what, "no POV-Ray equivalent; left out");
         }
     }
 
-    for (std::size_t i = 0; i < m_scene.materials.size(); ++i) material(i, m_scene.materials[i], os);
+    for (std::size_t i = 0; i < m_scene.materials.size(); ++i)
+        material(i, m_scene.materials[i], os);
     for (std::size_t i = 0; i < m_scene.definitions.size(); ++i) {
         os << "#declare D" << i << " = union {\n";
         for (const ShapeDesc& s : m_scene.definitions[i].shapes) shape(s, os, "  ");
@@ -286,6 +302,8 @@ PovExport Exporter::run() {
 
 } // namespace
 
-PovExport export_pov(const SceneDesc& scene) { return Exporter(scene).run(); }
+PovExport export_pov(const SceneDesc& scene) {
+    return Exporter(scene).run();
+}
 
 } // namespace glint

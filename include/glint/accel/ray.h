@@ -38,7 +38,17 @@ struct Hit {
     // Surface parameterisation: spheres (longitude, colatitude)/(2π, π) in object space, planes
     // and polygons their in-plane coordinates, meshes the triangle's barycentrics.
     float u = 0.0f, v = 0.0f;
+    // `position` before rounding to float: textures evaluate patterns here, so a pattern edge
+    // falls where the double-precision surface says (as in POV-Ray), not a float ulp away.
+    Vec3d precise_position;
     PrimitiveRef primitive;
+    // Which object was hit: one analytic shape, or a whole mesh (all its triangles), under one
+    // instance.
+    std::uint64_t object = 0;
+    // The geometric normal points out of the solid (spheres; planes, whose inside is the −n
+    // half-space). Triangle winding carries no such meaning, so for meshes media are entered
+    // and left by parity per object, as POV-Ray's interior list does.
+    bool oriented = true;
     bool valid() const { return primitive.valid(); }
 };
 

@@ -24,10 +24,11 @@ struct DiffMetrics {
     int width = 0, height = 0;
     double max_abs[3] = {0, 0, 0};
     double mean_abs[3] = {0, 0, 0};
-    double rmse = 0;              // over all pixels and channels
-    double psnr = 0;              // 10·log10(1 / MSE), peak 1; +inf for identical images
-    double fraction_over = 0;     // of pixels with any channel above the threshold
-    int worst_x = 0, worst_y = 0; // largest single-channel difference
+    double rmse = 0;               // over all pixels and channels
+    double psnr = 0;               // 10·log10(1 / MSE), peak 1; +inf for identical images
+    double fraction_over = 0;      // of pixels with any channel above the threshold
+    int worst_x = 0, worst_y = 0;  // largest single-channel difference
+    double peak_a = 0, peak_b = 0; // largest channel value of each image
     bool pass = false;
 };
 
