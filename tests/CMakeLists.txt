@@ -34,3 +34,10 @@ add_test(NAME scene_schema
 add_test(NAME plugin_docs_current
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/plugin_docs.py $<TARGET_FILE:glint>
                  ${CMAKE_SOURCE_DIR} --check)
+
+# Image-diff QA against POV-Ray 3.7 at half resolution: every scene with the povray material
+# must match (99.5 % of pixels within 1e-3, RMSE <= 1e-3). The full report: tools/dev qa.
+find_program(POVRAY_EXECUTABLE povray REQUIRED)
+add_test(NAME qa_povray
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/qa.py $<TARGET_FILE:glint>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/qa --scale 0.5 --threads 1)
