@@ -138,10 +138,27 @@ class WhittedIntegrator final : public Integrator {
 
     Color radiance(const Ray& ray, const ShadingScene& scene,
                    RayCounters& counters) const override {
-        return trace(ray, scene, counters, 0, 1.0f, MediumStack());
+        return trace(ray, scene, counters, 0, 1.0f, camera_media(ray, scene));
     }
 
   private:
+    // The media of the solids that contain the camera (usually none), outermost first.
+    static MediumStack camera_media(const Ray& ray, const ShadingScene& scene) {
+        MediumStack media;
+        for (const ContainingSolid& s : scene.camera_media) {
+            Hit at;
+            at.position = ray.origin;
+            at.precise_position = to_double(ray.origin);
+            at.object = s.object;
+            const SurfaceResponse r = (*scene.materials)[s.material]->at(
+                scene.surface_point(at, Vec3f(0, 1, 0), -ray.direction));
+            media = media.entered(Medium{s.object, s.material, r.ior, r.transmittance, r.is_povray,
+                                         r.povray.fade_distance, r.povray.fade_power,
+                                         r.povray.fade_color});
+        }
+        return media;
+    }
+
     struct Interface {
         bool entering;
         double relative_ior; // n_t / n_i

@@ -252,6 +252,36 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     return hit;
 }
 
+std::vector<ContainingSolid> AccelScene::solids_containing(const Vec3d& point) const {
+    struct Found {
+        double size;
+        ContainingSolid solid;
+    };
+    std::vector<Found> found;
+    const Impl& s = *m_impl;
+    auto visit = [&](const GeometrySet& set, const Vec3d& p, unsigned inst, double scale) {
+        auto key = [&](unsigned geom, unsigned prim) {
+            return (std::uint64_t(inst + 1u) << 40) ^ (std::uint64_t(geom) << 32) ^ prim;
+        };
+        for (std::size_t i = 0; i < set.spheres.size(); ++i)
+            if ((p - set.spheres[i].center).length() < set.spheres[i].radius)
+                found.push_back({set.spheres[i].radius * scale,
+                                 {key(k_sphere_geom, unsigned(i)), set.spheres[i].material}});
+    };
+    visit(s.top, point, RTC_INVALID_GEOMETRY_ID, 1.0);
+    for (std::size_t i = 0; i < s.instances.size(); ++i) {
+        const Vec3d local = transform_point(s.render_to_object[i], point);
+        const double scale = std::cbrt(std::fabs(s.instances[i].object_to_render.determinant()));
+        visit(s.prototypes[s.instances[i].prototype], local,
+              s.first_instance_geom + static_cast<unsigned>(i), scale);
+    }
+    std::stable_sort(found.begin(), found.end(),
+                     [](const Found& a, const Found& b) { return a.size > b.size; });
+    std::vector<ContainingSolid> out;
+    for (const Found& f : found) out.push_back(f.solid);
+    return out;
+}
+
 Hit AccelScene::intersect(const Ray& ray, RayCounters& counters) const {
     if (!is_valid_ray(ray)) {
         ++counters.invalid;

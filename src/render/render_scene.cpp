@@ -121,6 +121,8 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->accel =
         std::make_unique<AccelScene>(options, std::move(geometry.top),
                                      std::move(geometry.prototypes), std::move(geometry.instances));
+    // The camera sits at the render-space origin; glass around it is where its rays start.
+    if (rs->has_transmission) rs->camera_media = rs->accel->solids_containing(Vec3d(0.0));
     return rs;
 }
 

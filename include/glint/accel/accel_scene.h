@@ -59,6 +59,10 @@ class AccelScene final : public SceneQueries {
 
     Hit intersect(const Ray& ray, RayCounters& counters) const override;
     bool occluded(const Ray& ray, RayCounters& counters) const override;
+    // The spheres (top level and instanced) strictly containing `point`, largest first. Planes
+    // are not counted: a plane written with its normal towards the camera, as one side of a
+    // slab, would otherwise put the camera inside glass. Meshes are not solids here.
+    std::vector<ContainingSolid> solids_containing(const Vec3d& point) const;
 
   private:
     struct Impl;

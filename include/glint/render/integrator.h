@@ -36,6 +36,13 @@ class SceneQueries {
     virtual bool occluded(const Ray& ray, RayCounters& counters) const = 0;
 };
 
+// A sphere that contains a point, outermost first: the media a camera placed inside glass
+// starts in (POV-Ray: InitRayContainerState).
+struct ContainingSolid {
+    std::uint64_t object = 0; // as Hit::object
+    std::uint32_t material = 0;
+};
+
 struct ShadingScene {
     const SceneQueries* queries = nullptr;
     const std::vector<std::unique_ptr<Material>>* materials = nullptr;
@@ -44,7 +51,8 @@ struct ShadingScene {
     // Some material transmits: integrators need refraction rays, a medium stack and attenuated
     // shadow rays only then.
     bool has_transmission = false;
-    Vec3d render_origin; // world = render + render_origin, for textures
+    Vec3d render_origin;                       // world = render + render_origin, for textures
+    std::vector<ContainingSolid> camera_media; // solids containing the camera position
 
     SurfacePoint surface_point(const Hit& hit, const Vec3f& normal, const Vec3f& outgoing) const {
         return SurfacePoint{hit.position, normal, outgoing,

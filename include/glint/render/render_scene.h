@@ -22,11 +22,12 @@ struct RenderScene {
     std::unique_ptr<Integrator> integrator;
     Color background;
     bool has_transmission = false;
+    std::vector<ContainingSolid> camera_media;
     std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
-        return ShadingScene{accel.get(), &materials,       &lights,
-                            background,  has_transmission, render_origin};
+        return ShadingScene{accel.get(),      &materials,    &lights,     background,
+                            has_transmission, render_origin, camera_media};
     }
 };
 
