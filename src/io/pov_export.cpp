@@ -12,6 +12,7 @@ namespace glint {
 namespace {
 
 std::string num(double v) {
+    if (v == 0.0) v = 0.0; // no "-0" in the file
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;

@@ -176,3 +176,15 @@ TEST(Output, DiffExitCodes) {
     EXPECT_EQ(run("diff " + a + " " + b), 2); // sizes differ
     fs::remove_all(dir);
 }
+
+TEST(Output, ExportPovStrictRefusesInexactScenes) {
+    const fs::path dir = fresh_dir("pov");
+    const std::string glass = std::string(GLINT_SOURCE_DIR) + "/scenes/glass.yaml";
+    const std::string qa = std::string(GLINT_SOURCE_DIR) + "/scenes/qa/diffuse.yaml";
+    EXPECT_EQ(run("export-pov " + glass + " -o " + (dir / "g.pov").string()), 0);
+    EXPECT_TRUE(fs::exists(dir / "g.pov"));
+    EXPECT_EQ(run("export-pov " + glass + " --strict -o " + (dir / "s.pov").string()), 2);
+    EXPECT_FALSE(fs::exists(dir / "s.pov"));
+    EXPECT_EQ(run("export-pov " + qa + " --strict -o " + (dir / "q.pov").string()), 0);
+    fs::remove_all(dir);
+}

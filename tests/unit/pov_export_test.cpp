@@ -1,0 +1,83 @@
+// glint export-pov: the SDL carries exactly what POV-Ray needs (version, gamma, explicit camera
+// vectors, finish values, interiors), and warns about the hall terms POV-Ray cannot express.
+#include "glint/io/pov_export.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace glint;
+
+namespace {
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+} // namespace
+
+TEST(PovExport, HeaderCameraAndPovrayMaterialsAreExact) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+image: {resolution: [200, 100]}
+camera: {position: [0, 0, 5], look_at: [0, 0, 0], fov: 90}
+integrator: {max_depth: 7, adc_bailout: 0, ambient: [1, 0.5, 0.25]}
+materials:
+  g: {type: povray, pigment: [1, 0.5, 0.25], filter: 0.5, ior: 1.5, fade_distance: 2, fade_power: 1001, reflection: 1, fresnel: true}
+shapes: [{type: sphere, radius: 1, material: g}]
+lights: [{type: point, position: [1, 2, 3], intensity: 2, falloff: pov, fade_distance: 4, fade_power: 2}]
+)"));
+    EXPECT_TRUE(e.warnings.empty());
+    EXPECT_TRUE(has(e.sdl, "#version 3.7;"));
+    EXPECT_TRUE(has(e.sdl, "global_settings { assumed_gamma 1.0 max_trace_level 8 adc_bailout 0 "
+                           "ambient_light rgb <1, 0.5, 0.25> }"));
+    // fov 90, aspect 2: up = 2 tan(45°), right = aspect · up, no handedness conversion.
+    const double up = 2.0 * std::tan(radians(45.0));
+    char camera[256];
+    std::snprintf(camera, sizeof camera,
+                  "camera { perspective location <0, 0, 5> direction <0, 0, -1> right <%.17g, 0, "
+                  "0> up <0, %.17g, 0> }",
+                  2.0 * up, up);
+    EXPECT_TRUE(has(e.sdl, camera)) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "light_source { <1, 2, 3> color rgb <2, 2, 2> fade_distance 4 "
+                           "fade_power 2 }"));
+    EXPECT_TRUE(has(e.sdl, "filter 0.5 transmit 0"));
+    EXPECT_TRUE(has(e.sdl, "reflection { rgb <0, 0, 0>, rgb <1, 1, 1> falloff 1 fresnel on"));
+    EXPECT_TRUE(has(e.sdl, "interior { ior 1.5 fade_distance 2 fade_power 1001 fade_color rgb "
+                           "<0, 0, 0> }"));
+    EXPECT_TRUE(has(e.sdl, "sphere { <0, 0, 0>, 1 texture {"));
+}
+
+TEST(PovExport, TransformsInstancesAndMeshes) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+definitions:
+  ball: {type: sphere, radius: 0.5}
+shapes:
+  - {type: instance, of: ball, transform: [{scale: 2}, {translate: [1, 2, 3]}]}
+  - {type: mesh, vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: [[0, 1, 2]]}
+  - {type: plane, point: [0, -1, 0], normal: [0, 1, 0]}
+)"));
+    EXPECT_TRUE(has(e.sdl, "#declare D0 = union {"));
+    EXPECT_TRUE(has(e.sdl, "object { D0 matrix <2, 0, 0, 0, 2, 0, 0, 0, 2, 1, 2, 3> }"));
+    EXPECT_TRUE(has(e.sdl, "triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }"));
+    EXPECT_TRUE(has(e.sdl, "inside_vector <0, 0, 1>"));
+    EXPECT_TRUE(has(e.sdl, "plane { <0, 1, 0>, -1 texture {"));
+}
+
+TEST(PovExport, HallTermsPovRayCannotExpressAreWarnings) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+materials:
+  glass: {type: hall, preset: glass, transmittance: 0.5}
+lights: [{type: point, falloff: inverse_square}]
+shapes: [{type: sphere, material: glass}]
+)"));
+    std::string all;
+    for (const std::string& w : e.warnings) all += w + "\n";
+    EXPECT_TRUE(has(all, "test.yaml:3:10: material \"glass\": transmitted highlights"));
+    EXPECT_TRUE(has(all, "Fresnel-weighted transmission is approximated by conserve_energy"));
+    EXPECT_TRUE(has(all, "Beer–Lambert on internal reflections is not applied by POV-Ray"));
+    EXPECT_TRUE(has(all, "light \"point\": 1/d² falloff has no POV-Ray equivalent"));
+    // T^d = exp(d ln 0.5) as fade_power 1001 with fade_distance 1/|ln 0.5| and fade_color 0.
+    const double fd = 1.0 / std::log(2.0);
+    char expected[128];
+    std::snprintf(expected, sizeof expected, "fade_distance %.17g fade_power 1001", fd);
+    EXPECT_TRUE(has(e.sdl, expected)) << e.sdl;
+}
