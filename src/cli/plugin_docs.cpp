@@ -75,11 +75,10 @@ std::string json_number(double v) {
     return s.str();
 }
 
-std::string json_range(const ParamSpec& p, double lo, double hi) {
+std::string json_range(double lo, double hi) {
     std::string out;
     if (std::isfinite(lo)) out += ", \"minimum\": " + json_number(lo);
     if (std::isfinite(hi)) out += ", \"maximum\": " + json_number(hi);
-    (void)p;
     return out;
 }
 
@@ -101,10 +100,10 @@ std::string json_param(const ParamSpec& p) {
     std::string type;
     switch (p.type) {
     case ParamType::number:
-        type = "\"type\": \"number\"" + json_range(p, p.min, p.max);
+        type = "\"type\": \"number\"" + json_range(p.min, p.max);
         break;
     case ParamType::integer:
-        type = "\"type\": \"integer\"" + json_range(p, p.min, p.max);
+        type = "\"type\": \"integer\"" + json_range(p.min, p.max);
         break;
     case ParamType::boolean:
         type = "\"type\": \"boolean\"";
@@ -120,7 +119,7 @@ std::string json_param(const ParamSpec& p) {
         break;
     }
     case ParamType::color: {
-        const std::string item = "{\"type\": \"number\"" + json_range(p, p.min, p.max) + "}";
+        const std::string item = "{\"type\": \"number\"" + json_range(p.min, p.max) + "}";
         type = "\"oneOf\": [" + item +
                ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
                "\"items\": " +
@@ -130,7 +129,7 @@ std::string json_param(const ParamSpec& p) {
     case ParamType::vec3:
         type = "\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, \"items\": {\"type\": "
                "\"number\"" +
-               json_range(p, -p.max, p.max) + "}";
+               json_range(-p.max, p.max) + "}";
         break;
     }
     return json_string(p.name) + ": {\"title\": " + json_string(p.name) +
