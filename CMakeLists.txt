@@ -47,7 +47,7 @@ target_link_libraries(glint_core
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(glint ${GLINT_CLI_SOURCES})
 target_include_directories(glint PRIVATE src)
-target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb)
+target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb OpenImageIO::OpenImageIO)
 
 # The OCIO config ships next to the binary so an installed or built glint finds it unaided.
 add_custom_command(TARGET glint POST_BUILD

@@ -10,6 +10,8 @@ enum ExitCode : int {
     k_exit_usage_or_scene = 2,
     k_exit_missing_input = 3,
     k_exit_output = 4,
+    k_exit_resource = 5,
+    k_exit_resumable = 75, // interrupted with a checkpoint written (EX_TEMPFAIL)
 };
 
 inline int exit_code_for(ErrorKind kind) {
@@ -22,6 +24,10 @@ inline int exit_code_for(ErrorKind kind) {
         return k_exit_missing_input;
     case ErrorKind::output:
         return k_exit_output;
+    case ErrorKind::resource:
+        return k_exit_resource;
+    case ErrorKind::interrupted:
+        return k_exit_resumable;
     }
     return k_exit_render_failure;
 }

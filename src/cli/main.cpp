@@ -1,6 +1,8 @@
 // glint's command line: the only place that prints to the terminal and chooses exit codes.
 #include "diff_command.h"
 #include "exit_codes.h"
+#include "farm.h"
+#include "farm_files.h"
 #include "options.h"
 #include "plugin_docs.h"
 #include "stderr_logger.h"
@@ -12,6 +14,9 @@
 #include "glint/render/renderer.h"
 #include "glint/scene/scene_desc.h"
 
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -82,10 +87,13 @@ int run_export_pov(const Options& o, StderrLogger& log) {
     return k_exit_ok;
 }
 
-int run_render(const Options& o, StderrLogger& log) {
+int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
+    const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
     SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    const double load_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();
     std::string plugins;
     for (const std::string& file : loaded)
@@ -130,48 +138,172 @@ int run_render(const Options& o, StderrLogger& log) {
     OutputSettings settings;
     settings.half_float = o.half;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
+    settings.cancel = &signals.cancel;
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
     if (needs_ocio && !std::filesystem::exists(settings.color.ocio_config))
         throw Error(ErrorKind::missing_file,
                     "OCIO config \"" + settings.color.ocio_config + "\": does not exist");
 
+    // Frames: --frames LIST or --frame N; several frames need a frame token in every output.
+    std::vector<int> frames = o.frames.empty() ? std::vector<int>{} : parse_frames(o.frames);
+    if (o.frame) frames = {*o.frame};
+    if (frames.size() > 1)
+        for (const std::string& out : outputs)
+            if (!has_frame_token(out))
+                throw Error(ErrorKind::scene, "output \"" + out +
+                                                  "\": " + std::to_string(frames.size()) +
+                                                  " frames but no frame token (use #### or %04d)");
+    const bool numbered = !frames.empty();
+    if (!numbered) frames = {0};
+
+    // Region: --region, or a tile of a grid (--tile K/N: N horizontal bands; --tiles CxR --tile K).
+    const int width = scene.image.width, height = scene.image.height;
+    Region region;
+    if (!o.region.empty()) region = parse_region(o.region);
+    if (!o.tile.empty()) {
+        int columns = 1, rows = 0, k = 0;
+        const std::size_t slash = o.tile.find('/');
+        if (slash != std::string::npos) {
+            k = std::stoi(o.tile.substr(0, slash));
+            rows = std::stoi(o.tile.substr(slash + 1));
+        } else {
+            if (o.tiles.empty())
+                throw Error(ErrorKind::scene,
+                            "option --tile K needs --tiles CxR (or use --tile K/N)");
+            const std::size_t x = o.tiles.find('x');
+            if (x == std::string::npos)
+                throw Error(ErrorKind::scene, "option --tiles: expected CxR");
+            columns = std::stoi(o.tiles.substr(0, x));
+            rows = std::stoi(o.tiles.substr(x + 1));
+            k = std::stoi(o.tile);
+        }
+        if (columns < 1 || rows < 1 || k < 0 || k >= columns * rows)
+            throw Error(ErrorKind::scene, "option --tile: tile " + std::to_string(k) +
+                                              " does not exist in a " + std::to_string(columns) +
+                                              "x" + std::to_string(rows) + " grid");
+        region = tile_region(k, columns, rows, width, height);
+    }
+    if (!region.empty() && (region.x1 > width || region.y1 > height))
+        throw Error(ErrorKind::scene, "option --region: outside the " + std::to_string(width) +
+                                          "x" + std::to_string(height) + " image");
+    const ProgressFormat progress_format = parse_progress(o.progress);
+    const int threads = thread_budget(o.threads);
+
     auto render_scene =
         build_render_scene(scene, registry, AccelOptions{}, settings.color.ocio_config);
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
-    RenderOptions ro;
-    ro.threads = o.threads.value_or(0);
-    ro.seed = o.seed.value_or(0);
-    log.info("rendering " + o.scene + " at " + std::to_string(scene.image.width) + "x" +
-             std::to_string(scene.image.height) + ", " +
-             std::to_string(scene.image.samples_per_pixel) + " spp");
-    RenderResult result = render(*render_scene, ro);
-    const RenderStats& st = result.stats;
-    const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
-    std::ostringstream summary;
-    summary.precision(3);
-    summary << "rendered in " << st.seconds << " s: " << format_count(st.rays.camera) << " camera, "
-            << format_count(st.rays.shadow) << " shadow, " << format_count(st.rays.secondary)
-            << " secondary rays ("
-            << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0) << " Mrays/s)";
-    log.info(summary.str());
-    if (st.rays.invalid > 0)
-        log.warn(format_count(st.rays.invalid) + " rays with non-finite or degenerate values were "
-                                                 "rejected before Embree");
-    if (st.nonfinite_samples > 0)
-        log.warn(format_count(st.nonfinite_samples) +
-                 " non-finite samples were left out, first at "
-                 "pixel " +
-                 std::to_string(st.first_nonfinite_x) + "," + std::to_string(st.first_nonfinite_y));
 
-    settings.metadata = {{"scene", o.scene},
-                         {"plugins", plugins},
-                         {"spp", std::to_string(scene.image.samples_per_pixel)},
-                         {"seed", std::to_string(ro.seed)},
-                         {"integrator", scene.integrator.type}};
-    for (const std::string& out : outputs) {
-        write_image(result.film, out, settings);
-        log.info("wrote " + out);
+    for (int frame : frames) {
+        std::vector<std::string> outs;
+        for (const std::string& out : outputs)
+            outs.push_back(numbered ? expand_frame(out, frame) : out);
+        if (o.skip_existing && std::all_of(outs.begin(), outs.end(), is_complete_output)) {
+            log.info("frame " + std::to_string(frame) + ": complete outputs exist, skipped");
+            continue;
+        }
+        const auto frame_start = std::chrono::steady_clock::now();
+        // Everything that decides the pixels; tiles of one frame must agree on it to be merged.
+        std::string frame_settings = o.scene + " frame " + std::to_string(frame) + " " +
+                                     std::to_string(width) + "x" + std::to_string(height) +
+                                     " spp " + std::to_string(scene.image.samples_per_pixel) +
+                                     " seed " + std::to_string(o.seed.value_or(0));
+        for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
+
+        RenderOptions ro;
+        ro.threads = threads;
+        ro.seed = o.seed.value_or(0);
+        ro.region = region;
+        ro.cancel = &signals.cancel;
+        const Region window = effective_region(*render_scene, ro);
+        const std::string checkpoint = outs.front() + ".checkpoint.exr";
+        std::vector<char> tiles_done;
+        Film resume_film;
+        if (o.resume && std::filesystem::exists(checkpoint)) {
+            if (read_checkpoint(checkpoint, frame_settings, window, resume_film, tiles_done)) {
+                ro.tiles_done = &tiles_done;
+                ro.resume_film = &resume_film;
+                log.info("resuming from " + checkpoint);
+            } else {
+                log.warn(checkpoint + ": from other render settings; rendering from scratch");
+            }
+        }
+        if (!ro.tiles_done) ro.tiles_done = &tiles_done;
+        ProgressReporter progress(progress_format, frame);
+        ro.progress = [&progress](int done, int total) { progress.update(done, total); };
+        log.info("rendering " + o.scene + (numbered ? " frame " + std::to_string(frame) : "") +
+                 " at " + std::to_string(width) + "x" + std::to_string(height) + ", " +
+                 std::to_string(scene.image.samples_per_pixel) + " spp, " +
+                 std::to_string(threads) + " threads");
+        RenderResult result;
+        try {
+            Film partial;
+            try {
+                result = render(*render_scene, ro, &partial);
+            } catch (const Error& e) {
+                if (e.kind() != ErrorKind::interrupted) throw;
+                progress.finish();
+                if (signals.signal.load() == SIGUSR1) {
+                    write_checkpoint(checkpoint, partial, frame_settings, window, tiles_done);
+                    throw Error(ErrorKind::interrupted,
+                                "interrupted by SIGUSR1: checkpoint " + checkpoint +
+                                    " written; rerun with --resume to continue");
+                }
+                throw;
+            }
+        } catch (const Error& e) {
+            if (e.kind() == ErrorKind::interrupted && signals.signal.load() != SIGUSR1)
+                throw Error(ErrorKind::interrupted, "interrupted by signal " +
+                                                        std::to_string(signals.signal.load()) +
+                                                        "; no output written");
+            throw;
+        }
+        progress.finish();
+        const RenderStats& st = result.stats;
+        const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
+        std::ostringstream summary;
+        summary.precision(3);
+        summary << "rendered in " << st.seconds << " s: " << format_count(st.rays.camera)
+                << " camera, " << format_count(st.rays.shadow) << " shadow, "
+                << format_count(st.rays.secondary) << " secondary rays ("
+                << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
+                << " Mrays/s)";
+        log.info(summary.str());
+        if (st.rays.invalid > 0)
+            log.warn(format_count(st.rays.invalid) +
+                     " rays with non-finite or degenerate values were rejected before Embree");
+        if (st.nonfinite_samples > 0)
+            log.warn(format_count(st.nonfinite_samples) +
+                     " non-finite samples were left out, first at pixel " +
+                     std::to_string(st.first_nonfinite_x) + "," +
+                     std::to_string(st.first_nonfinite_y));
+
+        settings.window = window;
+        settings.metadata = {{"scene", o.scene},
+                             {"plugins", plugins},
+                             {"spp", std::to_string(scene.image.samples_per_pixel)},
+                             {"seed", std::to_string(ro.seed)},
+                             {"frame", std::to_string(frame)},
+                             {"frame_settings", frame_settings},
+                             {"integrator", scene.integrator.type}};
+        const auto write_start = std::chrono::steady_clock::now();
+        for (const std::string& out : outs) {
+            write_image(result.film, out, settings);
+            log.info("wrote " + out);
+        }
+        std::error_code ignored;
+        std::filesystem::remove(checkpoint, ignored);
+        if (!o.stats.empty()) {
+            const double write_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start)
+                    .count();
+            const double total_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start)
+                    .count();
+            write_stats(numbered ? expand_frame(o.stats, frame) : o.stats, frame, threads, window,
+                        scene.image.samples_per_pixel, ro.seed, load_seconds, st, write_s, total_s,
+                        outs);
+        }
     }
     return k_exit_ok;
 }
@@ -183,6 +315,8 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         quiet = quiet || std::string(argv[i]) == "-q" || std::string(argv[i]) == "--quiet";
     StderrLogger log(quiet);
+    SignalState signals;
+    install_signal_handlers(signals);
     try {
         const Options o = parse_options(argc, argv);
         switch (o.command) {
@@ -200,14 +334,19 @@ int main(int argc, char** argv) {
             return run_export_pov(o, log);
         case Command::convert:
             return run_convert(o, log);
+        case Command::merge:
+            return run_merge(o.inputs, o.outputs[0], find_ocio_config(o), log);
         case Command::render:
         case Command::check:
-            return run_render(o, log);
+            return run_render(o, log, signals);
         }
     } catch (const Error& e) {
         for (const Diagnostic& d : e.diagnostics()) log.error(d.format());
         const std::size_t n = e.diagnostics().size();
         if (n > 1) log.error(std::to_string(n) + " errors");
+        // A signal that stopped the render: 128 + n, except SIGUSR1's resumable checkpoint.
+        const int sig = signals.signal.load();
+        if (e.kind() == ErrorKind::interrupted && sig != 0 && sig != SIGUSR1) return 128 + sig;
         return exit_code_for(e.kind());
     } catch (const std::exception& e) {
         log.error(std::string("error: internal: ") + e.what());

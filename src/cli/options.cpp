@@ -43,6 +43,8 @@ Usage:
                                   2 cannot compare)
   glint convert IN -o OUT         re-encode an image: read as scene-linear (like glint diff),
                                   write like glint render (EXR linear, PNG through OCIO)
+  glint merge -o F.exr TILE...    reassemble tiles (EXR data windows) into a frame, checking
+                                  that they are complete, disjoint and from one render
   glint export-pov SCENE -o F.pov the scene as POV-Ray 3.7 SDL; warns about terms POV-Ray
                                   cannot express (--strict: refuses, exit 2)
   glint --version                 print the version
@@ -70,6 +72,20 @@ Execution:
                         scene-linear value on stdout; writes no file
   -q, --quiet           only warnings and errors on stderr
 
+Render farm:
+  --frames LIST         frames to render, e.g. 1-100x2,150,200-210 (outputs need #### or %04d)
+  --frame N             one frame
+  --region X0,Y0,X1,Y1  render only these pixels (half-open, top-left origin); EXR keeps the
+                        whole frame as display window and the region as data window
+  --tile K/N            tile K (0-based) of N horizontal bands; or --tiles CxR --tile K
+  --progress FORMAT     auto (bar on a terminal, else ALF lines), tty, alf (ALF_PROGRESS n%),
+                        openjd (openjd_progress: n.n), json, none; on stdout
+  --stats FILE          per-frame JSON: version, seed, threads, region, times, rays, memory
+  --skip-existing       skip frames whose outputs exist and are complete
+  --resume              continue a frame from its checkpoint (written on SIGUSR1, exit 75)
+  Threads default to SLURM_CPUS_PER_TASK, else the CPU affinity mask. SIGTERM/SIGINT stop
+  within a tile, write nothing and exit 143/130.
+
 Image comparison (glint diff):
   --threshold T         a pixel differs when a channel differs by more than T (1e-3)
   --max-fraction F      pass when at most F of the pixels differ (0.005) ...
@@ -79,7 +95,7 @@ Image comparison (glint diff):
   --json                print the metrics as one JSON object
 
 Exit codes: 0 ok, 1 render failure, 2 usage or scene error, 3 missing input file,
-4 cannot write output.
+4 cannot write output, 75 interrupted with a checkpoint (resumable), 128+n killed by signal n.
 )";
 }
 
@@ -112,10 +128,12 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::export_pov;
     else if (first == "convert")
         o.command = Command::convert;
+    else if (first == "merge")
+        o.command = Command::merge;
     else
         throw Error(ErrorKind::scene, "unknown command \"" + first +
                                           "\" (expected render, check, plugins, diff, export-pov, "
-                                          "convert, --help or --version)");
+                                          "convert, merge, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -174,10 +192,30 @@ Options parse_options(int argc, char** argv) {
             o.json = true;
         else if (o.command == Command::export_pov && a == "--strict")
             o.strict = true;
+        else if (a == "--frames")
+            o.frames = value(a);
+        else if (a == "--frame")
+            o.frame = parse_int(a, value(a), -1000000000, 1000000000);
+        else if (a == "--region")
+            o.region = value(a);
+        else if (a == "--tile")
+            o.tile = value(a);
+        else if (a == "--tiles")
+            o.tiles = value(a);
+        else if (a == "--progress")
+            o.progress = value(a);
+        else if (a == "--stats")
+            o.stats = value(a);
+        else if (a == "--skip-existing")
+            o.skip_existing = true;
+        else if (a == "--resume")
+            o.resume = true;
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
+        else if (o.command == Command::merge)
+            o.inputs.push_back(a);
         else if (o.scene.empty())
             o.scene = a;
         else if (o.command == Command::diff && o.second.empty())
@@ -185,7 +223,10 @@ Options parse_options(int argc, char** argv) {
         else
             throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
     }
-    if (o.command != Command::help && o.command != Command::plugins && o.scene.empty())
+    if (o.command == Command::merge && (o.inputs.empty() || o.outputs.size() != 1))
+        throw Error(ErrorKind::scene, "usage: glint merge -o FRAME.exr TILE.exr...");
+    if (o.command != Command::help && o.command != Command::plugins &&
+        o.command != Command::merge && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::diff && o.second.empty())
         throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");

@@ -6,7 +6,7 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, plugins, diff, export_pov, convert, help, version };
+enum class Command { render, check, plugins, diff, export_pov, convert, merge, help, version };
 
 struct Options {
     Command command = Command::help;
@@ -26,6 +26,11 @@ struct Options {
     std::string tolerances, heatmap;
     bool json = false;
     bool strict = false; // glint export-pov --strict
+    // farm
+    std::string frames, region, tile, tiles, stats, progress = "auto";
+    std::optional<int> frame;
+    bool skip_existing = false, resume = false;
+    std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
 };
 

@@ -43,7 +43,7 @@ void fsync_path(const std::string& path, bool directory) {
 }
 
 void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels,
-                      OIIO::TypeDesc pixel_type) {
+                      OIIO::TypeDesc pixel_type, const std::atomic<bool>* cancel) {
     const std::string tmp = temporary_name(path);
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
@@ -62,6 +62,11 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, cons
         throw Error(ErrorKind::output, "output \"" + path + "\": write failed (" + why + ")");
     }
     fsync_path(tmp, false);
+    if (cancel && cancel->load()) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
+    }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const std::string why = std::strerror(errno);
         std::error_code ignored;
@@ -149,15 +154,38 @@ std::vector<float> display_transform(const Film& film, const ColorSettings& colo
     return pixels;
 }
 
+namespace {
+
+// The window's pixels, contiguous.
+std::vector<float> crop(const std::vector<float>& rgb, int width, const Region& w) {
+    std::vector<float> out(static_cast<std::size_t>(w.width()) * w.height() * 3);
+    for (int y = 0; y < w.height(); ++y)
+        std::copy_n(&rgb[(static_cast<std::size_t>(y + w.y0) * width + w.x0) * 3],
+                    static_cast<std::size_t>(w.width()) * 3,
+                    &out[static_cast<std::size_t>(y) * w.width() * 3]);
+    return out;
+}
+
+} // namespace
+
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
         throw Error(ErrorKind::output,
                     "output \"" + path + "\": folder \"" + parent.string() + "\" does not exist");
+    const Region window =
+        settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
+    const bool whole = window == Region{0, 0, film.width, film.height};
 
     if (output_kind(path) == OutputKind::exr) {
-        OIIO::ImageSpec spec(film.width, film.height, 3,
+        OIIO::ImageSpec spec(window.width(), window.height(), 3,
                              settings.half_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+        spec.x = window.x0;
+        spec.y = window.y0;
+        spec.full_x = 0;
+        spec.full_y = 0;
+        spec.full_width = film.width;
+        spec.full_height = film.height;
         spec.attribute("compression", "zip");
         // Rec.709 / sRGB primaries and D65 white: red, green, blue, white as (x, y) pairs.
         const float chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
@@ -165,8 +193,11 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
         spec.attribute("oiio:ColorSpace", "lin_rec709");
         for (const auto& [key, value] : settings.metadata) spec.attribute("glint:" + key, value);
+        // Written only into a finished file: --skip-existing trusts frames that carry it.
+        spec.attribute("glint:complete", "1");
         spec.attribute("Software", "glint " GLINT_VERSION_STRING);
-        write_atomically(path, spec, film.rgb.data(), OIIO::TypeDesc::FLOAT);
+        const std::vector<float> pixels = whole ? film.rgb : crop(film.rgb, film.width, window);
+        write_atomically(path, spec, pixels.data(), OIIO::TypeDesc::FLOAT, settings.cancel);
         return;
     }
 
@@ -174,12 +205,13 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         settings.data ? film.rgb : display_transform(film, settings.color);
     const std::string ext = lower_extension(path);
     const bool sixteen = ext == ".tif" || ext == ".tiff";
-    OIIO::ImageSpec spec(film.width, film.height, 3,
+    OIIO::ImageSpec spec(window.width(), window.height(), 3,
                          sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     spec.attribute("Software", "glint " GLINT_VERSION_STRING);
     if (ext == ".jpg" || ext == ".jpeg") spec.attribute("CompressionQuality", 95);
     // OpenImageIO quantises the display-referred floats (clamped to [0, 1], rounded to nearest).
-    write_atomically(path, spec, display.data(), OIIO::TypeDesc::FLOAT);
+    const std::vector<float> pixels = whole ? display : crop(display, film.width, window);
+    write_atomically(path, spec, pixels.data(), OIIO::TypeDesc::FLOAT, settings.cancel);
 }
 
 } // namespace glint

@@ -1,11 +1,13 @@
 #include "glint/render/renderer.h"
 
+#include "glint/core/error.h"
 #include "glint/render/sampler.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <pmmintrin.h>
@@ -55,30 +57,55 @@ Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, R
     return shade_pixel(scene, scene.shading(), x, y, seed, stats);
 }
 
-RenderResult render(const RenderScene& scene, const RenderOptions& options) {
+Region effective_region(const RenderScene& scene, const RenderOptions& options) {
+    const int width = scene.image.width, height = scene.image.height;
+    if (options.region.empty()) return Region{0, 0, width, height};
+    const Region& r = options.region;
+    return Region{std::clamp(r.x0, 0, width), std::clamp(r.y0, 0, height),
+                  std::clamp(r.x1, 0, width), std::clamp(r.y1, 0, height)};
+}
+
+RenderResult render(const RenderScene& scene, const RenderOptions& options, Film* partial) {
     const auto start = std::chrono::steady_clock::now();
     const int width = scene.image.width, height = scene.image.height;
+    const Region region = effective_region(scene, options);
     const int tile = options.tile_size > 0 ? options.tile_size : 32;
-    const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
-    const int tile_count = tiles_x * tiles_y;
+    // Tiles cover the region only; a pixel's value never depends on the tiling (seeds are per
+    // pixel and sample), so any split of a frame gives the same bits.
+    const int tiles_x = (region.x1 - region.x0 + tile - 1) / tile;
+    const int tiles_y = (region.y1 - region.y0 + tile - 1) / tile;
+    const int tile_count = std::max(0, tiles_x * tiles_y);
 
     RenderResult result{Film(width, height), RenderStats{}};
+    std::vector<char> done(static_cast<std::size_t>(tile_count), 0);
+    if (options.tiles_done && options.resume_film && options.tiles_done->size() == done.size() &&
+        options.resume_film->width == width && options.resume_film->height == height) {
+        done = *options.tiles_done;
+        result.film = *options.resume_film;
+    }
     const ShadingScene shading = scene.shading();
     std::mutex merge_mutex;
-    int tiles_done = 0;
+    int tiles_finished = static_cast<int>(std::count(done.begin(), done.end(), 1));
+    std::atomic<bool> interrupted{false};
 
     auto render_tiles = [&](const tbb::blocked_range<int>& range) {
         enable_ftz_daz();
         for (int t = range.begin(); t != range.end(); ++t) {
+            if (done[static_cast<std::size_t>(t)]) continue;
+            if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+                interrupted = true;
+                return;
+            }
             RenderStats local;
-            const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-            const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
+            const int x0 = region.x0 + (t % tiles_x) * tile, y0 = region.y0 + (t / tiles_x) * tile;
+            const int x1 = std::min(x0 + tile, region.x1), y1 = std::min(y0 + tile, region.y1);
             for (int y = y0; y < y1; ++y)
                 for (int x = x0; x < x1; ++x)
                     result.film.set_pixel(x, y,
                                           shade_pixel(scene, shading, x, y, options.seed, local));
 
             std::lock_guard<std::mutex> lock(merge_mutex);
+            done[static_cast<std::size_t>(t)] = 1;
             RenderStats& total = result.stats;
             total.rays += local.rays;
             if (local.nonfinite_samples > 0) {
@@ -93,8 +120,8 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options) {
                 }
                 total.nonfinite_samples += local.nonfinite_samples;
             }
-            ++tiles_done;
-            if (options.progress) options.progress(tiles_done, tile_count);
+            ++tiles_finished;
+            if (options.progress) options.progress(tiles_finished, tile_count);
         }
     };
 
@@ -106,6 +133,11 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options) {
 
     result.stats.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.tiles_done) *options.tiles_done = done;
+    if (interrupted) {
+        if (partial) *partial = std::move(result.film);
+        throw Error(ErrorKind::interrupted, "render interrupted");
+    }
     return result;
 }
 

@@ -30,6 +30,10 @@ const char* kind_name(ErrorKind kind) {
         return "missing_file";
     case ErrorKind::output:
         return "output";
+    case ErrorKind::resource:
+        return "resource";
+    case ErrorKind::interrupted:
+        return "interrupted";
     }
     return "?";
 }

@@ -21,6 +21,8 @@ enum class ErrorKind {
     scene,        // exit 2: usage or scene error
     missing_file, // exit 3: an input file does not exist or cannot be read
     output,       // exit 4: an output cannot be written
+    resource,     // exit 5: a time or memory limit was reached
+    interrupted,  // stopped by a signal or a checkpoint request (the CLI picks 75 or 128+n)
 };
 
 struct Diagnostic {

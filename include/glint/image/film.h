@@ -6,6 +6,15 @@
 
 namespace glint {
 
+// Pixels [x0, x1) × [y0, y1), row 0 at the top. An empty region means the whole image.
+struct Region {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    friend bool operator==(const Region&, const Region&) = default;
+};
+
 struct Film {
     int width = 0;
     int height = 0;

@@ -6,6 +6,7 @@
 // half-written image under the final name.
 #include "glint/image/film.h"
 
+#include <atomic>
 #include <map>
 #include <string>
 
@@ -22,6 +23,11 @@ struct OutputSettings {
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;
+    // Write only these pixels: EXR keeps the whole frame as its display window and this as its
+    // data window (compositors place the tile unaided); other formats are cropped. Empty: all.
+    Region window;
+    // Checked before the rename: a render interrupted while writing leaves no file at all.
+    const std::atomic<bool>* cancel = nullptr;
     // The film holds display-ready data (a heat map, a plot): PNG/JPEG/TIFF get its values
     // quantised as they are, without a colour transform.
     bool data = false;

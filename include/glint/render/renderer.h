@@ -4,8 +4,10 @@
 #include "glint/image/film.h"
 #include "glint/render/render_scene.h"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace glint {
 
@@ -13,6 +15,14 @@ struct RenderOptions {
     int threads = 0;    // 0 = every core TBB may use
     int tile_size = 32; // pixels per tile side
     std::uint32_t seed = 0;
+    Region region; // only these pixels are rendered (the rest of the film stays 0)
+    // Checked before every tile: when it becomes true the render stops within a tile per
+    // thread and throws Error(interrupted).
+    const std::atomic<bool>* cancel = nullptr;
+    // Resume: tiles already rendered (1 = done, in tile order) with their pixels in `resume_film`;
+    // on return (also when interrupted) it says which tiles the result holds.
+    std::vector<char>* tiles_done = nullptr;
+    const Film* resume_film = nullptr;
     // Called after each finished tile with (tiles done, tiles total); may be called from any
     // render thread, but never concurrently.
     std::function<void(int, int)> progress;
@@ -30,7 +40,12 @@ struct RenderResult {
     RenderStats stats;
 };
 
-RenderResult render(const RenderScene& scene, const RenderOptions& options);
+// Throws Error(interrupted) when options.cancel fires; the partial film is in `partial` then.
+RenderResult render(const RenderScene& scene, const RenderOptions& options,
+                    Film* partial = nullptr);
+
+// The region rendered for `options` (the whole image when options.region is empty), clipped.
+Region effective_region(const RenderScene& scene, const RenderOptions& options);
 
 // Renders one pixel alone, exactly as `render` would (same samples), for debugging and tests.
 Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats);

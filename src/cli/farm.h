@@ -1,0 +1,63 @@
+#pragma once
+// Render-farm helpers for the CLI: frame lists, output name templates, tiles, the thread budget
+// a scheduler gave us, progress lines and signals.
+#include "glint/image/film.h"
+
+#include <atomic>
+#include <csignal>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+// "1-100x2,150,200-210" -> 1, 3, ..., 99, 150, 200, ..., 210 (in the order written, no
+// duplicates). Throws Error(scene) on a malformed list.
+std::vector<int> parse_frames(const std::string& spec);
+
+// True if `path` names the frame: a run of '#' (zero-padded to its length) or printf's %d/%0Nd.
+bool has_frame_token(const std::string& path);
+std::string expand_frame(const std::string& path, int frame);
+
+// "x0,y0,x1,y1" (pixels, half-open, top-left origin).
+Region parse_region(const std::string& text);
+// Tile K (0-based) of a C×R grid over a width×height frame, row-major from the top-left.
+Region tile_region(int k, int columns, int rows, int width, int height);
+
+// Threads we may use: --threads N > 0, else SLURM_CPUS_PER_TASK, else the CPU affinity mask
+// (never more than the job was given).
+int thread_budget(std::optional<int> requested);
+
+// Peak resident set size of this process, in bytes.
+long long peak_memory_bytes();
+
+enum class ProgressFormat { none, tty, alf, openjd, json };
+ProgressFormat parse_progress(const std::string& text); // auto|tty|alf|openjd|json|none
+
+// Monotonic progress about every 1 % (or every `interval` seconds): a bar on stderr for tty,
+// flushed lines on stdout otherwise.
+class ProgressReporter {
+  public:
+    ProgressReporter(ProgressFormat format, int frame, double interval_seconds = 10.0);
+    void update(int done, int total);
+    void finish();
+
+  private:
+    ProgressFormat m_format;
+    int m_frame;
+    double m_interval;
+    int m_last_percent = -1;
+    double m_last_time = 0.0;
+    double m_start = 0.0;
+};
+
+// SIGTERM / SIGINT / SIGUSR1 set `cancel` and record the signal; the render stops at its next
+// tile. A signal handler can only reach static state: this is the one process-wide flag, kept
+// in src/cli/ where the process is owned.
+struct SignalState {
+    std::atomic<bool> cancel{false};
+    std::atomic<int> signal{0};
+};
+void install_signal_handlers(SignalState& state);
+
+} // namespace glint::cli
