@@ -1,0 +1,215 @@
+// The render-farm CLI through the real binary: tiles merge into the whole frame bit for bit,
+// frame templates, progress lines, signals, checkpoint and resume, skip-existing, stats.
+#include "glint/image/compare.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/glass.yaml";
+
+struct CliRun {
+    int code = -1;
+    std::string out;
+};
+
+CliRun run(const std::string& args, const std::string& env = "") {
+    const std::string cmd = env + " " + std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+    CliRun r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, pipe)) r.out += buf;
+    const int status = pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("glint_farm_" + name + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+bool identical(const fs::path& a, const fs::path& b) {
+    const Film fa = read_linear_image(a.string(), GLINT_OCIO_CONFIG);
+    const Film fb = read_linear_image(b.string(), GLINT_OCIO_CONFIG);
+    return fa.width == fb.width && fa.height == fb.height && fa.rgb == fb.rgb;
+}
+
+// Starts a render in the background, sends `sig` after `delay`, returns the exit status.
+int interrupted_render(const std::string& args, int sig, std::chrono::milliseconds delay) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+        execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    std::this_thread::sleep_for(delay);
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Long enough (about 2 s on one thread here) that the signal arrives mid-frame.
+const std::string k_big = " --width 800 --height 450 --spp 4 --threads 1 --progress none ";
+
+} // namespace
+
+TEST(Farm, TilesMergeIntoTheWholeFrameBitForBit) {
+    const fs::path dir = fresh_dir("tiles");
+    const std::string common = k_scene + " --width 160 --height 90 --spp 2 --progress none ";
+    ASSERT_EQ(run("render " + common + "-o " + (dir / "whole.exr").string()).code, 0);
+    std::string tiles;
+    for (int k = 0; k < 6; ++k) {
+        const fs::path t = dir / ("t" + std::to_string(k) + ".exr");
+        ASSERT_EQ(run("render " + common + "--tiles 3x2 --tile " + std::to_string(k) + " -o " +
+                      t.string())
+                      .code,
+                  0);
+        tiles += " " + t.string();
+    }
+    ASSERT_EQ(run("merge -o " + (dir / "merged.exr").string() + tiles).code, 0);
+    EXPECT_TRUE(identical(dir / "whole.exr", dir / "merged.exr"));
+    // Bands too (--tile K/N).
+    ASSERT_EQ(run("render " + common + "--tile 1/3 -o " + (dir / "b1.exr").string()).code, 0);
+    // A missing tile, an overlap and tiles of another render are refused.
+    EXPECT_EQ(run("merge -o " + (dir / "m.exr").string() + " " + (dir / "t0.exr").string()).code,
+              2);
+    EXPECT_EQ(
+        run("merge -o " + (dir / "m.exr").string() + tiles + " " + (dir / "t0.exr").string()).code,
+        2);
+    ASSERT_EQ(
+        run("render " + common + "--seed 7 --tiles 3x2 --tile 0 -o " + (dir / "s0.exr").string())
+            .code,
+        0);
+    std::string mixed = tiles;
+    mixed.replace(mixed.find((dir / "t0.exr").string()), (dir / "t0.exr").string().size(),
+                  (dir / "s0.exr").string());
+    EXPECT_EQ(run("merge -o " + (dir / "m.exr").string() + mixed).code, 2);
+    EXPECT_FALSE(fs::exists(dir / "m.exr"));
+    fs::remove_all(dir);
+}
+
+TEST(Farm, FrameTemplatesAndChunks) {
+    const fs::path dir = fresh_dir("frames");
+    const std::string common = k_scene + " --width 32 --height 18 --progress none ";
+    EXPECT_EQ(run("render " + common + "--frames 1-3 -o " + (dir / "f.exr").string()).code, 2);
+    ASSERT_EQ(run("render " + common + "--frames 2-6x2,9 -o " + (dir / "f.####.exr").string() +
+                  " -o " + (dir / "g.%03d.png").string())
+                  .code,
+              0);
+    for (const char* name :
+         {"f.0002.exr", "f.0004.exr", "f.0006.exr", "f.0009.exr", "g.002.png", "g.009.png"})
+        EXPECT_TRUE(fs::exists(dir / name)) << name;
+    EXPECT_FALSE(fs::exists(dir / "f.0003.exr"));
+    // A scene without animation renders the same every frame.
+    EXPECT_TRUE(identical(dir / "f.0002.exr", dir / "f.0009.exr"));
+    fs::remove_all(dir);
+}
+
+TEST(Farm, ProgressLinesAreMonotonicAndParse) {
+    const fs::path dir = fresh_dir("progress");
+    const CliRun alf = run("render " + k_scene + " --width 160 --height 90 --progress alf -o " +
+                           (dir / "a.exr").string());
+    ASSERT_EQ(alf.code, 0);
+    const std::regex deadline(".*ALF_PROGRESS ([0-9]+)%.*");
+    std::istringstream lines(alf.out);
+    std::string line;
+    int last = -1, count = 0;
+    while (std::getline(lines, line)) {
+        std::smatch m;
+        ASSERT_TRUE(std::regex_match(line, m, deadline)) << line;
+        const int pct = std::stoi(m[1]);
+        EXPECT_GT(pct, last);
+        last = pct;
+        ++count;
+    }
+    EXPECT_EQ(last, 100);
+    EXPECT_GE(count, 2);
+    const CliRun openjd =
+        run("render " + k_scene + " --width 64 --height 36 --progress openjd -o " +
+            (dir / "b.exr").string());
+    EXPECT_NE(openjd.out.find("openjd_progress: 100.0"), std::string::npos) << openjd.out;
+    fs::remove_all(dir);
+}
+
+TEST(Farm, SigtermStopsTheRenderLeavingNoFile) {
+    const fs::path dir = fresh_dir("term");
+    // (How fast it stops is a timing property, measured outside the unit tests: see the note.)
+    const int code =
+        interrupted_render("render " + k_scene + k_big + "-o " + (dir / "x.exr").string(), SIGTERM,
+                           std::chrono::milliseconds(500));
+    EXPECT_EQ(code, 143);
+    EXPECT_TRUE(fs::is_empty(dir)) << "no final, temporary or checkpoint file";
+    fs::remove_all(dir);
+}
+
+TEST(Farm, CheckpointOnSigusr1AndResumeGiveTheSameBits) {
+    const fs::path dir = fresh_dir("resume");
+    const std::string out = (dir / "r.exr").string();
+    EXPECT_EQ(interrupted_render("render " + k_scene + k_big + "-o " + out, SIGUSR1,
+                                 std::chrono::milliseconds(500)),
+              75);
+    EXPECT_FALSE(fs::exists(out));
+    ASSERT_TRUE(fs::exists(out + ".checkpoint.exr"));
+    ASSERT_EQ(run("render " + k_scene + k_big + "--resume -o " + out).code, 0);
+    EXPECT_FALSE(fs::exists(out + ".checkpoint.exr"));
+    ASSERT_EQ(run("render " + k_scene + k_big + "-o " + (dir / "ref.exr").string()).code, 0);
+    EXPECT_TRUE(identical(out, dir / "ref.exr"));
+    fs::remove_all(dir);
+}
+
+TEST(Farm, SkipExistingSkipsOnlyCompleteFrames) {
+    const fs::path dir = fresh_dir("skip");
+    const std::string common = k_scene + " --width 32 --height 18 --progress none ";
+    ASSERT_EQ(run("render " + common + "--frames 1-2 -o " + (dir / "f.#.exr").string()).code, 0);
+    // Frame 2 replaced by an incomplete file (no "complete" attribute): it must be rendered.
+    { std::ofstream(dir / "f.2.exr") << "not an image"; }
+    const auto t1 = fs::last_write_time(dir / "f.1.exr");
+    ASSERT_EQ(
+        run("render " + common + "--frames 1-2 --skip-existing -o " + (dir / "f.#.exr").string())
+            .code,
+        0);
+    EXPECT_EQ(fs::last_write_time(dir / "f.1.exr"), t1);
+    EXPECT_TRUE(identical(dir / "f.1.exr", dir / "f.2.exr"));
+    fs::remove_all(dir);
+}
+
+TEST(Farm, StatsAndThreadsFromTheScheduler) {
+    const fs::path dir = fresh_dir("stats");
+    ASSERT_EQ(run("render " + k_scene +
+                      " --width 48 --height 27 --spp 1 --progress none --frame 7 "
+                      "-o " +
+                      (dir / "f.####.exr").string() + " --stats " + (dir / "s.####.json").string(),
+                  "SLURM_CPUS_PER_TASK=1")
+                  .code,
+              0);
+    std::ifstream in(dir / "s.0007.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    EXPECT_NE(s.find("\"frame\": 7"), std::string::npos) << s;
+    EXPECT_NE(s.find("\"threads\": 1"), std::string::npos) << s;
+    EXPECT_NE(s.find("\"region\": [0, 0, 48, 27]"), std::string::npos) << s;
+    EXPECT_NE(s.find("\"camera\": 1296"), std::string::npos) << s; // 48 × 27 × 1 spp
+    EXPECT_NE(s.find("\"peak_memory_bytes\": "), std::string::npos) << s;
+    EXPECT_NE(s.find("f.0007.exr"), std::string::npos) << s;
+    fs::remove_all(dir);
+}
