@@ -190,11 +190,20 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const ProgressFormat progress_format = parse_progress(o.progress);
     const int threads = thread_budget(o.threads);
 
+    bool animated = false;
+    if (numbered) (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated);
     auto render_scene =
         build_render_scene(scene, registry, AccelOptions{}, settings.color.ocio_config);
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
     for (int frame : frames) {
+        if (animated) {
+            // Keyed values change per frame: evaluate, validate and commit this frame's scene.
+            SceneDesc frame_scene = load_scene(o.scene, o.overrides, registry, frame);
+            frame_scene.image = scene.image;
+            render_scene = build_render_scene(frame_scene, registry, AccelOptions{},
+                                              settings.color.ocio_config);
+        }
         std::vector<std::string> outs;
         for (const std::string& out : outputs)
             outs.push_back(numbered ? expand_frame(out, frame) : out);
@@ -284,6 +293,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                              {"spp", std::to_string(scene.image.samples_per_pixel)},
                              {"seed", std::to_string(ro.seed)},
                              {"frame", std::to_string(frame)},
+                             {"fps", std::to_string(scene.fps)},
                              {"frame_settings", frame_settings},
                              {"integrator", scene.integrator.type}};
         const auto write_start = std::chrono::steady_clock::now();

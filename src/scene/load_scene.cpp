@@ -4,7 +4,7 @@
 namespace glint {
 
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
-                     const PluginRegistry& registry) {
+                     const PluginRegistry& registry, double frame, bool* animated) {
     ir::NodePtr document = load_scene_file(path);
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
@@ -12,6 +12,8 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
                         "scene: not a map (expected scene sections)");
         apply_override(*document, assignment);
     }
+    const bool has_keys = evaluate_animation(document, frame);
+    if (animated) *animated = has_keys;
     return validate_scene(*document, registry);
 }
 

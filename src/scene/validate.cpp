@@ -52,6 +52,13 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     if (!top.is_map()) return scene;
 
     top.get("include"); // consumed by the loader; named here so it is listed as a known key
+    if (const ir::Node* n = top.get("animation")) {
+        ObjectReader r(*n, "animation", m_diagnostics);
+        if (r.is_map()) {
+            scene.fps = r.positive_number("fps", scene.fps, 1e6);
+            r.finish();
+        }
+    }
     const ir::Node* version = top.get("glint");
     if (!version) {
         m_diagnostics.error(document.loc, "scene key \"glint\": missing (expected the format "

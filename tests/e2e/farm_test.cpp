@@ -213,3 +213,19 @@ TEST(Farm, StatsAndThreadsFromTheScheduler) {
     EXPECT_NE(s.find("f.0007.exr"), std::string::npos) << s;
     fs::remove_all(dir);
 }
+
+TEST(Farm, AnimatedFramesRenderedInAChunkEqualSingleFrames) {
+    const fs::path dir = fresh_dir("anim");
+    const std::string scene = std::string(GLINT_SOURCE_DIR) + "/tests/data/anim.yaml";
+    ASSERT_EQ(run("render " + scene + " --progress none --frames 1-9x4 -o " +
+                  (dir / "a.####.exr").string())
+                  .code,
+              0);
+    ASSERT_EQ(
+        run("render " + scene + " --progress none --frame 5 -o " + (dir / "b.####.exr").string())
+            .code,
+        0);
+    EXPECT_TRUE(identical(dir / "a.0005.exr", dir / "b.0005.exr"));
+    EXPECT_FALSE(identical(dir / "a.0001.exr", dir / "a.0009.exr"));
+    fs::remove_all(dir);
+}

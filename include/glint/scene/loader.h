@@ -19,4 +19,8 @@ ir::NodePtr load_scene_file(const std::string& path);
 // parameter can be set, and validation then rejects it if it is misspelt.
 void apply_override(ir::Node& document, const std::string& assignment);
 
+// Replaces every keyframed value ({keys: {frame: value}, interpolation: linear|smooth}) by its
+// value at `frame`. Returns whether the document had any. Throws Error(scene) for bad keys.
+bool evaluate_animation(ir::NodePtr& document, double frame);
+
 } // namespace glint

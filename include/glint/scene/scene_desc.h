@@ -78,6 +78,7 @@ struct SceneDesc {
     PluginDesc integrator;
     std::vector<DefinitionDesc> definitions;
     std::vector<ShapeDesc> shapes;
+    double fps = 24.0; // animation: {fps: N}; frames are numbered, keys are by frame
 };
 
 class PluginRegistry;
@@ -94,6 +95,8 @@ SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registr
 namespace glint {
 // Stages 1 and 2 together: load the file and its includes, apply `--set` overrides in order,
 // validate. Throws Error with every problem found.
+// `frame` evaluates keyframed values; `animated` (if given) reports whether there were any.
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
-                     const PluginRegistry& registry);
+                     const PluginRegistry& registry, double frame = 0.0,
+                     bool* animated = nullptr);
 } // namespace glint
