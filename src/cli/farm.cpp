@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -209,6 +210,38 @@ void ProgressReporter::update(int done, int total) {
 
 void ProgressReporter::finish() {
     if (m_format == ProgressFormat::tty) std::fprintf(stderr, "\n");
+}
+
+double parse_duration(const std::string& text) {
+    const std::string what = "option --time-limit \"" + text + "\"";
+    if (text.empty()) throw Error(ErrorKind::scene, what + ": empty");
+    const char unit = text.back();
+    if (!std::isdigit(static_cast<unsigned char>(unit)) && unit != 's' && unit != 'm' &&
+        unit != 'h')
+        throw Error(ErrorKind::scene, what + ": expected a number of seconds, or s, m, h");
+    const double scale = unit == 'h' ? 3600 : unit == 'm' ? 60 : 1;
+    const std::string digits =
+        std::isdigit(static_cast<unsigned char>(unit)) ? text : text.substr(0, text.size() - 1);
+    const double v = to_int(digits, what);
+    if (v <= 0) throw Error(ErrorKind::scene, what + ": expected a positive duration");
+    return v * scale;
+}
+
+long long parse_bytes(const std::string& text) {
+    const std::string what = "option --max-memory \"" + text + "\"";
+    if (text.empty()) throw Error(ErrorKind::scene, what + ": empty");
+    const char unit = static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
+    if (!std::isdigit(static_cast<unsigned char>(unit)) && unit != 'G' && unit != 'M' &&
+        unit != 'K')
+        throw Error(ErrorKind::scene, what + ": expected bytes, or K, M, G");
+    const long long scale = unit == 'G'   ? 1LL << 30
+                            : unit == 'M' ? 1LL << 20
+                            : unit == 'K' ? 1LL << 10
+                                          : 1;
+    const std::string digits = scale == 1 ? text : text.substr(0, text.size() - 1);
+    const long long v = to_int(digits, what);
+    if (v <= 0) throw Error(ErrorKind::scene, what + ": expected a positive size");
+    return v * scale;
 }
 
 void install_signal_handlers(SignalState& state) {

@@ -57,7 +57,12 @@ class ProgressReporter {
 struct SignalState {
     std::atomic<bool> cancel{false};
     std::atomic<int> signal{0};
+    std::atomic<bool> limit_hit{false}; // cancel came from --time-limit / --max-memory
 };
+
+// "90", "90s", "15m", "2h" -> seconds; "512M", "2G", "1048576" -> bytes.
+double parse_duration(const std::string& text);
+long long parse_bytes(const std::string& text);
 void install_signal_handlers(SignalState& state);
 
 } // namespace glint::cli

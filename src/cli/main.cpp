@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 #include <unistd.h>
 
 namespace glint::cli {
@@ -189,6 +190,47 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                           "x" + std::to_string(height) + " image");
     const ProgressFormat progress_format = parse_progress(o.progress);
     const int threads = thread_budget(o.threads);
+    const double time_limit = o.time_limit.empty() ? 0.0 : parse_duration(o.time_limit);
+    const long long memory_limit = o.max_memory.empty() ? 0 : parse_bytes(o.max_memory);
+    // The watchdog turns a limit into a clean stop (exit 5) before the scheduler's own kill.
+    std::atomic<bool> watching{true};
+    std::atomic<int> limit_kind{0}; // 1 = time, 2 = memory
+    std::thread watchdog;
+    if (time_limit > 0.0 || memory_limit > 0) {
+        watchdog = std::thread([&] {
+            while (watching.load()) {
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start)
+                        .count();
+                const int kind = time_limit > 0.0 && elapsed > time_limit                 ? 1
+                                 : memory_limit > 0 && peak_memory_bytes() > memory_limit ? 2
+                                                                                          : 0;
+                if (kind != 0) {
+                    limit_kind = kind;
+                    signals.limit_hit = true;
+                    signals.cancel = true;
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+        });
+    }
+    struct StopWatchdog {
+        std::atomic<bool>& watching;
+        std::thread& thread;
+        ~StopWatchdog() {
+            watching = false;
+            if (thread.joinable()) thread.join();
+        }
+    } stop_watchdog{watching, watchdog};
+    auto limit_error = [&]() {
+        return Error(ErrorKind::resource,
+                     limit_kind.load() == 1
+                         ? "time limit of " + o.time_limit + " reached; no output written"
+                         : "memory limit of " + o.max_memory + " exceeded (peak " +
+                               std::to_string(peak_memory_bytes() >> 20) +
+                               " MiB); no output written");
+    };
 
     bool animated = false;
     if (numbered) (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated);
@@ -261,6 +303,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                 throw;
             }
         } catch (const Error& e) {
+            if (e.kind() == ErrorKind::interrupted && signals.limit_hit.load()) throw limit_error();
             if (e.kind() == ErrorKind::interrupted && signals.signal.load() != SIGUSR1)
                 throw Error(ErrorKind::interrupted, "interrupted by signal " +
                                                         std::to_string(signals.signal.load()) +
@@ -268,6 +311,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             throw;
         }
         progress.finish();
+        if (signals.limit_hit.load()) throw limit_error(); // reached just as the render ended
         const RenderStats& st = result.stats;
         const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
         std::ostringstream summary;

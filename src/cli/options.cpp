@@ -83,6 +83,9 @@ Render farm:
   --stats FILE          per-frame JSON: version, seed, threads, region, times, rays, memory
   --skip-existing       skip frames whose outputs exist and are complete
   --resume              continue a frame from its checkpoint (written on SIGUSR1, exit 75)
+  --time-limit T        stop cleanly with exit 5 after T (90, 90s, 15m, 2h), before a
+                        scheduler's own limit kills the job
+  --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G)
   Threads default to SLURM_CPUS_PER_TASK, else the CPU affinity mask. SIGTERM/SIGINT stop
   within a tile, write nothing and exit 143/130.
 
@@ -210,6 +213,10 @@ Options parse_options(int argc, char** argv) {
             o.skip_existing = true;
         else if (a == "--resume")
             o.resume = true;
+        else if (a == "--time-limit")
+            o.time_limit = value(a);
+        else if (a == "--max-memory")
+            o.max_memory = value(a);
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')

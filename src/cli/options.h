@@ -30,6 +30,7 @@ struct Options {
     std::string frames, region, tile, tiles, stats, progress = "auto";
     std::optional<int> frame;
     bool skip_existing = false, resume = false;
+    std::string time_limit, max_memory;
     std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
 };

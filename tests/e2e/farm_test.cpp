@@ -229,3 +229,19 @@ TEST(Farm, AnimatedFramesRenderedInAChunkEqualSingleFrames) {
     EXPECT_FALSE(identical(dir / "a.0001.exr", dir / "a.0009.exr"));
     fs::remove_all(dir);
 }
+
+TEST(Farm, TimeAndMemoryLimitsFailCleanlyWithExitFive) {
+    const fs::path dir = fresh_dir("limits");
+    // A frame of about 7 s on one thread, stopped after 1 s.
+    EXPECT_EQ(
+        run("render " + k_scene + k_big + "--spp 16 --time-limit 1 -o " + (dir / "t.exr").string())
+            .code,
+        5);
+    // Far below what loading the plugins and Embree already takes.
+    EXPECT_EQ(
+        run("render " + k_scene + k_big + "--max-memory 1M -o " + (dir / "m.exr").string()).code,
+        5);
+    EXPECT_TRUE(fs::is_empty(dir));
+    EXPECT_EQ(run("render " + k_scene + " --time-limit 1x -o x.exr").code, 2);
+    fs::remove_all(dir);
+}

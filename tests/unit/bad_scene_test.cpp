@@ -103,7 +103,8 @@ const std::vector<BadCase> k_cases = {
       "\"fov\")"}},
     {"unknown_top_key",
      ErrorKind::scene,
-     {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: background, camera, "
+     {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
+      "camera, "
       "definitions, glint, image, include, integrator, lights, materials, shapes)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
