@@ -33,6 +33,32 @@ def main() -> int:
             for log in sorted((work / "slurm" / "logs").glob("*.log")):
                 print(log, log.read_text()[-2000:])
             return 1
+        # A task killed with SIGKILL mid-frame leaves no final file and is run again.
+        kill_work = work / "kill"
+        subprocess.run(tool + ["submit", scene, "--frames", "1-2", "-o",
+                               str(kill_work / "k.####.exr"), "--", "--width", "640",
+                               "--height", "360", "--spp", "16", "--threads", "1"],
+                       check=True, env=env)
+        killed = False
+        for _ in range(300):
+            found = subprocess.run(["pgrep", "-f", "glint render .*k\\.####"],
+                                   capture_output=True, text=True).stdout.split()
+            if found:
+                subprocess.run(["sleep", "0.5"])
+                subprocess.run(["kill", "-KILL", found[0]])
+                killed = True
+                break
+            subprocess.run(["sleep", "0.1"])
+        requeued = subprocess.run(tool + ["wait", str(kill_work / "slurm"), "--timeout", "300"],
+                                  env=env)
+        complete = all((kill_work / f"k.{f:04d}.exr").exists() for f in (1, 2))
+        leftovers = [p.name for p in kill_work.glob(".*tmp*")]
+        ok = killed and requeued.returncode == 0 and complete and not leftovers
+        passed += ok
+        failed += not ok
+        print(f"killed task re-run and completed: {ok} (killed {killed}, jobs {requeued.returncode},"
+              f" frames complete {complete}, temporary files left {leftovers})")
+
         for frame in range(1, 5):
             whole = work / f"whole.{frame:04d}.exr"
             subprocess.run([glint, "render", scene, "--frame", str(frame), *size, "-o", str(whole),
@@ -48,7 +74,7 @@ def main() -> int:
     finally:
         subprocess.run(local + ["down"], env=env)
     print(f"{passed} passed, {failed} failed")
-    return 0 if failed == 0 and passed == 4 else 1
+    return 0 if failed == 0 and passed == 5 else 1
 
 
 if __name__ == "__main__":
