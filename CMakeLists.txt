@@ -16,7 +16,7 @@ set(GLINT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/glint/plugins)
 
 include(cmake/Dependencies.cmake)
 
-# Warnings for our code only. Never -ffast-math / -Ofast: they delete the isfinite() guards that
+# Warnings for our code only. Never the fast-math flags: they delete the isfinite() guards that
 # keep NaN rays away from Embree (numerics.md §0 item 10).
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -1,4 +1,5 @@
 #include "farm_files.h"
+#include "json.h"
 
 #include "farm.h"
 #include "glint/core/error.h"
@@ -15,15 +16,6 @@ namespace OIIO = OIIO_NAMESPACE;
 namespace glint::cli {
 
 namespace {
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
 
 // Reads an EXR written by glint into a full-frame film (pixels outside its data window stay 0).
 Film read_frame_part(const std::string& path, OIIO::ImageSpec& spec) {

@@ -1,4 +1,5 @@
 #include "plugin_docs.h"
+#include "json.h"
 
 #include "glint/core/error.h"
 
@@ -57,15 +58,6 @@ std::vector<const PluginInfo*> sorted(const PluginRegistry& registry) {
                std::make_pair(static_cast<int>(b->kind), b->type);
     });
     return all;
-}
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
 }
 
 std::string json_number(double v) {

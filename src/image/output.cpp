@@ -42,6 +42,27 @@ void fsync_path(const std::string& path, bool directory) {
     ::close(fd);
 }
 
+// The last step of every write: flush the temporary file to disk, rename it to its final name
+// (unless the render was interrupted meanwhile), flush the folder entry.
+void move_into_place(const std::string& tmp, const std::string& path,
+                     const std::atomic<bool>* cancel) {
+    fsync_path(tmp, false);
+    if (cancel && cancel->load()) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": cannot rename into place (" + why + ")");
+    }
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    fsync_path(parent.empty() ? "." : parent.string(), true);
+}
+
 void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels,
                       OIIO::TypeDesc pixel_type, const std::atomic<bool>* cancel) {
     const std::string tmp = temporary_name(path);
@@ -61,21 +82,7 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, cons
         std::filesystem::remove(tmp, ignored);
         throw Error(ErrorKind::output, "output \"" + path + "\": write failed (" + why + ")");
     }
-    fsync_path(tmp, false);
-    if (cancel && cancel->load()) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output,
-                    "output \"" + path + "\": cannot rename into place (" + why + ")");
-    }
-    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-    fsync_path(parent.empty() ? "." : parent.string(), true);
+    move_into_place(tmp, path, cancel);
 }
 
 } // namespace
@@ -88,14 +95,7 @@ void write_text_atomically(const std::string& path, const std::string& text) {
         if (!out.flush())
             throw Error(ErrorKind::output, "output \"" + path + "\": cannot be written");
     }
-    fsync_path(tmp, false);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output,
-                    "output \"" + path + "\": cannot rename into place (" + why + ")");
-    }
+    move_into_place(tmp, path, nullptr);
 }
 
 namespace {
