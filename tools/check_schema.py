@@ -12,6 +12,16 @@ import jsonschema
 import yaml
 
 
+def json_keys(node):
+    """YAML allows numbers as map keys (animation keys: {1: 40}); JSON, and so the schema, has
+    only string keys."""
+    if isinstance(node, dict):
+        return {str(k): json_keys(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [json_keys(v) for v in node]
+    return node
+
+
 def main() -> int:
     schema = json.loads(pathlib.Path(sys.argv[1]).read_text())
     jsonschema.Draft202012Validator.check_schema(schema)
@@ -20,7 +30,7 @@ def main() -> int:
     for path in sorted(pathlib.Path(sys.argv[2]).rglob("*")):
         if path.suffix not in (".yaml", ".yml", ".json") or "bad" in path.parts:
             continue
-        document = yaml.safe_load(path.read_text())
+        document = json_keys(yaml.safe_load(path.read_text()))
         errors = sorted(validator.iter_errors(document), key=lambda e: list(e.path))
         if errors:
             failed += 1

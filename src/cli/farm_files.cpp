@@ -76,16 +76,16 @@ bool read_checkpoint(const std::string& path, const std::string& settings, const
 }
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
-                 unsigned seed, double load_s, const RenderStats& st, double write_s,
-                 double total_s, const std::vector<std::string>& outputs) {
+                 unsigned seed, double load_s, double build_s, const RenderStats& st,
+                 double write_s, double total_s, const std::vector<std::string>& outputs) {
     std::ostringstream j;
     j.precision(6);
     j << "{\n  \"version\": \"" GLINT_VERSION_STRING "\",\n  \"frame\": " << frame
       << ",\n  \"seed\": " << seed << ",\n  \"threads\": " << threads << ",\n  \"region\": ["
       << window.x0 << ", " << window.y0 << ", " << window.x1 << ", " << window.y1
       << "],\n  \"samples_per_pixel\": " << spp << ",\n  \"seconds\": {\"load\": " << load_s
-      << ", \"render\": " << st.seconds << ", \"write\": " << write_s << ", \"total\": " << total_s
-      << "}"
+      << ", \"build\": " << build_s << ", \"render\": " << st.seconds << ", \"write\": " << write_s
+      << ", \"total\": " << total_s << "}"
       << ",\n  \"rays\": {\"camera\": " << st.rays.camera << ", \"shadow\": " << st.rays.shadow
       << ", \"secondary\": " << st.rays.secondary << ", \"invalid\": " << st.rays.invalid << "}"
       << ",\n  \"nonfinite_samples\": " << st.nonfinite_samples

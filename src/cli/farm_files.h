@@ -22,8 +22,8 @@ bool read_checkpoint(const std::string& path, const std::string& settings, const
                      Film& film, std::vector<char>& tiles_done);
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
-                 unsigned seed, double load_s, const RenderStats& stats, double write_s,
-                 double total_s, const std::vector<std::string>& outputs);
+                 unsigned seed, double load_s, double build_s, const RenderStats& stats,
+                 double write_s, double total_s, const std::vector<std::string>& outputs);
 
 // glint merge -o FRAME TILE...: checks that the tiles come from one frame's render settings,
 // do not overlap and cover the frame, then writes it.

@@ -234,8 +234,13 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
 
     bool animated = false;
     if (numbered) (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated);
+    auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    auto build_start = std::chrono::steady_clock::now();
     auto render_scene =
         build_render_scene(scene, registry, AccelOptions{}, settings.color.ocio_config);
+    double build_seconds = seconds_since(build_start); // plugins, textures, Embree BVH
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
     for (int frame : frames) {
@@ -243,8 +248,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
             SceneDesc frame_scene = load_scene(o.scene, o.overrides, registry, frame);
             frame_scene.image = scene.image;
+            build_start = std::chrono::steady_clock::now();
             render_scene = build_render_scene(frame_scene, registry, AccelOptions{},
                                               settings.color.ocio_config);
+            build_seconds = seconds_since(build_start);
         }
         std::vector<std::string> outs;
         for (const std::string& out : outputs)
@@ -355,8 +362,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start)
                     .count();
             write_stats(numbered ? expand_frame(o.stats, frame) : o.stats, frame, threads, window,
-                        scene.image.samples_per_pixel, ro.seed, load_seconds, st, write_s, total_s,
-                        outs);
+                        scene.image.samples_per_pixel, ro.seed, load_seconds, build_seconds, st,
+                        write_s, total_s, outs);
         }
     }
     return k_exit_ok;
