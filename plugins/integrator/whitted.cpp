@@ -235,7 +235,7 @@ class WhittedIntegrator final : public Integrator {
             segment_transmittance(media.current(), hit.valid() ? double(hit.t) : INFINITY, false);
         if (!hit.valid()) return scene.background * along;
 
-        const Vec3d d = to_double(ray.direction).normalized();
+        const Vec3d d = (ray.has_precise ? ray.precise_direction : to_double(ray.direction)).normalized();
         Vec3f n = hit.geometric_normal;
         if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
         const Vec3d nd = to_double(n);
@@ -294,6 +294,9 @@ class WhittedIntegrator final : public Integrator {
                 Ray reflected;
                 reflected.direction = to_float(reflect(d, nd));
                 reflected.origin = offset_ray_origin(hit, reflected.direction);
+                reflected.has_precise = true;
+                reflected.precise_origin = hit.precise_position;
+                reflected.precise_direction = reflect(d, nd);
                 reflected.origin_primitive = hit.primitive;
                 ++counters.secondary;
                 result += mirror * trace(reflected, scene, counters, depth + 1,
@@ -304,6 +307,9 @@ class WhittedIntegrator final : public Integrator {
                 Ray t;
                 t.direction = to_float(*refracted);
                 t.origin = offset_ray_origin(hit, t.direction);
+                t.has_precise = true;
+                t.precise_origin = hit.precise_position;
+                t.precise_direction = *refracted;
                 t.origin_primitive = hit.primitive;
                 ++counters.secondary;
                 result += through * trace(t, scene, counters, depth + 1,
@@ -393,6 +399,9 @@ class WhittedIntegrator final : public Integrator {
                 // ior 1: the ray continues straight on and does not use up depth.
                 t.direction = ray.direction;
                 t.origin = offset_ray_origin(hit, t.direction);
+                t.has_precise = true;
+                t.precise_origin = hit.precise_position;
+                t.precise_direction = (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
                 ++counters.secondary;
                 result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond);
             } else if (depth < m_max_depth && child_weight >= m_bailout) {
@@ -400,6 +409,9 @@ class WhittedIntegrator final : public Integrator {
                 total_internal = !refracted;
                 t.direction = to_float(refracted ? *refracted : reflect(d, nd));
                 t.origin = offset_ray_origin(hit, t.direction);
+                t.has_precise = true;
+                t.precise_origin = hit.precise_position;
+                t.precise_direction = refracted ? *refracted : reflect(d, nd);
                 ++counters.secondary;
                 const Color traced = trace(t, scene, counters, depth + 1, child_weight,
                                            refracted ? in.beyond : media);
@@ -412,6 +424,9 @@ class WhittedIntegrator final : public Integrator {
             Ray reflected;
             reflected.direction = to_float(reflect(d, nd));
             reflected.origin = offset_ray_origin(hit, reflected.direction);
+            reflected.has_precise = true;
+            reflected.precise_origin = hit.precise_position;
+            reflected.precise_direction = reflect(d, nd);
             reflected.origin_primitive = hit.primitive;
             ++counters.secondary;
             Color lr = trace(reflected, scene, counters, depth + 1, weight * rho_weight, media);

@@ -8,7 +8,7 @@ materials:
   g1: {type: povray, pigment: 1, transmit: 0.95, ambient: 0, diffuse: 0, ior: 1.1}
   g2: {type: povray, pigment: 1, transmit: 0.95, ambient: 0, diffuse: 0, ior: 1.5}
   g3: {type: povray, pigment: 1, transmit: 0.95, ambient: 0, diffuse: 0, ior: 2.4}
-  floor: {type: povray, pigment: {type: checker, size: 1, color1: 0.9, color2: 0.15}}
+  floor: {type: povray, pigment: {type: checker, size: 0.5, color1: 0.9, color2: 0.15}}
 shapes:
   - {type: plane, material: floor}
   - {type: sphere, center: [-2.1, 1, 0], radius: 0.9, material: g1}

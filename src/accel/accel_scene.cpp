@@ -1,6 +1,7 @@
 #include "glint/accel/accel_scene.h"
 
 #include "glint/core/error.h"
+#include "glint/geometry/analytic.h"
 #include "intersect_context.h"
 #include "user_geometry.h"
 
@@ -181,13 +182,25 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         to_render = &instances[index].object_to_render;
         to_object = &render_to_object[index];
     }
-    Vec3d o = to_double(ray.origin);
-    Vec3d d = to_double(ray.direction);
+    Vec3d o = ray.has_precise ? ray.precise_origin : to_double(ray.origin);
+    Vec3d d = ray.has_precise ? ray.precise_direction : to_double(ray.direction);
     if (to_object) {
         o = transform_point(*to_object, o);
         d = transform_vector(*to_object, d);
     }
-    const double t = rh.ray.tfar;
+    double t = rh.ray.tfar;
+    if (ray.has_precise && !to_object && rh.hit.geomID < k_first_mesh_geom) {
+        // Recompute the analytic hit along the double-precision ray (same primitive; if the
+        // double ray grazes past it, keep Embree's float distance).
+        const bool self = ray.origin_primitive == hit.primitive;
+        const double precise =
+            rh.hit.geomID == k_sphere_geom
+                ? intersect_sphere(o, d, set->spheres[rh.hit.primID].center,
+                                   set->spheres[rh.hit.primID].radius, 0.0, INFINITY, self)
+                : intersect_plane(o, d, set->planes[rh.hit.primID].point,
+                                  set->planes[rh.hit.primID].normal, 0.0, INFINITY, self);
+        if (std::isfinite(precise) && std::fabs(precise - t) <= 1e-3 * (1.0 + t)) t = precise;
+    }
 
     Vec3d p, n;
     double magnitude = 0.0; // largest coordinate the hit point's rounding scales with

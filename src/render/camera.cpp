@@ -21,12 +21,17 @@ Ray Camera::generate(double px, double py) const {
     const double y = m_half_height * ndc_y;
     const double x = m_aspect * m_half_height * ndc_x;
     Ray ray;
+    ray.has_precise = true;
     if (m_type == CameraType::perspective) {
-        ray.origin = to_float(m_origin);
-        ray.direction = to_float((m_right * x + m_up * y + m_forward).normalized());
+        ray.precise_origin = m_origin;
+        ray.precise_direction = (m_right * x + m_up * y + m_forward).normalized();
+        ray.origin = to_float(ray.precise_origin);
+        ray.direction = to_float(ray.precise_direction);
     } else {
-        ray.origin = to_float(m_origin + m_right * x + m_up * y);
-        ray.direction = to_float(m_forward);
+        ray.precise_origin = m_origin + m_right * x + m_up * y;
+        ray.precise_direction = m_forward;
+        ray.origin = to_float(ray.precise_origin);
+        ray.direction = to_float(ray.precise_direction);
     }
     return ray;
 }

@@ -52,22 +52,35 @@ bool identical(const fs::path& a, const fs::path& b) {
     return fa.width == fb.width && fa.height == fb.height && fa.rgb == fb.rgb;
 }
 
-// Starts a render in the background, sends `sig` after `delay`, returns the exit status.
+// Starts a render in the background and, once it has started rendering (its log says so),
+// waits `delay` more, sends `sig` and returns the exit status. Waiting for the log rather than
+// a fixed time keeps a slow start-up (a loaded CI machine) from receiving the signal before
+// glint has installed its handlers.
 int interrupted_render(const std::string& args, int sig, std::chrono::milliseconds delay) {
+    const fs::path log =
+        fs::temp_directory_path() / ("glint_farm_log_" + std::to_string(::getpid()));
+    fs::remove(log);
     const pid_t pid = fork();
     if (pid == 0) {
-        const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+        const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>" + log.string();
         execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
         _exit(127);
+    }
+    for (int i = 0; i < 600; ++i) { // up to 60 s for the render to start
+        std::ifstream in(log);
+        std::stringstream text;
+        text << in.rdbuf();
+        if (text.str().find("info: rendering") != std::string::npos) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     std::this_thread::sleep_for(delay);
     kill(pid, sig);
     int status = 0;
     waitpid(pid, &status, 0);
+    fs::remove(log);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Long enough (about 2 s on one thread here) that the signal arrives mid-frame.
 const std::string k_big = " --width 800 --height 450 --spp 4 --threads 1 --progress none ";
 
 } // namespace
@@ -165,7 +178,7 @@ TEST(Farm, CheckpointOnSigusr1AndResumeGiveTheSameBits) {
     const fs::path dir = fresh_dir("resume");
     const std::string out = (dir / "r.exr").string();
     EXPECT_EQ(interrupted_render("render " + k_scene + k_big + "-o " + out, SIGUSR1,
-                                 std::chrono::milliseconds(500)),
+                                 std::chrono::milliseconds(300)),
               75);
     EXPECT_FALSE(fs::exists(out));
     ASSERT_TRUE(fs::exists(out + ".checkpoint.exr"));

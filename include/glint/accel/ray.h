@@ -27,6 +27,12 @@ struct Ray {
     // The primitive the ray leaves from; analytic shapes use it to reject their own surface
     // exactly instead of relying on an epsilon (numerics.md §0 item 3).
     PrimitiveRef origin_primitive;
+    // The same ray in double precision, when its maker has it (camera rays, mirror and refracted
+    // rays): Embree traces the float ray, and a hit on an analytic shape is then recomputed from
+    // this one, so hit points follow the exact ray as POV-Ray's do (pattern edges far away or
+    // seen through refraction land on the same side).
+    bool has_precise = false;
+    Vec3d precise_origin, precise_direction;
 };
 
 struct Hit {
