@@ -159,11 +159,23 @@ class WhittedIntegrator final : public Integrator {
         return media;
     }
 
+    // What a crossing means for the ray. The medium stack on the far side is built only when a
+    // ray actually crosses (beyond()): most hits are opaque and never need it.
     struct Interface {
         bool entering;
         double relative_ior; // n_t / n_i
         double outside_ior;  // n_i
-        MediumStack beyond;  // the stack on the far side
+        const Hit* hit;
+        const SurfaceResponse* response;
+        const MediumStack* media;
+
+        MediumStack beyond() const {
+            if (!entering) return media->left(hit->object, hit->material);
+            const SurfaceResponse& r = *response;
+            return media->entered(Medium{hit->object, hit->material, r.ior, r.transmittance,
+                                         r.is_povray, r.povray.fade_distance, r.povray.fade_power,
+                                         r.povray.fade_color});
+        }
     };
 
     // Analytic solids say by their outward normal whether the ray enters them; for meshes,
@@ -174,19 +186,14 @@ class WhittedIntegrator final : public Integrator {
         const bool entering = hit.oriented ? hit.geometric_normal.dot(ray.direction) < 0.0f
                                            : !media.contains(hit.object);
         const double n_i = media.current().ior;
-        if (entering) {
-            const Medium inside{hit.object,          hit.material,       r.ior,
-                                r.transmittance,     r.is_povray,        r.povray.fade_distance,
-                                r.povray.fade_power, r.povray.fade_color};
-            return {true, r.ior / n_i, n_i, media.entered(inside)};
-        }
+        if (entering) return {true, r.ior / n_i, n_i, &hit, &r, &media};
         const double n_t = media.outside_of(hit.object, hit.material).ior;
-        return {false, n_t / n_i, n_i, media.left(hit.object, hit.material)};
+        return {false, n_t / n_i, n_i, &hit, &r, &media};
     }
 
     // Light arriving at `origin_hit` from a light sample, after shadowing.
     Color shadow_transmittance(const Hit& from, const LightSample& ls, const ShadingScene& scene,
-                               RayCounters& counters, MediumStack media) const {
+                               RayCounters& counters, const MediumStack& start) const {
         Ray shadow;
         shadow.origin = offset_ray_origin(from, ls.direction);
         shadow.direction = ls.direction;
@@ -197,15 +204,17 @@ class WhittedIntegrator final : public Integrator {
             return scene.queries->occluded(shadow, counters) ? Color(0.0f) : Color(1.0f);
 
         Color s(1.0f);
+        const MediumStack* media = &start; // copied only once the ray crosses a surface
+        MediumStack crossed;
         for (int crossing = 0; crossing < 64; ++crossing) {
             ++counters.shadow;
             const Hit h = scene.queries->intersect(shadow, counters);
             const double travelled = h.valid() ? h.t : shadow.tfar;
-            s = s * segment_transmittance(media.current(), travelled, true);
+            s = s * segment_transmittance(media->current(), travelled, true);
             if (!h.valid()) return s;
             const SurfaceResponse r = (*scene.materials)[h.material]->at(
                 scene.surface_point(h, h.geometric_normal, -shadow.direction));
-            const Interface in = interface_at(h, shadow, r, media);
+            const Interface in = interface_at(h, shadow, r, *media);
             if (r.is_povray) {
                 // POV-Ray: f·C + t at every crossing, no Fresnel; opaque without filter/transmit.
                 const PovrayFinish& pf = r.povray;
@@ -219,7 +228,8 @@ class WhittedIntegrator final : public Integrator {
                 s = s * r.transmission * (Color(1.0f) + f * -1.0f);
             }
             if (s.max_band() <= 0.0f) return Color(0.0f);
-            media = in.beyond;
+            crossed = in.beyond();
+            media = &crossed;
             shadow.origin = offset_ray_origin(h, shadow.direction);
             shadow.origin_primitive = h.primitive;
             shadow.tfar = std::max(0.0f, shadow.tfar - h.t);
@@ -235,7 +245,8 @@ class WhittedIntegrator final : public Integrator {
             segment_transmittance(media.current(), hit.valid() ? double(hit.t) : INFINITY, false);
         if (!hit.valid()) return scene.background * along;
 
-        const Vec3d d = (ray.has_precise ? ray.precise_direction : to_double(ray.direction)).normalized();
+        const Vec3d d =
+            (ray.has_precise ? ray.precise_direction : to_double(ray.direction)).normalized();
         Vec3f n = hit.geometric_normal;
         if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
         const Vec3d nd = to_double(n);
@@ -264,11 +275,11 @@ class WhittedIntegrator final : public Integrator {
             if (!wants_front && !wants_back) continue;
             // The shadow ray leaves on the light's side: inside the object when the light is
             // behind a transmitting surface.
-            const MediumStack& shadow_media = front ? media : in.beyond;
-            const Color light_in =
-                m_terms.shadows
-                    ? ls.intensity * shadow_transmittance(hit, ls, scene, counters, shadow_media)
-                    : ls.intensity;
+            Color light_in = ls.intensity;
+            if (m_terms.shadows)
+                light_in = light_in *
+                           (front ? shadow_transmittance(hit, ls, scene, counters, media)
+                                  : shadow_transmittance(hit, ls, scene, counters, in.beyond()));
             if (light_in.max_band() <= 0.0f) continue;
             if (front) {
                 if (m_terms.diffuse) result += light_in * r.diffuse * cos_l;
@@ -313,7 +324,7 @@ class WhittedIntegrator final : public Integrator {
                 t.origin_primitive = hit.primitive;
                 ++counters.secondary;
                 result += through * trace(t, scene, counters, depth + 1,
-                                          weight * through.max_band(), in.beyond);
+                                          weight * through.max_band(), in.beyond());
             }
         }
         return result * along;
@@ -401,9 +412,10 @@ class WhittedIntegrator final : public Integrator {
                 t.origin = offset_ray_origin(hit, t.direction);
                 t.has_precise = true;
                 t.precise_origin = hit.precise_position;
-                t.precise_direction = (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
+                t.precise_direction =
+                    (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
                 ++counters.secondary;
-                result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond);
+                result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond());
             } else if (depth < m_max_depth && child_weight >= m_bailout) {
                 const std::optional<Vec3d> refracted = refract(d, nd, in.relative_ior);
                 total_internal = !refracted;
@@ -414,7 +426,7 @@ class WhittedIntegrator final : public Integrator {
                 t.precise_direction = refracted ? *refracted : reflect(d, nd);
                 ++counters.secondary;
                 const Color traced = trace(t, scene, counters, depth + 1, child_weight,
-                                           refracted ? in.beyond : media);
+                                           refracted ? in.beyond() : media);
                 // TIR: the mirror ray at 100 %, not filtered by F_t.
                 result += total_internal ? fade * traced : fade * ft * traced;
             }
