@@ -161,6 +161,19 @@ class WhittedIntegrator final : public Integrator {
 
     // What a crossing means for the ray. The medium stack on the far side is built only when a
     // ray actually crosses (beyond()): most hits are opaque and never need it.
+    // A secondary ray leaving `hit` along `direction`: for Embree, the float ray from the origin
+    // offset by the hit's error bound; for analytic re-intersection, the exact double form.
+    static Ray leaving(const Hit& hit, const Vec3d& direction) {
+        Ray r;
+        r.direction = to_float(direction);
+        r.origin = offset_ray_origin(hit, r.direction);
+        r.has_precise = true;
+        r.precise_origin = hit.precise_position;
+        r.precise_direction = direction;
+        r.origin_primitive = hit.primitive;
+        return r;
+    }
+
     struct Interface {
         bool entering;
         double relative_ior; // n_t / n_i
@@ -302,26 +315,14 @@ class WhittedIntegrator final : public Integrator {
         if (depth < m_max_depth) {
             const Color mirror = r.specular * f;
             if (m_terms.reflection && mirror.max_band() * weight > m_bailout) {
-                Ray reflected;
-                reflected.direction = to_float(reflect(d, nd));
-                reflected.origin = offset_ray_origin(hit, reflected.direction);
-                reflected.has_precise = true;
-                reflected.precise_origin = hit.precise_position;
-                reflected.precise_direction = reflect(d, nd);
-                reflected.origin_primitive = hit.primitive;
+                const Ray reflected = leaving(hit, reflect(d, nd));
                 ++counters.secondary;
                 result += mirror * trace(reflected, scene, counters, depth + 1,
                                          weight * mirror.max_band(), media);
             }
             const Color through = r.transmission * (Color(1.0f) + f * -1.0f);
             if (m_terms.refraction && refracted && through.max_band() * weight > m_bailout) {
-                Ray t;
-                t.direction = to_float(*refracted);
-                t.origin = offset_ray_origin(hit, t.direction);
-                t.has_precise = true;
-                t.precise_origin = hit.precise_position;
-                t.precise_direction = *refracted;
-                t.origin_primitive = hit.primitive;
+                const Ray t = leaving(hit, *refracted);
                 ++counters.secondary;
                 result += through * trace(t, scene, counters, depth + 1,
                                           weight * through.max_band(), in.beyond());
@@ -404,26 +405,16 @@ class WhittedIntegrator final : public Integrator {
             const Color fade = in.entering ? Color(1.0f) : povray_fade(media.current(), hit.t);
             const float child_weight = weight * std::max({ft[0], ft[1], ft[2]});
             const double eta = 1.0 / in.relative_ior; // Heckbert's η = n_i / n_t
-            Ray t;
-            t.origin_primitive = hit.primitive;
             if (std::fabs(eta - 1.0) < 1e-10) {
                 // ior 1: the ray continues straight on and does not use up depth.
-                t.direction = ray.direction;
-                t.origin = offset_ray_origin(hit, t.direction);
-                t.has_precise = true;
-                t.precise_origin = hit.precise_position;
-                t.precise_direction =
-                    (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
+                const Ray t = leaving(hit, ray.has_precise ? ray.precise_direction
+                                                           : to_double(ray.direction));
                 ++counters.secondary;
                 result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond());
             } else if (depth < m_max_depth && child_weight >= m_bailout) {
                 const std::optional<Vec3d> refracted = refract(d, nd, in.relative_ior);
                 total_internal = !refracted;
-                t.direction = to_float(refracted ? *refracted : reflect(d, nd));
-                t.origin = offset_ray_origin(hit, t.direction);
-                t.has_precise = true;
-                t.precise_origin = hit.precise_position;
-                t.precise_direction = refracted ? *refracted : reflect(d, nd);
+                const Ray t = leaving(hit, refracted ? *refracted : reflect(d, nd));
                 ++counters.secondary;
                 const Color traced = trace(t, scene, counters, depth + 1, child_weight,
                                            refracted ? in.beyond() : media);
@@ -433,13 +424,7 @@ class WhittedIntegrator final : public Integrator {
         }
         if (m_terms.reflection && !total_internal && rho.max_band() > 0.0f && depth < m_max_depth &&
             weight * rho_weight >= m_bailout) {
-            Ray reflected;
-            reflected.direction = to_float(reflect(d, nd));
-            reflected.origin = offset_ray_origin(hit, reflected.direction);
-            reflected.has_precise = true;
-            reflected.precise_origin = hit.precise_position;
-            reflected.precise_direction = reflect(d, nd);
-            reflected.origin_primitive = hit.primitive;
+            const Ray reflected = leaving(hit, reflect(d, nd));
             ++counters.secondary;
             Color lr = trace(reflected, scene, counters, depth + 1, weight * rho_weight, media);
             if (pf.reflection_exponent != 1.0f) {
