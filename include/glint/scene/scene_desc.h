@@ -57,6 +57,10 @@ struct ShapeDesc {
     // polygon (vertices) and mesh (vertices + triangles)
     std::vector<Vec3d> vertices;
     std::vector<std::uint32_t> indices; // three per triangle
+    // mesh, optional per-vertex attributes: empty, or one entry per vertex. Normals are in object
+    // space (transformed by the inverse transpose); uvs are two doubles per vertex (u, v).
+    std::vector<Vec3d> normals;
+    std::vector<double> uvs;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
 };
