@@ -35,19 +35,27 @@ endif()
 file(GLOB_RECURSE GLINT_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/scene/*.cpp src/plugin/*.cpp src/accel/*.cpp src/geometry/*.cpp
      src/render/*.cpp src/image/*.cpp src/io/*.cpp)
+list(FILTER GLINT_CORE_SOURCES EXCLUDE REGEX "/src/image/oiio/")
 # Shared, so that plugins (dlopen'ed shared libraries) and the executables use one copy of it.
 add_library(glint_core SHARED ${GLINT_CORE_SOURCES})
 target_include_directories(glint_core PUBLIC include PRIVATE src)
 target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(glint_core
   PUBLIC Imath::Imath
-  PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenImageIO::OpenImageIO PkgConfig::OCIO
+  PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenEXR::OpenEXR PkgConfig::OCIO
           ${CMAKE_DL_LIBS})
+
+# OpenImageIO lives in a module loaded on first use (src/image/oiio/oiio_module.h says why):
+# lib/glint/glint_oiio.so, beside libglint_core.so.
+add_library(glint_oiio MODULE src/image/oiio/oiio_module.cpp)
+set_target_properties(glint_oiio PROPERTIES
+  PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/glint CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(glint_oiio PRIVATE glint_warnings OpenImageIO::OpenImageIO)
 
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(glint ${GLINT_CLI_SOURCES})
 target_include_directories(glint PRIVATE src)
-target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb OpenImageIO::OpenImageIO)
+target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb)
 
 # The OCIO config ships next to the binary so an installed or built glint finds it unaided.
 add_custom_command(TARGET glint POST_BUILD
@@ -71,7 +79,7 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
   endif()
   list(APPEND GLINT_PLUGIN_TARGETS glint_plugin_${type})
 endforeach()
-add_dependencies(glint ${GLINT_PLUGIN_TARGETS})
+add_dependencies(glint ${GLINT_PLUGIN_TARGETS} glint_oiio)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,43 +3,21 @@
 
 #include "farm.h"
 #include "glint/core/error.h"
+#include "glint/image/exr_file.h"
 #include "glint/image/output.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace glint::cli {
 
 namespace {
 
-// Reads an EXR written by glint into a full-frame film (pixels outside its data window stay 0).
-Film read_frame_part(const std::string& path, OIIO::ImageSpec& spec) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
-        throw Error(ErrorKind::missing_file,
-                    "\"" + path + "\": cannot be read (" + OIIO::geterror() + ")");
-    spec = in->spec();
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-        throw Error(ErrorKind::missing_file,
-                    "\"" + path + "\": cannot be read (" + in->geterror() + ")");
-    Film film(spec.full_width, spec.full_height);
-    for (int y = 0; y < spec.height; ++y)
-        for (int x = 0; x < spec.width; ++x) {
-            const float* p =
-                &pixels[(static_cast<std::size_t>(y) * spec.width + x) * spec.nchannels];
-            const int fx = x + spec.x - spec.full_x, fy = y + spec.y - spec.full_y;
-            if (fx < 0 || fy < 0 || fx >= film.width || fy >= film.height) continue;
-            film.set_pixel(fx, fy,
-                           Color(p[0], p[std::min(1, spec.nchannels - 1)],
-                                 p[std::min(2, spec.nchannels - 1)]));
-        }
-    return film;
+std::string attribute(const ExrImage& image, const std::string& key) {
+    const auto it = image.attributes.find(key);
+    return it == image.attributes.end() ? "" : it->second;
 }
 
 } // namespace
@@ -47,8 +25,9 @@ Film read_frame_part(const std::string& path, OIIO::ImageSpec& spec) {
 bool is_complete_output(const std::string& path) {
     if (!std::filesystem::is_regular_file(path)) return false;
     if (std::filesystem::path(path).extension() != ".exr") return true;
-    auto in = OIIO::ImageInput::open(path);
-    return in && in->spec().get_string_attribute("glint:complete") == "1";
+    const auto attributes = read_exr_attributes(path);
+    const auto it = attributes.find("glint:complete");
+    return it != attributes.end() && it->second == "1";
 }
 
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
@@ -63,13 +42,11 @@ void write_checkpoint(const std::string& path, const Film& film, const std::stri
 
 bool read_checkpoint(const std::string& path, const std::string& settings, const Region& window,
                      Film& film, std::vector<char>& tiles_done) {
-    OIIO::ImageSpec spec;
-    film = read_frame_part(path, spec);
-    if (spec.get_string_attribute("glint:frame_settings") != settings) return false;
-    if (spec.x != window.x0 || spec.y != window.y0 || spec.width != window.width() ||
-        spec.height != window.height())
-        return false;
-    const std::string done = spec.get_string_attribute("glint:tiles_done");
+    ExrImage image = read_exr_file(path);
+    film = std::move(image.film);
+    if (attribute(image, "glint:frame_settings") != settings) return false;
+    if (!(image.window == window)) return false;
+    const std::string done = attribute(image, "glint:tiles_done");
     tiles_done.clear();
     for (char c : done) tiles_done.push_back(c == '1' ? 1 : 0);
     return true;
@@ -103,11 +80,12 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
     std::vector<int> coverage;
     std::string settings;
     for (const std::string& tile : tiles) {
-        OIIO::ImageSpec spec;
-        const Film part = read_frame_part(tile, spec);
-        if (spec.get_string_attribute("glint:complete") != "1")
+        const ExrImage image = read_exr_file(tile);
+        const Film& part = image.film;
+        const Region& w = image.window;
+        if (attribute(image, "glint:complete") != "1")
             throw Error(ErrorKind::scene, "tile \"" + tile + "\": not a complete glint output");
-        const std::string s = spec.get_string_attribute("glint:frame_settings");
+        const std::string s = attribute(image, "glint:frame_settings");
         if (frame.width == 0) {
             frame = Film(part.width, part.height);
             coverage.assign(static_cast<std::size_t>(part.width) * part.height, 0);
@@ -122,8 +100,8 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
                                               "\": rendered with other settings (\"" + s +
                                               "\", expected \"" + settings + "\")");
         }
-        for (int y = spec.y; y < spec.y + spec.height; ++y)
-            for (int x = spec.x; x < spec.x + spec.width; ++x) {
+        for (int y = std::max(0, w.y0); y < std::min(w.y1, part.height); ++y)
+            for (int x = std::max(0, w.x0); x < std::min(w.x1, part.width); ++x) {
                 int& c = coverage[static_cast<std::size_t>(y) * frame.width + x];
                 if (++c > 1)
                     throw Error(ErrorKind::scene, "tile \"" + tile +

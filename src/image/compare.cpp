@@ -1,43 +1,44 @@
 #include "glint/image/compare.h"
 
 #include "glint/core/error.h"
+#include "glint/image/exr_file.h"
+#include "image/oiio/oiio_module.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace OCIO = OCIO_NAMESPACE;
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace glint {
 
 namespace {
 
-bool declared_linear(const OIIO::ImageSpec& spec) {
-    const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-    if (cs == "linear" || cs == "Linear" || cs == "scene_linear") return true;
-    return spec.get_float_attribute("oiio:Gamma", 0.0f) == 1.0f;
+bool is_exr(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".exr" || ext == ".EXR";
 }
 
 } // namespace
 
 Film read_linear_image(const std::string& path, const std::string& ocio_config) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in)
+    if (is_exr(path)) return read_exr_file(path).film; // scene-linear as stored
+    if (!std::filesystem::is_regular_file(path))
         throw Error(ErrorKind::missing_file,
-                    "image \"" + path + "\": cannot be read (" + OIIO::geterror() + ")");
-    const OIIO::ImageSpec spec = in->spec();
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
+                    "image \"" + path + "\": cannot be read (no such file)");
+    oiio_module::ImagePixels image;
+    const std::string why = oiio_functions().read(path, image);
+    if (!why.empty())
         throw Error(ErrorKind::missing_file,
-                    "image \"" + path + "\": cannot be read (" + in->geterror() + ")");
-    Film film(spec.width, spec.height);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p)
+                    "image \"" + path + "\": cannot be read (" + why + ")");
+    Film film(image.width, image.height);
+    for (std::size_t p = 0; p < static_cast<std::size_t>(image.width) * image.height; ++p)
         for (int c = 0; c < 3; ++c)
-            film.rgb[p * 3 + c] = pixels[p * spec.nchannels + std::min(c, spec.nchannels - 1)];
-    if (!spec.format.is_floating_point() && !declared_linear(spec)) {
+            film.rgb[p * 3 + c] =
+                image.pixels[p * image.channels + std::min(c, image.channels - 1)];
+    if (!image.floating_point && !image.declared_linear) {
         try {
             auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
             auto cpu = config->getProcessor("srgb_texture", OCIO::ROLE_SCENE_LINEAR)

@@ -1,9 +1,10 @@
 #include "glint/image/output.h"
 
 #include "glint/core/error.h"
+#include "glint/image/exr_file.h"
+#include "image/oiio/oiio_module.h"
 
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -14,7 +15,6 @@
 #include <unistd.h>
 
 namespace OCIO = OCIO_NAMESPACE;
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace glint {
 
@@ -63,24 +63,17 @@ void move_into_place(const std::string& tmp, const std::string& path,
     fsync_path(parent.empty() ? "." : parent.string(), true);
 }
 
-void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, const void* pixels,
-                      OIIO::TypeDesc pixel_type, const std::atomic<bool>* cancel) {
+// Writes a file through `write` (given the temporary name), then moves it into place; a
+// failed write leaves nothing behind.
+template <typename Write>
+void write_atomically(const std::string& path, const std::atomic<bool>* cancel, Write&& write) {
     const std::string tmp = temporary_name(path);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out)
-        throw Error(ErrorKind::output, "output \"" + path +
-                                           "\": no image writer for this format (" +
-                                           OIIO::geterror() + ")");
-    if (!out->open(tmp, spec))
-        throw Error(ErrorKind::output,
-                    "output \"" + path + "\": cannot open for writing (" + out->geterror() + ")");
-    const bool written = out->write_image(pixel_type, pixels);
-    const bool closed = out->close();
-    if (!written || !closed) {
-        const std::string why = out->geterror();
+    try {
+        write(tmp);
+    } catch (...) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output, "output \"" + path + "\": write failed (" + why + ")");
+        throw;
     }
     move_into_place(tmp, path, cancel);
 }
@@ -178,26 +171,17 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
     const bool whole = window == Region{0, 0, film.width, film.height};
 
     if (output_kind(path) == OutputKind::exr) {
-        OIIO::ImageSpec spec(window.width(), window.height(), 3,
-                             settings.half_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-        spec.x = window.x0;
-        spec.y = window.y0;
-        spec.full_x = 0;
-        spec.full_y = 0;
-        spec.full_width = film.width;
-        spec.full_height = film.height;
-        spec.attribute("compression", "zip");
-        // Rec.709 / sRGB primaries and D65 white: red, green, blue, white as (x, y) pairs.
-        const float chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
-                                         0.15f, 0.06f, 0.3127f, 0.3290f};
-        spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
-        spec.attribute("oiio:ColorSpace", "lin_rec709");
-        for (const auto& [key, value] : settings.metadata) spec.attribute("glint:" + key, value);
+        ExrWriteSettings exr;
+        exr.half_float = settings.half_float;
+        exr.window = window;
+        for (const auto& [key, value] : settings.metadata) exr.attributes["glint:" + key] = value;
         // Written only into a finished file: --skip-existing trusts frames that carry it.
-        spec.attribute("glint:complete", "1");
-        spec.attribute("Software", "glint " GLINT_VERSION_STRING);
-        const std::vector<float> pixels = whole ? film.rgb : crop(film.rgb, film.width, window);
-        write_atomically(path, spec, pixels.data(), OIIO::TypeDesc::FLOAT, settings.cancel);
+        exr.attributes["glint:complete"] = "1";
+        exr.attributes["Software"] = "glint " GLINT_VERSION_STRING;
+        // OpenImageIO's name for the colour space of the samples, read by OIIO-based tools.
+        exr.attributes["oiio:ColorSpace"] = "Linear";
+        write_atomically(path, settings.cancel,
+                         [&](const std::string& tmp) { write_exr_file(tmp, film, exr); });
         return;
     }
 
@@ -205,13 +189,15 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         settings.data ? film.rgb : display_transform(film, settings.color);
     const std::string ext = lower_extension(path);
     const bool sixteen = ext == ".tif" || ext == ".tiff";
-    OIIO::ImageSpec spec(window.width(), window.height(), 3,
-                         sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-    spec.attribute("Software", "glint " GLINT_VERSION_STRING);
-    if (ext == ".jpg" || ext == ".jpeg") spec.attribute("CompressionQuality", 95);
-    // OpenImageIO quantises the display-referred floats (clamped to [0, 1], rounded to nearest).
+    const int jpeg_quality = ext == ".jpg" || ext == ".jpeg" ? 95 : 0;
     const std::vector<float> pixels = whole ? display : crop(display, film.width, window);
-    write_atomically(path, spec, pixels.data(), OIIO::TypeDesc::FLOAT, settings.cancel);
+    const oiio_module::Functions& oiio = oiio_functions();
+    write_atomically(path, settings.cancel, [&](const std::string& tmp) {
+        const std::string why =
+            oiio.write_display(tmp, path, window.width(), window.height(), pixels.data(), sixteen,
+                               jpeg_quality, {{"Software", "glint " GLINT_VERSION_STRING}});
+        if (!why.empty()) throw Error(ErrorKind::output, "output \"" + path + "\": " + why);
+    });
 }
 
 } // namespace glint

@@ -1,0 +1,37 @@
+#pragma once
+// Scene-linear EXR files, read and written with OpenEXR itself (OpenEXR 3.1 C++ API). Renders
+// write EXR far more often than anything else, and OpenEXR loads in a few milliseconds where
+// OpenImageIO (with every codec Debian builds it with) takes about 0.3 s to load; see
+// docs/performance.md.
+#include "glint/image/film.h"
+
+#include <map>
+#include <string>
+
+namespace glint {
+
+struct ExrWriteSettings {
+    bool half_float = false;
+    Region window; // the data window inside the film (the film is the display window)
+    std::map<std::string, std::string> attributes; // string attributes, written as given
+};
+
+// Writes the window of `film` to `file` (ZIP compression, Rec.709 chromaticities). Throws
+// Error(output) on failure; the file may then be partial, so callers write to a temporary name.
+void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings);
+
+struct ExrImage {
+    Film film;     // the whole display window; pixels outside the data window are 0
+    Region window; // the data window
+    std::map<std::string, std::string> attributes; // the header's string attributes
+};
+
+// Reads R, G and B (a single Y channel is copied to all three). Throws Error(missing_file) when
+// the file cannot be opened or read.
+ExrImage read_exr_file(const std::string& path);
+
+// The header's string attributes only, without reading pixels; empty if the file is not a
+// readable EXR.
+std::map<std::string, std::string> read_exr_attributes(const std::string& path);
+
+} // namespace glint

@@ -1,0 +1,132 @@
+#include "glint/image/exr_file.h"
+
+#include "glint/core/error.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
+#include <Imath/half.h>
+
+#include <exception>
+#include <type_traits>
+
+namespace glint {
+
+namespace {
+
+using Imath::Box2i;
+using Imath::V2f;
+using Imath::V2i;
+
+// Slices addressing `rgb` (3 samples of type T per pixel, `width` pixels per row, whose pixel
+// (0, 0) is at image coordinates `origin`), as OpenEXR frame buffers want: base + x·xStride +
+// y·yStride for absolute (x, y) (OpenEXR "ReadingAndWritingImageFiles", §Writing an RGBA Image
+// File).
+template <typename T> Imf::FrameBuffer rgb_frame_buffer(T* rgb, int width, V2i origin) {
+    const std::size_t xs = 3 * sizeof(T), ys = xs * static_cast<std::size_t>(width);
+    char* base = reinterpret_cast<char*>(rgb) - static_cast<std::ptrdiff_t>(origin.x * xs) -
+                 static_cast<std::ptrdiff_t>(origin.y * ys);
+    Imf::FrameBuffer fb;
+    const char* names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c)
+        fb.insert(names[c], Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
+                                       base + c * sizeof(T), xs, ys));
+    return fb;
+}
+
+std::map<std::string, std::string> string_attributes(const Imf::Header& header) {
+    std::map<std::string, std::string> out;
+    for (auto it = header.begin(); it != header.end(); ++it)
+        if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+            out[it.name()] = s->value();
+    return out;
+}
+
+} // namespace
+
+void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings) {
+    const Region w =
+        settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
+    Imf::Header header(Box2i(V2i(0, 0), V2i(film.width - 1, film.height - 1)),
+                       Box2i(V2i(w.x0, w.y0), V2i(w.x1 - 1, w.y1 - 1)));
+    header.compression() = Imf::ZIP_COMPRESSION;
+    const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
+    for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
+    // Rec.709 / sRGB primaries and D65 white (ITU-R BT.709-6 table 1), the scene-linear space.
+    Imf::addChromaticities(header, Imf::Chromaticities(V2f(0.64f, 0.33f), V2f(0.30f, 0.60f),
+                                                       V2f(0.15f, 0.06f), V2f(0.3127f, 0.3290f)));
+    for (const auto& [key, value] : settings.attributes)
+        header.insert(key, Imf::StringAttribute(value));
+    try {
+        Imf::OutputFile out(file.c_str(), header);
+        // OpenEXR converts pixel types when reading but not when writing: half channels need
+        // half slices (rounded to nearest by Imath's half constructor).
+        std::vector<half> halves;
+        if (settings.half_float) {
+            halves.assign(film.rgb.begin(), film.rgb.end());
+            out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
+        } else {
+            out.setFrameBuffer(
+                rgb_frame_buffer(const_cast<float*>(film.rgb.data()), film.width, V2i(0, 0)));
+        }
+        out.writePixels(w.height());
+    } catch (const std::exception& e) {
+        throw Error(ErrorKind::output, "output \"" + file + "\": write failed (" + e.what() + ")");
+    }
+}
+
+ExrImage read_exr_file(const std::string& path) {
+    try {
+        Imf::InputFile in(path.c_str());
+        const Imf::Header& h = in.header();
+        const Box2i display = h.displayWindow(), data = h.dataWindow();
+        ExrImage image;
+        image.film = Film(display.max.x - display.min.x + 1, display.max.y - display.min.y + 1);
+        image.window = Region{data.min.x - display.min.x, data.min.y - display.min.y,
+                              data.max.x - display.min.x + 1, data.max.y - display.min.y + 1};
+        image.attributes = string_attributes(h);
+        // Read the data window into its own buffer, then place it (it may extend beyond the
+        // display window).
+        const int dw = data.max.x - data.min.x + 1, dh = data.max.y - data.min.y + 1;
+        std::vector<float> rgb(static_cast<std::size_t>(dw) * dh * 3, 0.0f);
+        Imf::FrameBuffer fb = rgb_frame_buffer(rgb.data(), dw, data.min);
+        if (!h.channels().findChannel("R") && h.channels().findChannel("Y")) {
+            const std::size_t xs = 3 * sizeof(float), ys = xs * static_cast<std::size_t>(dw);
+            char* base = reinterpret_cast<char*>(rgb.data()) -
+                         static_cast<std::ptrdiff_t>(data.min.x * xs) -
+                         static_cast<std::ptrdiff_t>(data.min.y * ys);
+            fb = Imf::FrameBuffer();
+            fb.insert("Y", Imf::Slice(Imf::FLOAT, base, xs, ys));
+        }
+        in.setFrameBuffer(fb);
+        in.readPixels(data.min.y, data.max.y);
+        const bool grey = !h.channels().findChannel("R") && h.channels().findChannel("Y");
+        for (int y = 0; y < dh; ++y)
+            for (int x = 0; x < dw; ++x) {
+                const int fx = x + image.window.x0, fy = y + image.window.y0;
+                if (fx < 0 || fy < 0 || fx >= image.film.width || fy >= image.film.height) continue;
+                const float* p = &rgb[(static_cast<std::size_t>(y) * dw + x) * 3];
+                image.film.set_pixel(fx, fy, grey ? Color(p[0]) : Color(p[0], p[1], p[2]));
+            }
+        return image;
+    } catch (const std::exception& e) {
+        throw Error(ErrorKind::missing_file,
+                    "image \"" + path + "\": cannot be read (" + e.what() + ")");
+    }
+}
+
+std::map<std::string, std::string> read_exr_attributes(const std::string& path) {
+    try {
+        Imf::InputFile in(path.c_str());
+        return string_attributes(in.header());
+    } catch (const std::exception&) {
+        return {};
+    }
+}
+
+} // namespace glint
