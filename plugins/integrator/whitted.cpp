@@ -213,8 +213,15 @@ class WhittedIntegrator final : public Integrator {
         // Stop just short of the light, relative to its distance (pbrt ShadowEpsilon).
         shadow.tfar = ls.distance * (1.0f - 1e-4f);
         shadow.origin_primitive = from.primitive;
+        // One any-hit test against the opaque surfaces settles most shadow rays; only a ray
+        // that none of them blocks walks the transmitting surfaces on its way to the light.
         if (!scene.has_transmission)
             return scene.queries->occluded(shadow, counters) ? Color(0.0f) : Color(1.0f);
+        const SceneQueries::Occlusion probe = scene.queries->occluded_by_opaque(shadow, counters);
+        if (probe.blocked) return Color(0.0f);
+        if (!probe.met_transmissive)
+            return segment_transmittance(start.current(), shadow.tfar, true);
+        shadow.surfaces = SurfaceFilter::transmissive;
 
         Color s(1.0f);
         const MediumStack* media = &start; // copied only once the ray crosses a surface

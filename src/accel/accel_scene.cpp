@@ -28,6 +28,13 @@ void record_device_error(void* user, RTCError code, const char* message) {
             (message ? message : "(no message)");
 }
 
+// Occlusion filter of transmitting meshes: in a probe, their hits are noted and rejected
+// (valid = 0 makes Embree go on traversing).
+void pass_transmissive_filter(const RTCFilterFunctionNArguments* args) {
+    for (unsigned i = 0; i < args->N; ++i)
+        if (args->valid[i] != 0 && accel::passes_through(args->context, true)) args->valid[i] = 0;
+}
+
 RTCBuildQuality to_embree(BuildQuality q) {
     switch (q) {
     case BuildQuality::low:
@@ -88,6 +95,10 @@ struct AccelScene::Impl {
             for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
                 for (int k = 0; k < 3; ++k) vertices[3 * v + k] = mesh.vertices[v][k];
             for (std::size_t k = 0; k < mesh.indices.size(); ++k) indices[k] = mesh.indices[k];
+            rtcSetGeometryMask(g, mesh.transmissive ? accel::k_transmissive_mask
+                                                    : accel::k_opaque_mask);
+            if (mesh.transmissive)
+                rtcSetGeometryOccludedFilterFunction(g, pass_transmissive_filter);
             rtcCommitGeometry(g);
             rtcAttachGeometryByID(scene, g, k_first_mesh_geom + static_cast<unsigned>(i));
             rtcReleaseGeometry(g);
@@ -150,7 +161,7 @@ RTCRayHit to_embree(const Ray& ray) {
     rh.ray.dir_z = ray.direction.z;
     rh.ray.tnear = ray.tnear;
     rh.ray.tfar = ray.tfar;
-    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.mask = accel::ray_mask(ray.surfaces);
     rh.ray.flags = 0;
     rh.ray.time = 0.0f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -164,6 +175,9 @@ void init_context(accel::IntersectContext& ctx, const Ray& ray) {
     ctx.skip_geom = ray.origin_primitive.geom;
     ctx.skip_prim = ray.origin_primitive.prim;
     ctx.skip_inst = ray.origin_primitive.inst;
+    ctx.surfaces = ray.surfaces;
+    ctx.pass_transmissive = false;
+    ctx.met_transmissive = false;
 }
 
 } // namespace
@@ -319,6 +333,21 @@ bool AccelScene::occluded(const Ray& ray, RayCounters& counters) const {
     init_context(ctx, ray);
     rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
     return r.tfar < 0.0f;
+}
+
+SceneQueries::Occlusion AccelScene::occluded_by_opaque(const Ray& ray,
+                                                       RayCounters& counters) const {
+    ++counters.shadow;
+    if (!is_valid_ray(ray)) {
+        ++counters.invalid;
+        return {};
+    }
+    RTCRay r = to_embree(ray).ray;
+    accel::IntersectContext ctx;
+    init_context(ctx, ray);
+    ctx.pass_transmissive = true;
+    rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
+    return {r.tfar < 0.0f, ctx.met_transmissive};
 }
 
 } // namespace glint

@@ -2,6 +2,8 @@
 // The Embree intersect context extended with the primitive a ray leaves from, which the user
 // geometry callbacks use to reject self-hits exactly (Embree's documented way to pass per-ray
 // data to callbacks: embed RTCIntersectContext as the first member).
+#include "glint/accel/ray.h"
+
 #include <embree3/rtcore.h>
 
 namespace glint::accel {
@@ -11,7 +13,35 @@ struct IntersectContext {
     unsigned skip_geom;
     unsigned skip_prim;
     unsigned skip_inst;
+    SurfaceFilter surfaces;
+    // Occlusion probes (occluded_by_opaque): transmitting surfaces do not occlude; meeting one
+    // is noted.
+    bool pass_transmissive;
+    bool met_transmissive;
 };
+
+// In an occlusion probe, a hit on a transmitting surface is noted and ignored.
+inline bool passes_through(RTCIntersectContext* context, bool transmissive) {
+    auto* ctx = reinterpret_cast<IntersectContext*>(context);
+    if (!transmissive || !ctx->pass_transmissive) return false;
+    ctx->met_transmissive = true;
+    return true;
+}
+
+// Geometry masks of Embree triangle meshes (user geometry filters in its callbacks instead).
+inline constexpr unsigned k_opaque_mask = 1u, k_transmissive_mask = 2u;
+
+inline unsigned ray_mask(SurfaceFilter f) {
+    return f == SurfaceFilter::opaque         ? k_opaque_mask
+           : f == SurfaceFilter::transmissive ? k_transmissive_mask
+                                              : 0xFFFFFFFFu;
+}
+
+// True when the ray's filter hides a surface of this kind.
+inline bool filtered_out(const RTCIntersectContext* context, bool transmissive) {
+    const SurfaceFilter f = reinterpret_cast<const IntersectContext*>(context)->surfaces;
+    return f != SurfaceFilter::all && (f == SurfaceFilter::transmissive) != transmissive;
+}
 
 inline bool is_origin_primitive(const RTCIntersectContext* context, unsigned geom, unsigned prim) {
     const auto* ctx = reinterpret_cast<const IntersectContext*>(context);

@@ -1,8 +1,33 @@
 #include "glint/accel/ray.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace glint {
+
+namespace {
+
+// pbrt-v4 NextFloatUp/NextFloatDown (util/float.h): the neighbouring float by stepping the bit
+// pattern, as std::nextafter does but without its library call (it ran for every secondary
+// and shadow ray). Infinities stay; -0 steps as +0.
+float next_float_up(float v) {
+    if (std::isinf(v) && v > 0.0f) return v;
+    if (v == -0.0f) v = 0.0f;
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    bits = v >= 0.0f ? bits + 1 : bits - 1;
+    return std::bit_cast<float>(bits);
+}
+
+float next_float_down(float v) {
+    if (std::isinf(v) && v < 0.0f) return v;
+    if (v == 0.0f) v = -0.0f;
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    bits = v > 0.0f ? bits - 1 : bits + 1;
+    return std::bit_cast<float>(bits);
+}
+
+} // namespace
 
 Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction) {
     const Vec3f& n = hit.geometric_normal;
@@ -13,9 +38,9 @@ Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction) {
     // addition above cannot bring the origin back inside the error box (pbrt-v4 ray.h).
     for (int i = 0; i < 3; ++i) {
         if (n[i] * offset > 0.0f)
-            origin[i] = std::nextafter(origin[i], std::numeric_limits<float>::infinity());
+            origin[i] = next_float_up(origin[i]);
         else if (n[i] * offset < 0.0f)
-            origin[i] = std::nextafter(origin[i], -std::numeric_limits<float>::infinity());
+            origin[i] = next_float_down(origin[i]);
     }
     return origin;
 }

@@ -68,6 +68,7 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
     const auto* records = static_cast<const typename Shape::Record*>(user);
     const auto& record = records[prim_id];
+    if (filtered_out(context, record.transmissive)) return;
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;
@@ -86,6 +87,7 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         const double t = Shape::intersect(record, o, d, tnear, tfar, from_surface);
         if (!std::isfinite(t)) continue;
         if constexpr (occlusion) {
+            if (passes_through(context, record.transmissive)) continue;
             tfar = -std::numeric_limits<float>::infinity();
         } else {
             // Hits are exchanged as float; keep the nearest float at or above the double t so a

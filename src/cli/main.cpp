@@ -339,6 +339,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                      std::to_string(st.first_nonfinite_y));
 
         settings.window = window;
+        settings.threads = threads;
         settings.metadata = {{"scene", o.scene},
                              {"plugins", plugins},
                              {"spp", std::to_string(scene.image.samples_per_pixel)},

@@ -9,6 +9,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include <Imath/half.h>
 
@@ -55,6 +56,7 @@ void write_exr_file(const std::string& file, const Film& film, const ExrWriteSet
     Imf::Header header(Box2i(V2i(0, 0), V2i(film.width - 1, film.height - 1)),
                        Box2i(V2i(w.x0, w.y0), V2i(w.x1 - 1, w.y1 - 1)));
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = 1;
     const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
     for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
     // Rec.709 / sRGB primaries and D65 white (ITU-R BT.709-6 table 1), the scene-linear space.
@@ -63,7 +65,10 @@ void write_exr_file(const std::string& file, const Film& film, const ExrWriteSet
     for (const auto& [key, value] : settings.attributes)
         header.insert(key, Imf::StringAttribute(value));
     try {
-        Imf::OutputFile out(file.c_str(), header);
+        // OpenEXR's own pool: compression runs on it while this thread waits.
+        const int workers = settings.threads > 1 ? settings.threads : 0;
+        if (workers > Imf::globalThreadCount()) Imf::setGlobalThreadCount(workers);
+        Imf::OutputFile out(file.c_str(), header, workers);
         // OpenEXR converts pixel types when reading but not when writing: half channels need
         // half slices (rounded to nearest by Imath's half constructor).
         std::vector<half> halves;

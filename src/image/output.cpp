@@ -173,6 +173,7 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
     if (output_kind(path) == OutputKind::exr) {
         ExrWriteSettings exr;
         exr.half_float = settings.half_float;
+        exr.threads = settings.threads;
         exr.window = window;
         for (const auto& [key, value] : settings.metadata) exr.attributes["glint:" + key] = value;
         // Written only into a finished file: --skip-existing trusts frames that carry it.

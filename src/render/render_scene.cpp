@@ -117,6 +117,14 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
         rs->has_transmission = rs->has_transmission || m->transmits();
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
+    auto mark = [&](GeometrySet& set) {
+        auto transmits = [&](std::uint32_t m) { return rs->materials[m]->transmits(); };
+        for (SphereRecord& s : set.spheres) s.transmissive = transmits(s.material);
+        for (PlaneRecord& p : set.planes) p.transmissive = transmits(p.material);
+        for (MeshRecord& m : set.meshes) m.transmissive = transmits(m.material);
+    };
+    mark(geometry.top);
+    for (GeometrySet& proto : geometry.prototypes) mark(proto);
     rs->warnings = std::move(geometry.warnings);
     rs->accel =
         std::make_unique<AccelScene>(options, std::move(geometry.top),

@@ -188,3 +188,44 @@ TEST(Accel, InvalidRaysNeverReachEmbree) {
     EXPECT_FALSE(s->accel->occluded(negative, c));
     EXPECT_EQ(c.invalid, 5u);
 }
+
+// Shadow probes pass through surfaces whose material transmits, note them, and stop at opaque
+// ones; a transmissive-only query sees only the glass. Spheres, planes and meshes alike.
+TEST(Accel, OcclusionProbePassesThroughTransmittingSurfacesOnly) {
+    auto s = test::render_scene(
+        "glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
+        "materials:\n  glass: {type: hall, preset: glass}\n  matte: {type: hall}\n"
+        "shapes:\n"
+        "  - {type: sphere, center: [0, 0, -5], radius: 1, material: glass}\n"
+        "  - {type: mesh, material: glass, vertices: [[-1, 2, -3], [1, 2, -3], [0, 4, -3]], "
+        "triangles: [[0, 1, 2]]}\n"
+        "  - {type: sphere, center: [0, -3, -5], radius: 1, material: matte}\n");
+    RayCounters c;
+    // Through the glass sphere only.
+    Ray through = make_ray({0, 0, 0}, {0, 0, -1});
+    SceneQueries::Occlusion o = s->accel->occluded_by_opaque(through, c);
+    EXPECT_FALSE(o.blocked);
+    EXPECT_TRUE(o.met_transmissive);
+    EXPECT_TRUE(s->accel->occluded(through, c)); // an ordinary query is blocked by glass
+    // Through the glass triangle only.
+    o = s->accel->occluded_by_opaque(make_ray({0, 3, 0}, {0, 0, -1}), c);
+    EXPECT_FALSE(o.blocked);
+    EXPECT_TRUE(o.met_transmissive);
+    // The opaque sphere blocks; a ray missing everything meets nothing.
+    o = s->accel->occluded_by_opaque(make_ray({0, -3, 0}, {0, 0, -1}), c);
+    EXPECT_TRUE(o.blocked);
+    o = s->accel->occluded_by_opaque(make_ray({5, 0, 0}, {0, 0, -1}), c);
+    EXPECT_FALSE(o.blocked);
+    EXPECT_FALSE(o.met_transmissive);
+    // Transmissive-only closest hits see the glass sphere but not the opaque one.
+    Ray glass_only = make_ray({0, 0, 0}, {0, 0, -1});
+    glass_only.surfaces = SurfaceFilter::transmissive;
+    Hit h = s->accel->intersect(glass_only, c);
+    ASSERT_TRUE(h.valid());
+    EXPECT_FLOAT_EQ(h.t, 4.0f);
+    Ray matte_only = make_ray({0, -3, 0}, {0, 0, -1});
+    matte_only.surfaces = SurfaceFilter::transmissive;
+    EXPECT_FALSE(s->accel->intersect(matte_only, c).valid());
+    matte_only.surfaces = SurfaceFilter::opaque;
+    EXPECT_TRUE(s->accel->intersect(matte_only, c).valid());
+}

@@ -14,18 +14,21 @@ struct SphereRecord {
     Vec3d center;
     double radius = 1.0;
     std::uint32_t material = 0;
+    bool transmissive = false; // its material may transmit light (Material::transmits)
 };
 
 struct PlaneRecord {
     Vec3d point;
     Vec3d normal; // unit
     std::uint32_t material = 0;
+    bool transmissive = false;
 };
 
 struct MeshRecord {
     std::vector<Vec3f> vertices;
     std::vector<std::uint32_t> indices; // three per triangle
     std::uint32_t material = 0;
+    bool transmissive = false;
 };
 
 // The shapes of one Embree scene: the top level, or one prototype that instances place.
@@ -59,6 +62,7 @@ class AccelScene final : public SceneQueries {
 
     Hit intersect(const Ray& ray, RayCounters& counters) const override;
     bool occluded(const Ray& ray, RayCounters& counters) const override;
+    Occlusion occluded_by_opaque(const Ray& ray, RayCounters& counters) const override;
     // The spheres (top level and instanced) strictly containing `point`, largest first. Planes
     // are not counted: a plane written with its normal towards the camera, as one side of a
     // slab, would otherwise put the camera inside glass. Meshes are not solids here.

@@ -19,6 +19,11 @@ struct PrimitiveRef {
     friend bool operator==(const PrimitiveRef&, const PrimitiveRef&) = default;
 };
 
+// Which surfaces a query sees. Shadow rays in scenes with glass ask first whether anything
+// opaque blocks the light (one any-hit query), and only if not walk the transmitting surfaces
+// in between, so the common case costs one occlusion test, as in an all-opaque scene.
+enum class SurfaceFilter : std::uint8_t { all, opaque, transmissive };
+
 struct Ray {
     Vec3f origin;
     Vec3f direction;
@@ -27,6 +32,7 @@ struct Ray {
     // The primitive the ray leaves from; analytic shapes use it to reject their own surface
     // exactly instead of relying on an epsilon (numerics.md §0 item 3).
     PrimitiveRef origin_primitive;
+    SurfaceFilter surfaces = SurfaceFilter::all;
     // The same ray in double precision, when its maker has it (camera rays, mirror and refracted
     // rays): Embree traces the float ray, and a hit on an analytic shape is then recomputed from
     // this one, so hit points follow the exact ray as POV-Ray's do (pattern edges far away or

@@ -12,6 +12,9 @@ namespace glint {
 
 struct ExrWriteSettings {
     bool half_float = false;
+    // ZIP-compressing a 1280x720 float image takes about 0.25 s on one core; OpenEXR spreads
+    // its 16-line blocks over this many threads.
+    int threads = 1;
     Region window; // the data window inside the film (the film is the display window)
     std::map<std::string, std::string> attributes; // string attributes, written as given
 };

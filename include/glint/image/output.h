@@ -20,6 +20,7 @@ struct ColorSettings {
 
 struct OutputSettings {
     bool half_float = false; // EXR pixel type
+    int threads = 1;         // EXR blocks are compressed on this many threads
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;

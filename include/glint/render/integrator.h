@@ -34,6 +34,14 @@ class SceneQueries {
     virtual Hit intersect(const Ray& ray, RayCounters& counters) const = 0;
     // True if anything lies between tnear and tfar.
     virtual bool occluded(const Ray& ray, RayCounters& counters) const = 0;
+    // One any-hit traversal that passes through surfaces whose material may transmit, noting
+    // whether it met any: a shadow ray in a scene with glass needs the walk through the
+    // transmitting surfaces (intersect with SurfaceFilter::transmissive) only if it did.
+    struct Occlusion {
+        bool blocked = false;
+        bool met_transmissive = false;
+    };
+    virtual Occlusion occluded_by_opaque(const Ray& ray, RayCounters& counters) const = 0;
 };
 
 // A sphere that contains a point, outermost first: the media a camera placed inside glass
