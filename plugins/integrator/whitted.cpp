@@ -128,6 +128,9 @@ class MediumStack {
 
 struct Terms {
     bool highlights, transmitted_highlights, diffuse, reflection, refraction, ambient, shadows;
+    // Off: every surface blocks shadow rays outright, glass included (one occlusion test per
+    // light instead of the walk through the glass; quality knob, docs/speed-accuracy.md).
+    bool transmissive_shadows;
 };
 
 class WhittedIntegrator final : public Integrator {
@@ -215,7 +218,7 @@ class WhittedIntegrator final : public Integrator {
         shadow.origin_primitive = from.primitive;
         // One any-hit test against the opaque surfaces settles most shadow rays; only a ray
         // that none of them blocks walks the transmitting surfaces on its way to the light.
-        if (!scene.has_transmission)
+        if (!scene.has_transmission || !m_terms.transmissive_shadows)
             return scene.queries->occluded(shadow, counters) ? Color(0.0f) : Color(1.0f);
         const SceneQueries::Occlusion probe = scene.queries->occluded_by_opaque(shadow, counters);
         if (probe.blocked) return Color(0.0f);
@@ -502,13 +505,22 @@ const std::vector<ParamSpec> k_params = {
      "trace shadow rays (off: every light is visible)",
      {},
      false},
+    {"transmissive_shadows",
+     ParamType::boolean,
+     true,
+     0,
+     0,
+     "shadow rays pass through transmitting surfaces, attenuated (off: glass casts a full "
+     "shadow, cheaper)",
+     {},
+     false},
 };
 
 std::unique_ptr<Integrator> make(const ParamValues& p, const CreateContext&) {
     const Terms terms{p.boolean("highlights"), p.boolean("transmitted_highlights"),
                       p.boolean("diffuse"),    p.boolean("reflection"),
                       p.boolean("refraction"), p.boolean("ambient_term"),
-                      p.boolean("shadows")};
+                      p.boolean("shadows"),    p.boolean("transmissive_shadows")};
     return std::make_unique<WhittedIntegrator>(static_cast<int>(p.integer("max_depth")),
                                                p.number("adc_bailout"), p.color("ambient"), terms);
 }

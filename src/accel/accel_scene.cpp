@@ -58,6 +58,7 @@ struct AccelScene::Impl {
     std::vector<InstanceRecord> instances;
     std::vector<Mat4d> render_to_object; // inverse of each instance's transform
     unsigned first_instance_geom = 0;
+    bool float_analytic = false;
     std::string last_error;
 
     ~Impl() {
@@ -80,8 +81,11 @@ struct AccelScene::Impl {
         RTCScene scene = rtcNewScene(device);
         rtcSetSceneBuildQuality(scene, to_embree(options.quality));
         rtcSetSceneFlags(scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-        if (!set.spheres.empty()) accel::attach_spheres(device, scene, set.spheres, k_sphere_geom);
-        if (!set.planes.empty()) accel::attach_planes(device, scene, set.planes, k_plane_geom);
+        if (!set.spheres.empty())
+            accel::attach_spheres(device, scene, set.spheres, k_sphere_geom,
+                                  options.float_analytic);
+        if (!set.planes.empty())
+            accel::attach_planes(device, scene, set.planes, k_plane_geom, options.float_analytic);
         for (std::size_t i = 0; i < set.meshes.size(); ++i) {
             const MeshRecord& mesh = set.meshes[i];
             RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -116,6 +120,7 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
     s.top = std::move(top);
     s.prototypes = std::move(prototypes);
     s.instances = std::move(instances);
+    s.float_analytic = options.float_analytic;
     s.device = rtcNewDevice(nullptr);
     if (!s.device) throw Error(ErrorKind::render, "cannot create an Embree device");
     rtcSetDeviceErrorFunction(s.device, record_device_error, &s.last_error);
@@ -203,7 +208,7 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         d = transform_vector(*to_object, d);
     }
     double t = rh.ray.tfar;
-    if (ray.has_precise && !to_object && rh.hit.geomID < k_first_mesh_geom) {
+    if (ray.has_precise && !float_analytic && !to_object && rh.hit.geomID < k_first_mesh_geom) {
         // Recompute the analytic hit along the double-precision ray (same primitive; if the
         // double ray grazes past it, keep Embree's float distance).
         const bool self = ray.origin_primitive == hit.primitive;

@@ -22,6 +22,11 @@ struct SphereShape {
                             double tfar, bool from_surface) {
         return intersect_sphere(o, d, s.center, s.radius, tnear, tfar, from_surface);
     }
+    static float intersect_float(const Record& s, const Vec3f& o, const Vec3f& d, float tnear,
+                                 float tfar, bool from_surface) {
+        return intersect_sphere_float(o, d, to_float(s.center), static_cast<float>(s.radius), tnear,
+                                      tfar, from_surface);
+    }
     static Vec3d normal_at(const Record& s, const Vec3d& o, const Vec3d& d, double t) {
         return (o + d * t - s.center) / s.radius;
     }
@@ -44,6 +49,11 @@ struct PlaneShape {
                             double tfar, bool from_surface) {
         return intersect_plane(o, d, p.point, p.normal, tnear, tfar, from_surface);
     }
+    static float intersect_float(const Record& p, const Vec3f& o, const Vec3f& d, float tnear,
+                                 float tfar, bool from_surface) {
+        return intersect_plane_float(o, d, to_float(p.point), to_float(p.normal), tnear, tfar,
+                                     from_surface);
+    }
     static Vec3d normal_at(const Record& p, const Vec3d&, const Vec3d&, double) { return p.normal; }
     static RTCBounds bounds(const Record& p) {
         float lo[3], hi[3];
@@ -63,7 +73,7 @@ template <class Shape> void bounds_callback(const RTCBoundsFunctionArguments* ar
     *args->bounds_o = Shape::bounds(records[args->primID]);
 }
 
-template <class Shape, bool occlusion>
+template <class Shape, bool occlusion, bool single>
 void hit_callback(const int* valid, void* user, RTCIntersectContext* context, unsigned geom_id,
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
     const auto* records = static_cast<const typename Shape::Record*>(user);
@@ -84,7 +94,12 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
             // surface tangentially, so it is not a hit (numerics.md §7 case 8 at 1e4).
             tnear = std::max(tnear, 8.0 * k_float_epsilon * max_abs_component(o) / d.length());
         }
-        const double t = Shape::intersect(record, o, d, tnear, tfar, from_surface);
+        double t;
+        if constexpr (single)
+            t = Shape::intersect_float(record, to_float(o), to_float(d), static_cast<float>(tnear),
+                                       tfar, from_surface);
+        else
+            t = Shape::intersect(record, o, d, tnear, tfar, from_surface);
         if (!std::isfinite(t)) continue;
         if constexpr (occlusion) {
             if (passes_through(context, record.transmissive)) continue;
@@ -108,26 +123,30 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
     }
 }
 
-template <class Shape> void intersect_callback(const RTCIntersectFunctionNArguments* args) {
-    hit_callback<Shape, false>(args->valid, args->geometryUserPtr, args->context, args->geomID,
-                               args->primID, RTCRayHitN_RayN(args->rayhit, args->N),
-                               RTCRayHitN_HitN(args->rayhit, args->N), args->N);
+template <class Shape, bool single>
+void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+    hit_callback<Shape, false, single>(
+        args->valid, args->geometryUserPtr, args->context, args->geomID, args->primID,
+        RTCRayHitN_RayN(args->rayhit, args->N), RTCRayHitN_HitN(args->rayhit, args->N), args->N);
 }
 
-template <class Shape> void occluded_callback(const RTCOccludedFunctionNArguments* args) {
-    hit_callback<Shape, true>(args->valid, args->geometryUserPtr, args->context, args->geomID,
-                              args->primID, args->ray, nullptr, args->N);
+template <class Shape, bool single>
+void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+    hit_callback<Shape, true, single>(args->valid, args->geometryUserPtr, args->context,
+                                      args->geomID, args->primID, args->ray, nullptr, args->N);
 }
 
 template <class Shape>
 void attach(RTCDevice device, RTCScene scene, const std::vector<typename Shape::Record>& records,
-            unsigned geom_id) {
+            unsigned geom_id, bool single) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(records.size()));
     rtcSetGeometryUserData(geometry, const_cast<typename Shape::Record*>(records.data()));
     rtcSetGeometryBoundsFunction(geometry, bounds_callback<Shape>, nullptr);
-    rtcSetGeometryIntersectFunction(geometry, intersect_callback<Shape>);
-    rtcSetGeometryOccludedFunction(geometry, occluded_callback<Shape>);
+    rtcSetGeometryIntersectFunction(geometry, single ? intersect_callback<Shape, true>
+                                                     : intersect_callback<Shape, false>);
+    rtcSetGeometryOccludedFunction(geometry, single ? occluded_callback<Shape, true>
+                                                    : occluded_callback<Shape, false>);
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(scene, geometry, geom_id);
     rtcReleaseGeometry(geometry);
@@ -136,13 +155,13 @@ void attach(RTCDevice device, RTCScene scene, const std::vector<typename Shape::
 } // namespace
 
 void attach_spheres(RTCDevice device, RTCScene scene, const std::vector<SphereRecord>& spheres,
-                    unsigned geom_id) {
-    attach<SphereShape>(device, scene, spheres, geom_id);
+                    unsigned geom_id, bool single_precision) {
+    attach<SphereShape>(device, scene, spheres, geom_id, single_precision);
 }
 
 void attach_planes(RTCDevice device, RTCScene scene, const std::vector<PlaneRecord>& planes,
-                   unsigned geom_id) {
-    attach<PlaneShape>(device, scene, planes, geom_id);
+                   unsigned geom_id, bool single_precision) {
+    attach<PlaneShape>(device, scene, planes, geom_id, single_precision);
 }
 
 } // namespace glint::accel

@@ -5,6 +5,7 @@
 #include "farm_files.h"
 #include "options.h"
 #include "plugin_docs.h"
+#include "presets_text.h"
 #include "stderr_logger.h"
 
 #include "glint/image/compare.h"
@@ -76,7 +77,7 @@ int run_convert(const Options& o, StderrLogger& log) {
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    const SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    const SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, o.preset);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -92,7 +93,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, o.preset);
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();
@@ -122,8 +123,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                               std::to_string(py) + " is outside the " +
                                               std::to_string(scene.image.width) + "x" +
                                               std::to_string(scene.image.height) + " image");
-        auto render_scene =
-            build_render_scene(scene, registry, AccelOptions{}, find_ocio_config(o));
+        auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
+                                               find_ocio_config(o));
         RenderStats stats;
         const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
         std::printf("pixel %d,%d: %.9g %.9g %.9g (%llu camera, %llu shadow, %llu secondary rays)\n",
@@ -233,24 +234,27 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     };
 
     bool animated = false;
-    if (numbered) (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated);
+    if (numbered)
+        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, o.preset);
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
     auto build_start = std::chrono::steady_clock::now();
-    auto render_scene =
-        build_render_scene(scene, registry, AccelOptions{}, settings.color.ocio_config);
+    auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
+                                           settings.color.ocio_config);
     double build_seconds = seconds_since(build_start); // plugins, textures, Embree BVH
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
     for (int frame : frames) {
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
-            SceneDesc frame_scene = load_scene(o.scene, o.overrides, registry, frame);
+            SceneDesc frame_scene =
+                load_scene(o.scene, o.overrides, registry, frame, nullptr, o.preset);
             frame_scene.image = scene.image;
             build_start = std::chrono::steady_clock::now();
-            render_scene = build_render_scene(frame_scene, registry, AccelOptions{},
-                                              settings.color.ocio_config);
+            render_scene =
+                build_render_scene(frame_scene, registry, accel_options_for(frame_scene.quality),
+                                   settings.color.ocio_config);
             build_seconds = seconds_since(build_start);
         }
         std::vector<std::string> outs;
@@ -390,6 +394,9 @@ int main(int argc, char** argv) {
             return k_exit_ok;
         case Command::plugins:
             return run_plugins(o);
+        case Command::presets:
+            std::fputs(presets_text().c_str(), stdout);
+            return k_exit_ok;
         case Command::diff:
             return run_diff(o, find_ocio_config(o), log);
         case Command::export_pov:

@@ -39,6 +39,8 @@ Usage:
   glint check SCENE [--set ...]   validate a scene without rendering
   glint plugins [NAME]            list the plugins and their parameters (--markdown: as
                                   docs/plugins.md; --schema: as JSON Schema $defs)
+  glint presets                   print the quality presets (draft, production, reference)
+                                  and the knob values each one sets
   glint diff A B [options]        compare two images (exit 0 within tolerance, 1 over,
                                   2 cannot compare)
   glint convert IN -o OUT         re-encode an image: read as scene-linear (like glint diff),
@@ -64,6 +66,8 @@ Scene overrides:
   --spp N               samples per pixel
   --set KEY.PATH=VALUE  override any scene value (YAML syntax), e.g. --set camera.fov=30;
                         repeatable; a path that matches nothing is an error
+  --preset NAME         quality preset (draft, production, reference; see glint presets):
+                        fills the knobs the scene and --set leave unwritten
 
 Execution:
   --threads N           render threads (default 0 = all cores)
@@ -133,10 +137,12 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::convert;
     else if (first == "merge")
         o.command = Command::merge;
+    else if (first == "presets")
+        o.command = Command::presets;
     else
         throw Error(ErrorKind::scene, "unknown command \"" + first +
-                                          "\" (expected render, check, plugins, diff, export-pov, "
-                                          "convert, merge, --help or --version)");
+                                          "\" (expected render, check, plugins, presets, diff, "
+                                          "export-pov, convert, merge, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -150,6 +156,8 @@ Options parse_options(int argc, char** argv) {
             o.outputs.push_back(value(a));
         else if (a == "--set")
             o.overrides.push_back(value(a));
+        else if (a == "--preset")
+            o.preset = value(a);
         else if (a == "--width")
             o.width = parse_int(a, value(a), 1, 65536);
         else if (a == "--height")
@@ -233,7 +241,7 @@ Options parse_options(int argc, char** argv) {
     if (o.command == Command::merge && (o.inputs.empty() || o.outputs.size() != 1))
         throw Error(ErrorKind::scene, "usage: glint merge -o FRAME.exr TILE.exr...");
     if (o.command != Command::help && o.command != Command::plugins &&
-        o.command != Command::merge && o.scene.empty())
+        o.command != Command::presets && o.command != Command::merge && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::diff && o.second.empty())
         throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");

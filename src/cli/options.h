@@ -6,13 +6,25 @@
 
 namespace glint::cli {
 
-enum class Command { render, check, plugins, diff, export_pov, convert, merge, help, version };
+enum class Command {
+    render,
+    check,
+    plugins,
+    presets,
+    diff,
+    export_pov,
+    convert,
+    merge,
+    help,
+    version
+};
 
 struct Options {
     Command command = Command::help;
     std::string scene;
     std::vector<std::string> outputs;
     std::vector<std::string> overrides; // --set key.path=value, in order
+    std::string preset;                 // --preset NAME
     std::optional<int> width, height, spp, threads;
     std::optional<unsigned> seed;
     std::optional<std::pair<int, int>> pixel; // --pixel x,y: render and print one pixel

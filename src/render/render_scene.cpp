@@ -97,12 +97,23 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
     return out;
 }
 
+AccelOptions accel_options_for(const QualityDesc& quality) {
+    AccelOptions o;
+    o.quality = quality.build == BvhQuality::low    ? BuildQuality::low
+                : quality.build == BvhQuality::high ? BuildQuality::high
+                                                    : BuildQuality::medium;
+    o.robust = quality.robust;
+    o.float_analytic = quality.float_analytic;
+    return o;
+}
+
 std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                                                 const PluginRegistry& registry,
                                                 const AccelOptions& options,
                                                 const std::string& ocio_config) {
     auto rs = std::make_unique<RenderScene>();
     rs->image = scene.image;
+    rs->quality = scene.quality;
     rs->background = scene.background;
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,

@@ -1,7 +1,7 @@
 #include "glint/render/renderer.h"
 
 #include "glint/core/error.h"
-#include "glint/render/sampler.h"
+#include "glint/render/pixel_estimator.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -24,37 +24,11 @@ void enable_ftz_daz() {
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
 
-Color shade_pixel(const RenderScene& scene, const ShadingScene& shading, int x, int y,
-                  std::uint32_t seed, RenderStats& stats) {
-    const auto spp = static_cast<std::uint32_t>(scene.image.samples_per_pixel);
-    const auto pixel_index = static_cast<std::uint32_t>(y * scene.image.width + x);
-    double sum[3] = {0.0, 0.0, 0.0};
-    std::uint32_t finite = 0;
-    for (std::uint32_t s = 0; s < spp; ++s) {
-        const SamplePoint sp = pixel_sample(pixel_index, s, spp, seed);
-        Ray ray = scene.camera->generate(x + sp.x, y + sp.y);
-        ++stats.rays.camera;
-        const Color c = scene.integrator->radiance(ray, shading, stats.rays);
-        if (!c.is_finite()) {
-            if (stats.nonfinite_samples++ == 0) {
-                stats.first_nonfinite_x = x;
-                stats.first_nonfinite_y = y;
-            }
-            continue;
-        }
-        for (int b = 0; b < 3; ++b) sum[b] += c[b];
-        ++finite;
-    }
-    if (finite == 0) return Color(0.0f);
-    return Color(static_cast<float>(sum[0] / finite), static_cast<float>(sum[1] / finite),
-                 static_cast<float>(sum[2] / finite));
-}
-
 } // namespace
 
 Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats) {
     enable_ftz_daz();
-    return shade_pixel(scene, scene.shading(), x, y, seed, stats);
+    return PixelEstimator(scene, seed).pixel(x, y, stats);
 }
 
 Region effective_region(const RenderScene& scene, const RenderOptions& options) {
@@ -83,7 +57,7 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
         done = *options.tiles_done;
         result.film = *options.resume_film;
     }
-    const ShadingScene shading = scene.shading();
+    const PixelEstimator estimator(scene, options.seed);
     std::mutex merge_mutex;
     int tiles_finished = static_cast<int>(std::count(done.begin(), done.end(), 1));
     std::atomic<bool> interrupted{false};
@@ -99,10 +73,7 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
             RenderStats local;
             const int x0 = region.x0 + (t % tiles_x) * tile, y0 = region.y0 + (t / tiles_x) * tile;
             const int x1 = std::min(x0 + tile, region.x1), y1 = std::min(y0 + tile, region.y1);
-            for (int y = y0; y < y1; ++y)
-                for (int x = x0; x < x1; ++x)
-                    result.film.set_pixel(x, y,
-                                          shade_pixel(scene, shading, x, y, options.seed, local));
+            estimator.render_block(Region{x0, y0, x1, y1}, result.film, local);
 
             std::lock_guard<std::mutex> lock(merge_mutex);
             done[static_cast<std::size_t>(t)] = 1;

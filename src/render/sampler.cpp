@@ -71,4 +71,11 @@ SamplePoint pixel_sample(std::uint32_t pixel_index, std::uint32_t sample, std::u
     return {(s % m + (sy + jx) / n) / m, (s / m + (sx + jy) / m) / n};
 }
 
+SamplePoint random_pixel_sample(std::uint32_t pixel_index, std::uint32_t sample,
+                                std::uint32_t seed) {
+    const std::uint32_t p =
+        static_cast<std::uint32_t>(hash_unit(pixel_index, seed ^ 0x85ebca6bu) * 4294967296.0);
+    return {hash_unit(sample, p * 0x2c1b3c6du), hash_unit(sample, p * 0x297a2d39u)};
+}
+
 } // namespace glint

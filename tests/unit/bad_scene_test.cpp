@@ -105,7 +105,7 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
       "camera, "
-      "definitions, glint, image, include, integrator, lights, materials, shapes)"}},
+      "definitions, glint, image, include, integrator, lights, materials, quality, shapes)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
      {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, height, "

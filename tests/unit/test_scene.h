@@ -29,7 +29,8 @@ inline SceneDesc scene_desc(const std::string& yaml) {
 }
 
 inline std::unique_ptr<RenderScene> render_scene(const std::string& yaml) {
-    return build_render_scene(scene_desc(yaml), builtin_registry(), AccelOptions{});
+    const SceneDesc desc = scene_desc(yaml);
+    return build_render_scene(desc, builtin_registry(), accel_options_for(desc.quality));
 }
 
 inline RenderResult render_result(const std::string& yaml) {

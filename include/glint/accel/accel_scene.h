@@ -50,6 +50,9 @@ struct AccelOptions {
     BuildQuality quality = BuildQuality::medium;
     // RTC_SCENE_FLAG_ROBUST: watertight triangle tests (numerics.md §0 item 4).
     bool robust = true;
+    // Spheres and planes intersected in float instead of double, and their hits not recomputed
+    // along the double-precision ray (quality.precision: float).
+    bool float_analytic = false;
 };
 
 class AccelScene final : public SceneQueries {

@@ -22,4 +22,11 @@ double intersect_sphere(const Vec3d& o, const Vec3d& d, const Vec3d& c, double r
 double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n, double tnear,
                        double tfar, bool from_surface);
 
+// The same tests in float (the `quality.precision: float` knob): cheaper, less exact; the
+// double versions above are the reference its error is measured against.
+float intersect_sphere_float(const Vec3f& o, const Vec3f& d, const Vec3f& c, float r, float tnear,
+                             float tfar, bool from_surface);
+float intersect_plane_float(const Vec3f& o, const Vec3f& d, const Vec3f& q, const Vec3f& n,
+                            float tnear, float tfar, bool from_surface);
+
 } // namespace glint

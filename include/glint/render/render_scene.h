@@ -14,6 +14,7 @@ namespace glint {
 
 struct RenderScene {
     ImageDesc image;
+    QualityDesc quality; // sampling pattern, adaptive supersampling, pixel filter
     Vec3d render_origin;
     std::unique_ptr<Camera> camera;
     std::unique_ptr<AccelScene> accel;
@@ -39,6 +40,9 @@ struct RenderGeometry {
     std::vector<std::string> warnings;
 };
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin);
+
+// The Embree options the scene's quality knobs ask for (build quality, robust, precision).
+AccelOptions accel_options_for(const QualityDesc& quality);
 
 // `ocio_config` is the OpenColorIO config that textures convert to scene-linear with.
 std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,

@@ -15,6 +15,11 @@ struct SamplePoint {
 SamplePoint pixel_sample(std::uint32_t pixel_index, std::uint32_t sample, std::uint32_t count,
                          std::uint32_t seed);
 
+// Independent uniform positions, hashed from (pixel, sample, seed): the `random` pattern, the
+// baseline that shows what stratification buys.
+SamplePoint random_pixel_sample(std::uint32_t pixel_index, std::uint32_t sample,
+                                std::uint32_t seed);
+
 // Kensler's hash-based permutation of [0, length) selected by `pattern` (the memo's permute()).
 std::uint32_t permute_index(std::uint32_t index, std::uint32_t length, std::uint32_t pattern);
 

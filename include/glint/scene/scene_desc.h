@@ -21,6 +21,28 @@ struct ImageDesc {
     int samples_per_pixel = 1;
 };
 
+// The quality knobs of the `quality` section (docs/scene-format.md, docs/speed-accuracy.md).
+enum class SamplePattern { stratified, random };
+enum class PixelFilter { box, tent, gaussian };
+enum class FresnelChoice { material, exact, schlick };
+enum class BvhQuality { low, medium, high };
+
+struct QualityDesc {
+    std::string preset; // the preset that filled the unwritten knobs, "" for none
+    SamplePattern pattern = SamplePattern::stratified;
+    // Whitted's adaptive supersampling (CACM 1980 §4; POV-Ray +AM2): pixel corners are traced
+    // and a square is split in four while its corners differ by more than the threshold, up to
+    // `adaptive_depth` times. 0 = off (spp samples per pixel instead).
+    double adaptive_threshold = 0.0;
+    int adaptive_depth = 2;
+    PixelFilter filter = PixelFilter::box;
+    double filter_radius = 0.5; // pixels; the filter's default radius unless written
+    FresnelChoice fresnel = FresnelChoice::material;
+    bool float_analytic = false;
+    BvhQuality build = BvhQuality::medium;
+    bool robust = true;
+};
+
 enum class CameraType { perspective, orthographic };
 
 struct CameraDesc {
@@ -75,6 +97,7 @@ struct DefinitionDesc {
 struct SceneDesc {
     std::string file;
     ImageDesc image;
+    QualityDesc quality;
     CameraDesc camera;
     Color background{0.0f};
     std::vector<PluginDesc> materials; // index 0 is the default material
@@ -100,7 +123,9 @@ namespace glint {
 // Stages 1 and 2 together: load the file and its includes, apply `--set` overrides in order,
 // validate. Throws Error with every problem found.
 // `frame` evaluates keyframed values; `animated` (if given) reports whether there were any.
+// `preset` (from --preset) names a quality preset that beats the file's quality.preset; either
+// fills only the knobs that neither the file nor the overrides wrote.
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
-                     const PluginRegistry& registry, double frame = 0.0,
-                     bool* animated = nullptr);
+                     const PluginRegistry& registry, double frame = 0.0, bool* animated = nullptr,
+                     const std::string& preset = "");
 } // namespace glint
