@@ -7,7 +7,12 @@
 
 #include <embree3/rtcore.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -319,6 +324,7 @@ Hit AccelScene::intersect(const Ray& ray, RayCounters& counters) const {
         ++counters.invalid;
         return Hit{};
     }
+    if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::closest});
     RTCRayHit rh = to_embree(ray);
     accel::IntersectContext ctx;
     init_context(ctx, ray);
@@ -333,6 +339,7 @@ bool AccelScene::occluded(const Ray& ray, RayCounters& counters) const {
         ++counters.invalid;
         return false;
     }
+    if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::occluded});
     RTCRay r = to_embree(ray).ray;
     accel::IntersectContext ctx;
     init_context(ctx, ray);
@@ -347,12 +354,36 @@ SceneQueries::Occlusion AccelScene::occluded_by_opaque(const Ray& ray,
         ++counters.invalid;
         return {};
     }
+    if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::probe});
     RTCRay r = to_embree(ray).ray;
     accel::IntersectContext ctx;
     init_context(ctx, ray);
     ctx.pass_transmissive = true;
     rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
     return {r.tfar < 0.0f, ctx.met_transmissive};
+}
+
+double AccelScene::replay(const std::vector<RecordedQuery>& queries, int threads) const {
+    const RTCScene scene = m_impl->top_scene;
+    const auto start = std::chrono::steady_clock::now();
+    auto trace = [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const RecordedQuery& q = queries[i];
+            accel::IntersectContext ctx;
+            init_context(ctx, q.ray);
+            ctx.pass_transmissive = q.kind == RecordedQuery::Kind::probe;
+            RTCRayHit rh = to_embree(q.ray);
+            if (q.kind == RecordedQuery::Kind::closest)
+                rtcIntersect1(scene, &ctx.base, &rh);
+            else
+                rtcOccluded1(scene, &ctx.base, &rh.ray);
+        }
+    };
+    tbb::task_arena arena(threads > 0 ? threads : tbb::this_task_arena::max_concurrency());
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 4096), trace);
+    });
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 } // namespace glint

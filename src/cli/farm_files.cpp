@@ -54,7 +54,8 @@ bool read_checkpoint(const std::string& path, const std::string& settings, const
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& st,
-                 double write_s, double total_s, const std::vector<std::string>& outputs) {
+                 double write_s, double total_s, const std::vector<std::string>& outputs,
+                 double bare_embree_s) {
     std::ostringstream j;
     j.precision(6);
     j << "{\n  \"version\": \"" GLINT_VERSION_STRING "\",\n  \"frame\": " << frame
@@ -65,8 +66,11 @@ void write_stats(const std::string& path, int frame, int threads, const Region& 
       << ", \"total\": " << total_s << "}"
       << ",\n  \"rays\": {\"camera\": " << st.rays.camera << ", \"shadow\": " << st.rays.shadow
       << ", \"secondary\": " << st.rays.secondary << ", \"invalid\": " << st.rays.invalid << "}"
-      << ",\n  \"nonfinite_samples\": " << st.nonfinite_samples
-      << ",\n  \"peak_memory_bytes\": " << peak_memory_bytes() << ",\n  \"outputs\": [";
+      << ",\n  \"nonfinite_samples\": " << st.nonfinite_samples;
+    if (bare_embree_s >= 0.0)
+        j << ",\n  \"bare_embree\": {\"seconds\": " << bare_embree_s
+          << ", \"queries\": " << st.rays.recorded.size() << "}";
+    j << ",\n  \"peak_memory_bytes\": " << peak_memory_bytes() << ",\n  \"outputs\": [";
     for (std::size_t i = 0; i < outputs.size(); ++i)
         j << (i ? ", " : "") << json_string(outputs[i]);
     j << "]\n}\n";

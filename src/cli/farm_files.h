@@ -23,7 +23,8 @@ bool read_checkpoint(const std::string& path, const std::string& settings, const
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& stats,
-                 double write_s, double total_s, const std::vector<std::string>& outputs);
+                 double write_s, double total_s, const std::vector<std::string>& outputs,
+                 double bare_embree_s = -1.0);
 
 // glint merge -o FRAME TILE...: checks that the tiles come from one frame's render settings,
 // do not overlap and cover the frame, then writes it.

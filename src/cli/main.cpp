@@ -271,12 +271,14 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                      " spp " + std::to_string(scene.image.samples_per_pixel) +
                                      " seed " + std::to_string(o.seed.value_or(0));
         for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
+        if (!o.preset.empty()) frame_settings += " --preset " + o.preset;
 
         RenderOptions ro;
         ro.threads = threads;
         ro.seed = o.seed.value_or(0);
         ro.region = region;
         ro.cancel = &signals.cancel;
+        ro.record_queries = o.bare_embree;
         const Region window = effective_region(*render_scene, ro);
         const std::string checkpoint = outs.front() + ".checkpoint.exr";
         std::vector<char> tiles_done;
@@ -333,6 +335,20 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                 << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
                 << " Mrays/s)";
         log.info(summary.str());
+        double bare_seconds = -1.0;
+        if (o.bare_embree) {
+            // The same queries again, shading and hit records left out: the intersection
+            // ceiling this render's ray tree allows.
+            bare_seconds = render_scene->accel->replay(st.rays.recorded, threads);
+            const double n = static_cast<double>(st.rays.recorded.size());
+            std::ostringstream bare;
+            bare.precision(3);
+            bare << "bare Embree: the same " << format_count(st.rays.recorded.size())
+                 << " queries in " << bare_seconds << " s (" << n / bare_seconds / 1e6
+                 << " Mrays/s); glint reaches " << (n / st.seconds) / (n / bare_seconds)
+                 << " of that rate";
+            log.info(bare.str());
+        }
         if (st.rays.invalid > 0)
             log.warn(format_count(st.rays.invalid) +
                      " rays with non-finite or degenerate values were rejected before Embree");
@@ -368,7 +384,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                     .count();
             write_stats(numbered ? expand_frame(o.stats, frame) : o.stats, frame, threads, window,
                         scene.image.samples_per_pixel, ro.seed, load_seconds, build_seconds, st,
-                        write_s, total_s, outs);
+                        write_s, total_s, outs, bare_seconds);
         }
     }
     return k_exit_ok;

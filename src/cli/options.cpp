@@ -75,6 +75,8 @@ Execution:
   --pixel X,Y           render only pixel (X, Y) (column, row from the top) and print its
                         scene-linear value on stdout; writes no file
   -q, --quiet           only warnings and errors on stderr
+  --bare-embree         after rendering, trace the render's own queries again through Embree
+                        with no shading, and report both rates (the intersection ceiling)
 
 Render farm:
   --frames LIST         frames to render, e.g. 1-100x2,150,200-210 (outputs need #### or %04d)
@@ -158,6 +160,8 @@ Options parse_options(int argc, char** argv) {
             o.overrides.push_back(value(a));
         else if (a == "--preset")
             o.preset = value(a);
+        else if (a == "--bare-embree")
+            o.bare_embree = true;
         else if (a == "--width")
             o.width = parse_int(a, value(a), 1, 65536);
         else if (a == "--height")

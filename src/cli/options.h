@@ -45,6 +45,7 @@ struct Options {
     std::string time_limit, max_memory;
     std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
+    bool bare_embree = false; // glint render --bare-embree
 };
 
 // Throws glint::Error(scene) with a usage message on bad arguments.

@@ -71,6 +71,7 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
                 return;
             }
             RenderStats local;
+            local.rays.record = options.record_queries;
             const int x0 = region.x0 + (t % tiles_x) * tile, y0 = region.y0 + (t / tiles_x) * tile;
             const int x1 = std::min(x0 + tile, region.x1), y1 = std::min(y0 + tile, region.y1);
             estimator.render_block(Region{x0, y0, x1, y1}, result.film, local);

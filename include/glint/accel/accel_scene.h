@@ -66,6 +66,9 @@ class AccelScene final : public SceneQueries {
     Hit intersect(const Ray& ray, RayCounters& counters) const override;
     bool occluded(const Ray& ray, RayCounters& counters) const override;
     Occlusion occluded_by_opaque(const Ray& ray, RayCounters& counters) const override;
+    // Traces recorded queries again, exactly as Embree saw them (same rays, contexts and
+    // filters) but with no hit records and no shading, on `threads` threads; returns seconds.
+    double replay(const std::vector<RecordedQuery>& queries, int threads) const;
     // The spheres (top level and instanced) strictly containing `point`, largest first. Planes
     // are not counted: a plane written with its normal towards the camera, as one side of a
     // slab, would otherwise put the camera inside glass. Meshes are not solids here.

@@ -12,17 +12,27 @@
 
 namespace glint {
 
+// One scene query as Embree saw it, kept by `glint render --bare-embree` to trace the same ray
+// tree again with no shading (the intersection ceiling, docs/performance.md).
+struct RecordedQuery {
+    Ray ray;
+    enum class Kind : std::uint8_t { closest, occluded, probe } kind = Kind::closest;
+};
+
 struct RayCounters {
     std::uint64_t camera = 0;
     std::uint64_t shadow = 0;
     std::uint64_t secondary = 0;
-    std::uint64_t invalid = 0; // rejected before reaching Embree (non-finite, degenerate)
+    std::uint64_t invalid = 0;           // rejected before reaching Embree (non-finite, degenerate)
+    bool record = false;                 // keep every query in `recorded`
+    std::vector<RecordedQuery> recorded; // in the order this tile made them
 
     RayCounters& operator+=(const RayCounters& o) {
         camera += o.camera;
         shadow += o.shadow;
         secondary += o.secondary;
         invalid += o.invalid;
+        recorded.insert(recorded.end(), o.recorded.begin(), o.recorded.end());
         return *this;
     }
 };

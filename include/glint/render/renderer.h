@@ -12,8 +12,9 @@
 namespace glint {
 
 struct RenderOptions {
-    int threads = 0;    // 0 = every core TBB may use
-    int tile_size = 32; // pixels per tile side
+    int threads = 0;             // 0 = every core TBB may use
+    int tile_size = 32;          // pixels per tile side
+    bool record_queries = false; // keep every scene query in RenderStats::rays.recorded
     std::uint32_t seed = 0;
     Region region; // only these pixels are rendered (the rest of the film stays 0)
     // Checked before every tile: when it becomes true the render stops within a tile per
