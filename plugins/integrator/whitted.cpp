@@ -225,8 +225,8 @@ class WhittedIntegrator final : public Integrator {
             const double travelled = h.valid() ? h.t : shadow.tfar;
             s = s * segment_transmittance(media->current(), travelled, true);
             if (!h.valid()) return s;
-            const SurfaceResponse r = (*scene.materials)[h.material]->at(
-                scene.surface_point(h, h.geometric_normal, -shadow.direction));
+            const SurfaceResponse r = (*scene.materials)[h.material]->at(scene.surface_point(
+                h, shading_normal_facing(h, shadow.direction), -shadow.direction));
             const Interface in = interface_at(h, shadow, r, *media);
             if (r.is_povray) {
                 // POV-Ray: f·C + t at every crossing, no Fresnel; opaque without filter/transmit.
@@ -235,7 +235,7 @@ class WhittedIntegrator final : public Integrator {
                 s = s * (pf.pigment * pf.filter + Color(pf.transmit));
             } else {
                 if (r.transmission.max_band() <= 0.0f) return Color(0.0f); // opaque blocker
-                const double cos_i = std::fabs(h.geometric_normal.dot(shadow.direction));
+                const double cos_i = std::fabs(h.shading_normal.dot(shadow.direction));
                 const Color f =
                     fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
                 s = s * r.transmission * (Color(1.0f) + f * -1.0f);
@@ -260,8 +260,7 @@ class WhittedIntegrator final : public Integrator {
 
         const Vec3d d =
             (ray.has_precise ? ray.precise_direction : to_double(ray.direction)).normalized();
-        Vec3f n = hit.geometric_normal;
-        if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
+        const Vec3f n = shading_normal_facing(hit, ray.direction); // the side the ray arrives on
         const Vec3d nd = to_double(n);
         const Vec3f v = to_float(-d);
         const SurfaceResponse r =

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace glint {
@@ -203,8 +204,9 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     }
 
     Vec3d p, n;
-    double magnitude = 0.0; // largest coordinate the hit point's rounding scales with
-    double ulps = 2.0;      // error of the float hit point, in units of eps·magnitude
+    std::optional<Vec3d> shading; // interpolated vertex normal, when the mesh has them
+    double magnitude = 0.0;       // largest coordinate the hit point's rounding scales with
+    double ulps = 2.0;            // error of the float hit point, in units of eps·magnitude
     if (rh.hit.geomID == k_sphere_geom) {
         const SphereRecord& s = set->spheres[rh.hit.primID];
         // Re-project onto the surface (pbrt-v4 Sphere::BasicIntersect): removes the error that
@@ -238,6 +240,21 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         p = v0 * (1.0 - u - v) + v1 * u + v2 * v;
         hit.u = rh.hit.u;
         hit.v = rh.hit.v;
+        if (!mesh.uvs.empty()) {
+            const float w = 1.0f - rh.hit.u - rh.hit.v;
+            const float* uv0 = &mesh.uvs[2 * tri[0]];
+            const float* uv1 = &mesh.uvs[2 * tri[1]];
+            const float* uv2 = &mesh.uvs[2 * tri[2]];
+            hit.u = w * uv0[0] + rh.hit.u * uv1[0] + rh.hit.v * uv2[0];
+            hit.v = w * uv0[1] + rh.hit.u * uv1[1] + rh.hit.v * uv2[1];
+        }
+        if (!mesh.normals.empty()) {
+            // Phong's interpolated normal (CACM 18(6), 1975), renormalised.
+            const Vec3d ns = to_double(mesh.normals[tri[0]]) * (1.0 - u - v) +
+                             to_double(mesh.normals[tri[1]]) * u +
+                             to_double(mesh.normals[tri[2]]) * v;
+            if (ns.length() > 1e-12) shading = ns / ns.length();
+        }
         n = (v1 - v0).cross(v2 - v0);
         const double len = n.length();
         n = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);
@@ -252,6 +269,7 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     if (to_render) {
         p = transform_point(*to_render, p);
         n = transform_normal(*to_object, n).normalized();
+        if (shading) shading = transform_normal(*to_object, *shading).normalized();
     }
     magnitude = std::max(magnitude, max_abs_component(p));
     hit.position = to_float(p);
@@ -261,6 +279,7 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     hit.object = (std::uint64_t(rh.hit.instID[0] + 1u) << 40) ^
                  (std::uint64_t(rh.hit.geomID) << 32) ^ within;
     hit.geometric_normal = to_float(n);
+    hit.shading_normal = to_float(shading ? *shading : n);
     hit.position_error = static_cast<float>(ulps * k_float_epsilon * magnitude);
     return hit;
 }

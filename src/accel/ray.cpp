@@ -20,6 +20,12 @@ Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction) {
     return origin;
 }
 
+Vec3f shading_normal_facing(const Hit& hit, const Vec3f& direction) {
+    const float side = hit.geometric_normal.dot(direction) > 0.0f ? -1.0f : 1.0f;
+    const Vec3f n = hit.shading_normal;
+    return n.dot(hit.geometric_normal) * side < 0.0f ? -n : n;
+}
+
 bool is_valid_ray(const Ray& ray) {
     constexpr float k_embree_limit = 1.844e18f;
     if (!is_finite(ray.origin) || !is_finite(ray.direction)) return false;

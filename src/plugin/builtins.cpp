@@ -33,8 +33,7 @@ class DirectIntegrator final : public Integrator {
         const Hit hit = scene.queries->intersect(ray, counters);
         if (!hit.valid()) return scene.background;
 
-        Vec3f n = hit.geometric_normal;
-        if (n.dot(ray.direction) > 0.0f) n = -n; // shade the side the ray arrives on
+        const Vec3f n = shading_normal_facing(hit, ray.direction); // the side the ray arrives on
         const SurfacePoint point = scene.surface_point(hit, n, -ray.direction.normalized());
         const SurfaceResponse response = (*scene.materials)[hit.material]->at(point);
 

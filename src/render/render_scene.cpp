@@ -40,6 +40,9 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         mesh.indices = shape.indices;
         for (const Vec3d& v : shape.vertices)
             mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
+        for (const Vec3d& n : shape.normals)
+            mesh.normals.push_back(to_float(transform_normal(normal_matrix, n).normalized()));
+        for (const double uv : shape.uvs) mesh.uvs.push_back(static_cast<float>(uv));
         set.meshes.push_back(std::move(mesh));
         return true;
     }

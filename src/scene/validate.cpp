@@ -4,6 +4,7 @@
 #include "glint/geometry/transform.h"
 #include "glint/plugin/registry.h"
 #include "glint/scene/scene_desc.h"
+#include "mesh_attributes.h"
 #include "object_reader.h"
 #include "validate_plugin.h"
 
@@ -488,6 +489,8 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         }
     } else if (*type == "mesh") {
         shape.kind = ShapeKind::mesh;
+        r.has("normals"); // known keys even when the vertices are broken and they go unread
+        r.has("uvs");
         const std::size_t before = m_diagnostics.list().size();
         shape.vertices = read_points(r, "vertices");
         const ir::Node* tris = r.get("triangles");
@@ -524,6 +527,8 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
                     shape.indices.push_back(static_cast<std::uint32_t>(*index));
                 }
             }
+            shape.normals = read_mesh_normals(r, shape.vertices.size());
+            shape.uvs = read_mesh_uvs(r, shape.vertices.size());
         }
     } else if (*type == "instance") {
         shape.kind = ShapeKind::instance;

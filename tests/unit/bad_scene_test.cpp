@@ -185,6 +185,15 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:6:24: error: shapes[0] key \"triangles\"[0]: vertex index out of range (expected "
       "an integer in [0, 3), got 3)"}},
+    {"mesh_normals_count",
+     ErrorKind::scene,
+     {"{file}:7:14: error: shapes[0] key \"normals\": wrong count (expected one per vertex, 3, "
+      "got 2)"}},
+    {"mesh_uvs_nan",
+     ErrorKind::scene,
+     {"{file}:7:26: error: shapes[0] key \"normals\"[1]: zero vector (expected a direction)",
+      "{file}:8:23: error: shapes[0] key \"uvs\"[1][1]: not a number (expected a finite number, "
+      "got \".nan\")"}},
     {"polygon_self_intersecting",
      ErrorKind::scene,
      {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is self-intersecting (edge 0 "

@@ -25,6 +25,9 @@ struct PlaneRecord {
 struct MeshRecord {
     std::vector<Vec3f> vertices;
     std::vector<std::uint32_t> indices; // three per triangle
+    // Optional, one per vertex: unit normals in the record's space, and (u, v) pairs.
+    std::vector<Vec3f> normals;
+    std::vector<float> uvs;
     std::uint32_t material = 0;
 };
 

@@ -37,12 +37,17 @@ struct Ray {
 
 struct Hit {
     float t = std::numeric_limits<float>::infinity();
-    Vec3f position;           // on the surface, computed from the primitive, not from o + t·d
-    Vec3f geometric_normal;   // unit length, outward as the shape defines it
+    Vec3f position;         // on the surface, computed from the primitive, not from o + t·d
+    Vec3f geometric_normal; // unit length, outward as the shape defines it
+    // Unit normal for shading: the mesh's per-vertex normals interpolated by the barycentrics
+    // (Phong shading), else the geometric normal. It may point to either side of the surface;
+    // shade with shading_normal_facing(). Offsets and inside/outside use the geometric normal.
+    Vec3f shading_normal;
     float position_error = 0; // absolute bound on |position - exact surface point| per axis
     std::uint32_t material = 0;
     // Surface parameterisation: spheres (longitude, colatitude)/(2π, π) in object space, planes
-    // and polygons their in-plane coordinates, meshes the triangle's barycentrics.
+    // and polygons their in-plane coordinates, meshes their per-vertex uvs interpolated by the
+    // barycentrics, or the triangle's barycentrics when they have none.
     float u = 0.0f, v = 0.0f;
     // `position` before rounding to float: textures evaluate patterns here, so a pattern edge
     // falls where the double-precision surface says (as in POV-Ray), not a float ulp away.
@@ -61,6 +66,11 @@ struct Hit {
 // Returns the origin for a ray leaving `hit` in `direction`: the hit point pushed along the
 // geometric normal, to the side the ray goes, by its error bound (pbrt-v4 OffsetRayOrigin).
 Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction);
+
+// The shading normal turned to the side of the surface `direction` arrives from: the side the
+// geometric normal faces the incoming ray on (pbrt-v4 §3.8.3 FaceForward, applied to the shading
+// normal so lighting never comes from inside the surface).
+Vec3f shading_normal_facing(const Hit& hit, const Vec3f& direction);
 
 // A ray is valid for Embree when every field is finite, the direction is non-zero, the origin is
 // below Embree's 1.844e18 limit and 0 <= tnear <= tfar (numerics.md §0 item 6: Debian's Embree
