@@ -1,5 +1,6 @@
 #include "glint/render/render_scene.h"
 
+#include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 #include "glint/plugin/instantiate.h"
 
@@ -37,12 +38,17 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::mesh: {
         MeshRecord mesh;
         mesh.material = shape.material;
-        mesh.indices = shape.indices;
-        for (const Vec3d& v : shape.vertices)
+        // A subdivision cage is refined here, in object space, once per shape (stage: commit).
+        SubdividedMesh refined;
+        if (shape.subdivision) refined = subdivide(shape.vertices, shape.uvs, *shape.subdivision);
+        const bool sub = shape.subdivision.has_value();
+        mesh.indices = sub ? std::move(refined.indices) : shape.indices;
+        for (const Vec3d& v : sub ? refined.positions : shape.vertices)
             mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
-        for (const Vec3d& n : shape.normals)
+        for (const Vec3d& n : sub ? refined.normals : shape.normals)
             mesh.normals.push_back(to_float(transform_normal(normal_matrix, n).normalized()));
-        for (const double uv : shape.uvs) mesh.uvs.push_back(static_cast<float>(uv));
+        for (const double uv : sub ? refined.uvs : shape.uvs)
+            mesh.uvs.push_back(static_cast<float>(uv));
         set.meshes.push_back(std::move(mesh));
         return true;
     }

@@ -5,6 +5,7 @@
 #include "glint/plugin/registry.h"
 #include "glint/scene/scene_desc.h"
 #include "mesh_attributes.h"
+#include "mesh_subdivision.h"
 #include "object_reader.h"
 #include "validate_plugin.h"
 
@@ -113,6 +114,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
             }
         }
     }
+    resolve_subdivision_levels(scene, m_diagnostics);
     top.finish();
     return scene;
 }
@@ -491,13 +493,25 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         shape.kind = ShapeKind::mesh;
         r.has("normals"); // known keys even when the vertices are broken and they go unread
         r.has("uvs");
+        declare_mesh_subdivision_keys(r);
         const std::size_t before = m_diagnostics.list().size();
         shape.vertices = read_points(r, "vertices");
         const ir::Node* tris = r.get("triangles");
+        const bool has_faces = r.node().find("faces") != nullptr;
         if (m_diagnostics.list().size() != before) {
             // Vertex errors are reported; indices into a broken vertex list would only repeat them.
         } else if (shape.vertices.empty()) {
             r.error("vertices", "empty (expected a list of [x, y, z] points)");
+        } else if (has_faces && tris) {
+            r.error("faces", "not allowed with \"triangles\" (expected one of triangles or faces)");
+        } else if (has_faces) {
+            shape.normals = read_mesh_normals(r, shape.vertices.size());
+            shape.uvs = read_mesh_uvs(r, shape.vertices.size());
+            std::vector<std::uint32_t> sizes, indices;
+            if (read_mesh_faces(r, shape.vertices.size(), sizes, indices))
+                finish_mesh_topology(r, shape, "faces", std::move(sizes), std::move(indices));
+            else
+                check_subdivision_keys(r);
         } else if (!tris || tris->kind != ir::NodeKind::sequence || tris->items.empty()) {
             r.error("triangles", "missing or empty (expected a list of [i, j, k] vertex indices)");
         } else {
@@ -529,6 +543,13 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
             }
             shape.normals = read_mesh_normals(r, shape.vertices.size());
             shape.uvs = read_mesh_uvs(r, shape.vertices.size());
+            if (m_diagnostics.list().size() == before) {
+                // Triangles are a cage of 3-sided faces when the mesh is subdivided.
+                std::vector<std::uint32_t> sizes(shape.indices.size() / 3, 3u);
+                std::vector<std::uint32_t> indices = std::move(shape.indices);
+                shape.indices.clear();
+                finish_mesh_topology(r, shape, "triangles", std::move(sizes), std::move(indices));
+            }
         }
     } else if (*type == "instance") {
         shape.kind = ShapeKind::instance;

@@ -194,6 +194,44 @@ const std::vector<BadCase> k_cases = {
      {"{file}:7:26: error: shapes[0] key \"normals\"[1]: zero vector (expected a direction)",
       "{file}:8:23: error: shapes[0] key \"uvs\"[1][1]: not a number (expected a finite number, "
       "got \".nan\")"}},
+    {"subdiv_non_manifold",
+     ErrorKind::scene,
+     {"{file}:6:12: error: shapes[0] key \"faces\": non-manifold edge (0, 1): 3 faces share it "
+      "(expected at most 2)",
+      "{file}:10:12: error: shapes[1] key \"faces\": degenerate edge (1, 1): a face repeats a "
+      "vertex (expected distinct vertices along every face)"}},
+    {"subdiv_bad_values",
+     ErrorKind::scene,
+     {"{file}:7:23: error: shapes[0] key \"faces\"[0]: vertex index out of range (expected an "
+      "integer in [0, 4), got 4)",
+      "{file}:8:49: error: shapes[0] key \"subdivision\" key \"level\": out of range (expected "
+      "an integer in [0, 8], got 12)",
+      "{file}:13:41: error: shapes[1] key \"creases\"[0] key \"sharpness\": out of range "
+      "(expected a number in [0, 10], got -1)",
+      "{file}:13:53: error: shapes[1] key \"creases\"[1] key \"edge\": not an edge of the cage "
+      "(expected two vertices adjacent in a face, got 0 and 2)",
+      "{file}:14:38: error: shapes[1] key \"corners\"[0] key \"sharpness\": not a number "
+      "(expected a finite number, got \".nan\")",
+      "{file}:18:27: error: shapes[2] key \"subdivision\" key \"scheme\": unknown scheme "
+      "\"doo-sabin\" (expected one of: catmull-clark, loop)",
+      "{file}:19:15: error: shapes[2] key \"boundary\": unknown boundary rule \"sharp\" "
+      "(expected one of: edge-and-corner, edge-only, none)"}},
+    {"subdiv_misused_keys",
+     ErrorKind::scene,
+     {"{file}:7:12: error: shapes[0] key \"faces\": face 0 has 4 vertices (expected triangles "
+      "only: the loop scheme subdivides triangle cages)",
+      "{file}:12:14: error: shapes[1] key \"creases\": only used with subdivision (expected a "
+      "subdivision key, or no creases)",
+      "{file}:15:12: error: shapes[2] key \"faces\": not allowed with \"triangles\" (expected "
+      "one of triangles or faces)",
+      "{file}:20:14: error: shapes[3] key \"normals\": not used with subdivision (expected no "
+      "normals: the limit surface's normals are computed)",
+      "{file}:21:39: error: shapes[3] key \"subdivision\" key \"adaptive\": not allowed with "
+      "\"level\" (expected either a fixed level or adaptive: {pixel_tolerance: P})"}},
+    {"subdiv_too_many_triangles",
+     ErrorKind::scene,
+     {"{file}:6:18: error: shapes[0] key \"subdivision\": too many triangles at level 8 "
+      "(expected at most 50000000, got 52428800)"}},
     {"polygon_self_intersecting",
      ErrorKind::scene,
      {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is self-intersecting (edge 0 "

@@ -5,6 +5,7 @@
 #include "glint/core/color.h"
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/geometry/subdivision.h"
 #include "glint/plugin/params.h"
 #include "glint/scene/ir.h"
 
@@ -61,6 +62,9 @@ struct ShapeDesc {
     // space (transformed by the inverse transpose); uvs are two doubles per vertex (u, v).
     std::vector<Vec3d> normals;
     std::vector<double> uvs;
+    // mesh with `subdivision`: the cage (vertices above, faces here); `indices` stays empty and
+    // the commit stage refines it with OpenSubdiv.
+    std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
 };
