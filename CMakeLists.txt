@@ -74,5 +74,9 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
 endforeach()
 add_dependencies(glint ${GLINT_PLUGIN_TARGETS})
 
+# Speed/accuracy measurements of subdivision levels (docs/subdivision.md); not a test.
+add_executable(bench_subdiv tools/bench_subdiv.cpp)
+target_link_libraries(bench_subdiv PRIVATE glint_core glint_warnings)
+
 enable_testing()
 add_subdirectory(tests)

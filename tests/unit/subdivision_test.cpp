@@ -71,10 +71,10 @@ TEST(SubdivCube, LimitPointsDoNotMoveWithLevelAndVerticesOfVerticesComeFirst) {
 }
 
 TEST(SubdivCube, ControlPointsConvergeToTheLimitAboutFourTimesPerLevel) {
-    // Max distance of the refined level-n control points from their limit points: monotone, and
-    // shrinking by a factor near 4 per level (C² away from extraordinary vertices, where the
-    // subdominant eigenvalue is 1/4 for quads; at the valence-3 corners it is about 0.42, i.e.
-    // a ratio near 2.4, which bounds the worst case). Measured: 0.866, 0.305, 0.128, 0.054, ...
+    // Max distance of the refined level-n control points from their limit points: monotone and
+    // shrinking about 4× per level, as the refinement's second differences do (the control
+    // points converge to the limit as h²). Measured: 0.866, 0.199, 0.0476, 0.0118, 0.00294,
+    // 0.000733, ... (4.0–4.35× per level).
     std::vector<double> errors;
     for (int level = 0; level <= 6; ++level) {
         SubdivideOptions o;
@@ -84,10 +84,67 @@ TEST(SubdivCube, ControlPointsConvergeToTheLimitAboutFourTimesPerLevel) {
     EXPECT_NEAR(errors[0], std::sqrt(3.0) / 2.0, 1e-7); // corner (1,1,1) -> (0.5,0.5,0.5)
     for (std::size_t l = 1; l < errors.size(); ++l) {
         EXPECT_LT(errors[l], errors[l - 1]) << l;
-        EXPECT_GT(errors[l - 1] / errors[l], 2.0) << l;
-        EXPECT_LT(errors[l - 1] / errors[l], 5.0) << l;
+        EXPECT_GT(errors[l - 1] / errors[l], 3.5) << l;
+        EXPECT_LT(errors[l - 1] / errors[l], 4.5) << l;
     }
     EXPECT_LT(errors[6], 2e-3);
+}
+
+namespace {
+
+// Distances of the rendered level-n surface (flat triangles between limit points) from the limit
+// surface at its edge and quad-diagonal middles, against the limit points that level n + 1
+// inserts there (children of faces numbered after those of vertices, then children of edges).
+std::vector<double> chordal_errors(int level) {
+    SubdivideOptions keep;
+    keep.keep_control_points = true;
+    const SubdividedMesh coarse = subdivide(k_cube, {}, cube_desc(level), keep);
+    const SubdividedMesh fine = subdivide(k_cube, {}, cube_desc(level + 1), keep);
+    const std::size_t nv = coarse.positions.size(), nf = coarse.face_count;
+    std::vector<double> out;
+    for (std::size_t f = 0; f < nf; ++f) {
+        const std::uint32_t* q = &coarse.indices[6 * f]; // quad f = triangles 2f, 2f + 1
+        const std::uint32_t quad[4] = {q[0], q[1], q[2], q[5]};
+        // The numbering: the face's child is its centroid (Catmull–Clark face rule).
+        Vec3d centroid(0.0);
+        for (const std::uint32_t v : quad) centroid += coarse.control_points[v] / 4.0;
+        EXPECT_LT((fine.control_points[nv + f] - centroid).length(), 1e-6) << f;
+        const Vec3d mid = (coarse.positions[quad[0]] + coarse.positions[quad[2]]) / 2.0;
+        out.push_back((mid - fine.positions[nv + f]).length());
+    }
+    for (std::size_t e = 0; e < coarse.edges.size() / 2; ++e) {
+        const Vec3d a = coarse.positions[coarse.edges[2 * e]],
+                    b = coarse.positions[coarse.edges[2 * e + 1]];
+        out.push_back(((a + b) / 2.0 - fine.positions[nv + nf + e]).length());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+TEST(SubdivCube, ChordalErrorShrinksFourTimesAwayFromExtraordinaryVertices) {
+    // Away from the eight valence-3 vertices the limit is C² and the chordal error of flat
+    // triangles falls as h², 4× per level (the median); at them it falls by 1/λ, λ the
+    // subdominant eigenvalue (5 + cos(2π/3) + cos(π/3)·√(2(9 + cos(2π/3))))/16 = 0.4101 (Doo &
+    // Sabin 1978; Halstead et al. 1993), i.e. 2.44× (the maximum). Measured (tools/bench_subdiv):
+    // max 0.0139, 0.00555, 0.00227; median 0.00469, 0.00113, 0.000277 at levels 3, 4, 5.
+    const double lambda =
+        (5.0 + std::cos(2.0 * k_pi / 3.0) +
+         std::cos(k_pi / 3.0) * std::sqrt(2.0 * (9.0 + std::cos(2.0 * k_pi / 3.0)))) /
+        16.0;
+    std::vector<double> max, median;
+    for (int level = 2; level <= 5; ++level) {
+        const std::vector<double> e = chordal_errors(level);
+        max.push_back(e.back());
+        median.push_back(e[e.size() / 2]);
+    }
+    for (std::size_t i = 1; i < max.size(); ++i) {
+        EXPECT_LT(max[i], max[i - 1]);
+        EXPECT_NEAR(median[i - 1] / median[i], 4.0, 0.4) << i;
+    }
+    EXPECT_NEAR(max[2] / max[3], 1.0 / lambda, 0.1);
+    EXPECT_LT(max[3], 2.5e-3); // level 5: 0.27 px at the bench camera (docs/subdivision.md)
 }
 
 TEST(SubdivCube, NormalsPointOutOfTheSolidAndAreUnit) {
