@@ -4,6 +4,7 @@
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
+#include <opensubdiv/sdc/crease.h>
 
 #include <cmath>
 #include <memory>
@@ -116,6 +117,14 @@ std::unique_ptr<Far::TopologyRefiner> make_refiner(std::size_t vertex_count,
     return refiner;
 }
 
+// The normal of face `fv` at its corner k from the two face edges meeting there (counter-
+// clockwise faces give the outward normal); not normalised, zero when they are parallel.
+Vec3d corner_normal(const std::vector<Vec3d>& positions, Far::ConstIndexArray fv, int k) {
+    const int m = fv.size();
+    const Vec3d& p = positions[fv[k]];
+    return (positions[fv[(k + 1) % m]] - p).cross(positions[fv[(k + m - 1) % m]] - p);
+}
+
 } // namespace
 
 std::uint64_t subdivided_triangle_count(const SubdivisionDesc& desc, int level) {
@@ -216,8 +225,6 @@ SubdividedMesh subdivide(const std::vector<Vec3d>& vertices, const std::vector<d
         const Vec3d t1(tangent1[i].v[0], tangent1[i].v[1], tangent1[i].v[2]);
         const Vec3d t2(tangent2[i].v[0], tangent2[i].v[1], tangent2[i].v[2]);
         const Vec3d normal = t1.cross(t2);
-        // Degenerate tangents (rare: a sharp corner of a collapsed face) leave a zero normal,
-        // patched below from the faces around the vertex.
         out.normals[i] = normal.length() > 0.0 ? normal / normal.length() : Vec3d(0.0);
     }
     if (has_uvs) {
@@ -230,30 +237,57 @@ SubdividedMesh subdivide(const std::vector<Vec3d>& vertices, const std::vector<d
         }
     }
 
+    // Degenerate tangents (rare: a sharp corner of a collapsed face) leave a zero normal; use
+    // the faces around the vertex instead.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (out.normals[i].length() > 0.0) continue;
+        Vec3d sum(0.0);
+        for (const int f : last.GetVertexFaces(static_cast<int>(i)))
+            sum += corner_normal(out.positions, last.GetFaceVertices(f), 0);
+        out.normals[i] = sum.length() > 0.0 ? sum / sum.length() : Vec3d(0.0, 0.0, 1.0);
+    }
+
+    // On an infinitely sharp crease or corner the limit surface has a different tangent plane on
+    // each side, which one vertex normal cannot carry: such vertices get a copy per face with
+    // that face's own normal at the corner (its edges there, on the limit surface; O(h) from the
+    // one-sided limit normal), so a sharp edge shades sharp.
+    std::vector<char> sharp(n, 0);
+    for (int e = 0; e < last.GetNumEdges(); ++e) {
+        if (last.IsEdgeBoundary(e) || !Sdc::Crease::IsInfinite(last.GetEdgeSharpness(e))) continue;
+        const auto ev = last.GetEdgeVertices(e);
+        sharp[ev[0]] = sharp[ev[1]] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (Sdc::Crease::IsInfinite(last.GetVertexSharpness(static_cast<int>(i)))) sharp[i] = 1;
+
     // Faces -> triangles: quads split along (0, 2), other polygons fanned from their first vertex
     // (only level-0 Catmull–Clark cages have them; Loop levels are all triangles).
     out.face_count = static_cast<std::size_t>(last.GetNumFaces());
     out.indices.reserve(3 * subdivided_triangle_count(desc, level));
+    std::vector<std::uint32_t> corner;
     for (int f = 0; f < last.GetNumFaces(); ++f) {
         // With boundary `none` OpenSubdiv tags the faces on the boundary as holes: their
         // vertices support the interior faces' limit surface, but they have none of their own.
         if (last.IsFaceHole(f)) continue;
         const auto fv = last.GetFaceVertices(f);
-        for (int k = 1; k + 1 < fv.size(); ++k) {
-            out.indices.push_back(static_cast<std::uint32_t>(fv[0]));
-            out.indices.push_back(static_cast<std::uint32_t>(fv[k]));
-            out.indices.push_back(static_cast<std::uint32_t>(fv[k + 1]));
+        corner.assign(fv.begin(), fv.end());
+        for (int k = 0; k < fv.size(); ++k) {
+            if (!sharp[fv[k]]) continue;
+            const Vec3d normal = corner_normal(out.positions, fv, k);
+            if (normal.length() == 0.0) continue;
+            corner[k] = static_cast<std::uint32_t>(out.positions.size());
+            out.positions.push_back(out.positions[fv[k]]);
+            out.normals.push_back(normal.normalized());
+            if (has_uvs) {
+                out.uvs.push_back(out.uvs[2 * fv[k]]);
+                out.uvs.push_back(out.uvs[2 * fv[k] + 1]);
+            }
         }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (out.normals[i].length() > 0.0) continue;
-        Vec3d sum(0.0);
-        for (const int f : last.GetVertexFaces(static_cast<int>(i))) {
-            const auto fv = last.GetFaceVertices(f);
-            const Vec3d& a = out.positions[fv[0]];
-            sum += (out.positions[fv[1]] - a).cross(out.positions[fv[2]] - a);
+        for (std::size_t k = 1; k + 1 < corner.size(); ++k) {
+            out.indices.push_back(corner[0]);
+            out.indices.push_back(corner[k]);
+            out.indices.push_back(corner[k + 1]);
         }
-        out.normals[i] = sum.length() > 0.0 ? sum / sum.length() : Vec3d(0.0, 0.0, 1.0);
     }
 
     if (options.keep_control_points) {

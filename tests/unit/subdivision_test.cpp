@@ -194,6 +194,33 @@ TEST(SubdivCrease, InfinitelySharpCreaseLoopIsAPlanarBSplineCurve) {
     EXPECT_GT(m.positions[5].y, -0.75);
 }
 
+TEST(SubdivCrease, SharpCreaseShadesSharpWithAFaceNormalPerSide) {
+    // Every triangle of the flat creased top face has the normal (0, 1, 0) at all three corners,
+    // the crease vertices included (they are duplicated per face); the side faces' triangles
+    // at the same crease points tilt away from it.
+    SubdivisionDesc d = cube_desc(4);
+    crease_top(d, 10.0);
+    const SubdividedMesh m = subdivide(k_cube, {}, d);
+    int top = 0, side_at_crease = 0;
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        bool all_top = true;
+        for (int k = 0; k < 3; ++k)
+            all_top = all_top && std::fabs(m.positions[m.indices[t + k]].y - 1.0) < 1e-6;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t i = m.indices[t + k];
+            if (all_top) {
+                EXPECT_GT(m.normals[i].y, 1.0 - 1e-9) << t / 3;
+            } else if (std::fabs(m.positions[i].y - 1.0) < 1e-6) {
+                EXPECT_LT(m.normals[i].y, 0.75) << t / 3; // a side face's corner on the crease
+                ++side_at_crease;
+            }
+        }
+        top += all_top ? 1 : 0;
+    }
+    EXPECT_EQ(top, 16 * 16 * 2);
+    EXPECT_GT(side_at_crease, 0);
+}
+
 TEST(SubdivCrease, SemiSharpCreasesLieBetweenSmoothAndSharp) {
     // The corner's height rises monotonically with sharpness, from the smooth 1/2 to 1.
     double previous = 0.0;
