@@ -1,5 +1,6 @@
 #include "glint/io/pov_export.h"
 
+#include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 
 #include <cmath>
@@ -199,19 +200,34 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
            << xfm << " }\n";
         break;
     case ShapeKind::polygon:
-    case ShapeKind::mesh:
-        // Polygons as the triangles glint renders, so both renderers see the same surface.
+    case ShapeKind::mesh: {
+        // Polygons as the triangles glint renders, so both renderers see the same surface:
+        // subdivision cages refined as glint refines them, vertex normals as smooth triangles.
+        SubdividedMesh refined;
+        if (s.subdivision) refined = subdivide(s.vertices, s.uvs, *s.subdivision);
+        const bool sub = s.subdivision.has_value();
+        const std::vector<Vec3d>& p = sub ? refined.positions : s.vertices;
+        const std::vector<Vec3d>& n = sub ? refined.normals : s.normals;
+        const std::vector<std::uint32_t>& index = sub ? refined.indices : s.indices;
         os << indent << "mesh {\n";
-        for (std::size_t i = 0; i + 2 < s.indices.size(); i += 3)
-            os << indent << "  triangle { " << vec(s.vertices[s.indices[i]]) << ", "
-               << vec(s.vertices[s.indices[i + 1]]) << ", " << vec(s.vertices[s.indices[i + 2]])
-               << " }\n";
+        for (std::size_t i = 0; i + 2 < index.size(); i += 3) {
+            if (n.empty()) {
+                os << indent << "  triangle { " << vec(p[index[i]]) << ", " << vec(p[index[i + 1]])
+                   << ", " << vec(p[index[i + 2]]) << " }\n";
+                continue;
+            }
+            os << indent << "  smooth_triangle {";
+            for (int k = 0; k < 3; ++k)
+                os << (k ? ", " : " ") << vec(p[index[i + k]]) << ", " << vec(n[index[i + k]]);
+            os << " }\n";
+        }
         // A closed mesh is a solid for POV-Ray only with an inside_vector; without it rays
         // never enter its interior and refraction differs. Polygons stay open surfaces.
         os << indent << " " << (s.kind == ShapeKind::mesh ? "inside_vector <0, 0, 1>" : "") << tex
            << xfm << "\n"
            << indent << "}\n";
         break;
+    }
     case ShapeKind::instance:
         os << indent << "object { D" << s.definition << xfm << " }\n";
         break;

@@ -81,3 +81,24 @@ shapes: [{type: sphere, material: glass}]
     std::snprintf(expected, sizeof expected, "fade_distance %.17g fade_power 1001", fd);
     EXPECT_TRUE(has(e.sdl, expected)) << e.sdl;
 }
+
+TEST(PovExport, SubdividedAndNormalMeshesAreSmoothTriangles) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+shapes:
+  - {type: mesh, vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: [[0, 1, 2]],
+     normals: [[0, 0, 1], [0, 0, 1], [0, 0, 1]]}
+  - type: mesh
+    vertices: [[-1,-1,-1],[1,-1,-1],[1,1,-1],[-1,1,-1],[-1,-1,1],[1,-1,1],[1,1,1],[-1,1,1]]
+    faces: [[0,3,2,1],[4,5,6,7],[0,1,5,4],[2,3,7,6],[1,2,6,5],[0,4,7,3]]
+    subdivision: {level: 2}
+)"));
+    EXPECT_TRUE(has(e.sdl, "smooth_triangle { <0, 0, 0>, <0, 0, 1>, <1, 0, 0>, <0, 0, 1>, "
+                           "<0, 1, 0>, <0, 0, 1> }"))
+        << e.sdl;
+    // The refined cube as glint renders it: 6 · 4 · 4 quads, 192 triangles, plus the one above.
+    std::size_t count = 0;
+    for (std::size_t at = e.sdl.find("smooth_triangle"); at != std::string::npos;
+         at = e.sdl.find("smooth_triangle", at + 1))
+        ++count;
+    EXPECT_EQ(count, 193u);
+}
