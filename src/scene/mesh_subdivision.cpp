@@ -277,8 +277,8 @@ void finish_mesh_topology(ObjectReader& r, ShapeDesc& shape, const char* faces_k
                 const Triangulation tri = triangulate_polygon(outline);
                 if (!tri.problem.empty())
                     r.error(faces_key, "face " + std::to_string(f) + ": polygon " + tri.problem +
-                                           " (faces are triangulated as planar polygons unless "
-                                           "the mesh has subdivision)");
+                                           "; without subdivision faces are triangulated as "
+                                           "planar polygons");
                 for (const std::uint32_t k : tri.indices)
                     shape.indices.push_back(face_indices[first + k]);
             }

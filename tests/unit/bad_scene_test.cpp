@@ -194,6 +194,13 @@ const std::vector<BadCase> k_cases = {
      {"{file}:7:26: error: shapes[0] key \"normals\"[1]: zero vector (expected a direction)",
       "{file}:8:23: error: shapes[0] key \"uvs\"[1][1]: not a number (expected a finite number, "
       "got \".nan\")"}},
+    {"mesh_faces_bad",
+     ErrorKind::scene,
+     {"{file}:7:12: error: shapes[0] key \"faces\": face 0: polygon is not planar (vertex 3 is "
+      "0.707107 from the plane of vertices 0, 2, 1); without subdivision faces are triangulated "
+      "as planar polygons",
+      "{file}:9:42: error: shapes[1] key \"vertices\"[2][1]: not a number (expected a finite "
+      "number, got \".nan\")"}},
     {"subdiv_non_manifold",
      ErrorKind::scene,
      {"{file}:6:12: error: shapes[0] key \"faces\": non-manifold edge (0, 1): 3 faces share it "
@@ -412,6 +419,30 @@ TEST(BadSceneCli, AllErrorsOfAFileArePrinted) {
             << where << " missing from:\n"
             << r.stderr_text;
     EXPECT_NE(r.stderr_text.find("6 errors"), std::string::npos) << r.stderr_text;
+}
+
+TEST(BadSceneCli, SubdivisionOverBudgetExitsTwoAndWritesNothing) {
+    // The budget is checked at validation, before any refinement or output.
+    const std::string file = k_bad_dir + "/subdiv_too_many_triangles.yaml";
+    const std::string out = ::testing::TempDir() + "glint_subdiv_budget.png";
+    std::remove(out.c_str());
+    const std::string command = std::string("'") + GLINT_BINARY + "' render '" + file + "' -o '" +
+                                out + "' 2>&1 >/dev/null";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string text;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
+    const int status = ::pclose(pipe);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << text;
+    EXPECT_NE(text.find(file + ":6:18: error: shapes[0] key \"subdivision\": too many triangles"),
+              std::string::npos)
+        << text;
+    FILE* written = std::fopen(out.c_str(), "rb");
+    EXPECT_EQ(written, nullptr);
+    if (written) std::fclose(written);
 }
 
 TEST(BadSceneCli, MissingIncludeExitsThree) {
