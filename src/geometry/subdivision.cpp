@@ -6,6 +6,7 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 #include <opensubdiv/sdc/crease.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -151,11 +152,14 @@ std::vector<std::string> check_subdivision_cage(std::size_t vertex_count,
         const auto v = base.GetEdgeVertices(e);
         const std::string edge = "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ")";
         const int faces = base.GetEdgeFaces(e).size();
-        if (v[0] == v[1])
-            problems.push_back("degenerate edge " + edge +
-                               ": a face repeats a vertex (expected distinct vertices along "
-                               "every face)");
-        else if (faces > 2)
+        if (v[0] == v[1]) {
+            const std::string problem = "degenerate edge " + edge +
+                                        ": a face repeats a vertex (expected distinct vertices "
+                                        "along every face)";
+            // Far makes one edge (v, v) per repetition; one report per vertex is enough.
+            if (std::find(problems.begin(), problems.end(), problem) == problems.end())
+                problems.push_back(problem);
+        } else if (faces > 2)
             problems.push_back("non-manifold edge " + edge + ": " + std::to_string(faces) +
                                " faces share it (expected at most 2)");
         else

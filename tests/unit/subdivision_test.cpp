@@ -359,6 +359,12 @@ TEST(SubdivCage, NonManifoldAndDegenerateCagesAreReported) {
     p = check_subdivision_cage(5, d);
     ASSERT_EQ(p.size(), 1u);
     EXPECT_EQ(p[0], "non-manifold vertex 0 (expected its faces to form one fan)");
+    d.face_sizes = {3};
+    d.face_indices = {0, 0, 0}; // three edges (0, 0), one report
+    p = check_subdivision_cage(1, d);
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_EQ(p[0], "degenerate edge (0, 0): a face repeats a vertex (expected distinct vertices "
+                    "along every face)");
     EXPECT_TRUE(check_subdivision_cage(8, cube_desc(2)).empty());
 }
 
