@@ -43,7 +43,8 @@ target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VER
 target_link_libraries(glint_core
   PUBLIC Imath::Imath
   PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenEXR::OpenEXR PkgConfig::OCIO
-          ${CMAKE_DL_LIBS})
+          ${OSD_CPU_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(glint_core SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
 
 # OpenImageIO lives in a module loaded on first use (src/image/oiio/oiio_module.h says why):
 # lib/glint/glint_oiio.so, beside libglint_core.so.
@@ -80,6 +81,10 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
   list(APPEND GLINT_PLUGIN_TARGETS glint_plugin_${type})
 endforeach()
 add_dependencies(glint ${GLINT_PLUGIN_TARGETS} glint_oiio)
+
+# Speed/accuracy measurements of subdivision levels (docs/subdivision.md); not a test.
+add_executable(bench_subdiv tools/bench_subdiv.cpp)
+target_link_libraries(bench_subdiv PRIVATE glint_core glint_warnings)
 
 enable_testing()
 add_subdirectory(tests)
