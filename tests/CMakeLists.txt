@@ -3,7 +3,8 @@ include(GoogleTest)
 # Broken plugins for the loader's error tests, in a folder of their own.
 set(GLINT_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 set(GLINT_TEST_PLUGINS "")
-foreach(name bad_abi misnamed not_a_plugin)
+# nan_integrator returns NaN/Inf samples on purpose (tests/extremes).
+foreach(name bad_abi misnamed not_a_plugin nan_integrator)
   add_library(glint_test_plugin_${name} MODULE plugins/${name}.cpp)
   set_target_properties(glint_test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
                         LIBRARY_OUTPUT_DIRECTORY ${GLINT_TEST_PLUGIN_DIR})
@@ -23,6 +24,24 @@ target_compile_definitions(glint_tests PRIVATE
   GLINT_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}")
 add_dependencies(glint_tests glint ${GLINT_TEST_PLUGINS})
 gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+
+# The extremes suite (docs/extremes.md): numerical edge cases, each against a closed form, a
+# symmetry or a double-precision reference.
+file(GLOB GLINT_EXTREMES_SOURCES CONFIGURE_DEPENDS extremes/*.cpp)
+add_executable(glint_extremes_tests ${GLINT_EXTREMES_SOURCES})
+target_include_directories(glint_extremes_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(glint_extremes_tests PRIVATE glint_core glint_warnings GTest::gtest_main
+                      embree TBB::tbb OpenImageIO::OpenImageIO PkgConfig::OCIO)
+target_compile_definitions(glint_extremes_tests PRIVATE
+  GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GLINT_BINARY="$<TARGET_FILE:glint>"
+  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
+  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}"
+  GLINT_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}"
+  GLINT_TEST_WORK_DIR="${CMAKE_BINARY_DIR}/extremes-work")
+add_dependencies(glint_extremes_tests glint ${GLINT_TEST_PLUGINS})
+gtest_discover_tests(glint_extremes_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     TEST_PREFIX "extremes." DISCOVERY_TIMEOUT 60)
 
 # Every scene in scenes/ must validate against docs/scene.schema.json (Debian's python3-jsonschema).
 add_test(NAME scene_schema
