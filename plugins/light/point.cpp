@@ -23,7 +23,15 @@ class PointLight final : public Light {
         const float distance = to_light.length();
         LightSample s;
         s.distance = distance;
-        s.direction = distance > 0.0f ? to_light / distance : Vec3f(0.0f, 1.0f, 0.0f);
+        // A light at the shading point (distance 0, or below float resolution) has no
+        // direction, so it lights nothing there: any choice of L would be arbitrary (before,
+        // L = +y lit such points fully). docs/plugins.md, docs/extremes.md.
+        if (!(distance > 0.0f)) {
+            s.direction = Vec3f(0.0f, 1.0f, 0.0f);
+            s.intensity = Color(0.0f);
+            return s;
+        }
+        s.direction = to_light / distance;
         s.intensity = m_intensity * static_cast<float>(attenuation(distance));
         return s;
     }
@@ -79,7 +87,9 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
 
 PluginDescriptor descriptor() {
     return light_plugin(
-        "point", "Point light; no falloff by default (as POV-Ray), or POV-Ray fade, or 1/d².",
+        "point",
+        "Point light; no falloff by default (as POV-Ray), or POV-Ray fade, or 1/d²; it lights "
+        "nothing at its own position (distance 0: no direction).",
         k_params, make);
 }
 

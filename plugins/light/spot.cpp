@@ -26,7 +26,13 @@ class SpotLight final : public Light {
         const float distance = to_light.length();
         LightSample s;
         s.distance = distance;
-        s.direction = distance > 0.0f ? to_light / distance : m_axis;
+        // At the light's own position the direction is undefined: no light (as point.cpp).
+        if (!(distance > 0.0f)) {
+            s.direction = m_axis;
+            s.intensity = Color(0.0f);
+            return s;
+        }
+        s.direction = to_light / distance;
         s.intensity =
             m_intensity * static_cast<float>(cone(-s.direction.dot(m_axis)) * fade(distance));
         return s;
@@ -96,7 +102,9 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
 }
 
 PluginDescriptor descriptor() {
-    return light_plugin("spot", "Spot light with POV-Ray's radius/falloff/tightness cone.",
+    return light_plugin("spot",
+                        "Spot light with POV-Ray's radius/falloff/tightness cone; it lights "
+                        "nothing at its own position.",
                         k_params, make);
 }
 
