@@ -51,6 +51,13 @@ std::string format_count(std::uint64_t n) {
     return s.str();
 }
 
+// "3 non-finite samples discarded, first at pixel (x, y)" (x = column, y = row from the top).
+std::string nonfinite_report(const RenderStats& st) {
+    return format_count(st.nonfinite_samples) + " non-finite sample" +
+           (st.nonfinite_samples == 1 ? "" : "s") + " discarded, first at pixel (" +
+           std::to_string(st.first_nonfinite_x) + ", " + std::to_string(st.first_nonfinite_y) + ")";
+}
+
 int run_plugins(const Options& o) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
@@ -126,6 +133,11 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             build_render_scene(scene, registry, AccelOptions{}, find_ocio_config(o));
         RenderStats stats;
         const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
+        if (stats.nonfinite_samples > 0) {
+            if (o.fail_on_nan)
+                throw Error(ErrorKind::render, nonfinite_report(stats) + "; --fail-on-nan");
+            log.warn(nonfinite_report(stats));
+        }
         std::printf("pixel %d,%d: %.9g %.9g %.9g (%llu camera, %llu shadow, %llu secondary rays)\n",
                     px, py, static_cast<double>(c[0]), static_cast<double>(c[1]),
                     static_cast<double>(c[2]), static_cast<unsigned long long>(stats.rays.camera),
@@ -332,11 +344,18 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         if (st.rays.invalid > 0)
             log.warn(format_count(st.rays.invalid) +
                      " rays with non-finite or degenerate values were rejected before Embree");
-        if (st.nonfinite_samples > 0)
-            log.warn(format_count(st.nonfinite_samples) +
-                     " non-finite samples were left out, first at pixel " +
-                     std::to_string(st.first_nonfinite_x) + "," +
-                     std::to_string(st.first_nonfinite_y));
+        if (st.nonfinite_samples > 0) {
+            // The renderer kept them out of the image; with --fail-on-nan nothing is written.
+            const std::string what = nonfinite_report(st);
+            if (o.fail_on_nan)
+                throw Error(ErrorKind::render,
+                            what +
+                                "; --fail-on-nan: no output written (reproduce one with "
+                                "--pixel " +
+                                std::to_string(st.first_nonfinite_x) + "," +
+                                std::to_string(st.first_nonfinite_y) + ")");
+            log.warn(what);
+        }
 
         settings.window = window;
         settings.metadata = {{"scene", o.scene},

@@ -70,6 +70,9 @@ Execution:
   --seed N              sampling seed (default 0)
   --pixel X,Y           render only pixel (X, Y) (column, row from the top) and print its
                         scene-linear value on stdout; writes no file
+  --fail-on-nan         fail (exit 1, no output written) when any sample is NaN or
+                        infinite; without it such samples are left out of their pixel,
+                        counted and reported with the first pixel
   -q, --quiet           only warnings and errors on stderr
 
 Render farm:
@@ -97,8 +100,9 @@ Image comparison (glint diff):
   --heatmap OUT         write an image of the difference (log scale around T)
   --json                print the metrics as one JSON object
 
-Exit codes: 0 ok, 1 render failure, 2 usage or scene error, 3 missing input file,
-4 cannot write output, 75 interrupted with a checkpoint (resumable), 128+n killed by signal n.
+Exit codes: 0 ok, 1 render failure (also: non-finite samples with --fail-on-nan), 2 usage or
+scene error, 3 missing input file, 4 cannot write output, 75 interrupted with a checkpoint
+(resumable), 128+n killed by signal n.
 )";
 }
 
@@ -209,6 +213,8 @@ Options parse_options(int argc, char** argv) {
             o.progress = value(a);
         else if (a == "--stats")
             o.stats = value(a);
+        else if (a == "--fail-on-nan")
+            o.fail_on_nan = true;
         else if (a == "--skip-existing")
             o.skip_existing = true;
         else if (a == "--resume")

@@ -33,6 +33,7 @@ struct Options {
     std::string time_limit, max_memory;
     std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
+    bool fail_on_nan = false; // a NaN/Inf sample fails the render (exit 1, nothing written)
 };
 
 // Throws glint::Error(scene) with a usage message on bad arguments.

@@ -81,17 +81,21 @@ inline std::string read_file(const std::filesystem::path& path) {
 
 struct CliResult {
     int exit_code = -1;
-    std::string err; // stderr
+    std::string out, err; // stdout, stderr
 };
 
-// Runs `glint ARGS` with an optional environment prefix (e.g. "GLINT_PLUGIN_PATH=... ").
+// Runs `glint ARGS --progress none` in the foreground, capturing stdout and stderr in `dir`,
+// with an optional environment prefix (e.g. "GLINT_PLUGIN_PATH=... ").
 inline CliResult run_glint(const std::string& args, const std::filesystem::path& dir,
                            const std::string& env = "") {
+    const std::string out_file = (dir / "stdout.txt").string();
     const std::string err_file = (dir / "stderr.txt").string();
-    const std::string cmd = env + std::string(GLINT_BINARY) + " " + args + " 2>" + err_file;
+    const std::string cmd = env + std::string(GLINT_BINARY) + " " + args + " --progress none >" +
+                            out_file + " 2>" + err_file;
     const int status = std::system(cmd.c_str());
     CliResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(out_file);
     r.err = read_file(err_file);
     return r;
 }

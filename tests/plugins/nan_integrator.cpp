@@ -1,5 +1,5 @@
 // Integrator `nan_integrator`, for tests only: returns a non-finite sample (NaN or +Inf, per
-// `value`) for every camera ray whose render-space origin has x > `threshold`, and 0.5 grey
+// `value`) for every camera ray whose render-space origin has x >= `threshold`, and 0.5 grey
 // otherwise. With an orthographic camera this marks a known block of pixel columns, so the
 // renderer's non-finite accounting (count, first pixel) and the CLI's --fail-on-nan can be
 // checked exactly. Built into build/test-plugins, loaded through GLINT_PLUGIN_PATH.
@@ -17,7 +17,7 @@ class NanIntegrator final : public Integrator {
 
     Color radiance(const Ray& ray, const ShadingScene&, RayCounters&) const override {
         const double x = ray.has_precise ? ray.precise_origin.x : double(ray.origin.x);
-        return x > m_threshold ? Color(m_bad) : Color(0.5f);
+        return x >= m_threshold ? Color(m_bad) : Color(0.5f);
     }
 
   private:
@@ -31,7 +31,7 @@ const std::vector<ParamSpec> k_params = {
      0.0,
      -1e15,
      1e15,
-     "camera rays starting at x > threshold return `value`",
+     "camera rays starting at x >= threshold return `value`",
      {},
      false},
     {"value",
