@@ -1,5 +1,6 @@
 #include "glint/geometry/polygon.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -73,6 +74,20 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices) {
     if (!(plane_normal.length() > 1e-12 * extent * extent)) {
         result.problem = "has zero area (all its vertices are collinear or repeated)";
         return result;
+    }
+    // A vertex equal to the one before it (or the last equal to the first, as outlines exported
+    // closed are written) makes a zero-length edge, on which ear clipping finds no ear; say so
+    // rather than "no ear found".
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t prev = (i + n - 1) % n;
+        if (vertices[i] == vertices[prev]) {
+            const std::size_t first = std::min(i, prev), second = std::max(i, prev);
+            result.problem = "has a repeated vertex: vertex " + std::to_string(second) +
+                             " equals vertex " + std::to_string(first) +
+                             " (expected consecutive vertices to differ; the outline closes by "
+                             "itself, so the first vertex is not repeated at the end)";
+            return result;
+        }
     }
     const Vec3d unit_plane = plane_normal.normalized();
     for (std::size_t i = 0; i < n; ++i) {

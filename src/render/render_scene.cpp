@@ -14,10 +14,43 @@ Mat4d render_transform(const Mat4d& object_to_world, const Vec3d& render_origin)
     return object_to_world * translation(-render_origin);
 }
 
+// A triangle of zero area to double precision: two indices equal, or its edges parallel
+// (|e1 × e2| ≤ 1e-12 |e1| |e2|, i.e. an angle below 1e-12 rad, far below what float can
+// resolve). It can never be hit properly and has no normal (numerics.md §5, §7 case 26b).
+bool is_degenerate(const std::vector<Vec3d>& v, const std::uint32_t* tri) {
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) return true;
+    const Vec3d e1 = v[tri[1]] - v[tri[0]], e2 = v[tri[2]] - v[tri[0]];
+    return !(e1.cross(e2).length() > 1e-12 * e1.length() * e2.length());
+}
+
+// The triangles without the degenerate ones. A mesh reports them once per shape; a polygon's
+// own triangulation can end with a zero-area ear when vertices lie on one edge (a square with an
+// edge midpoint), which is dropped without a word since the outline itself is fine.
+std::vector<std::uint32_t> proper_triangles(const ShapeDesc& shape,
+                                            std::vector<std::string>& warnings) {
+    std::vector<std::uint32_t> out;
+    std::size_t skipped = 0, first = 0;
+    const std::size_t count = shape.indices.size() / 3;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t* tri = &shape.indices[3 * i];
+        if (is_degenerate(shape.vertices, tri)) {
+            if (skipped++ == 0) first = i;
+            continue;
+        }
+        out.insert(out.end(), tri, tri + 3);
+    }
+    if (skipped > 0 && shape.kind == ShapeKind::mesh)
+        warnings.push_back(shape.loc.to_string() + ": mesh: " + std::to_string(skipped) + " of " +
+                           std::to_string(count) + " triangles have zero area and are skipped " +
+                           "(first: triangles[" + std::to_string(first) + "])");
+    return out;
+}
+
 // Adds one shape to `set` with its transform baked in, in double before rounding to float.
 // Returns false when the shape needs an instance instead (a sphere under a non-similarity
 // transform is an ellipsoid, which only its own object space can describe).
-bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render) {
+bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render,
+               std::vector<std::string>& warnings) {
     const Mat4d normal_matrix = object_to_render.inverse();
     switch (shape.kind) {
     case ShapeKind::sphere: {
@@ -37,7 +70,8 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::mesh: {
         MeshRecord mesh;
         mesh.material = shape.material;
-        mesh.indices = shape.indices;
+        mesh.indices = proper_triangles(shape, warnings);
+        if (mesh.indices.empty()) return true; // nothing left to hit
         for (const Vec3d& v : shape.vertices)
             mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
         set.meshes.push_back(std::move(mesh));
@@ -74,7 +108,7 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
         GeometrySet proto;
         for (const ShapeDesc& shape : def.shapes) {
             // Validation rejected spheres that a definition's transform would make ellipsoids.
-            add_baked(proto, shape, shape.transform);
+            add_baked(proto, shape, shape.transform, out.warnings);
         }
         out.prototypes.push_back(std::move(proto));
     }
@@ -83,12 +117,12 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
         check_precision(shape, to_render, out.warnings);
         if (shape.kind == ShapeKind::instance) {
             out.instances.push_back(InstanceRecord{shape.definition, to_render});
-        } else if (!add_baked(out.top, shape, to_render)) {
+        } else if (!add_baked(out.top, shape, to_render, out.warnings)) {
             // A non-uniformly scaled sphere: its own prototype, placed by an instance.
             GeometrySet proto;
             ShapeDesc local = shape;
             local.transform = Mat4d();
-            add_baked(proto, local, local.transform);
+            add_baked(proto, local, local.transform, out.warnings);
             out.instances.push_back(
                 InstanceRecord{static_cast<std::uint32_t>(out.prototypes.size()), to_render});
             out.prototypes.push_back(std::move(proto));

@@ -18,8 +18,8 @@ struct Triangulation {
 // twice the area.
 Vec3d newell_normal(const std::vector<Vec3d>& vertices);
 
-// Fails (problem set) for fewer than 3 vertices, zero area, non-planar or self-intersecting
-// outlines. The triangles keep the polygon's winding.
+// Fails (problem set) for fewer than 3 vertices, zero area, a vertex repeating the one before
+// it, non-planar or self-intersecting outlines. The triangles keep the polygon's winding.
 Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices);
 
 } // namespace glint
