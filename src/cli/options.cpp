@@ -53,7 +53,8 @@ Usage:
 Output:
   -o, --output FILE     write FILE; repeatable. .exr is scene-linear; .png, .jpg, .tif are
                         display-referred through OpenColorIO. Default: SCENE's name + .exr
-  --half                write EXR as half floats (default: 32-bit float)
+  --half                write EXR as half floats (default: 32-bit float); values beyond
+                        65504, the largest finite half, are clamped to it
   --ocio PATH           OpenColorIO config (default: $OCIO, else the config shipped with glint)
   --display NAME        OCIO display for PNG/JPEG/TIFF (default: the config's default)
   --view NAME           OCIO view (default: the display's default; shipped: Standard,

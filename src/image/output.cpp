@@ -196,7 +196,14 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         // Written only into a finished file: --skip-existing trusts frames that carry it.
         spec.attribute("glint:complete", "1");
         spec.attribute("Software", "glint " GLINT_VERSION_STRING);
-        const std::vector<float> pixels = whole ? film.rgb : crop(film.rgb, film.width, window);
+        std::vector<float> pixels = whole ? film.rgb : crop(film.rgb, film.width, window);
+        if (settings.half_float) {
+            // No Inf may reach an output (architecture: numerics): half's largest finite value
+            // is 65504 (IEEE 754 binary16), and OpenImageIO converts anything above it to +Inf.
+            // Clamp instead; the film itself is finite (the renderer drops non-finite samples).
+            constexpr float k_half_max = 65504.0f;
+            for (float& v : pixels) v = std::clamp(v, -k_half_max, k_half_max);
+        }
         write_atomically(path, spec, pixels.data(), OIIO::TypeDesc::FLOAT, settings.cancel);
         return;
     }
