@@ -169,9 +169,10 @@ std::string slab(double h, const std::string& transmittance) {
 } // namespace
 
 TEST(Media, SlabOfThicknessZeroAndHugeAttenuatesAsTToTheDelta) {
-    // T = 0.5 per unit through h: 0.5^h. h = 0 (coincident faces) gives exactly 1, h = 1e-6
-    // gives 0.99999931, h = 1e15 (the coordinate limit) gives exactly 0; never NaN.
-    for (double h : {0.0, 1e-6, 1e-3, 1.0, 1e15}) {
+    // T = 0.5 per unit through h: 0.5^h. h = 1e-6 gives 0.99999931, h = 1e15 (the coordinate
+    // limit) gives exactly 0; never NaN. (h = 0, coincident faces, also renders 1, but not
+    // because the slab is crossed: see ThinGlassSlabSeriesAtNormalIncidence.)
+    for (double h : {1e-6, 1e-3, 1.0, 1e15}) {
         const RenderResult r = render_yaml(slab(h, "0.5"));
         const double expected = std::pow(0.5, h);
         test::expect_color(r.film.pixel(16, 16), expected, expected, expected, 1e-6);
@@ -195,4 +196,48 @@ TEST(Media, RayEscapingIntoAnUnclosedMediumIsFinite) {
                                         "glass, ior: 1, transmittance: ";
     test::expect_color(render_yaml(scene + "1}}\n").film.pixel(16, 16), 1, 1, 1, 0);
     test::expect_color(render_yaml(scene + "0.999}}\n").film.pixel(16, 16), 0, 0, 0, 0);
+}
+
+namespace {
+
+// A glass slab (ior 1.5) between z = 0 and z = −h at normal incidence, max depth 8, no cut-off.
+// Behind the camera a black plane catches the reflected light, so the pixel is the slab's
+// transmission alone.
+double slab_transmission(double h, const std::string& transmittance) {
+    const RenderResult r =
+        render_yaml(k_ortho +
+                    "background: 1\nmaterials:\n  s: {type: hall, preset: glass, ior: 1.5, "
+                    "transmittance: " +
+                    transmittance +
+                    "}\n  black: {type: hall, color: 0, diffuse: 0}\n"
+                    "integrator: {type: whitted, max_depth: 8, adc_bailout: 0}\n"
+                    "shapes:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: s}\n"
+                    "  - {type: plane, point: [0, 0, " +
+                    num(-h) +
+                    "], normal: [0, 0, -1], material: s}\n"
+                    "  - {type: plane, point: [0, 0, 6], normal: [0, 0, -1], material: black}\n");
+    EXPECT_EQ(nonfinite_values(r.film), 0u);
+    return r.film.pixel(16, 16)[0];
+}
+
+} // namespace
+
+TEST(Media, ThinGlassSlabSeriesAtNormalIncidence) {
+    // numerics.md §7 cases 10–11: T = (1 − R)² τ Σ_j (R² τ²)^j with R = 0.04 and τ = T^h. Each
+    // internal round trip uses two bounces, so depth 8 keeps j = 0..3 (the back face is met at
+    // depths 1, 3, 5, 7): 0.9216·(1 + 0.0016 + 0.0016² + 0.0016³) = 0.92307692 for τ = 1, the
+    // h → 0 limit (1 − R)/(1 + R) = 0.923077 to 1e-8.
+    const auto partial = [](double tau) {
+        double sum = 0.0;
+        for (int j = 0; j < 4; ++j) sum += std::pow(0.04 * 0.04 * tau * tau, j);
+        return 0.96 * 0.96 * tau * sum;
+    };
+    EXPECT_NEAR(partial(1.0), 0.96 / 1.04, 1e-8);
+    for (double h : {1e-6, 1e-3, 1.0})
+        EXPECT_NEAR(slab_transmission(h, "1"), partial(1.0), 1e-6) << h;
+    // τ = 0.5 through h = 1: 0.460984 (the closed form (1 − R)²τ/(1 − R²τ²) to 1e-9).
+    EXPECT_NEAR(slab_transmission(1.0, "0.5"), partial(0.5), 1e-6);
+    EXPECT_NEAR(partial(0.5), 0.9216 * 0.5 / (1 - 0.0016 * 0.25), 1e-9);
+    // Not asserted (docs/extremes.md, known limitation): h = 0, two coincident opposite-facing
+    // planes, renders 1.0 instead of the limit 0.923077, because the back face is reported first.
 }

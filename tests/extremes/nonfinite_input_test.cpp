@@ -118,3 +118,14 @@ TEST(NonFiniteInput, OverridesAreCheckedLikeTheFile) {
               std::string::npos)
         << r.err;
 }
+
+TEST(NonFiniteInput, SphereBeyondEmbreesBoundsIsRejectedNotDropped) {
+    // numerics.md §7 case 5: Embree silently drops primitives whose bounds exceed 1.844e18, so a
+    // radius of 1e19 must not reach it; radius 0 has no surface.
+    EXPECT_EQ(scene_errors("glint: 1\nshapes: [{type: sphere, radius: 1e19}]\n"),
+              std::vector<std::string>{"test.yaml:2:33: error: shapes[0] key \"radius\": out of "
+                                       "range (expected a number > 0 and <= 1e+15, got 1e+19)"});
+    EXPECT_EQ(scene_errors("glint: 1\nshapes: [{type: sphere, radius: 0}]\n"),
+              std::vector<std::string>{"test.yaml:2:33: error: shapes[0] key \"radius\": out of "
+                                       "range (expected a number > 0 and <= 1e+15, got 0)"});
+}

@@ -124,3 +124,17 @@ TEST(NonFiniteSamples, PixelModeReportsAndFails) {
               std::string::npos)
         << fail.err;
 }
+
+TEST(NonFiniteSamples, FiniteGuardSurvivesTheReleaseFlags) {
+    // numerics.md §7 case 25: under -ffast-math GCC folds isfinite(NaN) to true and the
+    // renderer's guard would vanish. This file is built with the same flags as the library.
+#ifdef __FAST_MATH__
+    FAIL() << "built with -ffast-math: the non-finite guards are compiled away";
+#endif
+    volatile float zero = 0.0f; // not folded at compile time
+    const float nan = zero / zero, inf = 1.0f / zero;
+    EXPECT_FALSE(Color(nan, 0.0f, 0.0f).is_finite());
+    EXPECT_FALSE(Color(0.0f, inf, 0.0f).is_finite());
+    EXPECT_FALSE(Color(0.0f, 0.0f, -inf).is_finite());
+    EXPECT_TRUE(Color(3.4e38f, 0.0f, 1e-38f).is_finite());
+}
