@@ -250,8 +250,10 @@ class WhittedIntegrator final : public Integrator {
         return s; // pathological stacks of surfaces: keep what is left
     }
 
+    // `continued`: POV-Ray ior-1 continuations so far along this chain of rays (they do not use
+    // up depth, so they are bounded separately to bound the recursion; see k_max_continued).
     Color trace(const Ray& ray, const ShadingScene& scene, RayCounters& counters, int depth,
-                float weight, const MediumStack& media) const {
+                float weight, const MediumStack& media, int continued = 0) const {
         const Hit hit = scene.queries->intersect(ray, counters);
         // The segment just travelled lies in the current medium (T_r^Δ, T_t^Δ of the model).
         const Color along =
@@ -268,8 +270,8 @@ class WhittedIntegrator final : public Integrator {
             (*scene.materials)[hit.material]->at(scene.surface_point(hit, n, v));
         const Interface in = interface_at(hit, ray, r, media);
         if (r.is_povray)
-            return along *
-                   trace_povray(ray, hit, r, in, d, n, scene, counters, depth, weight, media);
+            return along * trace_povray(ray, hit, r, in, d, n, scene, counters, depth, weight,
+                                        media, continued);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
         const Color f = fresnel_reflectance(r.fresnel, cos_i, in.relative_ior, in.outside_ior);
         const bool transmits = scene.has_transmission && r.transmission.max_band() > 0.0f;
@@ -318,14 +320,14 @@ class WhittedIntegrator final : public Integrator {
                 const Ray reflected = leaving(hit, reflect(d, nd));
                 ++counters.secondary;
                 result += mirror * trace(reflected, scene, counters, depth + 1,
-                                         weight * mirror.max_band(), media);
+                                         weight * mirror.max_band(), media, continued);
             }
             const Color through = r.transmission * (Color(1.0f) + f * -1.0f);
             if (m_terms.refraction && refracted && through.max_band() * weight > m_bailout) {
                 const Ray t = leaving(hit, *refracted);
                 ++counters.secondary;
                 result += through * trace(t, scene, counters, depth + 1,
-                                          weight * through.max_band(), in.beyond());
+                                          weight * through.max_band(), in.beyond(), continued);
             }
         }
         return result * along;
@@ -340,7 +342,7 @@ class WhittedIntegrator final : public Integrator {
     Color trace_povray(const Ray& ray, const Hit& hit, const SurfaceResponse& r,
                        const Interface& in, const Vec3d& d, const Vec3f& n,
                        const ShadingScene& scene, RayCounters& counters, int depth, float weight,
-                       const MediumStack& media) const {
+                       const MediumStack& media, int continued) const {
         const PovrayFinish& pf = r.povray;
         const Color& c = pf.pigment;
         const float alpha = 1.0f - pf.filter - pf.transmit;
@@ -406,18 +408,25 @@ class WhittedIntegrator final : public Integrator {
             const float child_weight = weight * std::max({ft[0], ft[1], ft[2]});
             const double eta = 1.0 / in.relative_ior; // Heckbert's η = n_i / n_t
             if (std::fabs(eta - 1.0) < 1e-10) {
-                // ior 1: the ray continues straight on and does not use up depth.
-                const Ray t = leaving(hit, ray.has_precise ? ray.precise_direction
-                                                           : to_double(ray.direction));
-                ++counters.secondary;
-                result += fade * ft * trace(t, scene, counters, depth, child_weight, in.beyond());
+                // ior 1: the ray continues straight on and does not use up depth (POV-Ray). The
+                // recursion is still bounded: beyond k_max_continued crossings along one chain
+                // the continuation is black, as POV-Ray's trace limits are (before, a ray
+                // through ~5000 such surfaces overflowed a render thread's stack).
+                if (continued < k_max_continued) {
+                    const Ray t = leaving(hit, ray.has_precise ? ray.precise_direction
+                                                               : to_double(ray.direction));
+                    ++counters.secondary;
+                    result +=
+                        fade * ft *
+                        trace(t, scene, counters, depth, child_weight, in.beyond(), continued + 1);
+                }
             } else if (depth < m_max_depth && child_weight >= m_bailout) {
                 const std::optional<Vec3d> refracted = refract(d, nd, in.relative_ior);
                 total_internal = !refracted;
                 const Ray t = leaving(hit, refracted ? *refracted : reflect(d, nd));
                 ++counters.secondary;
                 const Color traced = trace(t, scene, counters, depth + 1, child_weight,
-                                           refracted ? in.beyond() : media);
+                                           refracted ? in.beyond() : media, continued);
                 // TIR: the mirror ray at 100 %, not filtered by F_t.
                 result += total_internal ? fade * traced : fade * ft * traced;
             }
@@ -426,7 +435,8 @@ class WhittedIntegrator final : public Integrator {
             weight * rho_weight >= m_bailout) {
             const Ray reflected = leaving(hit, reflect(d, nd));
             ++counters.secondary;
-            Color lr = trace(reflected, scene, counters, depth + 1, weight * rho_weight, media);
+            Color lr =
+                trace(reflected, scene, counters, depth + 1, weight * rho_weight, media, continued);
             if (pf.reflection_exponent != 1.0f) {
                 const float e = 1.0f / pf.reflection_exponent;
                 for (int b = 0; b < Color::k_bands; ++b) lr[b] = std::pow(std::max(0.0f, lr[b]), e);
@@ -435,6 +445,11 @@ class WhittedIntegrator final : public Integrator {
         }
         return result;
     }
+
+    // POV-Ray ior-1 continuations allowed along one chain of rays: with max_depth ≤ 256 this
+    // keeps the recursion within 768 levels (2000 measured safe on a TBB worker's stack, 5000
+    // not).
+    static constexpr int k_max_continued = 512;
 
     int m_max_depth;
     float m_bailout;

@@ -84,3 +84,34 @@ TEST(Depth, ThousandIsRejectedWithTheRange) {
               std::vector<std::string>{"test.yaml:2:40: error: integrator key \"max_depth\": out "
                                        "of range (expected an integer in [0, 256], got 1000)"});
 }
+
+namespace {
+
+// `n` parallel `povray` planes of ior 1, fully transmitting (transmit 1, no diffuse/ambient),
+// 0.01 apart in front of background 1: POV-Ray continues an ior-1 ray straight on without
+// using up depth, so each plane costs one recursion level but no depth.
+std::string povray_stack(int n) {
+    std::string yaml = "glint: 1\nimage: {resolution: [2, 2]}\n"
+                       "camera: {type: orthographic, height: 1, position: [0, 0, 1], look_at: "
+                       "[0, 0, 0]}\nbackground: 1\n"
+                       "materials: {p: {type: povray, pigment: 1, transmit: 1, diffuse: 0, "
+                       "ambient: 0}}\nshapes:\n";
+    for (int i = 0; i < n; ++i)
+        yaml += "  - {type: plane, point: [0, 0, " + num(-0.01 * i) +
+                "], normal: [0, 0, 1], material: p}\n";
+    return yaml;
+}
+
+} // namespace
+
+TEST(Depth, PovrayIorOneContinuationsAreBoundedWithoutUsingDepth) {
+    // 300 planes: all crossed (300 continuations, more than max_depth 5), the background shows.
+    const RenderResult through = render_yaml(povray_stack(300));
+    test::expect_color(through.film.pixel(0, 0), 1, 1, 1, 0);
+    EXPECT_EQ(through.stats.rays.secondary, 4u * 300u);
+    // 5000 planes used to overflow a render thread's stack (SIGSEGV). The recursion now stops
+    // after 512 continuations along one chain, and the rest is black, as POV-Ray's own limits.
+    const RenderResult deep = render_yaml(povray_stack(5000));
+    test::expect_color(deep.film.pixel(1, 1), 0, 0, 0, 0);
+    EXPECT_EQ(deep.stats.rays.secondary, 4u * 512u);
+}
