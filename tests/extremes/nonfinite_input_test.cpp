@@ -129,3 +129,17 @@ TEST(NonFiniteInput, SphereBeyondEmbreesBoundsIsRejectedNotDropped) {
               std::vector<std::string>{"test.yaml:2:33: error: shapes[0] key \"radius\": out of "
                                        "range (expected a number > 0 and <= 1e+15, got 0)"});
 }
+
+TEST(NonFiniteInput, CameraThatWouldMakeNaNRaysIsRejected) {
+    // numerics.md §7 case 24 (NaN camera direction): looking straight down with the default up
+    // (0, 1, 0), or up nearly parallel to the view, would give a NaN right vector.
+    EXPECT_EQ(scene_errors("glint: 1\ncamera: {position: [0, 5, 0], look_at: [0, 0, 0]}\n"),
+              std::vector<std::string>{
+                  "test.yaml:2:9: error: camera key \"up\": parallel to the viewing direction or "
+                  "zero (expected a vector that is not parallel to look_at - position)"});
+    EXPECT_EQ(scene_errors("glint: 1\ncamera: {position: [0, 5, 0], look_at: [0, 4.9999999999, 0], "
+                           "up: [0, 1, 1e-20]}\n"),
+              std::vector<std::string>{
+                  "test.yaml:2:66: error: camera key \"up\": parallel to the viewing direction or "
+                  "zero (expected a vector that is not parallel to look_at - position)"});
+}
