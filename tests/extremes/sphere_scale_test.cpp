@@ -1,8 +1,9 @@
 // numerics.md §7 cases 1, 2 and 7: spheres of radius 1e-4 and 1e6 seen from near and far, and
 // a camera inside a sphere. Each pixel centre is intersected in double (the Ray Tracing Gems
 // ch. 7 formulas of src/geometry/analytic.cpp, validated by tests/unit/analytic_test.cpp against
-// the closed form), then: coverage must match exactly (pixels whose ray passes within 1e-6·r of
-// the rim are skipped), and the diffuse shading k_dr·C·I·max(0, N·L) must match to 2e-6 (float
+// the closed form), then: coverage must match the closed form (perpendicular distance of the
+// centre ray below r) exactly, skipping pixels whose ray passes within 1e-6·r of the rim, and
+// the diffuse shading k_dr·C·I·max(0, N·L) must match to 2e-6 (float
 // output; measured worst 1.7e-7).
 #include "extremes.h"
 
@@ -54,9 +55,14 @@ Outcome check(const SphereView& v, int n = 48) {
                 ++out.skipped;
                 continue;
             }
+            // Closed-form coverage: the centre ray meets the sphere iff its perpendicular
+            // distance from the centre is below r (for a camera outside, iff the angle to the
+            // centre is below asin(r/D), the projected radius); inside, always.
+            const bool covers = perp < rad && (f.length() < rad || f.dot(d) < 0.0);
             const double t = intersect_sphere(o, d, c, rad, 0.0, INFINITY, false);
+            EXPECT_EQ(covers, std::isfinite(t)) << x << "," << y; // the reference agrees
             const Color px = r.film.pixel(x, y);
-            if (!std::isfinite(t)) {
+            if (!covers) {
                 ++out.empty;
                 if (px[0] != 0.0f) ++out.wrong_coverage;
                 continue;
