@@ -199,7 +199,13 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
                                    set->spheres[rh.hit.primID].radius, 0.0, INFINITY, self)
                 : intersect_plane(o, d, set->planes[rh.hit.primID].point,
                                   set->planes[rh.hit.primID].normal, 0.0, INFINITY, self);
-        if (std::isfinite(precise) && std::fabs(precise - t) <= 1e-3 * (1.0 + t)) t = precise;
+        // The float ray starts at the offset origin, so its distance differs from the double
+        // one by up to that offset as well: without it in the window, secondary rays ~1e4 from
+        // the camera (offsets ~1e-3) kept the float distance and missed the chord's end by up
+        // to 3e-3 (tests/extremes SelfIntersection).
+        const double offset = (to_double(ray.origin) - ray.precise_origin).length() / d.length();
+        if (std::isfinite(precise) && std::fabs(precise - t) <= 1e-3 * (1.0 + t) + 2.0 * offset)
+            t = precise;
     }
 
     Vec3d p, n;

@@ -1,0 +1,129 @@
+// Rays leaving a surface (numerics.md §7 cases 3 and 8): from a point on a sphere, inward rays
+// must hit the far end of the chord, 2r·cosθ away, and outward rays must hit nothing, at
+// distances T = 0, 1e2 and 1e4 from the camera (render space follows the camera, so only the
+// distance between them matters); a convex mesh (a cube) likewise. The rays are built as the
+// integrator builds them: from the hit's float position offset by its error bound, with the
+// exact double origin alongside (Hit::precise_position).
+#include "extremes.h"
+
+using namespace glint;
+using namespace glint::extremes;
+
+namespace {
+
+// A secondary ray leaving `hit` along unit `d`, as plugins/integrator/whitted.cpp leaving().
+Ray leaving(const Hit& hit, const Vec3d& d) {
+    Ray r;
+    r.direction = to_float(d);
+    r.origin = offset_ray_origin(hit, r.direction);
+    r.has_precise = true;
+    r.precise_origin = hit.precise_position;
+    r.precise_direction = d;
+    r.origin_primitive = hit.primitive;
+    return r;
+}
+
+// A unit vector perpendicular to n.
+Vec3d tangent(const Vec3d& n) {
+    const Vec3d a = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+    return (a - n * n.dot(a)).normalized();
+}
+
+Ray camera_ray(const Vec3d& d) {
+    Ray r = test::make_ray(Vec3f(0.0f), to_float(d));
+    r.has_precise = true;
+    r.precise_origin = Vec3d(0.0);
+    r.precise_direction = d;
+    return r;
+}
+
+} // namespace
+
+TEST(SelfIntersection, SphereChordsAreExactAndOutwardRaysEscape) {
+    for (const double T : {0.0, 1e2, 1e4}) {
+        // Unit sphere at distance T + 5 from the camera at the origin, off every axis.
+        const Vec3d c = Vec3d(T, T / 2, -T / 4) + Vec3d(0, 0, -5);
+        auto rs = test::render_scene("glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, "
+                                     "-1]}\nshapes: [{type: sphere, center: " +
+                                     vec(c.x, c.y, c.z) + "}]\n");
+        const double ulp = std::nextafter(float(c.length()), INFINITY) - float(c.length());
+        const double tolerance = 1e-5 + 4.0 * ulp; // numerics.md §7 case 3, for float t
+        RayCounters counters;
+        int inward = 0;
+        for (int k = 0; k < 9; ++k) {
+            // Camera rays to points spread over the visible cap.
+            const Vec3d target = c + Vec3d(0.3 * (k % 3 - 1), 0.3 * (k / 3 - 1), 1.0).normalized();
+            const Hit hit = rs->accel->intersect(camera_ray(target.normalized()), counters);
+            ASSERT_TRUE(hit.valid()) << T << " " << k;
+            const Vec3d n = to_double(hit.geometric_normal);
+            const Vec3d u = tangent(n);
+            for (const double cos_theta : {0.1, 0.3, 0.5, 0.7, 0.9, 1.0}) {
+                const double sin_theta = std::sqrt(1.0 - cos_theta * cos_theta);
+                const Vec3d in = (-n * cos_theta + u * sin_theta).normalized();
+                const Hit far = rs->accel->intersect(leaving(hit, in), counters);
+                ASSERT_TRUE(far.valid()) << T << " cos " << cos_theta;
+                ++inward;
+                // The chord along the exact ray from the exact surface point.
+                const double chord = -2.0 * (hit.precise_position - (c - Vec3d(0.0))).dot(in);
+                EXPECT_NEAR(chord, 2.0 * cos_theta, 1e-6);
+                // The far end of the chord, in double (Hit::precise_position is recomputed along
+                // the exact ray); hit.t is Embree's float distance from the offset float origin,
+                // which differs by up to the offset over cosθ.
+                const Vec3d expected = hit.precise_position + in * chord;
+                // Double rounding only: 1e-12·(1 + |C|) (measured 4.5e-13 at T = 1e4; before
+                // the fix in src/accel/accel_scene.cpp it was 3e-3 there).
+                EXPECT_LE((far.precise_position - expected).length(), 1e-12 * (1.0 + c.length()))
+                    << T << " cos " << cos_theta;
+                EXPECT_NEAR(far.t, chord, tolerance + 8.0 * ulp / cos_theta)
+                    << T << " cos " << cos_theta;
+                const Vec3d out = (n * cos_theta + u * sin_theta).normalized();
+                EXPECT_FALSE(rs->accel->intersect(leaving(hit, out), counters).valid())
+                    << T << " cos " << cos_theta;
+            }
+        }
+        EXPECT_EQ(inward, 54);
+        EXPECT_EQ(counters.invalid, 0u);
+    }
+}
+
+TEST(SelfIntersection, ConvexMeshNeverHitsItselfOnTheWayOut) {
+    // A closed unit cube mesh at distance T: reflected (outward) rays from its visible faces
+    // hit nothing; rays straight through it (inward along −n) hit the opposite face at t = 1,
+    // to 32 float ulps of the distance (the mesh offset, numerics.md §2).
+    for (const double T : {0.0, 1e2, 1e4}) {
+        const Vec3d lo = Vec3d(T, T / 2, -T / 4) + Vec3d(-0.5, -0.5, -5.5);
+        const auto v = [&](int i) {
+            return vec(lo.x + (i & 1), lo.y + ((i >> 1) & 1), lo.z + ((i >> 2) & 1));
+        };
+        std::string vertices;
+        for (int i = 0; i < 8; ++i) vertices += (i ? ", " : "") + v(i);
+        auto rs = test::render_scene(
+            "glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
+            "shapes: [{type: mesh, vertices: [" +
+            vertices +
+            "], triangles: [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], "
+            "[2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]]}]\n");
+        const Vec3d centre = lo + Vec3d(0.5);
+        const double ulp =
+            std::nextafter(float(centre.length()), INFINITY) - float(centre.length());
+        RayCounters counters;
+        int outward = 0;
+        for (int k = 0; k < 25; ++k) {
+            const Vec3d target = centre + Vec3d(0.18 * (k % 5 - 2), 0.18 * (k / 5 - 2), 0.5);
+            const Ray ray = camera_ray(target.normalized());
+            const Hit hit = rs->accel->intersect(ray, counters);
+            ASSERT_TRUE(hit.valid()) << T << " " << k;
+            Vec3d n = to_double(hit.geometric_normal);
+            if (n.dot(ray.precise_direction) > 0) n = -n; // meshes are not oriented
+            const Vec3d d = ray.precise_direction;
+            const Vec3d reflected = (d - n * (2.0 * d.dot(n))).normalized();
+            EXPECT_FALSE(rs->accel->intersect(leaving(hit, reflected), counters).valid())
+                << T << " " << k;
+            ++outward;
+            const Hit through = rs->accel->intersect(leaving(hit, -n), counters);
+            ASSERT_TRUE(through.valid()) << T << " " << k;
+            EXPECT_NEAR(through.t, 1.0, 1e-6 + 32.0 * ulp) << T << " " << k;
+        }
+        EXPECT_EQ(outward, 25);
+    }
+}
