@@ -6,6 +6,8 @@
 // exact double origin alongside (Hit::precise_position).
 #include "extremes.h"
 
+#include "glint/render/fresnel.h"
+
 using namespace glint;
 using namespace glint::extremes;
 
@@ -126,4 +128,66 @@ TEST(SelfIntersection, ConvexMeshNeverHitsItselfOnTheWayOut) {
         }
         EXPECT_EQ(outward, 25);
     }
+}
+
+TEST(SelfIntersection, PlaneLitFromAnyHeightHasNoAcneSeenFrom1e4) {
+    // numerics.md §7 case 9: the plane y = 0 lit by a point light at height H ∈ {1e-3, 1, 1e6}
+    // above the origin, seen from 1e4 above. Every plane pixel must be lit (no self-shadowing
+    // speckle, no leak), with k_dr·C·I·(N·L) = 0.8·H/√(H² + ρ²) for its distance ρ from the
+    // light's foot. Lights live in float render space (the camera at the origin), so H is taken
+    // as stored: float(H − 1e4) + 1e4 (9.77e-4 for H = 1e-3). Tolerance 1e-5 relative.
+    for (const double H : {1e-3, 1.0, 1e6}) {
+        const double view = H < 1.0 ? 8e-3 : 8.0 * std::min(H, 1e3); // a view around the foot
+        const std::string yaml = "glint: 1\nimage: {resolution: [24, 24]}\n"
+                                 "camera: {type: orthographic, height: " +
+                                 num(view) +
+                                 ", position: [0, 1e4, 0], look_at: [0, 0, 0], up: [0, 0, -1]}\n"
+                                 "shapes: [{type: plane}]\n"
+                                 "lights: [{type: point, position: " +
+                                 vec(0, H, 0) + "}]\n";
+        const RenderResult r = render_yaml(yaml);
+        const double h = double(static_cast<float>(H - 1e4)) + 1e4;
+        int wrong = 0;
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < 24; ++x) {
+                const double px = view * ((x + 0.5) / 24 - 0.5), pz = view * ((y + 0.5) / 24 - 0.5);
+                // The hit point as rendered: x, z rounded to float in render space (y = −1e4 is
+                // exact).
+                const double fx = static_cast<float>(px), fz = static_cast<float>(pz);
+                const double expected = 0.8 * h / std::sqrt(h * h + fx * fx + fz * fz);
+                const float v = r.film.pixel(x, y)[0];
+                if (!(v > 0.0f) || std::fabs(v - expected) > 1e-5 * expected) ++wrong;
+            }
+        EXPECT_EQ(wrong, 0) << "H = " << H;
+    }
+}
+
+TEST(SelfIntersection, TinyGlassSphereIsCrossed) {
+    // numerics.md §7 case 6: r = 1e-5 at the origin seen from 3e-5. Refracted rays (ior 1.5)
+    // from every hit must reach the far side of the same sphere, at the chord's end. (A fixed
+    // 1/65536 offset, 1.5 r, leaks 45 % of them.) All of 225 rays, hit point to 1e-12 r.
+    auto rs = test::render_scene("glint: 1\ncamera: {position: [0, 0, 3e-5], look_at: [0, 0, 0]}\n"
+                                 "shapes: [{type: sphere, radius: 1e-5}]\n");
+    const Vec3d c(0, 0, -3e-5); // render space
+    RayCounters counters;
+    int crossed = 0, cast = 0;
+    for (int i = 0; i < 15; ++i)
+        for (int j = 0; j < 15; ++j) {
+            // Directions across the sphere's disc (half-angle asin(1/3) = 19.5°), inside 95 % of
+            // it.
+            const Vec3d d =
+                Vec3d(0.33 * 0.95 * (i - 7) / 7.0, 0.33 * 0.95 * (j - 7) / 7.0, -1).normalized();
+            const Hit hit = rs->accel->intersect(camera_ray(d), counters);
+            if (!hit.valid()) continue;
+            ++cast;
+            const std::optional<Vec3d> in = refract(d, to_double(hit.geometric_normal), 1.5);
+            ASSERT_TRUE(in);
+            const Hit far = rs->accel->intersect(leaving(hit, *in), counters);
+            if (!far.valid() || !(far.primitive == hit.primitive)) continue;
+            const double chord = -2.0 * (hit.precise_position - c).dot(*in);
+            const Vec3d expected = hit.precise_position + *in * chord;
+            if ((far.precise_position - expected).length() <= 1e-12 * 1e-5) ++crossed;
+        }
+    EXPECT_GT(cast, 150);
+    EXPECT_EQ(crossed, cast);
 }
