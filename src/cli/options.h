@@ -46,6 +46,7 @@ struct Options {
     std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
     bool bare_embree = false; // glint render --bare-embree
+    bool fail_on_nan = false; // a NaN/Inf sample fails the render (exit 1, nothing written)
 };
 
 // Throws glint::Error(scene) with a usage message on bad arguments.

@@ -13,6 +13,7 @@
 
 #include <Imath/half.h>
 
+#include <algorithm>
 #include <exception>
 #include <type_traits>
 
@@ -73,7 +74,12 @@ void write_exr_file(const std::string& file, const Film& film, const ExrWriteSet
         // half slices (rounded to nearest by Imath's half constructor).
         std::vector<half> halves;
         if (settings.half_float) {
-            halves.assign(film.rgb.begin(), film.rgb.end());
+            // No Inf may reach an output (architecture: numerics): half's largest finite value
+            // is 65504 (IEEE 754 binary16) and larger floats would round to +Inf; clamp instead.
+            // The film itself is finite (the renderer drops non-finite samples).
+            constexpr float k_half_max = 65504.0f;
+            halves.reserve(film.rgb.size());
+            for (float v : film.rgb) halves.emplace_back(std::clamp(v, -k_half_max, k_half_max));
             out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
         } else {
             out.setFrameBuffer(
