@@ -9,6 +9,7 @@ image: {resolution: [1280, 720]}
 camera: {position: [0, 6, -12], look_at: [0, 0.4, 0], up: [0, 1, 0], fov: 35.98339777135764}
 background: [0.5, 0.7, 1.0]
 integrator: {type: whitted, max_depth: 7, ambient: 0}
+quality: {}
 materials:
   ground: {type: povray, pigment: {type: checker, color1: 0.1, color2: 0.8}, ambient: 0, diffuse: 0.8}
   mirror: {type: povray, pigment: 0.05, ambient: 0, diffuse: 0.1, reflection: 0.9, specular: 0.8, roughness: 0.002}

@@ -8,23 +8,24 @@ const std::vector<QualityPreset>& quality_presets() {
     // Each value is justified by its measured cost and error in docs/speed-accuracy.md.
     static const std::vector<QualityPreset> presets = {
         {"draft",
-         "previews: one sample at the pixel centre, 2 bounces, float shapes, Schlick, cheap BVH, "
-         "glass casts plain shadows",
+         "previews: one sample at the pixel centre, 2 bounces, cut-off 0.02, Schlick, glass "
+         "casts plain shadows (float shapes and a low-quality BVH are no faster to trace, so "
+         "draft keeps double and medium)",
          {{"image.spp", "1"},
           {"quality.adaptive_threshold", "0"},
           {"quality.filter", "box"},
-          {"quality.precision", "float"},
+          {"quality.precision", "double"},
           {"quality.fresnel", "schlick"},
-          {"quality.build", "low"},
-          {"quality.robust", "false"},
+          {"quality.build", "medium"},
+          {"quality.robust", "true"},
           {"integrator.max_depth", "2"},
           {"integrator.adc_bailout", "0.02"},
           {"integrator.transmissive_shadows", "false"}}},
         {"production",
-         "final frames: adaptive supersampling of edges (threshold 0.05, 2 levels, like "
-         "POV-Ray +A0.05 +AM2 +R2), 5 bounces, exact Fresnel, double shapes",
+         "final frames: adaptive supersampling where corners differ by more than 0.1, up to 2 "
+         "levels (like POV-Ray +A0.1 +AM2 +R2), 5 bounces, exact Fresnel, double shapes",
          {{"image.spp", "1"},
-          {"quality.adaptive_threshold", "0.05"},
+          {"quality.adaptive_threshold", "0.1"},
           {"quality.adaptive_depth", "2"},
           {"quality.filter", "box"},
           {"quality.precision", "double"},

@@ -46,16 +46,15 @@ TEST(Quality, PresetsFillOnlyWhatTheSceneLeavesUnwritten) {
     EXPECT_EQ(draft.integrator.params.integer("max_depth"), 7); // written: kept
     EXPECT_DOUBLE_EQ(draft.integrator.params.number("adc_bailout"), 0.02);
     EXPECT_FALSE(draft.integrator.params.boolean("transmissive_shadows"));
-    EXPECT_TRUE(draft.quality.float_analytic);
-    EXPECT_EQ(draft.quality.build, BvhQuality::low);
-    EXPECT_FALSE(draft.quality.robust);
+    EXPECT_FALSE(draft.quality.float_analytic);
+    EXPECT_EQ(draft.quality.build, BvhQuality::medium);
     EXPECT_EQ(draft.materials[1].params.string("fresnel"), "schlick"); // hall glass
     const SceneDesc reference = with_preset(scene, "reference");
     EXPECT_EQ(reference.image.samples_per_pixel, 64);
     EXPECT_EQ(reference.integrator.params.integer("max_depth"), 7);
     EXPECT_EQ(reference.materials[1].params.string("fresnel"), "dielectric");
     const SceneDesc production = with_preset(k_glass_scene, "production");
-    EXPECT_DOUBLE_EQ(production.quality.adaptive_threshold, 0.05);
+    EXPECT_DOUBLE_EQ(production.quality.adaptive_threshold, 0.1);
     EXPECT_EQ(production.integrator.params.integer("max_depth"), 5);
     // A written image.spp beats the preset.
     const SceneDesc pinned =
