@@ -3,6 +3,7 @@
 #include "glint/render/sampler.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace glint {

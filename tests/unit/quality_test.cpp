@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 using namespace glint;
 
@@ -179,4 +182,25 @@ TEST(Quality, FloatShapesStayWithinFloatErrorOfTheDoubleReference) {
     EXPECT_GT(hits, 1000);
     EXPECT_GT(worst, 0.0);  // the paths differ ...
     EXPECT_LT(worst, 1e-5); // ... by float rounding only
+}
+
+TEST(Quality, PresetFromTheFileOrTheCommandLine) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("glint-quality-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "q.yaml").string();
+    std::ofstream(file) << "glint: 1\nquality: {preset: quick}\n";
+    try {
+        (void)load_scene(file, {}, test::builtin_registry());
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()), file + ":2:19: error: preset \"quick\": unknown "
+                                                "(expected one of: draft, production, reference)");
+    }
+    // --preset beats the file's choice, and the file's own values still beat both.
+    std::ofstream(file) << "glint: 1\nimage: {spp: 3}\nquality: {preset: draft}\n";
+    const SceneDesc s = load_scene(file, {}, test::builtin_registry(), 0.0, nullptr, "reference");
+    EXPECT_EQ(s.image.samples_per_pixel, 3);
+    EXPECT_EQ(s.integrator.params.integer("max_depth"), 12);
+    std::filesystem::remove_all(dir);
 }
