@@ -1,7 +1,8 @@
 // Spot light with POV-Ray 3.7's cone (povray-3.7.md §2): with cosθ = A·(−L), the factor is 0
 // when cosθ ≤ 0, else cosθ^tightness, times the smoothstep s(u) = (3 − 2u)u² with
 // u = (cosθ − cos falloff)/(cos radius − cos falloff) between the two cones, and 0 outside the
-// falloff cone. Optional POV-Ray distance fade as for point lights.
+// falloff cone. Optional POV-Ray distance fade as for point lights, or physical inverse square
+// (1/d², as KHR_lights_punctual's spot lights).
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/light_falloff.h"
 
@@ -15,11 +16,12 @@ class SpotLight final : public Light {
   public:
     SpotLight(const Vec3f& position, const Vec3f& axis, const Color& intensity, double radius_deg,
               double falloff_deg, double tightness, bool fade, double fade_distance,
-              double fade_power)
+              double fade_power, bool inverse_square)
         : m_position(position), m_axis(axis), m_intensity(intensity),
           m_cos_radius(std::cos(radians(radius_deg))),
           m_cos_falloff(std::cos(radians(falloff_deg))), m_tightness(tightness), m_fade(fade),
-          m_fade_distance(fade_distance), m_fade_power(fade_power) {}
+          m_fade_distance(fade_distance), m_fade_power(fade_power),
+          m_inverse_square(inverse_square) {}
 
     LightSample sample(const Vec3f& position) const override {
         const Vec3f to_light = m_position - position;
@@ -45,6 +47,7 @@ class SpotLight final : public Light {
         return factor;
     }
     double fade(double d) const {
+        if (m_inverse_square) return d > 0.0 ? 1.0 / (d * d) : 0.0;
         return m_fade ? povray_light_fade(d, m_fade_distance, m_fade_power) : 1.0;
     }
 
@@ -53,6 +56,7 @@ class SpotLight final : public Light {
     double m_cos_radius, m_cos_falloff, m_tightness;
     bool m_fade;
     double m_fade_distance, m_fade_power;
+    bool m_inverse_square;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -83,6 +87,13 @@ const std::vector<ParamSpec> k_params = {
      "fade: distance at which the factor is 1",
      {}},
     {"fade_power", ParamType::number, 2.0, 0.0, 1e3, "fade: exponent", {}},
+    {"inverse_square",
+     ParamType::boolean,
+     false,
+     0,
+     0,
+     "physical 1/d² distance falloff (instead of fade)",
+     {}},
 };
 
 std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
@@ -91,8 +102,8 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
     return std::make_unique<SpotLight>(
         to_float(p.vec3("position") - ctx.render_origin), to_float(axis.normalized()),
         p.color("intensity"), p.number("radius"), std::max(p.number("radius"), p.number("falloff")),
-        p.number("tightness"), p.boolean("fade"), p.number("fade_distance"),
-        p.number("fade_power"));
+        p.number("tightness"), p.boolean("fade"), p.number("fade_distance"), p.number("fade_power"),
+        p.boolean("inverse_square"));
 }
 
 PluginDescriptor descriptor() {

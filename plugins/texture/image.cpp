@@ -7,6 +7,7 @@
 // touch OpenImageIO's (shared) TextureSystem. Without ray differentials lookups use the finest MIP
 // level.
 #include "glint/core/error.h"
+#include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
 
 #include <OpenColorIO/OpenColorIO.h>
@@ -14,10 +15,11 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/texture.h>
 
-#include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <unistd.h>
+#include <utility>
 
 namespace OCIO = OCIO_NAMESPACE;
 namespace OIIO = OIIO_NAMESPACE;
@@ -26,14 +28,6 @@ namespace {
 
 using namespace glint;
 namespace fs = std::filesystem;
-
-fs::path cache_folder() {
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-        return fs::path(xdg) / "glint" / "textures";
-    if (const char* home = std::getenv("HOME"); home && *home)
-        return fs::path(home) / ".cache" / "glint" / "textures";
-    return fs::temp_directory_path() / ("glint-textures-" + std::to_string(::getuid()));
-}
 
 // Integer images are sRGB-encoded unless the file says otherwise; float images are linear.
 std::string guess_colorspace(const OIIO::ImageSpec& spec) {
@@ -56,7 +50,7 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
         fs::weakly_canonical(source).string() + "|" + std::to_string(fs::file_size(source)) + "|" +
         std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" + colorspace +
         "|" + ocio_config);
-    const fs::path folder = cache_folder();
+    const fs::path folder = texture_cache_folder();
     const fs::path cached = folder / (std::to_string(key) + ".exr");
     if (fs::exists(cached)) return cached.string();
 
@@ -97,11 +91,24 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
     return cached.string();
 }
 
+// uv' = T·R·S·(scale·uv), the order and rotation sense of KHR_texture_transform (README,
+// "Overview": translation * rotation * scale, rotation [cos r, sin r; −sin r, cos r]).
+struct UvTransform {
+    float scale = 1.0f, scale_u = 1.0f, scale_v = 1.0f;
+    float cos_r = 1.0f, sin_r = 0.0f;
+    float offset_u = 0.0f, offset_v = 0.0f;
+
+    std::pair<float, float> apply(float u, float v) const {
+        const float x = scale * scale_u * u, y = scale * scale_v * v;
+        return {cos_r * x + sin_r * y + offset_u, -sin_r * x + cos_r * y + offset_v};
+    }
+};
+
 class ImageTexture final : public Texture {
   public:
-    ImageTexture(const std::string& file, double scale, OIIO::TextureOpt::Wrap wrap,
-                 OIIO::TextureOpt::InterpMode interp)
-        : m_system(OIIO::TextureSystem::create(true)), m_file(file), m_scale(float(scale)) {
+    ImageTexture(const std::string& file, const UvTransform& uv, const Color& tint,
+                 OIIO::TextureOpt::Wrap wrap, OIIO::TextureOpt::InterpMode interp)
+        : m_system(OIIO::TextureSystem::create(true)), m_file(file), m_uv(uv), m_tint(tint) {
         m_options.swrap = m_options.twrap = wrap;
         m_options.interpmode = interp;
         m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
@@ -116,14 +123,16 @@ class ImageTexture final : public Texture {
     Color eval(const TextureContext& c) const override {
         float rgb[3] = {0.0f, 0.0f, 0.0f};
         OIIO::TextureOpt options = m_options; // per call: lookups run on every render thread
-        m_system->texture(m_file, options, c.u * m_scale, c.v * m_scale, 0, 0, 0, 0, 3, rgb);
-        return Color(rgb[0], rgb[1], rgb[2]);
+        const auto [s, t] = m_uv.apply(c.u, c.v);
+        m_system->texture(m_file, options, s, t, 0, 0, 0, 0, 3, rgb);
+        return Color(rgb[0], rgb[1], rgb[2]) * m_tint;
     }
 
   private:
     OIIO::TextureSystem* m_system;
     OIIO::ustring m_file;
-    float m_scale;
+    UvTransform m_uv;
+    Color m_tint;
     OIIO::TextureOpt m_options;
 };
 
@@ -155,6 +164,26 @@ const std::vector<ParamSpec> k_params = {
      {},
      false,
      false},
+    {"tint",
+     ParamType::color,
+     Color(1.0f),
+     0.0,
+     1e3,
+     "the looked-up colour is multiplied by this (glTF baseColorFactor)",
+     {},
+     false,
+     false},
+    {"offset_u", ParamType::number, 0.0, -1e9, 1e9, "uv offset, u (KHR_texture_transform)", {}},
+    {"offset_v", ParamType::number, 0.0, -1e9, 1e9, "uv offset, v", {}},
+    {"rotation",
+     ParamType::number,
+     0.0,
+     -1e6,
+     1e6,
+     "uv rotation in degrees, counter-clockwise in uv (KHR_texture_transform's sense)",
+     {}},
+    {"scale_u", ParamType::number, 1.0, -1e9, 1e9, "uv scale, u (after `scale`)", {}},
+    {"scale_v", ParamType::number, 1.0, -1e9, 1e9, "uv scale, v (after `scale`)", {}},
     {"wrap",
      ParamType::string,
      std::string("periodic"),
@@ -186,8 +215,17 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
                     "image texture \"" + path.string() + "\": does not exist");
     const std::string& w = p.string("wrap");
     const std::string& f = p.string("filter");
+    UvTransform uv;
+    uv.scale = static_cast<float>(p.number("scale"));
+    uv.scale_u = static_cast<float>(p.number("scale_u"));
+    uv.scale_v = static_cast<float>(p.number("scale_v"));
+    const double radians = p.number("rotation") * 3.14159265358979323846 / 180.0;
+    uv.cos_r = static_cast<float>(std::cos(radians));
+    uv.sin_r = static_cast<float>(std::sin(radians));
+    uv.offset_u = static_cast<float>(p.number("offset_u"));
+    uv.offset_v = static_cast<float>(p.number("offset_v"));
     return std::make_unique<ImageTexture>(
-        linear_texture(path, p.string("colorspace"), ctx.ocio_config), p.number("scale"),
+        linear_texture(path, p.string("colorspace"), ctx.ocio_config), uv, p.color("tint"),
         w == "clamp"   ? OIIO::TextureOpt::WrapClamp
         : w == "black" ? OIIO::TextureOpt::WrapBlack
                        : OIIO::TextureOpt::WrapPeriodic,
