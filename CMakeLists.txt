@@ -42,7 +42,7 @@ target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VER
 target_link_libraries(glint_core
   PUBLIC Imath::Imath
   PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenImageIO::OpenImageIO PkgConfig::OCIO
-          ${CMAKE_DL_LIBS})
+          TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(glint ${GLINT_CLI_SOURCES})

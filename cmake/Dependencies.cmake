@@ -7,7 +7,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Imath REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(GTest REQUIRED)
-find_package(TinyGLTF QUIET)
+# glTF 2.0 import (src/io/gltf/): Debian builds tinygltf as a shared library (README.Debian).
+find_package(TinyGLTF REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 # Trap 1: OpenColorIO's CMake config resolves its include dir to "/include"; pkg-config is right.

@@ -14,7 +14,7 @@ file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
-                      OpenImageIO::OpenImageIO PkgConfig::OCIO)
+                      OpenImageIO::OpenImageIO PkgConfig::OCIO TinyGLTF::TinyGLTF)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLINT_BINARY="$<TARGET_FILE:glint>"

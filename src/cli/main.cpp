@@ -76,7 +76,7 @@ int run_convert(const Options& o, StderrLogger& log) {
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    const SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    const SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -92,7 +92,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    SceneDesc scene = load_scene(o.scene, o.overrides, registry);
+    SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log);
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();

@@ -1,11 +1,44 @@
+#include "glint/io/gltf_import.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
 
+#include <filesystem>
+
 namespace glint {
 
+namespace {
+
+// `glint render model.glb` reads as {glint: 1, image: {}, shapes: [{type: gltf, file: model.glb}]}
+// (docs/gltf.md "On its own"); `--set image.spp=4` and the like apply to it.
+ir::NodePtr gltf_document(const std::string& path) {
+    const SourceLoc loc{path, 0, 0};
+    auto node = [&loc](ir::NodeKind kind, const std::string& scalar = {}) {
+        auto n = std::make_shared<ir::Node>();
+        n->kind = kind;
+        n->loc = loc;
+        n->scalar = scalar;
+        return n;
+    };
+    auto shape = node(ir::NodeKind::map);
+    shape->entries.push_back({"type", loc, node(ir::NodeKind::scalar, "gltf")});
+    auto file = node(ir::NodeKind::scalar, std::filesystem::path(path).filename().string());
+    file->quoted = true;
+    shape->entries.push_back({"file", loc, file});
+    auto shapes = node(ir::NodeKind::sequence);
+    shapes->items.push_back(shape);
+    auto doc = node(ir::NodeKind::map);
+    doc->entries.push_back({"glint", loc, node(ir::NodeKind::scalar, "1")});
+    doc->entries.push_back({"image", loc, node(ir::NodeKind::map)});
+    doc->entries.push_back({"shapes", loc, shapes});
+    return doc;
+}
+
+} // namespace
+
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
-                     const PluginRegistry& registry, double frame, bool* animated) {
-    ir::NodePtr document = load_scene_file(path);
+                     const PluginRegistry& registry, double frame, bool* animated, Logger* log) {
+    const bool standalone = is_gltf_file(path);
+    ir::NodePtr document = standalone ? gltf_document(path) : load_scene_file(path);
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
             throw Error(ErrorKind::scene, document->loc,
@@ -14,7 +47,7 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     }
     const bool has_keys = evaluate_animation(document, frame);
     if (animated) *animated = has_keys;
-    return validate_scene(*document, registry);
+    return validate_scene(*document, registry, ValidateOptions{log, standalone});
 }
 
 } // namespace glint

@@ -5,9 +5,11 @@
 #include "glint/plugin/registry.h"
 #include "glint/scene/scene_desc.h"
 #include "object_reader.h"
+#include "validate_gltf.h"
 #include "validate_plugin.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace glint {
@@ -22,8 +24,9 @@ constexpr long long k_max_pixels = 1LL << 28; // 16384 x 16384
 
 class SceneValidator {
   public:
-    SceneValidator(const PluginRegistry& registry, Diagnostics& diagnostics)
-        : m_registry(registry), m_diagnostics(diagnostics) {}
+    SceneValidator(const PluginRegistry& registry, Diagnostics& diagnostics,
+                   const ValidateOptions& options)
+        : m_registry(registry), m_diagnostics(diagnostics), m_options(options) {}
 
     SceneDesc run(const ir::Node& document);
 
@@ -38,9 +41,15 @@ class SceneValidator {
     Mat4d read_transform(const ir::Node& node, const std::string& context);
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
     void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
+    void read_gltf(const ir::Node& node, const std::string& context, SceneDesc& scene);
+    void resolve_gltf_camera(SceneDesc& scene);
+    void complete_standalone(SceneDesc& scene);
 
     const PluginRegistry& m_registry;
     Diagnostics& m_diagnostics;
+    const ValidateOptions& m_options;
+    std::vector<GltfCamera> m_gltf_cameras;
+    std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
     std::map<std::string, std::uint32_t> m_material_index;
     std::map<std::string, std::uint32_t> m_definition_index;
 };
@@ -107,13 +116,93 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                             n->describe() + ")");
         } else {
             for (std::size_t i = 0; i < n->items.size(); ++i) {
-                auto shape = read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", false);
+                const ir::Node& item = *n->items[i];
+                const std::string context = "shapes[" + std::to_string(i) + "]";
+                const ir::MapEntry* type =
+                    item.kind == ir::NodeKind::map ? item.find("type") : nullptr;
+                if (type && type->value->kind == ir::NodeKind::scalar &&
+                    type->value->scalar == "gltf") {
+                    read_gltf(item, context, scene);
+                    continue;
+                }
+                auto shape = read_shape(item, context, false);
                 if (shape) scene.shapes.push_back(std::move(*shape));
             }
         }
     }
+    resolve_gltf_camera(scene);
+    if (m_options.standalone_gltf) complete_standalone(scene);
     top.finish();
     return scene;
+}
+
+void SceneValidator::read_gltf(const ir::Node& node, const std::string& context, SceneDesc& scene) {
+    ObjectReader r(node, context, m_diagnostics);
+    r.get("type");
+    Mat4d placement;
+    if (const ir::Node* t = r.get("transform")) placement = read_transform(*t, context);
+    read_gltf_shape(r, placement, GltfContext{m_registry, m_material_index, m_options.log}, scene,
+                    m_gltf_cameras);
+    r.finish();
+}
+
+void SceneValidator::resolve_gltf_camera(SceneDesc& scene) {
+    if (!m_camera_from_gltf) return;
+    const auto& [name, loc] = *m_camera_from_gltf;
+    for (const GltfCamera& c : m_gltf_cameras) {
+        if (c.name != name) continue;
+        scene.camera = c.camera;
+        return;
+    }
+    std::string names;
+    for (const GltfCamera& c : m_gltf_cameras) names += (names.empty() ? "" : ", ") + c.name;
+    m_diagnostics.error(loc, "camera key \"gltf\": no camera \"" + name +
+                                 "\" in the scene's glTF files (expected one of: " +
+                                 (names.empty() ? "<none>" : names) + ")");
+}
+
+// `glint render model.glb`: the file's first camera, else one framing the scene; a head light if
+// the file has no lights. Each default is logged.
+void SceneValidator::complete_standalone(SceneDesc& scene) {
+    Logger* log = m_options.log;
+    const std::string file = std::filesystem::path(scene.file).filename().string();
+    if (!m_gltf_cameras.empty()) {
+        scene.camera = m_gltf_cameras.front().camera;
+        if (scene.camera.aspect)
+            scene.image.height = std::max(
+                1, static_cast<int>(std::lround(scene.image.width / *scene.camera.aspect)));
+        if (log)
+            log->info(file + ": using its camera \"" + m_gltf_cameras.front().name + "\" (" +
+                      std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                      ")");
+    } else {
+        scene.camera = frame_bounds(scene, static_cast<double>(scene.image.width) /
+                                               static_cast<double>(scene.image.height));
+        if (log)
+            log->info(file + ": no camera; a default camera (fov " +
+                      format_number(scene.camera.fov_degrees) +
+                      ") looks down -Z at the centre of the scene's bounds");
+    }
+    if (scene.lights.empty()) {
+        // Intensity 1 is π lux in glTF units (docs/gltf.md "Lights"): a white diffuse surface
+        // facing it renders as its base colour.
+        PluginDesc light;
+        light.type = "directional";
+        light.name = "<default>";
+        light.loc.file = scene.file;
+        Vec3d direction = scene.camera.look_at - scene.camera.position;
+        light.params.set("direction", direction.normalized());
+        light.params.set("intensity", Color(1.0f));
+        const PluginInfo* info = m_registry.find(PluginKind::light, "directional");
+        if (info)
+            for (const ParamSpec& spec : info->params)
+                if (spec.name != "direction" && spec.name != "intensity")
+                    light.params.set(spec.name, spec.default_value);
+        scene.lights.push_back(std::move(light));
+        if (log)
+            log->info(file + ": no lights; a default directional light (intensity 1) shines "
+                             "along the camera's view direction");
+    }
 }
 
 void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
@@ -157,6 +246,12 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     ObjectReader r(node, "camera", m_diagnostics);
     if (!r.is_map()) return;
+    if (r.has("gltf")) {
+        // camera: {gltf: NAME}, resolved once the shapes (and their glTF files) are read.
+        if (auto name = r.required_string("gltf")) m_camera_from_gltf.emplace(*name, r.loc("gltf"));
+        r.finish();
+        return;
+    }
     CameraDesc& cam = scene.camera;
     const std::string type = r.string("type", "perspective");
     // Each type has one size key; the other one is named as wrong rather than as unknown.
@@ -546,9 +641,13 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         if (r.has("material"))
             r.error("material", "not allowed on an instance (the definition's shapes carry "
                                 "their materials)");
+    } else if (*type == "gltf") {
+        r.error("type", "a glTF file inside a definition (place it with a gltf shape in "
+                        "\"shapes\" instead)");
+        return std::nullopt;
     } else {
         r.error("type", "unknown shape type \"" + *type +
-                            "\" (expected one of: instance, mesh, plane, polygon, sphere)");
+                            "\" (expected one of: gltf, instance, mesh, plane, polygon, sphere)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -566,9 +665,10 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
 
 } // namespace
 
-SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry) {
+SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry,
+                         const ValidateOptions& options) {
     Diagnostics diagnostics;
-    SceneValidator validator(registry, diagnostics);
+    SceneValidator validator(registry, diagnostics, options);
     SceneDesc scene = validator.run(document);
     diagnostics.throw_if_any(ErrorKind::scene);
     return scene;

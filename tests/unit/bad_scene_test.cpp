@@ -164,7 +164,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "instance, mesh, plane, polygon, sphere)"}},
+      "gltf, instance, mesh, plane, polygon, sphere)"}},
     {"unknown_material_type",
      ErrorKind::scene,
      {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
@@ -219,7 +219,7 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"torus\" (expected one "
-      "of: instance, mesh, plane, polygon, sphere)",
+      "of: gltf, instance, mesh, plane, polygon, sphere)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

@@ -86,13 +86,20 @@ struct SceneDesc {
 };
 
 class PluginRegistry;
+class Logger;
+
+struct ValidateOptions {
+    Logger* log = nullptr;        // warnings of imported glTF files, defaults chosen
+    bool standalone_gltf = false; // the document is a bare .gltf/.glb: add a camera and a light
+};
 
 // The integrator of a scene that names none.
 inline constexpr const char* k_default_integrator = "whitted";
 
 // Validates a loaded document against the scene format and the plugins' schemas; throws
 // Error(scene) listing every problem found, each with its file:line:col.
-SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry);
+SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry,
+                         const ValidateOptions& options = {});
 
 } // namespace glint
 
@@ -100,7 +107,9 @@ namespace glint {
 // Stages 1 and 2 together: load the file and its includes, apply `--set` overrides in order,
 // validate. Throws Error with every problem found.
 // `frame` evaluates keyframed values; `animated` (if given) reports whether there were any.
+// A .gltf/.glb path is a scene of its own (docs/gltf.md "On its own"); `log` receives import
+// warnings and the defaults chosen.
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
-                     const PluginRegistry& registry, double frame = 0.0,
-                     bool* animated = nullptr);
+                     const PluginRegistry& registry, double frame = 0.0, bool* animated = nullptr,
+                     Logger* log = nullptr);
 } // namespace glint

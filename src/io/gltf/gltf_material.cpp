@@ -1,0 +1,264 @@
+#include "gltf_material.h"
+
+#include "glint/image/texture_cache.h"
+#include "gltf_ir.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace glint::gltf {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double k_pi = 3.14159265358979323846;
+
+const char* const k_supported[] = {
+    "KHR_lights_punctual",  "KHR_materials_ior",      "KHR_materials_transmission",
+    "KHR_materials_volume", "KHR_materials_specular", "KHR_texture_transform",
+};
+
+// A number member of an extension object, or `fallback`.
+double ext_number(const tinygltf::Value& object, const char* key, double fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& v = object.Get(key);
+    return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+}
+
+// A 3-number array member (a colour) of an extension object, or `fallback`.
+Color ext_color(const tinygltf::Value& object, const char* key, const Color& fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& v = object.Get(key);
+    if (!v.IsArray() || v.ArrayLen() < 3) return fallback;
+    Color c;
+    for (int i = 0; i < 3; ++i) {
+        const tinygltf::Value& x = v.Get(i);
+        c[i] = x.IsNumber() ? static_cast<float>(x.GetNumberAsDouble()) : fallback[i];
+    }
+    return c;
+}
+
+const tinygltf::Value* find_extension(const tinygltf::ExtensionMap& map, const char* name) {
+    auto it = map.find(name);
+    return it == map.end() ? nullptr : &it->second;
+}
+
+double clamp01(double v) {
+    return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+
+Color clamp01(const Color& c) {
+    return Color(static_cast<float>(clamp01(c[0])), static_cast<float>(clamp01(c[1])),
+                 static_cast<float>(clamp01(c[2])));
+}
+
+// %XX escapes of a URI reference (RFC 3986 §2.1), as glTF 2.0 §2.8 requires of file URIs.
+std::string uri_decode(const std::string& uri) {
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uri[i + 1]) &&
+            std::isxdigit(uri[i + 2])) {
+            out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
+}
+
+// The file the image texture reads for glTF image `index`: the referenced file itself, or the
+// embedded bytes (data URI, bufferView) written once into the texture cache.
+std::string image_file(const tinygltf::Model& model, int index, const std::string& file,
+                       const std::string& where, Diagnostics& d) {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.images.size()) {
+        d.error({file, 0, 0}, where + ": image " + std::to_string(index) +
+                                  " does not exist (the file has " +
+                                  std::to_string(model.images.size()) + ")");
+        return {};
+    }
+    const tinygltf::Image& image = model.images[static_cast<std::size_t>(index)];
+    const bool external = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
+    if (external) return (fs::path(file).parent_path() / uri_decode(image.uri)).string();
+    if (image.image.empty()) {
+        d.error({file, 0, 0}, "/images/" + std::to_string(index) + ": has no image data");
+        return {};
+    }
+    const std::string& mime = image.mimeType;
+    const std::string extension = mime == "image/jpeg"  ? ".jpg"
+                                  : mime == "image/png" ? ".png"
+                                                        : ".img";
+    return cache_file_by_content(image.image, "gltf-", extension).string();
+}
+
+// An `image` texture for a glTF textureInfo (§3.9.4 textures, §3.8 samplers, and
+// KHR_texture_transform), multiplied by `tint`.
+ir::NodePtr texture_node(const tinygltf::Model& model, const tinygltf::TextureInfo& info,
+                         const Color& tint, const std::string& file, const std::string& where,
+                         std::vector<std::string>& warnings, Diagnostics& d) {
+    if (info.index < 0 || static_cast<std::size_t>(info.index) >= model.textures.size()) {
+        d.error({file, 0, 0}, where + "/index: texture " + std::to_string(info.index) +
+                                  " does not exist (the file has " +
+                                  std::to_string(model.textures.size()) + ")");
+        return nullptr;
+    }
+    const tinygltf::Texture& tex = model.textures[static_cast<std::size_t>(info.index)];
+    const std::string tex_where = "/textures/" + std::to_string(info.index);
+    const std::string path = image_file(model, tex.source, file, tex_where + "/source", d);
+    if (path.empty()) return nullptr;
+    auto node = ir_map(file);
+    ir_set(*node, "type", ir_string("image", file));
+    ir_set(*node, "file", ir_string(path, file));
+    // Base colour textures are sRGB-encoded (glTF 2.0 §3.9.2).
+    ir_set(*node, "colorspace", ir_string("srgb_texture", file));
+    ir_set(*node, "tint", ir_color(tint, file));
+    int tex_coord = info.texCoord;
+    if (const tinygltf::Value* t = find_extension(info.extensions, "KHR_texture_transform")) {
+        const tinygltf::Value& ext = *t;
+        if (ext.Has("offset") && ext.Get("offset").IsArray() && ext.Get("offset").ArrayLen() == 2) {
+            ir_set(*node, "offset_u",
+                   ir_number(ext.Get("offset").Get(0).GetNumberAsDouble(), file));
+            ir_set(*node, "offset_v",
+                   ir_number(ext.Get("offset").Get(1).GetNumberAsDouble(), file));
+        }
+        if (ext.Has("scale") && ext.Get("scale").IsArray() && ext.Get("scale").ArrayLen() == 2) {
+            ir_set(*node, "scale_u", ir_number(ext.Get("scale").Get(0).GetNumberAsDouble(), file));
+            ir_set(*node, "scale_v", ir_number(ext.Get("scale").Get(1).GetNumberAsDouble(), file));
+        }
+        ir_set(*node, "rotation", ir_number(ext_number(ext, "rotation", 0.0) * 180.0 / k_pi, file));
+        tex_coord = static_cast<int>(ext_number(ext, "texCoord", tex_coord));
+    }
+    if (tex_coord != 0)
+        warnings.push_back(where + ": uses TEXCOORD_" + std::to_string(tex_coord) +
+                           "; only TEXCOORD_0 is imported, so it is used instead");
+    if (tex.sampler >= 0 && static_cast<std::size_t>(tex.sampler) < model.samplers.size()) {
+        const tinygltf::Sampler& s = model.samplers[static_cast<std::size_t>(tex.sampler)];
+        if (s.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE &&
+            s.wrapT == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
+            ir_set(*node, "wrap", ir_string("clamp", file));
+        else if (s.wrapS != s.wrapT || s.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
+            warnings.push_back("/samplers/" + std::to_string(tex.sampler) +
+                               ": mirrored or mixed wrap modes are imported as repeat");
+        if (s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
+            ir_set(*node, "filter", ir_string("closest", file));
+    }
+    return node;
+}
+
+} // namespace
+
+bool is_supported_extension(const std::string& name) {
+    return std::find(std::begin(k_supported), std::end(k_supported), name) != std::end(k_supported);
+}
+
+double roughness_to_exponent(double roughness) {
+    const double alpha = roughness * roughness;
+    if (!(alpha > 0.0)) return 1e6;
+    return std::clamp(2.0 / (alpha * alpha) - 2.0, 0.0, 1e6);
+}
+
+double volume_transmittance(double c, double d) {
+    if (!(d > 0.0) || std::isinf(d) || c >= 1.0) return 1.0;
+    if (!(c > 0.0)) return 0.0;
+    return std::exp(std::log(c) / d);
+}
+
+GltfMaterial map_material(const tinygltf::Model& model, int index, const std::string& file,
+                          std::vector<std::string>& warnings, Diagnostics& d) {
+    const tinygltf::Material& m = model.materials[static_cast<std::size_t>(index)];
+    const std::string where = "/materials/" + std::to_string(index);
+    GltfMaterial out;
+    out.name = m.name.empty() ? "material" + std::to_string(index) : m.name;
+    const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+
+    Color base(1.0f);
+    for (std::size_t i = 0; i < 3 && i < pbr.baseColorFactor.size(); ++i)
+        base[static_cast<int>(i)] = static_cast<float>(pbr.baseColorFactor[i]);
+    base = clamp01(base);
+    const double metallic = clamp01(pbr.metallicFactor);
+    const double roughness = clamp01(pbr.roughnessFactor);
+    const double exponent = roughness_to_exponent(roughness);
+
+    const tinygltf::Value none;
+    const tinygltf::Value* ior_ext = find_extension(m.extensions, "KHR_materials_ior");
+    const tinygltf::Value* tr_ext = find_extension(m.extensions, "KHR_materials_transmission");
+    const tinygltf::Value* vol_ext = find_extension(m.extensions, "KHR_materials_volume");
+    const tinygltf::Value* spec_ext = find_extension(m.extensions, "KHR_materials_specular");
+    // KHR_materials_ior: default 1.5; glint's dielectric Fresnel needs an index >= 1.
+    const double ior = std::clamp(ext_number(ior_ext ? *ior_ext : none, "ior", 1.5), 1.0, 1e3);
+    const double transmission =
+        clamp01(ext_number(tr_ext ? *tr_ext : none, "transmissionFactor", 0.0));
+    const double specular = clamp01(ext_number(spec_ext ? *spec_ext : none, "specularFactor", 1.0));
+    const Color specular_color =
+        clamp01(ext_color(spec_ext ? *spec_ext : none, "specularColorFactor", Color(1.0f)));
+    const Color attenuation = ext_color(vol_ext ? *vol_ext : none, "attenuationColor", Color(1.0f));
+    const double distance = ext_number(vol_ext ? *vol_ext : none, "attenuationDistance",
+                                       std::numeric_limits<double>::infinity());
+
+    auto node = ir_map(file);
+    ir_set(*node, "type", ir_string("hall", file));
+    ir_set(*node, "exponent", ir_number(exponent, file));
+    const std::string base_where = where + "/pbrMetallicRoughness/baseColorTexture";
+    ir::NodePtr base_texture;
+    if (pbr.baseColorTexture.index >= 0)
+        base_texture =
+            texture_node(model, pbr.baseColorTexture, base, file, base_where, warnings, d);
+    ir_set(*node, "color", base_texture ? base_texture : ir_color(base, file));
+    if (metallic >= 0.5) {
+        // A metal: Whitted's mirror ray weighted by the metal's F0 = baseColor (glTF 2.0
+        // Appendix B, "metal BRDF": F0 = baseColor), independent of angle.
+        ir_set(*node, "fresnel", ir_string("constant", file));
+        ir_set(*node, "reflectance", ir_color(base, file));
+        ir_set(*node, "specular", ir_color(Color(1.0f), file));
+        ir_set(*node, "diffuse", ir_number(1.0 - metallic, file));
+        if (base_texture)
+            warnings.push_back(base_where + ": a metal's reflectance uses baseColorFactor only");
+        if (transmission > 0.0)
+            warnings.push_back(where + ": transmission on a metal (metallicFactor >= 0.5) is "
+                                       "ignored");
+    } else {
+        // A dielectric: Fresnel from the ior, scaled by KHR_materials_specular's factor and
+        // colour; light not reflected is diffused, or transmitted (tinted by the base colour,
+        // KHR_materials_transmission "Transmission") in the proportion transmissionFactor.
+        ir_set(*node, "fresnel", ir_string("dielectric", file));
+        ir_set(*node, "ior", ir_number(ior, file));
+        ir_set(*node, "specular", ir_color(specular_color * static_cast<float>(specular), file));
+        ir_set(*node, "diffuse", ir_number((1.0 - metallic) * (1.0 - transmission), file));
+        if (transmission > 0.0) {
+            ir_set(*node, "transmission", ir_color(base * static_cast<float>(transmission), file));
+            ir_set(*node, "transmission_exponent", ir_number(exponent, file));
+        }
+        Color t;
+        for (int i = 0; i < 3; ++i)
+            t[i] = static_cast<float>(volume_transmittance(attenuation[i], distance));
+        ir_set(*node, "transmittance", ir_color(t, file));
+    }
+    if (pbr.metallicRoughnessTexture.index >= 0)
+        warnings.push_back(where + "/pbrMetallicRoughness/metallicRoughnessTexture: ignored "
+                                   "(the factors are used)");
+    if (m.normalTexture.index >= 0) warnings.push_back(where + "/normalTexture: ignored");
+    if (m.occlusionTexture.index >= 0) warnings.push_back(where + "/occlusionTexture: ignored");
+    if (m.emissiveTexture.index >= 0) warnings.push_back(where + "/emissiveTexture: ignored");
+    for (double e : m.emissiveFactor)
+        if (e != 0.0) {
+            warnings.push_back(where + "/emissiveFactor: ignored (hall has no emission)");
+            break;
+        }
+    if (m.alphaMode != "OPAQUE")
+        warnings.push_back(where + "/alphaMode: " + m.alphaMode + " is rendered as OPAQUE");
+    for (const char* ext : {"KHR_materials_transmission", "KHR_materials_specular"}) {
+        const tinygltf::Value* e = find_extension(m.extensions, ext);
+        if (e && (e->Has("transmissionTexture") || e->Has("specularTexture") ||
+                  e->Has("specularColorTexture")))
+            warnings.push_back(where + "/extensions/" + ext + ": textures ignored");
+    }
+    if (vol_ext && vol_ext->Has("thicknessFactor"))
+        warnings.push_back(where + "/extensions/KHR_materials_volume/thicknessFactor: ignored "
+                                   "(glint traces the mesh's real thickness)");
+    out.params = node;
+    return out;
+}
+
+} // namespace glint::gltf

@@ -1,0 +1,169 @@
+#include "validate_gltf.h"
+
+#include "validate_plugin.h"
+
+#include <Imath/ImathBox.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace glint {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string names_of(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    return list.empty() ? "<none in the file>" : list;
+}
+
+bool is_false(const ir::Node& node) {
+    return node.kind == ir::NodeKind::scalar && !node.quoted &&
+           (node.scalar == "false" || node.scalar == "off" || node.scalar == "no");
+}
+
+} // namespace
+
+void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext& ctx,
+                     SceneDesc& scene, std::vector<GltfCamera>& cameras) {
+    Diagnostics& d = r.diagnostics();
+    const auto file = r.required_string("file");
+    const ir::Node* material_overrides = r.get("materials");
+    const ir::Node* light_overrides = r.get("lights");
+    if (!file) return;
+    // Relative to the file that names it (docs/scene-format.md "Paths").
+    fs::path path(*file);
+    if (path.is_relative()) path = fs::path(r.node().loc.file).parent_path() / path;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw Error(ErrorKind::missing_file, r.loc("file"),
+                    r.subject("file") + ": glTF file \"" + path.string() + "\" does not exist");
+    GltfAsset asset;
+    try {
+        asset = import_gltf(path.string());
+    } catch (const Error& e) {
+        if (e.kind() != ErrorKind::scene) throw;
+        for (const Diagnostic& diag : e.diagnostics()) d.error(diag.loc, diag.message);
+        return;
+    }
+    if (ctx.log)
+        for (const std::string& w : asset.warnings) ctx.log->warn(w);
+
+    // Materials: the file's, each replaced by an override of the same name if there is one.
+    std::vector<std::string> material_names;
+    for (const GltfMaterial& m : asset.materials) material_names.push_back(m.name);
+    std::map<std::string, const ir::Node*> overrides;
+    if (material_overrides) {
+        if (material_overrides->kind != ir::NodeKind::map) {
+            r.error("materials", "not a map (expected glTF material name: scene material name "
+                                 "or {type: ...})");
+        } else {
+            for (const ir::MapEntry& e : material_overrides->entries) {
+                if (std::find(material_names.begin(), material_names.end(), e.key) ==
+                    material_names.end())
+                    d.error(e.key_loc, r.subject("materials") + ": no material \"" + e.key +
+                                           "\" in " + path.filename().string() +
+                                           " (expected one of: " + names_of(material_names) + ")");
+                else
+                    overrides[e.key] = e.value.get();
+            }
+        }
+    }
+    std::vector<std::uint32_t> material_index(asset.materials.size() + 1, 0);
+    for (std::size_t i = 0; i < asset.materials.size(); ++i) {
+        const GltfMaterial& m = asset.materials[i];
+        const std::string context = "glTF material \"" + m.name + "\"";
+        auto it = overrides.find(m.name);
+        if (it != overrides.end() && it->second->kind == ir::NodeKind::scalar) {
+            const std::string& name = it->second->scalar;
+            auto found = ctx.scene_materials.find(name);
+            if (found == ctx.scene_materials.end()) {
+                d.error(it->second->loc, r.subject("materials") + " \"" + m.name +
+                                             "\": unknown material \"" + name + "\"");
+                continue;
+            }
+            material_index[i + 1] = found->second;
+            continue;
+        }
+        ObjectReader mr(it != overrides.end() ? *it->second : *m.params, context, d);
+        if (!mr.is_map()) continue;
+        auto desc = validate_plugin(mr, PluginKind::material, ctx.registry);
+        if (!desc) continue;
+        desc->name = m.name;
+        material_index[i + 1] = static_cast<std::uint32_t>(scene.materials.size());
+        scene.materials.push_back(std::move(*desc));
+    }
+
+    for (ShapeDesc& s : asset.shapes) {
+        s.transform = s.transform * placement; // first the node's world matrix, then the shape's
+        s.material = material_index[s.material];
+        scene.shapes.push_back(std::move(s));
+    }
+
+    // Lights: all of the file's unless `lights: false`; by name, replaced or dropped.
+    bool keep_lights = true;
+    std::map<std::string, const ir::Node*> light_map;
+    if (light_overrides) {
+        if (light_overrides->kind == ir::NodeKind::map) {
+            std::vector<std::string> names;
+            for (const GltfLight& l : asset.lights) names.push_back(l.name);
+            for (const ir::MapEntry& e : light_overrides->entries) {
+                if (std::find(names.begin(), names.end(), e.key) == names.end())
+                    d.error(e.key_loc, r.subject("lights") + ": no light \"" + e.key + "\" in " +
+                                           path.filename().string() +
+                                           " (expected one of: " + names_of(names) + ")");
+                else
+                    light_map[e.key] = e.value.get();
+            }
+        } else {
+            keep_lights = r.boolean("lights", true);
+        }
+    }
+    if (keep_lights) {
+        for (const GltfLight& l : asset.lights) {
+            auto it = light_map.find(l.name);
+            if (it != light_map.end() && is_false(*it->second)) continue;
+            const ir::NodePtr own = gltf_light_node(l, placement, path.string());
+            ObjectReader lr(it != light_map.end() ? *it->second : *own,
+                            "glTF light \"" + l.name + "\"", d);
+            if (!lr.is_map()) continue;
+            if (auto desc = validate_plugin(lr, PluginKind::light, ctx.registry)) {
+                desc->name = l.name;
+                scene.lights.push_back(std::move(*desc));
+            }
+        }
+    }
+    for (GltfCamera& c : asset.cameras) {
+        c.camera = place_camera(c.camera, placement);
+        cameras.push_back(std::move(c));
+    }
+}
+
+CameraDesc frame_bounds(const SceneDesc& scene, double aspect) {
+    CameraDesc cam;
+    Imath::Box3d box;
+    for (const ShapeDesc& s : scene.shapes) {
+        if (s.kind != ShapeKind::mesh) continue;
+        for (const Vec3d& v : s.vertices) {
+            Vec3d w;
+            s.transform.multVecMatrix(v, w);
+            box.extendBy(w);
+        }
+    }
+    if (box.isEmpty()) return cam;
+    const Vec3d center = box.center();
+    const double radius = std::max(0.5 * box.size().length(), 1e-6);
+    // The bounding sphere fits the narrower of the two fields of view: vertical fov f, horizontal
+    // 2·atan(aspect·tan(f/2)); distance = radius / sin(half angle), plus 5 % margin.
+    const double half_v = radians(cam.fov_degrees) / 2.0;
+    const double half_h = std::atan(aspect * std::tan(half_v));
+    const double distance = 1.05 * radius / std::sin(std::min(half_v, half_h));
+    cam.position = center + Vec3d(0.0, 0.0, distance);
+    cam.look_at = center;
+    return cam;
+}
+
+} // namespace glint

@@ -1,0 +1,32 @@
+#pragma once
+// The `gltf` shape of a scene file: {type: gltf, file: model.glb, transform: [...],
+// materials: {GltfName: scene-material-name | {type: ..., ...}}, lights: true | false |
+// {GltfName: {type: ..., ...} | false}}. Imports the file (docs/gltf.md), validates its materials
+// and lights through the plugin schemas like written ones, and appends shapes, materials and
+// lights to the scene; the file's cameras are returned for `camera: {gltf: NAME}`.
+#include "glint/core/log.h"
+#include "glint/io/gltf_import.h"
+#include "glint/plugin/registry.h"
+#include "glint/scene/scene_desc.h"
+#include "object_reader.h"
+
+#include <map>
+
+namespace glint {
+
+struct GltfContext {
+    const PluginRegistry& registry;
+    const std::map<std::string, std::uint32_t>& scene_materials; // name -> index
+    Logger* log = nullptr;
+};
+
+// `placement` is the shape's `transform` (already read). Missing files throw Error(missing_file);
+// every other problem goes to the reader's diagnostics.
+void read_gltf_shape(ObjectReader& reader, const Mat4d& placement, const GltfContext& context,
+                     SceneDesc& scene, std::vector<GltfCamera>& cameras);
+
+// For `glint render model.glb`: a camera framing the bounds of the scene's meshes, looking down
+// −Z as a glTF viewer's default does; `aspect` is the image's width / height.
+CameraDesc frame_bounds(const SceneDesc& scene, double aspect);
+
+} // namespace glint
