@@ -1,0 +1,289 @@
+// glTF scenes rendered end to end, against closed forms: a head-on lit diffuse quad, the
+// silhouette of a quad seen through a glTF camera, the KHR_materials_volume slab, a textured quad,
+// and `glint render model.glb` on its own.
+#include "../unit/gltf_builder.h"
+#include "../unit/test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("glint-gltf-render-" + std::to_string(::getpid())) / name;
+    fs::create_directories(dir);
+    ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+    return dir;
+}
+
+// A diffuse (specularFactor 0) quad of half size `half` at z = 0 facing +z.
+test::GltfBuilder diffuse_quad(const std::vector<double>& base, float half = 1.0f) {
+    test::GltfBuilder b;
+    std::vector<float> p, n, uv;
+    std::vector<std::uint16_t> idx;
+    test::quad(p, n, uv, idx, half);
+    const int m = b.add_material("Matte", base, 0.0, 1.0);
+    b.model.materials[m].extensions["KHR_materials_specular"] =
+        test::object_value({{"specularFactor", test::number_value(0.0)}});
+    b.use_extension("KHR_materials_specular");
+    tinygltf::Node node;
+    node.mesh = b.add_mesh(p, n, uv, idx, m);
+    b.add_node(node);
+    return b;
+}
+
+void add_light(test::GltfBuilder& b, const std::string& type, double intensity,
+               std::vector<double> translation) {
+    tinygltf::Light l;
+    l.type = type;
+    l.intensity = intensity;
+    l.color = {1, 1, 1};
+    b.model.lights.push_back(l);
+    tinygltf::Node node;
+    node.translation = std::move(translation);
+    node.extensions["KHR_lights_punctual"] = test::object_value(
+        {{"light", tinygltf::Value(static_cast<int>(b.model.lights.size()) - 1)}});
+    b.add_node(node);
+    b.use_extension("KHR_lights_punctual");
+}
+
+struct CliRun {
+    int exit_code = -1;
+    std::string output; // stdout and stderr
+};
+
+CliRun run_glint(const std::string& args) {
+    CliRun r;
+    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    char buf[4096];
+    while (pipe && std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+    const int status = pipe ? ::pclose(pipe) : -1;
+    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    return r;
+}
+
+constexpr const char* k_no_ambient = "integrator: {ambient: 0}\n";
+
+} // namespace
+
+TEST(GltfRender, HeadOnLitDiffuseQuadHasTheClosedFormValue) {
+    const fs::path dir = temp_dir("lambert");
+    // A point light of 4π cd at distance 2 on the axis: glint I = 4π/π = 4, E = I/d² = 1, so the
+    // centre pixel is k_dr·F_dr·E·cosθ = base colour. A directional light of 2π lux instead:
+    // 2·base.
+    test::GltfBuilder point = diffuse_quad({0.6, 0.3, 0.15, 1.0});
+    add_light(point, "point", 4.0 * k_pi, {0, 0, 2});
+    test::GltfBuilder sun = diffuse_quad({0.6, 0.3, 0.15, 1.0});
+    add_light(sun, "directional", 2.0 * k_pi, {0, 0, 2});
+    ASSERT_TRUE(point.write((dir / "point.glb").string(), false, true));
+    ASSERT_TRUE(sun.write((dir / "sun.glb").string(), false, true));
+    for (const auto& [file, scale] : {std::pair{"point.glb", 1.0}, std::pair{"sun.glb", 2.0}}) {
+        const Film f = test::render_film(
+            std::string("glint: 1\nimage: {resolution: [9, 9]}\n") + k_no_ambient +
+            "camera: {type: orthographic, height: 1, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+            "shapes: [{type: gltf, file: " +
+            (dir / file).string() + "}]\n");
+        test::expect_color(f.pixel(4, 4), 0.6 * scale, 0.3 * scale, 0.15 * scale, 1e-5);
+        if (scale == 1.0) {
+            // Off-axis pixels follow the inverse square law and cosθ: E = I·(2/r)/r² = 4·2/r³.
+            const double x = (0 + 0.5) / 9.0 - 0.5, y = 0.5 - (0 + 0.5) / 9.0;
+            const double r = std::sqrt(x * x + y * y + 4.0);
+            test::expect_color(f.pixel(0, 0), 0.6 * 8 / (r * r * r), 0.3 * 8 / (r * r * r),
+                               0.15 * 8 / (r * r * r), 1e-5);
+        }
+    }
+}
+
+TEST(GltfRender, SilhouetteThroughAGltfCameraIsWhereTheProjectionSaysSo) {
+    const fs::path dir = temp_dir("silhouette");
+    // Quad of half size 1 at distance 5, yfov 0.5 rad: its edges project to ±(1/5)/tan(0.25) of
+    // the half image, i.e. rows and columns 100 ± 78.33 of a 200×200 image.
+    test::GltfBuilder b = diffuse_quad({1, 1, 1, 1});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    tinygltf::Camera cam;
+    cam.type = "perspective";
+    cam.name = "Front";
+    cam.perspective.yfov = 0.5;
+    cam.perspective.aspectRatio = 1.0;
+    cam.perspective.znear = 0.1;
+    b.model.cameras.push_back(cam);
+    tinygltf::Node cam_node;
+    cam_node.camera = 0;
+    cam_node.translation = {0, 0, 5};
+    b.add_node(cam_node);
+    ASSERT_TRUE(b.write((dir / "cam.gltf").string(), true, false));
+    const Film f = test::render_film(std::string("glint: 1\nimage: {resolution: [200, 200]}\n") +
+                                     k_no_ambient +
+                                     "camera: {gltf: Front}\n"
+                                     "shapes: [{type: gltf, file: " +
+                                     (dir / "cam.gltf").string() + "}]\n");
+    int lo_x = 1000, hi_x = -1, lo_y = 1000, hi_y = -1;
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 200; ++x)
+            if (f.pixel(x, y)[0] > 0.5f) {
+                lo_x = std::min(lo_x, x);
+                hi_x = std::max(hi_x, x);
+                lo_y = std::min(lo_y, y);
+                hi_y = std::max(hi_y, y);
+            }
+    const double half = 100.0 * (1.0 / 5.0) / std::tan(0.25);
+    // Pixel centres inside the edge: first x with x + 0.5 > 100 − half, last with x + 0.5 < 100 +
+    // half.
+    const int first = static_cast<int>(std::ceil(100.0 - half - 0.5));
+    const int last = static_cast<int>(std::floor(100.0 + half - 0.5));
+    EXPECT_EQ(lo_x, first);
+    EXPECT_EQ(hi_x, last);
+    EXPECT_EQ(lo_y, first);
+    EXPECT_EQ(hi_y, last);
+}
+
+namespace {
+
+// A closed box of half sizes (1, 1, thickness/2), outward normals, with `material`.
+void add_box(test::GltfBuilder& b, double thickness, int material) {
+    const float h = static_cast<float>(thickness / 2);
+    std::vector<float> p;
+    std::vector<std::uint16_t> idx;
+    const float s[8][3] = {{-1, -1, -h}, {1, -1, -h}, {1, 1, -h}, {-1, 1, -h},
+                           {-1, -1, h},  {1, -1, h},  {1, 1, h},  {-1, 1, h}};
+    for (const auto& v : s) p.insert(p.end(), v, v + 3);
+    idx = {4, 5, 6, 4, 6, 7, 1, 0, 3, 1, 3, 2, 0, 4, 7, 0, 7, 3,
+           5, 1, 2, 5, 2, 6, 3, 7, 6, 3, 6, 2, 0, 1, 5, 0, 5, 4};
+    tinygltf::Node node;
+    node.mesh = b.add_mesh(p, {}, {}, idx, material);
+    b.add_node(node);
+}
+
+} // namespace
+
+TEST(GltfRender, VolumeAttenuationOfASlabMatchesBeerLambert) {
+    const fs::path dir = temp_dir("slab");
+    // Transmission 1, ior 1 (no Fresnel reflection, no bending): seen head-on against a white
+    // background, a slab of thickness d transmits exp(−d·(−ln c)/attenuationDistance) per band.
+    const double c[3] = {0.5, 0.8, 0.2}, distance = 1.5;
+    for (double d : {0.25, 1.0, 3.0}) {
+        test::GltfBuilder b;
+        const int m = b.add_material("Glass", {1, 1, 1, 1}, 0.0, 0.0);
+        auto& ext = b.model.materials[m].extensions;
+        ext["KHR_materials_transmission"] =
+            test::object_value({{"transmissionFactor", test::number_value(1.0)}});
+        ext["KHR_materials_ior"] = test::object_value({{"ior", test::number_value(1.0)}});
+        ext["KHR_materials_volume"] =
+            test::object_value({{"attenuationColor", test::array3(c[0], c[1], c[2])},
+                                {"attenuationDistance", test::number_value(distance)},
+                                {"thicknessFactor", test::number_value(d)}});
+        for (const char* e :
+             {"KHR_materials_transmission", "KHR_materials_ior", "KHR_materials_volume"})
+            b.use_extension(e);
+        add_box(b, d, m);
+        const std::string file = (dir / ("slab" + std::to_string(d) + ".glb")).string();
+        ASSERT_TRUE(b.write(file, false, true));
+        const Film f = test::render_film(
+            std::string("glint: 1\nimage: {resolution: [5, 5]}\nbackground: 1\n") + k_no_ambient +
+            "camera: {type: orthographic, height: 1, position: [0, 0, 10], look_at: [0, 0, 0]}\n"
+            "shapes: [{type: gltf, file: " +
+            file + "}]\n");
+        for (int band = 0; band < 3; ++band) {
+            const double expected = std::exp(-d * (-std::log(c[band]) / distance));
+            // Float colours, and float hit points whose offset origins shorten the path by ~1e-5:
+            // 1e-4 relative (measured: 2.2e-5 at worst).
+            EXPECT_NEAR(f.pixel(2, 2)[band], expected, 1e-4 * expected)
+                << "d = " << d << ", band " << band;
+        }
+    }
+}
+
+TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
+    const fs::path dir = temp_dir("texture");
+    // A 2×2 PNG, red green / blue white, on the quad with uv (0,0) at the top left; base colour
+    // factor 0.5 multiplies it. Lit head-on by π lux (glint I = 1): pixel = 0.5 · linear(texel).
+    const fs::path png = dir / "tex.png";
+    {
+        auto out = OIIO::ImageOutput::create(png.string());
+        const unsigned char pixels[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+        out->open(png.string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8));
+        out->write_image(OIIO::TypeDesc::UINT8, pixels);
+        out->close();
+    }
+    std::ifstream in(png, std::ios::binary);
+    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),
+                                           std::istreambuf_iterator<char>()};
+    test::GltfBuilder b = diffuse_quad({0.5, 0.5, 0.5, 1.0});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    tinygltf::Image image;
+    image.bufferView = b.add_view(bytes.data(), bytes.size());
+    image.mimeType = "image/png";
+    b.model.images.push_back(image);
+    tinygltf::Sampler sampler;
+    sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
+    sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+    b.model.samplers.push_back(sampler);
+    tinygltf::Texture tex;
+    tex.source = 0;
+    tex.sampler = 0;
+    b.model.textures.push_back(tex);
+    b.model.materials[0].pbrMetallicRoughness.baseColorTexture.index = 0;
+    ASSERT_TRUE(b.write((dir / "tex.glb").string(), false, true));
+    const SceneDesc desc = test::scene_desc(
+        std::string("glint: 1\nimage: {resolution: [4, 4]}\n") + k_no_ambient +
+        "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "shapes: [{type: gltf, file: " +
+        (dir / "tex.glb").string() + "}]\n");
+    auto scene =
+        build_render_scene(desc, test::builtin_registry(), AccelOptions{}, GLINT_OCIO_CONFIG);
+    const Film f = render(*scene, RenderOptions{}).film;
+    // Top left quarter red, top right green, bottom left blue, bottom right white (sRGB 1 = 1).
+    test::expect_color(f.pixel(0, 0), 0.5, 0, 0, 1e-4);
+    test::expect_color(f.pixel(3, 0), 0, 0.5, 0, 1e-4);
+    test::expect_color(f.pixel(0, 3), 0, 0, 0.5, 1e-4);
+    test::expect_color(f.pixel(3, 3), 0.5, 0.5, 0.5, 1e-4);
+}
+
+TEST(GltfRender, GlbOnItsOwnGetsADefaultCameraAndLight) {
+    const fs::path dir = temp_dir("standalone");
+    test::GltfBuilder b = diffuse_quad({0.25, 0.5, 0.75, 1.0});
+    const std::string file = (dir / "model.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const std::string out = (dir / "model.exr").string();
+    const CliRun r = run_glint("render " + file + " -o " + out + " --width 32 --height 24");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("model.glb: no camera; a default camera (fov 45) looks down -Z at the "
+                            "centre of the scene's bounds"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("model.glb: no lights; a default directional light (intensity 1) "
+                            "shines along the camera's view direction"),
+              std::string::npos)
+        << r.output;
+    // The head light at intensity 1 on a diffuse quad facing it: pixel = base colour.
+    auto image = OIIO::ImageInput::open(out);
+    ASSERT_TRUE(image) << r.output;
+    std::vector<float> px(32 * 24 * 3);
+    ASSERT_TRUE(image->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+    const float* centre = &px[(12 * 32 + 16) * 3];
+    EXPECT_NEAR(centre[0], 0.25, 1e-3); // half-float EXR by default? allow its precision
+    EXPECT_NEAR(centre[1], 0.5, 1e-3);
+    EXPECT_NEAR(centre[2], 0.75, 1e-3);
+    // The framing: the quad's bounding sphere (radius √2) fits the 45° vertical view with 5 %
+    // margin, so the quad (half height 1) covers rows 12 ± 12·tan(22.5°)... at distance
+    // 1.05·√2/sin(22.5°): half height in pixels = 12·(1/D)/tan(22.5°).
+    const double D = 1.05 * std::sqrt(2.0) / std::sin(k_pi / 8);
+    const double half_rows = 12.0 * (1.0 / D) / std::tan(k_pi / 8);
+    int lit_rows = 0;
+    for (int y = 0; y < 24; ++y) lit_rows += px[(y * 32 + 16) * 3] > 0.1f;
+    EXPECT_NEAR(lit_rows, 2.0 * half_rows, 1.0);
+}
