@@ -266,6 +266,11 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
         return;
     }
     const std::size_t errors = m_d.list().size();
+    ShapeDesc shape;
+    if (p.material >= 0 || p.material < -1) {
+        if (check_index(p.material, m_model.materials.size(), where + "/material", "material"))
+            shape.material = static_cast<std::uint32_t>(p.material) + 1;
+    }
     auto position = p.attributes.find("POSITION");
     if (position == p.attributes.end()) {
         m_d.error(loc(), where + "/attributes: has no POSITION");
@@ -280,7 +285,6 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
                             m_file, m_d);
     if (pos.empty()) return;
     const std::size_t n = pos.size() / 3;
-    ShapeDesc shape;
     shape.kind = ShapeKind::mesh;
     shape.loc = loc();
     shape.transform = world;
@@ -386,11 +390,6 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
     if (shape.indices.empty()) {
         m_asset.warnings.push_back(where + ": no triangles; skipped");
         return;
-    }
-    if (p.material >= 0 || p.material < -1) {
-        if (!check_index(p.material, m_model.materials.size(), where + "/material", "material"))
-            return;
-        shape.material = static_cast<std::uint32_t>(p.material) + 1;
     }
     if (!p.targets.empty())
         m_asset.warnings.push_back(where + "/targets: morph targets are ignored");

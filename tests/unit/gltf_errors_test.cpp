@@ -1,0 +1,297 @@
+// Golden error texts for bad glTF files: each is written by tinygltf's writer from a good model
+// with one defect, loaded as a scene, and must fail with exactly these diagnostics (file and JSON
+// path of the offending element) and kind; the CLI exits 2 (3 for missing files) and writes
+// nothing.
+#include "gltf_builder.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir() {
+    const fs::path dir =
+        fs::temp_directory_path() / ("glint-gltf-errors-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+    return dir;
+}
+
+// The good model: one quad (accessors 0 POSITION, 1 NORMAL, 2 indices) with one material.
+test::GltfBuilder good_model() {
+    test::GltfBuilder b;
+    std::vector<float> p, n, uv;
+    std::vector<std::uint16_t> idx;
+    test::quad(p, n, uv, idx);
+    const int m = b.add_material("Matte", {0.5, 0.5, 0.5, 1}, 0, 1);
+    tinygltf::Node node;
+    node.mesh = b.add_mesh(p, n, {}, idx, m);
+    b.add_node(node);
+    return b;
+}
+
+struct Outcome {
+    bool threw = false;
+    ErrorKind kind = ErrorKind::render;
+    std::vector<std::string> diagnostics;
+};
+
+Outcome load(const std::string& path) {
+    Outcome o;
+    try {
+        (void)load_scene(path, {}, test::builtin_registry());
+    } catch (const Error& e) {
+        o.threw = true;
+        o.kind = e.kind();
+        for (const Diagnostic& d : e.diagnostics()) o.diagnostics.push_back(d.format());
+    }
+    return o;
+}
+
+struct Case {
+    const char* name;
+    const char* extension; // ".gltf" (data-URI buffers) or ".glb"
+    std::function<void(test::GltfBuilder&)> defect;
+    ErrorKind kind;
+    std::vector<std::string> expected; // "{file}" is the written file's path
+};
+
+std::string expand(std::string s, const std::string& file) {
+    for (std::size_t at = s.find("{file}"); at != std::string::npos; at = s.find("{file}", at))
+        s.replace(at, 6, file);
+    return s;
+}
+
+tinygltf::Primitive& primitive(test::GltfBuilder& b) {
+    return b.model.meshes[0].primitives[0];
+}
+
+const std::vector<Case>& cases() {
+    static const std::vector<Case> list = {
+        {"attribute_accessor_missing",
+         ".gltf",
+         [](test::GltfBuilder& b) { primitive(b).attributes["POSITION"] = 7; },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/attributes/POSITION: accessor 7 does not exist "
+          "(the file has 3)"}},
+        {"indices_accessor_missing",
+         ".gltf",
+         [](test::GltfBuilder& b) { primitive(b).indices = 9; },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/indices: accessor 9 does not exist (the file "
+          "has 3)"}},
+        {"index_out_of_range",
+         ".glb",
+         [](test::GltfBuilder& b) {
+             const std::uint16_t idx[3] = {0, 1, 9};
+             const int view = b.add_view(idx, sizeof idx);
+             primitive(b).indices = b.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                                   TINYGLTF_TYPE_SCALAR, 3);
+         },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/indices: index 9 at element 2 of accessor 3 is "
+          "out of range (the primitive has 4 vertices)"}},
+        {"accessor_beyond_buffer_view",
+         ".glb",
+         [](test::GltfBuilder& b) { b.model.accessors[0].count = 5; },
+         ErrorKind::scene,
+         {"{file}: error: /accessors/0: needs bytes [0, 60) of bufferView 0, which has 48 "
+          "bytes"}},
+        {"buffer_view_beyond_buffer",
+         ".glb",
+         [](test::GltfBuilder& b) { b.model.bufferViews[1].byteOffset = 1000; },
+         ErrorKind::scene,
+         {"{file}: error: /bufferViews/1: bytes [1000, 1048) lie outside buffer 0, which has 108 "
+          "bytes"}},
+        {"nan_position",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             const float nan = std::numeric_limits<float>::quiet_NaN();
+             std::memcpy(b.model.buffers[0].data.data() + 12, &nan, 4);
+         },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/attributes/POSITION: element 1 of accessor 0 is "
+          "not a finite coordinate within +-1e+15 (nan, -1.000000, 0.000000)"}},
+        {"unknown_root_node",
+         ".gltf",
+         [](test::GltfBuilder& b) { b.model.scenes[0].nodes.push_back(5); },
+         ErrorKind::scene,
+         {"{file}: error: /scenes/0/nodes/1: node 5 does not exist (the file has 1)"}},
+        {"unknown_child_node",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             b.model.nodes[0].children = {0, 4};
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/children/0: node 0 is its own ancestor (the node hierarchy "
+          "must be a tree, §3.5.1)",
+          "{file}: error: /nodes/0/children/1: node 4 does not exist (the file has 1)"}},
+        {"unknown_material",
+         ".glb",
+         [](test::GltfBuilder& b) { primitive(b).material = 3; },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/material: material 3 does not exist (the file "
+          "has 1)"}},
+        {"unknown_mesh",
+         ".glb",
+         [](test::GltfBuilder& b) { b.model.nodes[0].mesh = 2; },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/mesh: mesh 2 does not exist (the file has 1)"}},
+        {"required_extension",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             b.model.extensionsRequired = {"KHR_draco_mesh_compression"};
+             b.use_extension("KHR_draco_mesh_compression");
+         },
+         ErrorKind::scene,
+         {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
+          "supported"}},
+        {"several_errors",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             tinygltf::Primitive second = primitive(b);
+             second.attributes["NORMAL"] = 8;
+             second.material = 2;
+             b.model.meshes[0].primitives.push_back(second);
+             primitive(b).attributes["POSITION"] = 7;
+         },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/attributes/POSITION: accessor 7 does not exist "
+          "(the file has 3)",
+          "{file}: error: /meshes/0/primitives/1/material: material 2 does not exist (the file "
+          "has 1)",
+          "{file}: error: /meshes/0/primitives/1/attributes/NORMAL: accessor 8 does not exist "
+          "(the file has 3)"}},
+    };
+    return list;
+}
+
+} // namespace
+
+TEST(GltfErrors, GoldenTexts) {
+    const fs::path dir = temp_dir();
+    for (const Case& c : cases()) {
+        SCOPED_TRACE(c.name);
+        test::GltfBuilder b = good_model();
+        c.defect(b);
+        const std::string file = (dir / (std::string(c.name) + c.extension)).string();
+        ASSERT_TRUE(b.write(file, true, std::string(c.extension) == ".glb"));
+        const Outcome o = load(file);
+        ASSERT_TRUE(o.threw);
+        EXPECT_EQ(o.kind, c.kind);
+        std::vector<std::string> expected;
+        for (const std::string& e : c.expected) expected.push_back(expand(e, file));
+        EXPECT_EQ(o.diagnostics, expected);
+    }
+}
+
+TEST(GltfErrors, TruncatedGlbAndMissingBufferFile) {
+    const fs::path dir = temp_dir();
+    test::GltfBuilder b = good_model();
+    const std::string glb = (dir / "truncated.glb").string();
+    ASSERT_TRUE(b.write(glb, false, true));
+    fs::resize_file(glb, fs::file_size(glb) / 2);
+    Outcome o = load(glb);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    ASSERT_EQ(o.diagnostics.size(), 1u);
+    EXPECT_EQ(o.diagnostics[0], glb + ": error: not a valid glTF file (tinygltf: Invalid glTF "
+                                      "binary.)")
+        << o.diagnostics[0];
+
+    const std::string gltf = (dir / "separate.gltf").string();
+    test::GltfBuilder s = good_model();
+    ASSERT_TRUE(s.write(gltf, false, false));
+    fs::remove(dir / "separate.bin");
+    o = load(gltf);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::missing_file);
+    EXPECT_EQ(o.diagnostics,
+              (std::vector<std::string>{gltf +
+                                        ": error: /buffers/0/uri: \"separate.bin\" does not exist "
+                                        "(looked for " +
+                                        (dir / "separate.bin").string() + ")"}));
+
+    const std::string text = (dir / "not_json.gltf").string();
+    std::ofstream(text) << "{\"asset\": ";
+    o = load(text);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    ASSERT_EQ(o.diagnostics.size(), 1u);
+    EXPECT_EQ(o.diagnostics[0].rfind(text + ": error: not a valid glTF file (tinygltf: ", 0), 0u)
+        << o.diagnostics[0];
+}
+
+namespace {
+
+int run_glint(const std::string& args, std::string& output) {
+    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    char buf[4096];
+    while (pipe && std::fgets(buf, sizeof buf, pipe)) output += buf;
+    const int status = pipe ? ::pclose(pipe) : -1;
+    return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+TEST(GltfErrors, CliExitCodesAndNoOutput) {
+    const fs::path dir = temp_dir();
+    test::GltfBuilder bad = good_model();
+    primitive(bad).attributes["POSITION"] = 7;
+    const std::string bad_file = (dir / "cli_bad.glb").string();
+    ASSERT_TRUE(bad.write(bad_file, false, true));
+    std::string out;
+    const fs::path png = dir / "cli_bad.png";
+    EXPECT_EQ(run_glint("render " + bad_file + " -o " + png.string(), out), 2) << out;
+    EXPECT_NE(out.find("cli_bad.glb: error: /meshes/0/primitives/0/attributes/POSITION: "
+                       "accessor 7 does not exist (the file has 3)"),
+              std::string::npos)
+        << out;
+    EXPECT_FALSE(fs::exists(png));
+
+    test::GltfBuilder s = good_model();
+    const std::string gltf = (dir / "cli_missing.gltf").string();
+    ASSERT_TRUE(s.write(gltf, false, false));
+    fs::remove(dir / "cli_missing.bin");
+    out.clear();
+    EXPECT_EQ(run_glint("render " + gltf + " -o " + png.string(), out), 3) << out;
+    EXPECT_FALSE(fs::exists(png));
+
+    // An unsupported extension that is only used: a warning naming it, and the render works.
+    test::GltfBuilder w = good_model();
+    w.use_extension("EXT_fancy_thing");
+    const std::string warn_file = (dir / "cli_warn.glb").string();
+    ASSERT_TRUE(w.write(warn_file, false, true));
+    out.clear();
+    const fs::path exr = dir / "cli_warn.exr";
+    EXPECT_EQ(
+        run_glint("render " + warn_file + " -o " + exr.string() + " --width 8 --height 8", out), 0)
+        << out;
+    EXPECT_NE(out.find("cli_warn.glb: unsupported extensions ignored: EXT_fancy_thing"),
+              std::string::npos)
+        << out;
+    EXPECT_TRUE(fs::exists(exr));
+
+    // A YAML scene naming a glTF file that does not exist: exit 3 at the scene's line.
+    const fs::path yaml = dir / "refers.yaml";
+    std::ofstream(yaml) << "glint: 1\nshapes:\n  - {type: gltf, file: nowhere.glb}\n";
+    out.clear();
+    EXPECT_EQ(run_glint("render " + yaml.string() + " -o " + png.string(), out), 3) << out;
+    EXPECT_NE(out.find(yaml.string() + ":3:24: error: shapes[0] key \"file\": glTF file \"" +
+                       (dir / "nowhere.glb").string() + "\" does not exist"),
+              std::string::npos)
+        << out;
+}
