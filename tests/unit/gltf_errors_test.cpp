@@ -5,6 +5,8 @@
 #include "gltf_builder.h"
 #include "test_scene.h"
 
+#include "glint/io/gltf_import.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -294,4 +296,50 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
                        (dir / "nowhere.glb").string() + "\" does not exist"),
               std::string::npos)
         << out;
+}
+
+TEST(GltfErrors, ExternalImagesAndBuffersResolveAgainstTheGltfFileOnly) {
+    const fs::path dir = temp_dir() / "external";
+    fs::create_directories(dir / "sub");
+    // An external image next to the .gltf: found, and named by an absolute path.
+    test::GltfBuilder b = good_model();
+    tinygltf::Image image;
+    image.uri = "my%20tex.png";
+    b.model.images.push_back(image);
+    tinygltf::Texture tex;
+    tex.source = 0;
+    b.model.textures.push_back(tex);
+    b.model.materials[0].pbrMetallicRoughness.baseColorTexture.index = 0;
+    const std::string gltf = (dir / "sub" / "ext.gltf").string();
+    ASSERT_TRUE(b.write(gltf, false, false));
+    std::ofstream(dir / "sub" / "my tex.png") << "not really a png";
+    const GltfAsset asset = import_gltf(gltf);
+    ASSERT_EQ(asset.materials.size(), 1u);
+    const ir::MapEntry* color = asset.materials[0].params->find("color");
+    ASSERT_TRUE(color && color->value->find("file"));
+    EXPECT_EQ(color->value->find("file")->value->scalar, (dir / "sub" / "my tex.png").string());
+
+    // Missing image: exit 3 with the image's JSON path.
+    fs::remove(dir / "sub" / "my tex.png");
+    Outcome o = load(gltf);
+    EXPECT_EQ(o.kind, ErrorKind::missing_file);
+    EXPECT_EQ(o.diagnostics,
+              (std::vector<std::string>{gltf +
+                                        ": error: /images/0/uri: \"my%20tex.png\" does not "
+                                        "exist (looked for " +
+                                        (dir / "sub" / "my tex.png").string() + ")"}));
+
+    // A buffer missing beside the .gltf is missing even when the current folder has one of that
+    // name (tinygltf would also look there).
+    fs::rename(dir / "sub" / "ext.bin", dir / "ext.bin");
+    const fs::path cwd = fs::current_path();
+    fs::current_path(dir);
+    o = load(gltf);
+    fs::current_path(cwd);
+    EXPECT_EQ(o.kind, ErrorKind::missing_file);
+    ASSERT_EQ(o.diagnostics.size(), 1u);
+    EXPECT_EQ(o.diagnostics[0], gltf +
+                                    ": error: /buffers/0/uri: \"ext.bin\" does not exist "
+                                    "(looked for " +
+                                    (dir / "sub" / "ext.bin").string() + ")");
 }

@@ -39,6 +39,9 @@ struct FileWatch {
 };
 
 bool file_exists(const std::string& path, void* user) {
+    // tinygltf also looks in the current folder; glint resolves against the glTF file only (it is
+    // given an absolute path, so its own candidates are absolute).
+    if (fs::path(path).is_relative()) return false;
     std::error_code ec;
     const bool exists = fs::is_regular_file(path, ec);
     if (!exists) static_cast<FileWatch*>(user)->missing.push_back(path);
@@ -521,13 +524,16 @@ GltfAsset import_gltf(const std::string& path) {
     loader.SetImageLoader(&keep_encoded_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    const bool ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    const std::string absolute = fs::absolute(path, ec).string();
+    const bool ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
+                                        : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
     Diagnostics d;
     Importer importer(model, path, d, asset);
     if (!ok) {
         // A buffer file that does not exist: tinygltf stops at the first, model.buffers.size().
         for (const std::string& missing : watch.missing) {
+            // (A missing image is only a warning to tinygltf; a buffer stops it with this error.)
+            if (err.find("File not found") == std::string::npos) continue;
             const std::string where = "/buffers/" + std::to_string(model.buffers.size()) + "/uri";
             throw Error(ErrorKind::missing_file, SourceLoc{path, 0, 0},
                         where + ": \"" + fs::path(missing).filename().string() +
@@ -544,7 +550,7 @@ GltfAsset import_gltf(const std::string& path) {
         throw Error(ErrorKind::scene, list);
     }
     for (const std::string& line : lines_of(warn))
-        // tinygltf reports a missing image only as a warning; it is checked below instead.
+        // tinygltf reports a missing image only as a warning; the material mapping makes it exit 3.
         if (line.find("external 'uri' for image") == std::string::npos)
             asset.warnings.push_back("tinygltf: " + line);
 
@@ -561,15 +567,6 @@ GltfAsset import_gltf(const std::string& path) {
         asset.warnings.push_back("unsupported extensions ignored: " + unsupported);
     d.throw_if_any();
 
-    for (std::size_t i = 0; i < model.images.size(); ++i) {
-        const tinygltf::Image& image = model.images[i];
-        if (image.uri.empty() || image.uri.rfind("data:", 0) == 0) continue;
-        const fs::path file = fs::path(path).parent_path() / image.uri;
-        if (!fs::is_regular_file(file, ec))
-            throw Error(ErrorKind::missing_file, SourceLoc{path, 0, 0},
-                        "/images/" + std::to_string(i) + "/uri: \"" + image.uri +
-                            "\" does not exist (looked for " + file.string() + ")");
-    }
     importer.check_structure();
     d.throw_if_any();
     importer.run();

@@ -81,7 +81,17 @@ std::string image_file(const tinygltf::Model& model, int index, const std::strin
     }
     const tinygltf::Image& image = model.images[static_cast<std::size_t>(index)];
     const bool external = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-    if (external) return (fs::path(file).parent_path() / uri_decode(image.uri)).string();
+    if (external) {
+        std::error_code ec;
+        // Absolute: the image texture would resolve a relative name against the scene's folder.
+        const fs::path path =
+            fs::absolute(fs::path(file).parent_path() / uri_decode(image.uri), ec);
+        if (!fs::is_regular_file(path, ec))
+            throw Error(ErrorKind::missing_file, SourceLoc{file, 0, 0},
+                        "/images/" + std::to_string(index) + "/uri: \"" + image.uri +
+                            "\" does not exist (looked for " + path.string() + ")");
+        return path.string();
+    }
     if (image.image.empty()) {
         d.error({file, 0, 0}, "/images/" + std::to_string(index) + ": has no image data");
         return {};
