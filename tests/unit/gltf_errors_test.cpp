@@ -343,3 +343,112 @@ TEST(GltfErrors, ExternalImagesAndBuffersResolveAgainstTheGltfFileOnly) {
                                     "(looked for " +
                                     (dir / "sub" / "ext.bin").string() + ")");
 }
+
+TEST(GltfErrors, MutatedFilesFailCleanlyOrLoad) {
+    // Deterministic mutations of a good .gltf: digits of the JSON (indices, counts, offsets,
+    // lengths, strides) and characters of its base64 buffer. Every variant must either load (and
+    // commit to Embree) or throw glint's Error; anything else, or a crash, fails the test.
+    const fs::path dir = temp_dir() / "mutated";
+    fs::create_directories(dir);
+    test::GltfBuilder b = good_model();
+    const std::string good = (dir / "good.gltf").string();
+    ASSERT_TRUE(b.write(good, true, false));
+    std::ifstream in(good);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::vector<std::size_t> digits, base64;
+    const std::size_t data = text.find("base64,");
+    ASSERT_NE(data, std::string::npos);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (i > data + 7 && text[i] != '"' && std::isalnum(static_cast<unsigned char>(text[i])))
+            base64.push_back(i);
+        else if (i < data && std::isdigit(static_cast<unsigned char>(text[i])))
+            digits.push_back(i);
+    }
+    std::uint64_t state = 0x9E3779B97F4A7C15ull; // splitmix64: the same variants every run
+    auto next = [&state] {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    };
+    const char* replacements = "0123456789-9e";
+    int loaded = 0, rejected = 0;
+    for (int variant = 0; variant < 1000; ++variant) {
+        std::string t = text;
+        const int edits = 1 + static_cast<int>(next() % 3);
+        for (int e = 0; e < edits; ++e) {
+            if (next() % 3 != 0) {
+                const std::size_t at = digits[next() % digits.size()];
+                t[at] = replacements[next() % 13];
+            } else {
+                const std::size_t at = base64[next() % base64.size()];
+                t[at] =
+                    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"[next() % 64];
+            }
+        }
+        const std::string file = (dir / ("v" + std::to_string(variant) + ".gltf")).string();
+        std::ofstream(file) << t;
+        SCOPED_TRACE(file);
+        try {
+            const SceneDesc scene = load_scene(file, {}, test::builtin_registry());
+            (void)build_render_scene(scene, test::builtin_registry(), AccelOptions{});
+            ++loaded;
+        } catch (const Error& err) {
+            ++rejected;
+            ASSERT_FALSE(err.diagnostics().empty());
+            EXPECT_EQ(err.diagnostics()[0].loc.file, file);
+        } catch (const std::exception& other) {
+            ADD_FAILURE() << "not a glint::Error: " << other.what();
+        }
+        fs::remove(file);
+    }
+    // Both outcomes occur (the mutations are neither all harmless nor all fatal).
+    EXPECT_GT(loaded, 0);
+    EXPECT_GT(rejected, 0);
+    std::printf("mutated glTF files: %d loaded, %d rejected\n", loaded, rejected);
+}
+
+TEST(GltfErrors, MutatedGlbFilesFailCleanlyOrLoad) {
+    // Random bytes of a .glb replaced (header, chunk lengths, JSON, BIN) and random truncations.
+    const fs::path dir = temp_dir() / "mutated_glb";
+    fs::create_directories(dir);
+    test::GltfBuilder b = good_model();
+    const std::string good = (dir / "good.glb").string();
+    ASSERT_TRUE(b.write(good, false, true));
+    std::ifstream in(good, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    std::uint64_t state = 12345;
+    auto next = [&state] {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    };
+    int loaded = 0, rejected = 0;
+    for (int variant = 0; variant < 1000; ++variant) {
+        std::string t = bytes;
+        if (variant % 10 == 0) {
+            t.resize(next() % t.size());
+        } else {
+            const int edits = 1 + static_cast<int>(next() % 3);
+            for (int e = 0; e < edits; ++e) t[next() % t.size()] = static_cast<char>(next() & 255);
+        }
+        const std::string file = (dir / ("v" + std::to_string(variant) + ".glb")).string();
+        std::ofstream(file, std::ios::binary) << t;
+        SCOPED_TRACE(file);
+        try {
+            const SceneDesc scene = load_scene(file, {}, test::builtin_registry());
+            (void)build_render_scene(scene, test::builtin_registry(), AccelOptions{});
+            ++loaded;
+        } catch (const Error& err) {
+            ++rejected;
+            ASSERT_FALSE(err.diagnostics().empty());
+        } catch (const std::exception& other) {
+            ADD_FAILURE() << "not a glint::Error: " << other.what();
+        }
+        fs::remove(file);
+    }
+    EXPECT_GT(loaded, 0);
+    EXPECT_GT(rejected, 0);
+    std::printf("mutated GLB files: %d loaded, %d rejected\n", loaded, rejected);
+}

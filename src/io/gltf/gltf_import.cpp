@@ -525,8 +525,15 @@ GltfAsset import_gltf(const std::string& path) {
     tinygltf::Model model;
     std::string err, warn;
     const std::string absolute = fs::absolute(path, ec).string();
-    const bool ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
-                                        : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
+    bool ok = false;
+    try {
+        ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
+                                 : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
+    } catch (const std::exception& e) {
+        // tinygltf reports through `err`; its JSON library may still throw on odd input.
+        throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
+                    std::string("not a valid glTF file (tinygltf: ") + e.what() + ")");
+    }
     Diagnostics d;
     Importer importer(model, path, d, asset);
     if (!ok) {
