@@ -152,7 +152,11 @@ void SceneValidator::resolve_gltf_camera(SceneDesc& scene) {
     const auto& [name, loc] = *m_camera_from_gltf;
     for (const GltfCamera& c : m_gltf_cameras) {
         if (c.name != name) continue;
+        // The vertical field of view (or ymag) is kept and the image's own aspect used, so a
+        // glTF aspectRatio different from the image's never stretches it (glTF 2.0 §3.10.2
+        // leaves letterboxing or cropping to the client).
         scene.camera = c.camera;
+        scene.camera.aspect.reset();
         return;
     }
     std::string names;
@@ -168,10 +172,12 @@ void SceneValidator::complete_standalone(SceneDesc& scene) {
     Logger* log = m_options.log;
     const std::string file = std::filesystem::path(scene.file).filename().string();
     if (!m_gltf_cameras.empty()) {
+        // On its own, the camera's aspect ratio shapes the image (height = width / aspect).
         scene.camera = m_gltf_cameras.front().camera;
         if (scene.camera.aspect)
             scene.image.height = std::max(
                 1, static_cast<int>(std::lround(scene.image.width / *scene.camera.aspect)));
+        scene.camera.aspect.reset();
         if (log)
             log->info(file + ": using its camera \"" + m_gltf_cameras.front().name + "\" (" +
                       std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +

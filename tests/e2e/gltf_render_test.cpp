@@ -287,3 +287,42 @@ TEST(GltfRender, GlbOnItsOwnGetsADefaultCameraAndLight) {
     for (int y = 0; y < 24; ++y) lit_rows += px[(y * 32 + 16) * 3] > 0.1f;
     EXPECT_NEAR(lit_rows, 2.0 * half_rows, 1.0);
 }
+
+TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
+    const fs::path dir = temp_dir("standalone_camera");
+    // Camera 4 units in front of a white quad of half size 1, yfov 0.5, aspectRatio 2: the image
+    // is 640×320, and the quad's half height covers 160·(1/4)/tan(0.25) = 156.6 rows.
+    test::GltfBuilder b = diffuse_quad({1, 1, 1, 1});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    tinygltf::Camera cam;
+    cam.type = "perspective";
+    cam.name = "Wide";
+    cam.perspective.yfov = 0.5;
+    cam.perspective.aspectRatio = 2.0;
+    cam.perspective.znear = 0.1;
+    b.model.cameras.push_back(cam);
+    tinygltf::Node cam_node;
+    cam_node.camera = 0;
+    cam_node.translation = {0, 0, 4};
+    b.add_node(cam_node);
+    const std::string file = (dir / "wide.gltf").string();
+    ASSERT_TRUE(b.write(file, true, false));
+    const std::string out = (dir / "wide.exr").string();
+    const CliRun r = run_glint("render " + file + " -o " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("wide.gltf: using its camera \"Wide\" (640x320)"), std::string::npos)
+        << r.output;
+    auto image = OIIO::ImageInput::open(out);
+    ASSERT_TRUE(image) << r.output;
+    ASSERT_EQ(image->spec().width, 640);
+    ASSERT_EQ(image->spec().height, 320);
+    std::vector<float> px(640 * 320 * 3);
+    ASSERT_TRUE(image->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+    int lit_rows = 0, lit_columns = 0;
+    for (int y = 0; y < 320; ++y) lit_rows += px[(y * 640 + 320) * 3] > 0.5f;
+    for (int x = 0; x < 640; ++x) lit_columns += px[(160 * 640 + x) * 3] > 0.5f;
+    const double half = 160.0 * 0.25 / std::tan(0.25);
+    // Square pixels: the quad is as wide as it is tall (±1 pixel at each edge).
+    EXPECT_NEAR(lit_rows, 2 * half, 2.0);
+    EXPECT_NEAR(lit_columns, 2 * half, 2.0);
+}
