@@ -326,3 +326,17 @@ TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
     EXPECT_NEAR(lit_rows, 2 * half, 2.0);
     EXPECT_NEAR(lit_columns, 2 * half, 2.0);
 }
+
+TEST(GltfRender, CheckedInFileWithTheDefaultSpecularTerm) {
+    // tests/data/gltf/lamp_quad.gltf: a grey (0.5) dielectric quad, roughness 1, ior 1.5 by
+    // default, and a 4π cd point light 2 units in front. E = (4π/π)/2² = 1 at the centre;
+    // roughness 1 gives n = 0, so the highlight is k_sr·F(0)·E with F(0) = ((1.5−1)/(1.5+1))²
+    // = 0.04: pixel = 0.5 + 0.04 (the mirror ray sees the black background).
+    const std::string file = std::string(GLINT_SOURCE_DIR) + "/tests/data/gltf/lamp_quad.gltf";
+    const Film f = test::render_film(
+        std::string("glint: 1\nimage: {resolution: [9, 9]}\n") + k_no_ambient +
+        "camera: {type: orthographic, height: 0.5, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "shapes: [{type: gltf, file: " +
+        file + "}]\n");
+    test::expect_color(f.pixel(4, 4), 0.54, 0.54, 0.54, 1e-5);
+}

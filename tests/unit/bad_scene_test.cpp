@@ -108,8 +108,21 @@ const std::vector<BadCase> k_cases = {
       "definitions, glint, image, include, integrator, lights, materials, shapes)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
-     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, height, "
-      "look_at, position, type, up)"}},
+     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, gltf, "
+      "height, look_at, position, type, up)"}},
+    {"gltf_unknown_names",
+     ErrorKind::scene,
+     {"{file}:7:17: error: shapes[0] key \"materials\": no material \"Glossy\" in "
+      "lamp_quad.gltf (expected one of: Matte)",
+      "{file}:8:14: error: shapes[0] key \"lights\": no light \"Sun\" in lamp_quad.gltf "
+      "(expected one of: Lamp)",
+      "{file}:3:16: error: camera key \"gltf\": no camera \"Back\" in the scene's glTF files "
+      "(expected one of: Front)"}},
+    {"gltf_in_definition",
+     ErrorKind::scene,
+     {"{file}:4:17: error: definition \"thing\" key \"type\": a glTF file inside a definition "
+      "(place it with a gltf shape in \"shapes\" instead)",
+      "{file}:6:5: error: shapes[0] key \"file\": missing (expected a string)"}},
     {"fov_180",
      ErrorKind::scene,
      {"{file}:5:8: error: camera key \"fov\": out of range (expected degrees in (0, 180), got "
