@@ -43,8 +43,6 @@ class SceneValidator {
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
     void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
     void read_gltf(const ir::Node& node, const std::string& context, SceneDesc& scene);
-    void resolve_gltf_camera(SceneDesc& scene);
-    void complete_standalone(SceneDesc& scene);
 
     const PluginRegistry& m_registry;
     Diagnostics& m_diagnostics;
@@ -131,8 +129,11 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
             }
         }
     }
-    resolve_gltf_camera(scene);
-    if (m_options.standalone_gltf) complete_standalone(scene);
+    if (m_camera_from_gltf)
+        resolve_gltf_camera(m_camera_from_gltf->first, m_camera_from_gltf->second, m_gltf_cameras,
+                            scene, m_diagnostics);
+    if (m_options.standalone_gltf)
+        complete_standalone_gltf(m_gltf_cameras, m_registry, m_options.log, scene);
     top.finish();
     return scene;
 }
@@ -145,71 +146,6 @@ void SceneValidator::read_gltf(const ir::Node& node, const std::string& context,
     read_gltf_shape(r, placement, GltfContext{m_registry, m_material_index, m_options.log}, scene,
                     m_gltf_cameras);
     r.finish();
-}
-
-void SceneValidator::resolve_gltf_camera(SceneDesc& scene) {
-    if (!m_camera_from_gltf) return;
-    const auto& [name, loc] = *m_camera_from_gltf;
-    for (const GltfCamera& c : m_gltf_cameras) {
-        if (c.name != name) continue;
-        // The vertical field of view (or ymag) is kept and the image's own aspect used, so a
-        // glTF aspectRatio different from the image's never stretches it (glTF 2.0 §3.10.2
-        // leaves letterboxing or cropping to the client).
-        scene.camera = c.camera;
-        scene.camera.aspect.reset();
-        return;
-    }
-    std::string names;
-    for (const GltfCamera& c : m_gltf_cameras) names += (names.empty() ? "" : ", ") + c.name;
-    m_diagnostics.error(loc, "camera key \"gltf\": no camera \"" + name +
-                                 "\" in the scene's glTF files (expected one of: " +
-                                 (names.empty() ? "<none>" : names) + ")");
-}
-
-// `glint render model.glb`: the file's first camera, else one framing the scene; a head light if
-// the file has no lights. Each default is logged.
-void SceneValidator::complete_standalone(SceneDesc& scene) {
-    Logger* log = m_options.log;
-    const std::string file = std::filesystem::path(scene.file).filename().string();
-    if (!m_gltf_cameras.empty()) {
-        // On its own, the camera's aspect ratio shapes the image (height = width / aspect).
-        scene.camera = m_gltf_cameras.front().camera;
-        if (scene.camera.aspect)
-            scene.image.height = std::max(
-                1, static_cast<int>(std::lround(scene.image.width / *scene.camera.aspect)));
-        scene.camera.aspect.reset();
-        if (log)
-            log->info(file + ": using its camera \"" + m_gltf_cameras.front().name + "\" (" +
-                      std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
-                      ")");
-    } else {
-        scene.camera = frame_bounds(scene, static_cast<double>(scene.image.width) /
-                                               static_cast<double>(scene.image.height));
-        if (log)
-            log->info(file + ": no camera; a default camera (fov " +
-                      format_number(scene.camera.fov_degrees) +
-                      ") looks down -Z at the centre of the scene's bounds");
-    }
-    if (scene.lights.empty()) {
-        // Intensity 1 is π lux in glTF units (docs/gltf.md "Lights"): a white diffuse surface
-        // facing it renders as its base colour.
-        PluginDesc light;
-        light.type = "directional";
-        light.name = "<default>";
-        light.loc.file = scene.file;
-        Vec3d direction = scene.camera.look_at - scene.camera.position;
-        light.params.set("direction", direction.normalized());
-        light.params.set("intensity", Color(1.0f));
-        const PluginInfo* info = m_registry.find(PluginKind::light, "directional");
-        if (info)
-            for (const ParamSpec& spec : info->params)
-                if (spec.name != "direction" && spec.name != "intensity")
-                    light.params.set(spec.name, spec.default_value);
-        scene.lights.push_back(std::move(light));
-        if (log)
-            log->info(file + ": no lights; a default directional light (intensity 1) shines "
-                             "along the camera's view direction");
-    }
 }
 
 void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {

@@ -1,5 +1,6 @@
 #include "validate_gltf.h"
 
+#include "object_reader.h"
 #include "validate_plugin.h"
 
 #include <Imath/ImathBox.h>
@@ -139,6 +140,71 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
     for (GltfCamera& c : asset.cameras) {
         c.camera = place_camera(c.camera, placement);
         cameras.push_back(std::move(c));
+    }
+}
+
+void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
+                         const std::vector<GltfCamera>& cameras, SceneDesc& scene,
+                         Diagnostics& diagnostics) {
+    for (const GltfCamera& c : cameras) {
+        if (c.name != name) continue;
+        // The vertical field of view (or ymag) is kept and the image's own aspect used, so a
+        // glTF aspectRatio different from the image's never stretches it (glTF 2.0 §3.10.2
+        // leaves letterboxing or cropping to the client).
+        scene.camera = c.camera;
+        scene.camera.aspect.reset();
+        return;
+    }
+    std::string names;
+    for (const GltfCamera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+    diagnostics.error(loc, "camera key \"gltf\": no camera \"" + name +
+                               "\" in the scene's glTF files (expected one of: " +
+                               (names.empty() ? "<none>" : names) + ")");
+}
+
+// `glint render model.glb`: the file's first camera, else one framing the scene; a head light if
+// the file has no lights. Each default is logged.
+void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
+                              const PluginRegistry& registry, Logger* log, SceneDesc& scene) {
+    const std::string file = std::filesystem::path(scene.file).filename().string();
+    if (!cameras.empty()) {
+        // On its own, the camera's aspect ratio shapes the image (height = width / aspect).
+        scene.camera = cameras.front().camera;
+        if (scene.camera.aspect)
+            scene.image.height = std::max(
+                1, static_cast<int>(std::lround(scene.image.width / *scene.camera.aspect)));
+        scene.camera.aspect.reset();
+        if (log)
+            log->info(file + ": using its camera \"" + cameras.front().name + "\" (" +
+                      std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                      ")");
+    } else {
+        scene.camera = frame_bounds(scene, static_cast<double>(scene.image.width) /
+                                               static_cast<double>(scene.image.height));
+        if (log)
+            log->info(file + ": no camera; a default camera (fov " +
+                      format_number(scene.camera.fov_degrees) +
+                      ") looks down -Z at the centre of the scene's bounds");
+    }
+    if (scene.lights.empty()) {
+        // Intensity 1 is π lux in glTF units (docs/gltf.md "Lights"): a white diffuse surface
+        // facing it renders as its base colour.
+        PluginDesc light;
+        light.type = "directional";
+        light.name = "<default>";
+        light.loc.file = scene.file;
+        Vec3d direction = scene.camera.look_at - scene.camera.position;
+        light.params.set("direction", direction.normalized());
+        light.params.set("intensity", Color(1.0f));
+        const PluginInfo* info = registry.find(PluginKind::light, "directional");
+        if (info)
+            for (const ParamSpec& spec : info->params)
+                if (spec.name != "direction" && spec.name != "intensity")
+                    light.params.set(spec.name, spec.default_value);
+        scene.lights.push_back(std::move(light));
+        if (log)
+            log->info(file + ": no lights; a default directional light (intensity 1) shines "
+                             "along the camera's view direction");
     }
 }
 

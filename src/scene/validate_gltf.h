@@ -25,6 +25,17 @@ struct GltfContext {
 void read_gltf_shape(ObjectReader& reader, const Mat4d& placement, const GltfContext& context,
                      SceneDesc& scene, std::vector<GltfCamera>& cameras);
 
+// `camera: {gltf: NAME}` (written at `loc`): the named camera of the scene's glTF files, or an
+// error listing the names there are.
+void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
+                         const std::vector<GltfCamera>& cameras, SceneDesc& scene,
+                         Diagnostics& diagnostics);
+
+// `glint render model.glb`: the file's first camera, else frame_bounds(); a head light if the file
+// has no lights. Each default is logged.
+void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
+                              const PluginRegistry& registry, Logger* log, SceneDesc& scene);
+
 // For `glint render model.glb`: a camera framing the bounds of the scene's meshes, looking down
 // −Z as a glTF viewer's default does; `aspect` is the image's width / height.
 CameraDesc frame_bounds(const SceneDesc& scene, double aspect);

@@ -1,0 +1,40 @@
+#pragma once
+// Walks a parsed tinygltf model into a GltfAsset: the node hierarchy (glTF 2.0 §3.5), meshes
+// (gltf_primitive.cpp), lights and cameras (gltf_walk.cpp), materials (gltf_material.cpp). Every
+// index and byte range is checked first; problems go to Diagnostics with their JSON path.
+#include "glint/io/gltf_import.h"
+
+#include <tiny_gltf.h>
+
+#include <set>
+
+namespace glint::gltf {
+
+class Importer {
+  public:
+    Importer(const tinygltf::Model& model, const std::string& file, Diagnostics& d,
+             GltfAsset& asset)
+        : m_model(model), m_file(file), m_d(d), m_asset(asset) {}
+
+    // Checks what tinygltf parses without checking; also run on the partial model tinygltf
+    // leaves when it fails, so that its vaguer message is replaced by one with a JSON path.
+    void check_structure();
+    void run();
+
+  private:
+    SourceLoc loc() const { return {m_file, 0, 0}; }
+    bool check_index(int index, std::size_t size, const std::string& where, const char* what);
+    Mat4d local_matrix(const tinygltf::Node& node, const std::string& where);
+    void visit(int node, const Mat4d& parent, const std::string& where, std::set<int>& path);
+    void add_mesh(int mesh, const Mat4d& world, const std::string& where);
+    void add_primitive(const tinygltf::Primitive& p, const Mat4d& world, const std::string& where);
+    void add_light(const tinygltf::Node& node, const Mat4d& world, const std::string& where);
+    void add_camera(int camera, const Mat4d& world, const std::string& where);
+
+    const tinygltf::Model& m_model;
+    const std::string& m_file;
+    Diagnostics& m_d;
+    GltfAsset& m_asset;
+};
+
+} // namespace glint::gltf
