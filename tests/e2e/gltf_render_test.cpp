@@ -207,10 +207,13 @@ TEST(GltfRender, VolumeAttenuationOfASlabMatchesBeerLambert) {
     }
 }
 
-TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
-    const fs::path dir = temp_dir("texture");
-    // A 2×2 PNG, red green / blue white, on the quad with uv (0,0) at the top left; base colour
-    // factor 0.5 multiplies it. Lit head-on by π lux (glint I = 1): pixel = 0.5 · linear(texel).
+namespace {
+
+// A 2×2 PNG, red green / blue white, on the quad with uv (0,0) at the top left, base colour
+// factor 0.5, nearest filtering, `wrap`, an optional KHR_texture_transform; lit head-on by π lux
+// (glint I = 1), seen by a 4×4 orthographic view whose pixel centres are at u, v = 1/8, 3/8, 5/8,
+// 7/8. Pixel = 0.5 · linear(texel).
+Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transform) {
     const fs::path png = dir / "tex.png";
     {
         auto out = OIIO::ImageOutput::create(png.string());
@@ -230,27 +233,77 @@ TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
     b.model.images.push_back(image);
     tinygltf::Sampler sampler;
     sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
-    sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+    sampler.wrapS = sampler.wrapT = wrap;
     b.model.samplers.push_back(sampler);
     tinygltf::Texture tex;
     tex.source = 0;
     tex.sampler = 0;
     b.model.textures.push_back(tex);
     b.model.materials[0].pbrMetallicRoughness.baseColorTexture.index = 0;
-    ASSERT_TRUE(b.write((dir / "tex.glb").string(), false, true));
+    if (transform) {
+        b.model.materials[0]
+            .pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] = *transform;
+        b.use_extension("KHR_texture_transform");
+    }
+    const std::string file = (dir / "tex.glb").string();
+    EXPECT_TRUE(b.write(file, false, true));
     const SceneDesc desc = test::scene_desc(
         std::string("glint: 1\nimage: {resolution: [4, 4]}\n") + k_no_ambient +
         "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
         "shapes: [{type: gltf, file: " +
-        (dir / "tex.glb").string() + "}]\n");
+        file + "}]\n");
     auto scene =
         build_render_scene(desc, test::builtin_registry(), AccelOptions{}, GLINT_OCIO_CONFIG);
-    const Film f = render(*scene, RenderOptions{}).film;
+    return render(*scene, RenderOptions{}).film;
+}
+
+const Color k_red(0.5f, 0, 0), k_green(0, 0.5f, 0), k_blue(0, 0, 0.5f), k_white(0.5f);
+
+void expect_texel(const Film& f, int x, int y, const Color& c) {
+    test::expect_color(f.pixel(x, y), c[0], c[1], c[2], 1e-4);
+}
+
+} // namespace
+
+TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
+    const Film f = textured_quad(temp_dir("texture"), TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE, nullptr);
     // Top left quarter red, top right green, bottom left blue, bottom right white (sRGB 1 = 1).
-    test::expect_color(f.pixel(0, 0), 0.5, 0, 0, 1e-4);
-    test::expect_color(f.pixel(3, 0), 0, 0.5, 0, 1e-4);
-    test::expect_color(f.pixel(0, 3), 0, 0, 0.5, 1e-4);
-    test::expect_color(f.pixel(3, 3), 0.5, 0.5, 0.5, 1e-4);
+    expect_texel(f, 0, 0, k_red);
+    expect_texel(f, 3, 0, k_green);
+    expect_texel(f, 0, 3, k_blue);
+    expect_texel(f, 3, 3, k_white);
+}
+
+TEST(GltfRender, TextureTransformOffsetRotationScale) {
+    // KHR_texture_transform: uv' = T·R·S·uv, R = [cos r, sin r; −sin r, cos r]; repeat wrap.
+    const tinygltf::Value offset = test::object_value(
+        {{"offset",
+          tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(0.5), tinygltf::Value(0.0)})}});
+    Film f = textured_quad(temp_dir("offset"), TINYGLTF_TEXTURE_WRAP_REPEAT, &offset);
+    // u' = u + 1/2: the columns swap.
+    expect_texel(f, 0, 0, k_green);
+    expect_texel(f, 3, 0, k_red);
+    expect_texel(f, 0, 3, k_white);
+
+    const tinygltf::Value rotation =
+        test::object_value({{"rotation", test::number_value(k_pi / 2)}});
+    f = textured_quad(temp_dir("rotation"), TINYGLTF_TEXTURE_WRAP_REPEAT, &rotation);
+    // r = π/2: (u, v)' = (v, −u). (1/8, 1/8) → (1/8, 7/8) blue; (7/8, 1/8) → (1/8, 1/8) red;
+    // (1/8, 7/8) → (7/8, 7/8) white; (7/8, 7/8) → (7/8, 1/8) green.
+    expect_texel(f, 0, 0, k_blue);
+    expect_texel(f, 3, 0, k_red);
+    expect_texel(f, 0, 3, k_white);
+    expect_texel(f, 3, 3, k_green);
+
+    const tinygltf::Value scale = test::object_value(
+        {{"scale",
+          tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(2.0), tinygltf::Value(1.0)})}});
+    f = textured_quad(temp_dir("scale"), TINYGLTF_TEXTURE_WRAP_REPEAT, &scale);
+    // u' = 2u: red, green, red, green along the top row.
+    expect_texel(f, 0, 0, k_red);
+    expect_texel(f, 1, 0, k_green);
+    expect_texel(f, 2, 0, k_red);
+    expect_texel(f, 3, 0, k_green);
 }
 
 TEST(GltfRender, GlbOnItsOwnGetsADefaultCameraAndLight) {
