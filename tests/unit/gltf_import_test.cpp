@@ -439,3 +439,45 @@ TEST(GltfImport, OverridesByName) {
                   "scene's glTF files (expected one of: Cam)");
     }
 }
+
+TEST(GltfImport, DataUriImageIsCachedByContent) {
+    const fs::path dir = temp_dir("data_uri");
+    const std::vector<unsigned char> png = png_bytes(dir);
+    // RFC 4648 base64.
+    const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string b64;
+    for (std::size_t i = 0; i < png.size(); i += 3) {
+        const unsigned v = (png[i] << 16) | ((i + 1 < png.size() ? png[i + 1] : 0) << 8) |
+                           (i + 2 < png.size() ? png[i + 2] : 0);
+        b64 += table[(v >> 18) & 63];
+        b64 += table[(v >> 12) & 63];
+        b64 += i + 1 < png.size() ? table[(v >> 6) & 63] : '=';
+        b64 += i + 2 < png.size() ? table[v & 63] : '=';
+    }
+    test::GltfBuilder b = textured_quad(dir);
+    b.model.images[0].bufferView = -1;
+    // tinygltf's writer embeds only decoded pixels; so write a placeholder uri and put the data
+    // URI into the JSON text.
+    b.model.images[0].uri = "placeholder.png";
+    tinygltf::TinyGLTF writer;
+    ASSERT_TRUE(writer.WriteGltfSceneToFile(&b.model, (dir / "datauri.gltf").string(), false, true,
+                                            true, false));
+    std::string json;
+    {
+        std::ifstream text(dir / "datauri.gltf");
+        json.assign(std::istreambuf_iterator<char>(text), std::istreambuf_iterator<char>());
+    }
+    const std::size_t at = json.find("placeholder.png");
+    ASSERT_NE(at, std::string::npos);
+    json.replace(at, 15, "data:image/png;base64," + b64);
+    std::ofstream(dir / "datauri.gltf") << json;
+    const GltfAsset a = import_gltf((dir / "datauri.gltf").string());
+    const ir::MapEntry* color = a.materials[0].params->find("color");
+    ASSERT_TRUE(color && color->value->find("file"));
+    const std::string cached = color->value->find("file")->value->scalar;
+    EXPECT_EQ(fs::path(cached).extension(), ".png");
+    std::ifstream in(cached, std::ios::binary);
+    EXPECT_EQ((std::vector<unsigned char>{std::istreambuf_iterator<char>(in),
+                                          std::istreambuf_iterator<char>()}),
+              png);
+}
