@@ -11,6 +11,11 @@ namespace {
 // `glint render model.glb` reads as {glint: 1, image: {}, shapes: [{type: gltf, file: model.glb}]}
 // (docs/gltf.md "On its own"); `--set image.spp=4` and the like apply to it.
 ir::NodePtr gltf_document(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(ErrorKind::missing_file,
+                    "scene file \"" + path + "\": " +
+                        (std::filesystem::exists(path, ec) ? "cannot be read" : "does not exist"));
     const SourceLoc loc{path, 0, 0};
     auto node = [&loc](ir::NodeKind kind, const std::string& scalar = {}) {
         auto n = std::make_shared<ir::Node>();

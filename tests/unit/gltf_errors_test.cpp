@@ -287,6 +287,15 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
         << out;
     EXPECT_TRUE(fs::exists(exr));
 
+    // A .glb that does not exist, on its own: exit 3, named like a missing scene file.
+    out.clear();
+    EXPECT_EQ(run_glint("render " + (dir / "absent.glb").string() + " -o " + png.string(), out), 3)
+        << out;
+    EXPECT_NE(
+        out.find("error: scene file \"" + (dir / "absent.glb").string() + "\": does not exist"),
+        std::string::npos)
+        << out;
+
     // A YAML scene naming a glTF file that does not exist: exit 3 at the scene's line.
     const fs::path yaml = dir / "refers.yaml";
     std::ofstream(yaml) << "glint: 1\nshapes:\n  - {type: gltf, file: nowhere.glb}\n";
