@@ -1,8 +1,9 @@
 // Spot light with POV-Ray 3.7's cone (povray-3.7.md §2): with cosθ = A·(−L), the factor is 0
 // when cosθ ≤ 0, else cosθ^tightness, times the smoothstep s(u) = (3 − 2u)u² with
 // u = (cosθ − cos falloff)/(cos radius − cos falloff) between the two cones, and 0 outside the
-// falloff cone. Optional POV-Ray distance fade as for point lights, or physical inverse square
-// (1/d², as KHR_lights_punctual's spot lights).
+// falloff cone. Profile `gltf` uses u² instead of s(u), KHR_lights_punctual's angular
+// attenuation (README, "Inner and Outer Cone Angles"). Optional POV-Ray distance fade as for point
+// lights, or physical inverse square (1/d², as KHR_lights_punctual's spot lights).
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/light_falloff.h"
 
@@ -16,12 +17,12 @@ class SpotLight final : public Light {
   public:
     SpotLight(const Vec3f& position, const Vec3f& axis, const Color& intensity, double radius_deg,
               double falloff_deg, double tightness, bool fade, double fade_distance,
-              double fade_power, bool inverse_square)
+              double fade_power, bool inverse_square, bool gltf_profile)
         : m_position(position), m_axis(axis), m_intensity(intensity),
           m_cos_radius(std::cos(radians(radius_deg))),
           m_cos_falloff(std::cos(radians(falloff_deg))), m_tightness(tightness), m_fade(fade),
           m_fade_distance(fade_distance), m_fade_power(fade_power),
-          m_inverse_square(inverse_square) {}
+          m_inverse_square(inverse_square), m_gltf_profile(gltf_profile) {}
 
     LightSample sample(const Vec3f& position) const override {
         const Vec3f to_light = m_position - position;
@@ -42,7 +43,7 @@ class SpotLight final : public Light {
             if (cos_theta < m_cos_falloff) return 0.0;
             const double span = m_cos_radius - m_cos_falloff;
             const double u = span > 0.0 ? (cos_theta - m_cos_falloff) / span : 0.0;
-            factor *= (3.0 - 2.0 * u) * u * u;
+            factor *= m_gltf_profile ? u * u : (3.0 - 2.0 * u) * u * u;
         }
         return factor;
     }
@@ -57,6 +58,7 @@ class SpotLight final : public Light {
     bool m_fade;
     double m_fade_distance, m_fade_power;
     bool m_inverse_square;
+    bool m_gltf_profile;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -94,6 +96,13 @@ const std::vector<ParamSpec> k_params = {
      0,
      "physical 1/d² distance falloff (instead of fade)",
      {}},
+    {"profile",
+     ParamType::string,
+     std::string("povray"),
+     0,
+     0,
+     "blend between the cones: povray (smoothstep), gltf (squared linear, KHR_lights_punctual)",
+     {"povray", "gltf"}},
 };
 
 std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
@@ -103,7 +112,7 @@ std::unique_ptr<Light> make(const ParamValues& p, const CreateContext& ctx) {
         to_float(p.vec3("position") - ctx.render_origin), to_float(axis.normalized()),
         p.color("intensity"), p.number("radius"), std::max(p.number("radius"), p.number("falloff")),
         p.number("tightness"), p.boolean("fade"), p.number("fade_distance"), p.number("fade_power"),
-        p.boolean("inverse_square"));
+        p.boolean("inverse_square"), p.string("profile") == "gltf");
 }
 
 PluginDescriptor descriptor() {

@@ -274,9 +274,13 @@ PovExport Exporter::run() {
                << " radius " << num(p.number("radius")) << " falloff "
                << num(std::max(p.number("radius"), p.number("falloff"))) << " tightness "
                << num(p.number("tightness"));
-            if (p.boolean("fade"))
+            if (p.boolean("inverse_square"))
+                warn(l.loc, what, "1/d² falloff has no POV-Ray equivalent; exported without fade");
+            else if (p.boolean("fade"))
                 os << " fade_distance " << num(p.number("fade_distance")) << " fade_power "
                    << num(p.number("fade_power"));
+            if (p.string("profile") != "povray")
+                warn(l.loc, what, "the glTF cone profile is exported as POV-Ray's smoothstep");
             os << " }\n";
         } else if (l.type == "directional") {
             const Vec3d d = p.vec3("direction").normalized();

@@ -393,3 +393,42 @@ TEST(GltfRender, CheckedInFileWithTheDefaultSpecularTerm) {
         file + "}]\n");
     test::expect_color(f.pixel(4, 4), 0.54, 0.54, 0.54, 1e-5);
 }
+
+TEST(GltfRender, SpotConeFollowsKhrLightsPunctual) {
+    const fs::path dir = temp_dir("spot");
+    // Spot 2 above a white diffuse quad, aimed down its node's −Z at it; 4π cd (glint I = 4),
+    // inner 0.1 rad, outer 0.4 rad. At a point r away, cosθ = 2/r and the pixel is
+    // I·t²·cosθ/r² with t = clamp((cosθ − cos 0.4)/(cos 0.1 − cos 0.4), 0, 1) (the extension's
+    // README, "Inner and Outer Cone Angles").
+    test::GltfBuilder b = diffuse_quad({1, 1, 1, 1}, 2.0f);
+    tinygltf::Light spot;
+    spot.type = "spot";
+    spot.intensity = 4.0 * k_pi;
+    spot.color = {1, 1, 1};
+    spot.spot.innerConeAngle = 0.1;
+    spot.spot.outerConeAngle = 0.4;
+    b.model.lights.push_back(spot);
+    tinygltf::Node node;
+    node.translation = {0, 0, 2};
+    node.extensions["KHR_lights_punctual"] = test::object_value({{"light", tinygltf::Value(0)}});
+    b.add_node(node);
+    b.use_extension("KHR_lights_punctual");
+    const std::string file = (dir / "spot.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const Film f = test::render_film(
+        std::string("glint: 1\nimage: {resolution: [41, 41]}\n") + k_no_ambient +
+        "camera: {type: orthographic, height: 4, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "shapes: [{type: gltf, file: " +
+        file + "}]\n");
+    int between = 0;
+    for (int x = 0; x < 41; ++x) {
+        const double px = (x + 0.5) / 41.0 * 4.0 - 2.0, py = 2.0 - 20.5 / 41.0 * 4.0;
+        const double r = std::sqrt(px * px + py * py + 4.0), cos_theta = 2.0 / r;
+        const double t =
+            std::clamp((cos_theta - std::cos(0.4)) / (std::cos(0.1) - std::cos(0.4)), 0.0, 1.0);
+        between += t > 0.0 && t < 1.0;
+        const double expected = 4.0 * t * t * cos_theta / (r * r);
+        EXPECT_NEAR(f.pixel(x, 20)[0], expected, 1e-5) << "x = " << x;
+    }
+    EXPECT_GT(between, 6); // the blend region is sampled, not only the two plateaus
+}

@@ -344,6 +344,7 @@ TEST(GltfImport, PunctualLightsBecomeGlintLights) {
     EXPECT_NEAR(scene.lights[2].params.number("radius"), 0.25 * 180 / k_pi, 1e-12);
     EXPECT_NEAR(scene.lights[2].params.number("falloff"), 0.5 * 180 / k_pi, 1e-12);
     EXPECT_TRUE(scene.lights[2].params.boolean("inverse_square"));
+    EXPECT_EQ(scene.lights[2].params.string("profile"), "gltf");
     expect_vec(scene.lights[2].params.vec3("point_at"), Vec3d(0, 0, 4), 1e-12);
 }
 

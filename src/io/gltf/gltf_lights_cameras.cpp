@@ -27,14 +27,15 @@ ir::NodePtr gltf_light_node(const GltfLight& light, const Mat4d& placement,
         ir_set(*node, "falloff", ir_string("inverse_square", file));
         break;
     case GltfLightType::spot:
-        // Full intensity inside innerConeAngle, 0 outside outerConeAngle; glint's spot blends
-        // with a smoothstep in cosθ where the extension suggests a squared linear ramp.
+        // Full intensity inside innerConeAngle, 0 outside outerConeAngle, the extension's squared
+        // linear ramp in cosθ between them (spot `profile: gltf`).
         ir_set(*node, "type", ir_string("spot", file));
         ir_set(*node, "position", ir_vec3(position, file));
         ir_set(*node, "point_at", ir_vec3(position + direction, file));
         ir_set(*node, "radius", ir_number(light.inner_cone * 180.0 / k_pi, file));
         ir_set(*node, "falloff", ir_number(light.outer_cone * 180.0 / k_pi, file));
         ir_set(*node, "inverse_square", ir_bool(true, file));
+        ir_set(*node, "profile", ir_string("gltf", file));
         break;
     case GltfLightType::directional:
         // glint's `direction` is the way the light travels, the node's −Z.
