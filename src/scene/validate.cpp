@@ -49,6 +49,7 @@ class SceneValidator {
     const ValidateOptions& m_options;
     std::vector<GltfCamera> m_gltf_cameras;
     std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
+    bool m_resolution_given = false; // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
     std::map<std::string, std::uint32_t> m_definition_index;
 };
@@ -133,7 +134,8 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
         resolve_gltf_camera(m_camera_from_gltf->first, m_camera_from_gltf->second, m_gltf_cameras,
                             scene, m_diagnostics);
     if (m_options.standalone_gltf)
-        complete_standalone_gltf(m_gltf_cameras, m_registry, m_options.log, scene);
+        complete_standalone_gltf(m_gltf_cameras, m_registry, m_options.log, !m_resolution_given,
+                                 scene);
     top.finish();
     return scene;
 }
@@ -152,6 +154,7 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
     ObjectReader r(node, "image", m_diagnostics);
     if (!r.is_map()) return;
     if (const ir::Node* res = r.get("resolution")) {
+        m_resolution_given = true;
         if (res->kind != ir::NodeKind::sequence || res->items.size() != 2) {
             r.error("resolution",
                     "not a resolution (expected [width, height], got " + res->describe() + ")");

@@ -35,7 +35,7 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
     const ir::Node* material_overrides = r.get("materials");
     const ir::Node* light_overrides = r.get("lights");
     if (!file) return;
-    // Relative to the file that names it (docs/scene-format.md "Paths").
+    // Relative to the file that names it, as include paths are (docs/scene-format.md "gltf").
     fs::path path(*file);
     if (path.is_relative()) path = fs::path(r.node().loc.file).parent_path() / path;
     std::error_code ec;
@@ -165,12 +165,13 @@ void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
 // `glint render model.glb`: the file's first camera, else one framing the scene; a head light if
 // the file has no lights. Each default is logged.
 void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
-                              const PluginRegistry& registry, Logger* log, SceneDesc& scene) {
+                              const PluginRegistry& registry, Logger* log, bool shape_image,
+                              SceneDesc& scene) {
     const std::string file = std::filesystem::path(scene.file).filename().string();
     if (!cameras.empty()) {
         // On its own, the camera's aspect ratio shapes the image (height = width / aspect).
         scene.camera = cameras.front().camera;
-        if (scene.camera.aspect)
+        if (scene.camera.aspect && shape_image)
             scene.image.height = std::max(
                 1, static_cast<int>(std::lround(scene.image.width / *scene.camera.aspect)));
         scene.camera.aspect.reset();

@@ -32,9 +32,11 @@ void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
                          Diagnostics& diagnostics);
 
 // `glint render model.glb`: the file's first camera, else frame_bounds(); a head light if the file
-// has no lights. Each default is logged.
+// has no lights. Each default is logged. `shape_image`: the camera's aspect ratio may set the
+// image height (no resolution was given).
 void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
-                              const PluginRegistry& registry, Logger* log, SceneDesc& scene);
+                              const PluginRegistry& registry, Logger* log, bool shape_image,
+                              SceneDesc& scene);
 
 // For `glint render model.glb`: a camera framing the bounds of the scene's meshes, looking down
 // −Z as a glTF viewer's default does; `aspect` is the image's width / height.

@@ -378,6 +378,16 @@ TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
     // Square pixels: the quad is as wide as it is tall (±1 pixel at each edge).
     EXPECT_NEAR(lit_rows, 2 * half, 2.0);
     EXPECT_NEAR(lit_columns, 2 * half, 2.0);
+
+    // A resolution given with --set wins over the camera's aspect ratio.
+    const std::string square = (dir / "square.exr").string();
+    const CliRun s =
+        run_glint("render " + file + " -o " + square + " --set image.resolution=[50,50]");
+    EXPECT_EQ(s.exit_code, 0) << s.output;
+    auto square_image = OIIO::ImageInput::open(square);
+    ASSERT_TRUE(square_image) << s.output;
+    EXPECT_EQ(square_image->spec().width, 50);
+    EXPECT_EQ(square_image->spec().height, 50);
 }
 
 TEST(GltfRender, CheckedInFileWithTheDefaultSpecularTerm) {
