@@ -98,9 +98,18 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
         scene.materials.push_back(std::move(*desc));
     }
 
+    const auto first_definition = static_cast<std::uint32_t>(scene.definitions.size());
+    for (DefinitionDesc& def : asset.definitions) {
+        def.name = path.filename().string() + def.name;
+        for (ShapeDesc& s : def.shapes) s.material = material_index[s.material];
+        scene.definitions.push_back(std::move(def));
+    }
     for (ShapeDesc& s : asset.shapes) {
         s.transform = s.transform * placement; // first the node's world matrix, then the shape's
-        s.material = material_index[s.material];
+        if (s.kind == ShapeKind::instance)
+            s.definition += first_definition;
+        else
+            s.material = material_index[s.material];
         scene.shapes.push_back(std::move(s));
     }
 
@@ -212,13 +221,20 @@ void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
 CameraDesc frame_bounds(const SceneDesc& scene, double aspect) {
     CameraDesc cam;
     Imath::Box3d box;
-    for (const ShapeDesc& s : scene.shapes) {
-        if (s.kind != ShapeKind::mesh) continue;
+    const auto extend = [&box](const ShapeDesc& s, const Mat4d& m) {
+        if (s.kind != ShapeKind::mesh) return;
         for (const Vec3d& v : s.vertices) {
             Vec3d w;
-            s.transform.multVecMatrix(v, w);
+            (s.transform * m).multVecMatrix(v, w);
             box.extendBy(w);
         }
+    };
+    for (const ShapeDesc& s : scene.shapes) {
+        if (s.kind == ShapeKind::instance)
+            for (const ShapeDesc& d : scene.definitions[s.definition].shapes)
+                extend(d, s.transform);
+        else
+            extend(s, Mat4d());
     }
     if (box.isEmpty()) return cam;
     const Vec3d center = box.center();

@@ -197,11 +197,32 @@ TEST(GltfImport, NodeHierarchyMatrixAndTrs) {
     b.add_node(m);
     ASSERT_TRUE(b.write((dir / "nodes.gltf").string(), true, false));
     const GltfAsset a = import_gltf((dir / "nodes.gltf").string());
+    // One mesh, two nodes: one definition (mesh space) and two instances.
+    ASSERT_EQ(a.definitions.size(), 1u);
+    ASSERT_EQ(a.definitions[0].shapes.size(), 1u);
+    EXPECT_EQ(a.definitions[0].shapes[0].vertices.size(), 4u);
+    EXPECT_EQ(a.definitions[0].shapes[0].material, 0u); // no material: glint's default
     ASSERT_EQ(a.shapes.size(), 2u);
+    EXPECT_EQ(a.shapes[0].kind, ShapeKind::instance);
+    EXPECT_EQ(a.shapes[1].kind, ShapeKind::instance);
     // (1, 0, 0) → scale (2, 0, 0) → rotate (0, 2, 0) → translate (1, 4, 3).
     expect_vec(apply(a.shapes[0].transform, Vec3d(1, 0, 0)), Vec3d(1, 4, 3), 1e-12);
     expect_vec(apply(a.shapes[1].transform, Vec3d(1, 0, 0)), Vec3d(1, 0, 7), 0.0);
-    EXPECT_EQ(a.shapes[0].material, 0u); // no material: glint's default
+
+    // Rendered: both placements are there. Seen from +z with an orthographic view of [−4, 4]²
+    // (under a head light): the instance at z = 7 covers [−1, 1]² and the one turned, scaled by 2
+    // and moved to (1, 2, 3) covers x in [−1, 3], y in [0, 4].
+    const Film f = test::render_film(
+        "glint: 1\nimage: {resolution: [8, 8]}\nintegrator: {ambient: 0}\n"
+        "camera: {type: orthographic, height: 8, position: [0, 0, 20], look_at: [0, 0, 0]}\n"
+        "lights: [{type: directional, direction: [0, 0, -1]}]\n"
+        "shapes: [{type: gltf, file: " +
+        (dir / "nodes.gltf").string() + "}]\n");
+    // Pixel (x, y) centre: (x − 3.5, 3.5 − y).
+    EXPECT_GT(f.pixel(4, 4)[0], 0.5f); // (0.5, −0.5): the z = 7 quad
+    EXPECT_GT(f.pixel(6, 1)[0], 0.5f); // (2.5, 2.5): only the big quad
+    EXPECT_EQ(f.pixel(1, 1)[0], 0.0f); // (−2.5, 2.5): neither
+    EXPECT_EQ(f.pixel(6, 6)[0], 0.0f); // (2.5, −2.5): neither
 }
 
 TEST(GltfImport, AccessorStrideNormalizedAndSparse) {

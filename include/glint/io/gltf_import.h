@@ -51,7 +51,10 @@ struct GltfAsset {
     // Triangle meshes, one per primitive of each mesh node: vertices and normals in the mesh's own
     // space, `transform` the node's world matrix (glTF 2.0 §3.5.3), `material` an index into
     // `materials` plus one, or 0 for a primitive without material (glint's default material).
+    // A mesh placed by several nodes is one definition (its primitives, in mesh space) placed by
+    // `instance` shapes, so Embree builds it once.
     std::vector<ShapeDesc> shapes;
+    std::vector<DefinitionDesc> definitions;
     std::vector<GltfMaterial> materials;
     std::vector<GltfLight> lights;
     std::vector<GltfCamera> cameras;

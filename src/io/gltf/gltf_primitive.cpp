@@ -8,14 +8,49 @@
 
 namespace glint::gltf {
 
-void Importer::add_mesh(int mesh, const Mat4d& world, const std::string& where) {
+std::vector<ShapeDesc> Importer::mesh_shapes(int mesh) {
+    std::vector<ShapeDesc> out;
     const auto& prims = m_model.meshes[static_cast<std::size_t>(mesh)].primitives;
+    const std::string where = "/meshes/" + std::to_string(mesh) + "/primitives/";
     for (std::size_t p = 0; p < prims.size(); ++p)
-        add_primitive(prims[p], world, where + "/primitives/" + std::to_string(p));
+        add_primitive(prims[p], where + std::to_string(p), out);
+    return out;
 }
 
-void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
-                             const std::string& where) {
+// One mesh placed once: its primitives carry the node's world matrix. Placed several times: a
+// definition placed by instances (glTF 2.0 §3.7.1: "a mesh may be instantiated by several
+// nodes").
+void Importer::place_meshes() {
+    for (int mesh : m_mesh_order) {
+        std::vector<ShapeDesc> shapes = mesh_shapes(mesh);
+        if (shapes.empty()) continue;
+        const std::vector<Mat4d>& worlds = m_placements[mesh];
+        if (worlds.size() == 1) {
+            for (ShapeDesc& s : shapes) {
+                s.transform = worlds.front();
+                m_asset.shapes.push_back(std::move(s));
+            }
+            continue;
+        }
+        DefinitionDesc def;
+        def.name = "/meshes/" + std::to_string(mesh);
+        def.loc = loc();
+        def.shapes = std::move(shapes);
+        const auto index = static_cast<std::uint32_t>(m_asset.definitions.size());
+        m_asset.definitions.push_back(std::move(def));
+        for (const Mat4d& world : worlds) {
+            ShapeDesc instance;
+            instance.kind = ShapeKind::instance;
+            instance.loc = loc();
+            instance.definition = index;
+            instance.transform = world;
+            m_asset.shapes.push_back(std::move(instance));
+        }
+    }
+}
+
+void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& where,
+                             std::vector<ShapeDesc>& out) {
     // Modes (§3.7.2.1): triangles, strips and fans become triangles; points and lines have no
     // area for a ray to hit and are skipped with a warning.
     if (p.mode == TINYGLTF_MODE_POINTS || p.mode == TINYGLTF_MODE_LINE ||
@@ -51,7 +86,6 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
     const std::size_t n = pos.size() / 3;
     shape.kind = ShapeKind::mesh;
     shape.loc = loc();
-    shape.transform = world;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3d v(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
         // glint's coordinate limit (validate.cpp); NaN fails the comparison too.
@@ -157,7 +191,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const Mat4d& world,
     }
     if (!p.targets.empty())
         m_asset.warnings.push_back(where + "/targets: morph targets are ignored");
-    m_asset.shapes.push_back(std::move(shape));
+    out.push_back(std::move(shape));
 }
 
 } // namespace glint::gltf

@@ -106,6 +106,7 @@ void Importer::run() {
         std::set<int> path;
         visit(root, Mat4d(), "/nodes/" + std::to_string(root), path);
     }
+    place_meshes();
     for (std::size_t i = 0; i < m_model.materials.size(); ++i)
         m_asset.materials.push_back(
             map_material(m_model, static_cast<int>(i), m_file, m_asset.warnings, m_d));
@@ -123,8 +124,10 @@ void Importer::visit(int index, const Mat4d& parent, const std::string& where,
     // A node's world matrix is its local one followed by its parent's (§3.5.3).
     const Mat4d world = local_matrix(node, self) * parent;
     if (node.mesh >= 0 || node.mesh < -1) {
-        if (check_index(node.mesh, m_model.meshes.size(), self + "/mesh", "mesh"))
-            add_mesh(node.mesh, world, "/meshes/" + std::to_string(node.mesh));
+        if (check_index(node.mesh, m_model.meshes.size(), self + "/mesh", "mesh")) {
+            if (m_placements[node.mesh].empty()) m_mesh_order.push_back(node.mesh);
+            m_placements[node.mesh].push_back(world);
+        }
     }
     if (node.camera != -1 &&
         check_index(node.camera, m_model.cameras.size(), self + "/camera", "camera"))

@@ -6,6 +6,7 @@
 
 #include <tiny_gltf.h>
 
+#include <map>
 #include <set>
 
 namespace glint::gltf {
@@ -26,8 +27,11 @@ class Importer {
     bool check_index(int index, std::size_t size, const std::string& where, const char* what);
     Mat4d local_matrix(const tinygltf::Node& node, const std::string& where);
     void visit(int node, const Mat4d& parent, const std::string& where, std::set<int>& path);
-    void add_mesh(int mesh, const Mat4d& world, const std::string& where);
-    void add_primitive(const tinygltf::Primitive& p, const Mat4d& world, const std::string& where);
+    // The primitives of `mesh` as triangle meshes in mesh space (identity transform).
+    std::vector<ShapeDesc> mesh_shapes(int mesh);
+    void add_primitive(const tinygltf::Primitive& p, const std::string& where,
+                       std::vector<ShapeDesc>& out);
+    void place_meshes();
     void add_light(const tinygltf::Node& node, const Mat4d& world, const std::string& where);
     void add_camera(int camera, const Mat4d& world, const std::string& where);
 
@@ -35,6 +39,9 @@ class Importer {
     const std::string& m_file;
     Diagnostics& m_d;
     GltfAsset& m_asset;
+    // Mesh index -> the world matrices of the nodes that place it, in the order first seen.
+    std::vector<int> m_mesh_order;
+    std::map<int, std::vector<Mat4d>> m_placements;
 };
 
 } // namespace glint::gltf
