@@ -16,8 +16,9 @@ bool is_supported_extension(const std::string& name);
 GltfMaterial map_material(const tinygltf::Model& model, int index, const std::string& file,
                           std::vector<std::string>& warnings, Diagnostics& diagnostics);
 
-// GGX's α = roughness² (glTF 2.0 Appendix B) as a Blinn–Phong exponent, n = 2/α² − 2 (Walter et
-// al., "Microfacet Models for Refraction", EGSR 2007, §5.2), limited to hall's [0, 1e6].
+// GGX's α = roughness² (glTF 2.0 Appendix B) as a Blinn–Phong exponent by the Phong–Beckmann
+// correspondence n = 2/α² − 2 (Walter et al., "Microfacet Models for Refraction", EGSR 2007),
+// with the GGX width taken as the Beckmann one; limited to hall's [0, 1e6].
 double roughness_to_exponent(double roughness);
 
 // KHR_materials_volume ("Properties"): light keeps attenuationColor c after attenuationDistance
