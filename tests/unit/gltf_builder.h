@@ -136,6 +136,31 @@ inline void quad(std::vector<float>& p, std::vector<float>& n, std::vector<float
     idx = {0, 1, 2, 0, 2, 3};
 }
 
+// An axis-aligned box of half sizes h: 6 faces × 4 vertices with outward normals and a full
+// [0, 1]² uv square per face, 12 triangles wound counter-clockwise seen from outside.
+inline void box(std::vector<float>& p, std::vector<float>& n, std::vector<float>& uv,
+                std::vector<std::uint16_t>& idx, float hx, float hy, float hz) {
+    const float faces[6][3][3] = {
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
+    const float h[3] = {hx, hy, hz};
+    const float corners[4][4] = {{-1, -1, 0, 1}, {1, -1, 1, 1}, {1, 1, 1, 0}, {-1, 1, 0, 0}};
+    p.clear(), n.clear(), uv.clear(), idx.clear();
+    for (const auto& f : faces) {
+        const auto base = static_cast<std::uint16_t>(p.size() / 3);
+        for (const auto& c : corners) {
+            for (int k = 0; k < 3; ++k) {
+                p.push_back(h[k] * (f[0][k] + c[0] * f[1][k] + c[1] * f[2][k]));
+                n.push_back(f[0][k]);
+            }
+            uv.push_back(c[2]);
+            uv.push_back(c[3]);
+        }
+        for (int k : {0, 1, 2, 0, 2, 3}) idx.push_back(static_cast<std::uint16_t>(base + k));
+    }
+}
+
 inline tinygltf::Value number_value(double v) {
     return tinygltf::Value(v);
 }

@@ -131,6 +131,14 @@ void expect_vec(const Vec3d& a, const Vec3d& b, double tol = 1e-12) {
 TEST(GltfImport, EmbeddedSeparateAndBinaryFormsLoadTheSameScene) {
     const fs::path dir = temp_dir("forms");
     test::GltfBuilder b = textured_quad(dir);
+    // And a textured box with the same material, at (3, 0, 0).
+    std::vector<float> bp, bn, buv;
+    std::vector<std::uint16_t> bidx;
+    test::box(bp, bn, buv, bidx, 0.5f, 0.5f, 0.5f);
+    tinygltf::Node box_node;
+    box_node.mesh = b.add_mesh(bp, bn, buv, bidx, 0, "Box");
+    box_node.translation = {3.0, 0.0, 0.0};
+    b.add_node(box_node);
     ASSERT_TRUE(b.write((dir / "embedded.gltf").string(), true, false));
     ASSERT_TRUE(b.write((dir / "separate.gltf").string(), false, false));
     ASSERT_TRUE(b.write((dir / "binary.glb").string(), false, true));
@@ -140,7 +148,20 @@ TEST(GltfImport, EmbeddedSeparateAndBinaryFormsLoadTheSameScene) {
                                 import_gltf((dir / "separate.gltf").string()),
                                 import_gltf((dir / "binary.glb").string())};
     for (const GltfAsset& a : forms) {
-        ASSERT_EQ(a.shapes.size(), 1u);
+        ASSERT_EQ(a.shapes.size(), 2u);
+        const ShapeDesc& box = a.shapes[1];
+        ASSERT_EQ(box.vertices.size(), 24u);
+        EXPECT_EQ(box.indices.size(), 36u);
+        EXPECT_EQ(box.normals.size(), 24u);
+        EXPECT_EQ(box.uvs.size(), 48u);
+        EXPECT_EQ(box.material, 1u);
+        expect_vec(apply(box.transform, Vec3d(0.5, 0.5, 0.5)), Vec3d(3.5, 0.5, 0.5), 0.0);
+        for (std::size_t v = 0; v < 24; ++v) {
+            expect_vec(box.vertices[v], forms[0].shapes[1].vertices[v], 0.0);
+            expect_vec(box.normals[v], forms[0].shapes[1].normals[v], 0.0);
+        }
+        EXPECT_EQ(box.uvs, forms[0].shapes[1].uvs);
+        EXPECT_EQ(box.indices, forms[0].shapes[1].indices);
         const ShapeDesc& s = a.shapes[0];
         ASSERT_EQ(s.vertices.size(), 4u);
         EXPECT_EQ(s.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
@@ -171,6 +192,27 @@ TEST(GltfImport, EmbeddedSeparateAndBinaryFormsLoadTheSameScene) {
     const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in),
                                            std::istreambuf_iterator<char>()};
     EXPECT_EQ(bytes, png_bytes(dir));
+
+    // And they render to the same pixels (camera and light from the file).
+    std::vector<Film> films;
+    for (const char* name : {"embedded.gltf", "separate.gltf", "binary.glb"}) {
+        const SceneDesc desc =
+            test::scene_desc("glint: 1\nimage: {resolution: [32, 24]}\ncamera: {gltf: Cam}\n"
+                             "shapes: [{type: gltf, file: " +
+                             (dir / name).string() + "}]\n");
+        auto scene =
+            build_render_scene(desc, test::builtin_registry(), AccelOptions{}, GLINT_OCIO_CONFIG);
+        films.push_back(render(*scene, RenderOptions{}).film);
+    }
+    int lit = 0;
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 32; ++x) {
+            lit += films[0].pixel(x, y)[0] > 0.0f;
+            for (int f = 1; f < 3; ++f)
+                for (int band = 0; band < 3; ++band)
+                    ASSERT_EQ(films[f].pixel(x, y)[band], films[0].pixel(x, y)[band]);
+        }
+    EXPECT_GT(lit, 100); // the quad and the box are in view and lit
 }
 
 TEST(GltfImport, NodeHierarchyMatrixAndTrs) {
