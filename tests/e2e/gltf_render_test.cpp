@@ -22,8 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("glint-gltf-render-" + std::to_string(::getpid())) / name;
+    const fs::path dir = test::gltf_temp_root() / "render" / name;
     fs::create_directories(dir);
     ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
     return dir;

@@ -7,9 +7,25 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <system_error>
+#include <unistd.h>
 #include <vector>
 
 namespace glint::test {
+
+// This test process's folder for the files it writes, removed when the process ends.
+inline const std::filesystem::path& gltf_temp_root() {
+    struct Root {
+        std::filesystem::path path;
+        ~Root() {
+            std::error_code ec;
+            std::filesystem::remove_all(path, ec);
+        }
+    };
+    static const Root root{std::filesystem::temp_directory_path() /
+                           ("glint-gltf-tests-" + std::to_string(::getpid()))};
+    return root.path;
+}
 
 struct GltfBuilder {
     tinygltf::Model model;

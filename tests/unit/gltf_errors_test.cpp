@@ -24,8 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_dir() {
-    const fs::path dir =
-        fs::temp_directory_path() / ("glint-gltf-errors-" + std::to_string(::getpid()));
+    const fs::path dir = test::gltf_temp_root() / "errors";
     fs::create_directories(dir);
     ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
     return dir;

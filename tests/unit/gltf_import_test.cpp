@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("glint-gltf-" + std::to_string(::getpid())) / name;
+    const fs::path dir = test::gltf_temp_root() / "import" / name;
     fs::create_directories(dir);
     // Embedded images go to the texture cache: keep it inside the test's folder.
     ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
