@@ -84,7 +84,7 @@ int run_convert(const Options& o, StderrLogger& log) {
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    const SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, o.preset);
+    const SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -100,7 +100,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, o.preset);
+    SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();
@@ -247,7 +247,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
 
     bool animated = false;
     if (numbered)
-        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, o.preset);
+        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset);
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
@@ -261,7 +261,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
             SceneDesc frame_scene =
-                load_scene(o.scene, o.overrides, registry, frame, nullptr, o.preset);
+                load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset);
             frame_scene.image = scene.image;
             build_start = std::chrono::steady_clock::now();
             render_scene =

@@ -7,9 +7,11 @@
 #include "mesh_attributes.h"
 #include "mesh_subdivision.h"
 #include "object_reader.h"
+#include "validate_gltf.h"
 #include "validate_plugin.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace glint {
@@ -36,8 +38,9 @@ constexpr long long k_max_pixels = 1LL << 28; // 16384 x 16384
 
 class SceneValidator {
   public:
-    SceneValidator(const PluginRegistry& registry, Diagnostics& diagnostics)
-        : m_registry(registry), m_diagnostics(diagnostics) {}
+    SceneValidator(const PluginRegistry& registry, Diagnostics& diagnostics,
+                   const ValidateOptions& options)
+        : m_registry(registry), m_diagnostics(diagnostics), m_options(options) {}
 
     SceneDesc run(const ir::Node& document);
 
@@ -53,9 +56,14 @@ class SceneValidator {
     Mat4d read_transform(const ir::Node& node, const std::string& context);
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
     void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
+    void read_gltf(const ir::Node& node, const std::string& context, SceneDesc& scene);
 
     const PluginRegistry& m_registry;
     Diagnostics& m_diagnostics;
+    const ValidateOptions& m_options;
+    std::vector<GltfCamera> m_gltf_cameras;
+    std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
+    bool m_resolution_given = false; // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
     std::map<std::string, std::uint32_t> m_definition_index;
 };
@@ -123,21 +131,48 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                             n->describe() + ")");
         } else {
             for (std::size_t i = 0; i < n->items.size(); ++i) {
-                auto shape = read_shape(*n->items[i], "shapes[" + std::to_string(i) + "]", false);
+                const ir::Node& item = *n->items[i];
+                const std::string context = "shapes[" + std::to_string(i) + "]";
+                const ir::MapEntry* type =
+                    item.kind == ir::NodeKind::map ? item.find("type") : nullptr;
+                if (type && type->value->kind == ir::NodeKind::scalar &&
+                    type->value->scalar == "gltf") {
+                    read_gltf(item, context, scene);
+                    continue;
+                }
+                auto shape = read_shape(item, context, false);
                 if (shape) scene.shapes.push_back(std::move(*shape));
             }
         }
     }
+    if (m_camera_from_gltf)
+        resolve_gltf_camera(m_camera_from_gltf->first, m_camera_from_gltf->second, m_gltf_cameras,
+                            scene, m_diagnostics);
+    if (m_options.standalone_gltf)
+        complete_standalone_gltf(m_gltf_cameras, m_registry, m_options.log, !m_resolution_given,
+                                 scene);
+    // Adaptive subdivision levels depend on the camera, so they come after it is final.
     resolve_subdivision_levels(scene, m_diagnostics);
     top.finish();
     apply_fresnel_choice(scene);
     return scene;
 }
 
+void SceneValidator::read_gltf(const ir::Node& node, const std::string& context, SceneDesc& scene) {
+    ObjectReader r(node, context, m_diagnostics);
+    r.get("type");
+    Mat4d placement;
+    if (const ir::Node* t = r.get("transform")) placement = read_transform(*t, context);
+    read_gltf_shape(r, placement, GltfContext{m_registry, m_material_index, m_options.log}, scene,
+                    m_gltf_cameras);
+    r.finish();
+}
+
 void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
     ObjectReader r(node, "image", m_diagnostics);
     if (!r.is_map()) return;
     if (const ir::Node* res = r.get("resolution")) {
+        m_resolution_given = true;
         if (res->kind != ir::NodeKind::sequence || res->items.size() != 2) {
             r.error("resolution",
                     "not a resolution (expected [width, height], got " + res->describe() + ")");
@@ -224,6 +259,12 @@ void SceneValidator::read_quality(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     ObjectReader r(node, "camera", m_diagnostics);
     if (!r.is_map()) return;
+    if (r.has("gltf")) {
+        // camera: {gltf: NAME}, resolved once the shapes (and their glTF files) are read.
+        if (auto name = r.required_string("gltf")) m_camera_from_gltf.emplace(*name, r.loc("gltf"));
+        r.finish();
+        return;
+    }
     CameraDesc& cam = scene.camera;
     const std::string type = r.string("type", "perspective");
     // Each type has one size key; the other one is named as wrong rather than as unknown.
@@ -636,9 +677,13 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         if (r.has("material"))
             r.error("material", "not allowed on an instance (the definition's shapes carry "
                                 "their materials)");
+    } else if (*type == "gltf") {
+        r.error("type", "a glTF file inside a definition (place it with a gltf shape in "
+                        "\"shapes\" instead)");
+        return std::nullopt;
     } else {
         r.error("type", "unknown shape type \"" + *type +
-                            "\" (expected one of: instance, mesh, plane, polygon, sphere)");
+                            "\" (expected one of: gltf, instance, mesh, plane, polygon, sphere)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -656,9 +701,10 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
 
 } // namespace
 
-SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry) {
+SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registry,
+                         const ValidateOptions& options) {
     Diagnostics diagnostics;
-    SceneValidator validator(registry, diagnostics);
+    SceneValidator validator(registry, diagnostics, options);
     SceneDesc scene = validator.run(document);
     diagnostics.throw_if_any(ErrorKind::scene);
     return scene;

@@ -108,8 +108,21 @@ const std::vector<BadCase> k_cases = {
       "definitions, glint, image, include, integrator, lights, materials, quality, shapes)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
-     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, height, "
-      "look_at, position, type, up)"}},
+     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, gltf, "
+      "height, look_at, position, type, up)"}},
+    {"gltf_unknown_names",
+     ErrorKind::scene,
+     {"{file}:7:17: error: shapes[0] key \"materials\": no material \"Glossy\" in "
+      "lamp_quad.gltf (expected one of: Matte)",
+      "{file}:8:14: error: shapes[0] key \"lights\": no light \"Sun\" in lamp_quad.gltf "
+      "(expected one of: Lamp)",
+      "{file}:3:16: error: camera key \"gltf\": no camera \"Back\" in the scene's glTF files "
+      "(expected one of: Front)"}},
+    {"gltf_in_definition",
+     ErrorKind::scene,
+     {"{file}:4:17: error: definition \"thing\" key \"type\": a glTF file inside a definition "
+      "(place it with a gltf shape in \"shapes\" instead)",
+      "{file}:6:5: error: shapes[0] key \"file\": missing (expected a string)"}},
     {"fov_180",
      ErrorKind::scene,
      {"{file}:5:8: error: camera key \"fov\": out of range (expected degrees in (0, 180), got "
@@ -164,7 +177,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "instance, mesh, plane, polygon, sphere)"}},
+      "gltf, instance, mesh, plane, polygon, sphere)"}},
     {"unknown_material_type",
      ErrorKind::scene,
      {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
@@ -273,7 +286,7 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"torus\" (expected one "
-      "of: instance, mesh, plane, polygon, sphere)",
+      "of: gltf, instance, mesh, plane, polygon, sphere)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

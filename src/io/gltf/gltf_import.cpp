@@ -1,0 +1,171 @@
+// glTF 2.0 import: tinygltf parses the file (JSON, GLB chunks, base64 data URIs, external
+// buffers); its errors become glint errors; gltf_walk.h turns the model into a GltfAsset.
+#include "glint/io/gltf_import.h"
+
+#include "gltf_material.h"
+#include "gltf_walk.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace glint {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// tinygltf calls this for every image it reads; the encoded bytes are kept as they are (the
+// `image` texture decodes them through OpenImageIO), so tinygltf's own decoder never runs.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+// File access for tinygltf: no shell-style path expansion (tinygltf's default runs wordexp), and
+// every file asked for but missing is remembered, so that a missing buffer is exit 3.
+struct FileWatch {
+    std::vector<std::string> missing;
+};
+
+bool file_exists(const std::string& path, void* user) {
+    // tinygltf also looks in the current folder; glint resolves against the glTF file only (it is
+    // given an absolute path, so its own candidates are absolute).
+    if (fs::path(path).is_relative()) return false;
+    std::error_code ec;
+    const bool exists = fs::is_regular_file(path, ec);
+    if (!exists) static_cast<FileWatch*>(user)->missing.push_back(path);
+    return exists;
+}
+
+std::string keep_path(const std::string& path, void*) {
+    return path;
+}
+
+bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (err) *err += "cannot read " + path + "\n";
+        return false;
+    }
+    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
+
+bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "the importer writes no files\n";
+    return false;
+}
+
+// tinygltf's messages end in newlines and sometimes hold several lines.
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(start, end - start);
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+            line.pop_back();
+        if (!line.empty()) lines.push_back(line);
+        start = end + 1;
+    }
+    return lines;
+}
+
+bool has_glb_magic(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    return in.gcount() == 4 && std::string(magic, 4) == "glTF";
+}
+
+} // namespace
+
+bool is_gltf_file(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".gltf" || ext == ".glb";
+}
+
+GltfAsset import_gltf(const std::string& path) {
+    GltfAsset asset;
+    asset.file = path;
+    const std::string name = fs::path(path).filename().string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw Error(ErrorKind::missing_file, SourceLoc{path, 0, 0}, "glTF file does not exist");
+
+    tinygltf::TinyGLTF loader;
+    FileWatch watch;
+    loader.SetFsCallbacks(
+        tinygltf::FsCallbacks{&file_exists, &keep_path, &read_file, &refuse_write, &watch});
+    loader.SetImageLoader(&keep_encoded_image, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string absolute = fs::absolute(path, ec).string();
+    bool ok = false;
+    try {
+        ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
+                                 : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
+    } catch (const std::exception& e) {
+        // tinygltf reports through `err`; its JSON library may still throw on odd input.
+        throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
+                    std::string("not a valid glTF file (tinygltf: ") + e.what() + ")");
+    }
+    Diagnostics d;
+    gltf::Importer importer(model, path, d, asset);
+    if (!ok) {
+        // A buffer file that does not exist: tinygltf stops at the first, model.buffers.size().
+        for (const std::string& missing : watch.missing) {
+            // (A missing image is only a warning to tinygltf; a buffer stops it with this error.)
+            if (err.find("File not found") == std::string::npos) continue;
+            const std::string where = "/buffers/" + std::to_string(model.buffers.size()) + "/uri";
+            throw Error(ErrorKind::missing_file, SourceLoc{path, 0, 0},
+                        where + ": \"" + fs::path(missing).filename().string() +
+                            "\" does not exist (looked for " + missing + ")");
+        }
+        importer.check_structure();
+        d.throw_if_any();
+        std::vector<Diagnostic> list;
+        for (const std::string& line : lines_of(err))
+            list.push_back(
+                {SourceLoc{path, 0, 0}, "not a valid glTF file (tinygltf: " + line + ")"});
+        if (list.empty())
+            list.push_back({SourceLoc{path, 0, 0}, "not a valid glTF file (tinygltf failed)"});
+        throw Error(ErrorKind::scene, list);
+    }
+    for (const std::string& line : lines_of(warn))
+        // tinygltf reports a missing image only as a warning; the material mapping makes it exit 3.
+        if (line.find("external 'uri' for image") == std::string::npos)
+            asset.warnings.push_back("tinygltf: " + line);
+
+    // glTF 2.0 §3.12: a required extension the loader does not support means the asset cannot be
+    // loaded; a used one can be ignored.
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i)
+        if (!gltf::is_supported_extension(model.extensionsRequired[i]))
+            d.error({path, 0, 0}, "/extensionsRequired/" + std::to_string(i) + ": extension \"" +
+                                      model.extensionsRequired[i] + "\" is not supported");
+    std::string unsupported;
+    for (const std::string& e : model.extensionsUsed)
+        if (!gltf::is_supported_extension(e)) unsupported += (unsupported.empty() ? "" : ", ") + e;
+    if (!unsupported.empty())
+        asset.warnings.push_back("unsupported extensions ignored: " + unsupported);
+    d.throw_if_any();
+
+    importer.check_structure();
+    d.throw_if_any();
+    importer.run();
+    d.throw_if_any();
+    for (std::string& w : asset.warnings) w = name + ": " + w;
+    return asset;
+}
+
+} // namespace glint
