@@ -84,7 +84,8 @@ int run_convert(const Options& o, StderrLogger& log) {
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     register_builtins(registry);
-    const SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
+    const SceneDesc scene =
+        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())

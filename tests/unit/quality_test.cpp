@@ -199,7 +199,8 @@ TEST(Quality, PresetFromTheFileOrTheCommandLine) {
     }
     // --preset beats the file's choice, and the file's own values still beat both.
     std::ofstream(file) << "glint: 1\nimage: {spp: 3}\nquality: {preset: draft}\n";
-    const SceneDesc s = load_scene(file, {}, test::builtin_registry(), 0.0, nullptr, nullptr, "reference");
+    const SceneDesc s =
+        load_scene(file, {}, test::builtin_registry(), 0.0, nullptr, nullptr, "reference");
     EXPECT_EQ(s.image.samples_per_pixel, 3);
     EXPECT_EQ(s.integrator.params.integer("max_depth"), 12);
     std::filesystem::remove_all(dir);
