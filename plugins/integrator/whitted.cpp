@@ -164,19 +164,6 @@ class WhittedIntegrator final : public Integrator {
 
     // What a crossing means for the ray. The medium stack on the far side is built only when a
     // ray actually crosses (beyond()): most hits are opaque and never need it.
-    // A secondary ray leaving `hit` along `direction`: for Embree, the float ray from the origin
-    // offset by the hit's error bound; for analytic re-intersection, the exact double form.
-    static Ray leaving(const Hit& hit, const Vec3d& direction) {
-        Ray r;
-        r.direction = to_float(direction);
-        r.origin = offset_ray_origin(hit, r.direction);
-        r.has_precise = true;
-        r.precise_origin = hit.precise_position;
-        r.precise_direction = direction;
-        r.origin_primitive = hit.primitive;
-        return r;
-    }
-
     struct Interface {
         bool entering;
         double relative_ior; // n_t / n_i
@@ -326,14 +313,14 @@ class WhittedIntegrator final : public Integrator {
         if (depth < m_max_depth) {
             const Color mirror = r.specular * f;
             if (m_terms.reflection && mirror.max_band() * weight > m_bailout) {
-                const Ray reflected = leaving(hit, reflect(d, nd));
+                const Ray reflected = leaving_ray(hit, reflect(d, nd));
                 ++counters.secondary;
                 result += mirror * trace(reflected, scene, counters, depth + 1,
                                          weight * mirror.max_band(), media, continued);
             }
             const Color through = r.transmission * (Color(1.0f) + f * -1.0f);
             if (m_terms.refraction && refracted && through.max_band() * weight > m_bailout) {
-                const Ray t = leaving(hit, *refracted);
+                const Ray t = leaving_ray(hit, *refracted);
                 ++counters.secondary;
                 result += through * trace(t, scene, counters, depth + 1,
                                           weight * through.max_band(), in.beyond(), continued);
@@ -422,8 +409,8 @@ class WhittedIntegrator final : public Integrator {
                 // the continuation is black, as POV-Ray's trace limits are (before, a ray
                 // through ~5000 such surfaces overflowed a render thread's stack).
                 if (continued < k_max_continued) {
-                    const Ray t = leaving(hit, ray.has_precise ? ray.precise_direction
-                                                               : to_double(ray.direction));
+                    const Ray t = leaving_ray(hit, ray.has_precise ? ray.precise_direction
+                                                                   : to_double(ray.direction));
                     ++counters.secondary;
                     result +=
                         fade * ft *
@@ -432,7 +419,7 @@ class WhittedIntegrator final : public Integrator {
             } else if (depth < m_max_depth && child_weight >= m_bailout) {
                 const std::optional<Vec3d> refracted = refract(d, nd, in.relative_ior);
                 total_internal = !refracted;
-                const Ray t = leaving(hit, refracted ? *refracted : reflect(d, nd));
+                const Ray t = leaving_ray(hit, refracted ? *refracted : reflect(d, nd));
                 ++counters.secondary;
                 const Color traced = trace(t, scene, counters, depth + 1, child_weight,
                                            refracted ? in.beyond() : media, continued);
@@ -442,7 +429,7 @@ class WhittedIntegrator final : public Integrator {
         }
         if (m_terms.reflection && !total_internal && rho.max_band() > 0.0f && depth < m_max_depth &&
             weight * rho_weight >= m_bailout) {
-            const Ray reflected = leaving(hit, reflect(d, nd));
+            const Ray reflected = leaving_ray(hit, reflect(d, nd));
             ++counters.secondary;
             Color lr =
                 trace(reflected, scene, counters, depth + 1, weight * rho_weight, media, continued);

@@ -117,6 +117,8 @@ struct AccelScene::Impl {
     }
 
     Hit make_hit(const Ray& ray, const RTCRayHit& rh) const;
+    // Any-hit query; a probe passes through transmitting surfaces and notes them.
+    SceneQueries::Occlusion occlusion(const Ray& ray, RayCounters& counters, bool probe) const;
 };
 
 AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
@@ -358,34 +360,31 @@ Hit AccelScene::intersect(const Ray& ray, RayCounters& counters) const {
     return m_impl->make_hit(ray, rh);
 }
 
-bool AccelScene::occluded(const Ray& ray, RayCounters& counters) const {
-    ++counters.shadow;
-    if (!is_valid_ray(ray)) {
-        ++counters.invalid;
-        return false;
-    }
-    if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::occluded});
-    RTCRay r = to_embree(ray).ray;
-    accel::IntersectContext ctx;
-    init_context(ctx, ray);
-    rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
-    return r.tfar < 0.0f;
-}
-
-SceneQueries::Occlusion AccelScene::occluded_by_opaque(const Ray& ray,
-                                                       RayCounters& counters) const {
+SceneQueries::Occlusion AccelScene::Impl::occlusion(const Ray& ray, RayCounters& counters,
+                                                    bool probe) const {
     ++counters.shadow;
     if (!is_valid_ray(ray)) {
         ++counters.invalid;
         return {};
     }
-    if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::probe});
+    if (counters.record)
+        counters.recorded.push_back(
+            {ray, probe ? RecordedQuery::Kind::probe : RecordedQuery::Kind::occluded});
     RTCRay r = to_embree(ray).ray;
     accel::IntersectContext ctx;
     init_context(ctx, ray);
-    ctx.pass_transmissive = true;
-    rtcOccluded1(m_impl->top_scene, &ctx.base, &r);
+    ctx.pass_transmissive = probe;
+    rtcOccluded1(top_scene, &ctx.base, &r);
     return {r.tfar < 0.0f, ctx.met_transmissive};
+}
+
+bool AccelScene::occluded(const Ray& ray, RayCounters& counters) const {
+    return m_impl->occlusion(ray, counters, false).blocked;
+}
+
+SceneQueries::Occlusion AccelScene::occluded_by_opaque(const Ray& ray,
+                                                       RayCounters& counters) const {
+    return m_impl->occlusion(ray, counters, true);
 }
 
 double AccelScene::replay(const std::vector<RecordedQuery>& queries, int threads) const {

@@ -51,6 +51,17 @@ Vec3f shading_normal_facing(const Hit& hit, const Vec3f& direction) {
     return n.dot(hit.geometric_normal) * side < 0.0f ? -n : n;
 }
 
+Ray leaving_ray(const Hit& hit, const Vec3d& direction) {
+    Ray r;
+    r.direction = to_float(direction);
+    r.origin = offset_ray_origin(hit, r.direction);
+    r.has_precise = true;
+    r.precise_origin = hit.precise_position;
+    r.precise_direction = direction;
+    r.origin_primitive = hit.primitive;
+    return r;
+}
+
 bool is_valid_ray(const Ray& ray) {
     constexpr float k_embree_limit = 1.844e18f;
     if (!is_finite(ray.origin) || !is_finite(ray.direction)) return false;

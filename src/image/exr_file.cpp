@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <initializer_list>
 #include <type_traits>
 
 namespace glint {
@@ -28,16 +29,18 @@ using Imath::V2i;
 // Slices addressing `rgb` (3 samples of type T per pixel, `width` pixels per row, whose pixel
 // (0, 0) is at image coordinates `origin`), as OpenEXR frame buffers want: base + x·xStride +
 // y·yStride for absolute (x, y) (OpenEXR "ReadingAndWritingImageFiles", §Writing an RGBA Image
-// File).
-template <typename T> Imf::FrameBuffer rgb_frame_buffer(T* rgb, int width, V2i origin) {
+// File). `channels` go to the first samples of each pixel in order: R, G, B, or a lone Y.
+template <typename T>
+Imf::FrameBuffer rgb_frame_buffer(T* rgb, int width, V2i origin,
+                                  std::initializer_list<const char*> channels = {"R", "G", "B"}) {
     const std::size_t xs = 3 * sizeof(T), ys = xs * static_cast<std::size_t>(width);
     char* base = reinterpret_cast<char*>(rgb) - static_cast<std::ptrdiff_t>(origin.x * xs) -
                  static_cast<std::ptrdiff_t>(origin.y * ys);
     Imf::FrameBuffer fb;
-    const char* names[3] = {"R", "G", "B"};
-    for (int c = 0; c < 3; ++c)
-        fb.insert(names[c], Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
-                                       base + c * sizeof(T), xs, ys));
+    std::size_t offset = 0;
+    for (const char* name : channels)
+        fb.insert(name, Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
+                                   base + sizeof(T) * offset++, xs, ys));
     return fb;
 }
 
@@ -105,18 +108,10 @@ ExrImage read_exr_file(const std::string& path) {
         // display window).
         const int dw = data.max.x - data.min.x + 1, dh = data.max.y - data.min.y + 1;
         std::vector<float> rgb(static_cast<std::size_t>(dw) * dh * 3, 0.0f);
-        Imf::FrameBuffer fb = rgb_frame_buffer(rgb.data(), dw, data.min);
-        if (!h.channels().findChannel("R") && h.channels().findChannel("Y")) {
-            const std::size_t xs = 3 * sizeof(float), ys = xs * static_cast<std::size_t>(dw);
-            char* base = reinterpret_cast<char*>(rgb.data()) -
-                         static_cast<std::ptrdiff_t>(data.min.x * xs) -
-                         static_cast<std::ptrdiff_t>(data.min.y * ys);
-            fb = Imf::FrameBuffer();
-            fb.insert("Y", Imf::Slice(Imf::FLOAT, base, xs, ys));
-        }
-        in.setFrameBuffer(fb);
-        in.readPixels(data.min.y, data.max.y);
         const bool grey = !h.channels().findChannel("R") && h.channels().findChannel("Y");
+        in.setFrameBuffer(grey ? rgb_frame_buffer(rgb.data(), dw, data.min, {"Y"})
+                               : rgb_frame_buffer(rgb.data(), dw, data.min));
+        in.readPixels(data.min.y, data.max.y);
         for (int y = 0; y < dh; ++y)
             for (int x = 0; x < dw; ++x) {
                 const int fx = x + image.window.x0, fy = y + image.window.y0;

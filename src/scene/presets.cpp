@@ -73,12 +73,17 @@ bool integrator_is_whitted(const ir::Node& document) {
 
 } // namespace
 
-std::string preset_of(const ir::Node& document, const std::string& command_line) {
-    if (!command_line.empty()) return command_line;
+void apply_named_preset(ir::Node& document, const std::string& command_line) {
+    if (document.kind != ir::NodeKind::map) return;
+    if (!command_line.empty()) {
+        apply_preset(document, command_line, SourceLoc{"--preset " + command_line, 0, 0});
+        return;
+    }
     const ir::MapEntry* q = document.find("quality");
-    if (!q || q->value->kind != ir::NodeKind::map) return "";
+    if (!q || q->value->kind != ir::NodeKind::map) return;
     const ir::MapEntry* p = q->value->find("preset");
-    return p && p->value->kind == ir::NodeKind::scalar ? p->value->scalar : "";
+    if (p && p->value->kind == ir::NodeKind::scalar)
+        apply_preset(document, p->value->scalar, p->value->loc);
 }
 
 void apply_preset(ir::Node& document, const std::string& name, const SourceLoc& where) {

@@ -9,6 +9,7 @@
 #include "object_reader.h"
 #include "validate_gltf.h"
 #include "validate_plugin.h"
+#include "validate_quality.h"
 
 #include <cmath>
 #include <filesystem>
@@ -17,19 +18,6 @@
 namespace glint {
 
 namespace {
-// quality.fresnel: exact or schlick replaces the dielectric Fresnel of every hall material
-// (conductor and constant Fresnel are not approximations of anything and stay).
-void apply_fresnel_choice(SceneDesc& scene) {
-    if (scene.quality.fresnel == FresnelChoice::material) return;
-    const std::string model =
-        scene.quality.fresnel == FresnelChoice::exact ? "dielectric" : "schlick";
-    for (PluginDesc& m : scene.materials) {
-        if (m.type != "hall") continue;
-        const std::string& f = m.params.string("fresnel");
-        if (f == "dielectric" || f == "schlick") m.params.set("fresnel", model);
-    }
-}
-
 constexpr int k_scene_format_version = 1;
 // Embree drops primitives whose bounds exceed +-1.844e18 (numerics.md §0 item 6); we keep every
 // coordinate and size well inside that, so padded bounds stay representable.
@@ -46,7 +34,6 @@ class SceneValidator {
 
   private:
     void read_image(const ir::Node& node, SceneDesc& scene);
-    void read_quality(const ir::Node& node, SceneDesc& scene);
     void read_camera(const ir::Node& node, SceneDesc& scene);
     void read_materials(const ir::Node& node, SceneDesc& scene);
     void read_definitions(const ir::Node& node, SceneDesc& scene);
@@ -102,7 +89,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     scene.materials.push_back(default_material);
 
     if (const ir::Node* n = top.get("image")) read_image(*n, scene);
-    if (const ir::Node* n = top.get("quality")) read_quality(*n, scene);
+    if (const ir::Node* n = top.get("quality")) scene.quality = read_quality(*n, m_diagnostics);
     if (const ir::Node* n = top.get("camera")) read_camera(*n, scene);
     scene.background = top.color("background", Color(0.0f), 0.0, 1e18);
     if (const ir::Node* n = top.get("materials")) read_materials(*n, scene);
@@ -204,55 +191,6 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
         }
     }
     scene.image.samples_per_pixel = r.integer("spp", 1, 1, 65536);
-    r.finish();
-}
-
-namespace {
-
-// One of `choices`, by name; reports the choices otherwise.
-template <typename E>
-E read_choice(ObjectReader& r, const std::string& key, E fallback,
-              const std::vector<std::pair<const char*, E>>& choices) {
-    if (!r.has(key)) return fallback;
-    const std::string text = r.string(key, "");
-    std::string names;
-    for (const auto& [name, value] : choices) {
-        if (text == name) return value;
-        names += std::string(names.empty() ? "" : ", ") + name;
-    }
-    r.error(key, "unknown value \"" + text + "\" (expected one of: " + names + ")");
-    return fallback;
-}
-
-} // namespace
-
-void SceneValidator::read_quality(const ir::Node& node, SceneDesc& scene) {
-    ObjectReader r(node, "quality", m_diagnostics);
-    if (!r.is_map()) return;
-    QualityDesc& q = scene.quality;
-    q.preset = r.string("preset", ""); // checked when it was applied, before validation
-    q.pattern =
-        read_choice(r, "pattern", q.pattern,
-                    {{"stratified", SamplePattern::stratified}, {"random", SamplePattern::random}});
-    q.adaptive_threshold = r.number("adaptive_threshold", 0.0, 0.0, 1e18);
-    q.adaptive_depth = r.integer("adaptive_depth", 2, 1, 6);
-    q.filter = read_choice(r, "filter", q.filter,
-                           {{"box", PixelFilter::box},
-                            {"tent", PixelFilter::tent},
-                            {"gaussian", PixelFilter::gaussian}});
-    const double default_radius = q.filter == PixelFilter::box    ? 0.5
-                                  : q.filter == PixelFilter::tent ? 1.0
-                                                                  : 1.5;
-    q.filter_radius = r.number("filter_radius", default_radius, 0.01, 8.0);
-    q.fresnel = read_choice(r, "fresnel", q.fresnel,
-                            {{"material", FresnelChoice::material},
-                             {"exact", FresnelChoice::exact},
-                             {"schlick", FresnelChoice::schlick}});
-    q.float_analytic = read_choice(r, "precision", false, {{"double", false}, {"float", true}});
-    q.build = read_choice(
-        r, "build", q.build,
-        {{"low", BvhQuality::low}, {"medium", BvhQuality::medium}, {"high", BvhQuality::high}});
-    q.robust = r.boolean("robust", true);
     r.finish();
 }
 

@@ -13,18 +13,6 @@ using namespace glint::extremes;
 
 namespace {
 
-// A secondary ray leaving `hit` along unit `d`, as plugins/integrator/whitted.cpp leaving().
-Ray leaving(const Hit& hit, const Vec3d& d) {
-    Ray r;
-    r.direction = to_float(d);
-    r.origin = offset_ray_origin(hit, r.direction);
-    r.has_precise = true;
-    r.precise_origin = hit.precise_position;
-    r.precise_direction = d;
-    r.origin_primitive = hit.primitive;
-    return r;
-}
-
 // A unit vector perpendicular to n.
 Vec3d tangent(const Vec3d& n) {
     const Vec3d a = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
@@ -62,7 +50,7 @@ TEST(SelfIntersection, SphereChordsAreExactAndOutwardRaysEscape) {
             for (const double cos_theta : {0.1, 0.3, 0.5, 0.7, 0.9, 1.0}) {
                 const double sin_theta = std::sqrt(1.0 - cos_theta * cos_theta);
                 const Vec3d in = (-n * cos_theta + u * sin_theta).normalized();
-                const Hit far = rs->accel->intersect(leaving(hit, in), counters);
+                const Hit far = rs->accel->intersect(leaving_ray(hit, in), counters);
                 ASSERT_TRUE(far.valid()) << T << " cos " << cos_theta;
                 ++inward;
                 // The chord along the exact ray from the exact surface point.
@@ -79,7 +67,7 @@ TEST(SelfIntersection, SphereChordsAreExactAndOutwardRaysEscape) {
                 EXPECT_NEAR(far.t, chord, tolerance + 8.0 * ulp / cos_theta)
                     << T << " cos " << cos_theta;
                 const Vec3d out = (n * cos_theta + u * sin_theta).normalized();
-                EXPECT_FALSE(rs->accel->intersect(leaving(hit, out), counters).valid())
+                EXPECT_FALSE(rs->accel->intersect(leaving_ray(hit, out), counters).valid())
                     << T << " cos " << cos_theta;
             }
         }
@@ -119,10 +107,10 @@ TEST(SelfIntersection, ConvexMeshNeverHitsItselfOnTheWayOut) {
             if (n.dot(ray.precise_direction) > 0) n = -n; // meshes are not oriented
             const Vec3d d = ray.precise_direction;
             const Vec3d reflected = (d - n * (2.0 * d.dot(n))).normalized();
-            EXPECT_FALSE(rs->accel->intersect(leaving(hit, reflected), counters).valid())
+            EXPECT_FALSE(rs->accel->intersect(leaving_ray(hit, reflected), counters).valid())
                 << T << " " << k;
             ++outward;
-            const Hit through = rs->accel->intersect(leaving(hit, -n), counters);
+            const Hit through = rs->accel->intersect(leaving_ray(hit, -n), counters);
             ASSERT_TRUE(through.valid()) << T << " " << k;
             EXPECT_NEAR(through.t, 1.0, 1e-6 + 32.0 * ulp) << T << " " << k;
         }
@@ -182,7 +170,7 @@ TEST(SelfIntersection, TinyGlassSphereIsCrossed) {
             ++cast;
             const std::optional<Vec3d> in = refract(d, to_double(hit.geometric_normal), 1.5);
             ASSERT_TRUE(in);
-            const Hit far = rs->accel->intersect(leaving(hit, *in), counters);
+            const Hit far = rs->accel->intersect(leaving_ray(hit, *in), counters);
             if (!far.valid() || !(far.primitive == hit.primitive)) continue;
             const double chord = -2.0 * (hit.precise_position - c).dot(*in);
             const Vec3d expected = hit.precise_position + *in * chord;

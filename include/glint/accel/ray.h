@@ -73,6 +73,10 @@ struct Hit {
 // geometric normal, to the side the ray goes, by its error bound (pbrt-v4 OffsetRayOrigin).
 Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction);
 
+// A secondary ray leaving `hit` along `direction`: for Embree, the float ray from the origin
+// offset by the hit's error bound; for analytic re-intersection, the exact double form.
+Ray leaving_ray(const Hit& hit, const Vec3d& direction);
+
 // The shading normal turned to the side of the surface `direction` arrives from: the side the
 // geometric normal faces the incoming ray on (pbrt-v4 §3.8.3 FaceForward, applied to the shading
 // normal so lighting never comes from inside the surface).

@@ -28,7 +28,8 @@ const std::vector<QualityPreset>& quality_presets();
 // Throws Error(scene) at `where` for an unknown preset name.
 void apply_preset(ir::Node& document, const std::string& name, const SourceLoc& where);
 
-// The preset named by `--preset` (if not empty) or by the document's quality.preset.
-std::string preset_of(const ir::Node& document, const std::string& command_line);
+// Applies the preset named by `--preset` (if not empty) or else by the document's
+// quality.preset, if either names one; errors point at whichever named it.
+void apply_named_preset(ir::Node& document, const std::string& command_line);
 
 } // namespace glint
