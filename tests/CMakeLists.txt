@@ -67,3 +67,11 @@ set_tests_properties(slurm_farm PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 add_test(NAME qa_povray
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/qa.py $<TARGET_FILE:glint>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/qa --scale 0.5 --threads 1)
+if(GLINT_SANITIZE)
+  # The QA gate starts ~50 glint processes that load OpenImageIO (for PNG) with its worker
+  # threads; LeakSanitizer's stop-the-world tracer intermittently crashes at exit in such
+  # processes ("Tracer caught signal 11", google/sanitizers#1353; seen in one of two CI runs). Leaks are
+  # checked by every other test; here ASan and UBSan stay on and only the exit-time leak scan is
+  # off.
+  set_tests_properties(qa_povray PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
