@@ -1,37 +1,140 @@
-// Material `hall`: every coefficient of Hall's form of Whitted's illumination model (see
-// include/glint/render/material.h), with the Fresnel model selectable, and presets for common
-// materials. A preset only supplies values for the parameters the scene did not write, so
-// `{type: hall, preset: glass, ior: 1.33}` is water.
+// Material `hall`: Hall's form of Whitted's illumination model (Hall & Greenberg, "A Testbed
+// for Realistic Image Synthesis", IEEE CG&A 3(8), 1983), per band:
+//
+//   I = k_sr Σ_j I_j F(θ_h,j) (N·H_j)^n            specular reflection of lights
+//     + k_st Σ_j I_j (1 − F(θ_j)) (T·L_j)^n'       specular transmission of lights
+//     + k_dr F_dr Σ_j I_j (N·L_j)                  diffuse
+//     + k_sr F(θ_R) I_R T^Δ                        mirror reflection of the scene (a lobe)
+//     + k_st (1 − F(θ_T)) I_T T^Δ                  refraction through the surface (a lobe)
+//     + k_dr F_dr I_a                              ambient
+//
+// with the Fresnel model selectable, Blinn's half vector H for the highlights, and presets for
+// common materials. T^Δ is its interior's Beer–Lambert attenuation, applied by the integrator
+// along every segment inside. A preset only supplies values for the parameters the scene did
+// not write, so `{type: hall, preset: glass, ior: 1.33}` is water.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/fresnel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 
 namespace {
 
 using namespace glint;
 
+// The inside: Beer–Lambert, T per unit distance raised to the distance, for every path.
+class BeerLambertMedium final : public Medium {
+  public:
+    BeerLambertMedium(double ior, const Color& per_unit) : Medium(ior), m_per_unit(per_unit) {}
+    Color attenuation(double distance, bool) const override {
+        return transmittance_over(m_per_unit, distance);
+    }
+
+  private:
+    Color m_per_unit;
+};
+
+struct HallCoefficients {
+    float k_dr = 1.0f;
+    float exponent = 50.0f;              // n, on N·H
+    float transmission_exponent = 50.0f; // n', on T·L (T: the refracted view ray)
+    Fresnel fresnel;                     // F; transmission uses 1 − F
+};
+
 // The textured coefficients are evaluated per hit; everything else is fixed at creation.
 class HallMaterial final : public Material {
   public:
-    HallMaterial(const SurfaceResponse& fixed, float k_dr, TexturePtr color, TexturePtr specular,
-                 TexturePtr transmission, bool may_transmit)
-        : m_fixed(fixed), m_k_dr(k_dr), m_color(std::move(color)), m_specular(std::move(specular)),
-          m_transmission(std::move(transmission)), m_may_transmit(may_transmit) {}
+    HallMaterial(const HallCoefficients& k, double ior, const Color& transmittance,
+                 TexturePtr color, TexturePtr specular, TexturePtr transmission, bool may_transmit)
+        : m_k(k), m_interior(ior, transmittance), m_color(std::move(color)),
+          m_specular(std::move(specular)), m_transmission(std::move(transmission)),
+          m_may_transmit(may_transmit) {}
 
-    SurfaceResponse at(const SurfacePoint& point) const override {
-        SurfaceResponse r = m_fixed;
-        const Color diffuse = m_color->eval(point.texture) * m_k_dr;
-        r.ambient = diffuse; // Hall's ambient term is k_dr·F_dr·I_a
-        r.diffuse = diffuse;
-        r.specular = m_specular->eval(point.texture);
-        r.transmission = m_may_transmit ? m_transmission->eval(point.texture) : Color(0.0f);
-        return r;
+    Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
+        const SurfacePoint& p = hit.point;
+        const Color diffuse = m_color->eval(p.texture) * m_k.k_dr; // k_dr·F_dr
+        const Color specular = m_specular->eval(p.texture);        // k_sr
+        const Color transmission = transmission_at(p);             // k_st
+        const Vec3d& d = hit.direction;
+        const Vec3f& n = p.normal;
+        const Vec3d nd = to_double(n);
+        const Vec3f& v = p.outgoing;
+        const Crossing& in = hit.crossing;
+        const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
+        const Color f = fresnel_reflectance(m_k.fresnel, cos_i, in.relative_ior, in.outside_ior);
+        const std::optional<Vec3d> refracted =
+            transmission.max_band() > 0.0f ? refract(d, nd, in.relative_ior) : std::nullopt;
+        const LocalTerms& terms = lights.terms();
+
+        Color result;
+        if (terms.ambient) result += diffuse * lights.ambient(); // k_dr·F_dr·I_a
+        for (std::size_t j = 0; j < lights.count(); ++j) {
+            const LightSample& ls = lights.sample(j);
+            if (ls.intensity.max_band() <= 0.0f) continue;
+            const float cos_l = n.dot(ls.direction);
+            const bool front = cos_l > 0.0f;
+            const bool wants_front = front && (terms.diffuse || terms.highlights);
+            const bool wants_back = !front && refracted && terms.transmitted_highlights;
+            if (!wants_front && !wants_back) continue;
+            // A light behind a transmitting surface is seen through it: its shadow ray leaves
+            // on the far side.
+            const Color light_in =
+                lights.arriving(j, front ? LightQuery::Side::front : LightQuery::Side::back);
+            if (light_in.max_band() <= 0.0f) continue;
+            if (front) {
+                if (terms.diffuse) result += light_in * diffuse * cos_l;
+                if (terms.highlights && specular.max_band() > 0.0f) {
+                    const Vec3f h = (ls.direction + v).normalized();
+                    const float cos_h = std::max(0.0f, n.dot(h));
+                    const Color fh = fresnel_reflectance(m_k.fresnel, ls.direction.dot(h),
+                                                         in.relative_ior, in.outside_ior);
+                    result += light_in * specular * fh * std::pow(cos_h, m_k.exponent);
+                }
+            } else {
+                const float cos_t = std::max(0.0f, to_float(*refracted).dot(ls.direction));
+                const Color ft =
+                    fresnel_reflectance(m_k.fresnel, -cos_l, in.relative_ior, in.outside_ior);
+                result += light_in * transmission * (Color(1.0f) + ft * -1.0f) *
+                          std::pow(cos_t, m_k.transmission_exponent);
+            }
+        }
+
+        const Color mirror = specular * f;
+        if (mirror.max_band() > 0.0f)
+            lobes.add({reflect(d, nd), mirror, mirror.max_band(), 1.0f, Lobe::Kind::reflection,
+                       false, true, -1});
+        const Color through = transmission * (Color(1.0f) + f * -1.0f);
+        if (refracted && through.max_band() > 0.0f)
+            lobes.add({*refracted, through, through.max_band(), 1.0f, Lobe::Kind::transmission,
+                       true, true, -1});
+        return result;
     }
+
+    // A shadow ray keeps k_st·(1 − F) at each crossing (no refraction: it goes straight on).
+    Color shadow_filter(const SurfacePoint& point, const Crossing& crossing) const override {
+        const Color transmission = transmission_at(point);
+        if (transmission.max_band() <= 0.0f) return Color(0.0f);
+        const double cos_i = std::fabs(point.normal.dot(point.outgoing));
+        const Color f =
+            fresnel_reflectance(m_k.fresnel, cos_i, crossing.relative_ior, crossing.outside_ior);
+        return transmission * (Color(1.0f) + f * -1.0f);
+    }
+
+    const Medium* interior() const override { return &m_interior; }
     bool transmits() const override { return m_may_transmit; }
+    bool uses_uv() const override {
+        return m_color->uses_uv() || m_specular->uses_uv() || m_transmission->uses_uv();
+    }
 
   private:
-    SurfaceResponse m_fixed;
-    float m_k_dr;
+    Color transmission_at(const SurfacePoint& p) const {
+        return m_may_transmit ? m_transmission->eval(p.texture) : Color(0.0f);
+    }
+
+    HallCoefficients m_k;
+    BeerLambertMedium m_interior;
     TexturePtr m_color, m_specular, m_transmission;
     bool m_may_transmit;
 };
@@ -149,23 +252,22 @@ const PresetTable k_presets = {
 
 // Validation has already applied the preset (k_presets) to the parameters.
 std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
-    SurfaceResponse r;
-    r.specular_exponent = static_cast<float>(p.number("exponent"));
-    r.transmission_exponent = static_cast<float>(p.number("transmission_exponent"));
-    r.ior = p.number("ior");
-    r.transmittance = p.color("transmittance");
+    HallCoefficients k;
+    k.k_dr = static_cast<float>(p.number("diffuse"));
+    k.exponent = static_cast<float>(p.number("exponent"));
+    k.transmission_exponent = static_cast<float>(p.number("transmission_exponent"));
     const std::string& model = p.string("fresnel");
-    r.fresnel.model = model == "conductor"  ? FresnelModel::conductor
+    k.fresnel.model = model == "conductor"  ? FresnelModel::conductor
                       : model == "schlick"  ? FresnelModel::schlick
                       : model == "constant" ? FresnelModel::constant
                                             : FresnelModel::dielectric;
-    r.fresnel.constant = p.color("reflectance");
-    r.fresnel.eta = p.color("eta");
-    r.fresnel.k = p.color("k");
+    k.fresnel.constant = p.color("reflectance");
+    k.fresnel.eta = p.color("eta");
+    k.fresnel.k = p.color("k");
     // A textured transmission may transmit somewhere; a plain one only if it is above 0.
     const bool may_transmit =
         p.is_texture("transmission") || p.color("transmission").max_band() > 0.0f;
-    return std::make_unique<HallMaterial>(r, static_cast<float>(p.number("diffuse")),
+    return std::make_unique<HallMaterial>(k, p.number("ior"), p.color("transmittance"),
                                           p.texture("color"), p.texture("specular"),
                                           p.texture("transmission"), may_transmit);
 }

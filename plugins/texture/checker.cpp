@@ -27,6 +27,7 @@ class CheckerTexture final : public Texture {
         }
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
     }
+    bool uses_uv() const override { return m_uv || m_even->uses_uv() || m_odd->uses_uv(); }
 
   private:
     TexturePtr m_even, m_odd;

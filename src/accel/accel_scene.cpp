@@ -247,20 +247,25 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         n = radial / radial.length();
         p = s.center + n * s.radius;
         hit.material = s.material;
-        hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
-        hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
+        if (s.needs_uv) {
+            hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
+            hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
+        }
     } else if (rh.hit.geomID == k_plane_geom) {
         const PlaneRecord& pl = set->planes[rh.hit.primID];
         p = o + d * t;
         p -= pl.normal * pl.normal.dot(p - pl.point); // project onto the plane
         n = pl.normal;
         hit.material = pl.material;
-        // In-plane coordinates on a fixed tangent basis (the axis least aligned with n first).
-        const Vec3d axis = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
-        const Vec3d t1 = (axis - n * n.dot(axis)).normalized();
-        const Vec3d t2 = n.cross(t1);
-        hit.u = static_cast<float>((p - pl.point).dot(t1));
-        hit.v = static_cast<float>((p - pl.point).dot(t2));
+        if (pl.needs_uv) {
+            // In-plane coordinates on a fixed tangent basis (the axis least aligned with n
+            // first).
+            const Vec3d axis = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+            const Vec3d t1 = (axis - n * n.dot(axis)).normalized();
+            const Vec3d t2 = n.cross(t1);
+            hit.u = static_cast<float>((p - pl.point).dot(t1));
+            hit.v = static_cast<float>((p - pl.point).dot(t2));
+        }
     } else {
         const MeshRecord& mesh = set->meshes[rh.hit.geomID - k_first_mesh_geom];
         const std::uint32_t* tri = &mesh.indices[3 * rh.hit.primID];

@@ -61,7 +61,6 @@ std::string nonfinite_report(const RenderStats& st) {
 
 int run_plugins(const Options& o) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
-    register_builtins(registry);
     const std::string text = o.markdown ? plugin_markdown(registry)
                              : o.schema ? plugin_json_schema(registry, k_default_integrator)
                                         : plugin_listing(registry, o.scene);
@@ -83,7 +82,6 @@ int run_convert(const Options& o, StderrLogger& log) {
 
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
-    register_builtins(registry);
     const SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
     const PovExport pov = export_pov(scene);
@@ -100,7 +98,6 @@ int run_export_pov(const Options& o, StderrLogger& log) {
 int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
-    register_builtins(registry);
     SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();

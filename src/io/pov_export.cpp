@@ -89,6 +89,7 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key, cons
 void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os) {
     const std::string id = identifier("M", m.name.empty() ? "default" : m.name, index);
     m_material_ids.push_back(id);
+    if (m.type.empty()) return; // the default material, which no shape uses
     const ParamValues& p = m.params;
     std::string pig, finish, interior;
     if (m.type == "povray") {
@@ -175,8 +176,10 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
                  "Beer–Lambert on internal reflections is not applied by POV-Ray "
                  "(its fade acts on light refracted out only)");
         }
-    } else { // built-in diffuse
-        pig = pigment(p, "color", m, "");
+    } else {
+        warn(m.loc, "material \"" + m.name + "\"",
+             "type \"" + m.type + "\" has no POV-Ray equivalent; exported as grey diffuse");
+        pig = "pigment { rgb 0.8 }";
         finish = "ambient 1 emission 0 diffuse 1 brilliance 1 phong 0 specular 0 reflection { 0 }";
     }
     os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }\n";

@@ -42,10 +42,13 @@ ParamValues with_textures(const ParamValues& params, const PluginRegistry& regis
 ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry& registry,
                                    const CreateContext& context) {
     ShadingObjects out;
+    // A material with no type is the default material that no shape uses: left empty.
     for (const PluginDesc& m : scene.materials)
         out.materials.push_back(
-            lookup(registry, PluginKind::material, m)
-                .make_material(with_textures(m.params, registry, context, m.loc), context));
+            m.type.empty()
+                ? nullptr
+                : lookup(registry, PluginKind::material, m)
+                      .make_material(with_textures(m.params, registry, context, m.loc), context));
     for (const PluginDesc& l : scene.lights)
         out.lights.push_back(lookup(registry, PluginKind::light, l).make_light(l.params, context));
     out.integrator = lookup(registry, PluginKind::integrator, scene.integrator)

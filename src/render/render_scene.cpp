@@ -168,13 +168,21 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
     for (const auto& m : rs->materials)
-        rs->has_transmission = rs->has_transmission || m->transmits();
+        rs->has_transmission = rs->has_transmission || (m && m->transmits());
 
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
     auto mark = [&](GeometrySet& set) {
         auto transmits = [&](std::uint32_t m) { return rs->materials[m]->transmits(); };
-        for (SphereRecord& s : set.spheres) s.transmissive = transmits(s.material);
-        for (PlaneRecord& p : set.planes) p.transmissive = transmits(p.material);
+        // Only shapes whose material reads uv compute it at every hit.
+        auto uses_uv = [&](std::uint32_t m) { return rs->materials[m]->uses_uv(); };
+        for (SphereRecord& s : set.spheres) {
+            s.transmissive = transmits(s.material);
+            s.needs_uv = uses_uv(s.material);
+        }
+        for (PlaneRecord& p : set.planes) {
+            p.transmissive = transmits(p.material);
+            p.needs_uv = uses_uv(p.material);
+        }
         for (MeshRecord& m : set.meshes) m.transmissive = transmits(m.material);
     };
     mark(geometry.top);

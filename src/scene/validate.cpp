@@ -11,6 +11,7 @@
 #include "validate_plugin.h"
 #include "validate_quality.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -18,6 +19,45 @@
 namespace glint {
 
 namespace {
+
+// True if a shape (not an instance, which carries no material) takes the default material.
+bool uses_default_material(const SceneDesc& scene) {
+    auto any = [](const std::vector<ShapeDesc>& shapes) {
+        return std::any_of(shapes.begin(), shapes.end(), [](const ShapeDesc& s) {
+            return s.kind != ShapeKind::instance && s.material == 0;
+        });
+    };
+    return any(scene.shapes) || std::any_of(scene.definitions.begin(), scene.definitions.end(),
+                                            [&](const DefinitionDesc& d) { return any(d.shapes); });
+}
+
+// The material of shapes that name none: `hall` (its matte preset) in grey 0.8, validated as if
+// it were written in the scene. Made only when a shape needs it, so a scene that names all its
+// materials loads no plugin for it.
+std::optional<PluginDesc> default_material(const PluginRegistry& registry,
+                                           Diagnostics& diagnostics) {
+    auto scalar = [](const std::string& text, bool quoted) {
+        auto n = std::make_shared<ir::Node>();
+        n->kind = ir::NodeKind::scalar;
+        n->scalar = text;
+        n->quoted = quoted;
+        return n;
+    };
+    auto grey = std::make_shared<ir::Node>();
+    grey->kind = ir::NodeKind::sequence;
+    grey->items = {scalar("0.8", false), scalar("0.8", false), scalar("0.8", false)};
+    ir::Node node;
+    node.kind = ir::NodeKind::map;
+    ir::MapEntry type_entry, color_entry;
+    type_entry.key = "type";
+    type_entry.value = scalar("hall", true);
+    color_entry.key = "color";
+    color_entry.value = grey;
+    node.entries.push_back(std::move(type_entry));
+    node.entries.push_back(std::move(color_entry));
+    ObjectReader reader(node, "default material", diagnostics);
+    return validate_plugin(reader, PluginKind::material, registry);
+}
 constexpr int k_scene_format_version = 1;
 // Embree drops primitives whose bounds exceed +-1.844e18 (numerics.md §0 item 6); we keep every
 // coordinate and size well inside that, so padded bounds stay representable.
@@ -81,12 +121,10 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                                   version->scalar + ")");
     }
 
-    // Defaults that exist even when a section is absent.
-    PluginDesc default_material;
-    default_material.type = "diffuse";
-    default_material.name = "<default>";
-    default_material.params.set("color", Color(0.8f));
-    scene.materials.push_back(default_material);
+    // Index 0 is the material of shapes that name none; it is made at the end, if one does.
+    PluginDesc unused_default;
+    unused_default.name = "<default>";
+    scene.materials.push_back(unused_default);
 
     if (const ir::Node* n = top.get("image")) read_image(*n, scene);
     if (const ir::Node* n = top.get("quality")) scene.quality = read_quality(*n, m_diagnostics);
@@ -140,6 +178,12 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                  scene);
     // Adaptive subdivision levels depend on the camera, so they come after it is final.
     resolve_subdivision_levels(scene, m_diagnostics);
+    if (uses_default_material(scene)) {
+        if (auto desc = default_material(m_registry, m_diagnostics)) {
+            desc->name = "<default>";
+            scene.materials[0] = std::move(*desc);
+        }
+    }
     top.finish();
     apply_fresnel_choice(scene);
     return scene;

@@ -59,7 +59,7 @@ TEST(EndToEnd, DiffuseShadingMatchesTheClosedForm) {
     RenderResult r = render_text(R"(glint: 1
 image: {resolution: [64, 64]}
 camera: {type: orthographic, height: 2.5, position: [0, 0, 5], look_at: [0, 0, 0]}
-materials: {m: {type: diffuse, color: [0.5, 0.25, 1.0]}}
+materials: {m: {type: hall, color: [0.5, 0.25, 1.0]}}
 shapes: [{type: sphere, center: [0, 0, 0], radius: 1, material: m}]
 lights: [{type: point, position: [0, 0, 1000], intensity: [2, 2, 2]}]
 )");

@@ -192,7 +192,6 @@ TEST(Shading, DiffuseOnlySceneUsesNoTransmissionMachinery) {
     // Only the plugins the scene names are loaded, and an opaque scene traces no secondary rays
     // and answers shadow rays with occlusion queries only.
     PluginRegistry registry({GLINT_PLUGIN_DIR});
-    register_builtins(registry);
     const SceneDesc desc = validate_scene(*parse_yaml_text(k_ortho + R"(
 materials: {m: {type: hall}}
 shapes: [{type: sphere, radius: 1, material: m}, {type: plane, point: [0, 0, -1], normal: [0, 0, 1], material: m}]

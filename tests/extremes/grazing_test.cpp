@@ -106,7 +106,7 @@ TEST(Grazing, HorizonViewSplitsRowsByTheSignOfTheRayDirection) {
 image: {resolution: [16, 64]}
 camera: {position: [0, 1e-3, 0], look_at: [0, 1e-3, -1], fov: 60}
 background: [0, 0, 1]
-materials: {m: {type: diffuse, color: [1, 0, 0]}}
+materials: {m: {type: hall, color: [1, 0, 0]}}
 shapes: [{type: plane, material: m}]
 lights: [{type: directional, direction: [0, -1, 0]}]
 )");

@@ -15,7 +15,7 @@ std::string plane_lit_by(const std::string& light) {
     return "glint: 1\nimage: {resolution: [5, 5]}\n"
            "camera: {type: orthographic, height: 4, position: [0, 5, 0], look_at: [0, 0, 0], "
            "up: [0, 0, -1]}\n"
-           "materials: {m: {type: diffuse, color: 0.5}}\n"
+           "materials: {m: {type: hall, color: 0.5}}\n"
            "shapes: [{type: plane, material: m}]\n"
            "lights: [" +
            light + "]\n";

@@ -23,7 +23,6 @@ std::string scene(const std::string& value, int spp = 1) {
 
 RenderResult render_with_test_plugins(const std::string& yaml) {
     PluginRegistry registry({GLINT_TEST_PLUGIN_DIR, GLINT_PLUGIN_DIR});
-    register_builtins(registry);
     const SceneDesc desc = validate_scene(*parse_yaml_text(yaml, "nan.yaml"), registry);
     auto rs = build_render_scene(desc, registry, AccelOptions{});
     RenderOptions options;

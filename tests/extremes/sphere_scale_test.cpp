@@ -32,7 +32,7 @@ Outcome check(const SphereView& v, int n = 48) {
         "glint: 1\nimage: {resolution: [" + std::to_string(n) + ", " + std::to_string(n) +
         "]}\ncamera: {position: " + vec(v.camera.x, v.camera.y, v.camera.z) +
         ", look_at: " + vec(v.look_at.x, v.look_at.y, v.look_at.z) + ", fov: " + num(v.fov) +
-        "}\nmaterials: {m: {type: diffuse, color: [0.9, 0.5, 0.25]}}\n"
+        "}\nmaterials: {m: {type: hall, color: [0.9, 0.5, 0.25]}}\n"
         "shapes: [{type: sphere, center: " +
         vec(v.centre.x, v.centre.y, v.centre.z) + ", radius: " + num(v.radius) +
         ", material: m}]\nlights: [{type: point, position: " +

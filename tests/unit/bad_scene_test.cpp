@@ -68,7 +68,6 @@ struct Outcome {
 
 Outcome load(const std::string& path, const std::vector<std::string>& overrides = {}) {
     PluginRegistry registry({GLINT_PLUGIN_DIR});
-    register_builtins(registry);
     Outcome outcome;
     try {
         (void)load_scene(path, overrides, registry);
@@ -181,7 +180,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_material_type",
      ErrorKind::scene,
      {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
-      "(expected one of: diffuse, hall, povray)"}},
+      "(expected one of: hall, pbr, povray)"}},
     {"undefined_material",
      ErrorKind::scene,
      {"{file}:6:41: error: shapes[0] key \"material\": unknown material \"blue\" (expected one "
@@ -376,7 +375,6 @@ TEST(SceneOverride, ValueOutOfRangeIsReported) {
 
 TEST(SceneOverride, ValidOverrideChangesTheValue) {
     PluginRegistry registry({GLINT_PLUGIN_DIR});
-    register_builtins(registry);
     const SceneDesc plain = load_scene(k_default_scene, {}, registry);
     EXPECT_DOUBLE_EQ(plain.camera.fov_degrees, 40.0);
     const SceneDesc scene = load_scene(k_default_scene, {"camera.fov=30"}, registry);
@@ -385,7 +383,6 @@ TEST(SceneOverride, ValidOverrideChangesTheValue) {
 
 TEST(SceneOverride, LaterOverridesWin) {
     PluginRegistry registry({GLINT_PLUGIN_DIR});
-    register_builtins(registry);
     const SceneDesc scene =
         load_scene(k_default_scene, {"camera.fov=30", "camera.fov=50"}, registry);
     EXPECT_DOUBLE_EQ(scene.camera.fov_degrees, 50.0);

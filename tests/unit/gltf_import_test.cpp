@@ -473,7 +473,7 @@ TEST(GltfImport, OverridesByName) {
     const std::string file = (dir / "model.glb").string();
     const SceneDesc scene = test::scene_desc(
         "glint: 1\ncamera: {gltf: Cam}\n"
-        "materials: {red: {type: diffuse, color: [1, 0, 0]}}\n"
+        "materials: {red: {type: hall, color: [1, 0, 0]}}\n"
         "shapes: [{type: gltf, file: " +
         file +
         ", materials: {Painted: red}, lights: {Bulb: {type: point, position: [0, 9, 0]}}},\n"

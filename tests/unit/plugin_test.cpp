@@ -3,9 +3,11 @@
 #include "glint/plugin/registry.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
+#include "material_probe.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace glint;
@@ -28,7 +30,6 @@ std::vector<std::string> errors_of(const std::string& yaml, const PluginRegistry
 
 std::vector<std::string> errors_of(const std::string& yaml) {
     PluginRegistry registry({k_test_plugins, k_plugins});
-    register_builtins(registry);
     return errors_of(yaml, registry);
 }
 
@@ -41,7 +42,7 @@ TEST(Plugins, WrongAbiVersionNamesTheFile) {
                   "plugin \"" +
                   k_test_plugins +
                   "/bad_abi.so\": built for plugin ABI version 999 "
-                  "(expected 1; rebuild it against this glint)"});
+                  "(expected 2; rebuild it against this glint)"});
 }
 
 TEST(Plugins, TypeMustMatchTheFileName) {
@@ -75,15 +76,14 @@ TEST(Plugins, WrongKind) {
 
 TEST(Plugins, UnknownTypeListsTheWorkingOnes) {
     // Broken files in the folder are skipped in the list, not reported instead of it.
-    const std::string expected =
-        "p.yaml:2:23: error: material \"e\" key \"type\": unknown "
-        "material type \"velvet\" (expected one of: diffuse, hall, povray)";
+    const std::string expected = "p.yaml:2:23: error: material \"e\" key \"type\": unknown "
+                                 "material type \"velvet\" (expected one of: hall, pbr, povray)";
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {e: {type: velvet}}\n"),
               std::vector<std::string>{expected});
     // A path is never a type name.
     EXPECT_EQ(errors_of("glint: 1\nmaterials: {e: {type: ../lib/hall}}\n")[0],
               "p.yaml:2:23: error: material \"e\" key \"type\": unknown material type "
-              "\"../lib/hall\" (expected one of: diffuse, hall, povray)");
+              "\"../lib/hall\" (expected one of: hall, pbr, povray)");
     EXPECT_EQ(errors_of("glint: 1\nlights: [{type: sun}]\n")[0],
               "p.yaml:2:17: error: lights[0] key \"type\": unknown light type \"sun\" (expected "
               "one of: directional, point, spot)");
@@ -110,16 +110,21 @@ TEST(Plugins, UnknownParameterAndBadValues) {
 
 TEST(Plugins, LoadedOnFirstUseOnly) {
     PluginRegistry registry({k_plugins});
-    register_builtins(registry);
     EXPECT_TRUE(registry.loaded_files().empty());
-    validate_scene(*parse_yaml_text("glint: 1\nintegrator: {type: direct}\n"
-                                    "materials: {m: {type: diffuse}}\n",
+    // Every shape names its material, so the default material (hall) is never made.
+    validate_scene(*parse_yaml_text("glint: 1\nmaterials: {m: {type: povray}}\n"
+                                    "shapes: [{type: sphere, material: m}]\n",
                                     "p.yaml"),
                    registry);
-    EXPECT_TRUE(registry.loaded_files().empty()); // built-ins only
-    validate_scene(*parse_yaml_text("glint: 1\nlights: [{type: spot}]\n", "p.yaml"), registry);
     EXPECT_EQ(registry.loaded_files(),
-              (std::vector<std::string>{k_plugins + "/whitted.so", k_plugins + "/spot.so"}));
+              (std::vector<std::string>{k_plugins + "/povray.so", k_plugins + "/whitted.so"}));
+    // A shape without a material takes the default one, which is hall's.
+    validate_scene(
+        *parse_yaml_text("glint: 1\nlights: [{type: spot}]\nshapes: [{type: sphere}]\n", "p.yaml"),
+        registry);
+    EXPECT_EQ(registry.loaded_files(),
+              (std::vector<std::string>{k_plugins + "/povray.so", k_plugins + "/whitted.so",
+                                        k_plugins + "/spot.so", k_plugins + "/hall.so"}));
 }
 
 TEST(Plugins, PresetsFillOnlyWhatTheSceneDidNotWrite) {
@@ -133,9 +138,21 @@ TEST(Plugins, PresetsFillOnlyWhatTheSceneDidNotWrite) {
     EXPECT_FALSE(m.params.given("transmission"));
     const auto material =
         registry.find(PluginKind::material, "hall")->make_material(m.params, CreateContext{});
-    const SurfaceResponse r = material->at({});
-    EXPECT_EQ(r.ior, 1.33);                 // written
-    EXPECT_EQ(r.transmission, Color(1.0f)); // from the preset
-    EXPECT_EQ(r.diffuse, Color(0.0f));      // from the preset
+    ASSERT_NE(material->interior(), nullptr);
+    EXPECT_EQ(material->interior()->ior(), 1.33); // written
     EXPECT_TRUE(material->transmits());
+    // At normal incidence from air: F = ((1.33 − 1)/(1.33 + 1))², a mirror lobe k_sr·F with
+    // k_sr = 1 and a refracted lobe k_st·(1 − F) with k_st = 1 (both from the preset), and no
+    // ambient light returned, since the preset's k_dr is 0.
+    test::FixedLights lights({}, Color(1.0f));
+    const test::Shaded s0 =
+        test::shade(*material, test::hit_on_plane(Vec3d(0, 0, 1), 1.33), lights);
+    const double f = std::pow((1.33 - 1.0) / (1.33 + 1.0), 2.0);
+    EXPECT_EQ(s0.local, Color(0.0f));
+    ASSERT_EQ(s0.lobes.size(), 2u);
+    EXPECT_EQ(s0.lobes[0].kind, Lobe::Kind::reflection);
+    EXPECT_NEAR(s0.lobes[0].weight[1], f, 1e-7);
+    EXPECT_EQ(s0.lobes[1].kind, Lobe::Kind::transmission);
+    EXPECT_TRUE(s0.lobes[1].crosses);
+    EXPECT_NEAR(s0.lobes[1].weight[1], 1.0 - f, 1e-7);
 }

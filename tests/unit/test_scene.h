@@ -17,7 +17,6 @@ namespace glint::test {
 inline const PluginRegistry& builtin_registry() {
     static const PluginRegistry* registry = [] {
         auto* r = new PluginRegistry({GLINT_PLUGIN_DIR});
-        register_builtins(*r);
         return r;
     }();
     return *registry;

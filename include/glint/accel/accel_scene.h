@@ -15,6 +15,7 @@ struct SphereRecord {
     double radius = 1.0;
     std::uint32_t material = 0;
     bool transmissive = false; // its material may transmit light (Material::transmits)
+    bool needs_uv = true;      // hits compute uv (its material reads it: Material::uses_uv)
 };
 
 struct PlaneRecord {
@@ -22,6 +23,7 @@ struct PlaneRecord {
     Vec3d normal; // unit
     std::uint32_t material = 0;
     bool transmissive = false;
+    bool needs_uv = true;
 };
 
 struct MeshRecord {

@@ -17,7 +17,8 @@
 
 namespace glint {
 
-constexpr std::uint32_t k_plugin_abi_version = 1;
+// 2: materials own their shading model (Material::shade, lobes, media; docs/plugins.md).
+constexpr std::uint32_t k_plugin_abi_version = 2;
 
 enum class PluginKind { material, light, texture, integrator };
 

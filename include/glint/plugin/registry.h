@@ -1,7 +1,7 @@
 #pragma once
-// The plugin registry: type name -> kind, parameter schema and factory. Built-ins are added
-// explicitly (register_builtins); shared-library plugins are loaded with dlopen by type name on
-// first use, only from the registry's plugin folders, so a scene can never name a file to load
+// The plugin registry: type name -> kind, parameter schema and factory. Every material, light,
+// texture and integrator is a shared-library plugin, loaded with dlopen by type name on first
+// use, only from the registry's plugin folders, so a scene can never name a file to load
 // code from. The registry is owned by whoever renders (no global state).
 #include "glint/plugin/plugin_abi.h"
 
@@ -71,10 +71,6 @@ class PluginRegistry {
     mutable std::vector<void*> m_handles;
     mutable std::map<std::string, std::string> m_broken;
 };
-
-// Registers the built-in placeholder shading (diffuse material, direct integrator); lights and
-// everything else are shared-library plugins.
-void register_builtins(PluginRegistry& registry);
 
 // The default plugin folders: $GLINT_PLUGIN_PATH (colon-separated) first, then
 // <folder of the executable>/../lib/glint/plugins.

@@ -55,7 +55,7 @@ class SceneQueries {
 };
 
 // A sphere that contains a point, outermost first: the media a camera placed inside glass
-// starts in (POV-Ray: InitRayContainerState).
+// starts in.
 struct ContainingSolid {
     std::uint64_t object = 0; // as Hit::object
     std::uint32_t material = 0;

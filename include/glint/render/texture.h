@@ -15,6 +15,9 @@ class Texture {
   public:
     virtual ~Texture() = default;
     virtual Color eval(const TextureContext& context) const = 0;
+    // True if eval reads context.u/v: hits then compute the surface parameterisation, which
+    // costs a sphere an atan2 and an acos (only textures that read it pay for it).
+    virtual bool uses_uv() const { return true; }
 };
 
 // A plain colour seen through the texture interface.
@@ -22,6 +25,7 @@ class ConstantTexture final : public Texture {
   public:
     explicit ConstantTexture(const Color& c) : m_color(c) {}
     Color eval(const TextureContext&) const override { return m_color; }
+    bool uses_uv() const override { return false; }
 
   private:
     Color m_color;
