@@ -5,6 +5,7 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
@@ -14,9 +15,14 @@
 #include <Imath/half.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <fcntl.h>
 #include <initializer_list>
+#include <stdexcept>
 #include <type_traits>
+#include <unistd.h>
 
 namespace glint {
 
@@ -52,9 +58,58 @@ std::map<std::string, std::string> string_attributes(const Imf::Header& header) 
     return out;
 }
 
+// An OpenEXR stream on a file descriptor that remembers the first failed write. OpenEXR writes
+// the line offset table in OutputFile's destructor and swallows any exception there, and
+// std::ofstream drops the errors of its last flush, so a write that failed at the end (a full
+// disk, EFBIG) went unnoticed; here every byte goes through pwrite and its result is kept.
+class FdOStream : public Imf::OStream {
+  public:
+    FdOStream(int fd, const std::string& name) : Imf::OStream(name.c_str()), m_fd(fd) {}
+
+    void write(const char c[], int n) override {
+        while (n > 0) {
+            const ssize_t w = ::pwrite(m_fd, c, static_cast<std::size_t>(n),
+                                       static_cast<off_t>(m_position));
+            if (w < 0 && errno == EINTR) continue;
+            if (w < 0) {
+                if (m_errno == 0) m_errno = errno;
+                throw std::runtime_error(std::strerror(errno));
+            }
+            c += w;
+            n -= static_cast<int>(w);
+            m_position += static_cast<std::uint64_t>(w);
+        }
+    }
+    std::uint64_t tellp() override { return m_position; }
+    void seekp(std::uint64_t pos) override { m_position = pos; }
+    int error() const { return m_errno; }
+
+  private:
+    int m_fd;
+    std::uint64_t m_position = 0;
+    int m_errno = 0;
+};
+
 } // namespace
 
 void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings) {
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0)
+        throw Error(ErrorKind::output, "output \"" + file + "\": cannot open for writing (" +
+                                           std::strerror(errno) + ")");
+    try {
+        write_exr_file(fd, file, film, settings);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (::close(fd) != 0)
+        throw Error(ErrorKind::output,
+                    "output \"" + file + "\": cannot close (" + std::strerror(errno) + ")");
+}
+
+void write_exr_file(int fd, const std::string& name, const Film& film,
+                    const ExrWriteSettings& settings) {
     const Region w =
         settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
     Imf::Header header(Box2i(V2i(0, 0), V2i(film.width - 1, film.height - 1)),
@@ -62,35 +117,49 @@ void write_exr_file(const std::string& file, const Film& film, const ExrWriteSet
     header.compression() = Imf::ZIP_COMPRESSION;
     header.zipCompressionLevel() = 1;
     const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
-    for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
+    for (const char* channel : {"R", "G", "B"})
+        header.channels().insert(channel, Imf::Channel(type));
     // Rec.709 / sRGB primaries and D65 white (ITU-R BT.709-6 table 1), the scene-linear space.
     Imf::addChromaticities(header, Imf::Chromaticities(V2f(0.64f, 0.33f), V2f(0.30f, 0.60f),
                                                        V2f(0.15f, 0.06f), V2f(0.3127f, 0.3290f)));
     for (const auto& [key, value] : settings.attributes)
         header.insert(key, Imf::StringAttribute(value));
+    FdOStream stream(fd, name);
     try {
         // OpenEXR's own pool: compression runs on it while this thread waits.
         const int workers = settings.threads > 1 ? settings.threads : 0;
         if (workers > Imf::globalThreadCount()) Imf::setGlobalThreadCount(workers);
-        Imf::OutputFile out(file.c_str(), header, workers);
-        // OpenEXR converts pixel types when reading but not when writing: half channels need
-        // half slices (rounded to nearest by Imath's half constructor).
-        std::vector<half> halves;
-        if (settings.half_float) {
-            // No Inf may reach an output (architecture: numerics): half's largest finite value
-            // is 65504 (IEEE 754 binary16) and larger floats would round to +Inf; clamp instead.
-            // The film itself is finite (the renderer drops non-finite samples).
-            constexpr float k_half_max = 65504.0f;
-            halves.reserve(film.rgb.size());
-            for (float v : film.rgb) halves.emplace_back(std::clamp(v, -k_half_max, k_half_max));
-            out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
-        } else {
-            out.setFrameBuffer(
-                rgb_frame_buffer(const_cast<float*>(film.rgb.data()), film.width, V2i(0, 0)));
-        }
-        out.writePixels(w.height());
+        {
+            Imf::OutputFile out(stream, header, workers);
+            // OpenEXR converts pixel types when reading but not when writing: half channels
+            // need half slices (rounded to nearest by Imath's half constructor).
+            std::vector<half> halves;
+            if (settings.half_float) {
+                // No Inf may reach an output (architecture: numerics): half's largest finite
+                // value is 65504 (IEEE 754 binary16) and larger floats would round to +Inf;
+                // clamp instead. The film itself is finite (the renderer drops non-finite
+                // samples).
+                constexpr float k_half_max = 65504.0f;
+                halves.reserve(film.rgb.size());
+                for (float v : film.rgb)
+                    halves.emplace_back(std::clamp(v, -k_half_max, k_half_max));
+                out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
+            } else {
+                out.setFrameBuffer(rgb_frame_buffer(const_cast<float*>(film.rgb.data()),
+                                                    film.width, V2i(0, 0)));
+            }
+            out.writePixels(w.height());
+        } // the destructor writes the line offset table
+        if (stream.error() != 0)
+            throw Error(ErrorKind::output, "output \"" + name + "\": cannot write (" +
+                                               std::strerror(stream.error()) + ")");
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
-        throw Error(ErrorKind::output, "output \"" + file + "\": write failed (" + e.what() + ")");
+        if (stream.error() != 0)
+            throw Error(ErrorKind::output, "output \"" + name + "\": cannot write (" +
+                                               std::strerror(stream.error()) + ")");
+        throw Error(ErrorKind::output, "output \"" + name + "\": write failed (" + e.what() + ")");
     }
 }
 

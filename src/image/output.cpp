@@ -3,16 +3,13 @@
 #include "glint/core/error.h"
 #include "glint/image/exr_file.h"
 #include "image/oiio/oiio_module.h"
+#include "image/temporary_file.h"
 
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -27,68 +24,13 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-// Temporary sibling of `path` that keeps its extension, so OpenImageIO picks the same format.
-std::string temporary_name(const std::string& path) {
-    const std::filesystem::path p(path);
-    const std::string name =
-        "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
-    return (p.parent_path() / name).string();
-}
-
-void fsync_path(const std::string& path, bool directory) {
-    const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-    if (fd < 0) return;
-    ::fsync(fd);
-    ::close(fd);
-}
-
-// The last step of every write: flush the temporary file to disk, rename it to its final name
-// (unless the render was interrupted meanwhile), flush the folder entry.
-void move_into_place(const std::string& tmp, const std::string& path,
-                     const std::atomic<bool>* cancel) {
-    fsync_path(tmp, false);
-    if (cancel && cancel->load()) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw Error(ErrorKind::output,
-                    "output \"" + path + "\": cannot rename into place (" + why + ")");
-    }
-    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-    fsync_path(parent.empty() ? "." : parent.string(), true);
-}
-
-// Writes a file through `write` (given the temporary name), then moves it into place; a
-// failed write leaves nothing behind.
-template <typename Write>
-void write_atomically(const std::string& path, const std::atomic<bool>* cancel, Write&& write) {
-    const std::string tmp = temporary_name(path);
-    try {
-        write(tmp);
-    } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw;
-    }
-    move_into_place(tmp, path, cancel);
-}
-
 } // namespace
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-    const std::string tmp = temporary_name(path);
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out.flush())
-            throw Error(ErrorKind::output, "output \"" + path + "\": cannot be written");
-    }
-    move_into_place(tmp, path, nullptr);
+    remove_stale_temporaries(path);
+    TemporaryFile tmp(path);
+    tmp.write_all(text.data(), text.size());
+    tmp.commit();
 }
 
 namespace {
@@ -159,6 +101,14 @@ std::vector<float> crop(const std::vector<float>& rgb, int width, const Region& 
     return out;
 }
 
+// The last step of every image write: flush, then rename into place unless the write was
+// cancelled meanwhile (the temporary is removed then).
+void commit(TemporaryFile& tmp, const std::string& path, const std::atomic<bool>* cancel) {
+    if (cancel && cancel->load())
+        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
+    tmp.commit();
+}
+
 } // namespace
 
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
@@ -170,35 +120,51 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
     const bool whole = window == Region{0, 0, film.width, film.height};
 
+    // A temporary left by a writer that died (SIGKILL, a lost node) goes when its file is
+    // written again; a fresh one may belong to a live writer and stays.
+    remove_stale_temporaries(path);
+
     if (output_kind(path) == OutputKind::exr) {
         ExrWriteSettings exr;
         exr.half_float = settings.half_float;
         exr.threads = settings.threads;
         exr.window = window;
         for (const auto& [key, value] : settings.metadata) exr.attributes["glint:" + key] = value;
-        // Written only into a finished file: --skip-existing trusts frames that carry it.
-        exr.attributes["glint:complete"] = "1";
+        // --skip-existing and glint merge trust a frame that carries "complete"; a checkpoint
+        // is marked as one instead and is never taken for a finished frame.
+        exr.attributes[settings.checkpoint ? "glint:checkpoint" : "glint:complete"] = "1";
         exr.attributes["Software"] = "glint " GLINT_VERSION_STRING;
         // OpenImageIO's name for the colour space of the samples, read by OIIO-based tools.
         exr.attributes["oiio:ColorSpace"] = "Linear";
-        write_atomically(path, settings.cancel,
-                         [&](const std::string& tmp) { write_exr_file(tmp, film, exr); });
+        TemporaryFile tmp(path);
+        write_exr_file(tmp.fd(), path, film, exr);
+        commit(tmp, path, settings.cancel);
         return;
     }
 
+    const std::string ext = lower_extension(path);
+    const bool jpeg = ext == ".jpg" || ext == ".jpeg";
+    // libjpeg's limit (JPEG_MAX_DIMENSION); past it libjpeg would end the process.
+    constexpr int k_jpeg_max_side = 65500;
+    if (jpeg && (window.width() > k_jpeg_max_side || window.height() > k_jpeg_max_side))
+        throw Error(ErrorKind::output,
+                    "output \"" + path + "\": " + std::to_string(window.width()) + "x" +
+                        std::to_string(window.height()) +
+                        " is too large for JPEG (expected at most 65500 pixels a side)");
     const std::vector<float> display =
         settings.data ? film.rgb : display_transform(film, settings.color);
-    const std::string ext = lower_extension(path);
     const bool sixteen = ext == ".tif" || ext == ".tiff";
-    const int jpeg_quality = ext == ".jpg" || ext == ".jpeg" ? 95 : 0;
+    const int jpeg_quality = jpeg ? 95 : 0;
     const std::vector<float> pixels = whole ? display : crop(display, film.width, window);
     const oiio_module::Functions& oiio = oiio_functions();
-    write_atomically(path, settings.cancel, [&](const std::string& tmp) {
-        const std::string why =
-            oiio.write_display(tmp, path, window.width(), window.height(), pixels.data(), sixteen,
-                               jpeg_quality, {{"Software", "glint " GLINT_VERSION_STRING}});
-        if (!why.empty()) throw Error(ErrorKind::output, "output \"" + path + "\": " + why);
-    });
+    std::vector<unsigned char> bytes;
+    const std::string why =
+        oiio.encode_display(path, window.width(), window.height(), pixels.data(), sixteen,
+                            jpeg_quality, {{"Software", "glint " GLINT_VERSION_STRING}}, bytes);
+    if (!why.empty()) throw Error(ErrorKind::output, "output \"" + path + "\": " + why);
+    TemporaryFile tmp(path);
+    tmp.write_all(bytes.data(), bytes.size());
+    commit(tmp, path, settings.cancel);
 }
 
 } // namespace glint

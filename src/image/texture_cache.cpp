@@ -1,11 +1,11 @@
 #include "glint/image/texture_cache.h"
 
 #include "glint/core/error.h"
+#include "image/temporary_file.h"
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <unistd.h>
 
 namespace glint {
@@ -35,15 +35,12 @@ fs::path cache_file_by_content(const std::vector<unsigned char>& bytes, const st
     std::error_code ec;
     if (fs::exists(file, ec) && fs::file_size(file, ec) == bytes.size()) return file;
     fs::create_directories(folder, ec);
-    const fs::path tmp = folder / (prefix + hex + ".tmp" + std::to_string(::getpid()) + extension);
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out.write(reinterpret_cast<const char*>(bytes.data()),
-                  static_cast<std::streamsize>(bytes.size()));
-        if (!out) throw Error(ErrorKind::output, "texture cache: cannot write " + tmp.string());
-    }
-    fs::rename(tmp, file, ec);
-    if (ec) throw Error(ErrorKind::output, "texture cache " + file.string() + ": " + ec.message());
+    // A unique temporary (two renders on shared storage may fill the cache at once), every
+    // write checked, renamed into place only when complete.
+    remove_stale_temporaries(file.string());
+    TemporaryFile tmp(file.string());
+    tmp.write_all(bytes.data(), bytes.size());
+    tmp.commit();
     return file;
 }
 

@@ -20,8 +20,13 @@ struct ExrWriteSettings {
 };
 
 // Writes the window of `film` to `file` (ZIP compression, Rec.709 chromaticities). Throws
-// Error(output) on failure; the file may then be partial, so callers write to a temporary name.
+// Error(output) on failure, also one of the last write or of close(); the file may then be
+// partial, so callers write to a temporary name.
 void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings);
+// The same into an open file (from its start; not flushed or closed here). `name` is the file
+// errors name: "output \"NAME\": cannot write (File too large)".
+void write_exr_file(int fd, const std::string& name, const Film& film,
+                    const ExrWriteSettings& settings);
 
 struct ExrImage {
     Film film;     // the whole display window; pixels outside the data window are 0

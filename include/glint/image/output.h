@@ -2,7 +2,8 @@
 // Stage 6, output: the scene-linear film to files. EXR keeps scene-linear values (float or half,
 // with chromaticities and render settings in the header); PNG/JPEG/TIFF are display-referred,
 // produced by an OpenColorIO display/view transform of the same buffer. Every file is written to
-// a temporary name in its folder, flushed to disk, then renamed: a crash never leaves a
+// a unique temporary name in its folder (image/temporary_file.h), flushed to disk, then renamed:
+// a crash or a failed write (every write, fsync and close is checked) never leaves a
 // half-written image under the final name.
 #include "glint/image/film.h"
 
@@ -28,10 +29,14 @@ struct OutputSettings {
     // data window (compositors place the tile unaided); other formats are cropped. Empty: all.
     Region window;
     // Checked before the rename: a render interrupted while writing leaves no file at all.
+    // (glint render passes none for a finished frame: its outputs are always written in full.)
     const std::atomic<bool>* cancel = nullptr;
     // The film holds display-ready data (a heat map, a plot): PNG/JPEG/TIFF get its values
     // quantised as they are, without a colour transform.
     bool data = false;
+    // A checkpoint of an unfinished frame: the EXR carries "glint:checkpoint" instead of
+    // "glint:complete", so neither --skip-existing nor glint merge takes it for a frame.
+    bool checkpoint = false;
 };
 
 enum class OutputKind { exr, display };
@@ -40,8 +45,9 @@ enum class OutputKind { exr, display };
 // anything else.
 OutputKind output_kind(const std::string& path);
 
-// Throws Error(output) when the file cannot be written, Error(scene) for a bad OCIO config,
-// display or view.
+// Throws Error(output) when the file cannot be written (nothing is left under its name then),
+// Error(scene) for a bad OCIO config, display or view. Removes stale temporaries of `path`
+// (image/temporary_file.h) first.
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings);
 
 // Writes a text file the same way (temporary name in the folder, fsync, rename).

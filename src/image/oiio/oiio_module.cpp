@@ -2,7 +2,10 @@
 // oiio_module.h for why this is a separately loaded module).
 #include "oiio_module.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+
+#include <vector>
 
 namespace OIIO = OIIO_NAMESPACE;
 
@@ -10,20 +13,40 @@ namespace {
 
 using glint::oiio_module::ImagePixels;
 
-std::string write_display(const std::string& file, const std::string& format_path, int width,
-                          int height, const float* rgb, bool sixteen, int jpeg_quality,
-                          const std::map<std::string, std::string>& attributes) {
+std::string encode_display(const std::string& format_path, int width, int height,
+                           const float* rgb, bool sixteen, int jpeg_quality,
+                           const std::map<std::string, std::string>& attributes,
+                           std::vector<unsigned char>& bytes) {
     auto out = OIIO::ImageOutput::create(format_path);
     if (!out) return "no image writer for this format (" + OIIO::geterror() + ")";
+    // Into memory (OpenImageIO's IOProxy): no file I/O happens inside OpenImageIO or its codecs,
+    // whose write errors are lost (libpng) or end the process (libjpeg's default error manager,
+    // which OpenImageIO 2.4's JPEG writer keeps, calls exit(1)); the caller writes the bytes and
+    // checks every write.
+    if (!out->supports("ioproxy")) return "this format cannot be encoded in memory";
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    OIIO::Filesystem::IOProxy* proxy = &memory;
     OIIO::ImageSpec spec(width, height, 3,
                          sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
     for (const auto& [key, value] : attributes) spec.attribute(key, value);
     if (jpeg_quality > 0) spec.attribute("CompressionQuality", jpeg_quality);
-    if (!out->open(file, spec)) return "cannot open for writing (" + out->geterror() + ")";
+    if (!out->open(format_path, spec)) return "cannot encode (" + out->geterror() + ")";
     // OpenImageIO quantises the floats: clamped to [0, 1], rounded to nearest.
     const bool written = out->write_image(OIIO::TypeDesc::FLOAT, rgb);
     const bool closed = out->close();
-    if (!written || !closed) return "write failed (" + out->geterror() + ")";
+    if (!written || !closed) return "cannot encode (" + out->geterror() + ")";
+    if (const std::string warning = out->geterror(); !warning.empty()) {
+        // OpenImageIO 2.4's TIFF writer reports "failed TIFFWriteCustomDirectory() of the Exif
+        // data" through an IOProxy, yet succeeds and the image is whole. Accept such bytes only
+        // when they decode back in full to the size written.
+        OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+        auto in = OIIO::ImageInput::open(format_path, nullptr, &reader);
+        std::vector<float> back(static_cast<std::size_t>(width) * height * 3);
+        if (!in || in->spec().width != width || in->spec().height != height ||
+            !in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, back.data()))
+            return "cannot encode (" + warning + ")";
+    }
     return "";
 }
 
@@ -49,7 +72,7 @@ std::string read(const std::string& path, ImagePixels& out) {
 }
 
 constexpr glint::oiio_module::Functions k_functions{glint::oiio_module::k_abi_version,
-                                                    write_display, read};
+                                                    encode_display, read};
 
 } // namespace
 

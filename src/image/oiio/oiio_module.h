@@ -12,7 +12,7 @@
 
 namespace glint::oiio_module {
 
-inline constexpr int k_abi_version = 1;
+inline constexpr int k_abi_version = 2;
 
 struct ImagePixels {
     int width = 0, height = 0, channels = 0;
@@ -23,12 +23,14 @@ struct ImagePixels {
 
 struct Functions {
     int abi_version;
-    // Writes `rgb` (width × height × 3 display-referred floats) to `file`, in the format that
-    // the extension of `format_path` names, quantised to 16 bits when `sixteen` else 8 (clamped
-    // to [0, 1], rounded to nearest). Returns "" on success, else the reason.
-    std::string (*write_display)(const std::string& file, const std::string& format_path, int width,
-                                 int height, const float* rgb, bool sixteen, int jpeg_quality,
-                                 const std::map<std::string, std::string>& attributes);
+    // Encodes `rgb` (width × height × 3 display-referred floats) into `bytes`, in the format
+    // that the extension of `format_path` names, quantised to 16 bits when `sixteen` else 8
+    // (clamped to [0, 1], rounded to nearest). Nothing is written to disk: the caller writes the
+    // bytes and checks each write. Returns "" on success, else the reason.
+    std::string (*encode_display)(const std::string& format_path, int width, int height,
+                                  const float* rgb, bool sixteen, int jpeg_quality,
+                                  const std::map<std::string, std::string>& attributes,
+                                  std::vector<unsigned char>& bytes);
     // Reads the first subimage as floats. Returns "" on success, else the reason.
     std::string (*read)(const std::string& path, ImagePixels& out);
 };

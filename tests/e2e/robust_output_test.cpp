@@ -1,0 +1,186 @@
+// Failed writes through the real binary: a write that fails (here: the file size limit,
+// RLIMIT_FSIZE, which makes write(2) fail with EFBIG exactly as a full disk fails with ENOSPC)
+// exits 4 and leaves nothing under the final name and no temporary; temporaries are unique per
+// writer; stale temporaries of dead writers are removed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
+const std::string k_small = " --width 64 --height 36 --spp 1 --progress none ";
+
+struct GlintRun {
+    int code = -1;
+    std::string err; // stderr
+};
+
+// Runs glint with `args` (split at spaces), stderr captured through a pipe (a pipe is not
+// subject to the file size limit). `fsize_limit` > 0: RLIMIT_FSIZE in bytes, SIGXFSZ ignored,
+// so that a write past it fails with EFBIG. `before_exec` runs in the child, given its PID.
+template <typename BeforeExec>
+GlintRun run_glint(const std::string& args, long long fsize_limit, BeforeExec&& before_exec) {
+    int fds[2];
+    if (::pipe(fds) != 0) return {};
+    int go[2]; // the child waits until the parent has prepared for its PID
+    if (::pipe(go) != 0) return {};
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::close(fds[0]);
+        ::close(go[1]);
+        char c;
+        if (::read(go[0], &c, 1) != 1) ::_exit(126);
+        ::dup2(fds[1], STDERR_FILENO);
+        if (fsize_limit > 0) {
+            std::signal(SIGXFSZ, SIG_IGN);
+            const rlimit limit{static_cast<rlim_t>(fsize_limit), static_cast<rlim_t>(fsize_limit)};
+            ::setrlimit(RLIMIT_FSIZE, &limit);
+        }
+        const std::string cmd = "exec " + std::string(GLINT_BINARY) + " " + args;
+        ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ::close(fds[1]);
+    ::close(go[0]);
+    before_exec(pid);
+    if (::write(go[1], "x", 1) != 1) return {};
+    ::close(go[1]);
+    GlintRun r;
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+        r.err.append(buf, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return r;
+}
+
+GlintRun run_glint(const std::string& args, long long fsize_limit = 0) {
+    return run_glint(args, fsize_limit, [](pid_t) {});
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("glint_robust_" + name + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::string> folder_names(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string contents(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Renders NAME once without a limit to learn its size, then again into a folder of its own with
+// the limit one byte below it: the very last write fails.
+void expect_last_byte_failure_exits_four(const std::string& name) {
+    const fs::path dir = fresh_dir("full_" + name);
+    const fs::path ref = dir / "ref" / name;
+    fs::create_directories(ref.parent_path());
+    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + ref.string()).code, 0);
+    const auto size = static_cast<long long>(fs::file_size(ref));
+    const fs::path out = dir / "out" / name;
+    fs::create_directories(out.parent_path());
+    const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), size - 1);
+    EXPECT_EQ(r.code, 4) << r.err;
+    EXPECT_NE(r.err.find("error: output \"" + out.string() + "\": cannot write (File too large)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("wrote"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(folder_names(out.parent_path()).empty()) << "no temporary left";
+    fs::remove_all(dir);
+}
+
+} // namespace
+
+TEST(RobustOutput, PngWriteFailureExitsFourLeavingNothing) {
+    expect_last_byte_failure_exits_four("x.png");
+}
+
+TEST(RobustOutput, JpegWriteFailureExitsFourLeavingNothing) {
+    // libjpeg's own error manager would call exit(1) here and leave its temporary behind.
+    expect_last_byte_failure_exits_four("x.jpg");
+}
+
+TEST(RobustOutput, TiffWriteFailureExitsFourLeavingNothing) {
+    expect_last_byte_failure_exits_four("x.tif");
+}
+
+TEST(RobustOutput, ExrWriteFailureExitsFourLeavingNothing) {
+    expect_last_byte_failure_exits_four("x.exr");
+}
+
+TEST(RobustOutput, JpegTooLargeForLibjpegExitsFour) {
+    const fs::path dir = fresh_dir("jpeg_large");
+    const fs::path out = dir / "wide.jpg";
+    const GlintRun r = run_glint("render " + k_scene + " --width 65501 --height 1 --spp 1 " +
+                            "--progress none -o " + out.string());
+    EXPECT_EQ(r.code, 4) << r.err;
+    EXPECT_NE(r.err.find("error: output \"" + out.string() +
+                         "\": 65501x1 is too large for JPEG (expected at most 65500 pixels a "
+                         "side)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(folder_names(dir).empty());
+    fs::remove_all(dir);
+}
+
+TEST(RobustOutput, TemporaryNamesAreUniqueAcrossWritersWithOnePid) {
+    // Another host on shared storage (or another PID namespace) whose writer has this PID and
+    // is writing its temporary right now: glint must not write into that file nor rename it.
+    const fs::path dir = fresh_dir("samepid");
+    const fs::path out = dir / "x.exr";
+    fs::path theirs;
+    const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), 0, [&](pid_t pid) {
+        theirs = dir / (".x.tmp" + std::to_string(pid) + ".exr");
+        std::ofstream(theirs) << "another writer's bytes";
+    });
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(contents(theirs), "another writer's bytes");
+    EXPECT_NE(contents(out).substr(0, 4), "anot");
+    EXPECT_EQ(folder_names(dir), (std::vector<std::string>{theirs.filename().string(), "x.exr"}));
+    fs::remove_all(dir);
+}
+
+TEST(RobustOutput, StaleTemporariesOfTheOutputAreRemoved) {
+    const fs::path dir = fresh_dir("stale");
+    const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+    auto make = [&](const std::string& name, bool old) {
+        std::ofstream(dir / name) << "left by a killed render";
+        if (old) fs::last_write_time(dir / name, two_hours_ago);
+    };
+    make(".x.tmp4242.exr", true);                  // the old naming scheme
+    make(".x.tmp-0123456789abcdef.exr", true);     // a writer killed two hours ago
+    make(".x.tmp-fedcba9876543210.exr", false);    // may be a live writer: kept
+    make(".y.tmp-0123456789abcdef.exr", true);     // another output's: not ours to judge
+    make(".x.tmp-0123456789abcdef.png", true);     // x.png's, not x.exr's
+    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string()).code, 0);
+    EXPECT_EQ(folder_names(dir),
+              (std::vector<std::string>{".x.tmp-0123456789abcdef.png",
+                                        ".x.tmp-fedcba9876543210.exr",
+                                        ".y.tmp-0123456789abcdef.exr", "x.exr"}));
+    fs::remove_all(dir);
+}
