@@ -5,10 +5,14 @@
 #include "glint/core/error.h"
 #include "glint/image/exr_file.h"
 #include "glint/image/output.h"
+#include "image/oiio/oiio_module.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace glint::cli {
@@ -22,12 +26,46 @@ std::string attribute(const ExrImage& image, const std::string& key) {
 
 } // namespace
 
-bool is_complete_output(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) return false;
-    if (std::filesystem::path(path).extension() != ".exr") return true;
-    const auto attributes = read_exr_attributes(path);
-    const auto it = attributes.find("glint:complete");
-    return it != attributes.end() && it->second == "1";
+bool is_checkpoint(const std::map<std::string, std::string>& attributes) {
+    // Checkpoints before glint:checkpoint existed carried glint:complete and glint:tiles_done.
+    return attributes.count("glint:checkpoint") != 0 || attributes.count("glint:tiles_done") != 0;
+}
+
+bool all_finite(const Film& film) {
+    return std::all_of(film.rgb.begin(), film.rgb.end(), [](float v) { return std::isfinite(v); });
+}
+
+bool is_complete_output(const std::string& path, int width, int height, const Region& window) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;
+    if (output_kind(path) == OutputKind::exr) {
+        try {
+            const ExrImage image = read_exr_file(path); // every pixel: a truncated file throws
+            return attribute(image, "glint:complete") == "1" && !is_checkpoint(image.attributes) &&
+                   image.film.width == width && image.film.height == height &&
+                   image.window == window && all_finite(image.film);
+        } catch (const Error&) {
+            return false;
+        }
+    }
+    oiio_module::ImagePixels pixels;
+    if (!oiio_functions().read(path, pixels).empty()) return false;
+    if (pixels.width != window.width() || pixels.height != window.height()) return false;
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".jpg" || ext == ".jpeg") {
+        // libjpeg decodes a truncated file with a warning only, padding it with grey: a
+        // complete JPEG ends with the EOI marker FF D9 (ITU-T T.81 B.2.1).
+        std::ifstream in(path, std::ios::binary | std::ios::ate);
+        if (!in || in.tellg() < 2) return false;
+        in.seekg(-2, std::ios::end);
+        char eoi[2] = {};
+        in.read(eoi, 2);
+        return in && static_cast<unsigned char>(eoi[0]) == 0xFF &&
+               static_cast<unsigned char>(eoi[1]) == 0xD9;
+    }
+    return true;
 }
 
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
@@ -36,20 +74,42 @@ void write_checkpoint(const std::string& path, const Film& film, const std::stri
     for (char d : tiles_done) done += d ? '1' : '0';
     OutputSettings s;
     s.window = window;
+    s.checkpoint = true;
     s.metadata = {{"frame_settings", settings}, {"tiles_done", done}};
     write_image(film, path, s);
 }
 
-bool read_checkpoint(const std::string& path, const std::string& settings, const Region& window,
-                     Film& film, std::vector<char>& tiles_done) {
-    ExrImage image = read_exr_file(path);
-    film = std::move(image.film);
-    if (attribute(image, "glint:frame_settings") != settings) return false;
-    if (!(image.window == window)) return false;
+CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings,
+                                 const Region& window, Film& film, std::vector<char>& tiles_done,
+                                 std::string& problem) {
+    ExrImage image;
+    try {
+        image = read_exr_file(path);
+    } catch (const Error& e) {
+        problem = e.diagnostics().empty() ? e.what() : e.diagnostics().front().message;
+        return CheckpointStatus::corrupt;
+    }
+    if (!is_checkpoint(image.attributes)) {
+        problem = "not a glint checkpoint";
+        return CheckpointStatus::corrupt;
+    }
     const std::string done = attribute(image, "glint:tiles_done");
+    if (done.empty() || done.find_first_not_of("01") != std::string::npos) {
+        problem = "its list of finished tiles is damaged";
+        return CheckpointStatus::corrupt;
+    }
+    // The renderer never lets a NaN or Inf into the film; one here means a damaged file, and
+    // resuming would carry it into the output.
+    if (!all_finite(image.film)) {
+        problem = "it holds non-finite pixels";
+        return CheckpointStatus::corrupt;
+    }
+    if (attribute(image, "glint:frame_settings") != settings || !(image.window == window))
+        return CheckpointStatus::other_settings;
+    film = std::move(image.film);
     tiles_done.clear();
     for (char c : done) tiles_done.push_back(c == '1' ? 1 : 0);
-    return true;
+    return CheckpointStatus::usable;
 }
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
@@ -87,6 +147,10 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
         const ExrImage image = read_exr_file(tile);
         const Film& part = image.film;
         const Region& w = image.window;
+        if (is_checkpoint(image.attributes))
+            throw Error(ErrorKind::scene, "tile \"" + tile +
+                                              "\": a checkpoint of an unfinished render, not a "
+                                              "complete glint output");
         if (attribute(image, "glint:complete") != "1")
             throw Error(ErrorKind::scene, "tile \"" + tile + "\": not a complete glint output");
         const std::string s = attribute(image, "glint:frame_settings");

@@ -10,16 +10,23 @@
 
 namespace glint::cli {
 
-// An output that exists and, for EXR, carries glint's "complete" attribute. Outputs are renamed
-// into place only when written in full, so existence already means complete for other formats.
-bool is_complete_output(const std::string& path);
+// An output of a frame that needs no rendering again (--skip-existing; README "Farm"): an EXR
+// that reads in full, carries glint:complete, is no checkpoint, has a width×height display
+// window, `window` as its data window and only finite pixels; a PNG, JPEG or TIFF that decodes
+// in full to window's size (a JPEG also ends with its EOI marker).
+bool is_complete_output(const std::string& path, int width, int height, const Region& window);
 
-// A checkpoint is an EXR of the partial frame with the finished tiles and the frame settings in
-// its header. read_checkpoint returns false when it belongs to other settings.
+// A checkpoint is an EXR of the partial frame marked glint:checkpoint, with the finished tiles
+// and the frame settings in its header.
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
                       const Region& window, const std::vector<char>& tiles_done);
-bool read_checkpoint(const std::string& path, const std::string& settings, const Region& window,
-                     Film& film, std::vector<char>& tiles_done);
+// usable: `film` and `tiles_done` are filled. other_settings: it belongs to another render.
+// corrupt: unreadable, not a checkpoint, a damaged tile list or non-finite pixels (`problem`
+// says which).
+enum class CheckpointStatus { usable, other_settings, corrupt };
+CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings,
+                                 const Region& window, Film& film, std::vector<char>& tiles_done,
+                                 std::string& problem);
 
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& stats,

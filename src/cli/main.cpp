@@ -153,7 +153,6 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     OutputSettings settings;
     settings.half_float = o.half;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
-    settings.cancel = &signals.cancel;
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
     if (needs_ocio && !std::filesystem::exists(settings.color.ocio_config))
@@ -237,13 +236,23 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             if (thread.joinable()) thread.join();
         }
     } stop_watchdog{watching, watchdog};
+    // Outputs written so far (earlier frames): what a stop reports instead of "no output".
+    std::vector<std::string> written;
+    auto what_was_written = [&](int frame) {
+        if (written.empty()) return std::string("no output written");
+        std::string list;
+        for (const std::string& w : written) list += (list.empty() ? "" : ", ") + w;
+        return "frame " + std::to_string(frame) + " not written; written before: " + list;
+    };
+    int current_frame = frames.front();
     auto limit_error = [&]() {
         return Error(ErrorKind::resource,
                      limit_kind.load() == 1
-                         ? "time limit of " + o.time_limit + " reached; no output written"
+                         ? "time limit of " + o.time_limit + " reached; " +
+                               what_was_written(current_frame)
                          : "memory limit of " + o.max_memory + " exceeded (peak " +
-                               std::to_string(peak_memory_bytes() >> 20) +
-                               " MiB); no output written");
+                               std::to_string(peak_memory_bytes() >> 20) + " MiB); " +
+                               what_was_written(current_frame));
     };
 
     bool animated = false;
@@ -259,6 +268,15 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
     for (int frame : frames) {
+        current_frame = frame;
+        if (signals.cancel.load()) {
+            // A signal or a limit arrived while the previous frame's outputs were written: they
+            // were finished; stop before this frame.
+            if (signals.limit_hit.load()) throw limit_error();
+            throw Error(ErrorKind::interrupted, "interrupted by signal " +
+                                                    std::to_string(signals.signal.load()) + "; " +
+                                                    what_was_written(frame));
+        }
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
             SceneDesc frame_scene =
@@ -273,7 +291,16 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         std::vector<std::string> outs;
         for (const std::string& out : outputs)
             outs.push_back(numbered ? expand_frame(out, frame) : out);
-        if (o.skip_existing && std::all_of(outs.begin(), outs.end(), is_complete_output)) {
+        RenderOptions ro;
+        ro.threads = threads;
+        ro.seed = o.seed.value_or(0);
+        ro.region = region;
+        ro.cancel = &signals.cancel;
+        ro.record_queries = o.bare_embree;
+        const auto complete = [&](const std::string& out) {
+            return is_complete_output(out, width, height, effective_region(*render_scene, ro));
+        };
+        if (o.skip_existing && std::all_of(outs.begin(), outs.end(), complete)) {
             log.info("frame " + std::to_string(frame) + ": complete outputs exist, skipped");
             continue;
         }
@@ -286,23 +313,35 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
         if (!o.preset.empty()) frame_settings += " --preset " + o.preset;
 
-        RenderOptions ro;
-        ro.threads = threads;
-        ro.seed = o.seed.value_or(0);
-        ro.region = region;
-        ro.cancel = &signals.cancel;
-        ro.record_queries = o.bare_embree;
         const Region window = effective_region(*render_scene, ro);
         const std::string checkpoint = outs.front() + ".checkpoint.exr";
         std::vector<char> tiles_done;
         Film resume_film;
         if (o.resume && std::filesystem::exists(checkpoint)) {
-            if (read_checkpoint(checkpoint, frame_settings, window, resume_film, tiles_done)) {
+            std::string problem;
+            switch (read_checkpoint(checkpoint, frame_settings, window, resume_film, tiles_done,
+                                    problem)) {
+            case CheckpointStatus::usable:
                 ro.tiles_done = &tiles_done;
                 ro.resume_film = &resume_film;
                 log.info("resuming from " + checkpoint);
-            } else {
+                break;
+            case CheckpointStatus::other_settings:
                 log.warn(checkpoint + ": from other render settings; rendering from scratch");
+                break;
+            case CheckpointStatus::corrupt: {
+                // Moved aside, not fatal: a retry loop (--resume) must be able to finish the
+                // frame, and the file stays for a post-mortem.
+                const std::string aside = checkpoint + ".corrupt";
+                std::error_code ec;
+                std::filesystem::rename(checkpoint, aside, ec);
+                if (ec) std::filesystem::remove(checkpoint, ec);
+                log.warn(checkpoint + ": corrupt (" + problem + "); " +
+                         (ec ? std::string("removed") : "moved to " + aside) +
+                         ", rendering from scratch");
+                tiles_done.clear();
+                break;
+            }
             }
         }
         if (!ro.tiles_done) ro.tiles_done = &tiles_done;
@@ -321,10 +360,13 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                 if (e.kind() != ErrorKind::interrupted) throw;
                 progress.finish();
                 if (signals.signal.load() == SIGUSR1) {
+                    // The renderer stops only with a tile left undone, so this is never the
+                    // checkpoint of a finished frame.
                     write_checkpoint(checkpoint, partial, frame_settings, window, tiles_done);
                     throw Error(ErrorKind::interrupted,
                                 "interrupted by SIGUSR1: checkpoint " + checkpoint +
-                                    " written; rerun with --resume to continue");
+                                    " written; rerun with --resume to continue" +
+                                    (written.empty() ? "" : " (" + what_was_written(frame) + ")"));
                 }
                 throw;
             }
@@ -333,7 +375,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             if (e.kind() == ErrorKind::interrupted && signals.signal.load() != SIGUSR1)
                 throw Error(ErrorKind::interrupted, "interrupted by signal " +
                                                         std::to_string(signals.signal.load()) +
-                                                        "; no output written");
+                                                        "; " + what_was_written(frame));
             throw;
         }
         progress.finish();
@@ -389,10 +431,17 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                              {"frame_settings", frame_settings},
                              {"integrator", scene.integrator.type}};
         const auto write_start = std::chrono::steady_clock::now();
+        // The frame is finished: a signal from here on no longer throws it away. Every output
+        // of the frame is written in full (settings.cancel stays unset), then the loop stops
+        // before the next frame, so the outputs on disk are always a frame's whole set.
         for (const std::string& out : outs) {
             write_image(result.film, out, settings);
+            written.push_back(out);
             log.info("wrote " + out);
         }
+        if (signals.cancel.load() && !signals.limit_hit.load())
+            log.info("signal " + std::to_string(signals.signal.load()) + " arrived after frame " +
+                     std::to_string(frame) + " was rendered: its outputs were written first");
         std::error_code ignored;
         std::filesystem::remove(checkpoint, ignored);
         if (!o.stats.empty()) {
