@@ -91,13 +91,15 @@ Render farm:
   --progress FORMAT     auto (bar on a terminal, else ALF lines), tty, alf (ALF_PROGRESS n%),
                         openjd (openjd_progress: n.n), json, none; on stdout
   --stats FILE          per-frame JSON: version, seed, threads, region, times, rays, memory
-  --skip-existing       skip frames whose outputs exist and are complete
+  --skip-existing       skip frames whose outputs all read back complete (EXR: in full,
+                        glint:complete, the frame's size; PNG/JPEG/TIFF: decode in full)
   --resume              continue a frame from its checkpoint (written on SIGUSR1, exit 75)
   --time-limit T        stop cleanly with exit 5 after T (90, 90s, 15m, 2h), before a
                         scheduler's own limit kills the job
   --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G)
   Threads default to SLURM_CPUS_PER_TASK, else the CPU affinity mask. SIGTERM/SIGINT stop
-  within a tile, write nothing and exit 143/130.
+  within a tile, write nothing of that frame and exit 143/130; a frame already rendered is
+  written in full first.
 
 Image comparison (glint diff):
   --threshold T         a pixel differs when a channel differs by more than T (1e-3)
@@ -108,8 +110,8 @@ Image comparison (glint diff):
   --json                print the metrics as one JSON object
 
 Exit codes: 0 ok, 1 render failure (also: non-finite samples with --fail-on-nan), 2 usage or
-scene error, 3 missing input file, 4 cannot write output, 75 interrupted with a checkpoint
-(resumable), 128+n killed by signal n.
+scene error, 3 missing input file, 4 cannot write output, 5 resource limit (--time-limit,
+--max-memory), 75 interrupted with a checkpoint (resumable), 128+n killed by signal n.
 )";
 }
 
