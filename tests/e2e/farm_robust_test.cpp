@@ -119,7 +119,8 @@ int signal_after_render(const std::string& args, int sig, std::string& err) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / ("glint_farm_robust_" + name + std::to_string(::getpid()));
+    fs::path dir =
+        fs::temp_directory_path() / ("glint_farm_robust_" + name + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -180,7 +181,8 @@ TEST(FarmRobust, CorruptCheckpointIsMovedAsideAndTheFrameRendered) {
     { std::ofstream(cp) << "half a checkpoint"; }
     std::string err;
     ASSERT_EQ(run("render " + k_scene + k_small + "--resume -o " + out, &err), 0) << err;
-    EXPECT_TRUE(has(err, "warning: " + cp + ": corrupt (image \"" + cp + "\": cannot be read (")) << err;
+    EXPECT_TRUE(has(err, "warning: " + cp + ": corrupt (image \"" + cp + "\": cannot be read ("))
+        << err;
     EXPECT_TRUE(has(err, "); moved to " + cp + ".corrupt, rendering from scratch\n")) << err;
     EXPECT_FALSE(fs::exists(cp));
     std::ifstream aside(cp + ".corrupt");
@@ -207,8 +209,8 @@ TEST(FarmRobust, CheckpointWithNonFinitePixelsIsRejected) {
                     {"glint:tiles_done", "1"}};
     write_exr_file(cp, film, s);
     std::string err;
-    ASSERT_EQ(run("render " + scene + " --width 16 --height 16 --spp 1 --progress none --resume -o " +
-                      out,
+    ASSERT_EQ(run("render " + scene + " --width 16 --height 16 --spp 1 --progress none " +
+                      "--resume -o " + out,
                   &err),
               0)
         << err;

@@ -73,7 +73,8 @@ GlintRun run_glint(const std::string& args, long long fsize_limit = 0) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / ("glint_robust_" + name + std::to_string(::getpid()));
+    fs::path dir =
+        fs::temp_directory_path() / ("glint_robust_" + name + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -154,10 +155,11 @@ TEST(RobustOutput, TemporaryNamesAreUniqueAcrossWritersWithOnePid) {
     const fs::path dir = fresh_dir("samepid");
     const fs::path out = dir / "x.exr";
     fs::path theirs;
-    const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), 0, [&](pid_t pid) {
+    const auto occupy = [&](pid_t pid) {
         theirs = dir / (".x.tmp" + std::to_string(pid) + ".exr");
         std::ofstream(theirs) << "another writer's bytes";
-    });
+    };
+    const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), 0, occupy);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(contents(theirs), "another writer's bytes");
     EXPECT_NE(contents(out).substr(0, 4), "anot");
