@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace {
 
@@ -207,8 +208,9 @@ class WhittedIntegrator final : public Integrator {
             const LightSample& ls = sample(j);
             if (!m_integrator.m_terms.shadows) return ls.intensity;
             const bool back = side == Side::back;
-            const std::uint32_t bit = 1u << (j + (back ? k_cached : 0));
-            if (j < k_cached && (m_shadowed & bit)) return m_arriving[back][j];
+            const bool cached = j < k_cached;
+            const std::uint32_t bit = cached ? 1u << (j + (back ? k_cached : 0)) : 0u;
+            if (cached && (m_shadowed & bit)) return m_arriving[back][j];
             // The shadow ray leaves on the light's side: inside the object when the light is
             // behind a transmitting surface the ray enters.
             const Color light_in =
@@ -216,7 +218,7 @@ class WhittedIntegrator final : public Integrator {
                 (back ? m_integrator.shadow_transmittance(m_hit, ls, m_scene, m_counters,
                                                           m_in.beyond())
                       : m_integrator.shadow_transmittance(m_hit, ls, m_scene, m_counters, m_media));
-            if (j < k_cached) {
+            if (cached) {
                 m_arriving[back][j] = light_in;
                 m_shadowed |= bit;
             }
@@ -275,9 +277,11 @@ class WhittedIntegrator final : public Integrator {
             if (!(child_weight >= m_bailout && child_weight > 0.0f)) continue;
             const Ray next = leaving_ray(hit, lobe.direction);
             ++counters.secondary;
-            Color traced = trace(next, scene, counters, lobe.uses_depth ? depth + 1 : depth,
-                                 child_weight, lobe.crosses ? in.beyond() : media,
-                                 lobe.uses_depth ? continued : continued + 1);
+            std::optional<MediumStack> crossed; // the stack is copied only for a crossing
+            if (lobe.crosses) crossed = in.beyond();
+            Color traced =
+                trace(next, scene, counters, lobe.uses_depth ? depth + 1 : depth, child_weight,
+                      crossed ? *crossed : media, lobe.uses_depth ? continued : continued + 1);
             if (lobe.radiance_power != 1.0f)
                 for (int b = 0; b < Color::k_bands; ++b)
                     traced[b] = std::pow(std::max(0.0f, traced[b]), lobe.radiance_power);

@@ -206,7 +206,11 @@ std::string plugin_markdown(const PluginRegistry& registry) {
     out << "# glint plugins\n\n"
         << "Generated from the plugins' parameter schemas by `glint plugins --markdown`; a test "
            "fails when this file is stale. Every parameter is optional and takes the default "
-           "shown; an unknown parameter is an error.\n";
+           "shown; an unknown parameter is an error.\n\n"
+        << "A material owns its shading model: at each hit the integrator asks it once for its "
+           "local response (through a light-query service that traces shadow rays) and the rays "
+           "it scatters. The design, and why, is in [material-contract.md](material-contract.md)."
+           "\n";
     int kind = -1;
     for (const PluginInfo* info : sorted(registry)) {
         if (static_cast<int>(info->kind) != kind) {
