@@ -78,3 +78,20 @@ TEST(LightExtremes, PositionsBeyondTheLimitAndNonFiniteIntensitiesAreRejected) {
               std::vector<std::string>{"test.yaml:6:35: error: lights[0] key \"intensity\": out "
                                        "of range (expected a number in [0, 1e+18], got 1e+19)"});
 }
+
+// More lights than the integrator caches per hit (8): every one still counts once. Twelve
+// directional lights of intensity 0.05 at 60° from the normal, around the vertical, on the
+// colour-0.5 plane: 12 · 0.05 · 0.5 · cos 60° = 0.15 everywhere, no shadows.
+TEST(LightExtremes, LightsBeyondThePerHitCacheEachCountOnce) {
+    std::string lights;
+    for (int i = 0; i < 12; ++i) {
+        const double a = 2.0 * k_pi * i / 12.0;
+        const double s = std::sin(k_pi / 3.0), c = std::cos(k_pi / 3.0);
+        lights += std::string(i ? ", " : "") + "{type: directional, intensity: 0.05, direction: [" +
+                  std::to_string(-s * std::cos(a)) + ", " + std::to_string(-c) + ", " +
+                  std::to_string(-s * std::sin(a)) + "]}";
+    }
+    const RenderResult r = render_yaml(plane_lit_by(lights));
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x) test::expect_color(r.film.pixel(x, y), 0.15, 0.15, 0.15, 2e-6);
+}
