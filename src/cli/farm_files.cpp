@@ -51,9 +51,7 @@ bool is_complete_output(const std::string& path, int width, int height, const Re
     oiio_module::ImagePixels pixels;
     if (!oiio_functions().read(path, pixels).empty()) return false;
     if (pixels.width != window.width() || pixels.height != window.height()) return false;
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lower_extension(path);
     if (ext == ".jpg" || ext == ".jpeg") {
         // libjpeg decodes a truncated file with a warning only, padding it with grey: a
         // complete JPEG ends with the EOI marker FF D9 (ITU-T T.81 B.2.1).

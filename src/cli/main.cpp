@@ -243,13 +243,13 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     };
     int current_frame = frames.front();
     auto limit_error = [&]() {
-        return Error(ErrorKind::resource,
-                     limit_kind.load() == 1
-                         ? "time limit of " + o.time_limit + " reached; " +
-                               what_was_written(current_frame)
-                         : "memory limit of " + o.max_memory + " exceeded (peak " +
-                               std::to_string(peak_memory_bytes() >> 20) + " MiB); " +
-                               what_was_written(current_frame));
+        return Error(ErrorKind::resource, limit_kind.load() == 1
+                                              ? "time limit of " + o.time_limit + " reached; " +
+                                                    what_was_written(current_frame)
+                                              : "memory limit of " + o.max_memory +
+                                                    " exceeded (peak " +
+                                                    std::to_string(peak_memory_bytes() >> 20) +
+                                                    " MiB); " + what_was_written(current_frame));
     };
 
     bool animated = false;
@@ -429,8 +429,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                              {"integrator", scene.integrator.type}};
         const auto write_start = std::chrono::steady_clock::now();
         // The frame is finished: a signal from here on no longer throws it away. Every output
-        // of the frame is written in full (settings.cancel stays unset), then the loop stops
-        // before the next frame, so the outputs on disk are always a frame's whole set.
+        // of the frame is written in full, then the loop stops before the next frame, so the
+        // outputs on disk are always a frame's whole set.
         for (const std::string& out : outs) {
             write_image(result.film, out, settings);
             written.push_back(out);

@@ -68,8 +68,8 @@ class FdOStream : public Imf::OStream {
 
     void write(const char c[], int n) override {
         while (n > 0) {
-            const ssize_t w = ::pwrite(m_fd, c, static_cast<std::size_t>(n),
-                                       static_cast<off_t>(m_position));
+            const ssize_t w =
+                ::pwrite(m_fd, c, static_cast<std::size_t>(n), static_cast<off_t>(m_position));
             if (w < 0 && errno == EINTR) continue;
             if (w < 0) {
                 if (m_errno == 0) m_errno = errno;
@@ -145,8 +145,8 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
                     halves.emplace_back(std::clamp(v, -k_half_max, k_half_max));
                 out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
             } else {
-                out.setFrameBuffer(rgb_frame_buffer(const_cast<float*>(film.rgb.data()),
-                                                    film.width, V2i(0, 0)));
+                out.setFrameBuffer(
+                    rgb_frame_buffer(const_cast<float*>(film.rgb.data()), film.width, V2i(0, 0)));
             }
             out.writePixels(w.height());
         } // the destructor writes the line offset table

@@ -15,8 +15,6 @@ namespace OCIO = OCIO_NAMESPACE;
 
 namespace glint {
 
-namespace {
-
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -24,10 +22,7 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-} // namespace
-
 void write_text_atomically(const std::string& path, const std::string& text) {
-    remove_stale_temporaries(path);
     TemporaryFile tmp(path);
     tmp.write_all(text.data(), text.size());
     tmp.commit();
@@ -101,14 +96,6 @@ std::vector<float> crop(const std::vector<float>& rgb, int width, const Region& 
     return out;
 }
 
-// The last step of every image write: flush, then rename into place unless the write was
-// cancelled meanwhile (the temporary is removed then).
-void commit(TemporaryFile& tmp, const std::string& path, const std::atomic<bool>* cancel) {
-    if (cancel && cancel->load())
-        throw Error(ErrorKind::interrupted, "output \"" + path + "\": not written (interrupted)");
-    tmp.commit();
-}
-
 } // namespace
 
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
@@ -119,10 +106,6 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
     const Region window =
         settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
     const bool whole = window == Region{0, 0, film.width, film.height};
-
-    // A temporary left by a writer that died (SIGKILL, a lost node) goes when its file is
-    // written again; a fresh one may belong to a live writer and stays.
-    remove_stale_temporaries(path);
 
     if (output_kind(path) == OutputKind::exr) {
         ExrWriteSettings exr;
@@ -138,7 +121,7 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         exr.attributes["oiio:ColorSpace"] = "Linear";
         TemporaryFile tmp(path);
         write_exr_file(tmp.fd(), path, film, exr);
-        commit(tmp, path, settings.cancel);
+        tmp.commit();
         return;
     }
 
@@ -164,7 +147,7 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
     if (!why.empty()) throw Error(ErrorKind::output, "output \"" + path + "\": " + why);
     TemporaryFile tmp(path);
     tmp.write_all(bytes.data(), bytes.size());
-    commit(tmp, path, settings.cancel);
+    tmp.commit();
 }
 
 } // namespace glint

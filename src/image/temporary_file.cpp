@@ -43,6 +43,9 @@ std::pair<std::string, std::string> temporary_affixes(const fs::path& final_path
 } // namespace
 
 TemporaryFile::TemporaryFile(const std::string& final_path) : m_final(final_path) {
+    // A temporary left by a writer that died (SIGKILL, a lost node) goes when its file is
+    // written again; a fresh one may belong to a live writer and stays.
+    remove_stale_temporaries(final_path);
     const fs::path p(final_path);
     const auto [prefix, suffix] = temporary_affixes(p);
     for (int attempt = 0; attempt < 8 && m_fd < 0; ++attempt) {

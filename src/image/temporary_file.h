@@ -11,7 +11,8 @@ namespace glint {
 
 class TemporaryFile {
   public:
-    // Creates the temporary beside `final_path`; throws Error(output) when it cannot.
+    // Creates the temporary beside `final_path`, first removing stale temporaries of it
+    // (remove_stale_temporaries); throws Error(output) when it cannot.
     explicit TemporaryFile(const std::string& final_path);
     ~TemporaryFile(); // removes the temporary unless commit() succeeded
     TemporaryFile(const TemporaryFile&) = delete;

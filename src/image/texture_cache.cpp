@@ -37,7 +37,6 @@ fs::path cache_file_by_content(const std::vector<unsigned char>& bytes, const st
     fs::create_directories(folder, ec);
     // A unique temporary (two renders on shared storage may fill the cache at once), every
     // write checked, renamed into place only when complete.
-    remove_stale_temporaries(file.string());
     TemporaryFile tmp(file.string());
     tmp.write_all(bytes.data(), bytes.size());
     tmp.commit();

@@ -4,6 +4,7 @@
 #include "glint/geometry/transform.h"
 #include "glint/plugin/registry.h"
 #include "glint/scene/scene_desc.h"
+#include "io/gltf/gltf_ir.h"
 #include "mesh_attributes.h"
 #include "mesh_subdivision.h"
 #include "object_reader.h"
@@ -36,26 +37,10 @@ bool uses_default_material(const SceneDesc& scene) {
 // materials loads no plugin for it.
 std::optional<PluginDesc> default_material(const PluginRegistry& registry,
                                            Diagnostics& diagnostics) {
-    auto scalar = [](const std::string& text, bool quoted) {
-        auto n = std::make_shared<ir::Node>();
-        n->kind = ir::NodeKind::scalar;
-        n->scalar = text;
-        n->quoted = quoted;
-        return n;
-    };
-    auto grey = std::make_shared<ir::Node>();
-    grey->kind = ir::NodeKind::sequence;
-    grey->items = {scalar("0.8", false), scalar("0.8", false), scalar("0.8", false)};
-    ir::Node node;
-    node.kind = ir::NodeKind::map;
-    ir::MapEntry type_entry, color_entry;
-    type_entry.key = "type";
-    type_entry.value = scalar("hall", true);
-    color_entry.key = "color";
-    color_entry.value = grey;
-    node.entries.push_back(std::move(type_entry));
-    node.entries.push_back(std::move(color_entry));
-    ObjectReader reader(node, "default material", diagnostics);
+    const ir::NodePtr node = gltf::ir_map("");
+    gltf::ir_set(*node, "type", gltf::ir_string("hall", ""));
+    gltf::ir_set(*node, "color", gltf::ir_color(Color(0.8f), ""));
+    ObjectReader reader(*node, "default material", diagnostics);
     return validate_plugin(reader, PluginKind::material, registry);
 }
 constexpr int k_scene_format_version = 1;

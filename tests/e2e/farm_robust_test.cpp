@@ -4,6 +4,8 @@
 // was rendered no longer throws it away; a stop between frames says what was written.
 #include "glint/image/exr_file.h"
 
+#include "scratch_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -34,9 +36,9 @@ const std::string k_big = " --width 400 --height 225 --spp 2 --threads 1 --progr
 // A glint process whose stderr is a pipe read here.
 struct Child {
     pid_t pid = -1;
-    int err = -1;      // read end of its stderr
-    int filler = -1;   // a non-blocking write end of the same pipe (its own file description)
-    std::string text;  // stderr read so far
+    int err = -1;     // read end of its stderr
+    int filler = -1;  // a non-blocking write end of the same pipe (its own file description)
+    std::string text; // stderr read so far
 };
 
 Child spawn(const std::string& args) {
@@ -119,11 +121,7 @@ int signal_after_render(const std::string& args, int sig, std::string& err) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir =
-        fs::temp_directory_path() / ("glint_farm_robust_" + name + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::scratch_dir("glint_farm_robust_", name);
 }
 
 void truncate_to(const fs::path& file, std::uintmax_t size) {
@@ -150,7 +148,7 @@ TEST(FarmRobust, SkipExistingRendersDamagedOutputsAgain) {
                              (dir / "g.#.png").string() + " -o " + (dir / "h.#.jpg").string();
     ASSERT_EQ(run("render " + k_scene + k_small + "--frames 1-4" + outs), 0);
     truncate_to(dir / "f.1.exr", fs::file_size(dir / "f.1.exr") / 2); // header intact
-    truncate_to(dir / "g.2.png", 50);                                  // a stub
+    truncate_to(dir / "g.2.png", 50);                                 // a stub
     truncate_to(dir / "h.3.jpg", fs::file_size(dir / "h.3.jpg") - 100);
     const auto untouched = fs::last_write_time(dir / "g.4.png");
     std::string err;
@@ -214,9 +212,8 @@ TEST(FarmRobust, CheckpointWithNonFinitePixelsIsRejected) {
                   &err),
               0)
         << err;
-    EXPECT_TRUE(has(err, "warning: " + cp +
-                             ": corrupt (it holds non-finite pixels); moved to " + cp +
-                             ".corrupt, rendering from scratch\n"))
+    EXPECT_TRUE(has(err, "warning: " + cp + ": corrupt (it holds non-finite pixels); moved to " +
+                             cp + ".corrupt, rendering from scratch\n"))
         << err;
     EXPECT_TRUE(finite_and_complete_exr(out));
     fs::remove_all(dir);
@@ -263,9 +260,9 @@ TEST(FarmRobust, SigtermAfterTheRenderWritesEveryOutputOfTheFrame) {
     const fs::path dir = fresh_dir("termlate");
     const std::string exr = (dir / "r.exr").string(), png = (dir / "r.png").string();
     std::string err;
-    EXPECT_EQ(signal_after_render("render " + k_scene + k_big + "-o " + exr + " -o " + png,
-                                  SIGTERM, err),
-              0)
+    EXPECT_EQ(
+        signal_after_render("render " + k_scene + k_big + "-o " + exr + " -o " + png, SIGTERM, err),
+        0)
         << err;
     EXPECT_TRUE(has(err, "info: wrote " + exr + "\n")) << err;
     EXPECT_TRUE(has(err, "info: wrote " + png + "\n")) << err;

@@ -2,6 +2,8 @@
 // frame templates, progress lines, signals, checkpoint and resume, skip-existing, stats.
 #include "glint/image/compare.h"
 
+#include "scratch_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -40,10 +42,7 @@ CliRun run(const std::string& args, const std::string& env = "") {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / ("glint_farm_" + name + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::scratch_dir("glint_farm_", name);
 }
 
 bool identical(const fs::path& a, const fs::path& b) {

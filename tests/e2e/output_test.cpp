@@ -2,7 +2,9 @@
 // OCIO display transform of the EXR, failed writes leave no file, exit codes are as documented.
 #include "glint/image/output.h"
 
+#include "scratch_dir.h"
 #include <OpenImageIO/imageio.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,10 +28,7 @@ int run(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / ("glint_test_" + name + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::scratch_dir("glint_test_", name);
 }
 
 std::vector<float> read_pixels(const std::string& path, OIIO::ImageSpec& spec,

@@ -2,6 +2,8 @@
 // RLIMIT_FSIZE, which makes write(2) fail with EFBIG exactly as a full disk fails with ENOSPC)
 // exits 4 and leaves nothing under the final name and no temporary; temporaries are unique per
 // writer; stale temporaries of dead writers are removed.
+#include "scratch_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -73,11 +75,7 @@ GlintRun run_glint(const std::string& args, long long fsize_limit = 0) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    fs::path dir =
-        fs::temp_directory_path() / ("glint_robust_" + name + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return glint::test::scratch_dir("glint_robust_", name);
 }
 
 std::vector<std::string> folder_names(const fs::path& dir) {
@@ -138,7 +136,7 @@ TEST(RobustOutput, JpegTooLargeForLibjpegExitsFour) {
     const fs::path dir = fresh_dir("jpeg_large");
     const fs::path out = dir / "wide.jpg";
     const GlintRun r = run_glint("render " + k_scene + " --width 65501 --height 1 --spp 1 " +
-                            "--progress none -o " + out.string());
+                                 "--progress none -o " + out.string());
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_NE(r.err.find("error: output \"" + out.string() +
                          "\": 65501x1 is too large for JPEG (expected at most 65500 pixels a "
@@ -174,15 +172,14 @@ TEST(RobustOutput, StaleTemporariesOfTheOutputAreRemoved) {
         std::ofstream(dir / name) << "left by a killed render";
         if (old) fs::last_write_time(dir / name, two_hours_ago);
     };
-    make(".x.tmp4242.exr", true);                  // the old naming scheme
-    make(".x.tmp-0123456789abcdef.exr", true);     // a writer killed two hours ago
-    make(".x.tmp-fedcba9876543210.exr", false);    // may be a live writer: kept
-    make(".y.tmp-0123456789abcdef.exr", true);     // another output's: not ours to judge
-    make(".x.tmp-0123456789abcdef.png", true);     // x.png's, not x.exr's
+    make(".x.tmp4242.exr", true);               // the old naming scheme
+    make(".x.tmp-0123456789abcdef.exr", true);  // a writer killed two hours ago
+    make(".x.tmp-fedcba9876543210.exr", false); // may be a live writer: kept
+    make(".y.tmp-0123456789abcdef.exr", true);  // another output's: not ours to judge
+    make(".x.tmp-0123456789abcdef.png", true);  // x.png's, not x.exr's
     ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string()).code, 0);
-    EXPECT_EQ(folder_names(dir),
-              (std::vector<std::string>{".x.tmp-0123456789abcdef.png",
-                                        ".x.tmp-fedcba9876543210.exr",
-                                        ".y.tmp-0123456789abcdef.exr", "x.exr"}));
+    EXPECT_EQ(folder_names(dir), (std::vector<std::string>{
+                                     ".x.tmp-0123456789abcdef.png", ".x.tmp-fedcba9876543210.exr",
+                                     ".y.tmp-0123456789abcdef.exr", "x.exr"}));
     fs::remove_all(dir);
 }

@@ -7,7 +7,6 @@
 // half-written image under the final name.
 #include "glint/image/film.h"
 
-#include <atomic>
 #include <map>
 #include <string>
 
@@ -28,9 +27,6 @@ struct OutputSettings {
     // Write only these pixels: EXR keeps the whole frame as its display window and this as its
     // data window (compositors place the tile unaided); other formats are cropped. Empty: all.
     Region window;
-    // Checked before the rename: a render interrupted while writing leaves no file at all.
-    // (glint render passes none for a finished frame: its outputs are always written in full.)
-    const std::atomic<bool>* cancel = nullptr;
     // The film holds display-ready data (a heat map, a plot): PNG/JPEG/TIFF get its values
     // quantised as they are, without a colour transform.
     bool data = false;
@@ -41,13 +37,16 @@ struct OutputSettings {
 
 enum class OutputKind { exr, display };
 
+// The extension of `path` in lower case, with its dot (".png"); "" when it has none.
+std::string lower_extension(const std::string& path);
+
 // By extension: .exr -> exr; .png, .jpg, .jpeg, .tif, .tiff -> display. Throws Error(scene) for
 // anything else.
 OutputKind output_kind(const std::string& path);
 
 // Throws Error(output) when the file cannot be written (nothing is left under its name then),
-// Error(scene) for a bad OCIO config, display or view. Removes stale temporaries of `path`
-// (image/temporary_file.h) first.
+// Error(scene) for a bad OCIO config, display or view. Stale temporaries of `path` are removed
+// (image/temporary_file.h).
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings);
 
 // Writes a text file the same way (temporary name in the folder, fsync, rename).

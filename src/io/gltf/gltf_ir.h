@@ -1,7 +1,8 @@
 #pragma once
-// Small builders for the IR maps the glTF importer hands to the validator (plugin parameters are
-// checked against the plugins' schemas like any written in a scene file). Every node's location
-// is the glTF file itself (no line: JSON paths are in the messages).
+// Small builders for IR maps made in code: those the glTF importer hands to the validator, and
+// the validator's default material. Their plugin parameters are checked against the plugins'
+// schemas like any written in a scene file. Every node's location is the file given (the glTF
+// file: no line, JSON paths are in the messages).
 #include "glint/core/color.h"
 #include "glint/core/math.h"
 #include "glint/scene/ir.h"
