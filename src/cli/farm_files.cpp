@@ -24,16 +24,26 @@ std::string attribute(const ExrImage& image, const std::string& key) {
     return it == image.attributes.end() ? "" : it->second;
 }
 
-} // namespace
-
 bool is_checkpoint(const std::map<std::string, std::string>& attributes) {
     // Checkpoints before glint:checkpoint existed carried glint:complete and glint:tiles_done.
     return attributes.count("glint:checkpoint") != 0 || attributes.count("glint:tiles_done") != 0;
 }
 
+// True if the file's last bytes are `trailer`.
+bool ends_with(const std::string& path, const std::string& trailer) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in || in.tellg() < static_cast<std::streamoff>(trailer.size())) return false;
+    in.seekg(-static_cast<std::streamoff>(trailer.size()), std::ios::end);
+    std::string last(trailer.size(), '\0');
+    in.read(last.data(), static_cast<std::streamsize>(last.size()));
+    return in && last == trailer;
+}
+
 bool all_finite(const Film& film) {
     return std::all_of(film.rgb.begin(), film.rgb.end(), [](float v) { return std::isfinite(v); });
 }
+
+} // namespace
 
 bool is_complete_output(const std::string& path, int width, int height, const Region& window) {
     std::error_code ec;
@@ -48,22 +58,18 @@ bool is_complete_output(const std::string& path, int width, int height, const Re
             return false;
         }
     }
+    // The trailer first: a truncated file is known incomplete without decoding it. libjpeg
+    // decodes a truncated JPEG with a warning only, padding it with grey, and libpng's error
+    // path for a truncated PNG, through OpenImageIO 2.4, leaks. A complete JPEG ends with the
+    // EOI marker FF D9 (ITU-T T.81 B.2.1), a complete PNG with the IEND chunk: length 0, "IEND",
+    // CRC AE 42 60 82 (ISO/IEC 15948 §11.2.5).
+    const std::string ext = lower_extension(path);
+    if ((ext == ".jpg" || ext == ".jpeg") && !ends_with(path, "\xFF\xD9")) return false;
+    if (ext == ".png" && !ends_with(path, std::string("\0\0\0\0IEND\xAE\x42\x60\x82", 12)))
+        return false;
     oiio_module::ImagePixels pixels;
     if (!oiio_functions().read(path, pixels).empty()) return false;
-    if (pixels.width != window.width() || pixels.height != window.height()) return false;
-    const std::string ext = lower_extension(path);
-    if (ext == ".jpg" || ext == ".jpeg") {
-        // libjpeg decodes a truncated file with a warning only, padding it with grey: a
-        // complete JPEG ends with the EOI marker FF D9 (ITU-T T.81 B.2.1).
-        std::ifstream in(path, std::ios::binary | std::ios::ate);
-        if (!in || in.tellg() < 2) return false;
-        in.seekg(-2, std::ios::end);
-        char eoi[2] = {};
-        in.read(eoi, 2);
-        return in && static_cast<unsigned char>(eoi[0]) == 0xFF &&
-               static_cast<unsigned char>(eoi[1]) == 0xD9;
-    }
-    return true;
+    return pixels.width == window.width() && pixels.height == window.height();
 }
 
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
