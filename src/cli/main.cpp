@@ -11,8 +11,11 @@
 #include "glint/image/compare.h"
 #include "glint/image/output.h"
 #include "glint/io/pov_export.h"
+#include "glint/io/pov_import.h"
 #include "glint/plugin/registry.h"
 #include "glint/render/renderer.h"
+#include "glint/scene/ir_yaml.h"
+#include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
 
 #include <algorithm>
@@ -83,7 +86,7 @@ int run_convert(const Options& o, StderrLogger& log) {
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     const SceneDesc scene =
-        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
+        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -95,10 +98,29 @@ int run_export_pov(const Options& o, StderrLogger& log) {
     return k_exit_ok;
 }
 
+// The .pov scene as YAML: read, overridden and validated exactly as `glint render` would, so
+// the file written is a scene glint accepts (docs/povray-import.md "import-pov").
+int run_import_pov(const Options& o, StderrLogger& log) {
+    if (!is_pov_file(o.scene))
+        throw Error(ErrorKind::scene, "import-pov: \"" + o.scene + "\" is not a .pov file");
+    if (o.outputs.size() != 1)
+        throw Error(ErrorKind::scene, "usage: glint import-pov SCENE.pov -o SCENE.yaml");
+    ir::NodePtr document = load_pov_file(o.scene, o.pov, &log);
+    for (const std::string& assignment : o.overrides) apply_override(*document, assignment);
+    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    (void)validate_scene(*document, registry, ValidateOptions{&log, false});
+    write_text_atomically(o.outputs[0], "# Imported by glint " GLINT_VERSION_STRING " from " +
+                                            o.scene + " (glint import-pov)\n" +
+                                            ir_to_yaml(*document));
+    log.info("wrote " + o.outputs[0]);
+    return k_exit_ok;
+}
+
 int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
-    SceneDesc scene = load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
+    SceneDesc scene =
+        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();
@@ -254,7 +276,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
 
     bool animated = false;
     if (numbered)
-        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset);
+        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset,
+                         o.pov);
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
@@ -277,7 +300,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
             SceneDesc frame_scene =
-                load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset);
+                load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset, o.pov);
             frame_scene.image = scene.image;
             build_start = std::chrono::steady_clock::now();
             render_scene =
@@ -483,6 +506,8 @@ int main(int argc, char** argv) {
             return run_diff(o, find_ocio_config(o), log);
         case Command::export_pov:
             return run_export_pov(o, log);
+        case Command::import_pov:
+            return run_import_pov(o, log);
         case Command::convert:
             return run_convert(o, log);
         case Command::merge:

@@ -49,6 +49,9 @@ Usage:
                                   that they are complete, disjoint and from one render
   glint export-pov SCENE -o F.pov the scene as POV-Ray 3.7 SDL; warns about terms POV-Ray
                                   cannot express (--strict: refuses, exit 2)
+  glint import-pov SCENE.pov -o F.yaml
+                                  the POV-Ray scene as glint YAML (includes, macros and loops
+                                  flattened), to move a scene to glint for good
   glint --version                 print the version
   glint --help                    print this help
 
@@ -69,6 +72,15 @@ Scene overrides:
                         repeatable; a path that matches nothing is an error
   --preset NAME         quality preset (draft, production, reference; see glint presets):
                         fills the knobs the scene and --set leave unwritten
+
+POV-Ray scenes (SCENE.pov is read directly; docs/povray-import.md):
+  --lenient             render without the features glint cannot express yet, warning about
+                        each (default: exit 2 listing every one)
+  -L, --library-path DIR  search DIR for #include files after the scene's folder and before
+                        POV-Ray's system include folder; repeatable (POV-Ray's +L)
+  --initial-frame N, --final-frame N, --initial-clock C, --final-clock C
+                        POV-Ray's +KFI/+KFF/+KI/+KF: frame F has clock = C0 + (F - N0)·(C1 -
+                        C0)/(N1 - N0); defaults 0, 1, 0, 1 (clock = frame number)
 
 Execution:
   --threads N           render threads (default 0 = all cores)
@@ -142,6 +154,8 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::diff;
     else if (first == "export-pov")
         o.command = Command::export_pov;
+    else if (first == "import-pov")
+        o.command = Command::import_pov;
     else if (first == "convert")
         o.command = Command::convert;
     else if (first == "merge")
@@ -149,9 +163,10 @@ Options parse_options(int argc, char** argv) {
     else if (first == "presets")
         o.command = Command::presets;
     else
-        throw Error(ErrorKind::scene, "unknown command \"" + first +
-                                          "\" (expected render, check, plugins, presets, diff, "
-                                          "export-pov, convert, merge, --help or --version)");
+        throw Error(ErrorKind::scene,
+                    "unknown command \"" + first +
+                        "\" (expected render, check, plugins, presets, diff, "
+                        "export-pov, import-pov, convert, merge, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -214,6 +229,18 @@ Options parse_options(int argc, char** argv) {
             o.json = true;
         else if (o.command == Command::export_pov && a == "--strict")
             o.strict = true;
+        else if (a == "--lenient")
+            o.pov.lenient = true;
+        else if (a == "--library-path" || a == "-L")
+            o.pov.library_paths.push_back(value(a));
+        else if (a == "--initial-frame")
+            o.pov.initial_frame = parse_int(a, value(a), -1000000000, 1000000000);
+        else if (a == "--final-frame")
+            o.pov.final_frame = parse_int(a, value(a), -1000000000, 1000000000);
+        else if (a == "--initial-clock")
+            o.pov.initial_clock = parse_number(a, value(a));
+        else if (a == "--final-clock")
+            o.pov.final_clock = parse_number(a, value(a));
         else if (a == "--frames")
             o.frames = value(a);
         else if (a == "--frame")

@@ -1,5 +1,7 @@
 #pragma once
 // Command-line parsing for `glint render`, `glint check` and the global flags.
+#include "glint/io/pov_import.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@ enum class Command {
     presets,
     diff,
     export_pov,
+    import_pov,
     convert,
     merge,
     help,
@@ -47,6 +50,7 @@ struct Options {
     bool quiet = false;
     bool bare_embree = false; // glint render --bare-embree
     bool fail_on_nan = false; // a NaN/Inf sample fails the render (exit 1, nothing written)
+    PovOptions pov;           // .pov scenes: --lenient, --library-path, the clock options
 };
 
 // Throws glint::Error(scene) with a usage message on bad arguments.

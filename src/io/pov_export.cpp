@@ -265,7 +265,11 @@ PovExport Exporter::run() {
     const Vec3d f = (c.look_at - c.position).normalized();
     const Vec3d r = f.cross(c.up).normalized();
     const Vec3d u = r.cross(f);
-    if (c.type == CameraType::perspective) {
+    if (c.vectors) {
+        os << "camera { " << (c.type == CameraType::perspective ? "perspective" : "orthographic")
+           << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
+           << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";
+    } else if (c.type == CameraType::perspective) {
         const double h = 2.0 * std::tan(radians(c.fov_degrees) / 2.0);
         os << "camera { perspective location " << vec(c.position) << " direction " << vec(f)
            << " right " << vec(r * (h * aspect)) << " up " << vec(u * h) << " }\n";

@@ -11,6 +11,17 @@ Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& rende
     m_right = m_forward.cross(desc.up).normalized();
     m_up = m_right.cross(m_forward);
     m_aspect = desc.aspect.value_or(static_cast<double>(width) / static_cast<double>(height));
+    if (desc.vectors) {
+        // POV-Ray's model (povray-3.7.md §1): the vectors span the whole image, so the image's
+        // aspect ratio is not applied; half of right and up reach the edges.
+        m_forward = desc.vectors->direction;
+        m_right = desc.vectors->right * 0.5;
+        m_up = desc.vectors->up * 0.5;
+        m_aspect = 1.0;
+        m_half_height = 1.0;
+        if (m_type == CameraType::orthographic) m_forward = m_forward.normalized();
+        return;
+    }
     m_half_height = desc.type == CameraType::perspective ? std::tan(radians(desc.fov_degrees) / 2.0)
                                                          : desc.height / 2.0;
 }

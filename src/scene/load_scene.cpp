@@ -43,9 +43,19 @@ ir::NodePtr gltf_document(const std::string& path) {
 
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
                      const PluginRegistry& registry, double frame, bool* animated, Logger* log,
-                     const std::string& preset) {
+                     const std::string& preset, const PovOptions& pov) {
     const bool standalone = is_gltf_file(path);
-    ir::NodePtr document = standalone ? gltf_document(path) : load_scene_file(path);
+    bool pov_animated = false;
+    ir::NodePtr document;
+    if (standalone) {
+        document = gltf_document(path);
+    } else if (is_pov_file(path)) {
+        PovOptions options = pov;
+        options.frame = frame;
+        document = load_pov_file(path, options, log, &pov_animated);
+    } else {
+        document = load_scene_file(path);
+    }
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
             throw Error(ErrorKind::scene, document->loc,
@@ -54,7 +64,7 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     }
     apply_named_preset(*document, preset);
     const bool has_keys = evaluate_animation(document, frame);
-    if (animated) *animated = has_keys;
+    if (animated) *animated = has_keys || pov_animated;
     return validate_scene(*document, registry, ValidateOptions{log, standalone});
 }
 

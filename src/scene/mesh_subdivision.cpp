@@ -164,7 +164,13 @@ double largest_projected_edge(const std::vector<Vec3d>& vertices, const Subdivis
     for (const Vec3d& v : vertices) world.push_back(transform_point(to_world, v));
     const CameraDesc& cam = scene.camera;
     const double rows = scene.image.height;
-    const double tan_half = std::tan(radians(cam.fov_degrees) / 2.0);
+    // The view's half height over its distance (perspective), or its height (orthographic).
+    double tan_half = std::tan(radians(cam.fov_degrees) / 2.0);
+    double view_height = cam.height;
+    if (cam.vectors) {
+        tan_half = cam.vectors->up.length() / (2.0 * cam.vectors->direction.length());
+        view_height = cam.vectors->up.length();
+    }
     double largest = 0.0;
     std::size_t first = 0;
     for (const std::uint32_t n : desc.face_sizes) {
@@ -172,7 +178,7 @@ double largest_projected_edge(const std::vector<Vec3d>& vertices, const Subdivis
             const Vec3d& a = world[desc.face_indices[first + k]];
             const Vec3d& b = world[desc.face_indices[first + (k + 1) % n]];
             const double length = (b - a).length();
-            double pixel = cam.height / rows;
+            double pixel = view_height / rows;
             if (cam.type == CameraType::perspective) {
                 const double d = std::max(((a + b) * 0.5 - cam.position).length(), length / 2.0);
                 pixel = 2.0 * d * tan_half / rows;

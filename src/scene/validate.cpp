@@ -60,6 +60,7 @@ class SceneValidator {
   private:
     void read_image(const ir::Node& node, SceneDesc& scene);
     void read_camera(const ir::Node& node, SceneDesc& scene);
+    void read_camera_vectors(ObjectReader& r, CameraDesc& cam);
     void read_materials(const ir::Node& node, SceneDesc& scene);
     void read_definitions(const ir::Node& node, SceneDesc& scene);
     void read_lights(const ir::Node& node, SceneDesc& scene);
@@ -233,6 +234,11 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
         return;
     }
     CameraDesc& cam = scene.camera;
+    if (r.has("direction")) {
+        read_camera_vectors(r, cam);
+        r.finish();
+        return;
+    }
     const std::string type = r.string("type", "perspective");
     // Each type has one size key; the other one is named as wrong rather than as unknown.
     const char* own = type == "orthographic" ? "height" : "fov";
@@ -271,6 +277,40 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
                       "parallel to look_at - position)");
     }
     r.finish();
+}
+
+// POV-Ray's camera model: the view spanned by direction, right and up as written
+// (docs/scene-format.md "Camera vectors"; povray-3.7.md §1).
+void SceneValidator::read_camera_vectors(ObjectReader& r, CameraDesc& cam) {
+    const std::string type = r.string("type", "perspective");
+    if (type == "perspective")
+        cam.type = CameraType::perspective;
+    else if (type == "orthographic")
+        cam.type = CameraType::orthographic;
+    else
+        r.error("type", "unknown camera type \"" + type +
+                            "\" (expected one of: orthographic, perspective)");
+    for (const char* key : {"look_at", "fov", "height", "aspect"})
+        if (r.has(key))
+            r.error(key, std::string("not used with direction/right/up (the vectors span the "
+                                     "view; remove \"") +
+                             key + "\")");
+    cam.position = r.vec3("position", cam.position);
+    check_coordinate(r, "position", cam.position);
+    CameraDesc::Vectors v;
+    v.direction = r.vec3("direction", Vec3d(0.0, 0.0, 1.0));
+    v.right = r.vec3("right", Vec3d(1.0, 0.0, 0.0));
+    v.up = r.vec3("up", Vec3d(0.0, 1.0, 0.0));
+    check_coordinate(r, "direction", v.direction);
+    check_coordinate(r, "right", v.right);
+    check_coordinate(r, "up", v.up);
+    // The three must span space, or rows or columns of the image collapse onto one ray.
+    const double volume = std::abs(v.right.cross(v.up).dot(v.direction));
+    const double scale = v.right.length() * v.up.length() * v.direction.length();
+    if (!(scale > 0.0) || volume < 1e-9 * scale)
+        r.error("direction", "direction, right and up are zero or lie in one plane (expected "
+                             "three independent vectors)");
+    cam.vectors = v;
 }
 
 void SceneValidator::read_materials(const ir::Node& node, SceneDesc& scene) {

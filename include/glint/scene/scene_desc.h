@@ -6,6 +6,7 @@
 #include "glint/core/error.h"
 #include "glint/core/math.h"
 #include "glint/geometry/subdivision.h"
+#include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
 #include "glint/scene/ir.h"
 
@@ -54,6 +55,14 @@ struct CameraDesc {
     double fov_degrees = 45.0;    // vertical field of view (perspective)
     double height = 2.0;          // height of the view in world units (orthographic)
     std::optional<double> aspect; // width / height; defaults to the image's
+    // POV-Ray's camera model (docs/scene-format.md "Camera vectors"): when set, the view is
+    // spanned by these vectors as given, lengths included, and look_at, up, fov, height and
+    // aspect are not used. A pixel at normalised offsets x0, y0 in [-1/2, 1/2] (left to right,
+    // bottom to top) looks along direction + x0·right + y0·up. Either handedness is allowed.
+    struct Vectors {
+        Vec3d direction, right, up;
+    };
+    std::optional<Vectors> vectors;
 };
 
 struct PluginDesc {
@@ -137,8 +146,9 @@ namespace glint {
 // A .gltf/.glb path is a scene of its own (docs/gltf.md "On its own"); `log` receives import
 // warnings and the defaults chosen. `preset` (from --preset) names a quality preset that beats
 // the file's quality.preset; either fills only the knobs that neither the file nor the
-// overrides wrote.
+// overrides wrote. A .pov path is read by the SDL reader with `pov` (its frame is `frame`).
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
                      const PluginRegistry& registry, double frame = 0.0, bool* animated = nullptr,
-                     Logger* log = nullptr, const std::string& preset = "");
+                     Logger* log = nullptr, const std::string& preset = "",
+                     const PovOptions& pov = {});
 } // namespace glint

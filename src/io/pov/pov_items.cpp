@@ -1,0 +1,972 @@
+// Scene items: camera, lights, objects, textures and their modifiers (reference §3.4 – §3.6),
+// parsed into the structures of pov_value.h. Every feature glint cannot express is recorded
+// with unsupported() and its block skipped, so that one read lists all of them.
+#include "glint/geometry/transform.h"
+#include "pov_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+namespace glint::pov {
+
+namespace {
+
+// Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
+// made of"), reported by name.
+const std::set<std::string> k_unsupported_objects = {
+    "bicubic_patch", "blob",           "cone",         "cubic",      "cylinder",      "difference",
+    "disc",          "height_field",   "intersection", "isosurface", "julia_fractal", "lathe",
+    "lemon",         "merge",          "mesh2",        "ovus",       "parametric",    "polygon",
+    "poly",          "polynomial",     "prism",        "quadric",    "quartic",       "sor",
+    "sphere_sweep",  "superellipsoid", "text",         "torus",      "light_group"};
+
+// Pigment patterns and modifiers other than a plain colour and checker.
+const std::set<std::string> k_unsupported_patterns = {
+    "agate",       "aoi",           "average",     "boxed",        "bozo",
+    "brick",       "bumps",         "cells",       "color_map",    "colour_map",
+    "crackle",     "cubic",         "cylindrical", "density_file", "dents",
+    "facets",      "function",      "gradient",    "granite",      "hexagon",
+    "image_map",   "image_pattern", "julia",       "leopard",      "magnet",
+    "mandel",      "marble",        "object",      "onion",        "pavement",
+    "pigment_map", "planar",        "quilted",     "radial",       "ripples",
+    "slope",       "spherical",     "spiral1",     "spiral2",      "spotted",
+    "square",      "tiling",        "triangular",  "turbulence",   "warp",
+    "waves",       "wood",          "wrinkles",    "octaves",      "omega",
+    "lambda",      "frequency",     "phase",       "ramp_wave",    "triangle_wave",
+    "sine_wave",   "scallop_wave",  "cubic_wave",  "poly_wave",    "noise_generator"};
+
+} // namespace
+
+void Reader::unsupported(const Token& t, const std::string& feature) {
+    if (m_sinks.empty())
+        record({Use{feature, t.loc}});
+    else
+        m_sinks.back().push_back(Use{feature, t.loc});
+}
+
+Uses Reader::end_item() {
+    Uses u = std::move(m_sinks.back());
+    m_sinks.pop_back();
+    return u;
+}
+
+void Reader::record(const Uses& uses) {
+    for (const Use& u : uses) {
+        bool found = false;
+        for (PovScene::Feature& f : m_scene.unsupported)
+            if (f.name == u.feature) {
+                ++f.count;
+                found = true;
+            }
+        if (!found) m_scene.unsupported.push_back({u.feature, u.loc, 1});
+    }
+}
+
+// Skips `{ … }` after a keyword whose meaning glint leaves out (directives inside still run).
+void Reader::skip_block(const Token& keyword) {
+    if (!peek().is("{")) return;
+    const Token open = next();
+    int depth = 1;
+    while (depth > 0) {
+        Token t = next();
+        if (t.kind == TokenKind::end)
+            fail(open.loc, "'" + keyword.text + " {' is not closed (expected '}')");
+        if (t.is("{")) ++depth;
+        if (t.is("}")) --depth;
+    }
+}
+
+bool Reader::starts_value(const Token& t) {
+    if (t.kind == TokenKind::number || t.is("(") || t.is("-") || t.is("+") || t.is("<"))
+        return true;
+    if (t.kind != TokenKind::identifier) return false;
+    if (Symbol* s = find(t.text)) return std::holds_alternative<double>(s->value);
+    return t.text == "true" || t.text == "false" || t.text == "on" || t.text == "off" ||
+           t.text == "yes" || t.text == "no" || t.text == "pi" || t.text == "clock";
+}
+
+double Reader::optional_number(double absent) {
+    return starts_value(peek()) ? number() : absent;
+}
+
+bool Reader::is_item_keyword(const Token& t) const {
+    static const std::set<std::string> items = {
+        "sphere",     "plane",           "box",       "mesh",      "union",           "object",
+        "triangle",   "smooth_triangle", "pigment",   "finish",    "texture",         "interior",
+        "camera",     "light_source",    "transform", "array",     "function",        "normal",
+        "material",   "media",           "density",   "color_map", "colour_map",      "pigment_map",
+        "normal_map", "texture_map",     "slope_map", "spline",    "interior_texture"};
+    return t.kind == TokenKind::identifier &&
+           (items.count(t.text) || k_unsupported_objects.count(t.text));
+}
+
+Value Reader::any_value() {
+    const Token& p = peek();
+    if (!is_item_keyword(p)) return expression(false);
+    const Token k = next();
+    const std::string& w = k.text;
+    if (w == "pigment") return std::make_shared<const Pigment>(pigment_block(Pigment{}));
+    if (w == "finish")
+        return std::make_shared<const Finish>(finish_block(m_default_texture.finish));
+    if (w == "texture") return std::make_shared<const Texture>(texture_block(m_default_texture));
+    if (w == "interior") return std::make_shared<const Interior>(interior_block(Interior{}));
+    if (w == "camera") return std::make_shared<const Camera>(camera_block());
+    if (w == "light_source") return std::make_shared<const Light>(light_block());
+    if (w == "transform") return std::make_shared<const Transform>(Transform{transform_block()});
+    if (w == "array") {
+        auto a = std::make_shared<Array>();
+        std::size_t total = 1;
+        while (peek().is("[")) {
+            next();
+            const int n = static_cast<int>(std::floor(number() + 1e-9));
+            expect("]", "after the array size");
+            if (n < 1 || n > 100'000'000) fail(k.loc, "array size out of range");
+            a->dims.push_back(n);
+            total *= static_cast<std::size_t>(n);
+            if (total > 100'000'000) fail(k.loc, "array larger than 1e8 elements");
+        }
+        if (a->dims.empty()) fail(k.loc, "expected '[size]' after array");
+        a->items.assign(total, std::monostate{});
+        if (peek().is("{")) {
+            // Nested initialisers, row-major (reference §3.3.1.10 "Array Initializers").
+            std::size_t flat = 0;
+            std::function<void(std::size_t)> fill = [&](std::size_t dim) {
+                expect("{", "to open the array initialiser");
+                for (int i = 0; i < a->dims[dim]; ++i) {
+                    if (i > 0) {
+                        if (!peek().is(",")) break;
+                        next();
+                    }
+                    if (dim + 1 < a->dims.size())
+                        fill(dim + 1);
+                    else
+                        a->items[flat++] = any_value();
+                }
+                if (peek().is(",")) next();
+                expect("}", "to close the array initialiser (too many elements?)");
+            };
+            fill(0);
+        }
+        return a;
+    }
+    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "material" ||
+        w == "color_map" || w == "colour_map" || w == "pigment_map" || w == "normal_map" ||
+        w == "texture_map" || w == "slope_map" || w == "spline" || w == "interior_texture") {
+        // Kept as an item that reports its feature where it is used.
+        begin_item();
+        unsupported(k, w);
+        skip_block(k);
+        auto o = std::make_shared<Object>();
+        o->kind = Object::Kind::group;
+        o->loc = k.loc;
+        o->uses = end_item();
+        return std::shared_ptr<const Object>(o);
+    }
+    return object(k);
+}
+
+void Reader::statement(const Token& t) {
+    if (t.is(";")) return;
+    if (t.kind != TokenKind::identifier)
+        fail(t.loc, "expected a scene item (object, light_source, camera, …), got " + t.describe());
+    const std::string& w = t.text;
+    if (w == "camera") {
+        Camera c = camera_block();
+        record(c.uses);
+        m_scene.camera = c;
+    } else if (w == "light_source") {
+        Light l = light_block();
+        record(l.uses);
+        m_scene.lights.push_back(l);
+    } else if (w == "global_settings") {
+        global_settings();
+    } else if (w == "background") {
+        expect("{", "after background");
+        m_scene.background = color();
+        expect("}", "to close background");
+    } else if (w == "sky_sphere" || w == "fog" || w == "rainbow" || w == "media" ||
+               w == "photons" || w == "radiosity") {
+        unsupported(t, w);
+        skip_block(t);
+    } else if (w == "default") {
+        fail(t.loc, "'default' without '#'");
+    } else {
+        auto o = object(t);
+        m_scene.objects.push_back({o, m_default_texture});
+    }
+}
+
+std::shared_ptr<const Object> Reader::object(const Token& t) {
+    const std::string& w = t.text;
+    auto o = std::make_shared<Object>();
+    o->loc = t.loc;
+    begin_item();
+    expect("{", ("after " + w).c_str());
+    if (w == "sphere") {
+        o->kind = Object::Kind::sphere;
+        o->a = vec3();
+        optional_comma();
+        o->number = number();
+    } else if (w == "plane") {
+        o->kind = Object::Kind::plane;
+        o->a = vec3();
+        optional_comma();
+        o->number = number();
+    } else if (w == "box") {
+        o->kind = Object::Kind::box;
+        o->a = vec3();
+        optional_comma();
+        o->b = vec3();
+    } else if (w == "triangle" || w == "smooth_triangle") {
+        o->kind = Object::Kind::mesh;
+        Triangle tri;
+        std::array<Vec3d, 3> n;
+        for (int i = 0; i < 3; ++i) {
+            if (i) optional_comma();
+            tri.p[i] = vec3();
+            if (w == "smooth_triangle") {
+                optional_comma();
+                n[i] = vec3();
+            }
+        }
+        if (w == "smooth_triangle") tri.n = n;
+        o->triangles.push_back(tri);
+    } else if (w == "mesh") {
+        o->kind = Object::Kind::mesh;
+        while (peek().is_word("triangle") || peek().is_word("smooth_triangle")) {
+            const Token k = next();
+            expect("{", "after triangle");
+            Triangle tri;
+            std::array<Vec3d, 3> n;
+            for (int i = 0; i < 3; ++i) {
+                if (i) optional_comma();
+                tri.p[i] = vec3();
+                if (k.text == "smooth_triangle") {
+                    optional_comma();
+                    n[i] = vec3();
+                }
+            }
+            if (k.text == "smooth_triangle") tri.n = n;
+            while (!peek().is("}")) {
+                const Token m = next();
+                if (m.is_word("texture")) {
+                    unsupported(m, "mesh triangle texture");
+                    skip_block(m);
+                } else {
+                    fail(m.loc, "expected '}' to close the triangle, got " + m.describe());
+                }
+            }
+            next();
+            o->triangles.push_back(tri);
+        }
+        if (o->triangles.empty()) fail(t.loc, "a mesh needs at least one triangle");
+    } else if (w == "union") {
+        o->kind = Object::Kind::group;
+    } else if (w == "object") {
+        // object { IDENTIFIER | OBJECT modifiers }
+        const Token k = next();
+        std::shared_ptr<const Object> base;
+        if (Symbol* s = k.kind == TokenKind::identifier ? find(k.text) : nullptr) {
+            auto p = std::get_if<std::shared_ptr<const Object>>(&s->value);
+            if (!p) fail(k.loc, "'" + k.text + "' is " + type_name(s->value) + ", not an object");
+            base = *p;
+        } else if (k.kind == TokenKind::identifier) {
+            base = object(k);
+        } else {
+            fail(k.loc, "expected an object identifier, got " + k.describe());
+        }
+        Uses mine = end_item();
+        *o = *base;
+        o->uses.insert(o->uses.end(), mine.begin(), mine.end());
+        begin_item();
+    } else if (k_unsupported_objects.count(w)) {
+        unsupported(t, w);
+        // Skip the whole body, modifiers included: the object only reports its feature.
+        int depth = 1;
+        while (depth > 0) {
+            Token x = next();
+            if (x.kind == TokenKind::end) fail(t.loc, "'" + w + " {' is not closed");
+            if (x.is("{")) ++depth;
+            if (x.is("}")) --depth;
+        }
+        o->kind = Object::Kind::group;
+        o->uses = end_item();
+        return o;
+    } else {
+        fail(t.loc, "expected an object, got '" + w + "'");
+    }
+    for (;;) {
+        const Token m = next();
+        if (m.is("}")) break;
+        if (m.kind == TokenKind::end) fail(t.loc, "'" + w + " {' is not closed (expected '}')");
+        if (o->kind == Object::Kind::group && w == "union" && m.kind == TokenKind::identifier &&
+            (m.text == "sphere" || m.text == "plane" || m.text == "box" || m.text == "mesh" ||
+             m.text == "union" || m.text == "object" || m.text == "triangle" ||
+             m.text == "smooth_triangle" || k_unsupported_objects.count(m.text))) {
+            o->children.push_back(object(m));
+            continue;
+        }
+        if (w == "union" && m.is_word("light_source")) {
+            unsupported(m, "light_source inside an object");
+            (void)light_block();
+            continue;
+        }
+        if (w == "union" && m.is_word("split_union")) {
+            (void)optional_number(1.0);
+            continue;
+        }
+        if (w == "mesh" && m.is_word("inside_vector")) {
+            (void)vec3();
+            continue;
+        }
+        if (w == "mesh" && m.is_word("hierarchy")) {
+            (void)optional_number(1.0);
+            continue;
+        }
+        if (!object_modifier(m, *o))
+            fail(m.loc,
+                 "expected an object modifier or '}' to close " + w + ", got " + m.describe());
+    }
+    Uses mine = end_item();
+    o->uses.insert(o->uses.end(), mine.begin(), mine.end());
+    return o;
+}
+
+void apply_transform(Texture& t, const Mat4d& m) {
+    t.pigment.transform = t.pigment.transform * m;
+}
+
+void apply_transform(Object& o, const Mat4d& m) {
+    if (o.texture) apply_transform(*o.texture, m);
+    if (o.kind != Object::Kind::group) {
+        o.transform = o.transform * m;
+        return;
+    }
+    for (auto& child : o.children) {
+        auto copy = std::make_shared<Object>(*child);
+        apply_transform(*copy, m);
+        child = copy;
+    }
+}
+
+bool Reader::transform_modifier(const Token& t, Mat4d& m) {
+    const std::string& w = t.text;
+    if (t.kind != TokenKind::identifier) return false;
+    if (w == "translate") {
+        m = m * translation(vec3());
+    } else if (w == "rotate") {
+        const Vec3d r = vec3();
+        m = m * rotation(Vec3d(1, 0, 0), r.x) * rotation(Vec3d(0, 1, 0), r.y) *
+            rotation(Vec3d(0, 0, 1), r.z);
+    } else if (w == "scale") {
+        Vec3d s = vec3();
+        // POV-Ray turns a zero scale component into 1 with a warning.
+        for (int i = 0; i < 3; ++i)
+            if (s[i] == 0.0) {
+                if (m_log) m_log->warn(t.loc.to_string() + ": scale component 0 taken as 1");
+                s[i] = 1.0;
+            }
+        m = m * scaling(s);
+    } else if (w == "matrix") {
+        const Token open = next();
+        if (!open.is("<")) fail(open.loc, "expected '<' after matrix, got " + open.describe());
+        double v[12];
+        for (int i = 0; i < 12; ++i) {
+            if (i) expect(",", "between the 12 matrix values");
+            v[i] = number();
+        }
+        expect(">", "after the 12 matrix values");
+        // Row-vector layout, as Imath's (povray-3.7.md §1).
+        const Mat4d mm(v[0], v[1], v[2], 0, v[3], v[4], v[5], 0, v[6], v[7], v[8], 0, v[9], v[10],
+                       v[11], 1);
+        m = m * mm;
+    } else if (w == "transform") {
+        if (peek().is("{")) {
+            m = m * transform_block();
+        } else {
+            const Token id = next();
+            Symbol* s = find(id.text);
+            auto tr = s ? std::get_if<std::shared_ptr<const Transform>>(&s->value) : nullptr;
+            if (!tr) fail(id.loc, "expected a transform identifier, got " + id.describe());
+            m = m * (*tr)->m;
+        }
+    } else {
+        return false;
+    }
+    return true;
+}
+
+Mat4d Reader::transform_block() {
+    expect("{", "after transform");
+    Mat4d m;
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) return m;
+        if (t.is_word("inverse")) {
+            m = m.inverse();
+            continue;
+        }
+        if (Symbol* s = t.kind == TokenKind::identifier ? find(t.text) : nullptr) {
+            auto tr = std::get_if<std::shared_ptr<const Transform>>(&s->value);
+            if (!tr) fail(t.loc, "expected a transform, got " + type_name(s->value));
+            m = m * (*tr)->m;
+            continue;
+        }
+        if (!transform_modifier(t, m))
+            fail(t.loc, "expected translate, rotate, scale, matrix or '}', got " + t.describe());
+    }
+}
+
+bool Reader::object_modifier(const Token& t, Object& o) {
+    Mat4d m;
+    if (transform_modifier(t, m)) {
+        apply_transform(o, m);
+        return true;
+    }
+    if (t.kind != TokenKind::identifier) return false;
+    const std::string& w = t.text;
+    auto texture = [&]() -> Texture& {
+        if (!o.texture) o.texture = m_default_texture;
+        return *o.texture;
+    };
+    if (w == "texture") {
+        if (++o.textures > 1) unsupported(t, "layered texture");
+        o.texture = texture_block(o.texture ? *o.texture : m_default_texture);
+    } else if (w == "pigment") {
+        texture().pigment = pigment_block(texture().pigment);
+    } else if (w == "finish") {
+        texture().finish = finish_block(texture().finish);
+    } else if (w == "interior") {
+        o.interior = interior_block(o.interior.value_or(Interior{}));
+    } else if (w == "material") {
+        expect("{", "after material");
+        for (;;) {
+            const Token k = next();
+            if (k.is("}")) break;
+            if (k.is_word("texture"))
+                o.texture = texture_block(o.texture ? *o.texture : m_default_texture);
+            else if (k.is_word("interior"))
+                o.interior = interior_block(o.interior.value_or(Interior{}));
+            else if (Mat4d mm; transform_modifier(k, mm))
+                apply_transform(o, mm);
+            else if (k.kind == TokenKind::identifier && find(k.text))
+                unsupported(k, "material identifier");
+            else
+                fail(k.loc, "expected texture, interior or '}' in material, got " + k.describe());
+        }
+    } else if (w == "normal" || w == "interior_texture" || w == "photons" || w == "radiosity") {
+        if (w != "photons" && w != "radiosity") unsupported(t, w);
+        skip_block(t);
+    } else if (w == "hollow" || w == "no_shadow" || w == "no_reflection" || w == "no_image" ||
+               w == "double_illuminate" || w == "inverse" || w == "sturm" || w == "open" ||
+               w == "no_radiosity") {
+        const double on = optional_number(1.0);
+        // hollow only matters for media and sturm only for the polynomial solvers.
+        if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);
+    } else if (w == "bounded_by") {
+        // A bound changes speed only (POV-Ray discards manual bounds it does not need).
+        skip_block(t);
+    } else if (w == "clipped_by") {
+        unsupported(t, w);
+        skip_block(t);
+    } else if (w == "uv_mapping") {
+        unsupported(t, w);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+Pigment Reader::pigment_block(const Pigment& base) {
+    expect("{", "after pigment");
+    Pigment p = base;
+    p.given = true;
+    begin_item();
+    pigment_body(p);
+    Uses mine = end_item();
+    p.uses.insert(p.uses.end(), mine.begin(), mine.end());
+    return p;
+}
+
+void Reader::pigment_body(Pigment& p) {
+    for (;;) {
+        const Token& k = peek();
+        if (k.is("}")) {
+            next();
+            return;
+        }
+        if (k.kind == TokenKind::end) fail(k.loc, "pigment is not closed (expected '}')");
+        const std::string w = k.kind == TokenKind::identifier ? k.text : "";
+        if (Mat4d m; !w.empty() && w != "color" && w != "colour" && [&] {
+                const Token t = next();
+                if (transform_modifier(t, m)) return true;
+                push_back(t);
+                return false;
+            }()) {
+            p.transform = p.transform * m;
+            continue;
+        }
+        if (Symbol* s = w.empty() ? nullptr : find(w)) {
+            if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&s->value)) {
+                next();
+                Mat4d keep = p.transform;
+                p = **q;
+                p.transform = p.transform * keep;
+                p.given = true;
+                continue;
+            }
+        }
+        if (w == "checker") {
+            const Token c = next();
+            p.kind = Pigment::Kind::checker;
+            Vector* slots[2] = {&p.color1, &p.color2};
+            for (int i = 0; i < 2; ++i) {
+                if (i) optional_comma();
+                const Token& n = peek();
+                if (n.is_word("pigment")) {
+                    const Token pk = next();
+                    Pigment inner = pigment_block(Pigment{});
+                    if (inner.kind != Pigment::Kind::color || !inner.uses.empty())
+                        unsupported(pk, "checker of patterned pigments");
+                    *slots[i] = inner.color;
+                    continue;
+                }
+                if (n.is("}") || (n.kind == TokenKind::identifier && !starts_value(n) &&
+                                  !find(n.text) && n.text != "color" && n.text != "colour" &&
+                                  n.text.rfind("rgb", 0) != 0 && n.text.rfind("srgb", 0) != 0 &&
+                                  n.text != "red" && n.text != "green" && n.text != "blue"))
+                    break;
+                *slots[i] = color();
+            }
+            (void)c;
+            continue;
+        }
+        if (k_unsupported_patterns.count(w) || w == "quick_color" || w == "quick_colour") {
+            const Token t = next();
+            if (w == "quick_color" || w == "quick_colour") {
+                (void)color();
+                continue;
+            }
+            unsupported(t, w == "image_map" ? "image_map" : "pigment pattern '" + w + "'");
+            skip_block(t);
+            // Pattern arguments (e.g. `gradient y`, `turbulence 0.5`) up to the next keyword.
+            while (starts_value(peek())) (void)expression(false);
+            continue;
+        }
+        p.kind = Pigment::Kind::color;
+        p.color = color();
+    }
+}
+
+Finish Reader::finish_block(const Finish& base) {
+    expect("{", "after finish");
+    Finish f = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a finish item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            auto q = std::get_if<std::shared_ptr<const Finish>>(&s->value);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a finish");
+            f = **q;
+        } else if (w == "ambient") {
+            f.ambient = color();
+        } else if (w == "emission") {
+            f.emission = color();
+        } else if (w == "diffuse") {
+            if (peek().is_word("albedo")) {
+                unsupported(next(), "diffuse albedo");
+            }
+            f.diffuse = number();
+            if (peek().is(",")) {
+                next();
+                (void)number();
+                unsupported(t, "diffuse backside");
+            }
+        } else if (w == "brilliance") {
+            f.brilliance = number();
+        } else if (w == "phong") {
+            if (peek().is_word("albedo")) unsupported(next(), "phong albedo");
+            f.phong = number();
+        } else if (w == "phong_size") {
+            f.phong_size = number();
+        } else if (w == "specular") {
+            if (peek().is_word("albedo")) unsupported(next(), "specular albedo");
+            f.specular = number();
+        } else if (w == "roughness") {
+            f.roughness = number();
+        } else if (w == "metallic") {
+            f.metallic = optional_number(1.0);
+        } else if (w == "reflection") {
+            if (peek().is("{")) {
+                next();
+                // reflection { [min,] max [fresnel] [falloff F] [exponent E] [metallic M] }
+                const Vector first = color();
+                f.reflection = first;
+                f.reflection_min.reset();
+                auto keyword = [](const Token& k) {
+                    return k.is_word("fresnel") || k.is_word("falloff") || k.is_word("exponent") ||
+                           k.is_word("metallic");
+                };
+                if (peek().is(",")) next();
+                if (!peek().is("}") && !keyword(peek())) {
+                    f.reflection_min = first;
+                    f.reflection = color();
+                }
+                for (;;) {
+                    const Token r = next();
+                    if (r.is("}")) break;
+                    if (r.is_word("fresnel"))
+                        f.fresnel = optional_number(1.0) != 0.0;
+                    else if (r.is_word("falloff"))
+                        f.reflection_falloff = number();
+                    else if (r.is_word("exponent"))
+                        f.reflection_exponent = number();
+                    else if (r.is_word("metallic"))
+                        f.reflection_metallic = optional_number(1.0);
+                    else
+                        fail(r.loc, "expected fresnel, falloff, exponent, metallic or '}' in "
+                                    "reflection, got " +
+                                        r.describe());
+                }
+            } else {
+                // The old form: reflection C is min = max = C.
+                f.reflection = color();
+                f.reflection_min.reset();
+            }
+        } else if (w == "reflection_exponent") {
+            f.reflection_exponent = number();
+        } else if (w == "conserve_energy") {
+            f.conserve_energy = optional_number(1.0) != 0.0;
+        } else if (w == "ior") {
+            f.ior = number();
+        } else if (w == "refraction") {
+            if (number() != 0.0) unsupported(t, "finish refraction (POV-Ray 3.1 syntax)");
+        } else if (w == "crand" || w == "irid" || w == "subsurface" || w == "caustics" ||
+                   w == "fade_distance" || w == "fade_power") {
+            unsupported(t, "finish " + w);
+            if (peek().is("{"))
+                skip_block(t);
+            else
+                (void)number();
+        } else {
+            fail(t.loc, "expected a finish item or '}', got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    f.uses.insert(f.uses.end(), mine.begin(), mine.end());
+    return f;
+}
+
+Interior Reader::interior_block(const Interior& base) {
+    expect("{", "after interior");
+    Interior in = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected an interior item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            auto q = std::get_if<std::shared_ptr<const Interior>>(&s->value);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not an interior");
+            in = **q;
+        } else if (w == "ior") {
+            in.ior = number();
+        } else if (w == "fade_distance") {
+            in.fade_distance = number();
+        } else if (w == "fade_power") {
+            in.fade_power = number();
+        } else if (w == "fade_color" || w == "fade_colour") {
+            in.fade_color = color();
+        } else if (w == "caustics") {
+            if (number() != 0.0) unsupported(t, "interior caustics");
+        } else if (w == "dispersion") {
+            if (number() != 1.0) unsupported(t, "interior dispersion");
+        } else if (w == "dispersion_samples") {
+            (void)number();
+        } else if (w == "media") {
+            unsupported(t, "media");
+            skip_block(t);
+        } else {
+            fail(t.loc, "expected an interior item or '}', got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    in.uses.insert(in.uses.end(), mine.begin(), mine.end());
+    return in;
+}
+
+Texture Reader::texture_block(const Texture& base) {
+    expect("{", "after texture");
+    Texture tx = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (Mat4d m; transform_modifier(t, m)) {
+            apply_transform(tx, m);
+            continue;
+        }
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a texture item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            auto q = std::get_if<std::shared_ptr<const Texture>>(&s->value);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a texture");
+            tx = **q;
+        } else if (w == "pigment") {
+            tx.pigment = pigment_block(tx.pigment);
+        } else if (w == "finish") {
+            tx.finish = finish_block(tx.finish);
+        } else if (w == "normal") {
+            unsupported(t, "normal");
+            skip_block(t);
+        } else if (w == "uv_mapping") {
+            unsupported(t, w);
+        } else if (w == "material_map" || w == "texture_map" || w == "tiles" ||
+                   k_unsupported_patterns.count(w)) {
+            unsupported(t, "texture pattern '" + w + "'");
+            skip_block(t);
+            while (starts_value(peek())) (void)expression(false);
+        } else {
+            fail(t.loc, "expected pigment, finish, normal or '}' in texture, got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    tx.uses.insert(tx.uses.end(), mine.begin(), mine.end());
+    return tx;
+}
+
+// The camera in POV-Ray's own model (povray-3.7.md §1): modifiers apply in a fixed order
+// whatever order they are written in: right, direction, angle, up, sky, location, look_at,
+// then the transforms.
+Camera Reader::camera_block() {
+    expect("{", "after camera");
+    Camera c;
+    c.loc = peek().loc;
+    begin_item();
+    std::optional<Vec3d> right, direction, up, sky, location, look_at;
+    std::optional<double> angle;
+    Mat4d transforms;
+    bool any_transform = false;
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (Mat4d m; transform_modifier(t, m)) {
+            transforms = transforms * m;
+            any_transform = true;
+            continue;
+        }
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a camera item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            auto q = std::get_if<std::shared_ptr<const Camera>>(&s->value);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a camera");
+            c = **q;
+        } else if (w == "perspective") {
+            c.orthographic = false;
+        } else if (w == "orthographic") {
+            c.orthographic = true;
+        } else if (w == "location") {
+            location = vec3();
+        } else if (w == "direction") {
+            direction = vec3();
+        } else if (w == "right") {
+            right = vec3();
+        } else if (w == "up") {
+            up = vec3();
+        } else if (w == "sky") {
+            sky = vec3();
+        } else if (w == "look_at") {
+            look_at = vec3();
+        } else if (w == "angle") {
+            angle = number();
+            if (starts_value(peek())) {
+                (void)number();
+                unsupported(t, "camera angle with a vertical angle");
+            }
+        } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
+                   w == "panoramic" || w == "cylinder" || w == "spherical" || w == "mesh_camera") {
+            unsupported(t, "camera " + w);
+            if (w == "cylinder") (void)number();
+            if (w == "mesh_camera") skip_block(t);
+        } else if (w == "aperture" || w == "blur_samples" || w == "focal_point" ||
+                   w == "confidence" || w == "variance") {
+            unsupported(t, "focal blur");
+            (void)expression(false);
+            if (w == "blur_samples" && peek().is(",")) {
+                next();
+                (void)number();
+            }
+        } else if (w == "normal") {
+            unsupported(t, "camera normal");
+            skip_block(t);
+        } else {
+            fail(t.loc, "expected a camera item or '}', got " + t.describe());
+        }
+    }
+    if (right) c.right = *right;
+    if (direction) c.direction = *direction;
+    if (angle) {
+        if (c.orthographic) {
+            unsupported(Token{TokenKind::identifier, "angle", 0, c.loc}, "orthographic angle");
+        } else {
+            if (!(*angle > 0.0 && *angle < 180.0))
+                fail(c.loc,
+                     "camera angle must lie in (0, 180) degrees, got " + std::to_string(*angle));
+            const double d = c.direction.length();
+            if (d == 0.0) fail(c.loc, "camera direction is zero");
+            c.direction =
+                c.direction / d *
+                (c.right.length() / (2.0 * std::tan(*angle * 3.14159265358979323846 / 360.0)));
+        }
+    }
+    if (up) c.up = *up;
+    if (sky) c.sky = *sky;
+    if (location) c.location = *location;
+    if (look_at) {
+        const double dl = c.direction.length(), ul = c.up.length(), rl = c.right.length();
+        const double handed = c.up.cross(c.direction).dot(c.right);
+        const Vec3d to = *look_at - c.location;
+        if (to.length() == 0.0) fail(c.loc, "camera look_at equals its location");
+        const Vec3d d = to.normalized();
+        Vec3d r = c.sky.cross(d);
+        if (r.length() == 0.0)
+            fail(c.loc, "camera sky is parallel to the viewing direction (look_at − location)");
+        r.normalize();
+        const Vec3d u = d.cross(r);
+        c.direction = d * dl;
+        c.right = r * (handed < 0.0 ? -rl : rl);
+        c.up = u * ul;
+    }
+    if (any_transform) {
+        c.location = transform_point(transforms, c.location);
+        c.direction = transform_vector(transforms, c.direction);
+        c.right = transform_vector(transforms, c.right);
+        c.up = transform_vector(transforms, c.up);
+        c.sky = transform_vector(transforms, c.sky);
+    }
+    Uses mine = end_item();
+    c.uses.insert(c.uses.end(), mine.begin(), mine.end());
+    return c;
+}
+
+Light Reader::light_block() {
+    expect("{", "after light_source");
+    Light l;
+    l.loc = peek().loc;
+    begin_item();
+    if (Symbol* s = peek().kind == TokenKind::identifier ? find(peek().text) : nullptr;
+        s && std::holds_alternative<std::shared_ptr<const Light>>(s->value)) {
+        next();
+        l = *std::get<std::shared_ptr<const Light>>(s->value);
+    } else {
+        l.position = vec3();
+        optional_comma();
+        l.color = color();
+    }
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (Mat4d m; transform_modifier(t, m)) {
+            l.position = transform_point(m, l.position);
+            l.point_at = transform_point(m, l.point_at);
+            continue;
+        }
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a light_source item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0) {
+            push_back(t);
+            l.color = color();
+        } else if (w == "spotlight") {
+            if (l.kind == Light::Kind::parallel) unsupported(t, "parallel spotlight");
+            l.kind = Light::Kind::spot;
+        } else if (w == "parallel") {
+            if (l.kind == Light::Kind::spot) unsupported(t, "parallel spotlight");
+            l.kind = Light::Kind::parallel;
+        } else if (w == "point_at") {
+            l.point_at = vec3();
+        } else if (w == "radius") {
+            l.radius = number();
+        } else if (w == "falloff") {
+            l.falloff = number();
+        } else if (w == "tightness") {
+            l.tightness = number();
+        } else if (w == "fade_distance") {
+            l.fade_distance = number();
+        } else if (w == "fade_power") {
+            l.fade_power = number();
+        } else if (w == "shadowless" || w == "cylinder") {
+            unsupported(t, w == "cylinder" ? "cylinder light" : "shadowless light");
+        } else if (w == "area_light") {
+            unsupported(t, "area_light");
+            (void)vec3();
+            optional_comma();
+            (void)vec3();
+            optional_comma();
+            (void)number();
+            optional_comma();
+            (void)number();
+        } else if (w == "adaptive" || w == "jitter" || w == "circular" || w == "orient" ||
+                   w == "area_illumination") {
+            if (w == "adaptive") (void)number();
+            if (w == "area_illumination") (void)optional_number(1.0);
+        } else if (w == "looks_like" || w == "projected_through") {
+            unsupported(t, w);
+            skip_block(t);
+        } else if (w == "media_interaction" || w == "media_attenuation") {
+            (void)optional_number(1.0); // only media reads them
+        } else if (w == "photons") {
+            skip_block(t);
+        } else {
+            fail(t.loc, "expected a light_source item or '}', got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    l.uses.insert(l.uses.end(), mine.begin(), mine.end());
+    return l;
+}
+
+void Reader::global_settings() {
+    expect("{", "after global_settings");
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) return;
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a global setting or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (w == "ambient_light") {
+            m_scene.ambient_light = color();
+        } else if (w == "assumed_gamma") {
+            m_scene.assumed_gamma = number();
+        } else if (w == "max_trace_level") {
+            // Below 1 becomes 1, above 256 is clamped (povray-3.7.md §4.5).
+            m_scene.max_trace_level = static_cast<int>(std::clamp(number(), 1.0, 256.0));
+        } else if (w == "adc_bailout") {
+            m_scene.adc_bailout = number();
+        } else if (w == "charset") {
+            (void)next();
+        } else if (w == "number_of_waves" || w == "noise_generator" || w == "max_intersections" ||
+                   w == "irid_wavelength" || w == "mm_per_unit") {
+            (void)expression(false); // used only by features glint reports elsewhere
+        } else if (w == "hf_gray_16") {
+            (void)optional_number(1.0);
+        } else if (w == "radiosity" || w == "photons" || w == "subsurface") {
+            unsupported(t, w);
+            skip_block(t);
+        } else {
+            fail(t.loc, "expected a global setting or '}', got " + t.describe());
+        }
+    }
+}
+
+} // namespace glint::pov

@@ -1,0 +1,591 @@
+#include "pov_reader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace glint::pov {
+
+namespace {
+
+// Limits that turn a runaway scene into an error instead of a hang (docs/povray-import.md).
+constexpr std::size_t k_max_include_depth = 64;
+constexpr std::size_t k_max_includes = 10000;
+constexpr std::size_t k_max_macro_depth = 256;
+constexpr std::uint64_t k_max_steps = 50'000'000; // loop iterations plus macro calls
+
+// The folder Debian's povray-includes installs; found at run time, never copied.
+const char* const k_system_includes[] = {"/usr/share/povray-3.7/include",
+                                         "/usr/local/share/povray-3.7/include"};
+
+} // namespace
+
+std::string type_name(const Value& v) {
+    switch (v.index()) {
+    case 0:
+        return "nothing";
+    case 1:
+        return "a float";
+    case 2:
+        return std::get<Vector>(v).color ? "a colour" : "a vector";
+    case 3:
+        return "a string";
+    case 4:
+        return "an array";
+    case 5:
+        return "a transform";
+    case 6:
+        return "a pigment";
+    case 7:
+        return "a finish";
+    case 8:
+        return "an interior";
+    case 9:
+        return "a texture";
+    case 10:
+        return "an object";
+    case 11:
+        return "a camera";
+    case 12:
+        return "a light_source";
+    }
+    return "a value";
+}
+
+Reader::Reader(const PovOptions& options, Logger* log) : m_options(options), m_log(log) {}
+
+void Reader::fail(const SourceLoc& loc, const std::string& message) const {
+    throw Error(ErrorKind::scene, loc, message);
+}
+
+std::shared_ptr<const TokenFile> Reader::load(const std::string& path, const SourceLoc& at) {
+    if (auto it = m_files.find(path); it != m_files.end()) return it->second;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (at.line == 0)
+            throw Error(ErrorKind::missing_file,
+                        "scene file \"" + path + "\": cannot be read (does it exist?)");
+        throw Error(ErrorKind::missing_file, at, "include file \"" + path + "\" cannot be read");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto file = tokenize(text.str(), path);
+    m_files[path] = file;
+    return file;
+}
+
+// POV-Ray's search order (reference §2.3.4.2 "Library_Path"): the including scene's folder,
+// each +L folder, then the system include folder.
+std::string Reader::resolve_include(const std::string& name, const SourceLoc& at) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::path(name).is_absolute()) return name;
+    std::vector<fs::path> folders{fs::path(m_frames.front().file->path).parent_path()};
+    const fs::path here = fs::path(at.file).parent_path();
+    if (here != folders.front()) folders.insert(folders.begin(), here);
+    for (const std::string& l : m_options.library_paths) folders.emplace_back(l);
+    for (const char* s : k_system_includes) folders.emplace_back(s);
+    for (const fs::path& f : folders) {
+        const fs::path candidate = f / name;
+        if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    }
+    std::string where;
+    for (const fs::path& f : folders) where += (where.empty() ? "" : ", ") + f.string();
+    fail(at, "include file \"" + name + "\" not found (looked in " + where + ")");
+}
+
+PovScene Reader::read(const std::string& path) {
+    m_tables.emplace_back();
+    m_frames.push_back(Frame{load(path, SourceLoc{}), 0, FrameKind::main, 0, {}});
+    for (;;) {
+        Token t = next();
+        if (t.kind == TokenKind::end) break;
+        statement(t);
+    }
+    if (!m_conds.empty()) fail(m_conds.back().loc, "this directive has no matching #end");
+    return std::move(m_scene);
+}
+
+// --- symbols: the most local table first (reference §3.3.2.2.3 "Identifier Name Collisions")
+
+Reader::Symbol* Reader::find(const std::string& name) {
+    for (auto it = m_tables.rbegin(); it != m_tables.rend(); ++it)
+        if (auto s = it->find(name); s != it->end()) return &s->second;
+    return nullptr;
+}
+
+// #local: the current level; #declare: the most local existing one, else the global table.
+void Reader::assign(const std::string& name, Value v, bool local) {
+    Symbol* s = local ? nullptr : find(name);
+    if (!s) s = &(local ? m_tables.back() : m_tables.front())[name];
+    s->value = std::move(v);
+    s->macro.reset();
+}
+
+// --- the token stream ---
+
+Token Reader::raw_next() {
+    for (;;) {
+        Frame& f = m_frames.back();
+        const Token& t = f.file->tokens[f.pos];
+        if (t.kind != TokenKind::end) {
+            ++f.pos;
+            return t;
+        }
+        if (f.kind == FrameKind::main) return t;
+        if (f.kind == FrameKind::macro) fail(t.loc, "the macro's #end is missing");
+        pop_frame();
+        if (!m_pushed.empty()) {
+            Token ahead = std::move(m_pushed.back());
+            m_pushed.pop_back();
+            return ahead;
+        }
+    }
+}
+
+void Reader::pop_frame() {
+    const Frame& f = m_frames.back();
+    if (m_conds.size() > f.conds)
+        fail(m_conds.back().loc, "this directive has no matching #end in its file");
+    std::vector<Token> resume = std::move(m_frames.back().resume);
+    m_frames.pop_back();
+    m_tables.pop_back();
+    m_pushed.insert(m_pushed.end(), resume.begin(), resume.end());
+}
+
+const Token& Reader::peek() {
+    if (m_pushed.empty()) m_pushed.push_back(next());
+    return m_pushed.back();
+}
+
+Token Reader::next() {
+    if (!m_pushed.empty()) {
+        Token t = std::move(m_pushed.back());
+        m_pushed.pop_back();
+        return t;
+    }
+    for (;;) {
+        Token t = raw_next();
+        if (t.kind == TokenKind::directive) {
+            directive(t);
+            continue;
+        }
+        if (t.kind == TokenKind::identifier) {
+            if (Symbol* s = find(t.text); s && s->macro) {
+                invoke_macro(t, s->macro);
+                continue;
+            }
+        }
+        return t;
+    }
+}
+
+void Reader::expect(const char* punct, const char* what) {
+    Token t = next();
+    if (!t.is(punct))
+        fail(t.loc, std::string("expected '") + punct + "' " + what + ", got " + t.describe());
+}
+
+void Reader::optional_comma() {
+    if (peek().is(",")) next();
+}
+
+// Skips tokens (raw, without running anything) to the #end that closes the construct `from`
+// opened, or with `stop_at_else` to an #else/#elseif (#case/#range/#break for a #switch) at
+// the same level; the directive that stopped it is returned in `stopper`.
+void Reader::skip_to(const Token& from, bool stop_at_else, Token* stopper) {
+    int depth = 0;
+    for (;;) {
+        Frame& f = m_frames.back();
+        const Token& t = f.file->tokens[f.pos];
+        if (t.kind == TokenKind::end)
+            fail(from.loc, "#" + from.text + " has no matching #end before the end of the file");
+        ++f.pos;
+        if (t.kind != TokenKind::directive) continue;
+        const std::string& d = t.text;
+        if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" ||
+            d == "switch" || d == "macro") {
+            ++depth;
+        } else if (d == "end") {
+            if (depth == 0) {
+                if (stopper) *stopper = t;
+                return;
+            }
+            --depth;
+        } else if (depth == 0 && stop_at_else &&
+                   (d == "else" || d == "elseif" || d == "case" || d == "range" || d == "break")) {
+            if (stopper) *stopper = t;
+            return;
+        }
+    }
+}
+
+void Reader::directive(const Token& t) {
+    const std::string& d = t.text;
+    auto condition = [this]() {
+        expect("(", "before the condition");
+        const double v = number();
+        expect(")", "after the condition");
+        return v != 0.0;
+    };
+    auto ident_in_parens = [this]() {
+        expect("(", "before the identifier");
+        Token name = raw_next();
+        if (name.kind != TokenKind::identifier)
+            fail(name.loc, "expected an identifier, got " + name.describe());
+        expect(")", "after the identifier");
+        return name.text;
+    };
+    // Runs the branch if `taken`; otherwise skips to #else/#elseif/#end and acts on it.
+    auto branch = [&](bool taken) {
+        Token from = t;
+        while (!taken) {
+            Token stop;
+            skip_to(from, true, &stop);
+            if (stop.text == "end") return;
+            if (stop.text == "else") break;
+            if (stop.text == "elseif") {
+                taken = condition();
+                from = stop;
+                continue;
+            }
+            fail(stop.loc, "#" + stop.text + " outside a #switch");
+        }
+        m_conds.push_back(Cond{CondKind::if_, t.loc});
+    };
+    if (d == "if") {
+        branch(condition());
+    } else if (d == "ifdef" || d == "ifndef") {
+        const std::string name = ident_in_parens();
+        const bool defined = find(name) != nullptr;
+        branch(d == "ifdef" ? defined : !defined);
+    } else if (d == "else" || d == "elseif") {
+        // Reached from a branch that ran: skip the rest of the #if.
+        if (m_conds.empty() || m_conds.back().kind != CondKind::if_) {
+            if (!m_conds.empty() && m_conds.back().kind == CondKind::switch_ && d == "else") {
+                Cond& c = m_conds.back();
+                if (c.matched) {
+                    Token stop;
+                    skip_to(t, false, &stop);
+                    m_conds.pop_back();
+                }
+                return;
+            }
+            fail(t.loc, "#" + d + " without #if");
+        }
+        m_conds.pop_back();
+        skip_to(t, false, nullptr);
+    } else if (d == "end") {
+        end_directive(t);
+    } else if (d == "while") {
+        const std::size_t pos = m_frames.back().pos;
+        if (++m_steps > k_max_steps)
+            fail(t.loc, "more than " + std::to_string(k_max_steps) +
+                            " loop iterations and macro calls (a runaway #while?)");
+        if (condition()) {
+            Cond c{CondKind::while_, t.loc};
+            c.pos = pos;
+            m_conds.push_back(c);
+        } else {
+            skip_to(t, false, nullptr);
+        }
+    } else if (d == "for") {
+        expect("(", "after #for");
+        Token name = raw_next();
+        if (name.kind != TokenKind::identifier)
+            fail(name.loc, "expected the loop variable, got " + name.describe());
+        expect(",", "after the loop variable");
+        const double start = number();
+        expect(",", "after the start value");
+        const double end = number();
+        double step = 1.0;
+        if (peek().is(",")) {
+            next();
+            step = number();
+        }
+        expect(")", "after #for's values");
+        if (step == 0.0) fail(t.loc, "#for step is 0 (the loop would never end)");
+        assign(name.text, start, false);
+        if (step > 0 ? start > end : start < end) {
+            skip_to(t, false, nullptr);
+            return;
+        }
+        Cond c{CondKind::for_, t.loc};
+        c.pos = m_frames.back().pos;
+        c.variable = name.text;
+        c.end = end;
+        c.step = step;
+        m_conds.push_back(c);
+    } else if (d == "switch") {
+        expect("(", "after #switch");
+        const double value = number();
+        expect(")", "after #switch's value");
+        Cond c{CondKind::switch_, t.loc};
+        c.value = value;
+        m_conds.push_back(c);
+        // Run the first clause that matches (reference §3.3.2.6.4 "The #switch ... Directives").
+        for (;;) {
+            Token stop;
+            skip_to(t, true, &stop);
+            if (stop.text == "end") {
+                m_conds.pop_back();
+                return;
+            }
+            if (stop.text == "else") {
+                m_conds.back().matched = true;
+                return;
+            }
+            if (stop.text == "break") continue;
+            bool match = false;
+            expect("(", "after #case or #range");
+            if (stop.text == "case") {
+                match = std::abs(number() - value) < 1e-10;
+            } else if (stop.text == "range") {
+                const double lo = number();
+                optional_comma();
+                const double hi = number();
+                match = value >= lo && value <= hi;
+            } else {
+                fail(stop.loc, "#" + stop.text + " inside a #switch (expected #case or #range)");
+            }
+            expect(")", "after the clause's value");
+            if (match) {
+                m_conds.back().matched = true;
+                return;
+            }
+        }
+    } else if (d == "case" || d == "range") {
+        // A clause after one that ran without #break: POV-Ray falls through into it.
+        if (m_conds.empty() || m_conds.back().kind != CondKind::switch_)
+            fail(t.loc, "#" + d + " outside a #switch");
+        expect("(", "after the clause");
+        (void)number();
+        if (d == "range") {
+            optional_comma();
+            (void)number();
+        }
+        expect(")", "after the clause's value");
+    } else if (d == "break") {
+        // Leaves the innermost #switch or loop.
+        while (!m_conds.empty() && m_conds.back().kind == CondKind::if_) {
+            m_conds.pop_back();
+            skip_to(t, false, nullptr);
+        }
+        if (m_conds.empty() || m_conds.back().kind == CondKind::macro)
+            fail(t.loc, "#break outside a #switch or loop");
+        m_conds.pop_back();
+        skip_to(t, false, nullptr);
+    } else if (d == "declare" || d == "local") {
+        declare(t, d == "local");
+    } else if (d == "undef") {
+        Token name = raw_next();
+        for (auto it = m_tables.rbegin(); it != m_tables.rend(); ++it)
+            if (it->erase(name.text)) break;
+    } else if (d == "macro") {
+        define_macro(t);
+    } else if (d == "include") {
+        include(t);
+    } else if (d == "version") {
+        const double v = number();
+        if (peek().is(";")) next();
+        m_scene.version = v;
+    } else if (d == "default") {
+        expect("{", "after #default");
+        for (;;) {
+            Token k = next();
+            if (k.is("}")) break;
+            if (k.is_word("finish"))
+                m_default_texture.finish = finish_block(m_default_texture.finish);
+            else if (k.is_word("pigment"))
+                m_default_texture.pigment = pigment_block(m_default_texture.pigment);
+            else if (k.is_word("texture"))
+                m_default_texture = texture_block(m_default_texture);
+            else if (k.is_word("normal"))
+                unsupported(k, "normal");
+            else
+                fail(k.loc, "expected finish, pigment or texture in #default, got " + k.describe());
+        }
+    } else if (d == "debug" || d == "warning" || d == "error") {
+        const std::string text = string_expr();
+        if (d == "error") fail(t.loc, "#error: " + text);
+        if (m_log)
+            m_log->log(d == "debug" ? LogLevel::info : LogLevel::warning,
+                       t.loc.to_string() + ": #" + d + ": " + text);
+    } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "render" ||
+               d == "statistics") {
+        unsupported(t, "#" + d);
+        fail(t.loc, "#" + d + " is not supported (glint reads no files but includes)");
+    } else {
+        fail(t.loc, "unknown directive '#" + d + "'");
+    }
+}
+
+void Reader::end_directive(const Token& t) {
+    if (m_conds.empty()) fail(t.loc, "#end without a directive to close");
+    if (m_conds.size() <= m_frames.back().conds)
+        fail(t.loc, "#end closes a directive of another file or macro");
+    Cond c = m_conds.back();
+    m_conds.pop_back();
+    switch (c.kind) {
+    case CondKind::if_:
+    case CondKind::switch_:
+        return;
+    case CondKind::while_: {
+        m_frames.back().pos = c.pos;
+        if (++m_steps > k_max_steps)
+            fail(c.loc, "more than " + std::to_string(k_max_steps) +
+                            " loop iterations and macro calls (a runaway #while?)");
+        expect("(", "before the condition");
+        const double v = number();
+        expect(")", "after the condition");
+        if (v != 0.0)
+            m_conds.push_back(c);
+        else
+            skip_to(Token{TokenKind::directive, "while", 0, c.loc}, false, nullptr);
+        return;
+    }
+    case CondKind::for_: {
+        if (++m_steps > k_max_steps)
+            fail(c.loc, "more than " + std::to_string(k_max_steps) +
+                            " loop iterations and macro calls (a runaway #for?)");
+        Symbol* s = find(c.variable);
+        const double* v = s ? std::get_if<double>(&s->value) : nullptr;
+        if (!v) fail(c.loc, "the #for variable \"" + c.variable + "\" is no longer a float");
+        const double next_value = *v + c.step;
+        assign(c.variable, next_value, false);
+        if (c.step > 0 ? next_value <= c.end : next_value >= c.end) {
+            m_frames.back().pos = c.pos;
+            m_conds.push_back(c);
+        }
+        return;
+    }
+    case CondKind::macro:
+        // The macro's body is done: back to the caller.
+        m_frames.pop_back();
+        m_tables.pop_back();
+        return;
+    }
+}
+
+void Reader::include(const Token& t) {
+    const std::string name = string_expr();
+    if (m_frames.size() > k_max_include_depth)
+        fail(t.loc, "includes nested more than " + std::to_string(k_max_include_depth) +
+                        " deep (an include cycle?)");
+    if (++m_includes > k_max_includes)
+        fail(t.loc, "more than " + std::to_string(k_max_includes) + " includes");
+    const std::string path = resolve_include(name, t.loc);
+    auto file = load(path, t.loc);
+    m_tables.emplace_back();
+    m_frames.push_back(Frame{file, 0, FrameKind::include, m_conds.size(), std::move(m_pushed)});
+    m_pushed.clear();
+}
+
+void Reader::define_macro(const Token& t) {
+    Token name = raw_next();
+    if (name.kind != TokenKind::identifier)
+        fail(name.loc, "expected the macro's name, got " + name.describe());
+    auto m = std::make_shared<Macro>();
+    m->file = m_frames.back().file;
+    m->loc = name.loc;
+    Token open = raw_next();
+    if (!open.is("("))
+        fail(open.loc, "expected '(' after the macro's name, got " + open.describe());
+    for (;;) {
+        Token p = raw_next();
+        if (p.is(")")) break;
+        if (p.is(",")) continue;
+        bool optional = false;
+        if (p.is_word("optional")) {
+            optional = true;
+            p = raw_next();
+        }
+        if (p.kind != TokenKind::identifier)
+            fail(p.loc, "expected a parameter name, got " + p.describe());
+        m->params.push_back(p.text);
+        m->optional.push_back(optional);
+    }
+    m->body = m_frames.back().pos;
+    skip_to(t, false, nullptr);
+    Symbol* s = find(name.text);
+    if (!s) s = &m_tables.front()[name.text];
+    s->value = std::monostate{};
+    s->macro = m;
+}
+
+void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro) {
+    if (++m_steps > k_max_steps)
+        fail(name.loc, "more than " + std::to_string(k_max_steps) +
+                           " loop iterations and macro calls (runaway recursion?)");
+    std::size_t depth = 0;
+    for (const Frame& f : m_frames) depth += f.kind == FrameKind::macro;
+    if (depth >= k_max_macro_depth)
+        fail(name.loc, "macro calls nested more than " + std::to_string(k_max_macro_depth) +
+                           " deep (runaway recursion?)");
+    expect("(", ("after the macro name " + name.text).c_str());
+    Table args;
+    for (std::size_t i = 0; i < macro->params.size(); ++i) {
+        if (i > 0 && !peek().is(")")) {
+            if (!peek().is(","))
+                fail(peek().loc, "expected ',' between the arguments of " + name.text + ", got " +
+                                     peek().describe());
+            next();
+        }
+        if (peek().is(")") || peek().is(",")) {
+            if (!macro->optional[i])
+                fail(peek().loc, "macro " + name.text + " expects " +
+                                     std::to_string(macro->params.size()) + " arguments; \"" +
+                                     macro->params[i] + "\" is missing");
+            continue;
+        }
+        args[macro->params[i]].value = any_value();
+    }
+    Token close = next();
+    if (!close.is(")"))
+        fail(close.loc, "expected ')' after the " + std::to_string(macro->params.size()) +
+                            " arguments of " + name.text + ", got " + close.describe());
+    // The tokens read ahead belong to the caller; they were all consumed above.
+    m_tables.push_back(std::move(args));
+    m_frames.push_back(Frame{macro->file, macro->body, FrameKind::macro, m_conds.size(), {}});
+    m_conds.push_back(Cond{CondKind::macro, name.loc});
+}
+
+void Reader::declare(const Token& t, bool local) {
+    Token name = raw_next();
+    if (name.is_word("deprecated")) name = raw_next();
+    if (name.kind != TokenKind::identifier)
+        fail(name.loc, "expected an identifier after #" + t.text + ", got " + name.describe());
+    // Element assignment: #declare A[i][j] = v;
+    std::vector<int> index;
+    while (peek().is("[")) {
+        next();
+        index.push_back(static_cast<int>(std::floor(number() + 1e-9)));
+        expect("]", "after the array index");
+    }
+    expect("=", ("after #" + t.text + " " + name.text).c_str());
+    Value v = any_value();
+    if (peek().is(";")) next();
+    if (index.empty()) {
+        assign(name.text, std::move(v), local);
+        return;
+    }
+    Symbol* s = find(name.text);
+    auto* array = s ? std::get_if<std::shared_ptr<Array>>(&s->value) : nullptr;
+    if (!array) fail(name.loc, "\"" + name.text + "\" is not an array");
+    Array& a = **array;
+    if (index.size() != a.dims.size())
+        fail(name.loc, "\"" + name.text + "\" has " + std::to_string(a.dims.size()) +
+                           " dimensions, indexed with " + std::to_string(index.size()));
+    std::size_t flat = 0;
+    for (std::size_t k = 0; k < index.size(); ++k) {
+        if (index[k] < 0 || index[k] >= a.dims[k])
+            fail(name.loc, "index " + std::to_string(index[k]) + " out of range for \"" +
+                               name.text + "\" (size " + std::to_string(a.dims[k]) + ")");
+        flat = flat * a.dims[k] + index[k];
+    }
+    a.items[flat] = std::move(v);
+}
+
+} // namespace glint::pov

@@ -1,0 +1,161 @@
+#pragma once
+// The SDL interpreter: it reads a .pov file and its includes token by token, runs the
+// directives (reference §3.3.2 "Language Directives") as it goes, and collects the scene items
+// the file declares. pov_to_ir.cpp turns the result into glint's scene IR.
+#include "glint/core/log.h"
+#include "glint/io/pov_import.h"
+#include "pov_lexer.h"
+#include "pov_value.h"
+
+#include <map>
+#include <set>
+
+namespace glint::pov {
+
+// What the file leaves behind once it has been read.
+struct PovScene {
+    std::optional<Camera> camera;
+    std::vector<Light> lights;
+    // Top-level objects, each with the default texture in force when it was parsed.
+    struct Placed {
+        std::shared_ptr<const Object> object;
+        Texture default_texture;
+    };
+    std::vector<Placed> objects;
+    Vector background{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    Vector ambient_light{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
+    std::optional<double> assumed_gamma;
+    int max_trace_level = 5;
+    double adc_bailout = 1.0 / 255.0;
+    double version = 3.62; // no #version: POV-Ray 3.7 parses with the 3.62 rules
+    bool uses_clock = false;
+    // Every unsupported feature met, in order of first use, with its first location and count.
+    struct Feature {
+        std::string name;
+        SourceLoc first;
+        int count = 0;
+    };
+    std::vector<Feature> unsupported;
+};
+
+class Reader {
+  public:
+    Reader(const PovOptions& options, Logger* log);
+    PovScene read(const std::string& path);
+
+  private:
+    struct Macro {
+        std::shared_ptr<const TokenFile> file;
+        std::size_t body = 0; // index of the first body token
+        std::vector<std::string> params;
+        std::vector<bool> optional;
+        SourceLoc loc;
+    };
+    struct Symbol {
+        Value value;
+        std::shared_ptr<const Macro> macro;
+    };
+    using Table = std::map<std::string, Symbol>;
+    enum class FrameKind { main, include, macro };
+    struct Frame {
+        std::shared_ptr<const TokenFile> file;
+        std::size_t pos = 0;
+        FrameKind kind = FrameKind::main;
+        std::size_t conds = 0; // size of m_conds when the frame started
+        // Tokens read ahead from the includer before the include began; they follow it.
+        std::vector<Token> resume;
+    };
+    enum class CondKind { if_, while_, for_, switch_, macro };
+    struct Cond {
+        Cond(CondKind k, SourceLoc l) : kind(k), loc(std::move(l)) {}
+        CondKind kind;
+        SourceLoc loc;
+        std::size_t pos = 0;      // while: the condition; for: the body
+        std::string variable;     // for
+        double end = 0, step = 1; // for
+        double value = 0;         // switch
+        bool matched = false;     // switch: a clause ran
+    };
+
+    // --- the token stream (pov_reader.cpp) ---
+    Token next(); // the next token after directives and macro calls
+    const Token& peek();
+    void push_back(Token t) { m_pushed.push_back(std::move(t)); }
+    Token raw_next(); // the next token of the current frame, no directive processing
+    void directive(const Token& t);
+    void skip_to(const Token& from, bool stop_at_else, Token* stopper);
+    void end_directive(const Token& t);
+    void include(const Token& t);
+    void invoke_macro(const Token& name, std::shared_ptr<const Macro> macro);
+    void declare(const Token& t, bool local);
+    void define_macro(const Token& t);
+    void pop_frame();
+    std::shared_ptr<const TokenFile> load(const std::string& path, const SourceLoc& at);
+    std::string resolve_include(const std::string& name, const SourceLoc& at) const;
+
+    // --- symbols ---
+    Symbol* find(const std::string& name);
+    void assign(const std::string& name, Value v, bool local);
+
+    // --- expressions (pov_expr.cpp) ---
+    Value expression(bool relational = false);
+    Value logical(bool relational);
+    Value relation(bool relational);
+    Value additive();
+    Value multiplicative();
+    Value unary();
+    Value postfix(Value v);
+    Value primary();
+    Value call(const Token& name);
+    Vector vector_literal(const Token& open);
+    double number(); // a float expression
+    Vec3d vec3();    // a vector expression, floats promoted
+    Vector color();  // a colour expression (with or without `color`)
+    std::string string_expr();
+    Value any_value(); // a macro argument or a #declare's right-hand side
+    bool is_item_keyword(const Token& t) const;
+
+    // --- scene items (pov_items.cpp) ---
+    void statement(const Token& t);
+    std::shared_ptr<const Object> object(const Token& t);
+    bool object_modifier(const Token& t, Object& o);
+    bool transform_modifier(const Token& t, Mat4d& m);
+    Mat4d transform_block();
+    Pigment pigment_block(const Pigment& base);
+    void pigment_body(Pigment& p);
+    Finish finish_block(const Finish& base);
+    Interior interior_block(const Interior& base);
+    Texture texture_block(const Texture& base);
+    Camera camera_block();
+    Light light_block();
+    void global_settings();
+    void skip_block(const Token& keyword);
+    void unsupported(const Token& t, const std::string& feature);
+    void record(const Uses& uses); // into the scene's list of unsupported features
+    void begin_item() { m_sinks.emplace_back(); }
+    Uses end_item();
+    bool starts_value(const Token& t);
+    double optional_number(double absent);
+    void expect(const char* punct, const char* what);
+    void optional_comma();
+    [[noreturn]] void fail(const SourceLoc& loc, const std::string& message) const;
+
+    const PovOptions& m_options;
+    Logger* m_log;
+    PovScene m_scene;
+    std::vector<Frame> m_frames;
+    std::vector<Table> m_tables; // [0]: the main file's (global) table
+    std::vector<Cond> m_conds;
+    std::vector<Token> m_pushed;
+    std::map<std::string, std::shared_ptr<const TokenFile>> m_files;
+    std::size_t m_includes = 0;
+    std::uint64_t m_steps = 0; // loop iterations and macro calls, against runaway scripts
+    std::vector<Uses> m_sinks; // where unsupported() records, innermost item last
+    std::vector<std::uint64_t> m_streams;
+    Texture m_default_texture;
+};
+
+void apply_transform(Object& o, const Mat4d& m);
+void apply_transform(Texture& t, const Mat4d& m);
+
+} // namespace glint::pov

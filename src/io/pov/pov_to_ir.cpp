@@ -1,0 +1,397 @@
+// The read SDL scene as glint's scene IR (docs/povray-import.md "Mapping"): the same tree the
+// YAML loader builds, with every node located in the .pov file it came from, so validation
+// reports positions in the user's own file.
+#include "glint/geometry/transform.h"
+#include "pov_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace glint {
+
+namespace {
+
+using namespace pov;
+
+std::string number_text(double v) {
+    if (v == 0.0) v = 0.0;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+class IrBuilder {
+  public:
+    IrBuilder(const PovScene& scene, const PovOptions& options, Logger* log)
+        : m_scene(scene), m_options(options), m_log(log) {}
+    ir::NodePtr run(const std::string& path);
+    const Uses& found() const { return m_extra; }
+
+  private:
+    ir::NodePtr node(ir::NodeKind kind, const SourceLoc& loc) {
+        auto n = std::make_shared<ir::Node>();
+        n->kind = kind;
+        n->loc = loc;
+        return n;
+    }
+    ir::NodePtr num(double v, const SourceLoc& loc) {
+        auto n = node(ir::NodeKind::scalar, loc);
+        n->scalar = number_text(v);
+        return n;
+    }
+    ir::NodePtr text(const std::string& s, const SourceLoc& loc) {
+        auto n = node(ir::NodeKind::scalar, loc);
+        n->scalar = s;
+        n->quoted = true;
+        return n;
+    }
+    ir::NodePtr word(const std::string& s, const SourceLoc& loc) {
+        auto n = node(ir::NodeKind::scalar, loc);
+        n->scalar = s;
+        return n;
+    }
+    ir::NodePtr vec(const Vec3d& v, const SourceLoc& loc) {
+        auto n = node(ir::NodeKind::sequence, loc);
+        for (int i = 0; i < 3; ++i) n->items.push_back(num(v[i], loc));
+        return n;
+    }
+    ir::NodePtr rgb(const Vector& c, const SourceLoc& loc) {
+        return vec(Vec3d(c.c[0], c.c[1], c.c[2]), loc);
+    }
+    static void put(ir::Node& map, const std::string& key, ir::NodePtr value) {
+        map.entries.push_back({key, value->loc, std::move(value)});
+    }
+
+    void flatten(const Object& o, const Texture* inherited, const std::optional<Interior>& interior,
+                 const Texture& default_texture, ir::Node& shapes);
+    std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
+    ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc);
+    ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
+    void unsupported(const std::string& feature, const SourceLoc& loc) {
+        m_extra.push_back(Use{feature, loc});
+    }
+
+    const PovScene& m_scene;
+    const PovOptions& m_options;
+    Logger* m_log;
+    ir::NodePtr m_materials;
+    std::map<std::string, std::string> m_material_names; // parameters -> name
+    Uses m_extra;                                        // found while mapping
+};
+
+ir::NodePtr IrBuilder::transform(const Mat4d& m, const SourceLoc& loc) {
+    // glint writes matrices in the column-vector convention (docs/scene-format.md).
+    auto list = node(ir::NodeKind::sequence, loc);
+    auto op = node(ir::NodeKind::map, loc);
+    auto rows = node(ir::NodeKind::sequence, loc);
+    for (int r = 0; r < 4; ++r) {
+        auto row = node(ir::NodeKind::sequence, loc);
+        for (int c = 0; c < 4; ++c)
+            row->items.push_back(num(r == 3 ? (c == 3 ? 1.0 : 0.0) : m[c][r], loc));
+        rows->items.push_back(row);
+    }
+    put(*op, "matrix", rows);
+    list->items.push_back(op);
+    return list;
+}
+
+ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc) {
+    if (p.kind == Pigment::Kind::color) return rgb(p.color, loc);
+    // glint's checker is POV-Ray's solid checker in world space with a cell size; a pattern
+    // moved, turned or stretched with its object needs texture transforms (issue 13).
+    double s = 0.0;
+    const Mat4d& m = p.transform;
+    const bool uniform = m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
+                         m[2][0] == 0 && m[2][1] == 0 && m[3][0] == 0 && m[3][1] == 0 &&
+                         m[3][2] == 0 && m[0][0] > 0 && m[0][0] == m[1][1] && m[1][1] == m[2][2];
+    if (uniform) {
+        s = m[0][0];
+    } else {
+        unsupported("checker moved, turned or stretched (texture transforms)", loc);
+        s = 1.0;
+    }
+    auto t = node(ir::NodeKind::map, loc);
+    put(*t, "type", word("checker", loc));
+    put(*t, "size", num(s, loc));
+    put(*t, "color1", rgb(p.color1, loc));
+    put(*t, "color2", rgb(p.color2, loc));
+    return t;
+}
+
+std::string IrBuilder::material(const Texture& t, const std::optional<Interior>& in,
+                                const SourceLoc& loc) {
+    const Finish& f = t.finish;
+    auto m = node(ir::NodeKind::map, loc);
+    put(*m, "type", word("povray", loc));
+    put(*m, "pigment", pigment(t.pigment, loc));
+    Vector ft = t.pigment.color;
+    if (t.pigment.kind == Pigment::Kind::checker) {
+        if (t.pigment.color1.c[3] != t.pigment.color2.c[3] ||
+            t.pigment.color1.c[4] != t.pigment.color2.c[4])
+            unsupported("checker colours with different filter or transmit", loc);
+        ft = t.pigment.color1;
+    }
+    if (ft.c[3] != 0.0 && m_scene.version < 3.7)
+        unsupported("filter under #version 3.6 rules (another alpha)", loc);
+    put(*m, "filter", num(ft.c[3], loc));
+    put(*m, "transmit", num(ft.c[4], loc));
+    put(*m, "ambient", rgb(f.ambient, loc));
+    put(*m, "emission", rgb(f.emission, loc));
+    put(*m, "diffuse", num(f.diffuse, loc));
+    put(*m, "brilliance", num(f.brilliance, loc));
+    put(*m, "phong", num(f.phong, loc));
+    put(*m, "phong_size", num(f.phong_size, loc));
+    put(*m, "specular", num(f.specular, loc));
+    put(*m, "roughness", num(f.roughness, loc));
+    put(*m, "metallic", num(f.metallic, loc));
+    put(*m, "reflection", rgb(f.reflection, loc));
+    if (f.reflection_min) put(*m, "reflection_min", rgb(*f.reflection_min, loc));
+    put(*m, "reflection_falloff", num(f.reflection_falloff, loc));
+    put(*m, "fresnel", word(f.fresnel ? "true" : "false", loc));
+    put(*m, "reflection_metallic", num(f.reflection_metallic, loc));
+    put(*m, "reflection_exponent", num(f.reflection_exponent, loc));
+    put(*m, "conserve_energy", word(f.conserve_energy ? "true" : "false", loc));
+    const Interior i = in.value_or(Interior{});
+    put(*m, "ior", num(in ? i.ior : f.ior.value_or(1.0), loc));
+    put(*m, "fade_distance", num(i.fade_distance, loc));
+    put(*m, "fade_power", num(i.fade_power, loc));
+    put(*m, "fade_color", rgb(i.fade_color, loc));
+    // One material per distinct set of parameters.
+    std::ostringstream key;
+    std::function<void(const ir::Node&)> dump = [&](const ir::Node& n) {
+        key << n.scalar << '[';
+        for (const auto& it : n.items) dump(*it);
+        for (const auto& e : n.entries) {
+            key << e.key << ':';
+            dump(*e.value);
+        }
+        key << ']';
+    };
+    dump(*m);
+    auto [it, fresh] = m_material_names.try_emplace(key.str(), "");
+    if (fresh) {
+        it->second = "m" + std::to_string(m_material_names.size() - 1);
+        put(*m_materials, it->second, m);
+        m_materials->entries.back().key_loc = loc;
+    }
+    return it->second;
+}
+
+void IrBuilder::flatten(const Object& o, const Texture* inherited,
+                        const std::optional<Interior>& interior, const Texture& default_texture,
+                        ir::Node& shapes) {
+    m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
+    const Texture* tex = o.texture ? &*o.texture : inherited;
+    const std::optional<Interior> in = o.interior ? o.interior : interior;
+    if (o.kind == Object::Kind::group) {
+        for (const auto& child : o.children) flatten(*child, tex, in, default_texture, shapes);
+        return;
+    }
+    const Texture& t = tex ? *tex : default_texture;
+    for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
+        m_extra.insert(m_extra.end(), u->begin(), u->end());
+    if (in) m_extra.insert(m_extra.end(), in->uses.begin(), in->uses.end());
+    const SourceLoc& loc = o.loc;
+    auto s = node(ir::NodeKind::map, loc);
+    switch (o.kind) {
+    case Object::Kind::sphere:
+        put(*s, "type", word("sphere", loc));
+        put(*s, "center", vec(o.a, loc));
+        put(*s, "radius", num(o.number, loc));
+        break;
+    case Object::Kind::plane: {
+        put(*s, "type", word("plane", loc));
+        const double len = o.a.length();
+        put(*s, "normal", vec(o.a, loc));
+        put(*s, "point", vec(len > 0.0 ? o.a / len * o.number : Vec3d(0.0), loc));
+        break;
+    }
+    case Object::Kind::box:
+    case Object::Kind::mesh: {
+        put(*s, "type", word("mesh", loc));
+        auto vertices = node(ir::NodeKind::sequence, loc);
+        auto triangles = node(ir::NodeKind::sequence, loc);
+        auto normals = node(ir::NodeKind::sequence, loc);
+        auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
+            auto t3 = node(ir::NodeKind::sequence, loc);
+            for (std::size_t i : {a, b, c}) t3->items.push_back(num(double(i), loc));
+            triangles->items.push_back(t3);
+        };
+        if (o.kind == Object::Kind::box) {
+            // The eight corners and twelve triangles of the axis-aligned box; POV-Ray
+            // shades both sides, so the winding does not matter.
+            const Vec3d lo(std::min(o.a.x, o.b.x), std::min(o.a.y, o.b.y), std::min(o.a.z, o.b.z));
+            const Vec3d hi(std::max(o.a.x, o.b.x), std::max(o.a.y, o.b.y), std::max(o.a.z, o.b.z));
+            for (int k = 0; k < 8; ++k)
+                vertices->items.push_back(
+                    vec(Vec3d(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z), loc));
+            const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+            for (const auto& f : faces) {
+                tri(f[0], f[1], f[2]);
+                tri(f[0], f[2], f[3]);
+            }
+        } else {
+            bool smooth = false;
+            for (const Triangle& tr : o.triangles) smooth |= tr.n.has_value();
+            std::size_t i = 0;
+            for (const Triangle& tr : o.triangles) {
+                const Vec3d face = (tr.p[1] - tr.p[0]).cross(tr.p[2] - tr.p[0]);
+                for (int k = 0; k < 3; ++k) {
+                    vertices->items.push_back(vec(tr.p[k], loc));
+                    if (smooth) {
+                        Vec3d n = tr.n ? (*tr.n)[k] : face;
+                        if (n.length() == 0.0) n = face.length() > 0.0 ? face : Vec3d(0, 1, 0);
+                        normals->items.push_back(vec(n, loc));
+                    }
+                }
+                tri(i, i + 1, i + 2);
+                i += 3;
+            }
+        }
+        put(*s, "vertices", vertices);
+        put(*s, "triangles", triangles);
+        if (!normals->items.empty()) put(*s, "normals", normals);
+        break;
+    }
+    case Object::Kind::group:
+        break;
+    }
+    put(*s, "material", text(material(t, in, loc), loc));
+    if (o.transform != Mat4d()) put(*s, "transform", transform(o.transform, loc));
+    shapes.items.push_back(s);
+}
+
+ir::NodePtr IrBuilder::run(const std::string& path) {
+    const SourceLoc top{path, 1, 1};
+    auto doc = node(ir::NodeKind::map, top);
+    put(*doc, "glint", num(1, top));
+    put(*doc, "image", node(ir::NodeKind::map, top));
+
+    const Camera cam = m_scene.camera.value_or(Camera{});
+    const SourceLoc cl = m_scene.camera ? cam.loc : top;
+    auto c = node(ir::NodeKind::map, cl);
+    put(*c, "type", word(cam.orthographic ? "orthographic" : "perspective", cl));
+    put(*c, "position", vec(cam.location, cl));
+    put(*c, "direction", vec(cam.direction, cl));
+    put(*c, "right", vec(cam.right, cl));
+    put(*c, "up", vec(cam.up, cl));
+    put(*doc, "camera", c);
+
+    put(*doc, "background", rgb(m_scene.background, top));
+    auto integ = node(ir::NodeKind::map, top);
+    put(*integ, "type", word("whitted", top));
+    // POV-Ray counts the camera ray as level 1 (povray-3.7.md §4.5).
+    put(*integ, "max_depth", num(m_scene.max_trace_level - 1, top));
+    put(*integ, "adc_bailout", num(m_scene.adc_bailout, top));
+    put(*integ, "ambient", rgb(m_scene.ambient_light, top));
+    put(*doc, "integrator", integ);
+
+    m_materials = node(ir::NodeKind::map, top);
+    auto shapes = node(ir::NodeKind::sequence, top);
+    for (const PovScene::Placed& p : m_scene.objects)
+        flatten(*p.object, nullptr, std::nullopt, p.default_texture, *shapes);
+
+    auto lights = node(ir::NodeKind::sequence, top);
+    for (const Light& l : m_scene.lights) {
+        const SourceLoc& loc = l.loc;
+        auto n = node(ir::NodeKind::map, loc);
+        const bool fade = l.fade_power > 0.0 && std::abs(l.fade_distance) > 1e-10;
+        if (l.kind == Light::Kind::parallel) {
+            // POV-Ray's parallel light stops shadow rays at the plane through its position;
+            // glint's directional light does not (docs/povray-import.md).
+            put(*n, "type", word("directional", loc));
+            put(*n, "direction", vec(l.point_at - l.position, loc));
+            put(*n, "intensity", rgb(l.color, loc));
+            if (fade) unsupported("fade on a parallel light", loc);
+        } else if (l.kind == Light::Kind::spot) {
+            put(*n, "type", word("spot", loc));
+            put(*n, "position", vec(l.position, loc));
+            put(*n, "point_at", vec(l.point_at, loc));
+            put(*n, "intensity", rgb(l.color, loc));
+            put(*n, "radius", num(l.radius, loc));
+            put(*n, "falloff", num(std::max(l.radius, l.falloff), loc));
+            put(*n, "tightness", num(l.tightness, loc));
+            if (fade) {
+                put(*n, "fade", word("true", loc));
+                put(*n, "fade_distance", num(l.fade_distance, loc));
+                put(*n, "fade_power", num(l.fade_power, loc));
+            }
+        } else {
+            put(*n, "type", word("point", loc));
+            put(*n, "position", vec(l.position, loc));
+            put(*n, "intensity", rgb(l.color, loc));
+            if (fade) {
+                put(*n, "falloff", word("pov", loc));
+                put(*n, "fade_distance", num(l.fade_distance, loc));
+                put(*n, "fade_power", num(l.fade_power, loc));
+            }
+        }
+        lights->items.push_back(n);
+    }
+    if (!m_materials->entries.empty()) put(*doc, "materials", m_materials);
+    put(*doc, "shapes", shapes);
+    put(*doc, "lights", lights);
+
+    // Gamma (povray-3.7.md §5): glint's maths is linear on the numbers as written, which is
+    // POV-Ray's `#version 3.7` with assumed_gamma 1.
+    if (m_scene.assumed_gamma && std::abs(*m_scene.assumed_gamma - 1.0) > 1e-9)
+        unsupported("assumed_gamma " + number_text(*m_scene.assumed_gamma) +
+                        " (glint works in linear light: assumed_gamma 1)",
+                    top);
+    else if (!m_scene.assumed_gamma && m_scene.version < 3.7)
+        unsupported("legacy gamma (no #version 3.7 and no assumed_gamma)", top);
+    return doc;
+}
+
+} // namespace
+
+bool is_pov_file(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return ext == ".pov";
+}
+
+ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Logger* log,
+                          bool* animated) {
+    pov::Reader reader(options, log);
+    PovScene scene = reader.read(path);
+    IrBuilder builder(scene, options, log);
+    ir::NodePtr doc = builder.run(path);
+    if (animated) *animated = scene.uses_clock;
+    // Every unsupported feature once, in order of first use, with how often it is used.
+    std::vector<PovScene::Feature> features = scene.unsupported;
+    for (const Use& u : builder.found()) {
+        auto it = std::find_if(features.begin(), features.end(),
+                               [&](const PovScene::Feature& f) { return f.name == u.feature; });
+        if (it == features.end())
+            features.push_back({u.feature, u.loc, 1});
+        else
+            ++it->count;
+    }
+    if (features.empty()) return doc;
+    auto describe = [](const PovScene::Feature& f) {
+        return "unsupported POV-Ray feature '" + f.name + "' (" + std::to_string(f.count) +
+               (f.count == 1 ? " use" : " uses") + ", first here)";
+    };
+    if (options.lenient) {
+        if (log)
+            for (const PovScene::Feature& f : features)
+                log->warn(f.first.to_string() + ": " + describe(f) + ": left out (--lenient)");
+        return doc;
+    }
+    std::vector<Diagnostic> list;
+    for (const PovScene::Feature& f : features) list.push_back({f.first, describe(f)});
+    list.push_back(
+        {SourceLoc{path, 0, 0}, std::to_string(features.size()) + " unsupported feature" +
+                                    (features.size() == 1 ? "" : "s") +
+                                    " (--lenient renders without them, with a warning for each)"});
+    throw Error(ErrorKind::scene, std::move(list));
+}
+
+} // namespace glint

@@ -1,0 +1,124 @@
+#pragma once
+// The values of the SDL interpreter: numbers, vectors and colours (POV-Ray's promotion rules,
+// reference §3.3.1.5–3.3.1.7), strings, arrays, and the scene items a `#declare` can hold
+// (pigment, finish, interior, texture, object, camera, light). Items are immutable once made;
+// a modifier applied to a declared item works on a copy.
+#include "glint/core/error.h"
+#include "glint/core/math.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint::pov {
+
+// One use of a feature glint cannot express yet. Items remember theirs, and only the items
+// that end up in the scene report them: declaring a marble texture in an include is no error.
+struct Use {
+    std::string feature;
+    SourceLoc loc;
+};
+using Uses = std::vector<Use>;
+
+// A vector of 2 to 5 components; colours are rgbft (5 components, `color` set).
+struct Vector {
+    std::array<double, 5> c{0.0, 0.0, 0.0, 0.0, 0.0};
+    int size = 3;
+    bool color = false;
+};
+
+struct Pigment {
+    enum class Kind { color, checker } kind = Kind::color;
+    Vector color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};  // POV-Ray's default pigment is black
+    Vector color1{{0.0, 0.0, 1.0, 0.0, 0.0}, 5, true}; // checker defaults: blue and green
+    Vector color2{{0.0, 1.0, 0.0, 0.0, 0.0}, 5, true};
+    Mat4d transform;    // pattern space -> world (row vectors, p' = p·M)
+    bool given = false; // written in the scene (not the default)
+    Uses uses;
+};
+
+// POV-Ray 3.7's default finish (povray-3.7.md §3); `#default { finish {…} }` replaces it.
+struct Finish {
+    Vector ambient{{0.1, 0.1, 0.1, 0.0, 0.0}, 5, true};
+    Vector emission{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    double diffuse = 0.6, brilliance = 1.0, phong = 0.0, phong_size = 40.0, specular = 0.0,
+           roughness = 0.05, metallic = 0.0;
+    Vector reflection{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    std::optional<Vector> reflection_min;
+    double reflection_falloff = 1.0, reflection_metallic = 0.0, reflection_exponent = 1.0;
+    bool fresnel = false, conserve_energy = false;
+    std::optional<double> ior; // the 3.1 syntax `finish { ior … }`
+    Uses uses;
+};
+
+struct Interior {
+    double ior = 1.0, fade_distance = 0.0, fade_power = 0.0;
+    Vector fade_color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    Uses uses;
+};
+
+struct Texture {
+    Pigment pigment;
+    Finish finish;
+    Uses uses;
+};
+
+struct Triangle {
+    std::array<Vec3d, 3> p;
+    std::optional<std::array<Vec3d, 3>> n; // smooth_triangle
+};
+
+struct Object {
+    enum class Kind { sphere, plane, box, mesh, group } kind = Kind::sphere;
+    SourceLoc loc;
+    Vec3d a, b;          // sphere centre; plane normal; box corners
+    double number = 0.0; // sphere radius; plane distance along the normal
+    std::vector<Triangle> triangles;
+    std::vector<std::shared_ptr<const Object>> children; // union
+    std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
+    std::optional<Interior> interior;
+    Mat4d transform;  // object -> world (leaves; a union's transforms go to its children)
+    int textures = 0; // texture blocks given: more than one is a layered texture
+    Uses uses;
+};
+
+struct Camera {
+    bool orthographic = false;
+    Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
+    Uses uses;
+    SourceLoc loc;
+};
+
+struct Light {
+    enum class Kind { point, spot, parallel } kind = Kind::point;
+    Vec3d position{0, 0, 0}, point_at{0, 0, 1};
+    Vector color{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
+    double radius = 30.0, falloff = 45.0, tightness = 0.0, fade_distance = 0.0, fade_power = 0.0;
+    Uses uses;
+    SourceLoc loc;
+};
+
+// A `transform { … }` value.
+struct Transform {
+    Mat4d m;
+};
+
+struct Array;
+using Value = std::variant<std::monostate, double, Vector, std::string, std::shared_ptr<Array>,
+                           std::shared_ptr<const Transform>, std::shared_ptr<const Pigment>,
+                           std::shared_ptr<const Finish>, std::shared_ptr<const Interior>,
+                           std::shared_ptr<const Texture>, std::shared_ptr<const Object>,
+                           std::shared_ptr<const Camera>, std::shared_ptr<const Light>>;
+
+struct Array {
+    std::vector<int> dims;
+    std::vector<Value> items; // row-major; monostate = not yet assigned
+};
+
+// "a float", "a vector", "an object": for "expected X, got Y" messages.
+std::string type_name(const Value& v);
+
+} // namespace glint::pov
