@@ -278,6 +278,8 @@ Options parse_options(int argc, char** argv) {
         else
             throw Error(ErrorKind::scene, "unexpected argument \"" + a + "\" (one scene per run)");
     }
+    if (o.width) o.pov.width = *o.width;
+    if (o.height) o.pov.height = *o.height;
     if (o.command == Command::merge && (o.inputs.empty() || o.outputs.size() != 1))
         throw Error(ErrorKind::scene, "usage: glint merge -o FRAME.exr TILE.exr...");
     if (o.command != Command::help && o.command != Command::plugins &&

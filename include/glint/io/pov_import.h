@@ -17,6 +17,8 @@ struct PovOptions {
     // initial_frame)·(final_clock − initial_clock)/(final_frame − initial_frame).
     double frame = 0.0;
     double initial_frame = 0.0, final_frame = 1.0, initial_clock = 0.0, final_clock = 1.0;
+    // POV-Ray's image_width and image_height (+W/+H): glint's --width/--height, else 640×480.
+    int width = 640, height = 480;
     // Render what can be expressed and warn about each dropped feature, instead of exit 2.
     bool lenient = false;
 };

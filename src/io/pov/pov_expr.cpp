@@ -78,7 +78,7 @@ std::string format_float(double a, int length, int precision) {
 
 Value Reader::expression(bool relational) {
     Value c = logical(relational);
-    if (relational && peek().is("?")) {
+    if (relational && peek_operator().is("?")) {
         const Token q = next();
         if (!std::holds_alternative<double>(c))
             fail(q.loc, "the condition of '?' must be a float, got " + type_name(c));
@@ -92,7 +92,7 @@ Value Reader::expression(bool relational) {
 
 Value Reader::logical(bool relational) {
     Value a = relation(relational);
-    while (relational && (peek().is("&") || peek().is("|"))) {
+    while (relational && (peek_operator().is("&") || peek_operator().is("|"))) {
         const Token op = next();
         Value b = relation(relational);
         if (!std::holds_alternative<double>(a) || !std::holds_alternative<double>(b))
@@ -105,8 +105,9 @@ Value Reader::logical(bool relational) {
 
 Value Reader::relation(bool relational) {
     Value a = additive();
-    while (relational && (peek().is("<") || peek().is(">") || peek().is("<=") || peek().is(">=") ||
-                          peek().is("=") || peek().is("!="))) {
+    while (relational &&
+           (peek_operator().is("<") || peek_operator().is(">") || peek_operator().is("<=") ||
+            peek_operator().is(">=") || peek_operator().is("=") || peek_operator().is("!="))) {
         const Token op = next();
         Value b = additive();
         int cmp = 0;
@@ -133,7 +134,7 @@ Value Reader::relation(bool relational) {
 
 Value Reader::additive() {
     Value a = multiplicative();
-    while (peek().is("+") || peek().is("-")) {
+    while (peek_operator().is("+") || peek_operator().is("-")) {
         const Token op = next();
         Value b = multiplicative();
         if (!is_number_like(a) || !is_number_like(b))
@@ -147,7 +148,7 @@ Value Reader::additive() {
 
 Value Reader::multiplicative() {
     Value a = unary();
-    while (peek().is("*") || peek().is("/")) {
+    while (peek_operator().is("*") || peek_operator().is("/")) {
         const Token op = next();
         Value b = unary();
         if (!is_number_like(a) || !is_number_like(b))
@@ -176,9 +177,11 @@ Value Reader::unary() {
 
 Value Reader::postfix(Value v) {
     for (;;) {
-        if (peek().is(".")) {
+        if (peek_operator().is(".")) {
             const Token dot = next();
             const Token m = next();
+            // A float is promoted to a vector first, so F.x is F.
+            if (auto f = std::get_if<double>(&v)) v = promote(*f, 5);
             if (!std::holds_alternative<Vector>(v))
                 fail(dot.loc, "'." + m.text + "' needs a vector or colour, got " + type_name(v));
             const Vector& vec = std::get<Vector>(v);
@@ -197,7 +200,7 @@ Value Reader::postfix(Value v) {
                 fail(m.loc,
                      "'." + m.text + "' of a " + std::to_string(vec.size) + "-component vector");
             v = vec.c[index];
-        } else if (peek().is("[") && std::holds_alternative<std::shared_ptr<Array>>(v)) {
+        } else if (peek_operator().is("[") && std::holds_alternative<std::shared_ptr<Array>>(v)) {
             const Token open = next();
             const Array& a = *std::get<std::shared_ptr<Array>>(v);
             std::size_t flat = 0;
@@ -228,9 +231,18 @@ Vector Reader::vector_literal(const Token& open) {
         auto f = std::get_if<double>(&c);
         if (!f) fail(open.loc, "vector components must be floats, got " + type_name(c));
         v.c[v.size++] = *f;
-        Token t = next();
-        if (t.is(">")) break;
-        if (!t.is(",")) fail(t.loc, "expected ',' or '>' in the vector, got " + t.describe());
+        // Commas between components may be left out (`< -1 0 0 >` in woods.inc).
+        if (peek().is(">")) {
+            next();
+            break;
+        }
+        if (peek().is(",")) {
+            next();
+            if (peek().is(">")) { // a trailing comma: <1, 2, 3,>
+                next();
+                break;
+            }
+        }
     }
     if (v.size < 2) fail(open.loc, "a vector needs at least 2 components");
     return v;
@@ -260,7 +272,17 @@ Value Reader::primary() {
     }
     const std::string& w = t.text;
     if (Symbol* s = find(w)) {
-        if (w == "clock") m_scene.uses_clock = true;
+        if (std::holds_alternative<std::shared_ptr<const Object>>(s->value) && peek().is("(")) {
+            // A declared function or spline called: glint does not evaluate them.
+            unsupported(t, "user-defined function or spline");
+            int depth = 0;
+            do {
+                const Token x = next();
+                if (x.kind == TokenKind::end) fail(t.loc, "'(' is not closed");
+                depth += x.is("(") ? 1 : x.is(")") ? -1 : 0;
+            } while (depth > 0);
+            return 0.0;
+        }
         return s->value;
     }
     if (w == "x") return unit(3, 0);
@@ -296,10 +318,8 @@ Value Reader::primary() {
         if (w == "initial_clock") return o.initial_clock;
         return o.final_clock;
     }
-    if (w == "image_width" || w == "image_height") {
-        unsupported(t, w);
-        return w == "image_width" ? 320.0 : 240.0;
-    }
+    if (w == "image_width") return static_cast<double>(m_options.width);
+    if (w == "image_height") return static_cast<double>(m_options.height);
     if (w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "srgb" || w == "srgbf" ||
         w == "srgbt" || w == "srgbft" || w == "color" || w == "colour" || w == "red" ||
         w == "green" || w == "blue" || w == "filter" || w == "transmit" || w == "gray" ||
@@ -312,6 +332,24 @@ Value Reader::primary() {
     fail(t.loc, "undeclared identifier '" + w + "'");
 }
 
+Vector as_color(const Value& v) {
+    Vector c;
+    c.size = 5;
+    c.color = true;
+    if (auto f = std::get_if<double>(&v)) {
+        c.c = {*f, *f, *f, 0.0, 0.0};
+    } else if (auto vec = std::get_if<Vector>(&v)) {
+        if (vec->color)
+            c = *vec;
+        else
+            c.c = {vec->c[0], vec->c[1], vec->size > 2 ? vec->c[2] : 0.0,
+                   vec->size > 3 ? vec->c[3] : 0.0, vec->size > 4 ? vec->c[4] : 0.0};
+        c.size = 5;
+        c.color = true;
+    }
+    return c;
+}
+
 Vector Reader::color() {
     Vector c;
     c.size = 5;
@@ -319,7 +357,7 @@ Vector Reader::color() {
     bool any = false;
     if (peek().is_word("color") || peek().is_word("colour")) next();
     for (;;) {
-        const Token& p = peek();
+        const Token& p = peek_operator();
         const std::string w = p.kind == TokenKind::identifier ? p.text : "";
         int comps = 0;
         bool srgb = false;
@@ -391,6 +429,13 @@ Vector Reader::color() {
 double Reader::number() {
     const Token at = peek();
     Value v = expression(false);
+    if (auto f = std::get_if<double>(&v)) return *f;
+    fail(at.loc, "expected a float, got " + type_name(v));
+}
+
+double Reader::full_number() {
+    const Token at = peek();
+    Value v = expression(true);
     if (auto f = std::get_if<double>(&v)) return *f;
     fail(at.loc, "expected a float, got " + type_name(v));
 }
@@ -511,8 +556,8 @@ Value Reader::call(const Token& name) {
     if (f == "vnormalize") {
         need(1, 1);
         const Vec3d v = vec(0);
-        if (v.length() == 0.0) fail(name.loc, "vnormalize of a zero vector");
-        return out(v / v.length());
+        // POV-Ray leaves a zero vector as it is.
+        return out(v.length() == 0.0 ? v : v / v.length());
     }
     if (f == "vrotate") {
         // Rotations about x, then y, then z, as `rotate` applies them.

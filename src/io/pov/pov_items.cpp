@@ -24,26 +24,28 @@ const std::set<std::string> k_unsupported_objects = {
 
 // Pigment patterns and modifiers other than a plain colour and checker.
 const std::set<std::string> k_unsupported_patterns = {
-    "agate",       "aoi",           "average",     "boxed",        "bozo",
-    "brick",       "bumps",         "cells",       "color_map",    "colour_map",
-    "crackle",     "cubic",         "cylindrical", "density_file", "dents",
-    "facets",      "function",      "gradient",    "granite",      "hexagon",
-    "image_map",   "image_pattern", "julia",       "leopard",      "magnet",
-    "mandel",      "marble",        "object",      "onion",        "pavement",
-    "pigment_map", "planar",        "quilted",     "radial",       "ripples",
-    "slope",       "spherical",     "spiral1",     "spiral2",      "spotted",
-    "square",      "tiling",        "triangular",  "turbulence",   "warp",
-    "waves",       "wood",          "wrinkles",    "octaves",      "omega",
-    "lambda",      "frequency",     "phase",       "ramp_wave",    "triangle_wave",
-    "sine_wave",   "scallop_wave",  "cubic_wave",  "poly_wave",    "noise_generator"};
+    "agate",           "aoi",           "average",     "boxed",        "bozo",
+    "brick",           "bumps",         "cells",       "color_map",    "colour_map",
+    "crackle",         "cubic",         "cylindrical", "density_file", "dents",
+    "facets",          "function",      "gradient",    "granite",      "hexagon",
+    "image_map",       "image_pattern", "julia",       "leopard",      "magnet",
+    "mandel",          "marble",        "object",      "onion",        "pavement",
+    "pigment_map",     "planar",        "quilted",     "radial",       "ripples",
+    "slope",           "spherical",     "spiral1",     "spiral2",      "spotted",
+    "square",          "tiling",        "triangular",  "turbulence",   "warp",
+    "waves",           "wood",          "wrinkles",    "octaves",      "omega",
+    "lambda",          "frequency",     "phase",       "ramp_wave",    "triangle_wave",
+    "sine_wave",       "scallop_wave",  "cubic_wave",  "poly_wave",    "noise_generator",
+    "pigment_pattern", "uv_mapping"};
 
 } // namespace
 
 void Reader::unsupported(const Token& t, const std::string& feature) {
+    const Use use{feature, t.loc, ++m_uses};
     if (m_sinks.empty())
-        record({Use{feature, t.loc}});
+        record({use});
     else
-        m_sinks.back().push_back(Use{feature, t.loc});
+        m_sinks.back().push_back(use);
 }
 
 Uses Reader::end_item() {
@@ -60,7 +62,7 @@ void Reader::record(const Uses& uses) {
                 ++f.count;
                 found = true;
             }
-        if (!found) m_scene.unsupported.push_back({u.feature, u.loc, 1});
+        if (!found) m_scene.unsupported.push_back({u.feature, u.loc, 1, u.order});
     }
 }
 
@@ -73,6 +75,18 @@ void Reader::skip_block(const Token& keyword) {
         Token t = next();
         if (t.kind == TokenKind::end)
             fail(open.loc, "'" + keyword.text + " {' is not closed (expected '}')");
+        if (t.is("{")) ++depth;
+        if (t.is("}")) --depth;
+    }
+}
+
+// Skips to the '}' that closes the block being read (directives inside still run).
+void Reader::skip_rest(const Token& from) {
+    int depth = 1;
+    while (depth > 0) {
+        const Token t = next();
+        if (t.kind == TokenKind::end)
+            fail(from.loc, "the block of '" + from.text + "' is not closed (expected '}')");
         if (t.is("{")) ++depth;
         if (t.is("}")) --depth;
     }
@@ -92,12 +106,40 @@ double Reader::optional_number(double absent) {
 }
 
 bool Reader::is_item_keyword(const Token& t) const {
-    static const std::set<std::string> items = {
-        "sphere",     "plane",           "box",       "mesh",      "union",           "object",
-        "triangle",   "smooth_triangle", "pigment",   "finish",    "texture",         "interior",
-        "camera",     "light_source",    "transform", "array",     "function",        "normal",
-        "material",   "media",           "density",   "color_map", "colour_map",      "pigment_map",
-        "normal_map", "texture_map",     "slope_map", "spline",    "interior_texture"};
+    static const std::set<std::string> items = {"sphere",
+                                                "plane",
+                                                "box",
+                                                "mesh",
+                                                "union",
+                                                "object",
+                                                "triangle",
+                                                "smooth_triangle",
+                                                "pigment",
+                                                "finish",
+                                                "texture",
+                                                "interior",
+                                                "camera",
+                                                "light_source",
+                                                "transform",
+                                                "array",
+                                                "function",
+                                                "normal",
+                                                "material",
+                                                "media",
+                                                "density",
+                                                "color_map",
+                                                "colour_map",
+                                                "pigment_map",
+                                                "normal_map",
+                                                "texture_map",
+                                                "slope_map",
+                                                "spline",
+                                                "interior_texture",
+                                                "sky_sphere",
+                                                "fog",
+                                                "rainbow",
+                                                "photons",
+                                                "radiosity"};
     return t.kind == TokenKind::identifier &&
            (items.count(t.text) || k_unsupported_objects.count(t.text));
 }
@@ -110,7 +152,17 @@ Value Reader::any_value() {
     if (w == "pigment") return std::make_shared<const Pigment>(pigment_block(Pigment{}));
     if (w == "finish")
         return std::make_shared<const Finish>(finish_block(m_default_texture.finish));
-    if (w == "texture") return std::make_shared<const Texture>(texture_block(m_default_texture));
+    if (w == "texture") {
+        Texture t = texture_block(m_default_texture);
+        // `texture {…} texture {…}`: a layered texture (reference §3.6.4 "Layered Textures").
+        while (next_is_word("texture")) {
+            const Token layer = next();
+            Texture top = texture_block(m_default_texture);
+            t.uses.push_back(Use{"layered texture", layer.loc, ++m_uses});
+            t.uses.insert(t.uses.end(), top.uses.begin(), top.uses.end());
+        }
+        return std::make_shared<const Texture>(t);
+    }
     if (w == "interior") return std::make_shared<const Interior>(interior_block(Interior{}));
     if (w == "camera") return std::make_shared<const Camera>(camera_block());
     if (w == "light_source") return std::make_shared<const Light>(light_block());
@@ -118,7 +170,7 @@ Value Reader::any_value() {
     if (w == "array") {
         auto a = std::make_shared<Array>();
         std::size_t total = 1;
-        while (peek().is("[")) {
+        while (peek_operator().is("[")) {
             next();
             const int n = static_cast<int>(std::floor(number() + 1e-9));
             expect("]", "after the array size");
@@ -129,16 +181,14 @@ Value Reader::any_value() {
         }
         if (a->dims.empty()) fail(k.loc, "expected '[size]' after array");
         a->items.assign(total, std::monostate{});
-        if (peek().is("{")) {
+        if (peek_operator().is("{")) {
             // Nested initialisers, row-major (reference §3.3.1.10 "Array Initializers").
             std::size_t flat = 0;
             std::function<void(std::size_t)> fill = [&](std::size_t dim) {
                 expect("{", "to open the array initialiser");
                 for (int i = 0; i < a->dims[dim]; ++i) {
-                    if (i > 0) {
-                        if (!peek().is(",")) break;
-                        next();
-                    }
+                    if (i > 0 && peek().is(",")) next(); // commas may be left out
+                    if (peek().is("}")) break;
                     if (dim + 1 < a->dims.size())
                         fill(dim + 1);
                     else
@@ -151,12 +201,17 @@ Value Reader::any_value() {
         }
         return a;
     }
-    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "material" ||
-        w == "color_map" || w == "colour_map" || w == "pigment_map" || w == "normal_map" ||
-        w == "texture_map" || w == "slope_map" || w == "spline" || w == "interior_texture") {
+    if (w == "material") return std::make_shared<const Material>(material_block(Material{}));
+    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "color_map" ||
+        w == "colour_map" || w == "pigment_map" || w == "normal_map" || w == "texture_map" ||
+        w == "slope_map" || w == "spline" || w == "interior_texture" || w == "sky_sphere" ||
+        w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
         // Kept as an item that reports its feature where it is used.
         begin_item();
         unsupported(k, w);
+        if (w == "function" && peek().is("(")) // function(x, y, z) { … }
+            while (!next().is(")")) {
+            }
         skip_block(k);
         auto o = std::make_shared<Object>();
         o->kind = Object::Kind::group;
@@ -191,7 +246,7 @@ void Reader::statement(const Token& t) {
         unsupported(t, w);
         skip_block(t);
     } else if (w == "default") {
-        fail(t.loc, "'default' without '#'");
+        default_block();
     } else {
         auto o = object(t);
         m_scene.objects.push_back({o, m_default_texture});
@@ -254,6 +309,11 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
                 if (m.is_word("texture")) {
                     unsupported(m, "mesh triangle texture");
                     skip_block(m);
+                } else if (m.is_word("uv_vectors")) {
+                    for (int i = 0; i < 3; ++i) {
+                        if (i) optional_comma();
+                        (void)expression(false);
+                    }
                 } else {
                     fail(m.loc, "expected '}' to close the triangle, got " + m.describe());
                 }
@@ -269,9 +329,19 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         const Token k = next();
         std::shared_ptr<const Object> base;
         if (Symbol* s = k.kind == TokenKind::identifier ? find(k.text) : nullptr) {
-            auto p = std::get_if<std::shared_ptr<const Object>>(&s->value);
-            if (!p) fail(k.loc, "'" + k.text + "' is " + type_name(s->value) + ", not an object");
-            base = *p;
+            const Value v = postfix(s->value);
+            auto p = std::get_if<std::shared_ptr<const Object>>(&v);
+            if (std::holds_alternative<std::shared_ptr<const Light>>(v)) {
+                // A light placed as an object moves with it; glint's lights stand alone.
+                unsupported(k, "light_source inside an object");
+                auto empty = std::make_shared<Object>();
+                empty->kind = Object::Kind::group;
+                base = empty;
+            } else if (!p) {
+                fail(k.loc, "'" + k.text + "' is " + type_name(v) + ", not an object");
+            } else {
+                base = *p;
+            }
         } else if (k.kind == TokenKind::identifier) {
             base = object(k);
         } else {
@@ -441,21 +511,12 @@ bool Reader::object_modifier(const Token& t, Object& o) {
     } else if (w == "interior") {
         o.interior = interior_block(o.interior.value_or(Interior{}));
     } else if (w == "material") {
-        expect("{", "after material");
-        for (;;) {
-            const Token k = next();
-            if (k.is("}")) break;
-            if (k.is_word("texture"))
-                o.texture = texture_block(o.texture ? *o.texture : m_default_texture);
-            else if (k.is_word("interior"))
-                o.interior = interior_block(o.interior.value_or(Interior{}));
-            else if (Mat4d mm; transform_modifier(k, mm))
-                apply_transform(o, mm);
-            else if (k.kind == TokenKind::identifier && find(k.text))
-                unsupported(k, "material identifier");
-            else
-                fail(k.loc, "expected texture, interior or '}' in material, got " + k.describe());
+        const Material mat = material_block(Material{});
+        if (mat.texture) {
+            if (++o.textures > 1) unsupported(t, "layered texture");
+            o.texture = mat.texture;
         }
+        if (mat.interior) o.interior = mat.interior;
     } else if (w == "normal" || w == "interior_texture" || w == "photons" || w == "radiosity") {
         if (w != "photons" && w != "radiosity") unsupported(t, w);
         skip_block(t);
@@ -477,6 +538,30 @@ bool Reader::object_modifier(const Token& t, Object& o) {
         return false;
     }
     return true;
+}
+
+Material Reader::material_block(const Material& base) {
+    expect("{", "after material");
+    Material m = base;
+    for (;;) {
+        const Token k = next();
+        if (k.is("}")) break;
+        if (k.is_word("texture")) {
+            m.texture = texture_block(m.texture.value_or(m_default_texture));
+        } else if (k.is_word("interior")) {
+            m.interior = interior_block(m.interior.value_or(Interior{}));
+        } else if (Mat4d mm; transform_modifier(k, mm)) {
+            if (m.texture) apply_transform(*m.texture, mm);
+        } else if (Symbol* s = k.kind == TokenKind::identifier ? find(k.text) : nullptr) {
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Material>>(&v);
+            if (!q) fail(k.loc, "'" + k.text + "' is " + type_name(v) + ", not a material");
+            m = **q;
+        } else {
+            fail(k.loc, "expected texture, interior or '}' in material, got " + k.describe());
+        }
+    }
+    return m;
 }
 
 Pigment Reader::pigment_block(const Pigment& base) {
@@ -509,12 +594,22 @@ void Reader::pigment_body(Pigment& p) {
             continue;
         }
         if (Symbol* s = w.empty() ? nullptr : find(w)) {
-            if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&s->value)) {
+            const bool pigment_id =
+                std::holds_alternative<std::shared_ptr<const Pigment>>(s->value);
+            if (pigment_id || std::holds_alternative<std::shared_ptr<Array>>(s->value)) {
                 next();
-                Mat4d keep = p.transform;
-                p = **q;
-                p.transform = p.transform * keep;
-                p.given = true;
+                const Value v = postfix(s->value);
+                if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&v)) {
+                    Mat4d keep = p.transform;
+                    p = **q;
+                    p.transform = p.transform * keep;
+                    p.given = true;
+                } else if (std::holds_alternative<Vector>(v) || std::holds_alternative<double>(v)) {
+                    p.kind = Pigment::Kind::color;
+                    p.color = as_color(v);
+                } else {
+                    fail(k.loc, "expected a pigment or colour, got " + type_name(v));
+                }
                 continue;
             }
         }
@@ -549,11 +644,10 @@ void Reader::pigment_body(Pigment& p) {
                 (void)color();
                 continue;
             }
-            unsupported(t, w == "image_map" ? "image_map" : "pigment pattern '" + w + "'");
-            skip_block(t);
-            // Pattern arguments (e.g. `gradient y`, `turbulence 0.5`) up to the next keyword.
-            while (starts_value(peek())) (void)expression(false);
-            continue;
+            unsupported(t, w == "image_map" ? "image_map" : "pigment pattern " + w);
+            // The rest of the pigment means nothing without its pattern: skip to its '}'.
+            skip_rest(t);
+            return;
         }
         p.kind = Pigment::Kind::color;
         p.color = color();
@@ -571,8 +665,9 @@ Finish Reader::finish_block(const Finish& base) {
             fail(t.loc, "expected a finish item or '}', got " + t.describe());
         const std::string& w = t.text;
         if (Symbol* s = find(w)) {
-            auto q = std::get_if<std::shared_ptr<const Finish>>(&s->value);
-            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a finish");
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Finish>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not a finish");
             f = **q;
         } else if (w == "ambient") {
             f.ambient = color();
@@ -674,8 +769,9 @@ Interior Reader::interior_block(const Interior& base) {
             fail(t.loc, "expected an interior item or '}', got " + t.describe());
         const std::string& w = t.text;
         if (Symbol* s = find(w)) {
-            auto q = std::get_if<std::shared_ptr<const Interior>>(&s->value);
-            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not an interior");
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Interior>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not an interior");
             in = **q;
         } else if (w == "ior") {
             in.ior = number();
@@ -718,8 +814,9 @@ Texture Reader::texture_block(const Texture& base) {
             fail(t.loc, "expected a texture item or '}', got " + t.describe());
         const std::string& w = t.text;
         if (Symbol* s = find(w)) {
-            auto q = std::get_if<std::shared_ptr<const Texture>>(&s->value);
-            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a texture");
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Texture>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not a texture");
             tx = **q;
         } else if (w == "pigment") {
             tx.pigment = pigment_block(tx.pigment);
@@ -730,11 +827,12 @@ Texture Reader::texture_block(const Texture& base) {
             skip_block(t);
         } else if (w == "uv_mapping") {
             unsupported(t, w);
-        } else if (w == "material_map" || w == "texture_map" || w == "tiles" ||
+        } else if (w == "material_map" || w == "texture_map" || w == "tiles" || w == "checker" ||
+                   w == "hexagon" || w == "brick" || w == "pigment_pattern" ||
                    k_unsupported_patterns.count(w)) {
-            unsupported(t, "texture pattern '" + w + "'");
-            skip_block(t);
-            while (starts_value(peek())) (void)expression(false);
+            unsupported(t, "texture pattern " + w);
+            skip_rest(t);
+            break;
         } else {
             fail(t.loc, "expected pigment, finish, normal or '}' in texture, got " + t.describe());
         }
@@ -754,6 +852,7 @@ Camera Reader::camera_block() {
     begin_item();
     std::optional<Vec3d> right, direction, up, sky, location, look_at;
     std::optional<double> angle;
+    bool other_type = false; // a projection glint does not have (reported)
     Mat4d transforms;
     bool any_transform = false;
     for (;;) {
@@ -768,8 +867,9 @@ Camera Reader::camera_block() {
             fail(t.loc, "expected a camera item or '}', got " + t.describe());
         const std::string& w = t.text;
         if (Symbol* s = find(w)) {
-            auto q = std::get_if<std::shared_ptr<const Camera>>(&s->value);
-            if (!q) fail(t.loc, "'" + w + "' is " + type_name(s->value) + ", not a camera");
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Camera>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not a camera");
             c = **q;
         } else if (w == "perspective") {
             c.orthographic = false;
@@ -789,6 +889,7 @@ Camera Reader::camera_block() {
             look_at = vec3();
         } else if (w == "angle") {
             angle = number();
+            if (peek().is(",")) next();
             if (starts_value(peek())) {
                 (void)number();
                 unsupported(t, "camera angle with a vertical angle");
@@ -796,6 +897,7 @@ Camera Reader::camera_block() {
         } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
                    w == "panoramic" || w == "cylinder" || w == "spherical" || w == "mesh_camera") {
             unsupported(t, "camera " + w);
+            other_type = true;
             if (w == "cylinder") (void)number();
             if (w == "mesh_camera") skip_block(t);
         } else if (w == "aperture" || w == "blur_samples" || w == "focal_point" ||
@@ -815,7 +917,7 @@ Camera Reader::camera_block() {
     }
     if (right) c.right = *right;
     if (direction) c.direction = *direction;
-    if (angle) {
+    if (angle && !other_type) {
         if (c.orthographic) {
             unsupported(Token{TokenKind::identifier, "angle", 0, c.loc}, "orthographic angle");
         } else {
@@ -839,8 +941,12 @@ Camera Reader::camera_block() {
         if (to.length() == 0.0) fail(c.loc, "camera look_at equals its location");
         const Vec3d d = to.normalized();
         Vec3d r = c.sky.cross(d);
-        if (r.length() == 0.0)
-            fail(c.loc, "camera sky is parallel to the viewing direction (look_at − location)");
+        if (r.length() == 0.0) {
+            // POV-Ray renders this without a word; what basis it then uses is not documented.
+            unsupported(Token{TokenKind::identifier, "look_at", 0, c.loc},
+                        "camera look_at along the sky vector");
+            r = std::abs(d.x) < 0.9 ? Vec3d(1, 0, 0).cross(d) : Vec3d(0, 1, 0).cross(d);
+        }
         r.normalize();
         const Vec3d u = d.cross(r);
         c.direction = d * dl;

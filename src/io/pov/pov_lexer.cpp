@@ -51,10 +51,11 @@ class Lexer {
                 advance();
                 while (m_pos < m_text.size() && (m_text[m_pos] == ' ' || m_text[m_pos] == '\t'))
                     advance();
+                // A '#' with no name after it is ignored, as POV-Ray does.
                 if (m_pos >= m_text.size() ||
                     !(std::isalpha(static_cast<unsigned char>(m_text[m_pos])) ||
                       m_text[m_pos] == '_'))
-                    fail(t.loc, "'#' must be followed by a directive name");
+                    continue;
                 word(t, TokenKind::directive);
             } else
                 punct(t);

@@ -50,6 +50,8 @@ std::string type_name(const Value& v) {
         return "a camera";
     case 12:
         return "a light_source";
+    case 13:
+        return "a material";
     }
     return "a value";
 }
@@ -156,24 +158,85 @@ void Reader::pop_frame() {
 }
 
 const Token& Reader::peek() {
-    if (m_pushed.empty()) m_pushed.push_back(next());
+    while (!m_pushed.empty()) {
+        const Token& b = m_pushed.back();
+        const Symbol* s = b.kind == TokenKind::identifier ? find(b.text) : nullptr;
+        if (b.kind != TokenKind::directive && !(s && s->macro)) break;
+        Token after = next(); // runs the directive or the macro call; keeps what follows
+        m_pushed.push_back(std::move(after));
+        break;
+    }
+    if (m_pushed.empty()) m_pushed.push_back(fetch(false));
+    return m_pushed.back();
+}
+
+// The lookahead of an expression for its next operator. It stops at a directive instead of
+// running it: in `#local V = M(1) #if (V) …` the #if must see V assigned, so the expression
+// ends at the directive (which runs when the next token is taken). A macro's closing #end
+// still runs, so that its caller's tokens continue the expression.
+const Token& Reader::peek_operator() {
+    if (m_pushed.empty()) m_pushed.push_back(fetch(true));
     return m_pushed.back();
 }
 
 Token Reader::next() {
-    if (!m_pushed.empty()) {
-        Token t = std::move(m_pushed.back());
-        m_pushed.pop_back();
-        return t;
-    }
     for (;;) {
+        if (!m_pushed.empty()) {
+            Token t = std::move(m_pushed.back());
+            m_pushed.pop_back();
+            if (t.kind == TokenKind::directive) {
+                directive(t);
+                continue;
+            }
+            if (t.kind == TokenKind::identifier) // a macro call left by peek_operator()
+                if (Symbol* s = find(t.text); s && s->macro) {
+                    invoke_macro(t, s->macro);
+                    continue;
+                }
+            return t;
+        }
+        return fetch(false);
+    }
+}
+
+// Directives that only skip tokens or leave a macro, and so may run while an expression looks
+// ahead: #else, #elseif, #case, #range, #break, and an #end that is not a loop's (a loop's #end
+// evaluates its condition, which must see the statement before it completed).
+bool Reader::skips_only(const Token& t) const {
+    const std::string& d = t.text;
+    if (d == "else" || d == "elseif" || d == "case" || d == "range" || d == "break") return true;
+    if (d != "end" || m_conds.empty()) return false;
+    const CondKind k = m_conds.back().kind;
+    return k != CondKind::while_ && k != CondKind::for_;
+}
+
+Token Reader::fetch(bool stop_at_directive) {
+    for (;;) {
+        if (!m_pushed.empty()) {
+            // Read ahead by a directive (e.g. #debug's string expression).
+            Token t = std::move(m_pushed.back());
+            m_pushed.pop_back();
+            if (stop_at_directive) return t;
+            if (t.kind == TokenKind::directive) {
+                directive(t);
+                continue;
+            }
+            if (t.kind == TokenKind::identifier) // a macro call left by peek_operator()
+                if (Symbol* s = find(t.text); s && s->macro) {
+                    invoke_macro(t, s->macro);
+                    continue;
+                }
+            return t;
+        }
         Token t = raw_next();
         if (t.kind == TokenKind::directive) {
+            if (stop_at_directive && !skips_only(t)) return t;
             directive(t);
             continue;
         }
         if (t.kind == TokenKind::identifier) {
             if (Symbol* s = find(t.text); s && s->macro) {
+                if (stop_at_directive) return t; // a macro call may declare: it waits too
                 invoke_macro(t, s->macro);
                 continue;
             }
@@ -186,6 +249,34 @@ void Reader::expect(const char* punct, const char* what) {
     Token t = next();
     if (!t.is(punct))
         fail(t.loc, std::string("expected '") + punct + "' " + what + ", got " + t.describe());
+}
+
+// A `;` ending a directive, looked for without reading further: reading ahead would run the
+// next directive before this one has taken effect (a #declare using the one before it).
+void Reader::skip_semicolon() {
+    // A value a macro returned ends at the macro's #end: leave the macro first, so that the
+    // declaration lands in the caller's table.
+    while (m_pushed.empty()) {
+        Frame& f = m_frames.back();
+        const Token& t = f.file->tokens[f.pos];
+        if (!(t.kind == TokenKind::directive && t.text == "end" && f.kind == FrameKind::macro &&
+              m_conds.size() == f.conds + 1 && m_conds.back().kind == CondKind::macro))
+            break;
+        ++f.pos;
+        end_directive(t);
+    }
+    if (!m_pushed.empty()) {
+        if (m_pushed.back().is(";")) m_pushed.pop_back();
+        return;
+    }
+    Frame& f = m_frames.back();
+    if (f.file->tokens[f.pos].is(";")) ++f.pos;
+}
+
+bool Reader::next_is_word(const char* word) {
+    if (!m_pushed.empty()) return m_pushed.back().is_word(word);
+    const Frame& f = m_frames.back();
+    return f.file->tokens[f.pos].is_word(word);
 }
 
 void Reader::optional_comma() {
@@ -224,9 +315,11 @@ void Reader::skip_to(const Token& from, bool stop_at_else, Token* stopper) {
 
 void Reader::directive(const Token& t) {
     const std::string& d = t.text;
+    // Conditions are full expressions: relational and logical operators need no extra
+    // parentheses inside the directive's own (reference §3.3.2.6).
     auto condition = [this]() {
         expect("(", "before the condition");
-        const double v = number();
+        const double v = full_number();
         expect(")", "after the condition");
         return v != 0.0;
     };
@@ -320,7 +413,7 @@ void Reader::directive(const Token& t) {
         m_conds.push_back(c);
     } else if (d == "switch") {
         expect("(", "after #switch");
-        const double value = number();
+        const double value = full_number();
         expect(")", "after #switch's value");
         Cond c{CondKind::switch_, t.loc};
         c.value = value;
@@ -341,7 +434,7 @@ void Reader::directive(const Token& t) {
             bool match = false;
             expect("(", "after #case or #range");
             if (stop.text == "case") {
-                match = std::abs(number() - value) < 1e-10;
+                match = std::abs(full_number() - value) < 1e-10;
             } else if (stop.text == "range") {
                 const double lo = number();
                 optional_comma();
@@ -389,24 +482,10 @@ void Reader::directive(const Token& t) {
         include(t);
     } else if (d == "version") {
         const double v = number();
-        if (peek().is(";")) next();
+        skip_semicolon();
         m_scene.version = v;
     } else if (d == "default") {
-        expect("{", "after #default");
-        for (;;) {
-            Token k = next();
-            if (k.is("}")) break;
-            if (k.is_word("finish"))
-                m_default_texture.finish = finish_block(m_default_texture.finish);
-            else if (k.is_word("pigment"))
-                m_default_texture.pigment = pigment_block(m_default_texture.pigment);
-            else if (k.is_word("texture"))
-                m_default_texture = texture_block(m_default_texture);
-            else if (k.is_word("normal"))
-                unsupported(k, "normal");
-            else
-                fail(k.loc, "expected finish, pigment or texture in #default, got " + k.describe());
-        }
+        default_block();
     } else if (d == "debug" || d == "warning" || d == "error") {
         const std::string text = string_expr();
         if (d == "error") fail(t.loc, "#error: " + text);
@@ -415,10 +494,32 @@ void Reader::directive(const Token& t) {
                        t.loc.to_string() + ": #" + d + ": " + text);
     } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "render" ||
                d == "statistics") {
-        unsupported(t, "#" + d);
-        fail(t.loc, "#" + d + " is not supported (glint reads no files but includes)");
+        fail(t.loc, "unsupported POV-Ray feature '#" + d +
+                        "' (glint reads and writes no files but includes)");
     } else {
         fail(t.loc, "unknown directive '#" + d + "'");
+    }
+}
+
+// #default { finish {…} pigment {…} texture {…} }, also written without '#'.
+void Reader::default_block() {
+    expect("{", "after default");
+    for (;;) {
+        Token k = next();
+        if (k.is("}")) break;
+        if (k.is_word("finish")) {
+            m_default_texture.finish = finish_block(m_default_texture.finish);
+        } else if (k.is_word("pigment")) {
+            m_default_texture.pigment = pigment_block(m_default_texture.pigment);
+        } else if (k.is_word("texture")) {
+            m_default_texture = texture_block(m_default_texture);
+        } else if (k.is_word("normal")) {
+            m_default_texture.uses.push_back(Use{"normal", k.loc, ++m_uses});
+            skip_block(k);
+        } else {
+            fail(k.loc,
+                 "expected finish, pigment, texture or normal in default, got " + k.describe());
+        }
     }
 }
 
@@ -438,7 +539,7 @@ void Reader::end_directive(const Token& t) {
             fail(c.loc, "more than " + std::to_string(k_max_steps) +
                             " loop iterations and macro calls (a runaway #while?)");
         expect("(", "before the condition");
-        const double v = number();
+        const double v = full_number();
         expect(")", "after the condition");
         if (v != 0.0)
             m_conds.push_back(c);
@@ -470,7 +571,14 @@ void Reader::end_directive(const Token& t) {
 }
 
 void Reader::include(const Token& t) {
-    const std::string name = string_expr();
+    // A literal name is taken as it is, without reading ahead: a token read past it would be
+    // parsed before the included file.
+    std::string name;
+    if (m_pushed.empty() &&
+        m_frames.back().file->tokens[m_frames.back().pos].kind == TokenKind::string)
+        name = raw_next().text;
+    else
+        name = string_expr();
     if (m_frames.size() > k_max_include_depth)
         fail(t.loc, "includes nested more than " + std::to_string(k_max_include_depth) +
                         " deep (an include cycle?)");
@@ -527,12 +635,8 @@ void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro)
     expect("(", ("after the macro name " + name.text).c_str());
     Table args;
     for (std::size_t i = 0; i < macro->params.size(); ++i) {
-        if (i > 0 && !peek().is(")")) {
-            if (!peek().is(","))
-                fail(peek().loc, "expected ',' between the arguments of " + name.text + ", got " +
-                                     peek().describe());
-            next();
-        }
+        // Commas between arguments may be left out, as everywhere in POV-Ray.
+        if (i > 0 && peek().is(",")) next();
         if (peek().is(")") || peek().is(",")) {
             if (!macro->optional[i])
                 fail(peek().loc, "macro " + name.text + " expects " +
@@ -554,7 +658,12 @@ void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro)
 
 void Reader::declare(const Token& t, bool local) {
     Token name = raw_next();
-    if (name.is_word("deprecated")) name = raw_next();
+    // #declare deprecated [once] ["message"] NAME = … (reference §3.3.2.2.5)
+    if (name.is_word("deprecated")) {
+        name = raw_next();
+        if (name.is_word("once")) name = raw_next();
+        if (name.kind == TokenKind::string) name = raw_next();
+    }
     if (name.kind != TokenKind::identifier)
         fail(name.loc, "expected an identifier after #" + t.text + ", got " + name.describe());
     // Element assignment: #declare A[i][j] = v;
@@ -566,7 +675,7 @@ void Reader::declare(const Token& t, bool local) {
     }
     expect("=", ("after #" + t.text + " " + name.text).c_str());
     Value v = any_value();
-    if (peek().is(";")) next();
+    skip_semicolon();
     if (index.empty()) {
         assign(name.text, std::move(v), local);
         return;

@@ -34,6 +34,7 @@ struct PovScene {
         std::string name;
         SourceLoc first;
         int count = 0;
+        std::uint64_t order = 0;
     };
     std::vector<Feature> unsupported;
 };
@@ -80,6 +81,9 @@ class Reader {
     // --- the token stream (pov_reader.cpp) ---
     Token next(); // the next token after directives and macro calls
     const Token& peek();
+    const Token& peek_operator(); // stops at directives (see pov_reader.cpp)
+    Token fetch(bool stop_at_directive);
+    bool skips_only(const Token& t) const;
     void push_back(Token t) { m_pushed.push_back(std::move(t)); }
     Token raw_next(); // the next token of the current frame, no directive processing
     void directive(const Token& t);
@@ -88,6 +92,7 @@ class Reader {
     void include(const Token& t);
     void invoke_macro(const Token& name, std::shared_ptr<const Macro> macro);
     void declare(const Token& t, bool local);
+    void default_block();
     void define_macro(const Token& t);
     void pop_frame();
     std::shared_ptr<const TokenFile> load(const std::string& path, const SourceLoc& at);
@@ -108,9 +113,10 @@ class Reader {
     Value primary();
     Value call(const Token& name);
     Vector vector_literal(const Token& open);
-    double number(); // a float expression
-    Vec3d vec3();    // a vector expression, floats promoted
-    Vector color();  // a colour expression (with or without `color`)
+    double number();      // a float expression
+    double full_number(); // with relational and logical operators
+    Vec3d vec3();         // a vector expression, floats promoted
+    Vector color();       // a colour expression (with or without `color`)
     std::string string_expr();
     Value any_value(); // a macro argument or a #declare's right-hand side
     bool is_item_keyword(const Token& t) const;
@@ -122,6 +128,7 @@ class Reader {
     bool transform_modifier(const Token& t, Mat4d& m);
     Mat4d transform_block();
     Pigment pigment_block(const Pigment& base);
+    Material material_block(const Material& base);
     void pigment_body(Pigment& p);
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
@@ -130,6 +137,7 @@ class Reader {
     Light light_block();
     void global_settings();
     void skip_block(const Token& keyword);
+    void skip_rest(const Token& from);
     void unsupported(const Token& t, const std::string& feature);
     void record(const Uses& uses); // into the scene's list of unsupported features
     void begin_item() { m_sinks.emplace_back(); }
@@ -138,6 +146,8 @@ class Reader {
     double optional_number(double absent);
     void expect(const char* punct, const char* what);
     void optional_comma();
+    void skip_semicolon();
+    bool next_is_word(const char* word); // without reading ahead (see skip_semicolon)
     [[noreturn]] void fail(const SourceLoc& loc, const std::string& message) const;
 
     const PovOptions& m_options;
@@ -151,6 +161,7 @@ class Reader {
     std::size_t m_includes = 0;
     std::uint64_t m_steps = 0; // loop iterations and macro calls, against runaway scripts
     std::vector<Uses> m_sinks; // where unsupported() records, innermost item last
+    std::uint64_t m_uses = 0;
     std::vector<std::uint64_t> m_streams;
     Texture m_default_texture;
 };

@@ -73,7 +73,7 @@ class IrBuilder {
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
-        m_extra.push_back(Use{feature, loc});
+        m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
     }
 
     const PovScene& m_scene;
@@ -271,7 +271,12 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     const SourceLoc top{path, 1, 1};
     auto doc = node(ir::NodeKind::map, top);
     put(*doc, "glint", num(1, top));
-    put(*doc, "image", node(ir::NodeKind::map, top));
+    auto image = node(ir::NodeKind::map, top);
+    auto resolution = node(ir::NodeKind::sequence, top);
+    resolution->items.push_back(num(m_options.width, top));
+    resolution->items.push_back(num(m_options.height, top));
+    put(*image, "resolution", resolution);
+    put(*doc, "image", image);
 
     const Camera cam = m_scene.camera.value_or(Camera{});
     const SourceLoc cl = m_scene.camera ? cam.loc : top;
@@ -369,11 +374,19 @@ ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Lo
     for (const Use& u : builder.found()) {
         auto it = std::find_if(features.begin(), features.end(),
                                [&](const PovScene::Feature& f) { return f.name == u.feature; });
-        if (it == features.end())
-            features.push_back({u.feature, u.loc, 1});
-        else
+        if (it == features.end()) {
+            features.push_back({u.feature, u.loc, 1, u.order});
+        } else {
             ++it->count;
+            if (u.order < it->order) {
+                it->order = u.order;
+                it->first = u.loc;
+            }
+        }
     }
+    std::stable_sort(
+        features.begin(), features.end(),
+        [](const PovScene::Feature& a, const PovScene::Feature& b) { return a.order < b.order; });
     if (features.empty()) return doc;
     auto describe = [](const PovScene::Feature& f) {
         return "unsupported POV-Ray feature '" + f.name + "' (" + std::to_string(f.count) +

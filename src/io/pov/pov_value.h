@@ -7,6 +7,7 @@
 #include "glint/core/math.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@ namespace glint::pov {
 struct Use {
     std::string feature;
     SourceLoc loc;
+    std::uint64_t order = 0; // when it was read, to list features in the order of the file
 };
 using Uses = std::vector<Use>;
 
@@ -66,6 +68,12 @@ struct Texture {
     Uses uses;
 };
 
+// material { texture {…} interior {…} }: what it sets, applied to an object as written.
+struct Material {
+    std::optional<Texture> texture;
+    std::optional<Interior> interior;
+};
+
 struct Triangle {
     std::array<Vec3d, 3> p;
     std::optional<std::array<Vec3d, 3>> n; // smooth_triangle
@@ -107,16 +115,20 @@ struct Transform {
 };
 
 struct Array;
-using Value = std::variant<std::monostate, double, Vector, std::string, std::shared_ptr<Array>,
-                           std::shared_ptr<const Transform>, std::shared_ptr<const Pigment>,
-                           std::shared_ptr<const Finish>, std::shared_ptr<const Interior>,
-                           std::shared_ptr<const Texture>, std::shared_ptr<const Object>,
-                           std::shared_ptr<const Camera>, std::shared_ptr<const Light>>;
+using Value = std::variant<
+    std::monostate, double, Vector, std::string, std::shared_ptr<Array>,
+    std::shared_ptr<const Transform>, std::shared_ptr<const Pigment>, std::shared_ptr<const Finish>,
+    std::shared_ptr<const Interior>, std::shared_ptr<const Texture>, std::shared_ptr<const Object>,
+    std::shared_ptr<const Camera>, std::shared_ptr<const Light>, std::shared_ptr<const Material>>;
 
 struct Array {
     std::vector<int> dims;
     std::vector<Value> items; // row-major; monostate = not yet assigned
 };
+
+// A float or vector as an rgbft colour: a float is grey (filter and transmit 0), three
+// components are rgb, four rgbf, five rgbft.
+Vector as_color(const Value& v);
 
 // "a float", "a vector", "an object": for "expected X, got Y" messages.
 std::string type_name(const Value& v);
