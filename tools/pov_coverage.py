@@ -92,7 +92,7 @@ def main():
     ap.add_argument("--width", type=int, default=160)
     ap.add_argument("--height", type=int, default=120)
     ap.add_argument("scenes", nargs="*")
-    a = ap.parse_args()
+    a = ap.parse_intermixed_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []

@@ -14,7 +14,7 @@ namespace {
 constexpr std::size_t k_max_include_depth = 64;
 constexpr std::size_t k_max_includes = 10000;
 constexpr std::size_t k_max_macro_depth = 256;
-constexpr std::uint64_t k_max_steps = 50'000'000; // loop iterations plus macro calls
+constexpr std::uint64_t k_max_steps = 10'000'000; // loop iterations plus macro calls (~10 s)
 
 // The folder Debian's povray-includes installs; found at run time, never copied.
 const char* const k_system_includes[] = {"/usr/share/povray-3.7/include",
@@ -107,6 +107,8 @@ PovScene Reader::read(const std::string& path) {
         statement(t);
     }
     if (!m_conds.empty()) fail(m_conds.back().loc, "this directive has no matching #end");
+    if (!m_debug_text.empty() && m_log)
+        m_log->info(m_debug_loc.to_string() + ": #debug: " + m_debug_text);
     return std::move(m_scene);
 }
 
@@ -487,11 +489,22 @@ void Reader::directive(const Token& t) {
     } else if (d == "default") {
         default_block();
     } else if (d == "debug" || d == "warning" || d == "error") {
-        const std::string text = string_expr();
+        std::string text = string_expr();
         if (d == "error") fail(t.loc, "#error: " + text);
-        if (m_log)
-            m_log->log(d == "debug" ? LogLevel::info : LogLevel::warning,
-                       t.loc.to_string() + ": #" + d + ": " + text);
+        if (d == "warning") {
+            while (!text.empty() && text.back() == '\n') text.pop_back();
+            if (m_log) m_log->warn(t.loc.to_string() + ": #warning: " + text);
+            return;
+        }
+        // #debug text is a stream: a line is logged when its newline arrives, with the
+        // position of the #debug that began it.
+        if (m_debug_text.empty()) m_debug_loc = t.loc;
+        m_debug_text += text;
+        for (std::size_t nl; (nl = m_debug_text.find('\n')) != std::string::npos;) {
+            if (m_log) m_log->info(m_debug_loc.to_string() + ": #debug: " + m_debug_text.substr(0, nl));
+            m_debug_text.erase(0, nl + 1);
+            m_debug_loc = t.loc;
+        }
     } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "render" ||
                d == "statistics") {
         fail(t.loc, "unsupported POV-Ray feature '#" + d +

@@ -162,6 +162,8 @@ class Reader {
     std::uint64_t m_steps = 0; // loop iterations and macro calls, against runaway scripts
     std::vector<Uses> m_sinks; // where unsupported() records, innermost item last
     std::uint64_t m_uses = 0;
+    std::string m_debug_text; // #debug output not yet ended by a newline
+    SourceLoc m_debug_loc;
     std::vector<std::uint64_t> m_streams;
     Texture m_default_texture;
 };

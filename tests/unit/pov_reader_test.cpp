@@ -1,0 +1,346 @@
+// The POV-Ray SDL reader (src/io/pov/, docs/povray-import.md): language semantics against
+// POV-Ray 3.7's own #debug output, golden error messages, the camera model against its closed
+// form, and whole scenes rendered by both renderers.
+#include "glint/image/compare.h"
+#include "glint/io/pov_import.h"
+#include "glint/scene/scene_desc.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path k_data = fs::path(GLINT_SOURCE_DIR) / "tests" / "data" / "pov";
+
+class CapturingLogger final : public Logger {
+  public:
+    void log(LogLevel level, const std::string& message) override {
+        lines.push_back((level == LogLevel::warning ? "warning: " : "") + message);
+    }
+    std::vector<std::string> lines;
+};
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("glint-pov-" + name + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The diagnostics of reading `text` as a .pov file, one "file:line:col: error: …" per entry.
+std::vector<std::string> errors_of(const std::string& text, const std::string& name = "t.pov",
+                                   PovOptions options = {}) {
+    const fs::path dir = scratch("err");
+    const fs::path file = write(dir, name, text);
+    try {
+        (void)load_pov_file(file.string(), options, nullptr);
+    } catch (const Error& e) {
+        std::vector<std::string> out;
+        for (const Diagnostic& d : e.diagnostics()) {
+            std::string s = d.format();
+            const std::string prefix = dir.string() + "/";
+            if (s.rfind(prefix, 0) == 0) s = s.substr(prefix.size());
+            out.push_back(s);
+        }
+        return out;
+    }
+    return {};
+}
+
+const ir::Node& key(const ir::Node& map, const std::string& k) {
+    const ir::MapEntry* e = map.find(k);
+    if (!e) throw std::runtime_error("no key " + k);
+    return *e->value;
+}
+
+Vec3d vec_of(const ir::Node& n) {
+    return Vec3d(std::stod(n.items.at(0)->scalar), std::stod(n.items.at(1)->scalar),
+                 std::stod(n.items.at(2)->scalar));
+}
+
+void expect_vec(const Vec3d& v, double x, double y, double z) {
+    EXPECT_NEAR(v.x, x, 1e-12);
+    EXPECT_NEAR(v.y, y, 1e-12);
+    EXPECT_NEAR(v.z, z, 1e-12);
+}
+
+ir::NodePtr camera_of(const std::string& camera) {
+    const fs::path dir = scratch("cam");
+    return load_pov_file(write(dir, "c.pov", "#version 3.7;\n" + camera + "\n").string(), {},
+                         nullptr);
+}
+
+int run(const std::string& command) {
+    return WEXITSTATUS(std::system((command + " >/dev/null 2>&1").c_str()));
+}
+
+} // namespace
+
+// Every #debug line of tests/data/pov/language.pov (scoping, macros, recursion, loops, #switch,
+// arrays, promotion, colours, built-ins, strings, #ifdef/#undef) is what POV-Ray 3.7 prints.
+TEST(PovLanguage, DebugOutputMatchesPovRay) {
+    const fs::path dir = scratch("lang");
+    const fs::path pov_debug = dir / "povray.txt";
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + (k_data / "language.pov").string() +
+                  " +W1 +H1 -D -F +GDpovray.txt"),
+              0)
+        << "POV-Ray 3.7 (Debian package povray) must be installed: tools/dev installs it";
+    std::vector<std::string> expected;
+    std::istringstream in(read_text(pov_debug));
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty()) expected.push_back(line);
+    ASSERT_GE(expected.size(), 25u);
+
+    CapturingLogger log;
+    (void)load_pov_file((k_data / "language.pov").string(), {}, &log);
+    std::vector<std::string> actual;
+    for (const std::string& l : log.lines) {
+        const std::size_t at = l.find(": #debug: ");
+        if (at != std::string::npos) actual.push_back(l.substr(at + 10));
+    }
+    EXPECT_EQ(actual, expected);
+}
+
+TEST(PovLanguage, DebugLinesCarryThePositionOfTheirFirstPart) {
+    const fs::path dir = scratch("dbg");
+    CapturingLogger log;
+    (void)load_pov_file(
+        write(dir, "d.pov", "#version 3.7;\n#debug \"a\"\n#debug \"b\\n\"\n#debug \"c\"\n").string(),
+        {}, &log);
+    ASSERT_EQ(log.lines.size(), 2u);
+    EXPECT_EQ(log.lines[0], (dir / "d.pov").string() + ":2:1: #debug: ab");
+    EXPECT_EQ(log.lines[1], (dir / "d.pov").string() + ":4:1: #debug: c");
+}
+
+TEST(PovLanguage, ClockFollowsTheFrameWithPovRaysClockOptions) {
+    const fs::path dir = scratch("clock");
+    const fs::path f = write(dir, "k.pov",
+                             "#version 3.7;\nsphere { <clock, 0, frame_number>, 1 }\n");
+    PovOptions o;
+    o.initial_frame = 1;
+    o.final_frame = 11;
+    o.initial_clock = 0;
+    o.final_clock = 2;
+    o.frame = 6;
+    bool animated = false;
+    const ir::NodePtr doc = load_pov_file(f.string(), o, nullptr, &animated);
+    EXPECT_TRUE(animated);
+    const ir::Node& shape = *key(*doc, "shapes").items.at(0);
+    expect_vec(vec_of(key(shape, "center")), 1.0, 0.0, 6.0); // (6 − 1)·2/10
+}
+
+TEST(PovLanguage, IncludesAreSearchedInTheScenesFolderThenLibraryPathsThenTheSystemFolder) {
+    const fs::path dir = scratch("inc");
+    fs::create_directories(dir / "lib");
+    write(dir / "lib", "mine.inc", "#declare Mine = 2;\n");
+    const fs::path f = write(dir, "i.pov",
+                             "#version 3.7;\n#include \"colors.inc\"\n#include \"mine.inc\"\n"
+                             "sphere { 0, Mine pigment { Red } }\n");
+    PovOptions o;
+    EXPECT_EQ(errors_of(read_text(f), "i.pov", o).size(), 1u); // mine.inc is not found
+    o.library_paths.push_back((dir / "lib").string());
+    const ir::NodePtr doc = load_pov_file(f.string(), o, nullptr);
+    EXPECT_EQ(key(*key(*doc, "shapes").items.at(0), "radius").scalar, "2");
+}
+
+// --- errors: the token, the position, what was expected ---
+
+TEST(PovErrors, MalformedSdlNamesThePositionAndWhatWasExpected) {
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { <0, 0, 0> 1\n"),
+              std::vector<std::string>{"t.pov:2:1: error: 'sphere {' is not closed (expected '}')"});
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, Radius }\n"),
+              std::vector<std::string>{"t.pov:2:13: error: undeclared identifier 'Radius'"});
+    EXPECT_EQ(errors_of("#version 3.7;\n#if (1)\nsphere { 0, 1 }\n"),
+              std::vector<std::string>{"t.pov:2:1: error: this directive has no matching #end"});
+    EXPECT_EQ(errors_of("#version 3.7;\n#frobnicate 3\n"),
+              std::vector<std::string>{"t.pov:2:1: error: unknown directive '#frobnicate'"});
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare X = 1 +;\n"),
+              std::vector<std::string>{"t.pov:2:17: error: expected a value, got ';'"});
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, \"r\" }\n"),
+              std::vector<std::string>{"t.pov:2:13: error: expected a float, got a string"});
+    EXPECT_EQ(errors_of("#version 3.7;\n#error concat(\"stop \", str(2, 0, 0))\n"),
+              std::vector<std::string>{"t.pov:2:1: error: #error: stop 2"});
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare S = \"open\n"),
+              std::vector<std::string>{
+                  "t.pov:2:14: error: string is not closed (expected '\"' on the same line)"});
+}
+
+TEST(PovErrors, RunawayLoopsRecursionAndIncludeCyclesStopWithALimit) {
+    EXPECT_EQ(errors_of("#macro R(N) R(N + 1) #end\nR(0)\n"),
+              std::vector<std::string>{
+                  "t.pov:1:13: error: macro calls nested more than 256 deep (runaway recursion?)"});
+    const auto cycle = errors_of("#include \"t.pov\"\n");
+    ASSERT_EQ(cycle.size(), 1u);
+    EXPECT_EQ(cycle[0],
+              "t.pov:1:1: error: includes nested more than 64 deep (an include cycle?)");
+}
+
+TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
+    try {
+        (void)load_pov_file("/nonexistent/scene.pov", {}, nullptr);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::missing_file);
+        EXPECT_EQ(e.diagnostics().at(0).format(),
+                  "error: scene file \"/nonexistent/scene.pov\": cannot be read (does it exist?)");
+    }
+}
+
+// --- unsupported features: each listed once, in file order, counted; --lenient warns ---
+
+TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
+    const std::string scene = "#version 3.7;\n"
+                              "cylinder { 0, y, 1 }\n"
+                              "sphere { 0, 1 no_shadow }\n"
+                              "cylinder { 0, x, 1 }\n"
+                              "fog { distance 3 }\n";
+    EXPECT_EQ(errors_of(scene),
+              (std::vector<std::string>{
+                  "t.pov:2:1: error: unsupported POV-Ray feature 'cylinder' (2 uses, first here)",
+                  "t.pov:3:15: error: unsupported POV-Ray feature 'no_shadow' (1 use, first here)",
+                  "t.pov:5:1: error: unsupported POV-Ray feature 'fog' (1 use, first here)",
+                  "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
+                  "warning for each)"}));
+}
+
+TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
+    // textures.inc declares dozens of patterned textures; only those a scene uses count.
+    EXPECT_TRUE(errors_of("#version 3.7;\n#include \"colors.inc\"\n#include \"textures.inc\"\n"
+                          "#declare T = texture { pigment { marble } }\nsphere { 0, 1 }\n")
+                    .empty());
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare T = texture { pigment { marble } }\n"
+                        "sphere { 0, 1 texture { T } }\n")
+                  .at(0),
+              "t.pov:2:34: error: unsupported POV-Ray feature 'pigment pattern marble' (1 use, "
+              "first here)");
+}
+
+TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
+    const fs::path dir = scratch("len");
+    const fs::path f =
+        write(dir, "l.pov", "#version 3.7;\ncylinder { 0, y, 1 }\nsphere { 0, 1 no_shadow }\n");
+    PovOptions o;
+    o.lenient = true;
+    CapturingLogger log;
+    const ir::NodePtr doc = load_pov_file(f.string(), o, &log);
+    EXPECT_EQ(key(*doc, "shapes").items.size(), 1u); // the sphere
+    ASSERT_EQ(log.lines.size(), 2u);
+    EXPECT_EQ(log.lines[0], "warning: " + f.string() +
+                                ":2:1: unsupported POV-Ray feature 'cylinder' (1 use, first "
+                                "here): left out (--lenient)");
+}
+
+// --- the camera: POV-Ray's model (povray-3.7.md §1) ---
+
+TEST(PovCamera, DefaultsAreLeftHandedWithRight133) {
+    const ir::NodePtr doc = camera_of("sphere { z * 5, 1 }");
+    const ir::Node& c = key(*doc, "camera");
+    expect_vec(vec_of(key(c, "position")), 0, 0, 0);
+    expect_vec(vec_of(key(c, "direction")), 0, 0, 1);
+    expect_vec(vec_of(key(c, "right")), 1.33, 0, 0);
+    expect_vec(vec_of(key(c, "up")), 0, 1, 0);
+}
+
+TEST(PovCamera, AngleIsHorizontalAcrossRightAndLookAtKeepsTheLengthsAndHandedness) {
+    // angle 90 with right 4/3: |direction| = (4/3)/(2·tan 45°) = 2/3. look_at <0, 0, 10> from
+    // <0, 0, -10> keeps the basis; sky y.
+    const ir::NodePtr doc = camera_of("camera { location <0, 0, -10> right x * 4 / 3 angle 90 "
+                                      "look_at <0, 0, 10> }");
+    const ir::Node& c = key(*doc, "camera");
+    expect_vec(vec_of(key(c, "direction")), 0, 0, 2.0 / 3.0);
+    expect_vec(vec_of(key(c, "right")), 4.0 / 3.0, 0, 0);
+    // Right-handed (`right -x`): look_at keeps the sign of right.
+    const ir::NodePtr doc_r = camera_of("camera { location <0, 0, -10> right -x * 4 / 3 "
+                                        "look_at <10, 0, -10> }");
+    const ir::Node& r = key(*doc_r, "camera");
+    expect_vec(vec_of(key(r, "direction")), 1, 0, 0);
+    // sky × D = y × x = −z, negated for the right-handed camera.
+    expect_vec(vec_of(key(r, "right")), 0, 0, 4.0 / 3.0);
+    expect_vec(vec_of(key(r, "up")), 0, 1, 0);
+}
+
+TEST(PovCamera, TransformsApplyAfterLookAt) {
+    const ir::NodePtr doc =
+        camera_of("camera { location <0, 0, -5> look_at 0 rotate y * 90 translate x }");
+    const ir::Node& c = key(*doc, "camera");
+    expect_vec(vec_of(key(c, "position")), 1 - 5, 0, 0); // <0,0,-5> turned to <-5,0,0>, +x
+    expect_vec(vec_of(key(c, "direction")), 1, 0, 0);
+}
+
+// --- whole scenes against POV-Ray 3.7 ---
+
+TEST(PovRender, MatchesPovRayOnAMixedScene) {
+    // Macros, #for, #default, a declared material with Fresnel reflection and fade, checker,
+    // box, union with transforms, triangles, point/spot/parallel lights, ambient_light and
+    // angle/look_at: both renderers read tests/data/pov/mixed.pov as it is.
+    const fs::path dir = scratch("render");
+    const std::string scene = (k_data / "mixed.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    // POV-Ray writes half floats (relative error up to 4.9e-4, povray-3.7.md §5); measured
+    // here: RMSE 1.4e-4 and 4 of 43,200 pixels above 1e-3 at 240×180.
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{2e-3, 0.002, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
+TEST(PovImport, TheYamlItWritesRendersTheSamePixels) {
+    const fs::path dir = scratch("import");
+    const std::string scene = (k_data / "mixed.pov").string();
+    const std::string yaml = (dir / "mixed.yaml").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " + yaml), 0);
+    EXPECT_EQ(read_text(yaml).rfind("# Imported by glint", 0), 0u);
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "a.exr").string() + " --width 64 --height 48 -q"),
+              0);
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + yaml + " -o " +
+                  (dir / "b.exr").string() + " --width 64 --height 48 -q"),
+              0);
+    const Film a = read_linear_image((dir / "a.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "b.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{0.0, 0.0, 0.0});
+    EXPECT_EQ(m.fraction_over, 0.0);
+    EXPECT_EQ(m.rmse, 0.0);
+}
+
+TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
+    const fs::path dir = scratch("import-bad");
+    const fs::path f = write(dir, "bad.pov", "#version 3.7;\ntorus { 1, 0.2 }\n");
+    EXPECT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + f.string() + " -o " +
+                  (dir / "bad.yaml").string()),
+              2);
+    EXPECT_FALSE(fs::exists(dir / "bad.yaml"));
+    EXPECT_EQ(run(std::string(GLINT_BINARY) + " render " + f.string() + " -o " +
+                  (dir / "bad.exr").string()),
+              2);
+    EXPECT_FALSE(fs::exists(dir / "bad.exr"));
+}
