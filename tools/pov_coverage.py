@@ -79,9 +79,13 @@ def qa(glint, scene, out, width, height):
                                           "1e999", "1e308"))
     except json.JSONDecodeError:
         return {"qa": "diff failed", "glint_s": g_time, "pov_s": p_time}
+    # Display images and a heat map for the HTML report.
+    for exr in (g_exr, p_exr):
+        run([glint, "convert", str(exr), "-o", str(exr.with_suffix(".png")), "-q"])
+    run([glint, "diff", str(g_exr), str(p_exr), "--heatmap", str(out / f"{name}.heat.png")])
     return {"qa": "pass" if m["pass"] else "fail", "glint_s": round(g_time, 3),
             "pov_s": round(p_time, 3), "rmse": m["rmse"], "fraction_over": m["fraction_over"],
-            "max_abs": max(m["max_abs"])}
+            "max_abs": max(m["max_abs"]), "images": name}
 
 
 def main():
@@ -129,6 +133,23 @@ def main():
             md.write(f"| {r['scene']} | {r['status']} | {d.replace('|', '/')} | "
                      f"{r.get('qa', '')} | {r.get('rmse', '')} | {r.get('glint_s', '')} | "
                      f"{r.get('pov_s', '')} |\n")
+    if a.qa:
+        with open(out / "index.html", "w") as html:
+            html.write("<!doctype html><meta charset=utf-8><title>glint vs POV-Ray: .pov scenes"
+                       "</title><style>td{vertical-align:top;font:12px sans-serif}</style>"
+                       "<table><tr><th>scene</th><th>result</th><th>glint</th><th>POV-Ray</th>"
+                       "<th>difference</th></tr>\n")
+            for r in rows:
+                d = r["detail"] if isinstance(r["detail"], str) else r["detail"][0]
+                html.write(f"<tr><td>{r['scene']}</td><td>{r['status']} {r.get('qa', '')}<br>"
+                           f"{d}<br>RMSE {r.get('rmse', '')}<br>over {r.get('fraction_over', '')}"
+                           f"</td>")
+                if "images" in r:
+                    n = r["images"]
+                    html.write(f"<td><img src='{n}.glint.png'></td><td><img src='{n}.pov.png'>"
+                               f"</td><td><img src='{n}.heat.png'></td>")
+                html.write("</tr>\n")
+            html.write("</table>\n")
     print(dict(counts))
     return 0
 

@@ -239,6 +239,9 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
         r.finish();
         return;
     }
+    if (r.has("right"))
+        r.error("right", "only used with direction (POV-Ray's camera vectors; docs/scene-format.md "
+                         "\"Camera vectors\")");
     const std::string type = r.string("type", "perspective");
     // Each type has one size key; the other one is named as wrong rather than as unknown.
     const char* own = type == "orthographic" ? "height" : "fov";

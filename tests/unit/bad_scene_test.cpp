@@ -107,8 +107,8 @@ const std::vector<BadCase> k_cases = {
       "definitions, glint, image, include, integrator, lights, materials, quality, shapes)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
-     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, fov, gltf, "
-      "height, look_at, position, type, up)"}},
+     {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, direction, fov, "
+      "gltf, height, look_at, position, right, type, up)"}},
     {"gltf_unknown_names",
      ErrorKind::scene,
      {"{file}:7:17: error: shapes[0] key \"materials\": no material \"Glossy\" in "

@@ -2,6 +2,7 @@
 // z = −1, a ray through each pixel centre, row 0 at the top.
 #include "glint/render/camera.h"
 #include "glint/render/sampler.h"
+#include "test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -107,4 +108,45 @@ TEST(Sampler, DependsOnlyOnPixelSampleAndSeed) {
     EXPECT_EQ(a.x, b.x);
     EXPECT_EQ(a.y, b.y);
     EXPECT_NE(a.x, c.x);
+}
+
+// POV-Ray's camera model (docs/scene-format.md "Camera vectors", povray-3.7.md §1): pixel
+// (c, r) looks along direction + x0·right + y0·up, x0 = (c + ½)/W − ½, y0 = ½ − (r + ½)/H, with
+// no aspect ratio applied and either handedness.
+TEST(Camera, VectorsSpanTheImageAsPovRayDoes) {
+    CameraDesc desc;
+    desc.position = Vec3d(1, 2, 3);
+    desc.vectors = CameraDesc::Vectors{Vec3d(0, 0, 1.5), Vec3d(-1.33, 0, 0), Vec3d(0, 0.8, 0)};
+    const Camera cam(desc, 8, 4, Vec3d(0, 0, 0));
+    const Ray ray = cam.generate(6.5, 0.5); // pixel (6, 0)
+    const double x0 = 6.5 / 8 - 0.5, y0 = 0.5 - 0.5 / 4;
+    const Vec3d expected =
+        (Vec3d(0, 0, 1.5) + Vec3d(-1.33, 0, 0) * x0 + Vec3d(0, 0.8, 0) * y0).normalized();
+    EXPECT_NEAR(ray.precise_direction.x, expected.x, 1e-15);
+    EXPECT_NEAR(ray.precise_direction.y, expected.y, 1e-15);
+    EXPECT_NEAR(ray.precise_direction.z, expected.z, 1e-15);
+    EXPECT_EQ(ray.precise_origin, Vec3d(1, 2, 3));
+
+    desc.type = CameraType::orthographic;
+    const Camera ortho(desc, 8, 4, Vec3d(0, 0, 0));
+    const Ray o = ortho.generate(6.5, 0.5);
+    EXPECT_NEAR(o.precise_origin.x, 1 - 1.33 * x0, 1e-15);
+    EXPECT_NEAR(o.precise_origin.y, 2 + 0.8 * y0, 1e-15);
+    EXPECT_EQ(o.precise_direction, Vec3d(0, 0, 1));
+}
+
+TEST(Camera, VectorsInYamlRejectLookAtAndCoplanarVectors) {
+    try {
+        (void)test::scene_desc("glint: 1\ncamera: {direction: [0, 0, 1], right: [1, 0, 0], up: "
+                               "[0, 0, 2], look_at: [0, 0, 5]}\n");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        ASSERT_EQ(e.diagnostics().size(), 2u);
+        EXPECT_EQ(e.diagnostics()[0].message,
+                  "camera key \"look_at\": not used with direction/right/up (the vectors span "
+                  "the view; remove \"look_at\")");
+        EXPECT_EQ(e.diagnostics()[1].message,
+                  "camera key \"direction\": direction, right and up are zero or lie in one "
+                  "plane (expected three independent vectors)");
+    }
 }

@@ -32,7 +32,8 @@ class CapturingLogger final : public Logger {
 };
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("glint-pov-" + name + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("glint-pov-" + name + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -128,7 +129,8 @@ TEST(PovLanguage, DebugLinesCarryThePositionOfTheirFirstPart) {
     const fs::path dir = scratch("dbg");
     CapturingLogger log;
     (void)load_pov_file(
-        write(dir, "d.pov", "#version 3.7;\n#debug \"a\"\n#debug \"b\\n\"\n#debug \"c\"\n").string(),
+        write(dir, "d.pov", "#version 3.7;\n#debug \"a\"\n#debug \"b\\n\"\n#debug \"c\"\n")
+            .string(),
         {}, &log);
     ASSERT_EQ(log.lines.size(), 2u);
     EXPECT_EQ(log.lines[0], (dir / "d.pov").string() + ":2:1: #debug: ab");
@@ -137,8 +139,8 @@ TEST(PovLanguage, DebugLinesCarryThePositionOfTheirFirstPart) {
 
 TEST(PovLanguage, ClockFollowsTheFrameWithPovRaysClockOptions) {
     const fs::path dir = scratch("clock");
-    const fs::path f = write(dir, "k.pov",
-                             "#version 3.7;\nsphere { <clock, 0, frame_number>, 1 }\n");
+    const fs::path f =
+        write(dir, "k.pov", "#version 3.7;\nsphere { <clock, 0, frame_number>, 1 }\n");
     PovOptions o;
     o.initial_frame = 1;
     o.final_frame = 11;
@@ -169,8 +171,9 @@ TEST(PovLanguage, IncludesAreSearchedInTheScenesFolderThenLibraryPathsThenTheSys
 // --- errors: the token, the position, what was expected ---
 
 TEST(PovErrors, MalformedSdlNamesThePositionAndWhatWasExpected) {
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { <0, 0, 0> 1\n"),
-              std::vector<std::string>{"t.pov:2:1: error: 'sphere {' is not closed (expected '}')"});
+    EXPECT_EQ(
+        errors_of("#version 3.7;\nsphere { <0, 0, 0> 1\n"),
+        std::vector<std::string>{"t.pov:2:1: error: 'sphere {' is not closed (expected '}')"});
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, Radius }\n"),
               std::vector<std::string>{"t.pov:2:13: error: undeclared identifier 'Radius'"});
     EXPECT_EQ(errors_of("#version 3.7;\n#if (1)\nsphere { 0, 1 }\n"),
@@ -194,8 +197,7 @@ TEST(PovErrors, RunawayLoopsRecursionAndIncludeCyclesStopWithALimit) {
                   "t.pov:1:13: error: macro calls nested more than 256 deep (runaway recursion?)"});
     const auto cycle = errors_of("#include \"t.pov\"\n");
     ASSERT_EQ(cycle.size(), 1u);
-    EXPECT_EQ(cycle[0],
-              "t.pov:1:1: error: includes nested more than 64 deep (an include cycle?)");
+    EXPECT_EQ(cycle[0], "t.pov:1:1: error: includes nested more than 64 deep (an include cycle?)");
 }
 
 TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
@@ -343,4 +345,33 @@ TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
                   (dir / "bad.exr").string()),
               2);
     EXPECT_FALSE(fs::exists(dir / "bad.exr"));
+}
+
+// POV-Ray's own sample scenes (Debian's povray-examples, read where the package installs them,
+// never copied) that use nothing glint lacks: each is rendered straight from its .pov by both
+// renderers and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3).
+// docs/povray-import.md lists the two that import but fail, and why.
+TEST(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
+    const fs::path examples = "/usr/share/doc/povray/examples";
+    ASSERT_TRUE(fs::is_directory(examples))
+        << "POV-Ray's sample scenes (Debian package povray-examples) must be installed: "
+           "tools/dev installs them";
+    const fs::path dir = scratch("samples");
+    for (const char* scene : {"advanced/sombrero.pov", "incdemo/debug.pov", "incdemo/strings.pov",
+                              "language/macros/local.pov", "language/macros/macro3.pov",
+                              "lights/parallel_lights.pov"}) {
+        SCOPED_TRACE(scene);
+        const fs::path file = examples / scene;
+        const std::string stem = file.stem().string();
+        ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + file.string() + " -o " +
+                      (dir / (stem + ".glint.exr")).string() + " --width 160 --height 120 -q"),
+                  0);
+        ASSERT_EQ(run("cd " + file.parent_path().string() + " && povray +I" + file.string() +
+                      " +O" + (dir / (stem + ".pov.exr")).string() + " +W160 +H120 -D -A -GA +FE"),
+                  0);
+        const Film a = read_linear_image((dir / (stem + ".glint.exr")).string(), GLINT_OCIO_CONFIG);
+        const Film b = read_linear_image((dir / (stem + ".pov.exr")).string(), GLINT_OCIO_CONFIG);
+        const DiffMetrics m = compare_images(a, b, DiffTolerance{});
+        EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over;
+    }
 }
