@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -21,11 +23,33 @@ namespace fs = std::filesystem;
 
 // tinygltf calls this for every image it reads; the encoded bytes are kept as they are (the
 // `image` texture decodes them through OpenImageIO), so tinygltf's own decoder never runs.
+// For an image in a bufferView, tinygltf 2.7 passes &buffer.data[byteOffset] and byteLength
+// without checking them against the buffer (a file could make us read any length of heap), so
+// those bytes are not touched here: copy_buffer_view_images takes them after the bufferViews
+// have been checked.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                         const unsigned char* bytes, int size, void*) {
-    image->image.assign(bytes, bytes + size);
     image->as_is = true;
+    if (image->bufferView == -1 && size > 0) image->image.assign(bytes, bytes + size);
     return true;
+}
+
+// The encoded bytes of every bufferView image; check_buffer_views has verified each view lies
+// inside its buffer (and tinygltf that the view and buffer indices exist).
+void copy_buffer_view_images(tinygltf::Model& model) {
+    for (tinygltf::Image& image : model.images) {
+        if (image.bufferView < 0 ||
+            static_cast<std::size_t>(image.bufferView) >= model.bufferViews.size())
+            continue;
+        const tinygltf::BufferView& view =
+            model.bufferViews[static_cast<std::size_t>(image.bufferView)];
+        const std::vector<unsigned char>& data =
+            model.buffers.at(static_cast<std::size_t>(view.buffer)).data;
+        if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+            continue; // reported by check_buffer_views
+        const auto first = data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset);
+        image.image.assign(first, first + static_cast<std::ptrdiff_t>(view.byteLength));
+    }
 }
 
 // File access for tinygltf: no shell-style path expansion (tinygltf's default runs wordexp), and
@@ -79,6 +103,55 @@ std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
+// README "Limits": JSON nesting. tinygltf converts `extras` and `extensions` recursively, one
+// stack frame per level (thousands of nested arrays overflowed the stack); real files nest
+// about ten levels.
+constexpr int k_max_json_depth = 256;
+
+// The depth of the deepest array or object in `json` (strings skipped), stopping past `limit`.
+int json_depth(const char* json, std::size_t size, int limit) {
+    int depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < size && deepest <= limit; ++i) {
+        const char c = json[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+// The JSON of a .gltf, or the JSON chunk of a .glb (glTF 2.0 §4.4: 12-byte header, then chunk 0
+// with its length and type "JSON"); empty when the file is too short to hold one, which tinygltf
+// then reports.
+std::string json_text(const std::string& path, bool binary) {
+    std::ifstream in(path, std::ios::binary);
+    if (!binary)
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    unsigned char header[20] = {};
+    in.read(reinterpret_cast<char*>(header), sizeof header);
+    if (in.gcount() != sizeof header || std::memcmp(header + 16, "JSON", 4) != 0) return {};
+    const std::uint32_t length =
+        static_cast<std::uint32_t>(header[12]) | static_cast<std::uint32_t>(header[13]) << 8 |
+        static_cast<std::uint32_t>(header[14]) << 16 | static_cast<std::uint32_t>(header[15]) << 24;
+    std::error_code ec;
+    const std::uintmax_t file_size = fs::file_size(path, ec);
+    if (ec || length > file_size) return {};
+    std::string text(length, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(length));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return text;
+}
+
 bool has_glb_magic(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     char magic[4] = {};
@@ -103,6 +176,14 @@ GltfAsset import_gltf(const std::string& path) {
     if (!fs::is_regular_file(path, ec))
         throw Error(ErrorKind::missing_file, SourceLoc{path, 0, 0}, "glTF file does not exist");
 
+    const bool binary = has_glb_magic(path);
+    const std::string json = json_text(path, binary);
+    if (json_depth(json.data(), json.size(), k_max_json_depth) > k_max_json_depth)
+        throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
+                    "JSON arrays and objects nested deeper than " +
+                        std::to_string(k_max_json_depth) +
+                        " levels (a limit, see the README's \"Limits\")");
+
     tinygltf::TinyGLTF loader;
     FileWatch watch;
     loader.SetFsCallbacks(
@@ -113,8 +194,8 @@ GltfAsset import_gltf(const std::string& path) {
     const std::string absolute = fs::absolute(path, ec).string();
     bool ok = false;
     try {
-        ok = has_glb_magic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
-                                 : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
+        ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
+                    : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
     } catch (const std::exception& e) {
         // tinygltf reports through `err`; its JSON library may still throw on odd input.
         throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
@@ -162,6 +243,7 @@ GltfAsset import_gltf(const std::string& path) {
 
     importer.check_structure();
     d.throw_if_any();
+    copy_buffer_view_images(model);
     importer.run();
     d.throw_if_any();
     for (std::string& w : asset.warnings) w = name + ": " + w;

@@ -106,6 +106,7 @@ void Importer::run() {
         std::set<int> path;
         visit(root, Mat4d(), "/nodes/" + std::to_string(root), path);
     }
+    if (m_over_limit) return;
     place_meshes();
     for (std::size_t i = 0; i < m_model.materials.size(); ++i)
         m_asset.materials.push_back(
@@ -114,6 +115,24 @@ void Importer::run() {
 
 void Importer::visit(int index, const Mat4d& parent, const std::string& where,
                      std::set<int>& path) {
+    if (m_over_limit) return;
+    if (path.size() >= k_max_node_depth) {
+        m_d.error(loc(), where + ": node " + std::to_string(index) +
+                             ": the node hierarchy is deeper than " +
+                             std::to_string(k_max_node_depth) +
+                             " levels (a limit, see the README's \"Limits\")");
+        m_over_limit = true;
+        return;
+    }
+    if (++m_paths > k_max_node_paths) {
+        m_d.error(loc(), where + ": node " + std::to_string(index) +
+                             ": the nodes are placed along more than " +
+                             std::to_string(k_max_node_paths) +
+                             " paths from the scene's roots (a node with several parents is "
+                             "placed once per path; a limit, see the README's \"Limits\")");
+        m_over_limit = true;
+        return;
+    }
     if (!path.insert(index).second) {
         m_d.error(loc(), where + ": node " + std::to_string(index) +
                              " is its own ancestor (the node hierarchy must be a tree, §3.5.1)");

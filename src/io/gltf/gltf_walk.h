@@ -11,6 +11,13 @@
 
 namespace glint::gltf {
 
+// README "Limits". Depth: the walk recurses once per level (a chain of thousands of nodes
+// overflowed the stack); real assets nest a few dozen levels. Paths: a node reached through
+// several parents is placed once per path, so a DAG of 2 children per level doubles the
+// placements with each level; the count stops the walk before they fill memory.
+inline constexpr std::size_t k_max_node_depth = 256;
+inline constexpr std::size_t k_max_node_paths = 1'000'000;
+
 class Importer {
   public:
     Importer(const tinygltf::Model& model, const std::string& file, Diagnostics& d,
@@ -42,6 +49,8 @@ class Importer {
     // Mesh index -> the world matrices of the nodes that place it, in the order first seen.
     std::vector<int> m_mesh_order;
     std::map<int, std::vector<Mat4d>> m_placements;
+    std::size_t m_paths = 0;   // nodes visited, once per path from a root
+    bool m_over_limit = false; // a limit was reported: the walk stops
 };
 
 } // namespace glint::gltf

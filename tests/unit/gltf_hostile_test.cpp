@@ -1,0 +1,115 @@
+// Hostile glTF files (issue 17): a .glb whose image bufferView runs past its buffer (a heap
+// overflow inside tinygltf 2.7), node chains and JSON nested past the stack, node DAGs whose
+// paths multiply. Each ends in a JSON-path error (README "Limits"), exit 2, nothing written.
+#include "hostile_input.h"
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+TEST(GltfHostile, GlbImageBufferViewPastItsBufferIsAnErrorNotARead) {
+    // The image's bufferView claims 256 MiB of a 100-byte buffer: tinygltf 2.7 handed that range
+    // to the image callback unchecked (a heap overflow of a length the file chose).
+    const fs::path dir = test::hostile_dir("image-view");
+    test::GltfBuilder b = test::quad_model();
+    const unsigned char png_magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    const int view = b.add_view(png_magic, sizeof png_magic);
+    b.model.bufferViews[static_cast<std::size_t>(view)].byteLength = std::size_t(1) << 28;
+    tinygltf::Image image;
+    image.bufferView = view;
+    image.mimeType = "image/png";
+    b.model.images.push_back(image);
+    const std::string file = (dir / "image_view.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    EXPECT_EQ(o.diagnostics,
+              (std::vector<std::string>{file + ": error: /bufferViews/3: bytes [108, 268435564) "
+                                               "lie outside buffer 0, which has 116 bytes"}));
+
+    const fs::path out = dir / "out.exr";
+    const test::Cli r = test::run_glint("render '" + file + "' -o '" + out.string() + "' -q");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, o.diagnostics[0] + "\n");
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(GltfHostile, DeepGltfNodeHierarchyIsALimit) {
+    // A chain of 50000 nodes overflowed the stack of the recursive walk; 256 levels is the limit.
+    const fs::path dir = test::hostile_dir("node-depth");
+    test::GltfBuilder b = test::quad_model();
+    for (int i = 0; i < 50000; ++i) {
+        tinygltf::Node n;
+        n.children = {static_cast<int>(b.model.nodes.size()) - 1};
+        b.model.nodes.push_back(n);
+    }
+    b.model.scenes[0].nodes = {static_cast<int>(b.model.nodes.size()) - 1};
+    const std::string file = (dir / "deep.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    ASSERT_EQ(o.diagnostics.size(), 1u);
+    EXPECT_EQ(o.diagnostics[0], file + ": error: /nodes/49745/children/0: node 49744: the node "
+                                       "hierarchy is deeper than 256 levels (a limit, see the "
+                                       "README's \"Limits\")");
+    // 256 levels load.
+    test::GltfBuilder ok = test::quad_model();
+    for (int i = 0; i < 255; ++i) {
+        tinygltf::Node n;
+        n.children = {static_cast<int>(ok.model.nodes.size()) - 1};
+        ok.model.nodes.push_back(n);
+    }
+    ok.model.scenes[0].nodes = {static_cast<int>(ok.model.nodes.size()) - 1};
+    const std::string ok_file = (dir / "deep_ok.glb").string();
+    ASSERT_TRUE(ok.write(ok_file, false, true));
+    EXPECT_FALSE(test::load_through_commit(ok_file).threw);
+}
+
+TEST(GltfHostile, DeeplyNestedGltfJsonIsALimit) {
+    // 100000 nested arrays in `extras`: tinygltf converts them recursively (stack overflow).
+    const fs::path dir = test::hostile_dir("json-depth");
+    test::GltfBuilder b = test::quad_model();
+    const std::string good = (dir / "good.gltf").string();
+    ASSERT_TRUE(b.write(good, true, false));
+    std::ifstream in(good);
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::size_t brace = text.find('{');
+    ASSERT_NE(brace, std::string::npos);
+    text.insert(brace + 1,
+                "\"extras\": " + std::string(100000, '[') + std::string(100000, ']') + ",");
+    const std::string file = (dir / "nested.gltf").string();
+    test::write_text(file, text);
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    EXPECT_EQ(o.diagnostics,
+              (std::vector<std::string>{file + ": error: JSON arrays and objects nested deeper "
+                                               "than 256 levels (a limit, see the README's "
+                                               "\"Limits\")"}));
+}
+
+TEST(GltfHostile, GltfNodeDagWhosePathsMultiplyIsALimit) {
+    // Node i has node i+1 twice as its children: 2^40 paths to the mesh at the bottom.
+    const fs::path dir = test::hostile_dir("dag");
+    test::GltfBuilder b = test::quad_model(); // node 0 holds the mesh
+    for (int i = 0; i < 40; ++i) {
+        tinygltf::Node n;
+        const int below = static_cast<int>(b.model.nodes.size()) - 1;
+        n.children = {below, below};
+        b.model.nodes.push_back(n);
+    }
+    b.model.scenes[0].nodes = {static_cast<int>(b.model.nodes.size()) - 1};
+    const std::string file = (dir / "dag.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    ASSERT_EQ(o.diagnostics.size(), 1u);
+    EXPECT_EQ(o.diagnostics[0].rfind(file + ": error: /nodes/", 0), 0u) << o.diagnostics[0];
+    EXPECT_NE(o.diagnostics[0].find(": the nodes are placed along more than 1000000 paths from "
+                                    "the scene's roots (a node with several parents is placed "
+                                    "once per path; a limit, see the README's \"Limits\")"),
+              std::string::npos)
+        << o.diagnostics[0];
+}
