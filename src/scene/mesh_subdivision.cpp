@@ -355,6 +355,29 @@ void resolve_subdivision_levels(SceneDesc& scene, Diagnostics& diagnostics) {
             resolve(s, world, scene, diagnostics);
         }
     }
+    // The same budget for the scene as a whole (a definition is refined once, however many
+    // instances place it), reported at the mesh that crosses it.
+    std::uint64_t total = 0;
+    auto add = [&](const ShapeDesc& s) {
+        if (!s.subdivision) return false;
+        const std::uint64_t n = subdivided_triangle_count(*s.subdivision, s.subdivision->level);
+        if (n > k_max_subdivision_triangles) return false; // reported as this mesh's own
+        total += n;
+        if (total <= k_max_subdivision_triangles) return false;
+        diagnostics.error(s.subdivision->loc, s.subdivision->subject +
+                                                  ": the scene's subdivided meshes have " +
+                                                  std::to_string(total) +
+                                                  " triangles in all up to this one (expected "
+                                                  "at most " +
+                                                  std::to_string(k_max_subdivision_triangles) +
+                                                  "; a limit, see the README's \"Limits\")");
+        return true;
+    };
+    for (const ShapeDesc& s : scene.shapes)
+        if (add(s)) return;
+    for (const DefinitionDesc& def : scene.definitions)
+        for (const ShapeDesc& s : def.shapes)
+            if (add(s)) return;
 }
 
 } // namespace glint

@@ -250,7 +250,7 @@ const std::vector<BadCase> k_cases = {
     {"subdiv_too_many_triangles",
      ErrorKind::scene,
      {"{file}:6:18: error: shapes[0] key \"subdivision\": too many triangles at level 8 "
-      "(expected at most 50000000, got 52428800)"}},
+      "(expected at most 5000000, got 52428800)"}},
     {"polygon_self_intersecting",
      ErrorKind::scene,
      {"{file}:5:15: error: shapes[0] key \"vertices\": polygon is self-intersecting (edge 0 "

@@ -22,8 +22,12 @@ enum class SubdivisionBoundary { none, edge_only, edge_and_corner };
 inline constexpr double k_max_sharpness = 10.0;
 // Uniform refinement beyond this is refused (a cube at level 8 is already 1.5 M triangles).
 inline constexpr int k_max_subdivision_level = 8;
-// Refined triangles per mesh beyond this are refused (about 3 GB of positions and normals).
-inline constexpr std::uint64_t k_max_subdivision_triangles = 50'000'000;
+// README "Limits": refined triangles beyond this, per mesh and in all the scene's subdivided
+// meshes together, are refused at validation, before anything is refined. Refinement, the
+// refined mesh and its Embree copy peak at about 225 bytes a triangle (a cube at level 8,
+// 786,432 triangles: 189 MB maximum RSS for the whole render), so 5 M triangles is about 1.1 GB;
+// the former 50 M passed validation and then ran out of memory.
+inline constexpr std::uint64_t k_max_subdivision_triangles = 5'000'000;
 
 struct SubdivisionCrease {
     std::uint32_t a = 0, b = 0; // cage vertex indices of the edge

@@ -1,4 +1,4 @@
-# Bad: a 20 x 20 grid of quads at level 8 is 52 428 800 triangles, over the 50 M budget.
+# Bad: a 20 x 20 grid of quads at level 8 is 52 428 800 triangles, over the 5 M budget.
 # (Generated: vertices (i, j, 0) row by row, quads counter-clockwise.)
 glint: 1
 shapes:
