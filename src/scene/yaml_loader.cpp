@@ -1,8 +1,11 @@
 // YAML (and therefore JSON) text -> IR, keeping yaml-cpp's line/column for every node.
 #include "glint/scene/loader.h"
 
+#include "yaml_aliases.h"
+
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,9 +20,18 @@ SourceLoc loc_of(const YAML::Mark& mark, const std::string& file) {
     return SourceLoc{file, mark.line + 1, mark.column + 1};
 }
 
-ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics) {
+// README "Limits": maps and lists nested deeper than this are refused before the IR is built
+// (every later stage walks the IR recursively; real scenes nest about 8 levels).
+constexpr int k_max_nesting = 256;
+
+ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics,
+                    int depth = 0) {
     auto node = std::make_shared<ir::Node>();
     node->loc = loc_of(yaml.Mark(), file);
+    if (depth > k_max_nesting && (yaml.IsMap() || yaml.IsSequence()))
+        throw Error(ErrorKind::scene, node->loc,
+                    "nesting: maps and lists nested deeper than " + std::to_string(k_max_nesting) +
+                        " levels (a limit, see the README's \"Limits\")");
     switch (yaml.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
@@ -32,7 +44,8 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
         break;
     case YAML::NodeType::Sequence:
         node->kind = ir::NodeKind::sequence;
-        for (const YAML::Node& item : yaml) node->items.push_back(convert(item, file, diagnostics));
+        for (const YAML::Node& item : yaml)
+            node->items.push_back(convert(item, file, diagnostics, depth + 1));
         break;
     case YAML::NodeType::Map:
         node->kind = ir::NodeKind::map;
@@ -52,7 +65,7 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
                                                      earlier->key_loc.to_string() + ")");
                 continue;
             }
-            entry.value = convert(pair.second, file, diagnostics);
+            entry.value = convert(pair.second, file, diagnostics, depth + 1);
             node->entries.push_back(std::move(entry));
         }
         break;
@@ -62,9 +75,10 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
 
 std::string read_file(const std::string& path, const SourceLoc& requested_at, bool included) {
     std::ifstream in(path, std::ios::binary);
-    if (!in || std::filesystem::is_directory(path)) {
+    std::error_code ec; // a symlink loop is "cannot be read", not an escaping filesystem_error
+    if (!in || std::filesystem::is_directory(path, ec)) {
         const std::string what =
-            std::filesystem::exists(path) ? "cannot be read" : "does not exist";
+            std::filesystem::exists(path, ec) ? "cannot be read" : "does not exist";
         throw Error(ErrorKind::missing_file, requested_at,
                     std::string(included ? "included file" : "scene file") + " \"" + path +
                         "\": " + what);
@@ -124,11 +138,27 @@ void merge_into(ir::Node& target, const ir::Node& source, Diagnostics& diagnosti
     }
 }
 
+// README "Limits": includes nest at most 32 deep, and one scene reads at most 1000 files (each
+// include of a file counts), so that a file including the next one twice cannot ask for 2^32.
 constexpr int k_max_include_depth = 32;
+constexpr std::size_t k_max_included_files = 1000;
+
+struct LoadState {
+    std::vector<std::string> stack; // canonical paths of the files being included
+    std::vector<std::string> files; // every file read, canonical, in order, without repeats
+    std::size_t reads = 0;
+};
 
 ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& requested_at,
-                           std::vector<std::string>& stack) {
-    const std::string canonical = std::filesystem::weakly_canonical(path).string();
+                           LoadState& state) {
+    std::vector<std::string>& stack = state.stack;
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+    if (ec)
+        throw Error(ErrorKind::scene, requested_at,
+                    std::string(stack.empty() ? "scene file" : "included file") + " \"" +
+                        path.string() + "\": cannot be resolved (" + ec.message() + ")");
+    const std::string canonical = resolved.string();
     for (std::size_t i = 0; i < stack.size(); ++i) {
         if (stack[i] != canonical) continue;
         std::string chain;
@@ -142,9 +172,21 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
         throw Error(ErrorKind::scene, requested_at,
                     "include \"" + path.string() + "\": includes nested deeper than " +
                         std::to_string(k_max_include_depth));
+    if (++state.reads > k_max_included_files)
+        throw Error(ErrorKind::scene, requested_at,
+                    "include \"" + path.string() + "\": the scene reads more than " +
+                        std::to_string(k_max_included_files) +
+                        " files through includes (a limit, see the README's \"Limits\")");
+    if (std::find(state.files.begin(), state.files.end(), canonical) == state.files.end())
+        state.files.push_back(canonical);
 
     ir::NodePtr document =
         parse_yaml_text(read_file(path.string(), requested_at, !stack.empty()), path.string());
+    if (document->kind == ir::NodeKind::scalar && stack.empty())
+        // Not echoed: a file that is no scene at all may hold anything.
+        throw Error(ErrorKind::scene, document->loc,
+                    "scene file \"" + path.string() +
+                        "\": expected a map of scene sections, got text");
     if (document->kind != ir::NodeKind::map) return document; // validation reports it
 
     const ir::MapEntry* include = document->find("include");
@@ -170,11 +212,15 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
             continue;
         }
         const std::filesystem::path included = path.parent_path() / target->scalar;
-        ir::NodePtr child = load_recursive(included, target->loc, stack);
+        ir::NodePtr child = load_recursive(included, target->loc, state);
         if (child->kind != ir::NodeKind::map) {
-            diagnostics.error(child->loc, "included file \"" + target->scalar +
-                                              "\": expected a map of scene sections, got " +
-                                              child->describe());
+            // Named by kind only: the file may be anything (an include of /etc/passwd is one
+            // scalar), and its content must not reach the log.
+            const char* kind = child->kind == ir::NodeKind::sequence ? "a list"
+                               : child->kind == ir::NodeKind::scalar ? "text"
+                                                                     : "nothing";
+            diagnostics.error(target->loc, "included file \"" + target->scalar +
+                                               "\": expected a map of scene sections, got " + kind);
             continue;
         }
         // An included file need not repeat the version key, but if it does it must agree.
@@ -196,6 +242,7 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
 } // namespace
 
 ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name) {
+    check_alias_expansion(text, file_name);
     YAML::Node root;
     try {
         root = YAML::Load(text);
@@ -209,9 +256,11 @@ ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_nam
     return node;
 }
 
-ir::NodePtr load_scene_file(const std::string& path) {
-    std::vector<std::string> stack;
-    return load_recursive(path, SourceLoc{path, 0, 0}, stack);
+ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files) {
+    LoadState state;
+    ir::NodePtr document = load_recursive(path, SourceLoc{path, 0, 0}, state);
+    if (files) *files = std::move(state.files);
+    return document;
 }
 
 } // namespace glint

@@ -4,6 +4,7 @@
 #include "glint/scene/ir.h"
 
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -11,8 +12,10 @@ namespace glint {
 ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name);
 
 // Loads a scene file and its includes. Throws Error(missing_file) when a file cannot be read and
-// Error(scene) for syntax errors or conflicting includes.
-ir::NodePtr load_scene_file(const std::string& path);
+// Error(scene) for syntax errors, conflicting includes and the limits of the README's "Limits"
+// (include depth and count, alias expansion, nesting depth). `files` (if given) receives the
+// canonical path of every file read: the scene file first, then its includes.
+ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files = nullptr);
 
 // Applies one `--set key.path=value` override to a loaded document. The path's parent must exist
 // (an override that matches nothing is an error); the last key may be new, so that a defaulted
