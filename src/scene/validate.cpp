@@ -507,6 +507,8 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
                                                "translate)");
         }
     }
+    if (const double factor = scale_out_of_range(m); factor != 0.0)
+        m_diagnostics.error(node.loc, subject + ": " + scale_range_problem(factor));
     return m;
 }
 

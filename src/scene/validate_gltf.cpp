@@ -1,5 +1,7 @@
 #include "validate_gltf.h"
 
+#include "glint/geometry/transform.h"
+
 #include "object_reader.h"
 #include "validate_plugin.h"
 
@@ -7,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace glint {
@@ -27,6 +30,14 @@ bool is_false(const ir::Node& node) {
 }
 
 } // namespace
+
+std::string scale_range_problem(double factor) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", factor);
+    return std::string("scale factor ") + text +
+           " is out of range (expected the scale factors of the transform within [1e-09, "
+           "1e+09]: Embree inverts instance transforms in float)";
+}
 
 void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext& ctx,
                      SceneDesc& scene, std::vector<GltfCamera>& cameras) {
@@ -104,8 +115,17 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
         for (ShapeDesc& s : def.shapes) s.material = material_index[s.material];
         scene.definitions.push_back(std::move(def));
     }
+    bool scale_reported = false;
     for (ShapeDesc& s : asset.shapes) {
         s.transform = s.transform * placement; // first the node's world matrix, then the shape's
+        // Instances go to Embree with this matrix; other shapes are baked in double.
+        if (const double factor =
+                s.kind == ShapeKind::instance ? scale_out_of_range(s.transform) : 0.0;
+            factor != 0.0 && !scale_reported) {
+            r.error("file", "a node placing a mesh of the file, after the shape's transform: " +
+                                scale_range_problem(factor));
+            scale_reported = true;
+        }
         if (s.kind == ShapeKind::instance)
             s.definition += first_definition;
         else

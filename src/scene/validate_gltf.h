@@ -25,6 +25,10 @@ struct GltfContext {
 void read_gltf_shape(ObjectReader& reader, const Mat4d& placement, const GltfContext& context,
                      SceneDesc& scene, std::vector<GltfCamera>& cameras);
 
+// The problem text for a transform whose scale factor `factor` lies outside
+// [k_min_transform_scale, k_max_transform_scale] (README "Limits"; transform.h says why).
+std::string scale_range_problem(double factor);
+
 // `camera: {gltf: NAME}` (written at `loc`): the named camera of the scene's glTF files, or an
 // error listing the names there are.
 void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
