@@ -15,6 +15,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/texture.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -37,6 +38,11 @@ std::string guess_colorspace(const OIIO::ImageSpec& spec) {
     return spec.format.is_floating_point() ? "lin_rec709" : "srgb_texture";
 }
 
+// README "Limits": 8192 x 8192. The conversion holds the image as float RGBA, its RGB copy and
+// the MIP chain at once (about 40 bytes a pixel); beyond 2^26 pixels OpenImageIO's 32-bit byte
+// counts of a float RGBA image also overflow (a 16k x 16k PNG crashed inside its decoder).
+constexpr long long k_max_texture_pixels = 1LL << 26;
+
 // Makes (or finds) the linear MIP-mapped copy of `source` and returns its path.
 std::string linear_texture(const fs::path& source, const std::string& colorspace_param,
                            const std::string& ocio_config) {
@@ -44,6 +50,16 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
     if (!input.init_spec(source.string(), 0, 0))
         throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
                                                  "\": cannot be read (" + input.geterror() + ")");
+    // Checked from the header, before a pixel is decoded.
+    const OIIO::ImageSpec& header = input.spec();
+    const long long pixels =
+        static_cast<long long>(header.width) * header.height * std::max(header.depth, 1);
+    if (pixels > k_max_texture_pixels)
+        throw Error(ErrorKind::scene,
+                    "image texture \"" + source.string() + "\": " + std::to_string(header.width) +
+                        "x" + std::to_string(header.height) +
+                        " pixels is too large (expected at most 67108864 pixels, e.g. "
+                        "8192x8192)");
     const std::string colorspace =
         colorspace_param == "auto" ? guess_colorspace(input.spec()) : colorspace_param;
     const std::size_t key = std::hash<std::string>{}(

@@ -1,0 +1,51 @@
+// A texture past the pixel limit (issue 17: a 16k x 16k PNG crashed inside the decoder) is
+// refused from its header, before decoding (README "Limits").
+#include "hostile_input.h"
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+TEST(TextureLimits, HugeTextureIsRefusedFromItsHeader) {
+    // A 16384 x 16384 PNG (only its header: the limit is checked before decoding) crashed inside
+    // the decoder; the limit is 2^26 pixels.
+    const fs::path dir = test::hostile_dir("texture");
+    auto be32 = [](std::string& s, std::uint32_t v) {
+        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
+    };
+    auto crc32 = [](const std::string& bytes) {
+        std::uint32_t c = 0xffffffffu;
+        for (unsigned char b : bytes) {
+            c ^= b;
+            for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+        }
+        return c ^ 0xffffffffu;
+    };
+    std::string png = "\x89PNG\r\n\x1a\n";
+    std::string ihdr = "IHDR";
+    be32(ihdr, 16384);
+    be32(ihdr, 16384);
+    ihdr += std::string("\x08\x02\x00\x00\x00", 5); // 8-bit RGB
+    be32(png, 13);
+    png += ihdr;
+    be32(png, crc32(ihdr));
+    // An IDAT of two bytes: libpng reads the header up to the first IDAT, never its data here.
+    be32(png, 2);
+    png += "IDAT\x78\x01";
+    be32(png, crc32("IDAT\x78\x01"));
+    be32(png, 0);
+    png += "IEND";
+    be32(png, crc32("IEND"));
+    test::write_text(dir / "huge.png", png);
+    const fs::path file = dir / "huge.yaml";
+    test::write_text(file, "glint: 1\nmaterials:\n  m: {type: hall, color: {type: image, file: "
+                           "huge.png}}\nshapes: [{type: sphere, material: m}]\n");
+    const fs::path out = dir / "huge.exr";
+    const test::Cli r = test::run_glint("render '" + file.string() + "' -o '" + out.string() +
+                                        "' --width 8 --height 8 -q");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, file.string() + ":3:26: error: image texture \"" +
+                                 (dir / "huge.png").string() +
+                                 "\": 16384x16384 pixels is too large (expected at most "
+                                 "67108864 pixels, e.g. 8192x8192)\n");
+    EXPECT_FALSE(fs::exists(out));
+}
