@@ -57,6 +57,14 @@ std::vector<int> parse_frames(const std::string& spec) {
     const std::string what = "option --frames \"" + spec + "\"";
     std::vector<int> frames;
     std::set<int> seen;
+    auto frame_number = [&what](const std::string& text) {
+        const int f = to_int(text, what);
+        if (f < -k_max_frame_number || f > k_max_frame_number)
+            throw Error(ErrorKind::scene, what + ": frame " + text +
+                                              " is out of range (expected frames within +-" +
+                                              std::to_string(k_max_frame_number) + ")");
+        return f;
+    };
     for (const std::string& part : split(spec, ',')) {
         if (part.empty()) throw Error(ErrorKind::scene, what + ": empty item");
         std::string range = part;
@@ -68,16 +76,19 @@ std::vector<int> parse_frames(const std::string& spec) {
         }
         int first = 0, last = 0;
         if (const std::size_t dash = range.find('-', 1); dash != std::string::npos) {
-            first = to_int(range.substr(0, dash), what);
-            last = to_int(range.substr(dash + 1), what);
+            first = frame_number(range.substr(0, dash));
+            last = frame_number(range.substr(dash + 1));
         } else {
-            first = last = to_int(range, what);
+            first = last = frame_number(range);
         }
         if (last < first) throw Error(ErrorKind::scene, what + ": range ends before it starts");
-        if ((last - first) / step > 1000000)
-            throw Error(ErrorKind::scene, what + ": more than a million frames");
-        for (int f = first; f <= last; f += step)
-            if (seen.insert(f).second) frames.push_back(f);
+        // In 64 bits: the frame numbers are bounded, so neither the count nor f + step overflows.
+        const long long count = (static_cast<long long>(last) - first) / step + 1;
+        if (count > static_cast<long long>(k_max_frames - frames.size()))
+            throw Error(ErrorKind::scene, what + ": more than " + std::to_string(k_max_frames) +
+                                              " frames (a limit, see the README's \"Limits\")");
+        for (long long f = first; f <= last; f += step)
+            if (seen.insert(static_cast<int>(f)).second) frames.push_back(static_cast<int>(f));
     }
     return frames;
 }
@@ -93,23 +104,35 @@ bool has_frame_token(const std::string& path) {
 }
 
 std::string expand_frame(const std::string& path, int frame) {
+    // A token's digits are formatted into 32 bytes; a wider one used to be cut silently, so that
+    // every frame overwrote one file.
+    constexpr std::size_t k_max_token_digits = 31;
+    auto formatted = [&](std::size_t digits, const std::string& token) {
+        if (digits > k_max_token_digits)
+            throw Error(ErrorKind::scene, "output \"" + path + "\": the frame token \"" + token +
+                                              "\" is too wide (expected at most " +
+                                              std::to_string(k_max_token_digits) + " digits)");
+        char buf[k_max_token_digits + 1];
+        std::snprintf(buf, sizeof buf, "%0*d", static_cast<int>(digits), frame);
+        return std::string(buf);
+    };
     std::string out;
     for (std::size_t i = 0; i < path.size();) {
         if (path[i] == '#') {
             std::size_t j = i;
             while (j < path.size() && path[j] == '#') ++j;
-            char buf[32];
-            std::snprintf(buf, sizeof buf, "%0*d", static_cast<int>(j - i), frame);
-            out += buf;
+            out += formatted(j - i, path.substr(i, j - i));
             i = j;
         } else if (path[i] == '%') {
             std::size_t j = i + 1;
             while (j < path.size() && std::isdigit(static_cast<unsigned char>(path[j]))) ++j;
             if (j < path.size() && path[j] == 'd') {
-                const std::string width = path.substr(i + 1, j - i - 1);
-                char buf[32];
-                std::snprintf(buf, sizeof buf, "%0*d", width.empty() ? 0 : std::stoi(width), frame);
-                out += buf;
+                // Width digits past 3 are a width past 31 (leading zeros aside): no stoi overflow.
+                std::size_t width = 0;
+                for (std::size_t k = i + 1; k < j; ++k)
+                    width = std::min<std::size_t>(
+                        width * 10 + static_cast<std::size_t>(path[k] - '0'), 1000);
+                out += formatted(width, path.substr(i, j + 1 - i));
                 i = j + 1;
             } else {
                 out += path[i++];
@@ -133,10 +156,40 @@ Region parse_region(const std::string& text) {
 }
 
 Region tile_region(int k, int columns, int rows, int width, int height) {
-    const int c = k % columns, r = k / columns;
-    // Integer edges that cover the frame exactly: tile c spans [c·W/C, (c+1)·W/C).
-    return Region{c * width / columns, r * height / rows, (c + 1) * width / columns,
-                  (r + 1) * height / rows};
+    const long long c = k % columns, r = k / columns;
+    // Integer edges that cover the frame exactly: tile c spans [c·W/C, (c+1)·W/C), in 64 bits
+    // (c·W overflowed an int for a 100000-column grid).
+    auto edge = [](long long i, int size, int n) { return static_cast<int>(i * size / n); };
+    return Region{edge(c, width, columns), edge(r, height, rows), edge(c + 1, width, columns),
+                  edge(r + 1, height, rows)};
+}
+
+Region parse_tile(const std::string& tile, const std::string& tiles, int width, int height) {
+    int columns = 1, rows = 0, k = 0;
+    if (const std::size_t slash = tile.find('/'); slash != std::string::npos) {
+        const std::string what = "option --tile \"" + tile + "\" (expected K/N)";
+        k = to_int(tile.substr(0, slash), what);
+        rows = to_int(tile.substr(slash + 1), what);
+    } else {
+        if (tiles.empty())
+            throw Error(ErrorKind::scene, "option --tile K needs --tiles CxR (or use --tile K/N)");
+        const std::string what = "option --tiles \"" + tiles + "\" (expected CxR)";
+        const std::size_t x = tiles.find('x');
+        if (x == std::string::npos) throw Error(ErrorKind::scene, what + ": no x");
+        columns = to_int(tiles.substr(0, x), what);
+        rows = to_int(tiles.substr(x + 1), what);
+        k = to_int(tile, "option --tile \"" + tile + "\" (expected K)");
+    }
+    const std::string grid = std::to_string(columns) + "x" + std::to_string(rows);
+    if (columns < 1 || rows < 1 || k < 0 || k >= static_cast<long long>(columns) * rows)
+        throw Error(ErrorKind::scene, "option --tile: tile " + std::to_string(k) +
+                                          " does not exist in a " + grid + " grid");
+    // A grid finer than the image would have empty tiles, and an empty region is the whole frame.
+    if (columns > width || rows > height)
+        throw Error(ErrorKind::scene, "option --tiles: a " + grid + " grid is finer than the " +
+                                          std::to_string(width) + "x" + std::to_string(height) +
+                                          " image (expected at most one tile per pixel)");
+    return tile_region(k, columns, rows, width, height);
 }
 
 int thread_budget(std::optional<int> requested) {

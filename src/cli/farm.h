@@ -11,8 +11,13 @@
 
 namespace glint::cli {
 
+// README "Limits": frame numbers (as --frame) and the frames of one --frames list.
+inline constexpr int k_max_frame_number = 1'000'000'000;
+inline constexpr std::size_t k_max_frames = 1'000'000;
+
 // "1-100x2,150,200-210" -> 1, 3, ..., 99, 150, 200, ..., 210 (in the order written, no
-// duplicates). Throws Error(scene) on a malformed list.
+// duplicates). Throws Error(scene) on a malformed list, a frame beyond +-k_max_frame_number or
+// more than k_max_frames frames.
 std::vector<int> parse_frames(const std::string& spec);
 
 // True if `path` names the frame: a run of '#' (zero-padded to its length) or printf's %d/%0Nd.
@@ -23,6 +28,9 @@ std::string expand_frame(const std::string& path, int frame);
 Region parse_region(const std::string& text);
 // Tile K (0-based) of a C×R grid over a width×height frame, row-major from the top-left.
 Region tile_region(int k, int columns, int rows, int width, int height);
+// --tile K/N (N horizontal bands), or --tile K with --tiles CxR; throws Error(scene) with a usage
+// message for malformed numbers, a tile outside the grid or a grid finer than the image.
+Region parse_tile(const std::string& tile, const std::string& tiles, int width, int height);
 
 // Threads we may use: --threads N > 0, else SLURM_CPUS_PER_TASK, else the CPU affinity mask
 // (never more than the job was given).

@@ -172,29 +172,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const int width = scene.image.width, height = scene.image.height;
     Region region;
     if (!o.region.empty()) region = parse_region(o.region);
-    if (!o.tile.empty()) {
-        int columns = 1, rows = 0, k = 0;
-        const std::size_t slash = o.tile.find('/');
-        if (slash != std::string::npos) {
-            k = std::stoi(o.tile.substr(0, slash));
-            rows = std::stoi(o.tile.substr(slash + 1));
-        } else {
-            if (o.tiles.empty())
-                throw Error(ErrorKind::scene,
-                            "option --tile K needs --tiles CxR (or use --tile K/N)");
-            const std::size_t x = o.tiles.find('x');
-            if (x == std::string::npos)
-                throw Error(ErrorKind::scene, "option --tiles: expected CxR");
-            columns = std::stoi(o.tiles.substr(0, x));
-            rows = std::stoi(o.tiles.substr(x + 1));
-            k = std::stoi(o.tile);
-        }
-        if (columns < 1 || rows < 1 || k < 0 || k >= columns * rows)
-            throw Error(ErrorKind::scene, "option --tile: tile " + std::to_string(k) +
-                                              " does not exist in a " + std::to_string(columns) +
-                                              "x" + std::to_string(rows) + " grid");
-        region = tile_region(k, columns, rows, width, height);
-    }
+    if (!o.tile.empty()) region = parse_tile(o.tile, o.tiles, width, height);
     if (!region.empty() && (region.x1 > width || region.y1 > height))
         throw Error(ErrorKind::scene, "option --region: outside the " + std::to_string(width) +
                                           "x" + std::to_string(height) + " image");

@@ -1,0 +1,113 @@
+// Usage errors and limits of the farm options (issue 17): each exits 2 with a clear message
+// before anything renders, and writes nothing.
+#include "scratch_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Cli {
+    int exit_code = -1;
+    std::string stderr_text;
+};
+
+// `glint ARGS` in `dir`, stderr captured, stdout discarded, with a 60 s cap (a frame loop that
+// does not end fails the test instead of hanging it).
+Cli run_glint(const fs::path& dir, const std::string& args) {
+    const std::string command = "cd '" + dir.string() + "' && timeout 60 '" + GLINT_BINARY + "' " +
+                                args + " -q 2>&1 >/dev/null";
+    Cli r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.stderr_text.append(buffer, n);
+    const int status = ::pclose(pipe);
+    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    return r;
+}
+
+fs::path scene_dir(const std::string& name) {
+    const fs::path dir = glint::test::scratch_dir("glint-cli-limits-", name);
+    std::ofstream(dir / "scene.yaml") << "glint: 1\ninclude: parts.yaml\nimage: {resolution: [8, "
+                                         "8], spp: 1}\n";
+    std::ofstream(dir / "parts.yaml") << "shapes: [{type: sphere}]\n";
+    return dir;
+}
+
+bool empty_but_scene(const fs::path& dir) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name != "scene.yaml" && name != "parts.yaml") return false;
+    }
+    return true;
+}
+
+struct Case {
+    const char* args;
+    const char* message; // the whole of stderr
+};
+
+} // namespace
+
+TEST(CliLimits, UsageErrorsAreExitTwoWithAClearMessage) {
+    const Case cases[] = {
+        // int overflow of f += step, and a frame loop that grew without bound
+        {"--frames 2147483647 -o out_####.exr",
+         "error: option --frames \"2147483647\": frame 2147483647 is out of range (expected "
+         "frames within +-1000000000)\n"},
+        {"--frames -1000000000-1000000000 -o out_####.exr",
+         "error: option --frames \"-1000000000-1000000000\": more than 1000000 frames (a limit, "
+         "see the README's \"Limits\")\n"},
+        {"--frames 1-600000,700000-1300000 -o out_####.exr",
+         "error: option --frames \"1-600000,700000-1300000\": more than 1000000 frames (a "
+         "limit, see the README's \"Limits\")\n"},
+        // "internal: stoi" (exit 1) before
+        {"--tiles 2x --tile 0",
+         "error: option --tiles \"2x\" (expected CxR): expected an integer, got \"\"\n"},
+        {"--tiles 2x2 --tile one",
+         "error: option --tile \"one\" (expected K): expected an integer, got \"one\"\n"},
+        {"--tile x/3", "error: option --tile \"x/3\" (expected K/N): expected an integer, got "
+                       "\"x\"\n"},
+        {"--tiles 99999999999x2 --tile 0",
+         "error: option --tiles \"99999999999x2\" (expected CxR): expected an integer, got "
+         "\"99999999999\"\n"},
+        // c * width overflowed an int (UBSan); a grid finer than the image has empty tiles
+        {"--tiles 100000x100000 --tile 5",
+         "error: option --tiles: a 100000x100000 grid is finer than the 8x8 image (expected at "
+         "most one tile per pixel)\n"},
+        {"--tiles 2x2 --tile 4", "error: option --tile: tile 4 does not exist in a 2x2 grid\n"},
+        // a frame token wider than the 32-byte buffer was cut: every frame overwrote one file
+        {"--frames 1-2 -o out_########################################.exr",
+         "error: output \"out_########################################.exr\": the frame token "
+         "\"########################################\" is too wide (expected at most 31 "
+         "digits)\n"},
+        {"--frame 3 -o out_%099999999999d.exr",
+         "error: output \"out_%099999999999d.exr\": the frame token \"%099999999999d\" is too "
+         "wide (expected at most 31 digits)\n"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        const fs::path dir = scene_dir("usage");
+        const Cli r = run_glint(dir, std::string("render scene.yaml ") + c.args);
+        EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+        EXPECT_EQ(r.stderr_text, c.message);
+        EXPECT_TRUE(empty_but_scene(dir));
+    }
+}
+
+TEST(CliLimits, WideButLegalFrameTokensStillWork) {
+    const fs::path dir = scene_dir("token");
+    const Cli r =
+        run_glint(dir, "render scene.yaml -q --frames 7 -o 'out_%031d.exr' -o out_###.exr");
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+    EXPECT_TRUE(fs::exists(dir / ("out_" + std::string(30, '0') + "7.exr")));
+    EXPECT_TRUE(fs::exists(dir / "out_007.exr"));
+}
