@@ -3,6 +3,7 @@
 #include "exit_codes.h"
 #include "farm.h"
 #include "farm_files.h"
+#include "input_guard.h"
 #include "options.h"
 #include "plugin_docs.h"
 #include "presets_text.h"
@@ -84,6 +85,7 @@ int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     const SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset);
+    refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -167,6 +169,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                                   " frames but no frame token (use #### or %04d)");
     const bool numbered = !frames.empty();
     if (!numbered) frames = {0};
+    refuse_outputs_naming_inputs(scene.input_files, outputs, o.stats, frames, numbered);
 
     // Region: --region, or a tile of a grid (--tile K/N: N horizontal bands; --tiles CxR --tile K).
     const int width = scene.image.width, height = scene.image.height;

@@ -45,7 +45,12 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
                      const PluginRegistry& registry, double frame, bool* animated, Logger* log,
                      const std::string& preset) {
     const bool standalone = is_gltf_file(path);
-    ir::NodePtr document = standalone ? gltf_document(path) : load_scene_file(path);
+    std::vector<std::string> files;
+    ir::NodePtr document = standalone ? gltf_document(path) : load_scene_file(path, &files);
+    if (standalone) {
+        std::error_code ec;
+        files.push_back(std::filesystem::weakly_canonical(path, ec).string());
+    }
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
             throw Error(ErrorKind::scene, document->loc,
@@ -55,7 +60,9 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     apply_named_preset(*document, preset);
     const bool has_keys = evaluate_animation(document, frame);
     if (animated) *animated = has_keys;
-    return validate_scene(*document, registry, ValidateOptions{log, standalone});
+    SceneDesc scene = validate_scene(*document, registry, ValidateOptions{log, standalone});
+    scene.input_files = std::move(files);
+    return scene;
 }
 
 } // namespace glint

@@ -1,5 +1,5 @@
 // Usage errors and limits of the farm options (issue 17): each exits 2 with a clear message
-// before anything renders, and writes nothing.
+// before anything renders, and writes nothing; outputs may not name the scene's inputs.
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -110,4 +110,50 @@ TEST(CliLimits, WideButLegalFrameTokensStillWork) {
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
     EXPECT_TRUE(fs::exists(dir / ("out_" + std::string(30, '0') + "7.exr")));
     EXPECT_TRUE(fs::exists(dir / "out_007.exr"));
+}
+
+TEST(CliLimits, OutputsAndStatsMayNotNameAnInput) {
+    const Case cases[] = {
+        {"render scene.yaml --stats scene.yaml",
+         "error: option --stats \"scene.yaml\": is an input of the scene ({dir}/scene.yaml); "
+         "refusing to replace it (expected a file the render does not read)\n"},
+        {"render scene.yaml -o out.exr --stats ./sub/../parts.yaml",
+         "error: option --stats \"./sub/../parts.yaml\": is an input of the scene "
+         "({dir}/parts.yaml); refusing to replace it (expected a file the render does not "
+         "read)\n"},
+        {"render scene.yaml --frames 1-3 -o out_#.exr --stats scen#.yaml",
+         "error: option --stats \"scen1.yaml\": is an input of the scene ({dir}/scen1.yaml); "
+         "refusing to replace it (expected a file the render does not read)\n"},
+        {"export-pov scene.yaml -o scene.yaml",
+         "error: output \"scene.yaml\": is an input of the scene ({dir}/scene.yaml); refusing "
+         "to replace it (expected a file the render does not read)\n"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        const fs::path dir = scene_dir("inputs");
+        fs::create_directories(dir / "sub");
+        // For the frame case: scen1.yaml is included by scene.yaml.
+        std::ofstream(dir / "scen1.yaml") << "lights: []\n";
+        std::ofstream(dir / "scene.yaml", std::ios::app) << "";
+        if (std::string(c.args).find("scen#") != std::string::npos)
+            std::ofstream(dir / "scene.yaml")
+                << "glint: 1\ninclude: [parts.yaml, scen1.yaml]\nimage: {resolution: [8, 8], "
+                   "spp: 1}\n";
+        const std::string before_scene = [&] {
+            std::ifstream in(dir / "scene.yaml");
+            return std::string{std::istreambuf_iterator<char>(in), {}};
+        }();
+        const Cli r = run_glint(dir, c.args);
+        EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+        std::string expected = c.message;
+        const std::string canonical = fs::canonical(dir).string();
+        for (std::size_t at = expected.find("{dir}"); at != std::string::npos;
+             at = expected.find("{dir}", at))
+            expected.replace(at, 5, canonical);
+        EXPECT_EQ(r.stderr_text, expected);
+        std::ifstream in(dir / "scene.yaml");
+        EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), before_scene);
+        EXPECT_FALSE(fs::exists(dir / "out.exr"));
+        EXPECT_FALSE(fs::exists(dir / "out_1.exr"));
+    }
 }

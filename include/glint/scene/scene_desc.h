@@ -110,6 +110,8 @@ struct SceneDesc {
     std::vector<DefinitionDesc> definitions;
     std::vector<ShapeDesc> shapes;
     double fps = 24.0; // animation: {fps: N}; frames are numbered, keys are by frame
+    // The scene file and every file it includes (canonical paths): no output may replace one.
+    std::vector<std::string> input_files;
 };
 
 class PluginRegistry;

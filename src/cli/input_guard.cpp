@@ -1,0 +1,49 @@
+#include "input_guard.h"
+
+#include "farm.h"
+
+#include "glint/core/error.h"
+
+#include <filesystem>
+
+namespace glint::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Whether `path` (which need not exist) names one of `inputs`. The file names are compared
+// first, so that a long frame list costs string compares, not path resolutions.
+const std::string* input_named_by(const std::string& path, const std::vector<std::string>& inputs) {
+    const std::string leaf = fs::path(path).filename().string();
+    for (const std::string& input : inputs) {
+        if (fs::path(input).filename().string() != leaf) continue;
+        std::error_code ec;
+        const fs::path resolved = fs::weakly_canonical(path, ec);
+        if (!ec && resolved == fs::path(input)) return &input;
+    }
+    return nullptr;
+}
+
+} // namespace
+
+void refuse_outputs_naming_inputs(const std::vector<std::string>& inputs,
+                                  const std::vector<std::string>& outputs, const std::string& stats,
+                                  const std::vector<int>& frames, bool numbered) {
+    auto refuse = [&](const std::string& name, const std::string& what) {
+        if (const std::string* input = input_named_by(name, inputs))
+            throw Error(ErrorKind::scene, what + " \"" + name + "\": is an input of the scene (" +
+                                              *input +
+                                              "); refusing to replace it (expected a file the "
+                                              "render does not read)");
+    };
+    auto check = [&](const std::string& pattern, const std::string& what) {
+        if (pattern.empty()) return;
+        if (!numbered) return refuse(pattern, what);
+        for (int frame : frames) refuse(expand_frame(pattern, frame), what);
+    };
+    for (const std::string& out : outputs) check(out, "output");
+    check(stats, "option --stats");
+}
+
+} // namespace glint::cli
