@@ -80,3 +80,17 @@ TEST(SceneLimits, IncludeOfANonSceneFileDoesNotEchoIt) {
     EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
     EXPECT_EQ(r.stderr_text.find("secret-content"), std::string::npos) << r.stderr_text;
 }
+
+TEST(SceneLimits, IncludeSymlinkLoopIsASceneError) {
+    // std::filesystem threw out of the loader: "internal: filesystem error" (exit 1).
+    const fs::path dir = test::hostile_dir("symlink-loop");
+    fs::create_symlink("loop_b.yaml", dir / "loop_a.yaml");
+    fs::create_symlink("loop_a.yaml", dir / "loop_b.yaml");
+    const fs::path file = dir / "scene.yaml";
+    test::write_text(file, "glint: 1\ninclude: loop_a.yaml\n");
+    const test::Cli r = test::run_glint("check '" + file.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, file.string() + ":2:10: error: included file \"" +
+                                 (dir / "loop_a.yaml").string() +
+                                 "\": cannot be resolved (Too many levels of symbolic links)\n");
+}
