@@ -14,12 +14,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
 namespace glint {
 
 namespace {
+
+// Defined with read_transform, below.
+void check_instance_reach(const SceneDesc& scene, Diagnostics& diagnostics);
 
 // True if a shape (not an instance, which carries no material) takes the default material.
 bool uses_default_material(const SceneDesc& scene) {
@@ -163,6 +167,7 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                  scene);
     // Adaptive subdivision levels depend on the camera, so they come after it is final.
     resolve_subdivision_levels(scene, m_diagnostics);
+    check_instance_reach(scene, m_diagnostics); // the camera is final here
     if (uses_default_material(scene)) {
         if (auto desc = default_material(m_registry, m_diagnostics)) {
             desc->name = "<default>";
@@ -384,6 +389,36 @@ std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::strin
     }
     if (!ok) points.clear();
     return points;
+}
+
+// Embree asserts that a ray, in an instance's own space, stays below FLT_LARGE (1.844e18); a
+// camera ray starts there at |camera - translation| / (smallest scale factor). Within the scale
+// range of transform.h a tiny instance far away still crossed it (scale 1e-9 at 3e9: exit 134),
+// so the reach is bounded too, with a margin of 18. Rays starting elsewhere (shadow and
+// secondary rays) are not covered: docs/scene-format.md "Transform operations".
+constexpr double k_max_instance_reach = 1e17;
+
+void check_instance_reach(const SceneDesc& scene, Diagnostics& diagnostics) {
+    for (const ShapeDesc& s : scene.shapes) {
+        double uniform = 1.0;
+        const bool instance = s.kind == ShapeKind::instance ||
+                              (s.kind == ShapeKind::sphere && !is_similarity(s.transform, uniform));
+        if (!instance) continue;
+        double smallest = 0.0, largest = 0.0;
+        scale_range(s.transform, smallest, largest);
+        if (smallest == 0.0) continue;
+        const Vec3d offset =
+            Vec3d(s.transform[3][0], s.transform[3][1], s.transform[3][2]) - scene.camera.position;
+        const double reach = offset.length() / smallest;
+        if (!(reach > k_max_instance_reach)) continue;
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "shape: the camera is %.3g away from it in its own space (scale factor "
+                      "%.3g at %.3g from the camera; expected at most 1e+17: Embree traces "
+                      "instances in float)",
+                      reach, smallest, offset.length());
+        diagnostics.error(s.loc, text);
+    }
 }
 
 Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& context) {

@@ -47,3 +47,21 @@ TEST(TransformLimits, EllipsoidAndInstanceScalesEmbreeCannotInvertAreRejected) {
                                      "  - {type: instance, of: ball, transform: [{scale: 1e9}]}\n"
                                      "  - {type: sphere, transform: [{scale: [1e-9, 1, 1]}]}\n"));
 }
+
+TEST(TransformLimits, TinyInstanceFarFromTheCameraIsRejected) {
+    // Within the scale range, but 3e9 from the camera at scale 1e-9: the camera is 3e18 away in
+    // the ellipsoid's own space, past Embree's FLT_LARGE (1.844e18); this aborted (exit 134).
+    const fs::path dir = test::hostile_dir("reach");
+    const fs::path file = dir / "far.yaml";
+    test::write_text(file, "glint: 1\nimage: {resolution: [8, 8], spp: 1}\nshapes:\n"
+                           "  - {type: sphere, transform: [{scale: [1e9, 1e9, 1e-9]}, "
+                           "{translate: [0, 0, -3e9]}]}\n");
+    const fs::path out = dir / "far.exr";
+    const test::Cli r = test::run_glint("render '" + file.string() + "' -o '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, file.string() +
+                                 ":4:5: error: shape: the camera is 3e+18 away from it in its own "
+                                 "space (scale factor 1e-09 at 3e+09 from the camera; expected "
+                                 "at most 1e+17: Embree traces instances in float)\n");
+    EXPECT_FALSE(fs::exists(out));
+}

@@ -14,9 +14,9 @@ Mat4d rotation(const Vec3d& axis, double degrees);
 // README "Limits" and docs/scene-format.md "Transform operations": the scale factors (singular
 // values of the 3x3 part) every transform must keep. Embree inverts instance matrices in float
 // (via the determinant, which overflowed past a uniform scale of about 7e12 and made the object
-// vanish) and asserts that instance-space rays stay below 1.8e19 (an ellipsoid scale of 1e-20
-// aborted). Within [1e-9, 1e9] the determinant, cofactors and inverse stay far inside float's
-// normal range, and a unit ray direction within 1e9.
+// vanish) and asserts that instance-space rays stay below FLT_LARGE, 1.844e18 (an ellipsoid scale
+// of 1e-20 aborted). Within [1e-9, 1e9] the determinant, cofactors and inverse stay far inside
+// float's normal range, and a unit ray direction within 1e9.
 inline constexpr double k_min_transform_scale = 1e-9;
 inline constexpr double k_max_transform_scale = 1e9;
 
