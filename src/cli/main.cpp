@@ -3,6 +3,7 @@
 #include "exit_codes.h"
 #include "farm.h"
 #include "farm_files.h"
+#include "input_guard.h"
 #include "options.h"
 #include "plugin_docs.h"
 #include "presets_text.h"
@@ -87,6 +88,7 @@ int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     const SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
+    refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -105,7 +107,9 @@ int run_import_pov(const Options& o, StderrLogger& log) {
         throw Error(ErrorKind::scene, "import-pov: \"" + o.scene + "\" is not a .pov file");
     if (o.outputs.size() != 1)
         throw Error(ErrorKind::scene, "usage: glint import-pov SCENE.pov -o SCENE.yaml");
-    ir::NodePtr document = load_pov_file(o.scene, o.pov, &log);
+    std::vector<std::string> inputs;
+    ir::NodePtr document = load_pov_file(o.scene, o.pov, &log, nullptr, &inputs);
+    refuse_outputs_naming_inputs(inputs, o.outputs, "", {}, false);
     for (const std::string& assignment : o.overrides) apply_override(*document, assignment);
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     (void)validate_scene(*document, registry, ValidateOptions{&log, false});
@@ -189,34 +193,13 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                                   " frames but no frame token (use #### or %04d)");
     const bool numbered = !frames.empty();
     if (!numbered) frames = {0};
+    refuse_outputs_naming_inputs(scene.input_files, outputs, o.stats, frames, numbered);
 
     // Region: --region, or a tile of a grid (--tile K/N: N horizontal bands; --tiles CxR --tile K).
     const int width = scene.image.width, height = scene.image.height;
     Region region;
     if (!o.region.empty()) region = parse_region(o.region);
-    if (!o.tile.empty()) {
-        int columns = 1, rows = 0, k = 0;
-        const std::size_t slash = o.tile.find('/');
-        if (slash != std::string::npos) {
-            k = std::stoi(o.tile.substr(0, slash));
-            rows = std::stoi(o.tile.substr(slash + 1));
-        } else {
-            if (o.tiles.empty())
-                throw Error(ErrorKind::scene,
-                            "option --tile K needs --tiles CxR (or use --tile K/N)");
-            const std::size_t x = o.tiles.find('x');
-            if (x == std::string::npos)
-                throw Error(ErrorKind::scene, "option --tiles: expected CxR");
-            columns = std::stoi(o.tiles.substr(0, x));
-            rows = std::stoi(o.tiles.substr(x + 1));
-            k = std::stoi(o.tile);
-        }
-        if (columns < 1 || rows < 1 || k < 0 || k >= columns * rows)
-            throw Error(ErrorKind::scene, "option --tile: tile " + std::to_string(k) +
-                                              " does not exist in a " + std::to_string(columns) +
-                                              "x" + std::to_string(rows) + " grid");
-        region = tile_region(k, columns, rows, width, height);
-    }
+    if (!o.tile.empty()) region = parse_tile(o.tile, o.tiles, width, height);
     if (!region.empty() && (region.x1 > width || region.y1 > height))
         throw Error(ErrorKind::scene, "option --region: outside the " + std::to_string(width) +
                                           "x" + std::to_string(height) + " image");

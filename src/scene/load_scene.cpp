@@ -46,15 +46,18 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
                      const std::string& preset, const PovOptions& pov) {
     const bool standalone = is_gltf_file(path);
     bool pov_animated = false;
+    std::vector<std::string> files;
     ir::NodePtr document;
     if (standalone) {
         document = gltf_document(path);
+        std::error_code ec;
+        files.push_back(std::filesystem::weakly_canonical(path, ec).string());
     } else if (is_pov_file(path)) {
         PovOptions options = pov;
         options.frame = frame;
-        document = load_pov_file(path, options, log, &pov_animated);
+        document = load_pov_file(path, options, log, &pov_animated, &files);
     } else {
-        document = load_scene_file(path);
+        document = load_scene_file(path, &files);
     }
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
@@ -65,7 +68,9 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     apply_named_preset(*document, preset);
     const bool has_keys = evaluate_animation(document, frame);
     if (animated) *animated = has_keys || pov_animated;
-    return validate_scene(*document, registry, ValidateOptions{log, standalone});
+    SceneDesc scene = validate_scene(*document, registry, ValidateOptions{log, standalone});
+    scene.input_files = std::move(files);
+    return scene;
 }
 
 } // namespace glint

@@ -30,7 +30,8 @@ bool is_pov_file(const std::string& path);
 // cannot be read and Error(scene) for SDL errors and for unsupported features (all of them,
 // each once with its count), unless `options.lenient`. `animated` is set when the scene reads
 // `clock`.
+// `files` (if given) receives the canonical paths of the scene and every file it included.
 ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Logger* log,
-                          bool* animated = nullptr);
+                          bool* animated = nullptr, std::vector<std::string>* files = nullptr);
 
 } // namespace glint

@@ -501,7 +501,8 @@ void Reader::directive(const Token& t) {
         if (m_debug_text.empty()) m_debug_loc = t.loc;
         m_debug_text += text;
         for (std::size_t nl; (nl = m_debug_text.find('\n')) != std::string::npos;) {
-            if (m_log) m_log->info(m_debug_loc.to_string() + ": #debug: " + m_debug_text.substr(0, nl));
+            if (m_log)
+                m_log->info(m_debug_loc.to_string() + ": #debug: " + m_debug_text.substr(0, nl));
             m_debug_text.erase(0, nl + 1);
             m_debug_loc = t.loc;
         }

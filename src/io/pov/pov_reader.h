@@ -43,6 +43,12 @@ class Reader {
   public:
     Reader(const PovOptions& options, Logger* log);
     PovScene read(const std::string& path);
+    // Every file read: the scene and its includes.
+    std::vector<std::string> files() const {
+        std::vector<std::string> out;
+        for (const auto& [path, file] : m_files) out.push_back(path);
+        return out;
+    }
 
   private:
     struct Macro {

@@ -363,9 +363,14 @@ bool is_pov_file(const std::string& path) {
 }
 
 ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Logger* log,
-                          bool* animated) {
+                          bool* animated, std::vector<std::string>* files) {
     pov::Reader reader(options, log);
     PovScene scene = reader.read(path);
+    if (files)
+        for (const std::string& f : reader.files()) {
+            std::error_code ec;
+            files->push_back(std::filesystem::weakly_canonical(f, ec).string());
+        }
     IrBuilder builder(scene, options, log);
     ir::NodePtr doc = builder.run(path);
     if (animated) *animated = scene.uses_clock;
