@@ -1,9 +1,11 @@
 // Material `pbr`: glTF 2.0's metallic-roughness model (glTF 2.0 specification, Appendix B),
 // evaluated for point, spot and directional lights, with the scene reflected by a mirror ray.
 //
-//   f = (1 − E(N·V))·(1 − metallic)·base/π  +  F·D·V           per light, at H = (L + V)/|L + V|
-//   F = F0 + (1 − F0)(1 − V·H)^5                                 Schlick (1994)
-//   F0 = mix(((ior − 1)/(ior + 1))², base, metallic)
+//   f = f_diffuse + F·D·V                                        per light, at H = (L + V)/|L + V|
+//   F = F0 + (F90 − F0)(1 − V·H)^5                               Schlick (1994)
+//   F0 = mix(F0_d, base, metallic),  F90 = mix(s, 1, metallic)
+//   F0_d = min(((ior − 1)/(ior + 1))²·specular_color, 1)·s     KHR_materials_specular
+//                                                                ("Implementation"), s = specular
 //   D = α²/(π((N·H)²(α² − 1) + 1)²),  α = roughness²            GGX / Trowbridge–Reitz
 //   V = 1/(2(N·L·√((N·V)²(1 − α²) + α²) + N·V·√((N·L)²(1 − α²) + α²)))
 //                                                                Smith height-correlated
@@ -12,10 +14,21 @@
 // POV-Ray, no 1/π), i.e. irradiance π·I·(N·L); the light returned is therefore π·f·I·(N·L), and
 // a white dielectric diffuser under the same light matches hall's `color: 1`.
 //
-// The diffuse weight 1 − E(N·V), E the highlight lobe's directional albedo, replaces the
-// specification's 1 − F(V·H), which returns up to 15 % more light than arrives at grazing views
-// (measured by tests/unit/pbr_material_test.cpp); the ambient light is scattered like the
-// diffuse term.
+// The diffuse term is what the dielectric's highlight lobe leaves, coupled in both directions
+// (Kelemen & Szirmay-Kalos, "A Microfacet Based Coupled Specular-Matte BRDF Model with
+// Importance Sampling", Eurographics 2001 short papers; Kulla & Conty, "Revisiting Physically
+// Based Shading at Imageworks", SIGGRAPH 2017 course, §"energy compensation"):
+//
+//   f_diffuse = (1 − metallic)·base/π · (1 − E_d(N·L))(1 − E_d(N·V)) / (1 − Ē_d)
+//
+// E_d(μ) the directional albedo of the dielectric lobe (F0_d, s) and Ē_d = 2∫E_d(μ)μ dμ its
+// cosine-weighted mean. It is reciprocal, and for white base a fixed light returns E_d(N·L)
+// from the lobe plus (1 − E_d(N·L)) from the diffuse term (∫(1 − E_d(μ_v))cos/π dω = 1 − Ē_d):
+// exactly what arrives. The specification's 1 − F(V·H), and the one-sided 1 − E(N·V) used
+// before, return more than arrives (1.15 at a 75° view, resp. up to 1.5 for a light at 85°;
+// measured by tests/unit/pbr_material_test.cpp). The metal lobe has no diffuse term beneath it:
+// mixing by metalness keeps each side within what arrives. The ambient light is scattered like
+// the diffuse term (its cosine-weighted integral over light directions, (1 − E_d(N·V))).
 //
 // Whitted tracing has no glossy reflection, so the scene is reflected by one mirror ray weighted
 // by Schlick's F at N·V and by (1 − roughness)²: a polished surface mirrors its surroundings, a
@@ -29,42 +42,84 @@
 #include "glint/render/fresnel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace {
 
 using namespace glint;
 
-// The directional albedo of the GGX–Smith–Schlick highlight lobe seen from N·V = c, as
-// E = F0·A + B (exact in this form, since Schlick's F is linear in F0), with A and B from
-// Karis's analytic fit ("Physically Based Shading on Mobile", Unreal Engine blog, 2014; after
-// Lazarov, "Getting More Physical in Call of Duty: Black Ops II", SIGGRAPH 2013 course).
-Color highlight_albedo(const Color& f0, double c, double roughness) {
+// The split-sum terms of the GGX–Smith–Schlick highlight lobe seen from N·V = c: its directional
+// albedo is E = F0·A + F90·B (exact in this form, since Schlick's F is linear in F0 and F90),
+// with A and B from Karis's analytic fit ("Physically Based Shading on Mobile", Unreal Engine
+// blog, 2014; after Lazarov, "Getting More Physical in Call of Duty: Black Ops II", SIGGRAPH
+// 2013 course).
+struct SplitSum {
+    double a, b;
+};
+SplitSum split_sum(double c, double roughness) {
     const double r[4] = {roughness * -1.0 + 1.0, roughness * -0.0275 + 0.0425,
                          roughness * -0.572 + 1.04, roughness * 0.022 - 0.04};
     const double a004 = std::min(r[0] * r[0], std::exp2(-9.28 * c)) * r[0] + r[1];
-    const double a = a004 * -1.04 + r[2], b = a004 * 1.04 + r[3];
-    Color out;
-    for (int band = 0; band < Color::k_bands; ++band)
-        out[band] = static_cast<float>(std::clamp(f0[band] * a + b, 0.0, 1.0));
-    return out;
+    return {a004 * -1.04 + r[2], a004 * 1.04 + r[3]};
 }
 
-// Schlick's Fresnel per band, F0 + (1 − F0)(1 − c)^5.
-Color schlick(const Color& f0, double c) {
-    const double m = std::pow(1.0 - std::clamp(c, 0.0, 1.0), 5.0);
-    Color out;
-    for (int b = 0; b < Color::k_bands; ++b) out[b] = static_cast<float>(f0[b] + (1.0 - f0[b]) * m);
-    return out;
+// Schlick's Fresnel, F0 + (F90 − F0)(1 − c)^5.
+double schlick(double f0, double f90, double c) {
+    return f0 + (f90 - f0) * std::pow(1.0 - std::clamp(c, 0.0, 1.0), 5.0);
 }
+
+// The lobe's albedo from the fit, per band. The fit undershoots the smooth lobe at grazing
+// views, where the lobe's albedo tends to Schlick's F(N·V): the larger of the two is kept (so
+// the diffuse term beneath errs dark).
+double lobe_albedo(double f0, double f90, double c, double roughness) {
+    const SplitSum ab = split_sum(c, roughness);
+    return std::clamp(std::max(f0 * ab.a + f90 * ab.b, schlick(f0, f90, c)), 0.0, 1.0);
+}
+
+// Ē(r) = 2∫₀¹ E(μ)·μ dμ at roughness steps of 1/k_steps, by the midpoint rule in μ; looked up
+// linearly in roughness (E is smooth in roughness, the error is far below the fit's own).
+class MeanAlbedo {
+  public:
+    static constexpr int k_steps = 32;
+    MeanAlbedo() = default;
+    MeanAlbedo(double f0, double f90) {
+        constexpr int n = 256;
+        for (int i = 0; i <= k_steps; ++i) {
+            const double roughness = double(i) / k_steps;
+            double sum = 0.0;
+            for (int j = 0; j < n; ++j) {
+                const double mu = (j + 0.5) / n;
+                sum += lobe_albedo(f0, f90, mu, roughness) * mu;
+            }
+            m_table[static_cast<std::size_t>(i)] = 2.0 * sum / n;
+        }
+    }
+    double operator()(double roughness) const {
+        const double x = std::clamp(roughness, 0.0, 1.0) * k_steps;
+        const int i = std::min(static_cast<int>(x), k_steps - 1);
+        const double t = x - i;
+        return m_table[static_cast<std::size_t>(i)] * (1.0 - t) +
+               m_table[static_cast<std::size_t>(i + 1)] * t;
+    }
+
+  private:
+    std::array<double, k_steps + 1> m_table{};
+};
 
 class PbrMaterial final : public Material {
   public:
     PbrMaterial(TexturePtr base, TexturePtr metallic_roughness, double metallic, double roughness,
-                double ior, const Color& emission)
+                double ior, double specular, const Color& specular_color, TexturePtr emission)
         : m_base(std::move(base)), m_metallic_roughness(std::move(metallic_roughness)),
-          m_metallic(metallic), m_roughness(roughness),
-          m_f0_dielectric(std::pow((ior - 1.0) / (ior + 1.0), 2.0)), m_emission(emission) {}
+          m_metallic(metallic), m_roughness(roughness), m_f90_dielectric(specular),
+          m_emission(std::move(emission)) {
+        const double f0_ior = std::pow((ior - 1.0) / (ior + 1.0), 2.0);
+        for (int b = 0; b < Color::k_bands; ++b) {
+            m_f0_dielectric[b] = std::min(f0_ior * specular_color[b], 1.0) * specular;
+            m_mean[static_cast<std::size_t>(b)] = MeanAlbedo(m_f0_dielectric[b], specular);
+        }
+    }
 
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
         const SurfacePoint& p = hit.point;
@@ -79,24 +134,25 @@ class PbrMaterial final : public Material {
         const Vec3d n = to_double(p.normal);
         const Vec3d v = to_double(p.outgoing);
         const double n_v = std::max(n.dot(v), 1e-6);
-        Color f0;
-        for (int b = 0; b < Color::k_bands; ++b)
-            f0[b] = static_cast<float>(m_f0_dielectric + (base[b] - m_f0_dielectric) * metallic);
-        // What the highlight lobe does not reflect is left to the diffuse term: its weight is
-        // 1 − E(N·V), so the two never return more than arrives.
-        // The fit undershoots the smooth lobe at grazing views, where the lobe's albedo tends to
-        // Schlick's F(N·V): the larger of the two is kept.
-        const Color fit = highlight_albedo(f0, n_v, roughness), f_v = schlick(f0, n_v);
-        Color highlight;
-        for (int b = 0; b < Color::k_bands; ++b) highlight[b] = std::max(fit[b], f_v[b]);
-        Color diffuse_albedo;
-        for (int b = 0; b < Color::k_bands; ++b)
-            diffuse_albedo[b] =
-                static_cast<float>(base[b] * (1.0 - metallic) * (1.0 - highlight[b]));
+        double f0[Color::k_bands], f90[Color::k_bands];
+        // diffuse_v = (1 − metallic)·base·(1 − E_d(N·V)): the ambient weight, and the view's
+        // half of the coupled diffuse term, which adds (1 − E_d(N·L))/(1 − Ē_d) per light.
+        double diffuse_v[Color::k_bands], mean_left[Color::k_bands];
+        for (int b = 0; b < Color::k_bands; ++b) {
+            f0[b] = m_f0_dielectric[b] + (base[b] - m_f0_dielectric[b]) * metallic;
+            f90[b] = m_f90_dielectric + (1.0 - m_f90_dielectric) * metallic;
+            const double e_v = lobe_albedo(m_f0_dielectric[b], m_f90_dielectric, n_v, roughness);
+            diffuse_v[b] = base[b] * (1.0 - metallic) * (1.0 - e_v);
+            mean_left[b] = 1.0 - m_mean[static_cast<std::size_t>(b)](roughness);
+        }
         const LocalTerms& terms = lights.terms();
 
-        Color result = m_emission;
-        if (terms.ambient) result += diffuse_albedo * lights.ambient();
+        Color result = m_emission->eval(p.texture);
+        if (terms.ambient) {
+            Color ambient;
+            for (int b = 0; b < Color::k_bands; ++b) ambient[b] = static_cast<float>(diffuse_v[b]);
+            result += ambient * lights.ambient();
+        }
         for (std::size_t j = 0; j < lights.count(); ++j) {
             const LightSample& ls = lights.sample(j);
             const Vec3d l = to_double(ls.direction);
@@ -107,7 +163,7 @@ class PbrMaterial final : public Material {
             if (light_in.max_band() <= 0.0f) continue;
             const Vec3d h = (l + v).normalized();
             const double n_h = std::max(n.dot(h), 0.0);
-            const Color f = schlick(f0, v.dot(h));
+            const double v_h = v.dot(h);
             const double denom = n_h * n_h * (a2 - 1.0) + 1.0;
             const double d = a2 / (k_pi * denom * denom);
             const double vis = 0.5 / (n_l * std::sqrt(n_v * n_v * (1.0 - a2) + a2) +
@@ -115,15 +171,23 @@ class PbrMaterial final : public Material {
             Color scattered;
             for (int b = 0; b < Color::k_bands; ++b) {
                 // π·f·(N·L): the 1/π of the diffuse term cancels (see the header).
-                const double diffuse = terms.diffuse ? diffuse_albedo[b] : 0.0;
-                const double specular = terms.highlights ? k_pi * f[b] * d * vis : 0.0;
+                double diffuse = 0.0;
+                if (terms.diffuse && diffuse_v[b] > 0.0 && mean_left[b] > 1e-9) {
+                    const double e_l =
+                        lobe_albedo(m_f0_dielectric[b], m_f90_dielectric, n_l, roughness);
+                    diffuse = diffuse_v[b] * (1.0 - e_l) / mean_left[b];
+                }
+                const double specular =
+                    terms.highlights ? k_pi * schlick(f0[b], f90[b], v_h) * d * vis : 0.0;
                 scattered[b] = static_cast<float>((diffuse + specular) * n_l);
             }
             result += light_in * scattered;
         }
 
         const double gloss = (1.0 - roughness) * (1.0 - roughness);
-        const Color mirror = schlick(f0, n_v) * static_cast<float>(gloss);
+        Color mirror;
+        for (int b = 0; b < Color::k_bands; ++b)
+            mirror[b] = static_cast<float>(schlick(f0[b], f90[b], n_v) * gloss);
         if (mirror.max_band() > 0.0f)
             lobes.add({reflect(hit.direction, n), mirror, mirror.max_band(), 1.0f,
                        Lobe::Kind::reflection, false, true, -1});
@@ -133,13 +197,17 @@ class PbrMaterial final : public Material {
     Color shadow_filter(const SurfacePoint&, const Crossing&) const override {
         return Color(0.0f); // opaque
     }
-    bool uses_uv() const override { return m_base->uses_uv() || m_metallic_roughness->uses_uv(); }
+    bool uses_uv() const override {
+        return m_base->uses_uv() || m_metallic_roughness->uses_uv() || m_emission->uses_uv();
+    }
 
   private:
     TexturePtr m_base, m_metallic_roughness;
     double m_metallic, m_roughness;
-    double m_f0_dielectric; // ((ior − 1)/(ior + 1))²
-    Color m_emission;
+    double m_f0_dielectric[Color::k_bands];        // F0_d per band (see the header)
+    double m_f90_dielectric;                       // s
+    std::array<MeanAlbedo, Color::k_bands> m_mean; // Ē_d per band
+    TexturePtr m_emission;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -186,28 +254,46 @@ const std::vector<ParamSpec> k_params = {
      "index of refraction of the dielectric part: F0 = ((ior − 1)/(ior + 1))² (KHR_materials_ior)",
      {},
      false},
+    {"specular",
+     ParamType::number,
+     1.0,
+     0.0,
+     1.0,
+     "dielectric specular factor: F0_d and F90 scale (KHR_materials_specular specularFactor)",
+     {},
+     false},
+    {"specular_color",
+     ParamType::color,
+     Color(1.0f),
+     0.0,
+     1e3,
+     "dielectric F0 colour: F0_d = min(F0·this, 1) (KHR_materials_specular specularColorFactor)",
+     {},
+     false},
     {"emission",
      ParamType::color,
      Color(0.0f),
      0.0,
      1e18,
-     "emitted light, linear RGB (glTF emissiveFactor × strength)",
+     "emitted light, linear RGB (glTF emissiveFactor × emissiveTexture × strength; or a texture)",
      {},
-     false},
+     false,
+     true},
 };
 
 std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
     return std::make_unique<PbrMaterial>(p.texture("base_color"), p.texture("metallic_roughness"),
                                          p.number("metallic"), p.number("roughness"),
-                                         p.number("ior"), p.color("emission"));
+                                         p.number("ior"), p.number("specular"),
+                                         p.color("specular_color"), p.texture("emission"));
 }
 
 PluginDescriptor descriptor() {
     return material_plugin(
         "pbr",
         "glTF 2.0 metallic-roughness: GGX highlights with Smith visibility and Schlick Fresnel "
-        "from the lights, diffuse weighted by what the highlight leaves, a mirror ray fading "
-        "with roughness.",
+        "from the lights, a coupled diffuse term taking what the highlight leaves, a mirror ray "
+        "fading with roughness.",
         k_params, make);
 }
 

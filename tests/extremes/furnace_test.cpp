@@ -54,3 +54,41 @@ TEST(Furnace, LosslessSceneTendsToOneAndNeverExceedsIt) {
     EXPECT_LT(sum1 / double(films.front().rgb.size()),
               sum / double(films.back().rgb.size()) - 0.01);
 }
+
+// The same furnace for the `pbr` material: under background radiance 1 and ambient light 1 (a
+// white diffuser returns exactly 1 there), white spheres of every metalness and roughness
+// return at most 1 anywhere: the ambient light is scattered by the diffuse weight
+// (1 − metallic)(1 − E_d(N·V)) and the scene mirrored by F(N·V)(1 − roughness)², and
+// E_d ≥ F_d. (The light-from-a-direction half of the furnace is the hemispherical integral of
+// PbrMaterial.NeverReturnsMoreThanArrivesFromALight.) Sphere centres lie on pixel centres, where
+// N = V: the rough dielectric returns 1 − E_d(1) = 1 − F0 = 0.96 (Karis's fit is below Schlick's
+// F0 = 0.04 there), the polished metal mirrors the background: 1.
+TEST(Furnace, PbrWhiteSpheresNeverExceedAWhiteDiffuser) {
+    std::string shapes, materials;
+    int i = 0;
+    for (const char* metallic : {"0", "1"})
+        for (const char* roughness : {"0", "0.3", "0.6", "1"}) {
+            const std::string name = "m" + std::to_string(i);
+            materials += "  " + name + ": {type: pbr, base_color: 1, metallic: " + metallic +
+                         ", roughness: " + roughness + "}\n";
+            shapes += "  - {type: sphere, center: [" + std::to_string(-3.5 + i) +
+                      ", 0, 0], radius: 0.45, material: " + name + "}\n";
+            ++i;
+        }
+    const Film f = render_yaml("glint: 1\nimage: {resolution: [72, 9]}\n"
+                               "camera: {type: orthographic, height: 1, position: [0, 0, 5], "
+                               "look_at: [0, 0, 0]}\n"
+                               "background: 1\n"
+                               "materials:\n" +
+                               materials + "shapes:\n" + shapes +
+                               "integrator: {type: whitted, adc_bailout: 0, max_depth: 8, "
+                               "ambient: 1}\n")
+                       .film;
+    EXPECT_EQ(nonfinite_values(f), 0u);
+    float worst = 0.0f;
+    for (float v : f.rgb) worst = std::max(worst, v);
+    EXPECT_LE(worst, 1.0f + 1e-5f);
+    // Centre pixels: sphere k at x = −3.5 + k is pixel column 4 + 9k, row 4.
+    EXPECT_NEAR(f.pixel(4 + 9 * 3, 4)[1], 0.96, 1e-5); // dielectric, roughness 1
+    EXPECT_NEAR(f.pixel(4 + 9 * 4, 4)[1], 1.0, 1e-5);  // metal, roughness 0
+}

@@ -4,6 +4,8 @@
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
 #include "material_probe.h"
+#include "pbr_reference.h"
+#include "test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -25,32 +27,71 @@ std::unique_ptr<Material> pbr(const std::string& params) {
 
 // Light, view and normal all along +z: N·L = N·V = N·H = V·H = 1, so F = F0 = ((1.5 − 1)/2.5)²
 // = 0.04; with α = 0.5² the GGX D = 1/(π α²) and the Smith visibility 1/(4 N·L N·V) = 1/4, so
-// the highlight π·F·D·V = F/(4α²) = 0.16. The diffuse part is (1 − E)·base, E the lobe's
-// albedo from Karis's fit at N·V = 1 and roughness 0.5: with r = (0.5, 0.02875, 0.754,
-// −0.029), a004 = min(0.25, 2^−9.28)·0.5 + 0.02875, E = 0.04·(−1.04·a004 + 0.754) + 1.04·a004
-// − 0.029, raised to Schlick's F(N·V) = F0 where the fit is below it.
+// the highlight π·F·D·V = F/(4α²) = 0.16. The coupled diffuse part (Kelemen & Szirmay-Kalos
+// 2001) is base·(1 − E(1))²/(1 − Ē), E from Karis's fit at roughness 0.5, Ē its cosine-weighted
+// mean. (pbr tabulates Ē by the midpoint rule on 256 points: 1e-4 relative.)
 TEST(PbrMaterial, NormalIncidenceMatchesTheClosedForm) {
     const auto m = pbr("base_color: 0.5, metallic: 0, roughness: 0.5");
     test::FixedLights lights({test::light_from(Vec3f(0, 0, 1), Color(2.0f))});
     const test::Shaded s = test::shade(*m, test::hit_on_plane(Vec3d(0, 0, 1)), lights);
     const double f = 0.04, alpha = 0.25;
-    const double a004 = std::pow(2.0, -9.28) * 0.5 + 0.02875;
-    const double e = f * (-1.04 * a004 + 0.754) + 1.04 * a004 - 0.029;
-    const double expected = 2.0 * (f / (4.0 * alpha * alpha) + (1.0 - std::max(e, f)) * 0.5);
-    EXPECT_NEAR(s.local[0], expected, 1e-5 * expected);
-    EXPECT_NEAR(s.local[2], expected, 1e-5 * expected);
+    const double e = test::karis_albedo(f, 1.0, 1.0, 0.5), e_mean = test::mean_albedo(f, 1.0, 0.5);
+    const double expected =
+        2.0 * (f / (4.0 * alpha * alpha) + (1.0 - e) * (1.0 - e) / (1.0 - e_mean) * 0.5);
+    EXPECT_NEAR(s.local[0], expected, 1e-4 * expected);
+    EXPECT_NEAR(s.local[2], expected, 1e-4 * expected);
     EXPECT_EQ(lights.m_shadow_queries, 1);
 }
 
-// A white diffuser returns I·(N·L) (hall's `color: 1`): pbr's dielectric diffuse term with
-// F0 = 0 (ior 1) and a fully rough lobe (Karis's fit gives E = 0 there) is exactly that.
-TEST(PbrMaterial, WhiteDielectricWithoutFresnelIsHallsWhiteDiffuser) {
+// KHR_materials_specular's specularFactor 0 removes the dielectric's lobe (F0_d = F90 = 0):
+// what is left is Lambert's base·I·(N·L), for any light and view, and nothing is mirrored.
+TEST(PbrMaterial, SpecularZeroIsLambertian) {
+    const auto m = pbr("base_color: [0.6, 0.3, 0.15], metallic: 0, roughness: 0.4, specular: 0");
+    for (const Vec3f& l : {Vec3f(0, 0, 1), Vec3f(0.6f, 0, 0.8f), Vec3f(-0.99f, 0, 0.1f)}) {
+        test::FixedLights lights({test::light_from(l, Color(2.0f))});
+        const test::Shaded s = test::shade(*m, test::hit_on_plane(Vec3d(0.5, 0.2, 1)), lights);
+        const double n_l = l.normalized().z;
+        test::expect_color(s.local, 0.6 * 2 * n_l, 0.3 * 2 * n_l, 0.15 * 2 * n_l, 1e-6);
+        EXPECT_EQ(s.lobes.size(), 0u);
+    }
+}
+
+// KHR_materials_specular: F0_d = min(F0·specular_color, 1)·specular and F90 = specular, so at
+// normal incidence a polished dielectric mirrors F0_d per band.
+TEST(PbrMaterial, SpecularColourScalesTheDielectricF0) {
+    const auto m =
+        pbr("base_color: 0, metallic: 0, roughness: 0, specular: 0.5, specular_color: [1, 2, 50]");
+    test::FixedLights none({});
+    const test::Shaded s = test::shade(*m, test::hit_on_plane(Vec3d(0, 0, 1)), none);
+    ASSERT_EQ(s.lobes.size(), 1u);
+    EXPECT_NEAR(s.lobes[0].weight[0], 0.04 * 0.5, 1e-7);
+    EXPECT_NEAR(s.lobes[0].weight[1], 0.08 * 0.5, 1e-7);
+    EXPECT_NEAR(s.lobes[0].weight[2], 1.0 * 0.5, 1e-7); // min(0.04·50, 1)
+}
+
+// Emission is returned as it is, on top of what is reflected (none here: no lights, black base).
+TEST(PbrMaterial, EmissionIsAdded) {
+    const auto m = pbr("base_color: 0, roughness: 1, emission: [2, 1, 0.5]");
+    test::FixedLights none({});
+    const test::Shaded s = test::shade(*m, test::hit_on_plane(Vec3d(0, 0, 1)), none);
+    test::expect_color(s.local, 2.0, 1.0, 0.5, 0.0);
+}
+
+// The coupled diffuse term off the normal (highlights switched off): with ior 1, F0 = 0 and
+// F90 = 1, so E(μ) is Schlick's (1 − μ)⁵ where the fit is below it, and the light returned is
+// I·(N·L)·(1 − E(N·L))(1 − E(N·V))/(1 − Ē) (pbr_reference.h): brighter than Lambert's
+// I·(N·L) near the normal, darker at grazing angles, the same in total. (The exact Lambertian
+// is `specular: 0`, above.)
+TEST(PbrMaterial, CoupledDiffuseMatchesTheClosedForm) {
     const auto m = pbr("base_color: 1, metallic: 0, roughness: 1, ior: 1");
     const Vec3f l = Vec3f(0.6f, 0.0f, 0.8f);
     test::FixedLights lights({test::light_from(l)});
     lights.m_terms.highlights = false;
-    const test::Shaded s = test::shade(*m, test::hit_on_plane(Vec3d(0, 0.3, 1)), lights);
-    EXPECT_NEAR(s.local[1], 0.8, 1e-6);
+    const Vec3d v = Vec3d(0, 0.3, 1).normalized();
+    const test::Shaded s = test::shade(*m, test::hit_on_plane(v), lights);
+    const double expected = 0.8 * test::coupled_diffuse(0.0, 1.0, 0.8, v.z, 1.0);
+    EXPECT_NEAR(s.local[1], expected, 1e-5 * expected);
+    EXPECT_GT(expected, 0.8); // near the normal, above Lambert
 }
 
 // Directional albedo ∫ f cosθ dω = (1/π) ∫ L(ω) dω for a light of intensity 1 from each
@@ -95,6 +136,51 @@ TEST(PbrMaterial, NeverReturnsMoreEnergyThanAWhiteDiffuser) {
             }
         }
     }
+}
+
+// The other direction: a light from a fixed direction, the light returned summed over every view
+// direction, ∫ f cosθ_v dω_v. For a reciprocal BRDF this is the same integral as above; the
+// previous diffuse weight 1 − E(N·V) was not reciprocal and returned 1.155 of what arrives for a
+// light at 85° on a white dielectric of roughness 0.3 (1.11 at 75°). The coupled diffuse term
+// returns 1 − E(N·L) of it, what the lobe leaves.
+double albedo_from_light(const Material& m, const Vec3f& to_light) {
+    const int n_theta = 256, n_phi = 128;
+    double sum = 0.0;
+    for (int i = 0; i < n_theta; ++i) {
+        const double theta = (i + 0.5) * (k_pi / 2) / n_theta;
+        for (int j = 0; j < n_phi; ++j) {
+            const double phi = (j + 0.5) * 2 * k_pi / n_phi;
+            const Vec3d v(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                          std::cos(theta));
+            test::FixedLights lights({test::light_from(to_light)});
+            const test::Shaded s = test::shade(m, test::hit_on_plane(v), lights);
+            // The material returns π·f·I·(N·L).
+            sum +=
+                s.local[1] / (k_pi * to_light.normalized().z) * std::cos(theta) * std::sin(theta);
+        }
+    }
+    return sum * (k_pi / 2 / n_theta) * (2 * k_pi / n_phi);
+}
+
+TEST(PbrMaterial, NeverReturnsMoreThanArrivesFromALight) {
+    for (const char* metallic : {"0", "0.5", "1"}) {
+        for (const char* roughness : {"0.3", "0.6", "1"}) {
+            const auto m = pbr(std::string("base_color: 1, metallic: ") + metallic +
+                               ", roughness: " + roughness);
+            for (const double light_deg : {0.0, 45.0, 75.0, 85.0}) {
+                const double t = light_deg * k_pi / 180.0;
+                const double a = albedo_from_light(*m, Vec3f(static_cast<float>(std::sin(t)), 0.0f,
+                                                             static_cast<float>(std::cos(t))));
+                EXPECT_LE(a, 1.02) << "metallic " << metallic << " roughness " << roughness
+                                   << " light " << light_deg;
+                EXPECT_GT(a, 0.25) << "metallic " << metallic << " roughness " << roughness
+                                   << " light " << light_deg;
+            }
+        }
+    }
+    // A white dielectric lit head-on returns what arrives, to the fit's accuracy.
+    const auto m = pbr("base_color: 1, metallic: 0, roughness: 0.6");
+    EXPECT_NEAR(albedo_from_light(*m, Vec3f(0, 0, 1)), 1.0, 0.02);
 }
 
 // A polished metal mirrors the scene with Schlick's F at N·V (F0 = base colour at normal
