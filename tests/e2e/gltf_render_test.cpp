@@ -2,6 +2,7 @@
 // silhouette of a quad seen through a glTF camera, the KHR_materials_volume slab, a textured quad,
 // and `glint render model.glb` on its own.
 #include "../unit/gltf_builder.h"
+#include "../unit/pbr_reference.h"
 #include "../unit/test_scene.h"
 
 #include <gtest/gtest.h>
@@ -391,16 +392,116 @@ TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
 
 TEST(GltfRender, CheckedInFileWithTheDefaultSpecularTerm) {
     // tests/data/gltf/lamp_quad.gltf: a grey (0.5) dielectric quad, roughness 1, ior 1.5 by
-    // default, and a 4π cd point light 2 units in front. E = (4π/π)/2² = 1 at the centre;
-    // roughness 1 gives n = 0, so the highlight is k_sr·F(0)·E with F(0) = ((1.5−1)/(1.5+1))²
-    // = 0.04: pixel = 0.5 + 0.04 (the mirror ray sees the black background).
+    // default, and a 4π cd point light 2 units in front: I = 4, E = 4/2² = 1 at the centre, seen
+    // head-on (N·L = N·V = N·H = V·H = 1). glTF Appendix B with α = 1: D = 1/π, V = 1/4,
+    // F = F0 = ((1.5−1)/(1.5+1))² = 0.04, so the highlight π·F·D·V = 0.01; the coupled diffuse
+    // term is 0.5·(1 − E(1))²/(1 − Ē) (pbr_reference.h). No mirror ray at roughness 1.
     const std::string file = std::string(GLINT_SOURCE_DIR) + "/tests/data/gltf/lamp_quad.gltf";
     const Film f = test::render_film(
         std::string("glint: 1\nimage: {resolution: [9, 9]}\n") + k_no_ambient +
         "camera: {type: orthographic, height: 0.5, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
         "shapes: [{type: gltf, file: " +
         file + "}]\n");
-    test::expect_color(f.pixel(4, 4), 0.54, 0.54, 0.54, 1e-5);
+    const double expected = 0.01 + 0.5 * test::coupled_diffuse(0.04, 1.0, 1.0, 1.0, 1.0);
+    test::expect_color(f.pixel(4, 4), expected, expected, expected, 1e-5);
+}
+
+namespace {
+
+// A 2×2 PNG of 8-bit texels, rows top to bottom, as bytes.
+std::vector<unsigned char> png_2x2(const fs::path& file, const unsigned char (&texels)[12]) {
+    auto out = OIIO::ImageOutput::create(file.string());
+    out->open(file.string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8));
+    out->write_image(OIIO::TypeDesc::UINT8, texels);
+    out->close();
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Texture `image` of `b` as a glTF texture with nearest filtering; returns its index.
+int add_texture(test::GltfBuilder& b, const std::vector<unsigned char>& png) {
+    tinygltf::Image image;
+    image.bufferView = b.add_view(png.data(), png.size());
+    image.mimeType = "image/png";
+    b.model.images.push_back(image);
+    if (b.model.samplers.empty()) {
+        tinygltf::Sampler sampler;
+        sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
+        sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+        b.model.samplers.push_back(sampler);
+    }
+    tinygltf::Texture tex;
+    tex.source = static_cast<int>(b.model.images.size()) - 1;
+    tex.sampler = 0;
+    b.model.textures.push_back(tex);
+    return static_cast<int>(b.model.textures.size()) - 1;
+}
+
+// `b` rendered by a 4×4 orthographic view of the unit quad (pixel centres at u, v = 1/8, 3/8,
+// 5/8, 7/8), without ambient light.
+Film render_quad(const test::GltfBuilder& b, const fs::path& dir) {
+    const std::string file = (dir / "quad.glb").string();
+    EXPECT_TRUE(const_cast<test::GltfBuilder&>(b).write(file, false, true));
+    const SceneDesc desc = test::scene_desc(
+        std::string("glint: 1\nimage: {resolution: [4, 4]}\n") + k_no_ambient +
+        "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "shapes: [{type: gltf, file: " +
+        file + "}]\n");
+    auto scene =
+        build_render_scene(desc, test::builtin_registry(), AccelOptions{}, GLINT_OCIO_CONFIG);
+    return render(*scene, RenderOptions{}).film;
+}
+
+} // namespace
+
+TEST(GltfRender, MetallicRoughnessTextureIsReadPerTexel) {
+    // The white mirrors: metallicFactor 1 (glTF's default) × a texture whose blue
+    // channel says where the metal is. Texels (R, G, B) = (0, G, B), linear (§3.9.3): roughness
+    // G/255, metalness B/255. Lit and seen head-on (π lux, glint I = 1; N·L = N·V = N·H = 1)
+    // against black, base colour b = (0.8, 0.4, 0.2):
+    // - metal (B = 255): F = F0 = b, D = 1/(πα²), V = 1/4, so the pixel is π·F·D·V = b/(4α²),
+    //   α = roughness²; no diffuse term under a metal;
+    // - dielectric (B = 0) with specularFactor 0 (F0_d = F90_d = 0): Lambert's b.
+    // An sRGB-decoded G = 128 would be roughness 0.216, α² = 0.0022: 115·b instead of 3.94·b.
+    const fs::path dir = temp_dir("metal_rough");
+    const unsigned char texels[12] = {0, 255, 255, 0, 128, 255, 0, 255, 0, 0, 128, 0};
+    test::GltfBuilder b = diffuse_quad({0.8, 0.4, 0.2, 1.0});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    tinygltf::Material& m = b.model.materials[0];
+    m.pbrMetallicRoughness.metallicFactor = 1.0;
+    m.pbrMetallicRoughness.roughnessFactor = 1.0;
+    m.pbrMetallicRoughness.metallicRoughnessTexture.index =
+        add_texture(b, png_2x2(dir / "mr.png", texels));
+    const Film f = render_quad(b, dir);
+    const double half = 128.0 / 255.0, a2_rough = 1.0, a2_half = std::pow(half, 4.0);
+    const double b0[3] = {0.8, 0.4, 0.2};
+    for (int band = 0; band < 3; ++band) {
+        const double rough_metal = b0[band] / (4.0 * a2_rough);
+        const double half_metal = b0[band] / (4.0 * a2_half);
+        EXPECT_NEAR(f.pixel(0, 0)[band], rough_metal, 1e-5 * rough_metal) << band;
+        EXPECT_NEAR(f.pixel(3, 0)[band], half_metal, 1e-4 * half_metal) << band;
+        EXPECT_NEAR(f.pixel(0, 3)[band], b0[band], 1e-5) << band;
+        EXPECT_NEAR(f.pixel(3, 3)[band], b0[band], 1e-5) << band;
+    }
+}
+
+TEST(GltfRender, EmissionIsFactorTimesTextureTimesStrength) {
+    // emissive = emissiveFactor × emissiveTexture (sRGB, §3.9.5) × emissiveStrength
+    // (KHR_materials_emissive_strength), seen directly: no light, black base colour.
+    const fs::path dir = temp_dir("emission");
+    const unsigned char texels[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+    test::GltfBuilder b = diffuse_quad({0, 0, 0, 1.0});
+    tinygltf::Material& m = b.model.materials[0];
+    m.emissiveFactor = {1.0, 0.5, 0.25};
+    m.emissiveTexture.index = add_texture(b, png_2x2(dir / "e.png", texels));
+    m.extensions["KHR_materials_emissive_strength"] =
+        test::object_value({{"emissiveStrength", test::number_value(8.0)}});
+    b.use_extension("KHR_materials_emissive_strength");
+    const Film f = render_quad(b, dir);
+    test::expect_color(f.pixel(0, 0), 8.0, 0.0, 0.0, 1e-5);
+    test::expect_color(f.pixel(3, 0), 0.0, 4.0, 0.0, 1e-5);
+    test::expect_color(f.pixel(0, 3), 0.0, 0.0, 2.0, 1e-5);
+    test::expect_color(f.pixel(3, 3), 8.0, 4.0, 2.0, 1e-5);
 }
 
 TEST(GltfRender, SpotConeFollowsKhrLightsPunctual) {

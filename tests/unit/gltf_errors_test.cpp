@@ -323,7 +323,7 @@ TEST(GltfErrors, ExternalImagesAndBuffersResolveAgainstTheGltfFileOnly) {
     std::ofstream(dir / "sub" / "my tex.png") << "not really a png";
     const GltfAsset asset = import_gltf(gltf);
     ASSERT_EQ(asset.materials.size(), 1u);
-    const ir::MapEntry* color = asset.materials[0].params->find("color");
+    const ir::MapEntry* color = asset.materials[0].params->find("base_color");
     ASSERT_TRUE(color && color->value->find("file"));
     EXPECT_EQ(color->value->find("file")->value->scalar, (dir / "sub" / "my tex.png").string());
 

@@ -419,6 +419,7 @@ TEST(GltfImport, MaterialMappingFormulas) {
     const int plastic = b.add_material("Plastic", {0.8, 0.4, 0.2, 1}, 0.0, 0.5);
     const int metal = b.add_material("Gold", {1.0, 0.8, 0.3, 1}, 1.0, 0.0);
     const int glass = b.add_material("Glass", {1, 1, 1, 1}, 0.0, 0.0);
+    const int helmet = b.add_material("Helmet", {0.5, 0.25, 1, 1}, 0.75, 0.5);
     auto& ext = b.model.materials[glass].extensions;
     ext["KHR_materials_transmission"] =
         test::object_value({{"transmissionFactor", test::number_value(1.0)}});
@@ -429,40 +430,85 @@ TEST(GltfImport, MaterialMappingFormulas) {
     b.model.materials[plastic].extensions["KHR_materials_specular"] =
         test::object_value({{"specularFactor", test::number_value(0.5)},
                             {"specularColorFactor", test::array3(1.0, 0.5, 1.0)}});
+    // Helmet: every texture slot the pbr material reads, one image.
+    const std::vector<unsigned char> png = png_bytes(dir);
+    tinygltf::Image image;
+    image.bufferView = b.add_view(png.data(), png.size());
+    image.mimeType = "image/png";
+    b.model.images.push_back(image);
+    tinygltf::Texture tex;
+    tex.source = 0;
+    b.model.textures.push_back(tex);
+    tinygltf::Material& h = b.model.materials[helmet];
+    h.pbrMetallicRoughness.baseColorTexture.index = 0;
+    h.pbrMetallicRoughness.metallicRoughnessTexture.index = 0;
+    h.emissiveTexture.index = 0;
+    h.emissiveFactor = {1.0, 0.5, 0.25};
+    h.extensions["KHR_materials_emissive_strength"] =
+        test::object_value({{"emissiveStrength", test::number_value(4.0)}});
     for (const char* e : {"KHR_materials_transmission", "KHR_materials_ior", "KHR_materials_volume",
-                          "KHR_materials_specular"})
+                          "KHR_materials_specular", "KHR_materials_emissive_strength"})
         b.use_extension(e);
-    for (int m : {plastic, metal, glass}) {
+    for (int m : {plastic, metal, glass, helmet}) {
         tinygltf::Node node;
-        node.mesh = b.add_mesh(p, n, {}, idx, m);
+        node.mesh = b.add_mesh(p, n, uv, idx, m);
         b.add_node(node);
     }
     ASSERT_TRUE(b.write((dir / "materials.glb").string(), false, true));
     const SceneDesc scene = test::scene_desc(
         "glint: 1\nshapes: [{type: gltf, file: " + (dir / "materials.glb").string() + "}]\n");
-    ASSERT_EQ(scene.materials.size(), 4u); // glint's default + 3
+    ASSERT_EQ(scene.materials.size(), 5u); // glint's default + 4
+    // An opaque glTF material is the pbr material with glTF's own factors (Appendix B), and
+    // KHR_materials_specular's factor and colour as they are.
     const ParamValues& pl = scene.materials[1].params;
-    EXPECT_EQ(scene.materials[1].type, "hall");
-    // roughness 0.5 → α = 0.25 → n = 2/α² − 2 = 30.
-    EXPECT_DOUBLE_EQ(pl.number("exponent"), 30.0);
-    EXPECT_DOUBLE_EQ(pl.number("diffuse"), 1.0);
+    EXPECT_EQ(scene.materials[1].type, "pbr");
+    test::expect_color(pl.color("base_color"), 0.8, 0.4, 0.2, 1e-7);
+    EXPECT_DOUBLE_EQ(pl.number("metallic"), 0.0);
+    EXPECT_DOUBLE_EQ(pl.number("roughness"), 0.5);
     EXPECT_DOUBLE_EQ(pl.number("ior"), 1.5);
-    EXPECT_EQ(pl.string("fresnel"), "dielectric");
-    test::expect_color(pl.color("specular"), 0.5, 0.25, 0.5, 1e-7); // factor × colour
-    test::expect_color(pl.color("color"), 0.8, 0.4, 0.2, 1e-7);
+    EXPECT_DOUBLE_EQ(pl.number("specular"), 0.5);
+    test::expect_color(pl.color("specular_color"), 1.0, 0.5, 1.0, 1e-7);
+    test::expect_color(pl.color("metallic_roughness"), 1, 1, 1, 0); // no texture: factors alone
+    test::expect_color(pl.color("emission"), 0, 0, 0, 0);
     const ParamValues& au = scene.materials[2].params;
-    EXPECT_EQ(au.string("fresnel"), "constant");
-    test::expect_color(au.color("reflectance"), 1.0, 0.8, 0.3, 1e-7);
-    EXPECT_DOUBLE_EQ(au.number("diffuse"), 0.0);
-    EXPECT_DOUBLE_EQ(au.number("exponent"), 1e6); // roughness 0: a mirror
+    EXPECT_EQ(scene.materials[2].type, "pbr");
+    test::expect_color(au.color("base_color"), 1.0, 0.8, 0.3, 1e-7);
+    EXPECT_DOUBLE_EQ(au.number("metallic"), 1.0);
+    EXPECT_DOUBLE_EQ(au.number("roughness"), 0.0);
+    EXPECT_DOUBLE_EQ(au.number("specular"), 1.0); // the extension's defaults
+    // A transmissive one stays hall's (pbr is opaque): Fresnel, refraction, Beer–Lambert.
     const ParamValues& gl = scene.materials[3].params;
+    EXPECT_EQ(scene.materials[3].type, "hall");
     EXPECT_DOUBLE_EQ(gl.number("ior"), 1.33);
     EXPECT_DOUBLE_EQ(gl.number("diffuse"), 0.0);
+    EXPECT_DOUBLE_EQ(gl.number("exponent"), 1e6); // roughness 0: 2/α² − 2 limited to 10⁶
     test::expect_color(gl.color("transmission"), 1, 1, 1, 0);
     // T = c^(1/d) per unit distance.
     test::expect_color(gl.color("transmittance"), std::pow(0.5, 0.5), std::pow(0.25, 0.5), 1.0,
                        1e-7);
-    EXPECT_EQ(scene.shapes.size(), 3u);
+    // Textures: base colour and emission sRGB (§3.9.2, §3.9.5), metallic-roughness linear
+    // (§3.9.3); the factors are the tints (emission × KHR_materials_emissive_strength).
+    const ParamValues& he = scene.materials[4].params;
+    EXPECT_EQ(scene.materials[4].type, "pbr");
+    EXPECT_DOUBLE_EQ(he.number("metallic"), 0.75);
+    EXPECT_DOUBLE_EQ(he.number("roughness"), 0.5);
+    auto texture = [&](const char* name) {
+        const auto* t = std::get_if<TextureDescPtr>(&he.value(name));
+        EXPECT_TRUE(t && *t) << name;
+        return t ? *t : TextureDescPtr{};
+    };
+    const TextureDescPtr base = texture("base_color"), mr = texture("metallic_roughness"),
+                         emission = texture("emission");
+    ASSERT_TRUE(base && mr && emission);
+    EXPECT_EQ(base->type, "image");
+    EXPECT_EQ(base->params.string("colorspace"), "srgb_texture");
+    test::expect_color(base->params.color("tint"), 0.5, 0.25, 1, 1e-7);
+    EXPECT_EQ(mr->params.string("colorspace"), "lin_rec709");
+    test::expect_color(mr->params.color("tint"), 1, 1, 1, 0);
+    EXPECT_EQ(emission->params.string("colorspace"), "srgb_texture");
+    test::expect_color(emission->params.color("tint"), 4.0, 2.0, 1.0, 1e-7);
+    EXPECT_EQ(base->params.string("file"), mr->params.string("file")); // one cached image
+    EXPECT_EQ(scene.shapes.size(), 4u);
     EXPECT_EQ(scene.shapes[2].material, 3u);
 }
 
@@ -535,7 +581,7 @@ TEST(GltfImport, DataUriImageIsCachedByContent) {
     json.replace(at, 15, "data:image/png;base64," + b64);
     std::ofstream(dir / "datauri.gltf") << json;
     const GltfAsset a = import_gltf((dir / "datauri.gltf").string());
-    const ir::MapEntry* color = a.materials[0].params->find("color");
+    const ir::MapEntry* color = a.materials[0].params->find("base_color");
     ASSERT_TRUE(color && color->value->find("file"));
     const std::string cached = color->value->find("file")->value->scalar;
     EXPECT_EQ(fs::path(cached).extension(), ".png");

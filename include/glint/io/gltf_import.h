@@ -18,8 +18,8 @@
 
 namespace glint {
 
-// A glTF material mapped onto glint's `hall` material: `params` is an IR map
-// {type: hall, ...} (docs/gltf.md "Materials" gives the formulas).
+// A glTF material mapped onto glint's `pbr` material (`hall` when it transmits): `params` is an
+// IR map {type: pbr, ...} (docs/gltf.md "Materials" gives the mapping).
 struct GltfMaterial {
     std::string name; // the glTF name, or "material<i>" when it has none
     ir::NodePtr params;

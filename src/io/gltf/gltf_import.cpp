@@ -2,7 +2,7 @@
 // buffers); its errors become glint errors; gltf_walk.h turns the model into a GltfAsset.
 #include "glint/io/gltf_import.h"
 
-#include "gltf_material.h"
+#include "gltf_extensions.h"
 #include "gltf_walk.h"
 
 #include <tiny_gltf.h>

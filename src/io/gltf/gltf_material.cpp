@@ -15,10 +15,8 @@ namespace fs = std::filesystem;
 
 constexpr double k_pi = 3.14159265358979323846;
 
-const char* const k_supported[] = {
-    "KHR_lights_punctual",  "KHR_materials_ior",      "KHR_materials_transmission",
-    "KHR_materials_volume", "KHR_materials_specular", "KHR_texture_transform",
-};
+constexpr const char* k_srgb = "srgb_texture";
+constexpr const char* k_linear = "lin_rec709";
 
 // A number member of an extension object, or `fallback`.
 double ext_number(const tinygltf::Value& object, const char* key, double fallback) {
@@ -106,8 +104,9 @@ std::string image_file(const tinygltf::Model& model, int index, const std::strin
 // An `image` texture for a glTF textureInfo (§3.9.4 textures, §3.8 samplers, and
 // KHR_texture_transform), multiplied by `tint`.
 ir::NodePtr texture_node(const tinygltf::Model& model, const tinygltf::TextureInfo& info,
-                         const Color& tint, const std::string& file, const std::string& where,
-                         std::vector<std::string>& warnings, Diagnostics& d) {
+                         const Color& tint, const char* colorspace, const std::string& file,
+                         const std::string& where, std::vector<std::string>& warnings,
+                         Diagnostics& d) {
     if (info.index < 0 || static_cast<std::size_t>(info.index) >= model.textures.size()) {
         d.error({file, 0, 0}, where + "/index: texture " + std::to_string(info.index) +
                                   " does not exist (the file has " +
@@ -121,8 +120,9 @@ ir::NodePtr texture_node(const tinygltf::Model& model, const tinygltf::TextureIn
     auto node = ir_map(file);
     ir_set(*node, "type", ir_string("image", file));
     ir_set(*node, "file", ir_string(path, file));
-    // Base colour textures are sRGB-encoded (glTF 2.0 §3.9.2).
-    ir_set(*node, "colorspace", ir_string("srgb_texture", file));
+    // Base colour and emissive textures are sRGB-encoded, metallic-roughness ones linear (glTF
+    // 2.0 §3.9.2, §3.9.3, §3.9.5).
+    ir_set(*node, "colorspace", ir_string(colorspace, file));
     ir_set(*node, "tint", ir_color(tint, file));
     int tex_coord = info.texCoord;
     if (const tinygltf::Value* t = find_extension(info.extensions, "KHR_texture_transform")) {
@@ -159,10 +159,6 @@ ir::NodePtr texture_node(const tinygltf::Model& model, const tinygltf::TextureIn
 
 } // namespace
 
-bool is_supported_extension(const std::string& name) {
-    return std::find(std::begin(k_supported), std::end(k_supported), name) != std::end(k_supported);
-}
-
 double roughness_to_exponent(double roughness) {
     const double alpha = roughness * roughness;
     if (!(alpha > 0.0)) return 1e6;
@@ -174,6 +170,43 @@ double volume_transmittance(double c, double d) {
     if (!(c > 0.0)) return 0.0;
     return std::exp(std::log(c) / d);
 }
+
+namespace {
+
+// A glTF material with KHR_materials_transmission: hall, the material with a refracted ray
+// (docs/gltf.md "Transmissive materials").
+void map_transmissive(ir::Node& node, const tinygltf::Material& m, const Color& base,
+                      const ir::NodePtr& base_texture, double metallic, double roughness,
+                      double ior, double transmission, const std::string& file) {
+    const tinygltf::Value none;
+    const tinygltf::Value* vol_ext = find_extension(m.extensions, "KHR_materials_volume");
+    const tinygltf::Value* spec_ext = find_extension(m.extensions, "KHR_materials_specular");
+    const double specular = clamp01(ext_number(spec_ext ? *spec_ext : none, "specularFactor", 1.0));
+    const Color specular_color =
+        clamp01(ext_color(spec_ext ? *spec_ext : none, "specularColorFactor", Color(1.0f)));
+    const Color attenuation = ext_color(vol_ext ? *vol_ext : none, "attenuationColor", Color(1.0f));
+    const double distance = ext_number(vol_ext ? *vol_ext : none, "attenuationDistance",
+                                       std::numeric_limits<double>::infinity());
+    const double exponent = roughness_to_exponent(roughness);
+    // Fresnel from the ior, scaled by KHR_materials_specular's factor and colour; light not
+    // reflected is diffused, or transmitted (tinted by the base colour, KHR_materials_transmission
+    // "Transmission") in the proportion transmissionFactor.
+    ir_set(node, "type", ir_string("hall", file));
+    ir_set(node, "exponent", ir_number(exponent, file));
+    ir_set(node, "color", base_texture ? base_texture : ir_color(base, file));
+    ir_set(node, "fresnel", ir_string("dielectric", file));
+    ir_set(node, "ior", ir_number(ior, file));
+    ir_set(node, "specular", ir_color(specular_color * static_cast<float>(specular), file));
+    ir_set(node, "diffuse", ir_number((1.0 - metallic) * (1.0 - transmission), file));
+    ir_set(node, "transmission", ir_color(base * static_cast<float>(transmission), file));
+    ir_set(node, "transmission_exponent", ir_number(exponent, file));
+    Color t;
+    for (int i = 0; i < 3; ++i)
+        t[i] = static_cast<float>(volume_transmittance(attenuation[i], distance));
+    ir_set(node, "transmittance", ir_color(t, file));
+}
+
+} // namespace
 
 GltfMaterial map_material(const tinygltf::Model& model, int index, const std::string& file,
                           std::vector<std::string>& warnings, Diagnostics& d) {
@@ -189,73 +222,94 @@ GltfMaterial map_material(const tinygltf::Model& model, int index, const std::st
     base = clamp01(base);
     const double metallic = clamp01(pbr.metallicFactor);
     const double roughness = clamp01(pbr.roughnessFactor);
-    const double exponent = roughness_to_exponent(roughness);
 
     const tinygltf::Value none;
     const tinygltf::Value* ior_ext = find_extension(m.extensions, "KHR_materials_ior");
     const tinygltf::Value* tr_ext = find_extension(m.extensions, "KHR_materials_transmission");
     const tinygltf::Value* vol_ext = find_extension(m.extensions, "KHR_materials_volume");
     const tinygltf::Value* spec_ext = find_extension(m.extensions, "KHR_materials_specular");
+    const tinygltf::Value* strength_ext =
+        find_extension(m.extensions, "KHR_materials_emissive_strength");
     // KHR_materials_ior: default 1.5; glint's dielectric Fresnel needs an index >= 1.
     const double ior = std::clamp(ext_number(ior_ext ? *ior_ext : none, "ior", 1.5), 1.0, 1e3);
     const double transmission =
         clamp01(ext_number(tr_ext ? *tr_ext : none, "transmissionFactor", 0.0));
-    const double specular = clamp01(ext_number(spec_ext ? *spec_ext : none, "specularFactor", 1.0));
-    const Color specular_color =
-        clamp01(ext_color(spec_ext ? *spec_ext : none, "specularColorFactor", Color(1.0f)));
-    const Color attenuation = ext_color(vol_ext ? *vol_ext : none, "attenuationColor", Color(1.0f));
-    const double distance = ext_number(vol_ext ? *vol_ext : none, "attenuationDistance",
-                                       std::numeric_limits<double>::infinity());
 
     auto node = ir_map(file);
-    ir_set(*node, "type", ir_string("hall", file));
-    ir_set(*node, "exponent", ir_number(exponent, file));
     const std::string base_where = where + "/pbrMetallicRoughness/baseColorTexture";
     ir::NodePtr base_texture;
     if (pbr.baseColorTexture.index >= 0)
         base_texture =
-            texture_node(model, pbr.baseColorTexture, base, file, base_where, warnings, d);
-    ir_set(*node, "color", base_texture ? base_texture : ir_color(base, file));
-    if (metallic >= 0.5) {
-        // A metal: Whitted's mirror ray weighted by the metal's F0 = baseColor (glTF 2.0
-        // Appendix B, "metal BRDF": F0 = baseColor), independent of angle.
-        ir_set(*node, "fresnel", ir_string("constant", file));
-        ir_set(*node, "reflectance", ir_color(base, file));
-        ir_set(*node, "specular", ir_color(Color(1.0f), file));
-        ir_set(*node, "diffuse", ir_number(1.0 - metallic, file));
-        if (base_texture)
-            warnings.push_back(base_where + ": a metal's reflectance uses baseColorFactor only");
+            texture_node(model, pbr.baseColorTexture, base, k_srgb, file, base_where, warnings, d);
+    // Transmission is the dielectric's (glTF Appendix B: the metal BRDF has none).
+    const bool transmissive = transmission > 0.0 && metallic < 0.5;
+    if (transmissive) {
+        map_transmissive(*node, m, base, base_texture, metallic, roughness, ior, transmission,
+                         file);
+        if (pbr.metallicRoughnessTexture.index >= 0)
+            warnings.push_back(where + "/pbrMetallicRoughness/metallicRoughnessTexture: ignored "
+                                       "on a transmissive material (the factors are used)");
+    } else {
+        // glTF 2.0 Appendix B, metallic-roughness: the `pbr` material is that model.
+        ir_set(*node, "type", ir_string("pbr", file));
+        ir_set(*node, "base_color", base_texture ? base_texture : ir_color(base, file));
+        ir_set(*node, "metallic", ir_number(metallic, file));
+        ir_set(*node, "roughness", ir_number(roughness, file));
+        ir_set(*node, "ior", ir_number(ior, file));
+        if (pbr.metallicRoughnessTexture.index >= 0) {
+            // Linear data: roughness in G, metalness in B (§3.9.3), times the factors (pbr
+            // multiplies them).
+            ir::NodePtr mr =
+                texture_node(model, pbr.metallicRoughnessTexture, Color(1.0f), k_linear, file,
+                             where + "/pbrMetallicRoughness/metallicRoughnessTexture", warnings, d);
+            if (mr) ir_set(*node, "metallic_roughness", mr);
+        }
+        if (spec_ext) {
+            ir_set(*node, "specular",
+                   ir_number(clamp01(ext_number(*spec_ext, "specularFactor", 1.0)), file));
+            Color sc = ext_color(*spec_ext, "specularColorFactor", Color(1.0f));
+            for (int i = 0; i < 3; ++i)
+                sc[i] = std::isfinite(sc[i]) ? std::clamp(sc[i], 0.0f, 1e3f) : 1.0f;
+            ir_set(*node, "specular_color", ir_color(sc, file));
+        }
+        // emissive = emissiveFactor × emissiveTexture (§3.9.5) × KHR_materials_emissive_strength's
+        // emissiveStrength (default 1): a pixel value in glint's units, which are cd/m² for
+        // glTF's lights (docs/gltf.md "Lights").
+        Color emission(0.0f);
+        for (std::size_t i = 0; i < 3 && i < m.emissiveFactor.size(); ++i)
+            emission[static_cast<int>(i)] = static_cast<float>(m.emissiveFactor[i]);
+        emission = clamp01(emission);
+        double strength = ext_number(strength_ext ? *strength_ext : none, "emissiveStrength", 1.0);
+        if (!std::isfinite(strength) || strength < 0.0) strength = 1.0;
+        if (emission.max_band() * strength > 1e3) {
+            // The image texture's tint is limited to 10³.
+            strength = 1e3 / emission.max_band();
+            warnings.push_back(where + "/extensions/KHR_materials_emissive_strength: limited so "
+                                       "that the emission is at most 1000");
+        }
+        emission = emission * static_cast<float>(strength);
+        if (emission.max_band() > 0.0f) {
+            ir::NodePtr e;
+            if (m.emissiveTexture.index >= 0)
+                e = texture_node(model, m.emissiveTexture, emission, k_srgb, file,
+                                 where + "/emissiveTexture", warnings, d);
+            ir_set(*node, "emission", e ? e : ir_color(emission, file));
+        }
         if (transmission > 0.0)
             warnings.push_back(where + ": transmission on a metal (metallicFactor >= 0.5) is "
                                        "ignored");
-    } else {
-        // A dielectric: Fresnel from the ior, scaled by KHR_materials_specular's factor and
-        // colour; light not reflected is diffused, or transmitted (tinted by the base colour,
-        // KHR_materials_transmission "Transmission") in the proportion transmissionFactor.
-        ir_set(*node, "fresnel", ir_string("dielectric", file));
-        ir_set(*node, "ior", ir_number(ior, file));
-        ir_set(*node, "specular", ir_color(specular_color * static_cast<float>(specular), file));
-        ir_set(*node, "diffuse", ir_number((1.0 - metallic) * (1.0 - transmission), file));
-        if (transmission > 0.0) {
-            ir_set(*node, "transmission", ir_color(base * static_cast<float>(transmission), file));
-            ir_set(*node, "transmission_exponent", ir_number(exponent, file));
-        }
-        Color t;
-        for (int i = 0; i < 3; ++i)
-            t[i] = static_cast<float>(volume_transmittance(attenuation[i], distance));
-        ir_set(*node, "transmittance", ir_color(t, file));
     }
-    if (pbr.metallicRoughnessTexture.index >= 0)
-        warnings.push_back(where + "/pbrMetallicRoughness/metallicRoughnessTexture: ignored "
-                                   "(the factors are used)");
     if (m.normalTexture.index >= 0) warnings.push_back(where + "/normalTexture: ignored");
     if (m.occlusionTexture.index >= 0) warnings.push_back(where + "/occlusionTexture: ignored");
-    if (m.emissiveTexture.index >= 0) warnings.push_back(where + "/emissiveTexture: ignored");
-    for (double e : m.emissiveFactor)
-        if (e != 0.0) {
-            warnings.push_back(where + "/emissiveFactor: ignored (hall has no emission)");
-            break;
-        }
+    if (transmissive) {
+        if (m.emissiveTexture.index >= 0) warnings.push_back(where + "/emissiveTexture: ignored");
+        for (double e : m.emissiveFactor)
+            if (e != 0.0) {
+                warnings.push_back(where + "/emissiveFactor: ignored on a transmissive material "
+                                           "(hall has no emission)");
+                break;
+            }
+    }
     if (m.alphaMode != "OPAQUE")
         warnings.push_back(where + "/alphaMode: " + m.alphaMode + " is rendered as OPAQUE");
     for (const char* ext : {"KHR_materials_transmission", "KHR_materials_specular"}) {

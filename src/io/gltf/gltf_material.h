@@ -1,18 +1,15 @@
 #pragma once
 // glTF 2.0 materials (§3.9, metallic-roughness) and the KHR_materials_ior, _transmission,
-// _volume, _specular and KHR_texture_transform extensions -> glint's `hall` material
-// (docs/gltf.md "Materials" lists the formulas).
+// _volume, _specular, _emissive_strength and KHR_texture_transform extensions -> glint's `pbr`
+// material, or `hall` for a transmissive one (docs/gltf.md "Materials" lists the mapping).
 #include "glint/io/gltf_import.h"
 
 #include <tiny_gltf.h>
 
 namespace glint::gltf {
 
-// The extensions this mapping reads (others are warned about, or refused when required).
-bool is_supported_extension(const std::string& name);
-
-// `index`-th material of `model` as {type: hall, ...}; embedded images are written to the
-// texture cache. Warnings name the JSON path of what is ignored.
+// `index`-th material of `model` as {type: pbr, ...} or {type: hall, ...}; embedded images are
+// written to the texture cache. Warnings name the JSON path of what is ignored.
 GltfMaterial map_material(const tinygltf::Model& model, int index, const std::string& file,
                           std::vector<std::string>& warnings, Diagnostics& diagnostics);
 
