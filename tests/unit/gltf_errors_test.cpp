@@ -159,6 +159,37 @@ const std::vector<Case>& cases() {
          ErrorKind::scene,
          {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
           "supported"}},
+        // A Draco file as exporters write it: accessors without bufferViews (the data is in
+        // the primitive's extension), both extensions required; glint's message names each.
+        {"draco",
+         ".glb",
+         [](test::GltfBuilder& b) {
+             for (tinygltf::Accessor& a : b.model.accessors) a.bufferView = -1;
+             primitive(b).extensions["KHR_draco_mesh_compression"] = test::object_value(
+                 {{"bufferView", tinygltf::Value(0)},
+                  {"attributes", test::object_value({{"POSITION", tinygltf::Value(0)},
+                                                     {"NORMAL", tinygltf::Value(1)}})}});
+             b.model.extensionsRequired = {"KHR_draco_mesh_compression", "KHR_mesh_quantization"};
+             b.use_extension("KHR_draco_mesh_compression");
+             b.use_extension("KHR_mesh_quantization");
+         },
+         ErrorKind::scene,
+         {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
+          "supported",
+          "{file}: error: /extensionsRequired/1: extension \"KHR_mesh_quantization\" is not "
+          "supported"}},
+        // KHR_mesh_quantization: SHORT positions, which core glTF forbids; the extension is
+        // named rather than the accessor's component type.
+        {"quantized",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             b.model.accessors[0].componentType = TINYGLTF_COMPONENT_TYPE_SHORT;
+             b.model.extensionsRequired = {"KHR_mesh_quantization"};
+             b.use_extension("KHR_mesh_quantization");
+         },
+         ErrorKind::scene,
+         {"{file}: error: /extensionsRequired/0: extension \"KHR_mesh_quantization\" is not "
+          "supported"}},
         {"several_errors",
          ".gltf",
          [](test::GltfBuilder& b) {
@@ -281,10 +312,26 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
     EXPECT_EQ(
         run_glint("render " + warn_file + " -o " + exr.string() + " --width 8 --height 8", out), 0)
         << out;
-    EXPECT_NE(out.find("cli_warn.glb: unsupported extensions ignored: EXT_fancy_thing"),
+    EXPECT_NE(out.find("cli_warn.glb: extension \"EXT_fancy_thing\" is ignored: glint does not "
+                       "know it"),
               std::string::npos)
         << out;
     EXPECT_TRUE(fs::exists(exr));
+
+    // A Draco-compressed file, on its own: exit 2 with glint's message naming the extension.
+    test::GltfBuilder draco = good_model();
+    for (tinygltf::Accessor& a : draco.model.accessors) a.bufferView = -1;
+    draco.model.extensionsRequired = {"KHR_draco_mesh_compression"};
+    draco.use_extension("KHR_draco_mesh_compression");
+    const std::string draco_file = (dir / "cli_draco.glb").string();
+    ASSERT_TRUE(draco.write(draco_file, false, true));
+    out.clear();
+    EXPECT_EQ(run_glint("render " + draco_file + " -o " + png.string(), out), 2) << out;
+    EXPECT_NE(out.find("cli_draco.glb: error: /extensionsRequired/0: extension "
+                       "\"KHR_draco_mesh_compression\" is not supported"),
+              std::string::npos)
+        << out;
+    EXPECT_FALSE(fs::exists(png));
 
     // A .glb that does not exist, on its own: exit 3, named like a missing scene file.
     out.clear();

@@ -79,6 +79,18 @@ std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
+// glTF 2.0 §3.12: a required extension the loader does not support means the asset cannot be
+// loaded. Checked first on every path, also when tinygltf failed (it stops, for instance, at
+// what a Draco or quantized file holds in place of plain accessors), so that the message names
+// the extension.
+void check_required_extensions(const tinygltf::Model& model, const std::string& path,
+                               Diagnostics& d) {
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i)
+        if (!gltf::is_supported_extension(model.extensionsRequired[i]))
+            d.error({path, 0, 0}, "/extensionsRequired/" + std::to_string(i) + ": extension \"" +
+                                      model.extensionsRequired[i] + "\" is not supported");
+}
+
 bool has_glb_magic(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     char magic[4] = {};
@@ -123,6 +135,8 @@ GltfAsset import_gltf(const std::string& path) {
     Diagnostics d;
     gltf::Importer importer(model, path, d, asset);
     if (!ok) {
+        check_required_extensions(model, path, d);
+        d.throw_if_any();
         // A buffer file that does not exist: tinygltf stops at the first, model.buffers.size().
         for (const std::string& missing : watch.missing) {
             // (A missing image is only a warning to tinygltf; a buffer stops it with this error.)
@@ -147,17 +161,16 @@ GltfAsset import_gltf(const std::string& path) {
         if (line.find("external 'uri' for image") == std::string::npos)
             asset.warnings.push_back("tinygltf: " + line);
 
-    // glTF 2.0 §3.12: a required extension the loader does not support means the asset cannot be
-    // loaded; a used one can be ignored.
-    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i)
-        if (!gltf::is_supported_extension(model.extensionsRequired[i]))
-            d.error({path, 0, 0}, "/extensionsRequired/" + std::to_string(i) + ": extension \"" +
-                                      model.extensionsRequired[i] + "\" is not supported");
-    std::string unsupported;
-    for (const std::string& e : model.extensionsUsed)
-        if (!gltf::is_supported_extension(e)) unsupported += (unsupported.empty() ? "" : ", ") + e;
-    if (!unsupported.empty())
-        asset.warnings.push_back("unsupported extensions ignored: " + unsupported);
+    // A used extension glint does not read can be ignored (§3.12), with one warning naming it.
+    check_required_extensions(model, path, d);
+    for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
+        const std::string& e = model.extensionsUsed[i];
+        const auto first = model.extensionsUsed.begin() + static_cast<std::ptrdiff_t>(i);
+        if (!gltf::is_supported_extension(e) &&
+            std::find(model.extensionsUsed.begin(), first, e) == first)
+            asset.warnings.push_back("extension \"" + e +
+                                     "\" is ignored: " + gltf::ignored_extension_effect(e));
+    }
     d.throw_if_any();
 
     importer.check_structure();

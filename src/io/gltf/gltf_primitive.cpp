@@ -191,6 +191,8 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
     }
     if (!p.targets.empty())
         m_asset.warnings.push_back(where + "/targets: morph targets are ignored");
+    if (p.attributes.count("COLOR_0"))
+        m_asset.warnings.push_back(where + "/attributes/COLOR_0: vertex colours are ignored");
     out.push_back(std::move(shape));
 }
 
