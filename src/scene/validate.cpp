@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace glint {
 
@@ -77,6 +78,7 @@ class SceneValidator {
     std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
     bool m_resolution_given = false; // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
+    std::set<std::string> m_gltf_warnings; // logged once for a file placed several times
     std::map<std::string, std::uint32_t> m_definition_index;
 };
 
@@ -179,8 +181,9 @@ void SceneValidator::read_gltf(const ir::Node& node, const std::string& context,
     r.get("type");
     Mat4d placement;
     if (const ir::Node* t = r.get("transform")) placement = read_transform(*t, context);
-    read_gltf_shape(r, placement, GltfContext{m_registry, m_material_index, m_options.log}, scene,
-                    m_gltf_cameras);
+    read_gltf_shape(r, placement,
+                    GltfContext{m_registry, m_material_index, m_options.log, &m_gltf_warnings},
+                    scene, m_gltf_cameras);
     r.finish();
 }
 

@@ -51,7 +51,8 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
         return;
     }
     if (ctx.log)
-        for (const std::string& w : asset.warnings) ctx.log->warn(w);
+        for (const std::string& w : asset.warnings)
+            if (!ctx.logged || ctx.logged->insert(w).second) ctx.log->warn(w);
 
     // Materials: the file's, each replaced by an override of the same name if there is one.
     std::vector<std::string> material_names;

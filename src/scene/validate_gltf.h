@@ -11,6 +11,7 @@
 #include "object_reader.h"
 
 #include <map>
+#include <set>
 
 namespace glint {
 
@@ -18,6 +19,8 @@ struct GltfContext {
     const PluginRegistry& registry;
     const std::map<std::string, std::uint32_t>& scene_materials; // name -> index
     Logger* log = nullptr;
+    // The import warnings already logged: a file placed N times warns once, not N times.
+    std::set<std::string>* logged = nullptr;
 };
 
 // `placement` is the shape's `transform` (already read). Missing files throw Error(missing_file);

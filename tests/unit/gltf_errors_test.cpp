@@ -318,6 +318,22 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
         << out;
     EXPECT_TRUE(fs::exists(exr));
 
+    // Placed twice by a scene: still one warning.
+    const fs::path twice = dir / "cli_twice.yaml";
+    std::ofstream(twice) << "glint: 1\nshapes:\n  - {type: gltf, file: cli_warn.glb}\n"
+                            "  - {type: gltf, file: cli_warn.glb, transform: [{translate: [3, 0, "
+                            "0]}]}\n";
+    out.clear();
+    EXPECT_EQ(
+        run_glint("render " + twice.string() + " -o " + exr.string() + " --width 8 --height 8",
+                  out),
+        0)
+        << out;
+    const std::string warning = "extension \"EXT_fancy_thing\" is ignored";
+    const std::size_t first = out.find(warning);
+    EXPECT_NE(first, std::string::npos) << out;
+    EXPECT_EQ(out.find(warning, first + 1), std::string::npos) << out;
+
     // A Draco-compressed file, on its own: exit 2 with glint's message naming the extension.
     test::GltfBuilder draco = good_model();
     for (tinygltf::Accessor& a : draco.model.accessors) a.bufferView = -1;
