@@ -160,7 +160,8 @@ const std::vector<Case>& cases() {
          {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
           "supported"}},
         // A Draco file as exporters write it: accessors without bufferViews (the data is in
-        // the primitive's extension), both extensions required; glint's message names each.
+        // the primitive's extension), with KHR_mesh_quantization (which glint reads) also
+        // required; glint's message names the extension.
         {"draco",
          ".glb",
          [](test::GltfBuilder& b) {
@@ -169,27 +170,25 @@ const std::vector<Case>& cases() {
                  {{"bufferView", tinygltf::Value(0)},
                   {"attributes", test::object_value({{"POSITION", tinygltf::Value(0)},
                                                      {"NORMAL", tinygltf::Value(1)}})}});
-             b.model.extensionsRequired = {"KHR_draco_mesh_compression", "KHR_mesh_quantization"};
+             b.model.extensionsRequired = {"KHR_mesh_quantization", "KHR_draco_mesh_compression"};
              b.use_extension("KHR_draco_mesh_compression");
              b.use_extension("KHR_mesh_quantization");
          },
          ErrorKind::scene,
-         {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
-          "supported",
-          "{file}: error: /extensionsRequired/1: extension \"KHR_mesh_quantization\" is not "
+         {"{file}: error: /extensionsRequired/1: extension \"KHR_draco_mesh_compression\" is not "
           "supported"}},
-        // KHR_mesh_quantization: SHORT positions, which core glTF forbids; the extension is
-        // named rather than the accessor's component type.
-        {"quantized",
+        // KHR_mesh_quantization: NORMAL as SHORT that is not normalized.
+        {"quantized_normal_not_normalized",
          ".gltf",
          [](test::GltfBuilder& b) {
-             b.model.accessors[0].componentType = TINYGLTF_COMPONENT_TYPE_SHORT;
+             b.model.accessors[1].componentType = TINYGLTF_COMPONENT_TYPE_SHORT;
+             b.model.accessors[1].normalized = false;
              b.model.extensionsRequired = {"KHR_mesh_quantization"};
              b.use_extension("KHR_mesh_quantization");
          },
          ErrorKind::scene,
-         {"{file}: error: /extensionsRequired/0: extension \"KHR_mesh_quantization\" is not "
-          "supported"}},
+         {"{file}: error: /meshes/0/primitives/0/attributes/NORMAL: accessor 1 has integer "
+          "components that are not normalized (KHR_mesh_quantization)"}},
         {"several_errors",
          ".gltf",
          [](test::GltfBuilder& b) {

@@ -320,6 +320,76 @@ TEST(GltfImport, AccessorStrideNormalizedAndSparse) {
     EXPECT_DOUBLE_EQ(s.uvs[5], 32768.0 / 65535.0);
 }
 
+TEST(GltfImport, MeshQuantizationReadsIntegerAttributes) {
+    // KHR_mesh_quantization ("Extending Mesh Attributes"): SHORT normalized positions
+    // (c/32767, §3.11, dequantized by the node's scale as exporters do), BYTE normalized
+    // normals (c/127) and UNSIGNED_BYTE texture coordinates that are not normalized.
+    const fs::path dir = temp_dir("quantized");
+    test::GltfBuilder b;
+    struct Vertex {
+        std::int16_t p[3];
+        std::int16_t pad;
+        std::int8_t n[3];
+        std::int8_t pad2;
+        std::uint8_t uv[2];
+        std::uint8_t pad3[2];
+    };
+    const Vertex verts[3] = {{{0, 0, 0}, 0, {0, 0, 127}, 0, {0, 1}, {}},
+                             {{32767, 0, 0}, 0, {0, -127, 0}, 0, {1, 1}, {}},
+                             {{0, -16384, 0}, 0, {90, 90, 0}, 0, {0, 2}, {}}};
+    static_assert(sizeof(Vertex) == 16);
+    const int view = b.add_view(verts, sizeof verts, sizeof(Vertex));
+    const int pos = b.add_accessor(view, TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC3, 3,
+                                   {0, -16384.0 / 32767.0, 0}, {1, 0, 0});
+    b.model.accessors[pos].normalized = true;
+    const int nrm = b.add_accessor(view, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_TYPE_VEC3, 3);
+    b.model.accessors[nrm].byteOffset = 8;
+    b.model.accessors[nrm].normalized = true;
+    const int tex =
+        b.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC2, 3);
+    b.model.accessors[tex].byteOffset = 12;
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] = pos;
+    prim.attributes["NORMAL"] = nrm;
+    prim.attributes["TEXCOORD_0"] = tex;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh mesh;
+    mesh.primitives.push_back(prim);
+    b.model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.mesh = 0;
+    node.scale = {4, 4, 4};
+    b.add_node(node);
+    b.use_extension("KHR_mesh_quantization");
+    b.model.extensionsRequired = {"KHR_mesh_quantization"};
+    ASSERT_TRUE(b.write((dir / "quantized.glb").string(), false, true));
+    const GltfAsset asset = import_gltf((dir / "quantized.glb").string());
+    ASSERT_EQ(asset.shapes.size(), 1u);
+    const ShapeDesc& s = asset.shapes[0];
+    ASSERT_EQ(s.vertices.size(), 3u);
+    expect_vec(s.vertices[1], Vec3d(1, 0, 0), 0.0);
+    expect_vec(s.vertices[2], Vec3d(0, -16384.0 / 32767.0, 0), 1e-15);
+    expect_vec(apply(s.transform, s.vertices[1]), Vec3d(4, 0, 0), 1e-12);
+    ASSERT_EQ(s.normals.size(), 3u);
+    expect_vec(s.normals[0], Vec3d(0, 0, 1), 1e-15);
+    expect_vec(s.normals[1], Vec3d(0, -1, 0), 1e-15);
+    expect_vec(s.normals[2], Vec3d(std::sqrt(0.5), std::sqrt(0.5), 0), 1e-15);
+    EXPECT_EQ(s.uvs, (std::vector<double>{0, 1, 1, 1, 0, 2}));
+
+    // Without the extension the same file breaks core glTF's attribute table.
+    b.model.extensionsUsed.clear();
+    b.model.extensionsRequired.clear();
+    ASSERT_TRUE(b.write((dir / "core.glb").string(), false, true));
+    try {
+        (void)import_gltf((dir / "core.glb").string());
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        ASSERT_GE(e.diagnostics().size(), 1u);
+        EXPECT_NE(e.diagnostics()[0].message.find("/attributes/POSITION"), std::string::npos)
+            << e.diagnostics()[0].message;
+    }
+}
+
 TEST(GltfImport, CamerasLookDownTheirNodesMinusZ) {
     const fs::path dir = temp_dir("cameras");
     test::GltfBuilder b;

@@ -11,7 +11,7 @@ namespace {
 const char* const k_supported[] = {
     "KHR_lights_punctual",    "KHR_materials_emissive_strength", "KHR_materials_ior",
     "KHR_materials_specular", "KHR_materials_transmission",      "KHR_materials_volume",
-    "KHR_texture_transform",
+    "KHR_mesh_quantization",  "KHR_texture_transform",
 };
 
 // Extensions real exports use that glint knows and does not read (the Khronos registry,
@@ -28,7 +28,6 @@ const std::pair<const char*, const char*> k_ignored[] = {
     {"KHR_materials_sheen", "no sheen layer"},
     {"KHR_materials_unlit", "the materials are lit"},
     {"KHR_materials_variants", "each primitive's default material is used"},
-    {"KHR_mesh_quantization", "quantized attributes outside glTF's core types are errors"},
     {"KHR_texture_basisu", "the KTX2 images are not read; a texture's fallback source is used"},
     {"KHR_xmp_json_ld", "the metadata is not read"},
 };

@@ -49,6 +49,28 @@ void Importer::place_meshes() {
     }
 }
 
+namespace {
+
+// Component types of the attributes glint reads: the core table (glTF 2.0 §3.7.2.1), or with
+// KHR_mesh_quantization ("Extending Mesh Attributes") also integers, normalized (§3.11) or not,
+// for POSITION and TEXCOORD_n, and normalized BYTE / SHORT for NORMAL. The normalized flag
+// is read_accessor's business; NORMAL's is checked below.
+struct AttributeTypes {
+    std::vector<int> position, normal, texcoord;
+};
+
+AttributeTypes attribute_types(const tinygltf::Model& model) {
+    const bool quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(),
+                                     "KHR_mesh_quantization") != model.extensionsUsed.end();
+    constexpr int f = TINYGLTF_COMPONENT_TYPE_FLOAT, b = TINYGLTF_COMPONENT_TYPE_BYTE,
+                  ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, s = TINYGLTF_COMPONENT_TYPE_SHORT,
+                  us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    if (!quantized) return {{f}, {f}, {f, ub, us}};
+    return {{f, b, ub, s, us}, {f, b, s}, {f, b, ub, s, us}};
+}
+
+} // namespace
+
 void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& where,
                              std::vector<ShapeDesc>& out) {
     // Modes (§3.7.2.1): triangles, strips and fans become triangles; points and lines have no
@@ -76,12 +98,12 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
         m_d.error(loc(), where + "/attributes: has no POSITION");
         return;
     }
-    const std::vector<double> pos = read_accessor(m_model,
-                                                  AccessorRequest{position->second,
-                                                                  where + "/attributes/POSITION",
-                                                                  {TINYGLTF_TYPE_VEC3},
-                                                                  {TINYGLTF_COMPONENT_TYPE_FLOAT}},
-                                                  m_file, m_d);
+    const AttributeTypes types = attribute_types(m_model);
+    const std::vector<double> pos = read_accessor(
+        m_model,
+        AccessorRequest{
+            position->second, where + "/attributes/POSITION", {TINYGLTF_TYPE_VEC3}, types.position},
+        m_file, m_d);
     if (pos.empty()) return;
     const std::size_t n = pos.size() / 3;
     shape.kind = ShapeKind::mesh;
@@ -100,14 +122,18 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
         shape.vertices.push_back(v);
     }
     if (auto it = p.attributes.find("NORMAL"); it != p.attributes.end()) {
-        const std::vector<double> nrm =
-            read_accessor(m_model,
-                          AccessorRequest{it->second,
-                                          where + "/attributes/NORMAL",
-                                          {TINYGLTF_TYPE_VEC3},
-                                          {TINYGLTF_COMPONENT_TYPE_FLOAT}},
-                          m_file, m_d);
-        if (!nrm.empty() && nrm.size() != pos.size()) {
+        const std::vector<double> nrm = read_accessor(
+            m_model,
+            AccessorRequest{
+                it->second, where + "/attributes/NORMAL", {TINYGLTF_TYPE_VEC3}, types.normal},
+            m_file, m_d);
+        const tinygltf::Accessor* a =
+            nrm.empty() ? nullptr : &m_model.accessors[static_cast<std::size_t>(it->second)];
+        if (a && a->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a->normalized) {
+            m_d.error(loc(), where + "/attributes/NORMAL: accessor " + std::to_string(it->second) +
+                                 " has integer components that are not normalized "
+                                 "(KHR_mesh_quantization)");
+        } else if (!nrm.empty() && nrm.size() != pos.size()) {
             m_d.error(loc(), where + "/attributes/NORMAL: accessor " + std::to_string(it->second) +
                                  " has " + std::to_string(nrm.size() / 3) +
                                  " elements (expected one per POSITION, " + std::to_string(n) +
@@ -121,14 +147,12 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
         }
     }
     if (auto it = p.attributes.find("TEXCOORD_0"); it != p.attributes.end()) {
-        // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (§3.7.2.1 attribute table).
+        // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (§3.7.2.1 attribute table); more
+        // with KHR_mesh_quantization.
         const std::vector<double> uv = read_accessor(
             m_model,
-            AccessorRequest{it->second,
-                            where + "/attributes/TEXCOORD_0",
-                            {TINYGLTF_TYPE_VEC2},
-                            {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}},
+            AccessorRequest{
+                it->second, where + "/attributes/TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, types.texcoord},
             m_file, m_d);
         if (!uv.empty() && uv.size() != 2 * n) {
             m_d.error(loc(),
