@@ -12,12 +12,12 @@
 //                                                                (Heitz, JCGT 3(2), 2014)
 // glint's light intensity I gives a white Lambertian surface the value I·(N·L) (as in hall and
 // POV-Ray, no 1/π), i.e. irradiance π·I·(N·L); the light returned is therefore π·f·I·(N·L), and
-// a white dielectric diffuser under the same light matches hall's `color: 1`.
+// a white dielectric with `specular: 0` (no lobe) under the same light matches hall's `color: 1`.
 //
 // The diffuse term is what the dielectric's highlight lobe leaves, coupled in both directions
 // (Kelemen & Szirmay-Kalos, "A Microfacet Based Coupled Specular-Matte BRDF Model with
 // Importance Sampling", Eurographics 2001 short papers; Kulla & Conty, "Revisiting Physically
-// Based Shading at Imageworks", SIGGRAPH 2017 course, §"energy compensation"):
+// Based Shading at Imageworks", SIGGRAPH 2017 course):
 //
 //   f_diffuse = (1 − metallic)·base/π · (1 − E_d(N·L))(1 − E_d(N·V)) / (1 − Ē_d)
 //
@@ -25,10 +25,11 @@
 // cosine-weighted mean. It is reciprocal, and for white base a fixed light returns E_d(N·L)
 // from the lobe plus (1 − E_d(N·L)) from the diffuse term (∫(1 − E_d(μ_v))cos/π dω = 1 − Ē_d):
 // exactly what arrives. The specification's 1 − F(V·H), and the one-sided 1 − E(N·V) used
-// before, return more than arrives (1.15 at a 75° view, resp. up to 1.5 for a light at 85°;
-// measured by tests/unit/pbr_material_test.cpp). The metal lobe has no diffuse term beneath it:
-// mixing by metalness keeps each side within what arrives. The ambient light is scattered like
-// the diffuse term (its cosine-weighted integral over light directions, (1 − E_d(N·V))).
+// before, return more than arrives on a white dielectric of roughness 0.3 (1.149 seen at 75°,
+// resp. 1.155 of a light arriving at 85°; the quadratures of tests/unit/pbr_material_test.cpp).
+// The metal lobe has no diffuse term beneath it: mixing by metalness keeps each side within what
+// arrives. The ambient light is scattered like the diffuse term (its cosine-weighted integral
+// over light directions, (1 − E_d(N·V))).
 //
 // Whitted tracing has no glossy reflection, so the scene is reflected by one mirror ray weighted
 // by Schlick's F at N·V and by (1 − roughness)²: a polished surface mirrors its surroundings, a
