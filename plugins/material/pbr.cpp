@@ -37,6 +37,12 @@
 // energy), and the environment's share of a rough lobe is dropped (darker than a path tracer,
 // never brighter).
 //
+// Alpha (glTF 2.0 §3.9.4 "Alpha Coverage"): the coverage c is `alpha` (band 0) for alpha_mode
+// blend, 1 or 0 by `alpha_cutoff` for mask, 1 for opaque. The surface returns c times its
+// response and lets 1 − c through unchanged and unbent, by a straight transmission lobe that
+// uses no depth and by its shadow filter 1 − c: blend is transmission without refraction,
+// mask a cut-out that casts no shadow where it is cut.
+//
 // Written against the material contract only (include/glint/render/material.h): no file of the
 // integrator changed to add it.
 #include "glint/plugin/plugin_abi.h"
@@ -110,11 +116,15 @@ class MeanAlbedo {
 
 class PbrMaterial final : public Material {
   public:
+    enum class AlphaMode { opaque, mask, blend };
+
     PbrMaterial(TexturePtr base, TexturePtr metallic_roughness, double metallic, double roughness,
-                double ior, double specular, const Color& specular_color, TexturePtr emission)
+                double ior, double specular, const Color& specular_color, TexturePtr emission,
+                TexturePtr alpha, AlphaMode alpha_mode, double alpha_cutoff)
         : m_base(std::move(base)), m_metallic_roughness(std::move(metallic_roughness)),
           m_metallic(metallic), m_roughness(roughness), m_f90_dielectric(specular),
-          m_emission(std::move(emission)) {
+          m_emission(std::move(emission)), m_alpha(std::move(alpha)), m_alpha_mode(alpha_mode),
+          m_alpha_cutoff(alpha_cutoff) {
         const double f0_ior = std::pow((ior - 1.0) / (ior + 1.0), 2.0);
         for (int b = 0; b < Color::k_bands; ++b) {
             m_f0_dielectric[b] = std::min(f0_ior * specular_color[b], 1.0) * specular;
@@ -123,6 +133,33 @@ class PbrMaterial final : public Material {
     }
 
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
+        const float c = coverage(hit.point);
+        if (c < 1.0f)
+            lobes.add({hit.direction, Color(1.0f - c), 1.0f - c, 1.0f, Lobe::Kind::transmission,
+                       false, false, -1});
+        if (c <= 0.0f) return Color(0.0f);
+        return shade_surface(hit, lights, lobes, c);
+    }
+
+    Color shadow_filter(const SurfacePoint& p, const Crossing&) const override {
+        return Color(1.0f - coverage(p)); // opaque where covered
+    }
+    bool transmits() const override { return m_alpha_mode != AlphaMode::opaque; }
+    bool uses_uv() const override {
+        return m_base->uses_uv() || m_metallic_roughness->uses_uv() || m_emission->uses_uv() ||
+               (m_alpha_mode != AlphaMode::opaque && m_alpha->uses_uv());
+    }
+
+  private:
+    float coverage(const SurfacePoint& p) const {
+        if (m_alpha_mode == AlphaMode::opaque) return 1.0f;
+        const float a = m_alpha->eval(p.texture)[0];
+        if (m_alpha_mode == AlphaMode::mask) return a >= m_alpha_cutoff ? 1.0f : 0.0f;
+        return std::isfinite(a) ? std::clamp(a, 0.0f, 1.0f) : 1.0f;
+    }
+
+    // The covered surface's response, × `c`; its mirror lobe too.
+    Color shade_surface(const ShadingHit& hit, LightQuery& lights, Lobes& lobes, float c) const {
         const SurfacePoint& p = hit.point;
         const Color base = m_base->eval(p.texture);
         // glTF: roughness in the green channel, metalness in the blue one, times the factors.
@@ -188,27 +225,22 @@ class PbrMaterial final : public Material {
         const double gloss = (1.0 - roughness) * (1.0 - roughness);
         Color mirror;
         for (int b = 0; b < Color::k_bands; ++b)
-            mirror[b] = static_cast<float>(schlick(f0[b], f90[b], n_v) * gloss);
+            mirror[b] = static_cast<float>(schlick(f0[b], f90[b], n_v) * gloss * c);
         if (mirror.max_band() > 0.0f)
             lobes.add({reflect(hit.direction, n), mirror, mirror.max_band(), 1.0f,
                        Lobe::Kind::reflection, false, true, -1});
-        return result;
+        return result * c;
     }
 
-    Color shadow_filter(const SurfacePoint&, const Crossing&) const override {
-        return Color(0.0f); // opaque
-    }
-    bool uses_uv() const override {
-        return m_base->uses_uv() || m_metallic_roughness->uses_uv() || m_emission->uses_uv();
-    }
-
-  private:
     TexturePtr m_base, m_metallic_roughness;
     double m_metallic, m_roughness;
     double m_f0_dielectric[Color::k_bands];        // F0_d per band (see the header)
     double m_f90_dielectric;                       // s
     std::array<MeanAlbedo, Color::k_bands> m_mean; // Ē_d per band
     TexturePtr m_emission;
+    TexturePtr m_alpha;
+    AlphaMode m_alpha_mode;
+    double m_alpha_cutoff;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -280,13 +312,47 @@ const std::vector<ParamSpec> k_params = {
      {},
      false,
      true},
+    {"alpha",
+     ParamType::color,
+     Color(1.0f),
+     0.0,
+     1.0,
+     "coverage in the first band (glTF baseColorFactor alpha × the texture's alpha; or a texture)",
+     {},
+     false,
+     true},
+    {"alpha_mode",
+     ParamType::string,
+     std::string("opaque"),
+     0,
+     0,
+     "opaque; mask: covered where alpha >= alpha_cutoff, else cut out; blend: alpha lets 1 − "
+     "alpha through unbent (glTF alphaMode)",
+     {"opaque", "mask", "blend"},
+     false,
+     false},
+    {"alpha_cutoff",
+     ParamType::number,
+     0.5,
+     0.0,
+     1.0,
+     "alpha_mode mask: the coverage threshold (glTF alphaCutoff)",
+     {},
+     false},
 };
 
+PbrMaterial::AlphaMode alpha_mode(const std::string& name) {
+    return name == "mask"    ? PbrMaterial::AlphaMode::mask
+           : name == "blend" ? PbrMaterial::AlphaMode::blend
+                             : PbrMaterial::AlphaMode::opaque;
+}
+
 std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
-    return std::make_unique<PbrMaterial>(p.texture("base_color"), p.texture("metallic_roughness"),
-                                         p.number("metallic"), p.number("roughness"),
-                                         p.number("ior"), p.number("specular"),
-                                         p.color("specular_color"), p.texture("emission"));
+    return std::make_unique<PbrMaterial>(
+        p.texture("base_color"), p.texture("metallic_roughness"), p.number("metallic"),
+        p.number("roughness"), p.number("ior"), p.number("specular"), p.color("specular_color"),
+        p.texture("emission"), p.texture("alpha"), alpha_mode(p.string("alpha_mode")),
+        p.number("alpha_cutoff"));
 }
 
 PluginDescriptor descriptor() {

@@ -38,8 +38,10 @@ std::string guess_colorspace(const OIIO::ImageSpec& spec) {
 }
 
 // Makes (or finds) the linear MIP-mapped copy of `source` and returns its path.
+// `alpha`: the file's alpha channel in all three bands (coverage data: no colour conversion),
+// 1 where the file has none.
 std::string linear_texture(const fs::path& source, const std::string& colorspace_param,
-                           const std::string& ocio_config) {
+                           const std::string& ocio_config, bool alpha) {
     OIIO::ImageBuf input(source.string());
     if (!input.init_spec(source.string(), 0, 0))
         throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
@@ -49,7 +51,7 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
     const std::size_t key = std::hash<std::string>{}(
         fs::weakly_canonical(source).string() + "|" + std::to_string(fs::file_size(source)) + "|" +
         std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" + colorspace +
-        "|" + ocio_config);
+        "|" + ocio_config + (alpha ? "|alpha" : ""));
     const fs::path folder = texture_cache_folder();
     const fs::path cached = folder / (std::to_string(key) + ".exr");
     if (fs::exists(cached)) return cached.string();
@@ -57,17 +59,28 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
     if (!input.read(0, 0, true, OIIO::TypeDesc::FLOAT))
         throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
                                                  "\": cannot be read (" + input.geterror() + ")");
-    // RGB, or a grey image's one channel replicated; alpha is not used.
-    const std::vector<int> order =
-        input.nchannels() >= 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 0, 0};
-    OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(input, 3, order);
+    OIIO::ImageBuf rgb;
+    if (alpha) {
+        // The alpha channel (OpenImageIO's spec.alpha_channel: 3 of RGBA, 1 of grey-alpha).
+        const int a = input.spec().alpha_channel;
+        const float one[3] = {1.0f, 1.0f, 1.0f};
+        rgb = a >= 0 ? OIIO::ImageBufAlgo::channels(input, 3, std::vector<int>{a, a, a})
+                     : OIIO::ImageBufAlgo::channels(input, 3, std::vector<int>{-1, -1, -1}, one);
+    } else {
+        // RGB, or a grey image's one channel replicated; alpha is not used.
+        const std::vector<int> order =
+            input.nchannels() >= 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 0, 0};
+        rgb = OIIO::ImageBufAlgo::channels(input, 3, order);
+    }
     try {
-        auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
-        auto processor = config->getProcessor(colorspace.c_str(), OCIO::ROLE_SCENE_LINEAR)
-                             ->getDefaultCPUProcessor();
-        const OIIO::ImageSpec& spec = rgb.spec();
-        OCIO::PackedImageDesc desc(rgb.localpixels(), spec.width, spec.height, 3);
-        processor->apply(desc);
+        if (!alpha) {
+            auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
+            auto processor = config->getProcessor(colorspace.c_str(), OCIO::ROLE_SCENE_LINEAR)
+                                 ->getDefaultCPUProcessor();
+            const OIIO::ImageSpec& spec = rgb.spec();
+            OCIO::PackedImageDesc desc(rgb.localpixels(), spec.width, spec.height, 3);
+            processor->apply(desc);
+        }
     } catch (const OCIO::Exception& e) {
         throw Error(ErrorKind::scene, "image texture \"" + source.string() + "\": colour space \"" +
                                           colorspace + "\": " + e.what());
@@ -193,6 +206,15 @@ const std::vector<ParamSpec> k_params = {
      {"periodic", "clamp", "black"},
      false,
      false},
+    {"channels",
+     ParamType::string,
+     std::string("rgb"),
+     0,
+     0,
+     "rgb, or alpha: the alpha channel in every band (1 without one; not colour-converted)",
+     {"rgb", "alpha"},
+     false,
+     false},
     {"filter",
      ParamType::string,
      std::string("bilinear"),
@@ -224,14 +246,16 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     uv.sin_r = static_cast<float>(std::sin(radians));
     uv.offset_u = static_cast<float>(p.number("offset_u"));
     uv.offset_v = static_cast<float>(p.number("offset_v"));
-    return std::make_unique<ImageTexture>(
-        linear_texture(path, p.string("colorspace"), ctx.ocio_config), uv, p.color("tint"),
-        w == "clamp"   ? OIIO::TextureOpt::WrapClamp
-        : w == "black" ? OIIO::TextureOpt::WrapBlack
-                       : OIIO::TextureOpt::WrapPeriodic,
-        f == "closest"   ? OIIO::TextureOpt::InterpClosest
-        : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
-                         : OIIO::TextureOpt::InterpBilinear);
+    return std::make_unique<ImageTexture>(linear_texture(path, p.string("colorspace"),
+                                                         ctx.ocio_config,
+                                                         p.string("channels") == "alpha"),
+                                          uv, p.color("tint"),
+                                          w == "clamp"   ? OIIO::TextureOpt::WrapClamp
+                                          : w == "black" ? OIIO::TextureOpt::WrapBlack
+                                                         : OIIO::TextureOpt::WrapPeriodic,
+                                          f == "closest"   ? OIIO::TextureOpt::InterpClosest
+                                          : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
+                                                           : OIIO::TextureOpt::InterpBilinear);
 }
 
 PluginDescriptor descriptor() {

@@ -542,3 +542,64 @@ TEST(GltfRender, SpotConeFollowsKhrLightsPunctual) {
     }
     EXPECT_GT(between, 6); // the blend region is sampled, not only the two plateaus
 }
+
+TEST(GltfRender, AlphaBlendShowsTheBackgroundThrough) {
+    // BLEND (§3.9.4) with baseColorFactor alpha 0.25 on a Lambertian quad (specularFactor 0)
+    // of colour b lit head-on (I = 1), against background 1: 0.25·b + 0.75·1.
+    const fs::path dir = temp_dir("blend");
+    test::GltfBuilder b = diffuse_quad({0.8, 0.4, 0.2, 0.25});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    b.model.materials[0].alphaMode = "BLEND";
+    const std::string file = (dir / "blend.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const Film f = test::render_film(
+        std::string("glint: 1\nimage: {resolution: [4, 4]}\nbackground: 1\n") + k_no_ambient +
+        "camera: {type: orthographic, height: 1, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "shapes: [{type: gltf, file: " +
+        file + "}]\n");
+    test::expect_color(f.pixel(1, 2), 0.25 * 0.8 + 0.75, 0.25 * 0.4 + 0.75, 0.25 * 0.2 + 0.75,
+                       1e-6);
+}
+
+TEST(GltfRender, AlphaMaskCutsOutTheSurfaceAndItsShadow) {
+    // MASK with the base colour texture's alpha: the left texel column covered (255), the right
+    // one cut (0), cutoff 0.5. The quad (colour b, Lambertian) at z = 1 above a grey floor (0.5)
+    // at z = 0, both lit head-on by π lux (I = 1) and seen head-on: the left half shows b, the
+    // right half the floor, lit through the cut (its shadow ray passes there): 0.5.
+    const fs::path dir = temp_dir("mask");
+    test::GltfBuilder b = diffuse_quad({0.8, 0.4, 0.2, 1.0});
+    add_light(b, "directional", k_pi, {0, 0, 3});
+    tinygltf::Material& m = b.model.materials[0];
+    m.alphaMode = "MASK";
+    m.alphaCutoff = 0.5;
+    const fs::path png = dir / "alpha.png";
+    {
+        auto out = OIIO::ImageOutput::create(png.string());
+        const unsigned char texels[16] = {255, 255, 255, 255, 255, 255, 255, 0,
+                                          255, 255, 255, 255, 255, 255, 255, 0};
+        out->open(png.string(), OIIO::ImageSpec(2, 2, 4, OIIO::TypeDesc::UINT8));
+        out->write_image(OIIO::TypeDesc::UINT8, texels);
+        out->close();
+    }
+    std::ifstream in(png, std::ios::binary);
+    m.pbrMetallicRoughness.baseColorTexture.index =
+        add_texture(b, {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()});
+    b.model.nodes[0].translation = {0, 0, 1};
+    // The floor: a second Lambertian quad of grey 0.5 at z = 0.
+    std::vector<float> p, n, uv;
+    std::vector<std::uint16_t> idx;
+    test::quad(p, n, uv, idx, 1.0f);
+    const int floor = b.add_material("Floor", {0.5, 0.5, 0.5, 1.0}, 0.0, 1.0);
+    b.model.materials[floor].extensions["KHR_materials_specular"] =
+        test::object_value({{"specularFactor", test::number_value(0.0)}});
+    tinygltf::Node node;
+    node.mesh = b.add_mesh(p, n, uv, idx, floor);
+    b.add_node(node);
+    const Film f = render_quad(b, dir);
+    for (int y = 0; y < 4; ++y) {
+        test::expect_color(f.pixel(0, y), 0.8, 0.4, 0.2, 1e-5);
+        test::expect_color(f.pixel(1, y), 0.8, 0.4, 0.2, 1e-5);
+        test::expect_color(f.pixel(2, y), 0.5, 0.5, 0.5, 1e-5);
+        test::expect_color(f.pixel(3, y), 0.5, 0.5, 0.5, 1e-5);
+    }
+}

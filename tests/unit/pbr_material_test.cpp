@@ -183,6 +183,46 @@ TEST(PbrMaterial, NeverReturnsMoreThanArrivesFromALight) {
     EXPECT_NEAR(albedo_from_light(*m, Vec3f(0, 0, 1)), 1.0, 0.02);
 }
 
+// Alpha (glTF §3.9.4): blend returns alpha × the opaque response and lets 1 − alpha through
+// unbent (a transmission lobe along the incoming ray that uses no depth, and the shadow filter);
+// mask is all or nothing at the cutoff.
+TEST(PbrMaterial, AlphaBlendAndMask) {
+    const std::string surface =
+        "base_color: [0.8, 0.4, 0.2], metallic: 0, roughness: 1, specular: 0";
+    const auto opaque = pbr(surface);
+    const auto blend = pbr(surface + ", alpha_mode: blend, alpha: 0.25");
+    const Vec3f l(0.6f, 0.0f, 0.8f);
+    const ShadingHit hit = test::hit_on_plane(Vec3d(0.2, 0.1, 1));
+    test::FixedLights lights_a({test::light_from(l)}), lights_b({test::light_from(l)});
+    const test::Shaded o = test::shade(*opaque, hit, lights_a);
+    const test::Shaded b = test::shade(*blend, hit, lights_b);
+    test::expect_color(b.local, 0.25 * o.local[0], 0.25 * o.local[1], 0.25 * o.local[2], 1e-7);
+    ASSERT_EQ(b.lobes.size(), 1u);
+    EXPECT_EQ(b.lobes[0].kind, Lobe::Kind::transmission);
+    EXPECT_FALSE(b.lobes[0].crosses);
+    EXPECT_FALSE(b.lobes[0].uses_depth);
+    test::expect_color(b.lobes[0].weight, 0.75, 0.75, 0.75, 0.0);
+    EXPECT_NEAR((b.lobes[0].direction - hit.direction).length(), 0.0, 1e-15);
+    EXPECT_TRUE(blend->transmits());
+    EXPECT_FALSE(opaque->transmits());
+    test::expect_color(blend->shadow_filter(hit.point, Crossing{}), 0.75, 0.75, 0.75, 0.0);
+
+    const auto cut = pbr(surface + ", alpha_mode: mask, alpha: 0.4, alpha_cutoff: 0.5");
+    test::FixedLights lights_c({test::light_from(l)});
+    const test::Shaded c = test::shade(*cut, hit, lights_c);
+    test::expect_color(c.local, 0, 0, 0, 0.0);
+    ASSERT_EQ(c.lobes.size(), 1u);
+    test::expect_color(c.lobes[0].weight, 1, 1, 1, 0.0);
+    EXPECT_EQ(lights_c.m_shadow_queries, 0); // nothing there to light
+    test::expect_color(cut->shadow_filter(hit.point, Crossing{}), 1, 1, 1, 0.0);
+    const auto kept = pbr(surface + ", alpha_mode: mask, alpha: 0.5, alpha_cutoff: 0.5");
+    test::FixedLights lights_k({test::light_from(l)});
+    const test::Shaded k = test::shade(*kept, hit, lights_k);
+    test::expect_color(k.local, o.local[0], o.local[1], o.local[2], 0.0);
+    EXPECT_EQ(k.lobes.size(), 0u);
+    test::expect_color(kept->shadow_filter(hit.point, Crossing{}), 0, 0, 0, 0.0);
+}
+
 // A polished metal mirrors the scene with Schlick's F at N·V (F0 = base colour at normal
 // incidence); a fully rough one has no mirror ray.
 TEST(PbrMaterial, MirrorLobeFollowsRoughness) {

@@ -298,6 +298,23 @@ GltfMaterial map_material(const tinygltf::Model& model, int index, const std::st
         if (transmission > 0.0)
             warnings.push_back(where + ": transmission on a metal (metallicFactor >= 0.5) is "
                                        "ignored");
+        if (m.alphaMode == "MASK" || m.alphaMode == "BLEND") {
+            // §3.9.4 "Alpha Coverage": alpha = baseColorFactor's fourth component × the base
+            // colour texture's alpha channel (linear).
+            const bool mask = m.alphaMode == "MASK";
+            const double alpha =
+                pbr.baseColorFactor.size() >= 4 ? clamp01(pbr.baseColorFactor[3]) : 1.0;
+            ir_set(*node, "alpha_mode", ir_string(mask ? "mask" : "blend", file));
+            if (mask) ir_set(*node, "alpha_cutoff", ir_number(clamp01(m.alphaCutoff), file));
+            ir::NodePtr a;
+            if (pbr.baseColorTexture.index >= 0) {
+                std::vector<std::string> repeated; // the base colour texture's, said once
+                a = texture_node(model, pbr.baseColorTexture, Color(static_cast<float>(alpha)),
+                                 k_linear, file, base_where, repeated, d);
+                if (a) ir_set(*a, "channels", ir_string("alpha", file));
+            }
+            ir_set(*node, "alpha", a ? a : ir_color(Color(static_cast<float>(alpha)), file));
+        }
     }
     if (m.normalTexture.index >= 0) warnings.push_back(where + "/normalTexture: ignored");
     if (m.occlusionTexture.index >= 0) warnings.push_back(where + "/occlusionTexture: ignored");
@@ -310,7 +327,8 @@ GltfMaterial map_material(const tinygltf::Model& model, int index, const std::st
                 break;
             }
     }
-    if (m.alphaMode != "OPAQUE")
+    if (m.alphaMode != "OPAQUE" &&
+        (transmissive || (m.alphaMode != "MASK" && m.alphaMode != "BLEND")))
         warnings.push_back(where + "/alphaMode: " + m.alphaMode + " is rendered as OPAQUE");
     for (const char* ext : {"KHR_materials_transmission", "KHR_materials_specular"}) {
         const tinygltf::Value* e = find_extension(m.extensions, ext);
