@@ -161,7 +161,8 @@ class PbrMaterial final : public Material {
     // The covered surface's response, × `c`; its mirror lobe too.
     Color shade_surface(const ShadingHit& hit, LightQuery& lights, Lobes& lobes, float c) const {
         const SurfacePoint& p = hit.point;
-        const Color base = m_base->eval(p.texture);
+        // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
+        const Color base = m_base->eval(p.texture) * p.vertex_color;
         // glTF: roughness in the green channel, metalness in the blue one, times the factors.
         const Color mr = m_metallic_roughness->eval(p.texture);
         const double metallic = std::clamp(m_metallic * mr[2], 0.0, 1.0);

@@ -285,6 +285,11 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
             hit.u = w * uv0[0] + rh.hit.u * uv1[0] + rh.hit.v * uv2[0];
             hit.v = w * uv0[1] + rh.hit.u * uv1[1] + rh.hit.v * uv2[1];
         }
+        if (!mesh.colors.empty()) {
+            const float w = 1.0f - rh.hit.u - rh.hit.v;
+            hit.vertex_color = mesh.colors[tri[0]] * w + mesh.colors[tri[1]] * rh.hit.u +
+                               mesh.colors[tri[2]] * rh.hit.v;
+        }
         if (!mesh.normals.empty()) {
             // Phong's interpolated normal (CACM 18(6), 1975), renormalised.
             const Vec3d ns = to_double(mesh.normals[tri[0]]) * (1.0 - u - v) +

@@ -83,6 +83,11 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
             mesh.normals.push_back(to_float(transform_normal(normal_matrix, n).normalized()));
         for (const double uv : sub ? refined.uvs : shape.uvs)
             mesh.uvs.push_back(static_cast<float>(uv));
+        if (!sub)
+            for (std::size_t i = 0; i + 2 < shape.colors.size(); i += 3)
+                mesh.colors.emplace_back(static_cast<float>(shape.colors[i]),
+                                         static_cast<float>(shape.colors[i + 1]),
+                                         static_cast<float>(shape.colors[i + 2]));
         set.meshes.push_back(std::move(mesh));
         return true;
     }

@@ -603,3 +603,43 @@ TEST(GltfRender, AlphaMaskCutsOutTheSurfaceAndItsShadow) {
         test::expect_color(f.pixel(3, y), 0.5, 0.5, 0.5, 1e-5);
     }
 }
+
+TEST(GltfRender, VertexColoursMultiplyTheBaseColour) {
+    // COLOR_0 (§3.7.2.1) multiplies the base colour. Per-vertex colours linear in position,
+    // (r, g, b) = ((x + 1)/2, 1, (y + 1)/2) on the quad [−1, 1]², which barycentric interpolation
+    // reproduces exactly on any triangulation; a Lambertian quad (specularFactor 0) of base
+    // colour b lit and seen head-on (I = 1): pixel = b·c(x, y) at the pixel centres
+    // x, y = ±0.25, ±0.75. As normalized UNSIGNED_BYTE VEC4 (alpha unused) the same colours
+    // are c = k/255.
+    const fs::path dir = temp_dir("vertex_colours");
+    test::GltfBuilder b = diffuse_quad({0.8, 0.4, 0.2, 1.0});
+    add_light(b, "directional", k_pi, {0, 0, 1});
+    const std::vector<float> colours = {0, 1, 0, 1, 1, 0, 1, 1, 1, 0, 1, 1};
+    b.model.meshes[0].primitives[0].attributes["COLOR_0"] =
+        b.add_floats(colours, TINYGLTF_TYPE_VEC3, 3);
+    const Film f = render_quad(b, dir);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const double px = -0.75 + 0.5 * x, py = 0.75 - 0.5 * y;
+            test::expect_color(f.pixel(x, y), 0.8 * (px + 1) / 2, 0.4, 0.2 * (py + 1) / 2, 1e-5);
+        }
+
+    test::GltfBuilder q = diffuse_quad({1, 1, 1, 1.0});
+    add_light(q, "directional", k_pi, {0, 0, 1});
+    const unsigned char bytes[16] = {51, 255, 0, 7, 102, 255, 0, 7, 153, 255, 0, 7, 204, 255, 0, 7};
+    const int view = q.add_view(bytes, sizeof bytes);
+    const int acc =
+        q.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, 4);
+    q.model.accessors[acc].normalized = true;
+    q.model.meshes[0].primitives[0].attributes["COLOR_0"] = acc;
+    const Film g = render_quad(q, temp_dir("vertex_colours_u8"));
+    // Red 51/255 = 0.2, 0.4, 0.6, 0.8 at vertices 0 (−1, −1), 1 (1, −1), 2 (1, 1), 3 (−1, 1):
+    // linear on each triangle, 0.4 + 0.1x + 0.1y on (0, 1, 2) (y ≤ x) and 0.4 − 0.1x + 0.3y on
+    // (0, 2, 3); green 255/255 = 1, blue 0.
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const double px = -0.75 + 0.5 * x, py = 0.75 - 0.5 * y;
+            const double red = py <= px ? 0.4 + 0.1 * px + 0.1 * py : 0.4 - 0.1 * px + 0.3 * py;
+            test::expect_color(g.pixel(x, y), red, 1.0, 0.0, 1e-5);
+        }
+}

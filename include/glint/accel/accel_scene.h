@@ -32,6 +32,7 @@ struct MeshRecord {
     // Optional, one per vertex: unit normals in the record's space, and (u, v) pairs.
     std::vector<Vec3f> normals;
     std::vector<float> uvs;
+    std::vector<Color> colors; // per-vertex colours (glTF COLOR_0), or none
     std::uint32_t material = 0;
     bool transmissive = false;
 };

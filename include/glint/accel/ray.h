@@ -1,6 +1,7 @@
 #pragma once
 // Rays and hit records in render space (world space minus the render origin, see
 // render_space.h). Directions need not be unit length.
+#include "glint/core/color.h"
 #include "glint/core/math.h"
 
 #include <cstdint>
@@ -55,6 +56,8 @@ struct Hit {
     // and polygons their in-plane coordinates, meshes their per-vertex uvs interpolated by the
     // barycentrics, or the triangle's barycentrics when they have none.
     float u = 0.0f, v = 0.0f;
+    // Meshes with per-vertex colours: them interpolated by the barycentrics; else white.
+    Color vertex_color{1.0f};
     // `position` before rounding to float: textures evaluate patterns here, so a pattern edge
     // falls where the double-precision surface says (as in POV-Ray), not a float ulp away.
     Vec3d precise_position;

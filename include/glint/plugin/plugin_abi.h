@@ -18,7 +18,8 @@
 namespace glint {
 
 // 2: materials own their shading model (Material::shade, lobes, media; docs/plugins.md).
-constexpr std::uint32_t k_plugin_abi_version = 2;
+// 3: SurfacePoint carries the mesh's vertex colour (glTF COLOR_0).
+constexpr std::uint32_t k_plugin_abi_version = 3;
 
 enum class PluginKind { material, light, texture, integrator };
 

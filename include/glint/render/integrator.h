@@ -74,7 +74,8 @@ struct ShadingScene {
 
     SurfacePoint surface_point(const Hit& hit, const Vec3f& normal, const Vec3f& outgoing) const {
         return SurfacePoint{hit.position, normal, outgoing,
-                            TextureContext{hit.precise_position + render_origin, hit.u, hit.v}};
+                            TextureContext{hit.precise_position + render_origin, hit.u, hit.v},
+                            hit.vertex_color};
     }
 };
 

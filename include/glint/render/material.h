@@ -20,10 +20,11 @@
 namespace glint {
 
 struct SurfacePoint {
-    Vec3f position;         // render space
-    Vec3f normal;           // unit shading normal, facing the incoming ray
-    Vec3f outgoing;         // unit, towards where the ray came from
-    TextureContext texture; // world position and uv, for textures
+    Vec3f position;           // render space
+    Vec3f normal;             // unit shading normal, facing the incoming ray
+    Vec3f outgoing;           // unit, towards where the ray came from
+    TextureContext texture;   // world position and uv, for textures
+    Color vertex_color{1.0f}; // the mesh's per-vertex colour here (glTF COLOR_0), else white
 };
 
 // What the ray crosses at a hit, from the integrator's medium stack.

@@ -84,6 +84,9 @@ struct ShapeDesc {
     // space (transformed by the inverse transpose); uvs are two doubles per vertex (u, v).
     std::vector<Vec3d> normals;
     std::vector<double> uvs;
+    // Optional, three doubles per vertex: a linear RGB colour that multiplies the material's
+    // base colour (glTF COLOR_0); meshes only, not subdivided ones.
+    std::vector<double> colors;
     // mesh with `subdivision`: the cage (vertices above, faces here); `indices` stays empty and
     // the commit stage refines it with OpenSubdiv.
     std::optional<SubdivisionDesc> subdivision;

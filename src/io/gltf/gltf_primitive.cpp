@@ -163,6 +163,31 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
             shape.uvs = uv;
         }
     }
+    if (auto it = p.attributes.find("COLOR_0"); it != p.attributes.end()) {
+        // VEC3 or VEC4 (alpha not used), FLOAT or normalized UNSIGNED_BYTE / UNSIGNED_SHORT,
+        // linear (§3.7.2.1 attribute table); it multiplies the base colour.
+        int components = 0;
+        const std::vector<double> c = read_accessor(
+            m_model,
+            AccessorRequest{it->second,
+                            where + "/attributes/COLOR_0",
+                            {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+                            {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}},
+            m_file, m_d, &components);
+        if (!c.empty() && c.size() != static_cast<std::size_t>(components) * n) {
+            m_d.error(loc(), where + "/attributes/COLOR_0: accessor " + std::to_string(it->second) +
+                                 " has " + std::to_string(c.size() / components) +
+                                 " elements (expected one per POSITION, " + std::to_string(n) +
+                                 ")");
+        } else if (!c.empty()) {
+            for (std::size_t i = 0; i < n; ++i)
+                for (int k = 0; k < 3; ++k) {
+                    const double x = c[i * static_cast<std::size_t>(components) + k];
+                    shape.colors.push_back(std::isfinite(x) ? std::clamp(x, 0.0, 1.0) : 1.0);
+                }
+        }
+    }
     std::vector<std::uint32_t> vertex_order;
     if (p.indices >= 0) {
         const std::vector<double> idx =
@@ -215,8 +240,6 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
     }
     if (!p.targets.empty())
         m_asset.warnings.push_back(where + "/targets: morph targets are ignored");
-    if (p.attributes.count("COLOR_0"))
-        m_asset.warnings.push_back(where + "/attributes/COLOR_0: vertex colours are ignored");
     out.push_back(std::move(shape));
 }
 
