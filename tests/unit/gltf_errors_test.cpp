@@ -159,6 +159,36 @@ const std::vector<Case>& cases() {
          ErrorKind::scene,
          {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
           "supported"}},
+        // A Draco file as exporters write it: accessors without bufferViews (the data is in
+        // the primitive's extension), with KHR_mesh_quantization (which glint reads) also
+        // required; glint's message names the extension.
+        {"draco",
+         ".glb",
+         [](test::GltfBuilder& b) {
+             for (tinygltf::Accessor& a : b.model.accessors) a.bufferView = -1;
+             primitive(b).extensions["KHR_draco_mesh_compression"] = test::object_value(
+                 {{"bufferView", tinygltf::Value(0)},
+                  {"attributes", test::object_value({{"POSITION", tinygltf::Value(0)},
+                                                     {"NORMAL", tinygltf::Value(1)}})}});
+             b.model.extensionsRequired = {"KHR_mesh_quantization", "KHR_draco_mesh_compression"};
+             b.use_extension("KHR_draco_mesh_compression");
+             b.use_extension("KHR_mesh_quantization");
+         },
+         ErrorKind::scene,
+         {"{file}: error: /extensionsRequired/1: extension \"KHR_draco_mesh_compression\" is not "
+          "supported"}},
+        // KHR_mesh_quantization: NORMAL as SHORT that is not normalized.
+        {"quantized_normal_not_normalized",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             b.model.accessors[1].componentType = TINYGLTF_COMPONENT_TYPE_SHORT;
+             b.model.accessors[1].normalized = false;
+             b.model.extensionsRequired = {"KHR_mesh_quantization"};
+             b.use_extension("KHR_mesh_quantization");
+         },
+         ErrorKind::scene,
+         {"{file}: error: /meshes/0/primitives/0/attributes/NORMAL: accessor 1 has integer "
+          "components that are not normalized (KHR_mesh_quantization)"}},
         {"several_errors",
          ".gltf",
          [](test::GltfBuilder& b) {
@@ -281,10 +311,42 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
     EXPECT_EQ(
         run_glint("render " + warn_file + " -o " + exr.string() + " --width 8 --height 8", out), 0)
         << out;
-    EXPECT_NE(out.find("cli_warn.glb: unsupported extensions ignored: EXT_fancy_thing"),
+    EXPECT_NE(out.find("cli_warn.glb: extension \"EXT_fancy_thing\" is ignored: glint does not "
+                       "know it"),
               std::string::npos)
         << out;
     EXPECT_TRUE(fs::exists(exr));
+
+    // Placed twice by a scene: still one warning.
+    const fs::path twice = dir / "cli_twice.yaml";
+    std::ofstream(twice) << "glint: 1\nshapes:\n  - {type: gltf, file: cli_warn.glb}\n"
+                            "  - {type: gltf, file: cli_warn.glb, transform: [{translate: [3, 0, "
+                            "0]}]}\n";
+    out.clear();
+    EXPECT_EQ(
+        run_glint("render " + twice.string() + " -o " + exr.string() + " --width 8 --height 8",
+                  out),
+        0)
+        << out;
+    const std::string warning = "extension \"EXT_fancy_thing\" is ignored";
+    const std::size_t first = out.find(warning);
+    EXPECT_NE(first, std::string::npos) << out;
+    EXPECT_EQ(out.find(warning, first + 1), std::string::npos) << out;
+
+    // A Draco-compressed file, on its own: exit 2 with glint's message naming the extension.
+    test::GltfBuilder draco = good_model();
+    for (tinygltf::Accessor& a : draco.model.accessors) a.bufferView = -1;
+    draco.model.extensionsRequired = {"KHR_draco_mesh_compression"};
+    draco.use_extension("KHR_draco_mesh_compression");
+    const std::string draco_file = (dir / "cli_draco.glb").string();
+    ASSERT_TRUE(draco.write(draco_file, false, true));
+    out.clear();
+    EXPECT_EQ(run_glint("render " + draco_file + " -o " + png.string(), out), 2) << out;
+    EXPECT_NE(out.find("cli_draco.glb: error: /extensionsRequired/0: extension "
+                       "\"KHR_draco_mesh_compression\" is not supported"),
+              std::string::npos)
+        << out;
+    EXPECT_FALSE(fs::exists(png));
 
     // A .glb that does not exist, on its own: exit 3, named like a missing scene file.
     out.clear();
@@ -323,7 +385,7 @@ TEST(GltfErrors, ExternalImagesAndBuffersResolveAgainstTheGltfFileOnly) {
     std::ofstream(dir / "sub" / "my tex.png") << "not really a png";
     const GltfAsset asset = import_gltf(gltf);
     ASSERT_EQ(asset.materials.size(), 1u);
-    const ir::MapEntry* color = asset.materials[0].params->find("color");
+    const ir::MapEntry* color = asset.materials[0].params->find("base_color");
     ASSERT_TRUE(color && color->value->find("file"));
     EXPECT_EQ(color->value->find("file")->value->scalar, (dir / "sub" / "my tex.png").string());
 
