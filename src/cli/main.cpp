@@ -11,6 +11,7 @@
 
 #include "glint/image/compare.h"
 #include "glint/image/output.h"
+#include "glint/image/working_space.h"
 #include "glint/io/pov_export.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/registry.h"
@@ -157,7 +158,11 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
                                                find_ocio_config(o));
         RenderStats stats;
-        const Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
+        Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
+        Film one(1, 1); // the value an output would hold
+        one.set_pixel(0, 0, c);
+        decode_working_space(one, scene.image);
+        c = one.pixel(0, 0);
         if (stats.nonfinite_samples > 0) {
             if (o.fail_on_nan)
                 throw Error(ErrorKind::render, nonfinite_report(stats) + "; --fail-on-nan");
@@ -434,6 +439,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                              {"frame_settings", frame_settings},
                              {"integrator", scene.integrator.type}};
         const auto write_start = std::chrono::steady_clock::now();
+        decode_working_space(result.film, scene.image);
         // The frame is finished: a signal from here on no longer throws it away. Every output
         // of the frame is written in full, then the loop stops before the next frame, so the
         // outputs on disk are always a frame's whole set.

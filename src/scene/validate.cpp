@@ -229,6 +229,30 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
         }
     }
     scene.image.samples_per_pixel = r.integer("spp", 1, 1, 65536);
+    if (const ir::Node* ws = r.get("working_space")) {
+        using WS = ImageDesc::WorkingSpace;
+        if (ws->kind == ir::NodeKind::scalar && !ws->quoted &&
+            (ws->scalar == "linear" || ws->scalar == "srgb")) {
+            scene.image.working_space = ws->scalar == "srgb" ? WS::srgb : WS::linear;
+        } else if (ws->kind == ir::NodeKind::map && ws->entries.size() == 1 &&
+                   ws->entries[0].key == "gamma") {
+            auto g = read_number(*ws->entries[0].value, r.subject("working_space") + ".gamma",
+                                 m_diagnostics);
+            if (g && !(*g > 0.0 && *g <= 10.0))
+                m_diagnostics.error(ws->entries[0].value->loc, r.subject("working_space") +
+                                                                   ".gamma: out of range (expected "
+                                                                   "a number in (0, 10], got " +
+                                                                   format_number(*g) + ")");
+            else if (g) {
+                scene.image.working_space = WS::gamma;
+                scene.image.working_gamma = *g;
+            }
+        } else {
+            r.error("working_space", "not a working space (expected linear, srgb or {gamma: G}, "
+                                     "got " +
+                                         ws->describe() + ")");
+        }
+    }
     r.finish();
 }
 

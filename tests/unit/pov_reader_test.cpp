@@ -2,6 +2,7 @@
 // POV-Ray 3.7's own #debug output, golden error messages, the camera model against its closed
 // form, and whole scenes rendered by both renderers.
 #include "glint/image/compare.h"
+#include "glint/image/working_space.h"
 #include "glint/io/pov_import.h"
 #include "glint/scene/scene_desc.h"
 #include "test_scene.h"
@@ -200,6 +201,18 @@ TEST(PovErrors, RunawayLoopsRecursionAndIncludeCyclesStopWithALimit) {
     EXPECT_EQ(cycle[0], "t.pov:1:1: error: includes nested more than 64 deep (an include cycle?)");
 }
 
+TEST(PovErrors, DeepNestingIsALimitNotAStackOverflow) {
+    const std::string deep = std::string(100000, '(') + "1" + std::string(100000, ')');
+    const auto e = errors_of("#declare X = " + deep + ";\n");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0],
+              "t.pov:1:270: error: nested more than 256 levels deep (a limit, see the README)");
+    std::string unions;
+    for (int i = 0; i < 5000; ++i) unions += "union { ";
+    EXPECT_EQ(errors_of(unions).at(0),
+              "t.pov:1:2049: error: nested more than 256 levels deep (a limit, see the README)");
+}
+
 TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
     try {
         (void)load_pov_file("/nonexistent/scene.pov", {}, nullptr);
@@ -315,6 +328,27 @@ TEST(PovRender, MatchesPovRayOnAMixedScene) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+// POV-Ray's gamma handling (povray-3.7.md §5): both renderers compute on the numbers as written,
+// and POV-Ray writes v^2.2 for assumed_gamma 2.2 and the sRGB-decoded value for a scene without
+// #version 3.7 and assumed_gamma; glint's image.working_space decodes the same way.
+TEST(PovRender, WorkingSpacesOfAssumedGammaAndLegacyScenesMatchPovRay) {
+    const fs::path dir = scratch("gamma");
+    for (const char* name : {"gamma22", "legacy"}) {
+        SCOPED_TRACE(name);
+        const std::string scene = (k_data / (std::string(name) + ".pov")).string();
+        ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                      (dir / "glint.exr").string() + " --width 96 --height 72 -q"),
+                  0);
+        ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                      (dir / "pov.exr").string() + " +W96 +H72 -D -A -GA +FE"),
+                  0);
+        const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+        const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+        const DiffMetrics m = compare_images(a, b, DiffTolerance{2e-3, 0.002, 5e-4});
+        EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over;
+    }
+}
+
 TEST(PovImport, TheYamlItWritesRendersTheSamePixels) {
     const fs::path dir = scratch("import");
     const std::string scene = (k_data / "mixed.pov").string();
@@ -373,5 +407,48 @@ TEST(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
         const Film b = read_linear_image((dir / (stem + ".pov.exr")).string(), GLINT_OCIO_CONFIG);
         const DiffMetrics m = compare_images(a, b, DiffTolerance{});
         EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over;
+    }
+}
+
+TEST(WorkingSpace, DecodesGammaAndSrgbKeepingSigns) {
+    Film f(3, 1);
+    f.rgb = {0.2f, -0.2f, 0.04f, 1.0f, 0.5f, 0.0f, 2.0f, 0.01f, -0.5f};
+    Film g = f;
+    ImageDesc image;
+    image.working_space = ImageDesc::WorkingSpace::gamma;
+    image.working_gamma = 2.2;
+    decode_working_space(g, image);
+    EXPECT_FLOAT_EQ(g.rgb[0], static_cast<float>(std::pow(0.2, 2.2)));
+    EXPECT_FLOAT_EQ(g.rgb[1], -static_cast<float>(std::pow(0.2, 2.2)));
+    EXPECT_FLOAT_EQ(g.rgb[6], static_cast<float>(std::pow(2.0, 2.2)));
+    Film s = f;
+    image.working_space = ImageDesc::WorkingSpace::srgb;
+    decode_working_space(s, image);
+    // IEC 61966-2-1: linear below 0.04045, ((v + 0.055)/1.055)^2.4 above.
+    EXPECT_FLOAT_EQ(s.rgb[0], static_cast<float>(std::pow((0.2 + 0.055) / 1.055, 2.4)));
+    EXPECT_FLOAT_EQ(s.rgb[2], static_cast<float>(0.04 / 12.92));
+    EXPECT_FLOAT_EQ(s.rgb[3], 1.0f);
+    Film l = f;
+    image.working_space = ImageDesc::WorkingSpace::linear;
+    decode_working_space(l, image);
+    EXPECT_EQ(l.rgb, f.rgb);
+}
+
+TEST(WorkingSpace, BadValuesAreSceneErrors) {
+    try {
+        (void)test::scene_desc("glint: 1\nimage: {working_space: {gamma: 0}}\n");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.diagnostics().at(0).message,
+                  "image key \"working_space\".gamma: out of range (expected a number in (0, "
+                  "10], got 0)");
+    }
+    try {
+        (void)test::scene_desc("glint: 1\nimage: {working_space: rec709}\n");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.diagnostics().at(0).message,
+                  "image key \"working_space\": not a working space (expected linear, srgb or "
+                  "{gamma: G}, got \"rec709\")");
     }
 }

@@ -21,6 +21,11 @@ struct ImageDesc {
     int width = 640;
     int height = 480;
     int samples_per_pixel = 1;
+    // What the scene's numbers are (docs/scene-format.md "image"): linear light (the default), or
+    // values in a gamma or sRGB working space that every output decodes to linear first, as
+    // POV-Ray does for `assumed_gamma` and for scenes without `#version 3.7` (povray-3.7.md §5).
+    enum class WorkingSpace { linear, gamma, srgb } working_space = WorkingSpace::linear;
+    double working_gamma = 1.0;
 };
 
 // The quality knobs of the `quality` section (docs/scene-format.md, docs/speed-accuracy.md).

@@ -77,6 +77,7 @@ std::string format_float(double a, int length, int precision) {
 } // namespace
 
 Value Reader::expression(bool relational) {
+    const Nesting guard(*this, peek().loc);
     Value c = logical(relational);
     if (relational && peek_operator().is("?")) {
         const Token q = next();
@@ -163,6 +164,7 @@ Value Reader::multiplicative() {
 Value Reader::unary() {
     if (peek().is("-") || peek().is("+") || peek().is("!")) {
         const Token op = next();
+        const Nesting guard(*this, op.loc);
         Value v = unary();
         if (!is_number_like(v)) fail(op.loc, "'" + op.text + "' needs a float or vector");
         if (op.text == "+") return v;

@@ -174,12 +174,14 @@ Value Reader::any_value() {
             next();
             const int n = static_cast<int>(std::floor(number() + 1e-9));
             expect("]", "after the array size");
-            if (n < 1 || n > 100'000'000) fail(k.loc, "array size out of range");
+            if (n < 1 || n > 10'000'000) fail(k.loc, "array size out of range (1 to 1e7)");
             a->dims.push_back(n);
             total *= static_cast<std::size_t>(n);
-            if (total > 100'000'000) fail(k.loc, "array larger than 1e8 elements");
+            if (total > 10'000'000)
+                fail(k.loc, "array larger than 1e7 elements (a limit, see the README)");
         }
         if (a->dims.empty()) fail(k.loc, "expected '[size]' after array");
+        if (a->dims.size() > 16) fail(k.loc, "an array has at most 16 dimensions");
         a->items.assign(total, std::monostate{});
         if (peek_operator().is("{")) {
             // Nested initialisers, row-major (reference §3.3.1.10 "Array Initializers").
@@ -254,6 +256,7 @@ void Reader::statement(const Token& t) {
 }
 
 std::shared_ptr<const Object> Reader::object(const Token& t) {
+    const Nesting guard(*this, t.loc);
     const std::string& w = t.text;
     auto o = std::make_shared<Object>();
     o->loc = t.loc;
@@ -565,6 +568,7 @@ Material Reader::material_block(const Material& base) {
 }
 
 Pigment Reader::pigment_block(const Pigment& base) {
+    const Nesting guard(*this, peek().loc);
     expect("{", "after pigment");
     Pigment p = base;
     p.given = true;

@@ -155,6 +155,18 @@ class Reader {
     void skip_semicolon();
     bool next_is_word(const char* word); // without reading ahead (see skip_semicolon)
     [[noreturn]] void fail(const SourceLoc& loc, const std::string& message) const;
+    // Counts one level of nesting for the life of the guard; past 256 levels the read fails
+    // (the recursive descent would otherwise overflow the stack on hostile input).
+    struct Nesting {
+        Nesting(Reader& r, const SourceLoc& at) : reader(r) {
+            if (++reader.m_nesting > 256)
+                reader.fail(at, "nested more than 256 levels deep (a limit, see the README)");
+        }
+        ~Nesting() { --reader.m_nesting; }
+        Nesting(const Nesting&) = delete;
+        Nesting& operator=(const Nesting&) = delete;
+        Reader& reader;
+    };
 
     const PovOptions& m_options;
     Logger* m_log;
@@ -168,6 +180,7 @@ class Reader {
     std::uint64_t m_steps = 0; // loop iterations and macro calls, against runaway scripts
     std::vector<Uses> m_sinks; // where unsupported() records, innermost item last
     std::uint64_t m_uses = 0;
+    int m_nesting = 0;        // parentheses, vectors, objects and pigments being read
     std::string m_debug_text; // #debug output not yet ended by a newline
     SourceLoc m_debug_loc;
     std::vector<std::uint64_t> m_streams;

@@ -343,14 +343,16 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     put(*doc, "shapes", shapes);
     put(*doc, "lights", lights);
 
-    // Gamma (povray-3.7.md §5): glint's maths is linear on the numbers as written, which is
-    // POV-Ray's `#version 3.7` with assumed_gamma 1.
-    if (m_scene.assumed_gamma && std::abs(*m_scene.assumed_gamma - 1.0) > 1e-9)
-        unsupported("assumed_gamma " + number_text(*m_scene.assumed_gamma) +
-                        " (glint works in linear light: assumed_gamma 1)",
-                    top);
-    else if (!m_scene.assumed_gamma && m_scene.version < 3.7)
-        unsupported("legacy gamma (no #version 3.7 and no assumed_gamma)", top);
+    // Gamma (povray-3.7.md §5): both renderers compute on the numbers as written; POV-Ray's
+    // `assumed_gamma G` then writes v^G to linear files, and a scene with neither `#version 3.7`
+    // nor `assumed_gamma` writes sRGB-decoded values. The image's working space says so.
+    if (m_scene.assumed_gamma && std::abs(*m_scene.assumed_gamma - 1.0) > 1e-9) {
+        auto g = node(ir::NodeKind::map, top);
+        put(*g, "gamma", num(*m_scene.assumed_gamma, top));
+        put(*image, "working_space", g);
+    } else if (!m_scene.assumed_gamma && m_scene.version < 3.7) {
+        put(*image, "working_space", word("srgb", top));
+    }
     return doc;
 }
 
