@@ -97,7 +97,7 @@ def main():
     ap.add_argument("--height", type=int, default=120)
     ap.add_argument("scenes", nargs="*")
     a = ap.parse_intermixed_args()
-    out = Path(a.out)
+    out = Path(a.out).resolve()  # POV-Ray runs in each scene's folder
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for scene in scenes(a.scenes):
