@@ -213,6 +213,23 @@ TEST(PovErrors, DeepNestingIsALimitNotAStackOverflow) {
               "t.pov:1:2049: error: nested more than 256 levels deep (a limit, see the README)");
 }
 
+TEST(PovErrors, AnIncludeThatIsNoSdlIsNamedNotQuoted) {
+    const fs::path dir = scratch("passwd");
+    write(dir, "secrets.txt", "root:x:0:0:root:/root:/bin/bash\n");
+    const auto e =
+        errors_of("#version 3.7;\n#include \"" + (dir / "secrets.txt").string() + "\"\n");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], (dir / "secrets.txt").string() +
+                        ":1:5: error: not POV-Ray SDL as far as glint can read it (an included "
+                        "file that is not named .inc, .pov or .mcr: its text is not shown)");
+    EXPECT_EQ(e[0].find("root"), std::string::npos);
+    EXPECT_EQ(e[0].find("bash"), std::string::npos);
+    // Errors in the scene itself and in .inc files still show what they stopped at.
+    write(dir, "bad.inc", "sphere { 0, Oops }\n");
+    EXPECT_EQ(errors_of("#include \"" + (dir / "bad.inc").string() + "\"\n").at(0),
+              (dir / "bad.inc").string() + ":1:13: error: undeclared identifier 'Oops'");
+}
+
 TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
     try {
         (void)load_pov_file("/nonexistent/scene.pov", {}, nullptr);

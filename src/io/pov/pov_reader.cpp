@@ -1,5 +1,6 @@
 #include "pov_reader.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -58,7 +59,26 @@ std::string type_name(const Value& v) {
 
 Reader::Reader(const PovOptions& options, Logger* log) : m_options(options), m_log(log) {}
 
+namespace {
+
+// POV-Ray's include files end in .inc (its macro files in .mcr); an error inside an included file
+// with another name is reported without the text it stopped at, which may be the content of a
+// file that is no SDL at all (`#include "/etc/passwd"`).
+bool shows_its_text(const std::string& file, const std::string& main_file) {
+    if (file == main_file) return true;
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".inc" || ext == ".pov" || ext == ".mcr";
+}
+
+const char* const k_not_sdl = "not POV-Ray SDL as far as glint can read it (an included file "
+                              "that is not named .inc, .pov or .mcr: its text is not shown)";
+
+} // namespace
+
 void Reader::fail(const SourceLoc& loc, const std::string& message) const {
+    if (!m_frames.empty() && !shows_its_text(loc.file, m_frames.front().file->path))
+        throw Error(ErrorKind::scene, loc, k_not_sdl);
     throw Error(ErrorKind::scene, loc, message);
 }
 
@@ -73,7 +93,13 @@ std::shared_ptr<const TokenFile> Reader::load(const std::string& path, const Sou
     }
     std::ostringstream text;
     text << in.rdbuf();
-    auto file = tokenize(text.str(), path);
+    std::shared_ptr<const TokenFile> file;
+    try {
+        file = tokenize(text.str(), path);
+    } catch (const Error& e) {
+        if (m_frames.empty() || shows_its_text(path, m_frames.front().file->path)) throw;
+        throw Error(ErrorKind::scene, e.diagnostics().at(0).loc, k_not_sdl);
+    }
     m_files[path] = file;
     return file;
 }
