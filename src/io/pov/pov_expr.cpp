@@ -639,6 +639,9 @@ Value Reader::call(const Token& name) {
     }
     if (f == "rand") {
         need(1, 1);
+        // Different numbers than POV-Ray's would move whatever they place: reported, so that
+        // the difference is never silent (--lenient renders with glint's numbers).
+        unsupported(name, "rand (POV-Ray's random sequence is not reproduced)");
         const long i = long(num(0));
         if (i < 1 || std::size_t(i) > m_streams.size())
             fail(name.loc, "rand: the stream was not made by seed()");
