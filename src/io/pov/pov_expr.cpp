@@ -641,7 +641,7 @@ Value Reader::call(const Token& name) {
         need(1, 1);
         // Different numbers than POV-Ray's would move whatever they place: reported, so that
         // the difference is never silent (--lenient renders with glint's numbers).
-        unsupported(name, "rand (POV-Ray's random sequence is not reproduced)");
+        unsupported(name, "rand (POV-Ray sequence not reproduced)");
         const long i = long(num(0));
         if (i < 1 || std::size_t(i) > m_streams.size())
             fail(name.loc, "rand: the stream was not made by seed()");
