@@ -207,24 +207,9 @@ const Token& Reader::peek_operator() {
     return m_pushed.back();
 }
 
+// The next token after directives and macro calls, also those that peek_operator() left.
 Token Reader::next() {
-    for (;;) {
-        if (!m_pushed.empty()) {
-            Token t = std::move(m_pushed.back());
-            m_pushed.pop_back();
-            if (t.kind == TokenKind::directive) {
-                directive(t);
-                continue;
-            }
-            if (t.kind == TokenKind::identifier) // a macro call left by peek_operator()
-                if (Symbol* s = find(t.text); s && s->macro) {
-                    invoke_macro(t, s->macro);
-                    continue;
-                }
-            return t;
-        }
-        return fetch(false);
-    }
+    return fetch(false);
 }
 
 // Directives that only skip tokens or leave a macro, and so may run while an expression looks

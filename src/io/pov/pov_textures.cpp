@@ -1,0 +1,337 @@
+// Textures: pigment, finish, interior, texture and material blocks (the reference manual's
+// "Textures", "Interior" and "Material" sections), parsed into the structures of pov_value.h. A
+// pattern glint cannot express is recorded with unsupported() and the rest of its block skipped.
+#include "pov_reader.h"
+
+#include <set>
+
+namespace glint::pov {
+
+namespace {
+
+// Pigment patterns and modifiers other than a plain colour and checker.
+const std::set<std::string> k_unsupported_patterns = {
+    "agate",           "aoi",           "average",     "boxed",        "bozo",
+    "brick",           "bumps",         "cells",       "color_map",    "colour_map",
+    "crackle",         "cubic",         "cylindrical", "density_file", "dents",
+    "facets",          "function",      "gradient",    "granite",      "hexagon",
+    "image_map",       "image_pattern", "julia",       "leopard",      "magnet",
+    "mandel",          "marble",        "object",      "onion",        "pavement",
+    "pigment_map",     "planar",        "quilted",     "radial",       "ripples",
+    "slope",           "spherical",     "spiral1",     "spiral2",      "spotted",
+    "square",          "tiling",        "triangular",  "turbulence",   "warp",
+    "waves",           "wood",          "wrinkles",    "octaves",      "omega",
+    "lambda",          "frequency",     "phase",       "ramp_wave",    "triangle_wave",
+    "sine_wave",       "scallop_wave",  "cubic_wave",  "poly_wave",    "noise_generator",
+    "pigment_pattern", "uv_mapping"};
+
+} // namespace
+
+void apply_transform(Texture& t, const Mat4d& m) {
+    t.pigment.transform = t.pigment.transform * m;
+}
+
+Material Reader::material_block(const Material& base) {
+    expect("{", "after material");
+    Material m = base;
+    for (;;) {
+        const Token k = next();
+        if (k.is("}")) break;
+        if (k.is_word("texture")) {
+            m.texture = texture_block(m.texture.value_or(m_default_texture));
+        } else if (k.is_word("interior")) {
+            m.interior = interior_block(m.interior.value_or(Interior{}));
+        } else if (Mat4d mm; transform_modifier(k, mm)) {
+            if (m.texture) apply_transform(*m.texture, mm);
+        } else if (Symbol* s = k.kind == TokenKind::identifier ? find(k.text) : nullptr) {
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Material>>(&v);
+            if (!q) fail(k.loc, "'" + k.text + "' is " + type_name(v) + ", not a material");
+            m = **q;
+        } else {
+            fail(k.loc, "expected texture, interior or '}' in material, got " + k.describe());
+        }
+    }
+    return m;
+}
+
+Pigment Reader::pigment_block(const Pigment& base) {
+    const Nesting guard(*this, peek().loc);
+    expect("{", "after pigment");
+    Pigment p = base;
+    p.given = true;
+    begin_item();
+    pigment_body(p);
+    Uses mine = end_item();
+    p.uses.insert(p.uses.end(), mine.begin(), mine.end());
+    return p;
+}
+
+void Reader::pigment_body(Pigment& p) {
+    for (;;) {
+        const Token& k = peek();
+        if (k.is("}")) {
+            next();
+            return;
+        }
+        if (k.kind == TokenKind::end) fail(k.loc, "pigment is not closed (expected '}')");
+        const std::string w = k.kind == TokenKind::identifier ? k.text : "";
+        if (Mat4d m; !w.empty() && w != "color" && w != "colour" && [&] {
+                const Token t = next();
+                if (transform_modifier(t, m)) return true;
+                push_back(t);
+                return false;
+            }()) {
+            p.transform = p.transform * m;
+            continue;
+        }
+        if (Symbol* s = w.empty() ? nullptr : find(w)) {
+            const bool pigment_id =
+                std::holds_alternative<std::shared_ptr<const Pigment>>(s->value);
+            if (pigment_id || std::holds_alternative<std::shared_ptr<Array>>(s->value)) {
+                next();
+                const Value v = postfix(s->value);
+                if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&v)) {
+                    Mat4d keep = p.transform;
+                    p = **q;
+                    p.transform = p.transform * keep;
+                    p.given = true;
+                } else if (std::holds_alternative<Vector>(v) || std::holds_alternative<double>(v)) {
+                    p.kind = Pigment::Kind::color;
+                    p.color = as_color(v);
+                } else {
+                    fail(k.loc, "expected a pigment or colour, got " + type_name(v));
+                }
+                continue;
+            }
+        }
+        if (w == "checker") {
+            const Token c = next();
+            p.kind = Pigment::Kind::checker;
+            Vector* slots[2] = {&p.color1, &p.color2};
+            for (int i = 0; i < 2; ++i) {
+                if (i) optional_comma();
+                const Token& n = peek();
+                if (n.is_word("pigment")) {
+                    const Token pk = next();
+                    Pigment inner = pigment_block(Pigment{});
+                    if (inner.kind != Pigment::Kind::color || !inner.uses.empty())
+                        unsupported(pk, "checker of patterned pigments");
+                    *slots[i] = inner.color;
+                    continue;
+                }
+                if (n.is("}") || (n.kind == TokenKind::identifier && !starts_value(n) &&
+                                  !find(n.text) && n.text != "color" && n.text != "colour" &&
+                                  n.text.rfind("rgb", 0) != 0 && n.text.rfind("srgb", 0) != 0 &&
+                                  n.text != "red" && n.text != "green" && n.text != "blue"))
+                    break;
+                *slots[i] = color();
+            }
+            (void)c;
+            continue;
+        }
+        if (k_unsupported_patterns.count(w) || w == "quick_color" || w == "quick_colour") {
+            const Token t = next();
+            if (w == "quick_color" || w == "quick_colour") {
+                (void)color();
+                continue;
+            }
+            unsupported(t, w == "image_map" ? "image_map" : "pigment pattern " + w);
+            // The rest of the pigment means nothing without its pattern: skip to its '}'.
+            skip_rest(t);
+            return;
+        }
+        p.kind = Pigment::Kind::color;
+        p.color = color();
+    }
+}
+
+Finish Reader::finish_block(const Finish& base) {
+    expect("{", "after finish");
+    Finish f = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a finish item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Finish>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not a finish");
+            f = **q;
+        } else if (w == "ambient") {
+            f.ambient = color();
+        } else if (w == "emission") {
+            f.emission = color();
+        } else if (w == "diffuse") {
+            if (peek().is_word("albedo")) {
+                unsupported(next(), "diffuse albedo");
+            }
+            f.diffuse = number();
+            if (peek().is(",")) {
+                next();
+                (void)number();
+                unsupported(t, "diffuse backside");
+            }
+        } else if (w == "brilliance") {
+            f.brilliance = number();
+        } else if (w == "phong") {
+            if (peek().is_word("albedo")) unsupported(next(), "phong albedo");
+            f.phong = number();
+        } else if (w == "phong_size") {
+            f.phong_size = number();
+        } else if (w == "specular") {
+            if (peek().is_word("albedo")) unsupported(next(), "specular albedo");
+            f.specular = number();
+        } else if (w == "roughness") {
+            f.roughness = number();
+        } else if (w == "metallic") {
+            f.metallic = optional_number(1.0);
+        } else if (w == "reflection") {
+            if (peek().is("{")) {
+                next();
+                // reflection { [min,] max [fresnel] [falloff F] [exponent E] [metallic M] }
+                const Vector first = color();
+                f.reflection = first;
+                f.reflection_min.reset();
+                auto keyword = [](const Token& k) {
+                    return k.is_word("fresnel") || k.is_word("falloff") || k.is_word("exponent") ||
+                           k.is_word("metallic");
+                };
+                if (peek().is(",")) next();
+                if (!peek().is("}") && !keyword(peek())) {
+                    f.reflection_min = first;
+                    f.reflection = color();
+                }
+                for (;;) {
+                    const Token r = next();
+                    if (r.is("}")) break;
+                    if (r.is_word("fresnel"))
+                        f.fresnel = optional_number(1.0) != 0.0;
+                    else if (r.is_word("falloff"))
+                        f.reflection_falloff = number();
+                    else if (r.is_word("exponent"))
+                        f.reflection_exponent = number();
+                    else if (r.is_word("metallic"))
+                        f.reflection_metallic = optional_number(1.0);
+                    else
+                        fail(r.loc, "expected fresnel, falloff, exponent, metallic or '}' in "
+                                    "reflection, got " +
+                                        r.describe());
+                }
+            } else {
+                // The old form: reflection C is min = max = C.
+                f.reflection = color();
+                f.reflection_min.reset();
+            }
+        } else if (w == "reflection_exponent") {
+            f.reflection_exponent = number();
+        } else if (w == "conserve_energy") {
+            f.conserve_energy = optional_number(1.0) != 0.0;
+        } else if (w == "ior") {
+            f.ior = number();
+        } else if (w == "refraction") {
+            if (number() != 0.0) unsupported(t, "finish refraction (POV-Ray 3.1 syntax)");
+        } else if (w == "crand" || w == "irid" || w == "subsurface" || w == "caustics" ||
+                   w == "fade_distance" || w == "fade_power") {
+            unsupported(t, "finish " + w);
+            if (peek().is("{"))
+                skip_block(t);
+            else
+                (void)number();
+        } else {
+            fail(t.loc, "expected a finish item or '}', got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    f.uses.insert(f.uses.end(), mine.begin(), mine.end());
+    return f;
+}
+
+Interior Reader::interior_block(const Interior& base) {
+    expect("{", "after interior");
+    Interior in = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected an interior item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Interior>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not an interior");
+            in = **q;
+        } else if (w == "ior") {
+            in.ior = number();
+        } else if (w == "fade_distance") {
+            in.fade_distance = number();
+        } else if (w == "fade_power") {
+            in.fade_power = number();
+        } else if (w == "fade_color" || w == "fade_colour") {
+            in.fade_color = color();
+        } else if (w == "caustics") {
+            if (number() != 0.0) unsupported(t, "interior caustics");
+        } else if (w == "dispersion") {
+            if (number() != 1.0) unsupported(t, "interior dispersion");
+        } else if (w == "dispersion_samples") {
+            (void)number();
+        } else if (w == "media") {
+            unsupported(t, "media");
+            skip_block(t);
+        } else {
+            fail(t.loc, "expected an interior item or '}', got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    in.uses.insert(in.uses.end(), mine.begin(), mine.end());
+    return in;
+}
+
+Texture Reader::texture_block(const Texture& base) {
+    expect("{", "after texture");
+    Texture tx = base;
+    begin_item();
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (Mat4d m; transform_modifier(t, m)) {
+            apply_transform(tx, m);
+            continue;
+        }
+        if (t.kind != TokenKind::identifier)
+            fail(t.loc, "expected a texture item or '}', got " + t.describe());
+        const std::string& w = t.text;
+        if (Symbol* s = find(w)) {
+            const Value v = postfix(s->value);
+            auto q = std::get_if<std::shared_ptr<const Texture>>(&v);
+            if (!q) fail(t.loc, "'" + w + "' is " + type_name(v) + ", not a texture");
+            tx = **q;
+        } else if (w == "pigment") {
+            tx.pigment = pigment_block(tx.pigment);
+        } else if (w == "finish") {
+            tx.finish = finish_block(tx.finish);
+        } else if (w == "normal") {
+            unsupported(t, "normal");
+            skip_block(t);
+        } else if (w == "uv_mapping") {
+            unsupported(t, w);
+        } else if (w == "material_map" || w == "texture_map" || w == "tiles" || w == "checker" ||
+                   w == "hexagon" || w == "brick" || w == "pigment_pattern" ||
+                   k_unsupported_patterns.count(w)) {
+            unsupported(t, "texture pattern " + w);
+            skip_rest(t);
+            break;
+        } else {
+            fail(t.loc, "expected pigment, finish, normal or '}' in texture, got " + t.describe());
+        }
+    }
+    Uses mine = end_item();
+    tx.uses.insert(tx.uses.end(), mine.begin(), mine.end());
+    return tx;
+}
+
+} // namespace glint::pov
