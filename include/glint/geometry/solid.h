@@ -1,0 +1,56 @@
+#pragma once
+// Analytic solids beyond the sphere fast path: box, cylinder, cone, disc, torus (and sphere and
+// plane in the same form, as CSG leaves). Each is defined in its own object space and placed by an
+// arbitrary affine transform; rays are carried into object space and intersected there in double
+// precision, as POV-Ray does, so non-uniform scales and shears need no special case.
+//
+// The contract shared by the Embree user geometry (src/accel/) and CSG (Roth, "Ray Casting for
+// Modeling Solids", CGIP 18, 1982): a solid reports every crossing of the whole line o + t·d,
+// t ∈ ℝ, sorted by t, each with the outward normal; CSG combines these interval lists.
+#include "glint/core/math.h"
+
+#include <cstdint>
+
+namespace glint {
+
+enum class SolidKind : std::uint8_t { sphere, plane, box, cylinder, cone, disc, torus };
+
+struct SolidShape {
+    SolidKind kind = SolidKind::sphere;
+    // Object-space parameters; their meaning per kind:
+    //   sphere:   a = centre, r0 = radius
+    //   plane:    a = unit normal, r0 = offset; the solid is the half-space a·p ≤ r0
+    //   box:      a = lower corner, b = upper corner (a < b componentwise)
+    //   cylinder: a = base centre, b = cap centre, r0 = radius, open = no end caps
+    //   cone:     a = base centre, r0 = base radius, b = cap centre, r1 = cap radius, open
+    //   disc:     a = centre, b = unit normal, r0 = outer radius, r1 = hole radius (0: none);
+    //             its inside is the half-space below it, (p − a)·b < 0, as POV-Ray's
+    //   torus:    centre at the origin, axis y, r0 = major radius, r1 = minor radius
+    Vec3d a{0.0}, b{0.0};
+    double r0 = 1.0, r1 = 0.0;
+    bool open = false;
+    // Object → render space (row vectors) and its inverse; identity for untransformed shapes.
+    Mat4d to_render, to_object;
+};
+
+struct SolidCrossing {
+    double t = 0.0;
+    Vec3d normal{0.0}; // render space, unit, pointing out of the solid
+};
+
+// Every crossing of the line, sorted by t; a torus has up to four.
+struct CrossingList {
+    int count = 0;
+    SolidCrossing at[4];
+};
+
+// All crossings of the line o + t·d (render space, d not necessarily unit) with the boundary.
+CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d);
+
+// True when the render-space point is strictly inside the solid.
+bool solid_inside(const SolidShape& shape, const Vec3d& p);
+
+// A render-space box containing the solid (planes: the whole coordinate range).
+void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper);
+
+} // namespace glint
