@@ -81,6 +81,9 @@ int interrupted_render(const std::string& args, int sig, std::chrono::millisecon
 }
 
 const std::string k_big = " --width 800 --height 450 --spp 4 --threads 1 --progress none ";
+// A quarter of k_big: still over a second in a release build, so the signal at 300 ms lands
+// mid-render, and the two complete renders of the test stay short under ASan (they took 277 s).
+const std::string k_resumable = " --width 400 --height 225 --spp 4 --threads 1 --progress none ";
 
 } // namespace
 
@@ -176,14 +179,14 @@ TEST(Farm, SigtermStopsTheRenderLeavingNoFile) {
 TEST(Farm, CheckpointOnSigusr1AndResumeGiveTheSameBits) {
     const fs::path dir = fresh_dir("resume");
     const std::string out = (dir / "r.exr").string();
-    EXPECT_EQ(interrupted_render("render " + k_scene + k_big + "-o " + out, SIGUSR1,
+    EXPECT_EQ(interrupted_render("render " + k_scene + k_resumable + "-o " + out, SIGUSR1,
                                  std::chrono::milliseconds(300)),
               75);
     EXPECT_FALSE(fs::exists(out));
     ASSERT_TRUE(fs::exists(out + ".checkpoint.exr"));
-    ASSERT_EQ(run("render " + k_scene + k_big + "--resume -o " + out).code, 0);
+    ASSERT_EQ(run("render " + k_scene + k_resumable + "--resume -o " + out).code, 0);
     EXPECT_FALSE(fs::exists(out + ".checkpoint.exr"));
-    ASSERT_EQ(run("render " + k_scene + k_big + "-o " + (dir / "ref.exr").string()).code, 0);
+    ASSERT_EQ(run("render " + k_scene + k_resumable + "-o " + (dir / "ref.exr").string()).code, 0);
     EXPECT_TRUE(identical(out, dir / "ref.exr"));
     fs::remove_all(dir);
 }
