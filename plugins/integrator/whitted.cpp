@@ -195,18 +195,19 @@ class WhittedIntegrator final : public Integrator {
         std::size_t count() const override { return m_scene.lights->size(); }
         const LightSample& sample(std::size_t j) override {
             if (j >= k_cached) {
-                m_uncached = (*m_scene.lights)[j]->sample(m_hit.position);
+                m_uncached = sample_light(j);
                 return m_uncached;
             }
             if (!(m_sampled & (1u << j))) {
-                m_samples[j] = (*m_scene.lights)[j]->sample(m_hit.position);
+                m_samples[j] = sample_light(j);
                 m_sampled |= 1u << j;
             }
             return m_samples[j];
         }
         Color arriving(std::size_t j, Side side) override {
             const LightSample& ls = sample(j);
-            if (!m_integrator.m_terms.shadows) return ls.intensity;
+            // A shadowless (fill) light is never shadowed (povray-3.7.md §2).
+            if (!m_integrator.m_terms.shadows || ls.shadowless) return ls.intensity;
             const bool back = side == Side::back;
             const bool cached = j < k_cached;
             const std::uint32_t bit = cached ? 1u << (j + (back ? k_cached : 0)) : 0u;
@@ -228,6 +229,13 @@ class WhittedIntegrator final : public Integrator {
         const LocalTerms& terms() const override { return m_integrator.m_terms.local; }
 
       private:
+        LightSample sample_light(std::size_t j) const {
+            const Light& light = *(*m_scene.lights)[j];
+            LightSample s = light.sample(m_hit.position);
+            s.shadowless = light.shadowless();
+            return s;
+        }
+
         static constexpr std::size_t k_cached = 8;
         const WhittedIntegrator& m_integrator;
         const ShadingScene& m_scene;
@@ -249,10 +257,15 @@ class WhittedIntegrator final : public Integrator {
         // The segment just travelled lies in the current medium.
         const Color along =
             media.current().attenuation(hit.valid() ? double(hit.t) : INFINITY, false);
-        if (!hit.valid()) return scene.background * along;
+        const auto direction = [&ray] {
+            return (ray.has_precise ? ray.precise_direction : to_double(ray.direction))
+                .normalized();
+        };
+        if (!hit.valid())
+            return fogged((scene.sky ? scene.miss(direction()) : scene.background) * along, ray,
+                          hit, scene, media);
 
-        const Vec3d d =
-            (ray.has_precise ? ray.precise_direction : to_double(ray.direction)).normalized();
+        const Vec3d d = direction();
         const Vec3f n = shading_normal_facing(hit, ray.direction); // the side the ray arrives on
         const Material& material = *(*scene.materials)[hit.material];
         const Interface in = interface_at(hit, ray, material.interior(), media);
@@ -288,7 +301,19 @@ class WhittedIntegrator final : public Integrator {
             result += lobe.weight * traced;
             if (lobe.replaces >= 0 && lobe.replaces < 32) dropped |= 1u << lobe.replaces;
         }
-        return result * along;
+        return fogged(result * along, ray, hit, scene, media);
+    }
+
+    // The fog of the scene over the segment just travelled, if it lies outside every object
+    // (POV-Ray's fog does not reach inside solid objects: reference manual §3.4.3.3).
+    static Color fogged(const Color& c, const Ray& ray, const Hit& hit, const ShadingScene& scene,
+                        const MediumStack& media) {
+        if (!scene.fog || media.current().interior) return c;
+        const Vec3d d = to_double(ray.direction);
+        const double length = d.length();
+        const double travelled = hit.valid() ? double(hit.t) * length : INFINITY;
+        return scene.fog->apply(
+            c, scene.fog->kept(to_double(ray.origin) + scene.render_origin, d / length, travelled));
     }
 
     // Continuations allowed along one chain of rays: with max_depth ≤ 256 this keeps the

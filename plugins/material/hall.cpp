@@ -76,7 +76,9 @@ class HallMaterial final : public Material {
             const float cos_l = n.dot(ls.direction);
             const bool front = cos_l > 0.0f;
             const bool wants_front = front && (terms.diffuse || terms.highlights);
-            const bool wants_back = !front && refracted && terms.transmitted_highlights;
+            // A shadowless (fill) light adds only diffuse light: no highlights either way.
+            const bool wants_back =
+                !front && refracted && terms.transmitted_highlights && !ls.shadowless;
             if (!wants_front && !wants_back) continue;
             // A light behind a transmitting surface is seen through it: its shadow ray leaves
             // on the far side.
@@ -85,7 +87,7 @@ class HallMaterial final : public Material {
             if (light_in.max_band() <= 0.0f) continue;
             if (front) {
                 if (terms.diffuse) result += light_in * diffuse * cos_l;
-                if (terms.highlights && specular.max_band() > 0.0f) {
+                if (terms.highlights && !ls.shadowless && specular.max_band() > 0.0f) {
                     const Vec3f h = (ls.direction + v).normalized();
                     const float cos_h = std::max(0.0f, n.dot(h));
                     const Color fh = fresnel_reflectance(m_k.fresnel, ls.direction.dot(h),

@@ -216,8 +216,10 @@ class PbrMaterial final : public Material {
                         lobe_albedo(m_f0_dielectric[b], m_f90_dielectric, n_l, roughness);
                     diffuse = diffuse_v[b] * (1.0 - e_l) / mean_left[b];
                 }
-                const double specular =
-                    terms.highlights ? k_pi * schlick(f0[b], f90[b], v_h) * d * vis : 0.0;
+                // A shadowless (fill) light lights only the diffuse term.
+                const double specular = terms.highlights && !ls.shadowless
+                                            ? k_pi * schlick(f0[b], f90[b], v_h) * d * vis
+                                            : 0.0;
                 scattered[b] = static_cast<float>((diffuse + specular) * n_l);
             }
             result += light_in * scattered;

@@ -124,7 +124,8 @@ class PovrayMaterial final : public Material {
             if (light_in.max_band() <= 0.0f) continue;
             if (terms.diffuse && pf.diffuse > 0.0f)
                 result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
-            if (!terms.highlights) continue;
+            // A shadowless (fill) light adds no phong or specular highlight (povray-3.7.md §2).
+            if (!terms.highlights || ls.shadowless) continue;
             const Color tint = metallic_tint(pf.metallic, c, cos_l);
             if (pf.phong > 0.0f) {
                 const float cos_r = rv.dot(ls.direction);

@@ -49,7 +49,8 @@ class Exporter {
     void warn(const SourceLoc& loc, const std::string& what, const std::string& why) {
         m_out.warnings.push_back(loc.to_string() + ": " + what + ": " + why);
     }
-    std::string pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
+    // `owner` names what the pigment belongs to in warnings ("material \"glass\"", "sky").
+    std::string pigment(const ParamValues& p, const std::string& key, const std::string& owner,
                         const std::string& filter_transmit);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent);
@@ -59,8 +60,8 @@ class Exporter {
     std::vector<std::string> m_material_ids;
 };
 
-std::string Exporter::pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
-                              const std::string& filter_transmit) {
+std::string Exporter::pigment(const ParamValues& p, const std::string& key,
+                              const std::string& owner, const std::string& filter_transmit) {
     const ParamValue& v = p.value(key);
     if (auto c = std::get_if<Color>(&v))
         return "pigment { rgb <" + num((*c)[0]) + ", " + num((*c)[1]) + ", " + num((*c)[2]) + ">" +
@@ -79,7 +80,7 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key, cons
                    rgb(td.params.color("color2")) + ft + " scale " + num(td.params.number("size")) +
                    " }";
         }
-        warn(td.loc, "material \"" + m.name + "\" " + key,
+        warn(td.loc, owner + " " + key,
              "texture \"" + td.type + "\" has no POV-Ray equivalent here; exported as grey 0.5");
         return "pigment { rgb 0.5" + filter_transmit + " }";
     }
@@ -95,7 +96,7 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
     if (m.type == "povray") {
         const std::string ft =
             " filter " + num(p.number("filter")) + " transmit " + num(p.number("transmit"));
-        pig = pigment(p, "pigment", m, ft);
+        pig = pigment(p, "pigment", "material \"" + m.name + "\"", ft);
         const bool fresnel = p.boolean("fresnel");
         const Color rmax = p.color("reflection");
         const Color rmin = p.given("reflection_min") ? p.color("reflection_min")
@@ -126,7 +127,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         const double ior = p.number("ior");
         const bool transmits = kt.max_band() > 0.0f;
         const double t = (kt[0] + kt[1] + kt[2]) / 3.0;
-        pig = pigment(p, "color", m, transmits ? " transmit " + num(t) : "");
+        pig = pigment(p, "color", "material \"" + m.name + "\"",
+                      transmits ? " transmit " + num(t) : "");
         if (transmits && (kt[0] != kt[1] || kt[1] != kt[2]))
             warn(m.loc, what,
                  "coloured transmission exported as its mean (POV-Ray transmit is grey)");
@@ -258,6 +260,26 @@ PovExport Exporter::run() {
        << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1 << " adc_bailout "
        << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
        << "background { " << rgb(m_scene.background) << " }\n";
+    if (m_scene.sky) {
+        // The sky texture, looked up at the ray direction, is POV-Ray's sky_sphere pigment.
+        auto desc = std::make_shared<TextureDesc>();
+        desc->type = m_scene.sky->type;
+        desc->params = m_scene.sky->params;
+        desc->loc = m_scene.sky->loc;
+        ParamValues holder;
+        holder.set("texture", TextureDescPtr(std::move(desc)));
+        os << "sky_sphere { " << pigment(holder, "texture", "sky", "") << " }\n";
+    }
+    if (m_scene.fog) {
+        const Fog& f = *m_scene.fog;
+        os << "fog { fog_type " << (f.ground ? 2 : 1) << " distance " << num(f.distance)
+           << " color rgbft <" << num(f.color[0]) << ", " << num(f.color[1]) << ", "
+           << num(f.color[2]) << ", " << num(f.filter) << ", " << num(f.transmit) << ">";
+        if (f.ground)
+            os << " fog_offset " << num(f.offset) << " fog_alt " << num(f.altitude) << " up "
+               << vec(f.up);
+        os << " }\n";
+    }
 
     // Camera: explicit vectors (povray-3.7.md §1, option A).
     const CameraDesc& c = m_scene.camera;
@@ -290,7 +312,6 @@ PovExport Exporter::run() {
                    << num(p.number("fade_power"));
             else if (falloff == "inverse_square")
                 warn(l.loc, what, "1/d² falloff has no POV-Ray equivalent; exported without fade");
-            os << " }\n";
         } else if (l.type == "spot") {
             os << "light_source { " << vec(p.vec3("position")) << " color "
                << rgb(p.color("intensity")) << " spotlight point_at " << vec(p.vec3("point_at"))
@@ -304,16 +325,17 @@ PovExport Exporter::run() {
                    << num(p.number("fade_power"));
             if (p.string("profile") != "povray")
                 warn(l.loc, what, "the glTF cone profile is exported as POV-Ray's smoothstep");
-            os << " }\n";
         } else if (l.type == "directional") {
             const Vec3d d = p.vec3("direction").normalized();
             os << "light_source { " << vec(d * -1e6) << " color " << rgb(p.color("intensity"))
-               << " parallel point_at <0, 0, 0> }\n";
+               << " parallel point_at <0, 0, 0>";
             warn(l.loc, what,
                  "POV-Ray's parallel light stops shadow rays 1e6 away (glint: unbounded)");
         } else {
             warn(l.loc, what, "no POV-Ray equivalent; left out");
+            continue;
         }
+        os << (p.boolean("shadowless") ? " shadowless }\n" : " }\n");
     }
 
     for (std::size_t i = 0; i < m_scene.materials.size(); ++i)

@@ -49,10 +49,22 @@ ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry&
                 ? nullptr
                 : lookup(registry, PluginKind::material, m)
                       .make_material(with_textures(m.params, registry, context, m.loc), context));
-    for (const PluginDesc& l : scene.lights)
+    for (const PluginDesc& l : scene.lights) {
         out.lights.push_back(lookup(registry, PluginKind::light, l).make_light(l.params, context));
+        out.lights.back()->set_shadowless(l.params.boolean("shadowless"));
+    }
     out.integrator = lookup(registry, PluginKind::integrator, scene.integrator)
                          .make_integrator(scene.integrator.params, context);
+    if (scene.sky) {
+        // The sky is a texture description like a texturable parameter's: build it that way.
+        auto desc = std::make_shared<TextureDesc>();
+        desc->type = scene.sky->type;
+        desc->params = scene.sky->params;
+        desc->loc = scene.sky->loc;
+        ParamValues holder;
+        holder.set("sky", TextureDescPtr(std::move(desc)));
+        out.sky = with_textures(holder, registry, context, scene.sky->loc).texture("sky");
+    }
     return out;
 }
 

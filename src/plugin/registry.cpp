@@ -20,6 +20,17 @@ bool is_type_name(const std::string& s) {
     });
 }
 
+// The parameter every light takes (Light::shadowless): POV-Ray's `shadowless` fill light.
+ParamSpec shadowless_param() {
+    ParamSpec spec;
+    spec.name = "shadowless";
+    spec.type = ParamType::boolean;
+    spec.default_value = false;
+    spec.doc = "a fill light: casts no shadows and lights only the diffuse term, with no "
+               "highlights (POV-Ray's shadowless)";
+    return spec;
+}
+
 } // namespace
 
 const char* to_string(PluginKind kind) {
@@ -86,6 +97,7 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
     info.type = d->type;
     info.doc = d->doc ? d->doc : "";
     if (d->params) info.params = *d->params;
+    if (info.kind == PluginKind::light) info.params.push_back(shadowless_param());
     if (d->presets) info.presets = *d->presets;
     info.file = path;
     info.make_material = d->make_material;

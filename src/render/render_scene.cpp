@@ -172,6 +172,8 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
+    rs->sky = std::move(shading.sky);
+    rs->fog = scene.fog;
     for (const auto& m : rs->materials)
         rs->has_transmission = rs->has_transmission || (m && m->transmits());
 

@@ -69,6 +69,7 @@ class SceneValidator {
     void read_materials(const ir::Node& node, SceneDesc& scene);
     void read_definitions(const ir::Node& node, SceneDesc& scene);
     void read_lights(const ir::Node& node, SceneDesc& scene);
+    std::optional<Fog> read_fog(const ir::Node& node);
     std::optional<ShapeDesc> read_shape(const ir::Node& node, const std::string& context,
                                         bool inside_definition);
     Mat4d read_transform(const ir::Node& node, const std::string& context);
@@ -122,6 +123,11 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     if (const ir::Node* n = top.get("quality")) scene.quality = read_quality(*n, m_diagnostics);
     if (const ir::Node* n = top.get("camera")) read_camera(*n, scene);
     scene.background = top.color("background", Color(0.0f), 0.0, 1e18);
+    if (const ir::Node* n = top.get("sky")) {
+        ObjectReader reader(*n, "sky", m_diagnostics);
+        if (reader.is_map()) scene.sky = validate_plugin(reader, PluginKind::texture, m_registry);
+    }
+    if (const ir::Node* n = top.get("fog")) scene.fog = read_fog(*n);
     if (const ir::Node* n = top.get("materials")) read_materials(*n, scene);
 
     {
@@ -364,6 +370,31 @@ void SceneValidator::read_materials(const ir::Node& node, SceneDesc& scene) {
         m_material_index[entry.key] = static_cast<std::uint32_t>(scene.materials.size());
         scene.materials.push_back(std::move(*desc));
     }
+}
+
+// fog: POV-Ray's fog (include/glint/render/fog.h, docs/scene-format.md "fog").
+std::optional<Fog> SceneValidator::read_fog(const ir::Node& node) {
+    ObjectReader r(node, "fog", m_diagnostics);
+    if (!r.is_map()) return std::nullopt;
+    Fog fog;
+    if (!r.has("distance")) r.error("distance", "missing (expected the fog distance, > 0)");
+    fog.distance = r.positive_number("distance", 1.0, 1e15);
+    fog.color = r.color("color", Color(0.0f), 0.0, 1e6);
+    fog.filter = static_cast<float>(r.number("filter", 0.0, 0.0, 1.0));
+    fog.transmit = static_cast<float>(r.number("transmit", 0.0, 0.0, 1.0));
+    const std::string type = r.string("type", "constant");
+    if (type != "constant" && type != "ground")
+        r.error("type", "unknown value \"" + type + "\" (expected one of: constant, ground)");
+    fog.ground = type == "ground";
+    fog.offset = r.number("offset", 0.0, -1e15, 1e15);
+    fog.altitude = r.positive_number("altitude", 1.0, 1e15);
+    const Vec3d up = r.vec3("up", Vec3d(0.0, 1.0, 0.0));
+    if (!(up.length() > 0.0))
+        r.error("up", "zero vector (expected the direction heights are measured along)");
+    else
+        fog.up = up.normalized();
+    r.finish();
+    return fog;
 }
 
 void SceneValidator::read_lights(const ir::Node& node, SceneDesc& scene) {

@@ -124,3 +124,34 @@ TEST(Lights, ShadowThroughGlassIncludesFresnelAndAbsorption) {
     const Film f = test::render_film(s);
     EXPECT_NEAR(f.pixel(16, 16)[0], 0.96f * 0.96f * 0.5f, 1e-6f);
 }
+
+// POV-Ray's `shadowless` (povray-3.7.md §2): a fill light is not shadowed and adds no
+// highlight. A sphere between the light and the plane shadows the ordinary light only.
+TEST(Lights, ShadowlessLightsAreNeverShadowedAndAddNoHighlights) {
+    // The light at (1, 0, 2); the sphere halfway along the shadow ray of the centre pixel, off
+    // the camera's line of sight (0.5 from the axis, radius 0.3).
+    const std::string blocker = "  - {type: sphere, center: [0.5, 0, 1], radius: 0.3}\n";
+    auto centre = [&](const std::string& light) {
+        return test::render_film(plane_scene(light, blocker)).pixel(16, 16)[0];
+    };
+    const std::string off_axis = "  - {type: point, position: [1, 0, 2], intensity: 3";
+    EXPECT_EQ(centre(off_axis + "}\n"), 0.0f); // in the sphere's shadow
+    EXPECT_NEAR(centre(off_axis + ", shadowless: true}\n"), 3.0 * 2.0 / std::sqrt(5.0),
+                2e-6); // N·L = 2/√5, unshadowed
+    const std::string light = "  - {type: point, position: [0, 0, 2], intensity: 3";
+    // A POV-Ray phong highlight seen head-on (the light straight above, so the mirrored view
+    // ray points at it: cos = 1): present from an ordinary light, absent from a fill light,
+    // whose diffuse term k_d·C·(N·L)·I stays.
+    auto shiny = [&](const std::string& l) {
+        const std::string scene =
+            "glint: 1\nimage: {resolution: [33, 33]}\n"
+            "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+            "materials: {shiny: {type: povray, pigment: 0.5, ambient: 0, diffuse: 1, phong: 1, "
+            "phong_size: 10}}\n"
+            "shapes:\n  - {type: plane, normal: [0, 0, 1], material: shiny}\nlights:\n" +
+            l;
+        return test::render_film(scene).pixel(16, 16)[0];
+    };
+    EXPECT_NEAR(shiny(light + ", shadowless: true}\n"), 0.5f * 3.0f, 1e-5f);
+    EXPECT_NEAR(shiny(light + "}\n"), 0.5f * 3.0f + 3.0f, 1e-4f); // + phong·cos^10·I
+}

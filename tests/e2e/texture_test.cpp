@@ -140,3 +140,36 @@ TEST(Textures, MissingImageIsAMissingInputWithItsLocation) {
                   "test.yaml:3:26: error: image texture \"/nonexistent/t.png\": does not exist");
     }
 }
+
+// The sky (POV-Ray's sky_sphere): rays that hit nothing see the texture at their unit
+// direction. A 90° camera at the origin looking down −z: the pixel (c, r) looks along
+// normalize(2(c + ½)/33 − 1, 1 − 2(r + ½)/33, −1); a solid checker of size ½ on that point.
+TEST(Textures, SkyIsTheTextureAtTheRayDirection) {
+    const Film f = test::render_film(
+        "glint: 1\nimage: {resolution: [33, 33]}\n"
+        "camera: {position: [0, 0, 0], look_at: [0, 0, -1], fov: 90}\n"
+        "background: [1, 0, 0]\n"
+        "sky: {type: checker, size: 0.5, color1: [0.1, 0.2, 0.3], color2: [0.9, 0.8, 0.7]}\n");
+    int checked = 0;
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            const Vec3d d = Vec3d(2.0 * (c + 0.5) / 33.0 - 1.0, 1.0 - 2.0 * (r + 0.5) / 33.0, -1.0)
+                                .normalized();
+            const Vec3d cell_point = d / 0.5;
+            bool near_edge = false;
+            for (int i = 0; i < 3; ++i)
+                near_edge =
+                    near_edge || std::fabs(cell_point[i] - std::round(cell_point[i])) < 1e-3;
+            if (near_edge) continue;
+            const long long cell = static_cast<long long>(
+                std::floor(cell_point.x) + std::floor(cell_point.y) + std::floor(cell_point.z));
+            const float expected = (cell & 1) ? 0.9f : 0.1f;
+            ASSERT_NEAR(f.pixel(c, r)[0], expected, 1e-6f) << c << "," << r;
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+    // Without a sky, the background colour.
+    const Film plain = test::render_film("glint: 1\nimage: {resolution: [4, 4]}\n"
+                                         "background: [0.25, 0.5, 0.75]\n");
+    EXPECT_EQ(plain.pixel(1, 1)[2], 0.75f);
+}

@@ -366,6 +366,28 @@ TEST(PovRender, WorkingSpacesOfAssumedGammaAndLegacyScenesMatchPovRay) {
     }
 }
 
+// sky_sphere (a checker seen directly and in a mirror), shadowless lights (no shadow, no
+// highlight) and ground fog with transmit (on camera and reflected rays): both renderers read
+// tests/data/pov/sky_fill.pov and fog.pov as they are.
+TEST(PovRender, SkySphereFillLightsAndFogMatchPovRay) {
+    const fs::path dir = scratch("atmosphere");
+    for (const char* name : {"sky_fill", "fog"}) {
+        SCOPED_TRACE(name);
+        const std::string scene = (k_data / (std::string(name) + ".pov")).string();
+        ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                      (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+                  0);
+        ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                      (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+                  0);
+        const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+        const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+        const DiffMetrics m = compare_images(a, b, DiffTolerance{2e-3, 0.002, 5e-4});
+        EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                            << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    }
+}
+
 TEST(PovImport, TheYamlItWritesRendersTheSamePixels) {
     const fs::path dir = scratch("import");
     const std::string scene = (k_data / "mixed.pov").string();

@@ -13,6 +13,7 @@ struct ShadingObjects {
     std::vector<std::unique_ptr<Material>> materials; // indexed like SceneDesc::materials
     std::vector<std::unique_ptr<Light>> lights;
     std::unique_ptr<Integrator> integrator;
+    TexturePtr sky; // the scene's sky texture, or null
 };
 
 ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry& registry,

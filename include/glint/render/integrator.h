@@ -3,9 +3,12 @@
 // against the committed scene, the material and light tables, the background.
 #include "glint/accel/ray.h"
 #include "glint/core/color.h"
+#include "glint/render/fog.h"
 #include "glint/render/light.h"
 #include "glint/render/material.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -66,11 +69,28 @@ struct ShadingScene {
     const std::vector<std::unique_ptr<Material>>* materials = nullptr;
     const std::vector<std::unique_ptr<Light>>* lights = nullptr;
     Color background;
+    const Texture* sky = nullptr; // looked up by direction instead of `background`, if set
+    const Fog* fog = nullptr;     // blended into every ray outside objects, if set
     // Some material transmits: integrators need refraction rays, a medium stack and attenuated
     // shadow rays only then.
     bool has_transmission = false;
     Vec3d render_origin;                       // world = render + render_origin, for textures
     std::vector<ContainingSolid> camera_media; // solids containing the camera position
+
+    // What a ray that hits nothing sees, arriving along the unit `direction`: the sky texture at
+    // the point `direction` of the unit sphere (POV-Ray's sky_sphere: its pigment evaluated at
+    // the normalised ray direction, reference manual §3.4.3.4), with uv as a sphere hit's
+    // (u = 1/2 + atan2(z, x)/2π, v = acos(y)/π), or else the background colour.
+    Color miss(const Vec3d& direction) const {
+        if (!sky) return background;
+        TextureContext at{direction, 0.0f, 0.0f};
+        if (sky->uses_uv()) {
+            constexpr double pi = 3.141592653589793;
+            at.u = static_cast<float>(0.5 + std::atan2(direction.z, direction.x) / (2.0 * pi));
+            at.v = static_cast<float>(std::acos(std::clamp(direction.y, -1.0, 1.0)) / pi);
+        }
+        return sky->eval(at);
+    }
 
     SurfacePoint surface_point(const Hit& hit, const Vec3f& normal, const Vec3f& outgoing) const {
         return SurfacePoint{hit.position, normal, outgoing,

@@ -8,6 +8,7 @@
 #include "glint/scene/scene_desc.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace glint {
@@ -22,12 +23,15 @@ struct RenderScene {
     std::vector<std::unique_ptr<Light>> lights;
     std::unique_ptr<Integrator> integrator;
     Color background;
+    TexturePtr sky; // replaces the background when set
+    std::optional<Fog> fog;
     bool has_transmission = false;
     std::vector<ContainingSolid> camera_media;
     std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
-        return ShadingScene{accel.get(),      &materials,    &lights,     background,
+        return ShadingScene{accel.get(),      &materials,    &lights,
+                            background,       sky.get(),     fog ? &*fog : nullptr,
                             has_transmission, render_origin, camera_media};
     }
 };

@@ -8,6 +8,7 @@
 #include "glint/geometry/subdivision.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
+#include "glint/render/fog.h"
 #include "glint/scene/ir.h"
 
 #include <cstdint>
@@ -121,6 +122,10 @@ struct SceneDesc {
     QualityDesc quality;
     CameraDesc camera;
     Color background{0.0f};
+    // A texture seen by rays that hit nothing, looked up at the ray's unit direction (POV-Ray's
+    // sky_sphere); it replaces `background` when given.
+    std::optional<PluginDesc> sky;
+    std::optional<Fog> fog;            // POV-Ray's fog over every ray outside objects
     std::vector<PluginDesc> materials; // index 0 is the default material
     std::vector<PluginDesc> lights;
     PluginDesc integrator;

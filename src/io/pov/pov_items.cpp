@@ -208,6 +208,99 @@ Value Reader::any_value() {
     return object(k);
 }
 
+// sky_sphere { pigment {…} … transforms } (reference manual §3.4.3.4 "Sky Sphere"): the
+// pigment is looked up at the ray direction of every ray that hits nothing. Several pigments are
+// layered by their filter/transmit, which glint's single sky texture does not express.
+void Reader::sky_sphere_block(const Token& keyword) {
+    expect("{", "after sky_sphere");
+    begin_item();
+    Pigment sky;
+    int pigments = 0;
+    Mat4d transforms;
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind == TokenKind::end) fail(t.loc, "sky_sphere is not closed (expected '}')");
+        if (Mat4d m; transform_modifier(t, m)) {
+            transforms = transforms * m;
+            continue;
+        }
+        if (t.is_word("pigment")) {
+            if (++pigments == 2) unsupported(t, "sky_sphere with several pigments");
+            Pigment p = pigment_block(Pigment{});
+            if (pigments == 1) sky = std::move(p);
+        } else if (t.is_word("emission")) {
+            // POV-Ray 3.7.1's brightness factor; 1 (no change) is the only value glint reads.
+            const Vector e = color();
+            if (e.c[0] != 1.0 || e.c[1] != 1.0 || e.c[2] != 1.0)
+                unsupported(t, "sky_sphere emission");
+        } else {
+            fail(t.loc, "expected pigment, a transform or '}' in sky_sphere, got " + t.describe());
+        }
+    }
+    // Later transforms move the pattern with the sphere, as an object's do its texture.
+    sky.transform = sky.transform * transforms;
+    const Uses mine = end_item();
+    sky.uses.insert(sky.uses.end(), mine.begin(), mine.end());
+    record(sky.uses);
+    m_scene.sky = std::move(sky);
+    m_scene.sky_loc = keyword.loc;
+}
+
+// fog { fog_type N distance D COLOR fog_offset O fog_alt A up <v> transforms } (reference
+// manual §3.4.3.3). Turbulence, and several fogs layered, are beyond glint's one smooth fog.
+void Reader::fog_block(const Token& keyword) {
+    expect("{", "after fog");
+    begin_item();
+    if (m_scene.fog) unsupported(keyword, "several fogs");
+    Fog fog;
+    fog.loc = keyword.loc;
+    for (;;) {
+        const Token& k = peek();
+        if (k.is("}")) {
+            next();
+            break;
+        }
+        if (k.kind == TokenKind::end) fail(k.loc, "fog is not closed (expected '}')");
+        const std::string w = k.kind == TokenKind::identifier ? k.text : "";
+        if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0) {
+            fog.color = color();
+            continue;
+        }
+        const Token t = next();
+        if (Mat4d m; transform_modifier(t, m)) {
+            fog.up = transform_vector(m, fog.up); // translations do not move "up"
+        } else if (w == "fog_type") {
+            const double type = number();
+            if (type != 1.0 && type != 2.0)
+                fail(t.loc, "expected fog_type 1 (constant) or 2 (ground)");
+            fog.type = static_cast<int>(type);
+        } else if (w == "distance") {
+            fog.distance = number();
+        } else if (w == "fog_offset") {
+            fog.offset = number();
+        } else if (w == "fog_alt") {
+            fog.altitude = number();
+        } else if (w == "up") {
+            fog.up = vec3();
+        } else if (w == "turbulence") {
+            unsupported(t, "fog turbulence");
+            (void)vec3();
+        } else if (w == "turb_depth" || w == "omega" || w == "lambda" || w == "octaves") {
+            (void)number(); // only turbulence reads them
+        } else {
+            fail(t.loc, "expected a fog item (fog_type, distance, a colour, fog_offset, fog_alt, "
+                        "up, a transform) or '}', got " +
+                            t.describe());
+        }
+    }
+    if (fog.type == 2 && !(fog.altitude > 0.0)) unsupported(keyword, "ground fog with fog_alt 0");
+    if (!(fog.up.length() > 0.0)) fail(keyword.loc, "fog up vector is zero");
+    record(end_item());
+    // POV-Ray treats distance 0 as "fog off" (manual §3.4.3.3).
+    if (fog.distance != 0.0 && !m_scene.fog) m_scene.fog = fog;
+}
+
 void Reader::statement(const Token& t) {
     if (t.is(";")) return;
     if (t.kind != TokenKind::identifier)
@@ -227,8 +320,11 @@ void Reader::statement(const Token& t) {
         expect("{", "after background");
         m_scene.background = color();
         expect("}", "to close background");
-    } else if (w == "sky_sphere" || w == "fog" || w == "rainbow" || w == "media" ||
-               w == "photons" || w == "radiosity") {
+    } else if (w == "sky_sphere") {
+        sky_sphere_block(t);
+    } else if (w == "fog") {
+        fog_block(t);
+    } else if (w == "rainbow" || w == "media" || w == "photons" || w == "radiosity") {
         unsupported(t, w);
         skip_block(t);
     } else if (w == "default") {
@@ -692,8 +788,10 @@ Light Reader::light_block() {
             l.fade_distance = number();
         } else if (w == "fade_power") {
             l.fade_power = number();
-        } else if (w == "shadowless" || w == "cylinder") {
-            unsupported(t, w == "cylinder" ? "cylinder light" : "shadowless light");
+        } else if (w == "shadowless") {
+            l.shadowless = true;
+        } else if (w == "cylinder") {
+            unsupported(t, "cylinder light");
         } else if (w == "area_light") {
             unsupported(t, "area_light");
             (void)vec3();

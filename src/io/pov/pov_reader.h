@@ -23,6 +23,10 @@ struct PovScene {
     };
     std::vector<Placed> objects;
     Vector background{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    // sky_sphere: its pigment (transforms included), seen by rays that hit nothing.
+    std::optional<Pigment> sky;
+    SourceLoc sky_loc;
+    std::optional<Fog> fog;
     Vector ambient_light{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
     std::optional<double> assumed_gamma;
     int max_trace_level = 5;
@@ -142,6 +146,8 @@ class Reader {
     Camera camera_block();
     Light light_block();
     void global_settings();
+    void sky_sphere_block(const Token& keyword);
+    void fog_block(const Token& keyword);
     void skip_block(const Token& keyword);
     void skip_rest(const Token& from);
     void unsupported(const Token& t, const std::string& feature);

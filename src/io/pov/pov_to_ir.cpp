@@ -289,6 +289,31 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     put(*doc, "camera", c);
 
     put(*doc, "background", rgb(m_scene.background, top));
+    if (m_scene.sky) {
+        ir::NodePtr sky = pigment(*m_scene.sky, m_scene.sky_loc);
+        if (sky->kind != ir::NodeKind::map) { // a plain colour: the constant texture
+            auto constant = node(ir::NodeKind::map, m_scene.sky_loc);
+            put(*constant, "type", word("constant", m_scene.sky_loc));
+            put(*constant, "color", sky);
+            sky = constant;
+        }
+        put(*doc, "sky", sky);
+    }
+    if (m_scene.fog) {
+        const Fog& f = *m_scene.fog;
+        auto fog = node(ir::NodeKind::map, f.loc);
+        put(*fog, "type", word(f.type == 2 ? "ground" : "constant", f.loc));
+        put(*fog, "distance", num(f.distance, f.loc));
+        put(*fog, "color", rgb(f.color, f.loc));
+        put(*fog, "filter", num(f.color.c[3], f.loc));
+        put(*fog, "transmit", num(f.color.c[4], f.loc));
+        if (f.type == 2) {
+            put(*fog, "offset", num(f.offset, f.loc));
+            put(*fog, "altitude", num(f.altitude, f.loc));
+            put(*fog, "up", vec(f.up, f.loc));
+        }
+        put(*doc, "fog", fog);
+    }
     auto integ = node(ir::NodeKind::map, top);
     put(*integ, "type", word("whitted", top));
     // POV-Ray counts the camera ray as level 1 (povray-3.7.md §4.5).
@@ -337,6 +362,7 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
                 put(*n, "fade_power", num(l.fade_power, loc));
             }
         }
+        if (l.shadowless) put(*n, "shadowless", word("true", loc));
         lights->items.push_back(n);
     }
     if (!m_materials->entries.empty()) put(*doc, "materials", m_materials);

@@ -105,7 +105,17 @@ struct Light {
     Vec3d position{0, 0, 0}, point_at{0, 0, 1};
     Vector color{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
     double radius = 30.0, falloff = 45.0, tightness = 0.0, fade_distance = 0.0, fade_power = 0.0;
+    bool shadowless = false;
     Uses uses;
+    SourceLoc loc;
+};
+
+// fog { … } (reference manual §3.4.3.3).
+struct Fog {
+    int type = 1; // 1 constant, 2 ground
+    double distance = 0.0, offset = 0.0, altitude = 0.0;
+    Vector color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    Vec3d up{0, 1, 0};
     SourceLoc loc;
 };
 
