@@ -3,7 +3,9 @@
 // POV-Ray adds no tolerance; points 1e-6 past a cell edge already take the next cell);
 // `uv` uses the surface parameterisation, (⌊u⌋ + ⌊v⌋) mod 2. Hit points on planes are
 // projected exactly onto the plane, so a plane at an integer coordinate does not flicker.
+// `transform` places the solid pattern: it is evaluated at inverse(transform)·p.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/pattern.h"
 
 #include <cmath>
 
@@ -13,8 +15,9 @@ using namespace glint;
 
 class CheckerTexture final : public Texture {
   public:
-    CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv)
-        : m_even(std::move(even)), m_odd(std::move(odd)), m_inv_size(1.0 / size), m_uv(uv) {}
+    CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv, const Mat4d& transform)
+        : m_even(std::move(even)), m_odd(std::move(odd)), m_inv_size(1.0 / size), m_uv(uv),
+          m_space(transform) {}
 
     Color eval(const TextureContext& c) const override {
         long long cell = 0;
@@ -22,7 +25,7 @@ class CheckerTexture final : public Texture {
             cell =
                 static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
         } else {
-            const Vec3d p = c.position * m_inv_size;
+            const Vec3d p = m_space(c.position) * m_inv_size;
             cell = static_cast<long long>(std::floor(p.x) + std::floor(p.y) + std::floor(p.z));
         }
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
@@ -33,6 +36,7 @@ class CheckerTexture final : public Texture {
     TexturePtr m_even, m_odd;
     double m_inv_size;
     bool m_uv;
+    PatternSpace m_space;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -72,11 +76,13 @@ const std::vector<ParamSpec> k_params = {
      {"solid", "uv"},
      false,
      false},
+    texture_transform_param(),
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
     return std::make_unique<CheckerTexture>(p.texture("color1"), p.texture("color2"),
-                                            p.number("size"), p.string("mapping") == "uv");
+                                            p.number("size"), p.string("mapping") == "uv",
+                                            p.transform("transform"));
 }
 
 PluginDescriptor descriptor() {

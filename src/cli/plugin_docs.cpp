@@ -28,6 +28,14 @@ std::string value_text(const ParamValue& v) {
     }
     if (auto p = std::get_if<Vec3d>(&v))
         return "[" + number_text(p->x) + ", " + number_text(p->y) + ", " + number_text(p->z) + "]";
+    if (std::holds_alternative<Mat4d>(v)) return "[]"; // only the identity is a default
+    if (auto m = std::get_if<ColorMap>(&v)) {
+        std::string out;
+        for (const ColorMapEntry& e : *m)
+            out += (out.empty() ? "" : ", ") +
+                   ("[" + number_text(e.value) + ", " + value_text(ParamValue(e.color)) + "]");
+        return "[" + out + "]";
+    }
     return "\"" + std::get<std::string>(v) + "\"";
 }
 
@@ -47,6 +55,10 @@ std::string range_text(const ParamSpec& spec) {
     }
     case ParamType::boolean:
         return "true, false";
+    case ParamType::transform:
+        return "operations";
+    case ParamType::color_map:
+        return "1 to 256 [value, colour or texture], values in [0, 1], non-decreasing";
     }
     return "";
 }
@@ -85,6 +97,14 @@ std::string json_value(const ParamValue& v) {
     }
     if (auto p = std::get_if<Vec3d>(&v))
         return "[" + json_number(p->x) + ", " + json_number(p->y) + ", " + json_number(p->z) + "]";
+    if (std::holds_alternative<Mat4d>(v)) return "[]";
+    if (auto m = std::get_if<ColorMap>(&v)) {
+        std::string out;
+        for (const ColorMapEntry& e : *m)
+            out += (out.empty() ? "" : ", ") +
+                   ("[" + json_number(e.value) + ", " + json_value(ParamValue(e.color)) + "]");
+        return "[" + out + "]";
+    }
     return json_string(std::get<std::string>(v));
 }
 
@@ -123,6 +143,19 @@ std::string json_param(const ParamSpec& p) {
                "\"number\"" +
                json_range(-p.max, p.max) + "}";
         break;
+    case ParamType::transform:
+        type = "\"$ref\": \"#/$defs/transform\"";
+        break;
+    case ParamType::color_map: {
+        const std::string item = "{\"type\": \"number\"" + json_range(p.min, p.max) + "}";
+        type = "\"type\": \"array\", \"minItems\": 1, \"maxItems\": 256, \"items\": {\"type\": "
+               "\"array\", \"prefixItems\": [{\"type\": \"number\", \"minimum\": 0, \"maximum\": "
+               "1}, {\"oneOf\": [" +
+               item +
+               ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, \"items\": " + item +
+               "}, {\"$ref\": \"#/$defs/texture\"}]}], \"minItems\": 2, \"maxItems\": 2}";
+        break;
+    }
     }
     return json_string(p.name) + ": {\"title\": " + json_string(p.name) +
            ", \"description\": " + json_string(p.doc) +

@@ -18,20 +18,27 @@ const PluginInfo& lookup(const PluginRegistry& registry, PluginKind kind, const 
 ParamValues with_textures(const ParamValues& params, const PluginRegistry& registry,
                           const CreateContext& context, const SourceLoc& loc) {
     ParamValues out = params;
-    for (auto& [name, value] : out.values()) {
-        auto desc = std::get_if<TextureDescPtr>(&value);
-        if (!desc) continue;
-        const SourceLoc& at = (*desc)->loc.file.empty() ? loc : (*desc)->loc;
-        const PluginDesc tex{(*desc)->type, "", (*desc)->params, at};
+    auto build = [&](const TextureDescPtr& desc) {
+        const SourceLoc& at = desc->loc.file.empty() ? loc : desc->loc;
+        const PluginDesc tex{desc->type, "", desc->params, at};
         const ParamValues inner = with_textures(tex.params, registry, context, at);
         try {
-            value =
-                TexturePtr(lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
+            return TexturePtr(
+                lookup(registry, PluginKind::texture, tex).make_texture(inner, context));
         } catch (const Error& e) {
             // Factories know what failed (a missing image, ...) but not where the scene asked.
             if (!e.diagnostics().empty() && e.diagnostics().front().loc.file.empty())
                 throw Error(e.kind(), at, e.diagnostics().front().message);
             throw;
+        }
+    };
+    for (auto& [name, value] : out.values()) {
+        if (auto desc = std::get_if<TextureDescPtr>(&value)) {
+            value = build(*desc);
+        } else if (auto map = std::get_if<ColorMap>(&value)) {
+            // A colour map's entries may be textures (POV-Ray's pigment_map).
+            for (ColorMapEntry& e : *map)
+                if (e.desc) e.texture = build(e.desc);
         }
     }
     return out;

@@ -16,6 +16,10 @@ const char* to_string(ParamType type) {
         return "vec3";
     case ParamType::string:
         return "string";
+    case ParamType::transform:
+        return "transform";
+    case ParamType::color_map:
+        return "color_map";
     }
     return "?";
 }

@@ -8,6 +8,7 @@
 #include "mesh_attributes.h"
 #include "mesh_subdivision.h"
 #include "object_reader.h"
+#include "transform_reader.h"
 #include "validate_gltf.h"
 #include "validate_plugin.h"
 #include "validate_quality.h"
@@ -492,129 +493,7 @@ void check_instance_reach(const SceneDesc& scene, Diagnostics& diagnostics) {
 }
 
 Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& context) {
-    Mat4d m; // identity
-    const std::string subject = context + " key \"transform\"";
-    if (node.kind != ir::NodeKind::sequence) {
-        m_diagnostics.error(node.loc, subject +
-                                          ": not a list (expected a list of operations "
-                                          "such as {translate: [x, y, z]}, got " +
-                                          node.describe() + ")");
-        return m;
-    }
-    for (std::size_t i = 0; i < node.items.size(); ++i) {
-        const ir::Node& op = *node.items[i];
-        const std::string op_subject = subject + "[" + std::to_string(i) + "]";
-        if (op.kind != ir::NodeKind::map || op.entries.size() != 1) {
-            m_diagnostics.error(op.loc, op_subject + ": not an operation (expected a map with one "
-                                                     "of translate, rotate, scale, matrix)");
-            continue;
-        }
-        const ir::MapEntry& e = op.entries[0];
-        const ir::Node& v = *e.value;
-        const std::string value_subject = op_subject + " " + e.key;
-        if (e.key == "translate") {
-            if (auto t = read_vec3(v, value_subject, m_diagnostics)) {
-                if (max_abs_component(*t) > k_max_coordinate) {
-                    m_diagnostics.error(v.loc, value_subject + ": out of range (expected "
-                                                               "components within +-1e+15)");
-                    continue;
-                }
-                m = m * translation(*t);
-            }
-        } else if (e.key == "scale") {
-            std::optional<Vec3d> s;
-            if (v.kind == ir::NodeKind::scalar) {
-                if (auto u = read_number(v, value_subject, m_diagnostics)) s = Vec3d(*u);
-            } else {
-                s = read_vec3(v, value_subject, m_diagnostics);
-            }
-            if (!s) continue;
-            if (s->x == 0.0 || s->y == 0.0 || s->z == 0.0) {
-                m_diagnostics.error(v.loc, value_subject + ": zero scale (expected non-zero "
-                                                           "factors; the shape would vanish)");
-                continue;
-            }
-            m = m * scaling(*s);
-        } else if (e.key == "rotate") {
-            if (v.kind == ir::NodeKind::sequence) {
-                // Euler angles in degrees, applied about x, then y, then z (as POV-Ray).
-                if (auto r = read_vec3(v, value_subject, m_diagnostics)) {
-                    if (max_abs_component(*r) > 1e6) {
-                        m_diagnostics.error(v.loc, value_subject +
-                                                       ": out of range (expected "
-                                                       "angles within +-1e+06 degrees)");
-                        continue;
-                    }
-                    m = m * rotation({1, 0, 0}, r->x) * rotation({0, 1, 0}, r->y) *
-                        rotation({0, 0, 1}, r->z);
-                }
-            } else if (v.kind != ir::NodeKind::map) {
-                m_diagnostics.error(v.loc, value_subject +
-                                               ": not a rotation (expected [rx, ry, rz] "
-                                               "in degrees or {axis: [x, y, z], angle: "
-                                               "degrees}, got " +
-                                               v.describe() + ")");
-            } else {
-                ObjectReader r(v, value_subject, m_diagnostics);
-                auto axis = r.required_vec3("axis");
-                const double angle = r.number("angle", 0.0, -1e6, 1e6);
-                r.finish();
-                if (!axis) continue;
-                if (axis->length() == 0.0) {
-                    r.error("axis", "zero vector (expected a rotation axis)");
-                    continue;
-                }
-                m = m * rotation(*axis, angle);
-            }
-        } else if (e.key == "matrix") {
-            // Written as four rows of the column-vector matrix [R t; 0 0 0 1], as in maths
-            // texts; Imath stores the transpose.
-            if (v.kind != ir::NodeKind::sequence || v.items.size() != 4) {
-                m_diagnostics.error(v.loc, value_subject +
-                                               ": not a matrix (expected 4 rows of 4 "
-                                               "numbers, got " +
-                                               v.describe() + ")");
-                continue;
-            }
-            Mat4d mm;
-            bool ok = true;
-            for (int row = 0; row < 4 && ok; ++row) {
-                const ir::Node& rn = *v.items[row];
-                if (rn.kind != ir::NodeKind::sequence || rn.items.size() != 4) {
-                    m_diagnostics.error(rn.loc, value_subject + " row " + std::to_string(row) +
-                                                    ": expected 4 numbers, got " + rn.describe());
-                    ok = false;
-                    break;
-                }
-                for (int col = 0; col < 4; ++col) {
-                    auto x = read_number(*rn.items[col], value_subject, m_diagnostics);
-                    if (!x)
-                        ok = false;
-                    else
-                        mm[col][row] = *x;
-                }
-            }
-            if (!ok) continue;
-            if (mm[0][3] != 0 || mm[1][3] != 0 || mm[2][3] != 0 || mm[3][3] != 1) {
-                m_diagnostics.error(v.loc, value_subject + ": not affine (expected the last row "
-                                                           "to be [0, 0, 0, 1])");
-                continue;
-            }
-            if (std::fabs(mm.determinant()) < 1e-300 || !std::isfinite(mm.determinant())) {
-                m_diagnostics.error(v.loc, value_subject + ": singular (expected an invertible "
-                                                           "matrix)");
-                continue;
-            }
-            m = m * mm;
-        } else {
-            m_diagnostics.error(e.key_loc, op_subject + ": unknown operation \"" + e.key +
-                                               "\" (expected one of: matrix, rotate, scale, "
-                                               "translate)");
-        }
-    }
-    if (const double factor = scale_out_of_range(m); factor != 0.0)
-        m_diagnostics.error(node.loc, subject + ": " + scale_range_problem(factor));
-    return m;
+    return read_transform_ops(node, context + " key \"transform\"", m_diagnostics);
 }
 
 std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const std::string& ctx,

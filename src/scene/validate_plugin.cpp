@@ -1,8 +1,78 @@
 #include "validate_plugin.h"
 
+#include "transform_reader.h"
+
 #include <algorithm>
 
 namespace glint {
+
+namespace {
+
+// A color_map parameter: a list of 1 to 256 entries [value, colour], the values within [0, 1]
+// and in non-decreasing order (POV-Ray's color_map, reference §3.4.6.1.2; docs/scene-format.md).
+// The colour may also be a texture (POV-Ray's pigment_map).
+ColorMap read_color_map(const ir::Node& node, const std::string& subject, const ParamSpec& spec,
+                        const PluginRegistry& registry, Diagnostics& diagnostics) {
+    ColorMap map;
+    if (node.kind != ir::NodeKind::sequence || node.items.empty() || node.items.size() > 256) {
+        diagnostics.error(node.loc, subject +
+                                        ": not a colour map (expected a list of 1 to 256 "
+                                        "entries [value, colour], got " +
+                                        node.describe() + ")");
+        return map;
+    }
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+        const ir::Node& e = *node.items[i];
+        const std::string es = subject + "[" + std::to_string(i) + "]";
+        if (e.kind != ir::NodeKind::sequence || e.items.size() != 2) {
+            diagnostics.error(e.loc,
+                              es + ": not a colour map entry (expected [value, colour], got " +
+                                  e.describe() + ")");
+            continue;
+        }
+        ColorMapEntry entry;
+        const auto value = read_number(*e.items[0], es + " value", diagnostics);
+        if (!value) continue;
+        if (*value < 0.0 || *value > 1.0) {
+            diagnostics.error(e.items[0]->loc, es + " value: out of range (expected 0 to 1, got " +
+                                                   format_number(*value) + ")");
+            continue;
+        }
+        if (!map.empty() && *value < map.back().value) {
+            diagnostics.error(e.items[0]->loc,
+                              es +
+                                  " value: smaller than the entry before it (expected values in "
+                                  "non-decreasing order, got " +
+                                  format_number(*value) + " after " +
+                                  format_number(map.back().value) + ")");
+            continue;
+        }
+        entry.value = *value;
+        const ir::Node& c = *e.items[1];
+        if (c.kind == ir::NodeKind::map) {
+            ObjectReader texture_reader(c, es + " colour", diagnostics);
+            auto tex = validate_plugin(texture_reader, PluginKind::texture, registry);
+            if (!tex) continue;
+            auto td = std::make_shared<TextureDesc>();
+            td->type = tex->type;
+            td->params = std::move(tex->params);
+            td->loc = tex->loc;
+            entry.desc = std::move(td);
+        } else {
+            // Read as a one-key map so the colour rules and messages are those of any colour.
+            ir::Node holder;
+            holder.kind = ir::NodeKind::map;
+            holder.loc = c.loc;
+            holder.entries.push_back({"colour", c.loc, e.items[1]});
+            ObjectReader colour_reader(holder, es, diagnostics);
+            entry.color = colour_reader.color("colour", Color(0.0f), spec.min, spec.max);
+        }
+        map.push_back(std::move(entry));
+    }
+    return map;
+}
+
+} // namespace
 
 std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                                           const PluginRegistry& registry,
@@ -85,6 +155,20 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                 reader.error(spec.name, "out of range (expected components within +-" +
                                             format_number(spec.max) + ")");
             desc.params.set(spec.name, v);
+            break;
+        }
+        case ParamType::transform: {
+            const ir::Node* node = reader.get(spec.name);
+            desc.params.set(spec.name, node ? read_transform_ops(*node, reader.subject(spec.name),
+                                                                 reader.diagnostics())
+                                            : std::get<Mat4d>(spec.default_value));
+            break;
+        }
+        case ParamType::color_map: {
+            const ir::Node* node = reader.get(spec.name);
+            desc.params.set(spec.name, node ? read_color_map(*node, reader.subject(spec.name), spec,
+                                                             registry, reader.diagnostics())
+                                            : std::get<ColorMap>(spec.default_value));
             break;
         }
         case ParamType::string: {

@@ -17,7 +17,10 @@
 
 namespace glint {
 
-enum class ParamType { number, integer, boolean, color, vec3, string };
+// transform: a list of transform operations (docs/scene-format.md "Transform operations"), held
+// as the composed matrix (Imath row-vector convention, p' = p·M); the default is the identity.
+// color_map: a list of [value, colour-or-texture] entries (glint/render/pattern.h).
+enum class ParamType { number, integer, boolean, color, vec3, string, transform, color_map };
 
 const char* to_string(ParamType type);
 
@@ -26,8 +29,18 @@ class Texture;
 using TextureDescPtr = std::shared_ptr<const TextureDesc>; // a validated, not yet built texture
 using TexturePtr = std::shared_ptr<const Texture>;         // a built texture
 
-using ParamValue =
-    std::variant<double, long long, bool, Color, Vec3d, std::string, TextureDescPtr, TexturePtr>;
+// One entry of a color_map parameter: a pattern value and what the map holds there, a colour or
+// a texture (a texture description until instantiation builds it).
+struct ColorMapEntry {
+    double value = 0.0;
+    Color color;
+    TextureDescPtr desc;
+    TexturePtr texture;
+};
+using ColorMap = std::vector<ColorMapEntry>;
+
+using ParamValue = std::variant<double, long long, bool, Color, Vec3d, std::string, TextureDescPtr,
+                                TexturePtr, Mat4d, ColorMap>;
 
 struct ParamSpec {
     std::string name;
@@ -65,12 +78,17 @@ class ParamValues {
         if (auto t = std::get_if<TexturePtr>(&v)) return *t;
         return std::make_shared<ConstantTexture>(std::get<Color>(v));
     }
+    const Mat4d& transform(const std::string& name) const { return std::get<Mat4d>(at(name)); }
+    const ColorMap& color_map(const std::string& name) const {
+        return std::get<ColorMap>(at(name));
+    }
     const ParamValue& value(const std::string& name) const { return at(name); }
     bool is_texture(const std::string& name) const {
         return std::holds_alternative<TexturePtr>(at(name));
     }
     // For the instantiate stage, which replaces texture descriptions by built textures.
     std::map<std::string, ParamValue>& values() { return m_values; }
+    const std::map<std::string, ParamValue>& values() const { return m_values; }
 
   private:
     // Header-only so that plugins need nothing from glint's library to read their parameters.

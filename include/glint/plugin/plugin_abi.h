@@ -19,7 +19,8 @@ namespace glint {
 
 // 2: materials own their shading model (Material::shade, lobes, media; docs/plugins.md).
 // 3: SurfacePoint carries the mesh's vertex colour (glTF COLOR_0).
-constexpr std::uint32_t k_plugin_abi_version = 3;
+// 4: ParamType transform and color_map (textures carry their own transform and colour maps).
+constexpr std::uint32_t k_plugin_abi_version = 4;
 
 enum class PluginKind { material, light, texture, integrator };
 
