@@ -1,0 +1,50 @@
+// Texture `gradient`: POV-Ray's gradient pattern (reference manual §3.4.7.1.13). The fraction of
+// the distance along `direction` (normalised, as POV-Ray does: gradient <2, 0, 0> measured equal to
+// gradient x): p·d - ⌊p·d⌋. The value is then mapped by the shared pattern modifiers
+// (glint/render/pattern.h).
+#include "glint/plugin/plugin_abi.h"
+#include "glint/render/pattern.h"
+
+#include <cmath>
+
+namespace {
+
+using namespace glint;
+
+class GradientTexture final : public PatternTexture {
+  public:
+    explicit GradientTexture(const ParamValues& p)
+        : PatternTexture(p), m_direction(p.vec3("direction").normalized()) {}
+    double value(const Vec3d& p) const override {
+        const double t = p.dot(m_direction);
+        return t - std::floor(t);
+    }
+
+  private:
+    Vec3d m_direction;
+};
+
+const std::vector<ParamSpec> k_params =
+    with_pattern_params({{"direction",
+                          ParamType::vec3,
+                          Vec3d(1, 0, 0),
+                          0,
+                          1e15,
+                          "the direction the colours blend along (its length does not matter)",
+                          {},
+                          true,
+                          false}},
+                        "ramp");
+
+std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
+    return std::make_unique<GradientTexture>(p);
+}
+
+PluginDescriptor descriptor() {
+    return texture_plugin("gradient", "Gradient: bands along a direction, 0 to 1 per unit length.",
+                          k_params, make);
+}
+
+} // namespace
+
+GLINT_PLUGIN(descriptor())
