@@ -188,10 +188,19 @@ Value Reader::any_value() {
         return a;
     }
     if (w == "material") return std::make_shared<const Material>(material_block(Material{}));
-    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "color_map" ||
-        w == "colour_map" || w == "pigment_map" || w == "normal_map" || w == "texture_map" ||
-        w == "slope_map" || w == "spline" || w == "interior_texture" || w == "sky_sphere" ||
-        w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
+    if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+        // A declared map is held as a pigment marked is_map (pov_textures.cpp, map_block).
+        Pigment m;
+        m.is_map = true;
+        m.map_given = true;
+        begin_item();
+        m.map = map_block(k, w == "pigment_map");
+        m.uses = end_item();
+        return std::make_shared<const Pigment>(std::move(m));
+    }
+    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "normal_map" ||
+        w == "texture_map" || w == "slope_map" || w == "spline" || w == "interior_texture" ||
+        w == "sky_sphere" || w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
         // Kept as an item that reports its feature where it is used.
         begin_item();
         unsupported(k, w);

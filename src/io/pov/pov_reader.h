@@ -135,7 +135,12 @@ class Reader {
     Mat4d transform_block();
     Pigment pigment_block(const Pigment& base);
     Material material_block(const Material& base);
-    void pigment_body(Pigment& p);
+    // Reads a pigment's items up to `close` ("}" for a pigment block, "]" for a pigment_map
+    // entry) and consumes it.
+    void pigment_body(Pigment& p, const char* close = "}");
+    // color_map / pigment_map { … } (after the keyword): the entries, or a declared map.
+    std::vector<MapEntry> map_block(const Token& keyword, bool pigments);
+    void skip_past(const char* close, const Token& from); // past the `close` of this level
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
     Texture texture_block(const Texture& base);

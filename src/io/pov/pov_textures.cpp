@@ -3,6 +3,7 @@
 // pattern glint cannot express is recorded with unsupported() and the rest of its block skipped.
 #include "pov_reader.h"
 
+#include <map>
 #include <set>
 
 namespace glint::pov {
@@ -11,19 +12,20 @@ namespace {
 
 // Pigment patterns and modifiers other than a plain colour and checker.
 const std::set<std::string> k_unsupported_patterns = {
-    "agate",           "aoi",           "average",     "boxed",        "bozo",
-    "brick",           "bumps",         "cells",       "color_map",    "colour_map",
-    "crackle",         "cubic",         "cylindrical", "density_file", "dents",
-    "facets",          "function",      "gradient",    "granite",      "hexagon",
-    "image_map",       "image_pattern", "julia",       "leopard",      "magnet",
-    "mandel",          "marble",        "object",      "onion",        "pavement",
-    "pigment_map",     "planar",        "quilted",     "radial",       "ripples",
-    "slope",           "spherical",     "spiral1",     "spiral2",      "spotted",
-    "square",          "tiling",        "triangular",  "turbulence",   "warp",
-    "waves",           "wood",          "wrinkles",    "octaves",      "omega",
-    "lambda",          "frequency",     "phase",       "ramp_wave",    "triangle_wave",
-    "sine_wave",       "scallop_wave",  "cubic_wave",  "poly_wave",    "noise_generator",
+    "agate",           "aoi",           "average",      "boxed",   "cells",      "crackle",
+    "cubic",           "cylindrical",   "density_file", "dents",   "facets",     "function",
+    "image_map",       "image_pattern", "julia",        "magnet",  "mandel",     "object",
+    "pavement",        "planar",        "quilted",      "ripples", "slope",      "spherical",
+    "spiral1",         "spiral2",       "square",       "tiling",  "triangular", "waves",
+    "wrinkles",
+
     "pigment_pattern", "uv_mapping"};
+
+// SDL pattern keyword -> glint texture plugin (docs/povray-import.md "Patterns").
+const std::map<std::string, std::string> k_patterns = {
+    {"gradient", "gradient"}, {"marble", "marble"},  {"wood", "wood"}, {"onion", "onion"},
+    {"leopard", "leopard"},   {"radial", "radial"},  {"bozo", "bozo"}, {"spotted", "bozo"},
+    {"bumps", "bozo"},        {"granite", "granite"}};
 
 } // namespace
 
@@ -67,14 +69,72 @@ Pigment Reader::pigment_block(const Pigment& base) {
     return p;
 }
 
-void Reader::pigment_body(Pigment& p) {
+void Reader::skip_past(const char* close, const Token& from) {
+    int depth = 0;
+    for (;;) {
+        const Token t = next();
+        if (t.kind == TokenKind::end)
+            fail(from.loc,
+                 "the block of '" + from.text + "' is not closed (expected '" + close + "')");
+        if (depth == 0 && t.is(close)) return;
+        if (t.is("{") || t.is("[")) ++depth;
+        if (t.is("}") || t.is("]")) --depth;
+    }
+}
+
+std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments) {
+    const Nesting guard(*this, keyword.loc);
+    expect("{", pigments ? "after pigment_map" : "after color_map");
+    std::vector<MapEntry> map;
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind == TokenKind::end) fail(keyword.loc, "the map is not closed (expected '}')");
+        if (Symbol* s = t.kind == TokenKind::identifier ? find(t.text) : nullptr) {
+            // A declared map (kept as a pigment marked is_map, see any_value).
+            auto q = std::get_if<std::shared_ptr<const Pigment>>(&s->value);
+            if (!q || !(*q)->is_map)
+                fail(t.loc, "'" + t.text + "' is " + type_name(s->value) + ", not a " +
+                                (pigments ? "pigment_map" : "color_map"));
+            map = (*q)->map;
+            continue;
+        }
+        if (!t.is("[")) fail(t.loc, "expected '[' to open a map entry or '}', got " + t.describe());
+        MapEntry e;
+        e.value = number();
+        optional_comma();
+        if (!pigments && starts_value(peek()) && peek().kind == TokenKind::number) {
+            // [v1, v2 color c1 color c2]: the obsolete two-value form (§3.4.6.1.2).
+            unsupported(t, "color_map entry with two values (obsolete syntax)");
+            skip_past("]", t);
+            continue;
+        }
+        if (pigments) {
+            Pigment inner;
+            inner.given = true;
+            pigment_body(inner, "]");
+            e.pigment = std::make_shared<const Pigment>(std::move(inner));
+        } else {
+            e.color = color();
+            expect("]", "to close the color_map entry");
+        }
+        map.push_back(std::move(e));
+    }
+    if (map.empty()) fail(keyword.loc, "empty map (expected 2 to 256 entries)");
+    if (map.size() > 256) fail(keyword.loc, "more than 256 map entries");
+    return map;
+}
+
+void Reader::pigment_body(Pigment& p, const char* close) {
+    bool transformed = false; // a transform read: a later warp { turbulence } is not classic
     for (;;) {
         const Token& k = peek();
-        if (k.is("}")) {
+        if (k.is(close)) {
             next();
             return;
         }
-        if (k.kind == TokenKind::end) fail(k.loc, "pigment is not closed (expected '}')");
+        if (k.kind == TokenKind::end)
+            fail(k.loc, std::string("pigment is not closed (expected '") + close + "')");
         const std::string w = k.kind == TokenKind::identifier ? k.text : "";
         if (Mat4d m; !w.empty() && w != "color" && w != "colour" && [&] {
                 const Token t = next();
@@ -83,6 +143,7 @@ void Reader::pigment_body(Pigment& p) {
                 return false;
             }()) {
             p.transform = p.transform * m;
+            transformed = true;
             continue;
         }
         if (Symbol* s = w.empty() ? nullptr : find(w)) {
@@ -105,29 +166,125 @@ void Reader::pigment_body(Pigment& p) {
                 continue;
             }
         }
-        if (w == "checker") {
+        if (w == "checker" || w == "hexagon" || w == "brick") {
             const Token c = next();
-            p.kind = Pigment::Kind::checker;
-            Vector* slots[2] = {&p.color1, &p.color2};
-            for (int i = 0; i < 2; ++i) {
+            p.kind = w == "checker"   ? Pigment::Kind::checker
+                     : w == "hexagon" ? Pigment::Kind::hexagon
+                                      : Pigment::Kind::brick;
+            if (w == "brick") { // POV-Ray's brick defaults: grey mortar, red brick (§3.4.7.1.4)
+                p.color1 = Vector{{0.5, 0.5, 0.5, 0.0, 0.0}, 5, true};
+                p.color2 = Vector{{0.6, 0.15, 0.15, 0.0, 0.0}, 5, true};
+            } else if (w == "hexagon") { // blue, green, red (§3.4.7.2.4)
+                p.color1 = Vector{{0.0, 0.0, 1.0, 0.0, 0.0}, 5, true};
+                p.color2 = Vector{{0.0, 1.0, 0.0, 0.0, 0.0}, 5, true};
+                p.color3 = Vector{{1.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+            }
+            Vector* colours[3] = {&p.color1, &p.color2, &p.color3};
+            const int count = w == "hexagon" ? 3 : 2;
+            for (int i = 0; i < count; ++i) {
                 if (i) optional_comma();
                 const Token& n = peek();
                 if (n.is_word("pigment")) {
-                    const Token pk = next();
+                    next();
                     Pigment inner = pigment_block(Pigment{});
-                    if (inner.kind != Pigment::Kind::color || !inner.uses.empty())
-                        unsupported(pk, "checker of patterned pigments");
-                    *slots[i] = inner.color;
+                    if (inner.kind == Pigment::Kind::color && inner.uses.empty())
+                        *colours[i] = inner.color;
+                    else
+                        p.slots[i] = std::make_shared<const Pigment>(std::move(inner));
                     continue;
                 }
-                if (n.is("}") || (n.kind == TokenKind::identifier && !starts_value(n) &&
-                                  !find(n.text) && n.text != "color" && n.text != "colour" &&
-                                  n.text.rfind("rgb", 0) != 0 && n.text.rfind("srgb", 0) != 0 &&
-                                  n.text != "red" && n.text != "green" && n.text != "blue"))
+                if (n.is(close) || (n.kind == TokenKind::identifier && !starts_value(n) &&
+                                    !find(n.text) && n.text != "color" && n.text != "colour" &&
+                                    n.text.rfind("rgb", 0) != 0 && n.text.rfind("srgb", 0) != 0 &&
+                                    n.text != "red" && n.text != "green" && n.text != "blue"))
                     break;
-                *slots[i] = color();
+                *colours[i] = color();
             }
             (void)c;
+            continue;
+        }
+        if (auto pat = k_patterns.find(w); pat != k_patterns.end()) {
+            next();
+            p.kind = Pigment::Kind::pattern;
+            p.pattern = pat->second;
+            if (w == "gradient") p.direction = vec3();
+            continue;
+        }
+        if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
+            const Token t = next();
+            p.map = map_block(t, w == "pigment_map");
+            p.map_given = true;
+            continue;
+        }
+        if (w == "turbulence") {
+            next();
+            p.turbulence = vec3();
+            continue;
+        }
+        if (w == "octaves" || w == "omega" || w == "lambda" || w == "frequency" || w == "phase") {
+            next();
+            const double v = number();
+            if (w == "octaves")
+                p.octaves = static_cast<int>(v); // truncated, as the manual says
+            else if (w == "omega")
+                p.omega = v;
+            else if (w == "lambda")
+                p.lambda = v;
+            else if (w == "frequency")
+                p.frequency = v;
+            else
+                p.phase = v;
+            continue;
+        }
+        if (w == "ramp_wave" || w == "triangle_wave" || w == "sine_wave" || w == "scallop_wave" ||
+            w == "cubic_wave" || w == "poly_wave") {
+            next();
+            p.wave = w.substr(0, w.size() - 5);
+            if (w == "poly_wave") p.exponent = optional_number(1.0);
+            continue;
+        }
+        if (w == "noise_generator") {
+            // glint has one noise (docs/povray-compat.md "Patterns"); every generator maps to it.
+            next();
+            (void)number();
+            continue;
+        }
+        if (w == "brick_size" || w == "mortar") {
+            next();
+            if (w == "brick_size")
+                p.brick_size = vec3();
+            else
+                p.mortar = number();
+            continue;
+        }
+        if (w == "warp") {
+            const Token t = next();
+            expect("{", "after warp");
+            if (!peek().is_word("turbulence")) {
+                unsupported(t, "warp " + (peek().kind == TokenKind::identifier ? peek().text
+                                                                               : std::string()));
+                skip_past("}", t);
+                continue;
+            }
+            next();
+            // Before any transform, a turbulence warp is classic turbulence (§3.4.7.5.5.8: that
+            // is applied first); after one it is not, and glint has no warp list yet.
+            if (transformed || p.turbulence != Vec3d(0, 0, 0))
+                unsupported(t, "warp { turbulence } after a transform or with turbulence");
+            p.turbulence = vec3();
+            for (;;) {
+                const Token i = next();
+                if (i.is("}")) break;
+                if (i.is_word("octaves"))
+                    p.octaves = static_cast<int>(number());
+                else if (i.is_word("omega"))
+                    p.omega = number();
+                else if (i.is_word("lambda"))
+                    p.lambda = number();
+                else
+                    fail(i.loc,
+                         "expected octaves, omega, lambda or '}' in warp, got " + i.describe());
+            }
             continue;
         }
         if (k_unsupported_patterns.count(w) || w == "quick_color" || w == "quick_colour") {
@@ -137,8 +294,8 @@ void Reader::pigment_body(Pigment& p) {
                 continue;
             }
             unsupported(t, w == "image_map" ? "image_map" : "pigment pattern " + w);
-            // The rest of the pigment means nothing without its pattern: skip to its '}'.
-            skip_rest(t);
+            // The rest of the pigment means nothing without its pattern: skip to its end.
+            skip_past(close, t);
             return;
         }
         p.kind = Pigment::Kind::color;
@@ -321,7 +478,7 @@ Texture Reader::texture_block(const Texture& base) {
             unsupported(t, w);
         } else if (w == "material_map" || w == "texture_map" || w == "tiles" || w == "checker" ||
                    w == "hexagon" || w == "brick" || w == "pigment_pattern" ||
-                   k_unsupported_patterns.count(w)) {
+                   k_unsupported_patterns.count(w) || k_patterns.count(w)) {
             unsupported(t, "texture pattern " + w);
             skip_rest(t);
             break;

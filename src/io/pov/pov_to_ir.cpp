@@ -70,7 +70,8 @@ class IrBuilder {
     void flatten(const Object& o, const Texture* inherited, const std::optional<Interior>& interior,
                  const Texture& default_texture, ir::Node& shapes);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
-    ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc);
+    ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
+    static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
@@ -100,27 +101,116 @@ ir::NodePtr IrBuilder::transform(const Mat4d& m, const SourceLoc& loc) {
     return list;
 }
 
-ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc) {
+ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer) {
     if (p.kind == Pigment::Kind::color) return rgb(p.color, loc);
-    // glint's checker is POV-Ray's solid checker in world space with a cell size; a pattern
-    // moved, turned or stretched with its object needs texture transforms (issue 13).
-    double s = 0.0;
-    const Mat4d& m = p.transform;
-    const bool uniform = m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
-                         m[2][0] == 0 && m[2][1] == 0 && m[3][0] == 0 && m[3][1] == 0 &&
-                         m[3][2] == 0 && m[0][0] > 0 && m[0][0] == m[1][1] && m[1][1] == m[2][2];
-    if (uniform) {
-        s = m[0][0];
-    } else {
-        unsupported("checker moved, turned or stretched (texture transforms)", loc);
-        s = 1.0;
-    }
+    // POV-Ray transforms a pattern with every transform applied to it or, later, to its texture
+    // and object (pov_items.cpp, apply_transform); p.transform holds them all, and a pigment
+    // inside another (a checker's, a pigment_map's) also follows the outer one's. glint's
+    // textures are placed in world space by their own `transform`, so that is what it gets.
+    const Mat4d m = p.transform * outer;
     auto t = node(ir::NodeKind::map, loc);
-    put(*t, "type", word("checker", loc));
-    put(*t, "size", num(s, loc));
-    put(*t, "color1", rgb(p.color1, loc));
-    put(*t, "color2", rgb(p.color2, loc));
+    auto slot = [&](const Vector& c, const std::shared_ptr<const Pigment>& sub) {
+        if (!sub) return rgb(c, loc);
+        m_extra.insert(m_extra.end(), sub->uses.begin(), sub->uses.end());
+        return pigment(*sub, loc, m);
+    };
+    switch (p.kind) {
+    case Pigment::Kind::checker:
+        put(*t, "type", word("checker", loc));
+        put(*t, "color1", slot(p.color1, p.slots[0]));
+        put(*t, "color2", slot(p.color2, p.slots[1]));
+        break;
+    case Pigment::Kind::hexagon:
+        put(*t, "type", word("hexagon", loc));
+        put(*t, "color1", slot(p.color1, p.slots[0]));
+        put(*t, "color2", slot(p.color2, p.slots[1]));
+        put(*t, "color3", slot(p.color3, p.slots[2]));
+        break;
+    case Pigment::Kind::brick:
+        put(*t, "type", word("brick", loc));
+        put(*t, "color1", slot(p.color1, p.slots[0]));
+        put(*t, "color2", slot(p.color2, p.slots[1]));
+        put(*t, "brick_size", vec(p.brick_size, loc));
+        put(*t, "mortar", num(p.mortar, loc));
+        break;
+    case Pigment::Kind::pattern: {
+        put(*t, "type", word(p.pattern, loc));
+        if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
+        if (p.map_given) {
+            auto map = node(ir::NodeKind::sequence, loc);
+            for (const MapEntry& e : p.map) {
+                auto entry = node(ir::NodeKind::sequence, loc);
+                entry->items.push_back(num(std::clamp(e.value, 0.0, 1.0), loc));
+                entry->items.push_back(slot(e.color, e.pigment));
+                map->items.push_back(entry);
+            }
+            // POV-Ray sorts nothing; glint requires non-decreasing values (as POV-Ray's
+            // manual writes them), so an out-of-order map is reported by validation.
+            put(*t, "color_map", map);
+        } else {
+            unsupported("pigment pattern " + p.pattern +
+                            " without color_map (POV-Ray's built-in colour map)",
+                        loc);
+        }
+        if (!p.wave.empty()) put(*t, "wave", word(p.wave, loc));
+        if (p.wave == "poly") put(*t, "exponent", num(p.exponent, loc));
+        if (p.frequency != 1.0) put(*t, "frequency", num(p.frequency, loc));
+        if (p.phase != 0.0) put(*t, "phase", num(p.phase, loc));
+        if (p.turbulence != Vec3d(0, 0, 0)) {
+            put(*t, "turbulence", vec(p.turbulence, loc));
+            put(*t, "octaves", num(std::clamp(p.octaves, 1, 9), loc));
+            put(*t, "omega", num(p.omega, loc));
+            put(*t, "lambda", num(p.lambda, loc));
+            // Approximate, like every noise of glint (docs/povray-compat.md "Patterns"); the
+            // manual says marble and wood treat classic turbulence "slightly differently".
+        }
+        break;
+    }
+    case Pigment::Kind::color:
+        break;
+    }
+    if (m != Mat4d()) put(*t, "transform", transform(m, loc));
     return t;
+}
+
+// The filter and transmit of a pigment, when every colour it can take has the same ones (glint's
+// povray material has one filter and one transmit for the whole surface).
+bool IrBuilder::uniform_filter_transmit(const Pigment& p, Vector& ft) {
+    bool first = true, same = true;
+    std::function<void(const Pigment&)> visit = [&](const Pigment& q) {
+        auto take = [&](const Vector& c) {
+            if (first) {
+                ft = c;
+                first = false;
+            } else if (c.c[3] != ft.c[3] || c.c[4] != ft.c[4]) {
+                same = false;
+            }
+        };
+        auto slot = [&](const Vector& c, const std::shared_ptr<const Pigment>& sub) {
+            if (sub)
+                visit(*sub);
+            else
+                take(c);
+        };
+        switch (q.kind) {
+        case Pigment::Kind::color:
+            take(q.color);
+            break;
+        case Pigment::Kind::hexagon:
+            slot(q.color3, q.slots[2]);
+            [[fallthrough]];
+        case Pigment::Kind::checker:
+        case Pigment::Kind::brick:
+            slot(q.color1, q.slots[0]);
+            slot(q.color2, q.slots[1]);
+            break;
+        case Pigment::Kind::pattern:
+            for (const MapEntry& e : q.map) slot(e.color, e.pigment);
+            break;
+        }
+    };
+    visit(p);
+    return same;
 }
 
 std::string IrBuilder::material(const Texture& t, const std::optional<Interior>& in,
@@ -130,12 +220,8 @@ std::string IrBuilder::material(const Texture& t, const std::optional<Interior>&
     put(*m, "type", word("povray", loc));
     put(*m, "pigment", pigment(t.pigment, loc));
     Vector ft = t.pigment.color;
-    if (t.pigment.kind == Pigment::Kind::checker) {
-        if (t.pigment.color1.c[3] != t.pigment.color2.c[3] ||
-            t.pigment.color1.c[4] != t.pigment.color2.c[4])
-            unsupported("checker colours with different filter or transmit", loc);
-        ft = t.pigment.color1;
-    }
+    if (!uniform_filter_transmit(t.pigment, ft))
+        unsupported("pattern colours with different filter or transmit", loc);
     if (ft.c[3] != 0.0 && m_scene.version < 3.7)
         unsupported("filter under #version 3.6 rules (another alpha)", loc);
     put(*m, "filter", num(ft.c[3], loc));

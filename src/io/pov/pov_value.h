@@ -32,13 +32,39 @@ struct Vector {
     bool color = false;
 };
 
+struct Pigment;
+
+// One entry of a color_map or pigment_map (reference §3.4.6.1.2–3): a colour, or a pigment.
+struct MapEntry {
+    double value = 0.0;
+    Vector color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    std::shared_ptr<const Pigment> pigment; // pigment_map entries
+};
+
 struct Pigment {
-    enum class Kind { color, checker } kind = Kind::color;
+    // pattern: a colour-mapped pattern named by `pattern` (gradient, bozo, wood, ...);
+    // checker, hexagon and brick: the colour-list patterns (color1..3 or slot pigments).
+    enum class Kind { color, checker, pattern, hexagon, brick } kind = Kind::color;
     Vector color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};  // POV-Ray's default pigment is black
     Vector color1{{0.0, 0.0, 1.0, 0.0, 0.0}, 5, true}; // checker defaults: blue and green
     Vector color2{{0.0, 1.0, 0.0, 0.0, 0.0}, 5, true};
+    Vector color3{{1.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
+    std::array<std::shared_ptr<const Pigment>, 3> slots; // `checker pigment {…}, pigment {…}`
     Mat4d transform;    // pattern space -> world (row vectors, p' = p·M)
     bool given = false; // written in the scene (not the default)
+    // Patterns and their modifiers (reference §3.4.7.5).
+    std::string pattern;
+    Vec3d direction{1, 0, 0}; // gradient
+    std::vector<MapEntry> map;
+    bool map_given = false;
+    bool is_map = false; // a declared color_map / pigment_map, not a pigment
+    std::string wave;    // empty: the pattern's default
+    double exponent = 1.0, frequency = 1.0, phase = 0.0;
+    Vec3d turbulence{0, 0, 0};
+    int octaves = 6;
+    double omega = 0.5, lambda = 2.0;
+    Vec3d brick_size{8, 3, 4.5};
+    double mortar = 0.5;
     Uses uses;
 };
 
