@@ -5,8 +5,9 @@ render it with POV-Ray and with glint at the same resolution and thread count, c
 
 Usage: qa.py GLINT SOURCE_DIR OUT_DIR [--scale S] [--threads N] [--only NAME]...
 
-Scenes whose name starts with "hall_" use the physical material; they are compared and
-reported, but do not fail the run (docs/povray-compat.md explains their differences). Every
+Scenes whose name starts with "hall_" use the physical material, and those starting with "noise_"
+use glint's noise, which is not POV-Ray's; they are compared and reported, but do not fail the
+run (docs/povray-compat.md explains their differences). Every
 other scene must match: at least 99.5 % of pixels within 1e-3 (linear) and RMSE <= 1e-3.
 Exit 1 if any gating scene fails, 2 if a tool fails. Prints a closing "N passed, N failed".
 """
@@ -94,7 +95,7 @@ def main() -> int:
             print(f"{name}: cannot compare\n{diff.stderr}")
             return 2
         m = json.loads(diff.stdout)
-        gating = not name.startswith("hall_")
+        gating = not name.startswith(("hall_", "noise_"))
         ok = m["pass"] or not gating
         passed += ok
         failed += not ok

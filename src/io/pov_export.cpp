@@ -3,9 +3,11 @@
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace glint {
@@ -51,39 +53,99 @@ class Exporter {
     }
     std::string pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
                         const std::string& filter_transmit);
+    std::string pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
+                             const std::string& what);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent);
 
     const SceneDesc& m_scene;
     PovExport m_out;
     std::vector<std::string> m_material_ids;
+    std::set<std::size_t> m_macro_definitions; // definitions written as #macro (textured)
+    std::string m_texture_suffix;              // inside such a macro: " transform Inverse"
 };
 
 std::string Exporter::pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
                               const std::string& filter_transmit) {
-    const ParamValue& v = p.value(key);
-    if (auto c = std::get_if<Color>(&v))
-        return "pigment { rgb <" + num((*c)[0]) + ", " + num((*c)[1]) + ", " + num((*c)[2]) + ">" +
-               filter_transmit + " }";
-    if (auto t = std::get_if<TextureDescPtr>(&v)) {
-        const TextureDesc& td = **t;
-        if (td.type == "constant")
-            return "pigment { " + rgb(td.params.color("color")) + filter_transmit + " }";
-        if (td.type == "checker" && td.params.string("mapping") == "solid" &&
-            !td.params.is_texture("color1") && !td.params.is_texture("color2") &&
-            std::holds_alternative<Color>(td.params.value("color1")) &&
-            std::holds_alternative<Color>(td.params.value("color2"))) {
-            // POV-Ray's checker is the same solid pattern.
-            const std::string ft = filter_transmit.empty() ? "" : filter_transmit;
-            return "pigment { checker " + rgb(td.params.color("color1")) + ft + ", " +
-                   rgb(td.params.color("color2")) + ft + " scale " + num(td.params.number("size")) +
-                   " }";
-        }
-        warn(td.loc, "material \"" + m.name + "\" " + key,
-             "texture \"" + td.type + "\" has no POV-Ray equivalent here; exported as grey 0.5");
-        return "pigment { rgb 0.5" + filter_transmit + " }";
+    const std::string what = "material \"" + m.name + "\" " + key;
+    return "pigment { " + pigment_body(p.value(key), filter_transmit, Mat4d(), what) + " }";
+}
+
+// The inside of a POV-Ray pigment block for a colour or texture value. glint evaluates textures
+// in world space, placed by their own `transform`; POV-Ray transforms a pigment with everything
+// applied to it afterwards: `parent` is what POV-Ray will apply after this pigment's own
+// transforms (the enclosing pigment's, for a checker's colours and a pigment_map's entries), so
+// the pigment is written with transform·inverse(parent) and lands where glint has it.
+std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
+                                   const std::string& what) {
+    if (auto c = std::get_if<Color>(&v)) return rgb(*c) + ft;
+    auto t = std::get_if<TextureDescPtr>(&v);
+    if (!t) return "rgb 1" + ft;
+    const TextureDesc& td = **t;
+    const ParamValues& q = td.params;
+    if (td.type == "constant") return rgb(q.color("color")) + ft;
+    const Mat4d own = q.transform("transform") * parent.inverse();
+    const std::string place = is_identity(own) ? "" : " " + matrix(own);
+    auto slot = [&](const std::string& name, const Mat4d& inner_parent) {
+        const ParamValue& sv = q.value(name);
+        if (std::holds_alternative<Color>(sv)) return rgb(q.color(name)) + ft;
+        return "pigment { " + pigment_body(sv, ft, inner_parent, what) + " }";
+    };
+    if (td.type == "checker" && q.string("mapping") == "solid") {
+        // POV-Ray's checker is the same solid pattern, on cells of `size`.
+        const double size = q.number("size");
+        const Mat4d full = scaling(Vec3d(size)) * q.transform("transform");
+        return "checker " + slot("color1", full) + ", " + slot("color2", full) + " scale " +
+               num(size) + place;
     }
-    return "pigment { rgb 1 }";
+    if (td.type == "hexagon" || td.type == "brick") {
+        const Mat4d& full = q.transform("transform");
+        std::string out = td.type + " " + slot("color1", full) + ", " + slot("color2", full);
+        if (td.type == "hexagon") out += ", " + slot("color3", full);
+        if (td.type == "brick")
+            out +=
+                " brick_size " + vec(q.vec3("brick_size")) + " mortar " + num(q.number("mortar"));
+        return out + place;
+    }
+    static const std::set<std::string> patterns = {"gradient", "marble",  "wood",  "onion",
+                                                   "leopard",  "radial",  "bozo",  "granite",
+                                                   "agate",    "ripples", "waves", "wrinkles"};
+    if (patterns.count(td.type)) {
+        const Mat4d& full = q.transform("transform");
+        const ColorMap& map = q.color_map("color_map");
+        const bool pigments = std::any_of(map.begin(), map.end(),
+                                          [](const ColorMapEntry& e) { return e.desc != nullptr; });
+        std::string out = td.type;
+        if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
+        out += pigments ? " pigment_map {" : " color_map {";
+        for (const ColorMapEntry& e : map) {
+            out += " [" + num(e.value) + " ";
+            if (pigments)
+                out += e.desc ? pigment_body(TextureDescPtr(e.desc), ft, full, what)
+                              : rgb(e.color) + ft;
+            else
+                out += rgb(e.color) + ft;
+            out += "]";
+        }
+        out += " } " + q.string("wave") + "_wave";
+        if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
+        out += " frequency " + num(q.number("frequency")) + " phase " + num(q.number("phase"));
+        const Vec3d turb = q.vec3("turbulence");
+        if (turb != Vec3d(0, 0, 0))
+            out += " turbulence " + vec(turb) + " octaves " + std::to_string(q.integer("octaves")) +
+                   " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
+        if (td.type == "bozo" || td.type == "granite" || td.type == "agate" ||
+            td.type == "ripples" || td.type == "waves" || td.type == "wrinkles" ||
+            turb != Vec3d(0, 0, 0))
+            warn(td.loc, what,
+                 "texture \"" + td.type +
+                     "\" uses glint's noise, which is not POV-Ray's "
+                     "(docs/povray-compat.md \"Patterns\")");
+        return out + place;
+    }
+    warn(td.loc, what,
+         "texture \"" + td.type + "\" has no POV-Ray equivalent here; exported as grey 0.5");
+    return "rgb 0.5" + ft;
 }
 
 void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os) {
@@ -188,19 +250,23 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
 }
 
 void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent) {
+    // The texture follows the matrix, so POV-Ray does not move it with the shape: glint's
+    // textures stay where their own transform puts them in world space (issue 13 item 6). Inside
+    // a definition written as a macro, the instance's inverse placement is undone the same way.
     const std::string tex = s.kind == ShapeKind::instance
                                 ? ""
-                                : " texture { " + m_material_ids.at(s.material) +
-                                      "_T } interior { " + m_material_ids.at(s.material) + "_I }";
+                                : " texture { " + m_material_ids.at(s.material) + "_T" +
+                                      m_texture_suffix + " } interior { " +
+                                      m_material_ids.at(s.material) + "_I }";
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
-        os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << tex << xfm
+        os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << xfm << tex
            << " }\n";
         break;
     case ShapeKind::plane:
-        os << indent << "plane { " << vec(s.normal) << ", " << num(s.normal.dot(s.point)) << tex
-           << xfm << " }\n";
+        os << indent << "plane { " << vec(s.normal) << ", " << num(s.normal.dot(s.point)) << xfm
+           << tex << " }\n";
         break;
     case ShapeKind::polygon:
     case ShapeKind::mesh: {
@@ -226,13 +292,17 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         }
         // A closed mesh is a solid for POV-Ray only with an inside_vector; without it rays
         // never enter its interior and refraction differs. Polygons stay open surfaces.
-        os << indent << " " << (s.kind == ShapeKind::mesh ? "inside_vector <0, 0, 1>" : "") << tex
-           << xfm << "\n"
+        os << indent << " " << (s.kind == ShapeKind::mesh ? "inside_vector <0, 0, 1>" : "") << xfm
+           << tex << "\n"
            << indent << "}\n";
         break;
     }
     case ShapeKind::instance:
-        os << indent << "object { D" << s.definition << xfm << " }\n";
+        if (m_macro_definitions.count(s.definition))
+            os << indent << "object { D" << s.definition << "(transform { "
+               << matrix(s.transform.inverse()) << " })" << xfm << " }\n";
+        else
+            os << indent << "object { D" << s.definition << xfm << " }\n";
         break;
     }
 }
@@ -319,8 +389,26 @@ PovExport Exporter::run() {
     for (std::size_t i = 0; i < m_scene.materials.size(); ++i)
         material(i, m_scene.materials[i], os);
     for (std::size_t i = 0; i < m_scene.definitions.size(); ++i) {
+        const std::vector<ShapeDesc>& shapes = m_scene.definitions[i].shapes;
+        const bool textured = std::any_of(shapes.begin(), shapes.end(), [&](const ShapeDesc& s) {
+            const auto& values = m_scene.materials.at(s.material).params.values();
+            return std::any_of(values.begin(), values.end(), [](const auto& kv) {
+                return std::holds_alternative<TextureDescPtr>(kv.second);
+            });
+        });
+        if (textured) {
+            // POV-Ray would move the textures with each instance; a macro takes the instance's
+            // inverse placement and applies it to them first, so they stay in world space.
+            m_macro_definitions.insert(i);
+            m_texture_suffix = " transform Inverse";
+            os << "#macro D" << i << "(Inverse) union {\n";
+            for (const ShapeDesc& s : shapes) shape(s, os, "  ");
+            os << "} #end\n";
+            m_texture_suffix.clear();
+            continue;
+        }
         os << "#declare D" << i << " = union {\n";
-        for (const ShapeDesc& s : m_scene.definitions[i].shapes) shape(s, os, "  ");
+        for (const ShapeDesc& s : shapes) shape(s, os, "  ");
         os << "}\n";
     }
     for (const ShapeDesc& s : m_scene.shapes) shape(s, os, "");
