@@ -103,10 +103,23 @@ std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments) {
         MapEntry e;
         e.value = number();
         optional_comma();
-        if (!pigments && starts_value(peek()) && peek().kind == TokenKind::number) {
-            // [v1, v2 color c1 color c2]: the obsolete two-value form (§3.4.6.1.2).
-            unsupported(t, "color_map entry with two values (obsolete syntax)");
-            skip_past("]", t);
+        if (!pigments && peek().kind == TokenKind::number) {
+            // [v1, v2 color c1 color c2], the obsolete two-value form (§3.4.6.1.2), is the two
+            // entries [v1 c1] [v2 c2]; [v g] with a plain number is a grey.
+            const double second = number();
+            if (peek().is("]")) {
+                next();
+                e.color = as_color(second);
+                map.push_back(std::move(e));
+                continue;
+            }
+            e.color = color();
+            MapEntry e2;
+            e2.value = second;
+            e2.color = color();
+            expect("]", "to close the color_map entry");
+            map.push_back(std::move(e));
+            map.push_back(std::move(e2));
             continue;
         }
         if (pigments) {
