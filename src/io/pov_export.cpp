@@ -107,9 +107,9 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                 " brick_size " + vec(q.vec3("brick_size")) + " mortar " + num(q.number("mortar"));
         return out + place;
     }
-    static const std::set<std::string> patterns = {"gradient", "marble",  "wood",  "onion",
-                                                   "leopard",  "radial",  "bozo",  "granite",
-                                                   "agate",    "ripples", "waves", "wrinkles"};
+    static const std::set<std::string> patterns = {
+        "gradient", "marble", "wood",    "onion", "leopard",  "radial", "bozo",
+        "granite",  "agate",  "ripples", "waves", "wrinkles", "spiral1"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -117,6 +117,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                                           [](const ColorMapEntry& e) { return e.desc != nullptr; });
         std::string out = td.type;
         if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
+        if (td.type == "spiral1") out += " " + num(q.number("arms"));
         out += pigments ? " pigment_map {" : " color_map {";
         for (const ColorMapEntry& e : map) {
             out += " [" + num(e.value) + " ";

@@ -218,7 +218,8 @@ std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap 
          Vec3d(0, 0, 0),
          0,
          1e6,
-         "classic turbulence: displacement per axis, applied before the transform",
+         "classic turbulence: displacement per axis, in pattern space (POV-Ray: turbulence first, "
+         "then the transforms)",
          {},
          false,
          false},

@@ -1,5 +1,6 @@
 // Texture plugins through a material's colour parameter, against the closed-form pattern.
 #include "../unit/test_scene.h"
+#include "glint/geometry/transform.h"
 
 #include <gtest/gtest.h>
 
@@ -76,7 +77,7 @@ TEST(Textures, OnlyTexturableParametersTakeTextures) {
         ASSERT_EQ(e.diagnostics().size(), 1u);
         EXPECT_EQ(e.diagnostics()[0].format(),
                   "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
-                  "(expected one of: color1, color2, mapping, size, type)");
+                  "(expected one of: color1, color2, mapping, size, transform, type)");
     }
 }
 
@@ -138,5 +139,109 @@ TEST(Textures, MissingImageIsAMissingInputWithItsLocation) {
         EXPECT_EQ(e.kind(), ErrorKind::missing_file);
         EXPECT_EQ(e.diagnostics().at(0).format(),
                   "test.yaml:3:26: error: image texture \"/nonexistent/t.png\": does not exist");
+    }
+}
+
+namespace {
+
+// Pixel (c, r) of plane_with()'s 33×33 view: the point of the plane z = 0 it sees.
+Vec3d plane_point(int c, int r) {
+    return Vec3d(0.3 + (c + 0.5) / 16.5 - 1.0, 0.2 + 1.0 - (r + 0.5) / 16.5, 0.0);
+}
+
+} // namespace
+
+TEST(Textures, ACheckerIsEvaluatedAtTheInverseOfItsTransform) {
+    // Turned 30° about z and stretched along x: cell of inverse(T)·p, T = scale then rotate.
+    const Film f = test::render_film(plane_with(
+        "{type: checker, color1: 1, color2: 0.25, size: 0.5, transform: [{scale: [2, 1, 1]}, "
+        "{rotate: [0, 0, 30]}]}"));
+    const Mat4d t = scaling(Vec3d(2, 1, 1)) * rotation(Vec3d(0, 0, 1), 30.0);
+    const Mat4d inv = t.inverse();
+    int checked = 0;
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            const Vec3d q = transform_point(inv, plane_point(c, r)) / 0.5;
+            // Pixels within 1e-4 of a cell edge are left out (rounding of the hit point).
+            const double fx = q.x - std::floor(q.x), fy = q.y - std::floor(q.y);
+            if (std::min({fx, 1 - fx, fy, 1 - fy}) < 1e-4) continue;
+            const long long cell = static_cast<long long>(std::floor(q.x) + std::floor(q.y));
+            EXPECT_NEAR(f.pixel(c, r)[0], (cell & 1) ? 0.25f : 1.0f, 1e-6f) << c << "," << r;
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+}
+
+TEST(Textures, GradientThroughAColorMapWithWaveFrequencyAndTransform) {
+    // gradient along (1, 1, 0) (normalised), scaled by 2: v = frac((x + y)/√2 / 2), then
+    // frequency 3 and the triangle wave, then [0.25 → 0.2] … [0.75 → 1] clamped outside.
+    const Film f = test::render_film(plane_with(
+        "{type: gradient, direction: [1, 1, 0], transform: [{scale: 2}], frequency: 3, wave: "
+        "triangle, color_map: [[0.25, 0.2], [0.75, 1]]}"));
+    for (int r = 0; r < 33; r += 2)
+        for (int c = 0; c < 33; c += 2) {
+            const Vec3d p = plane_point(c, r) / 2.0;
+            double v = (p.x + p.y) / std::sqrt(2.0);
+            v -= std::floor(v);
+            v = std::fmod(v * 3.0, 1.0);
+            v = v < 0.5 ? 2 * v : 2 - 2 * v;
+            const double expected = v < 0.25 ? 0.2 : v > 0.75 ? 1.0 : 0.2 + (v - 0.25) / 0.5 * 0.8;
+            EXPECT_NEAR(f.pixel(c, r)[0], expected, 2e-5) << c << "," << r;
+        }
+}
+
+TEST(Textures, HexagonAndBrickCellsAreTheMeasuredOnes) {
+    // hexagon on the x-z plane seen from above: centres (1.5 i, √3 (j + i/2)), colour (j − i)
+    // mod 3.
+    const std::string hex =
+        "glint: 1\nimage: {resolution: [48, 48]}\n"
+        "camera: {type: orthographic, height: 6, position: [0, 5, 0], look_at: [0, 0, 0], up: [0, "
+        "0, -1]}\nmaterials: {m: {type: hall, diffuse: 1, color: {type: hexagon, color1: 0.1, "
+        "color2: 0.5, color3: 0.9}}}\nshapes: [{type: plane, material: m}]\n"
+        "lights: [{type: directional, direction: [0, -1, 0]}]\n";
+    const Film f = test::render_film(hex);
+    // Centres: (0, 0) colour 1; (0, √3) colour 2; (1.5, √3/2) colour 3; (1.5, −√3/2) → (i, j) =
+    // (1, −1): (−2) mod 3 = 1 → colour 2. Pixel of (x, z): c = (x + 3)·8, r = (z + 3)·8.
+    auto at = [&](double x, double z) {
+        return f.pixel(static_cast<int>((x + 3) * 8), static_cast<int>((z + 3) * 8))[0];
+    };
+    EXPECT_NEAR(at(0.05, 0.05), 0.1f, 1e-6f);
+    EXPECT_NEAR(at(0.05, 1.75), 0.5f, 1e-6f);
+    EXPECT_NEAR(at(1.55, 0.9), 0.9f, 1e-6f);
+    EXPECT_NEAR(at(1.55, -0.85), 0.5f, 1e-6f);
+    // brick, default sizes <8, 3, 4.5> and mortar 0.5, on the plane z = 0 (plane_with's view,
+    // scaled by 1/8 through the texture's transform): mortar where a coordinate's offset in its
+    // cell is in [size − mortar, size), odd courses shifted by half a brick along x.
+    const Film b = test::render_film(
+        plane_with("{type: brick, color1: 1, color2: 0.3, transform: [{scale: 0.125}]}"));
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            const Vec3d q = plane_point(c, r) * 8.0;
+            const bool odd = static_cast<long long>(std::floor(q.y / 3)) & 1;
+            auto in = [](double t, double size, double shift) {
+                const double u = t / size + shift;
+                return (u - std::floor(u)) * size >= size - 0.5;
+            };
+            const bool mortar =
+                in(q.y, 3, 0) || in(q.x, 8, odd ? 0.5 : 0) || in(0.0, 4.5, odd ? 0 : 0.5);
+            EXPECT_NEAR(b.pixel(c, r)[0], mortar ? 1.0f : 0.3f, 1e-6f) << c << "," << r;
+        }
+}
+
+TEST(Textures, ColorMapsAndTransformsAreValidatedWithPositions) {
+    try {
+        test::scene_desc("glint: 1\nmaterials: {m: {type: hall, color: {type: gradient, "
+                         "color_map: [[0.5, 1], [0.2, 0]], transform: [{scale: 0}]}}}\n");
+        FAIL() << "an out-of-order colour map and a zero scale must be rejected";
+    } catch (const Error& e) {
+        std::vector<std::string> got;
+        for (const auto& d : e.diagnostics()) got.push_back(d.format());
+        EXPECT_EQ(got, (std::vector<std::string>{
+                           "test.yaml:2:106: error: material \"m\" key \"color\" key "
+                           "\"transform\"[0] scale: zero scale (expected non-zero factors; the "
+                           "shape would vanish)",
+                           "test.yaml:2:76: error: material \"m\" key \"color\" key "
+                           "\"color_map\"[1] value: smaller than the entry before it (expected "
+                           "values in non-decreasing order, got 0.2 after 0.5)"}));
     }
 }

@@ -102,3 +102,35 @@ shapes:
         ++count;
     EXPECT_EQ(count, 193u);
 }
+
+TEST(PovExport, TexturesStayInWorldSpaceAsGlintRendersThem) {
+    // issue 13 item 6: the matrix comes before the texture, so POV-Ray does not move the checker
+    // with the shape; a textured definition is a macro that undoes each instance's placement.
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+materials:
+  c: {type: povray, pigment: {type: checker, size: 0.5, color1: 1, color2: 0, transform: [{scale: [2, 1, 1]}]}}
+  g: {type: povray, pigment: {type: gradient, direction: [0, 1, 0], wave: triangle, color_map: [[0, 0], [1, {type: checker, color1: 1, color2: 0.5}]]}}
+definitions:
+  ball: {type: sphere, radius: 0.5, material: c}
+shapes:
+  - {type: sphere, radius: 1, material: c, transform: [{translate: [1, 2, 3]}]}
+  - {type: instance, of: ball, transform: [{translate: [0, 0, 2]}]}
+  - {type: plane, material: g}
+)"));
+    EXPECT_TRUE(has(e.sdl, "pigment { checker rgb <1, 1, 1> filter 0 transmit 0, rgb <0, 0, 0> "
+                           "filter 0 transmit 0 scale 0.5 matrix <2, 0, 0, 0, 1, 0, 0, 0, 1, 0, "
+                           "0, 0> }"))
+        << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "sphere { <0, 0, 0>, 1 matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 3> "
+                           "texture { M1_c_T }"))
+        << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "#macro D0(Inverse) union {")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "texture { M1_c_T transform Inverse }")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "object { D0(transform { matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -2> "
+                           "}) matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 2> }"))
+        << e.sdl;
+    // A colour map with a texture entry is a pigment_map; glint's waves and modifiers follow.
+    EXPECT_TRUE(has(e.sdl, "gradient <0, 1, 0> pigment_map { [0 rgb <0, 0, 0> filter 0 transmit "
+                           "0] [1 checker rgb <1, 1, 1> filter 0 transmit 0, rgb <0.5, 0.5, 0.5>"))
+        << e.sdl;
+}

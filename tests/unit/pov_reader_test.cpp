@@ -261,12 +261,12 @@ TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
 TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
     // textures.inc declares dozens of patterned textures; only those a scene uses count.
     EXPECT_TRUE(errors_of("#version 3.7;\n#include \"colors.inc\"\n#include \"textures.inc\"\n"
-                          "#declare T = texture { pigment { marble } }\nsphere { 0, 1 }\n")
+                          "#declare T = texture { pigment { crackle } }\nsphere { 0, 1 }\n")
                     .empty());
-    EXPECT_EQ(errors_of("#version 3.7;\n#declare T = texture { pigment { marble } }\n"
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare T = texture { pigment { crackle } }\n"
                         "sphere { 0, 1 texture { T } }\n")
                   .at(0),
-              "t.pov:2:34: error: unsupported POV-Ray feature 'pigment pattern marble' (1 use, "
+              "t.pov:2:34: error: unsupported POV-Ray feature 'pigment pattern crackle' (1 use, "
               "first here)");
 }
 
@@ -468,4 +468,51 @@ TEST(WorkingSpace, BadValuesAreSceneErrors) {
                   "image key \"working_space\": not a working space (expected linear, srgb or "
                   "{gamma: G}, got \"rec709\")");
     }
+}
+
+// --- patterns (issue 13): what the reader hands the IR ---
+
+TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
+    const fs::path dir = scratch("pattern");
+    const fs::path f = write(dir, "p.pov",
+                             "#version 3.7;\n"
+                             "#declare M = color_map { [0 rgb 1] [0.5, rgb <1, 0, 0>] [1 rgb 0] }\n"
+                             "sphere { 0, 1 pigment { gradient y color_map { M } turbulence 0.5 "
+                             "octaves 3 frequency 2 sine_wave scale 2 }\n"
+                             "  translate <1, 0, 0> }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
+    const ir::Node& materials = key(*doc, "materials");
+    ASSERT_EQ(materials.entries.size(), 1u);
+    const ir::Node& t = key(*materials.entries[0].value, "pigment");
+    EXPECT_EQ(key(t, "type").scalar, "gradient");
+    expect_vec(vec_of(key(t, "direction")), 0, 1, 0);
+    EXPECT_EQ(key(t, "wave").scalar, "sine");
+    EXPECT_EQ(key(t, "frequency").scalar, "2");
+    expect_vec(vec_of(key(t, "turbulence")), 0.5, 0.5, 0.5);
+    EXPECT_EQ(key(t, "octaves").scalar, "3");
+    const ir::Node& map = key(t, "color_map");
+    ASSERT_EQ(map.items.size(), 3u);
+    EXPECT_EQ(map.items[1]->items[0]->scalar, "0.5");
+    expect_vec(vec_of(*map.items[1]->items[1]), 1, 0, 0);
+    // scale 2, then the object's translate: the texture's transform, as a column-vector matrix.
+    const ir::Node& m = key(*key(t, "transform").items[0], "matrix");
+    EXPECT_EQ(m.items[0]->items[0]->scalar, "2");
+    EXPECT_EQ(m.items[1]->items[1]->scalar, "2");
+    EXPECT_EQ(m.items[0]->items[3]->scalar, "1");
+}
+
+TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { bozo } }\n").at(0),
+              "t.pov:2:1: error: unsupported POV-Ray feature 'pigment pattern bozo without "
+              "color_map (POV-Ray's built-in colour map)' (1 use, first here)");
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt 1] "
+                        "[1 rgb 0] } } }\n")
+                  .at(0),
+              "t.pov:2:1: error: unsupported POV-Ray feature 'pattern colours with different "
+              "filter or transmit' (1 use, first here)");
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { turbulence "
+                        "1 } color_map { [0 rgb 0] [1 rgb 1] } } }\n")
+                  .at(0),
+              "t.pov:2:44: error: unsupported POV-Ray feature 'warp { turbulence } after a "
+              "transform or with turbulence' (1 use, first here)");
 }

@@ -12,20 +12,19 @@ namespace {
 
 // Pigment patterns and modifiers other than a plain colour and checker.
 const std::set<std::string> k_unsupported_patterns = {
-    "agate",           "aoi",           "average",      "boxed",   "cells",      "crackle",
-    "cubic",           "cylindrical",   "density_file", "dents",   "facets",     "function",
-    "image_map",       "image_pattern", "julia",        "magnet",  "mandel",     "object",
-    "pavement",        "planar",        "quilted",      "ripples", "slope",      "spherical",
-    "spiral1",         "spiral2",       "square",       "tiling",  "triangular", "waves",
-    "wrinkles",
+    "agate",           "aoi",           "average",      "boxed",      "cells",  "crackle",
+    "cubic",           "cylindrical",   "density_file", "dents",      "facets", "function",
+    "image_map",       "image_pattern", "julia",        "magnet",     "mandel", "object",
+    "pavement",        "planar",        "quilted",      "ripples",    "slope",  "spherical",
+    "spiral2",         "square",        "tiling",       "triangular", "waves",  "wrinkles",
 
     "pigment_pattern", "uv_mapping"};
 
 // SDL pattern keyword -> glint texture plugin (docs/povray-import.md "Patterns").
 const std::map<std::string, std::string> k_patterns = {
-    {"gradient", "gradient"}, {"marble", "marble"},  {"wood", "wood"}, {"onion", "onion"},
-    {"leopard", "leopard"},   {"radial", "radial"},  {"bozo", "bozo"}, {"spotted", "bozo"},
-    {"bumps", "bozo"},        {"granite", "granite"}};
+    {"gradient", "gradient"}, {"marble", "marble"},   {"wood", "wood"},      {"onion", "onion"},
+    {"leopard", "leopard"},   {"radial", "radial"},   {"bozo", "bozo"},      {"spotted", "bozo"},
+    {"bumps", "bozo"},        {"granite", "granite"}, {"spiral1", "spiral1"}};
 
 } // namespace
 
@@ -221,6 +220,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             p.kind = Pigment::Kind::pattern;
             p.pattern = pat->second;
             if (w == "gradient") p.direction = vec3();
+            if (w == "spiral1") p.arms = number();
             continue;
         }
         if (w == "color_map" || w == "colour_map" || w == "pigment_map") {

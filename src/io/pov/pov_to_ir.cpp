@@ -136,6 +136,7 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
     case Pigment::Kind::pattern: {
         put(*t, "type", word(p.pattern, loc));
         if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
+        if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
         if (p.map_given) {
             auto map = node(ir::NodeKind::sequence, loc);
             for (const MapEntry& e : p.map) {
@@ -147,7 +148,10 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
             // POV-Ray sorts nothing; glint requires non-decreasing values (as POV-Ray's
             // manual writes them), so an out-of-order map is reported by validation.
             put(*t, "color_map", map);
-        } else {
+        } else if (p.pattern != "gradient" && p.pattern != "onion" && p.pattern != "leopard" &&
+                   p.pattern != "granite") {
+            // Measured: these four fall back to black → white, glint's default map; the others
+            // have colour maps of their own (§3.4.7.1), not reproduced.
             unsupported("pigment pattern " + p.pattern +
                             " without color_map (POV-Ray's built-in colour map)",
                         loc);

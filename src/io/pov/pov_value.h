@@ -55,6 +55,7 @@ struct Pigment {
     // Patterns and their modifiers (reference §3.4.7.5).
     std::string pattern;
     Vec3d direction{1, 0, 0}; // gradient
+    double arms = 1.0;        // spiral1
     std::vector<MapEntry> map;
     bool map_given = false;
     bool is_map = false; // a declared color_map / pigment_map, not a pigment
