@@ -4,7 +4,8 @@
 //   ramp      v                    triangle  v < 0.5 ? 2v : 2 - 2v
 //   sine      0.5 + 0.5·sin(2πv)   scallop   |sin(πv)|
 //   cubic     3v² - 2v³            poly e    v^e
-// frequency and phase act before the wave (triangle_wave phase 0.3 at x = 0.305 gives 0.61), and
+// frequency and phase act before the wave (triangle_wave phase 0.3 at x = 0.005 gives
+// 0.61 = triangle(0.305), at 0.305 gives 0.79), and
 // fmod's negative results wrap into [0, 1) (frequency -1 at x = 0.005 gives 0.995).
 #include "glint/render/pattern.h"
 

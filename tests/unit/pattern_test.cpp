@@ -56,7 +56,8 @@ TEST(Pattern, WaveFormsAreTheMeasuredClosedForms) {
         EXPECT_DOUBLE_EQ(w.apply(v), v * v);
     }
     // POV-Ray 3.7, gradient x: frequency 2 at x = 0.605 gives 0.21, phase 0.3 at 0.705 gives
-    // 0.005, frequency -1 at 0.005 gives 0.995, triangle_wave phase 0.3 at 0.305 gives 0.61.
+    // 0.005, frequency -1 at 0.005 gives 0.995, triangle_wave phase 0.3 at 0.005 gives 0.61 and at
+    // 0.305 0.79.
     WaveForm f;
     f.frequency = 2;
     EXPECT_NEAR(f.apply(0.605), 0.21, 1e-12);
@@ -69,7 +70,8 @@ TEST(Pattern, WaveFormsAreTheMeasuredClosedForms) {
     WaveForm tp;
     tp.type = Wave::triangle;
     tp.phase = 0.3;
-    EXPECT_NEAR(tp.apply(0.305), 0.61, 1e-12);
+    EXPECT_NEAR(tp.apply(0.005), 0.61, 1e-12);
+    EXPECT_NEAR(tp.apply(0.305), 0.79, 1e-12);
 }
 
 TEST(Pattern, ColorMapClampsInterpolatesAndJumpsAtRepeatedValues) {
@@ -97,8 +99,9 @@ TEST(Pattern, NoiseIsInRangeDeterministicHalfAtTheLatticeAndPeriodic) {
         const double n = noise01(p);
         lo = std::min(lo, n);
         hi = std::max(hi, n);
-        EXPECT_EQ(n, noise01(p));                                     // deterministic
-        EXPECT_DOUBLE_EQ(n, noise01(p + Vec3d(256, -512, 768))) << i; // the lattice's period
+        EXPECT_EQ(n, noise01(p)); // deterministic
+        // the lattice's period (up to the rounding of p + 256 in the cell coordinates)
+        EXPECT_NEAR(n, noise01(p + Vec3d(256, -512, 768)), 1e-9) << i;
     }
     EXPECT_GE(lo, 0.0);
     EXPECT_LE(hi, 1.0);

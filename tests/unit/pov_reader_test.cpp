@@ -505,14 +505,15 @@ TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { bozo } }\n").at(0),
               "t.pov:2:1: error: unsupported POV-Ray feature 'pigment pattern bozo without "
               "color_map (POV-Ray's built-in colour map)' (1 use, first here)");
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt 1] "
-                        "[1 rgb 0] } } }\n")
-                  .at(0),
-              "t.pov:2:1: error: unsupported POV-Ray feature 'pattern colours with different "
-              "filter or transmit' (1 use, first here)");
+    EXPECT_EQ(
+        errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt <1, 1, 1, 0.5>] "
+                  "[1 rgb 0] } } }\n")
+            .at(0),
+        "t.pov:2:1: error: unsupported POV-Ray feature 'pattern colours with different "
+        "filter or transmit' (1 use, first here)");
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { turbulence "
                         "1 } color_map { [0 rgb 0] [1 rgb 1] } } }\n")
                   .at(0),
-              "t.pov:2:44: error: unsupported POV-Ray feature 'warp { turbulence } after a "
+              "t.pov:2:40: error: unsupported POV-Ray feature 'warp { turbulence } after a "
               "transform or with turbulence' (1 use, first here)");
 }
