@@ -373,7 +373,10 @@ Vector Reader::color() {
             if (!is_number_like(v)) fail(k.loc, "'" + w + "' needs a float or vector");
             Vector in = promote(v, 5);
             if (std::holds_alternative<double>(v)) {
-                in.c[3] = in.c[4] = 0.0;
+                // A float fills every component the keyword names: `rgbt 1` is <1, 1, 1, 1>,
+                // fully transmitting (measured: POV-Ray 3.7 shows the background through
+                // `pigment { rgbt 1 }`); `rgb 1` has no filter or transmit.
+                if (comps == 3) in.c[3] = in.c[4] = 0.0;
             } else if (in.size < comps && !in.color) {
                 fail(k.loc, "'" + w + "' needs a vector of " + std::to_string(comps) +
                                 " components, got " + std::to_string(in.size));

@@ -147,9 +147,17 @@ Reader::Symbol* Reader::find(const std::string& name) {
 }
 
 // #local: the current level; #declare: the most local existing one, else the global table.
+// A #declare of a macro parameter that refers to the caller's identifier changes that too.
 void Reader::assign(const std::string& name, Value v, bool local) {
     Symbol* s = local ? nullptr : find(name);
     if (!s) s = &(local ? m_tables.back() : m_tables.front())[name];
+    if (!local)
+        for (Symbol* p = s; p->alias && p->alias->first < m_tables.size();) {
+            Symbol& target = m_tables[p->alias->first][p->alias->second];
+            target.value = v;
+            target.macro.reset();
+            p = &target;
+        }
     s->value = std::move(v);
     s->macro.reset();
 }
@@ -669,7 +677,28 @@ void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro)
                                      macro->params[i] + "\" is missing");
             continue;
         }
+        // A bare identifier (the next raw tokens are NAME and ',' or ')'): remember where it
+        // lives, so a #declare of the parameter hands the value back.
+        // The tokens peeked at are pushed back (the next one last); the rest are the frame's.
+        std::optional<std::pair<std::size_t, std::string>> alias;
+        const auto ahead = [&](std::size_t n) -> const Token* {
+            if (n < m_pushed.size()) return &m_pushed[m_pushed.size() - 1 - n];
+            const Frame& f = m_frames.back();
+            const std::size_t at = f.pos + (n - m_pushed.size());
+            return at < f.file->tokens.size() ? &f.file->tokens[at] : nullptr;
+        };
+        const Token* first = ahead(0);
+        const Token* second = ahead(1);
+        if (first && second && first->kind == TokenKind::identifier &&
+            (second->is(",") || second->is(")")))
+            for (std::size_t k = m_tables.size(); k-- > 0;)
+                if (auto it = m_tables[k].find(first->text);
+                    it != m_tables[k].end() && !it->second.macro) {
+                    alias = std::make_pair(k, first->text);
+                    break;
+                }
         args[macro->params[i]].value = any_value();
+        args[macro->params[i]].alias = std::move(alias);
     }
     Token close = next();
     if (!close.is(")"))

@@ -65,6 +65,9 @@ class Reader {
     struct Symbol {
         Value value;
         std::shared_ptr<const Macro> macro;
+        // A macro parameter given a bare identifier refers to it (reference §3.3.2.8.4: the
+        // macro may #declare the parameter to hand a value back): the table and the name.
+        std::optional<std::pair<std::size_t, std::string>> alias;
     };
     using Table = std::map<std::string, Symbol>;
     enum class FrameKind { main, include, macro };

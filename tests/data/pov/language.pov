@@ -75,3 +75,9 @@ Outer()
 #if (0) #debug "no\n" #elseif (1) #debug "elseif ok\n" #else #debug "no\n" #end
 #declare U = 3; #undef U
 #ifdef (U) #debug "undef failed\n" #else #debug "undef ok\n" #end
+#declare T1 = rgbt 1; #declare F5 = rgbft 0.5; #declare R1 = rgb 0.25;
+#debug concat("rgbt 1 ", vstr(5, T1, ",", 0, 2), " rgbft ", vstr(5, F5, ",", 0, 2), "\n")
+#debug concat("rgb 0.25 ", vstr(5, R1, ",", 0, 2), "\n")
+#macro Double_It(P) #declare P = P * 2; #end
+#declare Q = 21; Double_It(Q) Double_It(Q + 0)
+#debug concat("by reference ", str(Q, 0, 0), "\n")
