@@ -47,10 +47,31 @@ struct CrossingList {
 // All crossings of the line o + t·d (render space, d not necessarily unit) with the boundary.
 CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d);
 
+// The first crossing with t in (tnear, tfar] of a ray, or count 0 (the Embree user geometry's
+// question). `from_surface`: the ray leaves this solid's surface (numerics.md §0 item 3), so the
+// crossing nearest t = 0, which is that surface itself, is not a hit whatever its sign.
+struct FirstCrossing {
+    bool found = false;
+    SolidCrossing at;
+};
+FirstCrossing solid_first_crossing(const SolidShape& shape, const Vec3d& o, const Vec3d& d,
+                                   double tnear, double tfar, bool from_surface);
+
 // True when the render-space point is strictly inside the solid.
 bool solid_inside(const SolidShape& shape, const Vec3d& p);
 
 // A render-space box containing the solid (planes: the whole coordinate range).
 void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper);
+
+// True for the solids that enclose a volume: box, capped cylinder and cone, sphere, torus (a
+// camera inside one starts in its medium). Planes, discs and open cylinders and cones do not.
+bool solid_is_closed(const SolidShape& shape);
+
+// Surface coordinates of a render-space point on the solid (docs/scene-format.md "Solids"):
+// box: the face's two other object-space coordinates over the box's extent; cylinder, cone:
+// (angle about the axis / 2π, height along it / length); disc: (angle / 2π, distance from the
+// centre / radius); torus: (angle about y / 2π, angle about the tube / 2π); sphere: as the
+// sphere fast path. The angle is measured from a fixed axis perpendicular to the solid's axis.
+void solid_uv(const SolidShape& shape, const Vec3d& p, double& u, double& v);
 
 } // namespace glint

@@ -1,0 +1,38 @@
+#pragma once
+// Per-kind object-space halves of the solid contract (glint/geometry/solid.h). solid.cpp carries
+// rays into object space, calls these, and carries normals back. Every function here works on the
+// whole line o + t·d (t ∈ ℝ); normals are object-space, outward, not necessarily unit.
+#include "glint/geometry/solid.h"
+
+namespace glint::solid_detail {
+
+// Appends a crossing; the caller sorts.
+inline void push(CrossingList& out, double t, const Vec3d& normal) {
+    if (out.count < 4) out.at[out.count++] = SolidCrossing{t, normal};
+}
+
+void sphere_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool sphere_inside(const SolidShape& s, const Vec3d& p);
+void sphere_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+void plane_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool plane_inside(const SolidShape& s, const Vec3d& p);
+
+void box_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool box_inside(const SolidShape& s, const Vec3d& p);
+void box_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+// Cylinder and cone share the capped-quadric code (a cylinder is the cone with equal radii).
+void cone_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool cone_inside(const SolidShape& s, const Vec3d& p);
+void cone_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+void disc_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool disc_inside(const SolidShape& s, const Vec3d& p);
+void disc_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+void torus_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool torus_inside(const SolidShape& s, const Vec3d& p);
+void torus_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+} // namespace glint::solid_detail
