@@ -29,7 +29,28 @@ Frame frame_of(const SolidShape& s) {
 
 } // namespace
 
+namespace {
+
+void crossings_from(const SolidShape& s, const Vec3d& o, const Vec3d& d, double t_shift,
+                    CrossingList& out);
+
+} // namespace
+
 void cone_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out) {
+    // The origin moved along the line to its closest approach to the axis' midpoint (RTG II
+    // ch. 34, Wald: "move the ray origin near the primitive"): then |o − a| is bounded by the
+    // solid's size for every line that can hit it, and C = |orad|² − R² keeps its precision for a
+    // small solid far away (a needle cone 10 away lost 3 % of its radius without it).
+    const double dd = d.dot(d);
+    if (!(dd > 0.0)) return;
+    const double t_shift = -(o - (s.a + s.b) * 0.5).dot(d) / dd;
+    crossings_from(s, o + d * t_shift, d, t_shift, out);
+}
+
+namespace {
+
+void crossings_from(const SolidShape& s, const Vec3d& o, const Vec3d& d, double t_shift,
+                    CrossingList& out) {
     const Frame f = frame_of(s);
     const Vec3d oq = o - s.a;
     const double oh = oq.dot(f.u), dh = d.dot(f.u);
@@ -63,7 +84,7 @@ void cone_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Crossin
         const Vec3d rad = orad + drad * t;
         const double rl = rad.length();
         if (!(rl > 0.0)) return; // the apex: no normal, and a crossing of zero width
-        push(out, t, rad / rl - f.u * f.k);
+        push(out, t + t_shift, rad / rl - f.u * f.k);
     };
     const double scale = drad.dot(drad) + kdh * kdh;
     if (std::fabs(a) > 1e-14 * scale) {
@@ -88,11 +109,13 @@ void cone_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Crossin
         if (!(radius > 0.0)) return;
         const double t = (h - oh) / dh;
         const Vec3d rad = orad + drad * t;
-        if (rad.dot(rad) <= radius * radius) push(out, t, f.u * sign);
+        if (rad.dot(rad) <= radius * radius) push(out, t + t_shift, f.u * sign);
     };
     cap(0.0, f.r_base, -1.0);
     cap(f.length, f.r_cap, 1.0);
 }
+
+} // namespace
 
 bool cone_inside(const SolidShape& s, const Vec3d& p) {
     const Frame f = frame_of(s);
