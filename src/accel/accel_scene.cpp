@@ -3,6 +3,7 @@
 #include "glint/core/error.h"
 #include "glint/geometry/analytic.h"
 #include "intersect_context.h"
+#include "solid_geometry.h"
 #include "user_geometry.h"
 
 #include <embree3/rtcore.h>
@@ -24,7 +25,8 @@ namespace {
 // Fixed geometry IDs inside every Embree scene, so a hit's geomID says what it hit.
 constexpr unsigned k_sphere_geom = 0;
 constexpr unsigned k_plane_geom = 1;
-constexpr unsigned k_first_mesh_geom = 2;
+constexpr unsigned k_solid_geom = 2; // box, cylinder, cone, disc, torus
+constexpr unsigned k_first_mesh_geom = 3;
 
 constexpr double k_float_epsilon = 1.0 / 16777216.0; // 2^-24, float unit roundoff
 
@@ -92,6 +94,7 @@ struct AccelScene::Impl {
                                   options.float_analytic);
         if (!set.planes.empty())
             accel::attach_planes(device, scene, set.planes, k_plane_geom, options.float_analytic);
+        if (!set.solids.empty()) accel::attach_solids(device, scene, set.solids, k_solid_geom);
         for (std::size_t i = 0; i < set.meshes.size(); ++i) {
             const MeshRecord& mesh = set.meshes[i];
             RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -216,7 +219,30 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         d = transform_vector(*to_object, d);
     }
     double t = rh.ray.tfar;
-    if (ray.has_precise && !float_analytic && !to_object && rh.hit.geomID < k_first_mesh_geom) {
+    // Solids: the crossing Embree reported, found again in double along (o, d) — the one nearest
+    // its float t, the surface the ray leaves excluded — for its double t and normal.
+    std::optional<SolidCrossing> solid_hit;
+    if (rh.hit.geomID == k_solid_geom) {
+        const bool self = ray.origin_primitive == hit.primitive;
+        const CrossingList all = solid_crossings(set->solids[rh.hit.primID].shape, o, d);
+        int skip = -1;
+        for (int i = 0; self && i < all.count; ++i)
+            if (skip < 0 || std::fabs(all.at[i].t) < std::fabs(all.at[skip].t)) skip = i;
+        for (int i = 0; i < all.count; ++i)
+            if (i != skip &&
+                (!solid_hit || std::fabs(all.at[i].t - t) < std::fabs(solid_hit->t - t)))
+                solid_hit = all.at[i];
+    }
+    if (rh.hit.geomID == k_solid_geom) {
+        // As for spheres below, keep the double distance when it is the same crossing; unlike
+        // them also for instanced solids and rays without a precise form (solids are always
+        // intersected in double), so the hit point lies on the surface along the line traced.
+        const double offset =
+            ray.has_precise ? (to_double(ray.origin) - ray.precise_origin).length() / d.length()
+                            : 0.0;
+        if (solid_hit && std::fabs(solid_hit->t - t) <= 1e-3 * (1.0 + t) + 2.0 * offset)
+            t = solid_hit->t;
+    } else if (ray.has_precise && !float_analytic && !to_object && rh.hit.geomID < k_solid_geom) {
         // Recompute the analytic hit along the double-precision ray (same primitive; if the
         // double ray grazes past it, keep Embree's float distance).
         const bool self = ray.origin_primitive == hit.primitive;
@@ -250,6 +276,18 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         if (s.needs_uv) {
             hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
             hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
+        }
+    } else if (rh.hit.geomID == k_solid_geom) {
+        const SolidRecord& sr = set->solids[rh.hit.primID];
+        p = o + d * t;
+        n = solid_hit ? solid_hit->normal
+                      : Vec3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
+        hit.material = sr.material;
+        if (sr.needs_uv) {
+            double u = 0.0, v = 0.0;
+            solid_uv(sr.shape, p, u, v);
+            hit.u = static_cast<float>(u);
+            hit.v = static_cast<float>(v);
         }
     } else if (rh.hit.geomID == k_plane_geom) {
         const PlaneRecord& pl = set->planes[rh.hit.primID];
@@ -341,6 +379,14 @@ std::vector<ContainingSolid> AccelScene::solids_containing(const Vec3d& point) c
             if ((p - set.spheres[i].center).length() < set.spheres[i].radius)
                 found.push_back({set.spheres[i].radius * scale,
                                  {key(k_sphere_geom, unsigned(i)), set.spheres[i].material}});
+        for (std::size_t i = 0; i < set.solids.size(); ++i) {
+            const SolidShape& shape = set.solids[i].shape;
+            if (!solid_is_closed(shape) || !solid_inside(shape, p)) continue;
+            Vec3d lo, hi;
+            solid_bounds(shape, lo, hi);
+            found.push_back({0.5 * (hi - lo).length() * scale,
+                             {key(k_solid_geom, unsigned(i)), set.solids[i].material}});
+        }
     };
     visit(s.top, point, RTC_INVALID_GEOMETRY_ID, 1.0);
     for (std::size_t i = 0; i < s.instances.size(); ++i) {

@@ -231,6 +231,29 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
            << indent << "}\n";
         break;
     }
+    case ShapeKind::box:
+        os << indent << "box { " << vec(s.solid.a) << ", " << vec(s.solid.b) << tex << xfm
+           << " }\n";
+        break;
+    case ShapeKind::cylinder:
+        os << indent << "cylinder { " << vec(s.solid.a) << ", " << vec(s.solid.b) << ", "
+           << num(s.solid.r0) << (s.solid.open ? " open" : "") << tex << xfm << " }\n";
+        break;
+    case ShapeKind::cone:
+        os << indent << "cone { " << vec(s.solid.a) << ", " << num(s.solid.r0) << ", "
+           << vec(s.solid.b) << ", " << num(s.solid.r1) << (s.solid.open ? " open" : "") << tex
+           << xfm << " }\n";
+        break;
+    case ShapeKind::disc:
+        os << indent << "disc { " << vec(s.solid.a) << ", " << vec(s.solid.b) << ", "
+           << num(s.solid.r0);
+        if (s.solid.r1 > 0.0) os << ", " << num(s.solid.r1);
+        os << tex << xfm << " }\n";
+        break;
+    case ShapeKind::torus:
+        os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << tex << xfm
+           << " }\n";
+        break;
     case ShapeKind::instance:
         os << indent << "object { D" << s.definition << xfm << " }\n";
         break;

@@ -91,6 +91,18 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         set.meshes.push_back(std::move(mesh));
         return true;
     }
+    case ShapeKind::box:
+    case ShapeKind::cylinder:
+    case ShapeKind::cone:
+    case ShapeKind::disc:
+    case ShapeKind::torus: {
+        // Any affine transform: the solid carries it and is intersected in its own space.
+        SolidRecord solid{shape.solid, shape.material};
+        solid.shape.to_render = object_to_render;
+        solid.shape.to_object = normal_matrix;
+        set.solids.push_back(solid);
+        return true;
+    }
     case ShapeKind::instance:
         return false;
     }
@@ -189,6 +201,10 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
             p.needs_uv = uses_uv(p.material);
         }
         for (MeshRecord& m : set.meshes) m.transmissive = transmits(m.material);
+        for (SolidRecord& s : set.solids) {
+            s.transmissive = transmits(s.material);
+            s.needs_uv = uses_uv(s.material);
+        }
     };
     mark(geometry.top);
     for (GeometrySet& proto : geometry.prototypes) mark(proto);

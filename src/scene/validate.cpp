@@ -11,6 +11,7 @@
 #include "validate_gltf.h"
 #include "validate_plugin.h"
 #include "validate_quality.h"
+#include "validate_solid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -751,13 +752,16 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         if (r.has("material"))
             r.error("material", "not allowed on an instance (the definition's shapes carry "
                                 "their materials)");
+    } else if (is_solid_type(*type)) {
+        read_solid_shape(r, *type, k_max_coordinate, shape);
     } else if (*type == "gltf") {
         r.error("type", "a glTF file inside a definition (place it with a gltf shape in "
                         "\"shapes\" instead)");
         return std::nullopt;
     } else {
         r.error("type", "unknown shape type \"" + *type +
-                            "\" (expected one of: gltf, instance, mesh, plane, polygon, sphere)");
+                            "\" (expected one of: box, cone, cylinder, disc, gltf, instance, mesh, "
+                            "plane, polygon, sphere, torus)");
         return std::nullopt;
     }
     double scale = 1.0;

@@ -176,7 +176,29 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "gltf, instance, mesh, plane, polygon, sphere)"}},
+      "box, cone, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)"}},
+    {"solid_degenerate",
+     ErrorKind::scene,
+     {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "
+      "corner1 and corner2 to differ in every coordinate, got 0 twice)",
+      "{file}:5:44: error: shapes[1] key \"cap\": the same point as base (expected an axis of "
+      "non-zero length)",
+      "{file}:6:63: error: shapes[2] key \"radius\": out of range (expected a number > 0 and <= "
+      "1e+15, got 0)",
+      "{file}:7:79: error: shapes[3] key \"cap_radius\": both radii are 0 (expected at least one "
+      "radius > 0)",
+      "{file}:8:48: error: shapes[4] key \"base_radius\": out of range (expected a number in [0, "
+      "1e+15], got -1)",
+      "{file}:8:89: error: shapes[4] key \"open\": not a boolean (expected true or false, got "
+      "\"1\")",
+      "{file}:9:45: error: shapes[5] key \"normal\": zero vector (expected a direction)",
+      "{file}:9:80: error: shapes[5] key \"hole_radius\": not smaller than radius (expected a "
+      "number in [0, 1), got 1)",
+      "{file}:10:50: error: shapes[6] key \"minor_radius\": not smaller than major_radius "
+      "(expected a number in (0, 1), got 1; spindle tori are not supported)",
+      "{file}:11:5: error: shapes[7] key \"major_radius\": missing (expected a number > 0)",
+      "{file}:12:46: error: shapes[8] key \"corner2\"[2]: out of range (expected a coordinate "
+      "within +-1e+15, got 2e+15)"}},
     {"unknown_material_type",
      ErrorKind::scene,
      {"{file}:4:17: error: material \"shiny\" key \"type\": unknown material type \"metal\" "
@@ -284,8 +306,8 @@ const std::vector<BadCase> k_cases = {
       "1e+15, got -1)",
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type)",
-      "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"torus\" (expected one "
-      "of: gltf, instance, mesh, plane, polygon, sphere)",
+      "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
+      "of: box, cone, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

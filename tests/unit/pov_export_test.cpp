@@ -102,3 +102,26 @@ shapes:
         ++count;
     EXPECT_EQ(count, 193u);
 }
+
+TEST(PovExport, SolidsAreWrittenAsPovRayShapes) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+definitions:
+  ring: {type: torus, major_radius: 2, minor_radius: 0.5, transform: [{scale: [1, 2, 1]}]}
+shapes:
+  - {type: box, corner1: [1, 0, 1], corner2: [-1, 2, 0]}
+  - {type: cylinder, base: [0, 0, 0], cap: [0, 3, 0], radius: 0.5, open: true}
+  - {type: cone, base: [0, 0, 0], base_radius: 1, cap: [0, 1, 0], cap_radius: 0}
+  - {type: disc, center: [0, 1, 0], normal: [0, 2, 0], radius: 2, hole_radius: 0.5}
+  - {type: disc, center: [0, 1, 0], normal: [1, 0, 0], radius: 2}
+  - {type: torus, major_radius: 1, minor_radius: 0.25, transform: [{translate: [0, 1, 0]}]}
+  - {type: instance, of: ring}
+)"));
+    EXPECT_TRUE(has(e.sdl, "box { <-1, 0, 0>, <1, 2, 1> texture {")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "cylinder { <0, 0, 0>, <0, 3, 0>, 0.5 open texture {"));
+    EXPECT_TRUE(has(e.sdl, "cone { <0, 0, 0>, 1, <0, 1, 0>, 0 texture {"));
+    EXPECT_TRUE(has(e.sdl, "disc { <0, 1, 0>, <0, 1, 0>, 2, 0.5 texture {")); // normal unit
+    EXPECT_TRUE(has(e.sdl, "disc { <0, 1, 0>, <1, 0, 0>, 2 texture {"));
+    EXPECT_TRUE(has(e.sdl, "torus { 1, 0.25 texture {"));
+    EXPECT_TRUE(has(e.sdl, "matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0> }"));
+    EXPECT_TRUE(has(e.sdl, "torus { 2, 0.5 texture {"));
+}

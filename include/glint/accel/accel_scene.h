@@ -2,6 +2,7 @@
 // Stage 4, commit: render-space geometry -> Embree scenes, and the ray queries on them.
 // Every rtc* call of glint lives in src/accel/.
 #include "glint/accel/ray.h"
+#include "glint/geometry/solid.h"
 #include "glint/render/integrator.h"
 
 #include <cstdint>
@@ -26,6 +27,15 @@ struct PlaneRecord {
     bool needs_uv = true;
 };
 
+// An analytic solid (box, cylinder, cone, disc, torus) placed in render space by its own
+// transform (shape.to_render / to_object), intersected in double (glint/geometry/solid.h).
+struct SolidRecord {
+    SolidShape shape;
+    std::uint32_t material = 0;
+    bool transmissive = false;
+    bool needs_uv = true;
+};
+
 struct MeshRecord {
     std::vector<Vec3f> vertices;
     std::vector<std::uint32_t> indices; // three per triangle
@@ -42,7 +52,10 @@ struct GeometrySet {
     std::vector<SphereRecord> spheres;
     std::vector<PlaneRecord> planes;
     std::vector<MeshRecord> meshes;
-    bool empty() const { return spheres.empty() && planes.empty() && meshes.empty(); }
+    std::vector<SolidRecord> solids;
+    bool empty() const {
+        return spheres.empty() && planes.empty() && meshes.empty() && solids.empty();
+    }
 };
 
 struct InstanceRecord {
@@ -75,9 +88,10 @@ class AccelScene final : public SceneQueries {
     // Traces recorded queries again, exactly as Embree saw them (same rays, contexts and
     // filters) but with no hit records and no shading, on `threads` threads; returns seconds.
     double replay(const std::vector<RecordedQuery>& queries, int threads) const;
-    // The spheres (top level and instanced) strictly containing `point`, largest first. Planes
-    // are not counted: a plane written with its normal towards the camera, as one side of a
-    // slab, would otherwise put the camera inside glass. Meshes are not solids here.
+    // The spheres and closed solids (top level and instanced) strictly containing `point`,
+    // largest first. Planes, discs and open cylinders and cones are not counted: a plane written
+    // with its normal towards the camera, as one side of a slab, would otherwise put the camera
+    // inside glass. Meshes are not solids here.
     std::vector<ContainingSolid> solids_containing(const Vec3d& point) const;
 
   private:

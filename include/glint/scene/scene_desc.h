@@ -5,6 +5,7 @@
 #include "glint/core/color.h"
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/geometry/solid.h"
 #include "glint/geometry/subdivision.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
@@ -77,7 +78,7 @@ struct PluginDesc {
     SourceLoc loc;
 };
 
-enum class ShapeKind { sphere, plane, polygon, mesh, instance };
+enum class ShapeKind { sphere, plane, polygon, mesh, instance, box, cylinder, cone, disc, torus };
 
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::sphere;
@@ -106,7 +107,15 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
+    // box, cylinder, cone, disc, torus: the object-space solid (glint/geometry/solid.h); its
+    // to_render/to_object stay identity here, the commit stage composes `transform` into them.
+    SolidShape solid;
 };
+
+inline bool is_solid_kind(ShapeKind k) {
+    return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
+           k == ShapeKind::disc || k == ShapeKind::torus;
+}
 
 // A named, reusable group of shapes placed by instances.
 struct DefinitionDesc {

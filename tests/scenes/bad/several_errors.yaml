@@ -7,5 +7,5 @@ camera:
   fov: abc
 shapes:
   - {type: sphere, radius: -1, colour: red}
-  - {type: torus}
+  - {type: teapot}
   - {type: plane, normal: [0, 0, 0]}

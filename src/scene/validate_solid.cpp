@@ -1,0 +1,134 @@
+#include "validate_solid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+
+namespace {
+
+const char* const k_solid_types[] = {"box", "cylinder", "cone", "disc", "torus"};
+
+// A required point within the coordinate limit.
+Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
+    const auto v = r.required_vec3(key);
+    if (!v) return Vec3d(0.0);
+    for (int i = 0; i < 3; ++i) {
+        if (std::fabs((*v)[i]) > max_coordinate) {
+            r.diagnostics().error(r.loc(key), r.subject(key) + "[" + std::to_string(i) +
+                                                  "]: out of range (expected a coordinate within "
+                                                  "+-" +
+                                                  format_number(max_coordinate) + ", got " +
+                                                  format_number((*v)[i]) + ")");
+            break;
+        }
+    }
+    return *v;
+}
+
+// A required length: > 0, or ≥ 0 when `zero_ok`.
+double length(ObjectReader& r, const std::string& key, bool zero_ok, double max_coordinate) {
+    if (!r.has(key)) {
+        r.error(key, std::string("missing (expected a number ") + (zero_ok ? ">= 0" : "> 0") + ")");
+        return 1.0;
+    }
+    if (zero_ok) return r.number(key, 1.0, 0.0, max_coordinate);
+    return r.positive_number(key, 1.0, max_coordinate);
+}
+
+void read_box(ObjectReader& r, double max_c, SolidShape& s) {
+    const Vec3d c1 = point(r, "corner1", max_c), c2 = point(r, "corner2", max_c);
+    // POV-Ray 3.7 manual §3.4.1.1: either pair of opposite corners, in any order.
+    for (int i = 0; i < 3; ++i) {
+        s.a[i] = std::min(c1[i], c2[i]);
+        s.b[i] = std::max(c1[i], c2[i]);
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (s.a[i] == s.b[i]) {
+            r.error("corner2", std::string("box of zero thickness along ") + "xyz"[i] +
+                                   " (expected corner1 and corner2 to differ in every "
+                                   "coordinate, got " +
+                                   format_number(c1[i]) + " twice)");
+            break;
+        }
+    }
+}
+
+void read_axis(ObjectReader& r, double max_c, SolidShape& s) {
+    s.a = point(r, "base", max_c);
+    s.b = point(r, "cap", max_c);
+    if ((s.b - s.a).length() == 0.0)
+        r.error("cap", "the same point as base (expected an axis of non-zero length)");
+}
+
+void read_cone(ObjectReader& r, double max_c, SolidShape& s) {
+    read_axis(r, max_c, s);
+    s.r0 = length(r, "base_radius", true, max_c);
+    s.r1 = length(r, "cap_radius", true, max_c);
+    if (s.r0 == 0.0 && s.r1 == 0.0)
+        r.error("cap_radius", "both radii are 0 (expected at least one radius > 0)");
+    s.open = r.boolean("open", false);
+}
+
+void read_disc(ObjectReader& r, double max_c, SolidShape& s) {
+    s.a = point(r, "center", max_c);
+    const auto n = r.required_vec3("normal");
+    if (n && n->length() == 0.0)
+        r.error("normal", "zero vector (expected a direction)");
+    else if (n)
+        s.b = n->normalized();
+    s.r0 = length(r, "radius", false, max_c);
+    s.r1 = r.number("hole_radius", 0.0, 0.0, max_c);
+    // POV-Ray draws nothing when the hole is as large as the disc; here it is an error.
+    if (s.r1 >= s.r0)
+        r.error("hole_radius", "not smaller than radius (expected a number in [0, " +
+                                   format_number(s.r0) + "), got " + format_number(s.r1) + ")");
+}
+
+void read_torus(ObjectReader& r, double max_c, SolidShape& s) {
+    s.r0 = length(r, "major_radius", false, max_c);
+    s.r1 = length(r, "minor_radius", false, max_c);
+    // minor ≥ major is a spindle torus, whose quartic also holds the inner "lemon" surface;
+    // glint's solver keeps only the tube (solid_torus.cpp), so it is refused rather than drawn
+    // differently from POV-Ray.
+    if (s.r1 >= s.r0)
+        r.error("minor_radius", "not smaller than major_radius (expected a number in (0, " +
+                                    format_number(s.r0) + "), got " + format_number(s.r1) +
+                                    "; spindle tori are not supported)");
+}
+
+} // namespace
+
+bool is_solid_type(const std::string& type) {
+    return std::find(std::begin(k_solid_types), std::end(k_solid_types), type) !=
+           std::end(k_solid_types);
+}
+
+void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, ShapeDesc& shape) {
+    SolidShape& s = shape.solid;
+    if (type == "box") {
+        shape.kind = ShapeKind::box;
+        s.kind = SolidKind::box;
+        read_box(r, max_c, s);
+    } else if (type == "cylinder") {
+        shape.kind = ShapeKind::cylinder;
+        s.kind = SolidKind::cylinder;
+        read_axis(r, max_c, s);
+        s.r0 = length(r, "radius", false, max_c);
+        s.open = r.boolean("open", false);
+    } else if (type == "cone") {
+        shape.kind = ShapeKind::cone;
+        s.kind = SolidKind::cone;
+        read_cone(r, max_c, s);
+    } else if (type == "disc") {
+        shape.kind = ShapeKind::disc;
+        s.kind = SolidKind::disc;
+        read_disc(r, max_c, s);
+    } else if (type == "torus") {
+        shape.kind = ShapeKind::torus;
+        s.kind = SolidKind::torus;
+        read_torus(r, max_c, s);
+    }
+}
+
+} // namespace glint
