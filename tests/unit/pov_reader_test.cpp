@@ -245,13 +245,13 @@ TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
 
 TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
     const std::string scene = "#version 3.7;\n"
-                              "cylinder { 0, y, 1 }\n"
+                              "lathe { 0, y, 1 }\n"
                               "sphere { 0, 1 no_shadow }\n"
-                              "cylinder { 0, x, 1 }\n"
+                              "lathe { 0, x, 1 }\n"
                               "fog { distance 3 }\n";
     EXPECT_EQ(errors_of(scene),
               (std::vector<std::string>{
-                  "t.pov:2:1: error: unsupported POV-Ray feature 'cylinder' (2 uses, first here)",
+                  "t.pov:2:1: error: unsupported POV-Ray feature 'lathe' (2 uses, first here)",
                   "t.pov:3:15: error: unsupported POV-Ray feature 'no_shadow' (1 use, first here)",
                   "t.pov:5:1: error: unsupported POV-Ray feature 'fog' (1 use, first here)",
                   "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
@@ -273,7 +273,7 @@ TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
 TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     const fs::path dir = scratch("len");
     const fs::path f =
-        write(dir, "l.pov", "#version 3.7;\ncylinder { 0, y, 1 }\nsphere { 0, 1 no_shadow }\n");
+        write(dir, "l.pov", "#version 3.7;\nlathe { 0, y, 1 }\nsphere { 0, 1 no_shadow }\n");
     PovOptions o;
     o.lenient = true;
     CapturingLogger log;
@@ -281,7 +281,7 @@ TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     EXPECT_EQ(key(*doc, "shapes").items.size(), 1u); // the sphere
     ASSERT_EQ(log.lines.size(), 2u);
     EXPECT_EQ(log.lines[0], "warning: " + f.string() +
-                                ":2:1: unsupported POV-Ray feature 'cylinder' (1 use, first "
+                                ":2:1: unsupported POV-Ray feature 'lathe' (1 use, first "
                                 "here): left out (--lenient)");
 }
 
@@ -345,6 +345,26 @@ TEST(PovRender, MatchesPovRayOnAMixedScene) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovRender, SolidsMatchPovRay) {
+    // box, cylinder (capped and open), cone (truncated, pointed, open), disc with a hole and
+    // torus (sturm), bare, in a transformed union and under scale/rotate/matrix: both renderers
+    // read tests/data/pov/solids.pov as it is.
+    const fs::path dir = scratch("solids");
+    const std::string scene = (k_data / "solids.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3; POV-Ray writes half floats).
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
 // POV-Ray's gamma handling (povray-3.7.md §5): both renderers compute on the numbers as written,
 // and POV-Ray writes v^2.2 for assumed_gamma 2.2 and the sRGB-decoded value for a scene without
 // #version 3.7 and assumed_gamma; glint's image.working_space decodes the same way.
@@ -387,7 +407,7 @@ TEST(PovImport, TheYamlItWritesRendersTheSamePixels) {
 
 TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
     const fs::path dir = scratch("import-bad");
-    const fs::path f = write(dir, "bad.pov", "#version 3.7;\ntorus { 1, 0.2 }\n");
+    const fs::path f = write(dir, "bad.pov", "#version 3.7;\nlathe { 1, 0.2 }\n");
     EXPECT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + f.string() + " -o " +
                   (dir / "bad.yaml").string()),
               2);

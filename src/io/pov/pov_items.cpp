@@ -16,11 +16,14 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",           "cone",         "cubic",      "cylinder",      "difference",
-    "disc",          "height_field",   "intersection", "isosurface", "julia_fractal", "lathe",
-    "lemon",         "merge",          "mesh2",        "ovus",       "parametric",    "polygon",
-    "poly",          "polynomial",     "prism",        "quadric",    "quartic",       "sor",
-    "sphere_sweep",  "superellipsoid", "text",         "torus",      "light_group"};
+    "bicubic_patch", "blob",         "cubic",          "difference", "height_field",
+    "intersection",  "isosurface",   "julia_fractal",  "lathe",      "lemon",
+    "merge",         "mesh2",        "ovus",           "parametric", "polygon",
+    "poly",          "polynomial",   "prism",          "quadric",    "quartic",
+    "sor",           "sphere_sweep", "superellipsoid", "text",       "light_group"};
+
+// The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
+const std::set<std::string> k_solid_objects = {"cone", "cylinder", "disc", "torus"};
 
 } // namespace
 
@@ -125,7 +128,8 @@ bool Reader::is_item_keyword(const Token& t) const {
                                                 "photons",
                                                 "radiosity"};
     return t.kind == TokenKind::identifier &&
-           (items.count(t.text) || k_unsupported_objects.count(t.text));
+           (items.count(t.text) || k_unsupported_objects.count(t.text) ||
+            k_solid_objects.count(t.text));
 }
 
 Value Reader::any_value() {
@@ -261,6 +265,8 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         o->a = vec3();
         optional_comma();
         o->b = vec3();
+    } else if (k_solid_objects.count(w)) {
+        solid_body(w, *o);
     } else if (w == "triangle" || w == "smooth_triangle") {
         o->kind = Object::Kind::mesh;
         Triangle tri;
@@ -361,7 +367,8 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         if (o->kind == Object::Kind::group && w == "union" && m.kind == TokenKind::identifier &&
             (m.text == "sphere" || m.text == "plane" || m.text == "box" || m.text == "mesh" ||
              m.text == "union" || m.text == "object" || m.text == "triangle" ||
-             m.text == "smooth_triangle" || k_unsupported_objects.count(m.text))) {
+             m.text == "smooth_triangle" || k_unsupported_objects.count(m.text) ||
+             k_solid_objects.count(m.text))) {
             o->children.push_back(object(m));
             continue;
         }
@@ -372,6 +379,10 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         }
         if (w == "union" && m.is_word("split_union")) {
             (void)optional_number(1.0);
+            continue;
+        }
+        if ((w == "cylinder" || w == "cone") && m.is_word("open")) {
+            o->open = optional_number(1.0) != 0.0;
             continue;
         }
         if (w == "mesh" && m.is_word("inside_vector")) {
@@ -389,6 +400,48 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
     Uses mine = end_item();
     o->uses.insert(o->uses.end(), mine.begin(), mine.end());
     return o;
+}
+
+// The parameters of cylinder, cone, disc and torus (POV-Ray 3.7 manual §3.4.1.2 Cone,
+// §3.4.1.4 Cylinder, §3.4.2.1 Disc, §3.4.2.4 Torus); their modifiers follow in object().
+void Reader::solid_body(const std::string& w, Object& o) {
+    if (w == "cylinder") {
+        // cylinder { <Base_Point>, <Cap_Point>, Radius [open] }
+        o.kind = Object::Kind::cylinder;
+        o.a = vec3();
+        optional_comma();
+        o.b = vec3();
+        optional_comma();
+        o.number = number();
+    } else if (w == "cone") {
+        // cone { <Base_Point>, Base_Radius, <Cap_Point>, Cap_Radius [open] }
+        o.kind = Object::Kind::cone;
+        o.a = vec3();
+        optional_comma();
+        o.number = number();
+        optional_comma();
+        o.b = vec3();
+        optional_comma();
+        o.number2 = number();
+    } else if (w == "disc") {
+        // disc { <Center>, <Normal>, Radius [, Hole_Radius] }
+        o.kind = Object::Kind::disc;
+        o.a = vec3();
+        optional_comma();
+        o.b = vec3();
+        optional_comma();
+        o.number = number();
+        if (peek().is(",")) {
+            next();
+            o.number2 = number();
+        }
+    } else {
+        // torus { Major, Minor [sturm] }
+        o.kind = Object::Kind::torus;
+        o.number = number();
+        optional_comma();
+        o.number2 = number();
+    }
 }
 
 void apply_transform(Object& o, const Mat4d& m) {

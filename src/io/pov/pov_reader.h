@@ -130,6 +130,7 @@ class Reader {
     // --- scene items (pov_items.cpp) ---
     void statement(const Token& t);
     std::shared_ptr<const Object> object(const Token& t);
+    void solid_body(const std::string& word, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);
     Mat4d transform_block();

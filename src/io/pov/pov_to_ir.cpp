@@ -212,6 +212,38 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
         break;
     }
     case Object::Kind::box:
+        // POV-Ray 3.7 manual §3.4.1.1: either pair of opposite corners, in any order.
+        put(*s, "type", word("box", loc));
+        put(*s, "corner1", vec(o.a, loc));
+        put(*s, "corner2", vec(o.b, loc));
+        break;
+    case Object::Kind::cylinder:
+        put(*s, "type", word("cylinder", loc));
+        put(*s, "base", vec(o.a, loc));
+        put(*s, "cap", vec(o.b, loc));
+        put(*s, "radius", num(o.number, loc));
+        if (o.open) put(*s, "open", word("true", loc));
+        break;
+    case Object::Kind::cone:
+        put(*s, "type", word("cone", loc));
+        put(*s, "base", vec(o.a, loc));
+        put(*s, "base_radius", num(o.number, loc));
+        put(*s, "cap", vec(o.b, loc));
+        put(*s, "cap_radius", num(o.number2, loc));
+        if (o.open) put(*s, "open", word("true", loc));
+        break;
+    case Object::Kind::disc:
+        put(*s, "type", word("disc", loc));
+        put(*s, "center", vec(o.a, loc));
+        put(*s, "normal", vec(o.b, loc));
+        put(*s, "radius", num(o.number, loc));
+        if (o.number2 != 0.0) put(*s, "hole_radius", num(o.number2, loc));
+        break;
+    case Object::Kind::torus:
+        put(*s, "type", word("torus", loc));
+        put(*s, "major_radius", num(o.number, loc));
+        put(*s, "minor_radius", num(o.number2, loc));
+        break;
     case Object::Kind::mesh: {
         put(*s, "type", word("mesh", loc));
         auto vertices = node(ir::NodeKind::sequence, loc);
@@ -222,21 +254,7 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
             for (std::size_t i : {a, b, c}) t3->items.push_back(num(double(i), loc));
             triangles->items.push_back(t3);
         };
-        if (o.kind == Object::Kind::box) {
-            // The eight corners and twelve triangles of the axis-aligned box; POV-Ray
-            // shades both sides, so the winding does not matter.
-            const Vec3d lo(std::min(o.a.x, o.b.x), std::min(o.a.y, o.b.y), std::min(o.a.z, o.b.z));
-            const Vec3d hi(std::max(o.a.x, o.b.x), std::max(o.a.y, o.b.y), std::max(o.a.z, o.b.z));
-            for (int k = 0; k < 8; ++k)
-                vertices->items.push_back(
-                    vec(Vec3d(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z), loc));
-            const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-            for (const auto& f : faces) {
-                tri(f[0], f[1], f[2]);
-                tri(f[0], f[2], f[3]);
-            }
-        } else {
+        {
             bool smooth = false;
             for (const Triangle& tr : o.triangles) smooth |= tr.n.has_value();
             std::size_t i = 0;

@@ -80,10 +80,26 @@ struct Triangle {
 };
 
 struct Object {
-    enum class Kind { sphere, plane, box, mesh, group } kind = Kind::sphere;
+    enum class Kind {
+        sphere,
+        plane,
+        box,
+        mesh,
+        group,
+        cylinder,
+        cone,
+        disc,
+        torus
+    } kind = Kind::sphere;
     SourceLoc loc;
-    Vec3d a, b;          // sphere centre; plane normal; box corners
-    double number = 0.0; // sphere radius; plane distance along the normal
+    // sphere centre; plane normal; box corners; cylinder and cone base and cap; disc centre and
+    // normal
+    Vec3d a, b;
+    // sphere, cylinder and disc radius; plane distance along the normal; cone base radius; torus
+    // major radius
+    double number = 0.0;
+    double number2 = 0.0; // cone cap radius; disc hole radius; torus minor radius
+    bool open = false;    // cylinder, cone
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
