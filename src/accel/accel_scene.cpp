@@ -2,6 +2,7 @@
 
 #include "glint/core/error.h"
 #include "glint/geometry/analytic.h"
+#include "glint/geometry/solid_surface.h"
 #include "intersect_context.h"
 #include "solid_geometry.h"
 #include "user_geometry.h"
@@ -279,7 +280,7 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         }
     } else if (rh.hit.geomID == k_solid_geom) {
         const SolidRecord& sr = set->solids[rh.hit.primID];
-        p = o + d * t;
+        p = solid_surface_point(sr.shape, o + d * t);
         n = solid_hit ? solid_hit->normal
                       : Vec3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
         hit.material = sr.material;

@@ -2,6 +2,7 @@
 // keeps the line parameter t, so object-space t are render-space t), the per-kind function finds
 // the crossings there, and normals come back by the inverse transpose (pbrt-v4 §3.10.3).
 #include "glint/geometry/solid.h"
+#include "glint/geometry/solid_surface.h"
 
 #include "solid_kinds.h"
 
@@ -218,6 +219,57 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
         return;
     }
     }
+}
+
+Vec3d solid_surface_point(const SolidShape& shape, const Vec3d& p_render) {
+    Vec3d p = transform_point(shape.to_object, p_render);
+    switch (shape.kind) {
+    case SolidKind::box: {
+        // The face nearest p (relative to the box's extent) holds it.
+        int face = 0;
+        double best = INFINITY, value = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const double ext = shape.b[k] - shape.a[k];
+            for (const double side : {shape.a[k], shape.b[k]}) {
+                const double dist = std::fabs(p[k] - side) / ext;
+                if (dist < best) {
+                    best = dist;
+                    face = k;
+                    value = side;
+                }
+            }
+        }
+        p[face] = value;
+        break;
+    }
+    case SolidKind::disc:
+        p -= shape.b * shape.b.dot(p - shape.a);
+        break;
+    case SolidKind::cylinder:
+    case SolidKind::cone: {
+        if (shape.open) return p_render;
+        const Vec3d w = shape.b - shape.a;
+        const double len = w.length();
+        const Vec3d u = w / len;
+        const double h = (p - shape.a).dot(u);
+        const double r_cap = shape.kind == SolidKind::cylinder ? shape.r0 : shape.r1;
+        const double radial = (p - shape.a - u * h).length();
+        const double r_here = shape.r0 + (r_cap - shape.r0) * h / len;
+        // On the nearest of the two cap planes and the side.
+        const double to_side = std::fabs(radial - r_here);
+        const double to_base = std::fabs(h), to_cap = std::fabs(h - len);
+        if (to_base <= to_cap && to_base < to_side && shape.r0 > 0.0)
+            p -= u * h;
+        else if (to_cap < to_base && to_cap < to_side && r_cap > 0.0)
+            p -= u * (h - len);
+        else
+            return p_render;
+        break;
+    }
+    default:
+        return p_render;
+    }
+    return shape.to_render == Mat4d() ? p : transform_point(shape.to_render, p);
 }
 
 } // namespace glint

@@ -2,6 +2,7 @@
 // normals of every kind, inside tests, transformed and non-uniformly scaled solids, open vs
 // capped ends, the disc's hole, and the torus' accuracy against a long-double reference.
 #include "glint/geometry/solid.h"
+#include "glint/geometry/solid_surface.h"
 #include "glint/geometry/transform.h"
 
 #include <gtest/gtest.h>
@@ -397,4 +398,20 @@ TEST(Solid, TorusAccuracyAgainstLongDouble) {
         EXPECT_LT(e.residual, k.residual) << "r " << k.r;
         EXPECT_LT(e.forward, k.forward) << "r " << k.r;
     }
+}
+
+TEST(Solid, SurfacePointsSnapOntoFlatFacesExactly) {
+    // A hit on the box face y = −5 rounded to either side of it comes back exactly on it, so a
+    // checker cell boundary at −5 is never crossed by rounding (incdemo/transforms.pov).
+    const SolidShape b = box({-10, -6, -10}, {10, -5, 10});
+    EXPECT_EQ(solid_surface_point(b, {0.3, -5.0 + 1e-15, 0.2}), Vec3d(0.3, -5.0, 0.2));
+    EXPECT_EQ(solid_surface_point(b, {0.3, -5.0 - 1e-15, 0.2}), Vec3d(0.3, -5.0, 0.2));
+    EXPECT_EQ(solid_surface_point(b, {10.0 - 1e-14, -5.5, 1}), Vec3d(10.0, -5.5, 1));
+    // A cylinder cap, and its side left alone.
+    const SolidShape c = cylinder({0, 0, 0}, {0, 2, 0}, 1.0);
+    EXPECT_EQ(solid_surface_point(c, {0.2, 2.0 - 1e-15, 0.1}), Vec3d(0.2, 2.0, 0.1));
+    EXPECT_EQ(solid_surface_point(c, {1.0 - 1e-15, 1.0, 0.0}), Vec3d(1.0 - 1e-15, 1.0, 0.0));
+    // A pancake (radius 1e6, length 1): the centre of its cap is on the cap, not the base.
+    const SolidShape pancake = cylinder({0, -11, 0}, {0, -10, 0}, 1e6);
+    EXPECT_EQ(solid_surface_point(pancake, {0, -10 - 1e-15, 0}), Vec3d(0, -10, 0));
 }
