@@ -264,3 +264,34 @@ TEST(Solids, CameraInsideGlassSolidsStartsInThem) {
         "shapes: [{type: torus, major_radius: 5, minor_radius: 1, material: glass}]\n");
     EXPECT_EQ(torus->camera_media.size(), 1u);
 }
+
+TEST(Solids, InstancedSolidsRenderAsPlacedOnes) {
+    // A torus and a box in a definition, placed by an instance under a non-uniform scale and a
+    // rotation, render as the same solids written with the composed transform: the hit is found
+    // again in double in the instance's space (accel_scene.cpp), so only float rounding of the
+    // instance transform in Embree's traversal may differ.
+    const std::string head = "glint: 1\nimage: {resolution: [48, 36]}\n"
+                             "camera: {position: [0, 1, 6], look_at: [0, 0, 0], fov: 40}\n"
+                             "lights: [{type: point, position: [3, 5, 4]}]\n";
+    const std::string place = "[{scale: [1.5, 0.7, 1]}, {rotate: [30, 20, 0]}]";
+    const Film instanced = test::render_film(
+        head +
+        "definitions:\n  pair:\n    type: group\n    shapes:\n"
+        "      - {type: torus, major_radius: 1, minor_radius: 0.3}\n"
+        "      - {type: box, corner1: [-0.4, -0.4, -0.4], corner2: [0.4, 0.4, 0.4]}\n"
+        "shapes: [{type: instance, of: pair, transform: " +
+        place + "}]\n");
+    const Film placed = test::render_film(
+        head +
+        "shapes:\n  - {type: torus, major_radius: 1, minor_radius: 0.3, transform: " + place +
+        "}\n  - {type: box, corner1: [-0.4, -0.4, -0.4], corner2: [0.4, 0.4, 0.4], transform: " +
+        place + "}\n");
+    EXPECT_LT(max_abs_diff(instanced, placed), 1e-5);
+    EXPECT_EQ(nonfinite_values(instanced), 0u);
+    // Not two empty images: the solids cover a good part of the frame.
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < instanced.rgb.size(); i += 3) covered += instanced.rgb[i] > 0.0f;
+    std::printf("instanced solids: %zu of %zu pixels covered, max difference %g\n", covered,
+                instanced.rgb.size() / 3, max_abs_diff(instanced, placed));
+    EXPECT_GT(covered, 200u);
+}
