@@ -300,6 +300,29 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
            << indent << "}\n";
         break;
     }
+    case ShapeKind::box:
+        os << indent << "box { " << vec(s.solid.a) << ", " << vec(s.solid.b) << xfm << tex
+           << " }\n";
+        break;
+    case ShapeKind::cylinder:
+        os << indent << "cylinder { " << vec(s.solid.a) << ", " << vec(s.solid.b) << ", "
+           << num(s.solid.r0) << (s.solid.open ? " open" : "") << xfm << tex << " }\n";
+        break;
+    case ShapeKind::cone:
+        os << indent << "cone { " << vec(s.solid.a) << ", " << num(s.solid.r0) << ", "
+           << vec(s.solid.b) << ", " << num(s.solid.r1) << (s.solid.open ? " open" : "") << xfm
+           << tex << " }\n";
+        break;
+    case ShapeKind::disc:
+        os << indent << "disc { " << vec(s.solid.a) << ", " << vec(s.solid.b) << ", "
+           << num(s.solid.r0);
+        if (s.solid.r1 > 0.0) os << ", " << num(s.solid.r1);
+        os << xfm << tex << " }\n";
+        break;
+    case ShapeKind::torus:
+        os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << xfm << tex
+           << " }\n";
+        break;
     case ShapeKind::instance:
         if (m_macro_definitions.count(s.definition))
             os << indent << "object { D" << s.definition << "(transform { "
