@@ -1,0 +1,285 @@
+// CSG by ray classification (Roth 1982 §3; the rules are in include/glint/geometry/csg.h).
+#include "glint/geometry/csg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace glint {
+
+namespace {
+
+constexpr double k_inf = std::numeric_limits<double>::infinity();
+
+// True when the whole line o + t·d, t ∈ ℝ, misses the box (Kay & Kajiya's slabs, SIGGRAPH
+// 1986). The box is padded by a relative 1e-9 of its size so a crossing exactly on a face is
+// never culled by the rounding of the slab distances.
+bool line_misses(const Vec3d& lo, const Vec3d& hi, const Vec3d& o, const Vec3d& d) {
+    double t0 = -k_inf, t1 = k_inf;
+    for (int i = 0; i < 3; ++i) {
+        const double pad = 1e-9 * (std::fabs(lo[i]) + std::fabs(hi[i])) + 1e-300;
+        const double a = lo[i] - pad, b = hi[i] + pad;
+        if (d[i] == 0.0) {
+            if (o[i] < a || o[i] > b) return true;
+            continue;
+        }
+        double ta = (a - o[i]) / d[i], tb = (b - o[i]) / d[i];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    return t0 > t1 * (1.0 + 1e-12) + 1e-300;
+}
+
+} // namespace
+
+// The leaves' crossings of one ray, and what the ray starts in.
+struct CsgTree::Scratch {
+    struct Leaf {
+        CrossingList crossings;
+        bool inside_before = false; // membership before the first crossing
+    };
+    std::vector<Leaf> leaves;
+    Vec3d o, d;
+};
+
+std::uint32_t CsgTree::add_leaf(const SolidShape& shape, std::uint32_t material) {
+    CsgLeaf leaf;
+    leaf.shape = shape;
+    leaf.material = material;
+    leaf.node = static_cast<std::uint32_t>(m_nodes.size());
+    CsgNode node;
+    node.op = CsgOp::leaf;
+    node.leaf = static_cast<std::uint32_t>(m_leaves.size());
+    m_leaves.push_back(leaf);
+    m_nodes.push_back(node);
+    return m_leaves.back().node;
+}
+
+std::uint32_t CsgTree::add_node(CsgOp op, const std::vector<std::uint32_t>& children) {
+    CsgNode node;
+    node.op = op;
+    node.first = static_cast<std::uint32_t>(m_children.size());
+    node.count = static_cast<std::uint32_t>(children.size());
+    m_children.insert(m_children.end(), children.begin(), children.end());
+    m_nodes.push_back(node);
+    return static_cast<std::uint32_t>(m_nodes.size() - 1);
+}
+
+void CsgTree::finish() {
+    for (std::uint32_t n = 0; n < m_nodes.size(); ++n) {
+        const CsgNode& node = m_nodes[n];
+        for (std::uint32_t k = 0; k < node.count; ++k)
+            m_nodes[m_children[node.first + k]].parent = static_cast<std::int32_t>(n);
+        if (node.clip >= 0) m_nodes[node.clip].parent = static_cast<std::int32_t>(n);
+    }
+    for (CsgLeaf& leaf : m_leaves) {
+        const SolidShape& s = leaf.shape;
+        // An open tube or a disc bounds no volume the ray could be classified by (csg.h).
+        leaf.closed = s.kind != SolidKind::disc &&
+                      !(s.open && (s.kind == SolidKind::cylinder || s.kind == SolidKind::cone));
+        leaf.bounded = s.kind != SolidKind::plane;
+        if (leaf.bounded) solid_bounds(s, leaf.lower, leaf.upper);
+        leaf.clip_only = false;
+        for (std::int32_t n = static_cast<std::int32_t>(leaf.node); m_nodes[n].parent >= 0;
+             n = m_nodes[n].parent)
+            if (m_nodes[m_nodes[n].parent].clip == n) leaf.clip_only = true;
+    }
+}
+
+// Membership of a node just before (after = false) or just after t, from the interval lists.
+bool CsgTree::member(std::uint32_t n, const Scratch& s, double t, bool after) const {
+    const CsgNode& node = m_nodes[n];
+    if (node.op == CsgOp::leaf) {
+        const CsgLeaf& leaf = m_leaves[node.leaf];
+        if (!leaf.closed) return solid_inside(leaf.shape, s.o + s.d * t);
+        const Scratch::Leaf& l = s.leaves[node.leaf];
+        // The last crossing at or before t decides: inside after it when it enters.
+        int last = -1;
+        for (int i = 0; i < l.crossings.count; ++i) {
+            const double tc = l.crossings.at[i].t;
+            if (after ? tc <= t : tc < t) last = i;
+        }
+        return last < 0 ? l.inside_before : l.crossings.at[last].normal.dot(s.d) < 0.0;
+    }
+    return combine(n, k_no_leaf, false, s, t, after);
+}
+
+// The node's membership with child `child` (k_no_leaf: none) replaced by `child_state`.
+bool CsgTree::combine(std::uint32_t n, std::uint32_t child, bool child_state, const Scratch& s,
+                      double t, bool after) const {
+    const CsgNode& node = m_nodes[n];
+    auto state = [&](std::uint32_t k) {
+        const std::uint32_t c = m_children[node.first + k];
+        return c == child ? child_state : member(c, s, t, after);
+    };
+    bool in = false;
+    switch (node.op) {
+    case CsgOp::leaf:
+        in = child_state;
+        break;
+    case CsgOp::group:
+        // A union passes its children's surfaces through (POV-Ray renders inner surfaces); as a
+        // membership it is the union of its children.
+        if (child != k_no_leaf) {
+            in = child_state;
+            break;
+        }
+        [[fallthrough]];
+    case CsgOp::merge:
+        for (std::uint32_t k = 0; k < node.count && !in; ++k) in = state(k);
+        break;
+    case CsgOp::intersection:
+        in = true;
+        for (std::uint32_t k = 0; k < node.count && in; ++k) in = state(k);
+        break;
+    case CsgOp::difference:
+        in = node.count > 0 && state(0);
+        for (std::uint32_t k = 1; k < node.count && in; ++k) in = !state(k);
+        break;
+    }
+    if (node.inverse) in = !in;
+    if (in && node.clip >= 0) in = member(static_cast<std::uint32_t>(node.clip), s, t, after);
+    return in;
+}
+
+std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double tnear, double tfar,
+                                         std::uint32_t origin_leaf, double origin_error) const {
+    Scratch s;
+    s.o = o;
+    s.d = d;
+    s.leaves.resize(m_leaves.size());
+    struct Candidate {
+        double t;
+        std::uint32_t leaf;
+        int index;
+    };
+    std::vector<Candidate> candidates;
+    const double speed = d.length();
+    for (std::uint32_t i = 0; i < m_leaves.size(); ++i) {
+        const CsgLeaf& leaf = m_leaves[i];
+        Scratch::Leaf& l = s.leaves[i];
+        if (leaf.bounded && line_misses(leaf.lower, leaf.upper, o, d)) continue; // out all along
+        l.crossings = solid_crossings(leaf.shape, o, d);
+        if (i == origin_leaf && l.crossings.count > 0) {
+            // The crossing the ray starts on (numerics.md §2, self-intersection): nearest t = 0.
+            int nearest = 0;
+            for (int k = 1; k < l.crossings.count; ++k)
+                if (std::fabs(l.crossings.at[k].t) < std::fabs(l.crossings.at[nearest].t))
+                    nearest = k;
+            if (std::fabs(l.crossings.at[nearest].t) * speed <= origin_error)
+                l.crossings.at[nearest].t = 0.0;
+        }
+        if (!leaf.bounded)
+            l.inside_before = l.crossings.count > 0 ? l.crossings.at[0].normal.dot(d) > 0.0
+                                                    : solid_inside(leaf.shape, o);
+        if (leaf.clip_only) continue;
+        for (int k = 0; k < l.crossings.count; ++k) {
+            const double t = l.crossings.at[k].t;
+            if (t > tnear && t <= tfar) candidates.push_back({t, i, k});
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.t < b.t; });
+    for (const Candidate& c : candidates) {
+        const SolidCrossing& x = s.leaves[c.leaf].crossings.at[c.index];
+        const bool into = x.normal.dot(d) < 0.0;
+        bool before = !into, after = into;
+        std::uint32_t cur = m_leaves[c.leaf].node;
+        bool visible = true;
+        while (m_nodes[cur].parent >= 0) {
+            const std::uint32_t parent = static_cast<std::uint32_t>(m_nodes[cur].parent);
+            before = combine(parent, cur, before, s, c.t, false);
+            after = combine(parent, cur, after, s, c.t, true);
+            if (before == after) {
+                visible = false;
+                break;
+            }
+            cur = parent;
+        }
+        if (!visible) continue;
+        CsgHit hit;
+        hit.t = c.t;
+        hit.leaf = c.leaf;
+        hit.material = m_leaves[c.leaf].material;
+        // Out of the combined solid: against the ray where the ray enters it.
+        hit.normal = (x.normal.dot(d) < 0.0) == after ? x.normal : -x.normal;
+        return hit;
+    }
+    return std::nullopt;
+}
+
+bool CsgTree::node_inside(std::uint32_t n, const Vec3d& p) const {
+    const CsgNode& node = m_nodes[n];
+    bool in = false;
+    auto child = [&](std::uint32_t k) { return node_inside(m_children[node.first + k], p); };
+    switch (node.op) {
+    case CsgOp::leaf:
+        in = solid_inside(m_leaves[node.leaf].shape, p);
+        break;
+    case CsgOp::group:
+    case CsgOp::merge:
+        for (std::uint32_t k = 0; k < node.count && !in; ++k) in = child(k);
+        break;
+    case CsgOp::intersection:
+        in = true;
+        for (std::uint32_t k = 0; k < node.count && in; ++k) in = child(k);
+        break;
+    case CsgOp::difference:
+        in = node.count > 0 && child(0);
+        for (std::uint32_t k = 1; k < node.count && in; ++k) in = !child(k);
+        break;
+    }
+    if (node.inverse) in = !in;
+    if (in && node.clip >= 0) in = node_inside(static_cast<std::uint32_t>(node.clip), p);
+    return in;
+}
+
+bool CsgTree::inside(const Vec3d& p) const {
+    return !m_nodes.empty() && node_inside(root(), p);
+}
+
+void CsgTree::node_bounds(std::uint32_t n, Vec3d& lo, Vec3d& hi) const {
+    const CsgNode& node = m_nodes[n];
+    const Vec3d all_lo(-k_inf), all_hi(k_inf);
+    if (node.op == CsgOp::leaf) {
+        const CsgLeaf& leaf = m_leaves[node.leaf];
+        lo = leaf.bounded ? leaf.lower : all_lo;
+        hi = leaf.bounded ? leaf.upper : all_hi;
+    } else if (node.inverse) {
+        lo = all_lo;
+        hi = all_hi;
+    } else {
+        const bool meet = node.op == CsgOp::intersection;
+        const std::uint32_t count =
+            node.op == CsgOp::difference ? std::min(node.count, 1u) : node.count;
+        lo = meet ? all_lo : all_hi;
+        hi = meet ? all_hi : all_lo;
+        for (std::uint32_t k = 0; k < count; ++k) {
+            Vec3d clo, chi;
+            node_bounds(m_children[node.first + k], clo, chi);
+            for (int i = 0; i < 3; ++i) {
+                lo[i] = meet ? std::max(lo[i], clo[i]) : std::min(lo[i], clo[i]);
+                hi[i] = meet ? std::min(hi[i], chi[i]) : std::max(hi[i], chi[i]);
+            }
+        }
+    }
+    if (node.clip >= 0) { // the clip restricts an inverse too (it applies after it)
+        Vec3d clo, chi;
+        node_bounds(static_cast<std::uint32_t>(node.clip), clo, chi);
+        for (int i = 0; i < 3; ++i) {
+            lo[i] = std::max(lo[i], clo[i]);
+            hi[i] = std::min(hi[i], chi[i]);
+        }
+    }
+}
+
+void CsgTree::bounds(Vec3d& lower, Vec3d& upper) const {
+    if (m_nodes.empty()) {
+        lower = upper = Vec3d(0.0);
+        return;
+    }
+    node_bounds(root(), lower, upper);
+}
+
+} // namespace glint
