@@ -1,5 +1,6 @@
 #include "glint/accel/accel_scene.h"
 
+#include "csg_geometry.h"
 #include "glint/core/error.h"
 #include "glint/geometry/analytic.h"
 #include "intersect_context.h"
@@ -24,7 +25,8 @@ namespace {
 // Fixed geometry IDs inside every Embree scene, so a hit's geomID says what it hit.
 constexpr unsigned k_sphere_geom = 0;
 constexpr unsigned k_plane_geom = 1;
-constexpr unsigned k_first_mesh_geom = 2;
+constexpr unsigned k_csg_geom = 2;
+constexpr unsigned k_first_mesh_geom = 3;
 
 constexpr double k_float_epsilon = 1.0 / 16777216.0; // 2^-24, float unit roundoff
 
@@ -92,6 +94,7 @@ struct AccelScene::Impl {
                                   options.float_analytic);
         if (!set.planes.empty())
             accel::attach_planes(device, scene, set.planes, k_plane_geom, options.float_analytic);
+        if (!set.csgs.empty()) accel::attach_csgs(device, scene, set.csgs, k_csg_geom);
         for (std::size_t i = 0; i < set.meshes.size(); ++i) {
             const MeshRecord& mesh = set.meshes[i];
             RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -188,6 +191,7 @@ void init_context(accel::IntersectContext& ctx, const Ray& ray) {
     ctx.skip_geom = ray.origin_primitive.geom;
     ctx.skip_prim = ray.origin_primitive.prim;
     ctx.skip_inst = ray.origin_primitive.inst;
+    ctx.skip_part = ray.origin_primitive.part;
     ctx.surfaces = ray.surfaces;
     ctx.pass_transmissive = false;
     ctx.met_transmissive = false;
@@ -216,7 +220,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         d = transform_vector(*to_object, d);
     }
     double t = rh.ray.tfar;
-    if (ray.has_precise && !float_analytic && !to_object && rh.hit.geomID < k_first_mesh_geom) {
+    if (ray.has_precise && !float_analytic && !to_object &&
+        (rh.hit.geomID == k_sphere_geom || rh.hit.geomID == k_plane_geom)) {
         // Recompute the analytic hit along the double-precision ray (same primitive; if the
         // double ray grazes past it, keep Embree's float distance).
         const bool self = ray.origin_primitive == hit.primitive;
@@ -251,6 +256,32 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
             hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
             hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
         }
+    } else if (rh.hit.geomID == k_csg_geom) {
+        const CsgRecord& csg = set->csgs[rh.hit.primID];
+        std::uint32_t leaf = static_cast<std::uint32_t>(rh.hit.u); // csg_geometry.cpp
+        n = Vec3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        // Classify the ray again in double (along the exact ray when there is one): the callback
+        // kept only a float distance. If this ray grazes past what the float one hit, keep that.
+        const bool self = ray.origin_primitive.geom == rh.hit.geomID &&
+                          ray.origin_primitive.prim == rh.hit.primID &&
+                          ray.origin_primitive.inst == rh.hit.instID[0];
+        const auto precise =
+            csg.tree.intersect(o, d, 0.0, INFINITY, self ? ray.origin_primitive.part : k_no_leaf,
+                               self ? accel::csg_origin_error(o) : 0.0);
+        const double offset =
+            ray.has_precise && !to_object
+                ? (to_double(ray.origin) - ray.precise_origin).length() / d.length()
+                : 0.0;
+        if (precise && std::fabs(precise->t - t) <= 1e-3 * (1.0 + t) + 2.0 * offset) {
+            t = precise->t;
+            n = precise->normal;
+            leaf = precise->leaf;
+        }
+        n = n.length() > 0.0 ? n / n.length() : Vec3d(0.0, 1.0, 0.0);
+        p = o + d * t;
+        hit.material = csg.tree.leaves()[leaf].material;
+        hit.primitive.part = leaf;
+        ulps = 4.0; // p = o + t·d in double, not projected onto the surface
     } else if (rh.hit.geomID == k_plane_geom) {
         const PlaneRecord& pl = set->planes[rh.hit.primID];
         p = o + d * t;
@@ -341,6 +372,21 @@ std::vector<ContainingSolid> AccelScene::solids_containing(const Vec3d& point) c
             if ((p - set.spheres[i].center).length() < set.spheres[i].radius)
                 found.push_back({set.spheres[i].radius * scale,
                                  {key(k_sphere_geom, unsigned(i)), set.spheres[i].material}});
+        for (std::size_t i = 0; i < set.csgs.size(); ++i) {
+            const CsgTree& tree = set.csgs[i].tree;
+            if (!tree.inside(p)) continue;
+            // The medium is the first of its solids holding the point (the CSG is one object).
+            std::uint32_t material = tree.leaves().front().material;
+            for (const CsgLeaf& leaf : tree.leaves())
+                if (!leaf.clip_only && solid_inside(leaf.shape, p)) {
+                    material = leaf.material;
+                    break;
+                }
+            Vec3d lo, hi;
+            tree.bounds(lo, hi);
+            const double size = std::min(1e300, (hi - lo).length());
+            found.push_back({0.5 * size * scale, {key(k_csg_geom, unsigned(i)), material}});
+        }
     };
     visit(s.top, point, RTC_INVALID_GEOMETRY_ID, 1.0);
     for (std::size_t i = 0; i < s.instances.size(); ++i) {

@@ -13,6 +13,7 @@ struct IntersectContext {
     unsigned skip_geom;
     unsigned skip_prim;
     unsigned skip_inst;
+    unsigned skip_part; // the CSG leaf of the origin primitive (PrimitiveRef::part)
     SurfaceFilter surfaces;
     // Occlusion probes (occluded_by_opaque): transmitting surfaces do not occlude; meeting one
     // is noted.

@@ -3,6 +3,7 @@
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 #include "glint/plugin/instantiate.h"
+#include "render_csg.h"
 
 #include <cmath>
 #include <filesystem>
@@ -91,6 +92,9 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         set.meshes.push_back(std::move(mesh));
         return true;
     }
+    case ShapeKind::csg:
+        add_csg(set, shape, object_to_render);
+        return true;
     case ShapeKind::instance:
         return false;
     }
@@ -189,6 +193,9 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
             p.needs_uv = uses_uv(p.material);
         }
         for (MeshRecord& m : set.meshes) m.transmissive = transmits(m.material);
+        for (CsgRecord& c : set.csgs)
+            for (const CsgLeaf& leaf : c.tree.leaves())
+                c.transmissive = c.transmissive || (!leaf.clip_only && transmits(leaf.material));
     };
     mark(geometry.top);
     for (GeometrySet& proto : geometry.prototypes) mark(proto);

@@ -26,12 +26,17 @@ namespace {
 // Defined with read_transform, below.
 void check_instance_reach(const SceneDesc& scene, Diagnostics& diagnostics);
 
+// True if the shape, or for a csg one of its solids, takes the default material.
+bool takes_default_material(const ShapeDesc& s) {
+    if (s.kind == ShapeKind::csg)
+        return std::any_of(s.children.begin(), s.children.end(), takes_default_material);
+    return s.kind != ShapeKind::instance && s.material == 0;
+}
+
 // True if a shape (not an instance, which carries no material) takes the default material.
 bool uses_default_material(const SceneDesc& scene) {
     auto any = [](const std::vector<ShapeDesc>& shapes) {
-        return std::any_of(shapes.begin(), shapes.end(), [](const ShapeDesc& s) {
-            return s.kind != ShapeKind::instance && s.material == 0;
-        });
+        return std::any_of(shapes.begin(), shapes.end(), takes_default_material);
     };
     return any(scene.shapes) || std::any_of(scene.definitions.begin(), scene.definitions.end(),
                                             [&](const DefinitionDesc& d) { return any(d.shapes); });
@@ -71,6 +76,8 @@ class SceneValidator {
     void read_lights(const ir::Node& node, SceneDesc& scene);
     std::optional<ShapeDesc> read_shape(const ir::Node& node, const std::string& context,
                                         bool inside_definition);
+    void read_csg(ObjectReader& r, ShapeDesc& shape);
+    std::vector<ShapeDesc> read_solids(ObjectReader& r, const std::string& key);
     Mat4d read_transform(const ir::Node& node, const std::string& context);
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
     void check_coordinate(ObjectReader& reader, const std::string& key, const Vec3d& v);
@@ -85,6 +92,7 @@ class SceneValidator {
     std::map<std::string, std::uint32_t> m_material_index;
     std::set<std::string> m_gltf_warnings; // logged once for a file placed several times
     std::map<std::string, std::uint32_t> m_definition_index;
+    int m_csg_depth = 0; // csg shapes being read, one inside the other
 };
 
 SceneDesc SceneValidator::run(const ir::Node& document) {
@@ -629,6 +637,7 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
 
     if (const ir::Node* t = r.get("transform")) shape.transform = read_transform(*t, ctx);
     const bool has_material = r.has("material");
+    shape.material_given = has_material;
     const std::string material = r.string("material", "");
     if (has_material && material.empty()) {
         r.error("material", "empty name (expected the name of a material)");
@@ -751,13 +760,17 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         if (r.has("material"))
             r.error("material", "not allowed on an instance (the definition's shapes carry "
                                 "their materials)");
+    } else if (*type == "csg") {
+        shape.kind = ShapeKind::csg;
+        read_csg(r, shape);
     } else if (*type == "gltf") {
         r.error("type", "a glTF file inside a definition (place it with a gltf shape in "
                         "\"shapes\" instead)");
         return std::nullopt;
     } else {
-        r.error("type", "unknown shape type \"" + *type +
-                            "\" (expected one of: gltf, instance, mesh, plane, polygon, sphere)");
+        r.error("type",
+                "unknown shape type \"" + *type +
+                    "\" (expected one of: csg, gltf, instance, mesh, plane, polygon, sphere)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -771,6 +784,84 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     r.finish();
     if (m_diagnostics.list().size() != errors_before) return std::nullopt;
     return shape;
+}
+
+// CSG nodes may nest, but not without end: every level costs the ray classification a level of
+// recursion (csg.h), so a generated scene nesting thousands deep is an error, not a stack
+// overflow. The YAML reader stops at 256 nested maps and lists (three per csg level).
+constexpr int k_max_csg_depth = 128;
+
+// The child solids under `key` of a csg shape: any shape that bounds a volume (not a polygon,
+// mesh, instance or glTF file).
+std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::string& key) {
+    std::vector<ShapeDesc> out;
+    const ir::Node* list = r.get(key);
+    if (!list) return out;
+    if (list->kind != ir::NodeKind::sequence || list->items.empty()) {
+        r.error(key, "not a list of solids (expected a non-empty list of shapes such as "
+                     "{type: sphere}, got " +
+                         list->describe() + ")");
+        return out;
+    }
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+        const ir::Node& item = *list->items[i];
+        const std::string ctx = r.context() + " " + key + "[" + std::to_string(i) + "]";
+        const ir::MapEntry* type = item.kind == ir::NodeKind::map ? item.find("type") : nullptr;
+        if (type && type->value->kind == ir::NodeKind::scalar &&
+            (type->value->scalar == "mesh" || type->value->scalar == "polygon" ||
+             type->value->scalar == "instance" || type->value->scalar == "gltf")) {
+            m_diagnostics.error(type->value->loc,
+                                ctx +
+                                    " key \"type\": not a solid (expected a shape that "
+                                    "encloses a volume: csg, plane, sphere or another solid "
+                                    "shape; got " +
+                                    type->value->scalar + ")");
+            continue;
+        }
+        // A csg child may take any transform: its solid is intersected in its own space.
+        if (auto child = read_shape(item, ctx, false)) out.push_back(std::move(*child));
+    }
+    return out;
+}
+
+// A csg child without its own material takes its parent's, all the way down (docs).
+void inherit_material(ShapeDesc& shape, std::uint32_t material) {
+    if (!shape.material_given) shape.material = material;
+    for (ShapeDesc& c : shape.children) inherit_material(c, shape.material);
+    for (ShapeDesc& c : shape.clipped_by) inherit_material(c, shape.material);
+}
+
+void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {
+    if (m_csg_depth >= k_max_csg_depth) {
+        r.error("type", "csg nested more than " + std::to_string(k_max_csg_depth) +
+                            " levels deep (a limit, see docs/scene-format.md \"csg\")");
+        r.get("operation");
+        r.get("children");
+        r.get("clipped_by");
+        r.get("inverse");
+        return;
+    }
+    ++m_csg_depth;
+    if (auto op = r.required_string("operation")) {
+        if (*op == "union")
+            shape.csg_op = CsgOp::group;
+        else if (*op == "merge")
+            shape.csg_op = CsgOp::merge;
+        else if (*op == "intersection")
+            shape.csg_op = CsgOp::intersection;
+        else if (*op == "difference")
+            shape.csg_op = CsgOp::difference;
+        else
+            r.error("operation", "unknown csg operation \"" + *op +
+                                     "\" (expected one of: difference, intersection, merge, "
+                                     "union)");
+    }
+    shape.inverse = r.boolean("inverse", false);
+    if (!r.has("children")) r.error("children", "missing (expected a non-empty list of solids)");
+    shape.children = read_solids(r, "children");
+    shape.clipped_by = read_solids(r, "clipped_by");
+    --m_csg_depth;
+    if (m_csg_depth == 0) inherit_material(shape, shape.material);
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // Stage 4, commit: render-space geometry -> Embree scenes, and the ray queries on them.
 // Every rtc* call of glint lives in src/accel/.
 #include "glint/accel/ray.h"
+#include "glint/geometry/csg.h"
 #include "glint/render/integrator.h"
 
 #include <cstdint>
@@ -37,12 +38,22 @@ struct MeshRecord {
     bool transmissive = false;
 };
 
+// One CSG object: a single Embree user primitive whose intersection classifies the ray against
+// the whole tree (csg.h), in double precision, in the set's space.
+struct CsgRecord {
+    CsgTree tree;
+    bool transmissive = false; // one of its solids' materials may transmit light
+};
+
 // The shapes of one Embree scene: the top level, or one prototype that instances place.
 struct GeometrySet {
     std::vector<SphereRecord> spheres;
     std::vector<PlaneRecord> planes;
     std::vector<MeshRecord> meshes;
-    bool empty() const { return spheres.empty() && planes.empty() && meshes.empty(); }
+    std::vector<CsgRecord> csgs;
+    bool empty() const {
+        return spheres.empty() && planes.empty() && meshes.empty() && csgs.empty();
+    }
 };
 
 struct InstanceRecord {
@@ -75,7 +86,8 @@ class AccelScene final : public SceneQueries {
     // Traces recorded queries again, exactly as Embree saw them (same rays, contexts and
     // filters) but with no hit records and no shading, on `threads` threads; returns seconds.
     double replay(const std::vector<RecordedQuery>& queries, int threads) const;
-    // The spheres (top level and instanced) strictly containing `point`, largest first. Planes
+    // The spheres and CSG solids (top level and instanced) strictly containing `point`, largest
+    // first (a CSG by its bounding box's diagonal). Planes
     // are not counted: a plane written with its normal towards the camera, as one side of a
     // slab, would otherwise put the camera inside glass. Meshes are not solids here.
     std::vector<ContainingSolid> solids_containing(const Vec3d& point) const;

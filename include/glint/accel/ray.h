@@ -11,11 +11,13 @@ namespace glint {
 
 constexpr std::uint32_t k_invalid_id = std::numeric_limits<std::uint32_t>::max();
 
-// Identifies one primitive: which geometry, which primitive in it, under which instance.
+// Identifies one primitive: which geometry, which primitive in it, under which instance, and
+// for a CSG primitive which of its solids (its leaf index; 0 for every other primitive).
 struct PrimitiveRef {
     std::uint32_t geom = k_invalid_id;
     std::uint32_t prim = k_invalid_id;
     std::uint32_t inst = k_invalid_id;
+    std::uint32_t part = 0;
     bool valid() const { return geom != k_invalid_id; }
     friend bool operator==(const PrimitiveRef&, const PrimitiveRef&) = default;
 };

@@ -5,6 +5,7 @@
 #include "glint/core/color.h"
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/geometry/csg.h"
 #include "glint/geometry/subdivision.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
@@ -77,7 +78,7 @@ struct PluginDesc {
     SourceLoc loc;
 };
 
-enum class ShapeKind { sphere, plane, polygon, mesh, instance };
+enum class ShapeKind { sphere, plane, polygon, mesh, instance, csg };
 
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::sphere;
@@ -106,6 +107,15 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
+    // csg (docs/scene-format.md "csg"): the operation (CsgOp::group is `union`), its children
+    // (solids and csg nodes, each placed by its own transform inside this one's), the solids that
+    // clip it (their intersection), and whether it is inverted. `material_given`: the shape wrote
+    // `material`; a csg child without one takes its parent's.
+    CsgOp csg_op = CsgOp::group;
+    bool inverse = false;
+    std::vector<ShapeDesc> children;
+    std::vector<ShapeDesc> clipped_by;
+    bool material_given = false;
 };
 
 // A named, reusable group of shapes placed by instances.

@@ -1,0 +1,62 @@
+#include "render_csg.h"
+
+namespace glint {
+
+std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_to_render) {
+    SolidShape s;
+    switch (shape.kind) {
+    case ShapeKind::sphere:
+        s.kind = SolidKind::sphere;
+        s.a = shape.center;
+        s.r0 = shape.radius;
+        break;
+    case ShapeKind::plane:
+        // solid.h: the half-space a·p ≤ r0 (the normal is unit after validation).
+        s.kind = SolidKind::plane;
+        s.a = shape.normal;
+        s.r0 = shape.normal.dot(shape.point);
+        break;
+    default:
+        return std::nullopt;
+    }
+    s.to_render = object_to_render;
+    s.to_object = object_to_render.inverse();
+    return s;
+}
+
+namespace {
+
+// The node for `shape`, whose own transform is part of `placed`, bottom-up.
+std::uint32_t add_node(CsgTree& tree, const ShapeDesc& shape, const Mat4d& placed) {
+    if (shape.kind != ShapeKind::csg) {
+        // Validation admits only solids below a csg.
+        return tree.add_leaf(*solid_of(shape, placed), shape.material);
+    }
+    std::vector<std::uint32_t> children;
+    for (const ShapeDesc& c : shape.children)
+        children.push_back(add_node(tree, c, c.transform * placed));
+    std::optional<std::uint32_t> clip;
+    if (!shape.clipped_by.empty()) {
+        // clipped_by { A B }: the object keeps what lies inside all of them.
+        std::vector<std::uint32_t> clips;
+        for (const ShapeDesc& c : shape.clipped_by)
+            clips.push_back(add_node(tree, c, c.transform * placed));
+        clip = clips.size() == 1 ? clips[0] : tree.add_node(CsgOp::intersection, clips);
+    }
+    const std::uint32_t node = tree.add_node(shape.csg_op, children);
+    tree.set_inverse(node, shape.inverse);
+    if (clip) tree.set_clip(node, *clip);
+    return node;
+}
+
+} // namespace
+
+void add_csg(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render) {
+    CsgRecord record;
+    // The shape's own transform is part of object_to_render already (as for other shapes).
+    add_node(record.tree, shape, object_to_render);
+    record.tree.finish();
+    set.csgs.push_back(std::move(record));
+}
+
+} // namespace glint
