@@ -52,11 +52,14 @@ class Exporter {
     std::string pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
                         const std::string& filter_transmit);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
-    void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent);
+    void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
+               bool textured = true);
+    void csg(const ShapeDesc& s, std::ostream& os, const std::string& indent, bool textured);
 
     const SceneDesc& m_scene;
     PovExport m_out;
     std::vector<std::string> m_material_ids;
+    int m_csg_depth = 0; // csg nodes being written
 };
 
 std::string Exporter::pigment(const ParamValues& p, const std::string& key, const PluginDesc& m,
@@ -187,11 +190,48 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
        << " }\n";
 }
 
-void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent) {
-    const std::string tex = s.kind == ShapeKind::instance
-                                ? ""
-                                : " texture { " + m_material_ids.at(s.material) +
-                                      "_T } interior { " + m_material_ids.at(s.material) + "_I }";
+// A csg shape as POV-Ray CSG (reference §3.4.6): the same operations, its children inside with
+// their own textures and transforms, the clipping solids untextured (they are never shown).
+// The interior goes on the outermost node only: POV-Ray makes every `interior` written on a
+// child a medium of its own, so a glass lens whose two spheres each carried one refracted at
+// the entry only (measured: the QA scene csg_glass failed 5.6 % of its pixels that way); glint's
+// csg is one medium, the first solid's material's.
+void Exporter::csg(const ShapeDesc& s, std::ostream& os, const std::string& indent, bool textured) {
+    const char* op = s.csg_op == CsgOp::merge          ? "merge"
+                     : s.csg_op == CsgOp::intersection ? "intersection"
+                     : s.csg_op == CsgOp::difference   ? "difference"
+                                                       : "union";
+    os << indent << op << " {\n";
+    const bool outermost = m_csg_depth++ == 0;
+    for (const ShapeDesc& c : s.children) shape(c, os, indent + "  ", textured);
+    if (!s.clipped_by.empty()) {
+        os << indent << "  clipped_by {\n";
+        for (const ShapeDesc& c : s.clipped_by) shape(c, os, indent + "    ", false);
+        os << indent << "  }\n";
+    }
+    if (s.inverse) os << indent << "  inverse\n";
+    --m_csg_depth;
+    if (outermost && textured) {
+        const ShapeDesc* first = &s;
+        while (first->kind == ShapeKind::csg && !first->children.empty())
+            first = &first->children.front();
+        os << indent << "  interior { " << m_material_ids.at(first->material) << "_I }\n";
+    }
+    if (!is_identity(s.transform)) os << indent << "  " << matrix(s.transform) << "\n";
+    os << indent << "}\n";
+}
+
+void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
+                     bool textured) {
+    if (s.kind == ShapeKind::csg) {
+        csg(s, os, indent, textured);
+        return;
+    }
+    const std::string tex =
+        s.kind == ShapeKind::instance || !textured
+            ? ""
+            : " texture { " + m_material_ids.at(s.material) + "_T }" +
+                  (m_csg_depth > 0 ? "" : " interior { " + m_material_ids.at(s.material) + "_I }");
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
@@ -234,6 +274,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
     case ShapeKind::instance:
         os << indent << "object { D" << s.definition << xfm << " }\n";
         break;
+    case ShapeKind::csg:
+        break; // written above
     }
 }
 

@@ -16,11 +16,11 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",           "cone",         "cubic",      "cylinder",      "difference",
-    "disc",          "height_field",   "intersection", "isosurface", "julia_fractal", "lathe",
-    "lemon",         "merge",          "mesh2",        "ovus",       "parametric",    "polygon",
-    "poly",          "polynomial",     "prism",        "quadric",    "quartic",       "sor",
-    "sphere_sweep",  "superellipsoid", "text",         "torus",      "light_group"};
+    "bicubic_patch", "blob",       "cone",          "cubic",        "cylinder",       "disc",
+    "height_field",  "isosurface", "julia_fractal", "lathe",        "lemon",          "mesh2",
+    "ovus",          "parametric", "polygon",       "poly",         "polynomial",     "prism",
+    "quadric",       "quartic",    "sor",           "sphere_sweep", "superellipsoid", "text",
+    "torus",         "light_group"};
 
 } // namespace
 
@@ -76,6 +76,15 @@ void Reader::skip_rest(const Token& from) {
     }
 }
 
+bool Reader::is_object_keyword(const Token& t) const {
+    static const std::set<std::string> objects = {
+        "sphere",   "plane",           "box",       "mesh",
+        "union",    "intersection",    "merge",     "object",
+        "triangle", "smooth_triangle", "difference"};
+    return t.kind == TokenKind::identifier &&
+           (objects.count(t.text) || k_unsupported_objects.count(t.text));
+}
+
 bool Reader::starts_value(const Token& t) {
     if (t.kind == TokenKind::number || t.is("(") || t.is("-") || t.is("+") || t.is("<"))
         return true;
@@ -95,6 +104,9 @@ bool Reader::is_item_keyword(const Token& t) const {
                                                 "box",
                                                 "mesh",
                                                 "union",
+                                                "intersection",
+                                                "difference",
+                                                "merge",
                                                 "object",
                                                 "triangle",
                                                 "smooth_triangle",
@@ -311,6 +323,11 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         if (o->triangles.empty()) fail(t.loc, "a mesh needs at least one triangle");
     } else if (w == "union") {
         o->kind = Object::Kind::group;
+    } else if (w == "intersection" || w == "difference" || w == "merge") {
+        o->kind = Object::Kind::csg;
+        o->csg = w == "intersection" ? Object::Csg::intersection
+                 : w == "difference" ? Object::Csg::difference
+                                     : Object::Csg::merge;
     } else if (w == "object") {
         // object { IDENTIFIER | OBJECT modifiers }
         const Token k = next();
@@ -358,14 +375,13 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         const Token m = next();
         if (m.is("}")) break;
         if (m.kind == TokenKind::end) fail(t.loc, "'" + w + " {' is not closed (expected '}')");
-        if (o->kind == Object::Kind::group && w == "union" && m.kind == TokenKind::identifier &&
-            (m.text == "sphere" || m.text == "plane" || m.text == "box" || m.text == "mesh" ||
-             m.text == "union" || m.text == "object" || m.text == "triangle" ||
-             m.text == "smooth_triangle" || k_unsupported_objects.count(m.text))) {
+        const bool container = (o->kind == Object::Kind::group && w == "union") ||
+                               (o->kind == Object::Kind::csg && w != "object");
+        if (container && is_object_keyword(m)) {
             o->children.push_back(object(m));
             continue;
         }
-        if (w == "union" && m.is_word("light_source")) {
+        if (container && m.is_word("light_source")) {
             unsupported(m, "light_source inside an object");
             (void)light_block();
             continue;
@@ -393,15 +409,19 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
 
 void apply_transform(Object& o, const Mat4d& m) {
     if (o.texture) apply_transform(*o.texture, m);
-    if (o.kind != Object::Kind::group) {
+    auto move = [&](std::vector<std::shared_ptr<const Object>>& list) {
+        for (auto& item : list) {
+            auto copy = std::make_shared<Object>(*item);
+            apply_transform(*copy, m);
+            item = copy;
+        }
+    };
+    move(o.clip); // a transform after clipped_by moves the clipping objects too
+    if (o.kind != Object::Kind::group && o.kind != Object::Kind::csg) {
         o.transform = o.transform * m;
         return;
     }
-    for (auto& child : o.children) {
-        auto copy = std::make_shared<Object>(*child);
-        apply_transform(*copy, m);
-        child = copy;
-    }
+    move(o.children);
 }
 
 bool Reader::transform_modifier(const Token& t, Mat4d& m) {
@@ -503,9 +523,11 @@ bool Reader::object_modifier(const Token& t, Object& o) {
     } else if (w == "normal" || w == "interior_texture" || w == "photons" || w == "radiosity") {
         if (w != "photons" && w != "radiosity") unsupported(t, w);
         skip_block(t);
+    } else if (w == "inverse") {
+        // The complement of the object (reference §3.4.6.1 "Inverse"); twice is the object.
+        if (optional_number(1.0) != 0.0) o.inverse = !o.inverse;
     } else if (w == "hollow" || w == "no_shadow" || w == "no_reflection" || w == "no_image" ||
-               w == "double_illuminate" || w == "inverse" || w == "sturm" || w == "open" ||
-               w == "no_radiosity") {
+               w == "double_illuminate" || w == "sturm" || w == "open" || w == "no_radiosity") {
         const double on = optional_number(1.0);
         // hollow only matters for media and sturm only for the polynomial solvers.
         if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);
@@ -513,8 +535,20 @@ bool Reader::object_modifier(const Token& t, Object& o) {
         // A bound changes speed only (POV-Ray discards manual bounds it does not need).
         skip_block(t);
     } else if (w == "clipped_by") {
-        unsupported(t, w);
-        skip_block(t);
+        // clipped_by { OBJECT… }: only the parts inside all of them remain (reference §3.5.4).
+        expect("{", "after clipped_by");
+        for (;;) {
+            const Token k = next();
+            if (k.is("}")) break;
+            if (k.kind == TokenKind::end) fail(t.loc, "'clipped_by {' is not closed");
+            if (k.is_word("bounded_by")) {
+                unsupported(k, "clipped_by { bounded_by }");
+                continue;
+            }
+            if (!is_object_keyword(k))
+                fail(k.loc, "expected an object or '}' in clipped_by, got " + k.describe());
+            o.clip.push_back(object(k));
+        }
     } else if (w == "uv_mapping") {
         unsupported(t, w);
     } else {

@@ -126,6 +126,7 @@ class Reader {
     std::string string_expr();
     Value any_value(); // a macro argument or a #declare's right-hand side
     bool is_item_keyword(const Token& t) const;
+    bool is_object_keyword(const Token& t) const; // starts an object (a csg's child)
 
     // --- scene items (pov_items.cpp) ---
     void statement(const Token& t);

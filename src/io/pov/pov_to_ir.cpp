@@ -69,6 +69,11 @@ class IrBuilder {
 
     void flatten(const Object& o, const Texture* inherited, const std::optional<Interior>& interior,
                  const Texture& default_texture, ir::Node& shapes);
+    ir::NodePtr leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
+                     const Texture& default_texture, bool with_material);
+    ir::NodePtr solid(const Object& o, const Texture* inherited,
+                      const std::optional<Interior>& interior, const Texture& default_texture,
+                      bool with_material);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
@@ -185,6 +190,12 @@ std::string IrBuilder::material(const Texture& t, const std::optional<Interior>&
 void IrBuilder::flatten(const Object& o, const Texture* inherited,
                         const std::optional<Interior>& interior, const Texture& default_texture,
                         ir::Node& shapes) {
+    if (o.kind == Object::Kind::csg || o.inverse || !o.clip.empty()) {
+        // A csg, or a solid made one by inverse or clipped_by: one shape.
+        if (auto n = solid(o, inherited, interior, default_texture, true))
+            shapes.items.push_back(n);
+        return;
+    }
     m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
     const Texture* tex = o.texture ? &*o.texture : inherited;
     const std::optional<Interior> in = o.interior ? o.interior : interior;
@@ -192,10 +203,17 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
         for (const auto& child : o.children) flatten(*child, tex, in, default_texture, shapes);
         return;
     }
+    shapes.items.push_back(leaf(o, tex, in, default_texture, true));
+}
+
+ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
+                            const Texture& default_texture, bool with_material) {
     const Texture& t = tex ? *tex : default_texture;
-    for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
-        m_extra.insert(m_extra.end(), u->begin(), u->end());
-    if (in) m_extra.insert(m_extra.end(), in->uses.begin(), in->uses.end());
+    if (with_material) { // a clipping solid is never shown: its texture does not matter
+        for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
+            m_extra.insert(m_extra.end(), u->begin(), u->end());
+        if (in) m_extra.insert(m_extra.end(), in->uses.begin(), in->uses.end());
+    }
     const SourceLoc& loc = o.loc;
     auto s = node(ir::NodeKind::map, loc);
     switch (o.kind) {
@@ -260,11 +278,64 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
         break;
     }
     case Object::Kind::group:
+    case Object::Kind::csg:
         break;
     }
-    put(*s, "material", text(material(t, in, loc), loc));
+    if (with_material) put(*s, "material", text(material(t, in, loc), loc));
     if (o.transform != Mat4d()) put(*s, "transform", transform(o.transform, loc));
-    shapes.items.push_back(s);
+    return s;
+}
+
+// A csg node (docs/scene-format.md "csg"), or a leaf solid of one; nothing for what glint cannot
+// place in a csg (reported) or what is empty. POV-Ray's texture inheritance: a child without a
+// texture (or interior) takes its parent's. `with_material`: false below clipped_by, whose
+// solids are never shown.
+ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
+                             const std::optional<Interior>& interior,
+                             const Texture& default_texture, bool with_material) {
+    m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
+    const Texture* tex = o.texture ? &*o.texture : inherited;
+    const std::optional<Interior> in = o.interior ? o.interior : interior;
+    const SourceLoc& loc = o.loc;
+    ir::NodePtr child;
+    if (o.kind == Object::Kind::mesh || o.kind == Object::Kind::box) {
+        unsupported(o.kind == Object::Kind::box ? "box inside CSG" : "mesh inside CSG", loc);
+        return nullptr;
+    }
+    if (o.kind != Object::Kind::group && o.kind != Object::Kind::csg) {
+        child = leaf(o, tex, in, default_texture, with_material);
+        if (!o.inverse && o.clip.empty()) return child;
+    }
+    auto s = node(ir::NodeKind::map, loc);
+    put(*s, "type", word("csg", loc));
+    const char* op = "union";
+    if (o.kind == Object::Kind::csg)
+        op = o.csg == Object::Csg::intersection ? "intersection"
+             : o.csg == Object::Csg::difference ? "difference"
+                                                : "merge";
+    put(*s, "operation", word(op, loc));
+    auto children = node(ir::NodeKind::sequence, loc);
+    if (child) {
+        children->items.push_back(child);
+    } else {
+        for (std::size_t i = 0; i < o.children.size(); ++i) {
+            auto c = solid(*o.children[i], tex, in, default_texture, with_material);
+            // A difference without its first child is nothing at all.
+            if (!c && i == 0 && o.kind == Object::Kind::csg && o.csg == Object::Csg::difference)
+                return nullptr;
+            if (c) children->items.push_back(c);
+        }
+    }
+    if (children->items.empty()) return nullptr;
+    put(*s, "children", children);
+    if (o.inverse) put(*s, "inverse", word("true", loc));
+    if (!o.clip.empty()) {
+        auto clips = node(ir::NodeKind::sequence, loc);
+        for (const auto& c : o.clip)
+            if (auto n = solid(*c, tex, in, default_texture, false)) clips->items.push_back(n);
+        if (!clips->items.empty()) put(*s, "clipped_by", clips);
+    }
+    return s;
 }
 
 ir::NodePtr IrBuilder::run(const std::string& path) {

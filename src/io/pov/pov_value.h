@@ -80,15 +80,20 @@ struct Triangle {
 };
 
 struct Object {
-    enum class Kind { sphere, plane, box, mesh, group } kind = Kind::sphere;
+    // csg: intersection, difference or merge (reference §3.4.6); a union is a group, flattened
+    // into its children unless it sits inside a csg.
+    enum class Kind { sphere, plane, box, mesh, group, csg } kind = Kind::sphere;
+    enum class Csg { intersection, difference, merge } csg = Csg::intersection;
+    bool inverse = false;                            // `inverse`: the complement
+    std::vector<std::shared_ptr<const Object>> clip; // `clipped_by { … }`: what is kept
     SourceLoc loc;
     Vec3d a, b;          // sphere centre; plane normal; box corners
     double number = 0.0; // sphere radius; plane distance along the normal
     std::vector<Triangle> triangles;
-    std::vector<std::shared_ptr<const Object>> children; // union
+    std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
     std::optional<Interior> interior;
-    Mat4d transform;  // object -> world (leaves; a union's transforms go to its children)
+    Mat4d transform;  // object -> world (leaves; a union's or csg's go to its children)
     int textures = 0; // texture blocks given: more than one is a layered texture
     Uses uses;
 };
