@@ -78,7 +78,8 @@ void CsgTree::finish() {
         // An open tube or a disc bounds no volume the ray could be classified by (csg.h).
         leaf.closed = s.kind != SolidKind::disc &&
                       !(s.open && (s.kind == SolidKind::cylinder || s.kind == SolidKind::cone));
-        leaf.bounded = s.kind != SolidKind::plane;
+        // A disc's inside is a half-space (solid.h), so a disc bounds no more than a plane.
+        leaf.bounded = s.kind != SolidKind::plane && s.kind != SolidKind::disc;
         if (leaf.bounded) solid_bounds(s, leaf.lower, leaf.upper);
         leaf.clip_only = false;
         for (std::int32_t n = static_cast<std::int32_t>(leaf.node); m_nodes[n].parent >= 0;

@@ -17,7 +17,9 @@ std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_t
         s.r0 = shape.normal.dot(shape.point);
         break;
     default:
-        return std::nullopt;
+        if (!is_solid_kind(shape.kind)) return std::nullopt;
+        s = shape.solid; // box, cylinder, cone, disc, torus: already in solid form
+        break;
     }
     s.to_render = object_to_render;
     s.to_object = object_to_render.inverse();

@@ -11,6 +11,7 @@
 #include "validate_gltf.h"
 #include "validate_plugin.h"
 #include "validate_quality.h"
+#include "validate_solid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -763,14 +764,16 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     } else if (*type == "csg") {
         shape.kind = ShapeKind::csg;
         read_csg(r, shape);
+    } else if (is_solid_type(*type)) {
+        read_solid_shape(r, *type, k_max_coordinate, shape);
     } else if (*type == "gltf") {
         r.error("type", "a glTF file inside a definition (place it with a gltf shape in "
                         "\"shapes\" instead)");
         return std::nullopt;
     } else {
-        r.error("type",
-                "unknown shape type \"" + *type +
-                    "\" (expected one of: csg, gltf, instance, mesh, plane, polygon, sphere)");
+        r.error("type", "unknown shape type \"" + *type +
+                            "\" (expected one of: box, cone, csg, cylinder, disc, gltf, instance, "
+                            "mesh, plane, polygon, sphere, torus)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -812,9 +815,8 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
              type->value->scalar == "instance" || type->value->scalar == "gltf")) {
             m_diagnostics.error(type->value->loc,
                                 ctx +
-                                    " key \"type\": not a solid (expected a shape that "
-                                    "encloses a volume: csg, plane, sphere or another solid "
-                                    "shape; got " +
+                                    " key \"type\": not a solid (expected one of: box, cone, "
+                                    "csg, cylinder, disc, plane, sphere, torus; got " +
                                     type->value->scalar + ")");
             continue;
         }

@@ -254,6 +254,34 @@ TEST(Csg, CoincidentFacesOfADifferenceLeaveAHoleNotAFilm) {
     EXPECT_NEAR(hits[1], 5.0, 1e-12);
 }
 
+TEST(Csg, OpenCylinderClassifiesByItsCappedVolume) {
+    // POV-Ray, measured: intersection { cylinder { -y, y, 0.5 open } sphere { 0, 0.8 } } seen
+    // from above shows the sphere's cap inside the cylinder's radius, so an open cylinder's
+    // inside is still the capped volume; its tube is a surface where it is inside the sphere.
+    CsgTree t;
+    SolidShape c;
+    c.kind = SolidKind::cylinder;
+    c.a = Vec3d(0, -1, 0);
+    c.b = Vec3d(0, 1, 0);
+    c.r0 = 0.5;
+    c.open = true;
+    const auto cyl = t.add_leaf(c, 1);
+    const auto s = t.add_leaf(sphere({0, 0, 0}, 0.8), 2);
+    t.add_node(CsgOp::intersection, {cyl, s});
+    t.finish();
+    auto top = t.intersect(Vec3d(0.2, 5, 0), Vec3d(0, -1, 0), 0.0, INFINITY);
+    ASSERT_TRUE(top);
+    EXPECT_NEAR(top->t, 5.0 - std::sqrt(0.64 - 0.04), 1e-12);
+    EXPECT_EQ(top->material, 2u);
+    auto side = t.intersect(Vec3d(-5, 0, 0), Vec3d(1, 0, 0), 0.0, INFINITY);
+    ASSERT_TRUE(side);
+    EXPECT_NEAR(side->t, 4.5, 1e-12);
+    EXPECT_EQ(side->material, 1u);
+    expect_vec(side->normal, Vec3d(-1, 0, 0));
+    // Outside the radius the sphere is not inside the cylinder: nothing.
+    EXPECT_FALSE(t.intersect(Vec3d(0.6, 5, 0), Vec3d(0, -1, 0), 0.0, INFINITY));
+}
+
 TEST(Csg, TransformedLeavesAreIntersectedInTheirOwnSpace) {
     // A unit sphere scaled by (2, 1, 1) and moved to x = 3, minus nothing: an ellipsoid leaf.
     CsgTree t;

@@ -3,6 +3,7 @@
 // Every rtc* call of glint lives in src/accel/.
 #include "glint/accel/ray.h"
 #include "glint/geometry/csg.h"
+#include "glint/geometry/solid.h"
 #include "glint/render/integrator.h"
 
 #include <cstdint>
@@ -22,6 +23,15 @@ struct SphereRecord {
 struct PlaneRecord {
     Vec3d point;
     Vec3d normal; // unit
+    std::uint32_t material = 0;
+    bool transmissive = false;
+    bool needs_uv = true;
+};
+
+// An analytic solid (box, cylinder, cone, disc, torus) placed in render space by its own
+// transform (shape.to_render / to_object), intersected in double (glint/geometry/solid.h).
+struct SolidRecord {
+    SolidShape shape;
     std::uint32_t material = 0;
     bool transmissive = false;
     bool needs_uv = true;
@@ -50,9 +60,11 @@ struct GeometrySet {
     std::vector<SphereRecord> spheres;
     std::vector<PlaneRecord> planes;
     std::vector<MeshRecord> meshes;
+    std::vector<SolidRecord> solids;
     std::vector<CsgRecord> csgs;
     bool empty() const {
-        return spheres.empty() && planes.empty() && meshes.empty() && csgs.empty();
+        return spheres.empty() && planes.empty() && meshes.empty() && solids.empty() &&
+               csgs.empty();
     }
 };
 
@@ -86,10 +98,11 @@ class AccelScene final : public SceneQueries {
     // Traces recorded queries again, exactly as Embree saw them (same rays, contexts and
     // filters) but with no hit records and no shading, on `threads` threads; returns seconds.
     double replay(const std::vector<RecordedQuery>& queries, int threads) const;
-    // The spheres and CSG solids (top level and instanced) strictly containing `point`, largest
-    // first (a CSG by its bounding box's diagonal). Planes
-    // are not counted: a plane written with its normal towards the camera, as one side of a
-    // slab, would otherwise put the camera inside glass. Meshes are not solids here.
+    // The spheres, closed solids and CSG solids (top level and instanced) strictly containing
+    // `point`, largest first (a CSG by its bounding box's diagonal). Planes, discs and open
+    // cylinders and cones are not counted: a plane written with its normal towards the camera,
+    // as one side of a slab, would otherwise put the camera inside glass. Meshes are not solids
+    // here.
     std::vector<ContainingSolid> solids_containing(const Vec3d& point) const;
 
   private:

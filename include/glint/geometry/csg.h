@@ -51,7 +51,7 @@ struct CsgLeaf {
     std::uint32_t node = 0;
     bool closed = true;     // membership from the crossings (see above) or the inside test
     bool clip_only = false; // inside a clipped_by: its surfaces are never shown
-    bool bounded = true;    // lower/upper hold it (planes are not)
+    bool bounded = true;    // lower/upper hold it (not planes and discs: half-spaces)
     Vec3d lower{0.0}, upper{0.0};
 };
 

@@ -6,6 +6,7 @@
 #include "glint/core/error.h"
 #include "glint/core/math.h"
 #include "glint/geometry/csg.h"
+#include "glint/geometry/solid.h"
 #include "glint/geometry/subdivision.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
@@ -78,7 +79,19 @@ struct PluginDesc {
     SourceLoc loc;
 };
 
-enum class ShapeKind { sphere, plane, polygon, mesh, instance, csg };
+enum class ShapeKind {
+    sphere,
+    plane,
+    polygon,
+    mesh,
+    instance,
+    box,
+    cylinder,
+    cone,
+    disc,
+    torus,
+    csg
+};
 
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::sphere;
@@ -107,6 +120,9 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
+    // box, cylinder, cone, disc, torus: the object-space solid (glint/geometry/solid.h); its
+    // to_render/to_object stay identity here, the commit stage composes `transform` into them.
+    SolidShape solid;
     // csg (docs/scene-format.md "csg"): the operation (CsgOp::group is `union`), its children
     // (solids and csg nodes, each placed by its own transform inside this one's), the solids that
     // clip it (their intersection), and whether it is inverted. `material_given`: the shape wrote
@@ -117,6 +133,11 @@ struct ShapeDesc {
     std::vector<ShapeDesc> clipped_by;
     bool material_given = false;
 };
+
+inline bool is_solid_kind(ShapeKind k) {
+    return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
+           k == ShapeKind::disc || k == ShapeKind::torus;
+}
 
 // A named, reusable group of shapes placed by instances.
 struct DefinitionDesc {
