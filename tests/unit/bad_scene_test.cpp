@@ -80,6 +80,18 @@ Outcome load(const std::string& path, const std::vector<std::string>& overrides 
 }
 
 const std::vector<BadCase> k_cases = {
+    {"csg_bad",
+     ErrorKind::scene,
+     {"{file}:5:16: error: shapes[0] key \"operation\": unknown csg operation \"subtract\" "
+      "(expected one of: difference, intersection, merge, union)",
+      "{file}:8:16: error: shapes[0] children[1] key \"type\": not a solid (expected one of: "
+      "box, cone, csg, cylinder, disc, plane, sphere, torus; got mesh)",
+      "{file}:9:9: error: shapes[0] children[2] key \"children\": missing (expected a non-empty "
+      "list of solids)",
+      "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
+      "or false, got \"1\")",
+      "{file}:10:49: error: shapes[0] children[3] key \"children\": not a list of solids "
+      "(expected a non-empty list of shapes such as {type: sphere}, got a list of 0)"}},
     {"polygon_empty",
      ErrorKind::scene,
      {"{file}:4:31: error: shapes[0] key \"vertices\": polygon has 0 vertices (expected at least "

@@ -365,6 +365,87 @@ TEST(PovRender, SolidsMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovRender, CsgMatchesPovRay) {
+    // intersection, difference, merge, inverse, clipped_by, a union inside an intersection and
+    // texture inheritance: both renderers read tests/data/pov/csg.pov as it is. Measured at
+    // 160×120: no pixel differs by more than 2e-3 (PSNR 86.6 dB against POV-Ray's half floats).
+    const fs::path dir = scratch("csg");
+    const std::string scene = (k_data / "csg.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
+TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
+    const fs::path dir = scratch("csg-ir");
+    const fs::path f = write(dir, "c.pov",
+                             "#version 3.7;\n"
+                             "difference {\n"
+                             "  sphere { 0, 1 }\n"
+                             "  union { sphere { x, 0.5 } sphere { -x, 0.5 pigment { rgb 1 } } }\n"
+                             "  plane { y, 0.5 inverse }\n"
+                             "  pigment { rgb <1, 0, 0> }\n"
+                             "  clipped_by { box { -2, 2 } }\n"
+                             "  translate <0, 1, 0>\n"
+                             "}\n"
+                             "union { sphere { 0, 1 } sphere { x, 1 } }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 3u); // the top-level union is still flattened
+    const ir::Node& d = *shapes.items[0];
+    EXPECT_EQ(key(d, "type").scalar, "csg");
+    EXPECT_EQ(key(d, "operation").scalar, "difference");
+    const ir::Node& children = key(d, "children");
+    ASSERT_EQ(children.items.size(), 3u);
+    const ir::Node& u = *children.items[1];
+    EXPECT_EQ(key(u, "type").scalar, "csg");
+    EXPECT_EQ(key(u, "operation").scalar, "union"); // a real node inside a difference
+    // The red pigment reaches the children without one; the white sphere keeps its own.
+    const std::string red = key(*children.items[0], "material").scalar;
+    EXPECT_EQ(key(*key(u, "children").items[0], "material").scalar, red);
+    EXPECT_NE(key(*key(u, "children").items[1], "material").scalar, red);
+    // `plane { … inverse }` is a one-child inverted node; clipped_by a list of solids.
+    const ir::Node& inv = *children.items[2];
+    EXPECT_EQ(key(inv, "inverse").scalar, "true");
+    EXPECT_EQ(key(*key(inv, "children").items[0], "type").scalar, "plane");
+    EXPECT_EQ(key(*key(d, "clipped_by").items[0], "type").scalar, "box");
+    // The translate went to every leaf, the clipping box included.
+    EXPECT_EQ(key(*children.items[0], "transform").items.size(), 1u);
+    EXPECT_EQ(key(*key(d, "clipped_by").items[0], "transform").items.size(), 1u);
+}
+
+TEST(PovImport, CsgNestedTooDeepIsAnError) {
+    // 130 nested intersections parse (the reader allows 256 levels) but glint's csg stops at
+    // 128 (docs/scene-format.md "csg").
+    const fs::path dir = scratch("csg-deep");
+    std::string text = "#version 3.7;\n";
+    for (int i = 0; i < 130; ++i) text += "intersection { sphere { 0, 1 }\n";
+    for (int i = 0; i < 130; ++i) text += "}\n";
+    const fs::path f = write(dir, "deep.pov", text);
+    PluginRegistry registry({GLINT_PLUGIN_DIR});
+    std::vector<std::string> errors;
+    try {
+        (void)load_scene(f.string(), {}, registry);
+    } catch (const Error& e) {
+        for (const Diagnostic& diag : e.diagnostics()) errors.push_back(diag.format());
+    }
+    ASSERT_EQ(errors.size(), 1u);
+    // At the 129th intersection (line 130), named by its path of 128 children[1] steps.
+    std::string path = "shapes[0]";
+    for (int i = 0; i < 128; ++i) path += " children[1]";
+    EXPECT_EQ(errors[0], f.string() + ":130:1: error: " + path +
+                             " key \"type\": csg nested more than 128 levels deep (a limit, see "
+                             "docs/scene-format.md \"csg\")");
+}
+
 // POV-Ray's gamma handling (povray-3.7.md §5): both renderers compute on the numbers as written,
 // and POV-Ray writes v^2.2 for assumed_gamma 2.2 and the sRGB-decoded value for a scene without
 // #version 3.7 and assumed_gamma; glint's image.working_space decodes the same way.
