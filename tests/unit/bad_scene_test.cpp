@@ -188,7 +188,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "box, cone, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)"}},
+      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "
@@ -319,7 +319,7 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
-      "of: box, cone, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)",
+      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 
