@@ -57,13 +57,19 @@ class Exporter {
     std::string pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
                              const std::string& what);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
-    void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent);
+    void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
+               bool textured = true);
+    void csg(const ShapeDesc& s, std::ostream& os, const std::string& indent, bool textured);
 
     const SceneDesc& m_scene;
     PovExport m_out;
     std::vector<std::string> m_material_ids;
     std::set<std::size_t> m_macro_definitions; // definitions written as #macro (textured)
     std::string m_texture_suffix;              // inside such a macro: " transform Inverse"
+    int m_csg_depth = 0;                       // csg nodes being written
+    // The transforms of the csg nodes being written, innermost first: POV-Ray applies them to
+    // the children's textures, which glint keeps in world space.
+    Mat4d m_csg_placement;
 };
 
 std::string Exporter::pigment(const ParamValues& p, const std::string& key,
@@ -252,15 +258,59 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
        << " }\n";
 }
 
-void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent) {
+// A csg shape as POV-Ray CSG (reference §3.4.6): the same operations, its children inside with
+// their own textures and transforms, the clipping solids untextured (they are never shown).
+// The interior goes on the outermost node only: POV-Ray makes every `interior` written on a
+// child a medium of its own, so a glass lens whose two spheres each carried one refracted at
+// the entry only (measured: the QA scene csg_glass failed 5.6 % of its pixels that way); glint's
+// csg is one medium, the first solid's material's.
+void Exporter::csg(const ShapeDesc& s, std::ostream& os, const std::string& indent, bool textured) {
+    const char* op = s.csg_op == CsgOp::merge          ? "merge"
+                     : s.csg_op == CsgOp::intersection ? "intersection"
+                     : s.csg_op == CsgOp::difference   ? "difference"
+                                                       : "union";
+    os << indent << op << " {\n";
+    const bool outermost = m_csg_depth++ == 0;
+    const Mat4d outer = m_csg_placement;
+    m_csg_placement = s.transform * outer; // this node's transform, then the enclosing ones'
+    for (const ShapeDesc& c : s.children) shape(c, os, indent + "  ", textured);
+    m_csg_placement = outer;
+    if (!s.clipped_by.empty()) {
+        os << indent << "  clipped_by {\n";
+        for (const ShapeDesc& c : s.clipped_by) shape(c, os, indent + "    ", false);
+        os << indent << "  }\n";
+    }
+    if (s.inverse) os << indent << "  inverse\n";
+    --m_csg_depth;
+    if (outermost && textured) {
+        const ShapeDesc* first = &s;
+        while (first->kind == ShapeKind::csg && !first->children.empty())
+            first = &first->children.front();
+        os << indent << "  interior { " << m_material_ids.at(first->material) << "_I }\n";
+    }
+    if (!is_identity(s.transform)) os << indent << "  " << matrix(s.transform) << "\n";
+    os << indent << "}\n";
+}
+
+void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
+                     bool textured) {
+    if (s.kind == ShapeKind::csg) {
+        csg(s, os, indent, textured);
+        return;
+    }
     // The texture follows the matrix, so POV-Ray does not move it with the shape: glint's
     // textures stay where their own transform puts them in world space (issue 13 item 6). Inside
-    // a definition written as a macro, the instance's inverse placement is undone the same way.
-    const std::string tex = s.kind == ShapeKind::instance
-                                ? ""
-                                : " texture { " + m_material_ids.at(s.material) + "_T" +
-                                      m_texture_suffix + " } interior { " +
-                                      m_material_ids.at(s.material) + "_I }";
+    // a definition written as a macro, the instance's inverse placement is undone the same way,
+    // and inside csg nodes, whose transforms POV-Ray applies after the texture, theirs: the
+    // texture sees own · inverse(I) · inverse(C) · C · I.
+    const std::string csg_undo =
+        is_identity(m_csg_placement) ? "" : " " + matrix(m_csg_placement.inverse());
+    const std::string tex =
+        s.kind == ShapeKind::instance || !textured
+            ? ""
+            : " texture { " + m_material_ids.at(s.material) + "_T" + m_texture_suffix + csg_undo +
+                  " }" +
+                  (m_csg_depth > 0 ? "" : " interior { " + m_material_ids.at(s.material) + "_I }");
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
@@ -330,6 +380,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         else
             os << indent << "object { D" << s.definition << xfm << " }\n";
         break;
+    case ShapeKind::csg:
+        break; // written above
     }
 }
 

@@ -3,6 +3,7 @@
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 #include "glint/plugin/instantiate.h"
+#include "render_csg.h"
 
 #include <cmath>
 #include <filesystem>
@@ -103,6 +104,9 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         set.solids.push_back(solid);
         return true;
     }
+    case ShapeKind::csg:
+        add_csg(set, shape, object_to_render);
+        return true;
     case ShapeKind::instance:
         return false;
     }
@@ -207,6 +211,9 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
             s.transmissive = transmits(s.material);
             s.needs_uv = uses_uv(s.material);
         }
+        for (CsgRecord& c : set.csgs)
+            for (const CsgLeaf& leaf : c.tree.leaves())
+                c.transmissive = c.transmissive || (!leaf.clip_only && transmits(leaf.material));
     };
     mark(geometry.top);
     for (GeometrySet& proto : geometry.prototypes) mark(proto);

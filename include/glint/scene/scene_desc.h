@@ -5,6 +5,7 @@
 #include "glint/core/color.h"
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/geometry/csg.h"
 #include "glint/geometry/solid.h"
 #include "glint/geometry/subdivision.h"
 #include "glint/io/pov_import.h"
@@ -79,7 +80,19 @@ struct PluginDesc {
     SourceLoc loc;
 };
 
-enum class ShapeKind { sphere, plane, polygon, mesh, instance, box, cylinder, cone, disc, torus };
+enum class ShapeKind {
+    sphere,
+    plane,
+    polygon,
+    mesh,
+    instance,
+    box,
+    cylinder,
+    cone,
+    disc,
+    torus,
+    csg
+};
 
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::sphere;
@@ -111,6 +124,15 @@ struct ShapeDesc {
     // box, cylinder, cone, disc, torus: the object-space solid (glint/geometry/solid.h); its
     // to_render/to_object stay identity here, the commit stage composes `transform` into them.
     SolidShape solid;
+    // csg (docs/scene-format.md "csg"): the operation (CsgOp::group is `union`), its children
+    // (solids and csg nodes, each placed by its own transform inside this one's), the solids that
+    // clip it (their intersection), and whether it is inverted. `material_given`: the shape wrote
+    // `material`; a csg child without one takes its parent's.
+    CsgOp csg_op = CsgOp::group;
+    bool inverse = false;
+    std::vector<ShapeDesc> children;
+    std::vector<ShapeDesc> clipped_by;
+    bool material_given = false;
 };
 
 inline bool is_solid_kind(ShapeKind k) {
