@@ -115,8 +115,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
-      "camera, "
-      "definitions, glint, image, include, integrator, lights, materials, quality, shapes)"}},
+      "camera, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
+      "shapes, sky)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
      {"{file}:5:3: error: camera key \"fvo\": unknown (expected one of: aspect, direction, fov, "

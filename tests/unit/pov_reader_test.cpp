@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -248,12 +250,12 @@ TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
                               "lathe { 0, y, 1 }\n"
                               "sphere { 0, 1 no_shadow }\n"
                               "lathe { 0, x, 1 }\n"
-                              "fog { distance 3 }\n";
+                              "rainbow { angle 42 }\n";
     EXPECT_EQ(errors_of(scene),
               (std::vector<std::string>{
                   "t.pov:2:1: error: unsupported POV-Ray feature 'lathe' (2 uses, first here)",
                   "t.pov:3:15: error: unsupported POV-Ray feature 'no_shadow' (1 use, first here)",
-                  "t.pov:5:1: error: unsupported POV-Ray feature 'fog' (1 use, first here)",
+                  "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
                   "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
                   "warning for each)"}));
 }
@@ -525,30 +527,49 @@ TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
 // never copied) that use nothing glint lacks: each is rendered straight from its .pov by both
 // renderers and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3).
 // docs/povray-import.md lists the two that import but fail, and why.
-TEST(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
+// The CI gate of the SDL reader (issue 12 item 6): sample scenes of Debian's povray-examples,
+// read as they are by both renderers at 160×120 and held to the QA tolerance. These are the 21
+// that import and pass in docs/povray-coverage.md; one ctest each, so they run in parallel.
+class PovSamples : public testing::TestWithParam<const char*> {};
+
+TEST_P(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
     const fs::path examples = "/usr/share/doc/povray/examples";
     ASSERT_TRUE(fs::is_directory(examples))
         << "POV-Ray's sample scenes (Debian package povray-examples) must be installed: "
            "tools/dev installs them";
-    const fs::path dir = scratch("samples");
-    for (const char* scene : {"advanced/sombrero.pov", "incdemo/debug.pov", "incdemo/strings.pov",
-                              "language/macros/local.pov", "language/macros/macro3.pov",
-                              "lights/parallel_lights.pov"}) {
-        SCOPED_TRACE(scene);
-        const fs::path file = examples / scene;
-        const std::string stem = file.stem().string();
-        ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + file.string() + " -o " +
-                      (dir / (stem + ".glint.exr")).string() + " --width 160 --height 120 -q"),
-                  0);
-        ASSERT_EQ(run("cd " + file.parent_path().string() + " && povray +I" + file.string() +
-                      " +O" + (dir / (stem + ".pov.exr")).string() + " +W160 +H120 -D -A -GA +FE"),
-                  0);
-        const Film a = read_linear_image((dir / (stem + ".glint.exr")).string(), GLINT_OCIO_CONFIG);
-        const Film b = read_linear_image((dir / (stem + ".pov.exr")).string(), GLINT_OCIO_CONFIG);
-        const DiffMetrics m = compare_images(a, b, DiffTolerance{});
-        EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over;
-    }
+    const fs::path file = examples / GetParam();
+    std::string stem = GetParam();
+    std::replace(stem.begin(), stem.end(), '/', '_');
+    const fs::path dir = scratch("sample-" + stem);
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + file.string() + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q --progress none"),
+              0);
+    ASSERT_EQ(run("cd " + file.parent_path().string() + " && povray +I" + file.string() + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over;
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, PovSamples,
+    testing::Values("advanced/cliche/sign.pov", "advanced/sombrero.pov", "camera/perspective.pov",
+                    "camera/shear.pov", "incdemo/chars.pov", "incdemo/colors.pov",
+                    "incdemo/debug.pov", "incdemo/finish.pov", "incdemo/i_internal.pov",
+                    "incdemo/shapes2.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
+                    "interior/fog_f.pov", "interior/fog_ft.pov", "language/macros/local.pov",
+                    "language/macros/macro1.pov", "language/macros/macro3.pov",
+                    "lights/fillite.pov", "lights/parallel_lights.pov",
+                    "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+                    "textures/pigments/spiral1a.pov"),
+    [](const testing::TestParamInfo<const char*>& scene) {
+        std::string name = scene.param;
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        return name;
+    });
 
 TEST(WorkingSpace, DecodesGammaAndSrgbKeepingSigns) {
     Film f(3, 1);

@@ -250,6 +250,17 @@ void Reader::sky_sphere_block(const Token& keyword) {
             transforms = transforms * m;
             continue;
         }
+        if (t.kind == TokenKind::identifier && !t.is_word("pigment") && !t.is_word("emission") &&
+            find(t.text)) {
+            // A declared sky_sphere (skies.inc's S_Cloud1, …) is kept as an item carrying its
+            // unsupported feature: report that.
+            push_back(t);
+            const Value v = any_value();
+            const auto* o = std::get_if<std::shared_ptr<const Object>>(&v);
+            if (!o || !*o) fail(t.loc, "expected a sky_sphere identifier, got " + t.describe());
+            record((*o)->uses);
+            continue;
+        }
         if (t.is_word("pigment")) {
             if (++pigments == 2) unsupported(t, "sky_sphere with several pigments");
             Pigment p = pigment_block(Pigment{});
@@ -288,7 +299,13 @@ void Reader::fog_block(const Token& keyword) {
         }
         if (k.kind == TokenKind::end) fail(k.loc, "fog is not closed (expected '}')");
         const std::string w = k.kind == TokenKind::identifier ? k.text : "";
-        if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0) {
+        static const std::set<std::string> items = {
+            "fog_type",   "distance",   "fog_offset", "fog_alt", "up",
+            "turbulence", "turb_depth", "omega",      "lambda",  "octaves",
+            "translate",  "rotate",     "scale",      "matrix",  "transform"};
+        // A colour: keywords, or a declared colour such as colors.inc's Wheat.
+        if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 ||
+            (!w.empty() && !items.count(w) && find(w))) {
             fog.color = color();
             continue;
         }
