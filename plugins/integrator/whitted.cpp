@@ -206,7 +206,7 @@ class WhittedIntegrator final : public Integrator {
         }
         Color arriving(std::size_t j, Side side) override {
             const LightSample& ls = sample(j);
-            // A shadowless (fill) light is never shadowed (povray-3.7.md §2).
+            // A shadowless (fill) light is never shadowed (Light::shadowless).
             if (!m_integrator.m_terms.shadows || ls.shadowless) return ls.intensity;
             const bool back = side == Side::back;
             const bool cached = j < k_cached;

@@ -43,10 +43,8 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         from_surface ? reinterpret_cast<const IntersectContext*>(context)->skip_part : k_no_leaf;
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;
-        const Vec3d o(RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i),
-                      RTCRayN_org_z(rays, n, i));
-        const Vec3d d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i),
-                      RTCRayN_dir_z(rays, n, i));
+        const Vec3d o = ray_origin(rays, n, i);
+        const Vec3d d = ray_direction(rays, n, i);
         float& tfar = RTCRayN_tfar(rays, n, i);
         const auto hit = record.tree.intersect(o, d, RTCRayN_tnear(rays, n, i), tfar, origin_leaf,
                                                from_surface ? csg_origin_error(o) : 0.0);
@@ -58,15 +56,9 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
             const float tf = static_cast<float>(hit->t);
             if (!(tf <= tfar)) continue;
             tfar = tf;
-            RTCHitN_Ng_x(hits, n, i) = static_cast<float>(hit->normal.x);
-            RTCHitN_Ng_y(hits, n, i) = static_cast<float>(hit->normal.y);
-            RTCHitN_Ng_z(hits, n, i) = static_cast<float>(hit->normal.z);
-            // The leaf, exact in a float below 2^24 (a tree holds far fewer).
-            RTCHitN_u(hits, n, i) = static_cast<float>(hit->leaf);
-            RTCHitN_v(hits, n, i) = 0.0f;
-            RTCHitN_primID(hits, n, i) = prim_id;
-            RTCHitN_geomID(hits, n, i) = geom_id;
-            RTCHitN_instID(hits, n, i, 0) = context->instID[0];
+            // u carries the leaf, exact in a float below 2^24 (a tree holds far fewer).
+            write_hit(hits, n, i, hit->normal, static_cast<float>(hit->leaf), 0.0f, prim_id,
+                      geom_id, context);
         }
     }
 }

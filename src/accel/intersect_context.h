@@ -49,4 +49,26 @@ inline bool is_origin_primitive(const RTCIntersectContext* context, unsigned geo
     return ctx->skip_geom == geom && ctx->skip_prim == prim && ctx->skip_inst == context->instID[0];
 }
 
+// Ray i of a packet of n, in double: the user geometry callbacks intersect in double.
+inline Vec3d ray_origin(RTCRayN* rays, unsigned n, unsigned i) {
+    return Vec3d(RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i));
+}
+inline Vec3d ray_direction(RTCRayN* rays, unsigned n, unsigned i) {
+    return Vec3d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i));
+}
+
+// Records a user-geometry hit for ray i: its geometric normal, the (u, v) the geometry passes
+// on to the hit record, and which primitive under which instance.
+inline void write_hit(RTCHitN* hits, unsigned n, unsigned i, const Vec3d& normal, float u, float v,
+                      unsigned prim_id, unsigned geom_id, const RTCIntersectContext* context) {
+    RTCHitN_Ng_x(hits, n, i) = static_cast<float>(normal.x);
+    RTCHitN_Ng_y(hits, n, i) = static_cast<float>(normal.y);
+    RTCHitN_Ng_z(hits, n, i) = static_cast<float>(normal.z);
+    RTCHitN_u(hits, n, i) = u;
+    RTCHitN_v(hits, n, i) = v;
+    RTCHitN_primID(hits, n, i) = prim_id;
+    RTCHitN_geomID(hits, n, i) = geom_id;
+    RTCHitN_instID(hits, n, i, 0) = context->instID[0];
+}
+
 } // namespace glint::accel

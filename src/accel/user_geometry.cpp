@@ -82,10 +82,8 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;
-        const Vec3d o(RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i),
-                      RTCRayN_org_z(rays, n, i));
-        const Vec3d d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i),
-                      RTCRayN_dir_z(rays, n, i));
+        const Vec3d o = ray_origin(rays, n, i);
+        const Vec3d d = ray_direction(rays, n, i);
         float& tfar = RTCRayN_tfar(rays, n, i);
         double tnear = RTCRayN_tnear(rays, n, i);
         if (from_surface) {
@@ -111,14 +109,7 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
             if (!(tf <= tfar)) continue;
             tfar = tf;
             const Vec3d ng = Shape::normal_at(record, o, d, t);
-            RTCHitN_Ng_x(hits, n, i) = static_cast<float>(ng.x);
-            RTCHitN_Ng_y(hits, n, i) = static_cast<float>(ng.y);
-            RTCHitN_Ng_z(hits, n, i) = static_cast<float>(ng.z);
-            RTCHitN_u(hits, n, i) = 0.0f;
-            RTCHitN_v(hits, n, i) = 0.0f;
-            RTCHitN_primID(hits, n, i) = prim_id;
-            RTCHitN_geomID(hits, n, i) = geom_id;
-            RTCHitN_instID(hits, n, i, 0) = context->instID[0];
+            write_hit(hits, n, i, ng, 0.0f, 0.0f, prim_id, geom_id, context);
         }
     }
 }
