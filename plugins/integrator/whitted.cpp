@@ -147,6 +147,7 @@ class WhittedIntegrator final : public Integrator {
         // Stop just short of the light, relative to its distance (pbrt ShadowEpsilon).
         shadow.tfar = ls.distance * (1.0f - 1e-4f);
         shadow.origin_primitive = from.primitive;
+        shadow.ray_class = RayClass::shadow; // no_shadow objects let it pass
         // One any-hit test against the opaque surfaces settles most shadow rays; only a ray
         // that none of them blocks walks the transmitting surfaces on its way to the light.
         if (!scene.has_transmission || !m_terms.transmissive_shadows)
@@ -288,7 +289,11 @@ class WhittedIntegrator final : public Integrator {
             if (lobe.uses_depth ? depth >= m_max_depth : continued >= k_max_continued) continue;
             const float child_weight = weight * lobe.importance;
             if (!(child_weight >= m_bailout && child_weight > 0.0f)) continue;
-            const Ray next = leaving_ray(hit, lobe.direction);
+            Ray next = leaving_ray(hit, lobe.direction);
+            // A reflected ray is a reflection ray from here on; one passing through the surface
+            // keeps the class of the ray it continues (core/visibility.h).
+            next.ray_class =
+                lobe.kind == Lobe::Kind::reflection ? RayClass::reflection : ray.ray_class;
             ++counters.secondary;
             std::optional<MediumStack> crossed; // the stack is copied only for a crossing
             if (lobe.crosses) crossed = in.beyond();

@@ -112,8 +112,7 @@ struct AccelScene::Impl {
             for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
                 for (int k = 0; k < 3; ++k) vertices[3 * v + k] = mesh.vertices[v][k];
             for (std::size_t k = 0; k < mesh.indices.size(); ++k) indices[k] = mesh.indices[k];
-            rtcSetGeometryMask(g, mesh.transmissive ? accel::k_transmissive_mask
-                                                    : accel::k_opaque_mask);
+            rtcSetGeometryMask(g, accel::mesh_mask(mesh.transmissive, mesh.visibility));
             if (mesh.transmissive)
                 rtcSetGeometryOccludedFilterFunction(g, pass_transmissive_filter);
             rtcCommitGeometry(g);
@@ -181,7 +180,7 @@ RTCRayHit to_embree(const Ray& ray) {
     rh.ray.dir_z = ray.direction.z;
     rh.ray.tnear = ray.tnear;
     rh.ray.tfar = ray.tfar;
-    rh.ray.mask = accel::ray_mask(ray.surfaces);
+    rh.ray.mask = accel::ray_mask(ray.surfaces, ray.ray_class);
     rh.ray.flags = 0;
     rh.ray.time = 0.0f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -197,6 +196,7 @@ void init_context(accel::IntersectContext& ctx, const Ray& ray) {
     ctx.skip_inst = ray.origin_primitive.inst;
     ctx.skip_part = ray.origin_primitive.part;
     ctx.surfaces = ray.surfaces;
+    ctx.sight = visibility_bit(ray.ray_class);
     ctx.pass_transmissive = false;
     ctx.met_transmissive = false;
 }

@@ -37,7 +37,7 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
     const auto* records = static_cast<const CsgRecord*>(user);
     const CsgRecord& record = records[prim_id];
-    if (filtered_out(context, record.transmissive)) return;
+    if (filtered_out(context, record.transmissive, record.visibility)) return;
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     const std::uint32_t origin_leaf =
         from_surface ? reinterpret_cast<const IntersectContext*>(context)->skip_part : k_no_leaf;

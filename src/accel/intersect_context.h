@@ -15,6 +15,7 @@ struct IntersectContext {
     unsigned skip_inst;
     unsigned skip_part; // the CSG leaf of the origin primitive (PrimitiveRef::part)
     SurfaceFilter surfaces;
+    std::uint8_t sight; // visibility_bit of the ray's class: objects without it are not hit
     // Occlusion probes (occluded_by_opaque): transmitting surfaces do not occlude; meeting one
     // is noted.
     bool pass_transmissive;
@@ -29,18 +30,33 @@ inline bool passes_through(RTCIntersectContext* context, bool transmissive) {
     return true;
 }
 
-// Geometry masks of Embree triangle meshes (user geometry filters in its callbacks instead).
-inline constexpr unsigned k_opaque_mask = 1u, k_transmissive_mask = 2u;
-
-inline unsigned ray_mask(SurfaceFilter f) {
-    return f == SurfaceFilter::opaque         ? k_opaque_mask
-           : f == SurfaceFilter::transmissive ? k_transmissive_mask
-                                              : 0xFFFFFFFFu;
+// Geometry masks of Embree triangle meshes (user geometry filters in its callbacks instead):
+// two bits per ray class, one for opaque and one for transmitting surfaces, so one mask test
+// applies both the surface filter and the object's visibility.
+inline constexpr unsigned class_mask(RayClass c, bool transmissive) {
+    return 1u << (2u * static_cast<unsigned>(c) + (transmissive ? 1u : 0u));
 }
 
-// True when the ray's filter hides a surface of this kind.
-inline bool filtered_out(const RTCIntersectContext* context, bool transmissive) {
-    const SurfaceFilter f = reinterpret_cast<const IntersectContext*>(context)->surfaces;
+inline unsigned ray_mask(SurfaceFilter f, RayClass c) {
+    return f == SurfaceFilter::opaque         ? class_mask(c, false)
+           : f == SurfaceFilter::transmissive ? class_mask(c, true)
+                                              : class_mask(c, false) | class_mask(c, true);
+}
+
+inline unsigned mesh_mask(bool transmissive, std::uint8_t visibility) {
+    unsigned mask = 0;
+    for (RayClass c : {RayClass::camera, RayClass::reflection, RayClass::shadow})
+        if (visibility & visibility_bit(c)) mask |= class_mask(c, transmissive);
+    return mask;
+}
+
+// True when the ray's filter hides a surface of this kind, or the object hides from the ray's
+// class.
+inline bool filtered_out(const RTCIntersectContext* context, bool transmissive,
+                         std::uint8_t visibility) {
+    const auto* ctx = reinterpret_cast<const IntersectContext*>(context);
+    if (!(visibility & ctx->sight)) return true;
+    const SurfaceFilter f = ctx->surfaces;
     return f != SurfaceFilter::all && (f == SurfaceFilter::transmissive) != transmissive;
 }
 

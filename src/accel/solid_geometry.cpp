@@ -32,7 +32,7 @@ template <bool occlusion>
 void hit_callback(const int* valid, void* user, RTCIntersectContext* context, unsigned geom_id,
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
     const auto& record = static_cast<const SolidRecord*>(user)[prim_id];
-    if (filtered_out(context, record.transmissive)) return;
+    if (filtered_out(context, record.transmissive, record.visibility)) return;
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;

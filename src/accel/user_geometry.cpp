@@ -78,7 +78,7 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
     const auto* records = static_cast<const typename Shape::Record*>(user);
     const auto& record = records[prim_id];
-    if (filtered_out(context, record.transmissive)) return;
+    if (filtered_out(context, record.transmissive, record.visibility)) return;
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;

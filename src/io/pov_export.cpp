@@ -41,6 +41,14 @@ std::string matrix(const Mat4d& m) {
 bool is_identity(const Mat4d& m) {
     return m == Mat4d();
 }
+// POV-Ray's object modifiers for the rays that do not see a shape (reference §3.4.5.5.6–8).
+std::string visibility_modifiers(std::uint8_t visibility) {
+    std::string out;
+    if (!(visibility & k_seen_by_camera)) out += " no_image";
+    if (!(visibility & k_seen_in_reflections)) out += " no_reflection";
+    if (!(visibility & k_casts_shadows)) out += " no_shadow";
+    return out;
+}
 
 class Exporter {
   public:
@@ -281,6 +289,8 @@ void Exporter::csg(const ShapeDesc& s, std::ostream& os, const std::string& inde
         os << indent << "  }\n";
     }
     if (s.inverse) os << indent << "  inverse\n";
+    if (s.visibility != k_seen_by_all)
+        os << indent << " " << visibility_modifiers(s.visibility) << "\n";
     --m_csg_depth;
     if (outermost && textured) {
         const ShapeDesc* first = &s;
@@ -305,12 +315,14 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
     // texture sees own · inverse(I) · inverse(C) · C · I.
     const std::string csg_undo =
         is_identity(m_csg_placement) ? "" : " " + matrix(m_csg_placement.inverse());
-    const std::string tex =
+    const std::string textured_part =
         s.kind == ShapeKind::instance || !textured
             ? ""
             : " texture { " + m_material_ids.at(s.material) + "_T" + m_texture_suffix + csg_undo +
                   " }" +
                   (m_csg_depth > 0 ? "" : " interior { " + m_material_ids.at(s.material) + "_I }");
+    // no_image etc. go after the texture: `tex` ends every shape's modifiers below.
+    const std::string tex = textured_part + visibility_modifiers(s.visibility);
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
@@ -374,11 +386,23 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
            << " }\n";
         break;
     case ShapeKind::instance:
-        if (m_macro_definitions.count(s.definition))
+        if (s.material_given) {
+            // The instance's material fills the definition's shapes that name none (as a
+            // POV-Ray object's texture fills its untextured parts): written out as those shapes,
+            // placed, so each carries the texture glint gives it.
+            os << indent << "union {\n";
+            for (ShapeDesc part : m_scene.definitions.at(s.definition).shapes) {
+                inherit_material(part, s.material);
+                part.transform = part.transform * s.transform;
+                part.visibility &= s.visibility;
+                shape(part, os, indent + "  ", textured);
+            }
+            os << indent << "}\n";
+        } else if (m_macro_definitions.count(s.definition))
             os << indent << "object { D" << s.definition << "(transform { "
-               << matrix(s.transform.inverse()) << " })" << xfm << " }\n";
+               << matrix(s.transform.inverse()) << " })" << xfm << tex << " }\n";
         else
-            os << indent << "object { D" << s.definition << xfm << " }\n";
+            os << indent << "object { D" << s.definition << xfm << tex << " }\n";
         break;
     case ShapeKind::csg:
         break; // written above

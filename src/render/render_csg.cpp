@@ -55,6 +55,7 @@ std::uint32_t add_node(CsgTree& tree, const ShapeDesc& shape, const Mat4d& place
 
 void add_csg(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render) {
     CsgRecord record;
+    record.visibility = shape.visibility;
     // The shape's own transform is part of object_to_render already (as for other shapes).
     add_node(record.tree, shape, object_to_render);
     record.tree.finish();

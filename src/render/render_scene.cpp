@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <tuple>
 
 namespace glint {
 
@@ -60,18 +62,21 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         if (!is_similarity(object_to_render, scale)) return false;
         set.spheres.push_back(SphereRecord{transform_point(object_to_render, shape.center),
                                            shape.radius * scale, shape.material});
+        set.spheres.back().visibility = shape.visibility;
         return true;
     }
     case ShapeKind::plane: {
         const Vec3d n = transform_normal(normal_matrix, shape.normal).normalized();
         set.planes.push_back(
             PlaneRecord{transform_point(object_to_render, shape.point), n, shape.material});
+        set.planes.back().visibility = shape.visibility;
         return true;
     }
     case ShapeKind::polygon:
     case ShapeKind::mesh: {
         MeshRecord mesh;
         mesh.material = shape.material;
+        mesh.visibility = shape.visibility;
         // A subdivision cage is refined here, in object space, once per shape (stage: commit).
         SubdividedMesh refined;
         if (shape.subdivision) refined = subdivide(shape.vertices, shape.uvs, *shape.subdivision);
@@ -99,6 +104,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::torus: {
         // Any affine transform: the solid carries it and is intersected in its own space.
         SolidRecord solid{shape.solid, shape.material};
+        solid.visibility = shape.visibility;
         solid.shape.to_render = object_to_render;
         solid.shape.to_object = normal_matrix;
         set.solids.push_back(solid);
@@ -133,20 +139,32 @@ void check_precision(const ShapeDesc& shape, const Mat4d& to_render,
 
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin) {
     RenderGeometry out;
-    // One prototype per definition, in object space.
-    for (const DefinitionDesc& def : scene.definitions) {
+    // One prototype, in object space, per definition and the material and visibility that its
+    // instances give it: instances that differ in neither share one Embree scene, and a
+    // definition no instance places costs nothing.
+    std::map<std::tuple<std::uint32_t, std::int64_t, std::uint8_t>, std::uint32_t> prototypes;
+    auto prototype_for = [&](const ShapeDesc& instance) {
+        const std::int64_t material = instance.material_given ? instance.material : -1;
+        const auto key = std::make_tuple(instance.definition, material, instance.visibility);
+        if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
         GeometrySet proto;
-        for (const ShapeDesc& shape : def.shapes) {
+        for (ShapeDesc shape : scene.definitions[instance.definition].shapes) {
+            // The instance's material fills the parts that name none (docs "instance").
+            if (instance.material_given) inherit_material(shape, instance.material);
+            shape.visibility &= instance.visibility;
             // Validation rejected spheres that a definition's transform would make ellipsoids.
             add_baked(proto, shape, shape.transform, out.warnings);
         }
+        const auto index = static_cast<std::uint32_t>(out.prototypes.size());
         out.prototypes.push_back(std::move(proto));
-    }
+        prototypes.emplace(key, index);
+        return index;
+    };
     for (const ShapeDesc& shape : scene.shapes) {
         const Mat4d to_render = render_transform(shape.transform, render_origin);
         check_precision(shape, to_render, out.warnings);
         if (shape.kind == ShapeKind::instance) {
-            out.instances.push_back(InstanceRecord{shape.definition, to_render});
+            out.instances.push_back(InstanceRecord{prototype_for(shape), to_render});
         } else if (!add_baked(out.top, shape, to_render, out.warnings)) {
             // A non-uniformly scaled sphere: its own prototype, placed by an instance.
             GeometrySet proto;

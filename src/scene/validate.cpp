@@ -532,6 +532,20 @@ void check_instance_reach(const SceneDesc& scene, Diagnostics& diagnostics) {
     }
 }
 
+// visibility: {camera, reflections, shadows}: which rays see the shape (docs/scene-format.md
+// "visibility"); each is true unless written false.
+static std::uint8_t read_visibility(const ir::Node& node, const std::string& subject,
+                                    Diagnostics& diagnostics) {
+    ObjectReader r(node, subject, diagnostics); // reports a value that is not a map
+    if (!r.is_map()) return k_seen_by_all;
+    std::uint8_t bits = 0;
+    if (r.boolean("camera", true)) bits |= k_seen_by_camera;
+    if (r.boolean("reflections", true)) bits |= k_seen_in_reflections;
+    if (r.boolean("shadows", true)) bits |= k_casts_shadows;
+    r.finish();
+    return bits;
+}
+
 Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& context) {
     return read_transform_ops(node, context + " key \"transform\"", m_diagnostics);
 }
@@ -547,6 +561,8 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     const std::size_t errors_before = m_diagnostics.list().size();
 
     if (const ir::Node* t = r.get("transform")) shape.transform = read_transform(*t, ctx);
+    if (const ir::Node* v = r.get("visibility"))
+        shape.visibility = read_visibility(*v, r.subject("visibility"), m_diagnostics);
     const bool has_material = r.has("material");
     shape.material_given = has_material;
     const std::string material = r.string("material", "");
@@ -668,9 +684,9 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
                 shape.definition = it->second;
             }
         }
-        if (r.has("material"))
-            r.error("material", "not allowed on an instance (the definition's shapes carry "
-                                "their materials)");
+        // `material` (read above): the definition's shapes that name no material of their own
+        // take this one instead of the default, as a POV-Ray object's texture fills its
+        // untextured parts (reference §3.4.6.1 "object"); the others keep theirs.
     } else if (*type == "csg") {
         shape.kind = ShapeKind::csg;
         read_csg(r, shape);
@@ -731,16 +747,15 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
             continue;
         }
         // A csg child may take any transform: its solid is intersected in its own space.
-        if (auto child = read_shape(item, ctx, false)) out.push_back(std::move(*child));
+        if (auto child = read_shape(item, ctx, false)) {
+            // The csg is one object to every ray (its own `visibility` says which see it).
+            if (child->visibility != k_seen_by_all)
+                m_diagnostics.error(child->loc, ctx + " key \"visibility\": not allowed on a "
+                                                      "csg child (expected it on the csg)");
+            out.push_back(std::move(*child));
+        }
     }
     return out;
-}
-
-// A csg child without its own material takes its parent's, all the way down (docs).
-void inherit_material(ShapeDesc& shape, std::uint32_t material) {
-    if (!shape.material_given) shape.material = material;
-    for (ShapeDesc& c : shape.children) inherit_material(c, shape.material);
-    for (ShapeDesc& c : shape.clipped_by) inherit_material(c, shape.material);
 }
 
 void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {
@@ -785,6 +800,13 @@ SceneDesc validate_scene(const ir::Node& document, const PluginRegistry& registr
     SceneDesc scene = validator.run(document);
     diagnostics.throw_if_any(ErrorKind::scene);
     return scene;
+}
+
+// A csg child without its own material takes its parent's, all the way down (docs).
+void inherit_material(ShapeDesc& shape, std::uint32_t material) {
+    if (!shape.material_given) shape.material = material;
+    for (ShapeDesc& c : shape.children) inherit_material(c, shape.material);
+    for (ShapeDesc& c : shape.clipped_by) inherit_material(c, shape.material);
 }
 
 } // namespace glint

@@ -424,6 +424,61 @@ TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
     EXPECT_EQ(key(*key(d, "clipped_by").items[0], "transform").items.size(), 1u);
 }
 
+TEST(PovImport, AMacroRedeclaringItsParameterChangesTheCallersObjectWithoutASemicolon) {
+    // language/macros/macro2.pov: `#declare Stuff = object { … }` with no `;` before the
+    // macro's #end still hands the object back to the caller's identifier.
+    const fs::path dir = scratch("macro-ref");
+    const fs::path f = write(dir, "m.pov",
+                             "#version 3.7;\n"
+                             "#macro Move(Stuff, By)\n"
+                             "  #declare Stuff = object { Stuff translate By }\n"
+                             "#end\n"
+                             "#declare Thing = sphere { 0, 1 }\n"
+                             "Move(Thing, x)\n"
+                             "Move(Thing, 2*y)\n"
+                             "object { Thing }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 1u);
+    // Both moves reached Thing: the translation <1, 2, 0> in the matrix's last column.
+    const ir::Node& rows = key(*key(*shapes.items[0], "transform").items.at(0), "matrix");
+    EXPECT_EQ(rows.items.at(0)->items.at(3)->scalar, "1");
+    EXPECT_EQ(rows.items.at(1)->items.at(3)->scalar, "2");
+    EXPECT_EQ(rows.items.at(2)->items.at(3)->scalar, "0");
+}
+
+TEST(PovImport, NoShadowNoImageAndNoReflectionBecomeVisibility) {
+    const fs::path dir = scratch("visibility-ir");
+    const fs::path f = write(dir, "v.pov",
+                             "#version 3.7;\n"
+                             "sphere { 0, 1 no_shadow }\n"
+                             "sphere { 0, 1 no_image no_reflection }\n"
+                             "sphere { 0, 1 no_shadow no_shadow off }\n"
+                             "union { sphere { 0, 1 no_image } sphere { x, 1 } no_shadow }\n"
+                             "intersection { sphere { 0, 1 no_shadow } sphere { x, 1 } }\n");
+    const std::vector<std::string> errors = errors_of(read_text(f));
+    ASSERT_EQ(errors.size(), 2u);
+    EXPECT_EQ(errors[0], "t.pov:6:16: error: unsupported POV-Ray feature 'no_image, no_reflection "
+                         "or no_shadow inside CSG' (1 use, first here)");
+    const fs::path g =
+        write(dir, "w.pov", read_text(f).substr(0, read_text(f).rfind("intersection")));
+    const ir::NodePtr doc = load_pov_file(g.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 5u);
+    auto hidden = [&](std::size_t i) {
+        const ir::MapEntry* v = shapes.items[i]->find("visibility");
+        if (!v) return std::string("-");
+        std::string out;
+        for (const auto& e : v->value->entries) out += e.key + "=" + e.value->scalar + " ";
+        return out;
+    };
+    EXPECT_EQ(hidden(0), "shadows=false ");
+    EXPECT_EQ(hidden(1), "camera=false reflections=false ");
+    EXPECT_EQ(hidden(2), "-");                           // `no_shadow off` undoes it
+    EXPECT_EQ(hidden(3), "camera=false shadows=false "); // the union's no_shadow reaches both
+    EXPECT_EQ(hidden(4), "shadows=false ");
+}
+
 TEST(PovImport, CsgNestedTooDeepIsAnError) {
     // 130 nested intersections parse (the reader allows 256 levels) but glint's csg stops at
     // 128 (docs/scene-format.md "csg").
@@ -472,9 +527,11 @@ TEST(PovRender, WorkingSpacesOfAssumedGammaAndLegacyScenesMatchPovRay) {
 // sky_sphere (a checker seen directly and in a mirror), shadowless lights (no shadow, no
 // highlight) and ground fog with transmit (on camera and reflected rays): both renderers read
 // tests/data/pov/sky_fill.pov and fog.pov as they are.
-TEST(PovRender, SkySphereFillLightsAndFogMatchPovRay) {
+// visibility.pov: no_image, no_reflection and no_shadow (also on a union) as POV-Ray renders
+// them.
+TEST(PovRender, SkyFogFillLightsAndVisibilityMatchPovRay) {
     const fs::path dir = scratch("atmosphere");
-    for (const char* name : {"sky_fill", "fog"}) {
+    for (const char* name : {"sky_fill", "fog", "visibility"}) {
         SCOPED_TRACE(name);
         const std::string scene = (k_data / (std::string(name) + ".pov")).string();
         ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +

@@ -18,6 +18,7 @@ struct SphereRecord {
     std::uint32_t material = 0;
     bool transmissive = false; // its material may transmit light (Material::transmits)
     bool needs_uv = true;      // hits compute uv (its material reads it: Material::uses_uv)
+    std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
 };
 
 struct PlaneRecord {
@@ -26,6 +27,7 @@ struct PlaneRecord {
     std::uint32_t material = 0;
     bool transmissive = false;
     bool needs_uv = true;
+    std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
 };
 
 // An analytic solid (box, cylinder, cone, disc, torus) placed in render space by its own
@@ -35,6 +37,7 @@ struct SolidRecord {
     std::uint32_t material = 0;
     bool transmissive = false;
     bool needs_uv = true;
+    std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
 };
 
 struct MeshRecord {
@@ -46,6 +49,7 @@ struct MeshRecord {
     std::vector<Color> colors; // per-vertex colours (glTF COLOR_0), or none
     std::uint32_t material = 0;
     bool transmissive = false;
+    std::uint8_t visibility = k_seen_by_all;
 };
 
 // One CSG object: a single Embree user primitive whose intersection classifies the ray against
@@ -53,6 +57,7 @@ struct MeshRecord {
 struct CsgRecord {
     CsgTree tree;
     bool transmissive = false; // one of its solids' materials may transmit light
+    std::uint8_t visibility = k_seen_by_all;
 };
 
 // The shapes of one Embree scene: the top level, or one prototype that instances place.

@@ -3,6 +3,7 @@
 // render_space.h). Directions need not be unit length.
 #include "glint/core/color.h"
 #include "glint/core/math.h"
+#include "glint/core/visibility.h"
 
 #include <cstdint>
 #include <limits>
@@ -36,6 +37,7 @@ struct Ray {
     // exactly instead of relying on an epsilon (numerics.md §0 item 3).
     PrimitiveRef origin_primitive;
     SurfaceFilter surfaces = SurfaceFilter::all;
+    RayClass ray_class = RayClass::camera;
     // The same ray in double precision, when its maker has it (camera rays, mirror and refracted
     // rays): Embree traces the float ray, and a hit on an analytic shape is then recomputed from
     // this one, so hit points follow the exact ray as POV-Ray's do (pattern edges far away or

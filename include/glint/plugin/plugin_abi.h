@@ -22,7 +22,8 @@ namespace glint {
 // 4: ParamType transform and color_map (textures carry their own transform and colour maps).
 //    Also: shadowless (fill) lights in Light and LightSample; the sky texture and the fog in
 //    ShadingScene.
-constexpr std::uint32_t k_plugin_abi_version = 4;
+// 5: Ray::ray_class (objects hidden from camera, reflection or shadow rays).
+constexpr std::uint32_t k_plugin_abi_version = 5;
 
 enum class PluginKind { material, light, texture, integrator };
 

@@ -5,6 +5,7 @@
 #include "glint/core/color.h"
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/core/visibility.h"
 #include "glint/geometry/csg.h"
 #include "glint/geometry/solid.h"
 #include "glint/geometry/subdivision.h"
@@ -99,6 +100,9 @@ struct ShapeDesc {
     SourceLoc loc;
     Mat4d transform; // object -> world (row vectors), identity by default
     std::uint32_t material = 0;
+    // Which rays see it (glint/core/visibility.h; POV-Ray's no_image, no_reflection, no_shadow).
+    // An instance's applies on top of its definition's shapes' own.
+    std::uint8_t visibility = k_seen_by_all;
 
     // sphere
     Vec3d center{0.0};
@@ -127,13 +131,19 @@ struct ShapeDesc {
     // csg (docs/scene-format.md "csg"): the operation (CsgOp::group is `union`), its children
     // (solids and csg nodes, each placed by its own transform inside this one's), the solids that
     // clip it (their intersection), and whether it is inverted. `material_given`: the shape wrote
-    // `material`; a csg child without one takes its parent's.
+    // `material`; a csg child without one takes its parent's, and so does a definition's shape
+    // placed by an instance that names one.
     CsgOp csg_op = CsgOp::group;
     bool inverse = false;
     std::vector<ShapeDesc> children;
     std::vector<ShapeDesc> clipped_by;
     bool material_given = false;
 };
+
+// Gives `material` to the shape unless it names its own, and the same down its csg children
+// with their parent's: a csg child without a material takes its parent's, and a definition's
+// shape placed by an instance that names one takes the instance's.
+void inherit_material(ShapeDesc& shape, std::uint32_t material);
 
 inline bool is_solid_kind(ShapeKind k) {
     return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||

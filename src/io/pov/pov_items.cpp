@@ -700,8 +700,17 @@ bool Reader::object_modifier(const Token& t, Object& o) {
     } else if (w == "inverse") {
         // The complement of the object (reference §3.4.6.1 "Inverse"); twice is the object.
         if (optional_number(1.0) != 0.0) o.inverse = !o.inverse;
-    } else if (w == "hollow" || w == "no_shadow" || w == "no_reflection" || w == "no_image" ||
-               w == "double_illuminate" || w == "sturm" || w == "open" || w == "no_radiosity") {
+    } else if (w == "no_shadow" || w == "no_reflection" || w == "no_image") {
+        // Which rays see the object (reference §3.4.5.5.6–8); `no_shadow off` undoes it.
+        const std::uint8_t bit = w == "no_shadow"       ? k_casts_shadows
+                                 : w == "no_reflection" ? k_seen_in_reflections
+                                                        : k_seen_by_camera;
+        if (optional_number(1.0) != 0.0)
+            o.visibility &= static_cast<std::uint8_t>(~bit);
+        else
+            o.visibility |= bit;
+    } else if (w == "hollow" || w == "double_illuminate" || w == "sturm" || w == "open" ||
+               w == "no_radiosity") {
         const double on = optional_number(1.0);
         // hollow only matters for media and sturm only for the polynomial solvers.
         if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);
@@ -920,8 +929,10 @@ Light Reader::light_block() {
         } else if (w == "looks_like" || w == "projected_through") {
             unsupported(t, w);
             skip_block(t);
-        } else if (w == "media_interaction" || w == "media_attenuation") {
-            (void)optional_number(1.0); // only media reads them
+        } else if (w == "media_interaction") {
+            (void)optional_number(1.0); // only media reads it
+        } else if (w == "media_attenuation") {
+            if (optional_number(1.0) != 0.0) l.media_attenuation = t.loc;
         } else if (w == "photons") {
             skip_block(t);
         } else {

@@ -148,18 +148,39 @@ Reader::Symbol* Reader::find(const std::string& name) {
 
 // #local: the current level; #declare: the most local existing one, else the global table.
 // A #declare of a macro parameter that refers to the caller's identifier changes that too.
-void Reader::assign(const std::string& name, Value v, bool local) {
-    Symbol* s = local ? nullptr : find(name);
-    if (!s) s = &(local ? m_tables.back() : m_tables.front())[name];
+Reader::Targets Reader::targets(const std::string& name, bool local) {
+    std::size_t level = local ? m_tables.size() - 1 : 0;
     if (!local)
-        for (Symbol* p = s; p->alias && p->alias->first < m_tables.size();) {
-            Symbol& target = m_tables[p->alias->first][p->alias->second];
-            target.value = v;
-            target.macro.reset();
-            p = &target;
-        }
-    s->value = std::move(v);
-    s->macro.reset();
+        for (std::size_t k = m_tables.size(); k-- > 0;)
+            if (m_tables[k].count(name)) {
+                level = k;
+                break;
+            }
+    Targets out{{level, name}};
+    if (local) return out;
+    for (std::size_t guard = 0; guard < m_tables.size(); ++guard) {
+        const auto& [k, n] = out.back();
+        auto it = m_tables[k].find(n);
+        if (it == m_tables[k].end() || !it->second.alias ||
+            it->second.alias->first >= m_tables.size())
+            break;
+        out.push_back(*it->second.alias);
+    }
+    return out;
+}
+
+// Tables that are gone by now (a value read past its macro's #end) are skipped.
+void Reader::store(const Targets& where, const Value& v) {
+    for (const auto& [k, n] : where) {
+        if (k >= m_tables.size()) continue;
+        Symbol& s = m_tables[k][n];
+        s.value = v;
+        s.macro.reset();
+    }
+}
+
+void Reader::assign(const std::string& name, Value v, bool local) {
+    store(targets(name, local), v);
 }
 
 // --- the token stream ---
@@ -728,10 +749,15 @@ void Reader::declare(const Token& t, bool local) {
         expect("]", "after the array index");
     }
     expect("=", ("after #" + t.text + " " + name.text).c_str());
+    // Found before the value is read: reading it can run into the #end of the macro it is
+    // declared in (`#declare Stuff = object { … }` and `#end` on the next line, as in
+    // language/macros/macro2.pov), which drops the macro's table and with it the parameter
+    // that says which caller's identifier to change.
+    const Targets where = targets(name.text, local);
     Value v = any_value();
     skip_semicolon();
     if (index.empty()) {
-        assign(name.text, std::move(v), local);
+        store(where, v);
         return;
     }
     Symbol* s = find(name.text);

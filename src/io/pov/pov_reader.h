@@ -114,6 +114,11 @@ class Reader {
     // --- symbols ---
     Symbol* find(const std::string& name);
     void assign(const std::string& name, Value v, bool local);
+    // Where an assignment to `name` goes: (table index, name) of the symbol, then of each
+    // caller's identifier it is a macro parameter for.
+    using Targets = std::vector<std::pair<std::size_t, std::string>>;
+    Targets targets(const std::string& name, bool local);
+    void store(const Targets& where, const Value& v);
 
     // --- expressions (pov_expr.cpp) ---
     Value expression(bool relational = false);

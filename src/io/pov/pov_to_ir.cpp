@@ -50,6 +50,14 @@ class IrBuilder {
         n->quoted = true;
         return n;
     }
+    // docs/scene-format.md "visibility": the classes that do not see the shape, written false.
+    ir::NodePtr visibility_map(std::uint8_t visibility, const SourceLoc& loc) {
+        auto m = node(ir::NodeKind::map, loc);
+        if (!(visibility & k_seen_by_camera)) put(*m, "camera", word("false", loc));
+        if (!(visibility & k_seen_in_reflections)) put(*m, "reflections", word("false", loc));
+        if (!(visibility & k_casts_shadows)) put(*m, "shadows", word("false", loc));
+        return m;
+    }
     ir::NodePtr word(const std::string& s, const SourceLoc& loc) {
         auto n = node(ir::NodeKind::scalar, loc);
         n->scalar = s;
@@ -68,7 +76,8 @@ class IrBuilder {
     }
 
     void flatten(const Object& o, const Texture* inherited, const std::optional<Interior>& interior,
-                 const Texture& default_texture, ir::Node& shapes);
+                 const Texture& default_texture, ir::Node& shapes,
+                 std::uint8_t visibility = k_seen_by_all);
     ir::NodePtr leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
                      const Texture& default_texture, bool with_material);
     ir::NodePtr solid(const Object& o, const Texture* inherited,
@@ -279,21 +288,26 @@ std::string IrBuilder::material(const Texture& t, const std::optional<Interior>&
 
 void IrBuilder::flatten(const Object& o, const Texture* inherited,
                         const std::optional<Interior>& interior, const Texture& default_texture,
-                        ir::Node& shapes) {
+                        ir::Node& shapes, std::uint8_t visibility) {
+    visibility &= o.visibility; // a union's no_shadow (etc.) holds for all its parts
+    const auto shown = [&](ir::NodePtr n) {
+        if (visibility != k_seen_by_all) put(*n, "visibility", visibility_map(visibility, o.loc));
+        shapes.items.push_back(n);
+    };
     if (o.kind == Object::Kind::csg || o.inverse || !o.clip.empty()) {
         // A csg, or a solid made one by inverse or clipped_by: one shape.
-        if (auto n = solid(o, inherited, interior, default_texture, true))
-            shapes.items.push_back(n);
+        if (auto n = solid(o, inherited, interior, default_texture, true)) shown(n);
         return;
     }
     m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
     const Texture* tex = o.texture ? &*o.texture : inherited;
     const std::optional<Interior> in = o.interior ? o.interior : interior;
     if (o.kind == Object::Kind::group) {
-        for (const auto& child : o.children) flatten(*child, tex, in, default_texture, shapes);
+        for (const auto& child : o.children)
+            flatten(*child, tex, in, default_texture, shapes, visibility);
         return;
     }
-    shapes.items.push_back(leaf(o, tex, in, default_texture, true));
+    shown(leaf(o, tex, in, default_texture, true));
 }
 
 ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
@@ -428,6 +442,9 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
         children->items.push_back(child);
     } else {
         for (std::size_t i = 0; i < o.children.size(); ++i) {
+            // glint sees a csg as one object: its parts cannot hide from rays on their own.
+            if (o.children[i]->visibility != k_seen_by_all)
+                unsupported("no_image, no_reflection or no_shadow inside CSG", o.children[i]->loc);
             auto c = solid(*o.children[i], tex, in, default_texture, with_material);
             // A difference without its first child is nothing at all.
             if (!c && i == 0 && o.kind == Object::Kind::csg && o.csg == Object::Csg::difference)
@@ -543,6 +560,10 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
             }
         }
         if (l.shadowless) put(*n, "shadowless", word("true", loc));
+        // glint's fog does not dim the light on its way to a surface: with fog, such a light
+        // would arrive too bright (interior/media/hollow1.pov's light of 40000 came out as is).
+        if (l.media_attenuation && m_scene.fog)
+            unsupported("light_source media_attenuation with fog", *l.media_attenuation);
         lights->items.push_back(n);
     }
     if (!m_materials->entries.empty()) put(*doc, "materials", m_materials);

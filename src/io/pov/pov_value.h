@@ -5,6 +5,7 @@
 // a modifier applied to a declared item works on a copy.
 #include "glint/core/error.h"
 #include "glint/core/math.h"
+#include "glint/core/visibility.h"
 
 #include <array>
 #include <cstdint>
@@ -123,6 +124,9 @@ struct Object {
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
     bool inverse = false;                            // `inverse`: the complement
+    // no_image, no_reflection, no_shadow (reference §3.4.5.5.6–8): the ray classes that see it
+    // (core/visibility.h); a union's apply to all its parts.
+    std::uint8_t visibility = k_seen_by_all;
     std::vector<std::shared_ptr<const Object>> clip; // `clipped_by { … }`: what is kept
     SourceLoc loc;
     // sphere centre; plane normal; box corners; cylinder and cone base and cap; disc centre and
@@ -155,6 +159,9 @@ struct Light {
     Vector color{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
     double radius = 30.0, falloff = 45.0, tightness = 0.0, fade_distance = 0.0, fade_power = 0.0;
     bool shadowless = false;
+    // media_attenuation on: fog and media dim the light on its way (reference §3.4.8.1.9); where
+    // it was written.
+    std::optional<SourceLoc> media_attenuation;
     Uses uses;
     SourceLoc loc;
 };
