@@ -70,7 +70,12 @@ file(GLOB GLINT_PLUGIN_SOURCES CONFIGURE_DEPENDS plugins/*/*.cpp)
 set(GLINT_PLUGIN_TARGETS "")
 foreach(source ${GLINT_PLUGIN_SOURCES})
   get_filename_component(type ${source} NAME_WE)
+  get_filename_component(kind_dir ${source} DIRECTORY)
+  get_filename_component(kind ${kind_dir} NAME)
   add_library(glint_plugin_${type} MODULE ${source})
+  # Kind and type for the .note.glint section GLINT_PLUGIN writes (plugin_abi.h).
+  target_compile_definitions(glint_plugin_${type} PRIVATE GLINT_PLUGIN_KIND_NAME="${kind}"
+                             GLINT_PLUGIN_TYPE_NAME="${type}")
   set_target_properties(glint_plugin_${type} PROPERTIES
     PREFIX "" OUTPUT_NAME ${type} LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_DIR}
     CXX_VISIBILITY_PRESET hidden)

@@ -3,12 +3,22 @@ include(GoogleTest)
 # Broken plugins for the loader's error tests, in a folder of their own.
 set(GLINT_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 set(GLINT_TEST_PLUGINS "")
-# nan_integrator returns NaN/Inf samples on purpose (tests/extremes).
-foreach(name bad_abi misnamed not_a_plugin nan_integrator)
+# nan_integrator returns NaN/Inf samples on purpose (tests/extremes). planted is no glint plugin
+# and writes a marker file from its constructor: the trust tests check it never runs.
+foreach(name bad_abi misnamed not_a_plugin nan_integrator planted)
   add_library(glint_test_plugin_${name} MODULE plugins/${name}.cpp)
   set_target_properties(glint_test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
                         LIBRARY_OUTPUT_DIRECTORY ${GLINT_TEST_PLUGIN_DIR})
   target_link_libraries(glint_test_plugin_${name} PRIVATE glint_core)
+  set(kind material)
+  set(type ${name})
+  if(name STREQUAL "nan_integrator")
+    set(kind integrator)
+  elseif(name STREQUAL "misnamed")
+    set(type something_else)
+  endif()
+  target_compile_definitions(glint_test_plugin_${name} PRIVATE GLINT_PLUGIN_KIND_NAME="${kind}"
+                             GLINT_PLUGIN_TYPE_NAME="${type}")
   list(APPEND GLINT_TEST_PLUGINS glint_test_plugin_${name})
 endforeach()
 file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)

@@ -2,11 +2,14 @@
 // (tiled, MIP-mapped, filtered), after conversion to scene-linear by OpenColorIO. The
 // conversion happens once: the file is read, converted with the config's processor from its
 // colour space to scene_linear, and written as a linear, MIP-mapped float texture
-// (ImageBufAlgo::make_texture) into a cache folder, keyed by the file's path, size, time,
-// colour space and config, so a second render reuses it. Only scenes with an image texture
-// touch OpenImageIO's (shared) TextureSystem. Without ray differentials lookups use the finest MIP
-// level.
+// (ImageBufAlgo::make_texture) into the private texture cache (glint/image/texture_cache.h),
+// keyed by a SHA-256 of the file's bytes, the colour space and the config, so a second render
+// reuses it; without a usable cache, into a private folder removed after the render. Only scenes
+// with an image texture touch OpenImageIO's (shared) TextureSystem. Without ray differentials
+// lookups use the finest MIP level.
 #include "glint/core/error.h"
+#include "glint/core/read_failure.h"
+#include "glint/core/sha256.h"
 #include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
 
@@ -18,8 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
-#include <unistd.h>
 #include <utility>
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -43,15 +46,46 @@ std::string guess_colorspace(const OIIO::ImageSpec& spec) {
 // counts of a float RGBA image also overflow (a 16k x 16k PNG crashed inside its decoder).
 constexpr long long k_max_texture_pixels = 1LL << 26;
 
-// Makes (or finds) the linear MIP-mapped copy of `source` and returns its path.
-// `alpha`: the file's alpha channel in all three bands (coverage data: no colour conversion),
-// 1 where the file has none.
-std::string linear_texture(const fs::path& source, const std::string& colorspace_param,
-                           const std::string& ocio_config, bool alpha) {
+// The bytes of `path` (the source image or the OCIO config), for the content key.
+void hash_file(Sha256& hash, const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+        hash.update(buffer, static_cast<std::size_t>(in.gcount()));
+}
+
+// The cache entry `file` was made for `key`: the key its conversion wrote into the file. A file
+// put there under that name by anything else (or a damaged one) is not used.
+bool entry_holds(const fs::path& file, const std::string& key) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return false;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        (void)OIIO::geterror(); // not kept for the next, unrelated, OpenImageIO error
+        return false;
+    }
+    const bool ok = in->spec().get_string_attribute("glint:texture_key") == key;
+    in->close();
+    return ok;
+}
+
+// The linear MIP-mapped copy of `source`: its path, and the private folder to remove after the
+// render when it could not go into the cache.
+struct LinearTexture {
+    std::string file;
+    fs::path private_folder;
+};
+
+// Makes (or finds) the linear MIP-mapped copy of `source`. `alpha`: the file's alpha channel in
+// all three bands (coverage data: no colour conversion), 1 where the file has none.
+LinearTexture linear_texture(const fs::path& source, const std::string& colorspace_param,
+                             const std::string& ocio_config, bool alpha,
+                             std::vector<std::string>* warnings) {
     OIIO::ImageBuf input(source.string());
     if (!input.init_spec(source.string(), 0, 0))
-        throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
-                                                 "\": cannot be read (" + input.geterror() + ")");
+        throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
+                                                            "\": cannot be read (" +
+                                                            input.geterror() + ")");
     // Checked from the header, before a pixel is decoded.
     const OIIO::ImageSpec& header = input.spec();
     const long long pixels =
@@ -64,17 +98,23 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
                         "8192x8192)");
     const std::string colorspace =
         colorspace_param == "auto" ? guess_colorspace(input.spec()) : colorspace_param;
-    const std::size_t key = std::hash<std::string>{}(
-        fs::weakly_canonical(source).string() + "|" + std::to_string(fs::file_size(source)) + "|" +
-        std::to_string(fs::last_write_time(source).time_since_epoch().count()) + "|" + colorspace +
-        "|" + ocio_config + (alpha ? "|alpha" : ""));
-    const fs::path folder = texture_cache_folder();
-    const fs::path cached = folder / (std::to_string(key) + ".exr");
-    if (fs::exists(cached)) return cached.string();
+    // The key is the content: the source's bytes and everything the conversion depends on (a
+    // changed file of the same name, size and time is a new entry; README "Texture cache").
+    Sha256 hash;
+    hash.update(std::string("glint image texture 1|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
+                ocio_config + "|");
+    hash_file(hash, ocio_config);
+    hash.update("|", 1);
+    hash_file(hash, source);
+    const std::string key = hash.hex();
+    const TextureCache cache = texture_cache();
+    const fs::path cached = cache.folder.empty() ? fs::path() : cache.folder / (key + ".exr");
+    if (!cache.folder.empty() && entry_holds(cached, key)) return {cached.string(), {}};
 
     if (!input.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw Error(ErrorKind::missing_file, "image texture \"" + source.string() +
-                                                 "\": cannot be read (" + input.geterror() + ")");
+        throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
+                                                            "\": cannot be read (" +
+                                                            input.geterror() + ")");
     OIIO::ImageBuf rgb;
     if (alpha) {
         // The alpha channel (OpenImageIO's spec.alpha_channel: 3 of RGBA, 1 of grey-alpha).
@@ -101,23 +141,41 @@ std::string linear_texture(const fs::path& source, const std::string& colorspace
         throw Error(ErrorKind::scene, "image texture \"" + source.string() + "\": colour space \"" +
                                           colorspace + "\": " + e.what());
     }
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    // Written under a temporary name and renamed: concurrent renders never see half a file.
-    const fs::path tmp =
-        folder / (std::to_string(key) + ".tmp" + std::to_string(::getpid()) + ".exr");
+    // The key goes into the entry: entry_holds() reads it back before the entry is used.
+    rgb.specmod().attribute("glint:texture_key", key);
     OIIO::ImageSpec config(rgb.spec());
     config.format = OIIO::TypeDesc::FLOAT;
-    if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, tmp.string(),
-                                          config))
-        throw Error(ErrorKind::output, "image texture \"" + source.string() +
-                                           "\": cannot write its cache file " + tmp.string() +
-                                           " (" + OIIO::geterror() + ")");
-    fs::rename(tmp, cached, ec);
-    if (ec)
-        throw Error(ErrorKind::output,
-                    "image texture cache " + cached.string() + ": " + ec.message());
-    return cached.string();
+    const auto make = [&](const std::string& temporary) {
+        return OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, temporary,
+                                                config);
+    };
+    const std::string what = "image texture \"" + source.string() + "\"";
+    std::string problem = cache.problem;
+    if (!cache.folder.empty()) {
+        try {
+            // Under a unique temporary name (random suffix, O_EXCL) and renamed: concurrent
+            // renders never see half a file nor write into each other's.
+            write_cache_entry(cached, make, what);
+            return {cached.string(), {}};
+        } catch (const Error& e) {
+            (void)OIIO::geterror();
+            problem = e.diagnostics().front().message;
+        }
+    }
+    // No usable cache: converted for this render only (README, "Texture cache").
+    const std::string warning =
+        problem + "; image textures are converted for this render only (README, \"Texture cache\")";
+    if (warnings && std::find(warnings->begin(), warnings->end(), warning) == warnings->end())
+        warnings->push_back(warning);
+    const fs::path folder = private_texture_folder();
+    try {
+        write_cache_entry(folder / (key + ".exr"), make, what);
+    } catch (const Error&) {
+        std::error_code ec;
+        fs::remove_all(folder, ec);
+        throw Error(ErrorKind::output, what + ": cannot convert it (" + OIIO::geterror() + ")");
+    }
+    return {(folder / (key + ".exr")).string(), folder};
 }
 
 // uv' = T·R·S·(scale·uv), the order and rotation sense of KHR_texture_transform (README,
@@ -135,9 +193,10 @@ struct UvTransform {
 
 class ImageTexture final : public Texture {
   public:
-    ImageTexture(const std::string& file, const UvTransform& uv, const Color& tint,
+    ImageTexture(const LinearTexture& file, const UvTransform& uv, const Color& tint,
                  OIIO::TextureOpt::Wrap wrap, OIIO::TextureOpt::InterpMode interp)
-        : m_system(OIIO::TextureSystem::create(true)), m_file(file), m_uv(uv), m_tint(tint) {
+        : m_system(OIIO::TextureSystem::create(true)), m_file(file.file),
+          m_private_folder(file.private_folder), m_uv(uv), m_tint(tint) {
         m_options.swrap = m_options.twrap = wrap;
         m_options.interpmode = interp;
         m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
@@ -145,7 +204,15 @@ class ImageTexture final : public Texture {
     // OpenImageIO's shared TextureSystem: one tile cache for every image texture of the process
     // (a private one per texture would not share memory, and destroying a private one trips a
     // new/delete size mismatch inside OpenImageIO 2.4 under AddressSanitizer).
-    ~ImageTexture() override { OIIO::TextureSystem::destroy(m_system); }
+    ~ImageTexture() override {
+        if (!m_private_folder.empty()) {
+            // This render's own conversion: nothing else reads it.
+            m_system->invalidate(m_file);
+            std::error_code ec;
+            fs::remove_all(m_private_folder, ec);
+        }
+        OIIO::TextureSystem::destroy(m_system);
+    }
     ImageTexture(const ImageTexture&) = delete;
     ImageTexture& operator=(const ImageTexture&) = delete;
 
@@ -160,6 +227,7 @@ class ImageTexture final : public Texture {
   private:
     OIIO::TextureSystem* m_system;
     OIIO::ustring m_file;
+    fs::path m_private_folder; // empty when the file is a cache entry
     UvTransform m_uv;
     Color m_tint;
     OIIO::TextureOpt m_options;
@@ -262,16 +330,16 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     uv.sin_r = static_cast<float>(std::sin(radians));
     uv.offset_u = static_cast<float>(p.number("offset_u"));
     uv.offset_v = static_cast<float>(p.number("offset_v"));
-    return std::make_unique<ImageTexture>(linear_texture(path, p.string("colorspace"),
-                                                         ctx.ocio_config,
-                                                         p.string("channels") == "alpha"),
-                                          uv, p.color("tint"),
-                                          w == "clamp"   ? OIIO::TextureOpt::WrapClamp
-                                          : w == "black" ? OIIO::TextureOpt::WrapBlack
-                                                         : OIIO::TextureOpt::WrapPeriodic,
-                                          f == "closest"   ? OIIO::TextureOpt::InterpClosest
-                                          : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
-                                                           : OIIO::TextureOpt::InterpBilinear);
+    return std::make_unique<ImageTexture>(
+        linear_texture(path, p.string("colorspace"), ctx.ocio_config,
+                       p.string("channels") == "alpha", ctx.warnings),
+        uv, p.color("tint"),
+        w == "clamp"   ? OIIO::TextureOpt::WrapClamp
+        : w == "black" ? OIIO::TextureOpt::WrapBlack
+                       : OIIO::TextureOpt::WrapPeriodic,
+        f == "closest"   ? OIIO::TextureOpt::InterpClosest
+        : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
+                         : OIIO::TextureOpt::InterpBilinear);
 }
 
 PluginDescriptor descriptor() {

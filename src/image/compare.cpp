@@ -1,6 +1,7 @@
 #include "glint/image/compare.h"
 
 #include "glint/core/error.h"
+#include "glint/core/read_failure.h"
 #include "glint/image/exr_file.h"
 #include "image/oiio/oiio_module.h"
 
@@ -31,7 +32,7 @@ Film read_linear_image(const std::string& path, const std::string& ocio_config) 
     oiio_module::ImagePixels image;
     const std::string why = oiio_functions().read(path, image);
     if (!why.empty())
-        throw Error(ErrorKind::missing_file,
+        throw Error(read_failure_kind(path),
                     "image \"" + path + "\": cannot be read (" + why + ")");
     Film film(image.width, image.height);
     for (std::size_t p = 0; p < static_cast<std::size_t>(image.width) * image.height; ++p)

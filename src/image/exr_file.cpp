@@ -1,6 +1,7 @@
 #include "glint/image/exr_file.h"
 
 #include "glint/core/error.h"
+#include "glint/core/read_failure.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -190,7 +191,7 @@ ExrImage read_exr_file(const std::string& path) {
             }
         return image;
     } catch (const std::exception& e) {
-        throw Error(ErrorKind::missing_file,
+        throw Error(read_failure_kind(path),
                     "image \"" + path + "\": cannot be read (" + e.what() + ")");
     }
 }

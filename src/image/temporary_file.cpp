@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <sys/file.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -59,6 +60,11 @@ TemporaryFile::TemporaryFile(const std::string& final_path) : m_final(final_path
     }
     if (m_fd < 0)
         throw Error(ErrorKind::output, failure(m_final, "cannot create a temporary file", EEXIST));
+    // Held until the descriptor closes, which the kernel does when this process dies however it
+    // dies (SIGKILL included): a lock that can be taken means the writer is gone. File systems
+    // without locks (some NFS mounts) fail here; the age rule of remove_stale_temporaries then
+    // still protects a live writer that is writing.
+    (void)::flock(m_fd, LOCK_EX | LOCK_NB);
 }
 
 TemporaryFile::~TemporaryFile() {
@@ -107,7 +113,7 @@ void remove_stale_temporaries(const std::string& final_path) {
     const auto [prefix, suffix] = temporary_affixes(p);
     const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     const auto cutoff =
-        fs::file_time_type::clock::now() - std::chrono::hours(k_stale_temporary_hours);
+        fs::file_time_type::clock::now() - std::chrono::seconds(k_stale_temporary_seconds);
     std::error_code ec;
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string name = it->path().filename().string();
@@ -117,7 +123,13 @@ void remove_stale_temporaries(const std::string& final_path) {
         std::error_code ignored;
         if (!it->is_regular_file(ignored)) continue;
         const auto modified = it->last_write_time(ignored);
-        if (!ignored && modified < cutoff) fs::remove(it->path(), ignored);
+        if (ignored || modified >= cutoff) continue;
+        // Its writer holds an exclusive lock for as long as it lives (TemporaryFile): a lock
+        // that cannot be taken belongs to a live writer, whatever the file's age.
+        const int fd = ::open(it->path().c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0) continue;
+        if (::flock(fd, LOCK_EX | LOCK_NB) == 0) fs::remove(it->path(), ignored);
+        ::close(fd);
     }
 }
 

@@ -34,12 +34,17 @@ class TemporaryFile {
     bool m_committed = false;
 };
 
-// Temporaries of `final_path` older than this are left over from a writer that died (SIGKILL,
-// a lost node): no write of one file takes this long. README "Output files" documents it.
-inline constexpr int k_stale_temporary_hours = 1;
+// A temporary of `final_path` is stale when its writer is gone, known by its lock: every writer
+// holds an exclusive flock(2) on its temporary until it ends, and the kernel drops it when the
+// process dies (SIGKILL, a lost node's processes; a random suffix names no PID to ask about).
+// It must also be unmodified for this long: that covers the moment between a writer's O_EXCL
+// create and its flock, and file systems without locks, where a writer that is still writing
+// keeps the time fresh. README "Output files" documents it.
+inline constexpr int k_stale_temporary_seconds = 60;
 
-// Removes ".STEM.tmp*.EXT" siblings of `final_path` last modified more than
-// k_stale_temporary_hours ago. Failures are ignored (another process may remove them first).
+// Removes ".STEM.tmp*.EXT" siblings of `final_path` whose lock can be taken and that were last
+// modified more than k_stale_temporary_seconds ago. Failures are ignored (another process may
+// remove them first).
 void remove_stale_temporaries(const std::string& final_path);
 
 } // namespace glint

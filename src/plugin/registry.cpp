@@ -1,8 +1,13 @@
 #include "glint/plugin/registry.h"
 
 #include "glint/core/error.h"
+#include "plugin/plugin_note.h"
+#include "plugin/plugin_trust.h"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -81,6 +86,10 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
                                           (d ? std::to_string(d->abi_version) : "?") +
                                           " (expected " + std::to_string(k_plugin_abi_version) +
                                           "; rebuild it against this glint)");
+    if (auto note = m_note_kind.find(path); note != m_note_kind.end() && note->second != d->kind)
+        throw Error(ErrorKind::scene, "plugin \"" + path + "\": its descriptor says " +
+                                          to_string(d->kind) + " and its .note.glint says " +
+                                          to_string(note->second) + " (rebuild it)");
     if (!d->type || expected_type != d->type)
         throw Error(ErrorKind::scene, "plugin \"" + path + "\": declares type \"" +
                                           (d->type ? d->type : "") + "\" (expected \"" +
@@ -116,18 +125,58 @@ const PluginInfo* PluginRegistry::load_file(const std::string& path,
     return &it->second;
 }
 
+void PluginRegistry::check_folder(const std::string& dir) const {
+    auto it = m_folder_verdicts.find(dir);
+    if (it == m_folder_verdicts.end())
+        it = m_folder_verdicts.emplace(dir, untrusted_folder_message(dir)).first;
+    if (!it->second.empty()) throw Error(ErrorKind::scene, it->second);
+}
+
+PluginKind PluginRegistry::inspect(const std::string& path,
+                                   const std::string& expected_type) const {
+    if (auto it = m_note_kind.find(path); it != m_note_kind.end()) return it->second;
+    const std::string where = "plugin \"" + path + "\": ";
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw Error(ErrorKind::scene, where + "cannot be opened");
+    struct stat st {};
+    const std::string untrusted =
+        ::fstat(fd, &st) == 0 ? untrusted_reason(st) : std::string("cannot be checked");
+    std::string why;
+    std::optional<PluginNote> note;
+    if (untrusted.empty()) note = read_plugin_note(fd, why);
+    ::close(fd);
+    if (!untrusted.empty()) throw Error(ErrorKind::scene, where + untrusted + "; " + k_trust_rule);
+    // Nothing in the file has run: dlopen, which runs its constructors, comes only after this.
+    if (!note)
+        throw Error(ErrorKind::scene,
+                    where + "not a glint plugin (" + why + "; it was not loaded)");
+    if (note->abi_version != k_plugin_abi_version)
+        throw Error(ErrorKind::scene, where + "built for plugin ABI version " +
+                                          std::to_string(note->abi_version) + " (expected " +
+                                          std::to_string(k_plugin_abi_version) +
+                                          "; rebuild it against this glint)");
+    if (note->type != expected_type)
+        throw Error(ErrorKind::scene, where + "declares type \"" + note->type + "\" (expected \"" +
+                                          expected_type + "\", its file name)");
+    m_note_kind[path] = note->kind;
+    return note->kind;
+}
+
 const PluginInfo* PluginRegistry::find(PluginKind kind, const std::string& type) const {
     std::lock_guard<std::recursive_mutex> lock(m_mutex);
     if (auto it = m_plugins.find({kind, type}); it != m_plugins.end()) return &it->second;
     if (!is_type_name(type)) return nullptr;
     for (const std::string& dir : m_dirs) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(dir, ec)) continue;
+        check_folder(dir);
         const std::string path = (std::filesystem::path(dir) / (type + ".so")).string();
-        if (!std::filesystem::is_regular_file(path)) continue;
-        const PluginInfo* info = load_file(path, type);
-        if (info->kind != kind)
-            throw Error(ErrorKind::scene, "plugin \"" + path + "\": is a " + to_string(info->kind) +
+        if (!std::filesystem::is_regular_file(path, ec)) continue;
+        const PluginKind found = inspect(path, type);
+        if (found != kind)
+            throw Error(ErrorKind::scene, "plugin \"" + path + "\": is a " + to_string(found) +
                                               " plugin (expected a " + to_string(kind) + ")");
-        return info;
+        return load_file(path, type);
     }
     return nullptr;
 }
@@ -136,6 +185,13 @@ std::vector<std::string> PluginRegistry::plugin_files() const {
     std::vector<std::string> files;
     for (const std::string& dir : m_dirs) {
         std::error_code ec;
+        if (!std::filesystem::is_directory(dir, ec)) continue;
+        try {
+            check_folder(dir);
+        } catch (const Error& e) {
+            m_broken[dir] = e.diagnostics().front().message;
+            continue;
+        }
         for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
             const std::filesystem::path& p = entry.path();
             if (p.extension() == ".so" && is_type_name(p.stem().string()))
@@ -150,7 +206,9 @@ std::vector<const PluginInfo*> PluginRegistry::all() const {
     std::lock_guard<std::recursive_mutex> lock(m_mutex);
     for (const std::string& file : plugin_files()) {
         try {
-            load_file(file, std::filesystem::path(file).stem().string());
+            const std::string type = std::filesystem::path(file).stem().string();
+            inspect(file, type);
+            load_file(file, type);
         } catch (const Error& e) {
             // A broken file must not hide the working ones; it is reported by broken_files().
             m_broken[file] = e.diagnostics().front().message;
@@ -162,9 +220,19 @@ std::vector<const PluginInfo*> PluginRegistry::all() const {
 }
 
 std::vector<std::string> PluginRegistry::types(PluginKind kind) const {
+    std::lock_guard<std::recursive_mutex> lock(m_mutex);
     std::vector<std::string> names;
-    for (const PluginInfo* info : all())
-        if (info->kind == kind) names.push_back(info->type);
+    for (const auto& [key, info] : m_plugins)
+        if (key.first == kind) names.push_back(info.type);
+    // From the files' notes alone: an "unknown type" message loads no plugin.
+    for (const std::string& file : plugin_files()) {
+        try {
+            const std::string type = std::filesystem::path(file).stem().string();
+            if (inspect(file, type) == kind) names.push_back(type);
+        } catch (const Error& e) {
+            m_broken[file] = e.diagnostics().front().message;
+        }
+    }
     std::sort(names.begin(), names.end());
     names.erase(std::unique(names.begin(), names.end()), names.end());
     return names;

@@ -182,8 +182,9 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
-    const CreateContext context{
-        rs->render_origin, std::filesystem::path(scene.file).parent_path().string(), ocio_config};
+    const CreateContext context{rs->render_origin,
+                                std::filesystem::path(scene.file).parent_path().string(),
+                                ocio_config, &rs->warnings};
     ShadingObjects shading = instantiate_plugins(scene, registry, context);
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
@@ -217,7 +218,7 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     };
     mark(geometry.top);
     for (GeometrySet& proto : geometry.prototypes) mark(proto);
-    rs->warnings = std::move(geometry.warnings);
+    rs->warnings.insert(rs->warnings.end(), geometry.warnings.begin(), geometry.warnings.end());
     rs->accel =
         std::make_unique<AccelScene>(options, std::move(geometry.top),
                                      std::move(geometry.prototypes), std::move(geometry.instances));

@@ -39,6 +39,29 @@ ir::NodePtr gltf_document(const std::string& path) {
     return doc;
 }
 
+// The image files of `params` and of the textures inside them (colour maps too): texture type
+// `image`, key `file`, relative to the scene's folder as the image plugin resolves it.
+void add_texture_files(const ParamValues& params, const std::string& type,
+                       const std::filesystem::path& folder, std::vector<std::string>& files) {
+    namespace fs = std::filesystem;
+    if (type == "image") {
+        if (auto it = params.values().find("file"); it != params.values().end())
+            if (auto file = std::get_if<std::string>(&it->second); file && !file->empty()) {
+                fs::path path(*file);
+                if (path.is_relative()) path = folder / path;
+                std::error_code ec;
+                files.push_back(fs::weakly_canonical(path, ec).string());
+            }
+    }
+    for (const auto& [name, value] : params.values()) {
+        if (auto desc = std::get_if<TextureDescPtr>(&value); desc && *desc)
+            add_texture_files((*desc)->params, (*desc)->type, folder, files);
+        if (auto map = std::get_if<ColorMap>(&value))
+            for (const ColorMapEntry& e : *map)
+                if (e.desc) add_texture_files(e.desc->params, e.desc->type, folder, files);
+    }
+}
+
 } // namespace
 
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
@@ -69,6 +92,14 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     const bool has_keys = evaluate_animation(document, frame);
     if (animated) *animated = has_keys || pov_animated;
     SceneDesc scene = validate_scene(*document, registry, ValidateOptions{log, standalone});
+    // Inputs no output may replace (input_guard.h): the scene and its includes, the glTF files
+    // validation read (already in scene.input_files), and every image texture file.
+    files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());
+    // The folder the image plugin resolves relative names against (render_scene.cpp).
+    const std::filesystem::path folder = std::filesystem::path(scene.file).parent_path();
+    for (const PluginDesc& m : scene.materials) add_texture_files(m.params, m.type, folder, files);
+    for (const PluginDesc& l : scene.lights) add_texture_files(l.params, l.type, folder, files);
+    if (scene.sky) add_texture_files(scene.sky->params, scene.sky->type, folder, files);
     scene.input_files = std::move(files);
     return scene;
 }

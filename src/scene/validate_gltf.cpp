@@ -53,6 +53,7 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
     if (!fs::is_regular_file(path, ec))
         throw Error(ErrorKind::missing_file, r.loc("file"),
                     r.subject("file") + ": glTF file \"" + path.string() + "\" does not exist");
+    scene.input_files.push_back(fs::weakly_canonical(path, ec).string());
     GltfAsset asset;
     try {
         asset = import_gltf(path.string());

@@ -10,9 +10,11 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/file.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -181,5 +183,47 @@ TEST(RobustOutput, StaleTemporariesOfTheOutputAreRemoved) {
     EXPECT_EQ(folder_names(dir), (std::vector<std::string>{
                                      ".x.tmp-0123456789abcdef.png", ".x.tmp-fedcba9876543210.exr",
                                      ".y.tmp-0123456789abcdef.exr", "x.exr"}));
+    fs::remove_all(dir);
+}
+
+// A temporary's owner is known by its lock, not its age: an unlocked two-minute-old one is a
+// dead writer's, a locked two-hour-old one a live writer's (here `flock` holding it).
+TEST(RobustOutput, StaleMeansTheWriterIsGoneAsItsLockTells) {
+    const fs::path dir = fresh_dir("stale-lock");
+    auto make = [&](const std::string& name, std::chrono::seconds age) {
+        std::ofstream(dir / name) << "left by a render";
+        fs::last_write_time(dir / name, fs::file_time_type::clock::now() - age);
+    };
+    make(".x.tmp-00000000000000aa.exr", std::chrono::seconds(120));  // SIGKILLed: removed
+    make(".x.tmp-00000000000000bb.exr", std::chrono::seconds(7200)); // live, locked: kept
+    make(".x.tmp-00000000000000cc.exr", std::chrono::seconds(5));    // just created: kept
+    // The live writer: a child process holding the lock until it is killed.
+    const fs::path locked = dir / ".x.tmp-00000000000000bb.exr";
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t holder = ::fork();
+    ASSERT_GE(holder, 0);
+    if (holder == 0) {
+        const int fd = ::open(locked.c_str(), O_RDONLY);
+        const char ok = fd >= 0 && ::flock(fd, LOCK_EX) == 0 ? '1' : '0';
+        (void)!::write(ready[1], &ok, 1);
+        for (;;) ::pause();
+    }
+    struct Reap {
+        pid_t pid;
+        ~Reap() {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, nullptr, 0);
+        }
+    } reap{holder};
+    char ok = '0';
+    ASSERT_EQ(::read(ready[0], &ok, 1), 1);
+    ASSERT_EQ(ok, '1');
+    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string()).code, 0);
+    EXPECT_EQ(folder_names(dir),
+              (std::vector<std::string>{".x.tmp-00000000000000bb.exr",
+                                        ".x.tmp-00000000000000cc.exr", "x.exr"}));
+    ::close(ready[0]);
+    ::close(ready[1]);
     fs::remove_all(dir);
 }

@@ -1,4 +1,5 @@
-// A plugin whose declared type differs from its file name: the loader must reject it.
+// A plugin whose declared type differs from its file name: the loader must reject it (from its
+// note, which tests/CMakeLists.txt gives the type "something_else", before loading it).
 #include "glint/plugin/plugin_abi.h"
 
 namespace {

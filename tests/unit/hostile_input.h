@@ -47,9 +47,9 @@ struct Cli {
     std::string stderr_text;
 };
 
-// `glint ARGS` with stderr captured and stdout discarded.
-inline Cli run_glint(const std::string& args) {
-    const std::string command = std::string("'") + GLINT_BINARY + "' " + args + " 2>&1 >/dev/null";
+// A shell command with stderr captured and stdout discarded.
+inline Cli run_glint_command(const std::string& shell_command) {
+    const std::string command = shell_command + " 2>&1 >/dev/null";
     Cli r;
     FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -59,6 +59,11 @@ inline Cli run_glint(const std::string& args) {
     const int status = ::pclose(pipe);
     if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
     return r;
+}
+
+// `glint ARGS` with stderr captured and stdout discarded.
+inline Cli run_glint(const std::string& args) {
+    return run_glint_command(std::string("'") + GLINT_BINARY + "' " + args);
 }
 
 // The one-quad model of gltf_errors_test.cpp.

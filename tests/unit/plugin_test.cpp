@@ -42,7 +42,7 @@ TEST(Plugins, WrongAbiVersionNamesTheFile) {
                   "plugin \"" +
                   k_test_plugins +
                   "/bad_abi.so\": built for plugin ABI version 999 "
-                  "(expected 4; rebuild it against this glint)"});
+                  "(expected 5; rebuild it against this glint)"});
 }
 
 TEST(Plugins, TypeMustMatchTheFileName) {
@@ -62,8 +62,8 @@ TEST(Plugins, LibraryWithoutEntryPoint) {
             "p.yaml:2:23: error: material \"g\" key \"type\": material type \"not_a_plugin\": "
             "plugin \"" +
             k_test_plugins +
-            "/not_a_plugin.so\": not a glint plugin (no "
-            "glint_plugin_descriptor entry point)"});
+            "/not_a_plugin.so\": not a glint plugin (no .note.glint section; it was not "
+            "loaded)"});
 }
 
 TEST(Plugins, WrongKind) {

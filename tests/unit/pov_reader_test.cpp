@@ -226,6 +226,15 @@ TEST(PovErrors, AnIncludeThatIsNoSdlIsNamedNotQuoted) {
                         "file that is not named .inc, .pov or .mcr: its text is not shown)");
     EXPECT_EQ(e[0].find("root"), std::string::npos);
     EXPECT_EQ(e[0].find("bash"), std::string::npos);
+    // A word from such a file, taken up by the includer's next statement, is not quoted at the
+    // includer's position either (a one-word /etc/hostname was: "expected '{' after vm").
+    write(dir, "hostname", "hunter2\n");
+    EXPECT_EQ(errors_of("#include \"" + (dir / "hostname").string() + "\"\n"),
+              std::vector<std::string>{
+                  "t.pov:2:1: error: not POV-Ray SDL as far as glint can read it (the scene "
+                  "includes \"" +
+                  (dir / "hostname").string() +
+                  "\", which is not named .inc, .pov or .mcr, so the text here is not shown)"});
     // Errors in the scene itself and in .inc files still show what they stopped at.
     write(dir, "bad.inc", "sphere { 0, Oops }\n");
     EXPECT_EQ(errors_of("#include \"" + (dir / "bad.inc").string() + "\"\n").at(0),

@@ -5,6 +5,13 @@
 // the kind before using anything else in it. Plugins are built with the same compiler and
 // headers as glint (the descriptor carries C++ types), so the ABI version changes whenever any
 // type reachable from it changes.
+//
+// GLINT_PLUGIN also writes an ELF note (section .note.glint, note name "glint") holding the ABI
+// version, kind and type: "abi=4 kind=material type=hall". The registry reads it from the file
+// before dlopen, so a shared library that is not a glint plugin never runs a line of code in
+// glint's process (its constructors run inside dlopen), and listing the types of a kind needs no
+// dlopen at all (docs/plugins.md, "Trust"). The build passes kind and type as
+// GLINT_PLUGIN_KIND_NAME and GLINT_PLUGIN_TYPE_NAME (CMakeLists.txt: plugins/<kind>/<type>.cpp).
 #include "glint/plugin/params.h"
 #include "glint/render/integrator.h"
 #include "glint/render/texture.h"
@@ -22,7 +29,9 @@ namespace glint {
 // 4: ParamType transform and color_map (textures carry their own transform and colour maps).
 //    Also: shadowless (fill) lights in Light and LightSample; the sky texture and the fog in
 //    ShadingScene.
-constexpr std::uint32_t k_plugin_abi_version = 4;
+// 5: CreateContext::warnings (the image texture's unusable-cache warning).
+#define GLINT_PLUGIN_ABI 5
+constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };
 
@@ -34,6 +43,9 @@ struct CreateContext {
     Vec3d render_origin;
     std::string scene_directory; // relative asset paths (image textures) start here
     std::string ocio_config;     // the OpenColorIO config in use, for colour conversion
+    // Where a factory reports a warning for the log (the render's RenderScene::warnings); may
+    // be null. A factory adds each distinct text once.
+    std::vector<std::string>* warnings = nullptr;
 };
 
 // Named sets of parameter values: the string parameter "preset" selects one, and its values
@@ -99,8 +111,30 @@ inline PluginDescriptor integrator_plugin(const char* type, const char* doc,
 
 // The entry point's name, looked up with dlsym.
 #define GLINT_PLUGIN_ENTRY_NAME "glint_plugin_descriptor"
-// Defines the entry point of a plugin: GLINT_PLUGIN(descriptor_expression)
+#define GLINT_PLUGIN_STRINGIFY_(x) #x
+#define GLINT_PLUGIN_STRINGIFY(x) GLINT_PLUGIN_STRINGIFY_(x)
+// The note's text; the registry (src/plugin/plugin_note.cpp) parses exactly this form.
+#define GLINT_PLUGIN_NOTE_TEXT                                                                     \
+    "abi=" GLINT_PLUGIN_STRINGIFY(GLINT_PLUGIN_ABI) " kind=" GLINT_PLUGIN_KIND_NAME                \
+                                                    " type=" GLINT_PLUGIN_TYPE_NAME
+// An ELF note (System V gABI, "Note Section"): namesz, descsz, type, the name padded to 4 bytes,
+// the descriptor padded to 4 bytes. Allocated ("a"), so it also lands in a PT_NOTE segment.
+#define GLINT_PLUGIN_NOTE                                                                          \
+    __asm__(".pushsection .note.glint,\"a\",@note\n"                                               \
+            ".balign 4\n"                                                                          \
+            ".long 6\n"                                                                            \
+            ".long 2f - 1f\n"                                                                      \
+            ".long 1\n"                                                                            \
+            ".asciz \"glint\"\n"                                                                   \
+            ".balign 4\n"                                                                          \
+            "1: .asciz \"" GLINT_PLUGIN_NOTE_TEXT "\"\n"                                           \
+            "2: .balign 4\n"                                                                       \
+            ".popsection\n");
+// Defines the entry point of a plugin: GLINT_PLUGIN(descriptor_expression). The build defines
+// GLINT_PLUGIN_KIND_NAME ("material", "light", "texture", "integrator") and
+// GLINT_PLUGIN_TYPE_NAME (the file name without .so).
 #define GLINT_PLUGIN(descriptor)                                                                   \
+    GLINT_PLUGIN_NOTE                                                                              \
     extern "C" __attribute__((visibility("default"))) const glint::PluginDescriptor*               \
     glint_plugin_descriptor() {                                                                    \
         static const glint::PluginDescriptor d = (descriptor);                                     \

@@ -44,14 +44,14 @@ class PluginRegistry {
     // version, other kind, type name different from the file name).
     const PluginInfo* find(PluginKind kind, const std::string& type) const;
 
-    // Sorted type names of one kind: built-ins and every plugin file in the folders (this loads
-    // each file's descriptor; used for "unknown type" messages and `glint plugins`).
+    // Sorted type names of one kind: built-ins and every plugin file in the folders, read from
+    // the files' .note.glint sections without loading any (for "unknown type" messages).
     std::vector<std::string> types(PluginKind kind) const;
 
-    // Every plugin of every kind, loading all plugin files; files that fail to load are skipped
-    // and listed by broken_files(). For `glint plugins` and "unknown type" messages.
+    // Every plugin of every kind, loading all plugin files that carry a glint note; files that
+    // fail to load are skipped and listed by broken_files(). For `glint plugins`.
     std::vector<const PluginInfo*> all() const;
-    // File -> why it could not be loaded, for the files all() skipped.
+    // File or refused folder -> why it was skipped by all() or types().
     std::map<std::string, std::string> broken_files() const;
 
     // Shared-library files loaded so far, in load order (for the render log and stats).
@@ -60,6 +60,11 @@ class PluginRegistry {
     const std::vector<std::string>& plugin_dirs() const { return m_dirs; }
 
   private:
+    // Throws Error(scene) when `dir` is refused (plugin_trust.h); the verdict is kept.
+    void check_folder(const std::string& dir) const;
+    // Checks owner and mode of `path` and reads its .note.glint without loading it; throws
+    // Error(scene) naming the file when it is not a trusted glint plugin of `expected_type`.
+    PluginKind inspect(const std::string& path, const std::string& expected_type) const;
     const PluginInfo* load_file(const std::string& path, const std::string& expected_type) const;
     std::vector<std::string> plugin_files() const;
 
@@ -70,6 +75,8 @@ class PluginRegistry {
     mutable std::vector<std::string> m_load_order;
     mutable std::vector<void*> m_handles;
     mutable std::map<std::string, std::string> m_broken;
+    mutable std::map<std::string, std::string> m_folder_verdicts; // folder -> refusal, or ""
+    mutable std::map<std::string, PluginKind> m_note_kind;        // file -> kind in its note
 };
 
 // The default plugin folders: $GLINT_PLUGIN_PATH (colon-separated) first, then

@@ -79,6 +79,17 @@ const char* const k_not_sdl = "not POV-Ray SDL as far as glint can read it (an i
 void Reader::fail(const SourceLoc& loc, const std::string& message) const {
     if (!m_frames.empty() && !shows_its_text(loc.file, m_frames.front().file->path))
         throw Error(ErrorKind::scene, loc, k_not_sdl);
+    // A token read from such a file may reach a message at another file's position (a keyword
+    // it ended with, named by the error at the includer's end): once one was read, no message
+    // quotes anything; it names the position and the file instead.
+    if (!m_frames.empty())
+        for (const auto& [path, file] : m_files)
+            if (!shows_its_text(path, m_frames.front().file->path))
+                throw Error(ErrorKind::scene, loc,
+                            "not POV-Ray SDL as far as glint can read it (the scene includes \"" +
+                                path +
+                                "\", which is not named .inc, .pov or .mcr, so the text here is "
+                                "not shown)");
     throw Error(ErrorKind::scene, loc, message);
 }
 
