@@ -182,6 +182,8 @@ TEST(TextureCache, APlantedFileInTheOldTemporaryFolderIsNotUsed) {
     const Rendered r = render_plane(source);
     if (!home.empty()) ::setenv("HOME", home.c_str(), 1);
     fs::remove(planted);
+    std::error_code ec;
+    fs::remove(old_folder, ec); // only if it is empty: it may be another render's
     expect_colour(r.centre, linear_of(64, 128, 192));
     EXPECT_EQ(r.warnings,
               std::vector<std::string>{"no texture cache (neither XDG_CACHE_HOME nor HOME is set)" +
