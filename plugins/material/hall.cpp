@@ -47,10 +47,11 @@ struct HallCoefficients {
 class HallMaterial final : public Material {
   public:
     HallMaterial(const HallCoefficients& k, double ior, const Color& transmittance,
-                 TexturePtr color, TexturePtr specular, TexturePtr transmission, bool may_transmit)
+                 TexturePtr color, TexturePtr specular, TexturePtr transmission, TexturePtr normal,
+                 bool may_transmit)
         : m_k(k), m_interior(ior, transmittance), m_color(std::move(color)),
           m_specular(std::move(specular)), m_transmission(std::move(transmission)),
-          m_may_transmit(may_transmit) {}
+          m_normal(std::move(normal)), m_may_transmit(may_transmit) {}
 
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
         const SurfacePoint& p = hit.point;
@@ -58,8 +59,11 @@ class HallMaterial final : public Material {
         const Color specular = m_specular->eval(p.texture);        // k_sr
         const Color transmission = transmission_at(p);             // k_st
         const Vec3d& d = hit.direction;
-        const Vec3f& n = p.normal;
-        const Vec3d nd = to_double(n);
+        // A normal pattern perturbs the normal every term below shades with (POV-Ray's normal
+        // { }, reference manual §3.4.6.2); offsets and media keep the geometric one.
+        const Vec3d nd =
+            m_normal ? m_normal->perturb(p.texture, to_double(p.normal)) : to_double(p.normal);
+        const Vec3f n = to_float(nd);
         const Vec3f& v = p.outgoing;
         const Crossing& in = hit.crossing;
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
@@ -127,7 +131,8 @@ class HallMaterial final : public Material {
     const Medium* interior() const override { return &m_interior; }
     bool transmits() const override { return m_may_transmit; }
     bool uses_uv() const override {
-        return m_color->uses_uv() || m_specular->uses_uv() || m_transmission->uses_uv();
+        return m_color->uses_uv() || m_specular->uses_uv() || m_transmission->uses_uv() ||
+               (m_normal && m_normal->uses_uv());
     }
 
   private:
@@ -138,6 +143,7 @@ class HallMaterial final : public Material {
     HallCoefficients m_k;
     BeerLambertMedium m_interior;
     TexturePtr m_color, m_specular, m_transmission;
+    TexturePtr m_normal; // nullptr: the normal is not perturbed
     bool m_may_transmit;
 };
 
@@ -158,6 +164,17 @@ const std::vector<ParamSpec> k_params = {
      "F_dr: diffuse colour, linear RGB (or a texture)",
      {},
      false,
+     true},
+    {"normal",
+     ParamType::color,
+     Color(0.0f),
+     0,
+     0,
+     "normal perturbation (POV-Ray normal { }): a pattern texture with its `amount`; none "
+     "when not given",
+     {},
+     false,
+     true,
      true},
     {"diffuse", ParamType::number, 1.0, 0.0, 1.0, "k_dr: diffuse (and ambient) weight", {}, false},
     {"specular",
@@ -269,9 +286,10 @@ std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
     // A textured transmission may transmit somewhere; a plain one only if it is above 0.
     const bool may_transmit =
         p.is_texture("transmission") || p.color("transmission").max_band() > 0.0f;
-    return std::make_unique<HallMaterial>(k, p.number("ior"), p.color("transmittance"),
-                                          p.texture("color"), p.texture("specular"),
-                                          p.texture("transmission"), may_transmit);
+    return std::make_unique<HallMaterial>(
+        k, p.number("ior"), p.color("transmittance"), p.texture("color"), p.texture("specular"),
+        p.texture("transmission"), p.is_texture("normal") ? p.texture("normal") : nullptr,
+        may_transmit);
 }
 
 PluginDescriptor descriptor() {

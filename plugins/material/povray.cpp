@@ -93,8 +93,10 @@ double reflection_fresnel(double c, double n) {
 
 class PovrayMaterial final : public Material {
   public:
-    PovrayMaterial(const Finish& finish, const FadeInterior& interior, TexturePtr pigment)
-        : m_finish(finish), m_interior(interior), m_pigment(std::move(pigment)) {}
+    PovrayMaterial(const Finish& finish, const FadeInterior& interior, TexturePtr pigment,
+                   TexturePtr normal)
+        : m_finish(finish), m_interior(interior), m_pigment(std::move(pigment)),
+          m_normal(std::move(normal)) {}
 
     // Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
     // (neither scaled by N·L or α) (§3.1); then the bounce (§3.5): reflectivity constant,
@@ -107,8 +109,13 @@ class PovrayMaterial final : public Material {
         const Color c = m_pigment->eval(hit.point.texture);
         const float alpha = 1.0f - pf.filter - pf.transmit;
         const Vec3d& d = hit.direction;
-        const Vec3f& n = hit.point.normal;
-        const Vec3d nd = to_double(n);
+        // A normal pattern perturbs the normal that faces the ray for every term below: the
+        // lights, the highlights, reflection and refraction (§3.4.6.2); offsets and the medium
+        // stack keep the geometric one (the integrator's).
+        const Vec3d nd = m_normal
+                             ? m_normal->perturb(hit.point.texture, to_double(hit.point.normal))
+                             : to_double(hit.point.normal);
+        const Vec3f n = to_float(nd);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
         const LocalTerms& terms = lights.terms();
 
@@ -201,7 +208,9 @@ class PovrayMaterial final : public Material {
     const Medium* interior() const override { return &m_interior; }
     // Every POV-Ray object has an interior; it transmits when its pigment has filter/transmit.
     bool transmits() const override { return m_finish.filter > 0.0f || m_finish.transmit > 0.0f; }
-    bool uses_uv() const override { return m_pigment->uses_uv(); }
+    bool uses_uv() const override {
+        return m_pigment->uses_uv() || (m_normal && m_normal->uses_uv());
+    }
 
   private:
     // The fade of the interior the ray arrives from, over the distance it travelled there: a
@@ -214,6 +223,7 @@ class PovrayMaterial final : public Material {
     Finish m_finish;
     FadeInterior m_interior;
     TexturePtr m_pigment;
+    TexturePtr m_normal; // nullptr: the normal is not perturbed
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -225,6 +235,17 @@ const std::vector<ParamSpec> k_params = {
      "pigment colour C (or a texture)",
      {},
      false,
+     true},
+    {"normal",
+     ParamType::color,
+     Color(0.0f),
+     0,
+     0,
+     "normal perturbation (POV-Ray normal { }): a pattern texture with its `amount`; none "
+     "when not given",
+     {},
+     false,
+     true,
      true},
     {"filter",
      ParamType::number,
@@ -411,7 +432,8 @@ std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
     f.conserve_energy = p.boolean("conserve_energy");
     const FadeInterior interior(p.number("ior"), p.number("fade_distance"), p.number("fade_power"),
                                 p.color("fade_color"));
-    return std::make_unique<PovrayMaterial>(f, interior, p.texture("pigment"));
+    return std::make_unique<PovrayMaterial>(f, interior, p.texture("pigment"),
+                                            p.is_texture("normal") ? p.texture("normal") : nullptr);
 }
 
 PluginDescriptor descriptor() {

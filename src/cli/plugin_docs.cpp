@@ -136,6 +136,7 @@ std::string json_param(const ParamSpec& p) {
                ", {\"type\": \"array\", \"minItems\": 3, \"maxItems\": 3, "
                "\"items\": " +
                item + "}" + (p.texturable ? ", {\"$ref\": \"#/$defs/texture\"}" : "") + "]";
+        if (p.texture_only) type = "\"$ref\": \"#/$defs/texture\"";
         break;
     }
     case ParamType::vec3:
@@ -222,9 +223,10 @@ std::string plugin_listing(const PluginRegistry& registry, const std::string& na
         out << to_string(info->kind) << " " << info->type << " ("
             << (info->file.empty() ? "built in" : info->file) << ")\n  " << info->doc << "\n";
         for (const ParamSpec& p : info->params)
-            out << "    " << p.name << ": " << to_string(p.type)
-                << (p.texturable ? " or texture" : "") << " = " << value_text(p.default_value)
-                << "  (" << range_text(p) << ")  " << p.doc << "\n";
+            out << "    " << p.name << ": " << (p.texture_only ? "texture" : to_string(p.type))
+                << (p.texturable && !p.texture_only ? " or texture" : "") << " = "
+                << (p.texture_only ? std::string("none") : value_text(p.default_value)) << "  ("
+                << range_text(p) << ")  " << p.doc << "\n";
     }
     if (!found)
         throw Error(ErrorKind::scene, "plugin \"" + name +
@@ -258,9 +260,10 @@ std::string plugin_markdown(const PluginRegistry& registry) {
         }
         out << "| parameter | type | default | range | meaning |\n|---|---|---|---|---|\n";
         for (const ParamSpec& p : info->params)
-            out << "| `" << p.name << "` | " << to_string(p.type)
-                << (p.texturable ? " or texture" : "") << " | `" << value_text(p.default_value)
-                << "` | " << range_text(p) << " | " << p.doc << " |\n";
+            out << "| `" << p.name << "` | " << (p.texture_only ? "texture" : to_string(p.type))
+                << (p.texturable && !p.texture_only ? " or texture" : "") << " | `"
+                << (p.texture_only ? std::string("none") : value_text(p.default_value)) << "` | "
+                << range_text(p) << " | " << p.doc << " |\n";
         if (!info->presets.empty()) {
             out << "\nPresets (`preset`), applied to the parameters a scene does not write:\n\n";
             for (const auto& [name, values] : info->presets) {

@@ -56,6 +56,7 @@ class Exporter {
                         const std::string& filter_transmit);
     std::string pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
                              const std::string& what);
+    std::string normal(const ParamValues& p, const std::string& owner);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
                bool textured = true);
@@ -156,6 +157,52 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
     return "rgb 0.5" + ft;
 }
 
+// A material's `normal` as POV-Ray's normal { PATTERN Amount modifiers } (reference manual
+// §3.4.6.2), or "" when it has none. The five specialised normals take no wave form there.
+std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
+    const auto* t = std::get_if<TextureDescPtr>(&p.value("normal"));
+    if (!t) return "";
+    const TextureDesc& td = **t;
+    const ParamValues& q = td.params;
+    static const std::set<std::string> specialised = {"bumps", "dents", "wrinkles", "ripples",
+                                                      "waves"};
+    static const std::set<std::string> gradient_based = {
+        "gradient", "marble", "wood", "onion", "leopard", "radial", "bozo", "granite", "spiral1"};
+    if (!specialised.count(td.type) && !gradient_based.count(td.type)) {
+        warn(td.loc, owner + " normal",
+             "texture "
+             " + td.type + "
+             " is no normal pattern POV-Ray has here; not exported");
+        return "";
+    }
+    std::string out = "normal { " + td.type;
+    if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
+    if (td.type == "spiral1") out += " " + num(q.number("arms"));
+    out += " " + num(q.number("amount"));
+    if (!specialised.count(td.type)) {
+        out += " " + q.string("wave") + "_wave";
+        if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
+        out += " accuracy " + num(q.number("accuracy"));
+    }
+    out += " frequency " + num(q.number("frequency")) + " phase " + num(q.number("phase"));
+    const Vec3d turb = q.vec3("turbulence");
+    if (turb != Vec3d(0, 0, 0))
+        out += " turbulence " + vec(turb) + " octaves " + std::to_string(q.integer("octaves")) +
+               " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
+    if ((td.type == "ripples" || td.type == "waves") && q.integer("number_of_waves") != 10)
+        warn(td.loc, owner + " normal",
+             "number_of_waves is global in POV-Ray (global_settings); not exported");
+    if (td.type == "bumps" || td.type == "dents" || td.type == "wrinkles" || td.type == "bozo" ||
+        td.type == "granite" || turb != Vec3d(0, 0, 0))
+        warn(td.loc, owner + " normal",
+             "normal \"" + td.type +
+                 "\" is glint's own formula or noise, not POV-Ray's (docs/povray-compat.md "
+                 "\"Normals\")");
+    const Mat4d& own = q.transform("transform");
+    if (!is_identity(own)) out += " " + matrix(own);
+    return out + " }";
+}
+
 void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os) {
     const std::string id = identifier("M", m.name.empty() ? "default" : m.name, index);
     m_material_ids.push_back(id);
@@ -166,6 +213,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         const std::string ft =
             " filter " + num(p.number("filter")) + " transmit " + num(p.number("transmit"));
         pig = pigment(p, "pigment", "material \"" + m.name + "\"", ft);
+        const std::string n = normal(p, "material \"" + m.name + "\"");
+        if (!n.empty()) pig += " " + n;
         const bool fresnel = p.boolean("fresnel");
         const Color rmax = p.color("reflection");
         const Color rmin = p.given("reflection_min") ? p.color("reflection_min")
@@ -198,6 +247,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         const double t = (kt[0] + kt[1] + kt[2]) / 3.0;
         pig = pigment(p, "color", "material \"" + m.name + "\"",
                       transmits ? " transmit " + num(t) : "");
+        const std::string n = normal(p, what);
+        if (!n.empty()) pig += " " + n;
         if (transmits && (kt[0] != kt[1] || kt[1] != kt[2]))
             warn(m.loc, what,
                  "coloured transmission exported as its mean (POV-Ray transmit is grey)");

@@ -125,6 +125,32 @@ double turbulence_sum(const Vec3d& p, int octaves, double omega, double lambda) 
     return sum;
 }
 
+// Fitted to POV-Ray 3.7.0.10 renders (tools/measure_waves.py, residual within the 16-bit
+// quantisation); index k is the centre number_of_waves k + 1 adds.
+constexpr std::array<std::array<double, 3>, k_wave_centres> k_centres = {
+    {{-0.604378, 0.492048, -0.626591},
+     {-0.552573, -0.246075, -0.796310},
+     {-0.444551, 0.623330, 0.643300},
+     {0.496585, 0.668949, 0.553092},
+     {-0.064371, -0.805951, -0.588471},
+     {0.246190, -0.914557, -0.320899},
+     {-0.666089, -0.591879, -0.453878},
+     {-0.520490, -0.386027, -0.761626},
+     {0.137949, -0.704642, -0.696024},
+     {0.564896, 0.722042, -0.399435}}};
+constexpr std::array<double, k_wave_centres> k_frequencies = {
+    0.919116, 0.960041, 0.433170, 0.709301, 0.689189,
+    0.991444, 0.782973, 0.400667, 0.229672, 0.168513};
+
+Vec3d wave_centre(int i) {
+    const auto& c = k_centres[static_cast<std::size_t>(std::clamp(i, 0, k_wave_centres - 1))];
+    return Vec3d(c[0], c[1], c[2]);
+}
+
+double wave_frequency(int i) {
+    return k_frequencies[static_cast<std::size_t>(std::clamp(i, 0, k_wave_centres - 1))];
+}
+
 double WaveForm::apply(double v) const {
     if (frequency != 1.0 || phase != 0.0) {
         v = std::fmod(v * frequency + phase, 1.0);
@@ -243,11 +269,31 @@ std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap 
          {},
          false,
          false},
+        {"amount",
+         ParamType::number,
+         0.5,
+         -1e6,
+         1e6,
+         "as a material's normal: the depth of the bumps (POV-Ray's Amount or bump_size; "
+         "negative inverts them)",
+         {},
+         false,
+         false},
+        {"accuracy",
+         ParamType::number,
+         0.02,
+         1e-9,
+         1e6,
+         "as a material's normal: the distance of the samples the gradient is taken from "
+         "(patterns other than bumps, dents, wrinkles, ripples and waves)",
+         {},
+         false,
+         false},
     };
 }
 
 PatternTexture::PatternTexture(const ParamValues& p)
-    : m_inverse(p.transform("transform").inverse()),
+    : m_transform(p.transform("transform")), m_inverse(p.transform("transform").inverse()),
       m_identity(p.transform("transform") == Mat4d()), m_map(p.color_map("color_map")) {
     m_turbulence.amount = p.vec3("turbulence");
     m_turbulence.octaves = static_cast<int>(p.integer("octaves"));
@@ -257,6 +303,8 @@ PatternTexture::PatternTexture(const ParamValues& p)
     m_wave.exponent = p.number("exponent");
     m_wave.frequency = p.number("frequency");
     m_wave.phase = p.number("phase");
+    m_normal.amount = p.number("amount");
+    m_normal.accuracy = p.number("accuracy");
     m_uses_uv = color_map_uses_uv(m_map);
 }
 
@@ -268,6 +316,31 @@ double PatternTexture::raw_value(const Vec3d& world) const {
 
 Color PatternTexture::eval(const TextureContext& context) const {
     return eval_color_map(m_map, m_wave.apply(raw_value(context.position)), context);
+}
+
+Vec3d PatternTexture::perturb(const TextureContext& context, const Vec3d& n) const {
+    if (m_identity) return perturb_pattern(context.position, n).normalized();
+    const Vec3d q = transform_point(m_inverse, context.position);
+    // Pattern space is world·inverse, so a world normal goes there with the inverse of that
+    // map (m_transform) and comes back with m_inverse (glint/core/math.h, transform_normal).
+    const Vec3d np = transform_normal(m_transform, n).normalized();
+    return transform_normal(m_inverse, perturb_pattern(q, np)).normalized();
+}
+
+Vec3d PatternTexture::perturb_pattern(const Vec3d& q, const Vec3d& n) const {
+    // The corners of a regular tetrahedron (unit vectors): Σ d_i d_iᵀ = (4/3)·I, so for a
+    // linear v, Σ v(q + δ·d_i)·d_i = (4/3)·δ·∇v.
+    constexpr double s = 0.57735026918962576; // 1/√3
+    static constexpr std::array<std::array<double, 3>, 4> k_corners = {
+        {{s, s, s}, {s, -s, -s}, {-s, s, -s}, {-s, -s, s}}};
+    const double delta = m_normal.accuracy;
+    Vec3d g(0, 0, 0);
+    for (const auto& c : k_corners) {
+        const Vec3d d(c[0], c[1], c[2]);
+        g += d * m_wave.apply(value(turbulent(q + d * delta)));
+    }
+    g *= 3.0 / (4.0 * delta);
+    return n - g * (k_normal_slope * m_normal.amount);
 }
 
 } // namespace glint

@@ -135,12 +135,29 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                 }
                 ObjectReader texture_reader(*node, reader.subject(spec.name), reader.diagnostics());
                 if (auto tex = validate_plugin(texture_reader, PluginKind::texture, registry)) {
+                    // A normal takes the textures that perturb normals: the patterns, which
+                    // declare its `amount` (glint/render/pattern.h).
+                    const PluginInfo* t = registry.find(PluginKind::texture, tex->type);
+                    if (spec.texture_only &&
+                        std::none_of(t->params.begin(), t->params.end(),
+                                     [](const ParamSpec& q) { return q.name == "amount"; })) {
+                        reader.error(spec.name, "texture type \"" + tex->type +
+                                                    "\" perturbs no normal (expected a pattern "
+                                                    "texture such as ripples, bumps or marble)");
+                        break;
+                    }
                     auto td = std::make_shared<TextureDesc>();
                     td->type = tex->type;
                     td->params = std::move(tex->params);
                     td->loc = tex->loc;
                     desc.params.set(spec.name, TextureDescPtr(std::move(td)));
                 }
+                break;
+            }
+            if (node && spec.texture_only) {
+                reader.error(spec.name, "not a texture (expected a map with a type naming a "
+                                        "pattern texture, got " +
+                                            node->describe() + ")");
                 break;
             }
             desc.params.set(spec.name, reader.color(spec.name, std::get<Color>(spec.default_value),

@@ -159,3 +159,28 @@ shapes:
     EXPECT_TRUE(has(e.sdl, "torus { 2, 0.5 matrix <1, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0> texture {"))
         << e.sdl;
 }
+
+TEST(PovExport, NormalsAreWrittenAsPovRayNormals) {
+    // issue 13 item 4: a material's normal is POV-Ray's normal { PATTERN Amount modifiers },
+    // placed by its own transform like a pigment; glint's noise normals are warned about.
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+materials:
+  w: {type: povray, normal: {type: ripples, amount: 0.6, frequency: 2, phase: 0.1, transform: [{scale: 2}]}}
+  m: {type: hall, normal: {type: marble, amount: 0.3, wave: sine, accuracy: 0.01}}
+  b: {type: povray, normal: {type: bumps, amount: 0.4}}
+shapes:
+  - {type: sphere, radius: 1, material: w}
+  - {type: sphere, radius: 1, material: m}
+  - {type: sphere, radius: 1, material: b}
+)"));
+    EXPECT_TRUE(has(e.sdl, "normal { ripples 0.6 frequency 2 phase 0.1 matrix <2, 0, 0, 0, 2, 0, "
+                           "0, 0, 2, 0, 0, 0> }"))
+        << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "normal { marble 0.3 sine_wave accuracy 0.01 frequency 1 phase 0 }"))
+        << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "normal { bumps 0.4 frequency 1 phase 0 }")) << e.sdl;
+    ASSERT_EQ(e.warnings.size(), 1u);
+    EXPECT_TRUE(has(e.warnings[0], "material \"b\" normal: normal \"bumps\" is glint's own "
+                                   "formula or noise"))
+        << e.warnings[0];
+}

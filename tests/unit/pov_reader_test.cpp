@@ -661,3 +661,76 @@ TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
               "t.pov:2:40: error: unsupported POV-Ray feature 'warp { turbulence } after a "
               "transform or with turbulence' (1 use, first here)");
 }
+
+// --- normals (issue 13 item 4): what the reader hands the IR ---
+
+TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNormal) {
+    // A declared normal scaled again where it is used, inside a texture on a translated sphere:
+    // the pattern's scales and the object's translate compose into the normal's transform, as
+    // for a pigment; bump_size replaces the amount written after the pattern.
+    const fs::path dir = scratch("normal");
+    const fs::path f = write(dir, "n.pov",
+                             "#version 3.7;\n"
+                             "#declare N = normal { ripples 0.3 frequency 2 scale 0.5 }\n"
+                             "sphere { 0, 1 texture { pigment { rgb 1 } normal { N scale 2 } }\n"
+                             "  translate <1, 0, 0> }\n"
+                             "sphere { 0, 1 normal { gradient y, 0.4 bump_size 0.7 triangle_wave "
+                             "accuracy 0.01 } }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
+    const ir::Node& materials = key(*doc, "materials");
+    ASSERT_EQ(materials.entries.size(), 2u);
+    const ir::Node& r = key(*materials.entries[0].value, "normal");
+    EXPECT_EQ(key(r, "type").scalar, "ripples");
+    EXPECT_EQ(key(r, "amount").scalar, "0.3");
+    EXPECT_EQ(key(r, "frequency").scalar, "2");
+    const ir::Node& m = key(*key(r, "transform").items[0], "matrix");
+    EXPECT_EQ(m.items[0]->items[0]->scalar, "1"); // 0.5 · 2
+    EXPECT_EQ(m.items[0]->items[3]->scalar, "1"); // the object's translate
+    const ir::Node& g = key(*materials.entries[1].value, "normal");
+    EXPECT_EQ(key(g, "type").scalar, "gradient");
+    expect_vec(vec_of(key(g, "direction")), 0, 1, 0);
+    EXPECT_EQ(key(g, "amount").scalar, "0.7");
+    EXPECT_EQ(key(g, "wave").scalar, "triangle");
+    EXPECT_EQ(key(g, "accuracy").scalar, "0.01");
+}
+
+TEST(PovNormals, NormalFeaturesNotBuiltAreReportedByName) {
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { facets 0.5 } }\n").at(0),
+              "t.pov:2:24: error: unsupported POV-Ray feature 'normal pattern facets' (1 use, "
+              "first here)");
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { gradient x slope_map { [0 <0, 1>] "
+                        "[1 <1, 1>] } } }\n")
+                  .at(0),
+              "t.pov:2:35: error: unsupported POV-Ray feature 'normal slope_map' (1 use, first "
+              "here)");
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { checker normal { bumps } normal "
+                        "{ dents } } }\n")
+                  .at(0),
+              "t.pov:2:24: error: unsupported POV-Ray feature 'normal pattern checker' (1 use, "
+              "first here)");
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare P = pigment { rgb 1 }\nsphere { 0, 1 normal { P "
+                        "} }\n")
+                  .at(0),
+              "t.pov:3:24: error: 'P' is a pigment, not a normal");
+}
+
+TEST(PovRender, NormalsMatchPovRay) {
+    // ripples and waves (POV-Ray's ten centres, measured), gradient, marble, onion and wood as
+    // normals with amounts, bump_size, a wave form, frequency, phase, accuracy, a declared normal
+    // scaled again and normals on transformed objects: both renderers read
+    // tests/data/pov/normals.pov as it is.
+    const fs::path dir = scratch("normals");
+    const std::string scene = (k_data / "normals.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3; POV-Ray writes half floats).
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}

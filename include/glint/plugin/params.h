@@ -53,6 +53,9 @@ struct ParamSpec {
     std::vector<std::string> choices; // string parameters: the allowed values (empty = any)
     bool nonzero = false;             // vec3 parameters: the zero vector is rejected
     bool texturable = false;          // color parameters: a texture may be given instead
+    // color parameters: only a texture (one that perturbs normals, a material's `normal`); the
+    // default colour stands for "none" and cannot be written
+    bool texture_only = false;
 };
 
 // Validated parameters: every name of the schema is present (given or defaulted), types match.

@@ -46,6 +46,15 @@ Vec3d turbulence_offset(const Vec3d& p, const Turbulence& t);
 // 1/f fractal of granite-like patterns.
 double turbulence_sum(const Vec3d& p, int octaves, double omega, double lambda);
 
+// The centres of the ripples and waves patterns, i in [0, k_wave_centres), in pattern space:
+// POV-Ray's, measured by fitting renders of `ripples` on a lit plane with number_of_waves 1 to
+// 10 (each count adds one centre to the ones before; docs/povray-compat.md "Normals"). The
+// manual says "10 random locations inside the unit cube" (§3.4.7.1.23); they are not inside it.
+constexpr int k_wave_centres = 10;
+Vec3d wave_centre(int i);
+// The frequency factor of each waves centre (measured the same way from `waves`).
+double wave_frequency(int i);
+
 // --- wave form ---
 
 enum class Wave { ramp, triangle, sine, scallop, cubic, poly };
@@ -67,7 +76,7 @@ bool color_map_uses_uv(const ColorMap& map);
 
 // The parameters every pattern texture declares after its own: transform, color_map (with the
 // given default), wave (with the given default), exponent, frequency, phase, turbulence,
-// octaves, omega, lambda.
+// octaves, omega, lambda, and for its use as a normal amount and accuracy.
 std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap default_map);
 
 // The default colour map of glint's pattern textures: black at 0 to white at 1 (POV-Ray's
@@ -88,23 +97,60 @@ inline std::vector<ParamSpec> with_pattern_params(std::vector<ParamSpec> own,
     return all;
 }
 
+// What a pattern does as a material's `normal` (POV-Ray's normal { }, reference manual
+// §3.4.6.2), read from the parameters of pattern_params(): `amount` (POV-Ray's Amount after the
+// pattern name, or bump_size) and `accuracy` (§3.4.6.2.2.1).
+struct NormalParams {
+    double amount = 0.5;
+    double accuracy = 0.02;
+};
+
+// The slope scale of a pattern used as a normal: with POV-Ray 3.7.0.10, `normal { gradient x A }`
+// on the plane y = 0 tilts the normal to (−k, 1, 0)/|·| with k = A·2/15 (measured: A = 10 lights
+// a plane from straight above at exactly 0.6000 = 1/√(1 + (4/3)²); A = 1, 2 at 0.9912, 0.9662;
+// docs/povray-compat.md "Normals"). The manual gives no constant.
+constexpr double k_normal_slope = 2.0 / 15.0;
+
 // A pattern texture: the shared modifiers, read from the parameters of pattern_params().
 class PatternTexture : public Texture {
   public:
     explicit PatternTexture(const ParamValues& p);
     Color eval(const TextureContext& context) const override;
     bool uses_uv() const override { return m_uses_uv; }
+    // As a normal: the world normal taken into pattern space (normals transform by the inverse
+    // transpose, pbrt-v4 §3.10.3), perturbed there by perturb_pattern(), taken back and
+    // normalised. Measured: a uniform scale or a rotation of the pattern leaves the tilt as it
+    // is, scale <2, 1, 1> on gradient x halves it, as this order gives.
+    Vec3d perturb(const TextureContext& context, const Vec3d& n) const override;
+    bool perturbs() const override { return true; }
     // The pattern's value at a point of pattern space, in [0, 1].
     virtual double value(const Vec3d& p) const = 0;
     // The pattern value after transform and turbulence, before the wave form (tests use it).
     double raw_value(const Vec3d& world) const;
+    // The perturbed normal in pattern space at pattern point q (before turbulence), from the
+    // unit pattern-space normal n. Default, POV-Ray's rule for patterns not made for normals
+    // (§3.4.6.2.2.1): n − k_normal_slope·amount·∇v, where v is the value after the wave form
+    // and ∇v its gradient from four samples at distance `accuracy` around q (a regular
+    // tetrahedron, exact for a linear v). Not normalised. The five specialised normal patterns
+    // (bumps, dents, wrinkles, ripples, waves) override it.
+    virtual Vec3d perturb_pattern(const Vec3d& q, const Vec3d& n) const;
+
+  protected:
+    // q after classic turbulence (the point the pattern is evaluated at).
+    Vec3d turbulent(const Vec3d& q) const {
+        return m_turbulence.active() ? q + turbulence_offset(q, m_turbulence) : q;
+    }
+    const NormalParams& normal_params() const { return m_normal; }
+    const WaveForm& wave_form() const { return m_wave; }
 
   private:
+    Mat4d m_transform;
     Mat4d m_inverse;
     bool m_identity = true;
     Turbulence m_turbulence;
     WaveForm m_wave;
     ColorMap m_map;
+    NormalParams m_normal;
     bool m_uses_uv = false;
 };
 

@@ -18,6 +18,15 @@ class Texture {
     // True if eval reads context.u/v: hits then compute the surface parameterisation, which
     // costs a sphere an atan2 and an acos (only textures that read it pay for it).
     virtual bool uses_uv() const { return true; }
+    // The unit shading normal this texture turns the unit normal `n` (world directions) into at
+    // the context's point when a material uses it as its `normal` (POV-Ray's normal { },
+    // reference manual §3.4.6.2). Textures without a normal pattern leave it as it is.
+    virtual Vec3d perturb(const TextureContext& context, const Vec3d& n) const {
+        (void)context;
+        return n;
+    }
+    // True if perturb() changes normals (a pattern texture); materials reject the others.
+    virtual bool perturbs() const { return false; }
 };
 
 // A plain colour seen through the texture interface.

@@ -214,7 +214,8 @@ Value Reader::any_value() {
         m.uses = end_item();
         return std::make_shared<const Pigment>(std::move(m));
     }
-    if (w == "normal" || w == "function" || w == "media" || w == "density" || w == "normal_map" ||
+    if (w == "normal") return std::make_shared<const Pigment>(normal_block(Pigment{}));
+    if (w == "function" || w == "media" || w == "density" || w == "normal_map" ||
         w == "texture_map" || w == "slope_map" || w == "spline" || w == "interior_texture" ||
         w == "sky_sphere" || w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
         // Kept as an item that reports its feature where it is used.
@@ -694,7 +695,9 @@ bool Reader::object_modifier(const Token& t, Object& o) {
             o.texture = mat.texture;
         }
         if (mat.interior) o.interior = mat.interior;
-    } else if (w == "normal" || w == "interior_texture" || w == "photons" || w == "radiosity") {
+    } else if (w == "normal") {
+        texture().normal = normal_block(texture().normal.value_or(Pigment{}));
+    } else if (w == "interior_texture" || w == "photons" || w == "radiosity") {
         if (w != "photons" && w != "radiosity") unsupported(t, w);
         skip_block(t);
     } else if (w == "inverse") {

@@ -547,8 +547,7 @@ void Reader::default_block() {
         } else if (k.is_word("texture")) {
             m_default_texture = texture_block(m_default_texture);
         } else if (k.is_word("normal")) {
-            m_default_texture.uses.push_back(Use{"normal", k.loc, ++m_uses});
-            skip_block(k);
+            m_default_texture.normal = normal_block(m_default_texture.normal.value_or(Pigment{}));
         } else {
             fail(k.loc,
                  "expected finish, pigment, texture or normal in default, got " + k.describe());

@@ -147,6 +147,8 @@ class Reader {
     // Reads a pigment's items up to `close` ("}" for a pigment block, "]" for a pigment_map
     // entry) and consumes it.
     void pigment_body(Pigment& p, const char* close = "}");
+    // normal { … } (after the keyword), on top of `base` (a texture's normal, or the default).
+    Pigment normal_block(const Pigment& base);
     // color_map / pigment_map { … } (after the keyword): the entries, or a declared map.
     std::vector<MapEntry> map_block(const Token& keyword, bool pigments);
     void skip_past(const char* close, const Token& from); // past the `close` of this level

@@ -26,10 +26,28 @@ const std::map<std::string, std::string> k_patterns = {
     {"leopard", "leopard"},   {"radial", "radial"},   {"bozo", "bozo"},      {"spotted", "bozo"},
     {"bumps", "bozo"},        {"granite", "granite"}, {"spiral1", "spiral1"}};
 
+// Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
+// own plugin.
+const std::set<std::string> k_normal_patterns = {"bumps", "dents", "wrinkles", "ripples", "waves"};
+
 } // namespace
 
 void apply_transform(Texture& t, const Mat4d& m) {
     t.pigment.transform = t.pigment.transform * m;
+    if (t.normal) t.normal->transform = t.normal->transform * m;
+}
+
+Pigment Reader::normal_block(const Pigment& base) {
+    const Nesting guard(*this, peek().loc);
+    expect("{", "after normal");
+    Pigment p = base;
+    p.is_normal = true;
+    p.given = true;
+    begin_item();
+    pigment_body(p, "}");
+    Uses mine = end_item();
+    p.uses.insert(p.uses.end(), mine.begin(), mine.end());
+    return p;
 }
 
 Material Reader::material_block(const Material& base) {
@@ -165,6 +183,9 @@ void Reader::pigment_body(Pigment& p, const char* close) {
                 next();
                 const Value v = postfix(s->value);
                 if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&v)) {
+                    if ((*q)->is_normal != p.is_normal)
+                        fail(k.loc, "'" + w + "' is a " + ((*q)->is_normal ? "normal" : "pigment") +
+                                        ", not a " + (p.is_normal ? "normal" : "pigment"));
                     Mat4d keep = p.transform;
                     p = **q;
                     p.transform = p.transform * keep;
@@ -176,6 +197,41 @@ void Reader::pigment_body(Pigment& p, const char* close) {
                     fail(k.loc, "expected a pigment or colour, got " + type_name(v));
                 }
                 continue;
+            }
+        }
+        if (p.is_normal) {
+            // The parts only a normal has (§3.4.6.2): the five specialised patterns, the
+            // Amount after the pattern, bump_size, accuracy; slope_map, normal_map, block
+            // patterns with normal lists and bump_map are reported.
+            if (k_normal_patterns.count(w) || k_patterns.count(w)) {
+                next();
+                p.kind = Pigment::Kind::pattern;
+                p.pattern = k_normal_patterns.count(w) ? w : k_patterns.at(w);
+                if (w == "gradient") p.direction = vec3();
+                if (w == "spiral1") p.arms = number();
+                optional_comma();
+                if (starts_value(peek())) p.amount = number();
+                continue;
+            }
+            if (w == "bump_size" || w == "accuracy") {
+                next();
+                (w == "bump_size" ? p.amount : p.accuracy) = number();
+                continue;
+            }
+            if (w == "no_bump_scale") {
+                const Token t = next();
+                if (optional_number(1.0) != 0.0) unsupported(t, "normal no_bump_scale");
+                continue;
+            }
+            if (w == "slope_map" || w == "normal_map" || w == "checker" || w == "hexagon" ||
+                w == "brick" || w == "bump_map" || w == "color_map" || w == "colour_map" ||
+                w == "pigment_map" || k_unsupported_patterns.count(w)) {
+                const Token t = next();
+                unsupported(t, w == "slope_map" || w == "normal_map" || w == "bump_map"
+                                   ? "normal " + w
+                                   : "normal pattern " + w);
+                skip_past(close, t);
+                return;
             }
         }
         if (w == "checker" || w == "hexagon" || w == "brick") {
@@ -311,6 +367,9 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             skip_past(close, t);
             return;
         }
+        if (p.is_normal)
+            fail(k.loc,
+                 "expected a normal pattern or modifier or '}' in normal, got " + k.describe());
         p.kind = Pigment::Kind::color;
         p.color = color();
     }
@@ -485,8 +544,7 @@ Texture Reader::texture_block(const Texture& base) {
         } else if (w == "finish") {
             tx.finish = finish_block(tx.finish);
         } else if (w == "normal") {
-            unsupported(t, "normal");
-            skip_block(t);
+            tx.normal = normal_block(tx.normal.value_or(Pigment{}));
         } else if (w == "uv_mapping") {
             unsupported(t, w);
         } else if (w == "material_map" || w == "texture_map" || w == "tiles" || w == "checker" ||

@@ -153,8 +153,8 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
             // POV-Ray sorts nothing; glint requires non-decreasing values (as POV-Ray's
             // manual writes them), so an out-of-order map is reported by validation.
             put(*t, "color_map", map);
-        } else if (p.pattern != "gradient" && p.pattern != "onion" && p.pattern != "leopard" &&
-                   p.pattern != "granite") {
+        } else if (!p.is_normal && p.pattern != "gradient" && p.pattern != "onion" &&
+                   p.pattern != "leopard" && p.pattern != "granite") {
             // Measured: these four fall back to black → white, glint's default map; the others
             // have colour maps of their own (§3.4.7.1), not reproduced.
             unsupported("pigment pattern " + p.pattern +
@@ -165,6 +165,10 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         if (p.wave == "poly") put(*t, "exponent", num(p.exponent, loc));
         if (p.frequency != 1.0) put(*t, "frequency", num(p.frequency, loc));
         if (p.phase != 0.0) put(*t, "phase", num(p.phase, loc));
+        if (p.is_normal) {
+            put(*t, "amount", num(p.amount, loc));
+            if (p.accuracy != 0.02) put(*t, "accuracy", num(p.accuracy, loc));
+        }
         if (p.turbulence != Vec3d(0, 0, 0)) {
             put(*t, "turbulence", vec(p.turbulence, loc));
             put(*t, "octaves", num(std::clamp(p.octaves, 1, 9), loc));
@@ -228,6 +232,9 @@ std::string IrBuilder::material(const Texture& t, const std::optional<Interior>&
     auto m = node(ir::NodeKind::map, loc);
     put(*m, "type", word("povray", loc));
     put(*m, "pigment", pigment(t.pigment, loc));
+    // A normal is a pattern texture with its amount (§3.4.6.2), placed like a pigment.
+    if (t.normal && t.normal->kind == Pigment::Kind::pattern)
+        put(*m, "normal", pigment(*t.normal, loc));
     Vector ft = t.pigment.color;
     if (!uniform_filter_transmit(t.pigment, ft))
         unsupported("pattern colours with different filter or transmit", loc);
@@ -302,6 +309,7 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
     if (with_material) { // a clipping solid is never shown: its texture does not matter
         for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
             m_extra.insert(m_extra.end(), u->begin(), u->end());
+        if (t.normal) m_extra.insert(m_extra.end(), t.normal->uses.begin(), t.normal->uses.end());
         if (in) m_extra.insert(m_extra.end(), in->uses.begin(), in->uses.end());
     }
     const SourceLoc& loc = o.loc;

@@ -59,7 +59,11 @@ struct Pigment {
     std::vector<MapEntry> map;
     bool map_given = false;
     bool is_map = false; // a declared color_map / pigment_map, not a pigment
-    std::string wave;    // empty: the pattern's default
+    // A normal { } (reference §3.4.6.2) is held as a pattern pigment marked is_normal, with the
+    // Amount after its pattern (or bump_size) and its accuracy; its colour parts are unused.
+    bool is_normal = false;
+    double amount = 0.5, accuracy = 0.02;
+    std::string wave; // empty: the pattern's default
     double exponent = 1.0, frequency = 1.0, phase = 0.0;
     Vec3d turbulence{0, 0, 0};
     int octaves = 6;
@@ -91,6 +95,7 @@ struct Interior {
 
 struct Texture {
     Pigment pigment;
+    std::optional<Pigment> normal; // normal { }: a Pigment marked is_normal
     Finish finish;
     Uses uses;
 };
