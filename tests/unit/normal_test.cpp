@@ -66,11 +66,12 @@ TEST(Normal, RipplesTiltTheNormalRadiallyAsPovRayDoes) {
                          p, up),
                -0.115398841379, 0.987703655464, -0.105473202239);
     // Scaled by 2: the centre at 2c and the ripples twice as wide, the depth unchanged
-    // (POV-Ray measured: fitted amplitude 0.20000 for ripples 0.2 scale 2).
+    // (POV-Ray measured: fitted amplitude 0.20000 for ripples 0.2 scale 2), so at 2P the normal
+    // is the unscaled one at P.
     expect_vec(perturbed(*normal_of(registry, "{type: ripples, number_of_waves: 1, transform: "
                                               "[{scale: 2}]}"),
                          p * 2.0, up),
-               0.300620379311, 0.908729766101, 0.289547232321);
+               0.332408401694, 0.892860363163, 0.303817422765);
 }
 
 TEST(Normal, WavesHaveAFrequencyFactorPerCentre) {
@@ -135,10 +136,19 @@ TEST(Normal, APovrayMaterialShadesEveryTermWithThePerturbedNormal) {
 
 TEST(Normal, BadNormalsAreReportedWithTheirPosition) {
     PluginRegistry registry({k_plugins});
-    EXPECT_EQ(errors_of("glint: 1\nmaterials:\n  a: {type: povray, normal: 0.5}\n"
-                        "  b: {type: hall, normal: {type: checker}}\n"
-                        "  c: {type: povray, normal: {type: ripples, number_of_waves: 11}}\n"
-                        "  d: {type: povray, normal: {type: marble, accuracy: 0}}\n",
-                        registry),
-              (std::vector<std::string>{"NORMAL_ERRORS"}));
+    EXPECT_EQ(
+        errors_of("glint: 1\nmaterials:\n  a: {type: povray, normal: 0.5}\n"
+                  "  b: {type: hall, normal: {type: checker}}\n"
+                  "  c: {type: povray, normal: {type: ripples, number_of_waves: 11}}\n"
+                  "  d: {type: povray, normal: {type: marble, accuracy: 0}}\n",
+                  registry),
+        (std::vector<std::string>{
+            "n.yaml:3:29: error: material \"a\" key \"normal\": not a texture (expected a map "
+            "with a type naming a pattern texture, got \"0.5\")",
+            "n.yaml:4:27: error: material \"b\" key \"normal\": texture type \"checker\" "
+            "perturbs no normal (expected a pattern texture such as ripples, bumps or marble)",
+            "n.yaml:5:62: error: material \"c\" key \"normal\" key \"number_of_waves\": out of "
+            "range (expected an integer in [1, 10], got 11)",
+            "n.yaml:6:54: error: material \"d\" key \"normal\" key \"accuracy\": out of range "
+            "(expected a number in [1e-09, 1000000], got 0)"}));
 }

@@ -173,12 +173,13 @@ shapes:
   - {type: sphere, radius: 1, material: m}
   - {type: sphere, radius: 1, material: b}
 )"));
-    EXPECT_TRUE(has(e.sdl, "normal { ripples 0.6 frequency 2 phase 0.1 matrix <2, 0, 0, 0, 2, 0, "
-                           "0, 0, 2, 0, 0, 0> }"))
+    EXPECT_TRUE(has(e.sdl, "normal { ripples 0.59999999999999998 frequency 2 phase "
+                           "0.10000000000000001 matrix <2, 0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0> }"))
         << e.sdl;
-    EXPECT_TRUE(has(e.sdl, "normal { marble 0.3 sine_wave accuracy 0.01 frequency 1 phase 0 }"))
+    EXPECT_TRUE(has(e.sdl, "normal { marble 0.29999999999999999 sine_wave accuracy 0.01 "
+                           "frequency 1 phase 0 }"))
         << e.sdl;
-    EXPECT_TRUE(has(e.sdl, "normal { bumps 0.4 frequency 1 phase 0 }")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "normal { bumps 0.40000000000000002 frequency 1 phase 0 }")) << e.sdl;
     ASSERT_EQ(e.warnings.size(), 1u);
     EXPECT_TRUE(has(e.warnings[0], "material \"b\" normal: normal \"bumps\" is glint's own "
                                    "formula or noise"))

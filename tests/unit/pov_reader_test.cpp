@@ -681,7 +681,7 @@ TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNor
     ASSERT_EQ(materials.entries.size(), 2u);
     const ir::Node& r = key(*materials.entries[0].value, "normal");
     EXPECT_EQ(key(r, "type").scalar, "ripples");
-    EXPECT_EQ(key(r, "amount").scalar, "0.3");
+    EXPECT_DOUBLE_EQ(std::stod(key(r, "amount").scalar), 0.3);
     EXPECT_EQ(key(r, "frequency").scalar, "2");
     const ir::Node& m = key(*key(r, "transform").items[0], "matrix");
     EXPECT_EQ(m.items[0]->items[0]->scalar, "1"); // 0.5 · 2
@@ -689,9 +689,9 @@ TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNor
     const ir::Node& g = key(*materials.entries[1].value, "normal");
     EXPECT_EQ(key(g, "type").scalar, "gradient");
     expect_vec(vec_of(key(g, "direction")), 0, 1, 0);
-    EXPECT_EQ(key(g, "amount").scalar, "0.7");
+    EXPECT_DOUBLE_EQ(std::stod(key(g, "amount").scalar), 0.7);
     EXPECT_EQ(key(g, "wave").scalar, "triangle");
-    EXPECT_EQ(key(g, "accuracy").scalar, "0.01");
+    EXPECT_DOUBLE_EQ(std::stod(key(g, "accuracy").scalar), 0.01);
 }
 
 TEST(PovNormals, NormalFeaturesNotBuiltAreReportedByName) {

@@ -180,12 +180,13 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             const bool pigment_id =
                 std::holds_alternative<std::shared_ptr<const Pigment>>(s->value);
             if (pigment_id || std::holds_alternative<std::shared_ptr<Array>>(s->value)) {
+                const SourceLoc at = k.loc; // k is the next token once this one is read
                 next();
                 const Value v = postfix(s->value);
                 if (auto q = std::get_if<std::shared_ptr<const Pigment>>(&v)) {
                     if ((*q)->is_normal != p.is_normal)
-                        fail(k.loc, "'" + w + "' is a " + ((*q)->is_normal ? "normal" : "pigment") +
-                                        ", not a " + (p.is_normal ? "normal" : "pigment"));
+                        fail(at, "'" + w + "' is a " + ((*q)->is_normal ? "normal" : "pigment") +
+                                     ", not a " + (p.is_normal ? "normal" : "pigment"));
                     Mat4d keep = p.transform;
                     p = **q;
                     p.transform = p.transform * keep;
