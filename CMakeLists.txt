@@ -43,7 +43,7 @@ target_compile_definitions(glint_core PUBLIC GLINT_VERSION_STRING="${PROJECT_VER
 target_link_libraries(glint_core
   PUBLIC Imath::Imath
   PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenEXR::OpenEXR PkgConfig::OCIO
-          TinyGLTF::TinyGLTF ${OSD_CPU_LIBRARY} ${CMAKE_DL_LIBS})
+          TinyGLTF::TinyGLTF Freetype::Freetype ${OSD_CPU_LIBRARY} ${CMAKE_DL_LIBS})
 target_include_directories(glint_core SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
 
 # OpenImageIO lives in a module loaded on first use (src/image/oiio/oiio_module.h says why):

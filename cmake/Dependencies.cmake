@@ -10,6 +10,9 @@ find_package(GTest REQUIRED)
 # glTF 2.0 import (src/io/gltf/): Debian builds tinygltf as a shared library (README.Debian).
 find_package(TinyGLTF REQUIRED)
 find_package(PkgConfig REQUIRED)
+# TrueType glyph outlines for `text` shapes (src/geometry/font.cpp); initialised only when a scene
+# has a text.
+find_package(Freetype REQUIRED)
 
 # Trap 1: OpenColorIO's CMake config resolves its include dir to "/include"; pkg-config is right.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)

@@ -36,6 +36,7 @@ bool line_misses(const Vec3d& lo, const Vec3d& hi, const Vec3d& o, const Vec3d& 
 // The leaves' crossings of one ray, and what the ray starts in.
 struct CsgTree::Scratch {
     struct Leaf {
+        Leaf() {} // user-provided: resize() must not zero the crossing arrays (solid.h)
         CrossingList crossings;
         bool inside_before = false; // membership before the first crossing
     };

@@ -38,6 +38,9 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
     case SolidKind::torus:
         torus_crossings(shape, lo, ld, out);
         break;
+    case SolidKind::glyph:
+        glyph_crossings(shape, lo, ld, out);
+        break;
     }
     std::sort(out.at, out.at + out.count,
               [](const SolidCrossing& a, const SolidCrossing& b) { return a.t < b.t; });
@@ -65,6 +68,8 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
         return disc_inside(shape, q);
     case SolidKind::torus:
         return torus_inside(shape, q);
+    case SolidKind::glyph:
+        return glyph_inside(shape, q);
     }
     return false;
 }
@@ -89,6 +94,9 @@ void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
         break;
     case SolidKind::torus:
         torus_bounds(shape, lo, hi);
+        break;
+    case SolidKind::glyph:
+        glyph_bounds(shape, lo, hi);
         break;
     case SolidKind::plane:
         lower = Vec3d(-k_everywhere);
@@ -138,6 +146,7 @@ bool solid_is_closed(const SolidShape& shape) {
     case SolidKind::sphere:
     case SolidKind::box:
     case SolidKind::torus:
+    case SolidKind::glyph:
         return true;
     case SolidKind::cylinder:
     case SolidKind::cone:
@@ -218,6 +227,11 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
         v = b < 0.0 ? b + 1.0 : b;
         return;
     }
+    case SolidKind::glyph:
+        // The text's own xy (em units), as the glyph outline is laid out.
+        u = p.x;
+        v = p.y;
+        return;
     }
 }
 

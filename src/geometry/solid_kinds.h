@@ -8,7 +8,7 @@ namespace glint::solid_detail {
 
 // Appends a crossing; the caller sorts.
 inline void push(CrossingList& out, double t, const Vec3d& normal) {
-    if (out.count < 4) out.at[out.count++] = SolidCrossing{t, normal};
+    if (out.count < k_max_crossings) out.at[out.count++] = SolidCrossing{t, normal};
 }
 
 void sphere_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
@@ -34,5 +34,9 @@ void disc_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
 void torus_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
 bool torus_inside(const SolidShape& s, const Vec3d& p);
 void torus_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
+void glyph_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool glyph_inside(const SolidShape& s, const Vec3d& p);
+void glyph_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
 
 } // namespace glint::solid_detail

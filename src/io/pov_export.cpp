@@ -23,6 +23,27 @@ std::string num(double v) {
 std::string vec(const Vec3d& v) {
     return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">";
 }
+// A POV-Ray string literal (reference §3.3.1.10 "Strings"): backslash escapes for '"' and '\\',
+// and \uXXXX for characters outside ASCII (the scene string is valid UTF-8 after validation).
+std::string pov_string(const std::string& utf8) {
+    std::string out = "\"";
+    for (std::size_t i = 0; i < utf8.size(); ++i) {
+        const auto c = static_cast<unsigned char>(utf8[i]);
+        if (c < 0x80) {
+            if (c == '"' || c == '\\') out += '\\';
+            out += static_cast<char>(c);
+            continue;
+        }
+        const int n = (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : 3;
+        unsigned cp = c & (0x3Fu >> n);
+        for (int k = 1; k <= n && i + 1 < utf8.size(); ++k)
+            cp = (cp << 6) | (static_cast<unsigned char>(utf8[++i]) & 0x3Fu);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "\\u%04X", cp & 0xFFFFu);
+        out += buf;
+    }
+    return out + "\"";
+}
 std::string rgb(const Color& c) {
     return "rgb <" + num(c[0]) + ", " + num(c[1]) + ", " + num(c[2]) + ">";
 }
@@ -372,6 +393,12 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
     case ShapeKind::torus:
         os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << xfm << tex
            << " }\n";
+        break;
+    case ShapeKind::text:
+        // The font by the path glint found, so POV-Ray reads the same file from any folder.
+        os << indent << "text { ttf " << pov_string(s.text->font_path) << " "
+           << pov_string(s.text->string) << " " << num(s.text->thickness) << ", "
+           << vec(s.text->offset) << xfm << tex << " }\n";
         break;
     case ShapeKind::instance:
         if (m_macro_definitions.count(s.definition))

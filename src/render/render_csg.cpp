@@ -17,7 +17,7 @@ std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_t
         s.r0 = shape.normal.dot(shape.point);
         break;
     default:
-        if (!is_solid_kind(shape.kind)) return std::nullopt;
+        if (!is_solid_kind(shape.kind) || shape.kind == ShapeKind::text) return std::nullopt;
         s = shape.solid; // box, cylinder, cone, disc, torus: already in solid form
         break;
     }
@@ -26,10 +26,32 @@ std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_t
     return s;
 }
 
+std::vector<SolidShape> text_glyph_solids(const ShapeDesc& shape, const Mat4d& object_to_render) {
+    std::vector<SolidShape> out;
+    const Mat4d to_object = object_to_render.inverse();
+    for (const auto& glyph : shape.text->glyphs) {
+        SolidShape s;
+        s.kind = SolidKind::glyph;
+        s.glyph = glyph;
+        s.to_render = object_to_render;
+        s.to_object = to_object;
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
 namespace {
 
 // The node for `shape`, whose own transform is part of `placed`, bottom-up.
 std::uint32_t add_node(CsgTree& tree, const ShapeDesc& shape, const Mat4d& placed) {
+    if (shape.kind == ShapeKind::text) {
+        // One leaf per glyph, merged: the text is one solid (its inside is the union of its
+        // glyphs), and where glyphs overlap no wall is left inside it.
+        std::vector<std::uint32_t> glyphs;
+        for (const SolidShape& g : text_glyph_solids(shape, placed))
+            glyphs.push_back(tree.add_leaf(g, shape.material));
+        return glyphs.size() == 1 ? glyphs[0] : tree.add_node(CsgOp::merge, glyphs);
+    }
     if (shape.kind != ShapeKind::csg) {
         // Validation admits only solids below a csg.
         return tree.add_leaf(*solid_of(shape, placed), shape.material);

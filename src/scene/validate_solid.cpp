@@ -1,4 +1,5 @@
 #include "validate_solid.h"
+#include "validate_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@ namespace glint {
 
 namespace {
 
-const char* const k_solid_types[] = {"box", "cylinder", "cone", "disc", "torus"};
+const char* const k_solid_types[] = {"box", "cylinder", "cone", "disc", "torus", "text"};
 
 // A required point within the coordinate limit.
 Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
@@ -128,6 +129,10 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         shape.kind = ShapeKind::torus;
         s.kind = SolidKind::torus;
         read_torus(r, max_c, s);
+    } else if (type == "text") {
+        shape.kind = ShapeKind::text;
+        s.kind = SolidKind::glyph;
+        read_text_shape(r, max_c, shape);
     }
 }
 

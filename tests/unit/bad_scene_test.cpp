@@ -85,13 +85,27 @@ const std::vector<BadCase> k_cases = {
      {"{file}:5:16: error: shapes[0] key \"operation\": unknown csg operation \"subtract\" "
       "(expected one of: difference, intersection, merge, union)",
       "{file}:8:16: error: shapes[0] children[1] key \"type\": not a solid (expected one of: "
-      "box, cone, csg, cylinder, disc, plane, sphere, torus; got mesh)",
+      "box, cone, csg, cylinder, disc, plane, sphere, text, torus; got mesh)",
       "{file}:9:9: error: shapes[0] children[2] key \"children\": missing (expected a non-empty "
       "list of solids)",
       "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
       "or false, got \"1\")",
       "{file}:10:49: error: shapes[0] children[3] key \"children\": not a list of solids "
       "(expected a non-empty list of shapes such as {type: sphere}, got a list of 0)"}},
+    {"text_no_font",
+     ErrorKind::missing_file,
+     {"{file}:3:24: error: shapes[0] key \"font\": font \"no_such_font.ttf\" not found (looked "
+      "in {dir}, /usr/share/povray-3.7/include, /usr/local/share/povray-3.7/include)"}},
+    {"text_bad",
+     ErrorKind::scene,
+     {"{file}:3:44: error: shapes[0] key \"string\": empty (expected at least one character)",
+      "{file}:4:60: error: shapes[1] key \"thickness\": out of range (expected a number > 0 and "
+      "<= 1e+15, got 0)",
+      "{file}:5:60: error: shapes[2] key \"thickness\": not a number (expected a finite number, "
+      "got \".nan\")",
+      "{file}:6:5: error: shapes[3] key \"thickness\": missing (expected a number > 0)",
+      "{file}:7:44: error: shapes[4] key \"string\": no visible glyph in \" \" (expected a "
+      "character the font draws)"}},
     {"polygon_empty",
      ErrorKind::scene,
      {"{file}:4:31: error: shapes[0] key \"vertices\": polygon has 0 vertices (expected at least "
@@ -188,7 +202,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)"}},
+      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
+      "torus)"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "
@@ -319,7 +334,8 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
-      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, torus)",
+      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
+      "torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

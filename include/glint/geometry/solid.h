@@ -10,10 +10,13 @@
 #include "glint/core/math.h"
 
 #include <cstdint>
+#include <memory>
 
 namespace glint {
 
-enum class SolidKind : std::uint8_t { sphere, plane, box, cylinder, cone, disc, torus };
+struct GlyphOutline;
+
+enum class SolidKind : std::uint8_t { sphere, plane, box, cylinder, cone, disc, torus, glyph };
 
 struct SolidShape {
     SolidKind kind = SolidKind::sphere;
@@ -26,22 +29,29 @@ struct SolidShape {
     //   disc:     a = centre, b = unit normal, r0 = outer radius, r1 = hole radius (0: none);
     //             its inside is the half-space below it, (p − a)·b < 0, as POV-Ray's
     //   torus:    centre at the origin, axis y, r0 = major radius, r1 = minor radius
+    //   glyph:    one extruded glyph of a text (glint/geometry/glyph.h), shared by every copy
     Vec3d a{0.0}, b{0.0};
     double r0 = 1.0, r1 = 0.0;
     bool open = false;
+    std::shared_ptr<const GlyphOutline> glyph;
     // Object → render space (row vectors) and its inverse; identity for untransformed shapes.
     Mat4d to_render, to_object;
 };
 
 struct SolidCrossing {
-    double t = 0.0;
-    Vec3d normal{0.0}; // render space, unit, pointing out of the solid
+    double t;
+    Vec3d normal; // render space, unit, pointing out of the solid
 };
 
-// Every crossing of the line, sorted by t; a torus has up to four.
+// Every crossing of the line, sorted by t; a torus has up to four, an extruded glyph two per wall
+// pair its shadow crosses (a 'W' across: 8 walls) plus its two caps. The entries past `count` are
+// left uninitialised (the user-provided constructor keeps value-initialisation from zeroing them:
+// a CSG ray makes one list per leaf).
+inline constexpr int k_max_crossings = 32;
 struct CrossingList {
-    int count = 0;
-    SolidCrossing at[4];
+    CrossingList() : count(0) {}
+    int count;
+    SolidCrossing at[k_max_crossings];
 };
 
 // All crossings of the line o + t·d (render space, d not necessarily unit) with the boundary.

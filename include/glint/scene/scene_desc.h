@@ -14,6 +14,7 @@
 #include "glint/scene/ir.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,7 +92,18 @@ enum class ShapeKind {
     cone,
     disc,
     torus,
+    text,
     csg
+};
+
+// A text shape (docs/scene-format.md "text"): the font as the scene names it and the file found,
+// the string, the extrusion depth and per-character offset, and its laid-out glyphs (object
+// space, glint/geometry/font.h), each one extruded glyph solid.
+struct TextDesc {
+    std::string font, font_path, string;
+    double thickness = 1.0;
+    Vec3d offset{0.0};
+    std::vector<std::shared_ptr<const GlyphOutline>> glyphs;
 };
 
 struct ShapeDesc {
@@ -124,6 +136,8 @@ struct ShapeDesc {
     // box, cylinder, cone, disc, torus: the object-space solid (glint/geometry/solid.h); its
     // to_render/to_object stay identity here, the commit stage composes `transform` into them.
     SolidShape solid;
+    // text: shared by every copy of the shape
+    std::shared_ptr<const TextDesc> text;
     // csg (docs/scene-format.md "csg"): the operation (CsgOp::group is `union`), its children
     // (solids and csg nodes, each placed by its own transform inside this one's), the solids that
     // clip it (their intersection), and whether it is inverted. `material_given`: the shape wrote
@@ -137,7 +151,7 @@ struct ShapeDesc {
 
 inline bool is_solid_kind(ShapeKind k) {
     return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
-           k == ShapeKind::disc || k == ShapeKind::torus;
+           k == ShapeKind::disc || k == ShapeKind::torus || k == ShapeKind::text;
 }
 
 // A named, reusable group of shapes placed by instances.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <set>
 
@@ -16,10 +17,10 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",           "cubic", "height_field", "isosurface", "julia_fractal",
-    "lathe",         "lemon",          "mesh2", "ovus",         "parametric", "polygon",
-    "poly",          "polynomial",     "prism", "quadric",      "quartic",    "sor",
-    "sphere_sweep",  "superellipsoid", "text",  "light_group"};
+    "bicubic_patch", "blob",           "cubic",      "height_field", "isosurface", "julia_fractal",
+    "lathe",         "lemon",          "mesh2",      "ovus",         "parametric", "polygon",
+    "poly",          "polynomial",     "prism",      "quadric",      "quartic",    "sor",
+    "sphere_sweep",  "superellipsoid", "light_group"};
 
 // The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
 const std::set<std::string> k_solid_objects = {"cone", "cylinder", "disc", "torus"};
@@ -80,9 +81,9 @@ void Reader::skip_rest(const Token& from) {
 
 bool Reader::is_object_keyword(const Token& t) const {
     static const std::set<std::string> objects = {
-        "sphere",   "plane",           "box",       "mesh",
-        "union",    "intersection",    "merge",     "object",
-        "triangle", "smooth_triangle", "difference"};
+        "sphere",   "plane",           "box",        "mesh",
+        "union",    "intersection",    "merge",      "object",
+        "triangle", "smooth_triangle", "difference", "text"};
     return t.kind == TokenKind::identifier &&
            (objects.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -138,7 +139,8 @@ bool Reader::is_item_keyword(const Token& t) const {
                                                 "fog",
                                                 "rainbow",
                                                 "photons",
-                                                "radiosity"};
+                                                "radiosity",
+                                                "text"};
     return t.kind == TokenKind::identifier &&
            (items.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -401,6 +403,24 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         o->b = vec3();
     } else if (k_solid_objects.count(w)) {
         solid_body(w, *o);
+    } else if (w == "text") {
+        const Token kind = peek();
+        if (kind.is_word("internal")) {
+            // The fonts compiled into POV-Ray: the same four files (manual §3.4.5.1.16), but
+            // their numbering is not documented beyond the list, so they are not guessed.
+            unsupported(kind, "text internal font");
+            int depth = 1;
+            while (depth > 0) {
+                Token x = next();
+                if (x.kind == TokenKind::end) fail(t.loc, "'text {' is not closed");
+                if (x.is("{")) ++depth;
+                if (x.is("}")) --depth;
+            }
+            o->kind = Object::Kind::group;
+            o->uses = end_item();
+            return o;
+        }
+        text_body(t, *o);
     } else if (w == "triangle" || w == "smooth_triangle") {
         o->kind = Object::Kind::mesh;
         Triangle tri;
@@ -579,6 +599,31 @@ void Reader::solid_body(const std::string& w, Object& o) {
         optional_comma();
         o.number2 = number();
     }
+}
+
+// text { ttf "Font.ttf" "String" Thickness, Offset } (POV-Ray 3.7 manual §3.4.5.1.16); the
+// offset is a vector, a float promoting to one as everywhere in SDL.
+void Reader::text_body(const Token& keyword, Object& o) {
+    o.kind = Object::Kind::text;
+    const Token ttf = next();
+    if (!ttf.is_word("ttf"))
+        fail(ttf.loc, "expected ttf or internal after text {, got " + ttf.describe());
+    const Token at = peek();
+    const std::string font = string_expr();
+    // Found like an include; when it is not, the name goes on as written and the scene's
+    // validation reports it with the folders it searched (exit 3).
+    // POV-Ray also finds "cyrvetic" as cyrvetic.ttf (sample scenes name it so; measured).
+    auto found = find_file(font, at.loc);
+    if (!found && std::filesystem::path(font).extension().empty())
+        found = find_file(font + ".ttf", at.loc);
+    o.font = found.value_or(font);
+    optional_comma();
+    o.text = string_expr();
+    optional_comma();
+    o.number = number();
+    optional_comma();
+    o.a = vec3();
+    (void)keyword;
 }
 
 void apply_transform(Object& o, const Mat4d& m) {

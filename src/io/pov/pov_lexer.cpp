@@ -178,6 +178,32 @@ class Lexer {
             case '0':
                 t.text += '\0';
                 break;
+            case 'u': {
+                // \uXXXX: a Unicode character (reference §3.3.1.9), kept as UTF-8.
+                unsigned cp = 0;
+                int digits = 0;
+                for (; digits < 4 && m_pos < m_text.size() &&
+                       std::isxdigit(static_cast<unsigned char>(m_text[m_pos]));
+                     ++digits) {
+                    const char h = m_text[m_pos];
+                    cp = cp * 16 + static_cast<unsigned>(std::isdigit(static_cast<unsigned char>(h))
+                                                             ? h - '0'
+                                                             : std::tolower(h) - 'a' + 10);
+                    advance();
+                }
+                if (digits != 4) fail(t.loc, "\\u needs four hexadecimal digits");
+                if (cp < 0x80) {
+                    t.text += static_cast<char>(cp);
+                } else if (cp < 0x800) {
+                    t.text += static_cast<char>(0xC0 | (cp >> 6));
+                    t.text += static_cast<char>(0x80 | (cp & 0x3F));
+                } else {
+                    t.text += static_cast<char>(0xE0 | (cp >> 12));
+                    t.text += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+                    t.text += static_cast<char>(0x80 | (cp & 0x3F));
+                }
+                break;
+            }
             default:
                 t.text += e;
                 break; // \\, \", \' and, as POV-Ray does, any other character

@@ -106,7 +106,8 @@ std::shared_ptr<const TokenFile> Reader::load(const std::string& path, const Sou
 
 // POV-Ray's search order (reference §2.3.4.2 "Library_Path"): the including scene's folder,
 // each +L folder, then the system include folder.
-std::string Reader::resolve_include(const std::string& name, const SourceLoc& at) const {
+std::optional<std::string> Reader::find_file(const std::string& name, const SourceLoc& at,
+                                             std::string* searched) const {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (fs::path(name).is_absolute()) return name;
@@ -119,8 +120,16 @@ std::string Reader::resolve_include(const std::string& name, const SourceLoc& at
         const fs::path candidate = f / name;
         if (fs::is_regular_file(candidate, ec)) return candidate.string();
     }
+    if (searched)
+        for (const fs::path& f : folders) *searched += (searched->empty() ? "" : ", ") + f.string();
+    return std::nullopt;
+}
+
+// POV-Ray's search order (reference §2.3.4.2 "Library_Path"): the including scene's folder,
+// each +L folder, then the system include folder.
+std::string Reader::resolve_include(const std::string& name, const SourceLoc& at) const {
     std::string where;
-    for (const fs::path& f : folders) where += (where.empty() ? "" : ", ") + f.string();
+    if (auto found = find_file(name, at, &where)) return *found;
     fail(at, "include file \"" + name + "\" not found (looked in " + where + ")");
 }
 

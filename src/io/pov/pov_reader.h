@@ -110,6 +110,9 @@ class Reader {
     void pop_frame();
     std::shared_ptr<const TokenFile> load(const std::string& path, const SourceLoc& at);
     std::string resolve_include(const std::string& name, const SourceLoc& at) const;
+    // The same search without failing: the file found, or nothing (and `searched` lists where).
+    std::optional<std::string> find_file(const std::string& name, const SourceLoc& at,
+                                         std::string* searched = nullptr) const;
 
     // --- symbols ---
     Symbol* find(const std::string& name);
@@ -139,6 +142,7 @@ class Reader {
     void statement(const Token& t);
     std::shared_ptr<const Object> object(const Token& t);
     void solid_body(const std::string& word, Object& o);
+    void text_body(const Token& keyword, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);
     Mat4d transform_block();

@@ -352,6 +352,13 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "major_radius", num(o.number, loc));
         put(*s, "minor_radius", num(o.number2, loc));
         break;
+    case Object::Kind::text:
+        put(*s, "type", word("text", loc));
+        put(*s, "font", text(o.font, loc));
+        put(*s, "string", text(o.text, loc));
+        put(*s, "thickness", num(o.number, loc));
+        put(*s, "offset", vec(o.a, loc));
+        break;
     case Object::Kind::mesh: {
         put(*s, "type", word("mesh", loc));
         auto vertices = node(ir::NodeKind::sequence, loc);

@@ -119,6 +119,7 @@ struct Object {
         cone,
         disc,
         torus,
+        text,
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
@@ -133,6 +134,9 @@ struct Object {
     double number = 0.0;
     double number2 = 0.0; // cone cap radius; disc hole radius; torus minor radius
     bool open = false;    // cylinder, cone
+    // text: the font file (found on the library path, else as written), the string; its
+    // thickness is `number` and its per-character offset `a`
+    std::string font, text;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture

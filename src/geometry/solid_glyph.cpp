@@ -1,0 +1,193 @@
+// One extruded glyph of a `text` solid (glint/geometry/glyph.h). The glyph is the prism
+// {(x, y, z) : (x, y) in the outline's filled region, z0 ≤ z ≤ z1}. On the line o + t·d its
+// membership changes only where the line's xy shadow crosses the outline (inside the z slab) and
+// where the line crosses the slab's planes z0, z1 (inside the region), so:
+//  1. every outline segment is intersected with the 2D line o_xy + t·d_xy. A quadratic Bézier
+//     against a line is one quadratic in the curve parameter s: with f(P) = d_xy × (P − o_xy) the
+//     signed distance to the line, f(s) has the Bernstein coefficients f(P0), f(P1), f(P2)
+//     (Farin, "Curves and Surfaces for CAGD", §5 — Bernstein form, convex hull property), solved
+//     with the cancellation-free formula q = −(B + sgn B·√Δ)/2, s = q/A, C/q (numerics.md §1,
+//     RTG ch. 7) inside its sign bracket, bisection where rounding pushes it outside;
+//  2. each crossing counts ±1 to the winding number by the direction f changes sign, with f = 0
+//     counted as positive, the crossing rule of the point-in-polygon winding test (Hormann &
+//     Agathos, "The point in polygon problem for arbitrary polygons", CGTA 20, 2001) extended to
+//     curves: a line through a joint of two segments, or touching a curve, is counted once or
+//     not at all, never twice;
+//  3. a walk along the sorted crossings keeps the winding number and reports only the crossings
+//     where the fill state changes (so overlapping contours, as non-zero filling allows, have no
+//     inner walls), and the slab planes where the region is filled.
+// All of it in double on the exact outline: no tessellation, so no tessellation error.
+#include "solid_kinds.h"
+
+#include "glint/geometry/glyph.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint::solid_detail {
+
+namespace {
+
+struct Event {
+    double t;
+    int dw;        // change of the winding number as t increases
+    double nx, ny; // a normal of the outline there, sign not yet chosen
+};
+
+inline double bernstein(double a, double b, double c, double s) {
+    const double u = 1.0 - s;
+    return u * u * a + 2.0 * u * s * b + s * s * c;
+}
+
+// The root of the quadratic with Bernstein coefficients f0, f1, f2 in [a, b], where the sign
+// class (negative / not negative) of f differs between a and b.
+double bracketed_root(double f0, double f1, double f2, double a, double b) {
+    const double qa = f0 - 2.0 * f1 + f2, qb = 2.0 * (f1 - f0), qc = f0;
+    const double scale = std::fabs(f0) + 2.0 * std::fabs(f1) + std::fabs(f2);
+    double roots[2];
+    int n = 0;
+    if (std::fabs(qa) <= 1e-14 * scale) {
+        if (qb != 0.0) roots[n++] = -qc / qb; // a straight segment: f is linear in s
+    } else {
+        const double disc = std::max(0.0, qb * qb - 4.0 * qa * qc);
+        const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+        roots[n++] = q / qa;
+        if (q != 0.0) roots[n++] = qc / q;
+    }
+    for (int i = 0; i < n; ++i)
+        if (roots[i] >= a && roots[i] <= b) return roots[i];
+    // Rounding put the closed-form root just outside: bisect the bracket to full precision.
+    const bool neg_a = bernstein(f0, f1, f2, a) < 0.0;
+    for (int i = 0; i < 80 && a < b; ++i) {
+        const double m = 0.5 * (a + b);
+        if (m <= a || m >= b) break;
+        if ((bernstein(f0, f1, f2, m) < 0.0) == neg_a)
+            a = m;
+        else
+            b = m;
+    }
+    return 0.5 * (a + b);
+}
+
+// Every crossing of the outline with the 2D line (ox, oy) + t·(dx, dy), unsorted.
+void collect_events(const GlyphOutline& g, double ox, double oy, double dx, double dy,
+                    std::vector<Event>& events) {
+    const double l2 = dx * dx + dy * dy;
+    auto f = [&](double x, double y) { return dx * (y - oy) - dy * (x - ox); };
+    // The whole outline on one side of the line (its box's corners are): nothing to do.
+    const bool c0 = f(g.lo[0], g.lo[1]) < 0.0, c1 = f(g.hi[0], g.lo[1]) < 0.0,
+               c2 = f(g.lo[0], g.hi[1]) < 0.0, c3 = f(g.hi[0], g.hi[1]) < 0.0;
+    if (c0 == c1 && c1 == c2 && c2 == c3) return;
+    auto add = [&](const GlyphSegment& sg, double f0, double f1, double f2, double a, double b) {
+        const double s = bracketed_root(f0, f1, f2, a, b);
+        const double px = bernstein(sg.x0, sg.x1, sg.x2, s), py = bernstein(sg.y0, sg.y1, sg.y2, s);
+        double tx = (1.0 - s) * (sg.x1 - sg.x0) + s * (sg.x2 - sg.x1);
+        double ty = (1.0 - s) * (sg.y1 - sg.y0) + s * (sg.y2 - sg.y1);
+        if (tx == 0.0 && ty == 0.0) {
+            tx = sg.x2 - sg.x0;
+            ty = sg.y2 - sg.y0;
+        }
+        const bool neg_a = bernstein(f0, f1, f2, a) < 0.0;
+        events.push_back(Event{((px - ox) * dx + (py - oy) * dy) / l2, neg_a ? 1 : -1, ty, -tx});
+    };
+    for (const GlyphSegment& sg : g.segments) {
+        const double f0 = f(sg.x0, sg.y0), f1 = f(sg.x1, sg.y1), f2 = f(sg.x2, sg.y2);
+        const bool n0 = f0 < 0.0, n1 = f1 < 0.0, n2 = f2 < 0.0;
+        if (n0 == n1 && n1 == n2) continue; // convex hull property: no sign change
+        if (n0 != n2) {
+            add(sg, f0, f1, f2, 0.0, 1.0); // exactly one change between the ends
+            continue;
+        }
+        // Equal end classes: two changes when f's extremum inside (0, 1) lies on the other side.
+        const double qa = f0 - 2.0 * f1 + f2;
+        if (qa == 0.0) continue;
+        const double sv = (f0 - f1) / qa;
+        if (!(sv > 0.0 && sv < 1.0)) continue;
+        if ((bernstein(f0, f1, f2, sv) < 0.0) == n0) continue;
+        add(sg, f0, f1, f2, 0.0, sv);
+        add(sg, f0, f1, f2, sv, 1.0);
+    }
+}
+
+} // namespace
+
+int glyph_winding_impl(const GlyphOutline& g, double x, double y) {
+    // Along +x through the point: the winding number at t = 0 sums the crossings before it.
+    std::vector<Event> events;
+    collect_events(g, x, y, 1.0, 0.0, events);
+    int w = 0;
+    for (const Event& e : events)
+        if (e.t < 0.0) w += e.dw;
+    return w;
+}
+
+void glyph_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out) {
+    const GlyphOutline& g = *s.glyph;
+    if (d.z == 0.0 && !(o.z > g.z0 && o.z < g.z1)) return; // parallel to the slab, outside it
+    const double l2 = d.x * d.x + d.y * d.y;
+    if (l2 == 0.0) {
+        // Along z: the xy point is fixed, so the line meets both planes or nothing.
+        if (d.z == 0.0 || !glyph_filled(g, glyph_winding_impl(g, o.x, o.y))) return;
+        push(out, (g.z0 - o.z) / d.z, Vec3d(0.0, 0.0, -1.0));
+        push(out, (g.z1 - o.z) / d.z, Vec3d(0.0, 0.0, 1.0));
+        return;
+    }
+    thread_local std::vector<Event> events;
+    events.clear();
+    collect_events(g, o.x, o.y, d.x, d.y, events);
+    std::sort(events.begin(), events.end(),
+              [](const Event& a, const Event& b) { return a.t < b.t; });
+    // The winding number just before / just after t (the line starts outside, at t = −∞).
+    auto winding_at = [&](double t, bool after) {
+        int w = 0;
+        for (const Event& e : events) {
+            if (after ? e.t > t : e.t >= t) break;
+            w += e.dw;
+        }
+        return w;
+    };
+    int w = 0;
+    for (const Event& e : events) {
+        const bool before = glyph_filled(g, w);
+        w += e.dw;
+        const bool now = glyph_filled(g, w);
+        if (before == now) continue;
+        const double z = o.z + e.t * d.z;
+        // On a slab plane exactly, the plane's crossing below decides (both happen at one t).
+        if (!(z > g.z0 && z < g.z1)) continue;
+        // Outward: against the ray where it enters the region, along it where it leaves.
+        const double along = e.nx * d.x + e.ny * d.y;
+        const double sign = (along < 0.0) == now ? 1.0 : -1.0;
+        push(out, e.t, Vec3d(sign * e.nx, sign * e.ny, 0.0));
+    }
+    if (d.z != 0.0) {
+        for (const double zc : {g.z0, g.z1}) {
+            const double tc = (zc - o.z) / d.z;
+            const double nz = zc == g.z0 ? -1.0 : 1.0;
+            // Entering the slab, the region just after the plane decides; leaving, just before.
+            const bool entering = nz * d.z < 0.0;
+            if (glyph_filled(g, winding_at(tc, entering))) push(out, tc, Vec3d(0.0, 0.0, nz));
+        }
+    }
+}
+
+bool glyph_inside(const SolidShape& s, const Vec3d& p) {
+    const GlyphOutline& g = *s.glyph;
+    return p.z > g.z0 && p.z < g.z1 && glyph_filled(g, glyph_winding_impl(g, p.x, p.y));
+}
+
+void glyph_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi) {
+    const GlyphOutline& g = *s.glyph;
+    lo = Vec3d(g.lo[0], g.lo[1], g.z0);
+    hi = Vec3d(g.hi[0], g.hi[1], g.z1);
+}
+
+} // namespace glint::solid_detail
+
+namespace glint {
+
+int glyph_winding(const GlyphOutline& g, double x, double y) {
+    return solid_detail::glyph_winding_impl(g, x, y);
+}
+
+} // namespace glint
