@@ -1,6 +1,10 @@
-// TrueType outlines through FreeType (FreeType 2 API reference, "Outline Processing":
-// FT_Outline_Decompose hands every contour over as move/line/conic/cubic segments, with the
-// implied on-curve midpoints of consecutive TrueType off-curve points already inserted).
+// TrueType outlines through FreeType: FreeType reads the font (glyph points, on/off-curve tags,
+// contour ends, advances, kerning), and the contours are turned into segments here, in double:
+// between two consecutive off-curve points of a TrueType contour lies an implied on-curve point
+// at their midpoint (Apple TrueType Reference Manual ch. 1, "Digitizing Letterform Designs";
+// FreeType's outline tags). FT_Outline_Decompose is not used because it computes those
+// midpoints in integer font units, rounding them down by up to half a unit (measured: curved
+// edges 1–2 pixels off POV-Ray's at 2000 pixels per em until this was done in double).
 // FreeType is initialised here only, so only scenes with a text pay for it.
 #include "glint/geometry/font.h"
 
@@ -56,12 +60,6 @@ struct Decomposer {
     double scale, px, py;
     double cx = 0.0, cy = 0.0; // current point
     double sx = 0.0, sy = 0.0; // start of the contour
-    bool open = false;
-
-    void close() {
-        if (open && (cx != sx || cy != sy)) line(sx, sy);
-        open = false;
-    }
     void line(double x, double y) {
         g->segments.push_back({cx, cy, 0.5 * (cx + x), 0.5 * (cy + y), x, y});
         cx = x;
@@ -97,28 +95,71 @@ struct Decomposer {
     double Y(const FT_Vector* v) const { return py + scale * static_cast<double>(v->y); }
 };
 
-int move_to(const FT_Vector* to, void* user) {
-    auto& d = *static_cast<Decomposer*>(user);
-    d.close();
-    d.cx = d.sx = d.X(to);
-    d.cy = d.sy = d.Y(to);
-    d.open = true;
-    return 0;
-}
-int line_to(const FT_Vector* to, void* user) {
-    auto& d = *static_cast<Decomposer*>(user);
-    d.line(d.X(to), d.Y(to));
-    return 0;
-}
-int conic_to(const FT_Vector* c, const FT_Vector* to, void* user) {
-    auto& d = *static_cast<Decomposer*>(user);
-    d.conic(d.X(c), d.Y(c), d.X(to), d.Y(to));
-    return 0;
-}
-int cubic_to(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
-    auto& d = *static_cast<Decomposer*>(user);
-    d.cubic(d.X(c1), d.Y(c1), d.X(c2), d.Y(c2), d.X(to), d.Y(to));
-    return 0;
+// Every contour of the glyph's outline as segments (see the file comment for the rule).
+void decompose(const FT_Outline& outline, Decomposer& d) {
+    struct Point {
+        double x, y;
+        int kind; // 0 on the curve, 1 conic (quadratic) control, 2 cubic control
+    };
+    int first = 0;
+    for (int c = 0; c < outline.n_contours; ++c) {
+        const int last = outline.contours[c];
+        const int n = last - first + 1;
+        auto at = [&](int i) {
+            const FT_Vector& v = outline.points[first + i];
+            const char tag = outline.tags[first + i];
+            const int kind = (tag & 1) ? 0 : (tag & 2) ? 2 : 1;
+            return Point{d.X(&v), d.Y(&v), kind};
+        };
+        if (n < 2) {
+            first = last + 1;
+            continue;
+        }
+        int start = -1;
+        for (int i = 0; i < n && start < 0; ++i)
+            if (at(i).kind == 0) start = i;
+        std::vector<Point> list;
+        Point begin;
+        if (start < 0) {
+            // Only conic controls: the contour starts at the implied point between the last
+            // and the first.
+            const Point p0 = at(n - 1), p1 = at(0);
+            begin = Point{0.5 * (p0.x + p1.x), 0.5 * (p0.y + p1.y), 0};
+            for (int i = 0; i < n; ++i) list.push_back(at(i));
+        } else {
+            begin = at(start);
+            for (int k = 1; k < n; ++k) list.push_back(at((start + k) % n));
+        }
+        list.push_back(begin); // closed back to where it began
+        d.cx = d.sx = begin.x;
+        d.cy = d.sy = begin.y;
+        for (std::size_t i = 0; i < list.size();) {
+            const Point& p = list[i];
+            if (p.kind == 0) {
+                d.line(p.x, p.y);
+                ++i;
+            } else if (p.kind == 1) {
+                Point ctrl = p;
+                for (++i; i < list.size(); ++i) {
+                    const Point& q = list[i];
+                    if (q.kind == 0) {
+                        d.conic(ctrl.x, ctrl.y, q.x, q.y);
+                        ++i;
+                        break;
+                    }
+                    d.conic(ctrl.x, ctrl.y, 0.5 * (ctrl.x + q.x), 0.5 * (ctrl.y + q.y));
+                    ctrl = q;
+                }
+            } else {
+                // Cubic controls come in pairs followed by an on-curve point (CFF outlines).
+                const Point& c2 = list[i + 1]; // exists: the list ends on the curve
+                const Point& e = i + 2 < list.size() ? list[i + 2] : begin;
+                d.cubic(p.x, p.y, c2.x, c2.y, e.x, e.y);
+                i += 3;
+            }
+        }
+        first = last + 1;
+    }
 }
 
 std::string describe(std::uint32_t cp) {
@@ -144,11 +185,6 @@ TextLayout layout_text(const std::string& font_path, const std::string& utf8, do
     const double scale = 1.0 / units;
     const bool kerning = FT_HAS_KERNING(f.face);
     TextLayout out;
-    FT_Outline_Funcs funcs{};
-    funcs.move_to = move_to;
-    funcs.line_to = line_to;
-    funcs.conic_to = conic_to;
-    funcs.cubic_to = cubic_to;
     double pen_x = 0.0;
     FT_UInt previous = 0;
     for (std::size_t i = 0; i < code_points.size(); ++i) {
@@ -169,8 +205,7 @@ TextLayout layout_text(const std::string& font_path, const std::string& utf8, do
         const Vec3d shift = offset * static_cast<double>(i);
         auto g = std::make_shared<GlyphOutline>();
         Decomposer d{g.get(), scale, pen_x + shift.x, shift.y};
-        FT_Outline_Decompose(&slot->outline, &funcs, &d);
-        d.close();
+        decompose(slot->outline, d);
         g->even_odd = (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0;
         g->z0 = shift.z;
         g->z1 = shift.z + thickness;

@@ -370,12 +370,9 @@ TEST(PovRender, SolidsMatchPovRay) {
 TEST(PovRender, TextMatchesPovRay) {
     // text in timrom (kerning "AV", counters), cyrvetic (vector offset, non-uniform scale,
     // rotation), crystal lying flat, and a box with a text cut out of it (difference): both
-    // renderers read tests/data/pov/text.pov as it is. Curved outlines are not pixel-exact:
-    // POV-Ray's surface lies up to ~1e-3 em from the exact TrueType curve (straight-edged glyphs
-    // match pixel for pixel at 2000 px/em, curved ones differ by 1–2 px there; docs/povray-
-    // compat.md "text"), so edge pixels of curves differ. Measured at 160×120: RMSE 1.22e-3,
-    // 0.28 % of pixels over 1e-3; the tolerance is that, not the QA gate's 1e-3
-    // (scenes/qa/text.yaml meets the gate with straight-edged glyphs).
+    // renderers read tests/data/pov/text.pov as it is. Measured at 160×120: RMSE 9.3e-5, no
+    // pixel over 1e-3 (before the implied on-curve points were computed in double, font.cpp:
+    // RMSE 1.22e-3, 0.28 % of pixels over).
     const fs::path dir = scratch("text");
     const std::string scene = (k_data / "text.pov").string();
     ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
@@ -386,7 +383,7 @@ TEST(PovRender, TextMatchesPovRay) {
               0);
     const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
     const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
-    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1.6e-3});
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
