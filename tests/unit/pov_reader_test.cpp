@@ -376,6 +376,27 @@ TEST(PovRender, SolidsMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovRender, TextMatchesPovRay) {
+    // text in timrom (kerning "AV", counters), cyrvetic (vector offset, non-uniform scale,
+    // rotation), crystal lying flat, and a box with a text cut out of it (difference): both
+    // renderers read tests/data/pov/text.pov as it is. Measured at 160×120: RMSE 9.3e-5, no
+    // pixel over 1e-3 (before the implied on-curve points were computed in double, font.cpp:
+    // RMSE 1.22e-3, 0.28 % of pixels over).
+    const fs::path dir = scratch("text");
+    const std::string scene = (k_data / "text.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
 TEST(PovRender, CsgMatchesPovRay) {
     // intersection, difference, merge, inverse, clipped_by, a union inside an intersection and
     // texture inheritance: both renderers read tests/data/pov/csg.pov as it is. Measured at
