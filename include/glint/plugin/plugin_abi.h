@@ -30,7 +30,8 @@ namespace glint {
 //    Also: shadowless (fill) lights in Light and LightSample; the sky texture and the fog in
 //    ShadingScene.
 // 5: Ray::ray_class (objects hidden from camera, reflection or shadow rays);
-//    CreateContext::warnings (the image texture's unusable-cache warning).
+//    CreateContext::warnings (the image texture's unusable-cache warning); Texture::perturb
+//    and ParamSpec::texture_only (normal perturbation).
 #define GLINT_PLUGIN_ABI 5
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
