@@ -113,8 +113,10 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::text:
         // One Embree primitive per glyph: the BVH culls by each glyph's own box, so a ray near
         // a long string tests only the glyphs it passes, never the whole outline.
-        for (SolidShape& g : text_glyph_solids(shape, object_to_render))
+        for (SolidShape& g : text_glyph_solids(shape, object_to_render)) {
             set.solids.push_back(SolidRecord{std::move(g), shape.material});
+            set.solids.back().visibility = shape.visibility;
+        }
         return true;
     case ShapeKind::csg:
         add_csg(set, shape, object_to_render);

@@ -257,16 +257,18 @@ TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
 TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
     const std::string scene = "#version 3.7;\n"
                               "lathe { 0, y, 1 }\n"
-                              "sphere { 0, 1 no_shadow }\n"
+                              "sphere { 0, 1 double_illuminate }\n"
                               "lathe { 0, x, 1 }\n"
                               "rainbow { angle 42 }\n";
-    EXPECT_EQ(errors_of(scene),
-              (std::vector<std::string>{
-                  "t.pov:2:1: error: unsupported POV-Ray feature 'lathe' (2 uses, first here)",
-                  "t.pov:3:15: error: unsupported POV-Ray feature 'no_shadow' (1 use, first here)",
-                  "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
-                  "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
-                  "warning for each)"}));
+    EXPECT_EQ(
+        errors_of(scene),
+        (std::vector<std::string>{
+            "t.pov:2:1: error: unsupported POV-Ray feature 'lathe' (2 uses, first here)",
+            "t.pov:3:15: error: unsupported POV-Ray feature 'double_illuminate' (1 use, first "
+            "here)",
+            "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
+            "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
+            "warning for each)"}));
 }
 
 TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
@@ -283,8 +285,8 @@ TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
 
 TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     const fs::path dir = scratch("len");
-    const fs::path f =
-        write(dir, "l.pov", "#version 3.7;\nlathe { 0, y, 1 }\nsphere { 0, 1 no_shadow }\n");
+    const fs::path f = write(
+        dir, "l.pov", "#version 3.7;\nlathe { 0, y, 1 }\nsphere { 0, 1 double_illuminate }\n");
     PovOptions o;
     o.lenient = true;
     CapturingLogger log;
