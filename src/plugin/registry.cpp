@@ -192,13 +192,17 @@ std::vector<std::string> PluginRegistry::plugin_files() const {
             m_broken[dir] = e.diagnostics().front().message;
             continue;
         }
+        // Sorted within the folder only: the folders' order is the search order, so the first
+        // file of a type that all() loads is the one find() would load (a sort over every
+        // folder let /tmp/ci/build's hall.so shadow a $GLINT_PLUGIN_PATH copy in /tmp/glint-…).
+        const std::size_t first = files.size();
         for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
             const std::filesystem::path& p = entry.path();
             if (p.extension() == ".so" && is_type_name(p.stem().string()))
                 files.push_back(p.string());
         }
+        std::sort(files.begin() + static_cast<std::ptrdiff_t>(first), files.end());
     }
-    std::sort(files.begin(), files.end());
     return files;
 }
 

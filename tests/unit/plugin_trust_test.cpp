@@ -167,3 +167,24 @@ TEST(PluginTrust, AFileOthersCanWriteOrOwnIsRefused) {
               "folder \"" +
                   dir.string() + "\": owned by user 4321, not by you or root; " + k_rule);
 }
+
+TEST(PluginTrust, ListingLoadsEachTypeFromTheFirstFolderInSearchOrder) {
+    // A folder searched first whose path sorts after the built-in one: listing every plugin must
+    // load its copy of hall, as a scene naming hall would (a sort over all folders' files once
+    // let the built-in copy win whenever its path sorted first, as in a CI clone under /tmp).
+    const fs::path first = fs::path(k_plugins).parent_path() / "zz-searched-first";
+    fs::remove_all(first);
+    fs::create_directories(first);
+    fs::permissions(first, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                               fs::perms::others_read | fs::perms::others_exec);
+    fs::copy_file(k_plugins + "/hall.so", first / "hall.so");
+    PluginRegistry listing({first.string(), k_plugins});
+    const std::vector<const PluginInfo*> all = listing.all();
+    std::string file;
+    for (const PluginInfo* info : all)
+        if (info->kind == PluginKind::material && info->type == "hall") file = info->file;
+    EXPECT_EQ(file, (first / "hall.so").string());
+    PluginRegistry scene({first.string(), k_plugins});
+    EXPECT_EQ(scene.find(PluginKind::material, "hall")->file, (first / "hall.so").string());
+    fs::remove_all(first);
+}
