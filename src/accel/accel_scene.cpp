@@ -199,6 +199,10 @@ void init_context(accel::IntersectContext& ctx, const Ray& ray) {
     ctx.sight = visibility_bit(ray.ray_class);
     ctx.pass_transmissive = false;
     ctx.met_transmissive = false;
+    // Only rays from no surface: a secondary ray's exact origin lies on the surface it leaves,
+    // where its float origin is offset off it (ray.cpp), and the callbacks' self-hit rules are
+    // made for the offset origin.
+    ctx.exact = ray.has_precise && !ray.origin_primitive.valid() ? &ray : nullptr;
 }
 
 } // namespace
@@ -227,7 +231,15 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     // Solids: the crossing Embree reported, found again in double along (o, d) — the one nearest
     // its float t, the surface the ray leaves excluded — for its double t and normal.
     std::optional<SolidCrossing> solid_hit;
-    if (rh.hit.geomID == k_solid_geom) {
+    const bool exact_callback = ray.has_precise && !ray.origin_primitive.valid() && !to_object;
+    if (rh.hit.geomID == k_solid_geom && exact_callback) {
+        // The callback decided along this same exact ray (callback_ray): its first crossing past
+        // tnear is the one reported, also when a chord is shorter than the float t's rounding.
+        const FirstCrossing first =
+            solid_first_crossing(set->solids[rh.hit.primID].shape, o, d,
+                                 std::nextafter(double(ray.tnear), -INFINITY), INFINITY, false);
+        if (first.found) solid_hit = first.at;
+    } else if (rh.hit.geomID == k_solid_geom) {
         const bool self = ray.origin_primitive == hit.primitive;
         const CrossingList all = solid_crossings(set->solids[rh.hit.primID].shape, o, d);
         int skip = -1;

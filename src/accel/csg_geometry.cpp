@@ -43,8 +43,8 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         from_surface ? reinterpret_cast<const IntersectContext*>(context)->skip_part : k_no_leaf;
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;
-        const Vec3d o = ray_origin(rays, n, i);
-        const Vec3d d = ray_direction(rays, n, i);
+        Vec3d o, d;
+        callback_ray(context, rays, n, i, o, d);
         float& tfar = RTCRayN_tfar(rays, n, i);
         const auto hit = record.tree.intersect(o, d, RTCRayN_tnear(rays, n, i), tfar, origin_leaf,
                                                from_surface ? csg_origin_error(o) : 0.0);

@@ -20,6 +20,12 @@ struct IntersectContext {
     // is noted.
     bool pass_transmissive;
     bool met_transmissive;
+    // The query's double-precision ray, for rays that start at no surface (camera rays): the
+    // callbacks then decide hits along it rather than along its float rounding, so which of two
+    // surfaces an edge-aimed ray meets does not depend on the rounding of its direction
+    // (numerics.md §1 on double-precision intersection; docs/extremes.md, "Rays aimed exactly
+    // at an edge").
+    const Ray* exact;
 };
 
 // In an occlusion probe, a hit on a transmitting surface is noted and ignored.
@@ -71,6 +77,20 @@ inline Vec3d ray_origin(RTCRayN* rays, unsigned n, unsigned i) {
 }
 inline Vec3d ray_direction(RTCRayN* rays, unsigned n, unsigned i) {
     return Vec3d(RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i));
+}
+
+// Ray i as the callbacks intersect it: the exact ray when the query carries one and Embree hands
+// it over untransformed (a single ray, not inside an instance), else Embree's float ray in double.
+inline void callback_ray(const RTCIntersectContext* context, RTCRayN* rays, unsigned n, unsigned i,
+                         Vec3d& o, Vec3d& d) {
+    const Ray* exact = reinterpret_cast<const IntersectContext*>(context)->exact;
+    if (exact && n == 1 && context->instID[0] == RTC_INVALID_GEOMETRY_ID) {
+        o = exact->precise_origin;
+        d = exact->precise_direction;
+        return;
+    }
+    o = ray_origin(rays, n, i);
+    d = ray_direction(rays, n, i);
 }
 
 // Records a user-geometry hit for ray i: its geometric normal, the (u, v) the geometry passes

@@ -82,8 +82,13 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
     for (unsigned i = 0; i < n; ++i) {
         if (!valid[i]) continue;
-        const Vec3d o = ray_origin(rays, n, i);
-        const Vec3d d = ray_direction(rays, n, i);
+        Vec3d o, d;
+        if constexpr (single) {
+            o = ray_origin(rays, n, i);
+            d = ray_direction(rays, n, i);
+        } else {
+            callback_ray(context, rays, n, i, o, d);
+        }
         float& tfar = RTCRayN_tfar(rays, n, i);
         double tnear = RTCRayN_tnear(rays, n, i);
         if (from_surface) {

@@ -4,6 +4,8 @@
 // box is this box under its transform (solid.cpp).
 #include "solid_kinds.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace glint::solid_detail {
@@ -33,7 +35,15 @@ void box_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Crossing
         }
     }
     // An empty or single-point interval (the line touching an edge or corner) is no crossing.
-    if (in_axis < 0 || !(t_in < t_out)) return;
+    // Each slab distance (a - o)·(1/d) carries at most 3 rounding errors (subtraction,
+    // reciprocal, product: |δt| ≤ 3u|t| to first order, Higham, "Accuracy and Stability of
+    // Numerical Algorithms", 2nd ed., §2.2), so an interval no longer than both ends' bounds
+    // together cannot be told from a touch. A ray aimed exactly at an edge then misses the box
+    // whatever the rounding, as in POV-Ray (measured: a box whose bottom edge a camera ray meets
+    // exactly is not hit; the same box lowered by 1e-12 is).
+    constexpr double u = std::numeric_limits<double>::epsilon() / 2.0;
+    if (in_axis < 0 || !(t_out - t_in > 6.0 * u * std::max(std::fabs(t_in), std::fabs(t_out))))
+        return;
     Vec3d n_in(0.0), n_out(0.0);
     n_in[in_axis] = d[in_axis] > 0.0 ? -1.0 : 1.0; // entering through the face d points into
     n_out[out_axis] = d[out_axis] > 0.0 ? 1.0 : -1.0;

@@ -57,6 +57,44 @@ TEST(Solids, BoxSilhouetteSweepFlipsOnceAtTheTopFace) {
     }
 }
 
+TEST(Solids, CameraRaysAimedExactlyAtABoxEdgeMeetTheFloorItStandsOn) {
+    // A box standing on the plane y = 0, seen from (0, 20, −30): rays aimed at points of its
+    // bottom front edge (x, 0, −6) meet the box and the floor at the same t in exact arithmetic.
+    // The ray only touches the box there, so it is the floor that is hit, for every x, as in
+    // POV-Ray; without the floor the rays miss, and a box lowered by 1e-9 (no floor) is entered
+    // through its front face by all of them. Before the exact camera ray reached the callbacks,
+    // the rounding of the float direction put about half of these rays inside the box
+    // (incdemo/metals; docs/extremes.md "Rays aimed exactly at an edge").
+    struct Case {
+        bool floor;
+        double drop;
+    };
+    for (const Case c : {Case{true, 0.0}, Case{false, 0.0}, Case{false, 1e-9}}) {
+        auto rs = scene_with(std::string(c.floor ? "{type: plane, point: [0, 0, 0]}, " : "") +
+                             "{type: box, corner1: " + v3(-10, -c.drop, -6) +
+                             ", corner2: " + v3(10, 2 - c.drop, -4) + "}");
+        RayCounters counters;
+        const Vec3d eye(0, 20, -30);
+        for (int k = -40; k <= 40; ++k) {
+            const Vec3d target(0.2 * k + 0.001 * k * k, 0, -6);
+            const Hit h =
+                rs->accel->intersect(ray_from(eye, (target - eye).normalized()), counters);
+            const std::string where = "x " + std::to_string(target.x) + " floor " +
+                                      std::to_string(c.floor) + " drop " + std::to_string(c.drop);
+            if (!c.floor && c.drop == 0.0) {
+                EXPECT_FALSE(h.valid()) << where;
+                continue;
+            }
+            ASSERT_TRUE(h.valid()) << where;
+            const Vec3d normal = c.floor ? Vec3d(0, 1, 0) : Vec3d(0, 0, -1);
+            EXPECT_EQ(to_double(h.geometric_normal), normal) << where;
+            EXPECT_NEAR(h.precise_position.x, target.x, 1e-9) << where;
+            EXPECT_NEAR(h.precise_position.y, 0.0, 1e-9) << where;
+            EXPECT_NEAR(h.precise_position.z, -6.0, 1e-9) << where;
+        }
+    }
+}
+
 TEST(Solids, BoxChordsFromItsSurfaceAtAnyDistance) {
     // A cube of side 2, 5, 1e2 and 1e4 from the camera: rays leaving a hit on its front face
     // inward reach another face on the exact line from the exact hit point; outward rays escape.

@@ -644,19 +644,18 @@ TEST_P(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
 
 INSTANTIATE_TEST_SUITE_P(
     Examples, PovSamples,
-    testing::Values("advanced/cliche/sign.pov", "advanced/float5.pov", "advanced/sombrero.pov",
-                    "animations/ambient/ambient.pov", "animations/quilted/plotqlt.pov",
-                    "animations/reflection/reflection.pov", "camera/perspective.pov",
-                    "camera/shear.pov", "incdemo/chars.pov", "incdemo/colors.pov",
-                    "incdemo/debug.pov", "incdemo/finish.pov", "incdemo/i_internal.pov",
-                    "incdemo/shapes2.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
-                    "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
-                    "language/macros/local.pov", "language/macros/macro1.pov",
-                    "language/macros/macro2.pov", "language/macros/macro3.pov",
-                    "lights/fillite.pov", "lights/parallel_lights.pov", "objects/ttf1.pov",
-                    "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
-                    "templates/Basic_Scenes/pure_white_background.pov",
-                    "textures/pigments/spiral1a.pov"),
+    testing::Values(
+        "advanced/cliche/sign.pov", "advanced/float5.pov", "advanced/sombrero.pov",
+        "animations/ambient/ambient.pov", "animations/quilted/plotqlt.pov",
+        "animations/reflection/reflection.pov", "camera/perspective.pov", "camera/shear.pov",
+        "incdemo/chars.pov", "incdemo/colors.pov", "incdemo/debug.pov", "incdemo/finish.pov",
+        "incdemo/i_internal.pov", "incdemo/metals/brasses.pov", "incdemo/metals/golds.pov",
+        "incdemo/shapes2.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
+        "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
+        "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
+        "language/macros/macro3.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
+        "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "templates/Basic_Scenes/pure_white_background.pov", "textures/pigments/spiral1a.pov"),
     [](const testing::TestParamInfo<const char*>& scene) {
         std::string name = scene.param;
         for (char& c : name)
