@@ -203,6 +203,8 @@ void init_context(accel::IntersectContext& ctx, const Ray& ray) {
     // where its float origin is offset off it (ray.cpp), and the callbacks' self-hit rules are
     // made for the offset origin.
     ctx.exact = ray.has_precise && !ray.origin_primitive.valid() ? &ray : nullptr;
+    ctx.best_t = std::numeric_limits<double>::infinity();
+    ctx.best_tf = std::numeric_limits<float>::quiet_NaN(); // equal to no tfar
 }
 
 } // namespace

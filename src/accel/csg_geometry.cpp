@@ -46,16 +46,15 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         Vec3d o, d;
         callback_ray(context, rays, n, i, o, d);
         float& tfar = RTCRayN_tfar(rays, n, i);
-        const auto hit = record.tree.intersect(o, d, RTCRayN_tnear(rays, n, i), tfar, origin_leaf,
+        const double limit = occlusion ? double(tfar) : search_limit(context, n, tfar);
+        const auto hit = record.tree.intersect(o, d, RTCRayN_tnear(rays, n, i), limit, origin_leaf,
                                                from_surface ? csg_origin_error(o) : 0.0);
         if (!hit) continue;
         if constexpr (occlusion) {
             if (passes_through(context, record.transmissive)) continue;
             tfar = -std::numeric_limits<float>::infinity();
         } else {
-            const float tf = static_cast<float>(hit->t);
-            if (!(tf <= tfar)) continue;
-            tfar = tf;
+            if (!take_nearer(context, n, hit->t, tfar)) continue;
             // u carries the leaf, exact in a float below 2^24 (a tree holds far fewer).
             write_hit(hits, n, i, hit->normal, static_cast<float>(hit->leaf), 0.0f, prim_id,
                       geom_id, context);

@@ -6,6 +6,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+
 namespace glint::accel {
 
 struct IntersectContext {
@@ -26,6 +28,10 @@ struct IntersectContext {
     // (numerics.md §1 on double-precision intersection; docs/extremes.md, "Rays aimed exactly
     // at an edge").
     const Ray* exact;
+    // The last analytic hit a callback accepted for a single ray: its double distance, and the
+    // float one it gave Embree.
+    double best_t;
+    float best_tf;
 };
 
 // In an occlusion probe, a hit on a transmitting surface is noted and ignored.
@@ -91,6 +97,33 @@ inline void callback_ray(const RTCIntersectContext* context, RTCRayN* rays, unsi
     }
     o = ray_origin(rays, n, i);
     d = ray_direction(rays, n, i);
+}
+
+// How far a closest-hit callback looks, in double: up to the double distance of the analytic hit
+// that set tfar when one did (its float may have rounded below it, which would hide a surface
+// in front of it at the same float distance), else up to tfar.
+inline double search_limit(const RTCIntersectContext* context, unsigned n, float tfar) {
+    const auto* ctx = reinterpret_cast<const IntersectContext*>(context);
+    if (n == 1 && ctx->best_tf == tfar) return std::max(ctx->best_t, double(tfar));
+    return tfar;
+}
+
+// Whether a closest-hit callback takes a hit at double distance t, and if so lowers tfar to it.
+// Hits reach Embree as float distances, so two surfaces closer than a float ulp of t (7.6e-6 at
+// t = 100) tie there; a tie with the analytic hit accepted last is settled by the double
+// distances, so the nearer surface is kept whatever order Embree visits them in (issue 17;
+// docs/extremes.md, "Nearly coincident surfaces"). Packets (n > 1) keep the float rule.
+inline bool take_nearer(RTCIntersectContext* context, unsigned n, double t, float& tfar) {
+    const float tf = static_cast<float>(t);
+    if (!(tf <= tfar)) return false;
+    auto* ctx = reinterpret_cast<IntersectContext*>(context);
+    if (n == 1) {
+        if (tf == tfar && ctx->best_tf == tfar && !(t < ctx->best_t)) return false;
+        ctx->best_t = t;
+        ctx->best_tf = tf;
+    }
+    tfar = tf;
+    return true;
 }
 
 // Records a user-geometry hit for ray i: its geometric normal, the (u, v) the geometry passes

@@ -43,15 +43,14 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
         if (from_surface) tnear = solid_surface_tnear(tnear, o, d);
         // Embree's tnear is inclusive; (tnear, tfar] differs from it only at t = tnear exactly.
         const FirstCrossing hit = solid_first_crossing(
-            record.shape, o, d, std::nextafter(tnear, -INFINITY), tfar, from_surface);
+            record.shape, o, d, std::nextafter(tnear, -INFINITY),
+            occlusion ? double(tfar) : search_limit(context, n, tfar), from_surface);
         if (!hit.found) continue;
         if constexpr (occlusion) {
             if (passes_through(context, record.transmissive)) continue;
             tfar = -std::numeric_limits<float>::infinity();
         } else {
-            const float tf = static_cast<float>(hit.at.t);
-            if (!(tf <= tfar)) continue;
-            tfar = tf;
+            if (!take_nearer(context, n, hit.at.t, tfar)) continue;
             write_hit(hits, n, i, hit.at.normal, 0.0f, 0.0f, prim_id, geom_id, context);
         }
     }

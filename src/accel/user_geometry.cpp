@@ -102,17 +102,15 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
             t = Shape::intersect_float(record, to_float(o), to_float(d), static_cast<float>(tnear),
                                        tfar, from_surface);
         else
-            t = Shape::intersect(record, o, d, tnear, tfar, from_surface);
+            t = Shape::intersect(record, o, d, tnear,
+                                 occlusion ? double(tfar) : search_limit(context, n, tfar),
+                                 from_surface);
         if (!std::isfinite(t)) continue;
         if constexpr (occlusion) {
             if (passes_through(context, record.transmissive)) continue;
             tfar = -std::numeric_limits<float>::infinity();
         } else {
-            // Hits are exchanged as float; keep the nearest float at or above the double t so a
-            // later candidate at the same float distance does not replace this one spuriously.
-            const float tf = static_cast<float>(t);
-            if (!(tf <= tfar)) continue;
-            tfar = tf;
+            if (!take_nearer(context, n, t, tfar)) continue;
             const Vec3d ng = Shape::normal_at(record, o, d, t);
             write_hit(hits, n, i, ng, 0.0f, 0.0f, prim_id, geom_id, context);
         }

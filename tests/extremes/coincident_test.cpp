@@ -156,3 +156,31 @@ TEST(Coincident, ThinGlassShellIsCrossedInOrder) {
     EXPECT_EQ(leaks(shell(1e-6, 1.5)), 0);
     // Not resolved (documented in docs/extremes.md, not asserted): a 1e-6 gap seen from 4.
 }
+
+TEST(Coincident, ShellOneMicronInsideAnotherIsHiddenFromACameraFarAway) {
+    // issue 17: two opaque concentric spheres, radii 1 and 1 − 1e-6, seen from 100. Along every
+    // ray through the inner disk the two hits are 1e-6 to 2e-5 apart in t, near a float ulp of
+    // t (7.6e-6), so many round to the same float distance; the callbacks must
+    // keep the nearer one in double, not the one Embree happens to visit last. Every pixel on
+    // the spheres shows the outer, red one, in both orders of the shapes list.
+    for (const bool inner_first : {false, true}) {
+        const std::string outer = "  - {type: sphere, center: [0, 0, 0], radius: 1, "
+                                  "material: red}\n";
+        const std::string inner = "  - {type: sphere, center: [0, 0, 0], radius: 0.999999, "
+                                  "material: green}\n";
+        const Film f = render_yaml("glint: 1\nimage: {resolution: [32, 32]}\n"
+                                   "camera: {position: [0, 0, 100], look_at: [0, 0, 0], "
+                                   "fov: 1.3}\n" +
+                                   k_materials + "shapes:\n" +
+                                   (inner_first ? inner + outer : outer + inner))
+                           .film;
+        int red = 0, green = 0;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                red += f.pixel(x, y)[0] == 1.0f;
+                green += f.pixel(x, y)[1] > 0.0f;
+            }
+        EXPECT_EQ(green, 0) << "inner first " << inner_first;
+        EXPECT_GT(red, 32 * 32 / 2) << "inner first " << inner_first;
+    }
+}
