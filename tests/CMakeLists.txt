@@ -69,11 +69,15 @@ add_test(NAME plugin_docs_current
 find_program(POVRAY_EXECUTABLE povray REQUIRED)
 
 # A 4-frame × 4-tile job array and its merge on a real single-node Slurm cluster
-# (tools/local-slurm starts and stops it); merged frames must equal whole-frame renders.
-add_test(NAME slurm_farm
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/slurm_test.py ${CMAKE_SOURCE_DIR}
-                 $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/slurm-test)
-set_tests_properties(slurm_farm PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+# (tools/local-slurm starts and stops it); merged frames must equal whole-frame renders. Not in
+# the sanitizer build: it runs serially (84 s there, a tenth of that build's suite) and adds
+# only Slurm's plumbing to what the Farm tests already run under ASan (tiles, frames, merge).
+if(NOT GLINT_SANITIZE)
+  add_test(NAME slurm_farm
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/slurm_test.py ${CMAKE_SOURCE_DIR}
+                   $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/slurm-test)
+  set_tests_properties(slurm_farm PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+endif()
 add_test(NAME qa_povray
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/qa.py $<TARGET_FILE:glint>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/qa --scale 0.5 --threads 1)
