@@ -10,9 +10,25 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-set(GLINT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/glint/plugins)
+option(GLINT_PYTHON "Build the Python module (python/) when pybind11 is found" ON)
+
+# The build tree has the layout of an installed prefix (bin/, <libdir>/glint/plugins/,
+# share/glint/), so that glint finds its files relative to libglint_core.so the same way in both
+# (include/glint/core/install_paths.h).
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(GLINT_LIBRARY_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/glint)
+set(GLINT_PLUGIN_DIR ${GLINT_LIBRARY_DIR}/plugins)
+set(GLINT_DATA_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/glint)
+# Relative paths of the install layout, for RPATHs ($ORIGIN/...) and the data lookup.
+file(RELATIVE_PATH GLINT_LIB_FROM_BIN /p/${CMAKE_INSTALL_BINDIR} /p/${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH GLINT_DATA_FROM_LIBDIR /p/${CMAKE_INSTALL_LIBDIR}
+     /p/${CMAKE_INSTALL_DATADIR}/glint)
+# Installed folders are rwxr-xr-x whatever the umask: the plugin loader refuses a plugin folder
+# (or a folder above it) that its group or every user may write (src/plugin/plugin_trust.cpp).
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE
+    GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 include(cmake/Dependencies.cmake)
 
@@ -45,24 +61,29 @@ target_link_libraries(glint_core
   PRIVATE glint_warnings embree TBB::tbb yaml-cpp OpenEXR::OpenEXR PkgConfig::OCIO
           TinyGLTF::TinyGLTF Freetype::Freetype ${OSD_CPU_LIBRARY} ${CMAKE_DL_LIBS})
 target_include_directories(glint_core SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
+# For this one file, so that a change of layout recompiles nothing else.
+set_source_files_properties(src/core/install_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GLINT_DATA_FROM_LIBDIR=\"${GLINT_DATA_FROM_LIBDIR}\"")
 
 # OpenImageIO lives in a module loaded on first use (src/image/oiio/oiio_module.h says why):
 # lib/glint/glint_oiio.so, beside libglint_core.so.
 add_library(glint_oiio MODULE src/image/oiio/oiio_module.cpp)
 set_target_properties(glint_oiio PROPERTIES
-  PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/glint CXX_VISIBILITY_PRESET hidden)
+  PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${GLINT_LIBRARY_DIR} CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(glint_oiio PRIVATE glint_warnings OpenImageIO::OpenImageIO)
 
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(glint ${GLINT_CLI_SOURCES})
 target_include_directories(glint PRIVATE src)
 target_link_libraries(glint PRIVATE glint_core glint_warnings TBB::tbb)
+# The installed binary finds libglint_core.so with no LD_LIBRARY_PATH.
+set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/${GLINT_LIB_FROM_BIN}")
 
-# The OCIO config ships next to the binary so an installed or built glint finds it unaided.
+# The OCIO config ships in glint's data folder so an installed or built glint finds it unaided.
 add_custom_command(TARGET glint POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/glint/ocio
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GLINT_DATA_DIR}/ocio
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/config/ocio/config.ocio
-          ${CMAKE_BINARY_DIR}/share/glint/ocio/config.ocio)
+          ${GLINT_DATA_DIR}/ocio/config.ocio)
 file(MAKE_DIRECTORY ${GLINT_PLUGIN_DIR})
 
 # One shared library per plugin: plugins/<kind>/<type>.cpp -> lib/glint/plugins/<type>.so.
@@ -78,7 +99,7 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
                              GLINT_PLUGIN_TYPE_NAME="${type}")
   set_target_properties(glint_plugin_${type} PROPERTIES
     PREFIX "" OUTPUT_NAME ${type} LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_DIR}
-    CXX_VISIBILITY_PRESET hidden)
+    CXX_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN/../..")
   target_link_libraries(glint_plugin_${type} PRIVATE glint_core glint_warnings)
   if(type STREQUAL "image")
     target_link_libraries(glint_plugin_${type} PRIVATE OpenImageIO::OpenImageIO PkgConfig::OCIO)
@@ -90,6 +111,23 @@ add_dependencies(glint ${GLINT_PLUGIN_TARGETS} glint_oiio)
 # Speed/accuracy measurements of subdivision levels (docs/subdivision.md); not a test.
 add_executable(bench_subdiv tools/bench_subdiv.cpp)
 target_link_libraries(bench_subdiv PRIVATE glint_core glint_warnings)
+
+# The Python module (python/glint_module.cpp). Not in sanitizer builds: an extension loaded
+# into an uninstrumented python3 needs libasan preloaded, so tools/dev asan leaves it out.
+set(GLINT_PYTHON_BUILT OFF)
+if(GLINT_PYTHON AND NOT GLINT_SANITIZE)
+  add_subdirectory(python)
+endif()
+
+# cmake --install BUILD --prefix P: the standard layout (GNUInstallDirs). docs/install.md.
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS glint_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint)
+install(TARGETS ${GLINT_PLUGIN_TARGETS} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint/plugins)
+install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES config/ocio/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/glint/ocio)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 add_subdirectory(tests)

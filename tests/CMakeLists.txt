@@ -85,3 +85,23 @@ if(GLINT_SANITIZE)
   # off.
   set_tests_properties(qa_povray PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# cmake --install into a temporary prefix; the installed tree renders a scene with the source
+# and build trees hidden, bit-identical to the build tree (tests/install_test.py).
+set(_glint_install_test_python "")
+if(GLINT_PYTHON_BUILT)
+  set(_glint_install_test_python ${GLINT_PYTHON_INSTALL_DIR} ${GLINT_PYTHON_EXECUTABLE})
+endif()
+add_test(NAME install_tree
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/install_test.py ${CMAKE_COMMAND}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} $<TARGET_FILE:glint>
+                 ${CMAKE_INSTALL_LIBDIR} ${_glint_install_test_python})
+
+# The Python module against the CLI (tests/python/); not built in sanitizer builds.
+if(GLINT_PYTHON_BUILT)
+  add_test(NAME python_module
+           COMMAND ${GLINT_PYTHON_EXECUTABLE} -m unittest -v test_glint
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GLINT_BINARY=$<TARGET_FILE:glint>;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -9,6 +9,7 @@
 #include "presets_text.h"
 #include "stderr_logger.h"
 
+#include "glint/core/install_paths.h"
 #include "glint/image/compare.h"
 #include "glint/image/output.h"
 #include "glint/image/working_space.h"
@@ -16,6 +17,7 @@
 #include "glint/io/pov_import.h"
 #include "glint/plugin/registry.h"
 #include "glint/render/renderer.h"
+#include "glint/scene/image_overrides.h"
 #include "glint/scene/ir_yaml.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
@@ -34,17 +36,9 @@ namespace glint::cli {
 
 namespace {
 
-std::string executable_path() {
-    std::error_code ec;
-    return std::filesystem::read_symlink("/proc/self/exe", ec).string();
-}
-
-// The OCIO config: --ocio, else $OCIO, else the one shipped next to the binary.
+// The OCIO config: --ocio, else $OCIO, else the one installed with glint.
 std::string find_ocio_config(const Options& o) {
-    if (!o.ocio.empty()) return o.ocio;
-    if (const char* env = std::getenv("OCIO"); env && *env) return env;
-    const std::filesystem::path exe = executable_path();
-    return (exe.parent_path().parent_path() / "share/glint/ocio/config.ocio").string();
+    return ocio_config_path(o.ocio);
 }
 
 std::string default_output(const std::string& scene) {
@@ -65,7 +59,7 @@ std::string nonfinite_report(const RenderStats& st) {
 }
 
 int run_plugins(const Options& o) {
-    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    PluginRegistry registry(default_plugin_dirs());
     const std::string text = o.markdown ? plugin_markdown(registry)
                              : o.schema ? plugin_json_schema(registry, k_default_integrator)
                                         : plugin_listing(registry, o.scene);
@@ -86,7 +80,7 @@ int run_convert(const Options& o, StderrLogger& log) {
 }
 
 int run_export_pov(const Options& o, StderrLogger& log) {
-    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    PluginRegistry registry(default_plugin_dirs());
     const SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
     refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);
@@ -112,7 +106,7 @@ int run_import_pov(const Options& o, StderrLogger& log) {
     ir::NodePtr document = load_pov_file(o.scene, o.pov, &log, nullptr, &inputs);
     refuse_outputs_naming_inputs(inputs, o.outputs, "", {}, false);
     for (const std::string& assignment : o.overrides) apply_override(*document, assignment);
-    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    PluginRegistry registry(default_plugin_dirs());
     (void)validate_scene(*document, registry, ValidateOptions{&log, false});
     write_text_atomically(o.outputs[0], "# Imported by glint " GLINT_VERSION_STRING " from " +
                                             o.scene + " (glint import-pov)\n" +
@@ -123,7 +117,7 @@ int run_import_pov(const Options& o, StderrLogger& log) {
 
 int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     const auto load_start = std::chrono::steady_clock::now();
-    PluginRegistry registry(default_plugin_dirs(executable_path()));
+    PluginRegistry registry(default_plugin_dirs());
     SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
     const double load_seconds =
@@ -138,15 +132,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                  std::to_string(scene.lights.size()) + " lights)");
         return k_exit_ok;
     }
-    if (o.width) scene.image.width = *o.width;
-    if (o.height) scene.image.height = *o.height;
-    if (o.spp) scene.image.samples_per_pixel = *o.spp;
-    constexpr long long k_max_pixels = 1LL << 28; // the scene format's limit (validate.cpp)
-    if (static_cast<long long>(scene.image.width) * scene.image.height > k_max_pixels)
-        throw Error(ErrorKind::scene,
-                    "options --width/--height: " + std::to_string(scene.image.width) + "x" +
-                        std::to_string(scene.image.height) +
-                        " is too large (expected at most 2^28 pixels)");
+    apply_image_overrides(scene.image, ImageOverrides{o.width, o.height, o.spp},
+                          "options --width/--height");
 
     if (o.pixel) {
         const auto [px, py] = *o.pixel;

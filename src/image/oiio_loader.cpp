@@ -1,5 +1,6 @@
 // Loads glint_oiio.so on first use (see src/image/oiio/oiio_module.h for why it is separate).
 #include "glint/core/error.h"
+#include "glint/core/install_paths.h"
 #include "image/oiio/oiio_module.h"
 
 #include <dlfcn.h>
@@ -12,11 +13,7 @@ namespace {
 
 // The module sits in glint/ beside libglint_core.so, in the build tree and when installed.
 std::string module_path() {
-    Dl_info info{};
-    if (::dladdr(reinterpret_cast<void*>(&module_path), &info) == 0 || !info.dli_fname)
-        return "glint_oiio.so";
-    return (std::filesystem::path(info.dli_fname).parent_path() / "glint" / "glint_oiio.so")
-        .string();
+    return (std::filesystem::path(glint_library_dir()) / "glint_oiio.so").string();
 }
 
 const oiio_module::Functions* load(std::string& error) {

@@ -1,6 +1,7 @@
 #include "glint/plugin/registry.h"
 
 #include "glint/core/error.h"
+#include "glint/core/install_paths.h"
 #include "plugin/plugin_note.h"
 #include "plugin/plugin_trust.h"
 
@@ -252,7 +253,7 @@ std::vector<std::string> PluginRegistry::loaded_files() const {
     return m_load_order;
 }
 
-std::vector<std::string> default_plugin_dirs(const std::string& executable_path) {
+std::vector<std::string> default_plugin_dirs() {
     std::vector<std::string> dirs;
     if (const char* env = std::getenv("GLINT_PLUGIN_PATH"); env && *env) {
         std::string paths(env);
@@ -266,8 +267,7 @@ std::vector<std::string> default_plugin_dirs(const std::string& executable_path)
             start = colon + 1;
         }
     }
-    const std::filesystem::path exe(executable_path);
-    dirs.push_back((exe.parent_path().parent_path() / "lib" / "glint" / "plugins").string());
+    dirs.push_back(shipped_plugin_dir());
     return dirs;
 }
 

@@ -79,8 +79,8 @@ class PluginRegistry {
     mutable std::map<std::string, PluginKind> m_note_kind;        // file -> kind in its note
 };
 
-// The default plugin folders: $GLINT_PLUGIN_PATH (colon-separated) first, then
-// <folder of the executable>/../lib/glint/plugins.
-std::vector<std::string> default_plugin_dirs(const std::string& executable_path);
+// The default plugin folders: $GLINT_PLUGIN_PATH (colon-separated) first, then the plugins
+// built or installed with libglint_core.so (shipped_plugin_dir(), core/install_paths.h).
+std::vector<std::string> default_plugin_dirs();
 
 } // namespace glint
