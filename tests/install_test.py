@@ -20,6 +20,7 @@ python_dir = sys.argv[6] if len(sys.argv) > 7 else ""
 python = sys.argv[7] if len(sys.argv) > 7 else ""
 build_dir = os.path.realpath(build_dir)
 source_dir = os.path.realpath(source_dir)
+build_glint = os.path.realpath(build_glint)
 
 # A hall plastic with a checker texture (two plugins) and a PNG output (the OIIO module and the
 # OCIO config), 32x24.
@@ -75,15 +76,19 @@ try:
     check(installed_plugins == built_plugins and len(built_plugins) > 0,
           "installed plugins %s equal the built ones %s" % (installed_plugins, built_plugins))
     # No installed ELF file points into the build or source tree (RPATH/RUNPATH).
+    elf_files, pointing = 0, []
     for root, _, files in os.walk(prefix):
         for f in files:
             path = os.path.join(root, f)
             with open(path, "rb") as fh:
                 if fh.read(4) != b"\x7fELF":
                     continue
+            elf_files += 1
             dyn = run(["readelf", "-d", path]).stdout
-            check(build_dir not in dyn and source_dir not in dyn,
-                  "no build or source path in the dynamic section of " + os.path.relpath(path, prefix))
+            if build_dir in dyn or source_dir in dyn:
+                pointing.append(os.path.relpath(path, prefix))
+    check(elf_files > 3 and not pointing, "%d installed ELF files, none with a build or source "
+          "path in its dynamic section %s" % (elf_files, pointing))
     dyn = run(["readelf", "-d", os.path.join(prefix, "bin/glint")]).stdout
     check("$ORIGIN/../" + libdir in dyn, "bin/glint has an RPATH of $ORIGIN/../" + libdir)
 
@@ -133,7 +138,7 @@ cd '{work}' || exit 99
     if r.returncode == 0:
         for name in ("diff_exr.txt", "diff_png.txt"):
             text = open(os.path.join(work, name)).read()
-            check("max abs   0 0 0\n" in text, name + ": equal pixels\n" + text)
+            check("max abs   0 0 0\n" in text, name + ": " + text.split("\n")[1])
         listing = open(os.path.join(work, "plugins.txt")).read()
         for so in installed_plugins:
             check("(" + os.path.join(plugin_dir, so) + ")" in listing,
@@ -143,7 +148,8 @@ cd '{work}' || exit 99
         if python_dir:
             text = open(os.path.join(work, "python.txt")).read()
             check(text.startswith(os.path.join(prefix, python_dir)) and "bit-identical" in text,
-                  "installed Python module renders the build tree's pixels: " + text)
+                  "installed Python module renders the build tree's pixels: " +
+                  text.replace("\n", " "))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
