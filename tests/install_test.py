@@ -150,6 +150,40 @@ cd '{work}' || exit 99
             check(text.startswith(os.path.join(prefix, python_dir)) and "bit-identical" in text,
                   "installed Python module renders the build tree's pixels: " +
                   text.replace("\n", " "))
+
+    # Trust (src/plugin/plugin_trust.cpp): a root-owned tree serves every user, a user's own
+    # tree serves that user, a tree owned by someone else is refused. Needs root to switch users.
+    if os.geteuid() == 0 and shutil.which("setpriv"):
+        nobody = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+        os.chmod(tmp, 0o755)
+        user_work = os.path.join(tmp, "user-work")
+        os.makedirs(user_work)
+        shutil.copy(os.path.join(work, "scene.yaml"), user_work)
+        os.chown(user_work, 65534, 65534)
+        r = run(nobody + [os.path.join(prefix, "bin/glint"), "render", "scene.yaml", "-o",
+                          "user.exr", "-q"], cwd=user_work, env=env)
+        check(r.returncode == 0, "user 65534 renders from the root-owned tree: " + r.stderr.strip())
+        if r.returncode == 0:
+            d = run([build_glint, "diff", os.path.join(work, "build.exr"),
+                     os.path.join(user_work, "user.exr")]).stdout
+            check("max abs   0 0 0\n" in d, "user 65534's render equals the build tree's")
+        user_prefix = os.path.join(tmp, "user-prefix")
+        shutil.copytree(prefix, user_prefix, symlinks=True)
+        for root, dirs, files in os.walk(user_prefix):
+            for name in dirs + files + ["."]:
+                os.lchown(os.path.join(root, name), 65534, 65534)
+        user_plugins = os.path.join(user_prefix, libdir, "glint", "plugins")
+        r = run(nobody + [os.path.join(user_prefix, "bin/glint"), "render", "scene.yaml", "-o",
+                          "own.exr", "-q"], cwd=user_work, env=env)
+        check(r.returncode == 0 and os.path.isfile(os.path.join(user_work, "own.exr")),
+              "user 65534 renders from its own tree: " + r.stderr.strip())
+        r = run([os.path.join(user_prefix, "bin/glint"), "render", "scene.yaml", "-o",
+                 "refused.exr", "-q"], cwd=work, env=env)
+        refusal = 'plugin folder "%s": owned by user 65534, not by you or root' % user_plugins
+        check(r.returncode == 2 and refusal in r.stderr,
+              "root refuses user 65534's tree (exit %d): %s" % (r.returncode, r.stderr.strip()))
+    else:
+        print("note: not root, the trust cases with another user are skipped")
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
