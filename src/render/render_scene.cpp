@@ -27,34 +27,80 @@ bool is_degenerate(const std::vector<Vec3d>& v, const std::uint32_t* tri) {
     return !(e1.cross(e2).length() > 1e-12 * e1.length() * e2.length());
 }
 
-// The triangles without the degenerate ones. A mesh reports them once per shape; a polygon's
-// own triangulation can end with a zero-area ear when vertices lie on one edge (a square with an
-// edge midpoint), which is dropped without a word since the outline itself is fine.
-std::vector<std::uint32_t> proper_triangles(const ShapeDesc& shape,
-                                            std::vector<std::string>& warnings) {
+// Zero-area triangles per mesh, keyed by the shape's place in the scene ("s3": shapes[3],
+// "d1/0": definitions[1]'s first shape), so a definition committed for several instances
+// counts once. Reported as one warning (zero_area_warning).
+struct ZeroArea {
+    SourceLoc loc;
+    std::size_t skipped = 0, total = 0;
+};
+using ZeroAreaTally = std::map<std::string, ZeroArea>;
+
+// The triangles without the degenerate ones. A polygon's own triangulation can end with a
+// zero-area ear when vertices lie on one edge (a square with an edge midpoint), which is dropped
+// without a word since the outline itself is fine; a mesh's are counted in `tally`.
+std::vector<std::uint32_t> proper_triangles(const ShapeDesc& shape, const std::string& key,
+                                            ZeroAreaTally& tally) {
     std::vector<std::uint32_t> out;
-    std::size_t skipped = 0, first = 0;
+    std::size_t skipped = 0;
     const std::size_t count = shape.indices.size() / 3;
     for (std::size_t i = 0; i < count; ++i) {
         const std::uint32_t* tri = &shape.indices[3 * i];
         if (is_degenerate(shape.vertices, tri)) {
-            if (skipped++ == 0) first = i;
+            ++skipped;
             continue;
         }
         out.insert(out.end(), tri, tri + 3);
     }
     if (skipped > 0 && shape.kind == ShapeKind::mesh)
-        warnings.push_back(shape.loc.to_string() + ": mesh: " + std::to_string(skipped) + " of " +
-                           std::to_string(count) + " triangles have zero area and are skipped " +
-                           "(first: triangles[" + std::to_string(first) + "])");
+        tally.emplace(key, ZeroArea{shape.loc, skipped, count});
     return out;
+}
+
+// One warning for the whole scene, naming each mesh by where the scene writes it (its
+// file:line:col; a glTF file's meshes by the file): 98 meshes once gave 98 identical lines
+// that named internal triangle indices.
+void zero_area_warning(const ZeroAreaTally& tally, std::vector<std::string>& warnings) {
+    if (tally.empty()) return;
+    // Ordered by position in the scene (file, line, column) for a stable message.
+    std::map<std::tuple<std::string, int, int>, ZeroArea> by_place;
+    std::size_t skipped = 0;
+    for (const auto& [key, z] : tally) {
+        ZeroArea& p = by_place[{z.loc.file, z.loc.line, z.loc.column}];
+        p.loc = z.loc;
+        p.skipped += z.skipped;
+        p.total += z.total;
+        skipped += z.skipped;
+    }
+    auto counts = [](const ZeroArea& z) {
+        return std::to_string(z.skipped) + " of " + std::to_string(z.total) + " triangles";
+    };
+    if (by_place.size() == 1) {
+        const ZeroArea& z = by_place.begin()->second;
+        warnings.push_back(z.loc.to_string() + ": mesh: " + counts(z) +
+                           " have zero area and are skipped (they can never be hit)");
+        return;
+    }
+    constexpr std::size_t k_listed = 5;
+    std::string list;
+    std::size_t listed = 0;
+    for (const auto& [place, z] : by_place) {
+        (void)place;
+        if (listed++ == k_listed) break;
+        list += (list.empty() ? "" : "; ") + z.loc.to_string() + " (" + counts(z) + ")";
+    }
+    if (by_place.size() > k_listed)
+        list += "; and " + std::to_string(by_place.size() - k_listed) + " more";
+    warnings.push_back(std::to_string(skipped) + " triangles have zero area and are skipped " +
+                       "(they can never be hit), in " + std::to_string(by_place.size()) +
+                       " meshes: " + list);
 }
 
 // Adds one shape to `set` with its transform baked in, in double before rounding to float.
 // Returns false when the shape needs an instance instead (a sphere under a non-similarity
 // transform is an ellipsoid, which only its own object space can describe).
 bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render,
-               std::vector<std::string>& warnings) {
+               const std::string& key, ZeroAreaTally& zero_area) {
     const Mat4d normal_matrix = object_to_render.inverse();
     switch (shape.kind) {
     case ShapeKind::sphere: {
@@ -81,7 +127,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         SubdividedMesh refined;
         if (shape.subdivision) refined = subdivide(shape.vertices, shape.uvs, *shape.subdivision);
         const bool sub = shape.subdivision.has_value();
-        mesh.indices = sub ? std::move(refined.indices) : proper_triangles(shape, warnings);
+        mesh.indices = sub ? std::move(refined.indices) : proper_triangles(shape, key, zero_area);
         if (mesh.indices.empty()) return true; // nothing left to hit
         for (const Vec3d& v : sub ? refined.positions : shape.vertices)
             mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
@@ -147,6 +193,7 @@ void check_precision(const ShapeDesc& shape, const Mat4d& to_render,
 
 RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin) {
     RenderGeometry out;
+    ZeroAreaTally zero_area;
     // One prototype, in object space, per definition and the material and visibility that its
     // instances give it: instances that differ in neither share one Embree scene, and a
     // definition no instance places costs nothing.
@@ -156,34 +203,41 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
         const auto key = std::make_tuple(instance.definition, material, instance.visibility);
         if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
         GeometrySet proto;
-        for (ShapeDesc shape : scene.definitions[instance.definition].shapes) {
+        const auto& parts = scene.definitions[instance.definition].shapes;
+        for (std::size_t j = 0; j < parts.size(); ++j) {
+            ShapeDesc shape = parts[j];
             // The instance's material fills the parts that name none (docs "instance").
             if (instance.material_given) inherit_material(shape, instance.material);
             shape.visibility &= instance.visibility;
             // Validation rejected spheres that a definition's transform would make ellipsoids.
-            add_baked(proto, shape, shape.transform, out.warnings);
+            add_baked(proto, shape, shape.transform,
+                      "d" + std::to_string(instance.definition) + "/" + std::to_string(j),
+                      zero_area);
         }
         const auto index = static_cast<std::uint32_t>(out.prototypes.size());
         out.prototypes.push_back(std::move(proto));
         prototypes.emplace(key, index);
         return index;
     };
-    for (const ShapeDesc& shape : scene.shapes) {
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const ShapeDesc& shape = scene.shapes[i];
+        const std::string key = "s" + std::to_string(i);
         const Mat4d to_render = render_transform(shape.transform, render_origin);
         check_precision(shape, to_render, out.warnings);
         if (shape.kind == ShapeKind::instance) {
             out.instances.push_back(InstanceRecord{prototype_for(shape), to_render});
-        } else if (!add_baked(out.top, shape, to_render, out.warnings)) {
+        } else if (!add_baked(out.top, shape, to_render, key, zero_area)) {
             // A non-uniformly scaled sphere: its own prototype, placed by an instance.
             GeometrySet proto;
             ShapeDesc local = shape;
             local.transform = Mat4d();
-            add_baked(proto, local, local.transform, out.warnings);
+            add_baked(proto, local, local.transform, key, zero_area);
             out.instances.push_back(
                 InstanceRecord{static_cast<std::uint32_t>(out.prototypes.size()), to_render});
             out.prototypes.push_back(std::move(proto));
         }
     }
+    zero_area_warning(zero_area, out.warnings);
     return out;
 }
 

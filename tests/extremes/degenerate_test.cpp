@@ -1,5 +1,5 @@
 // Degenerate geometry (numerics.md §5, §7 case 26): zero-area, collinear and repeated-index mesh
-// triangles are skipped with one warning per mesh (they can never be hit properly and have no
+// triangles are skipped with one warning per scene (they can never be hit properly and have no
 // normal); polygons with zero area or a repeated vertex are rejected with a clear error;
 // pbrt-v4's Triangle.BadCases ray and a grazing ray past a thin sliver give no false hit.
 #include "extremes.h"
@@ -26,7 +26,7 @@ TEST(Degenerate, ZeroAreaMeshTrianglesAreSkippedWithOneWarning) {
     auto rs = test::render_scene(k_mesh);
     ASSERT_EQ(rs->warnings.size(), 1u);
     EXPECT_EQ(rs->warnings[0], "test.yaml:4:5: mesh: 3 of 4 triangles have zero area and are "
-                               "skipped (first: triangles[0])");
+                               "skipped (they can never be hit)");
     RayCounters counters;
     // Rays at the vertices and edge midpoints of the degenerate triangles hit nothing there:
     // the collinear one at z = −4 would be in front of the proper one.
@@ -47,12 +47,29 @@ TEST(Degenerate, ZeroAreaMeshTrianglesAreSkippedWithOneWarning) {
     EXPECT_NEAR(centre.position.z, -5.0f, 1e-5f);
 }
 
+TEST(Degenerate, ZeroAreaTrianglesOfManyMeshesGiveOneWarningByPosition) {
+    // Eleven meshes (lines 4-14), each with one collinear triangle of two: one warning with the
+    // total, the first five by position (lines 4-8: sorted as text, line 10 would come first)
+    // and how many more.
+    std::string scene = k_header + "shapes:\n";
+    for (int i = 0; i < 11; ++i)
+        scene += "  - {type: mesh, vertices: [[0, 0, -5], [1, 0, -5], [2, 0, -5], [0, 1, -5]], "
+                 "triangles: [[0, 1, 2], [0, 1, 3]]}\n";
+    auto rs = test::render_scene(scene);
+    ASSERT_EQ(rs->warnings.size(), 1u);
+    EXPECT_EQ(rs->warnings[0],
+              "11 triangles have zero area and are skipped (they can never be hit), in 11 meshes: "
+              "test.yaml:4:5 (1 of 2 triangles); test.yaml:5:5 (1 of 2 triangles); test.yaml:6:5 "
+              "(1 of 2 triangles); test.yaml:7:5 (1 of 2 triangles); test.yaml:8:5 (1 of 2 "
+              "triangles); and 6 more");
+}
+
 TEST(Degenerate, MeshOfOnlyDegenerateTrianglesRendersNothing) {
     auto rs = test::render_scene(k_header + "shapes: [{type: mesh, vertices: [[0, 0, -1], "
                                             "[1, 0, -1], [2, 0, -1]], triangles: [[0, 1, 2]]}]\n");
     ASSERT_EQ(rs->warnings.size(), 1u);
     EXPECT_EQ(rs->warnings[0], "test.yaml:3:10: mesh: 1 of 1 triangles have zero area and are "
-                               "skipped (first: triangles[0])");
+                               "skipped (they can never be hit)");
     const RenderResult r = render(*rs, RenderOptions{});
     EXPECT_EQ(nonfinite_values(r.film), 0u);
     for (float v : r.film.rgb) ASSERT_EQ(v, 0.0f);
@@ -109,7 +126,7 @@ TEST(Degenerate, PbrtBadCaseGivesNoFalseHit) {
                    "-56.2431908]], triangles: [[0, 1, 2]]}]\n");
     ASSERT_EQ(rs->warnings.size(), 1u);
     EXPECT_EQ(rs->warnings[0], "test.yaml:3:10: mesh: 1 of 1 triangles have zero area and are "
-                               "skipped (first: triangles[0])");
+                               "skipped (they can never be hit)");
     Ray ray = test::make_ray(Vec3f(-1081.47925f, 99.9999542f, 87.7701111f),
                              Vec3f(-32.1072998f, -183.355865f, -144.607635f));
     ray.tfar = 0.9999f;
