@@ -37,8 +37,10 @@ DiffTolerance read_tolerances(const std::string& path) {
     return t;
 }
 
+// JSON has no infinity or NaN (RFC 8259 §6): a value that is not finite is null. That is the
+// PSNR of identical images (infinite: no error at all), as README "glint diff" documents.
 std::string json_number(double v) {
-    if (!std::isfinite(v)) return v > 0 ? "1e999" : "null";
+    if (!std::isfinite(v)) return "null";
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.9g", v);
     return buf;
