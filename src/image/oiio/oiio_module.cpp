@@ -5,6 +5,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstdlib>
 #include <vector>
 
 namespace OIIO = OIIO_NAMESPACE;
@@ -13,8 +14,8 @@ namespace {
 
 using glint::oiio_module::ImagePixels;
 
-std::string encode_display(const std::string& format_path, int width, int height,
-                           const float* rgb, bool sixteen, int jpeg_quality,
+std::string encode_display(const std::string& format_path, int width, int height, const float* rgb,
+                           bool sixteen, int jpeg_quality,
                            const std::map<std::string, std::string>& attributes,
                            std::vector<unsigned char>& bytes) {
     auto out = OIIO::ImageOutput::create(format_path);
@@ -78,5 +79,10 @@ constexpr glint::oiio_module::Functions k_functions{glint::oiio_module::k_abi_ve
 
 extern "C" __attribute__((visibility("default"))) const glint::oiio_module::Functions*
 glint_oiio_module() {
+    // OpenImageIO prints "OIIO DEBUG: ..." lines on stderr when its global "debug" attribute is
+    // non-zero, its default in builds without NDEBUG (OpenImageIO PR #1251), e.g. for every
+    // rational attribute of an EXR it reads (issue #1790), and they leaked into glint's log.
+    // Off, unless asked for with OpenImageIO's own OPENIMAGEIO_DEBUG variable.
+    if (!std::getenv("OPENIMAGEIO_DEBUG")) OIIO::attribute("debug", 0);
     return &k_functions;
 }
