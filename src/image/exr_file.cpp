@@ -91,6 +91,23 @@ class FdOStream : public Imf::OStream {
     int m_errno = 0;
 };
 
+Imath::M44f to_m44f(const Mat4d& m) {
+    Imath::M44f out;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) out[i][j] = static_cast<float>(m[i][j]);
+    return out;
+}
+
+// The standard attributes that are set (ImfStandardAttributes.h): each with its own type.
+void add_standard_attributes(Imf::Header& header, const StandardAttributes& a) {
+    if (a.frames_per_second) Imf::addFramesPerSecond(header, Imf::Rational(*a.frames_per_second));
+    if (a.world_to_camera) Imf::addWorldToCamera(header, to_m44f(*a.world_to_camera));
+    if (a.world_to_ndc) Imf::addWorldToNDC(header, to_m44f(*a.world_to_ndc));
+    if (!a.cap_date.empty()) Imf::addCapDate(header, a.cap_date);
+    if (a.utc_offset) Imf::addUtcOffset(header, *a.utc_offset);
+    if (!a.owner.empty()) Imf::addOwner(header, a.owner);
+}
+
 } // namespace
 
 void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings) {
@@ -125,6 +142,7 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
                                                        V2f(0.15f, 0.06f), V2f(0.3127f, 0.3290f)));
     for (const auto& [key, value] : settings.attributes)
         header.insert(key, Imf::StringAttribute(value));
+    add_standard_attributes(header, settings.standard);
     FdOStream stream(fd, name);
     try {
         // OpenEXR's own pool: compression runs on it while this thread waits.

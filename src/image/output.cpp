@@ -112,6 +112,7 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         exr.half_float = settings.half_float;
         exr.threads = settings.threads;
         exr.window = window;
+        exr.standard = settings.standard;
         for (const auto& [key, value] : settings.metadata) exr.attributes["glint:" + key] = value;
         // --skip-existing and glint merge trust a frame that carries "complete"; a checkpoint
         // is marked as one instead and is never taken for a finished frame.

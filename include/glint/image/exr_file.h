@@ -4,6 +4,7 @@
 // OpenImageIO (with every codec Debian builds it with) takes about 0.3 s to load; see
 // docs/performance.md.
 #include "glint/image/film.h"
+#include "glint/image/standard_attributes.h"
 
 #include <map>
 #include <string>
@@ -17,6 +18,7 @@ struct ExrWriteSettings {
     int threads = 1;
     Region window; // the data window inside the film (the film is the display window)
     std::map<std::string, std::string> attributes; // string attributes, written as given
+    StandardAttributes standard;                   // those set are written with their types
 };
 
 // Writes the window of `film` to `file` (ZIP compression, Rec.709 chromaticities). Throws

@@ -6,6 +6,7 @@
 // a crash or a failed write (every write, fsync and close is checked) never leaves a
 // half-written image under the final name.
 #include "glint/image/film.h"
+#include "glint/image/standard_attributes.h"
 
 #include <map>
 #include <string>
@@ -24,6 +25,8 @@ struct OutputSettings {
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;
+    // EXR only: OpenEXR's standard attributes (framesPerSecond, worldToCamera, capDate, ...).
+    StandardAttributes standard;
     // Write only these pixels: EXR keeps the whole frame as its display window and this as its
     // data window (compositors place the tile unaided); other formats are cropped. Empty: all.
     Region window;
