@@ -1,4 +1,5 @@
 #include "farm.h"
+#include "stderr_logger.h"
 
 #include "glint/core/error.h"
 
@@ -210,29 +211,82 @@ long long peak_memory_bytes() {
     return static_cast<long long>(usage.ru_maxrss) * 1024; // Linux reports KiB
 }
 
-ProgressFormat parse_progress(const std::string& text) {
-    if (text == "auto") return isatty(STDOUT_FILENO) ? ProgressFormat::tty : ProgressFormat::alf;
-    if (text == "tty") return ProgressFormat::tty;
-    if (text == "alf") return ProgressFormat::alf;
-    if (text == "openjd") return ProgressFormat::openjd;
-    if (text == "json") return ProgressFormat::json;
-    if (text == "none") return ProgressFormat::none;
-    throw Error(ErrorKind::scene, "option --progress: unknown format \"" + text +
-                                      "\" (expected auto, tty, alf, openjd, json or none)");
+ProgressFormat parse_progress(const std::string& text, bool quiet, bool terminal) {
+    ProgressFormat f;
+    if (text == "auto")
+        f = terminal ? ProgressFormat::tty : ProgressFormat::none;
+    else if (text == "tty")
+        f = ProgressFormat::tty;
+    else if (text == "alf")
+        f = ProgressFormat::alf;
+    else if (text == "openjd")
+        f = ProgressFormat::openjd;
+    else if (text == "json")
+        f = ProgressFormat::json;
+    else if (text == "none")
+        f = ProgressFormat::none;
+    else
+        throw Error(ErrorKind::scene, "option --progress: unknown format \"" + text +
+                                          "\" (expected auto, tty, alf, openjd, json or none)");
+    return quiet && f == ProgressFormat::tty ? ProgressFormat::none : f;
 }
 
-ProgressReporter::ProgressReporter(ProgressFormat format, int frame, double interval_seconds)
-    : m_format(format), m_frame(frame), m_interval(interval_seconds), m_start(now_seconds()) {
+ProgressReporter::ProgressReporter(ProgressFormat format, std::vector<int> frames,
+                                   double interval_seconds)
+    : m_format(format), m_frames(std::move(frames)), m_interval(interval_seconds),
+      m_start(now_seconds()) {
+    if (m_frames.empty()) m_frames.push_back(0);
     m_last_time = m_start;
 }
 
+void ProgressReporter::begin_frame(std::size_t index) {
+    m_index = std::min(index, m_frames.size() - 1);
+    if (m_format != ProgressFormat::openjd) return;
+    std::printf("openjd_status: rendering frame %d (%zu of %zu)\n", m_frames[m_index], m_index + 1,
+                m_frames.size());
+    std::fflush(stdout);
+}
+
 void ProgressReporter::update(int done, int total) {
-    if (m_format == ProgressFormat::none || total <= 0) return;
-    const double pct = 100.0 * done / total;
+    if (total > 0) report(static_cast<double>(std::clamp(done, 0, total)) / total);
+}
+
+void ProgressReporter::end_frame() {
+    report(1.0);
+    if (m_bar_open) std::fprintf(stderr, "\n"); // the log's next line starts on its own line
+    m_bar_open = false;
+}
+
+void ProgressReporter::skip_frame(std::size_t index) {
+    m_index = std::min(index, m_frames.size() - 1);
+    if (m_format == ProgressFormat::openjd) {
+        std::printf("openjd_status: frame %d skipped, its outputs are complete (%zu of %zu)\n",
+                    m_frames[m_index], m_index + 1, m_frames.size());
+        std::fflush(stdout);
+    }
+    report(1.0);
+    if (m_bar_open) std::fprintf(stderr, "\n");
+    m_bar_open = false;
+}
+
+void ProgressReporter::fail(const std::string& message) {
+    if (m_bar_open) std::fprintf(stderr, "\n");
+    m_bar_open = false;
+    if (m_format != ProgressFormat::openjd) return;
+    // One line: the runtime matches "^openjd_fail: (.+)$" line by line.
+    std::printf("openjd_fail: %s\n", escape_control_characters(message).c_str());
+    std::fflush(stdout);
+}
+
+void ProgressReporter::report(double frame_fraction) {
+    if (m_format == ProgressFormat::none) return;
+    // The whole list is 100 %: frame k of n spans [k/n, (k+1)/n).
+    const double n = static_cast<double>(m_frames.size());
+    const double pct = std::min(100.0, 100.0 * (static_cast<double>(m_index) + frame_fraction) / n);
     const int whole = static_cast<int>(std::floor(pct));
     const double t = now_seconds();
-    if (whole <= m_last_percent && t - m_last_time < m_interval) return;
     if (whole < m_last_percent) return; // monotonic
+    if (whole == m_last_percent && t - m_last_time < m_interval) return;
     m_last_percent = whole;
     m_last_time = t;
     switch (m_format) {
@@ -241,6 +295,7 @@ void ProgressReporter::update(int done, int total) {
         std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "####################", 20 - filled, "",
                      whole);
         std::fflush(stderr);
+        m_bar_open = true;
         return;
     }
     case ProgressFormat::alf:
@@ -250,19 +305,18 @@ void ProgressReporter::update(int done, int total) {
         std::printf("openjd_progress: %.1f\n", pct);
         break;
     case ProgressFormat::json: {
+        // pct and eta_s are the whole process's; frame and frame_pct the current frame's.
         const double elapsed = t - m_start;
         const double eta = pct > 0 ? elapsed * (100.0 - pct) / pct : 0.0;
-        std::printf("{\"frame\": %d, \"pct\": %.1f, \"eta_s\": %.1f}\n", m_frame, pct, eta);
+        std::printf("{\"frame\": %d, \"frame_index\": %zu, \"frames\": %zu, \"frame_pct\": "
+                    "%.1f, \"pct\": %.1f, \"eta_s\": %.1f}\n",
+                    m_frames[m_index], m_index, m_frames.size(), 100.0 * frame_fraction, pct, eta);
         break;
     }
     case ProgressFormat::none:
         return;
     }
     std::fflush(stdout);
-}
-
-void ProgressReporter::finish() {
-    if (m_format == ProgressFormat::tty) std::fprintf(stderr, "\n");
 }
 
 double parse_duration(const std::string& text) {

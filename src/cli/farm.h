@@ -40,20 +40,37 @@ int thread_budget(std::optional<int> requested);
 long long peak_memory_bytes();
 
 enum class ProgressFormat { none, tty, alf, openjd, json };
-ProgressFormat parse_progress(const std::string& text); // auto|tty|alf|openjd|json|none
+// auto|tty|alf|openjd|json|none. auto is the bar when stderr (where the bar is drawn) is a
+// terminal and nothing otherwise: machine formats only when asked for (README "Farm"). -q
+// silences auto and tty; a machine format asked for by name stays, it is the job's protocol.
+ProgressFormat parse_progress(const std::string& text, bool quiet, bool terminal);
 
-// Monotonic progress about every 1 % (or every `interval` seconds): a bar on stderr for tty,
-// flushed lines on stdout otherwise.
+// Progress of one process over all its frames: 0 -> 100 % once for a frame list, monotonic,
+// a line about every whole percent (or every `interval` seconds): a bar on stderr for tty,
+// flushed lines on stdout otherwise. openjd also prints openjd_status lines (a frame starts or
+// is skipped) and openjd_fail (the error that ends the process): Open Job Description's stdout
+// messages "openjd_<kind>: <message>" (OpenJD sessions, ActionMonitoringFilter).
 class ProgressReporter {
   public:
-    ProgressReporter(ProgressFormat format, int frame, double interval_seconds = 10.0);
+    ProgressReporter(ProgressFormat format, std::vector<int> frames,
+                     double interval_seconds = 10.0);
+    // Frame `index` of the list starts (openjd: a status line).
+    void begin_frame(std::size_t index);
+    // `done` of `total` tiles of the current frame are finished.
     void update(int done, int total);
-    void finish();
+    // The current frame is finished, or was skipped (its outputs exist).
+    void end_frame();
+    void skip_frame(std::size_t index);
+    // The process fails with `message` (openjd: openjd_fail; the other formats print nothing).
+    void fail(const std::string& message);
 
   private:
+    void report(double frame_fraction);
     ProgressFormat m_format;
-    int m_frame;
+    std::vector<int> m_frames;
     double m_interval;
+    std::size_t m_index = 0;
+    bool m_bar_open = false;
     int m_last_percent = -1;
     double m_last_time = 0.0;
     double m_start = 0.0;

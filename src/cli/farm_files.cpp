@@ -3,6 +3,7 @@
 
 #include "farm.h"
 #include "glint/core/error.h"
+#include "glint/core/sha256.h"
 #include "glint/image/exr_file.h"
 #include "glint/image/output.h"
 #include "image/oiio/oiio_module.h"
@@ -70,6 +71,20 @@ bool is_complete_output(const std::string& path, int width, int height, const Re
     oiio_module::ImagePixels pixels;
     if (!oiio_functions().read(path, pixels).empty()) return false;
     return pixels.width == window.width() && pixels.height == window.height();
+}
+
+std::string content_sha256(const std::vector<std::string>& files) {
+    Sha256 all;
+    for (const std::string& file : files) {
+        std::ifstream in(file, std::ios::binary);
+        Sha256 one;
+        char buffer[1 << 16];
+        while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+            one.update(buffer, static_cast<std::size_t>(in.gcount()));
+        all.update(in.bad() || !in.eof() ? std::string("unreadable") : one.hex());
+        all.update("\n", 1);
+    }
+    return all.hex();
 }
 
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
@@ -146,7 +161,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
     if (tiles.empty()) throw Error(ErrorKind::scene, "glint merge: no tiles given");
     Film frame;
     std::vector<int> coverage;
-    std::string settings;
+    std::string settings, scene_sha256;
     for (const std::string& tile : tiles) {
         const ExrImage image = read_exr_file(tile);
         const Film& part = image.film;
@@ -162,6 +177,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
             frame = Film(part.width, part.height);
             coverage.assign(static_cast<std::size_t>(part.width) * part.height, 0);
             settings = s;
+            scene_sha256 = attribute(image, "glint:scene_sha256");
         } else if (part.width != frame.width || part.height != frame.height) {
             throw Error(ErrorKind::scene,
                         "tile \"" + tile + "\": belongs to a " + std::to_string(part.width) + "x" +
@@ -190,6 +206,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
     OutputSettings out;
     out.color.ocio_config = ocio_config;
     out.metadata = {{"frame_settings", settings}};
+    if (!scene_sha256.empty()) out.metadata["scene_sha256"] = scene_sha256;
     write_image(frame, output, out);
     log.info("merged " + std::to_string(tiles.size()) + " tiles into " + output);
     return 0;

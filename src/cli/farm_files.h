@@ -33,6 +33,12 @@ void write_stats(const std::string& path, int frame, int threads, const Region& 
                  double write_s, double total_s, const std::vector<std::string>& outputs,
                  double bare_embree_s = -1.0);
 
+// What identifies a scene for merging tiles and resuming checkpoints: SHA-256 (FIPS 180-4) over
+// the SHA-256 of each file's bytes, in order (the scene, its includes, glTF files, textures), so
+// the spelling of the paths does not matter and any change of content does. A file that cannot
+// be read contributes "unreadable".
+std::string content_sha256(const std::vector<std::string>& files);
+
 // glint merge -o FRAME TILE...: checks that the tiles come from one frame's render settings,
 // do not overlap and cover the frame, then writes it.
 int run_merge(const std::vector<std::string>& tiles, const std::string& output,

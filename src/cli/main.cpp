@@ -15,6 +15,7 @@
 #include "glint/io/pov_export.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/registry.h"
+#include "glint/render/camera_matrices.h"
 #include "glint/render/renderer.h"
 #include "glint/scene/ir_yaml.h"
 #include "glint/scene/loader.h"
@@ -25,7 +26,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <optional>
+#include <pwd.h>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -121,7 +125,32 @@ int run_import_pov(const Options& o, StderrLogger& log) {
     return k_exit_ok;
 }
 
-int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
+// OpenEXR's standard attributes for a frame rendered now by this user (ImfStandardAttributes.h):
+// the animation's rate, the camera, the local date and its offset from UTC, the owner.
+StandardAttributes standard_attributes(const CameraDesc& camera, double fps, int width,
+                                       int height) {
+    StandardAttributes a;
+    a.frames_per_second = fps;
+    const CameraMatrices m = camera_matrices(camera, width, height);
+    a.world_to_camera = m.world_to_camera;
+    a.world_to_ndc = m.world_to_ndc;
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    if (localtime_r(&now, &local)) {
+        char date[32];
+        std::strftime(date, sizeof date, "%Y:%m:%d %H:%M:%S", &local);
+        a.cap_date = date;
+        a.utc_offset = static_cast<float>(-local.tm_gmtoff); // UTC = local + utcOffset
+    }
+    if (const passwd* user = getpwuid(geteuid()); user && user->pw_name)
+        a.owner = user->pw_name;
+    else if (const char* name = std::getenv("USER"); name && *name)
+        a.owner = name;
+    return a;
+}
+
+int run_render(const Options& o, StderrLogger& log, SignalState& signals,
+               std::optional<ProgressReporter>& progress) {
     const auto load_start = std::chrono::steady_clock::now();
     PluginRegistry registry(default_plugin_dirs(executable_path()));
     SceneDesc scene =
@@ -208,7 +237,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     if (!region.empty() && (region.x1 > width || region.y1 > height))
         throw Error(ErrorKind::scene, "option --region: outside the " + std::to_string(width) +
                                           "x" + std::to_string(height) + " image");
-    const ProgressFormat progress_format = parse_progress(o.progress);
+    progress.emplace(parse_progress(o.progress, o.quiet, ::isatty(STDERR_FILENO) != 0),
+                     numbered ? frames : std::vector<int>{});
     const int threads = thread_budget(o.threads);
     const double time_limit = o.time_limit.empty() ? 0.0 : parse_duration(o.time_limit);
     const long long memory_limit = o.max_memory.empty() ? 0 : parse_bytes(o.max_memory);
@@ -275,7 +305,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     double build_seconds = seconds_since(build_start); // plugins, textures, Embree BVH
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
-    for (int frame : frames) {
+    const std::string scene_sha256 = content_sha256(scene.input_files);
+    CameraDesc frame_camera = scene.camera; // the frame's, for the EXR's standard attributes
+    for (std::size_t frame_index = 0; frame_index < frames.size(); ++frame_index) {
+        const int frame = frames[frame_index];
         current_frame = frame;
         if (signals.cancel.load()) {
             // A signal or a limit arrived while the previous frame's outputs were written: they
@@ -290,6 +323,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             SceneDesc frame_scene =
                 load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset, o.pov);
             frame_scene.image = scene.image;
+            frame_camera = frame_scene.camera;
             build_start = std::chrono::steady_clock::now();
             render_scene =
                 build_render_scene(frame_scene, registry, accel_options_for(frame_scene.quality),
@@ -310,14 +344,18 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
         };
         if (o.skip_existing && std::all_of(outs.begin(), outs.end(), complete)) {
             log.info("frame " + std::to_string(frame) + ": complete outputs exist, skipped");
+            progress->skip_frame(frame_index);
             continue;
         }
         const auto frame_start = std::chrono::steady_clock::now();
         // Everything that decides the pixels; tiles of one frame must agree on it to be merged.
-        std::string frame_settings = o.scene + " frame " + std::to_string(frame) + " " +
-                                     std::to_string(width) + "x" + std::to_string(height) +
-                                     " spp " + std::to_string(scene.image.samples_per_pixel) +
-                                     " seed " + std::to_string(o.seed.value_or(0));
+        // The scene is named by its content (its file, includes, glTF files and textures), not
+        // by the path as typed: ../s.yaml, /abs/s.yaml and a symlink to it are one scene.
+        std::string frame_settings = "scene sha256:" + scene_sha256 + " frame " +
+                                     std::to_string(frame) + " " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " spp " +
+                                     std::to_string(scene.image.samples_per_pixel) + " seed " +
+                                     std::to_string(o.seed.value_or(0));
         for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
         if (!o.preset.empty()) frame_settings += " --preset " + o.preset;
 
@@ -353,8 +391,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
             }
         }
         if (!ro.tiles_done) ro.tiles_done = &tiles_done;
-        ProgressReporter progress(progress_format, frame);
-        ro.progress = [&progress](int done, int total) { progress.update(done, total); };
+        progress->begin_frame(frame_index);
+        ro.progress = [&progress](int done, int total) { progress->update(done, total); };
         log.info("rendering " + o.scene + (numbered ? " frame " + std::to_string(frame) : "") +
                  " at " + std::to_string(width) + "x" + std::to_string(height) + ", " +
                  std::to_string(scene.image.samples_per_pixel) + " spp, " +
@@ -366,7 +404,6 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                 result = render(*render_scene, ro, &partial);
             } catch (const Error& e) {
                 if (e.kind() != ErrorKind::interrupted) throw;
-                progress.finish();
                 if (signals.signal.load() == SIGUSR1) {
                     // The renderer stops only with a tile left undone, so this is never the
                     // checkpoint of a finished frame.
@@ -386,7 +423,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                                         "; " + what_was_written(frame));
             throw;
         }
-        progress.finish();
+        progress->end_frame();
         if (signals.limit_hit.load()) throw limit_error(); // reached just as the render ended
         const RenderStats& st = result.stats;
         const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
@@ -430,6 +467,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
 
         settings.window = window;
         settings.threads = threads;
+        settings.standard = standard_attributes(frame_camera, scene.fps, width, height);
         settings.metadata = {{"scene", o.scene},
                              {"plugins", plugins},
                              {"spp", std::to_string(scene.image.samples_per_pixel)},
@@ -437,6 +475,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                              {"frame", std::to_string(frame)},
                              {"fps", std::to_string(scene.fps)},
                              {"frame_settings", frame_settings},
+                             {"scene_sha256", scene_sha256},
                              {"integrator", scene.integrator.type}};
         const auto write_start = std::chrono::steady_clock::now();
         decode_working_space(result.film, scene.image);
@@ -468,6 +507,15 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     return k_exit_ok;
 }
 
+// --progress openjd among the arguments, read before the options are parsed (they may be
+// the error being reported).
+bool asks_for_openjd(int argc, char** argv) {
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == "--progress" && std::string(argv[i + 1]) == "openjd")
+            return true;
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -477,6 +525,7 @@ int main(int argc, char** argv) {
     StderrLogger log(quiet);
     SignalState signals;
     install_signal_handlers(signals);
+    std::optional<ProgressReporter> progress; // set by run_render once --progress is known
     try {
         const Options o = parse_options(argc, argv);
         switch (o.command) {
@@ -503,18 +552,25 @@ int main(int argc, char** argv) {
             return run_merge(o.inputs, o.outputs[0], find_ocio_config(o), log);
         case Command::render:
         case Command::check:
-            return run_render(o, log, signals);
+            return run_render(o, log, signals, progress);
         }
     } catch (const Error& e) {
         for (const Diagnostic& d : e.diagnostics()) log.error(d.format());
         const std::size_t n = e.diagnostics().size();
         if (n > 1) log.error(std::to_string(n) + " errors");
+        // OpenJD's failure message: also when the error came before --progress was parsed.
+        if (!progress && asks_for_openjd(argc, argv))
+            progress.emplace(ProgressFormat::openjd, std::vector<int>{});
+        if (progress && n > 0)
+            progress->fail(e.diagnostics().front().format() +
+                           (n > 1 ? " (and " + std::to_string(n - 1) + " more errors)" : ""));
         // A signal that stopped the render: 128 + n, except SIGUSR1's resumable checkpoint.
         const int sig = signals.signal.load();
         if (e.kind() == ErrorKind::interrupted && sig != 0 && sig != SIGUSR1) return 128 + sig;
         return exit_code_for(e.kind());
     } catch (const std::exception& e) {
         log.error(std::string("error: internal: ") + e.what());
+        if (progress) progress->fail(std::string("error: internal: ") + e.what());
         return k_exit_render_failure;
     }
     return k_exit_ok;

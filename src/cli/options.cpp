@@ -100,8 +100,11 @@ Render farm:
   --region X0,Y0,X1,Y1  render only these pixels (half-open, top-left origin); EXR keeps the
                         whole frame as display window and the region as data window
   --tile K/N            tile K (0-based) of N horizontal bands; or --tiles CxR --tile K
-  --progress FORMAT     auto (bar on a terminal, else ALF lines), tty, alf (ALF_PROGRESS n%),
-                        openjd (openjd_progress: n.n), json, none; on stdout
+  --progress FORMAT     auto (a bar on stderr when it is a terminal, else nothing), tty, alf
+                        (ALF_PROGRESS n%), openjd (openjd_progress: n.n, openjd_status: and
+                        openjd_fail: lines), json (one object per line: frame, frame_pct,
+                        pct, eta_s), none. On stdout, flushed; one 0-100 % run over all the
+                        frames of the process. -q turns auto and tty off
   --stats FILE          per-frame JSON: version, seed, threads, region, times, rays, memory
   --skip-existing       skip frames whose outputs all read back complete (EXR: in full,
                         glint:complete, the frame's size; PNG/JPEG/TIFF: decode in full)
