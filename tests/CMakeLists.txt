@@ -25,7 +25,7 @@ file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
-                      OpenImageIO::OpenImageIO PkgConfig::OCIO TinyGLTF::TinyGLTF)
+                      OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OCIO TinyGLTF::TinyGLTF)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GLINT_BINARY="$<TARGET_FILE:glint>"
@@ -67,6 +67,12 @@ add_test(NAME plugin_docs_current
 # Image-diff QA against POV-Ray 3.7 at half resolution: every scene with the povray material
 # must match (99.5 % of pixels within 1e-3, RMSE <= 1e-3). The full report: tools/dev qa.
 find_program(POVRAY_EXECUTABLE povray REQUIRED)
+
+# The OpenJD job template and the Deadline plugin (tools/openjd, tools/deadline): their command
+# lines, substituted as the farm would, render a tiny scene and print the progress protocol.
+add_test(NAME farm_templates
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/farm_templates_test.py
+                 ${CMAKE_SOURCE_DIR} $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/farm-templates)
 
 # A 4-frame × 4-tile job array and its merge on a real single-node Slurm cluster
 # (tools/local-slurm starts and stops it); merged frames must equal whole-frame renders.

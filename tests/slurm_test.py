@@ -23,6 +23,11 @@ def main() -> int:
     scene = str(source / "tests" / "data" / "anim.yaml")
     size = ["--width", "96", "--height", "54"]
     passed = failed = 0
+    # Slurm's default job output is slurm-<job>.out in the job's working folder: none may
+    # appear in the source tree or in the folder this test runs in.
+    def stray_outputs():
+        return {str(p) for d in (source, pathlib.Path.cwd()) for p in d.glob("slurm-*.out")}
+    strays_before = stray_outputs()
     try:
         subprocess.run(local + ["up"], check=True, env=env)
         subprocess.run(tool + ["submit", scene, "--frames", "1-4", "--tiles", "2x2", "-o",
@@ -71,10 +76,15 @@ def main() -> int:
             passed += ok
             failed += not ok
             print(f"frame {frame}: merged tiles {'equal' if ok else 'DIFFER from'} the whole frame")
+        strays = sorted(stray_outputs() - strays_before)
+        ok = not strays
+        passed += ok
+        failed += not ok
+        print(f"no slurm-*.out outside the work folder: {ok} {strays}")
     finally:
         subprocess.run(local + ["down"], env=env)
     print(f"{passed} passed, {failed} failed")
-    return 0 if failed == 0 and passed == 5 else 1
+    return 0 if failed == 0 and passed == 6 else 1
 
 
 if __name__ == "__main__":
