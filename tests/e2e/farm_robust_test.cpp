@@ -2,6 +2,7 @@
 // trusts only outputs that read back complete; a damaged checkpoint is moved aside instead of
 // failing every retry; checkpoints are never taken for finished frames; a signal after a frame
 // was rendered no longer throws it away; a stop between frames says what was written.
+#include "glint/core/sha256.h"
 #include "glint/image/exr_file.h"
 
 #include "scratch_dir.h"
@@ -201,10 +202,18 @@ TEST(FarmRobust, CheckpointWithNonFinitePixelsIsRejected) {
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) film.set_pixel(x, y, Color(0.5f));
     film.set_pixel(3, 4, Color(std::numeric_limits<float>::infinity()));
+    // The settings name the scene by content: SHA-256 over its one input file's SHA-256.
+    std::ifstream in(scene, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    Sha256 file, all;
+    file.update(bytes.str());
+    all.update(file.hex() + "\n");
     ExrWriteSettings s;
-    s.attributes = {{"glint:checkpoint", "1"},
-                    {"glint:frame_settings", scene + " frame 0 16x16 spp 1 seed 0"},
-                    {"glint:tiles_done", "1"}};
+    s.attributes = {
+        {"glint:checkpoint", "1"},
+        {"glint:frame_settings", "scene sha256:" + all.hex() + " frame 0 16x16 spp 1 seed 0"},
+        {"glint:tiles_done", "1"}};
     write_exr_file(cp, film, s);
     std::string err;
     ASSERT_EQ(run("render " + scene + " --width 16 --height 16 --spp 1 --progress none " +
