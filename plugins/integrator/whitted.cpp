@@ -98,6 +98,16 @@ class WhittedIntegrator final : public Integrator {
         return trace(ray, scene, counters, 0, 1.0f, camera_media(scene));
     }
 
+    // Without `terms` this is radiance() exactly (the same intersect, then the same shading
+    // code): a render that asks for no Hall-term AOV pays nothing for them.
+    Color camera_radiance(const Ray& ray, const ShadingScene& scene, RayCounters& counters,
+                          bool& hit, HallTerms* terms) const override {
+        const Hit h = scene.queries->intersect(ray, counters);
+        hit = h.valid();
+        if (!terms) return shade<false>(ray, h, scene, counters, 0, 1.0f, camera_media(scene));
+        return shade<true>(ray, h, scene, counters, 0, 1.0f, camera_media(scene), 0, terms);
+    }
+
   private:
     // The media of the solids that contain the camera (usually none), outermost first.
     static MediumStack camera_media(const ShadingScene& scene) {
@@ -227,7 +237,10 @@ class WhittedIntegrator final : public Integrator {
             return light_in;
         }
         const Color& ambient() const override { return m_integrator.m_ambient; }
-        const LocalTerms& terms() const override { return m_integrator.m_terms.local; }
+        const LocalTerms& terms() const override { return *m_local; }
+        // The terms the material is asked for from here on (the Hall-term AOVs ask for one at
+        // a time; the answers stay cached, so no shadow ray is traced twice).
+        void set_terms(const LocalTerms* terms) { m_local = terms; }
 
       private:
         LightSample sample_light(std::size_t j) const {
@@ -244,6 +257,7 @@ class WhittedIntegrator final : public Integrator {
         const Interface& m_in;
         const MediumStack& m_media;
         RayCounters& m_counters;
+        const LocalTerms* m_local = &m_integrator.m_terms.local;
         std::uint32_t m_sampled = 0, m_shadowed = 0; // which cache entries are filled
         std::array<LightSample, k_cached> m_samples;
         LightSample m_uncached;
@@ -254,7 +268,18 @@ class WhittedIntegrator final : public Integrator {
     // rays; bounded separately to bound the recursion (see k_max_continued).
     Color trace(const Ray& ray, const ShadingScene& scene, RayCounters& counters, int depth,
                 float weight, const MediumStack& media, int continued = 0) const {
-        const Hit hit = scene.queries->intersect(ray, counters);
+        return shade<false>(ray, scene.queries->intersect(ray, counters), scene, counters, depth,
+                            weight, media, continued);
+    }
+
+    // The radiance along `ray`, which found `hit`. With Split, `split` also receives it by Hall
+    // term (docs/aovs.md): the local response asked one term at a time (it is linear in them:
+    // the material contract), each lobe's radiance by the lobe's kind, and the fog's own light;
+    // every part is attenuated and fogged as the whole is.
+    template <bool Split>
+    Color shade(const Ray& ray, const Hit& hit, const ShadingScene& scene, RayCounters& counters,
+                int depth, float weight, const MediumStack& media, int continued = 0,
+                HallTerms* split = nullptr) const {
         // The segment just travelled lies in the current medium.
         const Color along =
             media.current().attenuation(hit.valid() ? double(hit.t) : INFINITY, false);
@@ -262,9 +287,16 @@ class WhittedIntegrator final : public Integrator {
             return (ray.has_precise ? ray.precise_direction : to_double(ray.direction))
                 .normalized();
         };
-        if (!hit.valid())
-            return fogged((scene.sky ? scene.miss(direction()) : scene.background) * along, ray,
-                          hit, scene, media);
+        if (!hit.valid()) {
+            const Color seen =
+                fogged((scene.sky ? scene.miss(direction()) : scene.background) * along, ray, hit,
+                       scene, media);
+            if constexpr (Split) {
+                split->fill(Color(0.0f));
+                (*split)[static_cast<std::size_t>(HallTerm::background)] = seen;
+            }
+            return seen;
+        }
 
         const Vec3d d = direction();
         const Vec3f n = shading_normal_facing(hit, ray.direction); // the side the ray arrives on
@@ -279,6 +311,31 @@ class WhittedIntegrator final : public Integrator {
         HitLights lights(*this, scene, hit, in, media, counters);
         Lobes lobes;
         Color result = material.shade(shading, lights, lobes);
+        [[maybe_unused]] HallTerms parts;
+        if constexpr (Split) {
+            parts.fill(Color(0.0f));
+            const LocalTerms& on = m_terms.local;
+            const std::array<LocalTerms, 4> one = {
+                LocalTerms{on.ambient, false, false, false},
+                LocalTerms{false, on.diffuse, false, false},
+                LocalTerms{false, false, on.highlights, false},
+                LocalTerms{false, false, false, on.transmitted_highlights}};
+            // With every term off, what is left is the surface's own light (emission), which a
+            // material adds whatever the switches; each term on its own is the response with it
+            // alone on, less that.
+            const LocalTerms none{false, false, false, false};
+            Lobes ignored;
+            lights.set_terms(&none);
+            const Color own = material.shade(shading, lights, ignored);
+            parts[static_cast<std::size_t>(HallTerm::emission)] = own;
+            // HallTerm's first four are the local terms, in LocalTerms' order.
+            for (std::size_t k = 0; k < one.size(); ++k) {
+                lights.set_terms(&one[k]);
+                Lobes more;
+                parts[k] = material.shade(shading, lights, more) + own * -1.0f;
+            }
+            lights.set_terms(&on);
+        }
 
         std::uint32_t dropped = 0; // lobes replaced by one traced before them
         for (std::size_t i = 0; i < lobes.size(); ++i) {
@@ -304,7 +361,19 @@ class WhittedIntegrator final : public Integrator {
                 for (int b = 0; b < Color::k_bands; ++b)
                     traced[b] = std::pow(std::max(0.0f, traced[b]), lobe.radiance_power);
             result += lobe.weight * traced;
+            if constexpr (Split)
+                parts[static_cast<std::size_t>(lobe.kind == Lobe::Kind::reflection
+                                                   ? HallTerm::mirror
+                                                   : HallTerm::refraction)] += lobe.weight * traced;
             if (lobe.replaces >= 0 && lobe.replaces < 32) dropped |= 1u << lobe.replaces;
+        }
+        if constexpr (Split) {
+            // Fog is affine in the light it covers (Fog::apply): fogged(c) − fogged(0) is what
+            // reaches the camera of c, and fogged(0) is the fog's own light.
+            const Color fog_light = fogged(Color(0.0f), ray, hit, scene, media);
+            for (std::size_t k = 0; k + 1 < k_hall_term_count; ++k)
+                (*split)[k] = fogged(parts[k] * along, ray, hit, scene, media) + fog_light * -1.0f;
+            (*split)[static_cast<std::size_t>(HallTerm::background)] = fog_light;
         }
         return fogged(result * along, ray, hit, scene, media);
     }

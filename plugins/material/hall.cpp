@@ -130,6 +130,10 @@ class HallMaterial final : public Material {
 
     const Medium* interior() const override { return &m_interior; }
     bool transmits() const override { return m_may_transmit; }
+    // k_dr·F_dr: what the diffuse and ambient terms multiply the light by (Hall's model).
+    Color albedo(const SurfacePoint& p) const override {
+        return m_color->eval(p.texture) * m_k.k_dr;
+    }
     bool uses_uv() const override {
         return m_color->uses_uv() || m_specular->uses_uv() || m_transmission->uses_uv() ||
                (m_normal && m_normal->uses_uv());

@@ -145,6 +145,14 @@ class PbrMaterial final : public Material {
         return Color(1.0f - coverage(p)); // opaque where covered
     }
     bool transmits() const override { return m_alpha_mode != AlphaMode::opaque; }
+    // The diffuse colour of glTF's metallic-roughness model, c_diff = base·(1 − metallic)
+    // (glTF 2.0 Appendix B.3.5), times the coverage.
+    Color albedo(const SurfacePoint& p) const override {
+        const Color base = m_base->eval(p.texture) * p.vertex_color;
+        const double metallic =
+            std::clamp(m_metallic * m_metallic_roughness->eval(p.texture)[2], 0.0, 1.0);
+        return base * static_cast<float>((1.0 - metallic) * coverage(p));
+    }
     bool uses_uv() const override {
         return m_base->uses_uv() || m_metallic_roughness->uses_uv() || m_emission->uses_uv() ||
                (m_alpha_mode != AlphaMode::opaque && m_alpha->uses_uv());

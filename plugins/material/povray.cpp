@@ -211,6 +211,11 @@ class PovrayMaterial final : public Material {
     bool uses_uv() const override {
         return m_pigment->uses_uv() || (m_normal && m_normal->uses_uv());
     }
+    // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d).
+    Color albedo(const SurfacePoint& point) const override {
+        return m_pigment->eval(point.texture) *
+               ((1.0f - m_finish.filter - m_finish.transmit) * m_finish.diffuse);
+    }
 
   private:
     // The fade of the interior the ray arrives from, over the distance it travelled there: a

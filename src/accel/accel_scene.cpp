@@ -395,6 +395,32 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     return hit;
 }
 
+std::uint32_t AccelScene::shape_of(const PrimitiveRef& p) const {
+    const Impl& s = *m_impl;
+    if (!p.valid()) return k_invalid_id;
+    if (p.inst != RTC_INVALID_GEOMETRY_ID) {
+        const std::size_t index = p.inst - s.first_instance_geom;
+        return index < s.instances.size() ? s.instances[index].shape_index : k_invalid_id;
+    }
+    // The fixed geometry IDs say which record list the primitive indexes.
+    const GeometrySet& set = s.top;
+    auto from = [&](const auto& records, std::size_t i) {
+        return i < records.size() ? records[i].shape_index : k_invalid_id;
+    };
+    switch (p.geom) {
+    case k_sphere_geom:
+        return from(set.spheres, p.prim);
+    case k_plane_geom:
+        return from(set.planes, p.prim);
+    case k_solid_geom:
+        return from(set.solids, p.prim);
+    case k_csg_geom:
+        return from(set.csgs, p.prim);
+    default:
+        return from(set.meshes, p.geom - k_first_mesh_geom);
+    }
+}
+
 std::vector<ContainingSolid> AccelScene::solids_containing(const Vec3d& point) const {
     struct Found {
         double size;

@@ -159,7 +159,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
             throw Error(ErrorKind::scene, "tile \"" + tile + "\": not a complete glint output");
         const std::string s = attribute(image, "glint:frame_settings");
         if (frame.width == 0) {
-            frame = Film(part.width, part.height);
+            frame = part.like(); // colour, alpha and the AOV layers the tiles carry
             coverage.assign(static_cast<std::size_t>(part.width) * part.height, 0);
             settings = s;
         } else if (part.width != frame.width || part.height != frame.height) {
@@ -179,7 +179,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
                     throw Error(ErrorKind::scene, "tile \"" + tile +
                                                       "\": overlaps another tile at pixel " +
                                                       std::to_string(x) + "," + std::to_string(y));
-                frame.set_pixel(x, y, part.pixel(x, y));
+                frame.copy_pixel(part, x, y);
             }
     }
     for (std::size_t i = 0; i < coverage.size(); ++i)

@@ -141,6 +141,11 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     if (o.width) scene.image.width = *o.width;
     if (o.height) scene.image.height = *o.height;
     if (o.spp) scene.image.samples_per_pixel = *o.spp;
+    for (const std::string& name : o.aovs)
+        for (Aov a : aov_list(name))
+            if (std::find(scene.image.aovs.begin(), scene.image.aovs.end(), a) ==
+                scene.image.aovs.end())
+                scene.image.aovs.push_back(a);
     constexpr long long k_max_pixels = 1LL << 28; // the scene format's limit (validate.cpp)
     if (static_cast<long long>(scene.image.width) * scene.image.height > k_max_pixels)
         throw Error(ErrorKind::scene,
@@ -180,6 +185,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     if (outputs.empty()) outputs.push_back(default_output(o.scene));
     OutputSettings settings;
     settings.half_float = o.half;
+    settings.aov_files = o.aov_files;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
@@ -319,6 +325,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
                                      " spp " + std::to_string(scene.image.samples_per_pixel) +
                                      " seed " + std::to_string(o.seed.value_or(0));
         for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
+        if (!scene.image.aovs.empty()) {
+            frame_settings += " aovs";
+            for (Aov a : scene.image.aovs) frame_settings += std::string(" ") + aov_name(a);
+        }
         if (!o.preset.empty()) frame_settings += " --preset " + o.preset;
 
         const Region window = effective_region(*render_scene, ro);

@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include "glint/core/error.h"
+#include "glint/image/aov.h"
 
 #include <charconv>
 #include <cmath>
@@ -64,6 +65,12 @@ Output:
   --display NAME        OCIO display for PNG/JPEG/TIFF (default: the config's default)
   --view NAME           OCIO view (default: the display's default; shipped: Standard,
                         "ACES 1.0 - SDR Video", Raw)
+  --aov NAME            also write this AOV as layers of the EXR (repeatable; added to the
+                        scene's image.aovs): depth, position, normal, geometric_normal, albedo,
+                        object_id, material_id, the Hall terms ambient, diffuse, highlight,
+                        transmitted_highlight, mirror, refraction, emission, background;
+                        hall = the eight terms, all = everything (docs/aovs.md)
+  --aov-files           write each AOV to its own EXR, OUT.LAYER.exr (OUT.exr keeps R,G,B,A)
 
 Scene overrides:
   --width W, --height H image resolution in pixels
@@ -184,6 +191,15 @@ Options parse_options(int argc, char** argv) {
             o.preset = value(a);
         else if (a == "--bare-embree")
             o.bare_embree = true;
+        else if (a == "--aov") {
+            const std::string name = value(a);
+            if (aov_list(name).empty())
+                throw Error(ErrorKind::scene,
+                            "option --aov: \"" + name +
+                                "\" is not an AOV (expected one of: " + aov_names() + ")");
+            o.aovs.push_back(name);
+        } else if (a == "--aov-files")
+            o.aov_files = true;
         else if (a == "--width")
             o.width = parse_int(a, value(a), 1, 65536);
         else if (a == "--height")

@@ -33,8 +33,10 @@ struct Options {
     std::optional<std::pair<int, int>> pixel; // --pixel x,y: render and print one pixel
     std::string ocio, display, view;
     bool half = false;
-    bool markdown = false; // glint plugins --markdown
-    bool schema = false;   // glint plugins --schema
+    std::vector<std::string> aovs; // --aov NAME, repeatable (names checked by parse_options)
+    bool aov_files = false;        // --aov-files: one EXR per AOV
+    bool markdown = false;         // glint plugins --markdown
+    bool schema = false;           // glint plugins --schema
     // glint diff A B
     std::string second;
     std::optional<double> threshold, max_fraction, max_rmse;

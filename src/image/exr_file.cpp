@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <unistd.h>
+#include <vector>
 
 namespace glint {
 
@@ -49,6 +50,69 @@ Imf::FrameBuffer rgb_frame_buffer(T* rgb, int width, V2i origin,
         fb.insert(name, Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
                                    base + sizeof(T) * offset++, xs, ys));
     return fb;
+}
+
+// Slices for `n` channels of type T stored interleaved per pixel (the film's alpha and AOV
+// layers), addressed as rgb_frame_buffer's.
+template <typename T>
+void insert_slices(Imf::FrameBuffer& fb, T* data, std::size_t n, int width, V2i origin,
+                   const std::vector<std::string>& names) {
+    const std::size_t xs = n * sizeof(T), ys = xs * static_cast<std::size_t>(width);
+    char* base = reinterpret_cast<char*>(data) - static_cast<std::ptrdiff_t>(origin.x * xs) -
+                 static_cast<std::ptrdiff_t>(origin.y * ys);
+    for (std::size_t c = 0; c < names.size(); ++c)
+        fb.insert(names[c], Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
+                                       base + sizeof(T) * c, xs, ys));
+}
+
+// The film's AOV layers in the order written, as "Z;P.X,P.Y,P.Z;...": OpenEXR keeps channels
+// sorted by name, so this attribute is what gives a file read back its layers as rendered.
+constexpr const char* k_layers_attribute = "glint:layers";
+
+std::string layer_list(const Film& film) {
+    std::string out;
+    for (const FilmLayer& l : film.layers) {
+        if (!out.empty()) out += ';';
+        for (std::size_t c = 0; c < l.channels.size(); ++c) out += (c ? "," : "") + l.channels[c];
+    }
+    return out;
+}
+
+// The layers named by `list` whose channels are all in the header; without a list, every
+// channel other than R, G, B, A and Y, grouped by the part of its name before the last '.'.
+std::vector<std::vector<std::string>> layers_of(const Imf::Header& h, const std::string* list) {
+    std::vector<std::vector<std::string>> out;
+    if (list) {
+        std::size_t start = 0;
+        while (start <= list->size()) {
+            const std::size_t end = std::min(list->find(';', start), list->size());
+            std::vector<std::string> channels;
+            std::size_t c0 = start;
+            while (c0 < end) {
+                const std::size_t c1 = std::min(list->find(',', c0), end);
+                channels.push_back(list->substr(c0, c1 - c0));
+                c0 = c1 + 1;
+            }
+            const bool present =
+                !channels.empty() && std::all_of(channels.begin(), channels.end(), [&](auto& c) {
+                    return h.channels().findChannel(c) != nullptr;
+                });
+            if (present) out.push_back(std::move(channels));
+            start = end + 1;
+        }
+        return out;
+    }
+    std::string previous;
+    for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
+        const std::string name = it.name();
+        if (name == "R" || name == "G" || name == "B" || name == "A" || name == "Y") continue;
+        const std::size_t dot = name.rfind('.');
+        const std::string layer = dot == std::string::npos ? name : name.substr(0, dot);
+        if (out.empty() || layer != previous || dot == std::string::npos) out.emplace_back();
+        out.back().push_back(name);
+        previous = layer;
+    }
+    return out;
 }
 
 std::map<std::string, std::string> string_attributes(const Imf::Header& header) {
@@ -118,8 +182,17 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
     header.compression() = Imf::ZIP_COMPRESSION;
     header.zipCompressionLevel() = 1;
     const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
-    for (const char* channel : {"R", "G", "B"})
-        header.channels().insert(channel, Imf::Channel(type));
+    // Colour (a file of one AOV has none), coverage A (premultiplied colour, as OpenEXR's
+    // Technical Introduction defines RGBA), then the AOV layers.
+    const bool colour = !film.rgb.empty(), alpha = !film.alpha.empty();
+    if (colour)
+        for (const char* channel : {"R", "G", "B"})
+            header.channels().insert(channel, Imf::Channel(type));
+    if (alpha) header.channels().insert("A", Imf::Channel(type));
+    for (const FilmLayer& l : film.layers)
+        for (const std::string& c : l.channels) header.channels().insert(c, Imf::Channel(type));
+    if (!film.layers.empty())
+        header.insert(k_layers_attribute, Imf::StringAttribute(layer_list(film)));
     // Rec.709 / sRGB primaries and D65 white (ITU-R BT.709-6 table 1), the scene-linear space.
     Imf::addChromaticities(header, Imf::Chromaticities(V2f(0.64f, 0.33f), V2f(0.30f, 0.60f),
                                                        V2f(0.15f, 0.06f), V2f(0.3127f, 0.3290f)));
@@ -134,21 +207,36 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
             Imf::OutputFile out(stream, header, workers);
             // OpenEXR converts pixel types when reading but not when writing: half channels
             // need half slices (rounded to nearest by Imath's half constructor).
-            std::vector<half> halves;
-            if (settings.half_float) {
-                // No Inf may reach an output (architecture: numerics): half's largest finite
-                // value is 65504 (IEEE 754 binary16) and larger floats would round to +Inf;
-                // clamp instead. The film itself is finite (the renderer drops non-finite
-                // samples).
-                constexpr float k_half_max = 65504.0f;
-                halves.reserve(film.rgb.size());
-                for (float v : film.rgb)
-                    halves.emplace_back(std::clamp(v, -k_half_max, k_half_max));
-                out.setFrameBuffer(rgb_frame_buffer(halves.data(), film.width, V2i(0, 0)));
-            } else {
-                out.setFrameBuffer(
-                    rgb_frame_buffer(const_cast<float*>(film.rgb.data()), film.width, V2i(0, 0)));
-            }
+            // No Inf may reach an output (architecture: numerics): half's largest finite
+            // value is 65504 (IEEE 754 binary16) and larger floats would round to +Inf;
+            // clamp instead. The film itself is finite (the renderer drops non-finite
+            // samples).
+            static constexpr float k_half_max = 65504.0f;
+            auto to_half = [](const std::vector<float>& values) {
+                std::vector<half> h;
+                h.reserve(values.size());
+                for (float v : values) h.emplace_back(std::clamp(v, -k_half_max, k_half_max));
+                return h;
+            };
+            // Every buffer stays alive until writePixels has read it.
+            std::vector<std::vector<half>> halves;
+            Imf::FrameBuffer fb;
+            auto add = [&](const std::vector<float>& values,
+                           const std::vector<std::string>& names) {
+                if (settings.half_float) {
+                    halves.push_back(to_half(values));
+                    insert_slices(fb, halves.back().data(), names.size(), film.width, V2i(0, 0),
+                                  names);
+                } else {
+                    insert_slices(fb, const_cast<float*>(values.data()), names.size(), film.width,
+                                  V2i(0, 0), names);
+                }
+            };
+            halves.reserve(2 + film.layers.size()); // no reallocation: slices point into them
+            if (colour) add(film.rgb, {"R", "G", "B"});
+            if (alpha) add(film.alpha, {"A"});
+            for (const FilmLayer& l : film.layers) add(l.data, l.channels);
+            out.setFrameBuffer(fb);
             out.writePixels(w.height());
         } // the destructor writes the line offset table
         if (stream.error() != 0)
@@ -179,15 +267,39 @@ ExrImage read_exr_file(const std::string& path) {
         const int dw = data.max.x - data.min.x + 1, dh = data.max.y - data.min.y + 1;
         std::vector<float> rgb(static_cast<std::size_t>(dw) * dh * 3, 0.0f);
         const bool grey = !h.channels().findChannel("R") && h.channels().findChannel("Y");
-        in.setFrameBuffer(grey ? rgb_frame_buffer(rgb.data(), dw, data.min, {"Y"})
-                               : rgb_frame_buffer(rgb.data(), dw, data.min));
+        Imf::FrameBuffer fb = grey ? rgb_frame_buffer(rgb.data(), dw, data.min, {"Y"})
+                                   : rgb_frame_buffer(rgb.data(), dw, data.min);
+        // Coverage and the AOV layers, each into its own buffer of the data window.
+        const bool has_alpha = h.channels().findChannel("A") != nullptr;
+        std::vector<float> alpha(has_alpha ? static_cast<std::size_t>(dw) * dh : 0, 0.0f);
+        if (has_alpha) insert_slices(fb, alpha.data(), 1, dw, data.min, {"A"});
+        const auto listed = image.attributes.find(k_layers_attribute);
+        const auto names =
+            layers_of(h, listed == image.attributes.end() ? nullptr : &listed->second);
+        std::vector<std::vector<float>> layers;
+        for (const auto& channels : names) {
+            layers.emplace_back(static_cast<std::size_t>(dw) * dh * channels.size(), 0.0f);
+            insert_slices(fb, layers.back().data(), channels.size(), dw, data.min, channels);
+        }
+        in.setFrameBuffer(fb);
         in.readPixels(data.min.y, data.max.y);
+        if (has_alpha) image.film.alpha.assign(image.film.rgb.size() / 3, 0.0f);
+        for (const auto& channels : names)
+            image.film.layers.push_back(FilmLayer{
+                channels, std::vector<float>(image.film.rgb.size() / 3 * channels.size(), 0.0f)});
         for (int y = 0; y < dh; ++y)
             for (int x = 0; x < dw; ++x) {
                 const int fx = x + image.window.x0, fy = y + image.window.y0;
                 if (fx < 0 || fy < 0 || fx >= image.film.width || fy >= image.film.height) continue;
-                const float* p = &rgb[(static_cast<std::size_t>(y) * dw + x) * 3];
+                const std::size_t i = static_cast<std::size_t>(y) * dw + x;
+                const float* p = &rgb[i * 3];
                 image.film.set_pixel(fx, fy, grey ? Color(p[0]) : Color(p[0], p[1], p[2]));
+                if (has_alpha) image.film.alpha[image.film.index(fx, fy)] = alpha[i];
+                for (std::size_t l = 0; l < names.size(); ++l) {
+                    const std::size_t n = names[l].size();
+                    std::copy_n(&layers[l][i * n], n,
+                                image.film.layers[l].at(image.film.width, fx, fy));
+                }
             }
         return image;
     } catch (const std::exception& e) {

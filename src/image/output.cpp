@@ -98,6 +98,13 @@ std::vector<float> crop(const std::vector<float>& rgb, int width, const Region& 
 
 } // namespace
 
+std::string aov_file_path(const std::string& path, const FilmLayer& layer) {
+    const std::string& first = layer.channels.front();
+    const std::string name = first.substr(0, first.rfind('.'));
+    std::filesystem::path p(path);
+    return (p.parent_path() / (p.stem().string() + "." + name + p.extension().string())).string();
+}
+
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings) {
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
@@ -119,6 +126,24 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         exr.attributes["Software"] = "glint " GLINT_VERSION_STRING;
         // OpenImageIO's name for the colour space of the samples, read by OIIO-based tools.
         exr.attributes["oiio:ColorSpace"] = "Linear";
+        if (settings.aov_files && !film.layers.empty()) {
+            Film beauty = film;
+            beauty.layers.clear();
+            TemporaryFile tmp(path);
+            write_exr_file(tmp.fd(), path, beauty, exr);
+            tmp.commit();
+            for (const FilmLayer& layer : film.layers) {
+                Film one;
+                one.width = film.width;
+                one.height = film.height;
+                one.layers.push_back(layer);
+                const std::string file = aov_file_path(path, layer);
+                TemporaryFile aov(file);
+                write_exr_file(aov.fd(), file, one, exr);
+                aov.commit();
+            }
+            return;
+        }
         TemporaryFile tmp(path);
         write_exr_file(tmp.fd(), path, film, exr);
         tmp.commit();

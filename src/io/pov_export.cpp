@@ -503,8 +503,15 @@ PovExport Exporter::run() {
     }
     os << "// Exported by glint " GLINT_VERSION_STRING " from " << m_scene.file << "\n"
        << "// Render: povray +I<this> +W" << m_scene.image.width << " +H" << m_scene.image.height
-       << " -D -A -GA +FN16 File_Gamma=1.0\n"
-       << "#version 3.7;\n"
+       << " -D -A -GA +FN16 File_Gamma=1.0\n";
+    if (!m_scene.image.aovs.empty()) {
+        // AOVs are outputs, not part of the picture: POV-Ray has none of them (its +UA alpha
+        // is the nearest thing), so they are named for the reader and the picture is unchanged.
+        os << "// glint image.aovs:";
+        for (Aov a : m_scene.image.aovs) os << " " << aov_name(a);
+        os << " (no POV-Ray counterpart; +UA writes an alpha channel)\n";
+    }
+    os << "#version 3.7;\n"
        << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1 << " adc_bailout "
        << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
        << "background { " << rgb(m_scene.background) << " }\n";

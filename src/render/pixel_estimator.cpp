@@ -3,6 +3,7 @@
 #include "glint/render/sampler.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -10,7 +11,9 @@ namespace glint {
 
 namespace {
 
-float spread(const Color (&c)[4]) {
+// The adaptive criterion looks at the colour only (the first three values), as before there
+// were other values to carry.
+template <std::size_t N> float spread(const std::array<float, N> (&c)[4]) {
     float s = 0.0f;
     for (int b = 0; b < Color::k_bands; ++b) {
         const float lo = std::min({c[0][b], c[1][b], c[2][b], c[3][b]});
@@ -20,38 +23,74 @@ float spread(const Color (&c)[4]) {
     return s;
 }
 
-Color mean(const Color (&c)[4]) {
-    Color m;
-    for (int b = 0; b < Color::k_bands; ++b)
+template <std::size_t N> std::array<float, N> mean(const std::array<float, N> (&c)[4]) {
+    std::array<float, N> m;
+    for (std::size_t b = 0; b < N; ++b)
         m[b] = static_cast<float>((double(c[0][b]) + c[1][b] + c[2][b] + c[3][b]) * 0.25);
     return m;
 }
 
+template <std::size_t N> bool all_finite(const std::array<float, N>& v) {
+    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+}
+
 } // namespace
+
+Film make_film(const RenderScene& scene, int width, int height) {
+    Film film(width, height);
+    film.alpha.assign(static_cast<std::size_t>(width) * height, 0.0f);
+    for (Aov aov : scene.image.aovs) {
+        FilmLayer layer{aov_channels(aov), {}};
+        layer.data.assign(static_cast<std::size_t>(width) * height * layer.channels.size(), 0.0f);
+        film.layers.push_back(std::move(layer));
+    }
+    return film;
+}
 
 PixelEstimator::PixelEstimator(const RenderScene& scene, std::uint32_t seed)
     : m_scene(scene), m_shading(scene.shading()), m_seed(seed),
-      m_filter(scene.quality.filter, scene.quality.filter_radius) {}
+      m_filter(scene.quality.filter, scene.quality.filter_radius) {
+    for (std::size_t i = 0; i < scene.image.aovs.size(); ++i) {
+        const Aov aov = scene.image.aovs[i];
+        (is_first_hit_aov(aov) ? m_first_hit : m_hall).emplace_back(aov, i);
+    }
+}
 
 // A non-finite sample is counted (with the first pixel) and kept out: it becomes black in an
 // adaptive square and is skipped in a sample average.
-Color PixelEstimator::sample_at(double px, double py, int x, int y, RenderStats& stats) const {
+template <std::size_t N>
+PixelEstimator::Value<N> PixelEstimator::sample_at(double px, double py, int x, int y,
+                                                   RenderStats& stats) const {
     Ray ray = m_scene.camera->generate(px, py);
     ++stats.rays.camera;
-    const Color c = m_scene.integrator->radiance(ray, m_shading, stats.rays);
-    if (c.is_finite()) return c;
+    bool hit = false;
+    Value<N> v;
+    Color c;
+    if constexpr (N == k_plain) {
+        c = m_scene.integrator->camera_radiance(ray, m_shading, stats.rays, hit, nullptr);
+    } else {
+        HallTerms terms;
+        c = m_scene.integrator->camera_radiance(ray, m_shading, stats.rays, hit, &terms);
+        for (std::size_t k = 0; k < k_hall_term_count; ++k)
+            for (int b = 0; b < 3; ++b) v[4 + 3 * k + b] = terms[k][b];
+    }
+    for (int b = 0; b < 3; ++b) v[b] = c[b];
+    v[3] = hit ? 1.0f : 0.0f;
+    if (all_finite(v)) return v;
     if (stats.nonfinite_samples++ == 0) {
         stats.first_nonfinite_x = x;
         stats.first_nonfinite_y = y;
     }
-    return Color(std::numeric_limits<float>::quiet_NaN());
+    v.fill(std::numeric_limits<float>::quiet_NaN());
+    return v;
 }
 
-Color PixelEstimator::samples(int x, int y, RenderStats& stats) const {
+template <std::size_t N>
+PixelEstimator::Value<N> PixelEstimator::samples(int x, int y, RenderStats& stats) const {
     const auto spp = static_cast<std::uint32_t>(m_scene.image.samples_per_pixel);
     const auto pixel_index = static_cast<std::uint32_t>(y * m_scene.image.width + x);
     const bool random = m_scene.quality.pattern == SamplePattern::random;
-    double sum[3] = {0.0, 0.0, 0.0};
+    std::array<double, N> sum{};
     std::uint32_t finite = 0;
     for (std::uint32_t s = 0; s < spp; ++s) {
         // One stratified sample is the pixel centre, whatever the filter.
@@ -60,67 +99,149 @@ Color PixelEstimator::samples(int x, int y, RenderStats& stats) const {
         const bool centre = !random && spp == 1;
         const double ox = centre ? 0.0 : m_filter.offset(sp.x);
         const double oy = centre ? 0.0 : m_filter.offset(sp.y);
-        const Color c = sample_at(x + 0.5 + ox, y + 0.5 + oy, x, y, stats);
-        if (!c.is_finite()) continue;
-        for (int b = 0; b < 3; ++b) sum[b] += c[b];
+        const Value<N> c = sample_at<N>(x + 0.5 + ox, y + 0.5 + oy, x, y, stats);
+        if (!std::isfinite(c[0])) continue;
+        for (std::size_t b = 0; b < N; ++b) sum[b] += c[b];
         ++finite;
     }
-    if (finite == 0) return Color(0.0f);
-    return Color(static_cast<float>(sum[0] / finite), static_cast<float>(sum[1] / finite),
-                 static_cast<float>(sum[2] / finite));
+    Value<N> v;
+    for (std::size_t b = 0; b < N; ++b)
+        v[b] = finite == 0 ? 0.0f : static_cast<float>(sum[b] / finite);
+    return v;
 }
 
-Color PixelEstimator::refine(double x, double y, double size, const Color (&c)[4], int depth,
-                             int px, int py, RenderStats& stats) const {
+template <std::size_t N>
+PixelEstimator::Value<N> PixelEstimator::refine(double x, double y, double size,
+                                                const Value<N> (&c)[4], int depth, int px, int py,
+                                                RenderStats& stats) const {
     if (depth >= m_scene.quality.adaptive_depth ||
         spread(c) <= static_cast<float>(m_scene.quality.adaptive_threshold))
         return mean(c);
     const double h = size * 0.5;
     auto at = [&](double sx, double sy) {
-        const Color v = sample_at(sx, sy, px, py, stats);
-        return v.is_finite() ? v : Color(0.0f);
+        const Value<N> v = sample_at<N>(sx, sy, px, py, stats);
+        return std::isfinite(v[0]) ? v : Value<N>{};
     };
-    const Color top = at(x + h, y), left = at(x, y + h), mid = at(x + h, y + h),
-                right = at(x + size, y + h), bottom = at(x + h, y + size);
-    const Color q[4] = {
-        refine(x, y, h, {c[0], top, left, mid}, depth + 1, px, py, stats),
-        refine(x + h, y, h, {top, c[1], mid, right}, depth + 1, px, py, stats),
-        refine(x, y + h, h, {left, mid, c[2], bottom}, depth + 1, px, py, stats),
-        refine(x + h, y + h, h, {mid, right, bottom, c[3]}, depth + 1, px, py, stats)};
+    const Value<N> top = at(x + h, y), left = at(x, y + h), mid = at(x + h, y + h),
+                   right = at(x + size, y + h), bottom = at(x + h, y + size);
+    const Value<N> q[4] = {
+        refine<N>(x, y, h, {c[0], top, left, mid}, depth + 1, px, py, stats),
+        refine<N>(x + h, y, h, {top, c[1], mid, right}, depth + 1, px, py, stats),
+        refine<N>(x, y + h, h, {left, mid, c[2], bottom}, depth + 1, px, py, stats),
+        refine<N>(x + h, y + h, h, {mid, right, bottom, c[3]}, depth + 1, px, py, stats)};
     return mean(q);
 }
 
-void PixelEstimator::render_block(const Region& block, Film& film, RenderStats& stats, int film_x0,
-                                  int film_y0) const {
+template <std::size_t N>
+void PixelEstimator::store(Film& film, int x, int y, const Value<N>& v) const {
+    film.set_pixel(x, y, Color(v[0], v[1], v[2]));
+    if (!film.alpha.empty()) film.alpha[film.index(x, y)] = v[3];
+    if constexpr (N == k_split)
+        for (const auto& [aov, layer] : m_hall) {
+            const std::size_t k = hall_term_index(aov);
+            float* p = film.layers[layer].at(film.width, x, y);
+            for (int b = 0; b < 3; ++b) p[b] = v[4 + 3 * k + b];
+        }
+}
+
+template <std::size_t N>
+void PixelEstimator::render_values(const Region& block, Film& film, RenderStats& stats, int film_x0,
+                                   int film_y0) const {
     if (m_scene.quality.adaptive_threshold <= 0.0) {
         for (int y = block.y0; y < block.y1; ++y)
             for (int x = block.x0; x < block.x1; ++x)
-                film.set_pixel(x - film_x0, y - film_y0, samples(x, y, stats));
+                store<N>(film, x - film_x0, y - film_y0, samples<N>(x, y, stats));
         return;
     }
     // The block's corner grid first: (w + 1) × (h + 1) samples at integer positions.
     const int w = block.width(), h = block.height();
-    std::vector<Color> corners(static_cast<std::size_t>(w + 1) * (h + 1));
+    std::vector<Value<N>> corners(static_cast<std::size_t>(w + 1) * (h + 1));
     for (int j = 0; j <= h; ++j)
         for (int i = 0; i <= w; ++i) {
             const int px = std::min(block.x0 + i, block.x1 - 1);
             const int py = std::min(block.y0 + j, block.y1 - 1);
-            const Color v = sample_at(block.x0 + i, block.y0 + j, px, py, stats);
-            corners[static_cast<std::size_t>(j) * (w + 1) + i] = v.is_finite() ? v : Color(0.0f);
+            const Value<N> v = sample_at<N>(block.x0 + i, block.y0 + j, px, py, stats);
+            corners[static_cast<std::size_t>(j) * (w + 1) + i] =
+                std::isfinite(v[0]) ? v : Value<N>{};
         }
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             auto corner = [&](int di, int dj) {
                 return corners[static_cast<std::size_t>(j + dj) * (w + 1) + i + di];
             };
-            const Color c[4] = {corner(0, 0), corner(1, 0), corner(0, 1), corner(1, 1)};
+            const Value<N> c[4] = {corner(0, 0), corner(1, 0), corner(0, 1), corner(1, 1)};
             const int x = block.x0 + i, y = block.y0 + j;
-            film.set_pixel(x - film_x0, y - film_y0, refine(x, y, 1.0, c, 0, x, y, stats));
+            store<N>(film, x - film_x0, y - film_y0, refine<N>(x, y, 1.0, c, 0, x, y, stats));
         }
 }
 
+void PixelEstimator::first_hit(int x, int y, Film& film, int fx, int fy, RenderStats& stats) const {
+    const Ray ray = m_scene.camera->generate(x + 0.5, y + 0.5);
+    ++stats.rays.camera;
+    const Hit hit = m_shading.queries->intersect(ray, stats.rays);
+    const Vec3d origin = ray.has_precise ? ray.precise_origin : to_double(ray.origin);
+    const Vec3d d = (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
+    for (const auto& [aov, layer] : m_first_hit) {
+        float* p = film.layers[layer].at(film.width, fx, fy);
+        const std::size_t n = film.layers[layer].channels.size();
+        if (!hit.valid()) {
+            std::fill(p, p + n, 0.0f); // no surface: 0 in every first-hit AOV (docs/aovs.md)
+            continue;
+        }
+        auto put = [p](const Vec3d& v) {
+            p[0] = static_cast<float>(v.x);
+            p[1] = static_cast<float>(v.y);
+            p[2] = static_cast<float>(v.z);
+        };
+        switch (aov) {
+        case Aov::depth: // distance from the camera plane, along the view axis
+            p[0] = static_cast<float>(
+                (hit.precise_position - origin).dot(m_scene.camera->forward().normalized()));
+            break;
+        case Aov::position:
+            put(hit.precise_position + m_scene.render_origin);
+            break;
+        case Aov::normal:
+            put(to_double(shading_normal_facing(hit, ray.direction)));
+            break;
+        case Aov::geometric_normal:
+            put(to_double(hit.geometric_normal));
+            break;
+        case Aov::albedo: {
+            const Vec3f facing = shading_normal_facing(hit, ray.direction);
+            const Color a = (*m_shading.materials)[hit.material]->albedo(
+                m_shading.surface_point(hit, facing, to_float(-d.normalized())));
+            for (int b = 0; b < 3; ++b) p[b] = a[b];
+            break;
+        }
+        case Aov::object_id: {
+            const std::uint32_t shape = m_scene.accel->shape_of(hit.primitive);
+            p[0] = shape == k_invalid_id ? 0.0f : static_cast<float>(shape + 1);
+            break;
+        }
+        case Aov::material_id:
+            p[0] = static_cast<float>(hit.material + 1);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+void PixelEstimator::render_block(const Region& block, Film& film, RenderStats& stats, int film_x0,
+                                  int film_y0) const {
+    if (m_hall.empty())
+        render_values<k_plain>(block, film, stats, film_x0, film_y0);
+    else
+        render_values<k_split>(block, film, stats, film_x0, film_y0);
+    if (m_first_hit.empty()) return;
+    for (int y = block.y0; y < block.y1; ++y)
+        for (int x = block.x0; x < block.x1; ++x)
+            first_hit(x, y, film, x - film_x0, y - film_y0, stats);
+}
+
 Color PixelEstimator::pixel(int x, int y, RenderStats& stats) const {
-    Film one(1, 1);
+    Film one = make_film(m_scene, 1, 1);
     render_block(Region{x, y, x + 1, y + 1}, one, stats, x, y);
     return one.pixel(0, 0);
 }

@@ -5,6 +5,7 @@
 #include "glint/plugin/instantiate.h"
 #include "render_csg.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -168,19 +169,35 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
         prototypes.emplace(key, index);
         return index;
     };
-    for (const ShapeDesc& shape : scene.shapes) {
+    // Records added since `counts` belong to shape `index` (the objectId AOV).
+    auto mark = [&out](const std::array<std::size_t, 5>& counts, std::uint32_t index) {
+        GeometrySet& t = out.top;
+        for (std::size_t i = counts[0]; i < t.spheres.size(); ++i) t.spheres[i].shape_index = index;
+        for (std::size_t i = counts[1]; i < t.planes.size(); ++i) t.planes[i].shape_index = index;
+        for (std::size_t i = counts[2]; i < t.solids.size(); ++i) t.solids[i].shape_index = index;
+        for (std::size_t i = counts[3]; i < t.meshes.size(); ++i) t.meshes[i].shape_index = index;
+        for (std::size_t i = counts[4]; i < t.csgs.size(); ++i) t.csgs[i].shape_index = index;
+    };
+    for (std::size_t index = 0; index < scene.shapes.size(); ++index) {
+        const ShapeDesc& shape = scene.shapes[index];
+        const auto shape_index = static_cast<std::uint32_t>(index);
         const Mat4d to_render = render_transform(shape.transform, render_origin);
         check_precision(shape, to_render, out.warnings);
+        const std::array<std::size_t, 5> counts = {out.top.spheres.size(), out.top.planes.size(),
+                                                   out.top.solids.size(), out.top.meshes.size(),
+                                                   out.top.csgs.size()};
         if (shape.kind == ShapeKind::instance) {
-            out.instances.push_back(InstanceRecord{prototype_for(shape), to_render});
-        } else if (!add_baked(out.top, shape, to_render, out.warnings)) {
+            out.instances.push_back(InstanceRecord{prototype_for(shape), to_render, shape_index});
+        } else if (add_baked(out.top, shape, to_render, out.warnings)) {
+            mark(counts, shape_index);
+        } else {
             // A non-uniformly scaled sphere: its own prototype, placed by an instance.
             GeometrySet proto;
             ShapeDesc local = shape;
             local.transform = Mat4d();
             add_baked(proto, local, local.transform, out.warnings);
-            out.instances.push_back(
-                InstanceRecord{static_cast<std::uint32_t>(out.prototypes.size()), to_render});
+            out.instances.push_back(InstanceRecord{
+                static_cast<std::uint32_t>(out.prototypes.size()), to_render, shape_index});
             out.prototypes.push_back(std::move(proto));
         }
     }

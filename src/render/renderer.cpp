@@ -50,10 +50,19 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
     const int tiles_y = (region.y1 - region.y0 + tile - 1) / tile;
     const int tile_count = std::max(0, tiles_x * tiles_y);
 
-    RenderResult result{Film(width, height), RenderStats{}};
+    RenderResult result{make_film(scene, width, height), RenderStats{}};
     std::vector<char> done(static_cast<std::size_t>(tile_count), 0);
+    // A checkpoint resumes only into a film of the same channels (alpha and AOV layers).
+    auto same_channels = [&](const Film& f) {
+        if (f.alpha.size() != result.film.alpha.size()) return false;
+        if (f.layers.size() != result.film.layers.size()) return false;
+        for (std::size_t i = 0; i < f.layers.size(); ++i)
+            if (f.layers[i].channels != result.film.layers[i].channels) return false;
+        return true;
+    };
     if (options.tiles_done && options.resume_film && options.tiles_done->size() == done.size() &&
-        options.resume_film->width == width && options.resume_film->height == height) {
+        options.resume_film->width == width && options.resume_film->height == height &&
+        same_channels(*options.resume_film)) {
         done = *options.tiles_done;
         result.film = *options.resume_film;
     }

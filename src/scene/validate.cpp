@@ -245,6 +245,30 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
         }
     }
     scene.image.samples_per_pixel = r.integer("spp", 1, 1, 65536);
+    if (const ir::Node* aovs = r.get("aovs")) {
+        // aovs: [depth, normal, ...] (docs/aovs.md); "all" and "hall" stand for lists.
+        if (aovs->kind != ir::NodeKind::sequence) {
+            r.error("aovs", "not a list of AOV names (expected e.g. [depth, normal], got " +
+                                aovs->describe() + ")");
+        } else {
+            for (std::size_t i = 0; i < aovs->items.size(); ++i) {
+                const ir::Node& item = *aovs->items[i];
+                const std::vector<Aov> named =
+                    item.kind == ir::NodeKind::scalar ? aov_list(item.scalar) : std::vector<Aov>{};
+                if (named.empty()) {
+                    m_diagnostics.error(item.loc,
+                                        r.subject("aovs") + "[" + std::to_string(i) +
+                                            "]: not an AOV (expected one of: " + aov_names() +
+                                            "; got " + item.describe() + ")");
+                    continue;
+                }
+                for (Aov a : named)
+                    if (std::find(scene.image.aovs.begin(), scene.image.aovs.end(), a) ==
+                        scene.image.aovs.end())
+                        scene.image.aovs.push_back(a);
+            }
+        }
+    }
     if (const ir::Node* ws = r.get("working_space")) {
         using WS = ImageDesc::WorkingSpace;
         if (ws->kind == ir::NodeKind::scalar && !ws->quoted &&

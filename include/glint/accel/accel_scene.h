@@ -19,6 +19,7 @@ struct SphereRecord {
     bool transmissive = false; // its material may transmit light (Material::transmits)
     bool needs_uv = true;      // hits compute uv (its material reads it: Material::uses_uv)
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
+    std::uint32_t shape_index = 0;           // in the scene's shape list (the objectId AOV)
 };
 
 struct PlaneRecord {
@@ -28,6 +29,7 @@ struct PlaneRecord {
     bool transmissive = false;
     bool needs_uv = true;
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
+    std::uint32_t shape_index = 0;           // in the scene's shape list (the objectId AOV)
 };
 
 // An analytic solid (box, cylinder, cone, disc, torus) placed in render space by its own
@@ -38,6 +40,7 @@ struct SolidRecord {
     bool transmissive = false;
     bool needs_uv = true;
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
+    std::uint32_t shape_index = 0;           // in the scene's shape list (the objectId AOV)
 };
 
 struct MeshRecord {
@@ -50,6 +53,7 @@ struct MeshRecord {
     std::uint32_t material = 0;
     bool transmissive = false;
     std::uint8_t visibility = k_seen_by_all;
+    std::uint32_t shape_index = 0; // in the scene's shape list (the objectId AOV)
 };
 
 // One CSG object: a single Embree user primitive whose intersection classifies the ray against
@@ -58,6 +62,7 @@ struct CsgRecord {
     CsgTree tree;
     bool transmissive = false; // one of its solids' materials may transmit light
     std::uint8_t visibility = k_seen_by_all;
+    std::uint32_t shape_index = 0; // in the scene's shape list (the objectId AOV)
 };
 
 // The shapes of one Embree scene: the top level, or one prototype that instances place.
@@ -75,7 +80,8 @@ struct GeometrySet {
 
 struct InstanceRecord {
     std::uint32_t prototype = 0;
-    Mat4d object_to_render; // row vectors
+    Mat4d object_to_render;        // row vectors
+    std::uint32_t shape_index = 0; // in the scene's shape list: the shape it places
 };
 
 enum class BuildQuality { low, medium, high };
@@ -109,6 +115,9 @@ class AccelScene final : public SceneQueries {
     // as one side of a slab, would otherwise put the camera inside glass. Meshes are not solids
     // here.
     std::vector<ContainingSolid> solids_containing(const Vec3d& point) const;
+    // The index in the scene's shape list of the shape a hit belongs to (under an instance: the
+    // instance's), from Hit::primitive; k_invalid_id for an invalid one.
+    std::uint32_t shape_of(const PrimitiveRef& primitive) const;
 
   private:
     struct Impl;

@@ -33,6 +33,9 @@ struct OutputSettings {
     // A checkpoint of an unfinished frame: the EXR carries "glint:checkpoint" instead of
     // "glint:complete", so neither --skip-existing nor glint merge takes it for a frame.
     bool checkpoint = false;
+    // EXR: each AOV layer goes to a file of its own, NAME.LAYER.exr beside NAME.exr (which
+    // keeps R, G, B and A), instead of into NAME.exr (docs/aovs.md "Files").
+    bool aov_files = false;
 };
 
 enum class OutputKind { exr, display };
@@ -48,6 +51,10 @@ OutputKind output_kind(const std::string& path);
 // Error(scene) for a bad OCIO config, display or view. Stale temporaries of `path` are removed
 // (image/temporary_file.h).
 void write_image(const Film& film, const std::string& path, const OutputSettings& settings);
+
+// The file `--aov-files` writes `layer` of an EXR output `path` to: "out.exr" and the layer
+// N.X/N.Y/N.Z give "out.N.exr".
+std::string aov_file_path(const std::string& path, const FilmLayer& layer);
 
 // Writes a text file the same way (temporary name in the folder, fsync, rename).
 void write_text_atomically(const std::string& path, const std::string& text);

@@ -8,6 +8,7 @@
 #include "glint/render/material.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -99,12 +100,45 @@ struct ShadingScene {
     }
 };
 
+// The radiance of a camera ray split by the terms of Hall's model (architecture: the
+// illumination model) at the camera hit, plus the surface's own light (the local response with
+// every term off: emission) and what reaches the camera without leaving a surface there
+// (background, sky, fog's own light): the eight add up to the radiance up to float rounding.
+// Whatever arrives through a reflection lobe goes whole into `mirror`, through a transmission
+// lobe into `refraction`, whatever happens below. docs/aovs.md defines each one.
+enum class HallTerm : std::uint8_t {
+    ambient,
+    diffuse,
+    highlight,             // specular reflection of lights
+    transmitted_highlight, // specular transmission of lights
+    mirror,
+    refraction,
+    emission,
+    background,
+};
+constexpr std::size_t k_hall_term_count = 8;
+using HallTerms = std::array<Color, k_hall_term_count>;
+
 class Integrator {
   public:
     virtual ~Integrator() = default;
     // Radiance arriving along a camera ray (scene-linear).
     virtual Color radiance(const Ray& ray, const ShadingScene& scene,
                            RayCounters& counters) const = 0;
+    // The same radiance for the film: also says whether the ray hit a surface the camera sees
+    // (coverage alpha), and, when `terms` is set, splits the radiance by Hall term. The default,
+    // for integrators that do not implement it, spends one more query on `hit` and puts the
+    // whole radiance into HallTerm::background.
+    virtual Color camera_radiance(const Ray& ray, const ShadingScene& scene, RayCounters& counters,
+                                  bool& hit, HallTerms* terms) const {
+        hit = scene.queries->occluded(ray, counters);
+        const Color c = radiance(ray, scene, counters);
+        if (terms) {
+            terms->fill(Color(0.0f));
+            (*terms)[static_cast<std::size_t>(HallTerm::background)] = c;
+        }
+        return c;
+    }
 };
 
 } // namespace glint

@@ -7,33 +7,57 @@
 // quarters. Every sample is a function of its image position and the seed only, so corners
 // shared by neighbouring pixels are traced once per block and the result never depends on the
 // tiling.
+//
+// Coverage alpha (1 for a sample whose camera ray hits a surface the camera sees, else 0) and
+// the Hall-term AOVs go through the same estimator as the colour, sample by sample, so they are
+// coverage fractions and sum to the colour; the first-hit AOVs (depth, position, normals,
+// albedo, ids) come from one ray through the pixel centre (docs/aovs.md).
 #include "glint/image/film.h"
 #include "glint/render/pixel_filter.h"
 #include "glint/render/render_scene.h"
 #include "glint/render/renderer.h"
+
+#include <array>
+#include <utility>
+#include <vector>
 
 namespace glint {
 
 class PixelEstimator {
   public:
     PixelEstimator(const RenderScene& scene, std::uint32_t seed);
-    // Renders the pixels of `block` into `film`, whose pixel (0, 0) is image pixel
-    // (film_x0, film_y0).
+    // Renders the pixels of `block` into `film` (made by make_film for this scene), whose
+    // pixel (0, 0) is image pixel (film_x0, film_y0).
     void render_block(const Region& block, Film& film, RenderStats& stats, int film_x0 = 0,
                       int film_y0 = 0) const;
     // One pixel, exactly as render_block gives it.
     Color pixel(int x, int y, RenderStats& stats) const;
 
   private:
-    Color sample_at(double px, double py, int x, int y, RenderStats& stats) const;
-    Color samples(int x, int y, RenderStats& stats) const;
-    Color refine(double x, double y, double size, const Color (&c)[4], int depth, int px, int py,
-                 RenderStats& stats) const;
+    // A sample's values: colour, alpha, then (with Hall-term AOVs) the seven terms' colours.
+    static constexpr std::size_t k_plain = 4;
+    static constexpr std::size_t k_split = 4 + 3 * k_hall_term_count;
+    template <std::size_t N> using Value = std::array<float, N>;
+
+    template <std::size_t N>
+    Value<N> sample_at(double px, double py, int x, int y, RenderStats& stats) const;
+    template <std::size_t N> Value<N> samples(int x, int y, RenderStats& stats) const;
+    template <std::size_t N>
+    Value<N> refine(double x, double y, double size, const Value<N> (&c)[4], int depth, int px,
+                    int py, RenderStats& stats) const;
+    template <std::size_t N>
+    void render_values(const Region& block, Film& film, RenderStats& stats, int film_x0,
+                       int film_y0) const;
+    template <std::size_t N> void store(Film& film, int x, int y, const Value<N>& v) const;
+    // The first-hit AOVs of image pixel (x, y) into film pixel (fx, fy).
+    void first_hit(int x, int y, Film& film, int fx, int fy, RenderStats& stats) const;
 
     const RenderScene& m_scene;
     ShadingScene m_shading;
     std::uint32_t m_seed;
     PixelFilterSampler m_filter;
+    // (AOV, index in Film::layers) of the scene's first-hit and Hall-term AOVs.
+    std::vector<std::pair<Aov, std::size_t>> m_first_hit, m_hall;
 };
 
 } // namespace glint

@@ -41,6 +41,10 @@ struct RenderResult {
     RenderStats stats;
 };
 
+// An empty film for `scene` at width × height: colour, coverage alpha and one layer per AOV
+// the scene asks for (scene.image.aovs, in order).
+Film make_film(const RenderScene& scene, int width, int height);
+
 // Throws Error(interrupted) when options.cancel fires; the partial film is in `partial` then.
 RenderResult render(const RenderScene& scene, const RenderOptions& options,
                     Film* partial = nullptr);

@@ -9,6 +9,7 @@
 #include "glint/geometry/csg.h"
 #include "glint/geometry/solid.h"
 #include "glint/geometry/subdivision.h"
+#include "glint/image/aov.h"
 #include "glint/io/pov_import.h"
 #include "glint/plugin/params.h"
 #include "glint/render/fog.h"
@@ -31,6 +32,8 @@ struct ImageDesc {
     // POV-Ray does for `assumed_gamma` and for scenes without `#version 3.7` (povray-3.7.md §5).
     enum class WorkingSpace { linear, gamma, srgb } working_space = WorkingSpace::linear;
     double working_gamma = 1.0;
+    // The AOVs written beside colour and coverage (docs/aovs.md), in the order asked, each once.
+    std::vector<Aov> aovs;
 };
 
 // The quality knobs of the `quality` section (docs/scene-format.md, docs/speed-accuracy.md).
