@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -37,13 +38,15 @@ std::vector<float> read_pixels(const std::string& path, OIIO::ImageSpec& spec,
     EXPECT_TRUE(in) << path;
     if (!in) return {};
     spec = in->spec();
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    // R, G, B only: an EXR also has A (OpenImageIO puts it fourth).
+    const int n = std::min(spec.nchannels, 3);
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * n);
     if (type == OIIO::TypeDesc::UINT8) {
         std::vector<unsigned char> bytes(pixels.size());
-        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data());
+        in->read_image(0, 0, 0, n, OIIO::TypeDesc::UINT8, bytes.data());
         for (std::size_t i = 0; i < bytes.size(); ++i) pixels[i] = bytes[i];
     } else {
-        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+        in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data());
     }
     return pixels;
 }

@@ -100,14 +100,16 @@ inline CliResult run_glint(const std::string& args, const std::filesystem::path&
     return r;
 }
 
-// An image read back through OpenImageIO as float RGB(A...), with its spec.
+// An image read back through OpenImageIO as float RGB (its first three channels: OpenImageIO
+// orders an EXR's R, G, B, A first), with its spec.
 inline std::vector<float> read_image(const std::string& path, OIIO::ImageSpec& spec) {
     auto in = OIIO::ImageInput::open(path);
     EXPECT_TRUE(in) << path;
     if (!in) return {};
     spec = in->spec();
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+    const int n = std::min(spec.nchannels, 3);
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * n);
+    in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, pixels.data());
     return pixels;
 }
 

@@ -35,7 +35,8 @@ TEST(ImageSize, OneByOneIsTheCentreRay) {
     EXPECT_EQ(spec.height, 1);
     EXPECT_EQ(spec.full_width, 1);
     EXPECT_EQ(spec.full_height, 1);
-    EXPECT_EQ(spec.nchannels, 3);
+    ASSERT_EQ(spec.nchannels, 4); // R, G, B and the coverage A (docs/aovs.md)
+    EXPECT_EQ(spec.channelnames[3], "A");
     EXPECT_EQ(px, (std::vector<float>{1.0f, 0.0f, 0.0f}));
 }
 

@@ -111,7 +111,9 @@ TEST(NonFiniteSamples, PixelModeReportsAndFails) {
     const CliResult warn =
         run_glint("render " + (dir / "nan.yaml").string() + " --pixel 7,3", dir, k_env);
     EXPECT_EQ(warn.exit_code, 0);
-    EXPECT_EQ(warn.out, "pixel 7,3: 0 0 0 (2 camera, 0 shadow, 0 secondary rays)\n");
+    // The test integrator has no camera_radiance: the default one spends an occlusion query
+    // per sample on coverage alpha, which the scene counts as a shadow ray (docs/aovs.md).
+    EXPECT_EQ(warn.out, "pixel 7,3: 0 0 0 (2 camera, 2 shadow, 0 secondary rays)\n");
     EXPECT_NE(warn.err.find("2 non-finite samples discarded, first at pixel (7, 3)"),
               std::string::npos)
         << warn.err;
