@@ -163,6 +163,11 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     }
     apply_image_overrides(scene.image, ImageOverrides{o.width, o.height, o.spp},
                           "options --width/--height");
+    for (const std::string& name : o.aovs)
+        for (Aov a : aov_list(name))
+            if (std::find(scene.image.aovs.begin(), scene.image.aovs.end(), a) ==
+                scene.image.aovs.end())
+                scene.image.aovs.push_back(a);
 
     if (o.pixel) {
         const auto [px, py] = *o.pixel;
@@ -196,6 +201,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     if (outputs.empty()) outputs.push_back(default_output(o.scene));
     OutputSettings settings;
     settings.half_float = o.half;
+    settings.aov_files = o.aov_files;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
@@ -344,6 +350,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                                      std::to_string(scene.image.samples_per_pixel) + " seed " +
                                      std::to_string(o.seed.value_or(0));
         for (const std::string& ov : o.overrides) frame_settings += " --set " + ov;
+        if (!scene.image.aovs.empty()) {
+            frame_settings += " aovs";
+            for (Aov a : scene.image.aovs) frame_settings += std::string(" ") + aov_name(a);
+        }
         if (!o.preset.empty()) frame_settings += " --preset " + o.preset;
 
         const Region window = effective_region(*render_scene, ro);
