@@ -10,6 +10,7 @@
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
 #include "glint/core/sha256.h"
+#include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
 
@@ -33,12 +34,28 @@ namespace {
 using namespace glint;
 namespace fs = std::filesystem;
 
-// Integer images are sRGB-encoded unless the file says otherwise; float images are linear.
-std::string guess_colorspace(const OIIO::ImageSpec& spec) {
+// The image texture's colour-space keywords (docs/colour.md "Textures"); anything else names a
+// colour space, alias or role of the config.
+constexpr const char* k_srgb_encoded = "srgb_encoded"; // the config's sRGB texture space, by role
+constexpr const char* k_data = "data";                 // non-colour data: never converted
+
+// `auto`: what the file declares (OpenImageIO's oiio:ColorSpace: a space the config knows, or
+// OpenImageIO's generic "sRGB"/"Linear"), else integer images are sRGB-encoded and float images
+// are in the rendering space.
+std::string guess_colorspace(const OIIO::ImageSpec& spec, const OCIO::ConstConfigRcPtr& config) {
     const std::string declared = spec.get_string_attribute("oiio:ColorSpace");
-    if (declared == "sRGB") return "srgb_texture";
-    if (declared == "Linear" || declared == "linear") return "lin_rec709";
-    return spec.format.is_floating_point() ? "lin_rec709" : "srgb_texture";
+    if (declared == "sRGB") return k_srgb_encoded;
+    if (declared == "Linear" || declared == "linear") return OCIO::ROLE_SCENE_LINEAR;
+    if (!declared.empty() && config && config->getColorSpace(declared.c_str())) return declared;
+    return spec.format.is_floating_point() ? OCIO::ROLE_SCENE_LINEAR : k_srgb_encoded;
+}
+
+OCIO::ConstConfigRcPtr read_config(const std::string& path) {
+    try {
+        return OCIO::Config::CreateFromFile(path.c_str());
+    } catch (const OCIO::Exception& e) {
+        throw Error(ErrorKind::scene, "OCIO config \"" + path + "\": " + e.what());
+    }
 }
 
 // README "Limits": 8192 x 8192. The conversion holds the image as float RGBA, its RGB copy and
@@ -96,13 +113,22 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
                         "x" + std::to_string(header.height) +
                         " pixels is too large (expected at most 67108864 pixels, e.g. "
                         "8192x8192)");
-    const std::string colorspace =
-        colorspace_param == "auto" ? guess_colorspace(input.spec()) : colorspace_param;
+    const ColourConfig colours(ocio_config);
+    const OCIO::ConstConfigRcPtr ocio = read_config(ocio_config);
+    std::string colorspace =
+        colorspace_param == "auto" ? guess_colorspace(input.spec(), ocio) : colorspace_param;
+    const std::string what = "image texture \"" + source.string() + "\"";
+    if (colorspace == k_srgb_encoded) colorspace = colours.srgb_texture_space(what);
+    const bool data = alpha || colorspace == k_data;
+    if (!data && !ocio->getColorSpace(colorspace.c_str()))
+        throw Error(ErrorKind::scene, "OCIO config \"" + ocio_config +
+                                          "\": no colour space or role \"" + colorspace +
+                                          "\" (the colorspace of " + what + ")");
     // The key is the content: the source's bytes and everything the conversion depends on (a
     // changed file of the same name, size and time is a new entry; README "Texture cache").
     Sha256 hash;
-    hash.update(std::string("glint image texture 1|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
-                ocio_config + "|");
+    hash.update(std::string("glint image texture 2|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
+                colours.rendering_space() + "|" + ocio_config + "|");
     hash_file(hash, ocio_config);
     hash.update("|", 1);
     hash_file(hash, source);
@@ -129,10 +155,10 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         rgb = OIIO::ImageBufAlgo::channels(input, 3, order);
     }
     try {
-        if (!alpha) {
-            auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
-            auto processor = config->getProcessor(colorspace.c_str(), OCIO::ROLE_SCENE_LINEAR)
-                                 ->getDefaultCPUProcessor();
+        if (!data) {
+            auto processor =
+                ocio->getProcessor(colorspace.c_str(), colours.rendering_space().c_str())
+                    ->getDefaultCPUProcessor();
             const OIIO::ImageSpec& spec = rgb.spec();
             OCIO::PackedImageDesc desc(rgb.localpixels(), spec.width, spec.height, 3);
             processor->apply(desc);
@@ -149,7 +175,6 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         return OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, temporary,
                                                 config);
     };
-    const std::string what = "image texture \"" + source.string() + "\"";
     std::string problem = cache.problem;
     if (!cache.folder.empty()) {
         try {
@@ -248,7 +273,9 @@ const std::vector<ParamSpec> k_params = {
      std::string("auto"),
      0,
      0,
-     "colour space of the file in the OCIO config; auto: sRGB for integer files, linear for float",
+     "colour space of the file: a space, alias or role of the OCIO config; srgb_encoded (the "
+     "config's color_picking, else texture_paint role); data (not converted); auto: as the file "
+     "declares, else srgb_encoded for integer files and scene_linear for float ones",
      {},
      false,
      false},

@@ -9,11 +9,13 @@
 #include "presets_text.h"
 #include "stderr_logger.h"
 
+#include "glint/image/colour_config.h"
 #include "glint/image/compare.h"
 #include "glint/image/output.h"
 #include "glint/image/working_space.h"
 #include "glint/io/pov_export.h"
 #include "glint/io/pov_import.h"
+#include "glint/plugin/instantiate.h"
 #include "glint/plugin/registry.h"
 #include "glint/render/renderer.h"
 #include "glint/scene/ir_yaml.h"
@@ -76,7 +78,7 @@ int run_plugins(const Options& o) {
 int run_convert(const Options& o, StderrLogger& log) {
     OutputSettings settings;
     settings.half_float = o.half;
-    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
+    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view, o.exposure, o.look};
     const Film film = read_linear_image(o.scene, settings.color.ocio_config);
     for (const std::string& out : o.outputs) {
         write_image(film, out, settings);
@@ -87,9 +89,12 @@ int run_convert(const Options& o, StderrLogger& log) {
 
 int run_export_pov(const Options& o, StderrLogger& log) {
     PluginRegistry registry(default_plugin_dirs(executable_path()));
-    const SceneDesc scene =
+    SceneDesc scene =
         load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
     refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);
+    // POV-Ray has no colour management: it gets the rendering-space values glint renders with.
+    SceneColours colours(find_ocio_config(o));
+    convert_scene_colours(scene, registry, colours);
     const PovExport pov = export_pov(scene);
     for (const std::string& w : pov.warnings) log.warn(w);
     if (o.strict && !pov.warnings.empty())
@@ -180,7 +185,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals) {
     if (outputs.empty()) outputs.push_back(default_output(o.scene));
     OutputSettings settings;
     settings.half_float = o.half;
-    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view};
+    settings.color = ColorSettings{find_ocio_config(o), o.display, o.view, o.exposure, o.look};
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
     if (needs_ocio && !std::filesystem::exists(settings.color.ocio_config))

@@ -29,6 +29,16 @@ double parse_number(const std::string& flag, const std::string& text) {
     return value;
 }
 
+// Exposure in stops, either sign; ±64 stops (a factor 2^64) is far beyond any use.
+double parse_stops(const std::string& flag, const std::string& text) {
+    double value = 0.0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !(std::abs(value) <= 64.0))
+        throw Error(ErrorKind::scene,
+                    "option " + flag + ": expected stops in [-64, 64], got \"" + text + "\"");
+    return value;
+}
+
 } // namespace
 
 const char* help_text() {
@@ -64,6 +74,9 @@ Output:
   --display NAME        OCIO display for PNG/JPEG/TIFF (default: the config's default)
   --view NAME           OCIO view (default: the display's default; shipped: Standard,
                         "ACES 1.0 - SDR Video", Raw)
+  --exposure STOPS      PNG/JPEG/TIFF: scene-linear values × 2^STOPS before the view (EXR
+                        files keep the film unchanged); default 0
+  --look NAME           PNG/JPEG/TIFF: apply the config's OCIO look NAME before the view
 
 Scene overrides:
   --width W, --height H image resolution in pixels
@@ -207,6 +220,10 @@ Options parse_options(int argc, char** argv) {
             o.display = value(a);
         else if (a == "--view")
             o.view = value(a);
+        else if (a == "--exposure")
+            o.exposure = parse_stops(a, value(a));
+        else if (a == "--look")
+            o.look = value(a);
         else if (a == "--half")
             o.half = true;
         else if (a == "-q" || a == "--quiet")

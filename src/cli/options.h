@@ -32,6 +32,8 @@ struct Options {
     std::optional<unsigned> seed;
     std::optional<std::pair<int, int>> pixel; // --pixel x,y: render and print one pixel
     std::string ocio, display, view;
+    double exposure = 0.0; // --exposure STOPS (display-referred outputs only)
+    std::string look;      // --look NAME (an OCIO look, display-referred outputs only)
     bool half = false;
     bool markdown = false; // glint plugins --markdown
     bool schema = false;   // glint plugins --schema

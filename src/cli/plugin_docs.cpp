@@ -183,6 +183,13 @@ std::string plugin_json_schema(const PluginRegistry& registry,
                 << ", \"description\": " << json_string(info->doc)
                 << ", \"type\": \"object\", \"additionalProperties\": false, \"properties\": {"
                 << "\"type\": {\"const\": " << json_string(info->type) << "}";
+            // Materials and lights may name their colours' colour space (docs/colour.md).
+            if (kind == PluginKind::material || kind == PluginKind::light)
+                out << ", \"colorspace\": {\"type\": \"string\", \"description\": "
+                    << json_string("OCIO colour space (or alias, or role) this " + k +
+                                   "'s colours are written in; default: the scene's "
+                                   "colors.colorspace")
+                    << "}";
             for (const ParamSpec& p : info->params) out << ", " << json_param(p);
             out << "}}";
             first = false;

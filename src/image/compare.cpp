@@ -2,6 +2,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
+#include "glint/image/colour_config.h"
 #include "glint/image/exr_file.h"
 #include "image/oiio/oiio_module.h"
 
@@ -40,9 +41,11 @@ Film read_linear_image(const std::string& path, const std::string& ocio_config) 
             film.rgb[p * 3 + c] =
                 image.pixels[p * image.channels + std::min(c, image.channels - 1)];
     if (!image.floating_point && !image.declared_linear) {
+        const ColourConfig colours(ocio_config);
+        const std::string srgb = colours.srgb_texture_space("image \"" + path + "\"");
         try {
             auto config = OCIO::Config::CreateFromFile(ocio_config.c_str());
-            auto cpu = config->getProcessor("srgb_texture", OCIO::ROLE_SCENE_LINEAR)
+            auto cpu = config->getProcessor(srgb.c_str(), colours.rendering_space().c_str())
                            ->getDefaultCPUProcessor();
             OCIO::PackedImageDesc desc(film.rgb.data(), film.width, film.height, 3);
             cpu->apply(desc);

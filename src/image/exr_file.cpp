@@ -120,9 +120,13 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
     const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
     for (const char* channel : {"R", "G", "B"})
         header.channels().insert(channel, Imf::Channel(type));
-    // Rec.709 / sRGB primaries and D65 white (ITU-R BT.709-6 table 1), the scene-linear space.
-    Imf::addChromaticities(header, Imf::Chromaticities(V2f(0.64f, 0.33f), V2f(0.30f, 0.60f),
-                                                       V2f(0.15f, 0.06f), V2f(0.3127f, 0.3290f)));
+    // The rendering space's primaries and white (glint/image/colour_config.h).
+    if (const auto& c = settings.chromaticities) {
+        const auto xy = [&](int i) {
+            return V2f(static_cast<float>((*c)[2 * i]), static_cast<float>((*c)[2 * i + 1]));
+        };
+        Imf::addChromaticities(header, Imf::Chromaticities(xy(0), xy(1), xy(2), xy(3)));
+    }
     for (const auto& [key, value] : settings.attributes)
         header.insert(key, Imf::StringAttribute(value));
     FdOStream stream(fd, name);

@@ -1,6 +1,7 @@
 #include "glint/image/output.h"
 
 #include "glint/core/error.h"
+#include "glint/image/colour_config.h"
 #include "glint/image/exr_file.h"
 #include "image/oiio/oiio_module.h"
 #include "image/temporary_file.h"
@@ -8,6 +9,7 @@
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -50,6 +52,7 @@ OutputKind output_kind(const std::string& path) {
 }
 
 std::vector<float> display_transform(const Film& film, const ColorSettings& color) {
+    const ColourConfig colours(color.ocio_config);
     OCIO::ConstConfigRcPtr config = load_config(color.ocio_config);
     const char* display =
         color.display.empty() ? config->getDefaultDisplay() : color.display.c_str();
@@ -72,10 +75,42 @@ std::vector<float> display_transform(const Film& film, const ColorSettings& colo
                                           "\": not a view of display \"" + display +
                                           "\" (expected one of: " + views + ")");
     }
+    if (!color.look.empty() && !config->getLook(color.look.c_str())) {
+        const std::string looks = colours.look_names();
+        throw Error(
+            ErrorKind::scene,
+            "look \"" + color.look + "\": not in the OCIO config \"" + color.ocio_config + "\" (" +
+                (looks.empty() ? std::string("it has no looks") : "expected one of: " + looks) +
+                ")");
+    }
+    if (!std::isfinite(color.exposure) || std::abs(color.exposure) > 64.0)
+        throw Error(ErrorKind::scene, "exposure " + std::to_string(color.exposure) +
+                                          ": out of range (expected stops in [-64, 64])");
     std::vector<float> pixels = film.rgb;
+    // Exposure in stops: a factor 2^stops on scene-linear values (exact for whole stops).
+    if (color.exposure != 0.0) {
+        const float gain = static_cast<float>(std::exp2(color.exposure));
+        for (float& v : pixels) v *= gain;
+    }
     try {
-        auto processor = config->getProcessor(OCIO::ROLE_SCENE_LINEAR, display, view,
-                                              OCIO::TRANSFORM_DIR_FORWARD);
+        // The look first, in the rendering space (OCIO LookTransform, which goes through each
+        // look's process space), then the view: a look added by hand applies to every view,
+        // also a data view such as Raw, which the DisplayViewTransform itself leaves alone.
+        const char* rendering = colours.rendering_space().c_str();
+        auto group = OCIO::GroupTransform::Create();
+        if (!color.look.empty()) {
+            auto look = OCIO::LookTransform::Create();
+            look->setSrc(rendering);
+            look->setDst(rendering);
+            look->setLooks(color.look.c_str());
+            group->appendTransform(look);
+        }
+        auto display_view = OCIO::DisplayViewTransform::Create();
+        display_view->setSrc(rendering);
+        display_view->setDisplay(display);
+        display_view->setView(view);
+        group->appendTransform(display_view);
+        auto processor = config->getProcessor(group);
         OCIO::PackedImageDesc desc(pixels.data(), film.width, film.height, 3);
         processor->getDefaultCPUProcessor()->apply(desc);
     } catch (const OCIO::Exception& e) {
@@ -117,8 +152,20 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
         // is marked as one instead and is never taken for a finished frame.
         exr.attributes[settings.checkpoint ? "glint:checkpoint" : "glint:complete"] = "1";
         exr.attributes["Software"] = "glint " GLINT_VERSION_STRING;
-        // OpenImageIO's name for the colour space of the samples, read by OIIO-based tools.
+        // OpenImageIO's name for the colour space of the samples, read by OIIO-based tools:
+        // the config's rendering space, with its primaries (docs/colour.md "EXR"). Without a
+        // config file, glint's own default (linear Rec.709, the chromaticities' default).
         exr.attributes["oiio:ColorSpace"] = "Linear";
+        if (!settings.color.ocio_config.empty() &&
+            std::filesystem::exists(settings.color.ocio_config)) {
+            const ColourConfig colours(settings.color.ocio_config);
+            exr.attributes["oiio:ColorSpace"] = colours.rendering_space();
+            const auto c = colours.chromaticities();
+            if (c)
+                exr.chromaticities = *c;
+            else
+                exr.chromaticities.reset();
+        }
         TemporaryFile tmp(path);
         write_exr_file(tmp.fd(), path, film, exr);
         tmp.commit();

@@ -2,6 +2,7 @@
 
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
+#include "glint/image/colour_config.h"
 #include "glint/plugin/instantiate.h"
 #include "render_csg.h"
 
@@ -204,19 +205,24 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     auto rs = std::make_unique<RenderScene>();
     rs->image = scene.image;
     rs->quality = scene.quality;
-    rs->background = scene.background;
+    // Scene colours into the rendering space, once here (docs/colour.md).
+    SceneColours colours(ocio_config);
+    rs->background = colours.to_rendering(scene.background, scene.colorspace, scene.colorspace_loc);
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
     const CreateContext context{rs->render_origin,
                                 std::filesystem::path(scene.file).parent_path().string(),
                                 ocio_config, &rs->warnings};
-    ShadingObjects shading = instantiate_plugins(scene, registry, context);
+    ShadingObjects shading = instantiate_plugins(scene, registry, context, &colours);
     rs->materials = std::move(shading.materials);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
     rs->sky = std::move(shading.sky);
     rs->fog = scene.fog;
+    if (rs->fog)
+        rs->fog->color =
+            colours.to_rendering(rs->fog->color, scene.colorspace, scene.colorspace_loc);
     for (const auto& m : rs->materials)
         rs->has_transmission = rs->has_transmission || (m && m->transmits());
 

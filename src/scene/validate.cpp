@@ -132,6 +132,14 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     if (const ir::Node* n = top.get("image")) read_image(*n, scene);
     if (const ir::Node* n = top.get("quality")) scene.quality = read_quality(*n, m_diagnostics);
     if (const ir::Node* n = top.get("camera")) read_camera(*n, scene);
+    if (const ir::Node* n = top.get("colors")) {
+        ObjectReader r(*n, "colors", m_diagnostics);
+        if (r.is_map()) {
+            scene.colorspace = r.string("colorspace", "");
+            if (const ir::MapEntry* c = n->find("colorspace")) scene.colorspace_loc = c->value->loc;
+            r.finish();
+        }
+    }
     scene.background = top.color("background", Color(0.0f), 0.0, 1e18);
     if (const ir::Node* n = top.get("sky")) {
         ObjectReader reader(*n, "sky", m_diagnostics);

@@ -209,6 +209,10 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
             for (const auto& [name, value] : preset->second)
                 if (!desc.params.given(name)) desc.params.set(name, value);
     }
+    // Materials and lights may name the colour space of their colours (docs/colour.md); a
+    // texture's own `colorspace` is its file's (the image texture's parameter).
+    if (kind == PluginKind::material || kind == PluginKind::light)
+        desc.colorspace = reader.string("colorspace", "");
     reader.finish();
     return desc;
 }

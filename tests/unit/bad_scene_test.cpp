@@ -129,7 +129,7 @@ const std::vector<BadCase> k_cases = {
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
-      "camera, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
+      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
       "shapes, sky)"}},
     {"unknown_camera_key",
      ErrorKind::scene,

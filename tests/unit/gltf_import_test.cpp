@@ -4,6 +4,7 @@
 #include "gltf_builder.h"
 #include "test_scene.h"
 
+#include "glint/image/colour_config.h"
 #include "glint/io/gltf_import.h"
 
 #include <gtest/gtest.h>
@@ -560,6 +561,8 @@ TEST(GltfImport, MaterialMappingFormulas) {
     // (§3.9.3); the factors are the tints (emission × KHR_materials_emissive_strength).
     const ParamValues& he = scene.materials[4].params;
     EXPECT_EQ(scene.materials[4].type, "pbr");
+    // glTF 2.0 §3.9.2: factors are linear Rec.709, converted into the rendering space later.
+    EXPECT_EQ(scene.materials[4].colorspace, k_builtin_lin_rec709);
     EXPECT_DOUBLE_EQ(he.number("metallic"), 0.75);
     EXPECT_DOUBLE_EQ(he.number("roughness"), 0.5);
     auto texture = [&](const char* name) {
@@ -571,11 +574,11 @@ TEST(GltfImport, MaterialMappingFormulas) {
                          emission = texture("emission");
     ASSERT_TRUE(base && mr && emission);
     EXPECT_EQ(base->type, "image");
-    EXPECT_EQ(base->params.string("colorspace"), "srgb_texture");
+    EXPECT_EQ(base->params.string("colorspace"), "srgb_encoded");
     test::expect_color(base->params.color("tint"), 0.5, 0.25, 1, 1e-7);
-    EXPECT_EQ(mr->params.string("colorspace"), "lin_rec709");
+    EXPECT_EQ(mr->params.string("colorspace"), "data");
     test::expect_color(mr->params.color("tint"), 1, 1, 1, 0);
-    EXPECT_EQ(emission->params.string("colorspace"), "srgb_texture");
+    EXPECT_EQ(emission->params.string("colorspace"), "srgb_encoded");
     test::expect_color(emission->params.color("tint"), 4.0, 2.0, 1.0, 1e-7);
     EXPECT_EQ(base->params.string("file"), mr->params.string("file")); // one cached image
     EXPECT_EQ(scene.shapes.size(), 4u);

@@ -98,7 +98,7 @@ TEST(Plugins, UnknownParameterAndBadValues) {
                   "p.yaml:3:37: error: material \"d\" key \"ior\": out of range (expected a number "
                   "in [0.001, 1000], got 0)",
                   "p.yaml:3:19: error: material \"d\" key \"colour\": unknown (expected one of: "
-                  "color, diffuse, eta, exponent, fresnel, ior, k, normal, preset, reflectance, "
+                  "color, colorspace, diffuse, eta, exponent, fresnel, ior, k, normal, preset, reflectance, "
                   "specular, "
                   "transmission, transmission_exponent, transmittance, type)"}));
     EXPECT_EQ(

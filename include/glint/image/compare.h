@@ -10,7 +10,8 @@ namespace glint {
 // Reads an image as scene-linear RGB: EXR and other float files as they are; integer files
 // (PNG, TIFF, ...) decoded by their declared transfer — linear when the file says so (a PNG
 // gAMA of 1.0, as POV-Ray writes with File_Gamma=1.0), otherwise sRGB — through OpenColorIO's
-// srgb_texture → scene_linear transform of `ocio_config`. Throws Error(missing_file) if the
+// sRGB texture space (its color_picking or texture_paint role) → rendering space transform of
+// `ocio_config`. Throws Error(missing_file) if the
 // file cannot be read.
 Film read_linear_image(const std::string& path, const std::string& ocio_config);
 

@@ -5,7 +5,9 @@
 // docs/performance.md.
 #include "glint/image/film.h"
 
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace glint {
@@ -17,9 +19,13 @@ struct ExrWriteSettings {
     int threads = 1;
     Region window; // the data window inside the film (the film is the display window)
     std::map<std::string, std::string> attributes; // string attributes, written as given
+    // The `chromaticities` attribute: xy of R, G, B and white (by default Rec.709 / D65, ITU-R
+    // BT.709-6 table 1); empty writes none (a config that cannot say, docs/colour.md "EXR").
+    std::optional<std::array<double, 8>> chromaticities =
+        std::array<double, 8>{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
 };
 
-// Writes the window of `film` to `file` (ZIP compression, Rec.709 chromaticities). Throws
+// Writes the window of `film` to `file` (ZIP compression, the chromaticities of `settings`). Throws
 // Error(output) on failure, also one of the last write or of close(); the file may then be
 // partial, so callers write to a temporary name.
 void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings);

@@ -16,6 +16,11 @@ struct ColorSettings {
     std::string ocio_config; // path to an OCIO config
     std::string display;     // empty = the config's default display
     std::string view;        // empty = the display's default view
+    // Display-referred outputs only (docs/colour.md): scene-linear values are multiplied by
+    // 2^exposure, then the look (an OCIO look of the config, "" = none) is applied in the
+    // rendering space, then the display/view transform. EXR files keep the unchanged film.
+    double exposure = 0.0;
+    std::string look{};
 };
 
 struct OutputSettings {

@@ -56,6 +56,9 @@ struct ParamSpec {
     // color parameters: only a texture (one that perturbs normals, a material's `normal`); the
     // default colour stands for "none" and cannot be written
     bool texture_only = false;
+    // color parameters: not a colour (per-band indices, coverage, packed data): kept as written
+    // when the scene's colours are converted into the rendering space (docs/colour.md)
+    bool data = false;
 };
 
 // Validated parameters: every name of the schema is present (given or defaulted), types match.

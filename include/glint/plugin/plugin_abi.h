@@ -32,7 +32,7 @@ namespace glint {
 // 5: Ray::ray_class (objects hidden from camera, reflection or shadow rays);
 //    CreateContext::warnings (the image texture's unusable-cache warning); Texture::perturb
 //    and ParamSpec::texture_only (normal perturbation).
-#define GLINT_PLUGIN_ABI 5
+#define GLINT_PLUGIN_ABI 6
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };

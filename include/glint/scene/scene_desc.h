@@ -80,6 +80,9 @@ struct PluginDesc {
     std::string name; // the scene's name for it, or "" for anonymous ones
     ParamValues params;
     SourceLoc loc;
+    // The colour space its colours are written in (materials and lights: their `colorspace`
+    // key; glTF's: glint/image/colour_config.h k_builtin_lin_rec709); empty: the scene's.
+    std::string colorspace{};
 };
 
 enum class ShapeKind {
@@ -177,6 +180,10 @@ struct SceneDesc {
     QualityDesc quality;
     CameraDesc camera;
     Color background{0.0f};
+    // `colors: {colorspace: NAME}`: the colour space the scene's colours are written in (a
+    // space, alias or role of the OCIO config); empty: the rendering space (docs/colour.md).
+    std::string colorspace;
+    SourceLoc colorspace_loc; // where the scene wrote it
     // A texture seen by rays that hit nothing, looked up at the ray's unit direction (POV-Ray's
     // sky_sphere); it replaces `background` when given.
     std::optional<PluginDesc> sky;

@@ -1,5 +1,6 @@
 // KHR_lights_punctual lights and glTF cameras -> glint lights (IR for the light plugins) and
 // CameraDesc, after the placement of the referencing scene shape.
+#include "glint/image/colour_config.h"
 #include "glint/io/gltf_import.h"
 #include "gltf_ir.h"
 
@@ -44,6 +45,8 @@ ir::NodePtr gltf_light_node(const GltfLight& light, const Mat4d& placement,
         break;
     }
     ir_set(*node, "intensity", ir_color(intensity, file));
+    // KHR_lights_punctual "Light Types": `color` is linear RGB (Rec.709 primaries, as glTF's).
+    ir_set(*node, "colorspace", ir_string(k_builtin_lin_rec709, file));
     return node;
 }
 

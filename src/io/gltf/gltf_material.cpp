@@ -1,5 +1,6 @@
 #include "gltf_material.h"
 
+#include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
 #include "gltf_ir.h"
 
@@ -15,8 +16,11 @@ namespace fs = std::filesystem;
 
 constexpr double k_pi = 3.14159265358979323846;
 
-constexpr const char* k_srgb = "srgb_texture";
-constexpr const char* k_linear = "lin_rec709";
+// The image texture's colour-space keywords (plugins/texture/image.cpp): sRGB-encoded colour
+// (glTF 2.0 §3.9.2, §3.9.5), found in the config by role; non-colour data, not converted
+// (§3.9.3 metallicRoughness, the alpha channel).
+constexpr const char* k_srgb = "srgb_encoded";
+constexpr const char* k_linear = "data";
 
 // A number member of an extension object, or `fallback`.
 double ext_number(const tinygltf::Value& object, const char* key, double fallback) {
@@ -339,6 +343,8 @@ GltfMaterial map_material(const tinygltf::Model& model, int index, const std::st
     if (vol_ext && vol_ext->Has("thicknessFactor"))
         warnings.push_back(where + "/extensions/KHR_materials_volume/thicknessFactor: ignored "
                                    "(glint traces the mesh's real thickness)");
+    // glTF 2.0 §3.9.2: colour factors are linear, with Rec.709 (sRGB) primaries.
+    ir_set(*node, "colorspace", ir_string(k_builtin_lin_rec709, file));
     out.params = node;
     return out;
 }
