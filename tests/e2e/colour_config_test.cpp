@@ -10,9 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -159,6 +156,7 @@ TEST(ColourConfig, TwoRenderingSpacesGiveTheSameDisplayOutput) {
     for (std::size_t i = 0; i < a.size(); ++i)
         worst = std::max(worst, double(std::abs(a[i] - b[i])));
     EXPECT_LE(worst, 1e-3) << "largest display difference";
+    std::printf("largest display difference between the two configs: %.3g\n", worst);
     // Every element of the scene is in view (display values of its four parts).
     const auto near = [&](int x, int y, double r, double g, double bl) {
         const std::size_t i = (static_cast<std::size_t>(y) * 32 + x) * 3;
@@ -166,6 +164,14 @@ TEST(ColourConfig, TwoRenderingSpacesGiveTheSameDisplayOutput) {
                std::abs(a[i + 2] - bl) < 1e-3;
     };
     EXPECT_TRUE(near(0, 0, srgb_encode(0.05), srgb_encode(0.1), srgb_encode(0.2)));
+    // The glTF quad's centre (0, -0.5) is green-dominated (factor 0.2, 0.6, 0.3), the textured
+    // sphere's (0.8, 0.4) is not the background.
+    const auto at = [&](int x, int y, int c) {
+        return a[(static_cast<std::size_t>(y) * 32 + x) * 3 + c];
+    };
+    EXPECT_GT(at(16, 18, 1), at(16, 18, 0) + 0.1f);
+    EXPECT_GT(at(16, 18, 1), at(16, 18, 2) + 0.1f);
+    EXPECT_FALSE(near(25, 7, srgb_encode(0.05), srgb_encode(0.1), srgb_encode(0.2)));
 
     // The PNG files agree to the 8-bit code value.
     OutputSettings s709, sap1;
@@ -183,42 +189,52 @@ TEST(ColourConfig, TwoRenderingSpacesGiveTheSameDisplayOutput) {
     for (std::size_t i = 0; i < pa.size(); ++i)
         worst_code = std::max(worst_code, std::abs(pa[i] - pb[i]));
     EXPECT_LE(worst_code, 1);
+    std::printf("largest PNG code difference: %d\n", worst_code);
     fs::remove_all(dir);
 }
 
 TEST(ColourConfig, ExrChromaticitiesAndColourSpaceComeFromTheConfig) {
     const fs::path dir = test::scratch_dir("glint_colour_", "exr");
     const Film film = one_pixel(0.5f, 0.25f, 0.125f);
+    // The header as OpenImageIO reads it: `chromaticities` (8 floats, or absent) and the name.
+    struct Header {
+        std::vector<float> chromaticities;
+        std::string colour_space;
+    };
     const auto header_of = [&](const std::string& config, const std::string& name) {
         OutputSettings s;
         s.color.ocio_config = config;
         write_image(film, (dir / name).string(), s);
-        return Imf::InputFile((dir / name).string().c_str()).header();
+        auto in = OIIO::ImageInput::open((dir / name).string());
+        Header h;
+        EXPECT_TRUE(in);
+        if (!in) return h;
+        const OIIO::ImageSpec& spec = in->spec();
+        if (const OIIO::ParamValue* c = spec.find_attribute("chromaticities")) {
+            const auto* v = static_cast<const float*>(c->data());
+            h.chromaticities.assign(v, v + 8);
+        }
+        h.colour_space = spec.get_string_attribute("oiio:ColorSpace");
+        return h;
     };
     // ACES AP1 and the ACES white (Academy S-2014-004 §4.1).
-    const Imf::Header ap1 = header_of(k_acescg, "acescg.exr");
-    ASSERT_TRUE(Imf::hasChromaticities(ap1));
-    const Imf::Chromaticities& c = Imf::chromaticities(ap1);
+    const Header ap1 = header_of(k_acescg, "acescg.exr");
+    ASSERT_EQ(ap1.chromaticities.size(), 8u);
     const double expected[8] = {0.713, 0.293, 0.165, 0.830, 0.128, 0.044, 0.32168, 0.33767};
-    const double got[8] = {c.red.x,  c.red.y,  c.green.x, c.green.y,
-                           c.blue.x, c.blue.y, c.white.x, c.white.y};
-    for (int i = 0; i < 8; ++i) EXPECT_NEAR(got[i], expected[i], 1e-5) << i;
-    EXPECT_EQ(ap1.typedAttribute<Imf::StringAttribute>("oiio:ColorSpace").value(), "ACEScg");
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(ap1.chromaticities[i], expected[i], 1e-5) << i;
+    EXPECT_EQ(ap1.colour_space, "ACEScg");
 
     // The shipped config: ITU-R BT.709-6 primaries, D65.
-    const Imf::Header rec709 = header_of(k_shipped, "shipped.exr");
-    ASSERT_TRUE(Imf::hasChromaticities(rec709));
-    const Imf::Chromaticities& r = Imf::chromaticities(rec709);
+    const Header rec709 = header_of(k_shipped, "shipped.exr");
+    ASSERT_EQ(rec709.chromaticities.size(), 8u);
     const double bt709[8] = {0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
-    const double got709[8] = {r.red.x,  r.red.y,  r.green.x, r.green.y,
-                              r.blue.x, r.blue.y, r.white.x, r.white.y};
-    for (int i = 0; i < 8; ++i) EXPECT_NEAR(got709[i], bt709[i], 1e-5) << i;
-    EXPECT_EQ(rec709.typedAttribute<Imf::StringAttribute>("oiio:ColorSpace").value(), "lin_rec709");
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(rec709.chromaticities[i], bt709[i], 1e-5) << i;
+    EXPECT_EQ(rec709.colour_space, "lin_rec709");
 
     // Without either interchange role the primaries cannot be known: no attribute at all.
     const std::string no_interchange =
         config_without(dir, {"aces_interchange", "cie_xyz_d65_interchange"}, "no_interchange.ocio");
-    EXPECT_FALSE(Imf::hasChromaticities(header_of(no_interchange, "unknown.exr")));
+    EXPECT_TRUE(header_of(no_interchange, "unknown.exr").chromaticities.empty());
     fs::remove_all(dir);
 }
 
@@ -296,9 +312,9 @@ TEST(ColourConfig, LookIsAppliedAndUnknownLooksAreListed) {
         FAIL() << "an unknown look must be refused";
     } catch (const Error& e) {
         EXPECT_EQ(e.kind(), ErrorKind::scene);
-        EXPECT_EQ(e.diagnostics().at(0).format(), "look \"Vivid\": not in the OCIO config \"" +
-                                                      k_shipped +
-                                                      "\" (expected one of: Half saturation)");
+        EXPECT_EQ(e.diagnostics().at(0).format(),
+                  "error: look \"Vivid\": not in the OCIO config \"" + k_shipped +
+                      "\" (expected one of: Half saturation)");
     }
     try {
         ColorSettings bad{k_acescg, "sRGB", "Standard"};
@@ -307,7 +323,7 @@ TEST(ColourConfig, LookIsAppliedAndUnknownLooksAreListed) {
         FAIL() << "a look the config lacks must be refused";
     } catch (const Error& e) {
         EXPECT_EQ(e.diagnostics().at(0).format(),
-                  "look \"Half saturation\": not in the OCIO config \"" + k_acescg +
+                  "error: look \"Half saturation\": not in the OCIO config \"" + k_acescg +
                       "\" (it has no looks)");
     }
 }
