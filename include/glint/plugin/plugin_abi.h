@@ -33,7 +33,8 @@ namespace glint {
 //    CreateContext::warnings (the image texture's unusable-cache warning); Texture::perturb
 //    and ParamSpec::texture_only (normal perturbation).
 // 6: Material::albedo and Integrator::camera_radiance (coverage alpha, the albedo and Hall-term
-//    AOVs; docs/aovs.md).
+//    AOVs; docs/aovs.md); ParamSpec::data (parameters that are not colours, never converted
+//    between colour spaces; docs/colour.md).
 #define GLINT_PLUGIN_ABI 6
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
