@@ -162,6 +162,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
     Film frame;
     std::vector<int> coverage;
     std::string settings, scene_sha256;
+    std::map<std::string, std::string> cryptomatte;
     for (const std::string& tile : tiles) {
         const ExrImage image = read_exr_file(tile);
         const Film& part = image.film;
@@ -178,6 +179,8 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
             coverage.assign(static_cast<std::size_t>(part.width) * part.height, 0);
             settings = s;
             scene_sha256 = attribute(image, "glint:scene_sha256");
+            for (const auto& [key, value] : image.attributes)
+                if (key.starts_with("cryptomatte/")) cryptomatte[key] = value;
         } else if (part.width != frame.width || part.height != frame.height) {
             throw Error(ErrorKind::scene,
                         "tile \"" + tile + "\": belongs to a " + std::to_string(part.width) + "x" +
@@ -206,6 +209,7 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
     OutputSettings out;
     out.color.ocio_config = ocio_config;
     out.metadata = {{"frame_settings", settings}};
+    out.attributes = cryptomatte; // the tiles' manifests: the same scene, the same names
     if (!scene_sha256.empty()) out.metadata["scene_sha256"] = scene_sha256;
     write_image(frame, output, out);
     log.info("merged " + std::to_string(tiles.size()) + " tiles into " + output);

@@ -12,6 +12,7 @@
 #include "glint/core/install_paths.h"
 #include "glint/image/colour_config.h"
 #include "glint/image/compare.h"
+#include "glint/image/cryptomatte.h"
 #include "glint/image/output.h"
 #include "glint/image/working_space.h"
 #include "glint/io/pov_export.h"
@@ -45,6 +46,24 @@ namespace {
 // The OCIO config: --ocio, else $OCIO, else the one installed with glint.
 std::string find_ocio_config(const Options& o) {
     return ocio_config_path(o.ocio);
+}
+
+// The EXR header attributes of the scene's cryptomatte AOVs: each type's name, hash,
+// conversion and the manifest of every name it can hold (docs/aovs.md "Cryptomatte").
+std::map<std::string, std::string> cryptomatte_metadata(const SceneDesc& scene) {
+    std::map<std::string, std::string> out;
+    for (Aov aov : scene.image.aovs) {
+        if (!is_cryptomatte_aov(aov)) continue;
+        std::vector<std::string> names;
+        if (aov == Aov::crypto_object)
+            for (std::uint32_t i = 0; i < scene.shapes.size(); ++i)
+                names.push_back(cryptomatte_object_name(i));
+        else
+            for (std::uint32_t i = 0; i < scene.materials.size(); ++i)
+                names.push_back(cryptomatte_material_name(scene.materials[i].name, i));
+        out.merge(cryptomatte_attributes(cryptomatte_type(aov), names));
+    }
+    return out;
 }
 
 std::string default_output(const std::string& scene) {
@@ -208,6 +227,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     settings.half_float = o.half;
     settings.aov_files = o.aov_files;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view, o.exposure, o.look};
+    settings.attributes = cryptomatte_metadata(scene);
     bool needs_ocio = false;
     for (const std::string& out : outputs) needs_ocio |= output_kind(out) == OutputKind::display;
     if (needs_ocio && !std::filesystem::exists(settings.color.ocio_config))

@@ -79,7 +79,8 @@ Output:
                         scene's image.aovs): depth, position, normal, geometric_normal, albedo,
                         object_id, material_id, the Hall terms ambient, diffuse, highlight,
                         transmitted_highlight, mirror, refraction, emission, background;
-                        hall = the eight terms, all = everything (docs/aovs.md)
+                        crypto_object, crypto_material (cryptomatte); hall = the eight terms,
+                        all = everything (docs/aovs.md)
   --aov-files           write each AOV to its own EXR, OUT.LAYER.exr (OUT.exr keeps R,G,B,A)
   --exposure STOPS      PNG/JPEG/TIFF: scene-linear values × 2^STOPS before the view (EXR
                         files keep the film unchanged); default 0

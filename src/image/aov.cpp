@@ -1,5 +1,7 @@
 #include "glint/image/aov.h"
 
+#include "glint/image/cryptomatte.h"
+
 #include <array>
 
 namespace glint {
@@ -20,7 +22,9 @@ constexpr std::array<const char*, k_aov_count> k_names = {"depth",
                                                           "mirror",
                                                           "refraction",
                                                           "emission",
-                                                          "background"};
+                                                          "background",
+                                                          "crypto_object",
+                                                          "crypto_material"};
 
 // The layer name of each AOV in EXR files: OpenEXR's standard names where it has them (Z, and
 // the common P, N, Ng, albedo; "Interpreting OpenEXR Deep Pixels" and the Technical
@@ -39,7 +43,9 @@ constexpr std::array<const char*, k_aov_count> k_layers = {"Z",
                                                            "mirror",
                                                            "refraction",
                                                            "emission",
-                                                           "background"};
+                                                           "background",
+                                                           "CryptoObject",
+                                                           "CryptoMaterial"};
 
 } // namespace
 
@@ -55,9 +61,11 @@ std::optional<Aov> aov_from_name(std::string_view name) {
 
 std::vector<Aov> aov_list(std::string_view name) {
     std::vector<Aov> out;
-    const int first = name == "hall" ? static_cast<int>(Aov::ambient) : 0;
-    if (name == "all" || name == "hall") {
-        for (int i = first; i < k_aov_count; ++i) out.push_back(static_cast<Aov>(i));
+    if (name == "all") {
+        for (int i = 0; i < k_aov_count; ++i) out.push_back(static_cast<Aov>(i));
+    } else if (name == "hall") {
+        for (int i = static_cast<int>(Aov::ambient); i <= static_cast<int>(Aov::background); ++i)
+            out.push_back(static_cast<Aov>(i));
     } else if (const auto a = aov_from_name(name)) {
         out.push_back(*a);
     }
@@ -77,6 +85,17 @@ std::vector<std::string> aov_channels(Aov aov) {
     case Aov::object_id:
     case Aov::material_id:
         return {layer};
+    case Aov::crypto_object:
+    case Aov::crypto_material: {
+        // Specification, "Channel contents": {type}NN.R/B the ids of ranks 2·NN and 2·NN + 1,
+        // .G/.A their coverages.
+        std::vector<std::string> out;
+        for (int l = 0; l < k_cryptomatte_ranks / 2; ++l) {
+            const std::string name = layer + (l < 10 ? "0" : "") + std::to_string(l);
+            for (const char* c : {".R", ".G", ".B", ".A"}) out.push_back(name + c);
+        }
+        return out;
+    }
     case Aov::position:
     case Aov::normal:
     case Aov::geometric_normal:
@@ -84,6 +103,14 @@ std::vector<std::string> aov_channels(Aov aov) {
     default:
         return {layer + ".R", layer + ".G", layer + ".B"};
     }
+}
+
+const char* cryptomatte_type(Aov aov) {
+    return k_layers[static_cast<std::size_t>(aov)];
+}
+
+bool is_cryptomatte_channel(std::string_view channel) {
+    return channel.starts_with("CryptoObject") || channel.starts_with("CryptoMaterial");
 }
 
 } // namespace glint

@@ -2,6 +2,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
+#include "glint/image/aov.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -206,8 +207,13 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
         for (const char* channel : {"R", "G", "B"})
             header.channels().insert(channel, Imf::Channel(type));
     if (alpha) header.channels().insert("A", Imf::Channel(type));
+    // Cryptomatte ids are bit patterns (docs/aovs.md "Cryptomatte"): always 32-bit float.
+    const auto layer_type = [&](const FilmLayer& l) {
+        return is_cryptomatte_channel(l.channels.front()) ? Imf::FLOAT : type;
+    };
     for (const FilmLayer& l : film.layers)
-        for (const std::string& c : l.channels) header.channels().insert(c, Imf::Channel(type));
+        for (const std::string& c : l.channels)
+            header.channels().insert(c, Imf::Channel(layer_type(l)));
     if (!film.layers.empty())
         header.insert(k_layers_attribute, Imf::StringAttribute(layer_list(film)));
     // The rendering space's primaries and white (glint/image/colour_config.h).
@@ -243,9 +249,9 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
             // Every buffer stays alive until writePixels has read it.
             std::vector<std::vector<half>> halves;
             Imf::FrameBuffer fb;
-            auto add = [&](const std::vector<float>& values,
-                           const std::vector<std::string>& names) {
-                if (settings.half_float) {
+            auto add = [&](const std::vector<float>& values, const std::vector<std::string>& names,
+                           bool full_float = false) {
+                if (settings.half_float && !full_float) {
                     halves.push_back(to_half(values));
                     insert_slices(fb, halves.back().data(), names.size(), film.width, V2i(0, 0),
                                   names);
@@ -257,7 +263,8 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
             halves.reserve(2 + film.layers.size()); // no reallocation: slices point into them
             if (colour) add(film.rgb, {"R", "G", "B"});
             if (alpha) add(film.alpha, {"A"});
-            for (const FilmLayer& l : film.layers) add(l.data, l.channels);
+            for (const FilmLayer& l : film.layers)
+                add(l.data, l.channels, layer_type(l) == Imf::FLOAT);
             out.setFrameBuffer(fb);
             out.writePixels(w.height());
         } // the destructor writes the line offset table

@@ -1,7 +1,9 @@
 #include "glint/image/output.h"
 
 #include "glint/core/error.h"
+#include "glint/image/aov.h"
 #include "glint/image/colour_config.h"
+#include "glint/image/cryptomatte.h"
 #include "glint/image/exr_file.h"
 #include "image/oiio/oiio_module.h"
 #include "image/temporary_file.h"
@@ -133,9 +135,20 @@ std::vector<float> crop(const std::vector<float>& rgb, int width, const Region& 
 
 } // namespace
 
-std::string aov_file_path(const std::string& path, const FilmLayer& layer) {
+namespace {
+
+// The layer's name: its first channel's up to the last '.' ("N" of "N.X"), a cryptomatte type's
+// without the rank digits ("CryptoObject" of "CryptoObject00.R", one file for all its ranks).
+std::string layer_name(const FilmLayer& layer) {
     const std::string& first = layer.channels.front();
     const std::string name = first.substr(0, first.rfind('.'));
+    return is_cryptomatte_channel(first) ? name.substr(0, name.size() - 2) : name;
+}
+
+} // namespace
+
+std::string aov_file_path(const std::string& path, const FilmLayer& layer) {
+    const std::string name = layer_name(layer);
     std::filesystem::path p(path);
     return (p.parent_path() / (p.stem().string() + "." + name + p.extension().string())).string();
 }
@@ -175,6 +188,7 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
                 exr.chromaticities.reset();
         }
         if (settings.aov_files && !film.layers.empty()) {
+            const ExrWriteSettings plain = exr;
             Film beauty = film;
             beauty.layers.clear();
             TemporaryFile tmp(path);
@@ -186,12 +200,19 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
                 one.height = film.height;
                 one.layers.push_back(layer);
                 const std::string file = aov_file_path(path, layer);
+                ExrWriteSettings with = plain;
+                const std::string prefix =
+                    "cryptomatte/" + cryptomatte_key(layer_name(layer)) + "/";
+                for (const auto& [key, value] : settings.attributes)
+                    if (is_cryptomatte_channel(layer.channels.front()) && key.starts_with(prefix))
+                        with.attributes[key] = value;
                 TemporaryFile aov(file);
-                write_exr_file(aov.fd(), file, one, exr);
+                write_exr_file(aov.fd(), file, one, with);
                 aov.commit();
             }
             return;
         }
+        for (const auto& [key, value] : settings.attributes) exr.attributes[key] = value;
         TemporaryFile tmp(path);
         write_exr_file(tmp.fd(), path, film, exr);
         tmp.commit();

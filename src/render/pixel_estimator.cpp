@@ -1,5 +1,6 @@
 #include "glint/render/pixel_estimator.h"
 
+#include "glint/image/cryptomatte.h"
 #include "glint/render/sampler.h"
 
 #include <algorithm>
@@ -52,8 +53,15 @@ PixelEstimator::PixelEstimator(const RenderScene& scene, std::uint32_t seed)
       m_filter(scene.quality.filter, scene.quality.filter_radius) {
     for (std::size_t i = 0; i < scene.image.aovs.size(); ++i) {
         const Aov aov = scene.image.aovs[i];
-        (is_first_hit_aov(aov) ? m_first_hit : m_hall).emplace_back(aov, i);
+        (is_first_hit_aov(aov) ? m_first_hit
+         : is_hall_aov(aov)    ? m_hall
+                               : m_crypto)
+            .emplace_back(aov, i);
     }
+    if (!m_crypto.empty())
+        for (std::size_t m = 0; m < scene.material_names.size(); ++m)
+            m_material_ids.push_back(cryptomatte_id(
+                cryptomatte_material_name(scene.material_names[m], static_cast<std::uint32_t>(m))));
 }
 
 // A non-finite sample is counted (with the first pixel) and kept out: it becomes black in an
@@ -228,16 +236,79 @@ void PixelEstimator::first_hit(int x, int y, Film& film, int fx, int fy, RenderS
     }
 }
 
+// The ranking filter of Friedman & Jones (SIGGRAPH 2015 poster; Cryptomatte Specification,
+// "Ranking Pixel Filter"): every camera sample's first hit gives one id per cryptomatte AOV; the
+// samples are weighted equally (the pixel filter places them, filter importance sampling), each
+// id's coverage is its share of the pixel's samples, and the ids are ranked by coverage. The
+// samples are the stratified (or random) image.spp positions of `samples`, the colour's own
+// without adaptive supersampling; with it too, since the adaptive corners are shared by
+// neighbouring pixels and no per-pixel weight exists for them. Samples that miss add no id: the
+// coverages of a pixel sum to its share of hits (its alpha without adaptive supersampling).
+void PixelEstimator::cryptomatte(int x, int y, Film& film, int fx, int fy,
+                                 RenderStats& stats) const {
+    const auto spp = static_cast<std::uint32_t>(m_scene.image.samples_per_pixel);
+    const auto pixel_index = static_cast<std::uint32_t>(y * m_scene.image.width + x);
+    const bool random = m_scene.quality.pattern == SamplePattern::random;
+    struct Count {
+        float id;
+        std::uint32_t n;
+    };
+    std::vector<Count> counts[2]; // objects, materials
+    for (std::uint32_t s = 0; s < spp; ++s) {
+        const SamplePoint sp = random ? random_pixel_sample(pixel_index, s, m_seed)
+                                      : pixel_sample(pixel_index, s, spp, m_seed);
+        const bool centre = !random && spp == 1;
+        const double ox = centre ? 0.0 : m_filter.offset(sp.x);
+        const double oy = centre ? 0.0 : m_filter.offset(sp.y);
+        const Ray ray = m_scene.camera->generate(x + 0.5 + ox, y + 0.5 + oy);
+        ++stats.rays.camera;
+        const Hit hit = m_shading.queries->intersect(ray, stats.rays);
+        if (!hit.valid()) continue;
+        const std::uint32_t shape = m_scene.accel->shape_of(hit.primitive);
+        const float ids[2] = {
+            shape == k_invalid_id ? 0.0f : cryptomatte_id(cryptomatte_object_name(shape)),
+            hit.material < m_material_ids.size() ? m_material_ids[hit.material] : 0.0f};
+        for (int k = 0; k < 2; ++k) {
+            if (ids[k] == 0.0f) continue;
+            auto it = std::find_if(counts[k].begin(), counts[k].end(),
+                                   [&](const Count& c) { return c.id == ids[k]; });
+            if (it == counts[k].end())
+                counts[k].push_back({ids[k], 1});
+            else
+                ++it->n;
+        }
+    }
+    for (const auto& [aov, layer] : m_crypto) {
+        std::vector<Count>& c = counts[aov == Aov::crypto_object ? 0 : 1];
+        // Highest coverage first; equal coverages by id bits, so the order is reproducible.
+        std::sort(c.begin(), c.end(), [](const Count& a, const Count& b) {
+            return a.n != b.n ? a.n > b.n : cryptomatte_bits(a.id) < cryptomatte_bits(b.id);
+        });
+        float* p = film.layers[layer].at(film.width, fx, fy);
+        for (std::size_t r = 0; r < static_cast<std::size_t>(k_cryptomatte_ranks); ++r) {
+            const bool has = r < c.size();
+            p[2 * r] = has ? c[r].id : 0.0f;
+            p[2 * r + 1] =
+                has ? static_cast<float>(static_cast<double>(c[r].n) / static_cast<double>(spp))
+                    : 0.0f;
+        }
+    }
+}
+
 void PixelEstimator::render_block(const Region& block, Film& film, RenderStats& stats, int film_x0,
                                   int film_y0) const {
     if (m_hall.empty())
         render_values<k_plain>(block, film, stats, film_x0, film_y0);
     else
         render_values<k_split>(block, film, stats, film_x0, film_y0);
-    if (m_first_hit.empty()) return;
-    for (int y = block.y0; y < block.y1; ++y)
-        for (int x = block.x0; x < block.x1; ++x)
-            first_hit(x, y, film, x - film_x0, y - film_y0, stats);
+    if (!m_first_hit.empty())
+        for (int y = block.y0; y < block.y1; ++y)
+            for (int x = block.x0; x < block.x1; ++x)
+                first_hit(x, y, film, x - film_x0, y - film_y0, stats);
+    if (!m_crypto.empty())
+        for (int y = block.y0; y < block.y1; ++y)
+            for (int x = block.x0; x < block.x1; ++x)
+                cryptomatte(x, y, film, x - film_x0, y - film_y0, stats);
 }
 
 Color PixelEstimator::pixel(int x, int y, RenderStats& stats) const {

@@ -286,6 +286,7 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                                 ocio_config, &rs->warnings};
     ShadingObjects shading = instantiate_plugins(scene, registry, context, &colours);
     rs->materials = std::move(shading.materials);
+    for (const PluginDesc& m : scene.materials) rs->material_names.push_back(m.name);
     rs->lights = std::move(shading.lights);
     rs->integrator = std::move(shading.integrator);
     rs->sky = std::move(shading.sky);

@@ -213,45 +213,49 @@ TEST(Aov, ExrCarriesRgbaAndLayersThroughFilesTilesAndMerge) {
     std::vector<std::string> names;
     for (const FilmLayer& l : whole.film.layers)
         for (const std::string& c : l.channels) names.push_back(c);
-    const std::vector<std::string> expected = {"Z",
-                                               "P.X",
-                                               "P.Y",
-                                               "P.Z",
-                                               "N.X",
-                                               "N.Y",
-                                               "N.Z",
-                                               "Ng.X",
-                                               "Ng.Y",
-                                               "Ng.Z",
-                                               "albedo.R",
-                                               "albedo.G",
-                                               "albedo.B",
-                                               "objectId",
-                                               "materialId",
-                                               "ambient.R",
-                                               "ambient.G",
-                                               "ambient.B",
-                                               "diffuse.R",
-                                               "diffuse.G",
-                                               "diffuse.B",
-                                               "highlight.R",
-                                               "highlight.G",
-                                               "highlight.B",
-                                               "transmitted_highlight.R",
-                                               "transmitted_highlight.G",
-                                               "transmitted_highlight.B",
-                                               "mirror.R",
-                                               "mirror.G",
-                                               "mirror.B",
-                                               "refraction.R",
-                                               "refraction.G",
-                                               "refraction.B",
-                                               "emission.R",
-                                               "emission.G",
-                                               "emission.B",
-                                               "background.R",
-                                               "background.G",
-                                               "background.B"};
+    std::vector<std::string> expected = {"Z",
+                                         "P.X",
+                                         "P.Y",
+                                         "P.Z",
+                                         "N.X",
+                                         "N.Y",
+                                         "N.Z",
+                                         "Ng.X",
+                                         "Ng.Y",
+                                         "Ng.Z",
+                                         "albedo.R",
+                                         "albedo.G",
+                                         "albedo.B",
+                                         "objectId",
+                                         "materialId",
+                                         "ambient.R",
+                                         "ambient.G",
+                                         "ambient.B",
+                                         "diffuse.R",
+                                         "diffuse.G",
+                                         "diffuse.B",
+                                         "highlight.R",
+                                         "highlight.G",
+                                         "highlight.B",
+                                         "transmitted_highlight.R",
+                                         "transmitted_highlight.G",
+                                         "transmitted_highlight.B",
+                                         "mirror.R",
+                                         "mirror.G",
+                                         "mirror.B",
+                                         "refraction.R",
+                                         "refraction.G",
+                                         "refraction.B",
+                                         "emission.R",
+                                         "emission.G",
+                                         "emission.B",
+                                         "background.R",
+                                         "background.G",
+                                         "background.B"};
+    for (const char* type : {"CryptoObject", "CryptoMaterial"})
+        for (const char* rank : {"00", "01", "02"})
+            for (const char* c : {".R", ".G", ".B", ".A"})
+                expected.push_back(type + (rank + std::string(c)));
     EXPECT_EQ(names, expected);
     EXPECT_EQ(whole.film.alpha[whole.film.index(16, 12)], 1.0f);
     EXPECT_EQ(whole.film.alpha[whole.film.index(0, 0)], 0.0f);
@@ -295,7 +299,8 @@ TEST(Aov, UnknownAovNamesAreErrors) {
                   "test.yaml:5:23: error: image key \"aovs\"[1]: not an AOV (expected one of: "
                   "depth, position, normal, geometric_normal, albedo, object_id, material_id, "
                   "ambient, diffuse, highlight, transmitted_highlight, mirror, refraction, "
-                  "emission, background, all, hall; got \"colour\")");
+                  "emission, background, crypto_object, crypto_material, all, hall; got "
+                  "\"colour\")");
     }
     const fs::path dir = test::scratch_dir("glint_aov_", "cli");
     const fs::path scene = dir / "s.yaml", err = dir / "err.txt";

@@ -30,6 +30,9 @@ struct OutputSettings {
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;
+    // EXR only: string attributes written under their own names (cryptomatte/<key>/name, ...);
+    // with aov_files, a cryptomatte type's go to the file of its layers only.
+    std::map<std::string, std::string> attributes;
     // EXR only: OpenEXR's standard attributes (framesPerSecond, worldToCamera, capDate, ...).
     StandardAttributes standard;
     // Write only these pixels: EXR keeps the whole frame as its display window and this as its

@@ -11,7 +11,8 @@
 // Coverage alpha (1 for a sample whose camera ray hits a surface the camera sees, else 0) and
 // the Hall-term AOVs go through the same estimator as the colour, sample by sample, so they are
 // coverage fractions and sum to the colour; the first-hit AOVs (depth, position, normals,
-// albedo, ids) come from one ray through the pixel centre (docs/aovs.md).
+// albedo, ids) come from one ray through the pixel centre; cryptomatte from one intersect-only
+// ray per sample position (docs/aovs.md).
 #include "glint/image/film.h"
 #include "glint/render/pixel_filter.h"
 #include "glint/render/render_scene.h"
@@ -51,13 +52,17 @@ class PixelEstimator {
     template <std::size_t N> void store(Film& film, int x, int y, const Value<N>& v) const;
     // The first-hit AOVs of image pixel (x, y) into film pixel (fx, fy).
     void first_hit(int x, int y, Film& film, int fx, int fy, RenderStats& stats) const;
+    // The cryptomatte AOVs of image pixel (x, y) into film pixel (fx, fy).
+    void cryptomatte(int x, int y, Film& film, int fx, int fy, RenderStats& stats) const;
 
     const RenderScene& m_scene;
     ShadingScene m_shading;
     std::uint32_t m_seed;
     PixelFilterSampler m_filter;
-    // (AOV, index in Film::layers) of the scene's first-hit and Hall-term AOVs.
-    std::vector<std::pair<Aov, std::size_t>> m_first_hit, m_hall;
+    // (AOV, index in Film::layers) of the scene's first-hit, Hall-term and cryptomatte AOVs.
+    std::vector<std::pair<Aov, std::size_t>> m_first_hit, m_hall, m_crypto;
+    // The cryptomatte id of each material (RenderScene::material_names), when one is asked.
+    std::vector<float> m_material_ids;
 };
 
 } // namespace glint

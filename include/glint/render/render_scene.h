@@ -20,6 +20,8 @@ struct RenderScene {
     std::unique_ptr<Camera> camera;
     std::unique_ptr<AccelScene> accel;
     std::vector<std::unique_ptr<Material>> materials;
+    // SceneDesc::materials' names, index for index: what cryptomatte's material ids hash.
+    std::vector<std::string> material_names;
     std::vector<std::unique_ptr<Light>> lights;
     std::unique_ptr<Integrator> integrator;
     Color background;
