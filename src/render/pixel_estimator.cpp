@@ -35,6 +35,20 @@ template <std::size_t N> bool all_finite(const std::array<float, N>& v) {
     return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
 }
 
+// Where sample s of a pixel's spp lies, as an offset from the pixel centre: stratified or
+// random, placed by the pixel filter; one stratified sample is the centre, whatever the filter.
+// The colour and cryptomatte use the same positions.
+struct SampleOffset {
+    double x, y;
+};
+SampleOffset sample_offset(const PixelFilterSampler& filter, std::uint32_t pixel_index,
+                           std::uint32_t s, std::uint32_t spp, std::uint32_t seed, bool random) {
+    const SamplePoint sp = random ? random_pixel_sample(pixel_index, s, seed)
+                                  : pixel_sample(pixel_index, s, spp, seed);
+    if (!random && spp == 1) return {0.0, 0.0};
+    return {filter.offset(sp.x), filter.offset(sp.y)};
+}
+
 } // namespace
 
 Film make_film(const RenderScene& scene, int width, int height) {
@@ -101,13 +115,8 @@ PixelEstimator::Value<N> PixelEstimator::samples(int x, int y, RenderStats& stat
     std::array<double, N> sum{};
     std::uint32_t finite = 0;
     for (std::uint32_t s = 0; s < spp; ++s) {
-        // One stratified sample is the pixel centre, whatever the filter.
-        const SamplePoint sp = random ? random_pixel_sample(pixel_index, s, m_seed)
-                                      : pixel_sample(pixel_index, s, spp, m_seed);
-        const bool centre = !random && spp == 1;
-        const double ox = centre ? 0.0 : m_filter.offset(sp.x);
-        const double oy = centre ? 0.0 : m_filter.offset(sp.y);
-        const Value<N> c = sample_at<N>(x + 0.5 + ox, y + 0.5 + oy, x, y, stats);
+        const SampleOffset o = sample_offset(m_filter, pixel_index, s, spp, m_seed, random);
+        const Value<N> c = sample_at<N>(x + 0.5 + o.x, y + 0.5 + o.y, x, y, stats);
         if (!std::isfinite(c[0])) continue;
         for (std::size_t b = 0; b < N; ++b) sum[b] += c[b];
         ++finite;
@@ -255,12 +264,8 @@ void PixelEstimator::cryptomatte(int x, int y, Film& film, int fx, int fy,
     };
     std::vector<Count> counts[2]; // objects, materials
     for (std::uint32_t s = 0; s < spp; ++s) {
-        const SamplePoint sp = random ? random_pixel_sample(pixel_index, s, m_seed)
-                                      : pixel_sample(pixel_index, s, spp, m_seed);
-        const bool centre = !random && spp == 1;
-        const double ox = centre ? 0.0 : m_filter.offset(sp.x);
-        const double oy = centre ? 0.0 : m_filter.offset(sp.y);
-        const Ray ray = m_scene.camera->generate(x + 0.5 + ox, y + 0.5 + oy);
+        const SampleOffset o = sample_offset(m_filter, pixel_index, s, spp, m_seed, random);
+        const Ray ray = m_scene.camera->generate(x + 0.5 + o.x, y + 0.5 + o.y);
         ++stats.rays.camera;
         const Hit hit = m_shading.queries->intersect(ray, stats.rays);
         if (!hit.valid()) continue;
