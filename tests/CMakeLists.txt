@@ -64,6 +64,13 @@ add_test(NAME plugin_docs_current
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/plugin_docs.py $<TARGET_FILE:glint>
                  ${CMAKE_SOURCE_DIR} --check)
 
+# Every YAML snippet of README.md and docs/ passes `glint check`, laid over a small base scene
+# when it is a fragment (tests/docs_snippets_test.py; a snippet that needs the reader's own files
+# says so with a reason).
+add_test(NAME docs_snippets
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_snippets_test.py
+                 ${CMAKE_SOURCE_DIR} $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/docs-snippets)
+
 # Image-diff QA against POV-Ray 3.7 at half resolution: every scene with the povray material
 # must match (99.5 % of pixels within 1e-3, RMSE <= 1e-3). The full report: tools/dev qa.
 find_program(POVRAY_EXECUTABLE povray REQUIRED)
