@@ -62,6 +62,11 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
         for (const Diagnostic& diag : e.diagnostics()) d.error(diag.loc, diag.message);
         return;
     }
+    // Its buffers and images are inputs too (the .gltf itself is already listed).
+    for (const std::string& f : asset.files)
+        if (std::find(scene.input_files.begin(), scene.input_files.end(), f) ==
+            scene.input_files.end())
+            scene.input_files.push_back(f);
     if (ctx.log)
         for (const std::string& w : asset.warnings)
             if (!ctx.logged || ctx.logged->insert(w).second) ctx.log->warn(w);

@@ -157,3 +157,36 @@ TEST(CliLimits, OutputsAndStatsMayNotNameAnInput) {
         EXPECT_FALSE(fs::exists(dir / "out_1.exr"));
     }
 }
+
+// A glTF file's external buffer is an input too: an output (here --stats) naming it is refused
+// before the render, and the buffer is left as it was (issue 17: the input list lacked glTF
+// buffers).
+TEST(CliLimits, OutputsMayNotNameABufferOfAGltfShape) {
+    const fs::path dir = scene_dir("gltf-buffer");
+    // One triangle: three float32 positions, 36 bytes (glTF 2.0 §3.6 buffers, §3.7 accessors).
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    {
+        std::ofstream bin(dir / "tri.bin", std::ios::binary);
+        bin.write(reinterpret_cast<const char*>(positions), sizeof positions);
+    }
+    std::ofstream(dir / "tri.gltf")
+        << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+"nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+  "min": [0, 0, 0], "max": [1, 1, 0]}],
+"bufferViews": [{"buffer": 0, "byteLength": 36}],
+"buffers": [{"uri": "tri.bin", "byteLength": 36}]})";
+    std::ofstream(dir / "parts.yaml") << "shapes: [{type: gltf, file: tri.gltf}]\n";
+    // (--stats: an image output must end in an image extension, which .bin does not.)
+    const Cli r = run_glint(dir, "render scene.yaml -o out.exr --stats tri.bin");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_FALSE(fs::exists(dir / "out.exr"));
+    const std::string canonical = fs::canonical(dir).string();
+    EXPECT_EQ(r.stderr_text, "error: option --stats \"tri.bin\": is an input of the scene (" +
+                                 canonical +
+                                 "/tri.bin); refusing to replace it (expected a file the render "
+                                 "does not read)\n");
+    EXPECT_EQ(fs::file_size(dir / "tri.bin"), sizeof positions);
+    // The same scene with any other output name renders (the buffer was read, not refused).
+    EXPECT_EQ(run_glint(dir, "render scene.yaml -o out.exr").exit_code, 0);
+}

@@ -59,6 +59,10 @@ struct GltfAsset {
     std::vector<GltfLight> lights;
     std::vector<GltfCamera> cameras;
     std::vector<std::string> warnings; // unsupported extensions and features, tinygltf's warnings
+    // Every file the import read (the glTF itself, external buffers and images), canonical: the
+    // inputs no output may replace (src/cli/input_guard.h) and that the scene's content hash
+    // covers.
+    std::vector<std::string> files;
 };
 
 // Loads `path` (.gltf or .glb, chosen by the file's first bytes). Embedded images (data URIs and

@@ -56,6 +56,7 @@ void copy_buffer_view_images(tinygltf::Model& model) {
 // every file asked for but missing is remembered, so that a missing buffer is exit 3.
 struct FileWatch {
     std::vector<std::string> missing;
+    std::vector<std::string> read; // every file tinygltf read: the .gltf, buffers, images
 };
 
 bool file_exists(const std::string& path, void* user) {
@@ -72,12 +73,14 @@ std::string keep_path(const std::string& path, void*) {
     return path;
 }
 
-bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+bool read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+               void* user) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         if (err) *err += "cannot read " + path + "\n";
         return false;
     }
+    static_cast<FileWatch*>(user)->read.push_back(path);
     out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     return true;
 }
@@ -260,6 +263,11 @@ GltfAsset import_gltf(const std::string& path) {
     importer.run();
     d.throw_if_any();
     for (std::string& w : asset.warnings) w = name + ": " + w;
+    for (const std::string& read : watch.read) {
+        const std::string canonical = fs::weakly_canonical(read, ec).string();
+        if (std::find(asset.files.begin(), asset.files.end(), canonical) == asset.files.end())
+            asset.files.push_back(canonical);
+    }
     return asset;
 }
 
