@@ -1,0 +1,143 @@
+#!/usr/bin/python3
+"""tools/dev mutants: apply one-line bugs to a copy of glint and report which the tests miss.
+
+Each mutant below is a bug someone could plausibly write, in code whose guarantee the docs
+state (issue 17, deliverable 7). For each, the tool checks out the current commit into a scratch
+worktree, applies the mutant, builds (release, ccache) and runs the test suite; a mutant that
+leaves every test green **survived** and is a guarantee no test holds. The score is kept by
+rerunning this after changes: every mutant of the list should be killed.
+
+Usage: tools/dev mutants [--tests REGEX] [--only NAME] [--work DIR] [--list]
+  --tests REGEX  ctest -R filter (default: the whole suite except the Slurm, install and Python
+                 tests, which exercise no code a mutant touches)
+  --only NAME    run the mutants whose name contains NAME
+  --work DIR     scratch folder for the worktree and its build (default /tmp/glint-mutants)
+  --list         print the mutants and exit
+Exit status: 0 when every mutant was killed, 1 when one survived, 2 when one no longer applies
+(its text is gone from the code: update the list).
+"""
+import argparse
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+# (name, file, exact original text, mutated text, the guarantee it breaks)
+MUTANTS = [
+    ("sphere-cancelling-root", "src/geometry/analytic.cpp",
+     "const T q = -(b_half + std::copysign(sqrt_delta, b_half));",
+     "const T q = -(b_half - std::copysign(sqrt_delta, b_half));",
+     "the sphere's stable quadratic root (docs/extremes.md: a 1e-3 sphere 1e6 away)"),
+    ("sphere-tangent-root-unscaled", "src/geometry/analytic.cpp",
+     "return accept(T(-2) * b_half / a, tnear, tfar);",
+     "return accept(T(-2) * b_half, tnear, tfar);",
+     "the far root of a ray leaving a sphere, for non-unit directions (scaled instances)"),
+    ("mesh-offset-2-ulps", "src/accel/accel_scene.cpp",
+     "        ulps = 32.0;\n        hit.material = mesh.material;",
+     "        ulps = 2.0;\n        hit.material = mesh.material;",
+     "the mesh hit's error bound that ray offsets clear (numerics.md §2)"),
+    ("conductor-abs-eta", "src/render/fresnel.cpp",
+     "const complex sin2_t = sin2_i / (e * e);",
+     "const complex sin2_t = sin2_i / std::norm(e);",
+     "conductor Fresnel: sin²θt = sin²θi / η² with complex η (Born & Wolf §14.2)"),
+    ("nested-medium-back-to-air", "plugins/integrator/whitted.cpp",
+     "return i + 1 == m_size ? m_items[i - 1] : current();",
+     "return i + 1 == m_size ? m_items[0] : current();",
+     "a ray leaving a nested medium enters the enclosing one, not air"),
+    ("write-in-place", "src/image/temporary_file.cpp",
+     "m_name = (p.parent_path() / (prefix + \"-\" + hex + suffix)).string();\n"
+     "        m_fd = ::open(m_name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);",
+     "m_name = final_path;\n"
+     "        m_fd = ::open(m_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);",
+     "outputs are written to a temporary and renamed into place (never a partial file)"),
+    ("dielectric-no-tir", "src/render/fresnel.cpp",
+     "    if (sin2_t >= 1.0) return 1.0; // total internal reflection, tested before the sqrt",
+     "    if (sin2_t > 1.5) return 1.0; // total internal reflection, tested before the sqrt",
+     "total internal reflection past the critical angle"),
+]
+
+DEFAULT_EXCLUDE = "slurm_farm|install_tree|python_module"
+
+
+def run(command, cwd, log, timeout=None):
+    with open(log, "a", encoding="utf-8") as out:
+        out.write("$ " + " ".join(command) + "\n")
+        out.flush()
+        return subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT,
+                              timeout=timeout).returncode
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tests", default=None)
+    parser.add_argument("--only", default="")
+    parser.add_argument("--work", default="/tmp/glint-mutants")
+    parser.add_argument("--list", action="store_true")
+    args = parser.parse_args()
+    chosen = [m for m in MUTANTS if args.only in m[0]]
+    if args.list:
+        for name, file, _, _, guarantee in chosen:
+            print(f"{name:32} {file:34} {guarantee}")
+        return 0
+    # Every mutant must still apply to the code as it is (else the list is stale).
+    stale = [m[0] for m in chosen if (ROOT / m[1]).read_text().count(m[2]) != 1]
+    if stale:
+        print("mutants that no longer apply (their text is not found exactly once): " +
+              ", ".join(stale), file=sys.stderr)
+        return 2
+    work = pathlib.Path(args.work)
+    tree, build, log = work / "src", work / "build", work / "log.txt"
+    work.mkdir(parents=True, exist_ok=True)
+    log.write_text("")
+    # The working tree's state, committed or not, is what is mutated.
+    if tree.exists():
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT,
+                       capture_output=True)
+        shutil.rmtree(tree, ignore_errors=True)
+    subprocess.run(["git", "worktree", "prune"], cwd=ROOT, check=True)
+    subprocess.run(["git", "worktree", "add", "--detach", str(tree), "HEAD"], cwd=ROOT,
+                   check=True, capture_output=True)
+    try:
+        for changed in subprocess.run(["git", "diff", "--name-only", "HEAD"], cwd=ROOT,
+                                      capture_output=True, text=True, check=True).stdout.split():
+            shutil.copy2(ROOT / changed, tree / changed)
+        if run(["cmake", "-S", str(tree), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
+                "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"], ROOT, log) != 0:
+            print(f"configure failed: {log}", file=sys.stderr)
+            return 2
+        ctest = ["ctest", "--test-dir", str(build), "-j2", "--timeout", "600"]
+        ctest += ["-R", args.tests] if args.tests else ["-E", DEFAULT_EXCLUDE]
+        survived = []
+        for name, file, original, mutated, guarantee in chosen:
+            path = tree / file
+            text = path.read_text()
+            path.write_text(text.replace(original, mutated))
+            start = time.monotonic()
+            try:
+                if run(["cmake", "--build", str(build), "-j2"], ROOT, log) != 0:
+                    verdict = "killed (does not build)"
+                else:
+                    verdict = "killed" if run(ctest, ROOT, log) != 0 else "SURVIVED"
+            finally:
+                path.write_text(text)
+            if verdict == "SURVIVED":
+                survived.append(name)
+            print(f"{name:32} {verdict:24} {time.monotonic() - start:6.0f} s  {guarantee}",
+                  flush=True)
+        # Leave the build matching the unmutated code for the next run's incremental build.
+        run(["cmake", "--build", str(build), "-j2"], ROOT, log)
+        killed = len(chosen) - len(survived)
+        print(f"score: {killed}/{len(chosen)} killed" +
+              (f"; survived: {', '.join(survived)}" if survived else "") + f" (log: {log})")
+        return 1 if survived else 0
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT,
+                       capture_output=True)
+        subprocess.run(["git", "worktree", "prune"], cwd=ROOT, capture_output=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
