@@ -241,3 +241,26 @@ TEST(Media, ThinGlassSlabSeriesAtNormalIncidence) {
     // Not asserted (docs/extremes.md, known limitation): h = 0, two coincident opposite-facing
     // planes, renders 1.0 instead of the limit 0.923077, because the back face is reported first.
 }
+
+TEST(Media, GlassInsideWaterLeavesIntoTheWaterNotTheAir) {
+    // Concentric spheres on the axis of pixel (16, 16): water (ior 1.33, T_w = 0.8 per unit,
+    // r = 3) holding glass (ior 1.5, T_g = 0.5, r = 1). The axial ray meets the four surfaces at
+    // normal incidence, so nothing bends: with the mirror rays off, L = Π (1 − R_i) · T_w⁴ · T_g²
+    // with R = ((n₁ − n₂)/(n₁ + n₂))² (Hecht, Optics §4.6.2) at air→water, water→glass,
+    // glass→water, water→air. A ray leaving the glass into the air instead would see
+    // R(1.5, 1) at that surface and no water on the way out.
+    const RenderResult r = render_yaml(k_ortho + R"(background: 1
+materials:
+  water: {type: hall, preset: glass, ior: 1.33, transmittance: 0.8}
+  glass: {type: hall, preset: glass, ior: 1.5, transmittance: 0.5}
+shapes:
+  - {type: sphere, radius: 3, material: water}
+  - {type: sphere, radius: 1, material: glass}
+integrator: {type: whitted, reflection: false, max_depth: 8, adc_bailout: 0}
+)");
+    auto r0 = [](double n1, double n2) { return std::pow((n1 - n2) / (n1 + n2), 2.0); };
+    const double transmitted = (1.0 - r0(1.0, 1.33)) * (1.0 - r0(1.33, 1.5)) *
+                               (1.0 - r0(1.5, 1.33)) * (1.0 - r0(1.33, 1.0));
+    const double expected = transmitted * std::pow(0.8, 4.0) * std::pow(0.5, 2.0);
+    test::expect_color(r.film.pixel(16, 16), expected, expected, expected);
+}

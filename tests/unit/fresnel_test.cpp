@@ -98,6 +98,36 @@ TEST(Fresnel, Conductor) {
     EXPECT_NEAR(fresnel_conductor(0.0, 0.2, 3.0), 1.0, 1e-12);
 }
 
+// Conductor reflectance at oblique angles against the real-arithmetic form of the Fresnel
+// equations for an absorbing medium n = η + iκ (Born & Wolf, Principles of Optics, §14.2; the
+// a², b² form in Hecht, Optics §4.7): independent of the complex arithmetic under test, which
+// normal incidence and κ = 0 cannot tell from a wrong sin²θt (e.g. sin²θi / |n|² instead of
+// sin²θi / n²).
+namespace {
+double conductor_reference(double theta, double eta, double k) {
+    const double c = std::cos(theta), s2 = 1.0 - c * c;
+    const double t = eta * eta - k * k - s2;
+    const double a2b2 = std::sqrt(t * t + 4.0 * eta * eta * k * k);
+    const double a = std::sqrt((a2b2 + t) / 2.0);
+    const double rs = (a2b2 - 2.0 * a * c + c * c) / (a2b2 + 2.0 * a * c + c * c);
+    const double rp = rs * (c * c * a2b2 - 2.0 * a * c * s2 + s2 * s2) /
+                      (c * c * a2b2 + 2.0 * a * c * s2 + s2 * s2);
+    return (rs + rp) / 2.0;
+}
+} // namespace
+
+TEST(Fresnel, ConductorAtObliqueAnglesMatchesTheRealForm) {
+    // Gold and aluminium at 550 nm (η, κ as in the metal preset's tables) and a made-up metal.
+    const double metals[][2] = {{0.42, 2.35}, {0.96, 6.69}, {0.2, 3.0}, {2.5, 0.5}};
+    for (const auto& m : metals)
+        for (double degrees : {30.0, 45.0, 60.0, 75.0, 85.0, 89.0}) {
+            SCOPED_TRACE(testing::Message()
+                         << "eta " << m[0] << " k " << m[1] << " at " << degrees << " degrees");
+            EXPECT_NEAR(fresnel_conductor(std::cos(deg(degrees)), m[0], m[1]),
+                        conductor_reference(deg(degrees), m[0], m[1]), 1e-12);
+        }
+}
+
 TEST(Fresnel, SchlickErrorBound) {
     // numerics.md §3: Schlick's maximum error for glass is 0.036.
     double worst = 0.0;
