@@ -227,3 +227,23 @@ TEST(RobustOutput, StaleMeansTheWriterIsGoneAsItsLockTells) {
     ::close(ready[1]);
     fs::remove_all(dir);
 }
+
+// A render that fails while writing over an earlier output leaves that output as it was (the new
+// file is written beside it and renamed into place only when complete): writing in place would
+// truncate the good frame first. The second render is the same, with a file size limit of 512
+// bytes that no image of this size fits in; for an EXR and a PNG.
+TEST(RobustOutput, FailedRewriteLeavesThePreviousFileIntact) {
+    for (const std::string name : {"frame.exr", "frame.png"}) {
+        SCOPED_TRACE(name);
+        const fs::path dir = fresh_dir("rewrite_" + name);
+        const fs::path out = dir / name;
+        ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + out.string()).code, 0);
+        const std::string before = contents(out);
+        ASSERT_GT(before.size(), 512u);
+        const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), 512);
+        EXPECT_EQ(r.code, 4) << r.err;
+        EXPECT_EQ(contents(out), before);
+        EXPECT_EQ(folder_names(dir), std::vector<std::string>{name}) << "no temporary left";
+        fs::remove_all(dir);
+    }
+}
