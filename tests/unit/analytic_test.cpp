@@ -151,3 +151,43 @@ TEST(Plane, ClosedForm) {
     EXPECT_EQ(intersect_plane({0, 5, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, 0.0, inf, false), inf);
     EXPECT_EQ(intersect_plane({0, 0, 0}, {0, -1, 0}, {0, 0, 0}, {0, 1, 0}, 0.0, inf, true), inf);
 }
+
+TEST(Sphere, FromSurfaceWithAnUnnormalisedDirectionScalesTheChord) {
+    // Instances hand the sphere directions of any length (a `scale: 2` instance halves them):
+    // with o + t d, the chord 2 r cosθ is reached at t = 2 r cosθ / |d|.
+    std::mt19937_64 rng(3);
+    const Vec3d c(1, 2, 3);
+    const double r = 1.5;
+    for (double length : {0.25, 0.5, 2.0, 10.0}) {
+        for (int i = 0; i < 500; ++i) {
+            const Vec3d n = random_unit(rng);
+            const Vec3d u = random_unit(rng);
+            const double cos_theta = -u.dot(n);
+            if (cos_theta < 0.1) continue;
+            const double t = intersect_sphere(c + n * r, u * length, c, r, 0.0, inf, true);
+            EXPECT_NEAR(t, 2 * r * cos_theta / length, 1e-12 / length) << length << " " << i;
+        }
+    }
+}
+
+TEST(Sphere, FarRootFromJustInsideTheSurfaceIsAccurate) {
+    // A ray starting 1e-7 inside a unit sphere (not flagged as leaving its surface), heading
+    // across it obliquely: the far root comes from q = −(b′ + sign(b′)√Δ′), where the two terms
+    // add; the cancelling form −(b′ − sign(b′)√Δ′) loses about 9 digits of it. The reference is
+    // the same root in long double, t = (−b′ + √(b′² − a c)) / a, whose terms add too. Bound:
+    // a few ulps of the terms, which are of the sphere's size 1 (measured: at most 5.6e-16).
+    std::mt19937_64 rng(4);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3d n = random_unit(rng);
+        const Vec3d o = n * (1.0 - 1e-7);
+        const Vec3d d = random_unit(rng);
+        if (d.dot(n) > -0.2) continue; // heading inward, not grazing
+        const double t = intersect_sphere(o, d, {0, 0, 0}, 1.0, 0.0, inf, false);
+        using L = long double;
+        const L b = L(o.x) * d.x + L(o.y) * d.y + L(o.z) * d.z;
+        const L a = L(d.x) * d.x + L(d.y) * d.y + L(d.z) * d.z;
+        const L cc = L(o.x) * o.x + L(o.y) * o.y + L(o.z) * o.z - 1.0L;
+        const L expected = (-b + std::sqrt(b * b - a * cc)) / a;
+        EXPECT_NEAR(t, static_cast<double>(expected), 2e-15) << i;
+    }
+}
