@@ -11,12 +11,14 @@ Usage: tools/dev mutants [--tests REGEX] [--only NAME] [--work DIR] [--list]
   --tests REGEX  ctest -R filter (default: the whole suite except the Slurm, install and Python
                  tests, which exercise no code a mutant touches)
   --only NAME    run the mutants whose name contains NAME
-  --work DIR     scratch folder for the worktree and its build (default /tmp/glint-mutants)
+  --work DIR     scratch folder for the worktree, its build and the log (default
+                 /tmp/glint-mutants)
   --list         print the mutants and exit
 Exit status: 0 when every mutant was killed, 1 when one survived, 2 when one no longer applies
 (its text is gone from the code: update the list).
 """
 import argparse
+import os
 import pathlib
 import shutil
 import subprocess
@@ -89,7 +91,11 @@ def main():
               ", ".join(stale), file=sys.stderr)
         return 2
     work = pathlib.Path(args.work)
-    tree, build, log = work / "src", work / "build", work / "log.txt"
+    # The build lives inside the worktree and ccache's base folder is the worktree, so compile
+    # commands match the main checkout's and unmutated files come from the cache.
+    tree, log = work / "src", work / "log.txt"
+    build = tree / "build"
+    os.environ.update(CCACHE_BASEDIR=str(tree), CCACHE_NOHASHDIR="true")
     work.mkdir(parents=True, exist_ok=True)
     log.write_text("")
     # The working tree's state, committed or not, is what is mutated.
@@ -104,8 +110,8 @@ def main():
         for changed in subprocess.run(["git", "diff", "--name-only", "HEAD"], cwd=ROOT,
                                       capture_output=True, text=True, check=True).stdout.split():
             shutil.copy2(ROOT / changed, tree / changed)
-        if run(["cmake", "-S", str(tree), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
-                "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"], ROOT, log) != 0:
+        if run(["cmake", "--preset", "release", "-DCMAKE_C_COMPILER_LAUNCHER=ccache",
+                "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"], tree, log) != 0:
             print(f"configure failed: {log}", file=sys.stderr)
             return 2
         ctest = ["ctest", "--test-dir", str(build), "-j2", "--timeout", "600"]
