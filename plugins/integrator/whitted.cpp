@@ -24,10 +24,12 @@ namespace {
 using namespace glint;
 
 // One entry of the medium stack: the inside of `object`, described by its material's interior.
+// No default member initialisers: MediumStack leaves its unused entries uninitialised, so a copy
+// costs only the live ones.
 struct MediumEntry {
-    std::uint64_t object = ~std::uint64_t(0); // whose inside this is (Hit::object); ~0 = outside
-    std::uint32_t material = k_invalid_id;
-    const Medium* interior = nullptr; // nullptr: index 1, clear (the outside)
+    std::uint64_t object;   // whose inside this is (Hit::object); ~0 = outside
+    std::uint32_t material; // k_invalid_id for the outside
+    const Medium* interior; // nullptr: index 1, clear (the outside)
 
     double ior() const { return interior ? interior->ior() : 1.0; }
     Color attenuation(double distance, bool shadow_ray) const {
@@ -39,7 +41,17 @@ struct MediumEntry {
 // treated as leaving the outermost one (documented in docs/plugins.md).
 class MediumStack {
   public:
-    MediumStack() { m_items[0] = MediumEntry{}; }
+    MediumStack() { m_items[0] = MediumEntry{~std::uint64_t(0), k_invalid_id, nullptr}; }
+    // Copies only the live entries: stacks are copied at every crossing and rarely hold more
+    // than two of their sixteen (issue 15: the full copies were measurable in the render).
+    MediumStack(const MediumStack& o) : m_size(o.m_size) {
+        std::copy_n(o.m_items.begin(), m_size, m_items.begin());
+    }
+    MediumStack& operator=(const MediumStack& o) {
+        m_size = o.m_size;
+        std::copy_n(o.m_items.begin(), m_size, m_items.begin());
+        return *this;
+    }
     const MediumEntry& current() const { return m_items[m_size - 1]; }
     bool contains(std::uint64_t object) const { return find(object, k_invalid_id) != 0; }
     // The medium a ray is in after leaving `object` (the one below it if it is innermost). A

@@ -130,7 +130,10 @@ class PovrayMaterial final : public Material {
             const Color light_in = lights.arriving(j, LightQuery::Side::front);
             if (light_in.max_band() <= 0.0f) continue;
             if (terms.diffuse && pf.diffuse > 0.0f)
-                result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
+                // Brilliance 1 (the default) skips the pow: pow(x, 1) is x exactly.
+                result += light_in * c *
+                          (alpha * pf.diffuse *
+                           (pf.brilliance == 1.0f ? cos_l : std::pow(cos_l, pf.brilliance)));
             // A shadowless (fill) light adds no phong or specular highlight (povray-3.7.md §2).
             if (!terms.highlights || ls.shadowless) continue;
             const Color tint = metallic_tint(pf.metallic, c, cos_l);
@@ -155,8 +158,11 @@ class PovrayMaterial final : public Material {
                 static_cast<float>(reflection_fresnel(cos_i, hit.crossing.relative_ior));
             rho = pf.reflection_max * f + pf.reflection_min * (1.0f - f);
         } else {
+            // Falloff 1 (the default) skips the pow: pow(x, 1) is x exactly.
             const float k =
-                static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
+                static_cast<float>(pf.reflection_falloff == 1.0f
+                                       ? 1.0 - cos_i
+                                       : std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
             rho = pf.reflection_max * k + pf.reflection_min * (1.0f - k);
         }
         rho = rho * metallic_tint(pf.reflection_metallic, c, cos_i);

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace glint {
 
@@ -63,13 +64,19 @@ Ray leaving_ray(const Hit& hit, const Vec3d& direction) {
 }
 
 bool is_valid_ray(const Ray& ray) {
+    // Run for every query: one comparison per component, combined without branches. |x| < limit
+    // and |x| <= FLT_MAX are false for NaN and ±Inf, so they include the finiteness tests;
+    // tnear <= tfar is false when either is NaN.
     constexpr float k_embree_limit = 1.844e18f;
-    if (!is_finite(ray.origin) || !is_finite(ray.direction)) return false;
-    for (int i = 0; i < 3; ++i)
-        if (std::fabs(ray.origin[i]) >= k_embree_limit) return false;
-    if (ray.direction.x == 0.0f && ray.direction.y == 0.0f && ray.direction.z == 0.0f) return false;
-    if (std::isnan(ray.tnear) || std::isnan(ray.tfar)) return false;
-    return ray.tnear >= 0.0f && ray.tnear <= ray.tfar;
+    constexpr float k_max = std::numeric_limits<float>::max();
+    const Vec3f& o = ray.origin;
+    const Vec3f& d = ray.direction;
+    const bool origin_ok = (std::fabs(o.x) < k_embree_limit) & (std::fabs(o.y) < k_embree_limit) &
+                           (std::fabs(o.z) < k_embree_limit);
+    const bool direction_ok = (std::fabs(d.x) <= k_max) & (std::fabs(d.y) <= k_max) &
+                              (std::fabs(d.z) <= k_max) &
+                              ((d.x != 0.0f) | (d.y != 0.0f) | (d.z != 0.0f));
+    return origin_ok & direction_ok & (ray.tnear >= 0.0f) & (ray.tnear <= ray.tfar);
 }
 
 } // namespace glint
