@@ -71,6 +71,11 @@ Output:
                         display-referred through OpenColorIO. Default: SCENE's name + .exr
   --half                write EXR as half floats (default: 32-bit float); values beyond
                         65504, the largest finite half, are clamped to it
+  --compression METHOD  EXR compression: none, rle, zips, zip, piz (lossless only); zip and
+                        zips take a zlib level, zip:4 (1 fastest to 9 smallest; default zip:1;
+                        POV-Ray 3.7's +FE writes zip at OpenEXR's default level 4)
+  --no-alpha            write EXR without the coverage channel A (R, G, B only, as POV-Ray
+                        writes without +UA)
   --ocio PATH           OpenColorIO config (default: $OCIO, else the config shipped with glint)
   --display NAME        OCIO display for PNG/JPEG/TIFF (default: the config's default)
   --view NAME           OCIO view (default: the display's default; shipped: Standard,
@@ -112,8 +117,9 @@ Execution:
                         infinite; without it such samples are left out of their pixel,
                         counted and reported with the first pixel
   -q, --quiet           only warnings and errors on stderr
-  --bare-embree         after rendering, trace the render's own queries again through Embree
-                        with no shading, and report both rates (the intersection ceiling)
+  --bare-embree         after rendering, render again recording every query, trace those
+                        through Embree with no shading, and report the plain render's query
+                        rate against that bare rate (the intersection ceiling)
 
 Render farm:
   --frames LIST         frames to render, e.g. 1-100x2,150,200-210 (outputs need #### or %04d)
@@ -246,6 +252,15 @@ Options parse_options(int argc, char** argv) {
             o.look = value(a);
         else if (a == "--half")
             o.half = true;
+        else if (a == "--compression") {
+            const std::string v = value(a);
+            const auto c = parse_exr_compression(v);
+            if (!c)
+                throw Error(ErrorKind::scene, "option --compression \"" + v +
+                                                  "\": expected one of " + exr_compression_names());
+            o.compression = *c;
+        } else if (a == "--no-alpha")
+            o.alpha = false;
         else if (a == "-q" || a == "--quiet")
             o.quiet = true;
         else if (a == "--markdown" && o.command == Command::plugins)

@@ -1,5 +1,6 @@
 #pragma once
 // Command-line parsing for `glint render`, `glint check` and the global flags.
+#include "glint/image/exr_compression.h"
 #include "glint/io/pov_import.h"
 
 #include <optional>
@@ -35,6 +36,8 @@ struct Options {
     double exposure = 0.0; // --exposure STOPS (display-referred outputs only)
     std::string look;      // --look NAME (an OCIO look, display-referred outputs only)
     bool half = false;
+    ExrCompression compression;    // --compression METHOD[:LEVEL] (EXR outputs)
+    bool alpha = true;             // --no-alpha: EXR outputs without the coverage channel A
     std::vector<std::string> aovs; // --aov NAME, repeatable (names checked by parse_options)
     bool aov_files = false;        // --aov-files: one EXR per AOV
     bool markdown = false;         // glint plugins --markdown

@@ -163,6 +163,22 @@ Imath::M44f to_m44f(const Mat4d& m) {
     return out;
 }
 
+Imf::Compression to_imf(ExrMethod m) {
+    switch (m) {
+    case ExrMethod::none:
+        return Imf::NO_COMPRESSION;
+    case ExrMethod::rle:
+        return Imf::RLE_COMPRESSION;
+    case ExrMethod::zips:
+        return Imf::ZIPS_COMPRESSION;
+    case ExrMethod::zip:
+        return Imf::ZIP_COMPRESSION;
+    case ExrMethod::piz:
+        return Imf::PIZ_COMPRESSION;
+    }
+    return Imf::ZIP_COMPRESSION;
+}
+
 // The standard attributes that are set (ImfStandardAttributes.h): each with its own type.
 void add_standard_attributes(Imf::Header& header, const StandardAttributes& a) {
     if (a.frames_per_second) Imf::addFramesPerSecond(header, Imf::Rational(*a.frames_per_second));
@@ -197,12 +213,12 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
         settings.window.empty() ? Region{0, 0, film.width, film.height} : settings.window;
     Imf::Header header(Box2i(V2i(0, 0), V2i(film.width - 1, film.height - 1)),
                        Box2i(V2i(w.x0, w.y0), V2i(w.x1 - 1, w.y1 - 1)));
-    header.compression() = Imf::ZIP_COMPRESSION;
-    header.zipCompressionLevel() = 1;
+    header.compression() = to_imf(settings.compression.method);
+    header.zipCompressionLevel() = settings.compression.zip_level;
     const Imf::PixelType type = settings.half_float ? Imf::HALF : Imf::FLOAT;
     // Colour (a file of one AOV has none), coverage A (premultiplied colour, as OpenEXR's
     // Technical Introduction defines RGBA), then the AOV layers.
-    const bool colour = !film.rgb.empty(), alpha = !film.alpha.empty();
+    const bool colour = !film.rgb.empty(), alpha = settings.alpha && !film.alpha.empty();
     if (colour)
         for (const char* channel : {"R", "G", "B"})
             header.channels().insert(channel, Imf::Channel(type));

@@ -165,6 +165,8 @@ void write_image(const Film& film, const std::string& path, const OutputSettings
     if (output_kind(path) == OutputKind::exr) {
         ExrWriteSettings exr;
         exr.half_float = settings.half_float;
+        exr.compression = settings.compression;
+        exr.alpha = settings.alpha;
         exr.threads = settings.threads;
         exr.window = window;
         exr.standard = settings.standard;

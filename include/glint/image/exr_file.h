@@ -3,6 +3,7 @@
 // write EXR far more often than anything else, and OpenEXR loads in a few milliseconds where
 // OpenImageIO (with every codec Debian builds it with) takes about 0.3 s to load; see
 // docs/performance.md.
+#include "glint/image/exr_compression.h"
 #include "glint/image/film.h"
 #include "glint/image/standard_attributes.h"
 
@@ -15,6 +16,10 @@ namespace glint {
 
 struct ExrWriteSettings {
     bool half_float = false;
+    ExrCompression compression; // zip, level 1 unless asked (glint render --compression)
+    // The coverage channel A of a colour film; false writes R, G, B only, as POV-Ray 3.7 does
+    // without +UA (glint render --no-alpha).
+    bool alpha = true;
     // ZIP-compressing a 1280x720 float image takes about 0.25 s on one core; OpenEXR spreads
     // its 16-line blocks over this many threads.
     int threads = 1;
@@ -27,8 +32,8 @@ struct ExrWriteSettings {
         std::array<double, 8>{0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290};
 };
 
-// Writes the window of `film` to `file` (ZIP compression, the chromaticities of `settings`). Throws
-// Error(output) on failure, also one of the last write or of close(); the file may then be
+// Writes the window of `film` to `file` (settings.compression, the chromaticities of `settings`).
+// Throws Error(output) on failure, also one of the last write or of close(); the file may then be
 // partial, so callers write to a temporary name.
 void write_exr_file(const std::string& file, const Film& film, const ExrWriteSettings& settings);
 // The same into an open file (from its start; not flushed or closed here). `name` is the file

@@ -5,6 +5,7 @@
 // a unique temporary name in its folder (image/temporary_file.h), flushed to disk, then renamed:
 // a crash or a failed write (every write, fsync and close is checked) never leaves a
 // half-written image under the final name.
+#include "glint/image/exr_compression.h"
 #include "glint/image/film.h"
 #include "glint/image/standard_attributes.h"
 
@@ -25,8 +26,10 @@ struct ColorSettings {
 };
 
 struct OutputSettings {
-    bool half_float = false; // EXR pixel type
-    int threads = 1;         // EXR blocks are compressed on this many threads
+    bool half_float = false;    // EXR pixel type
+    ExrCompression compression; // EXR: zip at level 1 unless asked (--compression)
+    bool alpha = true;          // EXR: write the coverage channel A (--no-alpha: R, G, B only)
+    int threads = 1;            // EXR blocks are compressed on this many threads
     ColorSettings color;
     // Written as string attributes into the EXR header ("glint:<key>") and PNG metadata.
     std::map<std::string, std::string> metadata;
