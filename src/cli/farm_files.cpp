@@ -134,7 +134,7 @@ CheckpointStatus read_checkpoint(const std::string& path, const std::string& set
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& st,
                  double write_s, double total_s, const std::vector<std::string>& outputs,
-                 double bare_embree_s) {
+                 const BareEmbreeStats* bare) {
     std::ostringstream j;
     j.precision(6);
     j << "{\n  \"version\": \"" GLINT_VERSION_STRING "\",\n  \"frame\": " << frame
@@ -146,9 +146,11 @@ void write_stats(const std::string& path, int frame, int threads, const Region& 
       << ",\n  \"rays\": {\"camera\": " << st.rays.camera << ", \"shadow\": " << st.rays.shadow
       << ", \"secondary\": " << st.rays.secondary << ", \"invalid\": " << st.rays.invalid << "}"
       << ",\n  \"nonfinite_samples\": " << st.nonfinite_samples;
-    if (bare_embree_s >= 0.0)
-        j << ",\n  \"bare_embree\": {\"seconds\": " << bare_embree_s
-          << ", \"queries\": " << st.rays.recorded.size() << "}";
+    if (bare)
+        j << ",\n  \"bare_embree\": {\"seconds\": " << bare->seconds
+          << ", \"queries\": " << bare->queries
+          << ", \"recording_render_seconds\": " << bare->recording_render_s
+          << ", \"same_rays\": " << (bare->same_rays ? "true" : "false") << "}";
     j << ",\n  \"peak_memory_bytes\": " << peak_memory_bytes() << ",\n  \"outputs\": [";
     for (std::size_t i = 0; i < outputs.size(); ++i)
         j << (i ? ", " : "") << json_string(outputs[i]);

@@ -5,6 +5,7 @@
 #include "glint/render/renderer.h"
 #include "stderr_logger.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,19 @@ CheckpointStatus read_checkpoint(const std::string& path, const std::string& set
                                  const Region& window, Film& film, std::vector<char>& tiles_done,
                                  std::string& problem);
 
+// glint render --bare-embree: a second render recorded the plain render's queries, and
+// Embree traced them again in `seconds`.
+struct BareEmbreeStats {
+    double seconds = 0.0;
+    std::uint64_t queries = 0;       // recorded by the second render
+    double recording_render_s = 0.0; // that render's own time (slower: it records)
+    bool same_rays = false;          // its ray counters equal the plain render's
+};
+
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& stats,
                  double write_s, double total_s, const std::vector<std::string>& outputs,
-                 double bare_embree_s = -1.0);
+                 const BareEmbreeStats* bare = nullptr);
 
 // What identifies a scene for merging tiles and resuming checkpoints: SHA-256 (FIPS 180-4) over
 // the SHA-256 of each file's bytes, in order (the scene, its includes, glTF files, textures), so

@@ -95,6 +95,8 @@ int run_plugins(const Options& o) {
 int run_convert(const Options& o, StderrLogger& log) {
     OutputSettings settings;
     settings.half_float = o.half;
+    settings.compression = o.compression;
+    settings.alpha = o.alpha;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view, o.exposure, o.look};
     const Film film = read_linear_image(o.scene, settings.color.ocio_config);
     for (const std::string& out : o.outputs) {
@@ -225,6 +227,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     if (outputs.empty()) outputs.push_back(default_output(o.scene));
     OutputSettings settings;
     settings.half_float = o.half;
+    settings.compression = o.compression;
+    settings.alpha = o.alpha;
     settings.aov_files = o.aov_files;
     settings.color = ColorSettings{find_ocio_config(o), o.display, o.view, o.exposure, o.look};
     settings.attributes = cryptomatte_metadata(scene);
@@ -356,7 +360,6 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         ro.seed = o.seed.value_or(0);
         ro.region = region;
         ro.cancel = &signals.cancel;
-        ro.record_queries = o.bare_embree;
         const auto complete = [&](const std::string& out) {
             return is_complete_output(out, width, height, effective_region(*render_scene, ro));
         };
@@ -457,19 +460,40 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                 << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
                 << " Mrays/s)";
         log.info(summary.str());
-        double bare_seconds = -1.0;
+        std::optional<BareEmbreeStats> bare;
         if (o.bare_embree) {
-            // The same queries again, shading and hit records left out: the intersection
-            // ceiling this render's ray tree allows.
-            bare_seconds = render_scene->accel->replay(st.rays.recorded, threads);
-            const double n = static_cast<double>(st.rays.recorded.size());
-            std::ostringstream bare;
-            bare.precision(3);
-            bare << "bare Embree: the same " << format_count(st.rays.recorded.size())
-                 << " queries in " << bare_seconds << " s (" << n / bare_seconds / 1e6
-                 << " Mrays/s); glint reaches " << (n / st.seconds) / (n / bare_seconds)
-                 << " of that rate";
-            log.info(bare.str());
+            // Recording every query slows the render that records it (one growing vector of
+            // rays per tile), so the rate compared is the plain render's above. A second
+            // render, same seed and pixels, records the same ray tree (its counters are
+            // checked against the plain one's); then the same queries again, shading and hit
+            // records left out: the intersection ceiling this render's ray tree allows.
+            RenderOptions recording_options = ro;
+            std::vector<char> recording_tiles;
+            recording_options.tiles_done = &recording_tiles;
+            recording_options.resume_film = nullptr;
+            recording_options.progress = nullptr;
+            recording_options.record_queries = true;
+            const RenderStats recording = render(*render_scene, recording_options).stats;
+            const RayCounters& a = st.rays;
+            const RayCounters& b = recording.rays;
+            bare = BareEmbreeStats{};
+            bare->same_rays = a.camera == b.camera && a.shadow == b.shadow &&
+                              a.secondary == b.secondary && a.invalid == b.invalid;
+            bare->recording_render_s = recording.seconds;
+            bare->queries = b.recorded.size();
+            bare->seconds = render_scene->accel->replay(b.recorded, threads);
+            const double n = static_cast<double>(bare->queries);
+            std::ostringstream line;
+            line.precision(3);
+            line << "bare Embree: the same " << format_count(bare->queries) << " queries in "
+                 << bare->seconds << " s (" << n / bare->seconds / 1e6
+                 << " Mrays/s); the plain render reaches " << (n / st.seconds) / (n / bare->seconds)
+                 << " of that rate (the recording render took " << recording.seconds << " s)";
+            log.info(line.str());
+            if (!bare->same_rays)
+                log.warn("--bare-embree: the recording render's ray counts differ from the "
+                         "plain render's (a resumed frame?); the rate ratio compares different "
+                         "queries");
         }
         if (st.rays.invalid > 0)
             log.warn(format_count(st.rays.invalid) +
@@ -523,7 +547,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                     .count();
             write_stats(numbered ? expand_frame(o.stats, frame) : o.stats, frame, threads, window,
                         scene.image.samples_per_pixel, ro.seed, load_seconds, build_seconds, st,
-                        write_s, total_s, outs, bare_seconds);
+                        write_s, total_s, outs, bare ? &*bare : nullptr);
         }
     }
     return k_exit_ok;
