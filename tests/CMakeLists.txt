@@ -74,6 +74,12 @@ add_test(NAME farm_templates
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/farm_templates_test.py
                  ${CMAKE_SOURCE_DIR} $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/farm-templates)
 
+# tools/bench's docs/performance.md writer: it rewrites only the blocks it measured and keeps
+# everything else; its tables carry the figures given (no benchmark runs).
+add_test(NAME bench_doc
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/bench_doc_test.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bench-doc)
+
 # A 4-frame × 4-tile job array and its merge on a real single-node Slurm cluster
 # (tools/local-slurm starts and stops it); merged frames must equal whole-frame renders. Not in
 # the sanitizer build: it runs serially (84 s there, a tenth of that build's suite) and adds
