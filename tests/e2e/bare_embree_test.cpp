@@ -58,8 +58,9 @@ TEST(BareEmbree, ComparesThePlainRenderOverTheSameQueries) {
     const fs::path dir = glint::test::scratch_dir("glint-bare-embree-", "same");
     const std::string exr = (dir / "b.exr").string(), plain = (dir / "p.exr").string();
     const std::string stats = (dir / "b.json").string();
-    const Cli r = run_glint("render " + k_scene + " --width 32 --height 24 --threads 2 -o " + exr +
-                            " --bare-embree --stats " + stats);
+    const Cli r =
+        run_glint("render " + k_scene + " --width 32 --height 24 --spp 1 --threads 2 -o " + exr +
+                  " --bare-embree --stats " + stats);
     ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
     const std::string json = read_text(stats);
     EXPECT_NE(json.find("\"same_rays\": true"), std::string::npos) << json;
@@ -75,7 +76,8 @@ TEST(BareEmbree, ComparesThePlainRenderOverTheSameQueries) {
         << r.stderr_text;
     EXPECT_EQ(r.stderr_text.find("warning"), std::string::npos) << r.stderr_text;
     // The written image is the plain render's: identical to a render without --bare-embree.
-    ASSERT_EQ(run_glint("render " + k_scene + " --width 32 --height 24 --threads 2 -q -o " + plain)
+    ASSERT_EQ(run_glint("render " + k_scene + " --width 32 --height 24 --spp 1 --threads 2 -q -o " +
+                        plain)
                   .exit_code,
               0);
     const Cli d = run_glint("diff " + exr + " " + plain + " --threshold 0 --max-fraction 0");
