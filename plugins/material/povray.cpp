@@ -6,6 +6,7 @@
 // where it differs from hall.
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/fresnel.h"
+#include "glint/render/povray_layer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -91,23 +92,123 @@ double reflection_fresnel(double c, double n) {
     return std::clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
 }
 
+// The reflectivity ρ at cosθ_i (§3.3) and the importance of its ray.
+struct Reflectivity {
+    Color rho;
+    float weight = 0.0f;
+};
+
+Reflectivity reflectivity(const Finish& pf, const Color& c, double cos_i, double relative_ior) {
+    Reflectivity r;
+    if (pf.reflection_fresnel) {
+        const float f = static_cast<float>(reflection_fresnel(cos_i, relative_ior));
+        r.rho = pf.reflection_max * f + pf.reflection_min * (1.0f - f);
+    } else {
+        const float k = static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
+        r.rho = pf.reflection_max * k + pf.reflection_min * (1.0f - k);
+    }
+    r.rho = r.rho * metallic_tint(pf.reflection_metallic, c, cos_i);
+    r.weight = pf.reflection_fresnel
+                   ? r.rho.max_band()
+                   : std::max(pf.reflection_max.max_band(), pf.reflection_min.max_band());
+    return r;
+}
+
+// Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
+// (neither scaled by N·L or α) (§3.1), for pigment colour c and shading normal nd.
+Color local_terms(const Finish& pf, const Color& c, const Vec3d& d, const Vec3d& nd,
+                  LightQuery& lights) {
+    const float alpha = 1.0f - pf.filter - pf.transmit;
+    const Vec3f n = to_float(nd);
+    const LocalTerms& terms = lights.terms();
+    Color result;
+    if (terms.ambient) result += c * pf.ambient * lights.ambient() * alpha;
+    result += c * pf.emission * alpha;
+    const Vec3f rv = to_float(reflect(d, nd)); // mirrored view ray
+    for (std::size_t j = 0; j < lights.count(); ++j) {
+        const LightSample& ls = lights.sample(j);
+        const float cos_l = n.dot(ls.direction);
+        if (cos_l < 1e-10f || ls.intensity.max_band() <= 0.0f) continue; // back-facing light
+        const Color light_in = lights.arriving(j, LightQuery::Side::front);
+        if (light_in.max_band() <= 0.0f) continue;
+        if (terms.diffuse && pf.diffuse > 0.0f)
+            result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
+        // A shadowless (fill) light adds no phong or specular highlight (povray-3.7.md §2).
+        if (!terms.highlights || ls.shadowless) continue;
+        const Color tint = metallic_tint(pf.metallic, c, cos_l);
+        if (pf.phong > 0.0f) {
+            const float cos_r = rv.dot(ls.direction);
+            if (cos_r > 0.0f && !(pf.phong_size >= 60.0f && cos_r <= 0.0008f))
+                result += light_in * tint * (pf.phong * std::pow(cos_r, pf.phong_size));
+        }
+        if (pf.specular > 0.0f) {
+            const Vec3f h = (ls.direction - to_float(d)).normalized();
+            const float cos_h = n.dot(h);
+            if (cos_h > 0.0f)
+                result += light_in * tint * (pf.specular * std::pow(cos_h, 1.0f / pf.roughness));
+        }
+    }
+    return result;
+}
+
+// The light a layer transmits to what lies below it, f·C + t (§3.4; × (1 − ρ) with
+// conserve_energy).
+Color layer_transmittance(const Finish& pf, const Color& c, const Color& rho) {
+    Color ft = c * pf.filter + Color(pf.transmit);
+    if (pf.conserve_energy)
+        for (int b = 0; b < Color::k_bands; ++b) ft[b] *= std::min(1.0f, 1.0f - rho[b]);
+    return ft;
+}
+
+// A texture layer above the base (POV-Ray's layered texture, reference manual "Layered
+// Textures"): its finish, and its `povray_layer` texture, which gives its pigment and perturbs
+// the normal for its own terms with its own normal pattern.
+struct Layer {
+    Finish finish;
+    TexturePtr texture;
+    const PovrayLayer* varying = nullptr; // its filter/transmit, if they vary (else nullptr)
+};
+
+// The finish at a point where a texture gives the filter and transmit (red and green): `f`
+// with those, made in `scratch`; else `f` itself (and nothing is made).
+const Finish& with_filter_transmit(const Finish& f, const Texture* ft, const TextureContext& at,
+                                   std::optional<Finish>& scratch) {
+    if (!ft) return f;
+    const Color v = ft->eval(at);
+    scratch.emplace(f);
+    scratch->filter = v[0];
+    scratch->transmit = v[1];
+    return *scratch;
+}
+const Finish& layer_finish(const Layer& layer, const TextureContext& at,
+                           std::optional<Finish>& scratch) {
+    float filter = 0.0f, transmit = 0.0f;
+    if (!layer.varying || !layer.varying->filter_transmit(at, filter, transmit))
+        return layer.finish;
+    scratch.emplace(layer.finish);
+    scratch->filter = filter;
+    scratch->transmit = transmit;
+    return *scratch;
+}
+
 class PovrayMaterial final : public Material {
   public:
     PovrayMaterial(const Finish& finish, const FadeInterior& interior, TexturePtr pigment,
-                   TexturePtr normal)
+                   TexturePtr normal, TexturePtr filter_transmit, std::vector<Layer> layers)
         : m_finish(finish), m_interior(interior), m_pigment(std::move(pigment)),
-          m_normal(std::move(normal)) {}
+          m_normal(std::move(normal)), m_filter_transmit(std::move(filter_transmit)),
+          m_layers(std::move(layers)) {}
 
-    // Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
-    // (neither scaled by N·L or α) (§3.1); then the bounce (§3.5): reflectivity constant,
-    // falloff or Fresnel with metallic tint and exponent; transmission F_t = f·C + t at every
-    // crossing (× (1 − ρ) with conserve_energy), fade only on light refracted out, total
-    // internal reflection as a 100 % mirror ray replacing reflection, an ior-1 continuation that
-    // does not use up depth, and refraction only when the luminance of F_t passes the cut-off.
+    // Local terms (§3.1), then the bounce (§3.5): reflectivity constant, falloff or Fresnel with
+    // metallic tint and exponent; transmission F_t = f·C + t at every crossing (× (1 − ρ) with
+    // conserve_energy), fade only on light refracted out, total internal reflection as a 100 %
+    // mirror ray replacing reflection, an ior-1 continuation that does not use up depth, and
+    // refraction only when the luminance of F_t passes the cut-off.
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
-        const Finish& pf = m_finish;
+        std::optional<Finish> scratch;
+        const Finish& pf =
+            with_filter_transmit(m_finish, m_filter_transmit.get(), hit.point.texture, scratch);
         const Color c = m_pigment->eval(hit.point.texture);
-        const float alpha = 1.0f - pf.filter - pf.transmit;
         const Vec3d& d = hit.direction;
         // A normal pattern perturbs the normal that faces the ray for every term below: the
         // lights, the highlights, reflection and refraction (§3.4.6.2); offsets and the medium
@@ -115,60 +216,32 @@ class PovrayMaterial final : public Material {
         const Vec3d nd = m_normal
                              ? m_normal->perturb(hit.point.texture, to_double(hit.point.normal))
                              : to_double(hit.point.normal);
-        const Vec3f n = to_float(nd);
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
-        const LocalTerms& terms = lights.terms();
 
-        Color result;
-        if (terms.ambient) result += c * pf.ambient * lights.ambient() * alpha;
-        result += c * pf.emission * alpha;
-        const Vec3f rv = to_float(reflect(d, nd)); // mirrored view ray
-        for (std::size_t j = 0; j < lights.count(); ++j) {
-            const LightSample& ls = lights.sample(j);
-            const float cos_l = n.dot(ls.direction);
-            if (cos_l < 1e-10f || ls.intensity.max_band() <= 0.0f) continue; // back-facing light
-            const Color light_in = lights.arriving(j, LightQuery::Side::front);
-            if (light_in.max_band() <= 0.0f) continue;
-            if (terms.diffuse && pf.diffuse > 0.0f)
-                result += light_in * c * (alpha * pf.diffuse * std::pow(cos_l, pf.brilliance));
-            // A shadowless (fill) light adds no phong or specular highlight (povray-3.7.md §2).
-            if (!terms.highlights || ls.shadowless) continue;
-            const Color tint = metallic_tint(pf.metallic, c, cos_l);
-            if (pf.phong > 0.0f) {
-                const float cos_r = rv.dot(ls.direction);
-                if (cos_r > 0.0f && !(pf.phong_size >= 60.0f && cos_r <= 0.0008f))
-                    result += light_in * tint * (pf.phong * std::pow(cos_r, pf.phong_size));
-            }
-            if (pf.specular > 0.0f) {
-                const Vec3f h = (ls.direction - to_float(d)).normalized();
-                const float cos_h = n.dot(h);
-                if (cos_h > 0.0f)
-                    result +=
-                        light_in * tint * (pf.specular * std::pow(cos_h, 1.0f / pf.roughness));
-            }
+        Color result = local_terms(pf, c, d, nd, lights);
+        Reflectivity r = reflectivity(pf, c, cos_i, hit.crossing.relative_ior);
+        Color ft = layer_transmittance(pf, c, r.rho);
+        // Layers, bottom to top, as measured against POV-Ray 3.7 (docs/povray-compat.md,
+        // "Layered textures"): each layer is shaded with its own pigment and finish, and what
+        // lies below shows through its f·C + t: I = I_layer + (f·C + t)·I_below. The reflections
+        // of all layers add up unattenuated by the layers above; the light transmitted through
+        // the surface is filtered by every layer.
+        for (const Layer& layer : m_layers) {
+            std::optional<Finish> layer_scratch;
+            const Finish& lf = layer_finish(layer, hit.point.texture, layer_scratch);
+            const Color lc = layer.texture->eval(hit.point.texture);
+            const Vec3d ln = layer.texture->perturb(hit.point.texture, to_double(hit.point.normal));
+            const Reflectivity lr =
+                reflectivity(lf, lc, std::clamp(-d.dot(ln), 0.0, 1.0), hit.crossing.relative_ior);
+            const Color lt = layer_transmittance(lf, lc, lr.rho);
+            result = local_terms(lf, lc, d, ln, lights) + lt * result;
+            r.rho += lr.rho;
+            r.weight += lr.weight;
+            ft = ft * lt;
         }
-
-        // Reflectivity ρ and the weight of its ray (§3.3).
-        Color rho;
-        if (pf.reflection_fresnel) {
-            const float f =
-                static_cast<float>(reflection_fresnel(cos_i, hit.crossing.relative_ior));
-            rho = pf.reflection_max * f + pf.reflection_min * (1.0f - f);
-        } else {
-            const float k =
-                static_cast<float>(std::pow(1.0 - cos_i, double(pf.reflection_falloff)));
-            rho = pf.reflection_max * k + pf.reflection_min * (1.0f - k);
-        }
-        rho = rho * metallic_tint(pf.reflection_metallic, c, cos_i);
-        const float rho_weight = pf.reflection_fresnel ? rho.max_band()
-                                                       : std::max(pf.reflection_max.max_band(),
-                                                                  pf.reflection_min.max_band());
+        const float tau = std::fabs(0.297f * ft[0] + 0.589f * ft[1] + 0.114f * ft[2]);
 
         // Transmission (§3.4, §3.5, §4), before reflection as POV-Ray adds them.
-        Color ft = c * pf.filter + Color(pf.transmit);
-        if (pf.conserve_energy)
-            for (int b = 0; b < Color::k_bands; ++b) ft[b] *= std::min(1.0f, 1.0f - rho[b]);
-        const float tau = std::fabs(0.297f * ft[0] + 0.589f * ft[1] + 0.114f * ft[2]);
         if (tau > hit.cutoff) {
             // Fade applies to what is refracted out of the object the ray was inside.
             const Color fade = hit.crossing.entering ? Color(1.0f) : fade_of_arriving(hit);
@@ -190,31 +263,58 @@ class PovrayMaterial final : public Material {
                            true, static_cast<std::int8_t>(at + 1)});
             }
         }
-        if (rho.max_band() > 0.0f) {
+        if (r.rho.max_band() > 0.0f) {
             const float power =
                 pf.reflection_exponent != 1.0f ? 1.0f / pf.reflection_exponent : 1.0f;
             lobes.add(
-                {reflect(d, nd), rho, rho_weight, power, Lobe::Kind::reflection, false, true, -1});
+                {reflect(d, nd), r.rho, r.weight, power, Lobe::Kind::reflection, false, true, -1});
         }
         return result;
     }
 
-    // POV-Ray: f·C + t at every crossing, no Fresnel; opaque without filter and transmit.
+    // POV-Ray: f·C + t at every crossing, no Fresnel, the product over the layers (measured,
+    // docs/povray-compat.md); opaque without filter and transmit.
     Color shadow_filter(const SurfacePoint& point, const Crossing&) const override {
-        if (m_finish.filter <= 0.0f && m_finish.transmit <= 0.0f) return Color(0.0f);
-        return m_pigment->eval(point.texture) * m_finish.filter + Color(m_finish.transmit);
+        if (!m_transmits) return Color(0.0f);
+        std::optional<Finish> scratch;
+        const Finish& pf =
+            with_filter_transmit(m_finish, m_filter_transmit.get(), point.texture, scratch);
+        Color out = m_pigment->eval(point.texture) * pf.filter + Color(pf.transmit);
+        for (const Layer& layer : m_layers) {
+            std::optional<Finish> layer_scratch;
+            const Finish& lf = layer_finish(layer, point.texture, layer_scratch);
+            out = out * (layer.texture->eval(point.texture) * lf.filter + Color(lf.transmit));
+        }
+        return out;
     }
 
     const Medium* interior() const override { return &m_interior; }
-    // Every POV-Ray object has an interior; it transmits when its pigment has filter/transmit.
-    bool transmits() const override { return m_finish.filter > 0.0f || m_finish.transmit > 0.0f; }
+    // Every POV-Ray object has an interior; it transmits when the pigments of all its layers
+    // have filter/transmit.
+    bool transmits() const override { return m_transmits; }
     bool uses_uv() const override {
-        return m_pigment->uses_uv() || (m_normal && m_normal->uses_uv());
+        if (m_pigment->uses_uv() || (m_normal && m_normal->uses_uv()) ||
+            (m_filter_transmit && m_filter_transmit->uses_uv()))
+            return true;
+        return std::any_of(m_layers.begin(), m_layers.end(),
+                           [](const Layer& l) { return l.texture->uses_uv(); });
     }
-    // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d).
+    // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d), through the
+    // layers as shade() composes them.
     Color albedo(const SurfacePoint& point) const override {
-        return m_pigment->eval(point.texture) *
-               ((1.0f - m_finish.filter - m_finish.transmit) * m_finish.diffuse);
+        std::optional<Finish> scratch;
+        const Finish& pf =
+            with_filter_transmit(m_finish, m_filter_transmit.get(), point.texture, scratch);
+        Color out =
+            m_pigment->eval(point.texture) * ((1.0f - pf.filter - pf.transmit) * pf.diffuse);
+        for (const Layer& layer : m_layers) {
+            std::optional<Finish> layer_scratch;
+            const Finish& lf = layer_finish(layer, point.texture, layer_scratch);
+            const Color lc = layer.texture->eval(point.texture);
+            out = lc * ((1.0f - lf.filter - lf.transmit) * lf.diffuse) +
+                  (lc * lf.filter + Color(lf.transmit)) * out;
+        }
+        return out;
     }
 
   private:
@@ -225,10 +325,21 @@ class PovrayMaterial final : public Material {
         return interior ? interior->fade(hit.arriving_distance) : Color(1.0f);
     }
 
+    // Whether every layer may transmit (one whose filter/transmit vary is taken to).
+    bool all_transmit() const {
+        const auto transmits = [](const Finish& f) { return f.filter > 0.0f || f.transmit > 0.0f; };
+        return (m_filter_transmit || transmits(m_finish)) &&
+               std::all_of(m_layers.begin(), m_layers.end(),
+                           [&](const Layer& l) { return l.varying || transmits(l.finish); });
+    }
+
     Finish m_finish;
     FadeInterior m_interior;
     TexturePtr m_pigment;
-    TexturePtr m_normal; // nullptr: the normal is not perturbed
+    TexturePtr m_normal;          // nullptr: the normal is not perturbed
+    TexturePtr m_filter_transmit; // nullptr: `filter` and `transmit` hold everywhere
+    std::vector<Layer> m_layers;
+    bool m_transmits = all_transmit();
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -251,6 +362,19 @@ const std::vector<ParamSpec> k_params = {
      {},
      false,
      true,
+     true},
+    {"filter_transmit",
+     ParamType::color,
+     Color(0.0f),
+     0.0,
+     1.0,
+     "filter and transmit varying over the surface (a pattern whose colours differ in them): a "
+     "texture (or colour) whose red is f and green t; replaces `filter` and `transmit` when "
+     "given",
+     {},
+     false,
+     true,
+     false,
      true},
     {"filter",
      ParamType::number,
@@ -410,9 +534,21 @@ const std::vector<ParamSpec> k_params = {
      {},
      false,
      false},
+    {"layers",
+     ParamType::color_map,
+     ColorMap{},
+     0.0,
+     1e6,
+     "texture layers on top of this one, bottom first (POV-Ray's layered texture): entries "
+     "[0, {type: povray_layer, ...}] (the value is unused) or [0, colour]",
+     {},
+     false,
+     true},
 };
 
-std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
+// The pigment's filter and transmit and the finish, from the parameters of the material or of
+// a `povray_layer` texture (the same names).
+Finish finish_of(const ParamValues& p) {
     Finish f;
     f.filter = static_cast<float>(p.number("filter"));
     f.transmit = static_cast<float>(p.number("transmit"));
@@ -433,12 +569,37 @@ std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
                                                  : f.reflection_max;
     f.reflection_falloff = static_cast<float>(p.number("reflection_falloff"));
     f.reflection_metallic = static_cast<float>(p.number("reflection_metallic"));
-    f.reflection_exponent = static_cast<float>(p.number("reflection_exponent"));
+    // A layer has none: the base's exponent applies to the reflections of all layers.
+    if (p.values().count("reflection_exponent"))
+        f.reflection_exponent = static_cast<float>(p.number("reflection_exponent"));
     f.conserve_energy = p.boolean("conserve_energy");
+    return f;
+}
+
+std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
+    std::vector<Layer> layers;
+    for (const ColorMapEntry& e : p.color_map("layers")) {
+        // A plain colour is a layer of that pigment with POV-Ray's default finish.
+        if (!e.desc) {
+            layers.push_back({Finish{}, std::make_shared<ConstantTexture>(e.color)});
+            continue;
+        }
+        if (e.desc->type != "povray_layer")
+            throw Error(ErrorKind::scene, e.desc->loc,
+                        "layers: texture type \"" + e.desc->type +
+                            "\" is not a layer (expected povray_layer or a colour)");
+        // The layer's filter/transmit texture, if it has one (the povray_layer plugin's class).
+        const auto* varying = e.desc->params.given("filter_transmit")
+                                  ? dynamic_cast<const PovrayLayer*>(e.texture.get())
+                                  : nullptr;
+        layers.push_back({finish_of(e.desc->params), e.texture, varying});
+    }
     const FadeInterior interior(p.number("ior"), p.number("fade_distance"), p.number("fade_power"),
                                 p.color("fade_color"));
-    return std::make_unique<PovrayMaterial>(f, interior, p.texture("pigment"),
-                                            p.is_texture("normal") ? p.texture("normal") : nullptr);
+    return std::make_unique<PovrayMaterial>(
+        finish_of(p), interior, p.texture("pigment"),
+        p.is_texture("normal") ? p.texture("normal") : nullptr,
+        p.given("filter_transmit") ? p.texture("filter_transmit") : nullptr, std::move(layers));
 }
 
 PluginDescriptor descriptor() {

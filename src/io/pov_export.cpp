@@ -238,27 +238,54 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
     if (m.type.empty()) return; // the default material, which no shape uses
     const ParamValues& p = m.params;
     std::string pig, finish, interior;
+    std::string layers; // texture blocks stacked on the first (a layered texture)
     if (m.type == "povray") {
-        const std::string ft =
-            " filter " + num(p.number("filter")) + " transmit " + num(p.number("transmit"));
-        pig = pigment(p, "pigment", "material \"" + m.name + "\"", ft);
-        const std::string n = normal(p, "material \"" + m.name + "\"");
-        if (!n.empty()) pig += " " + n;
-        const bool fresnel = p.boolean("fresnel");
-        const Color rmax = p.color("reflection");
-        const Color rmin = p.given("reflection_min") ? p.color("reflection_min")
-                           : fresnel                 ? Color(0.0f)
-                                                     : rmax;
-        finish =
-            "ambient " + rgb(p.color("ambient")) + " emission " + rgb(p.color("emission")) +
-            " diffuse " + num(p.number("diffuse")) + " brilliance " + num(p.number("brilliance")) +
-            " phong " + num(p.number("phong")) + " phong_size " + num(p.number("phong_size")) +
-            " specular " + num(p.number("specular")) + " roughness " + num(p.number("roughness")) +
-            " metallic " + num(p.number("metallic")) + " reflection { " + rgb(rmin) + ", " +
-            rgb(rmax) + " falloff " + num(p.number("reflection_falloff")) +
-            (fresnel ? " fresnel on" : "") + " metallic " + num(p.number("reflection_metallic")) +
-            " exponent " + num(p.number("reflection_exponent")) + " }" +
-            (p.boolean("conserve_energy") ? " conserve_energy" : "");
+        // The pigment and finish of the material, or of one of its layers (the same names).
+        const auto surface = [&](const ParamValues& q, const std::string& owner,
+                                 std::string& layer_pig) {
+            const std::string ft =
+                " filter " + num(q.number("filter")) + " transmit " + num(q.number("transmit"));
+            // POV-Ray keeps filter and transmit in the pigment's colours: a separate texture
+            // of them has no SDL form here.
+            if (q.given("filter_transmit"))
+                warn(m.loc, owner,
+                     "filter_transmit is not exported; written with filter " +
+                         num(q.number("filter")) + " transmit " + num(q.number("transmit")));
+            layer_pig = pigment(q, "pigment", owner, ft);
+            const std::string n = normal(q, owner);
+            if (!n.empty()) layer_pig += " " + n;
+            const bool fresnel = q.boolean("fresnel");
+            const Color rmax = q.color("reflection");
+            const Color rmin = q.given("reflection_min") ? q.color("reflection_min")
+                               : fresnel                 ? Color(0.0f)
+                                                         : rmax;
+            // A layer has no exponent of its own: the material's applies to all reflections.
+            return "ambient " + rgb(q.color("ambient")) + " emission " + rgb(q.color("emission")) +
+                   " diffuse " + num(q.number("diffuse")) + " brilliance " +
+                   num(q.number("brilliance")) + " phong " + num(q.number("phong")) +
+                   " phong_size " + num(q.number("phong_size")) + " specular " +
+                   num(q.number("specular")) + " roughness " + num(q.number("roughness")) +
+                   " metallic " + num(q.number("metallic")) + " reflection { " + rgb(rmin) + ", " +
+                   rgb(rmax) + " falloff " + num(q.number("reflection_falloff")) +
+                   (fresnel ? " fresnel on" : "") + " metallic " +
+                   num(q.number("reflection_metallic")) + " exponent " +
+                   num(p.number("reflection_exponent")) + " }" +
+                   (q.boolean("conserve_energy") ? " conserve_energy" : "");
+        };
+        finish = surface(p, "material \"" + m.name + "\"", pig);
+        const ColorMap& stack = p.color_map("layers");
+        for (std::size_t i = 0; i < stack.size(); ++i) {
+            const ColorMapEntry& e = stack[i];
+            if (!e.desc) { // a plain colour: that pigment with the default finish
+                layers += " texture { pigment { " + rgb(e.color) + " } }";
+                continue;
+            }
+            std::string layer_pig;
+            const std::string layer_finish =
+                surface(e.desc->params,
+                        "material \"" + m.name + "\" layer " + std::to_string(i + 1), layer_pig);
+            layers += " texture { " + layer_pig + " finish { " + layer_finish + " } }";
+        }
         interior = "ior " + num(p.number("ior")) + " fade_distance " +
                    num(p.number("fade_distance")) + " fade_power " + num(p.number("fade_power")) +
                    " fade_color " + rgb(p.color("fade_color"));
@@ -333,7 +360,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         pig = "pigment { rgb 0.8 }";
         finish = "ambient 1 emission 0 diffuse 1 brilliance 1 phong 0 specular 0 reflection { 0 }";
     }
-    os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }\n";
+    os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }"
+       << layers << "\n";
     os << "#declare " << id << "_I = interior { " << (interior.empty() ? "ior 1" : interior)
        << " }\n";
 }

@@ -158,10 +158,8 @@ Value Reader::any_value() {
         Texture t = texture_block(m_default_texture);
         // `texture {…} texture {…}`: a layered texture (reference §3.6.4 "Layered Textures").
         while (next_is_word("texture")) {
-            const Token layer = next();
-            Texture top = texture_block(m_default_texture);
-            t.uses.push_back(Use{"layered texture", layer.loc, ++m_uses});
-            t.uses.insert(t.uses.end(), top.uses.begin(), top.uses.end());
+            next();
+            add_layer(t, texture_block(m_default_texture));
         }
         return std::make_shared<const Texture>(t);
     }
@@ -725,8 +723,12 @@ bool Reader::object_modifier(const Token& t, Object& o) {
         return *o.texture;
     };
     if (w == "texture") {
-        if (++o.textures > 1) unsupported(t, "layered texture");
-        o.texture = texture_block(o.texture ? *o.texture : m_default_texture);
+        // A second texture block stacks a layer on the first (reference manual "Layered
+        // Textures"); the first starts from what pigment/finish/normal set before it.
+        if (++o.textures > 1)
+            add_layer(*o.texture, texture_block(m_default_texture));
+        else
+            o.texture = texture_block(o.texture ? *o.texture : m_default_texture);
     } else if (w == "pigment") {
         texture().pigment = pigment_block(texture().pigment);
     } else if (w == "finish") {
@@ -736,8 +738,10 @@ bool Reader::object_modifier(const Token& t, Object& o) {
     } else if (w == "material") {
         const Material mat = material_block(Material{});
         if (mat.texture) {
-            if (++o.textures > 1) unsupported(t, "layered texture");
-            o.texture = mat.texture;
+            if (++o.textures > 1)
+                add_layer(*o.texture, *mat.texture);
+            else
+                o.texture = mat.texture;
         }
         if (mat.interior) o.interior = mat.interior;
     } else if (w == "normal") {

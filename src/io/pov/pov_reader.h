@@ -216,5 +216,7 @@ class Reader {
 
 void apply_transform(Object& o, const Mat4d& m);
 void apply_transform(Texture& t, const Mat4d& m);
+// Stacks `top` (and the layers on it) on `below`'s layers, and takes its uses.
+void add_layer(Texture& below, Texture top);
 
 } // namespace glint::pov

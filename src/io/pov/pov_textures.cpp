@@ -35,6 +35,16 @@ const std::set<std::string> k_normal_patterns = {"bumps", "dents", "wrinkles", "
 void apply_transform(Texture& t, const Mat4d& m) {
     t.pigment.transform = t.pigment.transform * m;
     if (t.normal) t.normal->transform = t.normal->transform * m;
+    for (Texture& layer : t.layers) apply_transform(layer, m);
+}
+
+void add_layer(Texture& below, Texture top) {
+    std::vector<Texture> above = std::move(top.layers);
+    top.layers.clear();
+    below.uses.insert(below.uses.end(), top.uses.begin(), top.uses.end());
+    top.uses.clear();
+    below.layers.push_back(std::move(top));
+    for (Texture& layer : above) below.layers.push_back(std::move(layer));
 }
 
 Pigment Reader::normal_block(const Pigment& base) {
@@ -53,11 +63,18 @@ Pigment Reader::normal_block(const Pigment& base) {
 Material Reader::material_block(const Material& base) {
     expect("{", "after material");
     Material m = base;
+    bool written = false; // a texture block was written in this material
     for (;;) {
         const Token k = next();
         if (k.is("}")) break;
         if (k.is_word("texture")) {
-            m.texture = texture_block(m.texture.value_or(m_default_texture));
+            // A second texture written here is a layer on the first (reference manual "Layered
+            // Textures").
+            if (written)
+                add_layer(*m.texture, texture_block(m_default_texture));
+            else
+                m.texture = texture_block(m.texture.value_or(m_default_texture));
+            written = true;
         } else if (k.is_word("interior")) {
             m.interior = interior_block(m.interior.value_or(Interior{}));
         } else if (Mat4d mm; transform_modifier(k, mm)) {

@@ -84,8 +84,10 @@ class IrBuilder {
                       const std::optional<Interior>& interior, const Texture& default_texture,
                       bool with_material);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
+    void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
+    static Pigment filter_transmit_pigment(const Pigment& p);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
@@ -235,40 +237,90 @@ bool IrBuilder::uniform_filter_transmit(const Pigment& p, Vector& ft) {
     return same;
 }
 
-std::string IrBuilder::material(const Texture& t, const std::optional<Interior>& in,
-                                const SourceLoc& loc) {
+// A texture's pigment (with its filter and transmit), normal and finish as parameters of the
+// povray material or of a povray_layer (the same names; a layer has no reflection_exponent).
+void IrBuilder::surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent) {
     const Finish& f = t.finish;
-    auto m = node(ir::NodeKind::map, loc);
-    put(*m, "type", word("povray", loc));
-    put(*m, "pigment", pigment(t.pigment, loc));
+    put(m, "pigment", pigment(t.pigment, loc));
     // A normal is a pattern texture with its amount (§3.4.6.2), placed like a pigment.
     if (t.normal && t.normal->kind == Pigment::Kind::pattern)
-        put(*m, "normal", pigment(*t.normal, loc));
+        put(m, "normal", pigment(*t.normal, loc));
     Vector ft = t.pigment.color;
-    if (!uniform_filter_transmit(t.pigment, ft))
-        unsupported("pattern colours with different filter or transmit", loc);
+    if (!uniform_filter_transmit(t.pigment, ft)) {
+        // The same pattern with (filter, transmit, 0) for colours gives them at every point: the
+        // material's filter_transmit (colour maps interpolate all five components alike).
+        put(m, "filter_transmit", pigment(filter_transmit_pigment(t.pigment), loc));
+        ft.c[3] = ft.c[4] = 0.0;
+    }
     if (ft.c[3] != 0.0 && m_scene.version < 3.7)
         unsupported("filter under #version 3.6 rules (another alpha)", loc);
-    put(*m, "filter", num(ft.c[3], loc));
-    put(*m, "transmit", num(ft.c[4], loc));
-    put(*m, "ambient", rgb(f.ambient, loc));
-    put(*m, "emission", rgb(f.emission, loc));
-    put(*m, "diffuse", num(f.diffuse, loc));
-    put(*m, "brilliance", num(f.brilliance, loc));
-    put(*m, "phong", num(f.phong, loc));
-    put(*m, "phong_size", num(f.phong_size, loc));
-    put(*m, "specular", num(f.specular, loc));
-    put(*m, "roughness", num(f.roughness, loc));
-    put(*m, "metallic", num(f.metallic, loc));
-    put(*m, "reflection", rgb(f.reflection, loc));
-    if (f.reflection_min) put(*m, "reflection_min", rgb(*f.reflection_min, loc));
-    put(*m, "reflection_falloff", num(f.reflection_falloff, loc));
-    put(*m, "fresnel", word(f.fresnel ? "true" : "false", loc));
-    put(*m, "reflection_metallic", num(f.reflection_metallic, loc));
-    put(*m, "reflection_exponent", num(f.reflection_exponent, loc));
-    put(*m, "conserve_energy", word(f.conserve_energy ? "true" : "false", loc));
+    put(m, "filter", num(ft.c[3], loc));
+    put(m, "transmit", num(ft.c[4], loc));
+    put(m, "ambient", rgb(f.ambient, loc));
+    put(m, "emission", rgb(f.emission, loc));
+    put(m, "diffuse", num(f.diffuse, loc));
+    put(m, "brilliance", num(f.brilliance, loc));
+    put(m, "phong", num(f.phong, loc));
+    put(m, "phong_size", num(f.phong_size, loc));
+    put(m, "specular", num(f.specular, loc));
+    put(m, "roughness", num(f.roughness, loc));
+    put(m, "metallic", num(f.metallic, loc));
+    put(m, "reflection", rgb(f.reflection, loc));
+    if (f.reflection_min) put(m, "reflection_min", rgb(*f.reflection_min, loc));
+    put(m, "reflection_falloff", num(f.reflection_falloff, loc));
+    put(m, "fresnel", word(f.fresnel ? "true" : "false", loc));
+    put(m, "reflection_metallic", num(f.reflection_metallic, loc));
+    if (with_exponent) put(m, "reflection_exponent", num(f.reflection_exponent, loc));
+    put(m, "conserve_energy", word(f.conserve_energy ? "true" : "false", loc));
+}
+
+// `p` with every colour <r, g, b, f, t> replaced by <f, t, 0>: where a pattern's colours differ
+// in filter or transmit, this pigment gives them at each point.
+Pigment IrBuilder::filter_transmit_pigment(const Pigment& p) {
+    const auto ft = [](const Vector& c) {
+        Vector v = c;
+        v.c = {c.c[3], c.c[4], 0.0, 0.0, 0.0};
+        return v;
+    };
+    Pigment q = p;
+    q.color = ft(p.color);
+    q.color1 = ft(p.color1);
+    q.color2 = ft(p.color2);
+    q.color3 = ft(p.color3);
+    for (auto& s : q.slots)
+        if (s) s = std::make_shared<const Pigment>(filter_transmit_pigment(*s));
+    for (MapEntry& e : q.map) {
+        e.color = ft(e.color);
+        if (e.pigment)
+            e.pigment = std::make_shared<const Pigment>(filter_transmit_pigment(*e.pigment));
+    }
+    return q;
+}
+
+std::string IrBuilder::material(const Texture& t, const std::optional<Interior>& in,
+                                const SourceLoc& loc) {
+    auto m = node(ir::NodeKind::map, loc);
+    put(*m, "type", word("povray", loc));
+    surface(*m, t, loc, true);
+    if (!t.layers.empty()) {
+        // Layered texture: entries [0, {type: povray_layer, …}], bottom first (the value is
+        // unused; docs/scene-format.md).
+        auto list = node(ir::NodeKind::sequence, loc);
+        for (const Texture& layer : t.layers) {
+            auto l = node(ir::NodeKind::map, loc);
+            put(*l, "type", word("povray_layer", loc));
+            surface(*l, layer, loc, false);
+            if (layer.finish.reflection_exponent != t.finish.reflection_exponent)
+                unsupported("reflection_exponent differing between texture layers", loc);
+            auto entry = node(ir::NodeKind::sequence, loc);
+            entry->items.push_back(num(0.0, loc));
+            entry->items.push_back(l);
+            list->items.push_back(entry);
+        }
+        put(*m, "layers", list);
+    }
     const Interior i = in.value_or(Interior{});
-    put(*m, "ior", num(in ? i.ior : f.ior.value_or(1.0), loc));
+    put(*m, "ior", num(in ? i.ior : t.finish.ior.value_or(1.0), loc));
     put(*m, "fade_distance", num(i.fade_distance, loc));
     put(*m, "fade_power", num(i.fade_power, loc));
     put(*m, "fade_color", rgb(i.fade_color, loc));
@@ -324,6 +376,12 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
             m_extra.insert(m_extra.end(), u->begin(), u->end());
         if (t.normal) m_extra.insert(m_extra.end(), t.normal->uses.begin(), t.normal->uses.end());
+        for (const Texture& l : t.layers) {
+            for (const Uses* u : {&l.uses, &l.pigment.uses, &l.finish.uses})
+                m_extra.insert(m_extra.end(), u->begin(), u->end());
+            if (l.normal)
+                m_extra.insert(m_extra.end(), l.normal->uses.begin(), l.normal->uses.end());
+        }
         if (in) m_extra.insert(m_extra.end(), in->uses.begin(), in->uses.end());
     }
     const SourceLoc& loc = o.loc;

@@ -98,6 +98,9 @@ struct Texture {
     Pigment pigment;
     std::optional<Pigment> normal; // normal { }: a Pigment marked is_normal
     Finish finish;
+    // The layers stacked on this one (reference manual "Layered Textures"), bottom first, each
+    // without layers of its own.
+    std::vector<Texture> layers;
     Uses uses;
 };
 
@@ -129,7 +132,7 @@ struct Object {
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
-    bool inverse = false;                            // `inverse`: the complement
+    bool inverse = false; // `inverse`: the complement
     // no_image, no_reflection, no_shadow (reference §3.4.5.5.6–8): the ray classes that see it
     // (core/visibility.h); a union's apply to all its parts.
     std::uint8_t visibility = k_seen_by_all;
