@@ -98,7 +98,9 @@ struct Reflectivity {
     float weight = 0.0f;
 };
 
-Reflectivity reflectivity(const Finish& pf, const Color& c, double cos_i, double relative_ior) {
+// Inlined (as they were before layers) so that a material without layers costs what it did.
+[[gnu::always_inline]] inline Reflectivity reflectivity(const Finish& pf, const Color& c,
+                                                        double cos_i, double relative_ior) {
     Reflectivity r;
     if (pf.reflection_fresnel) {
         const float f = static_cast<float>(reflection_fresnel(cos_i, relative_ior));
@@ -116,8 +118,8 @@ Reflectivity reflectivity(const Finish& pf, const Color& c, double cos_i, double
 
 // Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
 // (neither scaled by N·L or α) (§3.1), for pigment colour c and shading normal nd.
-Color local_terms(const Finish& pf, const Color& c, const Vec3d& d, const Vec3d& nd,
-                  LightQuery& lights) {
+[[gnu::always_inline]] inline Color local_terms(const Finish& pf, const Color& c, const Vec3d& d,
+                                                const Vec3d& nd, LightQuery& lights) {
     const float alpha = 1.0f - pf.filter - pf.transmit;
     const Vec3f n = to_float(nd);
     const LocalTerms& terms = lights.terms();
@@ -153,7 +155,8 @@ Color local_terms(const Finish& pf, const Color& c, const Vec3d& d, const Vec3d&
 
 // The light a layer transmits to what lies below it, f·C + t (§3.4; × (1 − ρ) with
 // conserve_energy).
-Color layer_transmittance(const Finish& pf, const Color& c, const Color& rho) {
+[[gnu::always_inline]] inline Color layer_transmittance(const Finish& pf, const Color& c,
+                                                        const Color& rho) {
     Color ft = c * pf.filter + Color(pf.transmit);
     if (pf.conserve_energy)
         for (int b = 0; b < Color::k_bands; ++b) ft[b] *= std::min(1.0f, 1.0f - rho[b]);
@@ -205,9 +208,17 @@ class PovrayMaterial final : public Material {
     // mirror ray replacing reflection, an ior-1 continuation that does not use up depth, and
     // refraction only when the luminance of F_t passes the cut-off.
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
+        // Two instantiations, so that a single texture runs no code of the layered one.
+        return m_layered ? shade_with<true>(hit, lights, lobes)
+                         : shade_with<false>(hit, lights, lobes);
+    }
+
+    template <bool Layered>
+    Color shade_with(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const {
         std::optional<Finish> scratch;
-        const Finish& pf =
-            with_filter_transmit(m_finish, m_filter_transmit.get(), hit.point.texture, scratch);
+        const Finish& pf = Layered ? with_filter_transmit(m_finish, m_filter_transmit.get(),
+                                                          hit.point.texture, scratch)
+                                   : m_finish;
         const Color c = m_pigment->eval(hit.point.texture);
         const Vec3d& d = hit.direction;
         // A normal pattern perturbs the normal that faces the ray for every term below: the
@@ -226,18 +237,21 @@ class PovrayMaterial final : public Material {
         // lies below shows through its f·C + t: I = I_layer + (f·C + t)·I_below. The reflections
         // of all layers add up unattenuated by the layers above; the light transmitted through
         // the surface is filtered by every layer.
-        for (const Layer& layer : m_layers) {
-            std::optional<Finish> layer_scratch;
-            const Finish& lf = layer_finish(layer, hit.point.texture, layer_scratch);
-            const Color lc = layer.texture->eval(hit.point.texture);
-            const Vec3d ln = layer.texture->perturb(hit.point.texture, to_double(hit.point.normal));
-            const Reflectivity lr =
-                reflectivity(lf, lc, std::clamp(-d.dot(ln), 0.0, 1.0), hit.crossing.relative_ior);
-            const Color lt = layer_transmittance(lf, lc, lr.rho);
-            result = local_terms(lf, lc, d, ln, lights) + lt * result;
-            r.rho += lr.rho;
-            r.weight += lr.weight;
-            ft = ft * lt;
+        if constexpr (Layered) {
+            for (const Layer& layer : m_layers) {
+                std::optional<Finish> layer_scratch;
+                const Finish& lf = layer_finish(layer, hit.point.texture, layer_scratch);
+                const Color lc = layer.texture->eval(hit.point.texture);
+                const Vec3d ln =
+                    layer.texture->perturb(hit.point.texture, to_double(hit.point.normal));
+                const Reflectivity lr = reflectivity(lf, lc, std::clamp(-d.dot(ln), 0.0, 1.0),
+                                                     hit.crossing.relative_ior);
+                const Color lt = layer_transmittance(lf, lc, lr.rho);
+                result = local_terms(lf, lc, d, ln, lights) + lt * result;
+                r.rho += lr.rho;
+                r.weight += lr.weight;
+                ft = ft * lt;
+            }
         }
         const float tau = std::fabs(0.297f * ft[0] + 0.589f * ft[1] + 0.114f * ft[2]);
 
@@ -340,6 +354,7 @@ class PovrayMaterial final : public Material {
     TexturePtr m_filter_transmit; // nullptr: `filter` and `transmit` hold everywhere
     std::vector<Layer> m_layers;
     bool m_transmits = all_transmit();
+    bool m_layered = !m_layers.empty() || m_filter_transmit != nullptr; // the layered shade()
 };
 
 const std::vector<ParamSpec> k_params = {
