@@ -161,8 +161,8 @@ TEST(Layers, FilterAndTransmitVaryingAlongAPatternComeFromTheirOwnTexture) {
     std::ofstream(dir / "v.pov")
         << "#version 3.7;\n"
            "global_settings { assumed_gamma 1.0 ambient_light rgb 1 }\n"
-           "camera { orthographic location <0.25, 5, 0> look_at <0.25, 0, 0> right x*0.01 up "
-           "z*0.01 }\n"
+           "camera { orthographic location <0.25, 5, 0> sky z look_at <0.25, 0, 0> right x*0.01 "
+           "up z*0.01 }\n"
            "light_source { <0.25, 100, 0> color rgb 1 parallel point_at <0.25, 0, 0> }\n"
            "plane { y, 0 texture { pigment { rgb 0 } }\n"
            "  texture { pigment { gradient x color_map { [0 rgbt <1, 1, 1, 1>] [1 rgbt <0, 0, 0, "

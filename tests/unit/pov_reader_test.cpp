@@ -741,12 +741,12 @@ TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { bozo } }\n").at(0),
               "t.pov:2:1: error: unsupported POV-Ray feature 'pigment pattern bozo without "
               "color_map (POV-Ray's built-in colour map)' (1 use, first here)");
-    EXPECT_EQ(
-        errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt <1, 1, 1, 0.5>] "
-                  "[1 rgb 0] } } }\n")
-            .at(0),
-        "t.pov:2:1: error: unsupported POV-Ray feature 'pattern colours with different "
-        "filter or transmit' (1 use, first here)");
+    // Colour maps whose filter/transmit differ are read since layered textures (the material's
+    // filter_transmit, tests/unit/layers_test.cpp).
+    EXPECT_TRUE(
+        errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt <1, 1, 1, "
+                  "0.5>] [1 rgb 0] } } }\n")
+            .empty());
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { turbulence "
                         "1 } color_map { [0 rgb 0] [1 rgb 1] } } }\n")
                   .at(0),
