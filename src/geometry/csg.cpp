@@ -77,10 +77,15 @@ void CsgTree::finish() {
     for (CsgLeaf& leaf : m_leaves) {
         const SolidShape& s = leaf.shape;
         // An open tube or a disc bounds no volume the ray could be classified by (csg.h).
-        leaf.closed = s.kind != SolidKind::disc &&
+        // Quadrics and polys: the inside test f < 0 is exact and needs no crossing before the
+        // ray to start from (a line may run inside an infinite cylinder and never cross it).
+        const bool implicit = s.kind == SolidKind::quadric || s.kind == SolidKind::poly;
+        leaf.closed = s.kind != SolidKind::disc && !implicit &&
                       !(s.open && (s.kind == SolidKind::cylinder || s.kind == SolidKind::cone));
-        // A disc's inside is a half-space (solid.h), so a disc bounds no more than a plane.
-        leaf.bounded = s.kind != SolidKind::plane && s.kind != SolidKind::disc;
+        // A disc's inside is a half-space (solid.h), so a disc bounds no more than a plane; a
+        // quadric bounds its inside only as an ellipsoid.
+        leaf.bounded = s.kind != SolidKind::plane && s.kind != SolidKind::disc &&
+                       (!implicit || solid_is_closed(s));
         if (leaf.bounded) solid_bounds(s, leaf.lower, leaf.upper);
         leaf.clip_only = false;
         for (std::int32_t n = static_cast<std::int32_t>(leaf.node); m_nodes[n].parent >= 0;

@@ -41,6 +41,12 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
     case SolidKind::glyph:
         glyph_crossings(shape, lo, ld, out);
         break;
+    case SolidKind::quadric:
+        quadric_crossings(shape, lo, ld, out);
+        break;
+    case SolidKind::poly:
+        poly_crossings(shape, lo, ld, out);
+        break;
     }
     std::sort(out.at, out.at + out.count,
               [](const SolidCrossing& a, const SolidCrossing& b) { return a.t < b.t; });
@@ -70,6 +76,9 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
         return torus_inside(shape, q);
     case SolidKind::glyph:
         return glyph_inside(shape, q);
+    case SolidKind::quadric:
+    case SolidKind::poly:
+        return poly_inside(shape, q);
     }
     return false;
 }
@@ -98,6 +107,10 @@ void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
     case SolidKind::glyph:
         glyph_bounds(shape, lo, hi);
         break;
+    case SolidKind::quadric:
+        if (quadric_bounds(shape, lo, hi, nullptr)) break;
+        [[fallthrough]];
+    case SolidKind::poly:
     case SolidKind::plane:
         lower = Vec3d(-k_everywhere);
         upper = Vec3d(k_everywhere);
@@ -151,8 +164,14 @@ bool solid_is_closed(const SolidShape& shape) {
     case SolidKind::cylinder:
     case SolidKind::cone:
         return !shape.open;
+    case SolidKind::quadric: {
+        Vec3d lo, hi;
+        bool solid = false;
+        return quadric_bounds(shape, lo, hi, &solid) && solid;
+    }
     case SolidKind::plane:
     case SolidKind::disc:
+    case SolidKind::poly:
         return false;
     }
     return false;
@@ -183,7 +202,9 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
         return;
     }
     case SolidKind::plane:
-        return;
+    case SolidKind::quadric:
+    case SolidKind::poly:
+        return; // POV-Ray gives polynomial surfaces no uv mapping either
     case SolidKind::box: {
         // The face is the axis along which p is nearest a side (relative to the extent).
         int face = 0;

@@ -39,4 +39,12 @@ void glyph_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Crossi
 bool glyph_inside(const SolidShape& s, const Vec3d& p);
 void glyph_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
 
+// Implicit polynomial solids f < 0 (glint/geometry/polynomial.h): the quadric by the stable
+// quadratic, polys of order 3 and 4 by root isolation (solid_poly.cpp). quadric_bounds is false
+// when the surface is unbounded (lo, hi untouched); `solid`: the inside f < 0 is bounded too.
+void quadric_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool quadric_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi, bool* solid);
+void poly_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool poly_inside(const SolidShape& s, const Vec3d& p);
+
 } // namespace glint::solid_detail

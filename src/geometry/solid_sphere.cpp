@@ -1,5 +1,6 @@
 // Sphere and plane in the solid form (CSG leaves; the sphere/plane fast paths of analytic.cpp
 // stay as they are for plain scenes).
+#include "quadratic.h"
 #include "solid_kinds.h"
 
 #include <cmath>
@@ -20,9 +21,10 @@ void sphere_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Cross
     if (disc < 0.0) return;
     const double flen = f.length();
     const double c = (flen - s.r0) * (flen + s.r0);
-    const double q = -(b_half + std::copysign(std::sqrt(a * disc), b_half));
-    if (q == 0.0) return; // the line through the centre with the origin on it: a = 0 handled
-    for (const double t : {c / q, q / a}) push(out, t, (o + d * t - s.a) / s.r0);
+    // q = 0: the line through the centre with the origin on it (a = 0 is handled above).
+    double roots[2];
+    const int n = stable_quadratic(a, b_half, c, a * disc, roots);
+    for (int i = 0; i < n; ++i) push(out, roots[i], (o + d * roots[i] - s.a) / s.r0);
 }
 
 bool sphere_inside(const SolidShape& s, const Vec3d& p) {

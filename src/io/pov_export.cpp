@@ -1,5 +1,7 @@
 #include "glint/io/pov_export.h"
 
+#include "glint/geometry/polynomial.h"
+
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
 
@@ -457,6 +459,23 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << xfm << tex
            << " }\n";
         break;
+    case ShapeKind::quadric:
+    case ShapeKind::poly: {
+        // POV-Ray's own lists (glint/geometry/polynomial.h keeps its order); a quadric's
+        // x², xy, xz, x, y², yz, y, z², z, 1 back to <A, B, C>, <D, E, F>, <G, H, I>, J.
+        const std::vector<double>& c = s.solid.poly->c;
+        if (s.kind == ShapeKind::quadric) {
+            os << indent << "quadric { " << vec(Vec3d(c[0], c[4], c[7])) << ", "
+               << vec(Vec3d(c[1], c[2], c[5])) << ", " << vec(Vec3d(c[3], c[6], c[8])) << ", "
+               << num(c[9]);
+        } else {
+            os << indent << "poly { " << s.solid.poly->order << ", <";
+            for (std::size_t i = 0; i < c.size(); ++i) os << (i ? ", " : "") << num(c[i]);
+            os << ">";
+        }
+        os << xfm << tex << " }\n";
+        break;
+    }
     case ShapeKind::text:
         // The font by the path glint found, so POV-Ray reads the same file from any folder.
         os << indent << "text { ttf " << pov_string(s.text->font_path) << " "

@@ -149,7 +149,9 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::cylinder:
     case ShapeKind::cone:
     case ShapeKind::disc:
-    case ShapeKind::torus: {
+    case ShapeKind::torus:
+    case ShapeKind::quadric:
+    case ShapeKind::poly: {
         // Any affine transform: the solid carries it and is intersected in its own space.
         SolidRecord solid{shape.solid, shape.material};
         solid.visibility = shape.visibility;

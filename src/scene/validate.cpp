@@ -731,7 +731,7 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     } else {
         r.error("type", "unknown shape type \"" + *type +
                             "\" (expected one of: box, cone, csg, cylinder, disc, gltf, instance, "
-                            "mesh, plane, polygon, sphere, text, torus)");
+                            "mesh, plane, poly, polygon, quadric, sphere, text, torus)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -774,7 +774,8 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
             m_diagnostics.error(type->value->loc,
                                 ctx +
                                     " key \"type\": not a solid (expected one of: box, cone, "
-                                    "csg, cylinder, disc, plane, sphere, text, torus; got " +
+                                    "csg, cylinder, disc, plane, poly, quadric, sphere, text, "
+                                    "torus; got " +
                                     type->value->scalar + ")");
             continue;
         }

@@ -1,6 +1,8 @@
 #include "validate_solid.h"
 #include "validate_text.h"
 
+#include "glint/geometry/polynomial.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +10,8 @@ namespace glint {
 
 namespace {
 
-const char* const k_solid_types[] = {"box", "cylinder", "cone", "disc", "torus", "text"};
+const char* const k_solid_types[] = {"box",   "cylinder", "cone",    "disc",
+                                     "torus", "text",     "quadric", "poly"};
 
 // A required point within the coordinate limit.
 Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
@@ -98,6 +101,59 @@ void read_torus(ObjectReader& r, double max_c, SolidShape& s) {
                                     "; spindle tori are not supported)");
 }
 
+// quadric {coefficients: [A … J]} and poly {order, coefficients}: POV-Ray's lists as written
+// (glint/geometry/polynomial.h). A quadric's A x² + B y² + C z² + D xy + E xz + F yz + G x +
+// H y + I z + J is stored as the order-2 poly x², xy, xz, x, y², yz, y, z², z, 1.
+void read_polynomial(ObjectReader& r, int order, bool quadric, SolidShape& s) {
+    auto poly = std::make_shared<Polynomial3>();
+    poly->order = order;
+    const std::size_t count = static_cast<std::size_t>(poly_term_count(order));
+    poly->c.assign(count, 0.0);
+    const ir::Node* list = r.get("coefficients");
+    const std::string expected = "expected a list of " + std::to_string(count) + " numbers" +
+                                 (quadric ? "" : " for order " + std::to_string(order));
+    if (!list) {
+        r.error("coefficients", "missing (" + expected + ")");
+    } else if (list->kind != ir::NodeKind::sequence || list->items.size() != count) {
+        r.error("coefficients", "wrong length (" + expected + ", got " +
+                                    (list->kind == ir::NodeKind::sequence
+                                         ? std::to_string(list->items.size()) + " numbers"
+                                         : list->describe()) +
+                                    ")");
+    } else {
+        std::vector<double> in(count, 0.0);
+        bool ok = true;
+        for (std::size_t i = 0; i < count; ++i) {
+            const auto v = read_number(*list->items[i],
+                                       r.subject("coefficients") + "[" + std::to_string(i) + "]",
+                                       r.diagnostics());
+            if (v)
+                in[i] = *v;
+            else
+                ok = false;
+        }
+        if (ok) {
+            if (quadric) {
+                // A, B, C, D, E, F, G, H, I, J → x², xy, xz, x, y², yz, y, z², z, 1.
+                const int to[10] = {0, 4, 7, 1, 2, 5, 3, 6, 8, 9};
+                for (int i = 0; i < 10; ++i) poly->c[to[i]] = in[i];
+            } else {
+                poly->c = in;
+            }
+            bool any = false;
+            for (std::size_t i = 0; i + 1 < count; ++i) any |= poly->c[i] != 0.0;
+            if (!any)
+                r.error("coefficients",
+                        poly->c.back() == 0.0
+                            ? "all coefficients are 0 (expected at least one term in x, y or z "
+                              "that is not 0)"
+                            : "only the constant term is not 0, so there is no surface "
+                              "(expected at least one term in x, y or z that is not 0)");
+        }
+    }
+    s.poly = std::move(poly);
+}
+
 } // namespace
 
 bool is_solid_type(const std::string& type) {
@@ -129,6 +185,22 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         shape.kind = ShapeKind::torus;
         s.kind = SolidKind::torus;
         read_torus(r, max_c, s);
+    } else if (type == "quadric") {
+        shape.kind = ShapeKind::quadric;
+        s.kind = SolidKind::quadric;
+        read_polynomial(r, 2, true, s);
+    } else if (type == "poly") {
+        shape.kind = ShapeKind::poly;
+        s.kind = SolidKind::poly;
+        // Orders above 4 need a root finder for higher degrees (POV-Ray: up to 35, by Sturm
+        // sequences); glint refuses them rather than draw them wrongly.
+        if (!r.has("order"))
+            r.error("order", "missing (expected an integer in [2, " +
+                                 std::to_string(k_max_poly_order) + "])");
+        const int order = r.integer("order", 4, 2, k_max_poly_order);
+        read_polynomial(r, order, false, s);
+        // An order-2 poly is a quadric: the same surface, by the quadratic formula.
+        if (order == 2) s.kind = SolidKind::quadric;
     } else if (type == "text") {
         shape.kind = ShapeKind::text;
         s.kind = SolidKind::glyph;

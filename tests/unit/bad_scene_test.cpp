@@ -85,7 +85,7 @@ const std::vector<BadCase> k_cases = {
      {"{file}:5:16: error: shapes[0] key \"operation\": unknown csg operation \"subtract\" "
       "(expected one of: difference, intersection, merge, union)",
       "{file}:8:16: error: shapes[0] children[1] key \"type\": not a solid (expected one of: "
-      "box, cone, csg, cylinder, disc, plane, sphere, text, torus; got mesh)",
+      "box, cone, csg, cylinder, disc, plane, poly, quadric, sphere, text, torus; got mesh)",
       "{file}:9:9: error: shapes[0] children[2] key \"children\": missing (expected a non-empty "
       "list of solids)",
       "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
@@ -129,7 +129,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
-      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
+      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, "
+      "quality, "
       "shapes, sky)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
@@ -202,8 +203,9 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
-      "torus)"}},
+      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
+      "sphere, text, torus)"}},
+    {"poly_bad", ErrorKind::scene, {"POLY_BAD"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "

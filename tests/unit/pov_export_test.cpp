@@ -160,6 +160,18 @@ shapes:
         << e.sdl;
 }
 
+TEST(PovExport, QuadricsAndPolysAreWrittenWithPovRaysCoefficients) {
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+shapes:
+  - {type: quadric, coefficients: [1, 2, 3, 4, 5, 6, 7, 8, 9, -10]}
+  - {type: poly, order: 3, coefficients: [1, 0, 0, 0, 0, 0, 0, -3, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0.5], transform: [{translate: [0, 1, 0]}]}
+)"));
+    EXPECT_TRUE(has(e.sdl, "quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 texture {")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "poly { 3, <1, 0, 0, 0, 0, 0, 0, -3, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, "
+                           "0.5> matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0> texture {"))
+        << e.sdl;
+}
+
 TEST(PovExport, NormalsAreWrittenAsPovRayNormals) {
     // issue 13 item 4: a material's normal is POV-Ray's normal { PATTERN Amount modifiers },
     // placed by its own transform like a pigment; glint's noise normals are warned about.

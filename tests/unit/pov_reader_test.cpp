@@ -378,6 +378,61 @@ TEST(PovRender, SolidsMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovRender, PolysMatchPovRay) {
+    // quadric (ellipsoid, hyperboloid under clipped_by), shapes.inc's Cylinder_Y in an
+    // intersection and Paraboloid_Y under bounded_by, the manual's quartic torus (quartic and
+    // polynomial syntax) and a cubic poly in an intersection: both renderers read
+    // tests/data/pov/polys.pov as it is, at 96×72.
+    const fs::path dir = scratch("polys");
+    const std::string scene = (k_data / "polys.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 96 --height 72 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W96 +H72 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
+TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
+    // quadric <A,B,C>,<D,E,F>,<G,H,I>,J as glint's quadric A … J; quartic and polynomial
+    // (unnamed terms 0) as poly order 4 in the manual's order; an order-6 poly is unsupported.
+    const fs::path dir = scratch("poly-ir");
+    const fs::path f = write(dir, "p.pov",
+                             "#version 3.7;\n"
+                             "quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, 10 }\n"
+                             "polynomial { 4, xyz(0,0,0): -1, xyz(2,2,0): 2, xyz(0,0,4): 3 }\n"
+                             "cubic { <1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, "
+                             "0, 0> }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 3u);
+    EXPECT_EQ(key(*shapes.items[0], "type").scalar, "quadric");
+    const ir::Node& q = key(*shapes.items[0], "coefficients");
+    ASSERT_EQ(q.items.size(), 10u);
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(std::stod(q.items[i]->scalar), i + 1.0) << i;
+    EXPECT_EQ(key(*shapes.items[1], "type").scalar, "poly");
+    EXPECT_EQ(key(*shapes.items[1], "order").scalar, "4");
+    const ir::Node& p = key(*shapes.items[1], "coefficients");
+    ASSERT_EQ(p.items.size(), 35u);
+    for (int i = 0; i < 35; ++i) {
+        const double want = i == 4 ? 2.0 : i == 30 ? 3.0 : i == 34 ? -1.0 : 0.0;
+        EXPECT_EQ(std::stod(p.items[i]->scalar), want) << i;
+    }
+    EXPECT_EQ(key(*shapes.items[2], "order").scalar, "3");
+    std::string order6 = "#version 3.7;\npoly { 6, <1";
+    for (int n = 1; n < 84; ++n) order6 += ", 0";
+    const std::vector<std::string> errors = errors_of(order6 + "> }\n");
+    ASSERT_FALSE(errors.empty());
+    EXPECT_EQ(errors[0],
+              "t.pov:2:1: error: unsupported POV-Ray feature 'poly of order above 4' (1 use, "
+              "first here)");
+}
+
 TEST(PovRender, TextMatchesPovRay) {
     // text in timrom (kerning "AV", counters), cyrvetic (vector offset, non-uniform scale,
     // rotation), crystal lying flat, and a box with a text cut out of it (difference): both

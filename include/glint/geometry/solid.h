@@ -15,8 +15,20 @@
 namespace glint {
 
 struct GlyphOutline;
+struct Polynomial3;
 
-enum class SolidKind : std::uint8_t { sphere, plane, box, cylinder, cone, disc, torus, glyph };
+enum class SolidKind : std::uint8_t {
+    sphere,
+    plane,
+    box,
+    cylinder,
+    cone,
+    disc,
+    torus,
+    glyph,
+    quadric,
+    poly
+};
 
 struct SolidShape {
     SolidKind kind = SolidKind::sphere;
@@ -30,10 +42,13 @@ struct SolidShape {
     //             its inside is the half-space below it, (p − a)·b < 0, as POV-Ray's
     //   torus:    centre at the origin, axis y, r0 = major radius, r1 = minor radius
     //   glyph:    one extruded glyph of a text (glint/geometry/glyph.h), shared by every copy
+    //   quadric:  `poly` of order 2; poly: `poly` of order 3 or 4 (glint/geometry/polynomial.h),
+    //             the solid f < 0, shared by every copy
     Vec3d a{0.0}, b{0.0};
     double r0 = 1.0, r1 = 0.0;
     bool open = false;
     std::shared_ptr<const GlyphOutline> glyph;
+    std::shared_ptr<const Polynomial3> poly;
     // Object → render space (row vectors) and its inverse; identity for untransformed shapes.
     Mat4d to_render, to_object;
 };
@@ -70,11 +85,13 @@ FirstCrossing solid_first_crossing(const SolidShape& shape, const Vec3d& o, cons
 // True when the render-space point is strictly inside the solid.
 bool solid_inside(const SolidShape& shape, const Vec3d& p);
 
-// A render-space box containing the solid (planes: the whole coordinate range).
+// A render-space box containing the solid's surface (planes, polys and quadrics other than
+// ellipsoids: the whole coordinate range).
 void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper);
 
-// True for the solids that enclose a volume: box, capped cylinder and cone, sphere, torus (a
-// camera inside one starts in its medium). Planes, discs and open cylinders and cones do not.
+// True for the solids that enclose a volume: box, capped cylinder and cone, sphere, torus, a
+// quadric that is an ellipsoid (a camera inside one starts in its medium). Planes, discs, open
+// cylinders and cones, other quadrics and polys do not.
 bool solid_is_closed(const SolidShape& shape);
 
 // Surface coordinates of a render-space point on the solid (docs/scene-format.md "Solids"):

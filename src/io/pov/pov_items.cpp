@@ -17,13 +17,13 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",           "cubic",      "height_field", "isosurface", "julia_fractal",
-    "lathe",         "lemon",          "mesh2",      "ovus",         "parametric", "polygon",
-    "poly",          "polynomial",     "prism",      "quadric",      "quartic",    "sor",
-    "sphere_sweep",  "superellipsoid", "light_group"};
+    "bicubic_patch", "blob",         "height_field",   "isosurface", "julia_fractal", "lathe",
+    "lemon",         "mesh2",        "ovus",           "parametric", "polygon",       "prism",
+    "sor",           "sphere_sweep", "superellipsoid", "light_group"};
 
 // The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
-const std::set<std::string> k_solid_objects = {"cone", "cylinder", "disc", "torus"};
+const std::set<std::string> k_solid_objects = {
+    "cone", "cylinder", "disc", "torus", "quadric", "quartic", "cubic", "poly", "polynomial"};
 
 } // namespace
 
@@ -402,6 +402,9 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         o->a = vec3();
         optional_comma();
         o->b = vec3();
+    } else if (w == "quadric" || w == "quartic" || w == "cubic" || w == "poly" ||
+               w == "polynomial") {
+        poly_body(t, *o);
     } else if (k_solid_objects.count(w)) {
         solid_body(w, *o);
     } else if (w == "text") {
@@ -602,6 +605,91 @@ void Reader::solid_body(const std::string& w, Object& o) {
     }
 }
 
+// The polynomial solids (POV-Ray 3.7 manual §3.4.5.3.2–6), all as the coefficients of a poly in
+// the manual's order of terms (glint/geometry/polynomial.h):
+//   quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }        order 2, A x² + B y² + C z² + D xy + …
+//   cubic { <A1 … A20> }, quartic { <A1 … A35> }    order 3, 4
+//   poly { Order, <A1 … An> }                       n = (Order+1)(Order+2)(Order+3)/6
+//   polynomial { Order, xyz(i,j,k): value, … }      unnamed terms 0, a repeated one the last
+// Orders above glint's (4) are reported unsupported and the object left out.
+void Reader::poly_body(const Token& keyword, Object& o) {
+    const std::string& w = keyword.text;
+    o.kind = Object::Kind::poly;
+    int order = w == "quadric" ? 2 : w == "cubic" ? 3 : 4;
+    if (w == "poly" || w == "polynomial") {
+        const Token at = peek();
+        const double n = number();
+        if (!(n >= 2.0 && n <= 35.0) || std::floor(n) != n)
+            fail(at.loc, w + " order " + std::to_string(n) + " (expected an integer in [2, 35])");
+        order = static_cast<int>(n);
+        optional_comma();
+    }
+    const int count = (order + 1) * (order + 2) * (order + 3) / 6;
+    o.coefficients.assign(static_cast<std::size_t>(count), 0.0);
+    if (w == "quadric") {
+        // <A,B,C>, <D,E,F>, <G,H,I>, J → x², xy, xz, x, y², yz, y, z², z, 1.
+        const Vec3d abc = vec3();
+        optional_comma();
+        const Vec3d def = vec3();
+        optional_comma();
+        const Vec3d ghi = vec3();
+        optional_comma();
+        const double j = number();
+        o.coefficients = {abc.x, def.x, def.y, ghi.x, abc.y, def.z, ghi.y, abc.z, ghi.z, j};
+    } else if (w == "polynomial") {
+        // xyz(i, j, k): value — the term x^i y^j z^k, at index … of the manual's order.
+        while (peek().is_word("xyz")) {
+            const Token x = next();
+            expect("(", "after xyz");
+            int e[3];
+            for (int a = 0; a < 3; ++a) {
+                if (a) expect(",", "between the powers of xyz");
+                const double v = number();
+                e[a] = static_cast<int>(v);
+                if (v != e[a] || v < 0.0)
+                    fail(x.loc, "xyz power " + std::to_string(v) + " (expected an integer >= 0)");
+            }
+            expect(")", "to close xyz(");
+            expect(":", "after xyz(...)");
+            const double value = number();
+            optional_comma();
+            if (e[0] + e[1] + e[2] > order)
+                fail(x.loc, "xyz(" + std::to_string(e[0]) + "," + std::to_string(e[1]) + "," +
+                                std::to_string(e[2]) + ") has a degree above the order " +
+                                std::to_string(order));
+            // Terms before x^i y^j z^k: every (i′ > i) block, then j′ > j within i, then k′ > k.
+            int index = 0;
+            for (int i = order; i >= 0; --i)
+                for (int j = order - i; j >= 0; --j)
+                    for (int k = order - i - j; k >= 0; --k, ++index)
+                        if (i == e[0] && j == e[1] && k == e[2])
+                            o.coefficients[static_cast<std::size_t>(index)] = value;
+        }
+    } else {
+        const Token open = next();
+        if (!open.is("<"))
+            fail(open.loc,
+                 "expected '<' to start the coefficients of " + w + ", got " + open.describe());
+        std::size_t i = 0;
+        for (;;) {
+            if (peek().is(">")) break;
+            const double v = number();
+            if (i < o.coefficients.size()) o.coefficients[i] = v;
+            ++i;
+            if (peek().is(",")) next();
+        }
+        next();
+        if (i != o.coefficients.size())
+            fail(open.loc, w + " of order " + std::to_string(order) + " has " + std::to_string(i) +
+                               " coefficients (expected " + std::to_string(count) + ")");
+    }
+    o.number = order;
+    if (order > 4) {
+        unsupported(keyword, w + " of order above 4");
+        o.kind = Object::Kind::group;
+    }
+}
+
 // text { ttf "Font.ttf" "String" Thickness, Offset } (POV-Ray 3.7 manual §3.4.5.1.16); the
 // offset is a vector, a float promoting to one as everywhere in SDL.
 void Reader::text_body(const Token& keyword, Object& o) {
@@ -762,6 +850,21 @@ bool Reader::object_modifier(const Token& t, Object& o) {
         const double on = optional_number(1.0);
         // hollow only matters for media and sturm only for the polynomial solvers.
         if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);
+    } else if (w == "bounded_by" && o.kind == Object::Kind::poly) {
+        // POV-Ray tests an object only against rays that meet its manual bound, so the bound of
+        // an infinite quadric or poly is where its surface ends (shapes.inc and shapesq.inc rely
+        // on it; measured: a Cylinder_Y bounded by a box renders as the cylinder clipped by
+        // it). Read as clipped_by; `bounded_by { clipped_by }` adds nothing.
+        expect("{", "after bounded_by");
+        for (;;) {
+            const Token k = next();
+            if (k.is("}")) break;
+            if (k.kind == TokenKind::end) fail(t.loc, "'bounded_by {' is not closed");
+            if (k.is_word("clipped_by")) continue;
+            if (!is_object_keyword(k))
+                fail(k.loc, "expected an object or '}' in bounded_by, got " + k.describe());
+            o.clip.push_back(object(k));
+        }
     } else if (w == "bounded_by") {
         // A bound changes speed only (POV-Ray discards manual bounds it does not need).
         skip_block(t);

@@ -147,6 +147,7 @@ class Reader {
     void statement(const Token& t);
     std::shared_ptr<const Object> object(const Token& t);
     void solid_body(const std::string& word, Object& o);
+    void poly_body(const Token& keyword, Object& o);
     void text_body(const Token& keyword, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);

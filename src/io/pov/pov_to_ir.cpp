@@ -374,6 +374,20 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "major_radius", num(o.number, loc));
         put(*s, "minor_radius", num(o.number2, loc));
         break;
+    case Object::Kind::poly: {
+        // An order-2 poly as glint's quadric with its A … J (the reader's inverse).
+        const std::vector<double>& c = o.coefficients;
+        const bool quadric = o.number == 2.0;
+        put(*s, "type", word(quadric ? "quadric" : "poly", loc));
+        if (!quadric) put(*s, "order", num(o.number, loc));
+        auto list = node(ir::NodeKind::sequence, loc);
+        const std::vector<double> abc = quadric ? std::vector<double>{c[0], c[4], c[7], c[1], c[2],
+                                                                      c[5], c[3], c[6], c[8], c[9]}
+                                                : c;
+        for (const double v : abc) list->items.push_back(num(v, loc));
+        put(*s, "coefficients", list);
+        break;
+    }
     case Object::Kind::text:
         put(*s, "type", word("text", loc));
         put(*s, "font", text(o.font, loc));

@@ -126,10 +126,11 @@ struct Object {
         disc,
         torus,
         text,
+        poly, // quadric, cubic, quartic, poly, polynomial: `number` is the order
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
-    bool inverse = false;                            // `inverse`: the complement
+    bool inverse = false; // `inverse`: the complement
     // no_image, no_reflection, no_shadow (reference §3.4.5.5.6–8): the ray classes that see it
     // (core/visibility.h); a union's apply to all its parts.
     std::uint8_t visibility = k_seen_by_all;
@@ -146,6 +147,8 @@ struct Object {
     // text: the font file (found on the library path, else as written), the string; its
     // thickness is `number` and its per-character offset `a`
     std::string font, text;
+    // poly: POV-Ray's poly coefficients, in its order (glint/geometry/polynomial.h)
+    std::vector<double> coefficients;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
