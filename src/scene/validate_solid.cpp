@@ -117,7 +117,8 @@ void read_polynomial(ObjectReader& r, int order, bool quadric, SolidShape& s) {
     } else if (list->kind != ir::NodeKind::sequence || list->items.size() != count) {
         r.error("coefficients", "wrong length (" + expected + ", got " +
                                     (list->kind == ir::NodeKind::sequence
-                                         ? std::to_string(list->items.size()) + " numbers"
+                                         ? std::to_string(list->items.size()) +
+                                               (list->items.size() == 1 ? " number" : " numbers")
                                          : list->describe()) +
                                     ")");
     } else {
@@ -197,7 +198,13 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         if (!r.has("order"))
             r.error("order", "missing (expected an integer in [2, " +
                                  std::to_string(k_max_poly_order) + "])");
-        const int order = r.integer("order", 4, 2, k_max_poly_order);
+        const int order = r.integer("order", 0, 2, k_max_poly_order);
+        if (order == 0) {
+            // No order to count the coefficients by: only the order is reported.
+            (void)r.get("coefficients");
+            s.poly = std::make_shared<Polynomial3>(Polynomial3{2, std::vector<double>(10, 1.0)});
+            return;
+        }
         read_polynomial(r, order, false, s);
         // An order-2 poly is a quadric: the same surface, by the quadratic formula.
         if (order == 2) s.kind = SolidKind::quadric;

@@ -40,9 +40,10 @@ TEST(Polys, QuadricSphereGrazingSilhouetteNearAndFar) {
         for (const double h : {0.0, 0.5, 0.999999, -0.999999, 1.000001, -1.000001}) {
             const Hit hit = rs->accel->intersect(ray_from({0, h, 0}, {0, 0, -1}), counters);
             ASSERT_EQ(hit.valid(), std::fabs(h) < 1.0) << far << " " << h;
-            if (hit.valid())
+            if (hit.valid()) {
                 EXPECT_NEAR(hit.precise_position.z, -far + std::sqrt(1.0 - h * h), 4e-16 * far)
                     << far << " " << h;
+            }
         }
         EXPECT_EQ(counters.invalid, 0u);
     }

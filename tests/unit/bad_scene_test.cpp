@@ -205,7 +205,23 @@ const std::vector<BadCase> k_cases = {
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
       "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
       "sphere, text, torus)"}},
-    {"poly_bad", ErrorKind::scene, {"POLY_BAD"}},
+    {"poly_bad",
+     ErrorKind::scene,
+     {"{file}:4:35: error: shapes[0] key \"coefficients\": all coefficients are 0 (expected at "
+      "least one term in x, y or z that is not 0)",
+      "{file}:5:35: error: shapes[1] key \"coefficients\": only the constant term is not 0, so "
+      "there is no surface (expected at least one term in x, y or z that is not 0)",
+      "{file}:6:35: error: shapes[2] key \"coefficients\": wrong length (expected a list of 10 "
+      "numbers, got 3 numbers)",
+      "{file}:7:60: error: shapes[3] key \"coefficients\"[8]: not a number (expected a finite "
+      "number, got \".nan\")",
+      "{file}:8:25: error: shapes[4] key \"order\": out of range (expected an integer in [2, 4], "
+      "got 5)",
+      "{file}:9:5: error: shapes[5] key \"order\": missing (expected an integer in [2, 4])",
+      "{file}:10:42: error: shapes[6] key \"coefficients\": wrong length (expected a list of 20 "
+      "numbers for order 3, got 10 numbers)",
+      "{file}:11:5: error: shapes[7] key \"coefficients\": missing (expected a list of 10 "
+      "numbers)"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "

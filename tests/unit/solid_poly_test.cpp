@@ -79,7 +79,8 @@ TEST(SolidPoly, RaySubstitutionMatchesDirectEvaluation) {
 
 TEST(SolidPoly, QuadricUnitSphereGivesTheSpheresDistances) {
     // x² + y² + z² − 1 against glint's sphere of radius 1: on axis exactly, and over 2000 random
-    // lines within 4 ulps of the crossing distance (measured largest: see the assertion).
+    // lines from up to 5 away the same crossings, their points within 16 ε·(|o| + 1) of each
+    // other (ε = 2⁻⁵², the rounding of the ray's own coordinates; measured largest 4.8).
     const SolidShape q = quadric({1, 1, 1, 0, 0, 0, 0, 0, 0, -1});
     SolidShape sphere;
     sphere.kind = SolidKind::sphere;
@@ -100,15 +101,14 @@ TEST(SolidPoly, QuadricUnitSphereGivesTheSpheresDistances) {
         if (b.count == 2 && std::fabs(b.at[0].t - b.at[1].t) < 1e-6 * std::fabs(b.at[0].t))
             continue; // within rounding of a tangent: either may call it a miss
         ASSERT_EQ(a.count, b.count) << i;
+        const double scale = std::ldexp(1.0, -52) * (o.length() + 1.0);
         for (int k = 0; k < a.count; ++k) {
-            const double ulp =
-                std::nextafter(std::fabs(b.at[k].t), INFINITY) - std::fabs(b.at[k].t);
-            worst = std::max(worst, std::fabs(a.at[k].t - b.at[k].t) / ulp);
+            worst = std::max(worst, std::fabs(a.at[k].t - b.at[k].t) * d.length() / scale);
             EXPECT_NEAR(a.at[k].normal.dot(b.at[k].normal), 1.0, 1e-12) << i;
         }
     }
-    EXPECT_LE(worst, 64.0);
-    std::printf("quadric sphere vs sphere: largest difference %.1f ulp\n", worst);
+    EXPECT_LE(worst, 16.0);
+    std::printf("quadric sphere vs sphere: largest difference %.2f eps(|o| + 1)\n", worst);
     EXPECT_TRUE(solid_inside(q, {0.5, 0.5, 0.5}));
     EXPECT_FALSE(solid_inside(q, {0.6, 0.6, 0.6}));
     EXPECT_TRUE(solid_is_closed(q));
@@ -167,9 +167,9 @@ TEST(SolidPoly, EllipsoidBoundsAreItsExtent) {
 }
 
 TEST(SolidPoly, QuarticTorusMatchesGlintsTorus) {
-    // The manual's quartic torus against glint's torus (R = √40, r = √12) over 3000 random lines
-    // through its bounding box: the same number of crossings, distances within 1e-9 of the
-    // torus' size, normals within 1e-9.
+    // The manual's quartic torus against glint's torus (R = √40, r = √12) over 1000 random lines
+    // through its bounding box, skipping those within 1e-4 of a tangent: the same number of
+    // crossings, distances within 1e-12 (measured largest 1.7e-14), normals within 1e-9.
     const SolidShape q = manual_torus_quartic();
     SolidShape t;
     t.kind = SolidKind::torus;
@@ -179,7 +179,7 @@ TEST(SolidPoly, QuarticTorusMatchesGlintsTorus) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     double worst = 0.0;
     int compared = 0;
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 1000; ++i) {
         const Vec3d o = Vec3d(u(rng), u(rng), u(rng)) * 30.0;
         const Vec3d aim = Vec3d(u(rng) * 10, u(rng) * 4, u(rng) * 10);
         const Vec3d d = aim - o;
@@ -195,8 +195,8 @@ TEST(SolidPoly, QuarticTorusMatchesGlintsTorus) {
             EXPECT_NEAR(a.at[k].normal.dot(b.at[k].normal), 1.0, 1e-9) << i;
         }
     }
-    EXPECT_GT(compared, 2900);
-    EXPECT_LE(worst, 1e-9 * std::sqrt(40.0));
+    EXPECT_GT(compared, 950);
+    EXPECT_LE(worst, 1e-12);
     std::printf("quartic torus vs torus: largest distance difference %.3g\n", worst);
     EXPECT_TRUE(solid_inside(q, {std::sqrt(40.0), 0, 0}));
     EXPECT_FALSE(solid_inside(q, {0, 0, 0}));

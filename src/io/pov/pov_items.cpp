@@ -852,9 +852,10 @@ bool Reader::object_modifier(const Token& t, Object& o) {
         if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);
     } else if (w == "bounded_by" && o.kind == Object::Kind::poly) {
         // POV-Ray tests an object only against rays that meet its manual bound, so the bound of
-        // an infinite quadric or poly is where its surface ends (shapes.inc and shapesq.inc rely
-        // on it; measured: a Cylinder_Y bounded by a box renders as the cylinder clipped by
-        // it). Read as clipped_by; `bounded_by { clipped_by }` adds nothing.
+        // an infinite quadric or poly is where its surface ends (shapes.inc's and shapesq.inc's
+        // shapes rely on it). Read as clipped_by, which is the same wherever the surface a ray
+        // meets lies inside the bound; docs/povray-compat.md has the measured difference where
+        // it does not. `bounded_by { clipped_by }` adds nothing.
         expect("{", "after bounded_by");
         for (;;) {
             const Token k = next();

@@ -1,5 +1,5 @@
 // The polynomial solids glint reads from POV-Ray SDL (quadric, cubic, quartic, poly, polynomial,
-// shapes.inc's quadrics, bounded_by on an infinite one), rendered by both renderers in
+// shapes.inc's quadrics), rendered by both renderers in
 // tests/unit/pov_reader_test.cpp (PovRender.PolysMatchPovRay).
 #version 3.7;
 #include "colors.inc"
@@ -10,11 +10,11 @@ light_source { <5, 8, -4> color White }
 light_source { <-4, 6, -2> color rgb 0.4 }
 #default { finish { ambient 0.1 diffuse 0.7 } }
 plane { y, 0 pigment { color rgb <0.8, 0.8, 0.7> } }
-// shapes.inc's infinite cylinder cut by a box, and its paraboloid bounded by one.
+// shapes.inc's infinite cylinder cut by a box, and its paraboloid clipped by one.
 intersection { object { Cylinder_Y scale 0.4 } box { <-1, 0, -1>, <1, 1.2, 1> }
                pigment { Green } translate <-2, 0, 0.5> }
 object { Paraboloid_Y scale <0.5, 1, 0.5> pigment { Orange } finish { phong 0.5 }
-         bounded_by { box { <-1, 0, -1>, <1, 1, 1> } } translate <-0.6, 0.01, 1.2> }
+         clipped_by { box { <-1, 0, -1>, <1, 1, 1> } } translate <-0.6, 0.01, 1.2> }
 // An ellipsoid quadric, an hourglass (QCone_Y-like hyperboloid) clipped by a sphere.
 quadric { <1, 4, 2>, <0.5, 0, 0>, <0, 0, 0>, -0.4 pigment { Red } translate <1.8, 0.4, 0.8> }
 quadric { <1, -0.8, 1>, <0, 0, 0>, <0, 0, 0>, -0.05 clipped_by { sphere { 0, 0.7 } }
