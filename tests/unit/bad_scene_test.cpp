@@ -352,8 +352,8 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type, visibility)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
-      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
-      "torus)",
+      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
+      "sphere, text, torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

@@ -380,7 +380,7 @@ TEST(PovRender, SolidsMatchPovRay) {
 
 TEST(PovRender, PolysMatchPovRay) {
     // quadric (ellipsoid, hyperboloid under clipped_by), shapes.inc's Cylinder_Y in an
-    // intersection and Paraboloid_Y under bounded_by, the manual's quartic torus (quartic and
+    // intersection and Paraboloid_Y under clipped_by, the manual's quartic torus (quartic and
     // polynomial syntax) and a cubic poly in an intersection: both renderers read
     // tests/data/pov/polys.pov as it is, at 96×72.
     const fs::path dir = scratch("polys");
