@@ -85,7 +85,7 @@ const std::vector<BadCase> k_cases = {
      {"{file}:5:16: error: shapes[0] key \"operation\": unknown csg operation \"subtract\" "
       "(expected one of: difference, intersection, merge, union)",
       "{file}:8:16: error: shapes[0] children[1] key \"type\": not a solid (expected one of: "
-      "box, cone, csg, cylinder, disc, plane, sphere, text, torus; got mesh)",
+      "box, cone, csg, cylinder, disc, plane, poly, quadric, sphere, text, torus; got mesh)",
       "{file}:9:9: error: shapes[0] children[2] key \"children\": missing (expected a non-empty "
       "list of solids)",
       "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
@@ -129,7 +129,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
-      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
+      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, "
+      "quality, "
       "shapes, sky)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
@@ -202,8 +203,25 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
-      "torus)"}},
+      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
+      "sphere, text, torus)"}},
+    {"poly_bad",
+     ErrorKind::scene,
+     {"{file}:4:35: error: shapes[0] key \"coefficients\": all coefficients are 0 (expected at "
+      "least one term in x, y or z that is not 0)",
+      "{file}:5:35: error: shapes[1] key \"coefficients\": only the constant term is not 0, so "
+      "there is no surface (expected at least one term in x, y or z that is not 0)",
+      "{file}:6:35: error: shapes[2] key \"coefficients\": wrong length (expected a list of 10 "
+      "numbers, got 3 numbers)",
+      "{file}:7:60: error: shapes[3] key \"coefficients\"[8]: not a number (expected a finite "
+      "number, got \".nan\")",
+      "{file}:8:25: error: shapes[4] key \"order\": out of range (expected an integer in [2, 4], "
+      "got 5)",
+      "{file}:9:5: error: shapes[5] key \"order\": missing (expected an integer in [2, 4])",
+      "{file}:10:42: error: shapes[6] key \"coefficients\": wrong length (expected a list of 20 "
+      "numbers for order 3, got 10 numbers)",
+      "{file}:11:5: error: shapes[7] key \"coefficients\": missing (expected a list of 10 "
+      "numbers)"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "
@@ -334,8 +352,8 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type, visibility)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
-      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
-      "torus)",
+      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
+      "sphere, text, torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 

@@ -129,6 +129,7 @@ struct Object {
         disc,
         torus,
         text,
+        poly, // quadric, cubic, quartic, poly, polynomial: `number` is the order
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
@@ -149,6 +150,8 @@ struct Object {
     // text: the font file (found on the library path, else as written), the string; its
     // thickness is `number` and its per-character offset `a`
     std::string font, text;
+    // poly: POV-Ray's poly coefficients, in its order (glint/geometry/polynomial.h)
+    std::vector<double> coefficients;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
