@@ -2,6 +2,7 @@
 
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
+#include "glint/scene/sphere_array.h"
 
 #include <algorithm>
 #include <cmath>
@@ -398,6 +399,17 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:
+        if (is_sphere_array(s)) {
+            // One object, as glint renders it (one objectId): a union of plain spheres, which
+            // POV-Ray bounds itself (reference §3.4.6.2 "union"); its texture and transform
+            // apply to all of them.
+            os << indent << "union {\n";
+            for (std::size_t i = 0; i < s.vertices.size(); ++i)
+                os << indent << "  sphere { " << vec(s.vertices[i]) << ", " << num(s.uvs[i])
+                   << " }\n";
+            os << indent << " " << xfm << tex << "\n" << indent << "}\n";
+            break;
+        }
         os << indent << "sphere { " << vec(s.center) << ", " << num(s.radius) << xfm << tex
            << " }\n";
         break;

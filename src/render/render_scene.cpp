@@ -4,8 +4,10 @@
 #include "glint/geometry/transform.h"
 #include "glint/image/colour_config.h"
 #include "glint/plugin/instantiate.h"
+#include "glint/scene/sphere_array.h"
 #include "render_csg.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -108,6 +110,21 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::sphere: {
         double scale = 1.0;
         if (!is_similarity(object_to_render, scale)) return false;
+        if (is_sphere_array(shape)) {
+            // Each sphere of the array becomes a record of the same user geometry as single
+            // spheres, so the same exact double-precision sphere test intersects it
+            // (user_geometry.cpp) and one Embree geometry holds them all, one primitive each.
+            const std::size_t need = set.spheres.size() + shape.vertices.size();
+            if (set.spheres.capacity() < need) // geometric growth: many small arrays stay linear
+                set.spheres.reserve(std::max(need, 2 * set.spheres.capacity()));
+            for (std::size_t i = 0; i < shape.vertices.size(); ++i) {
+                set.spheres.push_back(
+                    SphereRecord{transform_point(object_to_render, shape.vertices[i]),
+                                 shape.uvs[i] * scale, shape.material});
+                set.spheres.back().visibility = shape.visibility;
+            }
+            return true;
+        }
         set.spheres.push_back(SphereRecord{transform_point(object_to_render, shape.center),
                                            shape.radius * scale, shape.material});
         set.spheres.back().visibility = shape.visibility;
@@ -179,7 +196,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
 // from the camera cannot be resolved in float, whatever the offsets do.
 void check_precision(const ShapeDesc& shape, const Mat4d& to_render,
                      std::vector<std::string>& warnings) {
-    if (shape.kind != ShapeKind::sphere) return;
+    if (shape.kind != ShapeKind::sphere || is_sphere_array(shape)) return;
     const Vec3d centre = transform_point(to_render, shape.center);
     double scale = 1.0;
     if (!is_similarity(to_render, scale)) scale = 1.0;

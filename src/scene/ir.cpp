@@ -19,7 +19,9 @@ std::string Node::describe() const {
     case NodeKind::null:
         return "nothing";
     case NodeKind::sequence:
-        return "a list of " + std::to_string(items.size());
+        // A fast list (src/scene/fast_lists.h) keeps its numbers packed, 16 bytes each, in
+        // `scalar`.
+        return "a list of " + std::to_string(scalar.empty() ? items.size() : scalar.size() / 16);
     case NodeKind::map:
         return "a map";
     case NodeKind::scalar:

@@ -1,6 +1,10 @@
 #include "glint/scene/ir_yaml.h"
 
+#include "fast_lists.h"
+
+#include <charconv>
 #include <sstream>
+#include <string_view>
 
 namespace glint {
 
@@ -33,6 +37,7 @@ bool flow(const ir::Node& n, int depth = 0) {
     if (n.kind == ir::NodeKind::scalar || n.kind == ir::NodeKind::null) return true;
     if (depth > 2) return false;
     if (n.kind == ir::NodeKind::sequence) {
+        if (is_fast_list(n)) return true; // numbers on one line
         for (const auto& i : n.items)
             if (!flow(*i, depth + 1) || i->kind == ir::NodeKind::map) return false;
         return n.items.size() <= 64;
@@ -52,6 +57,14 @@ void write_flow(std::ostream& os, const ir::Node& n) {
         break;
     case ir::NodeKind::sequence:
         os << '[';
+        if (is_fast_list(n)) {
+            // Shortest text that reads back to the same double.
+            char text[32];
+            for (std::size_t i = 0; i < fast_list_size(n); ++i) {
+                const auto r = std::to_chars(text, text + sizeof text, fast_list_value(n, i));
+                os << (i ? ", " : "") << std::string_view(text, std::size_t(r.ptr - text));
+            }
+        }
         for (std::size_t i = 0; i < n.items.size(); ++i) {
             if (i) os << ", ";
             write_flow(os, *n.items[i]);

@@ -13,6 +13,7 @@
 #include "validate_plugin.h"
 #include "validate_quality.h"
 #include "validate_solid.h"
+#include "validate_spheres.h"
 
 #include <algorithm>
 #include <cmath>
@@ -93,7 +94,8 @@ class SceneValidator {
     std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
     bool m_resolution_given = false; // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
-    std::set<std::string> m_gltf_warnings; // logged once for a file placed several times
+    std::set<std::string> m_gltf_warnings;    // logged once for a file placed several times
+    std::vector<std::string> m_sidecar_files; // sphere side-cars read (scene.input_files)
     std::map<std::string, std::uint32_t> m_definition_index;
     int m_csg_depth = 0; // csg shapes being read, one inside the other
 };
@@ -203,6 +205,8 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     }
     top.finish();
     apply_fresnel_choice(scene);
+    scene.input_files.insert(scene.input_files.end(), m_sidecar_files.begin(),
+                             m_sidecar_files.end());
     return scene;
 }
 
@@ -719,6 +723,8 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         // `material` (read above): the definition's shapes that name no material of their own
         // take this one instead of the default, as a POV-Ray object's texture fills its
         // untextured parts (reference §3.4.6.1 "object"); the others keep theirs.
+    } else if (*type == "spheres") {
+        read_sphere_array(r, k_max_coordinate, shape, m_sidecar_files);
     } else if (*type == "csg") {
         shape.kind = ShapeKind::csg;
         read_csg(r, shape);
@@ -731,7 +737,7 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
     } else {
         r.error("type", "unknown shape type \"" + *type +
                             "\" (expected one of: box, cone, csg, cylinder, disc, gltf, instance, "
-                            "mesh, plane, polygon, sphere, text, torus)");
+                            "mesh, plane, polygon, sphere, spheres, text, torus)");
         return std::nullopt;
     }
     double scale = 1.0;
@@ -770,7 +776,8 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
         const ir::MapEntry* type = item.kind == ir::NodeKind::map ? item.find("type") : nullptr;
         if (type && type->value->kind == ir::NodeKind::scalar &&
             (type->value->scalar == "mesh" || type->value->scalar == "polygon" ||
-             type->value->scalar == "instance" || type->value->scalar == "gltf")) {
+             type->value->scalar == "instance" || type->value->scalar == "gltf" ||
+             type->value->scalar == "spheres")) {
             m_diagnostics.error(type->value->loc,
                                 ctx +
                                     " key \"type\": not a solid (expected one of: box, cone, "

@@ -1,6 +1,7 @@
 // YAML (and therefore JSON) text -> IR, keeping yaml-cpp's line/column for every node.
 #include "glint/scene/loader.h"
 
+#include "fast_lists.h"
 #include "yaml_aliases.h"
 
 #include <yaml-cpp/yaml.h>
@@ -25,7 +26,7 @@ SourceLoc loc_of(const YAML::Mark& mark, const std::string& file) {
 constexpr int k_max_nesting = 256;
 
 ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics,
-                    int depth = 0) {
+                    FastLists& fast, int depth = 0) {
     auto node = std::make_shared<ir::Node>();
     node->loc = loc_of(yaml.Mark(), file);
     if (depth > k_max_nesting && (yaml.IsMap() || yaml.IsSequence()))
@@ -45,7 +46,7 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
     case YAML::NodeType::Sequence:
         node->kind = ir::NodeKind::sequence;
         for (const YAML::Node& item : yaml)
-            node->items.push_back(convert(item, file, diagnostics, depth + 1));
+            node->items.push_back(convert(item, file, diagnostics, fast, depth + 1));
         break;
     case YAML::NodeType::Map:
         node->kind = ir::NodeKind::map;
@@ -65,7 +66,17 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
                                                      earlier->key_loc.to_string() + ")");
                 continue;
             }
-            entry.value = convert(pair.second, file, diagnostics, depth + 1);
+            entry.value = convert(pair.second, file, diagnostics, fast, depth + 1);
+            // A fast list (fast_lists.h) blanked in the text: its numbers belong here.
+            if ((entry.key == "centers" || entry.key == "radii") && pair.second.IsSequence() &&
+                pair.second.size() == 0 && !fast.at.empty()) {
+                const SourceLoc at = entry.value->loc;
+                auto it = fast.at.find({at.line, at.column});
+                if (it != fast.at.end()) {
+                    entry.value->scalar = std::move(it->second); // fast_lists.h: packed
+                    ++fast.used;
+                }
+            }
             node->entries.push_back(std::move(entry));
         }
         break;
@@ -243,17 +254,29 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
 
 ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name) {
     check_alias_expansion(text, file_name);
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        throw Error(ErrorKind::scene, loc_of(e.mark, file_name), "syntax: " + e.msg);
+    FastLists fast;
+    const std::string blanked = take_fast_lists(text, fast);
+    // Twice only when a blanked list was not where a centers/radii list can be (inside a
+    // string, say): then the fast reader guessed wrong and yaml-cpp reads the text as written.
+    for (bool use_fast : {true, false}) {
+        if (!use_fast && fast.at.empty()) break;
+        FastLists none;
+        FastLists& lists = use_fast ? fast : none;
+        YAML::Node root;
+        try {
+            root = YAML::Load(use_fast ? blanked : text);
+        } catch (const YAML::Exception& e) {
+            if (use_fast && !fast.at.empty()) continue;
+            throw Error(ErrorKind::scene, loc_of(e.mark, file_name), "syntax: " + e.msg);
+        }
+        Diagnostics diagnostics;
+        ir::NodePtr node = convert(root, file_name, diagnostics, lists);
+        if (use_fast && fast.used != fast.at.size()) continue;
+        if (root.IsNull()) node->loc = SourceLoc{file_name, 1, 1};
+        diagnostics.throw_if_any();
+        return node;
     }
-    Diagnostics diagnostics;
-    ir::NodePtr node = convert(root, file_name, diagnostics);
-    if (root.IsNull()) node->loc = SourceLoc{file_name, 1, 1};
-    diagnostics.throw_if_any();
-    return node;
+    throw Error(ErrorKind::scene, SourceLoc{file_name, 1, 1}, "syntax: unreadable"); // unreached
 }
 
 ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files) {

@@ -1,0 +1,41 @@
+#pragma once
+// Fast lists: the flow lists of plain numbers under `centers:` and `radii:` (the spheres shape),
+// read straight from the YAML text instead of through yaml-cpp, which builds a node of a few
+// hundred bytes per number (issue 15: 8.5 KB and 52 µs per sphere). yaml-cpp then parses the
+// text with those lists blanked to `[ ]` (newlines kept, so every other node keeps its line and
+// column), and the loader attaches each list to the empty sequence yaml-cpp found at its `[`.
+//
+// In the IR such a list is a sequence node without items whose `scalar` (unused by sequences)
+// holds the numbers packed: n doubles, then n 32-bit lines and n 32-bit columns, 16 bytes a
+// number where yaml-cpp and the IR spent about 500. Read it only through the functions below.
+//
+// The reader takes a list only when it is sure: the key follows the start of a line (after
+// indentation and an optional "- "), a `{` or a `,` with no quote or `#` earlier on its line,
+// and every item is a number std::from_chars reads whole and finite, separated by commas and
+// whitespace. Anything else (a comment, a nested list, a quoted or non-numeric item) leaves the
+// list to yaml-cpp, whose errors are then the usual ones.
+#include "glint/scene/ir.h"
+
+#include <map>
+#include <string>
+#include <utility>
+
+namespace glint {
+
+struct FastLists {
+    // By the 1-based line and column of the list's `[`, as yaml-cpp marks the sequence: the
+    // packed numbers for the node's `scalar`.
+    std::map<std::pair<int, int>, std::string> at;
+    std::size_t used = 0; // lists attached to a node; fewer than at.size(): do not trust them
+};
+
+// Reads the fast lists of `text` into `lists` and returns the text with them blanked.
+std::string take_fast_lists(const std::string& text, FastLists& lists);
+
+// Whether a node is a fast list, its size, item k's value and its place in the file.
+bool is_fast_list(const ir::Node& node);
+std::size_t fast_list_size(const ir::Node& node);
+double fast_list_value(const ir::Node& node, std::size_t k);
+SourceLoc fast_list_loc(const ir::Node& node, std::size_t k);
+
+} // namespace glint
