@@ -103,6 +103,7 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
     int line = 1;
     std::size_t line_start = 0, scanned = 0;
     std::size_t pos = 0;
+    int shift_line = 0, shift = 0; // the cut text's columns on shift_line are `shift` less
     while (true) {
         const std::size_t a = text.find("centers", pos), b = text.find("radii", pos);
         const std::size_t key = std::min(a, b);
@@ -125,17 +126,46 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         const std::size_t close = parse_list(text, i, line, column + 1, list);
         if (close == std::string::npos) continue;
         if (list.values.empty()) continue; // "[]": nothing to gain, and "" means no fast list
-        // Blank the items, keep the brackets and newlines: yaml-cpp sees an empty list at the
-        // same place and every later node keeps its line and column.
+        // Cut the items, keep the brackets, the newlines and the last line's indentation:
+        // yaml-cpp sees an empty list at the same line, and later lines are untouched.
         out.append(text, copied, i + 1 - copied);
-        for (std::size_t k = i + 1; k < close; ++k) out += text[k] == '\n' ? '\n' : ' ';
-        copied = close;
+        const int open_cut = column - (shift_line == line ? shift : 0); // `[` in the cut text
+        int close_line = line;
+        std::size_t last_start = std::string::npos;
+        for (std::size_t k = i + 1; k < close; ++k)
+            if (text[k] == '\n') {
+                out += '\n';
+                ++close_line;
+                last_start = k + 1;
+            }
+        int close_cut = open_cut + 1, close_file = column + static_cast<int>(close - i);
+        if (last_start != std::string::npos) {
+            std::size_t indent = last_start;
+            while (indent < close && (text[indent] == ' ' || text[indent] == '\t')) ++indent;
+            out.append(text, last_start, indent - last_start);
+            close_cut = static_cast<int>(indent - last_start) + 1;
+            close_file = static_cast<int>(close - last_start) + 1;
+        }
+        out += ']';
+        copied = close + 1;
+        shift_line = close_line;
+        shift = close_file - close_cut;
+        lists.shifts[close_line].push_back({close_cut + 1, shift});
         lists.at.emplace(std::make_pair(line, column), pack(list));
         pos = close;
     }
     if (lists.at.empty()) return text;
     out.append(text, copied, std::string::npos);
     return out;
+}
+
+std::pair<int, int> FastLists::locate(int line, int column) const {
+    const auto it = shifts.find(line);
+    if (it == shifts.end()) return {line, column};
+    int add = 0;
+    for (const Shift& s : it->second)
+        if (column >= s.from) add = s.add; // in order of the line: the last one passed counts
+    return {line, column + add};
 }
 
 bool is_fast_list(const ir::Node& node) {

@@ -2,8 +2,10 @@
 // Fast lists: the flow lists of plain numbers under `centers:` and `radii:` (the spheres shape),
 // read straight from the YAML text instead of through yaml-cpp, which builds a node of a few
 // hundred bytes per number (issue 15: 8.5 KB and 52 µs per sphere). yaml-cpp then parses the
-// text with those lists blanked to `[ ]` (newlines kept, so every other node keeps its line and
-// column), and the loader attaches each list to the empty sequence yaml-cpp found at its `[`.
+// text with those lists cut to `[]` (their newlines kept, so every other node keeps its line;
+// the columns after a list's `]` on its last line are shifted back by FastLists::locate), and
+// the loader attaches each list to the empty sequence yaml-cpp found at its `[`. Cut, not
+// blanked with spaces: yaml-cpp scanned 47 MB of spaces of a million spheres in about 4 s.
 //
 // In the IR such a list is a sequence node without items whose `scalar` (unused by sequences)
 // holds the numbers packed: n doubles, then n 32-bit lines and n 32-bit columns, 16 bytes a
@@ -19,6 +21,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace glint {
 
@@ -27,6 +30,15 @@ struct FastLists {
     // packed numbers for the node's `scalar`.
     std::map<std::pair<int, int>, std::string> at;
     std::size_t used = 0; // lists attached to a node; fewer than at.size(): do not trust them
+    // Columns the cutting moved, by line: a mark at or right of column `from` of the cut text
+    // was `add` columns further right in the file.
+    struct Shift {
+        int from, add;
+    };
+    std::map<int, std::vector<Shift>> shifts;
+
+    // The file's line and column of a 1-based position in the cut text.
+    std::pair<int, int> locate(int line, int column) const;
 };
 
 // Reads the fast lists of `text` into `lists` and returns the text with them blanked.

@@ -20,6 +20,7 @@ constexpr std::size_t k_max_reported = 10;
 const char* const k_axis[3] = {"x", "y", "z"};
 
 std::string coordinate_problem(const char* name, double v, double max_coordinate) {
+    if (std::fabs(v) <= max_coordinate) return "";
     if (std::isnan(v)) return std::string(name) + " is NaN (expected a finite number)";
     if (!(std::fabs(v) <= max_coordinate))
         return std::string(name) + " " + format_number(v) +
@@ -29,6 +30,7 @@ std::string coordinate_problem(const char* name, double v, double max_coordinate
 }
 
 std::string radius_problem(double r, double max_coordinate) {
+    if (r > 0.0 && r <= max_coordinate) return ""; // the common case builds no text
     const std::string expected =
         " (expected a number > 0 and <= " + format_number(max_coordinate) + ")";
     if (std::isnan(r)) return "radius is NaN" + expected;

@@ -21,6 +21,12 @@ SourceLoc loc_of(const YAML::Mark& mark, const std::string& file) {
     return SourceLoc{file, mark.line + 1, mark.column + 1};
 }
 
+// The same for text whose fast lists were cut out (fast_lists.h): where it is in the file.
+SourceLoc loc_of(const YAML::Mark& mark, const std::string& file, const FastLists& fast) {
+    const auto [line, column] = fast.locate(mark.line + 1, mark.column + 1);
+    return SourceLoc{file, line, column};
+}
+
 // README "Limits": maps and lists nested deeper than this are refused before the IR is built
 // (every later stage walks the IR recursively; real scenes nest about 8 levels).
 constexpr int k_max_nesting = 256;
@@ -28,7 +34,7 @@ constexpr int k_max_nesting = 256;
 ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics,
                     FastLists& fast, int depth = 0) {
     auto node = std::make_shared<ir::Node>();
-    node->loc = loc_of(yaml.Mark(), file);
+    node->loc = loc_of(yaml.Mark(), file, fast);
     if (depth > k_max_nesting && (yaml.IsMap() || yaml.IsSequence()))
         throw Error(ErrorKind::scene, node->loc,
                     "nesting: maps and lists nested deeper than " + std::to_string(k_max_nesting) +
@@ -52,7 +58,7 @@ ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics
         node->kind = ir::NodeKind::map;
         for (const auto& pair : yaml) {
             ir::MapEntry entry;
-            entry.key_loc = loc_of(pair.first.Mark(), file);
+            entry.key_loc = loc_of(pair.first.Mark(), file, fast);
             if (!pair.first.IsScalar()) {
                 diagnostics.error(entry.key_loc,
                                   "map key: must be a plain name (got a " +

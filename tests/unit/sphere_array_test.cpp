@@ -249,3 +249,29 @@ TEST(SphereArray, ExportPovWritesOneUnionOfPlainSpheres) {
     EXPECT_NE(at, std::string::npos) << e.sdl;
     EXPECT_NE(e.sdl.find("texture {", at), std::string::npos);
 }
+
+TEST(SphereArray, IsOneObjectAndCanBeInstanced) {
+    // Two spheres of one array and, moved by an instance 3 to the left, the same array from a
+    // definition: objectId 1 on both of the first, 2 on both of the copy; the depth of the
+    // copy's sphere centres matches the closed form (radius 0.5 at z = 0 seen from z = 5).
+    const RenderResult r = test::render_result(
+        "glint: 1\nimage: {resolution: [8, 8], aovs: [depth, object_id]}\n"
+        "camera: {type: orthographic, height: 8, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "definitions: {pair: {type: spheres, centers: [1.5, 1.5, 0, 1.5, -1.5, 0], "
+        "radius: 0.5}}\n"
+        "shapes:\n  - {type: spheres, centers: [1.5, 1.5, 0, 1.5, -1.5, 0], radius: 0.5}\n"
+        "  - {type: instance, of: pair, transform: [{translate: [-3, 0, 0]}]}\n"
+        "lights: [{type: point, position: [0, 0, 5]}]\n");
+    const FilmLayer& z = r.film.layers.at(0);
+    const FilmLayer& id = r.film.layers.at(1);
+    // Pixel (c, r) centre: x = (c + 0.5) − 4, y = 4 − (r + 0.5); (5, 2) is (1.5, 1.5).
+    const double depth = 5.0 - std::sqrt(0.25);
+    EXPECT_EQ(id.at(8, 5, 2)[0], 1.0f);
+    EXPECT_EQ(id.at(8, 5, 5)[0], 1.0f);
+    EXPECT_EQ(id.at(8, 2, 2)[0], 2.0f);
+    EXPECT_EQ(id.at(8, 2, 5)[0], 2.0f);
+    EXPECT_EQ(id.at(8, 4, 4)[0], 0.0f);
+    const int centres[4][2] = {{5, 2}, {5, 5}, {2, 2}, {2, 5}};
+    for (const auto& p : centres)
+        EXPECT_NEAR(z.at(8, p[0], p[1])[0], depth, 1e-5) << p[0] << "," << p[1];
+}
