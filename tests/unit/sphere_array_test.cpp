@@ -160,20 +160,20 @@ TEST(SphereArray, InlineErrorsNameTheNumber) {
                                        "    radii: [0.5, -1]\n";
     EXPECT_EQ(errors_of(scene),
               (std::vector<std::string>{
-                  "test.yaml:8:28: error: shapes[0] key \"centers\"[4]: sphere 1: y 2e+16 is "
+                  "test.yaml:8:27: error: shapes[0] key \"centers\"[4]: sphere 1: y 2e+16 is "
                   "out of range (expected a coordinate within +-1e+15)",
-                  "test.yaml:9:21: error: shapes[0] key \"radii\"[1]: sphere 1: radius -1 is "
+                  "test.yaml:9:18: error: shapes[0] key \"radii\"[1]: sphere 1: radius -1 is "
                   "negative (expected a number > 0 and <= 1e+15)"}));
     // Not a number: the fast reader leaves the list to yaml-cpp, and the error is its usual one.
     EXPECT_EQ(
         errors_of(k_head + "shapes:\n  - {type: spheres, centers: [0, 0, zero], radius: 1}\n"),
         (std::vector<std::string>{
-            "test.yaml:7:41: error: shapes[0] key \"centers\"[2]: not a number (expected a "
+            "test.yaml:7:37: error: shapes[0] key \"centers\"[2]: not a number (expected a "
             "finite number, got \"zero\")"}));
     EXPECT_EQ(
         errors_of(k_head + "shapes:\n  - {type: spheres, centers: [0, 0, 0, 1], radius: 1}\n"),
         (std::vector<std::string>{
-            "test.yaml:7:32: error: shapes[0] key \"centers\": not a whole number of "
+            "test.yaml:7:30: error: shapes[0] key \"centers\": not a whole number of "
             "centres (expected 3 numbers per sphere, got 4)"}));
 }
 
@@ -184,7 +184,7 @@ TEST(SphereArray, SidecarErrorsNameTheFileAndTheSphere) {
     bad[8] = std::nan(""); // sphere 2's x
     ASSERT_EQ(write_sphere_sidecar((dir / "bad.f64").string(), bad), "");
     write_text(dir / "bad.yaml", k_head + "shapes: [{type: spheres, data: bad.f64}]\n");
-    const std::string at = (dir / "bad.yaml").string() + ":6:33: error: shapes[0] key \"data\": ";
+    const std::string at = (dir / "bad.yaml").string() + ":6:32: error: shapes[0] key \"data\": ";
     ErrorKind kind = ErrorKind::render;
     EXPECT_EQ(file_errors_of(dir / "bad.yaml", &kind),
               (std::vector<std::string>{
@@ -194,13 +194,16 @@ TEST(SphereArray, SidecarErrorsNameTheFileAndTheSphere) {
     EXPECT_EQ(kind, ErrorKind::scene);
 
     write_text(dir / "count.yaml", k_head + "shapes: [{type: spheres, data: bad.f64, count: 4}]\n");
-    EXPECT_EQ(file_errors_of(dir / "count.yaml", nullptr),
-              (std::vector<std::string>{at + "bad.f64: holds 3 spheres (expected \"count\" 4, "
+    const std::string at_count =
+        (dir / "count.yaml").string() + ":6:32: error: shapes[0] key \"data\": ";
+    EXPECT_EQ(
+        file_errors_of(dir / "count.yaml", nullptr),
+        (std::vector<std::string>{at_count + "bad.f64: holds 3 spheres (expected \"count\" 4, "
                                              "128 bytes)"}));
     std::ofstream(dir / "short.f64", std::ios::binary).write("12345678901", 11);
     write_text(dir / "short.yaml", k_head + "shapes: [{type: spheres, data: short.f64}]\n");
     const std::string at_short =
-        (dir / "short.yaml").string() + ":6:33: error: shapes[0] key \"data\": ";
+        (dir / "short.yaml").string() + ":6:32: error: shapes[0] key \"data\": ";
     EXPECT_EQ(file_errors_of(dir / "short.yaml", nullptr),
               (std::vector<std::string>{
                   at_short + "short.f64: size 11 bytes is not a whole number of spheres "
@@ -209,7 +212,7 @@ TEST(SphereArray, SidecarErrorsNameTheFileAndTheSphere) {
     write_text(dir / "missing.yaml", k_head + "shapes: [{type: spheres, data: none.f64}]\n");
     EXPECT_EQ(file_errors_of(dir / "missing.yaml", &kind),
               (std::vector<std::string>{(dir / "missing.yaml").string() +
-                                        ":6:33: error: shapes[0] key \"data\": "
+                                        ":6:32: error: shapes[0] key \"data\": "
                                         "side-car \"" +
                                         (dir / "none.f64").string() + "\" does not exist"}));
     EXPECT_EQ(kind, ErrorKind::missing_file);
@@ -274,4 +277,34 @@ TEST(SphereArray, IsOneObjectAndCanBeInstanced) {
     const int centres[4][2] = {{5, 2}, {5, 5}, {2, 2}, {2, 5}};
     for (const auto& p : centres)
         EXPECT_NEAR(z.at(8, p[0], p[1])[0], depth, 1e-5) << p[0] << "," << p[1];
+}
+
+TEST(SphereArray, PlacesAfterAFastListOnItsLineAreThoseOfTheFile) {
+    // The fast lists are cut out of the text yaml-cpp reads: what follows them on their last line
+    // is still reported where the file has it (columns counted in the text below).
+    const std::string line7 =
+        "  - {type: spheres, centers: [0, 0, 0, 1, 1, 1], radii: [1, -2], material: nope}";
+    const std::string line8 = "  - {type: spheres, centers: [0, 0, 0,";
+    const std::string line9 = "    5, 6], radius: 0, bad: 1}";
+    auto col = [](const std::string& line, const std::string& what) {
+        return std::to_string(line.find(what) + 1);
+    };
+    EXPECT_EQ(
+        errors_of(k_head + "shapes:\n" + line7 + "\n" + line8 + "\n" + line9 + "\n"),
+        (std::vector<std::string>{
+            "test.yaml:7:" + col(line7, "-2") +
+                ": error: shapes[0] key \"radii\"[1]: sphere 1: radius -2 is negative "
+                "(expected a number > 0 and <= 1e+15)",
+            "test.yaml:7:" + col(line7, "nope") +
+                ": error: shapes[0] key \"material\": unknown material \"nope\" (expected one "
+                "of: m)",
+            "test.yaml:9:" + col(line9, "0,") +
+                ": error: shapes[1] key \"radius\": out of range (expected a number > 0 and <= "
+                "1e+15, got 0)",
+            "test.yaml:8:" + col(line8, "[") +
+                ": error: shapes[1] key \"centers\": not a whole number of centres (expected 3 "
+                "numbers per sphere, got 5)",
+            "test.yaml:9:" + col(line9, "bad") +
+                ": error: shapes[1] key \"bad\": unknown (expected one of: centers, data, "
+                "material, radii, radius, transform, type, visibility)"}));
 }
