@@ -292,12 +292,12 @@ TEST(SphereArray, PlacesAfterAFastListOnItsLineAreThoseOfTheFile) {
     EXPECT_EQ(
         errors_of(k_head + "shapes:\n" + line7 + "\n" + line8 + "\n" + line9 + "\n"),
         (std::vector<std::string>{
-            "test.yaml:7:" + col(line7, "-2") +
-                ": error: shapes[0] key \"radii\"[1]: sphere 1: radius -2 is negative "
-                "(expected a number > 0 and <= 1e+15)",
             "test.yaml:7:" + col(line7, "nope") +
                 ": error: shapes[0] key \"material\": unknown material \"nope\" (expected one "
                 "of: m)",
+            "test.yaml:7:" + col(line7, "-2") +
+                ": error: shapes[0] key \"radii\"[1]: sphere 1: radius -2 is negative "
+                "(expected a number > 0 and <= 1e+15)",
             "test.yaml:9:" + col(line9, "0,") +
                 ": error: shapes[1] key \"radius\": out of range (expected a number > 0 and <= "
                 "1e+15, got 0)",
