@@ -129,7 +129,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_top_key",
      ErrorKind::scene,
      {"{file}:3:1: error: scene key \"camra\": unknown (expected one of: animation, background, "
-      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, quality, "
+      "camera, colors, definitions, fog, glint, image, include, integrator, lights, materials, "
+      "quality, "
       "shapes, sky)"}},
     {"unknown_camera_key",
      ErrorKind::scene,
@@ -202,7 +203,8 @@ const std::vector<BadCase> k_cases = {
     {"unknown_shape_type",
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
-      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
+      "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, spheres, "
+      "text, "
       "torus)"}},
     {"solid_degenerate",
      ErrorKind::scene,
@@ -334,7 +336,8 @@ const std::vector<BadCase> k_cases = {
       "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
       "radius, transform, type, visibility)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
-      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, text, "
+      "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, polygon, sphere, spheres, "
+      "text, "
       "torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
