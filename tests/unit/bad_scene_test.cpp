@@ -204,7 +204,7 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:4:11: error: shapes[0] key \"type\": unknown shape type \"cube\" (expected one of: "
       "box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
-      "sphere, text, torus)"}},
+      "sphere, spheres, text, torus)"}},
     {"poly_bad",
      ErrorKind::scene,
      {"{file}:4:35: error: shapes[0] key \"coefficients\": all coefficients are 0 (expected at "
@@ -353,7 +353,7 @@ const std::vector<BadCase> k_cases = {
       "radius, transform, type, visibility)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
       "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
-      "sphere, text, torus)",
+      "sphere, spheres, text, torus)",
       "{file}:11:27: error: shapes[2] key \"normal\": zero vector (expected a direction)"}},
 };
 
