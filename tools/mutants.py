@@ -14,12 +14,14 @@ Usage: tools/dev mutants [--tests REGEX] [--only NAME] [--work DIR] [--list]
   --work DIR     scratch folder for the worktree, its build and the log (default
                  /tmp/glint-mutants)
   --list         print the mutants and exit
-Exit status: 0 when every mutant was killed, 1 when one survived, 2 when one no longer applies
-(its text is gone from the code: update the list).
+Exit status: 0 when every mutant was killed, 1 when one survived (or its run saw a different
+test list: INVALID), 2 when one no longer applies (its text is gone from the code: update the
+list) or the unmutated code fails the chosen tests.
 """
 import argparse
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -55,9 +57,11 @@ MUTANTS = [
      "m_name = final_path;\n"
      "        m_fd = ::open(m_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);",
      "outputs are written to a temporary and renamed into place (never a partial file)"),
-    ("dielectric-no-tir", "src/render/fresnel.cpp",
+    # (Not `sin2_t > 1.5`: between 1 and 1.5 the clamped sqrt gives cos θt = 0 and R = 1 anyway,
+    # an equivalent mutant that no test can kill.)
+    ("dielectric-tir-transmits", "src/render/fresnel.cpp",
      "    if (sin2_t >= 1.0) return 1.0; // total internal reflection, tested before the sqrt",
-     "    if (sin2_t > 1.5) return 1.0; // total internal reflection, tested before the sqrt",
+     "    if (sin2_t >= 1.0) return 0.0; // total internal reflection, tested before the sqrt",
      "total internal reflection past the critical angle"),
 ]
 
@@ -70,6 +74,13 @@ def run(command, cwd, log, timeout=None):
         out.flush()
         return subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT,
                               timeout=timeout).returncode
+
+
+def count_tests(ctest):
+    """How many tests `ctest` (a ctest command line) would run."""
+    listing = subprocess.run(ctest + ["-N"], capture_output=True, text=True).stdout
+    found = re.search(r"Total Tests: (\d+)", listing)
+    return int(found.group(1)) if found else 0
 
 
 def main():
@@ -116,6 +127,18 @@ def main():
             return 2
         ctest = ["ctest", "--test-dir", str(build), "-j2", "--timeout", "600"]
         ctest += ["-R", args.tests] if args.tests else ["-E", DEFAULT_EXCLUDE]
+        # The unmutated code first: the chosen tests must pass, and their number is what every
+        # mutant's run must see too. (GoogleTest discovery runs at build time with a timeout; on
+        # a loaded machine it can list only part of a binary's tests, and a mutant would then
+        # "survive" tests that never ran.)
+        if run(["cmake", "--build", str(build), "-j2"], ROOT, log) != 0:
+            print(f"the unmutated code does not build: {log}", file=sys.stderr)
+            return 2
+        baseline = count_tests(ctest)
+        if baseline == 0 or run(ctest, ROOT, log) != 0:
+            print(f"the unmutated code fails its tests ({baseline} chosen): {log}", file=sys.stderr)
+            return 2
+        print(f"{baseline} tests chosen; all pass on the unmutated code", flush=True)
         survived = []
         for name, file, original, mutated, guarantee in chosen:
             path = tree / file
@@ -125,11 +148,13 @@ def main():
             try:
                 if run(["cmake", "--build", str(build), "-j2"], ROOT, log) != 0:
                     verdict = "killed (does not build)"
+                elif (seen := count_tests(ctest)) != baseline:
+                    verdict = f"INVALID ({seen} of {baseline} tests listed)"
                 else:
                     verdict = "killed" if run(ctest, ROOT, log) != 0 else "SURVIVED"
             finally:
                 path.write_text(text)
-            if verdict == "SURVIVED":
+            if verdict == "SURVIVED" or verdict.startswith("INVALID"):
                 survived.append(name)
             print(f"{name:32} {verdict:24} {time.monotonic() - start:6.0f} s  {guarantee}",
                   flush=True)
