@@ -11,8 +11,6 @@ option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 option(GLINT_PYTHON "Build the Python module (python/) when pybind11 is found" ON)
-# libFuzzer targets (tests/fuzz/) instead of the test suite; needs clang (tools/dev fuzz).
-option(GLINT_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang)" OFF)
 
 # The build tree has the layout of an installed prefix (bin/, <libdir>/glint/plugins/,
 # share/glint/), so that glint finds its files relative to libglint_core.so the same way in both
@@ -44,14 +42,6 @@ target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(GLINT_WERROR)
   target_compile_options(glint_warnings INTERFACE -Werror)
-endif()
-if(GLINT_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "GLINT_FUZZ needs clang (libFuzzer): use tools/dev fuzz")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
 endif()
 if(GLINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -125,7 +115,7 @@ target_link_libraries(bench_subdiv PRIVATE glint_core glint_warnings)
 # The Python module (python/glint_module.cpp). Not in sanitizer builds: an extension loaded
 # into an uninstrumented python3 needs libasan preloaded, so tools/dev asan leaves it out.
 set(GLINT_PYTHON_BUILT OFF)
-if(GLINT_PYTHON AND NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
+if(GLINT_PYTHON AND NOT GLINT_SANITIZE)
   add_subdirectory(python)
 endif()
 
@@ -139,9 +129,5 @@ install(FILES config/ocio/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/glint
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
-if(GLINT_FUZZ)
-  add_subdirectory(tests/fuzz)
-else()
-  enable_testing()
-  add_subdirectory(tests)
-endif()
+enable_testing()
+add_subdirectory(tests)
