@@ -21,17 +21,27 @@ foreach(name bad_abi misnamed not_a_plugin nan_integrator planted)
                              GLINT_PLUGIN_TYPE_NAME="${type}")
   list(APPEND GLINT_TEST_PLUGINS glint_test_plugin_${name})
 endforeach()
+# The checkout's absolute paths live in one small library (tests/support/test_paths.h says why);
+# the test sources see them through the force-included header, so their objects are the same in
+# every clone and ccache shares them.
+add_library(glint_test_paths STATIC support/test_paths.cpp)
+target_link_libraries(glint_test_paths PRIVATE glint_warnings)
+target_compile_definitions(glint_test_paths PRIVATE
+  GLINT_TEST_PATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GLINT_TEST_PATH_BINARY="$<TARGET_FILE:glint>"
+  GLINT_TEST_PATH_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
+  GLINT_TEST_PATH_PLUGIN_DIR="${GLINT_PLUGIN_DIR}"
+  GLINT_TEST_PATH_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}"
+  GLINT_TEST_PATH_EXTREMES_WORK_DIR="${CMAKE_BINARY_DIR}/extremes-work")
+target_include_directories(glint_test_paths INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_options(glint_test_paths INTERFACE -include test_paths.h)
+
 file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
                       OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OCIO TinyGLTF::TinyGLTF)
-target_compile_definitions(glint_tests PRIVATE
-  GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  GLINT_BINARY="$<TARGET_FILE:glint>"
-  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
-  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}"
-  GLINT_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}")
+target_link_libraries(glint_tests PRIVATE glint_test_paths)
 add_dependencies(glint_tests glint ${GLINT_TEST_PLUGINS})
 gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
@@ -42,13 +52,7 @@ add_executable(glint_extremes_tests ${GLINT_EXTREMES_SOURCES})
 target_include_directories(glint_extremes_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_extremes_tests PRIVATE glint_core glint_warnings GTest::gtest_main
                       embree TBB::tbb OpenImageIO::OpenImageIO PkgConfig::OCIO)
-target_compile_definitions(glint_extremes_tests PRIVATE
-  GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  GLINT_BINARY="$<TARGET_FILE:glint>"
-  GLINT_OCIO_CONFIG="${CMAKE_SOURCE_DIR}/config/ocio/config.ocio"
-  GLINT_PLUGIN_DIR="${GLINT_PLUGIN_DIR}"
-  GLINT_TEST_PLUGIN_DIR="${GLINT_TEST_PLUGIN_DIR}"
-  GLINT_TEST_WORK_DIR="${CMAKE_BINARY_DIR}/extremes-work")
+target_link_libraries(glint_extremes_tests PRIVATE glint_test_paths)
 add_dependencies(glint_extremes_tests glint ${GLINT_TEST_PLUGINS})
 gtest_discover_tests(glint_extremes_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                      TEST_PREFIX "extremes." DISCOVERY_TIMEOUT 60)
