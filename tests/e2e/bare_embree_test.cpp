@@ -2,6 +2,7 @@
 // the rate compared), then again recording every query, and the recording is traced through
 // bare Embree. The recording render must make the same ray tree as the plain one (its ray
 // counters are compared and reported as same_rays), and the plain render's image is the output.
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -11,31 +12,19 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using glint::test::Cli;
+using glint::test::glint_command;
+using glint::test::run_glint_command;
+
 const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
 
-struct Cli {
-    int exit_code = -1;
-    std::string stderr_text;
-};
-
 Cli run_glint(const std::string& args) {
-    const std::string command =
-        "'" + std::string(GLINT_BINARY) + "' " + args + " --progress none 2>&1 >/dev/null";
-    Cli r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.stderr_text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return run_glint_command(glint_command() + args + " --progress none");
 }
 
 std::string read_text(const fs::path& p) {

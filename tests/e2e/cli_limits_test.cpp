@@ -1,5 +1,6 @@
 // Usage errors and limits of the farm options (issue 17): each exits 2 with a clear message
 // before anything renders, and writes nothing; outputs may not name the scene's inputs.
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -7,31 +8,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli {
-    int exit_code = -1;
-    std::string stderr_text;
-};
+using glint::test::Cli;
+using glint::test::glint_command;
+using glint::test::run_glint_command;
 
-// `glint ARGS` in `dir`, stderr captured, stdout discarded, with a 60 s cap (a frame loop that
-// does not end fails the test instead of hanging it).
+// `glint ARGS` in `dir` with a 60 s cap (a frame loop that does not end fails the test instead
+// of hanging it).
 Cli run_glint(const fs::path& dir, const std::string& args) {
-    const std::string command = "cd '" + dir.string() + "' && timeout 60 '" + GLINT_BINARY + "' " +
-                                args + " -q 2>&1 >/dev/null";
-    Cli r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.stderr_text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return run_glint_command("cd '" + dir.string() + "' && timeout 60 " + glint_command() + args +
+                             " -q");
 }
 
 fs::path scene_dir(const std::string& name) {

@@ -2,6 +2,7 @@
 // header read back with OpenEXR says what was asked, lossless methods give identical pixels,
 // and a bad method is a usage error. tools/bench writes glint's side of the POV-Ray comparison
 // this way, as POV-Ray 3.7's +FE does (half, ZIP, R, G, B; docs/performance.md).
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -14,32 +15,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using glint::test::Cli;
+using glint::test::glint_command;
+using glint::test::run_glint_command;
+
 const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
 
-struct Cli {
-    int exit_code = -1;
-    std::string stderr_text;
-};
-
 Cli run_glint(const std::string& args) {
-    const std::string command =
-        "'" + std::string(GLINT_BINARY) + "' " + args + " -q 2>&1 >/dev/null";
-    Cli r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.stderr_text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return run_glint_command(glint_command() + args + " -q");
 }
 
 struct Header {

@@ -2,6 +2,7 @@
 // Helpers of the hostile-input tests (issue 17): a scratch folder, loading a file through every
 // stage up to commit, and running the real CLI with stderr captured.
 #include "gltf_builder.h"
+#include "run_glint.h"
 #include "test_scene.h"
 
 #include <gtest/gtest.h>
@@ -42,28 +43,9 @@ inline Outcome load_through_commit(const std::string& path) {
     return o;
 }
 
-struct Cli {
-    int exit_code = -1;
-    std::string stderr_text;
-};
-
-// A shell command with stderr captured and stdout discarded.
-inline Cli run_glint_command(const std::string& shell_command) {
-    const std::string command = shell_command + " 2>&1 >/dev/null";
-    Cli r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.stderr_text.append(buffer, n);
-    const int status = ::pclose(pipe);
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
-}
-
 // `glint ARGS` with stderr captured and stdout discarded.
 inline Cli run_glint(const std::string& args) {
-    return run_glint_command(std::string("'") + GLINT_BINARY + "' " + args);
+    return run_glint_command(glint_command() + args);
 }
 
 // The one-quad model of gltf_errors_test.cpp.
