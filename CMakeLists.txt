@@ -41,7 +41,10 @@ target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                        -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual
                        # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O3
                        # (GCC bug 105329); it is not about our code. (Clang has no such option.)
-                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                       # Clang (the fuzz build) flags `bool & bool`, which is_valid_ray uses on
+                       # purpose: every query's checks combined without branches (src/accel/ray.cpp).
+                       $<$<CXX_COMPILER_ID:Clang>:-Wno-bitwise-instead-of-logical>)
 if(GLINT_WERROR)
   target_compile_options(glint_warnings INTERFACE -Werror)
 endif()
@@ -54,7 +57,10 @@ if(GLINT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GLINT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1, as the sanitizers' own documentation suggests for usable speed: the suite under ASan
+  # runs much faster than at -O0, and the reports keep their line numbers
+  # (-fno-omit-frame-pointer; no inlining across files at -O1).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -27,8 +27,8 @@ std::string number_text(double v) {
 
 class IrBuilder {
   public:
-    IrBuilder(const PovScene& scene, const PovOptions& options, Logger* log)
-        : m_scene(scene), m_options(options), m_log(log) {}
+    IrBuilder(const PovScene& scene, const PovOptions& options)
+        : m_scene(scene), m_options(options) {}
     ir::NodePtr run(const std::string& path);
     const Uses& found() const { return m_extra; }
 
@@ -95,7 +95,6 @@ class IrBuilder {
 
     const PovScene& m_scene;
     const PovOptions& m_options;
-    Logger* m_log;
     ir::NodePtr m_materials;
     std::map<std::string, std::string> m_material_names; // parameters -> name
     Uses m_extra;                                        // found while mapping
@@ -687,7 +686,7 @@ ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Lo
             std::error_code ec;
             files->push_back(std::filesystem::weakly_canonical(f, ec).string());
         }
-    IrBuilder builder(scene, options, log);
+    IrBuilder builder(scene, options);
     ir::NodePtr doc = builder.run(path);
     if (animated) *animated = scene.uses_clock;
     // Every unsupported feature once, in order of first use, with how often it is used.
