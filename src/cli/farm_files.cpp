@@ -134,7 +134,7 @@ CheckpointStatus read_checkpoint(const std::string& path, const std::string& set
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& st,
                  double write_s, double total_s, const std::vector<std::string>& outputs,
-                 const BareEmbreeStats* bare) {
+                 const BareEmbreeStats* bare, const GeometryCounts* geometry) {
     std::ostringstream j;
     j.precision(6);
     j << "{\n  \"version\": \"" GLINT_VERSION_STRING "\",\n  \"frame\": " << frame
@@ -146,6 +146,10 @@ void write_stats(const std::string& path, int frame, int threads, const Region& 
       << ",\n  \"rays\": {\"camera\": " << st.rays.camera << ", \"shadow\": " << st.rays.shadow
       << ", \"secondary\": " << st.rays.secondary << ", \"invalid\": " << st.rays.invalid << "}"
       << ",\n  \"nonfinite_samples\": " << st.nonfinite_samples;
+    if (geometry)
+        j << ",\n  \"geometry\": {\"shapes\": " << geometry->shapes
+          << ", \"meshes\": " << geometry->meshes << ", \"definitions\": " << geometry->definitions
+          << ", \"instances\": " << geometry->instances << "}";
     if (bare)
         j << ",\n  \"bare_embree\": {\"seconds\": " << bare->seconds
           << ", \"queries\": " << bare->queries

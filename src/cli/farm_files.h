@@ -38,10 +38,22 @@ struct BareEmbreeStats {
     bool same_rays = false;          // its ray counters equal the plain render's
 };
 
+// What the commit stage was given: each mesh shape (top level or in a definition) is one Embree
+// triangle geometry, each definition placed by instances one Embree scene built once.
+struct GeometryCounts {
+    std::size_t shapes = 0; // top-level shapes, instances included
+    std::size_t meshes = 0; // mesh shapes, top level and in definitions
+    std::size_t definitions = 0;
+    std::size_t instances = 0;
+};
+
+// `total_s` is the frame's whole wall time: for the first frame from the start of the command
+// (load, build, render, write and what lies between them), for later ones from the previous
+// frame's end.
 void write_stats(const std::string& path, int frame, int threads, const Region& window, int spp,
                  unsigned seed, double load_s, double build_s, const RenderStats& stats,
                  double write_s, double total_s, const std::vector<std::string>& outputs,
-                 const BareEmbreeStats* bare = nullptr);
+                 const BareEmbreeStats* bare = nullptr, const GeometryCounts* geometry = nullptr);
 
 // What identifies a scene for merging tiles and resuming checkpoints: SHA-256 (FIPS 180-4) over
 // the SHA-256 of each file's bytes, in order (the scene, its includes, glTF files, textures), so

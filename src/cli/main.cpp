@@ -169,6 +169,31 @@ StandardAttributes standard_attributes(const CameraDesc& camera, double fps, int
     return a;
 }
 
+// The shapes the commit stage builds (--stats "geometry").
+GeometryCounts geometry_counts(const SceneDesc& scene) {
+    GeometryCounts c;
+    c.shapes = scene.shapes.size();
+    c.definitions = scene.definitions.size();
+    for (const ShapeDesc& s : scene.shapes) {
+        c.meshes += s.kind == ShapeKind::mesh;
+        c.instances += s.kind == ShapeKind::instance;
+    }
+    for (const DefinitionDesc& d : scene.definitions)
+        for (const ShapeDesc& s : d.shapes) c.meshes += s.kind == ShapeKind::mesh;
+    return c;
+}
+
+// A frame in which no camera ray hit anything (coverage 0 in every pixel of the rendered
+// window, docs/aovs.md "A") is almost always a camera pointing away from the scene: say so.
+void warn_if_all_background(const Film& film, const Region& window, int frame, StderrLogger& log) {
+    if (film.alpha.empty() || window.empty()) return;
+    for (int y = window.y0; y < window.y1; ++y)
+        for (int x = window.x0; x < window.x1; ++x)
+            if (film.alpha[film.index(x, y)] != 0.0f) return;
+    log.warn("frame " + std::to_string(frame) +
+             ": every pixel is background (no camera ray hit a shape; check the camera)");
+}
+
 int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                std::optional<ProgressReporter>& progress) {
     const auto load_start = std::chrono::steady_clock::now();
@@ -314,19 +339,24 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                                                     " MiB); " + what_was_written(current_frame));
     };
 
-    bool animated = false;
-    if (numbered)
-        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset,
-                         o.pov);
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
+    bool animated = false;
+    const auto animation_load_start = std::chrono::steady_clock::now();
+    if (numbered)
+        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset,
+                         o.pov);
+    const double animation_load_s = numbered ? seconds_since(animation_load_start) : 0.0;
     auto build_start = std::chrono::steady_clock::now();
     auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
                                            settings.color.ocio_config);
     double build_seconds = seconds_since(build_start); // plugins, textures, Embree BVH
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
+    // --stats: the first frame's stages and total start with the command (load_start).
+    auto frame_origin = load_start;
+    double frame_load_s = load_seconds + animation_load_s, frame_build_s = build_seconds;
     const std::string scene_sha256 = content_sha256(scene.input_files);
     CameraDesc frame_camera = scene.camera; // the frame's, for the EXR's standard attributes
     for (std::size_t frame_index = 0; frame_index < frames.size(); ++frame_index) {
@@ -342,8 +372,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         }
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
+            const auto frame_load_start = std::chrono::steady_clock::now();
             SceneDesc frame_scene =
                 load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset, o.pov);
+            frame_load_s = seconds_since(frame_load_start);
             frame_scene.image = scene.image;
             frame_camera = frame_scene.camera;
             build_start = std::chrono::steady_clock::now();
@@ -351,6 +383,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                 build_render_scene(frame_scene, registry, accel_options_for(frame_scene.quality),
                                    settings.color.ocio_config);
             build_seconds = seconds_since(build_start);
+            frame_build_s = build_seconds;
         }
         std::vector<std::string> outs;
         for (const std::string& out : outputs)
@@ -368,7 +401,6 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
             progress->skip_frame(frame_index);
             continue;
         }
-        const auto frame_start = std::chrono::steady_clock::now();
         // Everything that decides the pixels; tiles of one frame must agree on it to be merged.
         // The scene is named by its content (its file, includes, glTF files and textures), not
         // by the path as typed: ../s.yaml, /abs/s.yaml and a symlink to it are one scene.
@@ -460,6 +492,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                 << (st.seconds > 0 ? static_cast<double>(rays) / st.seconds / 1e6 : 0.0)
                 << " Mrays/s)";
         log.info(summary.str());
+        warn_if_all_background(result.film, window, frame, log);
         std::optional<BareEmbreeStats> bare;
         if (o.bare_embree) {
             // Recording every query slows the render that records it (one growing vector of
@@ -542,13 +575,18 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
             const double write_s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start)
                     .count();
-            const double total_s =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start)
-                    .count();
+            // The whole wall time of the frame (issue 14): from the command's start for the
+            // first frame, from the previous frame's end after it; load and build count only
+            // where this frame did them.
+            const double total_s = seconds_since(frame_origin);
+            const GeometryCounts geometry = geometry_counts(scene);
             write_stats(numbered ? expand_frame(o.stats, frame) : o.stats, frame, threads, window,
-                        scene.image.samples_per_pixel, ro.seed, load_seconds, build_seconds, st,
-                        write_s, total_s, outs, bare ? &*bare : nullptr);
+                        scene.image.samples_per_pixel, ro.seed, frame_load_s, frame_build_s, st,
+                        write_s, total_s, outs, bare ? &*bare : nullptr, &geometry);
         }
+        frame_origin = std::chrono::steady_clock::now();
+        frame_load_s = 0.0;
+        frame_build_s = 0.0;
     }
     return k_exit_ok;
 }

@@ -96,6 +96,8 @@ Scene overrides:
   --spp N               samples per pixel
   --set KEY.PATH=VALUE  override any scene value (YAML syntax), e.g. --set camera.fov=30;
                         repeatable; a path that matches nothing is an error
+  --camera NAME         use the camera NAME (or index N) of the scene's glTF files; an
+                        unknown name lists them; --set camera.KEY=... still applies after it
   --preset NAME         quality preset (draft, production, reference; see glint presets):
                         fills the knobs the scene and --set leave unwritten
 
@@ -210,7 +212,15 @@ Options parse_options(int argc, char** argv) {
             o.outputs.push_back(value(a));
         else if (a == "--set")
             o.overrides.push_back(value(a));
-        else if (a == "--preset")
+        else if (a == "--camera") {
+            // First among the overrides, so `--set camera.KEY=...` edits the chosen camera
+            // (src/scene/override.cpp reads the "--camera=" form).
+            const std::string name = value(a);
+            if (name.empty()) throw Error(ErrorKind::scene, "option --camera: empty name");
+            std::erase_if(o.overrides,
+                          [](const std::string& s) { return s.starts_with("--camera="); });
+            o.overrides.insert(o.overrides.begin(), "--camera=" + name); // the last one given
+        } else if (a == "--preset")
             o.preset = value(a);
         else if (a == "--bare-embree")
             o.bare_embree = true;

@@ -9,8 +9,11 @@ namespace glint {
 
 namespace {
 
-// `glint render model.glb` reads as {glint: 1, image: {}, shapes: [{type: gltf, file: model.glb}]}
-// (docs/gltf.md "On its own"); `--set image.spp=4` and the like apply to it.
+// `glint render model.glb` reads as {glint: 1, image: {}, background: [0.18, 0.18, 0.18],
+// integrator: {ambient: 0.15}, shapes: [{type: gltf, file: model.glb}]} (docs/gltf.md "On its
+// own"): a mid-grey background (18 %, the photographic grey card) gives mirrors and metals
+// something to reflect, and the ambient keeps faces that no default light reaches off black;
+// `--set image.spp=4`, `--set background=...` and the like apply to it.
 ir::NodePtr gltf_document(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
@@ -35,6 +38,15 @@ ir::NodePtr gltf_document(const std::string& path) {
     auto doc = node(ir::NodeKind::map);
     doc->entries.push_back({"glint", loc, node(ir::NodeKind::scalar, "1")});
     doc->entries.push_back({"image", loc, node(ir::NodeKind::map)});
+    auto grey = [&](const char* value) {
+        auto c = node(ir::NodeKind::sequence);
+        for (int i = 0; i < 3; ++i) c->items.push_back(node(ir::NodeKind::scalar, value));
+        return c;
+    };
+    doc->entries.push_back({"background", loc, grey("0.18")});
+    auto integrator = node(ir::NodeKind::map);
+    integrator->entries.push_back({"ambient", loc, grey("0.15")});
+    doc->entries.push_back({"integrator", loc, integrator});
     doc->entries.push_back({"shapes", loc, shapes});
     return doc;
 }

@@ -36,6 +36,32 @@ void apply_override(ir::Node& document, const std::string& assignment) {
     if (equals == std::string::npos || equals == 0)
         throw Error(ErrorKind::scene, where, "override: expected key.path=value");
     const std::string path = assignment.substr(0, equals);
+    if (path == "--camera") {
+        // `glint render --camera NAME` (src/cli/options.cpp passes it as the first override):
+        // the whole camera becomes {gltf: NAME}, so later `--set camera.KEY=...` edit it and a
+        // name the scene's glTF files lack is reported at "--camera NAME".
+        const std::string name = assignment.substr(equals + 1);
+        const SourceLoc at{"--camera " + name, 0, 0};
+        auto scalar = [&at](const std::string& text) {
+            auto n = std::make_shared<ir::Node>();
+            n->kind = ir::NodeKind::scalar;
+            n->scalar = text;
+            n->quoted = true;
+            n->loc = at;
+            return n;
+        };
+        auto camera = std::make_shared<ir::Node>();
+        camera->kind = ir::NodeKind::map;
+        camera->loc = at;
+        camera->entries.push_back(ir::MapEntry{"gltf", at, scalar(name)});
+        if (document.kind != ir::NodeKind::map)
+            throw Error(ErrorKind::scene, at, "--camera: the scene is not a map");
+        if (ir::MapEntry* entry = document.find("camera"))
+            entry->value = camera;
+        else
+            document.entries.push_back(ir::MapEntry{"camera", at, camera});
+        return;
+    }
     const std::vector<std::string> parts = split_path(path);
     for (const std::string& part : parts)
         if (part.empty())

@@ -92,9 +92,11 @@ class SceneValidator {
     const ValidateOptions& m_options;
     std::vector<GltfCamera> m_gltf_cameras;
     std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
-    bool m_resolution_given = false; // image.resolution written (or set with --set)
+    std::set<std::string> m_camera_keys; // the keys written under `camera` (standalone overlay)
+    bool m_resolution_given = false;     // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
     std::set<std::string> m_gltf_warnings;    // logged once for a file placed several times
+    GltfPlacements m_gltf_placements;         // a file placed several times is imported once
     std::vector<std::string> m_sidecar_files; // sphere side-cars read (scene.input_files)
     std::map<std::string, std::uint32_t> m_definition_index;
     int m_csg_depth = 0; // csg shapes being read, one inside the other
@@ -173,6 +175,16 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
                                         "shapes, got " +
                                             n->describe() + ")");
         } else {
+            // Count each glTF file's placements first: one placed more than once is imported
+            // once and placed by instances (read_gltf_shape).
+            for (const ir::NodePtr& item : n->items) {
+                const ir::MapEntry* type =
+                    item->kind == ir::NodeKind::map ? item->find("type") : nullptr;
+                if (type && type->value->kind == ir::NodeKind::scalar &&
+                    type->value->scalar == "gltf")
+                    if (const std::string file = gltf_shape_file(*item); !file.empty())
+                        ++m_gltf_placements.count[file];
+            }
             for (std::size_t i = 0; i < n->items.size(); ++i) {
                 const ir::Node& item = *n->items[i];
                 const std::string context = "shapes[" + std::to_string(i) + "]";
@@ -191,9 +203,12 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
     if (m_camera_from_gltf)
         resolve_gltf_camera(m_camera_from_gltf->first, m_camera_from_gltf->second, m_gltf_cameras,
                             scene, m_diagnostics);
-    if (m_options.standalone_gltf)
+    if (m_options.standalone_gltf) {
+        StandaloneCamera written{m_camera_keys, std::nullopt};
+        if (m_camera_from_gltf) written.from_gltf = m_camera_from_gltf->first;
         complete_standalone_gltf(m_gltf_cameras, m_registry, m_options.log, !m_resolution_given,
-                                 scene);
+                                 written, scene, m_diagnostics);
+    }
     // Adaptive subdivision levels depend on the camera, so they come after it is final.
     resolve_subdivision_levels(scene, m_diagnostics);
     check_instance_reach(scene, m_diagnostics); // the camera is final here
@@ -216,7 +231,8 @@ void SceneValidator::read_gltf(const ir::Node& node, const std::string& context,
     Mat4d placement;
     if (const ir::Node* t = r.get("transform")) placement = read_transform(*t, context);
     read_gltf_shape(r, placement,
-                    GltfContext{m_registry, m_material_index, m_options.log, &m_gltf_warnings},
+                    GltfContext{m_registry, m_material_index, m_options.log, &m_gltf_warnings,
+                                &m_gltf_placements},
                     scene, m_gltf_cameras);
     r.finish();
 }
@@ -311,6 +327,7 @@ void SceneValidator::read_image(const ir::Node& node, SceneDesc& scene) {
 void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     ObjectReader r(node, "camera", m_diagnostics);
     if (!r.is_map()) return;
+    for (const ir::MapEntry& e : node.entries) m_camera_keys.insert(e.key);
     if (r.has("gltf")) {
         // camera: {gltf: NAME}, resolved once the shapes (and their glTF files) are read.
         if (auto name = r.required_string("gltf")) m_camera_from_gltf.emplace(*name, r.loc("gltf"));
