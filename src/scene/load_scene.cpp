@@ -9,9 +9,9 @@ namespace glint {
 
 namespace {
 
-// `glint render model.glb` reads as {glint: 1, image: {}, background: [0.18, 0.18, 0.18],
-// integrator: {ambient: 0.15}, shapes: [{type: gltf, file: model.glb}]} (docs/gltf.md "On its
-// own"): a mid-grey background (18 %, the photographic grey card) gives mirrors and metals
+// `glint render model.glb` reads as {glint: 1, image: {}, camera: {}, background: [0.18, 0.18,
+// 0.18], integrator: {ambient: 0.15}, shapes: [{type: gltf, file: model.glb}]} (docs/gltf.md "On
+// its own"): a mid-grey background (18 %, the photographic grey card) gives mirrors and metals
 // something to reflect, and the ambient keeps faces that no default light reaches off black;
 // `--set image.spp=4`, `--set background=...` and the like apply to it.
 ir::NodePtr gltf_document(const std::string& path) {
@@ -38,6 +38,9 @@ ir::NodePtr gltf_document(const std::string& path) {
     auto doc = node(ir::NodeKind::map);
     doc->entries.push_back({"glint", loc, node(ir::NodeKind::scalar, "1")});
     doc->entries.push_back({"image", loc, node(ir::NodeKind::map)});
+    // Empty: the camera is chosen after the import (validate_gltf.cpp), and `--set
+    // camera.KEY=...` has a map to write into; every key written replaces the default's.
+    doc->entries.push_back({"camera", loc, node(ir::NodeKind::map)});
     auto grey = [&](const char* value) {
         auto c = node(ir::NodeKind::sequence);
         for (int i = 0; i < 3; ++i) c->items.push_back(node(ir::NodeKind::scalar, value));

@@ -93,6 +93,7 @@ class SceneValidator {
     std::vector<GltfCamera> m_gltf_cameras;
     std::optional<std::pair<std::string, SourceLoc>> m_camera_from_gltf; // camera: {gltf: NAME}
     std::set<std::string> m_camera_keys; // the keys written under `camera` (standalone overlay)
+    CameraDesc m_gltf_camera_keys;       // camera: {gltf: NAME, ...}: the other keys' values
     bool m_resolution_given = false;     // image.resolution written (or set with --set)
     std::map<std::string, std::uint32_t> m_material_index;
     std::set<std::string> m_gltf_warnings;    // logged once for a file placed several times
@@ -200,9 +201,13 @@ SceneDesc SceneValidator::run(const ir::Node& document) {
             }
         }
     }
-    if (m_camera_from_gltf)
+    if (m_camera_from_gltf) {
         resolve_gltf_camera(m_camera_from_gltf->first, m_camera_from_gltf->second, m_gltf_cameras,
                             scene, m_diagnostics);
+        if (!m_camera_keys.empty())
+            apply_camera_keys(m_gltf_camera_keys, m_camera_keys, m_camera_from_gltf->second,
+                              scene.camera, m_diagnostics);
+    }
     if (m_options.standalone_gltf) {
         StandaloneCamera written{m_camera_keys, std::nullopt};
         if (m_camera_from_gltf) written.from_gltf = m_camera_from_gltf->first;
@@ -329,8 +334,33 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     if (!r.is_map()) return;
     for (const ir::MapEntry& e : node.entries) m_camera_keys.insert(e.key);
     if (r.has("gltf")) {
-        // camera: {gltf: NAME}, resolved once the shapes (and their glTF files) are read.
+        // camera: {gltf: NAME, KEY: value...}, resolved once the shapes (and their glTF files)
+        // are read; the other keys written replace those of the glTF camera (`--camera NAME
+        // --set camera.fov=30`).
         if (auto name = r.required_string("gltf")) m_camera_from_gltf.emplace(*name, r.loc("gltf"));
+        m_camera_keys.erase("gltf");
+        CameraDesc& over = m_gltf_camera_keys;
+        if (r.has("type")) {
+            const std::string type = r.string("type", "perspective");
+            if (type == "perspective" || type == "orthographic")
+                over.type =
+                    type == "orthographic" ? CameraType::orthographic : CameraType::perspective;
+            else
+                r.error("type", "unknown camera type \"" + type +
+                                    "\" (expected one of: orthographic, perspective)");
+        }
+        const double fov = r.number("fov", over.fov_degrees, -1e300, 1e300);
+        if (!(fov > 0.0 && fov < 180.0))
+            r.error("fov",
+                    "out of range (expected degrees in (0, 180), got " + format_number(fov) + ")");
+        else
+            over.fov_degrees = fov;
+        over.height = r.positive_number("height", over.height, k_max_coordinate);
+        over.position = r.vec3("position", over.position);
+        over.look_at = r.vec3("look_at", over.look_at);
+        over.up = r.vec3("up", over.up);
+        check_coordinate(r, "position", over.position);
+        check_coordinate(r, "look_at", over.look_at);
         r.finish();
         return;
     }

@@ -311,6 +311,29 @@ void resolve_gltf_camera(const std::string& name, const SourceLoc& loc,
                                (names.empty() ? "<none>" : names) + indices + ")");
 }
 
+void apply_camera_keys(const CameraDesc& given, const std::set<std::string>& keys,
+                       const SourceLoc& loc, CameraDesc& cam, Diagnostics& diagnostics) {
+    const auto wrote = [&keys](const char* key) { return keys.count(key) != 0; };
+    if (wrote("direction")) {
+        cam = given; // POV-Ray's vectors span the whole view
+        return;
+    }
+    if (wrote("type")) cam.type = given.type;
+    if (wrote("fov")) cam.fov_degrees = given.fov_degrees;
+    if (wrote("height")) cam.height = given.height;
+    if (wrote("position")) cam.position = given.position;
+    if (wrote("look_at")) cam.look_at = given.look_at;
+    if (wrote("up")) cam.up = given.up;
+    if (wrote("aspect")) cam.aspect = given.aspect;
+    const Vec3d forward = cam.look_at - cam.position;
+    if (forward.length() == 0.0 || cam.up.length() == 0.0 ||
+        forward.normalized().cross(cam.up.normalized()).length() < 1e-9)
+        diagnostics.error(loc, "camera: the keys written and the camera they change give no view "
+                               "(position " +
+                                   format_vec(cam.position) + ", look_at " +
+                                   format_vec(cam.look_at) + ", up " + format_vec(cam.up) + ")");
+}
+
 namespace {
 
 // The camera's orthonormal frame: u right, v up in the image, w towards the viewer (−forward).
@@ -375,26 +398,8 @@ void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
     }
     // `--set camera.KEY=...` always wins, field by field, over the camera chosen above.
     if (!written.keys.empty() && !written.from_gltf) {
-        CameraDesc& cam = scene.camera;
-        if (wrote("direction")) {
-            cam = given; // POV-Ray's vectors span the whole view
-        } else {
-            if (wrote("type")) cam.type = given.type;
-            if (wrote("fov")) cam.fov_degrees = given.fov_degrees;
-            if (wrote("height")) cam.height = given.height;
-            if (wrote("position")) cam.position = given.position;
-            if (wrote("look_at")) cam.look_at = given.look_at;
-            if (wrote("up")) cam.up = given.up;
-            if (wrote("aspect")) cam.aspect = given.aspect;
-            const Vec3d forward = cam.look_at - cam.position;
-            if (forward.length() == 0.0 || cam.up.length() == 0.0 ||
-                forward.normalized().cross(cam.up.normalized()).length() < 1e-9)
-                diagnostics.error(SourceLoc{scene.file, 0, 0},
-                                  "camera: the keys written and the default camera of " + file +
-                                      " give no view (position " + format_vec(cam.position) +
-                                      ", look_at " + format_vec(cam.look_at) + ", up " +
-                                      format_vec(cam.up) + ")");
-        }
+        apply_camera_keys(given, written.keys, SourceLoc{scene.file, 0, 0}, scene.camera,
+                          diagnostics);
         if (log) log->info(file + ": the camera keys written replace the default camera's");
     }
     if (scene.lights.empty()) {

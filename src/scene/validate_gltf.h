@@ -76,6 +76,11 @@ void complete_standalone_gltf(const std::vector<GltfCamera>& cameras,
                               const StandaloneCamera& written, SceneDesc& scene,
                               Diagnostics& diagnostics);
 
+// The camera keys written (`keys`, their values read into `given`) replace those fields of
+// `cam`; a result with no view direction is an error at `loc`.
+void apply_camera_keys(const CameraDesc& given, const std::set<std::string>& keys,
+                       const SourceLoc& loc, CameraDesc& cam, Diagnostics& diagnostics);
+
 // For `glint render model.glb`: a perspective camera of vertical field `fov_degrees` looking at
 // the centre of the meshes' bounding box from azimuth 45° (between +Z and +X), elevation 30°,
 // far enough that the box's bounding sphere fits the view with 5 % margin; `aspect` is the

@@ -306,40 +306,7 @@ TEST(GltfRender, TextureTransformOffsetRotationScale) {
     expect_texel(f, 3, 0, k_green);
 }
 
-TEST(GltfRender, GlbOnItsOwnGetsADefaultCameraAndLight) {
-    const fs::path dir = temp_dir("standalone");
-    test::GltfBuilder b = diffuse_quad({0.25, 0.5, 0.75, 1.0});
-    const std::string file = (dir / "model.glb").string();
-    ASSERT_TRUE(b.write(file, false, true));
-    const std::string out = (dir / "model.exr").string();
-    const CliRun r = run_glint("render " + file + " -o " + out + " --width 32 --height 24");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("model.glb: no camera; a default camera (fov 45) looks down -Z at the "
-                            "centre of the scene's bounds"),
-              std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("model.glb: no lights; a default directional light (intensity 1) "
-                            "shines along the camera's view direction"),
-              std::string::npos)
-        << r.output;
-    // The head light at intensity 1 on a diffuse quad facing it: pixel = base colour.
-    auto image = OIIO::ImageInput::open(out);
-    ASSERT_TRUE(image) << r.output;
-    std::vector<float> px(32 * 24 * 3);
-    ASSERT_TRUE(image->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
-    const float* centre = &px[(12 * 32 + 16) * 3];
-    EXPECT_NEAR(centre[0], 0.25, 1e-3); // half-float EXR by default? allow its precision
-    EXPECT_NEAR(centre[1], 0.5, 1e-3);
-    EXPECT_NEAR(centre[2], 0.75, 1e-3);
-    // The framing: the quad's bounding sphere (radius √2) fits the 45° vertical view with 5 %
-    // margin, so the quad (half height 1) covers rows 12 ± 12·tan(22.5°)... at distance
-    // 1.05·√2/sin(22.5°): half height in pixels = 12·(1/D)/tan(22.5°).
-    const double D = 1.05 * std::sqrt(2.0) / std::sin(k_pi / 8);
-    const double half_rows = 12.0 * (1.0 / D) / std::tan(k_pi / 8);
-    int lit_rows = 0;
-    for (int y = 0; y < 24; ++y) lit_rows += px[(y * 32 + 16) * 3] > 0.1f;
-    EXPECT_NEAR(lit_rows, 2.0 * half_rows, 1.0);
-}
+// The default camera and lights of a file on its own: tests/e2e/gltf_standalone_test.cpp.
 
 TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
     const fs::path dir = temp_dir("standalone_camera");
