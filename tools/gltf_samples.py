@@ -19,12 +19,14 @@ import sys
 VARIANTS = [("glTF-Binary", "*.glb"), ("glTF", "*.gltf"), ("glTF-Embedded", "*.gltf")]
 
 
-def model_file(folder):
+def model_files(folder):
+    """The model's files in order of preference (a variant whose buffers or images are absent,
+    being 4 MiB or more, fails with exit 3 and the next one is tried)."""
+    found = []
     for variant, pattern in VARIANTS:
-        files = sorted((folder / variant).glob(pattern))
-        if files:
-            return variant, files[0]
-    return None, None
+        for f in sorted((folder / variant).glob(pattern))[:1]:
+            found.append((variant, f))
+    return found
 
 
 def main():
@@ -47,21 +49,24 @@ def main():
     print("| model | file | result | exit | time (s) | peak memory (MiB) |")
     print("|---|---|---|---|---|---|")
     for name in names:
-        variant, f = model_file(a.samples / name)
-        if not f:
-            print(f"| {name} | — | no glTF file (absent: over 4 MiB) | — | — | — |")
+        files = model_files(a.samples / name)
+        if not files:
+            print(f"| {name} | — | no glTF file (absent: 4 MiB or more) | — | — | — |")
             continue
         png = a.out / f"{name}.png"
-        cmd = ["/usr/bin/time", "-f", "%e %M", a.glint, "render", str(f), "-o", str(png),
-               "--width", str(a.size), "--height", str(a.size), "-q"]
-        r = subprocess.run(cmd, capture_output=True, text=True)
+        for variant, f in files:
+            cmd = ["/usr/bin/time", "-f", "%e %M", a.glint, "render", str(f), "-o", str(png),
+                   "--width", str(a.size), "--height", str(a.size), "-q"]
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            if r.returncode != 3:
+                break
         lines = r.stderr.strip().splitlines()
         seconds, kib = lines[-1].split() if lines else ("?", "0")
         (a.out / f"{name}.log").write_text(r.stderr)
         shots = sorted((a.samples / name / "screenshot").glob("screenshot.*"))
         if png.exists() and shots:
-            subprocess.run(["oiiotool", str(png), str(shots[0]), "--resize",
-                            f"{a.size}x{a.size}", "--mosaic", "2x1", "-o",
+            subprocess.run(["oiiotool", str(png), "--ch", "R,G,B", str(shots[0]), "--ch",
+                            "R,G,B", "--resize", f"{a.size}x{a.size}", "--mosaic", "2x1", "-o",
                             str(a.out / f"{name}.cmp.png")], capture_output=True)
         code = r.returncode
         result = notes.get(name, "" if code == 0 else (lines[0][:120] if lines else ""))
