@@ -219,10 +219,12 @@ struct UvTransform {
 class ImageTexture final : public Texture {
   public:
     ImageTexture(const LinearTexture& file, const UvTransform& uv, const Color& tint,
-                 OIIO::TextureOpt::Wrap wrap, OIIO::TextureOpt::InterpMode interp)
+                 OIIO::TextureOpt::Wrap wrap_u, OIIO::TextureOpt::Wrap wrap_v,
+                 OIIO::TextureOpt::InterpMode interp)
         : m_system(OIIO::TextureSystem::create(true)), m_file(file.file),
           m_private_folder(file.private_folder), m_uv(uv), m_tint(tint) {
-        m_options.swrap = m_options.twrap = wrap;
+        m_options.swrap = wrap_u; // OIIO's s is u, t is v
+        m_options.twrap = wrap_v;
         m_options.interpmode = interp;
         m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
     }
@@ -313,8 +315,27 @@ const std::vector<ParamSpec> k_params = {
      std::string("periodic"),
      0,
      0,
-     "outside [0, 1]: periodic, clamp, black",
-     {"periodic", "clamp", "black"},
+     "outside [0, 1]: periodic, clamp, black, mirror (both axes unless wrap_u/wrap_v say "
+     "otherwise)",
+     {"periodic", "clamp", "black", "mirror"},
+     false,
+     false},
+    {"wrap_u",
+     ParamType::string,
+     std::string("wrap"),
+     0,
+     0,
+     "u only: periodic, clamp, black, mirror, or wrap (as `wrap`); glTF's sampler wrapS",
+     {"wrap", "periodic", "clamp", "black", "mirror"},
+     false,
+     false},
+    {"wrap_v",
+     ParamType::string,
+     std::string("wrap"),
+     0,
+     0,
+     "v only: periodic, clamp, black, mirror, or wrap (as `wrap`); glTF's sampler wrapT",
+     {"wrap", "periodic", "clamp", "black", "mirror"},
      false,
      false},
     {"channels",
@@ -336,6 +357,13 @@ const std::vector<ParamSpec> k_params = {
      false,
      false},
 };
+
+OIIO::TextureOpt::Wrap wrap_mode(const std::string& w) {
+    return w == "clamp"    ? OIIO::TextureOpt::WrapClamp
+           : w == "black"  ? OIIO::TextureOpt::WrapBlack
+           : w == "mirror" ? OIIO::TextureOpt::WrapMirror
+                           : OIIO::TextureOpt::WrapPeriodic;
+}
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     const std::string& file = p.string("file");
@@ -360,10 +388,8 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     return std::make_unique<ImageTexture>(
         linear_texture(path, p.string("colorspace"), ctx.ocio_config,
                        p.string("channels") == "alpha", ctx.warnings),
-        uv, p.color("tint"),
-        w == "clamp"   ? OIIO::TextureOpt::WrapClamp
-        : w == "black" ? OIIO::TextureOpt::WrapBlack
-                       : OIIO::TextureOpt::WrapPeriodic,
+        uv, p.color("tint"), wrap_mode(p.string("wrap_u") == "wrap" ? w : p.string("wrap_u")),
+        wrap_mode(p.string("wrap_v") == "wrap" ? w : p.string("wrap_v")),
         f == "closest"   ? OIIO::TextureOpt::InterpClosest
         : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
                          : OIIO::TextureOpt::InterpBilinear);

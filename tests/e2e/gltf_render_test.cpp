@@ -213,7 +213,8 @@ namespace {
 // factor 0.5, nearest filtering, `wrap`, an optional KHR_texture_transform; lit head-on by π lux
 // (glint I = 1), seen by a 4×4 orthographic view whose pixel centres are at u, v = 1/8, 3/8, 5/8,
 // 7/8. Pixel = 0.5 · linear(texel).
-Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transform) {
+Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transform,
+                   int wrap_t = -1) {
     const fs::path png = dir / "tex.png";
     {
         auto out = OIIO::ImageOutput::create(png.string());
@@ -233,7 +234,8 @@ Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transfo
     b.model.images.push_back(image);
     tinygltf::Sampler sampler;
     sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
-    sampler.wrapS = sampler.wrapT = wrap;
+    sampler.wrapS = wrap;
+    sampler.wrapT = wrap_t < 0 ? wrap : wrap_t;
     b.model.samplers.push_back(sampler);
     tinygltf::Texture tex;
     tex.source = 0;
@@ -272,6 +274,24 @@ TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
     expect_texel(f, 3, 0, k_green);
     expect_texel(f, 0, 3, k_blue);
     expect_texel(f, 3, 3, k_white);
+}
+
+TEST(GltfRender, SamplerWrapsEachAxisMirroredOrClamped) {
+    // wrapS MIRRORED_REPEAT, wrapT CLAMP_TO_EDGE (glTF 2.0 §3.8.4) with uv' = 2·uv: texel
+    // centres u = 1/8 .. 7/8 read u' = 1/4, 3/4, 5/4 → 3/4, 7/4 → 1/4 (red green green red, not
+    // repeat's red green red green); v' = 5/4 and 7/4 clamp to the bottom row (blue white).
+    const tinygltf::Value scale = test::object_value(
+        {{"scale",
+          tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(2.0), tinygltf::Value(2.0)})}});
+    const Film f = textured_quad(temp_dir("wrap_axes"), TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT,
+                                 &scale, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
+    expect_texel(f, 0, 0, k_red);
+    expect_texel(f, 1, 0, k_green);
+    expect_texel(f, 2, 0, k_green);
+    expect_texel(f, 3, 0, k_red);
+    expect_texel(f, 0, 2, k_blue);
+    expect_texel(f, 2, 2, k_white);
+    expect_texel(f, 3, 3, k_blue);
 }
 
 TEST(GltfRender, TextureTransformOffsetRotationScale) {

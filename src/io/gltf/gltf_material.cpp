@@ -149,12 +149,20 @@ ir::NodePtr texture_node(const tinygltf::Model& model, const tinygltf::TextureIn
                            "; only TEXCOORD_0 is imported, so it is used instead");
     if (tex.sampler >= 0 && static_cast<std::size_t>(tex.sampler) < model.samplers.size()) {
         const tinygltf::Sampler& s = model.samplers[static_cast<std::size_t>(tex.sampler)];
-        if (s.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE &&
-            s.wrapT == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
-            ir_set(*node, "wrap", ir_string("clamp", file));
-        else if (s.wrapS != s.wrapT || s.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
-            warnings.push_back("/samplers/" + std::to_string(tex.sampler) +
-                               ": mirrored or mixed wrap modes are imported as repeat");
+        // §3.8.4 (Samplers): wrapS and wrapT apply to u and v each; OIIO's TextureOpt wraps
+        // s and t separately, MIRRORED_REPEAT as its WrapMirror.
+        const auto mode = [](int wrap) {
+            return wrap == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? "clamp"
+                   : wrap == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? "mirror"
+                                                                   : "periodic";
+        };
+        if (s.wrapS == s.wrapT) {
+            if (s.wrapS != TINYGLTF_TEXTURE_WRAP_REPEAT)
+                ir_set(*node, "wrap", ir_string(mode(s.wrapS), file));
+        } else {
+            ir_set(*node, "wrap_u", ir_string(mode(s.wrapS), file));
+            ir_set(*node, "wrap_v", ir_string(mode(s.wrapT), file));
+        }
         if (s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
             ir_set(*node, "filter", ir_string("closest", file));
     }
