@@ -143,7 +143,7 @@ const std::vector<BadCase> k_cases = {
       "{file}:8:14: error: shapes[0] key \"lights\": no light \"Sun\" in lamp_quad.gltf "
       "(expected one of: Lamp)",
       "{file}:3:16: error: camera key \"gltf\": no camera \"Back\" in the scene's glTF files "
-      "(expected one of: Front)"}},
+      "(expected one of: Front, or the index 0)"}},
     {"gltf_in_definition",
      ErrorKind::scene,
      {"{file}:4:17: error: definition \"thing\" key \"type\": a glTF file inside a definition "

@@ -598,9 +598,17 @@ TEST(GltfImport, OverridesByName) {
         ", materials: {Painted: red}, lights: {Bulb: {type: point, position: [0, 9, 0]}}},\n"
         "         {type: gltf, file: " +
         file + ", materials: {Painted: {type: hall, preset: mirror}}, lights: false}]\n");
+    // The file is placed twice, with other overrides each time: two imports, each one definition
+    // (docs/gltf.md "Placed many times") placed by an instance, with its own materials.
     ASSERT_EQ(scene.shapes.size(), 2u);
-    EXPECT_EQ(scene.materials[scene.shapes[0].material].name, "red");
-    EXPECT_EQ(scene.materials[scene.shapes[1].material].params.string("preset"), "mirror");
+    ASSERT_EQ(scene.shapes[0].kind, ShapeKind::instance);
+    ASSERT_EQ(scene.shapes[1].kind, ShapeKind::instance);
+    ASSERT_NE(scene.shapes[0].definition, scene.shapes[1].definition);
+    const auto material_of = [&](std::size_t i) -> const PluginDesc& {
+        return scene.materials[scene.definitions[scene.shapes[i].definition].shapes.at(0).material];
+    };
+    EXPECT_EQ(material_of(0).name, "red");
+    EXPECT_EQ(material_of(1).params.string("preset"), "mirror");
     ASSERT_EQ(scene.lights.size(), 1u);
     expect_vec(scene.lights[0].params.vec3("position"), Vec3d(0, 9, 0), 0.0);
     expect_vec(scene.camera.position, Vec3d(0, 0, 5), 1e-12);
@@ -618,7 +626,7 @@ TEST(GltfImport, OverridesByName) {
                       "(expected one of: Painted)");
         EXPECT_EQ(e.diagnostics()[1].format(),
                   "test.yaml:2:16: error: camera key \"gltf\": no camera \"Nope\" in the "
-                  "scene's glTF files (expected one of: Cam)");
+                  "scene's glTF files (expected one of: Cam, or the index 0)");
     }
 }
 
