@@ -213,7 +213,8 @@ namespace {
 // factor 0.5, nearest filtering, `wrap`, an optional KHR_texture_transform; lit head-on by π lux
 // (glint I = 1), seen by a 4×4 orthographic view whose pixel centres are at u, v = 1/8, 3/8, 5/8,
 // 7/8. Pixel = 0.5 · linear(texel).
-Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transform) {
+Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transform,
+                   int wrap_t = -1) {
     const fs::path png = dir / "tex.png";
     {
         auto out = OIIO::ImageOutput::create(png.string());
@@ -233,7 +234,8 @@ Film textured_quad(const fs::path& dir, int wrap, const tinygltf::Value* transfo
     b.model.images.push_back(image);
     tinygltf::Sampler sampler;
     sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
-    sampler.wrapS = sampler.wrapT = wrap;
+    sampler.wrapS = wrap;
+    sampler.wrapT = wrap_t < 0 ? wrap : wrap_t;
     b.model.samplers.push_back(sampler);
     tinygltf::Texture tex;
     tex.source = 0;
@@ -274,6 +276,24 @@ TEST(GltfRender, TexturedQuadShowsTheEmbeddedImageTimesBaseColor) {
     expect_texel(f, 3, 3, k_white);
 }
 
+TEST(GltfRender, SamplerWrapsEachAxisMirroredOrClamped) {
+    // wrapS MIRRORED_REPEAT, wrapT CLAMP_TO_EDGE (glTF 2.0 §3.8.4) with uv' = 2·uv: texel
+    // centres u = 1/8 .. 7/8 read u' = 1/4, 3/4, 5/4 → 3/4, 7/4 → 1/4 (red green green red, not
+    // repeat's red green red green); v' = 5/4 and 7/4 clamp to the bottom row (blue white).
+    const tinygltf::Value scale = test::object_value(
+        {{"scale",
+          tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(2.0), tinygltf::Value(2.0)})}});
+    const Film f = textured_quad(temp_dir("wrap_axes"), TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT,
+                                 &scale, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
+    expect_texel(f, 0, 0, k_red);
+    expect_texel(f, 1, 0, k_green);
+    expect_texel(f, 2, 0, k_green);
+    expect_texel(f, 3, 0, k_red);
+    expect_texel(f, 0, 2, k_blue);
+    expect_texel(f, 2, 2, k_white);
+    expect_texel(f, 3, 3, k_blue);
+}
+
 TEST(GltfRender, TextureTransformOffsetRotationScale) {
     // KHR_texture_transform: uv' = T·R·S·uv, R = [cos r, sin r; −sin r, cos r]; repeat wrap.
     const tinygltf::Value offset = test::object_value(
@@ -306,40 +326,7 @@ TEST(GltfRender, TextureTransformOffsetRotationScale) {
     expect_texel(f, 3, 0, k_green);
 }
 
-TEST(GltfRender, GlbOnItsOwnGetsADefaultCameraAndLight) {
-    const fs::path dir = temp_dir("standalone");
-    test::GltfBuilder b = diffuse_quad({0.25, 0.5, 0.75, 1.0});
-    const std::string file = (dir / "model.glb").string();
-    ASSERT_TRUE(b.write(file, false, true));
-    const std::string out = (dir / "model.exr").string();
-    const CliRun r = run_glint("render " + file + " -o " + out + " --width 32 --height 24");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("model.glb: no camera; a default camera (fov 45) looks down -Z at the "
-                            "centre of the scene's bounds"),
-              std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("model.glb: no lights; a default directional light (intensity 1) "
-                            "shines along the camera's view direction"),
-              std::string::npos)
-        << r.output;
-    // The head light at intensity 1 on a diffuse quad facing it: pixel = base colour.
-    auto image = OIIO::ImageInput::open(out);
-    ASSERT_TRUE(image) << r.output;
-    std::vector<float> px(32 * 24 * 3);
-    ASSERT_TRUE(image->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
-    const float* centre = &px[(12 * 32 + 16) * 3];
-    EXPECT_NEAR(centre[0], 0.25, 1e-3); // half-float EXR by default? allow its precision
-    EXPECT_NEAR(centre[1], 0.5, 1e-3);
-    EXPECT_NEAR(centre[2], 0.75, 1e-3);
-    // The framing: the quad's bounding sphere (radius √2) fits the 45° vertical view with 5 %
-    // margin, so the quad (half height 1) covers rows 12 ± 12·tan(22.5°)... at distance
-    // 1.05·√2/sin(22.5°): half height in pixels = 12·(1/D)/tan(22.5°).
-    const double D = 1.05 * std::sqrt(2.0) / std::sin(k_pi / 8);
-    const double half_rows = 12.0 * (1.0 / D) / std::tan(k_pi / 8);
-    int lit_rows = 0;
-    for (int y = 0; y < 24; ++y) lit_rows += px[(y * 32 + 16) * 3] > 0.1f;
-    EXPECT_NEAR(lit_rows, 2.0 * half_rows, 1.0);
-}
+// The default camera and lights of a file on its own: tests/e2e/gltf_standalone_test.cpp.
 
 TEST(GltfRender, GlbOnItsOwnUsesItsCameraAndAspectRatio) {
     const fs::path dir = temp_dir("standalone_camera");
