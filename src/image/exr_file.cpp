@@ -18,9 +18,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <fcntl.h>
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <stdexcept>
 #include <type_traits>
@@ -297,7 +300,144 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
     }
 }
 
+namespace {
+
+// The most a byte of each compression can expand to, for the bound below: deflate (ZIP, ZIPS,
+// PXR24) at most 1032:1 (zlib's maximum, "zlib Technical Details", RFC 1951 §3.2.5: a
+// 258-byte match in under two bits); RLE 128 bytes from 2 (OpenEXR "Technical Introduction",
+// data compression); PIZ's Huffman run codes under 500:1 (a run of 255 16-bit symbols in at
+// least 9 bits), bounded here by deflate's figure; B44 32:14 (B44A 32:3). 0 for DWAA/DWAB,
+// whose DCT blocks are deflated again and have no useful bound: only the pixel limit applies.
+double max_expansion(Imf::Compression c) {
+    switch (c) {
+    case Imf::NO_COMPRESSION:
+        return 1.0;
+    case Imf::RLE_COMPRESSION:
+        return 64.0;
+    case Imf::ZIPS_COMPRESSION:
+    case Imf::ZIP_COMPRESSION:
+    case Imf::PXR24_COMPRESSION:
+    case Imf::PIZ_COMPRESSION:
+        return 1032.0;
+    case Imf::B44_COMPRESSION:
+    case Imf::B44A_COMPRESSION:
+        return 32.0 / 3.0;
+    default:
+        return 0.0;
+    }
+}
+
+// What one part's header says about the pixels it holds (collected by check_header below).
+struct PartClaims {
+    Box2i data, display;
+    bool has_data = false, has_display = false;
+    int compression = -1;     // OpenEXR's numbering (Imf::Compression); -1: not given
+    std::size_t channels = 0; // entries of the channel list
+};
+
+// A window's pixel count without overflow (OpenEXR windows are inclusive int boxes).
+long long pixels_of(const Box2i& b) {
+    const long long w = static_cast<long long>(b.max.x) - b.min.x + 1;
+    const long long h = static_cast<long long>(b.max.y) - b.min.y + 1;
+    return w <= 0 || h <= 0 ? 0 : w * h;
+}
+
+// The windows fit the scene format's image limit (2^28 pixels, docs/scene-format.md "image"),
+// and the file is large enough to hold the pixels claimed at the most their compression can
+// expand; every channel sample is at least 2 bytes (half).
+void check_part(const PartClaims& part, std::uintmax_t file_bytes, const std::string& path) {
+    constexpr long long k_max_pixels = 1LL << 28;
+    const auto refuse = [&](const std::string& why) {
+        throw Error(ErrorKind::scene, "image \"" + path + "\": cannot be read (" + why + ")");
+    };
+    if (!part.has_data || !part.has_display) return; // OpenEXR reports the missing window
+    const long long display = pixels_of(part.display), data = pixels_of(part.data);
+    if (display == 0 || data == 0) refuse("empty display or data window");
+    if (display > k_max_pixels || data > k_max_pixels)
+        refuse("a window of " + std::to_string(std::max(display, data)) +
+               " pixels; glint reads at most " + std::to_string(k_max_pixels));
+    const double ratio =
+        part.compression < 0 ? 0.0 : max_expansion(static_cast<Imf::Compression>(part.compression));
+    if (ratio == 0.0) return;
+    const double needed = static_cast<double>(data) * static_cast<double>(part.channels) * 2.0;
+    if (needed > static_cast<double>(file_bytes) * ratio)
+        refuse("the header claims " + std::to_string(data) + " pixels of " +
+               std::to_string(part.channels) + " channels, more than " +
+               std::to_string(file_bytes) + " bytes can hold");
+}
+
+// Before OpenEXR opens the file. OpenEXR allocates an attribute's value at the size its header
+// states, and its line buffers and glint's at the size of the windows, before reading pixels:
+// a file of a few KB whose header claimed a 1.9 GB string, or a window of 1e8 pixels, made
+// every reader of it (glint diff, merge, --resume) allocate that much (found by fuzz_exr). So
+// walk the header as the OpenEXR file layout defines it ("OpenEXR File Layout", Header: name\0
+// type\0 int32 size, value; an empty name ends a header; a multi-part file's headers end with
+// an empty header; a chlist is entries of name\0 and 16 bytes, ending with an empty name),
+// refuse a size larger than what is left of the file, and check each part's windows
+// (check_part). A layout this walk does not follow is left to OpenEXR, which reports it.
+void check_header(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+    if (!in || ec) return;
+    char head[8];
+    if (!in.read(head, 8) || std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0) return;
+    const bool multipart = (static_cast<unsigned char>(head[5]) & 0x10) != 0; // version bit 12
+    const auto read_name = [&](std::string& out) {
+        out.clear();
+        for (char c; in.get(c);) {
+            if (c == '\0') return true;
+            if (out.size() >= 255) return false; // names are at most 255 bytes (long names)
+            out.push_back(c);
+        }
+        return false;
+    };
+    std::string name, type;
+    for (;;) {
+        PartClaims part;
+        bool empty = true;
+        for (;;) {
+            if (!read_name(name)) return;
+            if (name.empty()) break; // the end of this header
+            empty = false;
+            std::int32_t size = 0;
+            if (!read_name(type) || !in.read(reinterpret_cast<char*>(&size), 4)) return;
+            const auto at = static_cast<std::uintmax_t>(in.tellg());
+            const std::uintmax_t left = file_bytes - std::min(at, file_bytes);
+            if (size < 0 || static_cast<std::uintmax_t>(size) > left)
+                throw Error(ErrorKind::scene,
+                            "image \"" + path + "\": cannot be read (attribute \"" + name +
+                                "\" claims " + std::to_string(size) + " bytes; the file has " +
+                                std::to_string(left) + " left)");
+            std::vector<char> value(static_cast<std::size_t>(size));
+            if (!in.read(value.data(), size)) return;
+            if (type == "box2i" && size == 16 &&
+                (name == "dataWindow" || name == "displayWindow")) {
+                Box2i& box = name == "dataWindow" ? part.data : part.display;
+                std::memcpy(&box.min.x, &value[0], 4); // little-endian, as this machine
+                std::memcpy(&box.min.y, &value[4], 4);
+                std::memcpy(&box.max.x, &value[8], 4);
+                std::memcpy(&box.max.y, &value[12], 4);
+                (name == "dataWindow" ? part.has_data : part.has_display) = true;
+            } else if (type == "compression" && size == 1) {
+                part.compression = static_cast<unsigned char>(value[0]);
+            } else if (type == "chlist") {
+                for (std::size_t i = 0; i < value.size() && value[i] != '\0'; ++part.channels) {
+                    while (i < value.size() && value[i] != '\0') ++i; // the name
+                    i += 1 + 16; // its terminator; type, linear, reserved, x and y sampling
+                }
+            }
+        }
+        if (empty) return; // the empty header ending a multi-part list
+        check_part(part, file_bytes, path);
+        if (!multipart) return;
+    }
+}
+
+} // namespace
+
 ExrImage read_exr_file(const std::string& path) {
+    check_header(path);
     try {
         Imf::InputFile in(path.c_str());
         const Imf::Header& h = in.header();
@@ -347,6 +487,8 @@ ExrImage read_exr_file(const std::string& path) {
                 }
             }
         return image;
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
         throw Error(read_failure_kind(path),
                     "image \"" + path + "\": cannot be read (" + e.what() + ")");
@@ -355,6 +497,7 @@ ExrImage read_exr_file(const std::string& path) {
 
 std::map<std::string, std::string> read_exr_attributes(const std::string& path) {
     try {
+        check_header(path);
         Imf::InputFile in(path.c_str());
         return string_attributes(in.header());
     } catch (const std::exception&) {

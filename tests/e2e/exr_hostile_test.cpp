@@ -1,0 +1,121 @@
+// EXR files whose header claims more than the file holds (issue 17; found by fuzz_exr): every
+// reader of an EXR (glint diff here; merge and --resume read through the same function) refuses
+// them with exit 2 and a message naming what the header claims, before allocating it. The
+// render runs under a 400 MB address-space cap, which the claimed sizes exceed: before the
+// checks, the same files ended in std::bad_alloc (exit 1, "internal") or took gigabytes.
+#include "run_glint.h"
+#include "scratch_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using glint::test::Cli;
+using glint::test::glint_command;
+using glint::test::run_glint_command;
+
+std::vector<char> read_bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& p, const std::vector<char>& b) {
+    std::ofstream(p, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+}
+
+// The offset of the int32 size that follows attribute `name` of type `type` in the header.
+std::size_t size_field_of(const std::vector<char>& b, const std::string& name,
+                          const std::string& type) {
+    const std::string key = name + std::string(1, '\0') + type + std::string(1, '\0');
+    const auto it = std::search(b.begin(), b.end(), key.begin(), key.end());
+    EXPECT_NE(it, b.end()) << name;
+    return static_cast<std::size_t>(it - b.begin()) + key.size();
+}
+
+void put_int(std::vector<char>& b, std::size_t at, std::int32_t v) {
+    std::memcpy(&b[at], &v, 4); // EXR is little-endian, as this machine
+}
+
+// A glint EXR of 8x6 pixels, and `glint diff` of a patched copy against it, capped at 400 MB.
+Cli diff_patched(const std::string& name, void (*patch)(std::vector<char>&), fs::path& bad) {
+    const fs::path dir = glint::test::scratch_dir("glint-exr-hostile-", name);
+    const fs::path good = dir / "good.exr";
+    bad = dir / "bad.exr";
+    EXPECT_EQ(run_glint_command(glint_command() + "render '" + GLINT_SOURCE_DIR +
+                                "/scenes/default.yaml' --width 8 --height 6 -q -o '" +
+                                good.string() + "'")
+                  .exit_code,
+              0);
+    std::vector<char> bytes = read_bytes(good);
+    patch(bytes);
+    write_bytes(bad, bytes);
+    return run_glint_command("ulimit -v 400000; " + glint_command() + "diff '" + bad.string() +
+                             "' '" + good.string() + "'");
+}
+
+TEST(ExrHostile, AnAttributeLargerThanTheFileIsRefusedBeforeItIsRead) {
+    fs::path bad;
+    const Cli r = diff_patched(
+        "attribute",
+        [](std::vector<char>& b) {
+            put_int(b, size_field_of(b, "glint:frame_settings", "string"), 1886601604);
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    const std::size_t left =
+        fs::file_size(bad) - (size_field_of(read_bytes(bad), "glint:frame_settings", "string") + 4);
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (attribute \"glint:frame_settings\" claims "
+                                 "1886601604 bytes; the file has " +
+                                 std::to_string(left) + " left)\n");
+}
+
+TEST(ExrHostile, AWindowMoreThanTheFileCanHoldIsRefused) {
+    fs::path bad;
+    const Cli r = diff_patched(
+        "window",
+        [](std::vector<char>& b) {
+            // Both windows 2^20 x 96: 1e8 pixels of R, G, B, A from a file of about 2 KB (6
+            // ZIP chunks of 16 lines whose offsets OpenEXR reads from the bytes that follow), so
+            // only glint's check stands between the header and 1.6 GB of buffers.
+            for (const char* w : {"dataWindow", "displayWindow"}) {
+                const std::size_t at = size_field_of(b, w, "box2i") + 4;
+                put_int(b, at + 8, (1 << 20) - 1);
+                put_int(b, at + 12, 95);
+            }
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (the header claims 100663296 pixels of 4 "
+                                 "channels, more than " +
+                                 std::to_string(fs::file_size(bad)) + " bytes can hold)\n");
+}
+
+TEST(ExrHostile, AWindowBeyondTheImageLimitIsRefused) {
+    fs::path bad;
+    const Cli r = diff_patched(
+        "limit",
+        [](std::vector<char>& b) {
+            const std::size_t at = size_field_of(b, "displayWindow", "box2i") + 4;
+            put_int(b, at + 8, 65535);
+            put_int(b, at + 12, 65535);
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (a window of 4294967296 pixels; glint reads "
+                                 "at most 268435456)\n");
+}
+
+} // namespace
