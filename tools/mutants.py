@@ -39,10 +39,14 @@ MUTANTS = [
      "return accept(T(-2) * b_half / a, tnear, tfar);",
      "return accept(T(-2) * b_half, tnear, tfar);",
      "the far root of a ray leaving a sphere, for non-unit directions (scaled instances)"),
-    ("mesh-offset-2-ulps", "src/accel/accel_scene.cpp",
-     "        ulps = 32.0;\n        hit.material = mesh.material;",
-     "        ulps = 2.0;\n        hit.material = mesh.material;",
-     "the mesh hit's error bound that ray offsets clear (numerics.md §2)"),
+    # (The earlier mesh-offset-2-ulps, 32 → 2 eps·max|vertex|, was equivalent on every case
+    # measured: the one-ulp step after the offset covers the rounding it left. The bound is
+    # now per triangle; its term for Embree's float triangle test is what a bound of the hit
+    # point's rounding alone, pbrt-style, would miss.)
+    ("mesh-offset-no-triangle-test", "src/accel/triangle_error.cpp",
+     "double object = an.dot(w) + dng.dot(w) / ng_len;",
+     "double object = 0.0 * (an.dot(w) + dng.dot(w) / ng_len);",
+     "the mesh hit's error bound that ray offsets clear (numerics.md §2, docs/extremes.md)"),
     ("conductor-abs-eta", "src/render/fresnel.cpp",
      "const complex sin2_t = sin2_i / (e * e);",
      "const complex sin2_t = sin2_i / std::norm(e);",

@@ -6,6 +6,7 @@
 #include "glint/geometry/solid_surface.h"
 #include "intersect_context.h"
 #include "solid_geometry.h"
+#include "triangle_error.h"
 #include "user_geometry.h"
 
 #include <embree3/rtcore.h>
@@ -284,6 +285,7 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     std::optional<Vec3d> shading; // interpolated vertex normal, when the mesh has them
     double magnitude = 0.0;       // largest coordinate the hit point's rounding scales with
     double ulps = 2.0;            // error of the float hit point, in units of eps·magnitude
+    double mesh_error = -1.0;     // a triangle's bound, computed whole (triangle_error.h)
     if (rh.hit.geomID == k_sphere_geom) {
         const SphereRecord& s = set->spheres[rh.hit.primID];
         // Re-project onto the surface (pbrt-v4 Sphere::BasicIntersect): removes the error that
@@ -383,12 +385,10 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         n = (v1 - v0).cross(v2 - v0);
         const double len = n.length();
         n = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);
-        for (const Vec3d& vert : {v0, v1, v2})
-            magnitude = std::max(
-                magnitude, max_abs_component(to_render ? transform_point(*to_render, vert) : vert));
-        // Embree's float triangle test and instance transform round at this scale; 32 eps is the
-        // offset measured to clear it at every scale (numerics.md §2, Embree path tracer).
-        ulps = 32.0;
+        // The bound of this triangle's own hit point (triangle_error.cpp), not of the largest
+        // coordinate: 32 eps·max|vertex| was 3.8e-4 on a 200-unit ground box and lifted
+        // shadow rays over the objects standing on it (issue 17).
+        mesh_error = accel::triangle_offset_bound({v0, v1, v2, p, to_render, to_object});
         hit.material = mesh.material;
     }
     if (to_render) {
@@ -405,7 +405,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
                  (std::uint64_t(rh.hit.geomID) << 32) ^ within;
     hit.geometric_normal = to_float(n);
     hit.shading_normal = to_float(shading ? *shading : n);
-    hit.position_error = static_cast<float>(ulps * k_float_epsilon * magnitude);
+    hit.position_error =
+        static_cast<float>(mesh_error >= 0.0 ? mesh_error : ulps * k_float_epsilon * magnitude);
     return hit;
 }
 
