@@ -291,8 +291,9 @@ std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
                       : model == "constant" ? FresnelModel::constant
                                             : FresnelModel::dielectric;
     k.fresnel.constant = p.color("reflectance");
-    k.fresnel.eta = p.color("eta");
-    k.fresnel.k = p.color("k");
+    const Vec3d eta = p.color_precise("eta"), kappa = p.color_precise("k");
+    k.fresnel.eta = {eta.x, eta.y, eta.z};
+    k.fresnel.k = {kappa.x, kappa.y, kappa.z};
     // A textured transmission may transmit somewhere; a plain one only if it is above 0.
     const bool may_transmit =
         p.is_texture("transmission") || p.color("transmission").max_band() > 0.0f;

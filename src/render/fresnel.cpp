@@ -60,6 +60,21 @@ double fresnel_schlick(double cos_i, double eta) {
     return r0 + (1.0 - r0) * m * m * m * m * m;
 }
 
+double fresnel_band(const Fresnel& f, int band, double cos_i, double relative_ior,
+                    double outside_ior) {
+    switch (f.model) {
+    case FresnelModel::constant:
+        return f.constant[band];
+    case FresnelModel::dielectric:
+        return fresnel_dielectric(cos_i, relative_ior);
+    case FresnelModel::schlick:
+        return fresnel_schlick(cos_i, relative_ior);
+    case FresnelModel::conductor:
+        return fresnel_conductor(cos_i, f.eta[band] / outside_ior, f.k[band] / outside_ior);
+    }
+    return f.constant[band];
+}
+
 Color fresnel_reflectance(const Fresnel& f, double cos_i, double relative_ior, double outside_ior) {
     switch (f.model) {
     case FresnelModel::constant:

@@ -162,40 +162,46 @@ Vec3d ObjectReader::vec3(const std::string& key, const Vec3d& fallback) {
     return read_vec3(*node, subject(key), m_diagnostics).value_or(fallback);
 }
 
-Color ObjectReader::color(const std::string& key, const Color& fallback, double min, double max) {
+std::optional<Vec3d> ObjectReader::color_double(const std::string& key, double min, double max) {
     const ir::Node* node = get(key);
-    if (!node) return fallback;
+    if (!node) return std::nullopt;
     // A single number means a grey.
     if (node->kind == ir::NodeKind::scalar) {
         auto v = read_number(*node, subject(key), m_diagnostics);
-        if (!v) return fallback;
+        if (!v) return std::nullopt;
         if (*v < min || *v > max) {
             error(key, "out of range (expected " + range_text(min, max) + ", got " +
                            format_number(*v) + ")");
-            return fallback;
+            return std::nullopt;
         }
-        return Color(static_cast<float>(*v));
+        return Vec3d(*v);
     }
     if (node->kind != ir::NodeKind::sequence || node->items.size() != 3) {
         error(key, "not a color (expected a number or a list of 3 numbers [r, g, b], got " +
                        node->describe() + ")");
-        return fallback;
+        return std::nullopt;
     }
-    Color c;
+    Vec3d c;
     for (int i = 0; i < 3; ++i) {
         auto v = read_number(*node->items[i], subject(key) + "[" + std::to_string(i) + "]",
                              m_diagnostics);
-        if (!v) return fallback;
+        if (!v) return std::nullopt;
         if (*v < min || *v > max) {
             m_diagnostics.error(node->items[i]->loc, subject(key) + "[" + std::to_string(i) +
                                                          "]: out of range (expected " +
                                                          range_text(min, max) + ", got " +
                                                          format_number(*v) + ")");
-            return fallback;
+            return std::nullopt;
         }
-        c[i] = static_cast<float>(*v);
+        c[i] = *v;
     }
     return c;
+}
+
+Color ObjectReader::color(const std::string& key, const Color& fallback, double min, double max) {
+    const std::optional<Vec3d> c = color_double(key, min, max);
+    if (!c) return fallback;
+    return Color(static_cast<float>(c->x), static_cast<float>(c->y), static_cast<float>(c->z));
 }
 
 std::string ObjectReader::string(const std::string& key, const std::string& fallback) {

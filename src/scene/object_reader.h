@@ -49,6 +49,9 @@ class ObjectReader {
     bool boolean(const std::string& key, bool fallback);
     Vec3d vec3(const std::string& key, const Vec3d& fallback);
     Color color(const std::string& key, const Color& fallback, double min, double max);
+    // The same colour in double, as written (nullopt when absent or in error; the error is
+    // reported once, as color() does).
+    std::optional<Vec3d> color_double(const std::string& key, double min, double max);
     std::string string(const std::string& key, const std::string& fallback);
     // Reports "missing" when absent.
     std::optional<std::string> required_string(const std::string& key);

@@ -160,6 +160,16 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                                             node->describe() + ")");
                 break;
             }
+            if (spec.data) {
+                // Data colours keep their double value too (ParamValues::color_precise).
+                const std::optional<Vec3d> c = reader.color_double(spec.name, spec.min, spec.max);
+                desc.params.set(spec.name,
+                                c ? Color(static_cast<float>(c->x), static_cast<float>(c->y),
+                                          static_cast<float>(c->z))
+                                  : std::get<Color>(spec.default_value));
+                if (c) desc.params.set_precise(spec.name, *c);
+                break;
+            }
             desc.params.set(spec.name, reader.color(spec.name, std::get<Color>(spec.default_value),
                                                     spec.min, spec.max));
             break;

@@ -128,6 +128,42 @@ TEST(Fresnel, ConductorAtObliqueAnglesMatchesTheRealForm) {
         }
 }
 
+namespace {
+// conductor_reference in long double, with a² = 2η²κ²/(|n|-term − t) for t < 0 so that large κ
+// does not cancel (the two forms are equal: (s + t)(s − t) = 4η²κ²).
+double conductor_reference_ld(double theta, double eta_d, double k_d) {
+    const long double eta = eta_d, k = k_d;
+    const long double c = std::cos(static_cast<long double>(theta)), s2 = 1.0L - c * c;
+    const long double t = eta * eta - k * k - s2;
+    const long double a2b2 = std::sqrt(t * t + 4.0L * eta * eta * k * k);
+    const long double a2 = t >= 0 ? (a2b2 + t) / 2.0L : 2.0L * eta * eta * k * k / (a2b2 - t);
+    const long double a = std::sqrt(a2);
+    const long double rs = (a2b2 - 2.0L * a * c + c * c) / (a2b2 + 2.0L * a * c + c * c);
+    const long double rp = rs * (c * c * a2b2 - 2.0L * a * c * s2 + s2 * s2) /
+                           (c * c * a2b2 + 2.0L * a * c * s2 + s2 * s2);
+    return static_cast<double>((rs + rp) / 2.0L);
+}
+} // namespace
+
+TEST(Fresnel, ConductorIndicesReachTheEvaluationInDouble) {
+    // A Fresnel spec's η and κ are kept in double up to fresnel_conductor: with large κ near
+    // grazing and with η < 1 near its critical angle, rounding them to float moves R by more
+    // than the double evaluation's own error (measured with float η, κ: 6.8e-11 for
+    // (1.3, 700) at 89.9189°, 5.8e-13 for (0.05, 1000) at 89.9429°, 1.7e-5 for (2/3, 0) at
+    // 41.808°). Against the real form (Born & Wolf §14.2) in long double to 1e-13.
+    Fresnel f;
+    f.model = FresnelModel::conductor;
+    f.eta = {1.3, 0.05, 2.0 / 3.0};
+    f.k = {700.0, 1000.0, 0.0};
+    const double degrees[3] = {89.9189, 89.9429, 41.808};
+    for (int b = 0; b < 3; ++b) {
+        SCOPED_TRACE(testing::Message() << "band " << b);
+        const double theta = deg(degrees[b]);
+        EXPECT_NEAR(fresnel_band(f, b, std::cos(theta), 1.0, 1.0),
+                    conductor_reference_ld(theta, f.eta[b], f.k[b]), 1e-13);
+    }
+}
+
 TEST(Fresnel, SchlickErrorBound) {
     // numerics.md §3: Schlick's maximum error for glass is 0.036.
     double worst = 0.0;

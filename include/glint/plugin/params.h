@@ -75,6 +75,17 @@ class ParamValues {
     bool boolean(const std::string& name) const { return std::get<bool>(at(name)); }
     Color color(const std::string& name) const { return std::get<Color>(at(name)); }
     Vec3d vec3(const std::string& name) const { return std::get<Vec3d>(at(name)); }
+    // A data colour (ParamSpec::data) as the scene wrote it, in double: the float bands of
+    // color() round, e.g., a conductor's eta of 2/3 by 2e-8, which moves its reflectance near
+    // the critical angle by 2e-5 (docs/extremes.md, "Conductor indices"). Values that did not
+    // come from the scene (defaults, presets) are the float colour widened.
+    Vec3d color_precise(const std::string& name) const {
+        auto it = m_precise.find(name);
+        if (it != m_precise.end()) return it->second;
+        const Color c = color(name);
+        return {c[0], c[1], c[2]};
+    }
+    void set_precise(const std::string& name, const Vec3d& value) { m_precise[name] = value; }
     const std::string& string(const std::string& name) const {
         return std::get<std::string>(at(name));
     }
@@ -106,6 +117,7 @@ class ParamValues {
     }
     std::map<std::string, ParamValue> m_values;
     std::set<std::string> m_given;
+    std::map<std::string, Vec3d> m_precise; // data colours in double (color_precise)
 };
 
 struct TextureDesc {

@@ -35,7 +35,9 @@ namespace glint {
 // 6: Material::albedo and Integrator::camera_radiance (coverage alpha, the albedo and Hall-term
 //    AOVs; docs/aovs.md); ParamSpec::data (parameters that are not colours, never converted
 //    between colour spaces; docs/colour.md).
-#define GLINT_PLUGIN_ABI 6
+// 7: ParamValues::color_precise (data colours in double) and Fresnel's eta and k in double
+//    (issue 17 numerics).
+#define GLINT_PLUGIN_ABI 7
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };

@@ -4,6 +4,7 @@
 #include "glint/core/color.h"
 #include "glint/core/math.h"
 
+#include <array>
 #include <optional>
 
 namespace glint {
@@ -26,9 +27,15 @@ enum class FresnelModel { constant, dielectric, conductor, schlick };
 struct Fresnel {
     FresnelModel model = FresnelModel::constant;
     Color constant{1.0f}; // the reflectance of the constant model
-    Color eta{1.0f};      // conductor: real part of the index, per band
-    Color k{0.0f};        // conductor: imaginary part, per band
+    // conductor: the complex index eta + i·k per band, in double: a float eta of 2/3 misses
+    // the reflectance near the critical angle by 2e-5 (docs/extremes.md, "Conductor indices")
+    std::array<double, Color::k_bands> eta{1.0, 1.0, 1.0};
+    std::array<double, Color::k_bands> k{0.0, 0.0, 0.0};
 };
+
+// One band of fresnel_reflectance, in double.
+double fresnel_band(const Fresnel& f, int band, double cos_i, double relative_ior,
+                    double outside_ior);
 
 // Per-band reflectance. `relative_ior` = n_t / n_i at this interface (used by the dielectric
 // and Schlick models); `outside_ior` = n_i (the conductor's eta and k are absolute).
