@@ -4,6 +4,7 @@
 #include "glint/core/error.h"
 #include "glint/geometry/analytic.h"
 #include "glint/geometry/solid_surface.h"
+#include "instance_reach.h"
 #include "intersect_context.h"
 #include "solid_geometry.h"
 #include "triangle_error.h"
@@ -71,6 +72,7 @@ struct AccelScene::Impl {
     std::vector<Mat4d> render_to_object; // inverse of each instance's transform
     unsigned first_instance_geom = 0;
     bool float_analytic = false;
+    accel::InstanceReach reach; // which instances a ray from far away may enter
     std::string last_error;
 
     ~Impl() {
@@ -159,6 +161,7 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
         for (int k = 0; k < 16; ++k)
             xfm[k] = static_cast<float>(inst.object_to_render.getValue()[k]);
         rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm);
+        rtcSetGeometryMask(g, s.reach.add(s.render_to_object.back()));
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(s.top_scene, g, s.first_instance_geom + static_cast<unsigned>(i));
         rtcReleaseGeometry(g);
@@ -171,7 +174,7 @@ AccelScene::~AccelScene() = default;
 
 namespace {
 
-RTCRayHit to_embree(const Ray& ray) {
+RTCRayHit to_embree(const Ray& ray, const accel::InstanceReach& reach) {
     RTCRayHit rh{};
     rh.ray.org_x = ray.origin.x;
     rh.ray.org_y = ray.origin.y;
@@ -181,7 +184,8 @@ RTCRayHit to_embree(const Ray& ray) {
     rh.ray.dir_z = ray.direction.z;
     rh.ray.tnear = ray.tnear;
     rh.ray.tfar = ray.tfar;
-    rh.ray.mask = accel::ray_mask(ray.surfaces, ray.ray_class);
+    rh.ray.mask = accel::ray_mask(ray.surfaces, ray.ray_class) |
+                  reach.bits(ray.origin.x, ray.origin.y, ray.origin.z);
     rh.ray.flags = 0;
     rh.ray.time = 0.0f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -262,9 +266,13 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
                             : 0.0;
         if (solid_hit && std::fabs(solid_hit->t - t) <= 1e-3 * (1.0 + t) + 2.0 * offset)
             t = solid_hit->t;
-    } else if (ray.has_precise && !float_analytic && !to_object && rh.hit.geomID < k_solid_geom) {
+    } else if (ray.has_precise && !float_analytic && rh.hit.geomID < k_solid_geom) {
         // Recompute the analytic hit along the double-precision ray (same primitive; if the
-        // double ray grazes past it, keep Embree's float distance).
+        // double ray grazes past it, keep Embree's float distance). Under an instance (an
+        // ellipsoid) along the exact ray moved into object space in double above: t is the same
+        // parameter in both spaces (an affine map keeps o + t·d), while Embree's float t came
+        // from its float transform of the ray and missed by 1.5× the hit's 2-ulp bound at
+        // oblique angles (issue 17).
         const bool self = ray.origin_primitive == hit.primitive;
         const double precise =
             rh.hit.geomID == k_sphere_geom
@@ -276,7 +284,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         // one by up to that offset as well: without it in the window, secondary rays ~1e4 from
         // the camera (offsets ~1e-3) kept the float distance and missed the chord's end by up
         // to 3e-3 (tests/extremes SelfIntersection).
-        const double offset = (to_double(ray.origin) - ray.precise_origin).length() / d.length();
+        const double offset =
+            (to_double(ray.origin) - ray.precise_origin).length() / ray.precise_direction.length();
         if (std::isfinite(precise) && std::fabs(precise - t) <= 1e-3 * (1.0 + t) + 2.0 * offset)
             t = precise;
     }
@@ -496,7 +505,7 @@ Hit AccelScene::intersect(const Ray& ray, RayCounters& counters) const {
         return Hit{};
     }
     if (counters.record) counters.recorded.push_back({ray, RecordedQuery::Kind::closest});
-    RTCRayHit rh = to_embree(ray);
+    RTCRayHit rh = to_embree(ray, m_impl->reach);
     accel::IntersectContext ctx;
     init_context(ctx, ray);
     rtcIntersect1(m_impl->top_scene, &ctx.base, &rh);
@@ -514,7 +523,7 @@ SceneQueries::Occlusion AccelScene::Impl::occlusion(const Ray& ray, RayCounters&
     if (counters.record)
         counters.recorded.push_back(
             {ray, probe ? RecordedQuery::Kind::probe : RecordedQuery::Kind::occluded});
-    RTCRay r = to_embree(ray).ray;
+    RTCRay r = to_embree(ray, reach).ray;
     accel::IntersectContext ctx;
     init_context(ctx, ray);
     ctx.pass_transmissive = probe;
@@ -540,7 +549,7 @@ double AccelScene::replay(const std::vector<RecordedQuery>& queries, int threads
             accel::IntersectContext ctx;
             init_context(ctx, q.ray);
             ctx.pass_transmissive = q.kind == RecordedQuery::Kind::probe;
-            RTCRayHit rh = to_embree(q.ray);
+            RTCRayHit rh = to_embree(q.ray, m_impl->reach);
             if (q.kind == RecordedQuery::Kind::closest)
                 rtcIntersect1(scene, &ctx.base, &rh);
             else
