@@ -14,7 +14,9 @@ TEST(InstanceReach, MirrorFarAwayReflectingTowardsATinyEllipsoidDoesNotAbort) {
     // off the mirror straight back through its bounding box from 1e10 away: 5e18 in its own
     // space, which aborted the process (SIGABRT in Embree's ray.valid()). Now each pixel whose
     // ray passes within the ellipsoid's outline ((x² + y²) < 1e-18, skipping 2 % around the
-    // rim) shows it, and every other pixel is the mirrored background, 0.5 exactly.
+    // rim) shows it, and every other pixel is the mirrored background 0.5 plus the highlight
+    // of the point light at the camera, k_s·(N·H)^e = 1 at normal incidence: 1.5 exactly (its
+    // shadow ray from the mirror passes the ellipsoid at ρ(1 − 1e-10) > 1e-9, as it should).
     const RenderResult r = render_yaml(R"(glint: 1
 image: {resolution: [8, 8]}
 camera: {type: orthographic, height: 4e-9, position: [0, 0, 0], look_at: [0, 0, -1]}
@@ -35,10 +37,10 @@ lights: [{type: point, position: [0, 0, 0]}]
             const float v = r.film.pixel(x, y)[0];
             if (rho2 < 1.0) {
                 ++ellipsoid;
-                if (!(v > 0.5f)) ++wrong; // lit white, facing the light: above the background
+                if (!(v > 0.0f && v < 1.5f)) ++wrong; // lit by the light at the camera
             } else {
                 ++mirrored;
-                if (v != 0.5f) ++wrong;
+                if (v != 1.5f) ++wrong;
             }
         }
     EXPECT_GE(ellipsoid, 8);
@@ -48,9 +50,9 @@ lights: [{type: point, position: [0, 0, 0]}]
 
 TEST(InstanceReach, RayFromBeyondTheFloatReachMissesAndOneFromNearerHits) {
     // Direct queries at the same ellipsoid: aimed at its centre from 1e5 away (1e14 in its own
-    // space) the ray hits it at t = 1e5 + 1 − 2e-9 (to 4 float ulps of t: the ray has no double form,
-    // and its origin is 5e13 in the ellipsoid's space); from 1e10 away
-    // (5e18 in its own space) it does not enter it and meets nothing.
+    // space) the ray hits it at t = 1e5 + 1 − 2e-9 (to 4 float ulps of t: the ray has no double
+    // form, and its origin is 5e13 in the ellipsoid's space); from 1e10 away (5e18 in its own
+    // space) it does not enter it and meets nothing.
     auto rs = test::render_scene(
         "glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
         "shapes: [{type: sphere, transform: [{scale: [1e-9, 1e-9, 2e-9]}, {translate: [0, 0, "

@@ -59,6 +59,7 @@ Ray camera_ray(const Vec3d& d) {
 
 struct Errors {
     double camera = 0.0, chord = 0.0;
+    double float_t = 0.0; // the camera hit had glint kept Embree's float t (what it did before)
     int rays = 0;
 };
 
@@ -90,6 +91,14 @@ Errors measure(const Vec3d& scale) {
             ++out.rays;
             const Vec3d p = at(Vec3d(0.0), d, t0);
             out.camera = std::max(out.camera, (hit.precise_position - p).length());
+            // Embree's float distance, projected onto the ellipsoid as glint did before it
+            // recomputed instanced hits in double (its radial direction in object space).
+            Vec3d radial = d * double(hit.t) - e.c;
+            for (int a = 0; a < 3; ++a) radial[a] /= e.s[a];
+            radial = radial.normalized();
+            Vec3d old = e.c;
+            for (int a = 0; a < 3; ++a) old[a] += e.s[a] * radial[a];
+            out.float_t = std::max(out.float_t, (old - p).length());
             // Refracted into the glass with the reference normal, from glint's hit point.
             const Vec3d n = gradient(e, p);
             const auto into = refract(d, n, 1.5);
@@ -110,15 +119,17 @@ Errors measure(const Vec3d& scale) {
 TEST(InstancedSphere, EllipsoidFarFromTheOriginIsHitWhereTheDoubleReferenceSays) {
     // The plain sphere (uniform scale 1e-3, baked into a sphere record) and an ellipsoid
     // (1e-3 × 1.5e-3 × 0.8e-3, placed through an instance): camera hits and chord ends to
-    // 1e-15 (1e-12 of the radius). Before the fix the ellipsoid kept Embree's float distance:
-    // camera hits off by up to 3.6e-10 and chord ends by 5.4e-10.
+    // 1e-15 (1e-12 of the radius; measured 2.3e-18 and 1.1e-18). Before the fix the
+    // ellipsoid kept Embree's float distance: the camera hits computed from it the way glint
+    // did are off by more than 1e-12, asserted so that the tolerance keeps its power.
     for (const Vec3d& scale : {Vec3d(1e-3), Vec3d(1e-3, 1.5e-3, 0.8e-3)}) {
         SCOPED_TRACE(testing::Message() << "scale " << scale.x << " " << scale.y << " " << scale.z);
         const Errors e = measure(scale);
-        std::printf("scale %g %g %g: camera %.3g chord %.3g rays %d\n", scale.x, scale.y, scale.z,
-                    e.camera, e.chord, e.rays);
+        std::printf("scale %g %g %g: camera %.3g chord %.3g float t %.3g rays %d\n", scale.x,
+                    scale.y, scale.z, e.camera, e.chord, e.float_t, e.rays);
         EXPECT_GE(e.rays, 29);
         EXPECT_LE(e.camera, 1e-15);
         EXPECT_LE(e.chord, 1e-15);
+        EXPECT_GT(e.float_t, 1e-12);
     }
 }
