@@ -12,8 +12,9 @@ constexpr double k_unit_roundoff = 1.0 / 16777216.0; // 2^-24, float unit roundo
 // Safety factor over the first-order terms below: each term counts one rounding per operand,
 // Embree's arithmetic rounds each a few times (pbrt-v4 uses γ(7) for its triangle bound).
 // Measured (tests/extremes/mesh_offset_test.cpp): the offset is followed by a one-ulp step
-// per component (ray.cpp), so even 0.25 of this left no self-hit but on the instanced
-// cube (312 of 600 rays); without term (b) a long tilted sliver hit itself on 47 of 240 rays.
+// per component (ray.cpp), so a factor of 0.5 still left no self-hit there; 0.25 with term
+// (a) or (b) left out let the instanced cube hit itself on 312 of 600 rays, and 8 without
+// term (b) let a long tilted sliver hit itself on 47 of 240.
 constexpr double k_ulps = 8.0;
 
 Vec3d abs(const Vec3d& v) {

@@ -37,8 +37,9 @@ TEST(MeshOffset, RotatedInstancedCubeNeverHitsItselfOnTheWayOut) {
     // face at a grazing angle start behind it and hit it again. From 25 hit points, rays
     // leaving at elevations 1e-4, 1e-2 and 0.3 rad in 8 azimuths hit nothing (the cube is
     // convex), and rays along −n reach the opposite face at t = 1 (1e-6 + 32 ulp(|C|)).
-    // With the bound cut to a quarter of an ulp of |p| 1e4 away, 312 of the 600 leaving rays
-    // hit the cube again (the one-ulp step of ray.cpp alone does not clear the transform).
+    // With the bound's factor cut from 8 to 0.25 and one of its terms (a), (b) left out, 312 of
+    // the 600 leaving rays hit the cube again 1e4 away (the one-ulp step of ray.cpp alone does
+    // not clear Embree's float transform).
     for (const double T : {1e2, 1e4}) {
         const Vec3d centre = Vec3d(T, T / 2, -T / 4) + Vec3d(0, 0, -5);
         auto rs = test::render_scene(
