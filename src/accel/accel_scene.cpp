@@ -39,6 +39,22 @@ void record_device_error(void* user, RTCError code, const char* message) {
             (message ? message : "(no message)");
 }
 
+// Embree's build progress callback (rtcSetSceneProgressMonitorFunction, Embree 3 API reference):
+// returning false cancels the commit with RTC_ERROR_CANCELLED. A stop is seen within one progress
+// step of the BVH builder.
+bool build_progress(void* user, double /*fraction*/) {
+    return !static_cast<const StopToken*>(user)->stopped();
+}
+
+// Embree's device memory monitor (rtcSetDeviceMemoryMonitorFunction): called with the size before
+// an allocation (post = false) and negative after a free; returning false refuses the allocation
+// (RTC_ERROR_OUT_OF_MEMORY), so --max-memory holds inside the build, not only after it.
+bool memory_monitor(void* user, ssize_t bytes, bool post) {
+    if (post || bytes <= 0) return true;
+    const auto* stop = static_cast<const StopToken*>(user);
+    return !stop->stopped() && stop->allows(static_cast<long long>(bytes));
+}
+
 // Occlusion filter of transmitting meshes: in a probe, their hits are noted and rejected
 // (valid = 0 makes Embree go on traversing).
 void pass_transmissive_filter(const RTCFilterFunctionNArguments* args) {
@@ -71,6 +87,7 @@ struct AccelScene::Impl {
     unsigned first_instance_geom = 0;
     bool float_analytic = false;
     std::string last_error;
+    const StopToken* stop = nullptr;
 
     ~Impl() {
         for (RTCScene s : prototype_scenes) rtcReleaseScene(s);
@@ -79,6 +96,8 @@ struct AccelScene::Impl {
     }
 
     void check(const char* what) {
+        // A cancelled commit or a refused allocation is the stop, not an Embree failure.
+        if (stop && stop->stopped()) throw Error(ErrorKind::interrupted, k_stop_message);
         const RTCError code = rtcGetDeviceError(device);
         if (code != RTC_ERROR_NONE || !last_error.empty()) {
             throw Error(
@@ -90,6 +109,8 @@ struct AccelScene::Impl {
 
     RTCScene build_scene(const GeometrySet& set, const AccelOptions& options) {
         RTCScene scene = rtcNewScene(device);
+        if (stop)
+            rtcSetSceneProgressMonitorFunction(scene, build_progress, const_cast<StopToken*>(stop));
         rtcSetSceneBuildQuality(scene, to_embree(options.quality));
         rtcSetSceneFlags(scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
         if (!set.spheres.empty())
@@ -138,11 +159,15 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
     s.device = rtcNewDevice(nullptr);
     if (!s.device) throw Error(ErrorKind::render, "cannot create an Embree device");
     rtcSetDeviceErrorFunction(s.device, record_device_error, &s.last_error);
+    s.stop = options.stop;
+    if (s.stop)
+        rtcSetDeviceMemoryMonitorFunction(s.device, memory_monitor, const_cast<StopToken*>(s.stop));
 
     for (const GeometrySet& proto : s.prototypes) {
         RTCScene scene = s.build_scene(proto, options);
         rtcCommitScene(scene);
         s.prototype_scenes.push_back(scene);
+        if (s.stop && s.stop->stopped()) throw Error(ErrorKind::interrupted, k_stop_message);
     }
     s.top_scene = s.build_scene(s.top, options);
     s.first_instance_geom = k_first_mesh_geom + static_cast<unsigned>(s.top.meshes.size());

@@ -76,13 +76,13 @@ class ProgressReporter {
     double m_start = 0.0;
 };
 
-// SIGTERM / SIGINT / SIGUSR1 set `cancel` and record the signal; the render stops at its next
-// tile. A signal handler can only reach static state: this is the one process-wide flag, kept
-// in src/cli/ where the process is owned.
+// SIGTERM / SIGINT / SIGUSR1 set `cancel` and record the signal; every stage polls it through a
+// StopToken (glint/core/stop.h). A signal handler can only reach static state: this is the one
+// process-wide flag, kept in src/cli/ where the process is owned.
 struct SignalState {
     std::atomic<bool> cancel{false};
     std::atomic<int> signal{0};
-    std::atomic<bool> limit_hit{false}; // cancel came from --time-limit / --max-memory
+    std::atomic<int> limit{0}; // a StopLimit: cancel came from --time-limit / --max-memory
 };
 
 // "90", "90s", "15m", "2h" -> seconds; "512M", "2G", "1048576" -> bytes.

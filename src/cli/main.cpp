@@ -10,6 +10,7 @@
 #include "stderr_logger.h"
 
 #include "glint/core/install_paths.h"
+#include "glint/core/stop.h"
 #include "glint/image/colour_config.h"
 #include "glint/image/compare.h"
 #include "glint/image/cryptomatte.h"
@@ -172,9 +173,85 @@ StandardAttributes standard_attributes(const CameraDesc& camera, double fps, int
 int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                std::optional<ProgressReporter>& progress) {
     const auto load_start = std::chrono::steady_clock::now();
+    // The limits and their watchdog come first: load, check and the Embree build honour them too.
+    const double time_limit = o.time_limit.empty() ? 0.0 : parse_duration(o.time_limit);
+    const long long memory_limit = o.max_memory.empty() ? 0 : parse_bytes(o.max_memory);
+    // The watchdog turns a limit into a clean stop (exit 5) before the scheduler's own kill.
+    std::atomic<bool> watching{true};
+    std::thread watchdog;
+    if (time_limit > 0.0 || memory_limit > 0) {
+        watchdog = std::thread([&] {
+            while (watching.load()) {
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start)
+                        .count();
+                const StopLimit kind = time_limit > 0.0 && elapsed > time_limit ? StopLimit::time
+                                       : memory_limit > 0 && peak_memory_bytes() > memory_limit
+                                           ? StopLimit::memory
+                                           : StopLimit::none;
+                if (kind != StopLimit::none) {
+                    signals.limit = static_cast<int>(kind);
+                    signals.cancel = true;
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+        });
+    }
+    struct StopWatchdog {
+        std::atomic<bool>& watching;
+        std::thread& thread;
+        ~StopWatchdog() {
+            watching = false;
+            if (thread.joinable()) thread.join();
+        }
+    } stop_watchdog{watching, watchdog};
+    // Polled by the loader, the SDL reader, validation, the build and the renderer.
+    const StopToken stop(signals.cancel, signals.limit, memory_limit);
+    // Outputs written so far (earlier frames): what a stop reports instead of "no output".
+    std::vector<std::string> written;
+    auto what_was_written = [&](int frame) {
+        if (written.empty()) return std::string("no output written");
+        std::string list;
+        for (const std::string& w : written) list += (list.empty() ? "" : ", ") + w;
+        return "frame " + std::to_string(frame) + " not written; written before: " + list;
+    };
+    int current_frame = o.frame.value_or(0);
+    auto limit_error = [&]() {
+        return Error(ErrorKind::resource, signals.limit.load() == static_cast<int>(StopLimit::time)
+                                              ? "time limit of " + o.time_limit + " reached; " +
+                                                    what_was_written(current_frame)
+                                              : "memory limit of " + o.max_memory +
+                                                    " exceeded (peak " +
+                                                    std::to_string(peak_memory_bytes() >> 20) +
+                                                    " MiB); " + what_was_written(current_frame));
+    };
+    // A stage that stopped (load, validation, build: they throw k_stop_message) gets the CLI's
+    // message: the limit's, or the signal's. Before any pixel of the frame exists, SIGUSR1 has
+    // nothing to checkpoint, and says so (exit 75: a rerun starts the frame again).
+    auto staged = [&](auto&& stage) {
+        try {
+            return stage();
+        } catch (const Error& e) {
+            if (e.kind() != ErrorKind::interrupted || e.diagnostics().size() != 1 ||
+                e.diagnostics().front().message != k_stop_message)
+                throw;
+            if (signals.limit.load() != 0) throw limit_error();
+            const int sig = signals.signal.load();
+            if (sig == SIGUSR1)
+                throw Error(ErrorKind::interrupted, "interrupted by SIGUSR1 before frame " +
+                                                        std::to_string(current_frame) +
+                                                        " was rendered: no checkpoint written; " +
+                                                        what_was_written(current_frame));
+            throw Error(ErrorKind::interrupted, "interrupted by signal " + std::to_string(sig) +
+                                                    "; " + what_was_written(current_frame));
+        }
+    };
     PluginRegistry registry(default_plugin_dirs());
-    SceneDesc scene =
-        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
+    SceneDesc scene = staged([&] {
+        return load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov,
+                          &stop);
+    });
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     const std::vector<std::string> loaded = registry.loaded_files();
@@ -262,68 +339,23 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     progress.emplace(parse_progress(o.progress, o.quiet, ::isatty(STDERR_FILENO) != 0),
                      numbered ? frames : std::vector<int>{});
     const int threads = thread_budget(o.threads);
-    const double time_limit = o.time_limit.empty() ? 0.0 : parse_duration(o.time_limit);
-    const long long memory_limit = o.max_memory.empty() ? 0 : parse_bytes(o.max_memory);
-    // The watchdog turns a limit into a clean stop (exit 5) before the scheduler's own kill.
-    std::atomic<bool> watching{true};
-    std::atomic<int> limit_kind{0}; // 1 = time, 2 = memory
-    std::thread watchdog;
-    if (time_limit > 0.0 || memory_limit > 0) {
-        watchdog = std::thread([&] {
-            while (watching.load()) {
-                const double elapsed =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start)
-                        .count();
-                const int kind = time_limit > 0.0 && elapsed > time_limit                 ? 1
-                                 : memory_limit > 0 && peak_memory_bytes() > memory_limit ? 2
-                                                                                          : 0;
-                if (kind != 0) {
-                    limit_kind = kind;
-                    signals.limit_hit = true;
-                    signals.cancel = true;
-                    return;
-                }
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            }
-        });
-    }
-    struct StopWatchdog {
-        std::atomic<bool>& watching;
-        std::thread& thread;
-        ~StopWatchdog() {
-            watching = false;
-            if (thread.joinable()) thread.join();
-        }
-    } stop_watchdog{watching, watchdog};
-    // Outputs written so far (earlier frames): what a stop reports instead of "no output".
-    std::vector<std::string> written;
-    auto what_was_written = [&](int frame) {
-        if (written.empty()) return std::string("no output written");
-        std::string list;
-        for (const std::string& w : written) list += (list.empty() ? "" : ", ") + w;
-        return "frame " + std::to_string(frame) + " not written; written before: " + list;
-    };
-    int current_frame = frames.front();
-    auto limit_error = [&]() {
-        return Error(ErrorKind::resource, limit_kind.load() == 1
-                                              ? "time limit of " + o.time_limit + " reached; " +
-                                                    what_was_written(current_frame)
-                                              : "memory limit of " + o.max_memory +
-                                                    " exceeded (peak " +
-                                                    std::to_string(peak_memory_bytes() >> 20) +
-                                                    " MiB); " + what_was_written(current_frame));
-    };
+    current_frame = frames.front();
 
     bool animated = false;
     if (numbered)
-        (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log, o.preset,
-                         o.pov);
+        staged([&] {
+            (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log,
+                             o.preset, o.pov, &stop);
+        });
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
     auto build_start = std::chrono::steady_clock::now();
-    auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
-                                           settings.color.ocio_config);
+    AccelOptions accel_options = accel_options_for(scene.quality);
+    accel_options.stop = &stop;
+    auto render_scene = staged([&] {
+        return build_render_scene(scene, registry, accel_options, settings.color.ocio_config);
+    });
     double build_seconds = seconds_since(build_start); // plugins, textures, Embree BVH
     for (const std::string& warning : render_scene->warnings) log.warn(warning);
 
@@ -335,21 +367,26 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         if (signals.cancel.load()) {
             // A signal or a limit arrived while the previous frame's outputs were written: they
             // were finished; stop before this frame.
-            if (signals.limit_hit.load()) throw limit_error();
+            if (signals.limit.load() != 0) throw limit_error();
             throw Error(ErrorKind::interrupted, "interrupted by signal " +
                                                     std::to_string(signals.signal.load()) + "; " +
                                                     what_was_written(frame));
         }
         if (animated) {
             // Keyed values change per frame: evaluate, validate and commit this frame's scene.
-            SceneDesc frame_scene =
-                load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset, o.pov);
+            SceneDesc frame_scene = staged([&] {
+                return load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset,
+                                  o.pov, &stop);
+            });
             frame_scene.image = scene.image;
             frame_camera = frame_scene.camera;
             build_start = std::chrono::steady_clock::now();
-            render_scene =
-                build_render_scene(frame_scene, registry, accel_options_for(frame_scene.quality),
-                                   settings.color.ocio_config);
+            AccelOptions frame_options = accel_options_for(frame_scene.quality);
+            frame_options.stop = &stop;
+            render_scene = staged([&] {
+                return build_render_scene(frame_scene, registry, frame_options,
+                                          settings.color.ocio_config);
+            });
             build_seconds = seconds_since(build_start);
         }
         std::vector<std::string> outs;
@@ -441,7 +478,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                 throw;
             }
         } catch (const Error& e) {
-            if (e.kind() == ErrorKind::interrupted && signals.limit_hit.load()) throw limit_error();
+            if (e.kind() == ErrorKind::interrupted && signals.limit.load() != 0)
+                throw limit_error();
             if (e.kind() == ErrorKind::interrupted && signals.signal.load() != SIGUSR1)
                 throw Error(ErrorKind::interrupted, "interrupted by signal " +
                                                         std::to_string(signals.signal.load()) +
@@ -449,7 +487,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
             throw;
         }
         progress->end_frame();
-        if (signals.limit_hit.load()) throw limit_error(); // reached just as the render ended
+        if (signals.limit.load() != 0) throw limit_error(); // reached just as the render ended
         const RenderStats& st = result.stats;
         const std::uint64_t rays = st.rays.camera + st.rays.shadow + st.rays.secondary;
         std::ostringstream summary;
@@ -533,7 +571,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
             written.push_back(out);
             log.info("wrote " + out);
         }
-        if (signals.cancel.load() && !signals.limit_hit.load())
+        if (signals.cancel.load() && signals.limit.load() == 0)
             log.info("signal " + std::to_string(signals.signal.load()) + " arrived after frame " +
                      std::to_string(frame) + " was rendered: its outputs were written first");
         std::error_code ignored;

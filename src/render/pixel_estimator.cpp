@@ -62,8 +62,9 @@ Film make_film(const RenderScene& scene, int width, int height) {
     return film;
 }
 
-PixelEstimator::PixelEstimator(const RenderScene& scene, std::uint32_t seed)
-    : m_scene(scene), m_shading(scene.shading()), m_seed(seed),
+PixelEstimator::PixelEstimator(const RenderScene& scene, std::uint32_t seed,
+                               const std::atomic<bool>* cancel)
+    : m_scene(scene), m_shading(scene.shading()), m_seed(seed), m_cancel(cancel),
       m_filter(scene.quality.filter, scene.quality.filter_radius) {
     for (std::size_t i = 0; i < scene.image.aovs.size(); ++i) {
         const Aov aov = scene.image.aovs[i];
@@ -115,6 +116,7 @@ PixelEstimator::Value<N> PixelEstimator::samples(int x, int y, RenderStats& stat
     std::array<double, N> sum{};
     std::uint32_t finite = 0;
     for (std::uint32_t s = 0; s < spp; ++s) {
+        if (stopped()) break; // the block is thrown away (render_block returns false)
         const SampleOffset o = sample_offset(m_filter, pixel_index, s, spp, m_seed, random);
         const Value<N> c = sample_at<N>(x + 0.5 + o.x, y + 0.5 + o.y, x, y, stats);
         if (!std::isfinite(c[0])) continue;
@@ -165,7 +167,7 @@ template <std::size_t N>
 void PixelEstimator::render_values(const Region& block, Film& film, RenderStats& stats, int film_x0,
                                    int film_y0) const {
     if (m_scene.quality.adaptive_threshold <= 0.0) {
-        for (int y = block.y0; y < block.y1; ++y)
+        for (int y = block.y0; y < block.y1 && !stopped(); ++y)
             for (int x = block.x0; x < block.x1; ++x)
                 store<N>(film, x - film_x0, y - film_y0, samples<N>(x, y, stats));
         return;
@@ -173,7 +175,8 @@ void PixelEstimator::render_values(const Region& block, Film& film, RenderStats&
     // The block's corner grid first: (w + 1) × (h + 1) samples at integer positions.
     const int w = block.width(), h = block.height();
     std::vector<Value<N>> corners(static_cast<std::size_t>(w + 1) * (h + 1));
-    for (int j = 0; j <= h; ++j)
+    for (int j = 0; j <= h; ++j) {
+        if (stopped()) return;
         for (int i = 0; i <= w; ++i) {
             const int px = std::min(block.x0 + i, block.x1 - 1);
             const int py = std::min(block.y0 + j, block.y1 - 1);
@@ -181,7 +184,8 @@ void PixelEstimator::render_values(const Region& block, Film& film, RenderStats&
             corners[static_cast<std::size_t>(j) * (w + 1) + i] =
                 std::isfinite(v[0]) ? v : Value<N>{};
         }
-    for (int j = 0; j < h; ++j)
+    }
+    for (int j = 0; j < h && !stopped(); ++j)
         for (int i = 0; i < w; ++i) {
             auto corner = [&](int di, int dj) {
                 return corners[static_cast<std::size_t>(j + dj) * (w + 1) + i + di];
@@ -264,6 +268,7 @@ void PixelEstimator::cryptomatte(int x, int y, Film& film, int fx, int fy,
     };
     std::vector<Count> counts[2]; // objects, materials
     for (std::uint32_t s = 0; s < spp; ++s) {
+        if (stopped()) break; // the block is thrown away (render_block returns false)
         const SampleOffset o = sample_offset(m_filter, pixel_index, s, spp, m_seed, random);
         const Ray ray = m_scene.camera->generate(x + 0.5 + o.x, y + 0.5 + o.y);
         ++stats.rays.camera;
@@ -300,7 +305,7 @@ void PixelEstimator::cryptomatte(int x, int y, Film& film, int fx, int fy,
     }
 }
 
-void PixelEstimator::render_block(const Region& block, Film& film, RenderStats& stats, int film_x0,
+bool PixelEstimator::render_block(const Region& block, Film& film, RenderStats& stats, int film_x0,
                                   int film_y0) const {
     if (m_hall.empty())
         render_values<k_plain>(block, film, stats, film_x0, film_y0);
@@ -314,6 +319,8 @@ void PixelEstimator::render_block(const Region& block, Film& film, RenderStats& 
         for (int y = block.y0; y < block.y1; ++y)
             for (int x = block.x0; x < block.x1; ++x)
                 cryptomatte(x, y, film, x - film_x0, y - film_y0, stats);
+    // The flag is never reset: unset now means no sample was skipped.
+    return !stopped();
 }
 
 Color PixelEstimator::pixel(int x, int y, RenderStats& stats) const {

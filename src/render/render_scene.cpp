@@ -303,7 +303,10 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     const CreateContext context{rs->render_origin,
                                 std::filesystem::path(scene.file).parent_path().string(),
                                 ocio_config, &rs->warnings};
+    if (options.stop) options.stop->check();
     ShadingObjects shading = instantiate_plugins(scene, registry, context, &colours);
+    // Plugins convert their textures into the cache while they are created: look again after.
+    if (options.stop) options.stop->check();
     rs->materials = std::move(shading.materials);
     for (const PluginDesc& m : scene.materials) rs->material_names.push_back(m.name);
     rs->lights = std::move(shading.lights);
@@ -316,6 +319,15 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     for (const auto& m : rs->materials)
         rs->has_transmission = rs->has_transmission || (m && m->transmits());
 
+    if (options.stop) {
+        // The geometry records are about the size of the shapes' arrays (meshes are copied in
+        // float, spheres arrays as records): asked of --max-memory before they are made.
+        long long bytes = 0;
+        for (const ShapeDesc& shape : scene.shapes)
+            bytes += static_cast<long long>(shape.vertices.size() * sizeof(shape.vertices[0]) +
+                                            shape.indices.size() * sizeof(shape.indices[0]));
+        options.stop->reserve(bytes);
+    }
     RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
     auto mark = [&](GeometrySet& set) {
         auto transmits = [&](std::uint32_t m) { return rs->materials[m]->transmits(); };

@@ -66,7 +66,7 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
         done = *options.tiles_done;
         result.film = *options.resume_film;
     }
-    const PixelEstimator estimator(scene, options.seed);
+    const PixelEstimator estimator(scene, options.seed, options.cancel);
     std::mutex merge_mutex;
     int tiles_finished = static_cast<int>(std::count(done.begin(), done.end(), 1));
     std::atomic<bool> interrupted{false};
@@ -83,7 +83,12 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options, Film
             local.rays.record = options.record_queries;
             const int x0 = region.x0 + (t % tiles_x) * tile, y0 = region.y0 + (t / tiles_x) * tile;
             const int x1 = std::min(x0 + tile, region.x1), y1 = std::min(y0 + tile, region.y1);
-            estimator.render_block(Region{x0, y0, x1, y1}, result.film, local);
+            if (!estimator.render_block(Region{x0, y0, x1, y1}, result.film, local)) {
+                // Stopped within the tile: it stays undone, exactly as a stop between tiles
+                // leaves it (a checkpoint records only finished tiles; resume renders it anew).
+                interrupted = true;
+                return;
+            }
 
             std::lock_guard<std::mutex> lock(merge_mutex);
             done[static_cast<std::size_t>(t)] = 1;

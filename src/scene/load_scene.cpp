@@ -66,7 +66,7 @@ void add_texture_files(const ParamValues& params, const std::string& type,
 
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
                      const PluginRegistry& registry, double frame, bool* animated, Logger* log,
-                     const std::string& preset, const PovOptions& pov) {
+                     const std::string& preset, const PovOptions& pov, const StopToken* stop) {
     const bool standalone = is_gltf_file(path);
     bool pov_animated = false;
     std::vector<std::string> files;
@@ -78,9 +78,10 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     } else if (is_pov_file(path)) {
         PovOptions options = pov;
         options.frame = frame;
+        options.stop = stop;
         document = load_pov_file(path, options, log, &pov_animated, &files);
     } else {
-        document = load_scene_file(path, &files);
+        document = load_scene_file(path, &files, stop);
     }
     for (const std::string& assignment : overrides) {
         if (document->kind != ir::NodeKind::map)
@@ -91,7 +92,8 @@ SceneDesc load_scene(const std::string& path, const std::vector<std::string>& ov
     apply_named_preset(*document, preset);
     const bool has_keys = evaluate_animation(document, frame);
     if (animated) *animated = has_keys || pov_animated;
-    SceneDesc scene = validate_scene(*document, registry, ValidateOptions{log, standalone});
+    if (stop) stop->check();
+    SceneDesc scene = validate_scene(*document, registry, ValidateOptions{log, standalone, stop});
     // Inputs no output may replace (input_guard.h): the scene and its includes, the glTF files
     // validation read (already in scene.input_files), and every image texture file.
     files.insert(files.end(), scene.input_files.begin(), scene.input_files.end());

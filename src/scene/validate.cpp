@@ -215,9 +215,10 @@ void SceneValidator::read_gltf(const ir::Node& node, const std::string& context,
     r.get("type");
     Mat4d placement;
     if (const ir::Node* t = r.get("transform")) placement = read_transform(*t, context);
-    read_gltf_shape(r, placement,
-                    GltfContext{m_registry, m_material_index, m_options.log, &m_gltf_warnings},
-                    scene, m_gltf_cameras);
+    read_gltf_shape(
+        r, placement,
+        GltfContext{m_registry, m_material_index, m_options.log, &m_gltf_warnings, m_options.stop},
+        scene, m_gltf_cameras);
     r.finish();
 }
 
@@ -588,6 +589,8 @@ Mat4d SceneValidator::read_transform(const ir::Node& node, const std::string& co
 
 std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const std::string& ctx,
                                                     bool inside_definition) {
+    // Once per shape: a scene of many shapes (or many glTF files) stops between two of them.
+    if (m_options.stop) m_options.stop->check();
     ObjectReader r(node, ctx, m_diagnostics);
     if (!r.is_map()) return std::nullopt;
     auto type = r.required_string("type");

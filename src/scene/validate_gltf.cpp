@@ -55,6 +55,13 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
                     r.subject("file") + ": glTF file \"" + path.string() + "\" does not exist");
     scene.input_files.push_back(fs::weakly_canonical(path, ec).string());
     GltfAsset asset;
+    if (ctx.stop) {
+        // The importer reads the file whole and decodes its accessors into arrays of about the
+        // same size again: twice the file is asked of --max-memory before it starts.
+        ctx.stop->check();
+        const auto size = fs::file_size(path, ec);
+        if (!ec) ctx.stop->reserve(2 * static_cast<long long>(size));
+    }
     try {
         asset = import_gltf(path.string());
     } catch (const Error& e) {
@@ -62,6 +69,7 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
         for (const Diagnostic& diag : e.diagnostics()) d.error(diag.loc, diag.message);
         return;
     }
+    if (ctx.stop) ctx.stop->check();
     // Its buffers and images are inputs too (the .gltf itself is already listed).
     for (const std::string& f : asset.files)
         if (std::find(scene.input_files.begin(), scene.input_files.end(), f) ==

@@ -21,6 +21,7 @@ struct GltfContext {
     Logger* log = nullptr;
     // The import warnings already logged: a file placed N times warns once, not N times.
     std::set<std::string>* logged = nullptr;
+    const StopToken* stop = nullptr; // polled around each import (core/stop.h)
 };
 
 // `placement` is the shape's `transform` (already read). Missing files throw Error(missing_file);

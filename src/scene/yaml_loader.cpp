@@ -164,6 +164,7 @@ struct LoadState {
     std::vector<std::string> stack; // canonical paths of the files being included
     std::vector<std::string> files; // every file read, canonical, in order, without repeats
     std::size_t reads = 0;
+    const StopToken* stop = nullptr;
 };
 
 ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& requested_at,
@@ -197,8 +198,16 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
     if (std::find(state.files.begin(), state.files.end(), canonical) == state.files.end())
         state.files.push_back(canonical);
 
+    // A stop is looked at once per file read (an include bomb reads up to the limit's 1000), and
+    // the text's size is asked of --max-memory before it is read.
+    if (state.stop) {
+        state.stop->check();
+        const auto size = std::filesystem::file_size(resolved, ec);
+        if (!ec) state.stop->reserve(static_cast<long long>(size));
+    }
     ir::NodePtr document =
         parse_yaml_text(read_file(path.string(), requested_at, !stack.empty()), path.string());
+    if (state.stop) state.stop->check();
     if (document->kind == ir::NodeKind::scalar && stack.empty())
         // Not echoed: a file that is no scene at all may hold anything.
         throw Error(ErrorKind::scene, document->loc,
@@ -285,8 +294,10 @@ ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_nam
     throw Error(ErrorKind::scene, SourceLoc{file_name, 1, 1}, "syntax: unreadable"); // unreached
 }
 
-ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files) {
+ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files,
+                            const StopToken* stop) {
     LoadState state;
+    state.stop = stop;
     ir::NodePtr document = load_recursive(path, SourceLoc{path, 0, 0}, state);
     if (files) *files = std::move(state.files);
     return document;

@@ -2,6 +2,7 @@
 // Stage 4, commit: render-space geometry -> Embree scenes, and the ray queries on them.
 // Every rtc* call of glint lives in src/accel/.
 #include "glint/accel/ray.h"
+#include "glint/core/stop.h"
 #include "glint/geometry/csg.h"
 #include "glint/geometry/solid.h"
 #include "glint/render/integrator.h"
@@ -93,6 +94,9 @@ struct AccelOptions {
     // Spheres and planes intersected in float instead of double, and their hits not recomputed
     // along the double-precision ray (quality.precision: float).
     bool float_analytic = false;
+    // Polled by Embree's build progress and memory monitors: a stop or a refused allocation
+    // cancels the commit (Error(interrupted), glint/core/stop.h). Null: never stops.
+    const StopToken* stop = nullptr;
 };
 
 class AccelScene final : public SceneQueries {

@@ -3,6 +3,7 @@
 // directives become the same scene IR the YAML loader produces, so validation, --set, errors
 // and export-pov work on it unchanged.
 #include "glint/core/log.h"
+#include "glint/core/stop.h"
 #include "glint/scene/ir.h"
 
 #include <string>
@@ -21,6 +22,8 @@ struct PovOptions {
     int width = 640, height = 480;
     // Render what can be expressed and warn about each dropped feature, instead of exit 2.
     bool lenient = false;
+    // Polled at every loop iteration, macro call and include (core/stop.h). Null: never stops.
+    const StopToken* stop = nullptr;
 };
 
 // True for a file name ending in .pov (any case).

@@ -19,6 +19,7 @@
 #include "glint/render/renderer.h"
 
 #include <array>
+#include <atomic>
 #include <utility>
 #include <vector>
 
@@ -26,10 +27,14 @@ namespace glint {
 
 class PixelEstimator {
   public:
-    PixelEstimator(const RenderScene& scene, std::uint32_t seed);
+    // `cancel` (if given) is looked at before every sample: a stop ends a block within one
+    // sample, however many samples a pixel has.
+    PixelEstimator(const RenderScene& scene, std::uint32_t seed,
+                   const std::atomic<bool>* cancel = nullptr);
     // Renders the pixels of `block` into `film` (made by make_film for this scene), whose
-    // pixel (0, 0) is image pixel (film_x0, film_y0).
-    void render_block(const Region& block, Film& film, RenderStats& stats, int film_x0 = 0,
+    // pixel (0, 0) is image pixel (film_x0, film_y0). Returns false when `cancel` stopped it:
+    // the block's pixels are then incomplete and must not be used.
+    bool render_block(const Region& block, Film& film, RenderStats& stats, int film_x0 = 0,
                       int film_y0 = 0) const;
     // One pixel, exactly as render_block gives it.
     Color pixel(int x, int y, RenderStats& stats) const;
@@ -58,6 +63,8 @@ class PixelEstimator {
     const RenderScene& m_scene;
     ShadingScene m_shading;
     std::uint32_t m_seed;
+    const std::atomic<bool>* m_cancel = nullptr;
+    bool stopped() const { return m_cancel && m_cancel->load(std::memory_order_relaxed); }
     PixelFilterSampler m_filter;
     // (AOV, index in Film::layers) of the scene's first-hit, Hall-term and cryptomatte AOVs.
     std::vector<std::pair<Aov, std::size_t>> m_first_hit, m_hall, m_crypto;

@@ -17,8 +17,9 @@ struct RenderOptions {
     bool record_queries = false; // keep every scene query in RenderStats::rays.recorded
     std::uint32_t seed = 0;
     Region region; // only these pixels are rendered (the rest of the film stays 0)
-    // Checked before every tile: when it becomes true the render stops within a tile per
-    // thread and throws Error(interrupted).
+    // Checked before every tile and every sample: when it becomes true the render stops
+    // within one sample per thread and throws Error(interrupted); the tiles left unfinished
+    // are not marked done.
     const std::atomic<bool>* cancel = nullptr;
     // Resume: tiles already rendered (1 = done, in tile order) with their pixels in `resume_film`;
     // on return (also when interrupted) it says which tiles the result holds.

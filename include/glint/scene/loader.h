@@ -1,6 +1,7 @@
 #pragma once
 // Stage 1, load: scene text -> IR. Resolves `include:` (paths relative to the including file),
 // detects include cycles, and merges included sections into one document.
+#include "glint/core/stop.h"
 #include "glint/scene/ir.h"
 
 #include <string>
@@ -15,7 +16,9 @@ ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_nam
 // Error(scene) for syntax errors, conflicting includes and the limits of the README's "Limits"
 // (include depth and count, alias expansion, nesting depth). `files` (if given) receives the
 // canonical path of every file read: the scene file first, then its includes.
-ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files = nullptr);
+// `stop` (if given) is polled before each file is read and parsed (core/stop.h).
+ir::NodePtr load_scene_file(const std::string& path, std::vector<std::string>* files = nullptr,
+                            const StopToken* stop = nullptr);
 
 // Applies one `--set key.path=value` override to a loaded document. The path's parent must exist
 // (an override that matches nothing is an error); the last key may be new, so that a defaulted

@@ -208,8 +208,9 @@ class PluginRegistry;
 class Logger;
 
 struct ValidateOptions {
-    Logger* log = nullptr;        // warnings of imported glTF files, defaults chosen
-    bool standalone_gltf = false; // the document is a bare .gltf/.glb: add a camera and a light
+    Logger* log = nullptr;           // warnings of imported glTF files, defaults chosen
+    bool standalone_gltf = false;    // the document is a bare .gltf/.glb: add a camera and a light
+    const StopToken* stop = nullptr; // polled per shape and before large arrays (core/stop.h)
 };
 
 // The integrator of a scene that names none.
@@ -233,5 +234,5 @@ namespace glint {
 SceneDesc load_scene(const std::string& path, const std::vector<std::string>& overrides,
                      const PluginRegistry& registry, double frame = 0.0, bool* animated = nullptr,
                      Logger* log = nullptr, const std::string& preset = "",
-                     const PovOptions& pov = {});
+                     const PovOptions& pov = {}, const StopToken* stop = nullptr);
 } // namespace glint

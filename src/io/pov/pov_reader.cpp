@@ -436,7 +436,7 @@ void Reader::directive(const Token& t) {
         end_directive(t);
     } else if (d == "while") {
         const std::size_t pos = m_frames.back().pos;
-        if (++m_steps > k_max_steps)
+        if (step() > k_max_steps)
             fail(t.loc, "more than " + std::to_string(k_max_steps) +
                             " loop iterations and macro calls (a runaway #while?)");
         if (condition()) {
@@ -608,7 +608,7 @@ void Reader::end_directive(const Token& t) {
         return;
     case CondKind::while_: {
         m_frames.back().pos = c.pos;
-        if (++m_steps > k_max_steps)
+        if (step() > k_max_steps)
             fail(c.loc, "more than " + std::to_string(k_max_steps) +
                             " loop iterations and macro calls (a runaway #while?)");
         expect("(", "before the condition");
@@ -621,7 +621,7 @@ void Reader::end_directive(const Token& t) {
         return;
     }
     case CondKind::for_: {
-        if (++m_steps > k_max_steps)
+        if (step() > k_max_steps)
             fail(c.loc, "more than " + std::to_string(k_max_steps) +
                             " loop iterations and macro calls (a runaway #for?)");
         Symbol* s = find(c.variable);
@@ -643,6 +643,11 @@ void Reader::end_directive(const Token& t) {
     }
 }
 
+std::uint64_t Reader::step() {
+    if (m_options.stop) m_options.stop->check();
+    return ++m_steps;
+}
+
 void Reader::include(const Token& t) {
     // A literal name is taken as it is, without reading ahead: a token read past it would be
     // parsed before the included file.
@@ -657,6 +662,7 @@ void Reader::include(const Token& t) {
                         " deep (an include cycle?)");
     if (++m_includes > k_max_includes)
         fail(t.loc, "more than " + std::to_string(k_max_includes) + " includes");
+    if (m_options.stop) m_options.stop->check();
     const std::string path = resolve_include(name, t.loc);
     auto file = load(path, t.loc);
     m_tables.emplace_back();
@@ -697,7 +703,7 @@ void Reader::define_macro(const Token& t) {
 }
 
 void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro) {
-    if (++m_steps > k_max_steps)
+    if (step() > k_max_steps)
         fail(name.loc, "more than " + std::to_string(k_max_steps) +
                            " loop iterations and macro calls (runaway recursion?)");
     std::size_t depth = 0;

@@ -206,6 +206,9 @@ class Reader {
     std::map<std::string, std::shared_ptr<const TokenFile>> m_files;
     std::size_t m_includes = 0;
     std::uint64_t m_steps = 0; // loop iterations and macro calls, against runaway scripts
+    // Counts one loop iteration or macro call and polls the stop (m_options.stop): an endless
+    // #while ends on a signal or --time-limit within one iteration, not at k_max_steps.
+    std::uint64_t step();
     std::vector<Uses> m_sinks; // where unsupported() records, innermost item last
     std::uint64_t m_uses = 0;
     int m_nesting = 0;        // parentheses, vectors, objects and pigments being read

@@ -1,0 +1,237 @@
+// Stops are prompt everywhere (issue 17, README "Farm"): a signal or --time-limit ends the load
+// (an endless POV-Ray #while, an include-heavy YAML scene), `glint check` and a tile of 16384
+// spp, with the documented exit code, the exact message and no file left. Each case would end
+// differently if the stage did not poll the stop (the loop runs to its step limit: exit 2; the
+// check or the tile finishes: exit 0), so no test needs a timing threshold; a 60 s hang guard
+// kills a run that never ends.
+#include "glint/image/compare.h"
+
+#include "scratch_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace glint;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Stopped {
+    int code = -1;       // exit code, 128 + n when killed by signal n, -1 when the guard fired
+    std::string error;   // the last line of stderr
+    std::string stderr_; // all of it
+};
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// True once `pid` catches SIGTERM and SIGUSR1 (/proc/PID/status "SigCgt", proc(5)): glint's
+// handlers are installed, so a signal from now on is glint's to handle, wherever it lands.
+bool handlers_installed(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("SigCgt:", 0) != 0) continue;
+        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+        return (mask >> (SIGTERM - 1) & 1) && (mask >> (SIGUSR1 - 1) & 1);
+    }
+    return false;
+}
+
+// Runs glint with `args`; once its handlers are installed (and, if `wait_for` is not empty,
+// once its stderr holds that text) sends `sig` (0: none). Kills it after 60 s.
+Stopped run_glint(const std::string& args, int sig, const std::string& wait_for,
+                  const fs::path& dir) {
+    const fs::path log = dir / "stderr.txt";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string cmd =
+            "exec " + std::string(GLINT_BINARY) + " " + args + " >/dev/null 2>" + log.string();
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    auto waited = [&] { return std::chrono::steady_clock::now() - start; };
+    bool sent = sig == 0;
+    int status = 0;
+    while (true) {
+        if (waitpid(pid, &status, WNOHANG) == pid) break;
+        if (waited() > std::chrono::seconds(60)) { // hang guard, not a timing assertion
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            Stopped s;
+            s.stderr_ = slurp(log);
+            return s;
+        }
+        if (!sent && handlers_installed(pid) &&
+            (wait_for.empty() || slurp(log).find(wait_for) != std::string::npos)) {
+            kill(pid, sig);
+            sent = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    Stopped s;
+    s.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    s.stderr_ = slurp(log);
+    fs::remove(log);
+    std::string text = s.stderr_;
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    s.error = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+    return s;
+}
+
+// A #while that never ends: without a stop it would run to the reader's 10 M-step limit (exit 2).
+fs::path endless_pov(const fs::path& dir) {
+    const fs::path pov = dir / "endless.pov";
+    std::ofstream(pov) << "camera { location <0, 0, -5> look_at <0, 0, 0> }\n"
+                          "#declare I = 0;\n"
+                          "#while (1)\n"
+                          "  #declare I = I + 1;\n"
+                          "#end\n"
+                          "sphere { <0, 0, 0>, 1 pigment { rgb 1 } }\n";
+    return pov;
+}
+
+// 999 includes of a file of 1 MB: the reader parses about a gigabyte of YAML unless stopped.
+fs::path include_heavy_yaml(const fs::path& dir) {
+    {
+        std::ofstream big(dir / "big.yaml");
+        big << "glint: 1\n";
+        const std::string line(100, 'x');
+        for (int i = 0; i < 10'000; ++i) big << "# " << line << "\n";
+    }
+    const fs::path top = dir / "heavy.yaml";
+    std::ofstream out(top);
+    out << "glint: 1\nimage: {width: 32, height: 24}\n"
+           "camera: {position: [0, 0, -5], look_at: [0, 0, 0]}\ninclude:\n";
+    for (int i = 0; i < 999; ++i) out << "  - big.yaml\n";
+    out << "shapes:\n  - {type: sphere, center: [0, 0, 0], radius: 1}\n";
+    return top;
+}
+
+// Only the log file of a run is allowed in the folder (and it is removed): no output, no
+// temporary, no checkpoint.
+std::vector<std::string> files_except(const fs::path& dir, const std::vector<std::string>& keep) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (std::find(keep.begin(), keep.end(), name) == keep.end()) out.push_back(name);
+    }
+    return out;
+}
+
+const std::string k_glass = std::string(GLINT_SOURCE_DIR) + "/scenes/glass.yaml";
+
+} // namespace
+
+TEST(PromptStop, SigtermEndsAnEndlessPovWhile) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "pov_term");
+    endless_pov(dir);
+    const Stopped s =
+        run_glint("render " + (dir / "endless.pov").string() + " -o " + (dir / "x.exr").string(),
+                  SIGTERM, "", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"endless.pov"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+TEST(PromptStop, Sigusr1DuringLoadSaysNoCheckpoint) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "pov_usr1");
+    endless_pov(dir);
+    const Stopped s =
+        run_glint("render " + (dir / "endless.pov").string() + " -o " + (dir / "x.exr").string(),
+                  SIGUSR1, "", dir);
+    EXPECT_EQ(s.code, 75) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by SIGUSR1 before frame 0 was rendered: no "
+                       "checkpoint written; no output written")
+        << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"endless.pov"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+TEST(PromptStop, TimeLimitEndsAnEndlessPovWhile) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "pov_time");
+    endless_pov(dir);
+    const Stopped s = run_glint("render " + (dir / "endless.pov").string() + " --time-limit 1 -o " +
+                                    (dir / "x.exr").string(),
+                                0, "", dir);
+    EXPECT_EQ(s.code, 5) << s.stderr_;
+    EXPECT_EQ(s.error, "error: time limit of 1 reached; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"endless.pov"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+TEST(PromptStop, SigtermEndsAnIncludeHeavyYamlLoad) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "yaml_term");
+    const fs::path scene = include_heavy_yaml(dir);
+    const Stopped s =
+        run_glint("render " + scene.string() + " -o " + (dir / "x.exr").string(), SIGTERM, "", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"big.yaml", "heavy.yaml"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+TEST(PromptStop, SigtermEndsGlintCheck) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "check_term");
+    const fs::path scene = include_heavy_yaml(dir);
+    const Stopped s = run_glint("check " + scene.string(), SIGTERM, "", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(s.stderr_.find(": ok ("), std::string::npos) << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"big.yaml", "heavy.yaml"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+// One 32×32 tile of 16384 spp (about 12 s on one thread): before sample-granular polling it
+// always finished and wrote its output (exit 0).
+TEST(PromptStop, SigtermStopsWithinASingleTileOf16384Spp) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "tile_term");
+    const Stopped s = run_glint("render " + k_glass +
+                                    " --width 32 --height 32 --spp 16384 --threads 1 "
+                                    "--progress none -o " +
+                                    (dir / "x.exr").string(),
+                                SIGTERM, "info: rendering", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+// SIGUSR1 inside the only tile: the checkpoint records no finished tile (the interrupted one is
+// not claimed), and --resume renders the frame to the same bits as an uninterrupted render.
+// 8×8 pixels keep the two complete renders short.
+TEST(PromptStop, Sigusr1WithinATileCheckpointsAndResumesToTheSameBits) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "tile_usr1");
+    const std::string common =
+        "render " + k_glass + " --width 8 --height 8 --spp 16384 --threads 1 --progress none ";
+    const std::string out = (dir / "r.exr").string();
+    const Stopped s = run_glint(common + "-o " + out, SIGUSR1, "info: rendering", dir);
+    EXPECT_EQ(s.code, 75) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by SIGUSR1: checkpoint " + out +
+                           ".checkpoint.exr written; rerun with --resume to continue")
+        << s.stderr_;
+    EXPECT_FALSE(fs::exists(out));
+    ASSERT_TRUE(fs::exists(out + ".checkpoint.exr"));
+    ASSERT_EQ(run_glint(common + "--resume -o " + out, 0, "", dir).code, 0);
+    EXPECT_FALSE(fs::exists(out + ".checkpoint.exr"));
+    ASSERT_EQ(run_glint(common + "-o " + (dir / "ref.exr").string(), 0, "", dir).code, 0);
+    const Film a = read_linear_image(out, GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "ref.exr").string(), GLINT_OCIO_CONFIG);
+    EXPECT_EQ(a.width, 8);
+    EXPECT_TRUE(a.rgb == b.rgb);
+    fs::remove_all(dir);
+}
