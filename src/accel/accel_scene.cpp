@@ -130,8 +130,15 @@ struct AccelScene::Impl {
                 rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                         3 * sizeof(unsigned), mesh.indices.size() / 3));
             check("allocating a mesh");
-            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+                // A stop is looked at every 2^20 vertices of a large mesh's copy.
+                if ((v & 0xfffff) == 0xfffff && stop && stop->stopped()) {
+                    rtcReleaseGeometry(g);
+                    rtcReleaseScene(scene);
+                    throw Error(ErrorKind::interrupted, k_stop_message);
+                }
                 for (int k = 0; k < 3; ++k) vertices[3 * v + k] = mesh.vertices[v][k];
+            }
             for (std::size_t k = 0; k < mesh.indices.size(); ++k) indices[k] = mesh.indices[k];
             rtcSetGeometryMask(g, accel::mesh_mask(mesh.transmissive, mesh.visibility));
             if (mesh.transmissive)

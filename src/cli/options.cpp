@@ -138,10 +138,12 @@ Render farm:
   --resume              continue a frame from its checkpoint (written on SIGUSR1, exit 75)
   --time-limit T        stop cleanly with exit 5 after T (90, 90s, 15m, 2h), before a
                         scheduler's own limit kills the job
-  --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G)
+  --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G),
+                        or before an allocation (Embree's, a glTF import) would exceed it
   Threads default to SLURM_CPUS_PER_TASK, else the CPU affinity mask. SIGTERM/SIGINT stop
-  within a tile, write nothing of that frame and exit 143/130; a frame already rendered is
-  written in full first.
+  any stage (load, check, build) and the render within a sample, write nothing of that frame
+  and exit 143/130; a frame already rendered is written in full first. The limits hold from
+  the start of the process.
 
 Image comparison (glint diff):
   --threshold T         a pixel differs when a channel differs by more than T (1e-3)

@@ -56,11 +56,13 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
     scene.input_files.push_back(fs::weakly_canonical(path, ec).string());
     GltfAsset asset;
     if (ctx.stop) {
-        // The importer reads the file whole and decodes its accessors into arrays of about the
-        // same size again: twice the file is asked of --max-memory before it starts.
+        // The importer reads the file whole, decodes its accessors and validation keeps the
+        // mesh in double: a 180 MB .glb of 10 M triangles peaked at 821 MB (4.6 times the file,
+        // `glint check`, /usr/bin/time -f %M), so five times the file is asked of --max-memory
+        // before the import starts.
         ctx.stop->check();
         const auto size = fs::file_size(path, ec);
-        if (!ec) ctx.stop->reserve(2 * static_cast<long long>(size));
+        if (!ec) ctx.stop->reserve(5 * static_cast<long long>(size));
     }
     try {
         asset = import_gltf(path.string());
