@@ -213,11 +213,11 @@ TEST(PromptStop, SigtermStopsWithinASingleTileOf16384Spp) {
 
 // SIGUSR1 inside the only tile: the checkpoint records no finished tile (the interrupted one is
 // not claimed), and --resume renders the frame to the same bits as an uninterrupted render.
-// 8×8 pixels keep the two complete renders short.
+// 4×4 pixels of 4096 spp (under a second) keep the two complete renders short.
 TEST(PromptStop, Sigusr1WithinATileCheckpointsAndResumesToTheSameBits) {
     const fs::path dir = test::scratch_dir("glint_stop_", "tile_usr1");
     const std::string common =
-        "render " + k_glass + " --width 8 --height 8 --spp 16384 --threads 1 --progress none ";
+        "render " + k_glass + " --width 4 --height 4 --spp 4096 --threads 1 --progress none ";
     const std::string out = (dir / "r.exr").string();
     const Stopped s = run_glint(common + "-o " + out, SIGUSR1, "info: rendering", dir);
     EXPECT_EQ(s.code, 75) << s.stderr_;
@@ -231,7 +231,7 @@ TEST(PromptStop, Sigusr1WithinATileCheckpointsAndResumesToTheSameBits) {
     ASSERT_EQ(run_glint(common + "-o " + (dir / "ref.exr").string(), 0, "", dir).code, 0);
     const Film a = read_linear_image(out, GLINT_OCIO_CONFIG);
     const Film b = read_linear_image((dir / "ref.exr").string(), GLINT_OCIO_CONFIG);
-    EXPECT_EQ(a.width, 8);
+    EXPECT_EQ(a.width, 4);
     EXPECT_TRUE(a.rgb == b.rgb);
     fs::remove_all(dir);
 }
