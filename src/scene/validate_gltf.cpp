@@ -130,6 +130,15 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
             shared = &it->second;
     GltfAsset asset;
     if (!shared) {
+        if (ctx.stop) {
+            // The importer reads the file whole, decodes its accessors and validation keeps the
+            // mesh in double: a 180 MB .glb of 10 M triangles peaked at 821 MB (4.6 times the
+            // file, `glint check`, /usr/bin/time -f %M), so five times the file is asked of
+            // --max-memory before the import starts.
+            ctx.stop->check();
+            const auto size = fs::file_size(path, ec);
+            if (!ec) ctx.stop->reserve(5 * static_cast<long long>(size));
+        }
         try {
             asset = import_gltf(path.string());
         } catch (const Error& e) {
@@ -137,6 +146,7 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
             for (const Diagnostic& diag : e.diagnostics()) d.error(diag.loc, diag.message);
             return;
         }
+        if (ctx.stop) ctx.stop->check();
     }
     if (!shared) {
         // Its buffers and images are inputs too (the .gltf itself is already listed).

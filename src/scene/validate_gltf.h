@@ -44,6 +44,7 @@ struct GltfContext {
     // The import warnings already logged: a file placed N times warns once, not N times.
     std::set<std::string>* logged = nullptr;
     GltfPlacements* placements = nullptr; // shared imports of files placed more than once
+    const StopToken* stop = nullptr;       // polled around each import (core/stop.h)
 };
 
 // `placement` is the shape's `transform` (already read). Missing files throw Error(missing_file);
