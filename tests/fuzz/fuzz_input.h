@@ -4,14 +4,19 @@
 // on it. glint::Error is the loader's documented answer to bad input; anything else escaping
 // (std::bad_alloc, std::out_of_range, a crash, a sanitizer report) is a finding.
 #include "glint/core/error.h"
+#include "glint/core/stop.h"
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <unistd.h>
 
 namespace glint::fuzz {
@@ -33,6 +38,39 @@ inline std::string write_input(const std::uint8_t* data, std::size_t size, const
         .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     return path;
 }
+
+// A StopToken that fires after `seconds`, as the CLI's --time-limit does: a scene that never
+// ends (POV-Ray's #while is a loop of the scene's own choosing) is stopped the documented way,
+// Error(interrupted), not counted as a finding; an input that ignores the stop still reaches
+// libFuzzer's -timeout.
+class Deadline {
+  public:
+    explicit Deadline(double seconds)
+        : m_token(m_cancel, m_limit, 0), m_timer([this, seconds] {
+              std::unique_lock<std::mutex> lock(m_mutex);
+              if (!m_done_cv.wait_for(lock, std::chrono::duration<double>(seconds),
+                                      [this] { return m_done; }))
+                  m_cancel.store(true);
+          }) {}
+    ~Deadline() {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_done = true;
+        }
+        m_done_cv.notify_one();
+        m_timer.join();
+    }
+    const StopToken* token() const { return &m_token; }
+
+  private:
+    std::atomic<bool> m_cancel{false};
+    std::atomic<int> m_limit{0};
+    StopToken m_token;
+    std::mutex m_mutex;
+    std::condition_variable m_done_cv;
+    bool m_done = false;
+    std::thread m_timer;
+};
 
 // Runs `load` and accepts only a normal return or glint::Error.
 template <typename Load> void expect_only_glint_errors(Load&& load) {

@@ -13,7 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     glint::PovOptions options;
     options.width = 8;
     options.height = 6;
-    glint::fuzz::expect_only_glint_errors(
-        [&] { (void)glint::load_scene(path, {}, registry, 0.0, nullptr, nullptr, "", options); });
+    const glint::fuzz::Deadline deadline(5.0);
+    glint::fuzz::expect_only_glint_errors([&] {
+        (void)glint::load_scene(path, {}, registry, 0.0, nullptr, nullptr, "", options,
+                                deadline.token());
+    });
     return 0;
 }

@@ -9,6 +9,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const glint::PluginRegistry registry(glint::default_plugin_dirs());
     const std::string path = glint::fuzz::write_input(data, size, ".yaml");
-    glint::fuzz::expect_only_glint_errors([&] { (void)glint::load_scene(path, {}, registry); });
+    const glint::fuzz::Deadline deadline(5.0);
+    glint::fuzz::expect_only_glint_errors([&] {
+        (void)glint::load_scene(path, {}, registry, 0.0, nullptr, nullptr, "", {},
+                                deadline.token());
+    });
     return 0;
 }
