@@ -57,10 +57,7 @@ if(GLINT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GLINT_SANITIZE)
-  # -O1, as the sanitizers' own documentation suggests for usable speed: the suite under ASan
-  # runs much faster than at -O0, and the reports keep their line numbers
-  # (-fno-omit-frame-pointer; no inlining across files at -O1).
-  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
