@@ -6,6 +6,7 @@
 #include "../unit/test_scene.h"
 #include "glint/image/colour_config.h"
 #include "glint/image/output.h"
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -102,20 +103,11 @@ Film render_with(const std::string& yaml, const std::string& config) {
     return render(*scene, RenderOptions{}).film;
 }
 
-struct CliRun {
-    int exit_code = -1;
-    std::string output; // stdout and stderr
-};
+using CliRun = glint::test::CliOutput;
 
+// `glint ARGS`: its stdout and stderr together, and the exit code.
 CliRun run_glint(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    char buf[4096];
-    while (pipe && std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-    const int status = pipe ? ::pclose(pipe) : -1;
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return glint::test::run_capturing_stdout(glint::test::glint_command() + args + " 2>&1");
 }
 
 // IEC 61966-2-1 §5.2 sRGB encoding of a linear value (clipped to [0, 1]).

@@ -4,6 +4,7 @@
 #include "../unit/gltf_builder.h"
 #include "../unit/pbr_reference.h"
 #include "../unit/test_scene.h"
+#include "run_glint.h"
 
 #include <gtest/gtest.h>
 
@@ -60,20 +61,11 @@ void add_light(test::GltfBuilder& b, const std::string& type, double intensity,
     b.use_extension("KHR_lights_punctual");
 }
 
-struct CliRun {
-    int exit_code = -1;
-    std::string output; // stdout and stderr
-};
+using CliRun = glint::test::CliOutput;
 
+// `glint ARGS`: its stdout and stderr together, and the exit code.
 CliRun run_glint(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    char buf[4096];
-    while (pipe && std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-    const int status = pipe ? ::pclose(pipe) : -1;
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return glint::test::run_capturing_stdout(glint::test::glint_command() + args + " 2>&1");
 }
 
 constexpr const char* k_no_ambient = "integrator: {ambient: 0}\n";

@@ -4,6 +4,7 @@
 // many times (docs/gltf.md "Placed many times"): one mesh, instances, the same pixels as copies.
 #include "../unit/gltf_builder.h"
 #include "../unit/test_scene.h"
+#include "run_glint.h"
 
 #include <gtest/gtest.h>
 
@@ -29,20 +30,11 @@ fs::path temp_dir(const std::string& name) {
     return dir;
 }
 
-struct CliRun {
-    int exit_code = -1;
-    std::string output; // stdout and stderr
-};
+using CliRun = glint::test::CliOutput;
 
+// `glint ARGS`: its stdout and stderr together, and the exit code.
 CliRun run_glint(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    char buf[4096];
-    while (pipe && std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-    const int status = pipe ? ::pclose(pipe) : -1;
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    return r;
+    return glint::test::run_capturing_stdout(glint::test::glint_command() + args + " 2>&1");
 }
 
 struct Rgba {
