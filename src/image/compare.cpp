@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -18,9 +20,15 @@ namespace glint {
 
 namespace {
 
+// By its name or, whatever it is called, by OpenEXR's magic number ("OpenEXR File Layout"):
+// an EXR goes through glint's reader, which checks the header before OpenEXR allocates what it
+// claims (exr_file.cpp), not through OpenImageIO's.
 bool is_exr(const std::string& path) {
     const std::string ext = std::filesystem::path(path).extension().string();
-    return ext == ".exr" || ext == ".EXR";
+    if (ext == ".exr" || ext == ".EXR") return true;
+    char magic[4] = {};
+    std::ifstream in(path, std::ios::binary);
+    return in.read(magic, 4) && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
 }
 
 } // namespace

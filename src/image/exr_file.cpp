@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <stdexcept>
 #include <type_traits>
 #include <unistd.h>
@@ -335,6 +336,22 @@ struct PartClaims {
     std::size_t channels = 0; // entries of the channel list
 };
 
+// The size of an attribute value of a fixed-size type ("OpenEXR File Layout", Attribute Data
+// Types), or -1 for the types whose values vary (string, chlist, preview, vectors, opaque ones).
+int fixed_size_of(const std::string& type) {
+    static const std::map<std::string, int> sizes = {
+        {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+        {"compression", 1}, {"double", 8},   {"envmap", 1},
+        {"float", 4},       {"int", 4},      {"keycode", 28},
+        {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+        {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+        {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+        {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+        {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
+    const auto it = sizes.find(type);
+    return it == sizes.end() ? -1 : it->second;
+}
+
 // A window's pixel count without overflow (OpenEXR windows are inclusive int boxes).
 long long pixels_of(const Box2i& b) {
     const long long w = static_cast<long long>(b.max.x) - b.min.x + 1;
@@ -409,6 +426,14 @@ void check_header(const std::string& path) {
                             "image \"" + path + "\": cannot be read (attribute \"" + name +
                                 "\" claims " + std::to_string(size) + " bytes; the file has " +
                                 std::to_string(left) + " left)");
+            // A type of fixed size must have that size: OpenEXR reads the type's own size and
+            // goes on from there, so a wrong one made it parse the value as further attributes
+            // (found by fuzz_exr: a box2i of 528 bytes cost 11.7 s and 1.9 GB).
+            if (const int fixed = fixed_size_of(type); fixed >= 0 && size != fixed)
+                throw Error(ErrorKind::scene,
+                            "image \"" + path + "\": cannot be read (attribute \"" + name +
+                                "\" of type " + type + " has " + std::to_string(size) +
+                                " bytes, not " + std::to_string(fixed) + ")");
             std::vector<char> value(static_cast<std::size_t>(size));
             if (!in.read(value.data(), size)) return;
             if (type == "box2i" && size == 16 &&

@@ -119,3 +119,21 @@ TEST(ExrHostile, AWindowBeyondTheImageLimitIsRefused) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(ExrHostile, AFixedSizeAttributeOfAnotherSizeIsRefused) {
+    // OpenEXR reads a box2i's 16 bytes and parses what follows as further attributes; a size of
+    // 528 made it take 9.4 s and 1.8 GB (found by fuzz_exr).
+    fs::path bad;
+    const Cli r = diff_patched(
+        "fixed",
+        [](std::vector<char>& b) { put_int(b, size_field_of(b, "displayWindow", "box2i"), 528); },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (attribute \"displayWindow\" of type box2i "
+                                 "has 528 bytes, not 16)\n");
+}
+
+} // namespace
