@@ -447,10 +447,19 @@ void check_header(const std::string& path) {
             } else if (type == "compression" && size == 1) {
                 part.compression = static_cast<unsigned char>(value[0]);
             } else if (type == "chlist") {
-                for (std::size_t i = 0; i < value.size() && value[i] != '\0'; ++part.channels) {
+                std::size_t i = 0;
+                for (; i < value.size() && value[i] != '\0'; ++part.channels) {
                     while (i < value.size() && value[i] != '\0') ++i; // the name
                     i += 1 + 16; // its terminator; type, linear, reserved, x and y sampling
                 }
+                // OpenEXR reads a channel list up to its empty name, whatever its size says, and
+                // goes on from there: the two must agree, or it parses the rest differently
+                // from this walk (found by fuzz_exr: 16 s for a 456-byte file).
+                if (i + 1 != value.size())
+                    throw Error(ErrorKind::scene,
+                                "image \"" + path + "\": cannot be read (attribute \"" + name +
+                                    "\": its channel list does not end at its size, " +
+                                    std::to_string(size) + " bytes)");
             }
         }
         if (empty) return; // the empty header ending a multi-part list
