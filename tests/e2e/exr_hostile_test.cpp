@@ -24,6 +24,14 @@ using glint::test::Cli;
 using glint::test::glint_command;
 using glint::test::run_glint_command;
 
+// The 400 MB cap; not under AddressSanitizer, whose shadow memory needs far more address space
+// (the messages are checked there all the same).
+#if defined(__SANITIZE_ADDRESS__)
+const std::string k_memory_cap;
+#else
+const std::string k_memory_cap = "ulimit -v 400000; ";
+#endif
+
 std::vector<char> read_bytes(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -59,8 +67,8 @@ Cli diff_patched(const std::string& name, void (*patch)(std::vector<char>&), fs:
     std::vector<char> bytes = read_bytes(good);
     patch(bytes);
     write_bytes(bad, bytes);
-    return run_glint_command("ulimit -v 400000; " + glint_command() + "diff '" + bad.string() +
-                             "' '" + good.string() + "'");
+    return run_glint_command(k_memory_cap + glint_command() + "diff '" + bad.string() + "' '" +
+                             good.string() + "'");
 }
 
 TEST(ExrHostile, AnAttributeLargerThanTheFileIsRefusedBeforeItIsRead) {
