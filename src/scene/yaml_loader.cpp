@@ -3,6 +3,7 @@
 
 #include "fast_lists.h"
 #include "yaml_aliases.h"
+#include "yaml_to_ir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,75 +20,6 @@ namespace {
 SourceLoc loc_of(const YAML::Mark& mark, const std::string& file) {
     // yaml-cpp counts from 0; editors and compilers count from 1.
     return SourceLoc{file, mark.line + 1, mark.column + 1};
-}
-
-// The same for text whose fast lists were cut out (fast_lists.h): where it is in the file.
-SourceLoc loc_of(const YAML::Mark& mark, const std::string& file, const FastLists& fast) {
-    const auto [line, column] = fast.locate(mark.line + 1, mark.column + 1);
-    return SourceLoc{file, line, column};
-}
-
-// README "Limits": maps and lists nested deeper than this are refused before the IR is built
-// (every later stage walks the IR recursively; real scenes nest about 8 levels).
-constexpr int k_max_nesting = 256;
-
-ir::NodePtr convert(const YAML::Node& yaml, const std::string& file, Diagnostics& diagnostics,
-                    FastLists& fast, int depth = 0) {
-    auto node = std::make_shared<ir::Node>();
-    node->loc = loc_of(yaml.Mark(), file, fast);
-    if (depth > k_max_nesting && (yaml.IsMap() || yaml.IsSequence()))
-        throw Error(ErrorKind::scene, node->loc,
-                    "nesting: maps and lists nested deeper than " + std::to_string(k_max_nesting) +
-                        " levels (a limit, see the README's \"Limits\")");
-    switch (yaml.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-        node->kind = ir::NodeKind::null;
-        break;
-    case YAML::NodeType::Scalar:
-        node->kind = ir::NodeKind::scalar;
-        node->scalar = yaml.Scalar();
-        node->quoted = yaml.Tag() == "!"; // yaml-cpp tags quoted scalars with the non-specific "!"
-        break;
-    case YAML::NodeType::Sequence:
-        node->kind = ir::NodeKind::sequence;
-        for (const YAML::Node& item : yaml)
-            node->items.push_back(convert(item, file, diagnostics, fast, depth + 1));
-        break;
-    case YAML::NodeType::Map:
-        node->kind = ir::NodeKind::map;
-        for (const auto& pair : yaml) {
-            ir::MapEntry entry;
-            entry.key_loc = loc_of(pair.first.Mark(), file, fast);
-            if (!pair.first.IsScalar()) {
-                diagnostics.error(entry.key_loc,
-                                  "map key: must be a plain name (got a " +
-                                      std::string(pair.first.IsMap() ? "map" : "list") + ")");
-                continue;
-            }
-            entry.key = pair.first.Scalar();
-            if (const ir::MapEntry* earlier = node->find(entry.key)) {
-                diagnostics.error(entry.key_loc, "key \"" + entry.key +
-                                                     "\": duplicate (first written at " +
-                                                     earlier->key_loc.to_string() + ")");
-                continue;
-            }
-            entry.value = convert(pair.second, file, diagnostics, fast, depth + 1);
-            // A fast list (fast_lists.h) blanked in the text: its numbers belong here.
-            if ((entry.key == "centers" || entry.key == "radii") && pair.second.IsSequence() &&
-                pair.second.size() == 0 && !fast.at.empty()) {
-                const SourceLoc at = entry.value->loc;
-                auto it = fast.at.find({at.line, at.column});
-                if (it != fast.at.end()) {
-                    entry.value->scalar = std::move(it->second); // fast_lists.h: packed
-                    ++fast.used;
-                }
-            }
-            node->entries.push_back(std::move(entry));
-        }
-        break;
-    }
-    return node;
 }
 
 std::string read_file(const std::string& path, const SourceLoc& requested_at, bool included) {
@@ -205,8 +137,8 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
         const auto size = std::filesystem::file_size(resolved, ec);
         if (!ec) state.stop->reserve(static_cast<long long>(size));
     }
-    ir::NodePtr document =
-        parse_yaml_text(read_file(path.string(), requested_at, !stack.empty()), path.string());
+    ir::NodePtr document = parse_yaml_text(read_file(path.string(), requested_at, !stack.empty()),
+                                           path.string(), state.stop);
     if (state.stop) state.stop->check();
     if (document->kind == ir::NodeKind::scalar && stack.empty())
         // Not echoed: a file that is no scene at all may hold anything.
@@ -267,7 +199,8 @@ ir::NodePtr load_recursive(const std::filesystem::path& path, const SourceLoc& r
 
 } // namespace
 
-ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name) {
+ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name,
+                            const StopToken* stop) {
     check_alias_expansion(text, file_name);
     FastLists fast;
     const std::string blanked = take_fast_lists(text, fast);
@@ -277,17 +210,15 @@ ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_nam
         if (!use_fast && fast.at.empty()) break;
         FastLists none;
         FastLists& lists = use_fast ? fast : none;
-        YAML::Node root;
+        Diagnostics diagnostics;
+        ir::NodePtr node;
         try {
-            root = YAML::Load(use_fast ? blanked : text);
+            node = yaml_to_ir(use_fast ? blanked : text, file_name, lists, diagnostics, stop);
         } catch (const YAML::Exception& e) {
             if (use_fast && !fast.at.empty()) continue;
             throw Error(ErrorKind::scene, loc_of(e.mark, file_name), "syntax: " + e.msg);
         }
-        Diagnostics diagnostics;
-        ir::NodePtr node = convert(root, file_name, diagnostics, lists);
         if (use_fast && fast.used != fast.at.size()) continue;
-        if (root.IsNull()) node->loc = SourceLoc{file_name, 1, 1};
         diagnostics.throw_if_any();
         return node;
     }

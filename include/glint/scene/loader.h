@@ -9,8 +9,10 @@
 
 namespace glint {
 
-// Parses one YAML/JSON text; `file_name` is used for locations only.
-ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name);
+// Parses one YAML/JSON text; `file_name` is used for locations only. `stop` (if given) is
+// polled while the text is parsed (core/stop.h).
+ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_name,
+                            const StopToken* stop = nullptr);
 
 // Loads a scene file and its includes. Throws Error(missing_file) when a file cannot be read and
 // Error(scene) for syntax errors, conflicting includes and the limits of the README's "Limits"
