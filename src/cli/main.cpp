@@ -107,10 +107,32 @@ int run_convert(const Options& o, StderrLogger& log) {
     return k_exit_ok;
 }
 
-int run_export_pov(const Options& o, StderrLogger& log) {
+// The Error(interrupted) a stage throws when the StopToken stops it (glint/core/stop.h).
+bool is_stop(const Error& e) {
+    return e.kind() == ErrorKind::interrupted && e.diagnostics().size() == 1 &&
+           e.diagnostics().front().message == k_stop_message;
+}
+
+// A command that writes one file at its end (export-pov, import-pov): a signal during its load
+// stops it with the signal's message and code (128 + n), as it stops a render's load.
+template <class Stage> auto unless_signalled(const SignalState& signals, Stage&& stage) {
+    try {
+        return stage();
+    } catch (const Error& e) {
+        if (!is_stop(e)) throw;
+        throw Error(ErrorKind::interrupted, "interrupted by signal " +
+                                                std::to_string(signals.signal.load()) +
+                                                "; no output written");
+    }
+}
+
+int run_export_pov(const Options& o, StderrLogger& log, SignalState& signals) {
     PluginRegistry registry(default_plugin_dirs());
-    SceneDesc scene =
-        load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov);
+    const StopToken stop(signals.cancel, signals.limit, 0);
+    SceneDesc scene = unless_signalled(signals, [&] {
+        return load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov,
+                          &stop);
+    });
     refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);
     // POV-Ray has no colour management: it gets the rendering-space values glint renders with.
     SceneColours colours(find_ocio_config(o));
@@ -128,17 +150,24 @@ int run_export_pov(const Options& o, StderrLogger& log) {
 
 // The .pov scene as YAML: read, overridden and validated exactly as `glint render` would, so
 // the file written is a scene glint accepts (docs/povray-import.md "import-pov").
-int run_import_pov(const Options& o, StderrLogger& log) {
+int run_import_pov(const Options& o, StderrLogger& log, SignalState& signals) {
     if (!is_pov_file(o.scene))
         throw Error(ErrorKind::scene, "import-pov: \"" + o.scene + "\" is not a .pov file");
     if (o.outputs.size() != 1)
         throw Error(ErrorKind::scene, "usage: glint import-pov SCENE.pov -o SCENE.yaml");
     std::vector<std::string> inputs;
-    ir::NodePtr document = load_pov_file(o.scene, o.pov, &log, nullptr, &inputs);
+    const StopToken stop(signals.cancel, signals.limit, 0);
+    PovOptions pov = o.pov;
+    pov.stop = &stop;
+    ir::NodePtr document = unless_signalled(
+        signals, [&] { return load_pov_file(o.scene, pov, &log, nullptr, &inputs); });
     refuse_outputs_naming_inputs(inputs, o.outputs, "", {}, false);
     for (const std::string& assignment : o.overrides) apply_override(*document, assignment);
     PluginRegistry registry(default_plugin_dirs());
-    (void)validate_scene(*document, registry, ValidateOptions{&log, false});
+    unless_signalled(signals, [&] {
+        (void)validate_scene(*document, registry, ValidateOptions{&log, false, &stop});
+        return 0;
+    });
     write_text_atomically(o.outputs[0], "# Imported by glint " GLINT_VERSION_STRING " from " +
                                             o.scene + " (glint import-pov)\n" +
                                             ir_to_yaml(*document));
@@ -243,13 +272,18 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     };
     int current_frame = o.frame.value_or(0);
     auto limit_error = [&]() {
-        return Error(ErrorKind::resource, signals.limit.load() == static_cast<int>(StopLimit::time)
-                                              ? "time limit of " + o.time_limit + " reached; " +
-                                                    what_was_written(current_frame)
-                                              : "memory limit of " + o.max_memory +
-                                                    " exceeded (peak " +
-                                                    std::to_string(peak_memory_bytes() >> 20) +
-                                                    " MiB); " + what_was_written(current_frame));
+        if (signals.limit.load() == static_cast<int>(StopLimit::time))
+            return Error(ErrorKind::resource, "time limit of " + o.time_limit + " reached; " +
+                                                  what_was_written(current_frame));
+        // The watchdog stops a process whose peak passed the limit; a stage stops earlier when
+        // what it is about to allocate would pass it (StopToken::reserve, Embree's monitor).
+        const long long peak = peak_memory_bytes();
+        const std::string why = peak > memory_limit
+                                    ? " exceeded (peak " + std::to_string(peak >> 20) + " MiB)"
+                                    : " would be exceeded by the next allocation (peak " +
+                                          std::to_string(peak >> 20) + " MiB so far)";
+        return Error(ErrorKind::resource, "memory limit of " + o.max_memory + why + "; " +
+                                              what_was_written(current_frame));
     };
     // A stage that stopped (load, validation, build: they throw k_stop_message) gets the CLI's
     // message: the limit's, or the signal's. Before any pixel of the frame exists, SIGUSR1 has
@@ -258,9 +292,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         try {
             return stage();
         } catch (const Error& e) {
-            if (e.kind() != ErrorKind::interrupted || e.diagnostics().size() != 1 ||
-                e.diagnostics().front().message != k_stop_message)
-                throw;
+            if (!is_stop(e)) throw;
             if (signals.limit.load() != 0) throw limit_error();
             const int sig = signals.signal.load();
             if (sig == SIGUSR1)
@@ -304,10 +336,16 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                                               std::to_string(py) + " is outside the " +
                                               std::to_string(scene.image.width) + "x" +
                                               std::to_string(scene.image.height) + " image");
-        auto render_scene = build_render_scene(scene, registry, accel_options_for(scene.quality),
-                                               find_ocio_config(o));
+        AccelOptions accel = accel_options_for(scene.quality);
+        accel.stop = &stop;
         RenderStats stats;
-        Color c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats);
+        Color c;
+        staged([&] {
+            auto render_scene = build_render_scene(scene, registry, accel, find_ocio_config(o));
+            c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats, stop.flag());
+            stop.check(); // a stopped pixel is partial: never printed
+            return 0;
+        });
         Film one(1, 1); // the value an output would hold
         one.set_pixel(0, 0, c);
         decode_working_space(one, scene.image);
@@ -665,9 +703,9 @@ int main(int argc, char** argv) {
         case Command::diff:
             return run_diff(o, find_ocio_config(o), log);
         case Command::export_pov:
-            return run_export_pov(o, log);
+            return run_export_pov(o, log, signals);
         case Command::import_pov:
-            return run_import_pov(o, log);
+            return run_import_pov(o, log, signals);
         case Command::convert:
             return run_convert(o, log);
         case Command::merge:

@@ -40,15 +40,35 @@ struct ZeroArea {
 };
 using ZeroAreaTally = std::map<std::string, ZeroArea>;
 
+// Polls the stop once per 2^20 units of work (triangles, vertices, spheres), so that baking a
+// 10 M-triangle mesh (about a second) still ends within milliseconds of a stop (issue 17,
+// "stops are prompt everywhere"); a relaxed load per million units costs nothing measurable.
+class WorkPoll {
+  public:
+    explicit WorkPoll(const StopToken* stop) : m_stop(stop) {}
+    void done(std::size_t units = 1) {
+        m_units += units;
+        if (m_units < k_every) return;
+        m_units = 0;
+        if (m_stop) m_stop->check();
+    }
+
+  private:
+    static constexpr std::size_t k_every = std::size_t{1} << 20;
+    const StopToken* m_stop;
+    std::size_t m_units = 0;
+};
+
 // The triangles without the degenerate ones. A polygon's own triangulation can end with a
 // zero-area ear when vertices lie on one edge (a square with an edge midpoint), which is dropped
 // without a word since the outline itself is fine; a mesh's are counted in `tally`.
 std::vector<std::uint32_t> proper_triangles(const ShapeDesc& shape, const std::string& key,
-                                            ZeroAreaTally& tally) {
+                                            ZeroAreaTally& tally, WorkPoll& poll) {
     std::vector<std::uint32_t> out;
     std::size_t skipped = 0;
     const std::size_t count = shape.indices.size() / 3;
     for (std::size_t i = 0; i < count; ++i) {
+        poll.done();
         const std::uint32_t* tri = &shape.indices[3 * i];
         if (is_degenerate(shape.vertices, tri)) {
             ++skipped;
@@ -104,7 +124,7 @@ void zero_area_warning(const ZeroAreaTally& tally, std::vector<std::string>& war
 // Returns false when the shape needs an instance instead (a sphere under a non-similarity
 // transform is an ellipsoid, which only its own object space can describe).
 bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_render,
-               const std::string& key, ZeroAreaTally& zero_area) {
+               const std::string& key, ZeroAreaTally& zero_area, WorkPoll& poll) {
     const Mat4d normal_matrix = object_to_render.inverse();
     switch (shape.kind) {
     case ShapeKind::sphere: {
@@ -118,6 +138,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
             if (set.spheres.capacity() < need) // geometric growth: many small arrays stay linear
                 set.spheres.reserve(std::max(need, 2 * set.spheres.capacity()));
             for (std::size_t i = 0; i < shape.vertices.size(); ++i) {
+                poll.done();
                 set.spheres.push_back(
                     SphereRecord{transform_point(object_to_render, shape.vertices[i]),
                                  shape.uvs[i] * scale, shape.material});
@@ -146,12 +167,18 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         SubdividedMesh refined;
         if (shape.subdivision) refined = subdivide(shape.vertices, shape.uvs, *shape.subdivision);
         const bool sub = shape.subdivision.has_value();
-        mesh.indices = sub ? std::move(refined.indices) : proper_triangles(shape, key, zero_area);
+        mesh.indices =
+            sub ? std::move(refined.indices) : proper_triangles(shape, key, zero_area, poll);
         if (mesh.indices.empty()) return true; // nothing left to hit
-        for (const Vec3d& v : sub ? refined.positions : shape.vertices)
+        for (const Vec3d& v : sub ? refined.positions : shape.vertices) {
+            poll.done();
             mesh.vertices.push_back(to_float(transform_point(object_to_render, v)));
-        for (const Vec3d& n : sub ? refined.normals : shape.normals)
+        }
+        for (const Vec3d& n : sub ? refined.normals : shape.normals) {
+            poll.done();
             mesh.normals.push_back(to_float(transform_normal(normal_matrix, n).normalized()));
+        }
+        poll.done(sub ? refined.uvs.size() : shape.uvs.size());
         for (const double uv : sub ? refined.uvs : shape.uvs)
             mesh.uvs.push_back(static_cast<float>(uv));
         if (!sub)
@@ -212,9 +239,11 @@ void check_precision(const ShapeDesc& shape, const Mat4d& to_render,
 
 } // namespace
 
-RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin) {
+RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin,
+                                     const StopToken* stop) {
     RenderGeometry out;
     ZeroAreaTally zero_area;
+    WorkPoll poll(stop);
     // One prototype, in object space, per definition and the material and visibility that its
     // instances give it: instances that differ in neither share one Embree scene, and a
     // definition no instance places costs nothing.
@@ -233,7 +262,7 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
             // Validation rejected spheres that a definition's transform would make ellipsoids.
             add_baked(proto, shape, shape.transform,
                       "d" + std::to_string(instance.definition) + "/" + std::to_string(j),
-                      zero_area);
+                      zero_area, poll);
         }
         const auto index = static_cast<std::uint32_t>(out.prototypes.size());
         out.prototypes.push_back(std::move(proto));
@@ -251,6 +280,7 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
     };
     for (std::size_t index = 0; index < scene.shapes.size(); ++index) {
         const ShapeDesc& shape = scene.shapes[index];
+        poll.done();
         const auto shape_index = static_cast<std::uint32_t>(index);
         const std::string key = "s" + std::to_string(index);
         const Mat4d to_render = render_transform(shape.transform, render_origin);
@@ -260,14 +290,14 @@ RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render
                                                    out.top.csgs.size()};
         if (shape.kind == ShapeKind::instance) {
             out.instances.push_back(InstanceRecord{prototype_for(shape), to_render, shape_index});
-        } else if (add_baked(out.top, shape, to_render, key, zero_area)) {
+        } else if (add_baked(out.top, shape, to_render, key, zero_area, poll)) {
             mark(counts, shape_index);
         } else {
             // A non-uniformly scaled sphere: its own prototype, placed by an instance.
             GeometrySet proto;
             ShapeDesc local = shape;
             local.transform = Mat4d();
-            add_baked(proto, local, local.transform, key, zero_area);
+            add_baked(proto, local, local.transform, key, zero_area, poll);
             out.instances.push_back(InstanceRecord{
                 static_cast<std::uint32_t>(out.prototypes.size()), to_render, shape_index});
             out.prototypes.push_back(std::move(proto));
@@ -328,7 +358,7 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
                                             shape.indices.size() * sizeof(shape.indices[0]));
         options.stop->reserve(bytes);
     }
-    RenderGeometry geometry = build_render_geometry(scene, rs->render_origin);
+    RenderGeometry geometry = build_render_geometry(scene, rs->render_origin, options.stop);
     auto mark = [&](GeometrySet& set) {
         auto transmits = [&](std::uint32_t m) { return rs->materials[m]->transmits(); };
         // Only shapes whose material reads uv compute it at every hit.

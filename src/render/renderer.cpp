@@ -26,9 +26,10 @@ void enable_ftz_daz() {
 
 } // namespace
 
-Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats) {
+Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats,
+                   const std::atomic<bool>* cancel) {
     enable_ftz_daz();
-    return PixelEstimator(scene, seed).pixel(x, y, stats);
+    return PixelEstimator(scene, seed, cancel).pixel(x, y, stats);
 }
 
 Region effective_region(const RenderScene& scene, const RenderOptions& options) {

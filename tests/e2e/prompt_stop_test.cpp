@@ -121,6 +121,19 @@ fs::path include_heavy_yaml(const fs::path& dir) {
     return top;
 }
 
+// One pixel of 65536 spp lit by 2000 point lights: about 131 M shadow rays, tens of seconds
+// unless the pixel is stopped.
+fs::path many_lights_yaml(const fs::path& dir) {
+    const fs::path scene = dir / "lights.yaml";
+    std::ofstream out(scene);
+    out << "glint: 1\nimage: {resolution: [4, 4]}\n"
+           "camera: {position: [0, 0, -5], look_at: [0, 0, 0]}\n"
+           "shapes:\n  - {type: sphere, center: [0, 0, 0], radius: 1}\nlights:\n";
+    for (int i = 0; i < 2000; ++i)
+        out << "  - {type: point, position: [" << i * 0.001 << ", 5, -5], intensity: 0.0005}\n";
+    return scene;
+}
+
 // Only the log file of a run is allowed in the folder (and it is removed): no output, no
 // temporary, no checkpoint.
 std::vector<std::string> files_except(const fs::path& dir, const std::vector<std::string>& keep) {
@@ -233,5 +246,79 @@ TEST(PromptStop, Sigusr1WithinATileCheckpointsAndResumesToTheSameBits) {
     const Film b = read_linear_image((dir / "ref.exr").string(), GLINT_OCIO_CONFIG);
     EXPECT_EQ(a.width, 4);
     EXPECT_TRUE(a.rgb == b.rgb);
+    fs::remove_all(dir);
+}
+
+// export-pov and import-pov read the scene as render does, so a signal stops them as it stops a
+// render's load. Before they passed the stop on, the #while ran to the reader's step limit
+// (exit 2, "too many steps").
+TEST(PromptStop, SigtermEndsExportPovAndImportPov) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "export_term");
+    endless_pov(dir);
+    for (const std::string& command : {std::string("export-pov"), std::string("import-pov")}) {
+        const Stopped s = run_glint(command + " " + (dir / "endless.pov").string() + " -o " +
+                                        (dir / "x.out").string(),
+                                    SIGTERM, "", dir);
+        EXPECT_EQ(s.code, 143) << command << ": " << s.stderr_;
+        EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written")
+            << command << ": " << s.stderr_;
+        EXPECT_EQ(files_except(dir, {"endless.pov"}), std::vector<std::string>{}) << command;
+    }
+    fs::remove_all(dir);
+}
+
+// --pixel renders one pixel through the same estimator as a frame: a signal stops it within a
+// sample and nothing is printed. Before, the pixel ran to its end and printed (exit 0).
+TEST(PromptStop, SigtermStopsASinglePixelOf65536Spp) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "pixel_term");
+    const fs::path scene = many_lights_yaml(dir);
+    const Stopped s = run_glint("render " + scene.string() + " --pixel 2,2 --spp 65536", SIGTERM,
+                                "info: plugins loaded", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"lights.yaml"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+// --max-memory is asked before a scene file's text is read: a 48 MB file under a 40M limit is
+// refused before it is read, while the peak is still far below the limit, and the message says
+// so (it used to claim the limit was "exceeded" at a peak of a few MiB).
+TEST(PromptStop, MaxMemoryRefusesAFileBeforeReadingIt) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "memory_ahead");
+    const fs::path scene = dir / "large.yaml";
+    {
+        std::ofstream out(scene);
+        out << "glint: 1\n";
+        const std::string line(98, 'x');
+        for (int i = 0; i < 480'000; ++i) out << "# " << line << "\n";
+    }
+    const Stopped s = run_glint("check " + scene.string() + " --max-memory 40M", 0, "", dir);
+    EXPECT_EQ(s.code, 5) << s.stderr_;
+    const std::string head = "error: memory limit of 40M would be exceeded by the next "
+                             "allocation (peak ";
+    const std::string tail = " MiB so far); no output written";
+    EXPECT_EQ(s.error.rfind(head, 0), 0u) << s.error;
+    ASSERT_GT(s.error.size(), head.size() + tail.size()) << s.error;
+    EXPECT_EQ(s.error.substr(s.error.size() - tail.size()), tail) << s.error;
+    const int peak = std::stoi(s.error.substr(head.size()));
+    EXPECT_LT(peak, 40) << s.error;
+    fs::remove_all(dir);
+}
+
+// --max-memory counts glint's own peak. Linux keeps getrusage's ru_maxrss across execve, so a
+// glint that a large process forks and execs (this test, holding 256 MiB, as a farm wrapper
+// might) used to take its parent's peak for its own and stop at once (exit 5, "peak 300 MiB").
+TEST(PromptStop, MaxMemoryCountsOnlyGlintsOwnPeak) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "memory_own");
+    std::vector<char> ballast(std::size_t{256} << 20);
+    for (std::size_t i = 0; i < ballast.size(); i += 4096) ballast[i] = 1; // resident
+    const Stopped s = run_glint("render " + std::string(GLINT_SOURCE_DIR) +
+                                    "/scenes/default.yaml --width 16 --height 9 --max-memory 200M "
+                                    "--progress none -o " +
+                                    (dir / "x.exr").string(),
+                                0, "", dir);
+    EXPECT_EQ(s.code, 0) << s.stderr_;
+    EXPECT_TRUE(fs::exists(dir / "x.exr"));
+    EXPECT_EQ(ballast[4096], 1);
     fs::remove_all(dir);
 }

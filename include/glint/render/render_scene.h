@@ -45,7 +45,9 @@ struct RenderGeometry {
     std::vector<InstanceRecord> instances;
     std::vector<std::string> warnings;
 };
-RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin);
+// `stop`, when given, is polled while shapes are baked (StopToken::check throws).
+RenderGeometry build_render_geometry(const SceneDesc& scene, const Vec3d& render_origin,
+                                     const StopToken* stop = nullptr);
 
 // The Embree options the scene's quality knobs ask for (build quality, robust, precision).
 AccelOptions accel_options_for(const QualityDesc& quality);

@@ -54,6 +54,8 @@ RenderResult render(const RenderScene& scene, const RenderOptions& options,
 Region effective_region(const RenderScene& scene, const RenderOptions& options);
 
 // Renders one pixel alone, exactly as `render` would (same samples), for debugging and tests.
-Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats);
+// `cancel` (if given) is looked at before every sample; a stopped pixel's value is partial.
+Color render_pixel(const RenderScene& scene, int x, int y, std::uint32_t seed, RenderStats& stats,
+                   const std::atomic<bool>* cancel = nullptr);
 
 } // namespace glint
