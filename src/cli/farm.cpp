@@ -206,6 +206,18 @@ int thread_budget(std::optional<int> requested) {
 }
 
 long long peak_memory_bytes() {
+    // VmHWM, the peak resident set of this process's own memory (proc(5)). Not getrusage's
+    // ru_maxrss: Linux keeps that across execve, so glint started by a large process (a farm
+    // wrapper holding 500 MB that forks and execs it) reported the wrapper's peak as its own,
+    // and --max-memory 100M stopped it at once (exit 5, "peak 508 MiB").
+    if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+        char line[256];
+        long long kib = -1;
+        while (kib < 0 && std::fgets(line, sizeof line, f))
+            if (std::sscanf(line, "VmHWM: %lld kB", &kib) != 1) kib = -1;
+        std::fclose(f);
+        if (kib >= 0) return kib * 1024;
+    }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<long long>(usage.ru_maxrss) * 1024; // Linux reports KiB

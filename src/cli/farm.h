@@ -36,7 +36,7 @@ Region parse_tile(const std::string& tile, const std::string& tiles, int width, 
 // (never more than the job was given).
 int thread_budget(std::optional<int> requested);
 
-// Peak resident set size of this process, in bytes.
+// Peak resident set size of this process since it started (or last exec'd), in bytes.
 long long peak_memory_bytes();
 
 enum class ProgressFormat { none, tty, alf, openjd, json };
