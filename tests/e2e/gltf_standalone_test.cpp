@@ -366,3 +366,74 @@ TEST(GltfStandalone, FilePlacedManyTimesIsOneMeshPlacedByInstances) {
     EXPECT_GT(covered, 50);
     EXPECT_EQ(different, 0) << "largest difference " << worst;
 }
+
+TEST(GltfStandalone, GpuInstancingIsOneMeshPlacedByInstancesLikeNodes) {
+    // EXT_mesh_gpu_instancing (its README, "Transformation Order"): a node with three instances
+    // (T·R·S each, under the node's own transform) against the same three placements written
+    // as three child nodes of a node with that transform. Both are one mesh placed by three
+    // Embree instances with bit-identical matrices, so the pixels are identical.
+    const fs::path dir = temp_dir("gpu_instancing");
+    const float q = 0.70710678f; // 90° about y, the same float in both files
+    const std::vector<float> t = {0, 0, 0, 1.25f, 0, 0, 2.5f, 0, 0};
+    const std::vector<float> r = {0, 0, 0, 1, 0, q, 0, q, 0.5f, 0.5f, 0.5f, 0.5f};
+    const std::vector<float> s = {1, 1, 1, 0.5f, 1, 1, 1, 0.5f, 1};
+    const auto model = [&](bool instanced) {
+        test::GltfBuilder b = white_model(Vec3d(0.5, 0.3, 0.15));
+        tinygltf::Node& node = b.model.nodes[0];
+        node.translation = {-1, 0.25, 0};
+        node.rotation = {0, 0, 0.25, 0.9682458365518543}; // tilted about z
+        if (instanced) {
+            node.extensions["EXT_mesh_gpu_instancing"] = test::object_value(
+                {{"attributes",
+                  test::object_value(
+                      {{"TRANSLATION", tinygltf::Value(b.add_floats(t, TINYGLTF_TYPE_VEC3, 3))},
+                       {"ROTATION", tinygltf::Value(b.add_floats(r, TINYGLTF_TYPE_VEC4, 4))},
+                       {"SCALE", tinygltf::Value(b.add_floats(s, TINYGLTF_TYPE_VEC3, 3))}})}});
+            b.use_extension("EXT_mesh_gpu_instancing");
+            return b;
+        }
+        const int mesh = node.mesh;
+        node.mesh = -1;
+        for (std::size_t i = 0; i < 3; ++i) {
+            tinygltf::Node child;
+            child.mesh = mesh;
+            child.translation = {t[3 * i], t[3 * i + 1], t[3 * i + 2]};
+            child.rotation = {r[4 * i], r[4 * i + 1], r[4 * i + 2], r[4 * i + 3]};
+            child.scale = {s[3 * i], s[3 * i + 1], s[3 * i + 2]};
+            const int index = b.add_node(child, false); // reallocates b.model.nodes
+            b.model.nodes[0].children.push_back(index);
+        }
+        return b;
+    };
+    ASSERT_TRUE(model(true).write((dir / "instanced.gltf").string(), true, false));
+    ASSERT_TRUE(model(false).write((dir / "nodes.gltf").string(), true, false));
+    for (const char* name : {"instanced", "nodes"}) {
+        const std::string base = (dir / name).string();
+        std::ofstream(base + ".yaml")
+            << "glint: 1\nimage: {resolution: [32, 24]}\n"
+               "camera: {position: [0.6, 1.5, 3.5], look_at: [0.6, 0.6, 0]}\n"
+               "lights: [{type: directional, direction: [-0.3, -1, -0.5]}]\n"
+               "shapes: [{type: gltf, file: "
+            << name << ".gltf}]\n";
+        const CliRun run =
+            run_glint("render " + base + ".yaml -o " + base + ".exr --stats " + base + ".json");
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+        EXPECT_EQ(run.output.find("EXT_mesh_gpu_instancing"), std::string::npos) << run.output;
+        const std::string stats = read_text(base + ".json");
+        EXPECT_NE(stats.find("\"geometry\": {\"shapes\": 3, \"meshes\": 1, \"definitions\": 1, "
+                             "\"instances\": 3}"),
+                  std::string::npos)
+            << name << ": " << stats;
+    }
+    const Rgba a = read_rgba((dir / "instanced.exr").string());
+    const Rgba c = read_rgba((dir / "nodes.exr").string());
+    ASSERT_EQ(a.px.size(), c.px.size());
+    ASSERT_FALSE(a.px.empty());
+    int covered = 0, different = 0;
+    for (std::size_t i = 0; i < a.px.size(); ++i) {
+        covered += i % 4 == 3 && a.px[i] > 0.5f;
+        different += a.px[i] != c.px[i];
+    }
+    EXPECT_GT(covered, 40) << "pixels covered";
+    EXPECT_EQ(different, 0);
+}

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,6 +78,15 @@ std::string expand(std::string s, const std::string& file) {
 
 tinygltf::Primitive& primitive(test::GltfBuilder& b) {
     return b.model.meshes[0].primitives[0];
+}
+
+// EXT_mesh_gpu_instancing on node 0 with these attribute accessors.
+void instancing(test::GltfBuilder& b, const std::map<std::string, int>& attributes) {
+    std::map<std::string, tinygltf::Value> m;
+    for (const auto& [name, accessor] : attributes) m[name] = tinygltf::Value(accessor);
+    b.model.nodes[0].extensions["EXT_mesh_gpu_instancing"] =
+        test::object_value({{"attributes", test::object_value(m)}});
+    b.use_extension("EXT_mesh_gpu_instancing");
 }
 
 const std::vector<Case>& cases() {
@@ -189,6 +199,84 @@ const std::vector<Case>& cases() {
          ErrorKind::scene,
          {"{file}: error: /meshes/0/primitives/0/attributes/NORMAL: accessor 1 has integer "
           "components that are not normalized (KHR_mesh_quantization)"}},
+        // EXT_mesh_gpu_instancing: the README's attribute types, equal counts, finite values,
+        // the placement limit (README "Limits").
+        {"instancing_counts_differ",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             const int t = b.add_floats({0, 0, 0, 1, 0, 0, 2, 0, 0}, TINYGLTF_TYPE_VEC3, 3);
+             const int s = b.add_floats({1, 1, 1, 2, 2, 2}, TINYGLTF_TYPE_VEC3, 3);
+             instancing(b, {{"TRANSLATION", t}, {"SCALE", s}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/SCALE: "
+          "accessor 4 has 2 elements, TRANSLATION has 3 (all attributes of a node must have the "
+          "same count)"}},
+        {"instancing_wrong_types",
+         ".glb",
+         [](test::GltfBuilder& b) {
+             const int t = b.add_floats({0, 0, 0, 1, 1, 0, 0, 1}, TINYGLTF_TYPE_VEC4, 4);
+             const std::uint8_t q[8] = {0, 0, 0, 255, 0, 0, 0, 255};
+             const int r =
+                 b.add_accessor(b.add_view(q, sizeof q), TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                TINYGLTF_TYPE_VEC4, 2);
+             b.model.accessors[static_cast<std::size_t>(r)].normalized = true;
+             const std::int16_t q16[8] = {0, 0, 0, 32767, 0, 0, 0, 32767};
+             const int r16 = b.add_accessor(b.add_view(q16, sizeof q16),
+                                            TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_TYPE_VEC4, 2);
+             instancing(b, {{"TRANSLATION", t}, {"ROTATION", r}, {"SCALE", r16}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/TRANSLATION: "
+          "accessor 3 is VEC4 (expected VEC3)",
+          "{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/ROTATION: "
+          "accessor 4 has UNSIGNED_BYTE components (expected one of: FLOAT, BYTE, SHORT)",
+          "{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/SCALE: "
+          "accessor 5 is VEC4 (expected VEC3)"}},
+        {"instancing_rotation_not_normalized",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             const std::int16_t q[4] = {0, 0, 0, 32767};
+             const int r = b.add_accessor(b.add_view(q, sizeof q), TINYGLTF_COMPONENT_TYPE_SHORT,
+                                          TINYGLTF_TYPE_VEC4, 1);
+             instancing(b, {{"ROTATION", r}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/ROTATION: "
+          "accessor 3 has integer components that are not normalized (expected FLOAT, or "
+          "normalized BYTE or SHORT)"}},
+        {"instancing_nan",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             const float nan = std::numeric_limits<float>::quiet_NaN();
+             const int t = b.add_floats({0, 0, 0, 1, nan, 0}, TINYGLTF_TYPE_VEC3, 3);
+             instancing(b, {{"TRANSLATION", t}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/TRANSLATION: "
+          "element 1 of accessor 3 is not finite"}},
+        {"instancing_zero_quaternion",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             const int r = b.add_floats({0, 0, 0, 1, 0, 0, 0, 0}, TINYGLTF_TYPE_VEC4, 4);
+             instancing(b, {{"ROTATION", r}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/ROTATION: "
+          "element 1 is a zero quaternion (expected a unit one)"}},
+        {"instancing_over_the_placement_limit",
+         ".gltf",
+         [](test::GltfBuilder& b) {
+             // No bufferView: zeros (§3.6.2.3), so the file is small; the count is checked
+             // before anything is read.
+             const int t =
+                 b.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 1'000'000);
+             instancing(b, {{"TRANSLATION", t}});
+         },
+         ErrorKind::scene,
+         {"{file}: error: /nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/TRANSLATION: "
+          "accessor 3 has 1000000 instances; with the nodes placed so far that is more than "
+          "1000000 placements (a limit, see the README's \"Limits\")"}},
         {"several_errors",
          ".gltf",
          [](test::GltfBuilder& b) {

@@ -47,38 +47,45 @@ Mat4d Importer::local_matrix(const tinygltf::Node& n, const std::string& where) 
         for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = n.matrix[static_cast<std::size_t>(i)];
         return m;
     }
-    // TRS: M = T·R·S for column vectors (§3.5.2), so S·R·T for Imath's row vectors.
-    Mat4d s, r, t;
-    if (!n.scale.empty()) {
-        if (n.scale.size() != 3 || !finite(n.scale)) {
-            m_d.error(loc(), where + "/scale: expected 3 finite numbers");
-        } else {
-            s.setScale(Vec3d(n.scale[0], n.scale[1], n.scale[2]));
-        }
-    }
+    const auto three = [&](const std::vector<double>& v, const char* name) -> const double* {
+        if (v.empty()) return nullptr;
+        if (v.size() == 3 && finite(v)) return v.data();
+        m_d.error(loc(), where + "/" + name + ": expected 3 finite numbers");
+        return nullptr;
+    };
+    const double* s = three(n.scale, "scale");
+    const double* t = three(n.translation, "translation");
+    const double* r = nullptr;
     if (!n.rotation.empty()) {
-        if (n.rotation.size() != 4 || !finite(n.rotation)) {
+        if (n.rotation.size() != 4 || !finite(n.rotation))
             m_d.error(loc(), where + "/rotation: expected a quaternion of 4 finite numbers");
-        } else {
-            // glTF stores (x, y, z, w); a unit quaternion (§3.5.2), normalised here anyway.
-            const double x = n.rotation[0], y = n.rotation[1], z = n.rotation[2], w = n.rotation[3];
-            const double len = std::sqrt(x * x + y * y + z * z + w * w);
-            if (len == 0.0) {
-                m_d.error(loc(), where + "/rotation: zero quaternion (expected a unit one)");
-            } else {
-                Imath::Quatd q(w / len, x / len, y / len, z / len);
-                r = q.toMatrix44();
-            }
-        }
+        else if (!(quaternion_length(n.rotation.data()) > 0.0))
+            m_d.error(loc(), where + "/rotation: zero quaternion (expected a unit one)");
+        else
+            r = n.rotation.data();
     }
-    if (!n.translation.empty()) {
-        if (n.translation.size() != 3 || !finite(n.translation)) {
-            m_d.error(loc(), where + "/translation: expected 3 finite numbers");
-        } else {
-            t.setTranslation(Vec3d(n.translation[0], n.translation[1], n.translation[2]));
-        }
+    return trs_matrix(t, r, s);
+}
+
+double quaternion_length(const double* q) {
+    return std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
+
+Mat4d trs_matrix(const double* t, const double* r, const double* s) {
+    // TRS: M = T·R·S for column vectors (§3.5.2), so S·R·T for Imath's row vectors. Nodes and
+    // EXT_mesh_gpu_instancing's instances share this, so that an instance and a node with the
+    // same numbers get the same matrix to the bit.
+    Mat4d sm, rm, tm;
+    if (s) sm.setScale(Vec3d(s[0], s[1], s[2]));
+    if (r) {
+        // glTF stores (x, y, z, w); a unit quaternion (§3.5.2), normalised here anyway.
+        const double x = r[0], y = r[1], z = r[2], w = r[3];
+        const double len = quaternion_length(r);
+        const Imath::Quatd q(w / len, x / len, y / len, z / len);
+        rm = q.toMatrix44();
     }
-    return s * r * t;
+    if (t) tm.setTranslation(Vec3d(t[0], t[1], t[2]));
+    return sm * rm * tm;
 }
 
 void Importer::run() {
@@ -144,9 +151,22 @@ void Importer::visit(int index, const Mat4d& parent, const std::string& where,
     const Mat4d world = local_matrix(node, self) * parent;
     if (node.mesh >= 0 || node.mesh < -1) {
         if (check_index(node.mesh, m_model.meshes.size(), self + "/mesh", "mesh")) {
-            if (m_placements[node.mesh].empty()) m_mesh_order.push_back(node.mesh);
-            m_placements[node.mesh].push_back(world);
+            std::vector<Mat4d>& placements = m_placements[node.mesh];
+            if (placements.empty()) m_mesh_order.push_back(node.mesh);
+            if (node.extensions.count("EXT_mesh_gpu_instancing")) {
+                // WorldPosition = NodeWorldXform · InstanceXform · VertexPosition (the
+                // extension's "Transformation Order", column vectors): the instance matrix
+                // first for Imath's row vectors.
+                for (const Mat4d& instance : instance_matrices(node, self))
+                    placements.push_back(instance * world);
+                if (m_over_limit) return;
+            } else {
+                placements.push_back(world);
+            }
         }
+    } else if (node.extensions.count("EXT_mesh_gpu_instancing")) {
+        m_asset.warnings.push_back(self + "/extensions/EXT_mesh_gpu_instancing: ignored on a "
+                                          "node without a mesh (the extension defines none)");
     }
     if (node.camera != -1 &&
         check_index(node.camera, m_model.cameras.size(), self + "/camera", "camera"))

@@ -18,6 +18,11 @@ namespace glint::gltf {
 inline constexpr std::size_t k_max_node_depth = 256;
 inline constexpr std::size_t k_max_node_paths = 1'000'000;
 
+// T·R·S (glTF 2.0 §3.5.2) for Imath's row vectors, from a translation (x, y, z), a non-zero
+// quaternion (x, y, z, w; normalised here) and a scale; a null part is the identity.
+double quaternion_length(const double* xyzw);
+Mat4d trs_matrix(const double* translation, const double* rotation, const double* scale);
+
 class Importer {
   public:
     Importer(const tinygltf::Model& model, const std::string& file, Diagnostics& d,
@@ -33,6 +38,9 @@ class Importer {
     SourceLoc loc() const { return {m_file, 0, 0}; }
     bool check_index(int index, std::size_t size, const std::string& where, const char* what);
     Mat4d local_matrix(const tinygltf::Node& node, const std::string& where);
+    // EXT_mesh_gpu_instancing's instance matrices of `node` (gltf_instancing.cpp); empty after
+    // an error, which also sets m_over_limit when the count passes the node-path limit.
+    std::vector<Mat4d> instance_matrices(const tinygltf::Node& node, const std::string& self);
     void visit(int node, const Mat4d& parent, const std::string& where, std::set<int>& path);
     // The primitives of `mesh` as triangle meshes in mesh space (identity transform).
     std::vector<ShapeDesc> mesh_shapes(int mesh);
