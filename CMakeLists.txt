@@ -64,7 +64,7 @@ endif()
 file(GLOB_RECURSE GLINT_CORE_SOURCES CONFIGURE_DEPENDS
      src/core/*.cpp src/scene/*.cpp src/plugin/*.cpp src/accel/*.cpp src/geometry/*.cpp
      src/render/*.cpp src/image/*.cpp src/io/*.cpp)
-list(FILTER GLINT_CORE_SOURCES EXCLUDE REGEX "/src/image/oiio/")
+list(FILTER GLINT_CORE_SOURCES EXCLUDE REGEX "/src/image/oiio/|/src/io/gltf/draco/")
 # Shared, so that plugins (dlopen'ed shared libraries) and the executables use one copy of it.
 add_library(glint_core SHARED ${GLINT_CORE_SOURCES})
 target_include_directories(glint_core PUBLIC include PRIVATE src)
@@ -84,6 +84,22 @@ add_library(glint_oiio MODULE src/image/oiio/oiio_module.cpp)
 set_target_properties(glint_oiio PROPERTIES
   PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${GLINT_LIBRARY_DIR} CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(glint_oiio PRIVATE glint_warnings OpenImageIO::OpenImageIO)
+
+# The Draco decoder (KHR_draco_mesh_compression) likewise: lib/glint/glint_draco.so, loaded only
+# when a glTF file needs a Draco primitive decoded (src/io/gltf/draco/draco_module.h). Without
+# libdraco the module is not built and such files are refused with a message saying so.
+pkg_check_modules(DRACO IMPORTED_TARGET draco)
+if(DRACO_FOUND)
+  add_library(glint_draco MODULE src/io/gltf/draco/draco_module.cpp)
+  set_target_properties(glint_draco PROPERTIES
+    PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${GLINT_LIBRARY_DIR} CXX_VISIBILITY_PRESET hidden)
+  target_link_libraries(glint_draco PRIVATE glint_warnings PkgConfig::DRACO)
+  set(GLINT_DRACO_TARGET glint_draco)
+else()
+  message(WARNING "libdraco (libdraco-dev) not found: glTF files with Draco primitives will be "
+                  "refused")
+  set(GLINT_DRACO_TARGET "")
+endif()
 
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(glint ${GLINT_CLI_SOURCES})
@@ -119,7 +135,7 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
   endif()
   list(APPEND GLINT_PLUGIN_TARGETS glint_plugin_${type})
 endforeach()
-add_dependencies(glint ${GLINT_PLUGIN_TARGETS} glint_oiio)
+add_dependencies(glint ${GLINT_PLUGIN_TARGETS} glint_oiio ${GLINT_DRACO_TARGET})
 
 # Speed/accuracy measurements of subdivision levels (docs/subdivision.md); not a test.
 add_executable(bench_subdiv tools/bench_subdiv.cpp)
@@ -136,6 +152,9 @@ endif()
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS glint_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glint_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint)
+if(DRACO_FOUND)
+  install(TARGETS glint_draco LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint)
+endif()
 install(TARGETS ${GLINT_PLUGIN_TARGETS} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint/plugins)
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES config/ocio/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/glint/ocio)

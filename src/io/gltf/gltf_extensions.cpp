@@ -9,16 +9,16 @@ namespace glint::gltf {
 namespace {
 
 const char* const k_supported[] = {
-    "EXT_mesh_gpu_instancing", "KHR_lights_punctual",    "KHR_materials_emissive_strength",
-    "KHR_materials_ior",       "KHR_materials_specular", "KHR_materials_transmission",
-    "KHR_materials_volume",    "KHR_mesh_quantization",  "KHR_texture_transform",
+    "EXT_mesh_gpu_instancing",         "KHR_draco_mesh_compression", "KHR_lights_punctual",
+    "KHR_materials_emissive_strength", "KHR_materials_ior",          "KHR_materials_specular",
+    "KHR_materials_transmission",      "KHR_materials_volume",       "KHR_mesh_quantization",
+    "KHR_texture_transform",
 };
 
 // Extensions real exports use that glint knows and does not read (the Khronos registry,
 // github.com/KhronosGroup/glTF/tree/main/extensions).
 const std::pair<const char*, const char*> k_ignored[] = {
     {"EXT_texture_webp", "the WebP images are not read; a texture's fallback source is used"},
-    {"KHR_draco_mesh_compression", "the uncompressed fallback accessors are read"},
     {"KHR_materials_anisotropy", "highlights are isotropic"},
     {"KHR_materials_clearcoat", "the clear-coat layer is not rendered"},
     {"KHR_materials_dispersion", "refraction has no dispersion"},

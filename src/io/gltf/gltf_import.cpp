@@ -2,6 +2,7 @@
 // buffers); its errors become glint errors; gltf_walk.h turns the model into a GltfAsset.
 #include "glint/io/gltf_import.h"
 
+#include "gltf_draco.h"
 #include "gltf_extensions.h"
 #include "gltf_walk.h"
 
@@ -208,9 +209,31 @@ GltfAsset import_gltf(const std::string& path) {
     std::string err, warn;
     const std::string absolute = fs::absolute(path, ec).string();
     bool ok = false;
+    std::vector<gltf::DracoStandIn> draco_patched;
     try {
         ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute)
                     : loader.LoadASCIIFromFile(&model, &err, &warn, absolute);
+        // A Draco primitive's indices accessor has no bufferView, at which tinygltf stops: read
+        // again from memory with stand-ins (gltf_draco.h).
+        if (!ok && json.find("KHR_draco_mesh_compression") != std::string::npos)
+            draco_patched = gltf::draco_stand_ins(model);
+        std::string patched;
+        if (!draco_patched.empty()) patched = gltf::patch_draco_json(json, draco_patched);
+        std::vector<unsigned char> glb;
+        if (binary && !patched.empty()) glb = gltf::patch_draco_glb(absolute, json, patched);
+        if (!patched.empty() && (!binary || !glb.empty())) {
+            const std::string base_dir = fs::path(absolute).parent_path().string();
+            model = tinygltf::Model();
+            err.clear();
+            warn.clear();
+            ok = binary
+                     ? loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(),
+                                                   static_cast<unsigned>(glb.size()), base_dir)
+                     : loader.LoadASCIIFromString(&model, &err, &warn, patched.data(),
+                                                  static_cast<unsigned>(patched.size()), base_dir);
+        } else {
+            draco_patched.clear();
+        }
     } catch (const std::exception& e) {
         // tinygltf reports through `err`; its JSON library may still throw on odd input.
         throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
@@ -258,6 +281,8 @@ GltfAsset import_gltf(const std::string& path) {
     d.throw_if_any();
 
     importer.check_structure();
+    d.throw_if_any();
+    gltf::decode_draco_primitives(model, path, draco_patched, d);
     d.throw_if_any();
     copy_buffer_view_images(model);
     importer.run();
