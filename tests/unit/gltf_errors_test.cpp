@@ -163,15 +163,15 @@ const std::vector<Case>& cases() {
         {"required_extension",
          ".gltf",
          [](test::GltfBuilder& b) {
-             b.model.extensionsRequired = {"KHR_draco_mesh_compression"};
-             b.use_extension("KHR_draco_mesh_compression");
+             b.model.extensionsRequired = {"KHR_texture_basisu"};
+             b.use_extension("KHR_texture_basisu");
          },
          ErrorKind::scene,
-         {"{file}: error: /extensionsRequired/0: extension \"KHR_draco_mesh_compression\" is not "
+         {"{file}: error: /extensionsRequired/0: extension \"KHR_texture_basisu\" is not "
           "supported"}},
         // A Draco file as exporters write it: accessors without bufferViews (the data is in
         // the primitive's extension), with KHR_mesh_quantization (which glint reads) also
-        // required; glint's message names the extension.
+        // required; its bufferView holds floats, not a Draco bitstream, which Draco says.
         {"draco",
          ".glb",
          [](test::GltfBuilder& b) {
@@ -185,8 +185,8 @@ const std::vector<Case>& cases() {
              b.use_extension("KHR_mesh_quantization");
          },
          ErrorKind::scene,
-         {"{file}: error: /extensionsRequired/1: extension \"KHR_draco_mesh_compression\" is not "
-          "supported"}},
+         {"{file}: error: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: "
+          "bufferView 0: not a Draco bitstream (draco: Not a Draco file.)"}},
         // KHR_mesh_quantization: NORMAL as SHORT that is not normalized.
         {"quantized_normal_not_normalized",
          ".gltf",
@@ -421,17 +421,23 @@ TEST(GltfErrors, CliExitCodesAndNoOutput) {
     EXPECT_NE(first, std::string::npos) << out;
     EXPECT_EQ(out.find(warning, first + 1), std::string::npos) << out;
 
-    // A Draco-compressed file, on its own: exit 2 with glint's message naming the extension.
+    // A Draco-compressed file whose bitstream is not one, on its own: exit 2 with glint's
+    // message naming the extension.
     test::GltfBuilder draco = good_model();
     for (tinygltf::Accessor& a : draco.model.accessors) a.bufferView = -1;
+    draco.model.meshes[0].primitives[0].extensions["KHR_draco_mesh_compression"] =
+        test::object_value(
+            {{"bufferView", tinygltf::Value(0)},
+             {"attributes", test::object_value({{"POSITION", tinygltf::Value(0)}})}});
     draco.model.extensionsRequired = {"KHR_draco_mesh_compression"};
     draco.use_extension("KHR_draco_mesh_compression");
     const std::string draco_file = (dir / "cli_draco.glb").string();
     ASSERT_TRUE(draco.write(draco_file, false, true));
     out.clear();
     EXPECT_EQ(run_glint("render " + draco_file + " -o " + png.string(), out), 2) << out;
-    EXPECT_NE(out.find("cli_draco.glb: error: /extensionsRequired/0: extension "
-                       "\"KHR_draco_mesh_compression\" is not supported"),
+    EXPECT_NE(out.find("cli_draco.glb: error: /meshes/0/primitives/0/extensions/"
+                       "KHR_draco_mesh_compression: bufferView 0: not a Draco bitstream (draco: "
+                       "Not a Draco file.)"),
               std::string::npos)
         << out;
     EXPECT_FALSE(fs::exists(png));
