@@ -4,7 +4,9 @@
 // a stated tolerance, and a corrupt bitstream is a clear error (exit 2), never a crash.
 #include "run_glint.h"
 
+#include "glint/core/install_paths.h"
 #include "glint/io/gltf_import.h"
+#include "io/gltf/gltf_draco.h"
 
 #include <gtest/gtest.h>
 
@@ -198,4 +200,18 @@ TEST(GltfDraco, CorruptBitstreamIsAClearError) {
             << r.output;
         EXPECT_FALSE(fs::exists(dir / "out.png"));
     }
+}
+
+TEST(GltfDraco, MissingModuleIsNamedInTheMessage) {
+    // The message a Draco primitive gets (as an error of its JSON path, exit 2) when glint was
+    // built without libdraco or the module is not installed; the built one loads.
+    EXPECT_EQ(gltf::draco_module_error((fs::path(glint_library_dir()) / "glint_draco.so").string()),
+              "");
+    const std::string missing = "/nonexistent/glint_draco.so";
+    const std::string e = gltf::draco_module_error(missing);
+    EXPECT_EQ(e.rfind("cannot load the Draco decoder module \"" + missing + "\" (", 0), 0u) << e;
+    const std::string tail = "); glint was built without libdraco, or the module or libdraco is "
+                             "not installed";
+    ASSERT_GE(e.size(), tail.size());
+    EXPECT_EQ(e.substr(e.size() - tail.size()), tail) << e;
 }

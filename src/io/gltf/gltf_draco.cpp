@@ -22,9 +22,7 @@ constexpr std::size_t k_max_elements = std::size_t(1) << 26;
 
 // glint_draco.so sits in glint/ beside libglint_core.so, like glint_oiio.so
 // (src/image/oiio_loader.cpp), in the build tree and when installed.
-const draco_module::Functions* load_module(std::string& error) {
-    const std::string path =
-        (std::filesystem::path(glint_library_dir()) / "glint_draco.so").string();
+const draco_module::Functions* load_module(const std::string& path, std::string& error) {
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
         error = "cannot load the Draco decoder module \"" + path + "\" (" + ::dlerror() +
@@ -46,7 +44,10 @@ const draco_module::Functions* module(std::string& error) {
     static std::once_flag once;
     static const draco_module::Functions* functions = nullptr;
     static std::string load_error;
-    std::call_once(once, [] { functions = load_module(load_error); });
+    std::call_once(once, [] {
+        functions = load_module(
+            (std::filesystem::path(glint_library_dir()) / "glint_draco.so").string(), load_error);
+    });
     error = load_error;
     return functions;
 }
@@ -245,6 +246,12 @@ void decode_draco_primitives(tinygltf::Model& model, const std::string& file,
         for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p)
             if (model.meshes[m].primitives[p].extensions.count(k_draco))
                 decode_primitive(model, m, p, file, patched, d);
+}
+
+std::string draco_module_error(const std::string& path) {
+    std::string error;
+    load_module(path, error);
+    return error;
 }
 
 std::vector<DracoStandIn> draco_stand_ins(const tinygltf::Model& partial) {

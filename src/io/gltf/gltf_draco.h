@@ -12,6 +12,10 @@
 
 namespace glint::gltf {
 
+// Why the Draco decoder module at `path` cannot be loaded, or "" when it can (the message a
+// Draco primitive gets when glint_draco.so or libdraco is missing).
+std::string draco_module_error(const std::string& path);
+
 // tinygltf 2.7 (built without its own Draco support) stops at an indices accessor without a
 // bufferView, which is how a Draco primitive's indices are written (after reading the accessors
 // and meshes). Such an accessor gets its primitive's Draco bufferView as a stand-in, replaced
