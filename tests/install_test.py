@@ -70,6 +70,10 @@ try:
                  "share/doc/glint/scene-format.md", "share/doc/glint/scene.schema.json",
                  "include/glint/plugin/plugin_abi.h"):
         check(os.path.isfile(os.path.join(prefix, path)), "installed " + path)
+    # The Draco module (built when libdraco was found) is installed beside glint_oiio.so.
+    if os.path.isfile(os.path.join(build_dir, libdir, "glint", "glint_draco.so")):
+        check(os.path.isfile(os.path.join(prefix, libdir, "glint", "glint_draco.so")),
+              "installed " + libdir + "/glint/glint_draco.so")
     built_plugins = sorted(f for f in os.listdir(os.path.join(build_dir, libdir, "glint",
                                                               "plugins")) if f.endswith(".so"))
     installed_plugins = sorted(f for f in os.listdir(plugin_dir) if f.endswith(".so"))

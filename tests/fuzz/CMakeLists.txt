@@ -8,3 +8,7 @@ foreach(target yaml_scene gltf pov exr)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fuzz_${target} ${GLINT_PLUGIN_TARGETS})
 endforeach()
+# fuzz_gltf's Draco seed (tests/data/gltf/draco_sphere.glb) decodes through glint_draco.so.
+if(GLINT_DRACO_TARGET)
+  add_dependencies(fuzz_gltf ${GLINT_DRACO_TARGET})
+endif()
