@@ -671,3 +671,47 @@ TEST(GltfImport, DataUriImageIsCachedByContent) {
                                           std::istreambuf_iterator<char>()}),
               png);
 }
+
+TEST(GltfImport, GpuInstancingDequantizesNormalizedRotations) {
+    // EXT_mesh_gpu_instancing's ROTATION may be normalized BYTE or SHORT (its README's table;
+    // glTF 2.0 §3.11: f = max(c/32767, −1)). Two instances under a node translated by (0, 0, 5):
+    // 180° about y (0, 32767, 0, 0) at (1, 2, 3), and the identity (0, 0, 0, 32767) with scale 2.
+    const fs::path dir = temp_dir("gpu_instancing");
+    test::GltfBuilder b;
+    std::vector<float> p, n, uv;
+    std::vector<std::uint16_t> idx;
+    test::quad(p, n, uv, idx);
+    tinygltf::Node node;
+    node.mesh = b.add_mesh(p, n, {}, idx, -1);
+    node.translation = {0, 0, 5};
+    const std::int16_t q[8] = {0, 32767, 0, 0, 0, 0, 0, 32767};
+    const int r = b.add_accessor(b.add_view(q, sizeof q), TINYGLTF_COMPONENT_TYPE_SHORT,
+                                 TINYGLTF_TYPE_VEC4, 2);
+    b.model.accessors[static_cast<std::size_t>(r)].normalized = true;
+    const int t = b.add_floats({1, 2, 3, 0, 0, 0}, TINYGLTF_TYPE_VEC3, 3);
+    const int s = b.add_floats({1, 1, 1, 2, 2, 2}, TINYGLTF_TYPE_VEC3, 3);
+    node.extensions["EXT_mesh_gpu_instancing"] =
+        test::object_value({{"attributes", test::object_value({{"ROTATION", tinygltf::Value(r)},
+                                                               {"TRANSLATION", tinygltf::Value(t)},
+                                                               {"SCALE", tinygltf::Value(s)}})}});
+    b.add_node(node);
+    b.use_extension("EXT_mesh_gpu_instancing");
+    const std::string file = (dir / "instanced.glb").string();
+    ASSERT_TRUE(b.write(file, false, true));
+    const GltfAsset a = import_gltf(file);
+    EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
+    ASSERT_EQ(a.definitions.size(), 1u);
+    ASSERT_EQ(a.shapes.size(), 2u);
+    // Imath's row-vector matrices: the rows are the images of x, y, z and the translation.
+    const Mat4d first(-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 1, 2, 8, 1);
+    const Mat4d second(2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 5, 1);
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_EQ(a.shapes[static_cast<std::size_t>(i)].kind, ShapeKind::instance);
+        EXPECT_EQ(a.shapes[static_cast<std::size_t>(i)].definition, 0u);
+        const Mat4d& m = a.shapes[static_cast<std::size_t>(i)].transform;
+        const Mat4d& e = i == 0 ? first : second;
+        for (int row = 0; row < 4; ++row)
+            for (int col = 0; col < 4; ++col)
+                EXPECT_NEAR(m[row][col], e[row][col], 1e-12) << i << ": " << row << "," << col;
+    }
+}
