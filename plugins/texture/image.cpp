@@ -4,12 +4,15 @@
 // colour space to scene_linear, and written as a linear, MIP-mapped float texture
 // (ImageBufAlgo::make_texture) into the private texture cache (glint/image/texture_cache.h),
 // keyed by a SHA-256 of the file's bytes, the colour space and the config, so a second render
-// reuses it; without a usable cache, into a private folder removed after the render. Only scenes
+// reuses it (trusted by the recorded hash of its bytes, evicted least recently used past the
+// size limit: glint/image/cache_entries.h); without a usable cache, into a private folder
+// removed after the render. A stop (CreateContext::stop) is polled during the conversion. Only scenes
 // with an image texture touch OpenImageIO's (shared) TextureSystem. Without ray differentials
 // lookups use the finest MIP level.
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
 #include "glint/core/sha256.h"
+#include "glint/image/cache_entries.h"
 #include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
@@ -96,8 +99,12 @@ struct LinearTexture {
 // Makes (or finds) the linear MIP-mapped copy of `source`. `alpha`: the file's alpha channel in
 // all three bands (coverage data: no colour conversion), 1 where the file has none.
 LinearTexture linear_texture(const fs::path& source, const std::string& colorspace_param,
-                             const std::string& ocio_config, bool alpha,
-                             std::vector<std::string>* warnings) {
+                             bool alpha, const CreateContext& ctx) {
+    const std::string& ocio_config = ctx.ocio_config;
+    std::vector<std::string>* warnings = ctx.warnings;
+    const StopToken never;
+    const StopToken& stop = ctx.stop ? *ctx.stop : never;
+    stop.check();
     OIIO::ImageBuf input(source.string());
     if (!input.init_spec(source.string(), 0, 0))
         throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
@@ -131,13 +138,30 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
                 colours.rendering_space() + "|" + ocio_config + "|");
     hash_file(hash, ocio_config);
     hash.update("|", 1);
-    hash_file(hash, source);
+    // --texture-cache-size 0: no cache, asked for, so no warning either.
+    const TextureCache cache =
+        ctx.texture_cache_bytes == 0 ? TextureCache{{}, {}} : texture_cache();
+    // The source's bytes by their hash, recorded per file version in the cache (a render does
+    // not reread every texture to find its entry: glint/image/cache_entries.h).
+    if (cache.folder.empty())
+        hash_file(hash, source);
+    else
+        hash.update(source_content_hash(cache.folder, source));
     const std::string key = hash.hex();
-    const TextureCache cache = texture_cache();
     const fs::path cached = cache.folder.empty() ? fs::path() : cache.folder / (key + ".exr");
-    if (!cache.folder.empty() && entry_holds(cached, key)) return {cached.string(), {}};
+    // Trusted by the recorded SHA-256 of the entry's bytes, and made for this key.
+    if (!cache.folder.empty() && entry_trusted(cached) && entry_holds(cached, key))
+        return {cached.string(), {}};
 
-    if (!input.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    // Decoding an 8192x8192 PNG takes seconds: OpenImageIO asks this between scanlines, and a
+    // true return abandons the read (imagebuf.h, ImageBuf::read's progress_callback).
+    const auto stopped = [](void* token, float) {
+        return static_cast<const StopToken*>(token)->stopped();
+    };
+    const bool read =
+        input.read(0, 0, true, OIIO::TypeDesc::FLOAT, stopped, const_cast<StopToken*>(&stop));
+    stop.check();
+    if (!read)
         throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
                                                             "\": cannot be read (" +
                                                             input.geterror() + ")");
@@ -159,9 +183,17 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
             auto processor =
                 ocio->getProcessor(colorspace.c_str(), colours.rendering_space().c_str())
                     ->getDefaultCPUProcessor();
+            // In bands of rows, so a stop is seen within one band (OCIO has no cancel).
             const OIIO::ImageSpec& spec = rgb.spec();
-            OCIO::PackedImageDesc desc(rgb.localpixels(), spec.width, spec.height, 3);
-            processor->apply(desc);
+            constexpr int k_band = 256;
+            for (int y = 0; y < spec.height; y += k_band) {
+                stop.check();
+                const int rows = std::min(k_band, spec.height - y);
+                float* first = static_cast<float*>(rgb.localpixels()) +
+                               static_cast<std::size_t>(y) * spec.width * 3;
+                OCIO::PackedImageDesc desc(first, spec.width, rows, 3);
+                processor->apply(desc);
+            }
         }
     } catch (const OCIO::Exception& e) {
         throw Error(ErrorKind::scene, "image texture \"" + source.string() + "\": colour space \"" +
@@ -171,33 +203,52 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     rgb.specmod().attribute("glint:texture_key", key);
     OIIO::ImageSpec config(rgb.spec());
     config.format = OIIO::TypeDesc::FLOAT;
+    // make_texture cannot be interrupted (OpenImageIO 2.4 has no cancel for it): a stop is
+    // seen before it and right after it, before anything is renamed into place.
     const auto make = [&](const std::string& temporary) {
-        return OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb, temporary,
-                                                config);
+        stop.check();
+        const bool made = OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb,
+                                                           temporary, config);
+        stop.check(); // the temporary is removed as the exception passes (temporary_file.h)
+        return made;
     };
     std::string problem = cache.problem;
     if (!cache.folder.empty()) {
+        bool written = false;
         try {
             // Under a unique temporary name (random suffix, O_EXCL) and renamed: concurrent
             // renders never see half a file nor write into each other's.
             write_cache_entry(cached, make, what);
-            return {cached.string(), {}};
+            written = true;
         } catch (const Error& e) {
+            if (e.kind() == ErrorKind::interrupted) throw;
             (void)OIIO::geterror();
             problem = e.diagnostics().front().message;
+        }
+        if (written) {
+            // Recorded (the trust check's hash), then the least recently used entries past the
+            // size limit removed, never this one.
+            if (record_entry(cached))
+                evict_least_recently_used(
+                    cache.folder, texture_cache_limit(cache.folder, ctx.texture_cache_bytes),
+                    cached);
+            return {cached.string(), {}};
         }
     }
     // No usable cache: converted for this render only (README, "Texture cache").
     const std::string warning =
         problem + "; image textures are converted for this render only (README, \"Texture cache\")";
-    if (warnings && std::find(warnings->begin(), warnings->end(), warning) == warnings->end())
+    // --texture-cache-size 0 asked for it: no warning then.
+    if (ctx.texture_cache_bytes != 0 && warnings &&
+        std::find(warnings->begin(), warnings->end(), warning) == warnings->end())
         warnings->push_back(warning);
     const fs::path folder = private_texture_folder();
     try {
         write_cache_entry(folder / (key + ".exr"), make, what);
-    } catch (const Error&) {
+    } catch (const Error& e) {
         std::error_code ec;
         fs::remove_all(folder, ec);
+        if (e.kind() == ErrorKind::interrupted) throw;
         throw Error(ErrorKind::output, what + ": cannot convert it (" + OIIO::geterror() + ")");
     }
     return {(folder / (key + ".exr")).string(), folder};
@@ -386,9 +437,8 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     uv.offset_u = static_cast<float>(p.number("offset_u"));
     uv.offset_v = static_cast<float>(p.number("offset_v"));
     return std::make_unique<ImageTexture>(
-        linear_texture(path, p.string("colorspace"), ctx.ocio_config,
-                       p.string("channels") == "alpha", ctx.warnings),
-        uv, p.color("tint"), wrap_mode(p.string("wrap_u") == "wrap" ? w : p.string("wrap_u")),
+        linear_texture(path, p.string("colorspace"), p.string("channels") == "alpha", ctx), uv,
+        p.color("tint"), wrap_mode(p.string("wrap_u") == "wrap" ? w : p.string("wrap_u")),
         wrap_mode(p.string("wrap_v") == "wrap" ? w : p.string("wrap_v")),
         f == "closest"   ? OIIO::TextureOpt::InterpClosest
         : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic

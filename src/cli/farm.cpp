@@ -334,8 +334,8 @@ double parse_duration(const std::string& text) {
     return v * scale;
 }
 
-long long parse_bytes(const std::string& text) {
-    const std::string what = "option --max-memory \"" + text + "\"";
+long long parse_bytes(const std::string& text, const std::string& option, bool zero) {
+    const std::string what = "option " + option + " \"" + text + "\"";
     if (text.empty()) throw Error(ErrorKind::scene, what + ": empty");
     const char unit = static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
     if (!std::isdigit(static_cast<unsigned char>(unit)) && unit != 'G' && unit != 'M' &&
@@ -347,7 +347,9 @@ long long parse_bytes(const std::string& text) {
                                           : 1;
     const std::string digits = scale == 1 ? text : text.substr(0, text.size() - 1);
     const long long v = to_int(digits, what);
-    if (v <= 0) throw Error(ErrorKind::scene, what + ": expected a positive size");
+    if (v < 0 || (v == 0 && !zero))
+        throw Error(ErrorKind::scene,
+                    what + (zero ? ": expected a size >= 0" : ": expected a positive size"));
     return v * scale;
 }
 

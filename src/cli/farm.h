@@ -87,7 +87,9 @@ struct SignalState {
 
 // "90", "90s", "15m", "2h" -> seconds; "512M", "2G", "1048576" -> bytes.
 double parse_duration(const std::string& text);
-long long parse_bytes(const std::string& text);
+// `option` names the option in errors; `zero` allows 0 (--texture-cache-size 0: no cache).
+long long parse_bytes(const std::string& text, const std::string& option = "--max-memory",
+                      bool zero = false);
 void install_signal_handlers(SignalState& state);
 
 } // namespace glint::cli

@@ -4,6 +4,7 @@
 #include "farm.h"
 #include "farm_files.h"
 #include "input_guard.h"
+#include "maketx_command.h"
 #include "options.h"
 #include "plugin_docs.h"
 #include "presets_text.h"
@@ -380,6 +381,10 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     auto build_start = std::chrono::steady_clock::now();
     AccelOptions accel_options = accel_options_for(scene.quality);
     accel_options.stop = &stop;
+    accel_options.texture_cache_bytes =
+        o.texture_cache_size.empty()
+            ? -1
+            : parse_bytes(o.texture_cache_size, "--texture-cache-size", true);
     auto render_scene = staged([&] {
         return build_render_scene(scene, registry, accel_options, settings.color.ocio_config);
     });
@@ -415,6 +420,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
             build_start = std::chrono::steady_clock::now();
             AccelOptions frame_options = accel_options_for(frame_scene.quality);
             frame_options.stop = &stop;
+            frame_options.texture_cache_bytes = accel_options.texture_cache_bytes;
             render_scene = staged([&] {
                 return build_render_scene(frame_scene, registry, frame_options,
                                           settings.color.ocio_config);
@@ -672,6 +678,17 @@ int main(int argc, char** argv) {
             return run_convert(o, log);
         case Command::merge:
             return run_merge(o.inputs, o.outputs[0], find_ocio_config(o), log);
+        case Command::maketx: {
+            const StopToken stop(signals.cancel, signals.limit, 0);
+            return run_maketx(MaketxRequest{o.inputs, o.colorspace,
+                                            o.outputs.size() == 1 ? o.outputs[0] : "",
+                                            find_ocio_config(o),
+                                            o.texture_cache_size.empty()
+                                                ? -1
+                                                : parse_bytes(o.texture_cache_size,
+                                                              "--texture-cache-size", true)},
+                              stop, log);
+        }
         case Command::render:
         case Command::check:
             return run_render(o, log, signals, progress);

@@ -58,6 +58,9 @@ Usage:
                                   write like glint render (EXR linear, PNG through OCIO)
   glint merge -o F.exr TILE...    reassemble tiles (EXR data windows) into a frame, checking
                                   that they are complete, disjoint and from one render
+  glint maketx IN... [--colorspace CS] [-o FILE]
+                                  convert image textures (scene-linear, MIP-mapped) into the
+                                  texture cache ahead of the renders, or one into FILE
   glint export-pov SCENE -o F.pov the scene as POV-Ray 3.7 SDL; warns about terms POV-Ray
                                   cannot express (--strict: refuses, exit 2)
   glint import-pov SCENE.pov -o F.yaml
@@ -142,6 +145,9 @@ Render farm:
                         scheduler's own limit kills the job
   --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G),
                         or before an allocation (Embree's, a glTF import) would exceed it
+  --texture-cache-size S  the texture cache's size limit (512M, 20G; 0: do not cache, convert
+                        for this render only); least recently used entries are removed past
+                        it. Default 10G, at most a tenth of the cache's file system
   Threads default to SLURM_CPUS_PER_TASK, else the CPU affinity mask. SIGTERM/SIGINT stop
   any stage (load, check, build) and the render within a sample, write nothing of that frame
   and exit 143/130; a frame already rendered is written in full first. The limits hold from
@@ -196,11 +202,13 @@ Options parse_options(int argc, char** argv) {
         o.command = Command::merge;
     else if (first == "presets")
         o.command = Command::presets;
+    else if (first == "maketx")
+        o.command = Command::maketx;
     else
         throw Error(ErrorKind::scene,
                     "unknown command \"" + first +
                         "\" (expected render, check, plugins, presets, diff, "
-                        "export-pov, import-pov, convert, merge, --help or --version)");
+                        "export-pov, import-pov, convert, merge, maketx, --help or --version)");
     ++i;
 
     auto value = [&](const std::string& flag) -> std::string {
@@ -329,11 +337,15 @@ Options parse_options(int argc, char** argv) {
             o.time_limit = value(a);
         else if (a == "--max-memory")
             o.max_memory = value(a);
+        else if (a == "--texture-cache-size")
+            o.texture_cache_size = value(a);
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
-        else if (o.command == Command::merge)
+        else if (o.command == Command::maketx && a == "--colorspace")
+            o.colorspace = value(a);
+        else if (o.command == Command::merge || o.command == Command::maketx)
             o.inputs.push_back(a);
         else if (o.scene.empty())
             o.scene = a;
@@ -347,7 +359,8 @@ Options parse_options(int argc, char** argv) {
     if (o.command == Command::merge && (o.inputs.empty() || o.outputs.size() != 1))
         throw Error(ErrorKind::scene, "usage: glint merge -o FRAME.exr TILE.exr...");
     if (o.command != Command::help && o.command != Command::plugins &&
-        o.command != Command::presets && o.command != Command::merge && o.scene.empty())
+        o.command != Command::presets && o.command != Command::merge &&
+        o.command != Command::maketx && o.scene.empty())
         throw Error(ErrorKind::scene, "missing SCENE (usage: glint render SCENE [options])");
     if (o.command == Command::diff && o.second.empty())
         throw Error(ErrorKind::scene, "missing image B (usage: glint diff A B [options])");

@@ -19,6 +19,7 @@ enum class Command {
     import_pov,
     convert,
     merge,
+    maketx,
     help,
     version
 };
@@ -53,6 +54,8 @@ struct Options {
     std::optional<int> frame;
     bool skip_existing = false, resume = false;
     std::string time_limit, max_memory;
+    std::string texture_cache_size;  // --texture-cache-size: empty is the default limit
+    std::string colorspace = "auto"; // glint maketx --colorspace
     std::vector<std::string> inputs; // glint merge: the tiles
     bool quiet = false;
     bool bare_embree = false; // glint render --bare-embree

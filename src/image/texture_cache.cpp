@@ -121,8 +121,12 @@ fs::path cache_file_by_content(const std::vector<unsigned char>& bytes, const st
             const std::string held((std::istreambuf_iterator<char>(in)), {});
             Sha256 check;
             check.update(held);
-            if (held.size() == bytes.size() && prefix + check.hex() + extension == name)
+            if (held.size() == bytes.size() && prefix + check.hex() + extension == name) {
+                // Its last use (glint/image/cache_entries.h): eviction spares what a render
+                // that started before now still has to convert.
+                ::utimensat(AT_FDCWD, file.c_str(), nullptr, 0);
                 return file;
+            }
         }
         try {
             return write_into(cache.folder);

@@ -8,6 +8,8 @@
 
 #include "scratch_dir.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,6 +22,7 @@
 #include <unistd.h>
 
 using namespace glint;
+namespace OIIO = OIIO_NAMESPACE;
 namespace fs = std::filesystem;
 
 namespace {
@@ -233,5 +236,47 @@ TEST(PromptStop, Sigusr1WithinATileCheckpointsAndResumesToTheSameBits) {
     const Film b = read_linear_image((dir / "ref.exr").string(), GLINT_OCIO_CONFIG);
     EXPECT_EQ(a.width, 4);
     EXPECT_TRUE(a.rgb == b.rgb);
+    fs::remove_all(dir);
+}
+
+// A 4096x4096 texture takes seconds to convert (decode, OCIO, make_texture's MIP levels): a
+// SIGTERM sent as soon as the handlers are installed lands before or inside the conversion.
+// Without a stop inside the conversion it would finish and put its entry into the cache; with
+// it, nothing is left: no entry, no temporary, no output.
+TEST(PromptStop, SigtermDuringATextureConversionLeavesNoEntry) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "texture_term");
+    {
+        std::vector<unsigned char> grey(4096 * 4096 * 3);
+        for (std::size_t i = 0; i < grey.size(); ++i)
+            grey[i] = static_cast<unsigned char>((i * 2654435761u) >> 24); // not compressible
+        auto out = OIIO::ImageOutput::create((dir / "big.png").string());
+        ASSERT_TRUE(out);
+        ASSERT_TRUE(out->open((dir / "big.png").string(),
+                              OIIO::ImageSpec(4096, 4096, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey.data()));
+        out->close();
+    }
+    std::ofstream(dir / "big.yaml")
+        << "glint: 1\nimage: {resolution: [32, 24]}\n"
+           "camera: {position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+           "materials: {m: {type: hall, color: {type: image, file: big.png}}}\n"
+           "shapes: [{type: sphere, center: [0, 0, 0], radius: 1, material: m}]\n";
+    ::setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+    const Stopped s =
+        run_glint("render " + (dir / "big.yaml").string() + " -o " + (dir / "x.exr").string(),
+                  SIGTERM, "", dir);
+    ::unsetenv("XDG_CACHE_HOME");
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"big.png", "big.yaml", "cache"}), std::vector<std::string>{});
+    // Entries, their records and temporaries (the source's content-hash record may be left:
+    // it is true whether or not the conversion finished).
+    std::vector<std::string> cached;
+    std::error_code ec;
+    const fs::path folder = dir / "cache" / "glint" / "textures";
+    for (const fs::path& sub : {folder, folder / "meta"})
+        for (const auto& e : fs::directory_iterator(sub, ec))
+            if (e.is_regular_file()) cached.push_back(e.path().filename().string());
+    EXPECT_EQ(cached, std::vector<std::string>{});
     fs::remove_all(dir);
 }

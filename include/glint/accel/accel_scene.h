@@ -97,6 +97,9 @@ struct AccelOptions {
     // Polled by Embree's build progress and memory monitors: a stop or a refused allocation
     // cancels the commit (Error(interrupted), glint/core/stop.h). Null: never stops.
     const StopToken* stop = nullptr;
+    // The texture cache's size limit for the image textures this scene converts
+    // (CreateContext::texture_cache_bytes): < 0 the default, 0 no cache.
+    long long texture_cache_bytes = -1;
 };
 
 class AccelScene final : public SceneQueries {

@@ -12,6 +12,7 @@
 // glint's process (its constructors run inside dlopen), and listing the types of a kind needs no
 // dlopen at all (docs/plugins.md, "Trust"). The build passes kind and type as
 // GLINT_PLUGIN_KIND_NAME and GLINT_PLUGIN_TYPE_NAME (CMakeLists.txt: plugins/<kind>/<type>.cpp).
+#include "glint/core/stop.h"
 #include "glint/plugin/params.h"
 #include "glint/render/integrator.h"
 #include "glint/render/texture.h"
@@ -37,7 +38,9 @@ namespace glint {
 //    between colour spaces; docs/colour.md).
 // 7: ParamValues::color_precise (data colours in double) and Fresnel's eta and k in double
 //    (issue 17 numerics).
-#define GLINT_PLUGIN_ABI 7
+// 8: CreateContext::stop (texture conversion stops promptly) and ::texture_cache_bytes (the
+//    texture cache's size limit, --texture-cache-size).
+#define GLINT_PLUGIN_ABI 8
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };
@@ -53,6 +56,11 @@ struct CreateContext {
     // Where a factory reports a warning for the log (the render's RenderScene::warnings); may
     // be null. A factory adds each distinct text once.
     std::vector<std::string>* warnings = nullptr;
+    // Polled by long work in a factory (the image texture's conversion); null: never stops.
+    const StopToken* stop = nullptr;
+    // The texture cache's size limit in bytes (--texture-cache-size): 0 converts for this render
+    // only, < 0 is the default (glint/image/cache_entries.h).
+    long long texture_cache_bytes = -1;
 };
 
 // Named sets of parameter values: the string parameter "preset" selects one, and its values
