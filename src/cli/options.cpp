@@ -339,12 +339,12 @@ Options parse_options(int argc, char** argv) {
             o.max_memory = value(a);
         else if (a == "--texture-cache-size")
             o.texture_cache_size = value(a);
+        else if (o.command == Command::maketx && a == "--colorspace")
+            o.colorspace = value(a);
         else if (a == "-h" || a == "--help")
             o.command = Command::help;
         else if (!a.empty() && a[0] == '-')
             throw Error(ErrorKind::scene, "unknown option \"" + a + "\" (see glint --help)");
-        else if (o.command == Command::maketx && a == "--colorspace")
-            o.colorspace = value(a);
         else if (o.command == Command::merge || o.command == Command::maketx)
             o.inputs.push_back(a);
         else if (o.scene.empty())
