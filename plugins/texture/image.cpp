@@ -6,9 +6,9 @@
 // keyed by a SHA-256 of the file's bytes, the colour space and the config, so a second render
 // reuses it (trusted by the recorded hash of its bytes, evicted least recently used past the
 // size limit: glint/image/cache_entries.h); without a usable cache, into a private folder
-// removed after the render. A stop (CreateContext::stop) is polled during the conversion. Only scenes
-// with an image texture touch OpenImageIO's (shared) TextureSystem. Without ray differentials
-// lookups use the finest MIP level.
+// removed after the render. A stop (CreateContext::stop) is polled during the conversion. Only
+// scenes with an image texture touch OpenImageIO's (shared) TextureSystem. Without ray
+// differentials lookups use the finest MIP level.
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
 #include "glint/core/sha256.h"
@@ -66,12 +66,15 @@ OCIO::ConstConfigRcPtr read_config(const std::string& path) {
 // counts of a float RGBA image also overflow (a 16k x 16k PNG crashed inside its decoder).
 constexpr long long k_max_texture_pixels = 1LL << 26;
 
-// The bytes of `path` (the source image or the OCIO config), for the content key.
-void hash_file(Sha256& hash, const fs::path& path) {
+// The bytes of `path` (the source image or the OCIO config), for the content key; a stop is
+// seen per 64 KiB (a 200 MB source takes about 2 s to hash).
+void hash_file(Sha256& hash, const fs::path& path, const StopToken& stop) {
     std::ifstream in(path, std::ios::binary);
     char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        stop.check();
         hash.update(buffer, static_cast<std::size_t>(in.gcount()));
+    }
 }
 
 // The cache entry `file` was made for `key`: the key its conversion wrote into the file. A file
@@ -136,7 +139,7 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     Sha256 hash;
     hash.update(std::string("glint image texture 2|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
                 colours.rendering_space() + "|" + ocio_config + "|");
-    hash_file(hash, ocio_config);
+    hash_file(hash, ocio_config, stop);
     hash.update("|", 1);
     // --texture-cache-size 0: no cache, asked for, so no warning either.
     const TextureCache cache =
@@ -144,9 +147,9 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     // The source's bytes by their hash, recorded per file version in the cache (a render does
     // not reread every texture to find its entry: glint/image/cache_entries.h).
     if (cache.folder.empty())
-        hash_file(hash, source);
+        hash_file(hash, source, stop);
     else
-        hash.update(source_content_hash(cache.folder, source));
+        hash.update(source_content_hash(cache.folder, source, &stop));
     const std::string key = hash.hex();
     const fs::path cached = cache.folder.empty() ? fs::path() : cache.folder / (key + ".exr");
     // Trusted by the recorded SHA-256 of the entry's bytes, and made for this key.
@@ -228,7 +231,7 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         if (written) {
             // Recorded (the trust check's hash), then the least recently used entries past the
             // size limit removed, never this one.
-            if (record_entry(cached))
+            if (record_entry(cached, &stop))
                 evict_least_recently_used(
                     cache.folder, texture_cache_limit(cache.folder, ctx.texture_cache_bytes),
                     cached);

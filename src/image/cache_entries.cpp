@@ -28,14 +28,16 @@ fs::path meta_of(const fs::path& entry) {
     return entry.parent_path() / "meta" / entry.filename();
 }
 
-// The hex SHA-256 of a file's bytes; empty when it cannot be read to its end.
-std::string hash_of_file(const fs::path& path) {
+// The hex SHA-256 of a file's bytes; empty when it cannot be read to its end. Polls `stop`.
+std::string hash_of_file(const fs::path& path, const StopToken* stop = nullptr) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return {};
     Sha256 hash;
     std::vector<char> buffer(1 << 20);
-    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0)
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+        if (stop) stop->check();
         hash.update(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    }
     if (in.bad()) return {};
     return hash.hex();
 }
@@ -100,9 +102,10 @@ long long texture_cache_limit(const fs::path& folder, long long requested) {
     return std::min(k_default_texture_cache_bytes, total / 10);
 }
 
-std::string source_content_hash(const fs::path& cache_folder, const fs::path& source) {
+std::string source_content_hash(const fs::path& cache_folder, const fs::path& source,
+                                const StopToken* stop) {
     struct stat st {};
-    if (::stat(source.c_str(), &st) != 0) return hash_of_file(source);
+    if (::stat(source.c_str(), &st) != 0) return hash_of_file(source, stop);
     Sha256 key;
     key.update("glint source record 1|dev " + std::to_string(st.st_dev) + "\n" + stat_fields(st));
     const fs::path record = cache_folder / "sources" / key.hex();
@@ -111,7 +114,7 @@ std::string source_content_hash(const fs::path& cache_folder, const fs::path& so
         ::utimensat(AT_FDCWD, record.c_str(), nullptr, 0);
         return held;
     }
-    const std::string hash = hash_of_file(source);
+    const std::string hash = hash_of_file(source, stop);
     // Recorded only when the file did not change while it was read.
     struct stat after {};
     if (!hash.empty() && ::stat(source.c_str(), &after) == 0 &&
@@ -136,10 +139,17 @@ bool entry_trusted(const fs::path& entry) {
     return true;
 }
 
-bool record_entry(const fs::path& entry) {
+bool record_entry(const fs::path& entry, const StopToken* stop) {
     struct stat st {};
     if (::stat(entry.c_str(), &st) != 0) return false;
-    const std::string hash = hash_of_file(entry);
+    std::string hash;
+    try {
+        hash = hash_of_file(entry, stop);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(entry, ec);
+        throw;
+    }
     if (hash.empty()) return false;
     return write_record(meta_of(entry), "sha256 " + hash + "\n" + stat_fields(st));
 }

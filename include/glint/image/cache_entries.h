@@ -10,6 +10,8 @@
 //                         source's device, inode, size, mtime and ctime
 // Every function tolerates files that another process removes or replaces at the same time:
 // a vanished file is a miss, never an error.
+#include "glint/core/stop.h"
+
 #include <filesystem>
 #include <string>
 
@@ -26,10 +28,12 @@ long long texture_cache_limit(const std::filesystem::path& folder, long long req
 
 // The hex SHA-256 of `source`'s bytes, taken from its record when the file's device, inode,
 // size, mtime and ctime are those recorded (the kernel sets ctime on every change of content or
-// metadata, and no system call sets it back), else computed and recorded. Throws nothing: an
-// unwritable record is only recomputed next time.
+// metadata, and no system call sets it back), else computed and recorded. An unwritable record
+// is only recomputed next time. Reading a large source takes seconds (200 MB: about 2 s), so
+// `stop` is polled per MiB: Error(interrupted) when it is set.
 std::string source_content_hash(const std::filesystem::path& cache_folder,
-                                const std::filesystem::path& source);
+                                const std::filesystem::path& source,
+                                const StopToken* stop = nullptr);
 
 // True when `entry` (a file in the cache folder) has a record and its bytes hash to the recorded
 // SHA-256: checked by rehashing unless the entry's inode, size, ctime and mtime are still those
@@ -39,7 +43,9 @@ bool entry_trusted(const std::filesystem::path& entry);
 
 // Records `entry` (just written): the SHA-256 of its bytes and its stat fields; last use now.
 // Returns false when the record cannot be written (the entry is then not trusted next time).
-bool record_entry(const std::filesystem::path& entry);
+// `stop` is polled while the entry is hashed; a stop removes the entry and throws
+// Error(interrupted), so a stopped conversion leaves nothing.
+bool record_entry(const std::filesystem::path& entry, const StopToken* stop = nullptr);
 
 // Removes least-recently-used entries (and their records) until the folder's entries total at
 // most `limit` bytes, except `keep` and every entry used since this process started (so neither
