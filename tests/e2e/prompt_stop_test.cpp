@@ -323,6 +323,9 @@ TEST(PromptStop, MaxMemoryCountsOnlyGlintsOwnPeak) {
     EXPECT_EQ(s.code, 0) << s.stderr_;
     EXPECT_TRUE(fs::exists(dir / "x.exr"));
     EXPECT_EQ(ballast[4096], 1);
+    fs::remove_all(dir);
+}
+
 // A 4096x4096 texture takes seconds to convert (decode, OCIO, make_texture's MIP levels): a
 // SIGTERM sent as soon as the handlers are installed lands before or inside the conversion.
 // Without a stop inside the conversion it would finish and put its entry into the cache; with
