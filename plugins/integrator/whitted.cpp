@@ -13,6 +13,7 @@
 //    segment is attenuated by the medium it lies in.
 // Every term can be switched off, to see (and test) each one on its own.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/ray_differential.h"
 
 #include <algorithm>
 #include <array>
@@ -314,12 +315,26 @@ class WhittedIntegrator final : public Integrator {
         const Vec3f n = shading_normal_facing(hit, ray.direction); // the side the ray arrives on
         const Material& material = *(*scene.materials)[hit.material];
         const Interface in = interface_at(hit, ray, material.interior(), media);
-        const ShadingHit shading{scene.surface_point(hit, n, to_float(-d)),
-                                 d,
-                                 in.crossing,
-                                 media.current().interior,
-                                 double(hit.t),
-                                 m_bailout};
+        ShadingHit shading{scene.surface_point(hit, n, to_float(-d)),
+                           d,
+                           in.crossing,
+                           media.current().interior,
+                           double(hit.t),
+                           m_bailout};
+        // The pixel footprint here, for filtering textures (only when the scene has one that
+        // does: the camera gave this ray differentials then).
+        SurfaceDifferential at;
+        if (ray.differential) {
+            at = transfer(*ray.differential, d, double(hit.t), to_double(hit.geometric_normal));
+            TextureContext& tc = shading.point.texture;
+            tc.dpdx = at.dpdx;
+            tc.dpdy = at.dpdy;
+            const UvDifferential uv = uv_differential(at, to_double(hit.dpdu), to_double(hit.dpdv));
+            tc.dudx = uv.dudx;
+            tc.dvdx = uv.dvdx;
+            tc.dudy = uv.dudy;
+            tc.dvdy = uv.dvdy;
+        }
         HitLights lights(*this, scene, hit, in, media, counters);
         Lobes lobes;
         Color result = material.shade(shading, lights, lobes);
@@ -359,6 +374,14 @@ class WhittedIntegrator final : public Integrator {
             const float child_weight = weight * lobe.importance;
             if (!(child_weight >= m_bailout && child_weight > 0.0f)) continue;
             Ray next = leaving_ray(hit, lobe.direction);
+            // Mirror and refracted rays carry the differentials on (Igehy §3.3), with the
+            // surface taken as flat (dN = 0, docs/speed-accuracy.md "Filtered textures").
+            RayDifferential child;
+            if (ray.differential) {
+                child = scattered(at, *ray.differential, d, lobe.direction, to_double(n),
+                                  1.0 / in.crossing.relative_ior);
+                next.differential = &child;
+            }
             // A reflected ray is a reflection ray from here on; one passing through the surface
             // keeps the class of the ray it continues (core/visibility.h).
             next.ray_class =

@@ -138,6 +138,10 @@ class HallMaterial final : public Material {
         return m_color->uses_uv() || m_specular->uses_uv() || m_transmission->uses_uv() ||
                (m_normal && m_normal->uses_uv());
     }
+    bool uses_differentials() const override {
+        return m_color->uses_differentials() || m_specular->uses_differentials() ||
+               m_transmission->uses_differentials() || (m_normal && m_normal->uses_differentials());
+    }
 
   private:
     Color transmission_at(const SurfacePoint& p) const {

@@ -157,6 +157,11 @@ class PbrMaterial final : public Material {
         return m_base->uses_uv() || m_metallic_roughness->uses_uv() || m_emission->uses_uv() ||
                (m_alpha_mode != AlphaMode::opaque && m_alpha->uses_uv());
     }
+    bool uses_differentials() const override {
+        return m_base->uses_differentials() || m_metallic_roughness->uses_differentials() ||
+               m_emission->uses_differentials() ||
+               (m_alpha_mode != AlphaMode::opaque && m_alpha->uses_differentials());
+    }
 
   private:
     float coverage(const SurfacePoint& p) const {

@@ -320,6 +320,13 @@ class PovrayMaterial final : public Material {
         return std::any_of(m_layers.begin(), m_layers.end(),
                            [](const Layer& l) { return l.texture->uses_uv(); });
     }
+    bool uses_differentials() const override {
+        if (m_pigment->uses_differentials() || (m_normal && m_normal->uses_differentials()) ||
+            (m_filter_transmit && m_filter_transmit->uses_differentials()))
+            return true;
+        return std::any_of(m_layers.begin(), m_layers.end(),
+                           [](const Layer& l) { return l.texture->uses_differentials(); });
+    }
     // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d), through the
     // layers as shade() composes them.
     Color albedo(const SurfacePoint& point) const override {

@@ -35,6 +35,9 @@ class BrickTexture final : public Texture {
         return (mortar ? m_mortar_color : m_brick_color)->eval(c);
     }
     bool uses_uv() const override { return m_mortar_color->uses_uv() || m_brick_color->uses_uv(); }
+    bool uses_differentials() const override {
+        return m_mortar_color->uses_differentials() || m_brick_color->uses_differentials();
+    }
 
   private:
     TexturePtr m_mortar_color, m_brick_color;

@@ -4,22 +4,75 @@
 // `uv` uses the surface parameterisation, (⌊u⌋ + ⌊v⌋) mod 2. Hit points on planes are
 // projected exactly onto the plane, so a plane at an integer coordinate does not flicker.
 // `transform` places the solid pattern: it is evaluated at inverse(transform)·p.
+// `filter: box` (default) averages the checker over the pixel's footprint when the renderer
+// gives one (ray differentials), in closed form: see box_mean(). `filter: point` samples it.
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/pattern.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
 
 using namespace glint;
 
+// The integral of the unit square wave w(x) = +1 on cells with ⌊x⌋ even, −1 on odd ones, from
+// 0 to x: a triangle wave of period 2 rising 0 → 1 on [0, 1] and falling back on [1, 2]
+// (pbrt-v3 §10.5.1, "Closed-form box filtering": the checkerboard's box-filtered integral,
+// there written as a bump function).
+double square_wave_integral(double x) {
+    return 1.0 - std::fabs(x - 2.0 * std::floor(x / 2.0) - 1.0);
+}
+
+// The mean of w over [x − r, x + r]: (W(x + r) − W(x − r)) / 2r; w(x) itself for r = 0.
+double box_mean(double x, double r) {
+    if (!(r > 1e-12)) return std::floor(x) - 2.0 * std::floor(x / 2.0) == 0.0 ? 1.0 : -1.0;
+    if (r >= 1e6) return 0.0; // many cells: the mean (and W − W would lose every digit)
+    return (square_wave_integral(x + r) - square_wave_integral(x - r)) / (2.0 * r);
+}
+
 class CheckerTexture final : public Texture {
   public:
-    CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv, const Mat4d& transform)
+    CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv, const Mat4d& transform,
+                   bool filtered)
         : m_even(std::move(even)), m_odd(std::move(odd)), m_inv_size(1.0 / size), m_uv(uv),
-          m_space(transform) {}
+          m_space(transform), m_filtered(filtered) {}
 
     Color eval(const TextureContext& c) const override {
+        if (m_filtered) {
+            // The product of square waves along each axis is +1 on even cells and −1 on odd
+            // ones ((−1)^(⌊x⌋+⌊y⌋+⌊z⌋)); its mean over an axis-aligned box is the product of
+            // the means along each axis. The box is the one bounding the pixel's footprint,
+            // the parallelogram p ± ½·dp/dx ± ½·dp/dy: half-width ½(|∂x| + |∂y|) per axis
+            // (pbrt-v3 §10.5.1 takes ±max(|∂x|, |∂y|), twice as wide, for its wider pixel
+            // filters; glint's default pixel filter is a one-pixel box). m is the mean; the
+            // even cells cover (1 + m)/2.
+            double m = 1.0;
+            bool point = true;
+            if (m_uv) {
+                const double ru = 0.5 * (std::fabs(c.dudx) + std::fabs(c.dudy)) * m_inv_size;
+                const double rv = 0.5 * (std::fabs(c.dvdx) + std::fabs(c.dvdy)) * m_inv_size;
+                point = ru == 0.0 && rv == 0.0;
+                m = box_mean(c.u * m_inv_size, ru) * box_mean(c.v * m_inv_size, rv);
+            } else {
+                const Vec3d p = m_space(c.position);
+                // Footprint vectors in pattern space: the transform is affine.
+                const Vec3d ex = m_space(c.position + c.dpdx) - p,
+                            ey = m_space(c.position + c.dpdy) - p;
+                const Vec3d q = p * m_inv_size;
+                for (int i = 0; i < 3; ++i) {
+                    const double r = 0.5 * (std::fabs(ex[i]) + std::fabs(ey[i])) * m_inv_size;
+                    point = point && r == 0.0;
+                    m *= box_mean(q[i], r);
+                }
+            }
+            if (!point) {
+                const float even = static_cast<float>(0.5 * (1.0 + m));
+                if (even >= 1.0f) return m_even->eval(c);
+                if (even <= 0.0f) return m_odd->eval(c);
+                return m_even->eval(c) * even + m_odd->eval(c) * (1.0f - even);
+            }
+        }
         long long cell = 0;
         if (m_uv) {
             cell =
@@ -31,12 +84,16 @@ class CheckerTexture final : public Texture {
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
     }
     bool uses_uv() const override { return m_uv || m_even->uses_uv() || m_odd->uses_uv(); }
+    bool uses_differentials() const override {
+        return m_filtered || m_even->uses_differentials() || m_odd->uses_differentials();
+    }
 
   private:
     TexturePtr m_even, m_odd;
     double m_inv_size;
     bool m_uv;
     PatternSpace m_space;
+    bool m_filtered;
 };
 
 const std::vector<ParamSpec> k_params = {
@@ -76,13 +133,24 @@ const std::vector<ParamSpec> k_params = {
      {"solid", "uv"},
      false,
      false},
+    {"filter",
+     ParamType::string,
+     std::string("box"),
+     0,
+     0,
+     "box: average the cells over the pixel's footprint (ray differentials; removes the "
+     "aliasing of distant or grazing checkers); point: the cell at the hit point only, as "
+     "POV-Ray",
+     {"box", "point"},
+     false,
+     false},
     texture_transform_param(),
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
     return std::make_unique<CheckerTexture>(p.texture("color1"), p.texture("color2"),
                                             p.number("size"), p.string("mapping") == "uv",
-                                            p.transform("transform"));
+                                            p.transform("transform"), p.string("filter") == "box");
 }
 
 PluginDescriptor descriptor() {

@@ -24,6 +24,10 @@ class HexagonTexture final : public Texture {
     bool uses_uv() const override {
         return m_colors[0]->uses_uv() || m_colors[1]->uses_uv() || m_colors[2]->uses_uv();
     }
+    bool uses_differentials() const override {
+        return m_colors[0]->uses_differentials() || m_colors[1]->uses_differentials() ||
+               m_colors[2]->uses_differentials();
+    }
 
     // The cell of the nearest lattice centre (the hexagons are the Voronoi cells of the
     // lattice); a point lies within 1 of its centre's x, so columns ⌊x/1.5⌋ and ⌊x/1.5⌋ + 1

@@ -214,19 +214,25 @@ struct UvTransform {
         const float x = scale * scale_u * u, y = scale * scale_v * v;
         return {cos_r * x + sin_r * y + offset_u, -sin_r * x + cos_r * y + offset_v};
     }
+    // The same without the offset: how a uv step maps to an (s, t) step.
+    std::pair<float, float> apply_linear(float du, float dv) const {
+        const float x = scale * scale_u * du, y = scale * scale_v * dv;
+        return {cos_r * x + sin_r * y, -sin_r * x + cos_r * y};
+    }
 };
 
 class ImageTexture final : public Texture {
   public:
     ImageTexture(const LinearTexture& file, const UvTransform& uv, const Color& tint,
                  OIIO::TextureOpt::Wrap wrap_u, OIIO::TextureOpt::Wrap wrap_v,
-                 OIIO::TextureOpt::InterpMode interp)
+                 OIIO::TextureOpt::InterpMode interp, OIIO::TextureOpt::MipMode mip)
         : m_system(OIIO::TextureSystem::create(true)), m_file(file.file),
-          m_private_folder(file.private_folder), m_uv(uv), m_tint(tint) {
+          m_private_folder(file.private_folder), m_uv(uv), m_tint(tint),
+          m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP) {
         m_options.swrap = wrap_u; // OIIO's s is u, t is v
         m_options.twrap = wrap_v;
         m_options.interpmode = interp;
-        m_options.mipmode = OIIO::TextureOpt::MipModeNoMIP;
+        m_options.mipmode = mip;
     }
     // OpenImageIO's shared TextureSystem: one tile cache for every image texture of the process
     // (a private one per texture would not share memory, and destroying a private one trips a
@@ -247,9 +253,21 @@ class ImageTexture final : public Texture {
         float rgb[3] = {0.0f, 0.0f, 0.0f};
         OIIO::TextureOpt options = m_options; // per call: lookups run on every render thread
         const auto [s, t] = m_uv.apply(c.u, c.v);
-        m_system->texture(m_file, options, s, t, 0, 0, 0, 0, 3, rgb);
+        // The pixel footprint in (s, t): the uv derivatives through the linear part of the uv
+        // transform. Zero derivatives (no differentials here) make OIIO read the finest level.
+        float dsdx = 0.0f, dtdx = 0.0f, dsdy = 0.0f, dtdy = 0.0f;
+        if (m_filtered) {
+            const auto [sx, tx] = m_uv.apply_linear(c.dudx, c.dvdx);
+            const auto [sy, ty] = m_uv.apply_linear(c.dudy, c.dvdy);
+            dsdx = sx;
+            dtdx = tx;
+            dsdy = sy;
+            dtdy = ty;
+        }
+        m_system->texture(m_file, options, s, t, dsdx, dtdx, dsdy, dtdy, 3, rgb);
         return Color(rgb[0], rgb[1], rgb[2]) * m_tint;
     }
+    bool uses_differentials() const override { return m_filtered; }
 
   private:
     OIIO::TextureSystem* m_system;
@@ -257,6 +275,7 @@ class ImageTexture final : public Texture {
     fs::path m_private_folder; // empty when the file is a cache entry
     UvTransform m_uv;
     Color m_tint;
+    bool m_filtered; // MIP-mapped lookups over the pixel footprint (`mipmap`)
     OIIO::TextureOpt m_options;
 };
 
@@ -356,6 +375,17 @@ const std::vector<ParamSpec> k_params = {
      {"closest", "bilinear", "bicubic"},
      false,
      false},
+    {"mipmap",
+     ParamType::string,
+     std::string("anisotropic"),
+     0,
+     0,
+     "filtering over the pixel's footprint (ray differentials) with the MIP levels: "
+     "anisotropic (OIIO's elliptical lookup, sharp at grazing angles), trilinear (one "
+     "isotropic level pair, blurrier), or none (the finest level only; aliases when minified)",
+     {"anisotropic", "trilinear", "none"},
+     false,
+     false},
 };
 
 OIIO::TextureOpt::Wrap wrap_mode(const std::string& w) {
@@ -376,6 +406,7 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
                     "image texture \"" + path.string() + "\": does not exist");
     const std::string& w = p.string("wrap");
     const std::string& f = p.string("filter");
+    const std::string& mip = p.string("mipmap");
     UvTransform uv;
     uv.scale = static_cast<float>(p.number("scale"));
     uv.scale_u = static_cast<float>(p.number("scale_u"));
@@ -392,7 +423,10 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
         wrap_mode(p.string("wrap_v") == "wrap" ? w : p.string("wrap_v")),
         f == "closest"   ? OIIO::TextureOpt::InterpClosest
         : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
-                         : OIIO::TextureOpt::InterpBilinear);
+                         : OIIO::TextureOpt::InterpBilinear,
+        mip == "anisotropic" ? OIIO::TextureOpt::MipModeAniso
+        : mip == "trilinear" ? OIIO::TextureOpt::MipModeTrilinear
+                             : OIIO::TextureOpt::MipModeNoMIP);
 }
 
 PluginDescriptor descriptor() {

@@ -22,6 +22,10 @@ class LayerTexture final : public PovrayLayer {
         return m_pigment->uses_uv() || (m_normal && m_normal->uses_uv()) ||
                (m_filter_transmit && m_filter_transmit->uses_uv());
     }
+    bool uses_differentials() const override {
+        return m_pigment->uses_differentials() || (m_normal && m_normal->uses_differentials()) ||
+               (m_filter_transmit && m_filter_transmit->uses_differentials());
+    }
     bool filter_transmit(const TextureContext& context, float& filter,
                          float& transmit) const override {
         if (!m_filter_transmit) return false;

@@ -206,6 +206,13 @@ AccelScene::~AccelScene() = default;
 
 namespace {
 
+// A plane's first in-plane axis: the world axis least aligned with n, made orthogonal to it
+// (its uv are the coordinates along this and n × this).
+Vec3d t1_of(const Vec3d& n) {
+    const Vec3d axis = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+    return (axis - n * n.dot(axis)).normalized();
+}
+
 RTCRayHit to_embree(const Ray& ray, const accel::InstanceReach& reach) {
     RTCRayHit rh{};
     rh.ray.org_x = ray.origin.x;
@@ -327,6 +334,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
     double magnitude = 0.0;       // largest coordinate the hit point's rounding scales with
     double ulps = 2.0;            // error of the float hit point, in units of eps·magnitude
     double mesh_error = -1.0;     // a triangle's bound, computed whole (triangle_error.h)
+    Vec3d dpdu, dpdv;             // when the material filters textures (Hit::dpdu)
+    bool has_dp = false;
     if (rh.hit.geomID == k_sphere_geom) {
         const SphereRecord& s = set->spheres[rh.hit.primID];
         // Re-project onto the surface (pbrt-v4 Sphere::BasicIntersect): removes the error that
@@ -338,6 +347,18 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         if (s.needs_uv) {
             hit.u = static_cast<float>(0.5 + std::atan2(n.z, n.x) / (2.0 * k_pi));
             hit.v = static_cast<float>(std::acos(std::clamp(n.y, -1.0, 1.0)) / k_pi);
+        }
+        if (s.needs_differentials) {
+            // p = c + r·(sin θ cos φ, cos θ, sin θ sin φ) with φ = 2π(u − 1/2), θ = πv:
+            // ∂p/∂u = 2πr·(−sin θ sin φ, 0, sin θ cos φ), ∂p/∂v = πr·(cos θ cos φ, −sin θ,
+            // cos θ sin φ) (pbrt-v3 §3.2.2, with this file's u and v); none at the poles.
+            const double sin_theta = std::sqrt(n.x * n.x + n.z * n.z);
+            if (sin_theta > 1e-9) {
+                dpdu = Vec3d(-n.z, 0.0, n.x) * (2.0 * k_pi * s.radius);
+                dpdv = Vec3d(n.y * n.x / sin_theta, -sin_theta, n.y * n.z / sin_theta) *
+                       (k_pi * s.radius);
+                has_dp = true;
+            }
         }
     } else if (rh.hit.geomID == k_csg_geom) {
         const CsgRecord& csg = set->csgs[rh.hit.primID];
@@ -386,11 +407,15 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         if (pl.needs_uv) {
             // In-plane coordinates on a fixed tangent basis (the axis least aligned with n
             // first).
-            const Vec3d axis = std::fabs(n.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
-            const Vec3d t1 = (axis - n * n.dot(axis)).normalized();
+            const Vec3d t1 = t1_of(n);
             const Vec3d t2 = n.cross(t1);
             hit.u = static_cast<float>((p - pl.point).dot(t1));
             hit.v = static_cast<float>((p - pl.point).dot(t2));
+        }
+        if (pl.needs_differentials) {
+            dpdu = t1_of(n);
+            dpdv = n.cross(dpdu);
+            has_dp = true;
         }
     } else {
         const MeshRecord& mesh = set->meshes[rh.hit.geomID - k_first_mesh_geom];
@@ -410,6 +435,29 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
             const float* uv2 = &mesh.uvs[2 * tri[2]];
             hit.u = w * uv0[0] + rh.hit.u * uv1[0] + rh.hit.v * uv2[0];
             hit.v = w * uv0[1] + rh.hit.u * uv1[1] + rh.hit.v * uv2[1];
+        }
+        if (mesh.needs_differentials) {
+            // ∂p/∂u, ∂p/∂v of the triangle's uv mapping (pbrt-v3 §3.6.2): solve
+            // p0 − p2 = ∂p/∂u·Δu02 + ∂p/∂v·Δv02 and the same for p1 − p2; without uvs, u and v
+            // are the barycentrics b1, b2 and p = v0 + b1(v1 − v0) + b2(v2 − v0).
+            if (mesh.uvs.empty()) {
+                dpdu = v1 - v0;
+                dpdv = v2 - v0;
+                has_dp = true;
+            } else {
+                const float* uv0 = &mesh.uvs[2 * tri[0]];
+                const float* uv1 = &mesh.uvs[2 * tri[1]];
+                const float* uv2 = &mesh.uvs[2 * tri[2]];
+                const double du02 = double(uv0[0]) - uv2[0], dv02 = double(uv0[1]) - uv2[1];
+                const double du12 = double(uv1[0]) - uv2[0], dv12 = double(uv1[1]) - uv2[1];
+                const double det = du02 * dv12 - dv02 * du12;
+                if (std::fabs(det) > 1e-20) {
+                    const Vec3d dp02 = v0 - v2, dp12 = v1 - v2;
+                    dpdu = (dp02 * dv12 - dp12 * dv02) / det;
+                    dpdv = (dp12 * du02 - dp02 * du12) / det;
+                    has_dp = true;
+                }
+            }
         }
         if (!mesh.colors.empty()) {
             const float w = 1.0f - rh.hit.u - rh.hit.v;
@@ -431,6 +479,14 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         // shadow rays over the objects standing on it (issue 17).
         mesh_error = accel::triangle_offset_bound({v0, v1, v2, p, to_render, to_object});
         hit.material = mesh.material;
+    }
+    if (has_dp) {
+        if (to_render) {
+            dpdu = transform_vector(*to_render, dpdu);
+            dpdv = transform_vector(*to_render, dpdv);
+        }
+        hit.dpdu = to_float(dpdu);
+        hit.dpdv = to_float(dpdv);
     }
     if (to_render) {
         p = transform_point(*to_render, p);

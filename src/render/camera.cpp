@@ -48,3 +48,32 @@ Ray Camera::generate(double px, double py) const {
 }
 
 } // namespace glint
+
+namespace glint {
+
+RayDifferential Camera::differential(double px, double py, double step) const {
+    // generate() maps a pixel step to a step of 2·aspect·h/width along right and of 2·h/height
+    // down along up on the view plane (h = m_half_height).
+    const Vec3d along_x = m_right * (2.0 * m_aspect * m_half_height / m_width * step);
+    const Vec3d along_y = m_up * (-2.0 * m_half_height / m_height * step);
+    RayDifferential rd;
+    if (m_type != CameraType::perspective) {
+        rd.dodx = along_x;
+        rd.dody = along_y;
+        rd.dddx = rd.dddy = Vec3d(0.0);
+        return rd;
+    }
+    // The direction is D/|D| with D = right·x + up·y + forward; d(D/|D|) = (dD − (D̂·dD)·D̂)/|D|
+    // (Igehy 1999 §3.1, the normalisation's derivative).
+    const double ndc_x = 2.0 * px / m_width - 1.0, ndc_y = 1.0 - 2.0 * py / m_height;
+    const Vec3d dir =
+        m_right * (m_aspect * m_half_height * ndc_x) + m_up * (m_half_height * ndc_y) + m_forward;
+    const double len = dir.length();
+    const Vec3d unit = dir / len;
+    rd.dodx = rd.dody = Vec3d(0.0);
+    rd.dddx = (along_x - unit * unit.dot(along_x)) / len;
+    rd.dddy = (along_y - unit * unit.dot(along_y)) / len;
+    return rd;
+}
+
+} // namespace glint

@@ -85,6 +85,15 @@ template <std::size_t N>
 PixelEstimator::Value<N> PixelEstimator::sample_at(double px, double py, int x, int y,
                                                    RenderStats& stats) const {
     Ray ray = m_scene.camera->generate(px, py);
+    // The footprint of one sample: a pixel at 1 spp, shrinking as 1/√spp with more samples
+    // (each covers less of the pixel), never below 1/8 pixel (as pbrt-v4's
+    // RayIntegrator::EvaluatePixelSample scales them, by max(1/8, 1/√spp)).
+    RayDifferential differential;
+    if (m_shading.uses_differentials) {
+        const double spp = static_cast<double>(m_scene.image.samples_per_pixel);
+        differential = m_scene.camera->differential(px, py, std::max(0.125, 1.0 / std::sqrt(spp)));
+        ray.differential = &differential;
+    }
     ++stats.rays.camera;
     bool hit = false;
     Value<N> v;

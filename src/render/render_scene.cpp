@@ -316,8 +316,10 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     if (rs->fog)
         rs->fog->color =
             colours.to_rendering(rs->fog->color, scene.colorspace, scene.colorspace_loc);
-    for (const auto& m : rs->materials)
+    for (const auto& m : rs->materials) {
         rs->has_transmission = rs->has_transmission || (m && m->transmits());
+        rs->uses_differentials = rs->uses_differentials || (m && m->uses_differentials());
+    }
 
     if (options.stop) {
         // The geometry records are about the size of the shapes' arrays (meshes are copied in
@@ -333,15 +335,22 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
         auto transmits = [&](std::uint32_t m) { return rs->materials[m]->transmits(); };
         // Only shapes whose material reads uv compute it at every hit.
         auto uses_uv = [&](std::uint32_t m) { return rs->materials[m]->uses_uv(); };
+        // ... and ∂p/∂u, ∂p/∂v only where it filters a texture by the pixel footprint.
+        auto filters = [&](std::uint32_t m) { return rs->materials[m]->uses_differentials(); };
         for (SphereRecord& s : set.spheres) {
             s.transmissive = transmits(s.material);
             s.needs_uv = uses_uv(s.material);
+            s.needs_differentials = s.needs_uv && filters(s.material);
         }
         for (PlaneRecord& p : set.planes) {
             p.transmissive = transmits(p.material);
             p.needs_uv = uses_uv(p.material);
+            p.needs_differentials = p.needs_uv && filters(p.material);
         }
-        for (MeshRecord& m : set.meshes) m.transmissive = transmits(m.material);
+        for (MeshRecord& m : set.meshes) {
+            m.transmissive = transmits(m.material);
+            m.needs_differentials = filters(m.material);
+        }
         for (SolidRecord& s : set.solids) {
             s.transmissive = transmits(s.material);
             s.needs_uv = uses_uv(s.material);

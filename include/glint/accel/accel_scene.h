@@ -19,6 +19,8 @@ struct SphereRecord {
     std::uint32_t material = 0;
     bool transmissive = false; // its material may transmit light (Material::transmits)
     bool needs_uv = true;      // hits compute uv (its material reads it: Material::uses_uv)
+    // Hits also compute ∂p/∂u, ∂p/∂v (its material filters textures: uses_differentials).
+    bool needs_differentials = false;
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
     std::uint32_t shape_index = 0;           // in the scene's shape list (the objectId AOV)
 };
@@ -29,6 +31,7 @@ struct PlaneRecord {
     std::uint32_t material = 0;
     bool transmissive = false;
     bool needs_uv = true;
+    bool needs_differentials = false;
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)
     std::uint32_t shape_index = 0;           // in the scene's shape list (the objectId AOV)
 };
@@ -53,6 +56,7 @@ struct MeshRecord {
     std::vector<Color> colors; // per-vertex colours (glTF COLOR_0), or none
     std::uint32_t material = 0;
     bool transmissive = false;
+    bool needs_differentials = false;
     std::uint8_t visibility = k_seen_by_all;
     std::uint32_t shape_index = 0; // in the scene's shape list (the objectId AOV)
 };

@@ -28,6 +28,14 @@ struct PrimitiveRef {
 // in between, so the common case costs one occlusion test, as in an all-opaque scene.
 enum class SurfaceFilter : std::uint8_t { all, opaque, transmissive };
 
+// How a ray changes from one pixel to the next (Igehy, "Tracing Ray Differentials", SIGGRAPH
+// 1999, §3): the derivatives of its origin and of its unit direction with respect to the image
+// x and y (pixels, scaled per sample count: docs/speed-accuracy.md "Filtered textures").
+struct RayDifferential {
+    Vec3d dodx, dody; // of the origin
+    Vec3d dddx, dddy; // of the unit direction
+};
+
 struct Ray {
     Vec3f origin;
     Vec3f direction;
@@ -44,6 +52,9 @@ struct Ray {
     // seen through refraction land on the same side).
     bool has_precise = false;
     Vec3d precise_origin, precise_direction;
+    // The ray's differentials, when the scene has a texture that filters (camera, mirror and
+    // refracted rays; never shadow rays). Owned by the ray's maker, alive while it is traced.
+    const RayDifferential* differential = nullptr;
 };
 
 struct Hit {
@@ -60,6 +71,9 @@ struct Hit {
     // and polygons their in-plane coordinates, meshes their per-vertex uvs interpolated by the
     // barycentrics, or the triangle's barycentrics when they have none.
     float u = 0.0f, v = 0.0f;
+    // The surface's ∂p/∂u and ∂p/∂v in render space, when its material filters textures
+    // (planes, spheres, meshes; zero for other shapes, whose textures are then point-sampled).
+    Vec3f dpdu = Vec3f(0.0f), dpdv = Vec3f(0.0f);
     // Meshes with per-vertex colours: them interpolated by the barycentrics; else white.
     Color vertex_color{1.0f};
     // `position` before rounding to float: textures evaluate patterns here, so a pattern edge

@@ -37,7 +37,9 @@ namespace glint {
 //    between colour spaces; docs/colour.md).
 // 7: ParamValues::color_precise (data colours in double) and Fresnel's eta and k in double
 //    (issue 17 numerics).
-#define GLINT_PLUGIN_ABI 7
+// 8: ray differentials (Ray::differential, Hit::dpdu/dpdv), their footprint in TextureContext,
+//    Texture::uses_differentials and Material::uses_differentials (filtered textures, issue 14).
+#define GLINT_PLUGIN_ABI 8
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };

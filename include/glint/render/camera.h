@@ -15,6 +15,9 @@ class Camera {
 
     // A ray through image position (px, py) in pixels; direction is unit length.
     Ray generate(double px, double py) const;
+    // The differentials of generate(px, py)'s ray for image steps of `step` pixels in x and y
+    // (Igehy 1999 §3.1; pbrt-v4 §5.2, PerspectiveCamera::GenerateRayDifferential).
+    RayDifferential differential(double px, double py, double step) const;
 
     const Vec3d& forward() const { return m_forward; }
     const Vec3d& right() const { return m_right; }

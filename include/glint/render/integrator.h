@@ -77,6 +77,9 @@ struct ShadingScene {
     bool has_transmission = false;
     Vec3d render_origin;                       // world = render + render_origin, for textures
     std::vector<ContainingSolid> camera_media; // solids containing the camera position
+    // Some material filters textures: camera rays carry differentials (Ray::differential) and
+    // integrators pass them on to the rays they scatter (glint/render/ray_differential.h).
+    bool uses_differentials = false;
 
     // What a ray that hits nothing sees, arriving along the unit `direction`: the sky texture at
     // the point `direction` of the unit sphere (POV-Ray's sky_sphere: its pigment evaluated at

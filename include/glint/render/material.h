@@ -146,6 +146,9 @@ class Material {
     virtual bool transmits() const { return false; }
     // True if shading reads the surface parameterisation (uv): hits compute it only then.
     virtual bool uses_uv() const { return false; }
+    // True if some texture of the material filters over the pixel footprint
+    // (Texture::uses_differentials): the renderer computes ray differentials only then.
+    virtual bool uses_differentials() const { return false; }
     // The albedo AOV (docs/aovs.md "albedo"): the colour the material scatters diffusely at
     // `point`, before lighting (its diffuse coefficient times its pigment); 0 when it has none.
     virtual Color albedo(const SurfacePoint& /*point*/) const { return Color(0.0f); }

@@ -28,13 +28,15 @@ struct RenderScene {
     TexturePtr sky; // replaces the background when set
     std::optional<Fog> fog;
     bool has_transmission = false;
+    bool uses_differentials = false; // some material filters textures (ShadingScene)
     std::vector<ContainingSolid> camera_media;
     std::vector<std::string> warnings; // for the log: precision hazards found while committing
 
     ShadingScene shading() const {
-        return ShadingScene{accel.get(),      &materials,    &lights,
-                            background,       sky.get(),     fog ? &*fog : nullptr,
-                            has_transmission, render_origin, camera_media};
+        return ShadingScene{accel.get(),       &materials,    &lights,
+                            background,        sky.get(),     fog ? &*fog : nullptr,
+                            has_transmission,  render_origin, camera_media,
+                            uses_differentials};
     }
 };
 

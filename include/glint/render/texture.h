@@ -9,6 +9,11 @@ namespace glint {
 struct TextureContext {
     Vec3d position;           // world space
     float u = 0.0f, v = 0.0f; // surface parameterisation of the shape (see docs/plugins.md)
+    // The footprint of one pixel here (ray differentials, Igehy 1999; pbrt-v4 §10.1): how
+    // position and uv change per pixel step in x and y. All zero when the scene computes none
+    // (no texture filters) or the shape has no ∂p/∂u: point-sample then.
+    Vec3d dpdx = Vec3d(0.0), dpdy = Vec3d(0.0); // world units per pixel
+    float dudx = 0.0f, dvdx = 0.0f, dudy = 0.0f, dvdy = 0.0f;
 };
 
 class Texture {
@@ -18,6 +23,9 @@ class Texture {
     // True if eval reads context.u/v: hits then compute the surface parameterisation, which
     // costs a sphere an atan2 and an acos (only textures that read it pay for it).
     virtual bool uses_uv() const { return true; }
+    // True if eval reads the footprint (dpdx.. dvdy): the renderer then traces ray
+    // differentials, which scenes without such a texture never pay for.
+    virtual bool uses_differentials() const { return false; }
     // The unit shading normal this texture turns the unit normal `n` (world directions) into at
     // the context's point when a material uses it as its `normal` (POV-Ray's normal { },
     // reference manual §3.4.6.2). Textures without a normal pattern leave it as it is.

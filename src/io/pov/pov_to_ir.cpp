@@ -132,6 +132,9 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
     switch (p.kind) {
     case Pigment::Kind::checker:
         put(*t, "type", word("checker", loc));
+        // POV-Ray 3.7 samples a pigment at the intersection point only (its anti-aliasing is
+        // supersampling), and QA compares pixel for pixel: no footprint filtering.
+        put(*t, "filter", word("point", loc));
         put(*t, "color1", slot(p.color1, p.slots[0]));
         put(*t, "color2", slot(p.color2, p.slots[1]));
         break;
