@@ -215,6 +215,16 @@ class PovrayMaterial final : public Material {
     // mirror ray replacing reflection, an ior-1 continuation that does not use up depth, and
     // refraction only when the luminance of F_t passes the cut-off.
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
+        const TextureContext& t = hit.point.texture;
+        if (t.dudx != 0.0f || t.dvdx != 0.0f || t.dudy != 0.0f || t.dvdy != 0.0f ||
+            t.dpdx != Vec3d(0.0) || t.dpdy != Vec3d(0.0)) {
+            // POV-Ray 3.7 samples pigments at the intersection point (its anti-aliasing is
+            // supersampling), and QA compares this material with it pixel for pixel: its
+            // textures never see the footprint other materials of the scene asked for.
+            ShadingHit point = hit;
+            point.point.texture = TextureContext{t.position, t.u, t.v};
+            return shade(point, lights, lobes);
+        }
         // Two instantiations, so that a single texture runs no code of the layered one.
         return m_layered ? shade_with<true>(hit, lights, lobes)
                          : shade_with<false>(hit, lights, lobes);
@@ -320,13 +330,8 @@ class PovrayMaterial final : public Material {
         return std::any_of(m_layers.begin(), m_layers.end(),
                            [](const Layer& l) { return l.texture->uses_uv(); });
     }
-    bool uses_differentials() const override {
-        if (m_pigment->uses_differentials() || (m_normal && m_normal->uses_differentials()) ||
-            (m_filter_transmit && m_filter_transmit->uses_differentials()))
-            return true;
-        return std::any_of(m_layers.begin(), m_layers.end(),
-                           [](const Layer& l) { return l.texture->uses_differentials(); });
-    }
+    // uses_differentials() stays false: the textures of this material are point-sampled, as
+    // POV-Ray's are (shade()).
     // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d), through the
     // layers as shade() composes them.
     Color albedo(const SurfacePoint& point) const override {

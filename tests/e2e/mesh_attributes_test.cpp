@@ -81,7 +81,7 @@ TEST(MeshAttributes, UvMappedCheckerEdgesLandWhereTheUvsSay) {
     const std::string uvs = ", uvs: [[0, 0], [4, 0], [4, 3], [0, 3]]";
     const Film f = test::render_film(
         quad_scene(uvs, "{type: hall, diffuse: 0.5, color: {type: checker, mapping: uv, color1: 1, "
-                        "color2: 0.25}}"));
+                        "color2: 0.25, filter: point}}"));
     int odd = 0;
     for (int r = 0; r < 32; ++r)
         for (int c = 0; c < 32; ++c) {

@@ -33,7 +33,8 @@ std::string plane_with(const std::string& color) {
 
 TEST(Textures, SolidCheckerOnAPlane) {
     const Film f = test::render_film(
-        plane_with("{type: checker, color1: [1, 0.5, 0.25], color2: [0, 0.1, 0.2], size: 0.5}"));
+        plane_with("{type: checker, color1: [1, 0.5, 0.25], color2: [0, 0.1, 0.2], size: 0.5, "
+                   "filter: point}"));
     for (int r = 0; r < 33; ++r)
         for (int c = 0; c < 33; ++c) {
             const double x = 0.3 + (c + 0.5) / 16.5 - 1.0, y = 0.2 + 1.0 - (r + 0.5) / 16.5;
@@ -186,9 +187,10 @@ Vec3d plane_point(int c, int r) {
 
 TEST(Textures, ACheckerIsEvaluatedAtTheInverseOfItsTransform) {
     // Turned 30° about z and stretched along x: cell of inverse(T)·p, T = scale then rotate.
-    const Film f = test::render_film(plane_with(
-        "{type: checker, color1: 1, color2: 0.25, size: 0.5, transform: [{scale: [2, 1, 1]}, "
-        "{rotate: [0, 0, 30]}]}"));
+    const Film f =
+        test::render_film(plane_with("{type: checker, color1: 1, color2: 0.25, size: 0.5, filter: "
+                                     "point, transform: [{scale: [2, 1, 1]}, "
+                                     "{rotate: [0, 0, 30]}]}"));
     const Mat4d t = scaling(Vec3d(2, 1, 1)) * rotation(Vec3d(0, 0, 1), 30.0);
     const Mat4d inv = t.inverse();
     int checked = 0;
