@@ -78,7 +78,7 @@ TEST(Textures, OnlyTexturableParametersTakeTextures) {
         ASSERT_EQ(e.diagnostics().size(), 1u);
         EXPECT_EQ(e.diagnostics()[0].format(),
                   "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
-                  "(expected one of: color1, color2, mapping, size, transform, type)");
+                  "(expected one of: color1, color2, filter, mapping, size, transform, type)");
     }
 }
 

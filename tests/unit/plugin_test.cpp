@@ -1,5 +1,6 @@
 // The plugin loader and parameter validation: exact error texts for broken plugin files, wrong
 // kinds, unknown types and unknown parameters; lazy loading; schema-driven defaults.
+#include "glint/plugin/plugin_abi.h"
 #include "glint/plugin/registry.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 using namespace glint;
 
@@ -40,9 +42,8 @@ TEST(Plugins, WrongAbiVersionNamesTheFile) {
               std::vector<std::string>{
                   "p.yaml:2:23: error: material \"a\" key \"type\": material type \"bad_abi\": "
                   "plugin \"" +
-                  k_test_plugins +
-                  "/bad_abi.so\": built for plugin ABI version 999 "
-                  "(expected 7; rebuild it against this glint)"});
+                  k_test_plugins + "/bad_abi.so\": built for plugin ABI version 999 (expected " +
+                  std::to_string(k_plugin_abi_version) + "; rebuild it against this glint)"});
 }
 
 TEST(Plugins, TypeMustMatchTheFileName) {
@@ -98,7 +99,8 @@ TEST(Plugins, UnknownParameterAndBadValues) {
                   "p.yaml:3:37: error: material \"d\" key \"ior\": out of range (expected a number "
                   "in [0.001, 1000], got 0)",
                   "p.yaml:3:19: error: material \"d\" key \"colour\": unknown (expected one of: "
-                  "color, colorspace, diffuse, eta, exponent, fresnel, ior, k, normal, preset, reflectance, "
+                  "color, colorspace, diffuse, eta, exponent, fresnel, ior, k, normal, preset, "
+                  "reflectance, "
                   "specular, "
                   "transmission, transmission_exponent, transmittance, type)"}));
     EXPECT_EQ(
