@@ -39,7 +39,9 @@ namespace glint {
 // 7: ParamValues::color_precise (data colours in double) and Fresnel's eta and k in double
 //    (issue 17 numerics).
 // 8: CreateContext::stop (texture conversion stops promptly) and ::texture_cache_bytes (the
-//    texture cache's size limit, --texture-cache-size).
+//    texture cache's size limit, --texture-cache-size); ray differentials (Ray::differential,
+//    Hit::dpdu/dpdv), their footprint in TextureContext, Texture::uses_differentials and
+//    Material::uses_differentials (filtered textures, issue 14).
 #define GLINT_PLUGIN_ABI 8
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
