@@ -140,7 +140,7 @@ void read_gltf_shape(ObjectReader& r, const Mat4d& placement, const GltfContext&
             if (!ec) ctx.stop->reserve(5 * static_cast<long long>(size));
         }
         try {
-            asset = import_gltf(path.string());
+            asset = import_gltf(path.string(), ctx.stop);
         } catch (const Error& e) {
             if (e.kind() != ErrorKind::scene) throw;
             for (const Diagnostic& diag : e.diagnostics()) d.error(diag.loc, diag.message);

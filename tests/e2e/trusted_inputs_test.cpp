@@ -224,7 +224,11 @@ TEST(TextureCache, AnEntryIsTrustedByItsContentKeyNotItsName) {
     ASSERT_EQ(::stat(folder.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0700u); // created private
     ASSERT_EQ(entries(folder), 1);
-    const fs::path entry = fs::directory_iterator(folder)->path();
+    // The one converted texture (the cache also holds its records' folders, meta/ and sources/).
+    fs::path entry;
+    for (const auto& e : fs::directory_iterator(folder))
+        if (e.is_regular_file()) entry = e.path();
+    ASSERT_FALSE(entry.empty());
     // A magenta texture under the entry's name (a damaged or planted file): not used.
     fs::remove(entry);
     write_magenta_texture(entry);

@@ -10,6 +10,7 @@
 // image file is Error(missing_file).
 #include "glint/core/color.h"
 #include "glint/core/math.h"
+#include "glint/core/stop.h"
 #include "glint/scene/ir.h"
 #include "glint/scene/scene_desc.h"
 
@@ -68,7 +69,9 @@ struct GltfAsset {
 // Loads `path` (.gltf or .glb, chosen by the file's first bytes). Embedded images (data URIs and
 // bufferViews) are written once into the texture cache folder (texture_cache.h) so that the
 // `image` texture can read them.
-GltfAsset import_gltf(const std::string& path);
+// `stop` (if given) is polled while the file is read (every 16 MiB) and while its accessors are
+// decoded (every 2^20 elements): a stop lands within one large file's import.
+GltfAsset import_gltf(const std::string& path, const StopToken* stop = nullptr);
 
 // Whether a file name ends in .gltf or .glb (any case).
 bool is_gltf_file(const std::string& path);

@@ -24,26 +24,6 @@ int component_size(int type) {
     }
 }
 
-int type_components(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-    case TINYGLTF_TYPE_MAT2:
-        return 4;
-    case TINYGLTF_TYPE_MAT3:
-        return 9;
-    case TINYGLTF_TYPE_MAT4:
-        return 16;
-    default:
-        return 0;
-    }
-}
-
 std::string type_name(int type) {
     switch (type) {
     case TINYGLTF_TYPE_SCALAR:
@@ -136,6 +116,26 @@ const unsigned char* view_range(const tinygltf::Model& model, int view, std::siz
 }
 
 } // namespace
+
+int type_components(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+    case TINYGLTF_TYPE_MAT2:
+        return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
+    default:
+        return 0;
+    }
+}
 
 bool check_buffer_views(const tinygltf::Model& model, const std::string& file, Diagnostics& d) {
     bool ok = true;

@@ -26,6 +26,9 @@ std::vector<double> read_accessor(const tinygltf::Model& model, const AccessorRe
                                   int* components = nullptr);
 
 // Checks every bufferView against its buffer (glTF 2.0 §3.6.1); returns false after reporting.
+// Components per element of a TINYGLTF_TYPE_* (glTF 2.0 §3.6.2.2 accessor types); 0 if unknown.
+int type_components(int type);
+
 bool check_buffer_views(const tinygltf::Model& model, const std::string& file,
                         Diagnostics& diagnostics);
 

@@ -1,4 +1,5 @@
 #include "gltf_draco.h"
+#include "gltf_accessor.h"
 
 #include "glint/core/install_paths.h"
 #include "io/gltf/draco/draco_module.h"
@@ -50,21 +51,6 @@ const draco_module::Functions* module(std::string& error) {
     });
     error = load_error;
     return functions;
-}
-
-int component_count(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-        return 4;
-    default:
-        return 0;
-    }
 }
 
 bool needs_decoding(const tinygltf::Model& model, const tinygltf::Primitive& p,
@@ -174,7 +160,7 @@ void decode_primitive(tinygltf::Model& model, std::size_t m, std::size_t pi,
             continue;
         }
         const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(it->second)];
-        requests.push_back({id.GetNumberAsInt(), a.componentType, component_count(a.type)});
+        requests.push_back({id.GetNumberAsInt(), a.componentType, type_components(a.type)});
         accessors.push_back(it->second);
     }
     if (d.list().size() != start) return;

@@ -58,6 +58,7 @@ void copy_buffer_view_images(tinygltf::Model& model) {
 struct FileWatch {
     std::vector<std::string> missing;
     std::vector<std::string> read; // every file tinygltf read: the .gltf, buffers, images
+    const StopToken* stop = nullptr;
 };
 
 bool file_exists(const std::string& path, void* user) {
@@ -81,8 +82,22 @@ bool read_file(std::vector<unsigned char>* out, std::string* err, const std::str
         if (err) *err += "cannot read " + path + "\n";
         return false;
     }
-    static_cast<FileWatch*>(user)->read.push_back(path);
-    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    FileWatch& watch = *static_cast<FileWatch*>(user);
+    watch.read.push_back(path);
+    // In pieces of 16 MiB, looking at the stop between them (a 180 MB .glb took 1-3 s to read on
+    // a loaded machine); a stopped read fails, and import_gltf then throws the stop.
+    constexpr std::size_t k_piece = std::size_t{16} << 20;
+    out->clear();
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (!ec) out->reserve(static_cast<std::size_t>(size));
+    while (in) {
+        if (watch.stop && watch.stop->stopped()) return false;
+        const std::size_t at = out->size();
+        out->resize(at + k_piece);
+        in.read(reinterpret_cast<char*>(out->data() + at), static_cast<std::streamsize>(k_piece));
+        out->resize(at + static_cast<std::size_t>(in.gcount()));
+    }
     return true;
 }
 
@@ -184,7 +199,7 @@ bool is_gltf_file(const std::string& path) {
     return ext == ".gltf" || ext == ".glb";
 }
 
-GltfAsset import_gltf(const std::string& path) {
+GltfAsset import_gltf(const std::string& path, const StopToken* stop) {
     GltfAsset asset;
     asset.file = path;
     const std::string name = fs::path(path).filename().string();
@@ -202,6 +217,7 @@ GltfAsset import_gltf(const std::string& path) {
 
     tinygltf::TinyGLTF loader;
     FileWatch watch;
+    watch.stop = stop;
     loader.SetFsCallbacks(
         tinygltf::FsCallbacks{&file_exists, &keep_path, &read_file, &refuse_write, &watch});
     loader.SetImageLoader(&keep_encoded_image, nullptr);
@@ -239,8 +255,9 @@ GltfAsset import_gltf(const std::string& path) {
         throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
                     std::string("not a valid glTF file (tinygltf: ") + e.what() + ")");
     }
+    if (stop) stop->check(); // a stopped read made tinygltf fail: the stop, not its message
     Diagnostics d;
-    gltf::Importer importer(model, path, d, asset);
+    gltf::Importer importer(model, path, d, asset, stop);
     if (!ok) {
         check_required_extensions(model, path, d);
         d.throw_if_any();

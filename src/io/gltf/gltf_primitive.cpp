@@ -104,11 +104,13 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
         AccessorRequest{
             position->second, where + "/attributes/POSITION", {TINYGLTF_TYPE_VEC3}, types.position},
         m_file, m_d);
+    poll();
     if (pos.empty()) return;
     const std::size_t n = pos.size() / 3;
     shape.kind = ShapeKind::mesh;
     shape.loc = loc();
     for (std::size_t i = 0; i < n; ++i) {
+        poll(i);
         const Vec3d v(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
         // glint's coordinate limit (validate.cpp); NaN fails the comparison too.
         if (!(std::fabs(v.x) <= 1e15 && std::fabs(v.y) <= 1e15 && std::fabs(v.z) <= 1e15)) {
@@ -127,6 +129,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
             AccessorRequest{
                 it->second, where + "/attributes/NORMAL", {TINYGLTF_TYPE_VEC3}, types.normal},
             m_file, m_d);
+        poll();
         const tinygltf::Accessor* a =
             nrm.empty() ? nullptr : &m_model.accessors[static_cast<std::size_t>(it->second)];
         if (a && a->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a->normalized) {
@@ -140,6 +143,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
                                  ")");
         } else if (!nrm.empty()) {
             for (std::size_t i = 0; i < n; ++i) {
+                poll(i);
                 Vec3d v(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
                 if (!std::isfinite(v.length()) || v.length() == 0.0) v = Vec3d(0.0, 0.0, 1.0);
                 shape.normals.push_back(v.normalized());
@@ -154,6 +158,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
             AccessorRequest{
                 it->second, where + "/attributes/TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, types.texcoord},
             m_file, m_d);
+        poll();
         if (!uv.empty() && uv.size() != 2 * n) {
             m_d.error(loc(),
                       where + "/attributes/TEXCOORD_0: accessor " + std::to_string(it->second) +
@@ -175,6 +180,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
                             {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}},
             m_file, m_d, &components);
+        poll();
         if (!c.empty() && c.size() != static_cast<std::size_t>(components) * n) {
             m_d.error(loc(), where + "/attributes/COLOR_0: accessor " + std::to_string(it->second) +
                                  " has " + std::to_string(c.size() / components) +
@@ -200,6 +206,7 @@ void Importer::add_primitive(const tinygltf::Primitive& p, const std::string& wh
                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}},
                           m_file, m_d);
         for (std::size_t i = 0; i < idx.size(); ++i) {
+            poll(i);
             if (idx[i] >= static_cast<double>(n)) {
                 m_d.error(loc(), where + "/indices: index " +
                                      std::to_string(static_cast<unsigned long long>(idx[i])) +

@@ -25,9 +25,10 @@ Mat4d trs_matrix(const double* translation, const double* rotation, const double
 
 class Importer {
   public:
+    // `stop` (if given) is polled between accessors and every 2^20 elements of a primitive.
     Importer(const tinygltf::Model& model, const std::string& file, Diagnostics& d,
-             GltfAsset& asset)
-        : m_model(model), m_file(file), m_d(d), m_asset(asset) {}
+             GltfAsset& asset, const StopToken* stop = nullptr)
+        : m_model(model), m_file(file), m_d(d), m_asset(asset), m_stop(stop) {}
 
     // Checks what tinygltf parses without checking; also run on the partial model tinygltf
     // leaves when it fails, so that its vaguer message is replaced by one with a JSON path.
@@ -36,6 +37,10 @@ class Importer {
 
   private:
     SourceLoc loc() const { return {m_file, 0, 0}; }
+    // Throws the stop (Error(interrupted)) when element `i` starts a new 2^20 and it is set.
+    void poll(std::size_t i = 0) const {
+        if ((i & 0xFFFFF) == 0 && m_stop) m_stop->check();
+    }
     bool check_index(int index, std::size_t size, const std::string& where, const char* what);
     Mat4d local_matrix(const tinygltf::Node& node, const std::string& where);
     // EXT_mesh_gpu_instancing's instance matrices of `node` (gltf_instancing.cpp); empty after
@@ -54,6 +59,7 @@ class Importer {
     const std::string& m_file;
     Diagnostics& m_d;
     GltfAsset& m_asset;
+    const StopToken* m_stop;
     // Mesh index -> the world matrices of the nodes that place it, in the order first seen.
     std::vector<int> m_mesh_order;
     std::map<int, std::vector<Mat4d>> m_placements;
