@@ -341,9 +341,11 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         accel.stop = &stop;
         RenderStats stats;
         Color c;
+        // Clang 14 cannot capture structured bindings (C++20 P1091, not in it yet): copies.
+        const int x = px, y = py;
         staged([&] {
             auto render_scene = build_render_scene(scene, registry, accel, find_ocio_config(o));
-            c = render_pixel(*render_scene, px, py, o.seed.value_or(0), stats, stop.flag());
+            c = render_pixel(*render_scene, x, y, o.seed.value_or(0), stats, stop.flag());
             stop.check(); // a stopped pixel is partial: never printed
             return 0;
         });
