@@ -283,28 +283,25 @@ TEST(PromptStop, SigtermStopsASinglePixelOf65536Spp) {
     fs::remove_all(dir);
 }
 
-// --max-memory is asked before a scene file's text is read: a 48 MB file under a 40M limit is
-// refused before it is read, while the peak is still far below the limit, and the message says
-// so (it used to claim the limit was "exceeded" at a peak of a few MiB).
+// --max-memory is asked before a scene file's text is read: a 192 MB file under a 160M limit is
+// refused before it is read, while the peak is still below the limit (12 MiB in release, about
+// 100 MiB under AddressSanitizer), and the message says so (it used to claim the limit was
+// "exceeded" at a peak of a few MiB). The file is sparse: nothing reads it when the refusal works.
 TEST(PromptStop, MaxMemoryRefusesAFileBeforeReadingIt) {
     const fs::path dir = test::scratch_dir("glint_stop_", "memory_ahead");
     const fs::path scene = dir / "large.yaml";
-    {
-        std::ofstream out(scene);
-        out << "glint: 1\n";
-        const std::string line(98, 'x');
-        for (int i = 0; i < 480'000; ++i) out << "# " << line << "\n";
-    }
-    const Stopped s = run_glint("check " + scene.string() + " --max-memory 40M", 0, "", dir);
+    std::ofstream(scene) << "glint: 1\n";
+    fs::resize_file(scene, std::uintmax_t{192} << 20);
+    const Stopped s = run_glint("check " + scene.string() + " --max-memory 160M", 0, "", dir);
     EXPECT_EQ(s.code, 5) << s.stderr_;
-    const std::string head = "error: memory limit of 40M would be exceeded by the next "
+    const std::string head = "error: memory limit of 160M would be exceeded by the next "
                              "allocation (peak ";
     const std::string tail = " MiB so far); no output written";
     EXPECT_EQ(s.error.rfind(head, 0), 0u) << s.error;
     ASSERT_GT(s.error.size(), head.size() + tail.size()) << s.error;
     EXPECT_EQ(s.error.substr(s.error.size() - tail.size()), tail) << s.error;
     const int peak = std::stoi(s.error.substr(head.size()));
-    EXPECT_LT(peak, 40) << s.error;
+    EXPECT_LT(peak, 160) << s.error;
     fs::remove_all(dir);
 }
 
