@@ -446,6 +446,13 @@ void check_header(const std::string& path) {
                 (name == "dataWindow" ? part.has_data : part.has_display) = true;
             } else if (type == "compression" && size == 1) {
                 part.compression = static_cast<unsigned char>(value[0]);
+                // A method OpenEXR does not define would be cast to its enum (UBSan: an invalid
+                // enum value; found by fuzz_exr, compression 115).
+                if (part.compression >= Imf::NUM_COMPRESSION_METHODS)
+                    throw Error(ErrorKind::scene,
+                                "image \"" + path + "\": cannot be read (attribute \"" + name +
+                                    "\": compression method " + std::to_string(part.compression) +
+                                    " does not exist)");
             } else if (type == "chlist") {
                 std::size_t i = 0;
                 for (; i < value.size() && value[i] != '\0'; ++part.channels) {

@@ -144,4 +144,18 @@ TEST(ExrHostile, AFixedSizeAttributeOfAnotherSizeIsRefused) {
                                  "has 528 bytes, not 16)\n");
 }
 
+TEST(ExrHostile, AnUnknownCompressionMethodIsRefused) {
+    // The method's byte went into OpenEXR's enum unchecked: UBSan's invalid enum value (found by
+    // fuzz_exr with 115).
+    fs::path bad;
+    const Cli r = diff_patched(
+        "method",
+        [](std::vector<char>& b) { b[size_field_of(b, "compression", "compression") + 4] = 115; },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (attribute \"compression\": compression "
+                                 "method 115 does not exist)\n");
+}
+
 } // namespace
