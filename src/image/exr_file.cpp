@@ -367,7 +367,13 @@ void check_part(const PartClaims& part, std::uintmax_t file_bytes, const std::st
     const auto refuse = [&](const std::string& why) {
         throw Error(ErrorKind::scene, "image \"" + path + "\": cannot be read (" + why + ")");
     };
-    if (!part.has_data || !part.has_display) return; // OpenEXR reports the missing window
+    // Both windows are required attributes ("OpenEXR File Layout", Header). OpenEXR does not
+    // refuse a header without one: it keeps its default 64 x 64 window in its place, so a
+    // 484-byte file of a data window of 8 x 16,646,145 pixels and no display window passed the
+    // checks below unchecked, and cost 5.2 GB and 11 s (found by fuzz_exr).
+    if (!part.has_data || !part.has_display)
+        refuse(std::string("the header has no ") +
+               (part.has_data ? "displayWindow" : "dataWindow"));
     const long long display = pixels_of(part.display), data = pixels_of(part.data);
     if (display == 0 || data == 0) refuse("empty display or data window");
     if (display > k_max_pixels || data > k_max_pixels)

@@ -158,4 +158,28 @@ TEST(ExrHostile, AnUnknownCompressionMethodIsRefused) {
                                  "method 115 does not exist)\n");
 }
 
+TEST(ExrHostile, AHeaderWithoutADisplayWindowIsRefused) {
+    // OpenEXR puts its default 64 x 64 window in place of a missing one, so the size checks had
+    // nothing to compare: a 484-byte file with a data window of 8 x 16,646,145 pixels and no
+    // display window cost 5.2 GB and 11 s (found by fuzz_exr). Here: the display window renamed
+    // (an attribute OpenEXR keeps and ignores) and a data window of 2^20 x 96, whose buffers
+    // exceed the 400 MB cap.
+    fs::path bad;
+    const Cli r = diff_patched(
+        "display",
+        [](std::vector<char>& b) {
+            const std::size_t window = size_field_of(b, "dataWindow", "box2i") + 4;
+            put_int(b, window + 8, (1 << 20) - 1);
+            put_int(b, window + 12, 95);
+            const std::string name = "displayWindow";
+            const auto at = std::search(b.begin(), b.end(), name.begin(), name.end());
+            ASSERT_NE(at, b.end());
+            *(at + static_cast<std::ptrdiff_t>(name.size()) - 1) = 'X';
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (the header has no displayWindow)\n");
+}
+
 } // namespace
