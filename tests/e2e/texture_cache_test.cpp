@@ -4,10 +4,10 @@
 // warning, --texture-cache-size 0, two processes on one cache, and a stop during a conversion.
 // Every case runs the real glint binary (eviction and the last-use protection are per process).
 #include "../unit/hostile_input.h"
+#include "texture_files.h"
 
 #include <gtest/gtest.h>
 
-#include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -19,23 +19,12 @@
 #include <thread>
 #include <unistd.h>
 
-namespace OCIO = OCIO_NAMESPACE;
 namespace OIIO = OIIO_NAMESPACE;
 
 using namespace glint;
 using namespace glint::test;
 
 namespace {
-
-// A 2x2 PNG of one sRGB colour.
-void write_png(const fs::path& path, unsigned char r, unsigned char g, unsigned char b) {
-    const unsigned char texels[4][3] = {{r, g, b}, {r, g, b}, {r, g, b}, {r, g, b}};
-    auto out = OIIO::ImageOutput::create(path.string());
-    ASSERT_TRUE(out);
-    ASSERT_TRUE(out->open(path.string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels));
-    out->close();
-}
 
 // An 8x8 orthographic view of a plane coloured by `png`; a small sphere in a corner carries a
 // second image texture when `second` is given.
@@ -52,15 +41,6 @@ std::string scene_text(const fs::path& png, const fs::path& second = {}) {
         s += "  - {type: sphere, center: [0.05, 0.05, 1], radius: 0.02, material: n}\n";
     s += "lights: [{type: directional, direction: [0, 0, -1]}]\n";
     return s;
-}
-
-// The texel's sRGB colour decoded by the shipped OCIO config: what the plane shows.
-Color linear_of(unsigned char r, unsigned char g, unsigned char b) {
-    auto config = OCIO::Config::CreateFromFile(GLINT_OCIO_CONFIG);
-    auto to_linear = config->getProcessor("srgb_texture", "scene_linear")->getDefaultCPUProcessor();
-    float rgb[3] = {r / 255.0f, g / 255.0f, b / 255.0f};
-    to_linear->applyRGB(rgb);
-    return Color(rgb[0], rgb[1], rgb[2]);
 }
 
 // `glint ARGS -q` in `dir` with XDG_CACHE_HOME=dir/cache (and `env`).
@@ -98,9 +78,6 @@ std::size_t count(const std::string& text, const std::string& what) {
         ++n;
     return n;
 }
-
-const std::string k_for_this_render =
-    "; image textures are converted for this render only (README, \"Texture cache\")";
 
 } // namespace
 

@@ -3,10 +3,10 @@
 // is private and trusts an entry by its content key (README, "Texture cache").
 #include "../unit/hostile_input.h"
 #include "../unit/test_scene.h"
+#include "texture_files.h"
 
 #include <gtest/gtest.h>
 
-#include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -14,7 +14,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace OCIO = OCIO_NAMESPACE;
 namespace OIIO = OIIO_NAMESPACE;
 
 using namespace glint;
@@ -31,16 +30,6 @@ Cli run_in(const fs::path& dir, const std::string& args, const std::string& env 
 std::string read_all(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// A 2×2 PNG of one sRGB colour.
-void write_png(const fs::path& path, unsigned char r, unsigned char g, unsigned char b) {
-    const unsigned char texels[4][3] = {{r, g, b}, {r, g, b}, {r, g, b}, {r, g, b}};
-    auto out = OIIO::ImageOutput::create(path.string());
-    ASSERT_TRUE(out);
-    ASSERT_TRUE(out->open(path.string(), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, texels));
-    out->close();
 }
 
 // A valid MIP-mapped texture file of linear magenta: what an attacker would plant.
@@ -62,15 +51,6 @@ std::string textured_plane(const fs::path& png) {
            ", filter: closest, wrap: clamp}}}\n"
            "shapes: [{type: plane, normal: [0, 0, 1], material: m}]\n"
            "lights: [{type: directional, direction: [0, 0, -1]}]\n";
-}
-
-// The texel's sRGB colour decoded by the shipped OCIO config: what the plane shows.
-Color linear_of(unsigned char r, unsigned char g, unsigned char b) {
-    auto config = OCIO::Config::CreateFromFile(GLINT_OCIO_CONFIG);
-    auto to_linear = config->getProcessor("srgb_texture", "scene_linear")->getDefaultCPUProcessor();
-    float rgb[3] = {r / 255.0f, g / 255.0f, b / 255.0f};
-    to_linear->applyRGB(rgb);
-    return Color(rgb[0], rgb[1], rgb[2]);
 }
 
 struct Rendered {
@@ -97,9 +77,6 @@ int entries(const fs::path& folder) {
     for (const auto& e : fs::directory_iterator(folder, ec)) n += e.is_regular_file() ? 1 : 0;
     return n;
 }
-
-const std::string k_for_this_render =
-    "; image textures are converted for this render only (README, \"Texture cache\")";
 
 } // namespace
 
