@@ -100,7 +100,8 @@ void expect_last_byte_failure_exits_four(const std::string& name) {
     const fs::path dir = fresh_dir("full_" + name);
     const fs::path ref = dir / "ref" / name;
     fs::create_directories(ref.parent_path());
-    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + ref.string()).code, 0);
+    const GlintRun first_render = run_glint("render " + k_scene + k_small + "-o " + ref.string());
+    ASSERT_EQ(first_render.code, 0) << first_render.err;
     const auto size = static_cast<long long>(fs::file_size(ref));
     const fs::path out = dir / "out" / name;
     fs::create_directories(out.parent_path());
@@ -179,7 +180,9 @@ TEST(RobustOutput, StaleTemporariesOfTheOutputAreRemoved) {
     make(".x.tmp-fedcba9876543210.exr", false); // may be a live writer: kept
     make(".y.tmp-0123456789abcdef.exr", true);  // another output's: not ours to judge
     make(".x.tmp-0123456789abcdef.png", true);  // x.png's, not x.exr's
-    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string()).code, 0);
+    const GlintRun first_render =
+        run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string());
+    ASSERT_EQ(first_render.code, 0) << first_render.err;
     EXPECT_EQ(folder_names(dir), (std::vector<std::string>{
                                      ".x.tmp-0123456789abcdef.png", ".x.tmp-fedcba9876543210.exr",
                                      ".y.tmp-0123456789abcdef.exr", "x.exr"}));
@@ -219,7 +222,9 @@ TEST(RobustOutput, StaleMeansTheWriterIsGoneAsItsLockTells) {
     char ok = '0';
     ASSERT_EQ(::read(ready[0], &ok, 1), 1);
     ASSERT_EQ(ok, '1');
-    ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string()).code, 0);
+    const GlintRun first_render =
+        run_glint("render " + k_scene + k_small + "-o " + (dir / "x.exr").string());
+    ASSERT_EQ(first_render.code, 0) << first_render.err;
     EXPECT_EQ(folder_names(dir),
               (std::vector<std::string>{".x.tmp-00000000000000bb.exr",
                                         ".x.tmp-00000000000000cc.exr", "x.exr"}));
@@ -237,7 +242,9 @@ TEST(RobustOutput, FailedRewriteLeavesThePreviousFileIntact) {
         SCOPED_TRACE(name);
         const fs::path dir = fresh_dir("rewrite_" + name);
         const fs::path out = dir / name;
-        ASSERT_EQ(run_glint("render " + k_scene + k_small + "-o " + out.string()).code, 0);
+        const GlintRun first_render =
+            run_glint("render " + k_scene + k_small + "-o " + out.string());
+        ASSERT_EQ(first_render.code, 0) << first_render.err;
         const std::string before = contents(out);
         ASSERT_GT(before.size(), 512u);
         const GlintRun r = run_glint("render " + k_scene + k_small + "-o " + out.string(), 512);
