@@ -306,9 +306,18 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         }
     };
     PluginRegistry registry(default_plugin_dirs());
+    // The frames (--frames LIST or --frame N) come before the scene, which is read at the first
+    // of them: frame 0 may not exist in an animation (POV-Ray's portfolio scenes index an array
+    // by frame_number - 1, and fail at frame 0 in POV-Ray too). One read also tells whether
+    // anything is keyed by the frame, so later frames are read again only then.
+    std::vector<int> frames = o.frames.empty() ? std::vector<int>{} : parse_frames(o.frames);
+    if (o.frame) frames = {*o.frame};
+    const bool numbered = !frames.empty();
+    if (!numbered) frames = {0};
+    bool animated = false;
     SceneDesc scene = staged([&] {
-        return load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov,
-                          &stop);
+        return load_scene(o.scene, o.overrides, registry, frames.front(),
+                          numbered ? &animated : nullptr, &log, o.preset, o.pov, &stop);
     });
     const double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
@@ -381,17 +390,13 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         throw Error(ErrorKind::missing_file,
                     "OCIO config \"" + settings.color.ocio_config + "\": does not exist");
 
-    // Frames: --frames LIST or --frame N; several frames need a frame token in every output.
-    std::vector<int> frames = o.frames.empty() ? std::vector<int>{} : parse_frames(o.frames);
-    if (o.frame) frames = {*o.frame};
+    // Several frames need a frame token in every output.
     if (frames.size() > 1)
         for (const std::string& out : outputs)
             if (!has_frame_token(out))
                 throw Error(ErrorKind::scene, "output \"" + out +
                                                   "\": " + std::to_string(frames.size()) +
                                                   " frames but no frame token (use #### or %04d)");
-    const bool numbered = !frames.empty();
-    if (!numbered) frames = {0};
     refuse_outputs_naming_inputs(scene.input_files, outputs, o.stats, frames, numbered);
 
     // Region: --region, or a tile of a grid (--tile K/N: N horizontal bands; --tiles CxR --tile K).
@@ -410,14 +415,6 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
-    bool animated = false;
-    const auto animation_load_start = std::chrono::steady_clock::now();
-    if (numbered)
-        staged([&] {
-            (void)load_scene(o.scene, o.overrides, registry, frames.front(), &animated, &log,
-                             o.preset, o.pov, &stop);
-        });
-    const double animation_load_s = numbered ? seconds_since(animation_load_start) : 0.0;
     auto build_start = std::chrono::steady_clock::now();
     AccelOptions accel_options = accel_options_for(scene.quality);
     accel_options.stop = &stop;
@@ -433,7 +430,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
 
     // --stats: the first frame's stages and total start with the command (load_start).
     auto frame_origin = load_start;
-    double frame_load_s = load_seconds + animation_load_s, frame_build_s = build_seconds;
+    double frame_load_s = load_seconds, frame_build_s = build_seconds;
     const std::string scene_sha256 = content_sha256(scene.input_files);
     CameraDesc frame_camera = scene.camera; // the frame's, for the EXR's standard attributes
     for (std::size_t frame_index = 0; frame_index < frames.size(); ++frame_index) {
@@ -447,8 +444,9 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                                                     std::to_string(signals.signal.load()) + "; " +
                                                     what_was_written(frame));
         }
-        if (animated) {
-            // Keyed values change per frame: evaluate, validate and commit this frame's scene.
+        if (animated && frame_index > 0) {
+            // Keyed values change per frame: evaluate, validate and commit this frame's scene
+            // (the first frame's is the one read above).
             const auto frame_load_start = std::chrono::steady_clock::now();
             SceneDesc frame_scene = staged([&] {
                 return load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset,

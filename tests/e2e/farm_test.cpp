@@ -245,6 +245,28 @@ TEST(Farm, AnimatedFramesRenderedInAChunkEqualSingleFrames) {
     fs::remove_all(dir);
 }
 
+// An animation need not define frame 0: the scene is read at the first frame asked for. Like
+// POV-Ray's portfolio scenes, this one indexes an array by frame_number - 1, which POV-Ray
+// refuses at frame 0 too; glint read every scene at frame 0 first and refused frames 1 and 2.
+TEST(Farm, AnAnimationNeedNotDefineFrameZero) {
+    const fs::path dir = fresh_dir("frame_one");
+    const fs::path scene = dir / "shade.pov";
+    std::ofstream(scene) << "#version 3.7;\n"
+                            "#declare Shade = array[2] {0.25, 0.75}\n"
+                            "background { rgb Shade[frame_number - 1] }\n"
+                            "camera { location <0, 0, -5> look_at <0, 0, 0> }\n";
+    const std::string common = scene.string() + " --width 4 --height 3 --progress none ";
+    ASSERT_EQ(run("render " + common + "--frames 1-2 -o " + (dir / "f.#.exr").string()).code, 0);
+    ASSERT_EQ(run("render " + common + "--frame 2 -o " + (dir / "g.#.exr").string()).code, 0);
+    EXPECT_FLOAT_EQ(read_linear_image((dir / "f.1.exr").string(), GLINT_OCIO_CONFIG).pixel(1, 1)[0],
+                    0.25f);
+    EXPECT_FLOAT_EQ(read_linear_image((dir / "f.2.exr").string(), GLINT_OCIO_CONFIG).pixel(1, 1)[0],
+                    0.75f);
+    EXPECT_TRUE(identical(dir / "f.2.exr", dir / "g.2.exr"));
+    EXPECT_EQ(run("render " + common + "--frame 0 -o " + (dir / "h.#.exr").string()).code, 2);
+    fs::remove_all(dir);
+}
+
 TEST(Farm, TimeAndMemoryLimitsFailCleanlyWithExitFive) {
     const fs::path dir = fresh_dir("limits");
     // A frame of about 7 s on one thread, stopped after 1 s.
