@@ -585,6 +585,7 @@ Value Reader::call(const Token& name) {
         need(1, 1);
         std::error_code ec;
         const std::string s = str(0);
+        if (m_file_table.written(s)) return 1.0; // written by this parse, in memory
         namespace fs = std::filesystem;
         if (fs::exists(fs::path(m_frames.front().file->path).parent_path() / s, ec)) return 1.0;
         for (const std::string& l : m_options.library_paths)

@@ -155,6 +155,7 @@ PovScene Reader::read(const std::string& path) {
     if (!m_conds.empty()) fail(m_conds.back().loc, "this directive has no matching #end");
     if (!m_debug_text.empty() && m_log)
         m_log->info(m_debug_loc.to_string() + ": #debug: " + m_debug_text);
+    report_written_files();
     return std::move(m_scene);
 }
 
@@ -566,10 +567,10 @@ void Reader::directive(const Token& t) {
             m_debug_text.erase(0, nl + 1);
             m_debug_loc = t.loc;
         }
-    } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write" || d == "render" ||
-               d == "statistics") {
-        fail(t.loc, "unsupported POV-Ray feature '#" + d +
-                        "' (glint reads and writes no files but includes)");
+    } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write") {
+        file_directive(t);
+    } else if (d == "render" || d == "statistics") {
+        fail(t.loc, "unsupported POV-Ray feature '#" + d + "' (glint writes no text streams)");
     } else {
         fail(t.loc, "unknown directive '#" + d + "'");
     }
@@ -663,8 +664,9 @@ void Reader::include(const Token& t) {
     if (++m_includes > k_max_includes)
         fail(t.loc, "more than " + std::to_string(k_max_includes) + " includes");
     if (m_options.stop) m_options.stop->check();
-    const std::string path = resolve_include(name, t.loc);
-    auto file = load(path, t.loc);
+    // A file this parse wrote is read from memory (strings.inc's Parse_String writes one).
+    auto file = written_file(name);
+    if (!file) file = load(resolve_include(name, t.loc), t.loc);
     m_tables.emplace_back();
     m_frames.push_back(Frame{file, 0, FrameKind::include, m_conds.size(), std::move(m_pushed)});
     m_pushed.clear();

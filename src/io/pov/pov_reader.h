@@ -4,6 +4,7 @@
 // the file declares. pov_to_ir.cpp turns the result into glint's scene IR.
 #include "glint/core/log.h"
 #include "glint/io/pov_import.h"
+#include "pov_file_io.h"
 #include "pov_lexer.h"
 #include "pov_value.h"
 
@@ -47,10 +48,11 @@ class Reader {
   public:
     Reader(const PovOptions& options, Logger* log);
     PovScene read(const std::string& path);
-    // Every file read: the scene and its includes.
+    // Every file read: the scene, its includes and the data files it read (#fopen … read).
     std::vector<std::string> files() const {
         std::vector<std::string> out;
         for (const auto& [path, file] : m_files) out.push_back(path);
+        for (const std::string& path : m_file_table.inputs()) out.push_back(path);
         return out;
     }
 
@@ -113,6 +115,18 @@ class Reader {
     // The same search without failing: the file found, or nothing (and `searched` lists where).
     std::optional<std::string> find_file(const std::string& name, const SourceLoc& at,
                                          std::string* searched = nullptr) const;
+
+    // --- file I/O (pov_file_directives.cpp) ---
+    void file_directive(const Token& t); // #fopen, #read, #write, #fclose
+    void fopen_directive(const Token& t);
+    void read_directive(const Token& t, const Token& handle);
+    void write_directive(const Token& handle);
+    // The open file of `handle` for `directive` (read or write), or a failure saying why not.
+    FileTable::Open* open_file(const Token& handle, const std::string& directive);
+    std::shared_ptr<const TokenFile> data_file(const Token& t, const std::string& name);
+    std::shared_ptr<const TokenFile> written_file(const std::string& name);
+    void report_written_files();
+    Token plain_next();
 
     // --- symbols ---
     Symbol* find(const std::string& name);
@@ -216,6 +230,7 @@ class Reader {
     SourceLoc m_debug_loc;
     std::vector<std::uint64_t> m_streams;
     Texture m_default_texture;
+    FileTable m_file_table; // #fopen's files, written ones in memory only
 };
 
 void apply_transform(Object& o, const Mat4d& m);
