@@ -466,9 +466,9 @@ Value Reader::call(const Token& name) {
     std::vector<Value> args;
     auto arg_value = [this]() { return expression(true); };
     if (f == "defined") {
-        Token id = raw_next();
+        const bool defined = defined_reference();
         expect(")", "after defined's identifier");
-        return find(id.text) ? 1.0 : 0.0;
+        return defined ? 1.0 : 0.0;
     }
     if (!peek().is(")")) {
         args.push_back(arg_value());

@@ -386,14 +386,6 @@ void Reader::directive(const Token& t) {
         expect(")", "after the condition");
         return v != 0.0;
     };
-    auto ident_in_parens = [this]() {
-        expect("(", "before the identifier");
-        Token name = raw_next();
-        if (name.kind != TokenKind::identifier)
-            fail(name.loc, "expected an identifier, got " + name.describe());
-        expect(")", "after the identifier");
-        return name.text;
-    };
     // Runs the branch if `taken`; otherwise skips to #else/#elseif/#end and acts on it.
     auto branch = [&](bool taken) {
         Token from = t;
@@ -414,8 +406,9 @@ void Reader::directive(const Token& t) {
     if (d == "if") {
         branch(condition());
     } else if (d == "ifdef" || d == "ifndef") {
-        const std::string name = ident_in_parens();
-        const bool defined = find(name) != nullptr;
+        expect("(", "before the identifier");
+        const bool defined = defined_reference(); // pov_defined.cpp
+        expect(")", "after the identifier");
         branch(d == "ifdef" ? defined : !defined);
     } else if (d == "else" || d == "elseif") {
         // Reached from a branch that ran: skip the rest of the #if.

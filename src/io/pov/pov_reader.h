@@ -129,6 +129,8 @@ class Reader {
     Token plain_next();
 
     // --- symbols ---
+    // After #ifdef's '(' or defined's: NAME or NAME[i]…, declared or assigned (pov_defined.cpp).
+    bool defined_reference();
     Symbol* find(const std::string& name);
     void assign(const std::string& name, Value v, bool local);
     // Where an assignment to `name` goes: (table index, name) of the symbol, then of each

@@ -81,3 +81,9 @@ Outer()
 #macro Double_It(P) #declare P = P * 2; #end
 #declare Q = 21; Double_It(Q) Double_It(Q + 0)
 #debug concat("by reference ", str(Q, 0, 0), "\n")
+// #ifdef and defined() of one array element (reference §3.3.2.6.2; portfolio/html_gen.inc)
+#declare Sparse = array[3][2];
+#declare Sparse[1][1] = 5;
+#ifdef (Sparse[0][1]) #debug "ifdef Sparse[0][1]: set\n" #else #debug "ifdef Sparse[0][1]: unset\n" #end
+#ifndef (Sparse[1][1]) #debug "ifndef Sparse[1][1]: unset\n" #else #debug "ifndef Sparse[1][1]: set\n" #end
+#debug concat("defined(Sparse[2][0]) = ", str(defined(Sparse[2][0]), 0, 0), ", defined(Sparse[1][1]) = ", str(defined(Sparse[1][1]), 0, 0), "\n")
