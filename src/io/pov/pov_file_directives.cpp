@@ -45,10 +45,12 @@ void Reader::file_directive(const Token& t) {
 }
 
 FileTable::Open* Reader::open_file(const Token& handle, const std::string& directive) {
-    const std::string subject = "#" + directive + ": file handle \"" + handle.text + "\": ";
     if (handle.kind != TokenKind::identifier)
         fail(handle.loc, "#" + directive + ": expected the file handle, got " + handle.describe());
     FileTable::Open* file = m_file_table.find(handle.text);
+    const bool reading = directive == "read";
+    if (file && reading == (file->mode == OpenMode::read)) return file; // once per item: no strings
+    const std::string subject = "#" + directive + ": file handle \"" + handle.text + "\": ";
     if (!file) {
         if (const FileTable::ClosedAtEnd* c = m_file_table.closed_at_end(handle.text))
             fail(handle.loc, subject + "closed at the end of \"" + c->name + "\" by the #read at " +
@@ -56,12 +58,9 @@ FileTable::Open* Reader::open_file(const Token& handle, const std::string& direc
                                  handle.text + ") before reading on)");
         fail(handle.loc, subject + "not open (expected an identifier that #fopen opened)");
     }
-    const bool reading = directive == "read";
-    if (reading != (file->mode == OpenMode::read))
-        fail(handle.loc, subject + "\"" + file->name + "\" is open for " +
-                             (reading ? "writing" : "reading") + " (expected a file opened with " +
-                             (reading ? "read" : "write or append") + ")");
-    return file;
+    fail(handle.loc, subject + "\"" + file->name + "\" is open for " +
+                         (reading ? "writing" : "reading") + " (expected a file opened with " +
+                         (reading ? "read" : "write or append") + ")");
 }
 
 // #fopen HANDLE "name" read|write|append. The handle is global (reference §3.3.2.3.1).
