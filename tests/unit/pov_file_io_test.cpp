@@ -349,8 +349,9 @@ TEST(PovFileIoErrors, WhatCannotBeWrittenIsNamed) {
                                        "string (expected a float or a vector after uint8)"});
 }
 
-// A runaway writer is a resource limit, not an exhausted memory.
-TEST(PovFileIoErrors, WritingMoreThanTheLimitIsAResourceError) {
+// A runaway writer is one of the reader's limits (exit 2, README "Limits"), not an exhausted
+// memory.
+TEST(PovFileIoErrors, WritingMoreThanTheLimitIsAnError) {
     ErrorKind kind = ErrorKind::render;
     const auto e = errors_of("#version 3.7;\n#declare S = \"x\";\n"
                              "#for (I, 1, 22) #declare S = concat(S, S); #end\n"
@@ -360,5 +361,5 @@ TEST(PovFileIoErrors, WritingMoreThanTheLimitIsAResourceError) {
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0], "t.pov:5:23: error: #write: more than 256 MiB written in one parse (files "
                     "are kept in memory; a runaway #while?)");
-    EXPECT_EQ(kind, ErrorKind::resource);
+    EXPECT_EQ(kind, ErrorKind::scene);
 }

@@ -178,7 +178,7 @@ const FileTable::ClosedAtEnd* FileTable::closed_at_end(const std::string& handle
 
 void FileTable::write(const Open& file, const std::string& bytes, const SourceLoc& at) {
     if (m_bytes + bytes.size() > k_max_bytes)
-        throw Error(ErrorKind::resource, at,
+        throw Error(ErrorKind::scene, at,
                     "#write: more than " + std::to_string(k_max_bytes >> 20) +
                         " MiB written in one parse (files are kept in memory; a runaway "
                         "#while?)");

@@ -64,7 +64,7 @@ std::optional<std::string> written_binary(const Value& v, const BinaryWord& word
 class FileTable {
   public:
     // Past this many bytes written in one parse the read fails (a runaway #while would
-    // otherwise fill the memory): Error(resource).
+    // otherwise fill the memory): Error(scene), exit 2, as the reader's other limits.
     static constexpr std::size_t k_max_bytes = std::size_t(256) << 20;
 
     struct Open {
@@ -94,7 +94,7 @@ class FileTable {
     void close(const std::string& handle) { m_open.erase(handle); }
     void close_at_end(const std::string& handle, const SourceLoc& read_at);
     const ClosedAtEnd* closed_at_end(const std::string& handle) const;
-    // Appends to the file open under `handle` (opened for writing). Throws Error(resource) past
+    // Appends to the file open under `handle` (opened for writing). Throws Error(scene) past
     // k_max_bytes in all.
     void write(const Open& file, const std::string& bytes, const SourceLoc& at);
     // The text this parse wrote under `name`, or null.
