@@ -212,6 +212,25 @@ Drain("a.txt") Drain("b.txt")
                                                      "b.txt: 3 2 0"}));
 }
 
+// POV-Ray reads a data file item by item: binary words after the items read are no error until
+// a #read reaches them (tests/data/pov/file_io.pov, the fuzz seed, does this).
+TEST(PovFileIo, BytesTheLexerRefusesAreAnErrorOnlyWhereTheReadingReachesThem) {
+    const fs::path dir = scratch("binary");
+    const std::string scene = "#version 3.7;\n#fopen F \"d.txt\" write\n"
+                              "#write (F, \"1,2,\", uint8 200)\n#fclose F\n"
+                              "#fopen F \"d.txt\" read\n#read (F, A, B)\n";
+    EXPECT_TRUE(errors_of(dir, scene + "sphere { A, B }\n").empty());
+    EXPECT_EQ(errors_of(dir, scene + "#read (F, C)\n"),
+              std::vector<std::string>{"d.txt:1:5: error: unexpected character '\\x200'"});
+    // In a file on the disk the message does not quote the byte.
+    write(dir, "disk.txt", "3, \x01");
+    EXPECT_EQ(errors_of(dir, "#version 3.7;\n#fopen F \"disk.txt\" read\n#read (F, A)\n"
+                             "#read (F, B)\n"),
+              std::vector<std::string>{"disk.txt:1:4: error: #read: data file \"disk.txt\": not "
+                                       "POV-Ray data as far as glint can read it (its text is not "
+                                       "shown)"});
+}
+
 // A data file in the scene's folder is found as includes are, feeds the scene (a radius here)
 // and is one of the scene's inputs (what --stats and outputs may not name, what merge hashes).
 TEST(PovFileIo, ADataFileInTheScenesFolderIsReadAndIsAnInput) {

@@ -79,7 +79,7 @@ void Reader::fopen_directive(const Token& t) {
         m_file_table.open_for_writing(
             handle.text, name, mode.is_word("write") ? OpenMode::write : OpenMode::append, t.loc);
     } else if (mode.is_word("read")) {
-        m_file_table.open_for_reading(handle.text, name, DataReader(data_file(t, name)), t.loc);
+        m_file_table.open_for_reading(handle.text, name, data_file(t, name), t.loc);
     } else {
         fail(mode.loc, "#fopen: file \"" + name +
                            "\": expected read, write or append after the file name, got " +
@@ -90,8 +90,9 @@ void Reader::fopen_directive(const Token& t) {
 
 // What this parse wrote under the name, else the file found as #include finds it, which becomes
 // a scene input as includes do (Reader::files()).
-std::shared_ptr<const TokenFile> Reader::data_file(const Token& t, const std::string& name) {
-    if (auto file = written_file(name)) return file;
+DataReader Reader::data_file(const Token& t, const std::string& name) {
+    if (const std::string* text = m_file_table.written(name))
+        return DataReader::of_text(*text, written_path(name), true);
     std::string where;
     const std::optional<std::string> path = find_file(name, t.loc, &where);
     if (!path)
@@ -104,28 +105,24 @@ std::shared_ptr<const TokenFile> Reader::data_file(const Token& t, const std::st
     std::ostringstream text;
     text << in.rdbuf();
     m_file_table.add_input(*path);
-    try {
-        return tokenize(text.str(), *path);
-    } catch (const Error& e) {
-        // The lexer's message may quote a character of a file that is not SDL.
-        throw Error(ErrorKind::scene, e.diagnostics().at(0).loc,
-                    "#read: data file \"" + *path +
-                        "\": not POV-Ray data as far as glint can read it (its text is not "
-                        "shown)");
-    }
+    // The lexer's message may quote a character of a file that is not SDL.
+    return DataReader::of_text(text.str(), *path, false);
 }
 
-// The in-memory file `name` as SDL tokens (#include and #fopen … read of a file this parse
-// wrote), or null. It is placed in the scene's folder, where POV-Ray run from there writes it,
-// so that includes inside it are searched from there.
+// Where a file this parse wrote is placed: the scene's folder, where POV-Ray run from there
+// writes it, so that includes inside it are searched from there.
+std::string Reader::written_path(const std::string& name) const {
+    namespace fs = std::filesystem;
+    return fs::path(name).is_absolute()
+               ? name
+               : (fs::path(m_frames.front().file->path).parent_path() / name).string();
+}
+
+// The in-memory file `name` as SDL tokens, for #include, or null when this parse did not write
+// it.
 std::shared_ptr<const TokenFile> Reader::written_file(const std::string& name) {
     const std::string* text = m_file_table.written(name);
-    if (!text) return nullptr;
-    namespace fs = std::filesystem;
-    const fs::path path = fs::path(name).is_absolute()
-                              ? fs::path(name)
-                              : fs::path(m_frames.front().file->path).parent_path() / name;
-    return tokenize(*text, path.string());
+    return text ? tokenize(*text, written_path(name)) : nullptr;
 }
 
 // #read (HANDLE, VAR, VAR, …): each variable takes the next item; an undeclared one becomes

@@ -36,6 +36,35 @@ std::string g_format(double v) {
 
 } // namespace
 
+bool DataReader::at_end() const {
+    if (at().kind != TokenKind::end) return false;
+    if (m_error) throw Error(ErrorKind::scene, m_error->loc, m_error->message);
+    return true;
+}
+
+DataReader DataReader::of_text(const std::string& text, const std::string& path, bool shown) {
+    try {
+        return DataReader(tokenize(text, path), std::nullopt);
+    } catch (const Error& e) {
+        Diagnostic d = e.diagnostics().at(0);
+        if (!shown)
+            d.message = "#read: data file \"" + path +
+                        "\": not POV-Ray data as far as glint can read it (its text is not shown)";
+        // The byte offset of the error: the lexer counts lines from 1 and bytes in a line from 1.
+        std::size_t offset = 0;
+        for (int line = 1; line < d.loc.line && offset < text.size(); ++offset)
+            if (text[offset] == '\n') ++line;
+        offset =
+            std::min(text.size(), offset + static_cast<std::size_t>(std::max(0, d.loc.column - 1)));
+        try {
+            return DataReader(tokenize(text.substr(0, offset), path), d);
+        } catch (const Error&) {
+            // Cut inside a token the lexer began earlier: nothing before it is read either.
+            return DataReader(tokenize("", path), d);
+        }
+    }
+}
+
 void DataReader::malformed(const Token& t, const std::string& expected) const {
     throw Error(ErrorKind::scene, t.loc,
                 "#read: data file \"" + m_file->path + "\": expected " + expected + ", got " +
@@ -53,7 +82,7 @@ double DataReader::signed_number() {
 }
 
 std::optional<Value> DataReader::next() {
-    if (m_ended || at().kind == TokenKind::end) {
+    if (m_ended || at_end()) {
         m_ended = true;
         return std::nullopt;
     }
@@ -83,7 +112,7 @@ std::optional<Value> DataReader::next() {
     }
     if (at().is(","))
         ++m_pos;
-    else if (at().kind == TokenKind::end)
+    else if (at_end())
         m_ended = true;
     else
         // POV-Ray 3.7 drops the token here and reads on (measured: "1 2 3" reads 1, then 3);

@@ -23,8 +23,16 @@ enum class OpenMode { read, write, append };
 // vector literals of 2 to 5 such floats, and string literals, separated by commas.
 class DataReader {
   public:
-    // `tokens`: the data file tokenised by the SDL lexer (same literals, same escapes).
-    explicit DataReader(std::shared_ptr<const TokenFile> tokens) : m_file(std::move(tokens)) {}
+    // `tokens`: the data file tokenised by the SDL lexer (same literals, same escapes). A file
+    // the lexer stopped in (a stray byte) is read up to there, and `error` is thrown where the
+    // reading reaches it: POV-Ray reads items one by one, so text after the last item read
+    // (binary words, say) is no error.
+    DataReader(std::shared_ptr<const TokenFile> tokens, std::optional<Diagnostic> error)
+        : m_file(std::move(tokens)), m_error(std::move(error)) {}
+    // The file's text as a DataReader: tokenised up to the first character the lexer refuses.
+    // `shown`: whether the lexer's message may quote the file (a file the scene wrote); else it
+    // says only that the text is not data.
+    static DataReader of_text(const std::string& text, const std::string& path, bool shown);
     // The next item, or nothing when the file has no more. Throws Error(scene) at a malformed
     // item with its position; the message names the kind of token, never the file's text (a
     // data file may be any readable file).
@@ -36,11 +44,14 @@ class DataReader {
 
   private:
     const Token& at() const { return m_file->tokens[m_pos]; }
+    // At the end of the tokens: the end of the file, or the lexer's error there (thrown).
+    bool at_end() const;
     double signed_number();
     [[noreturn]] void malformed(const Token& t, const std::string& expected) const;
 
     std::shared_ptr<const TokenFile> m_file;
     std::size_t m_pos = 0;
+    std::optional<Diagnostic> m_error;
     bool m_ended = false;
 };
 

@@ -123,7 +123,8 @@ class Reader {
     void write_directive(const Token& handle);
     // The open file of `handle` for `directive` (read or write), or a failure saying why not.
     FileTable::Open* open_file(const Token& handle, const std::string& directive);
-    std::shared_ptr<const TokenFile> data_file(const Token& t, const std::string& name);
+    DataReader data_file(const Token& t, const std::string& name);
+    std::string written_path(const std::string& name) const;
     std::shared_ptr<const TokenFile> written_file(const std::string& name);
     void report_written_files();
     Token plain_next();
