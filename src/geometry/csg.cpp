@@ -249,13 +249,13 @@ bool CsgTree::inside(const Vec3d& p) const {
 void CsgTree::node_bounds(std::uint32_t n, Vec3d& lo, Vec3d& hi) const {
     const CsgNode& node = m_nodes[n];
     const Vec3d all_lo(-k_inf), all_hi(k_inf);
-    if (node.op == CsgOp::leaf) {
+    if (node.inverse) { // before the leaf case: the complement of a leaf is unbounded too
+        lo = all_lo;
+        hi = all_hi;
+    } else if (node.op == CsgOp::leaf) {
         const CsgLeaf& leaf = m_leaves[node.leaf];
         lo = leaf.bounded ? leaf.lower : all_lo;
         hi = leaf.bounded ? leaf.upper : all_hi;
-    } else if (node.inverse) {
-        lo = all_lo;
-        hi = all_hi;
     } else {
         const bool meet = node.op == CsgOp::intersection;
         const std::uint32_t count =
@@ -279,6 +279,65 @@ void CsgTree::node_bounds(std::uint32_t n, Vec3d& lo, Vec3d& hi) const {
             hi[i] = std::min(hi[i], chi[i]);
         }
     }
+    if (node.op != CsgOp::leaf) {
+        // The planes of an intersection bound it though each one alone is unbounded (issue 15:
+        // shapes2.inc's polyhedra had the box of all space, so every ray classified them).
+        std::vector<HalfSpace> half_spaces;
+        half_spaces_holding(n, half_spaces);
+        tighten_box_by_half_spaces(half_spaces, lo, hi);
+    }
+}
+
+bool CsgTree::as_half_space(std::uint32_t n, bool complement, HalfSpace& out) const {
+    const CsgNode& node = m_nodes[n];
+    if (node.clip >= 0) return false;
+    const bool flip = complement != node.inverse;
+    if (node.op != CsgOp::leaf) {
+        // A csg of one child is that child (how the scene readers express an inverse plane).
+        return node.count == 1 && as_half_space(m_children[node.first], flip, out);
+    }
+    const SolidShape& s = m_leaves[node.leaf].shape;
+    // solid.h: a plane is a·p ≤ r0; a disc's inside is (p − a)·b < 0, i.e. b·p < a·b.
+    Vec3d a;
+    double r0;
+    if (s.kind == SolidKind::plane) {
+        a = s.a;
+        r0 = s.r0;
+    } else if (s.kind == SolidKind::disc) {
+        a = s.b;
+        r0 = s.a.dot(s.b);
+    } else {
+        return false;
+    }
+    // a·(p·M) ≤ r0 with M = to_object (row vectors): (M's linear part applied to a)·p ≤ r0 − a·t.
+    const Mat4d& m = s.to_object;
+    out.n = transform_normal(m, a);
+    out.c = r0 - a.dot(Vec3d(m[3][0], m[3][1], m[3][2]));
+    if (flip) { // the closure of the complement: the other closed half-space
+        out.n = -out.n;
+        out.c = -out.c;
+    }
+    return true;
+}
+
+void CsgTree::half_spaces_holding(std::uint32_t n, std::vector<HalfSpace>& out) const {
+    const CsgNode& node = m_nodes[n];
+    HalfSpace h;
+    if (as_half_space(n, false, h)) {
+        out.push_back(h);
+        return;
+    }
+    if (node.clip >= 0) half_spaces_holding(static_cast<std::uint32_t>(node.clip), out);
+    if (node.inverse || node.op == CsgOp::leaf) return;
+    if (node.op == CsgOp::intersection) {
+        for (std::uint32_t k = 0; k < node.count; ++k)
+            half_spaces_holding(m_children[node.first + k], out);
+    } else if (node.op == CsgOp::difference && node.count > 0) {
+        half_spaces_holding(m_children[node.first], out);
+        for (std::uint32_t k = 1; k < node.count; ++k)
+            if (as_half_space(m_children[node.first + k], true, h)) out.push_back(h);
+    }
+    // A union or merge lies in no half-space its children do not all share: nothing said.
 }
 
 void CsgTree::bounds(Vec3d& lower, Vec3d& upper) const {

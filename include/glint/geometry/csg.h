@@ -24,6 +24,7 @@
 // and edges neither leak nor double. Open leaves (open cylinder or cone, disc) bound no volume
 // along the ray; they take their membership from the solid's inside test at the point, which is
 // what POV-Ray uses for every object (docs/scene-format.md "csg", measured there).
+#include "glint/geometry/convex_bounds.h"
 #include "glint/geometry/solid.h"
 
 #include <cstdint>
@@ -89,8 +90,15 @@ class CsgTree {
     bool inside(const Vec3d& p) const;
     // A box holding the solid: intersection of the children's boxes for an intersection, the
     // first child's for a difference, their union otherwise; an inverse is unbounded. Unbounded
-    // axes get ±infinity.
+    // axes get ±infinity. The box of an intersection, difference or clip is then cut down to
+    // the polyhedron of the half-spaces that hold the node (half_spaces_holding): the planes of
+    // an intersection of planes bound it although each plane alone is unbounded.
     void bounds(Vec3d& lower, Vec3d& upper) const;
+    // Render-space half-spaces that contain node `n`'s solid: its plane and disc leaves (solid.h:
+    // both are half-spaces) under nested intersections, the complements of the planes a
+    // difference subtracts, and those of its clip. Only half-spaces whose interior the ray
+    // classification also treats as the solid are listed, so the box never cuts a surface.
+    void half_spaces_holding(std::uint32_t n, std::vector<HalfSpace>& out) const;
 
   private:
     struct Scratch;
@@ -98,6 +106,7 @@ class CsgTree {
     bool combine(std::uint32_t node, std::uint32_t child, bool child_state, const Scratch& s,
                  double t, bool after) const;
     void node_bounds(std::uint32_t node, Vec3d& lower, Vec3d& upper) const;
+    bool as_half_space(std::uint32_t node, bool complement, HalfSpace& out) const;
     bool node_inside(std::uint32_t node, const Vec3d& p) const;
 
     std::vector<CsgNode> m_nodes;
