@@ -8,6 +8,13 @@ Without scene arguments it takes every .pov of Debian's povray-examples
 whether it imports, or the first unsupported feature, or the SDL error. With --qa each scene
 that imports is rendered by glint and by POV-Ray 3.7 at a small size and compared with
 `glint diff` at the QA tolerance. Writes OUT_DIR/coverage.json and OUT_DIR/coverage.md.
+
+An animation is read as its .ini says: when a .ini with the scene's stem lies beside it and sets
+Final_Frame, both renderers get its frame range and clock range (Initial_Frame, Final_Frame,
+Initial_Clock, Final_Clock; POV-Ray's defaults 1, 1, 0, 1 for the ones it leaves out) and render
+only its first frame: glint with --frame, POV-Ray with +SF/+EF (reference manual §3.2.1.2-3,
+"Internal Animation Loop", "Subsets of Animation Frames"). Other scenes are read at frame 0, clock
+0, as glint and POV-Ray do without options.
 """
 import argparse
 import collections
@@ -43,6 +50,61 @@ def scenes(args):
     return out
 
 
+def animation(scene):
+    """The .ini's frame and clock range beside `scene` (same stem), or None for a still: a dict
+    with initial_frame, final_frame, initial_clock, final_clock. Keys are case-insensitive and ';'
+    starts a comment (reference manual §3.2.1 "INI files"). Cyclic_Animation=on is not read (no
+    survey scene sets it; POV-Ray would then end the clock one frame early)."""
+    ini = next((p for p in scene.parent.glob("*.ini")
+                if p.stem.lower() == scene.stem.lower()), None)
+    if ini is None:
+        return None
+    keys = {}
+    for line in ini.read_text(errors="replace").splitlines():
+        line = line.split(";")[0].strip()
+        if "=" in line:
+            k, v = line.split("=", 1)
+            keys[k.strip().lower()] = v.strip()
+
+    def number(key, default):
+        try:
+            return float(keys[key])
+        except (KeyError, ValueError):
+            return default
+
+    final = number("final_frame", None)
+    if final is None:
+        return None  # e.g. portfolio/__empty.ini's "Final_Frame=" (a template)
+    return {"initial_frame": int(number("initial_frame", 1)), "final_frame": int(final),
+            "initial_clock": number("initial_clock", 0.0),
+            "final_clock": number("final_clock", 1.0)}
+
+
+def glint_frame_args(anim):
+    if anim is None:
+        return []
+    return ["--frame", str(anim["initial_frame"]), "--initial-frame", str(anim["initial_frame"]),
+            "--final-frame", str(anim["final_frame"]), "--initial-clock",
+            repr(anim["initial_clock"]), "--final-clock", repr(anim["final_clock"])]
+
+
+def povray_frame_args(anim):
+    if anim is None:
+        return []
+    f = anim["initial_frame"]
+    return [f"+KFI{f}", f"+KFF{anim['final_frame']}", f"+KI{anim['initial_clock']!r}",
+            f"+KF{anim['final_clock']!r}", f"+SF{f}", f"+EF{f}"]
+
+
+def povray_output(path, anim):
+    """The file POV-Ray writes for +O`path`: in an animation the frame number, zero-padded to the
+    digits of the final frame, goes before the extension (§3.2.1.2: +KFF100 writes file001.tga)."""
+    if anim is None:
+        return path
+    digits = len(str(anim["final_frame"]))
+    return path.with_name(f"{path.stem}{anim['initial_frame']:0{digits}d}{path.suffix}")
+
+
 def classify(code, err):
     if code is None:
         return "hang", "no result within the time limit"
@@ -58,18 +120,23 @@ def classify(code, err):
     return "error", f"exit {code}: {first}"
 
 
-def qa(glint, scene, out, width, height):
+def qa(glint, scene, out, width, height, anim):
     name = re.sub(r"[^A-Za-z0-9]+", "_", str(scene.relative_to(EXAMPLES) if
                                                scene.is_relative_to(EXAMPLES) else scene.name))
     g_exr, p_exr = out / f"{name}.glint.exr", out / f"{name}.pov.exr"
     code, err, g_time = run([glint, "render", str(scene), "-o", str(g_exr), "--width",
-                             str(width), "--height", str(height), "-q", "--progress", "none"],
+                             str(width), "--height", str(height), "-q", "--progress", "none"] +
+                            glint_frame_args(anim),
                             timeout=120)
     if code != 0:
         return {"qa": "glint failed", "detail": err.strip()[-300:]}
+    for stale in {p_exr, povray_output(p_exr, anim)}:
+        stale.unlink(missing_ok=True)
     code, err, p_time = run(["povray", f"+I{scene.name}", f"+O{p_exr}", f"+W{width}",
-                             f"+H{height}", "-D", "-A", "-GA", "+FE", "-V"],
-                            cwd=scene.parent, timeout=300)
+                             f"+H{height}", "-D", "-A", "-GA", "+FE", "-V"] +
+                            povray_frame_args(anim), cwd=scene.parent, timeout=300)
+    if anim is not None and povray_output(p_exr, anim).exists():
+        povray_output(p_exr, anim).replace(p_exr)
     if code != 0 or not p_exr.exists():
         return {"qa": "povray failed", "glint_s": g_time, "detail": err.strip()[-300:]}
     code, out_text, _ = run([glint, "diff", str(g_exr), str(p_exr), "--json"], timeout=60)
@@ -101,13 +168,17 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for scene in scenes(a.scenes):
-        code, err, seconds = run([a.glint, "check", str(scene), "-q"], timeout=20)
+        anim = animation(scene)
+        code, err, seconds = run([a.glint, "check", str(scene), "-q"] + glint_frame_args(anim),
+                                 timeout=20)
         status, detail = classify(code, err)
         row = {"scene": str(scene.relative_to(EXAMPLES) if scene.is_relative_to(EXAMPLES)
                             else scene), "status": status, "detail": detail,
                "check_s": round(seconds, 3)}
+        if anim is not None:
+            row["frame"] = anim["initial_frame"]
         if a.qa and status == "imports":
-            row.update(qa(a.glint, scene, out, a.width, a.height))
+            row.update(qa(a.glint, scene, out, a.width, a.height, anim))
         rows.append(row)
         print(f"{row['scene']}: {status} {detail if isinstance(detail, str) else detail[0]}"
               f" {row.get('qa', '')}", flush=True)
@@ -130,7 +201,8 @@ def main():
                  "|---|---|---|---|---|---|---|\n")
         for r in rows:
             d = r["detail"] if isinstance(r["detail"], str) else r["detail"][0]
-            md.write(f"| {r['scene']} | {r['status']} | {d.replace('|', '/')} | "
+            at = f" (frame {r['frame']})" if "frame" in r else ""
+            md.write(f"| {r['scene']}{at} | {r['status']} | {d.replace('|', '/')} | "
                      f"{r.get('qa', '')} | {r.get('rmse', '')} | {r.get('glint_s', '')} | "
                      f"{r.get('pov_s', '')} |\n")
     if a.qa:
