@@ -148,8 +148,9 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         return out + place;
     }
     static const std::set<std::string> patterns = {
-        "gradient", "marble", "wood",    "onion", "leopard",  "radial", "bozo",
-        "granite",  "agate",  "ripples", "waves", "wrinkles", "spiral1"};
+        "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
+        "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",
+        "spiral1",  "planar",  "spherical", "cylindrical", "boxed"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -199,7 +200,8 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
     static const std::set<std::string> specialised = {"bumps", "dents", "wrinkles", "ripples",
                                                       "waves"};
     static const std::set<std::string> gradient_based = {
-        "gradient", "marble", "wood", "onion", "leopard", "radial", "bozo", "granite", "spiral1"};
+        "gradient", "marble",  "wood",   "onion",     "leopard",     "radial", "bozo",
+        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed"};
     if (!specialised.count(td.type) && !gradient_based.count(td.type)) {
         warn(td.loc, owner + " normal",
              "texture "

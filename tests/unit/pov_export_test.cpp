@@ -197,3 +197,29 @@ shapes:
                                    "formula or noise"))
         << e.warnings[0];
 }
+
+TEST(PovExport, ClosedPatternsAreWrittenBackByName) {
+    // planar, spherical, cylindrical and boxed (issue 13): pigment and normal, no warning (they
+    // are POV-Ray's own formulas, not glint's noise).
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+materials:
+  p: {type: povray, pigment: {type: planar, wave: triangle, color_map: [[0, 0], [1, 1]]}}
+  s: {type: povray, pigment: {type: spherical, frequency: 2, color_map: [[0, 0], [1, 1]]}}
+  c: {type: povray, pigment: {type: cylindrical, phase: 0.5, color_map: [[0, 0], [1, 1]]}}
+  b: {type: povray, pigment: {type: boxed, color_map: [[0, 0], [1, 1]]}, normal: {type: boxed, amount: 0.5}}
+shapes:
+  - {type: sphere, radius: 1, material: p}
+  - {type: sphere, radius: 1, material: s}
+  - {type: sphere, radius: 1, material: c}
+  - {type: sphere, radius: 1, material: b}
+)"));
+    const std::string map = " color_map { [0 rgb <0, 0, 0> filter 0 transmit 0] [1 rgb <1, 1, 1> "
+                            "filter 0 transmit 0] } ";
+    EXPECT_TRUE(has(e.sdl, "planar" + map + "triangle_wave frequency 1 phase 0")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "spherical" + map + "ramp_wave frequency 2 phase 0")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "cylindrical" + map + "ramp_wave frequency 1 phase 0.5")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "boxed" + map + "ramp_wave frequency 1 phase 0")) << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "normal { boxed 0.5 ramp_wave accuracy 0.02 frequency 1 phase 0 }"))
+        << e.sdl;
+    EXPECT_TRUE(e.warnings.empty()) << e.warnings[0];
+}

@@ -12,19 +12,24 @@ namespace {
 
 // Pigment patterns and modifiers other than a plain colour and checker.
 const std::set<std::string> k_unsupported_patterns = {
-    "agate",           "aoi",           "average",      "boxed",      "cells",  "crackle",
-    "cubic",           "cylindrical",   "density_file", "dents",      "facets", "function",
-    "image_map",       "image_pattern", "julia",        "magnet",     "mandel", "object",
-    "pavement",        "planar",        "quilted",      "ripples",    "slope",  "spherical",
-    "spiral2",         "square",        "tiling",       "triangular", "waves",  "wrinkles",
+    "agate",           "aoi",       "average", "cells",    "crackle",   "cubic",
+    "density_file",    "dents",     "facets",  "function", "image_map", "image_pattern",
+    "julia",           "magnet",    "mandel",  "object",   "pavement",  "quilted",
+    "ripples",         "slope",     "spiral2", "square",   "tiling",    "triangular",
+    "waves",           "wrinkles",
 
     "pigment_pattern", "uv_mapping"};
 
 // SDL pattern keyword -> glint texture plugin (docs/povray-import.md "Patterns").
 const std::map<std::string, std::string> k_patterns = {
-    {"gradient", "gradient"}, {"marble", "marble"},   {"wood", "wood"},      {"onion", "onion"},
-    {"leopard", "leopard"},   {"radial", "radial"},   {"bozo", "bozo"},      {"spotted", "bozo"},
-    {"bumps", "bozo"},        {"granite", "granite"}, {"spiral1", "spiral1"}};
+    {"gradient", "gradient"},   {"marble", "marble"},
+    {"wood", "wood"},           {"onion", "onion"},
+    {"leopard", "leopard"},     {"radial", "radial"},
+    {"bozo", "bozo"},           {"spotted", "bozo"},
+    {"bumps", "bozo"},          {"granite", "granite"},
+    {"spiral1", "spiral1"},     {"planar", "planar"},
+    {"spherical", "spherical"}, {"cylindrical", "cylindrical"},
+    {"boxed", "boxed"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.

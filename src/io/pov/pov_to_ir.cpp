@@ -167,8 +167,9 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
             // manual writes them), so an out-of-order map is reported by validation.
             put(*t, "color_map", map);
         } else if (!p.is_normal && p.pattern != "gradient" && p.pattern != "onion" &&
-                   p.pattern != "leopard" && p.pattern != "granite") {
-            // Measured: these four fall back to black → white, glint's default map; the others
+                   p.pattern != "leopard" && p.pattern != "granite" && p.pattern != "planar" &&
+                   p.pattern != "spherical" && p.pattern != "cylindrical" && p.pattern != "boxed") {
+            // Measured: these eight fall back to black → white, glint's default map; the others
             // have colour maps of their own (§3.4.7.1), not reproduced.
             unsupported("pigment pattern " + p.pattern +
                             " without color_map (POV-Ray's built-in colour map)",
