@@ -30,17 +30,7 @@ bool Reader::defined_reference() {
     // An array that is not declared has no elements to ask about.
     if (!array) return false;
     const Array& a = **array;
-    if (index.size() != a.dims.size())
-        fail(name.loc, "\"" + name.text + "\" has " + std::to_string(a.dims.size()) +
-                           " dimensions, indexed with " + std::to_string(index.size()));
-    std::size_t flat = 0;
-    for (std::size_t k = 0; k < index.size(); ++k) {
-        if (index[k] < 0 || index[k] >= a.dims[k])
-            fail(name.loc, "index " + std::to_string(index[k]) + " out of range for \"" +
-                               name.text + "\" (size " + std::to_string(a.dims[k]) + ")");
-        flat = flat * static_cast<std::size_t>(a.dims[k]) + static_cast<std::size_t>(index[k]);
-    }
-    return !std::holds_alternative<std::monostate>(a.items[flat]);
+    return !std::holds_alternative<std::monostate>(a.items[element_position(name, a, index)]);
 }
 
 } // namespace glint::pov

@@ -784,6 +784,11 @@ void Reader::declare(const Token& t, bool local) {
     auto* array = s ? std::get_if<std::shared_ptr<Array>>(&s->value) : nullptr;
     if (!array) fail(name.loc, "\"" + name.text + "\" is not an array");
     Array& a = **array;
+    a.items[element_position(name, a, index)] = std::move(v);
+}
+
+std::size_t Reader::element_position(const Token& name, const Array& a,
+                                     const std::vector<int>& index) const {
     if (index.size() != a.dims.size())
         fail(name.loc, "\"" + name.text + "\" has " + std::to_string(a.dims.size()) +
                            " dimensions, indexed with " + std::to_string(index.size()));
@@ -792,9 +797,9 @@ void Reader::declare(const Token& t, bool local) {
         if (index[k] < 0 || index[k] >= a.dims[k])
             fail(name.loc, "index " + std::to_string(index[k]) + " out of range for \"" +
                                name.text + "\" (size " + std::to_string(a.dims[k]) + ")");
-        flat = flat * a.dims[k] + index[k];
+        flat = flat * static_cast<std::size_t>(a.dims[k]) + static_cast<std::size_t>(index[k]);
     }
-    a.items[flat] = std::move(v);
+    return flat;
 }
 
 } // namespace glint::pov

@@ -132,6 +132,10 @@ class Reader {
     // --- symbols ---
     // After #ifdef's '(' or defined's: NAME or NAME[i]…, declared or assigned (pov_defined.cpp).
     bool defined_reference();
+    // The row-major position of element `index` of array `a`, which `name` names; fails at
+    // `name` when the index has another number of dimensions than `a` or is out of range.
+    std::size_t element_position(const Token& name, const Array& a,
+                                 const std::vector<int>& index) const;
     Symbol* find(const std::string& name);
     void assign(const std::string& name, Value v, bool local);
     // Where an assignment to `name` goes: (table index, name) of the symbol, then of each
