@@ -4,6 +4,7 @@
 #include "farm.h"
 #include "farm_files.h"
 #include "input_guard.h"
+#include "leak_check.h"
 #include "maketx_command.h"
 #include "options.h"
 #include "plugin_docs.h"
@@ -756,5 +757,7 @@ int main(int argc, char** argv) {
 } // namespace glint::cli
 
 int main(int argc, char** argv) {
-    return glint::cli::main(argc, argv);
+    const int code = glint::cli::main(argc, argv);
+    glint::cli::check_leaks_before_exit(); // every object of the run is gone; see leak_check.h
+    return code;
 }
