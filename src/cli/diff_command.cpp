@@ -56,8 +56,7 @@ int run_diff(const Options& o, const std::string& ocio_config, StderrLogger& log
         if (o.max_fraction) t.max_fraction = *o.max_fraction;
         if (o.max_rmse) t.max_rmse = *o.max_rmse;
 
-        const Film a = read_linear_image(o.scene, ocio_config);
-        const Film b = read_linear_image(o.second, ocio_config);
+        const auto [a, b] = read_images_to_compare(o.scene, o.second, ocio_config);
         const DiffMetrics m = compare_images(a, b, t);
         if (!o.heatmap.empty()) {
             OutputSettings settings;

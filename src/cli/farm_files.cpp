@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace glint::cli {
@@ -40,6 +41,52 @@ bool ends_with(const std::string& path, const std::string& trailer) {
     return in && last == trailer;
 }
 
+struct Pixel {
+    int x = 0, y = 0;
+};
+
+// The first pixel of `r`, in row-major order, that one of `others` also holds: where merging `r`
+// after them would write a pixel twice.
+std::optional<Pixel> first_shared_pixel(const Region& r, const std::vector<Region>& others) {
+    std::optional<Pixel> first;
+    for (const Region& o : others) {
+        const Region both{std::max(r.x0, o.x0), std::max(r.y0, o.y0), std::min(r.x1, o.x1),
+                          std::min(r.y1, o.y1)};
+        if (both.empty()) continue;
+        // The first row any overlap reaches, and in it the leftmost overlap.
+        if (!first || both.y0 < first->y || (both.y0 == first->y && both.x0 < first->x))
+            first = Pixel{both.x0, both.y0};
+    }
+    return first;
+}
+
+// The first pixel of a width x height frame, in row-major order, in none of `regions` (which do
+// not overlap). Which regions cover a row changes only at their top and bottom edges, so one row
+// per band between those edges is enough.
+std::optional<Pixel> first_uncovered_pixel(int width, int height,
+                                           const std::vector<Region>& regions) {
+    std::vector<int> edges{0};
+    for (const Region& r : regions)
+        for (int e : {r.y0, r.y1})
+            if (e > 0 && e < height) edges.push_back(e);
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (int y : edges) {
+        if (y >= height) break;
+        std::vector<std::pair<int, int>> spans;
+        for (const Region& r : regions)
+            if (!r.empty() && r.y0 <= y && y < r.y1) spans.emplace_back(r.x0, r.x1);
+        std::sort(spans.begin(), spans.end());
+        int x = 0;
+        for (const auto& [x0, x1] : spans) {
+            if (x0 > x) break;
+            x = std::max(x, x1);
+        }
+        if (x < width) return Pixel{x, y};
+    }
+    return std::nullopt;
+}
+
 bool all_finite(const Film& film) {
     return std::all_of(film.rgb.begin(), film.rgb.end(), [](float v) { return std::isfinite(v); });
 }
@@ -53,8 +100,8 @@ bool is_complete_output(const std::string& path, int width, int height, const Re
         try {
             const ExrImage image = read_exr_file(path); // every pixel: a truncated file throws
             return attribute(image, "glint:complete") == "1" && !is_checkpoint(image.attributes) &&
-                   image.film.width == width && image.film.height == height &&
-                   image.window == window && all_finite(image.film);
+                   image.width == width && image.height == height && image.window == window &&
+                   all_finite(image.film);
         } catch (const Error&) {
             return false;
         }
@@ -98,9 +145,9 @@ void write_checkpoint(const std::string& path, const Film& film, const std::stri
     write_image(film, path, s);
 }
 
-CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings,
-                                 const Region& window, Film& film, std::vector<char>& tiles_done,
-                                 std::string& problem) {
+CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings, int width,
+                                 int height, const Region& window, Film& film,
+                                 std::vector<char>& tiles_done, std::string& problem) {
     ExrImage image;
     try {
         image = read_exr_file(path);
@@ -123,9 +170,10 @@ CheckpointStatus read_checkpoint(const std::string& path, const std::string& set
         problem = "it holds non-finite pixels";
         return CheckpointStatus::corrupt;
     }
-    if (attribute(image, "glint:frame_settings") != settings || !(image.window == window))
+    if (attribute(image, "glint:frame_settings") != settings || image.width != width ||
+        image.height != height || !(image.window == window))
         return CheckpointStatus::other_settings;
-    film = std::move(image.film);
+    film = display_film(image); // this render's frame, which it allocates anyway
     tiles_done.clear();
     for (char c : done) tiles_done.push_back(c == '1' ? 1 : 0);
     return CheckpointStatus::usable;
@@ -165,14 +213,14 @@ void write_stats(const std::string& path, int frame, int threads, const Region& 
 int run_merge(const std::vector<std::string>& tiles, const std::string& output,
               const std::string& ocio_config, StderrLogger& log) {
     if (tiles.empty()) throw Error(ErrorKind::scene, "glint merge: no tiles given");
-    Film frame;
-    std::vector<int> coverage;
+    // Every tile is checked, and the frame known to be covered exactly once, before the frame is
+    // allocated: its size is what the tiles' headers claim (ExrImage::held says why that matters).
+    std::vector<ExrImage> parts;
+    std::vector<Region> held; // each tile's pixels in the frame
     std::string settings, scene_sha256;
     std::map<std::string, std::string> cryptomatte;
     for (const std::string& tile : tiles) {
-        const ExrImage image = read_exr_file(tile);
-        const Film& part = image.film;
-        const Region& w = image.window;
+        ExrImage image = read_exr_file(tile);
         if (is_checkpoint(image.attributes))
             throw Error(ErrorKind::scene, "tile \"" + tile +
                                               "\": a checkpoint of an unfinished render, not a "
@@ -180,38 +228,51 @@ int run_merge(const std::vector<std::string>& tiles, const std::string& output,
         if (attribute(image, "glint:complete") != "1")
             throw Error(ErrorKind::scene, "tile \"" + tile + "\": not a complete glint output");
         const std::string s = attribute(image, "glint:frame_settings");
-        if (frame.width == 0) {
-            frame = part.like(); // colour, alpha and the AOV layers the tiles carry
-            coverage.assign(static_cast<std::size_t>(part.width) * part.height, 0);
+        if (parts.empty()) {
             settings = s;
             scene_sha256 = attribute(image, "glint:scene_sha256");
             for (const auto& [key, value] : image.attributes)
                 if (key.starts_with("cryptomatte/")) cryptomatte[key] = value;
-        } else if (part.width != frame.width || part.height != frame.height) {
+        } else if (image.width != parts[0].width || image.height != parts[0].height) {
             throw Error(ErrorKind::scene,
-                        "tile \"" + tile + "\": belongs to a " + std::to_string(part.width) + "x" +
-                            std::to_string(part.height) + " frame, not " +
-                            std::to_string(frame.width) + "x" + std::to_string(frame.height));
+                        "tile \"" + tile + "\": belongs to a " + std::to_string(image.width) + "x" +
+                            std::to_string(image.height) + " frame, not " +
+                            std::to_string(parts[0].width) + "x" + std::to_string(parts[0].height));
         } else if (s != settings) {
             throw Error(ErrorKind::scene, "tile \"" + tile +
                                               "\": rendered with other settings (\"" + s +
                                               "\", expected \"" + settings + "\")");
         }
-        for (int y = std::max(0, w.y0); y < std::min(w.y1, part.height); ++y)
-            for (int x = std::max(0, w.x0); x < std::min(w.x1, part.width); ++x) {
-                int& c = coverage[static_cast<std::size_t>(y) * frame.width + x];
-                if (++c > 1)
-                    throw Error(ErrorKind::scene, "tile \"" + tile +
-                                                      "\": overlaps another tile at pixel " +
-                                                      std::to_string(x) + "," + std::to_string(y));
-                frame.copy_pixel(part, x, y);
+        if (const auto p = first_shared_pixel(image.held, held))
+            throw Error(ErrorKind::scene, "tile \"" + tile + "\": overlaps another tile at pixel " +
+                                              std::to_string(p->x) + "," + std::to_string(p->y));
+        held.push_back(image.held);
+        parts.push_back(std::move(image));
+    }
+    const int width = parts[0].width, height = parts[0].height;
+    if (const auto p = first_uncovered_pixel(width, height, held))
+        throw Error(ErrorKind::scene, "glint merge: pixel " + std::to_string(p->x) + "," +
+                                          std::to_string(p->y) +
+                                          " is in no tile (the frame is incomplete)");
+    // The frame has the channels of the first tile (colour, alpha and the AOV layers).
+    Film frame = display_film(parts[0]);
+    for (std::size_t t = 1; t < parts.size(); ++t) {
+        const Film& part = parts[t].film;
+        const Region& at = parts[t].held;
+        for (int y = 0; y < part.height; ++y)
+            for (int x = 0; x < part.width; ++x) {
+                const int fx = at.x0 + x, fy = at.y0 + y;
+                frame.set_pixel(fx, fy, part.pixel(x, y));
+                if (!frame.alpha.empty() && !part.alpha.empty())
+                    frame.alpha[frame.index(fx, fy)] = part.alpha[part.index(x, y)];
+                for (std::size_t l = 0; l < frame.layers.size() && l < part.layers.size(); ++l) {
+                    const std::size_t n = frame.layers[l].channels.size();
+                    if (part.layers[l].channels.size() == n)
+                        std::copy_n(part.layers[l].at(part.width, x, y), n,
+                                    frame.layers[l].at(frame.width, fx, fy));
+                }
             }
     }
-    for (std::size_t i = 0; i < coverage.size(); ++i)
-        if (coverage[i] == 0)
-            throw Error(ErrorKind::scene, "glint merge: pixel " + std::to_string(i % frame.width) +
-                                              "," + std::to_string(i / frame.width) +
-                                              " is in no tile (the frame is incomplete)");
     OutputSettings out;
     out.color.ocio_config = ocio_config;
     out.metadata = {{"frame_settings", settings}};

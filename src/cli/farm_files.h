@@ -21,13 +21,13 @@ bool is_complete_output(const std::string& path, int width, int height, const Re
 // and the frame settings in its header.
 void write_checkpoint(const std::string& path, const Film& film, const std::string& settings,
                       const Region& window, const std::vector<char>& tiles_done);
-// usable: `film` and `tiles_done` are filled. other_settings: it belongs to another render.
-// corrupt: unreadable, not a checkpoint, a damaged tile list or non-finite pixels (`problem`
-// says which).
+// usable: `film` (width x height) and `tiles_done` are filled. other_settings: it belongs to
+// another render (other settings, size or window). corrupt: unreadable, not a checkpoint, a
+// damaged tile list or non-finite pixels (`problem` says which).
 enum class CheckpointStatus { usable, other_settings, corrupt };
-CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings,
-                                 const Region& window, Film& film, std::vector<char>& tiles_done,
-                                 std::string& problem);
+CheckpointStatus read_checkpoint(const std::string& path, const std::string& settings, int width,
+                                 int height, const Region& window, Film& film,
+                                 std::vector<char>& tiles_done, std::string& problem);
 
 // glint render --bare-embree: a second render recorded the plain render's queries, and
 // Embree traced them again in `seconds`.

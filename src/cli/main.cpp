@@ -504,8 +504,8 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         Film resume_film;
         if (o.resume && std::filesystem::exists(checkpoint)) {
             std::string problem;
-            switch (read_checkpoint(checkpoint, frame_settings, window, resume_film, tiles_done,
-                                    problem)) {
+            switch (read_checkpoint(checkpoint, frame_settings, width, height, window, resume_film,
+                                    tiles_done, problem)) {
             case CheckpointStatus::usable:
                 ro.tiles_done = &tiles_done;
                 ro.resume_film = &resume_film;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -31,10 +32,42 @@ bool is_exr(const std::string& path) {
     return in.read(magic, 4) && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
 }
 
+Error size_mismatch(int wa, int ha, int wb, int hb) {
+    return Error(ErrorKind::scene, "images differ in size: " + std::to_string(wa) + "x" +
+                                       std::to_string(ha) + " and " + std::to_string(wb) + "x" +
+                                       std::to_string(hb));
+}
+
 } // namespace
 
+ImagePair read_images_to_compare(const std::string& a, const std::string& b,
+                                 const std::string& ocio_config) {
+    if (!is_exr(a) && !is_exr(b))
+        return ImagePair{read_linear_image(a, ocio_config), read_linear_image(b, ocio_config)};
+    // An EXR as it is held; any other image whole (its decoder allocates all of it anyway).
+    struct Read {
+        std::optional<ExrImage> exr;
+        Film film;
+        int width() const { return exr ? exr->width : film.width; }
+        int height() const { return exr ? exr->height : film.height; }
+    };
+    const auto read = [&ocio_config](const std::string& path) {
+        Read r;
+        if (is_exr(path))
+            r.exr = read_exr_file(path);
+        else
+            r.film = read_linear_image(path, ocio_config);
+        return r;
+    };
+    Read ra = read(a), rb = read(b);
+    if (ra.width() != rb.width() || ra.height() != rb.height())
+        throw size_mismatch(ra.width(), ra.height(), rb.width(), rb.height());
+    return ImagePair{ra.exr ? display_film(*ra.exr) : std::move(ra.film),
+                     rb.exr ? display_film(*rb.exr) : std::move(rb.film)};
+}
+
 Film read_linear_image(const std::string& path, const std::string& ocio_config) {
-    if (is_exr(path)) return read_exr_file(path).film; // scene-linear as stored
+    if (is_exr(path)) return display_film(read_exr_file(path)); // scene-linear as stored
     if (!std::filesystem::is_regular_file(path))
         throw Error(ErrorKind::missing_file,
                     "image \"" + path + "\": cannot be read (no such file)");
@@ -69,9 +102,7 @@ Film read_linear_image(const std::string& path, const std::string& ocio_config) 
 
 DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& tolerance) {
     if (a.width != b.width || a.height != b.height)
-        throw Error(ErrorKind::scene, "images differ in size: " + std::to_string(a.width) + "x" +
-                                          std::to_string(a.height) + " and " +
-                                          std::to_string(b.width) + "x" + std::to_string(b.height));
+        throw size_mismatch(a.width, a.height, b.width, b.height);
     DiffMetrics m;
     m.width = a.width;
     m.height = a.height;

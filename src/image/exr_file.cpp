@@ -490,12 +490,16 @@ ExrImage read_exr_file(const std::string& path) {
         const Imf::Header& h = in.header();
         const Box2i display = h.displayWindow(), data = h.dataWindow();
         ExrImage image;
-        image.film = Film(display.max.x - display.min.x + 1, display.max.y - display.min.y + 1);
+        image.width = display.max.x - display.min.x + 1;
+        image.height = display.max.y - display.min.y + 1;
         image.window = Region{data.min.x - display.min.x, data.min.y - display.min.y,
                               data.max.x - display.min.x + 1, data.max.y - display.min.y + 1};
+        image.held =
+            Region{std::max(image.window.x0, 0), std::max(image.window.y0, 0),
+                   std::min(image.window.x1, image.width), std::min(image.window.y1, image.height)};
+        if (image.held.empty()) image.held = Region{};
         image.attributes = string_attributes(h);
-        // Read the data window into its own buffer, then place it (it may extend beyond the
-        // display window).
+        // Read the data window into its own buffer, then keep what lies in the display window.
         const int dw = data.max.x - data.min.x + 1, dh = data.max.y - data.min.y + 1;
         std::vector<float> rgb(static_cast<std::size_t>(dw) * dh * 3, 0.0f);
         const bool grey = !h.channels().findChannel("R") && h.channels().findChannel("Y");
@@ -515,22 +519,24 @@ ExrImage read_exr_file(const std::string& path) {
         }
         in.setFrameBuffer(fb);
         in.readPixels(data.min.y, data.max.y);
-        if (has_alpha) image.film.alpha.assign(image.film.rgb.size() / 3, 0.0f);
+        Film& film = image.film;
+        film = Film(image.held.width(), image.held.height());
+        if (has_alpha) film.alpha.assign(film.rgb.size() / 3, 0.0f);
         for (const auto& channels : names)
-            image.film.layers.push_back(FilmLayer{
-                channels, std::vector<float>(image.film.rgb.size() / 3 * channels.size(), 0.0f)});
-        for (int y = 0; y < dh; ++y)
-            for (int x = 0; x < dw; ++x) {
-                const int fx = x + image.window.x0, fy = y + image.window.y0;
-                if (fx < 0 || fy < 0 || fx >= image.film.width || fy >= image.film.height) continue;
-                const std::size_t i = static_cast<std::size_t>(y) * dw + x;
+            film.layers.push_back(FilmLayer{
+                channels, std::vector<float>(film.rgb.size() / 3 * channels.size(), 0.0f)});
+        for (int y = 0; y < film.height; ++y)
+            for (int x = 0; x < film.width; ++x) {
+                // The same pixel in the data window's buffers.
+                const std::size_t i =
+                    static_cast<std::size_t>(y + image.held.y0 - image.window.y0) * dw +
+                    (x + image.held.x0 - image.window.x0);
                 const float* p = &rgb[i * 3];
-                image.film.set_pixel(fx, fy, grey ? Color(p[0]) : Color(p[0], p[1], p[2]));
-                if (has_alpha) image.film.alpha[image.film.index(fx, fy)] = alpha[i];
+                film.set_pixel(x, y, grey ? Color(p[0]) : Color(p[0], p[1], p[2]));
+                if (has_alpha) film.alpha[film.index(x, y)] = alpha[i];
                 for (std::size_t l = 0; l < names.size(); ++l) {
                     const std::size_t n = names[l].size();
-                    std::copy_n(&layers[l][i * n], n,
-                                image.film.layers[l].at(image.film.width, fx, fy));
+                    std::copy_n(&layers[l][i * n], n, film.layers[l].at(film.width, x, y));
                 }
             }
         return image;
@@ -540,6 +546,25 @@ ExrImage read_exr_file(const std::string& path) {
         throw Error(read_failure_kind(path),
                     "image \"" + path + "\": cannot be read (" + e.what() + ")");
     }
+}
+
+Film display_film(const ExrImage& image) {
+    Film out(image.width, image.height);
+    const Film& held = image.film;
+    if (!held.alpha.empty()) out.alpha.assign(out.rgb.size() / 3, 0.0f);
+    for (const FilmLayer& l : held.layers)
+        out.layers.push_back(FilmLayer{
+            l.channels, std::vector<float>(out.rgb.size() / 3 * l.channels.size(), 0.0f)});
+    for (int y = 0; y < held.height; ++y)
+        for (int x = 0; x < held.width; ++x) {
+            const int fx = x + image.held.x0, fy = y + image.held.y0;
+            out.set_pixel(fx, fy, held.pixel(x, y));
+            if (!held.alpha.empty()) out.alpha[out.index(fx, fy)] = held.alpha[held.index(x, y)];
+            for (std::size_t l = 0; l < held.layers.size(); ++l)
+                std::copy_n(held.layers[l].at(held.width, x, y), held.layers[l].channels.size(),
+                            out.layers[l].at(out.width, fx, fy));
+        }
+    return out;
 }
 
 std::map<std::string, std::string> read_exr_attributes(const std::string& path) {

@@ -182,4 +182,32 @@ TEST(ExrHostile, AHeaderWithoutADisplayWindowIsRefused) {
                                  "\": cannot be read (the header has no displayWindow)\n");
 }
 
+TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) {
+    // A display window of 16384 x 16384 pixels (2^28, the image limit) around the 8 x 6 data
+    // window of a valid file. Every reader allocated the display window, 3.2 GB of colour and
+    // coverage (found by fuzz_exr: a 592-byte file with a 1656 x 131073 display window cost
+    // glint diff 2.56 GB); now only what the file holds is read, and the frame is allocated where
+    // a command needs it, after the sizes and the tiles' coverage are checked. Under the 400 MB
+    // cap: a diff against an 8 x 6 image and a merge of this one tile are refused for what they
+    // are.
+    fs::path bad;
+    const Cli diff = diff_patched(
+        "display-window",
+        [](std::vector<char>& b) {
+            const std::size_t at = size_field_of(b, "displayWindow", "box2i") + 4;
+            put_int(b, at + 8, 16383);
+            put_int(b, at + 12, 16383);
+        },
+        bad);
+    EXPECT_EQ(diff.exit_code, 2) << diff.stderr_text;
+    EXPECT_EQ(diff.stderr_text, "error: images differ in size: 16384x16384 and 8x6\n");
+    const Cli merge =
+        run_glint_command(k_memory_cap + glint_command() + "merge -o '" +
+                          (bad.parent_path() / "frame.exr").string() + "' '" + bad.string() + "'");
+    EXPECT_EQ(merge.exit_code, 2) << merge.stderr_text;
+    EXPECT_EQ(merge.stderr_text,
+              "error: glint merge: pixel 8,0 is in no tile (the frame is incomplete)\n");
+    EXPECT_FALSE(fs::exists(bad.parent_path() / "frame.exr"));
+}
+
 } // namespace

@@ -15,6 +15,17 @@ namespace glint {
 // file cannot be read.
 Film read_linear_image(const std::string& path, const std::string& ocio_config);
 
+struct ImagePair {
+    Film a, b;
+};
+
+// Both images of a comparison, read as read_linear_image reads them, refused with compare_images'
+// Error(scene) when their sizes differ before either is filled in whole: an EXR's size is its
+// display window, which a header may claim far larger than the pixels the file holds
+// (ExrImage::held), so a mismatch costs no more than the files.
+ImagePair read_images_to_compare(const std::string& a, const std::string& b,
+                                 const std::string& ocio_config);
+
 struct DiffTolerance {
     double threshold = 1e-3;     // a pixel "differs" when any channel's |a − b| exceeds this
     double max_fraction = 0.005; // pass: at most this fraction of pixels differ ...
@@ -33,7 +44,7 @@ struct DiffMetrics {
     bool pass = false;
 };
 
-// Throws Error(scene) when the sizes differ (exit 2 in glint diff).
+// Throws Error(scene) when the sizes differ (exit 2 in glint diff): "images differ in size: ...".
 DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& tolerance);
 
 // A heat map of max-channel |a − b| / threshold: black below 0.1, then blue → red → yellow →

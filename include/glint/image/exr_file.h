@@ -42,10 +42,22 @@ void write_exr_file(int fd, const std::string& name, const Film& film,
                     const ExrWriteSettings& settings);
 
 struct ExrImage {
-    Film film;     // the whole display window; pixels outside the data window are 0
-    Region window; // the data window
+    int width = 0, height = 0; // the display window's size
+    Region window;             // the data window, in display-window pixels (it may reach outside)
+    // The pixels of the image the file holds: the data window within the display window. Every
+    // other pixel of the display window is 0, and is not allocated: a header of a few hundred
+    // bytes may claim a display window of 2^28 pixels around a data window of a few (found by
+    // fuzz_exr: every reader of such a file allocated 2.6 GB), while what the data window claims
+    // is bounded by the file's size (exr_file.cpp, check_part).
+    Region held;
+    Film film; // held.width() x held.height(): pixel (x, y) of `film` is (held.x0 + x, held.y0 + y)
     std::map<std::string, std::string> attributes; // the header's string attributes
 };
+
+// The whole display window, `held` from the file and every other pixel 0: width x height pixels
+// of every channel the file has, allocated here. For callers that need the full frame (a resumed
+// render, a conversion, a comparison), after they have checked its size.
+Film display_film(const ExrImage& image);
 
 // Reads R, G and B (a single Y channel is copied to all three). Throws Error(missing_file) when
 // the file cannot be opened or read.
