@@ -13,7 +13,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -42,28 +41,22 @@ Error size_mismatch(int wa, int ha, int wb, int hb) {
 
 ImagePair read_images_to_compare(const std::string& a, const std::string& b,
                                  const std::string& ocio_config) {
-    if (!is_exr(a) && !is_exr(b))
-        return ImagePair{read_linear_image(a, ocio_config), read_linear_image(b, ocio_config)};
-    // An EXR as it is held; any other image whole (its decoder allocates all of it anyway).
-    struct Read {
-        std::optional<ExrImage> exr;
-        Film film;
-        int width() const { return exr ? exr->width : film.width; }
-        int height() const { return exr ? exr->height : film.height; }
-    };
     const auto read = [&ocio_config](const std::string& path) {
-        Read r;
-        if (is_exr(path))
-            r.exr = read_exr_file(path);
-        else
-            r.film = read_linear_image(path, ocio_config);
-        return r;
+        HeldImage image;
+        if (is_exr(path)) {
+            ExrImage exr = read_exr_file(path);
+            image = HeldImage{exr.width, exr.height, exr.held, std::move(exr.film)};
+        } else {
+            image.film = read_linear_image(path, ocio_config);
+            image.width = image.film.width;
+            image.height = image.film.height;
+            image.held = Region{0, 0, image.width, image.height};
+        }
+        image.film.alpha.clear(); // a comparison is of colour
+        image.film.layers.clear();
+        return image;
     };
-    Read ra = read(a), rb = read(b);
-    if (ra.width() != rb.width() || ra.height() != rb.height())
-        throw size_mismatch(ra.width(), ra.height(), rb.width(), rb.height());
-    return ImagePair{ra.exr ? display_film(*ra.exr) : std::move(ra.film),
-                     rb.exr ? display_film(*rb.exr) : std::move(rb.film)};
+    return ImagePair{read(a), read(b)};
 }
 
 Film read_linear_image(const std::string& path, const std::string& ocio_config) {
@@ -100,7 +93,26 @@ Film read_linear_image(const std::string& path, const std::string& ocio_config) 
     return film;
 }
 
+namespace {
+
+HeldImage whole(const Film& f) {
+    HeldImage image;
+    image.width = f.width;
+    image.height = f.height;
+    image.held = Region{0, 0, f.width, f.height};
+    image.film.width = f.width;
+    image.film.height = f.height;
+    image.film.rgb = f.rgb;
+    return image;
+}
+
+} // namespace
+
 DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& tolerance) {
+    return compare_images(whole(a), whole(b), tolerance);
+}
+
+DiffMetrics compare_images(const HeldImage& a, const HeldImage& b, const DiffTolerance& tolerance) {
     if (a.width != b.width || a.height != b.height)
         throw size_mismatch(a.width, a.height, b.width, b.height);
     DiffMetrics m;
@@ -109,24 +121,26 @@ DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& to
     const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
     double sum_sq = 0.0, worst = -1.0;
     std::size_t over = 0;
-    for (std::size_t p = 0; p < pixels; ++p) {
-        bool differs = false;
-        for (int c = 0; c < 3; ++c) {
-            m.peak_a = std::max(m.peak_a, double(a.rgb[p * 3 + c]));
-            m.peak_b = std::max(m.peak_b, double(b.rgb[p * 3 + c]));
-            const double d = std::fabs(double(a.rgb[p * 3 + c]) - double(b.rgb[p * 3 + c]));
-            m.max_abs[c] = std::max(m.max_abs[c], d);
-            m.mean_abs[c] += d;
-            sum_sq += d * d;
-            differs = differs || d > tolerance.threshold || std::isnan(d);
-            if (d > worst) {
-                worst = d;
-                m.worst_x = static_cast<int>(p % a.width);
-                m.worst_y = static_cast<int>(p / a.width);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const Color pa = a.pixel(x, y), pb = b.pixel(x, y);
+            bool differs = false;
+            for (int c = 0; c < 3; ++c) {
+                m.peak_a = std::max(m.peak_a, double(pa[c]));
+                m.peak_b = std::max(m.peak_b, double(pb[c]));
+                const double d = std::fabs(double(pa[c]) - double(pb[c]));
+                m.max_abs[c] = std::max(m.max_abs[c], d);
+                m.mean_abs[c] += d;
+                sum_sq += d * d;
+                differs = differs || d > tolerance.threshold || std::isnan(d);
+                if (d > worst) {
+                    worst = d;
+                    m.worst_x = x;
+                    m.worst_y = y;
+                }
             }
+            over += differs ? 1 : 0;
         }
-        over += differs ? 1 : 0;
-    }
     for (double& mean : m.mean_abs) mean /= double(pixels);
     const double mse = sum_sq / (3.0 * double(pixels));
     m.rmse = std::sqrt(mse);
@@ -137,14 +151,18 @@ DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& to
 }
 
 Film difference_heatmap(const Film& a, const Film& b, double threshold) {
+    return difference_heatmap(whole(a), whole(b), threshold);
+}
+
+Film difference_heatmap(const HeldImage& a, const HeldImage& b, double threshold) {
     Film out(a.width, a.height);
     // Piecewise-linear ramp over log10(d / threshold) from −1 to +1.
     const Color ramp[] = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}};
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
+            const Color pa = a.pixel(x, y), pb = b.pixel(x, y);
             double d = 0.0;
-            for (int c = 0; c < 3; ++c)
-                d = std::max(d, double(std::fabs(a.pixel(x, y)[c] - b.pixel(x, y)[c])));
+            for (int c = 0; c < 3; ++c) d = std::max(d, double(std::fabs(pa[c] - pb[c])));
             const double s =
                 d > 0.0 ? std::clamp((std::log10(d / threshold) + 1.0) / 2.0, 0.0, 1.0) : 0.0;
             const double pos = s * 4.0;

@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using glint::test::Cli;
+using glint::test::CliOutput;
 using glint::test::glint_command;
+using glint::test::run_capturing_stdout;
 using glint::test::run_glint_command;
 
 // The 400 MB cap; not under AddressSanitizer, whose shadow memory needs far more address space
@@ -189,7 +191,7 @@ TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) 
     // glint diff 2.56 GB); now only what the file holds is read, and the frame is allocated where
     // a command needs it, after the sizes and the tiles' coverage are checked. Under the 400 MB
     // cap: a diff against an 8 x 6 image and a merge of this one tile are refused for what they
-    // are.
+    // are, and a diff with itself compares without filling the frame in.
     fs::path bad;
     const Cli diff = diff_patched(
         "display-window",
@@ -201,6 +203,12 @@ TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) 
         bad);
     EXPECT_EQ(diff.exit_code, 2) << diff.stderr_text;
     EXPECT_EQ(diff.stderr_text, "error: images differ in size: 16384x16384 and 8x6\n");
+    // Compared with itself it is 2^28 pixels, almost all of them outside what the file holds, and
+    // the comparison runs over them without filling them in.
+    const CliOutput same = run_capturing_stdout(k_memory_cap + glint_command() + "diff '" +
+                                                bad.string() + "' '" + bad.string() + "' 2>&1");
+    EXPECT_EQ(same.exit_code, 0) << same.output;
+    EXPECT_EQ(same.output.substr(0, same.output.find('\n')), "16384x16384") << same.output;
     const Cli merge =
         run_glint_command(k_memory_cap + glint_command() + "merge -o '" +
                           (bad.parent_path() / "frame.exr").string() + "' '" + bad.string() + "'");

@@ -15,14 +15,26 @@ namespace glint {
 // file cannot be read.
 Film read_linear_image(const std::string& path, const std::string& ocio_config);
 
-struct ImagePair {
-    Film a, b;
+// An image as a comparison reads it: width x height pixels, of which the file holds `held`
+// (an EXR's data window within its display window; all of any other image), and every other
+// pixel is 0. Only `film`, the held part, is allocated: an EXR header may claim a display window
+// far larger than the pixels the file holds (ExrImage::held).
+struct HeldImage {
+    int width = 0, height = 0;
+    Region held;
+    Film film; // held.width() x held.height(), colour only
+    Color pixel(int x, int y) const {
+        return x >= held.x0 && x < held.x1 && y >= held.y0 && y < held.y1
+                   ? film.pixel(x - held.x0, y - held.y0)
+                   : Color(0.0f);
+    }
 };
 
-// Both images of a comparison, read as read_linear_image reads them, refused with compare_images'
-// Error(scene) when their sizes differ before either is filled in whole: an EXR's size is its
-// display window, which a header may claim far larger than the pixels the file holds
-// (ExrImage::held), so a mismatch costs no more than the files.
+struct ImagePair {
+    HeldImage a, b;
+};
+
+// Both images of a comparison, read as read_linear_image reads them.
 ImagePair read_images_to_compare(const std::string& a, const std::string& b,
                                  const std::string& ocio_config);
 
@@ -46,9 +58,12 @@ struct DiffMetrics {
 
 // Throws Error(scene) when the sizes differ (exit 2 in glint diff): "images differ in size: ...".
 DiffMetrics compare_images(const Film& a, const Film& b, const DiffTolerance& tolerance);
+// The same over held images, pixel by pixel of the whole image, without filling it in.
+DiffMetrics compare_images(const HeldImage& a, const HeldImage& b, const DiffTolerance& tolerance);
 
 // A heat map of max-channel |a − b| / threshold: black below 0.1, then blue → red → yellow →
 // white at 10× the threshold and above. Values are display-ready colours.
 Film difference_heatmap(const Film& a, const Film& b, double threshold);
+Film difference_heatmap(const HeldImage& a, const HeldImage& b, double threshold);
 
 } // namespace glint
