@@ -36,6 +36,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <new>
 #include <optional>
 #include <pwd.h>
 #include <sstream>
@@ -746,6 +747,14 @@ int main(int argc, char** argv) {
         const int sig = signals.signal.load();
         if (e.kind() == ErrorKind::interrupted && sig != 0 && sig != SIGUSR1) return 128 + sig;
         return exit_code_for(e.kind());
+    } catch (const std::bad_alloc&) {
+        // Memory ran out below any limit glint was given (ulimit -v, a cgroup, the machine): a
+        // resource limit like --max-memory's, so a farm can retry the job with more, not a bug.
+        const std::string what = "error: out of memory: an allocation failed (peak " +
+                                 std::to_string(peak_memory_bytes() >> 20) + " MiB)";
+        log.error(what);
+        if (progress) progress->fail(what);
+        return k_exit_resource;
     } catch (const std::exception& e) {
         log.error(std::string("error: internal: ") + e.what());
         if (progress) progress->fail(std::string("error: internal: ") + e.what());

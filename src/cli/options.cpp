@@ -163,7 +163,8 @@ Image comparison (glint diff):
 
 Exit codes: 0 ok, 1 render failure (also: non-finite samples with --fail-on-nan), 2 usage or
 scene error, 3 missing input file, 4 cannot write output, 5 resource limit (--time-limit,
---max-memory), 75 interrupted with a checkpoint (resumable), 128+n killed by signal n.
+--max-memory, memory exhausted), 75 interrupted with a checkpoint (resumable), 128+n killed by
+signal n.
 )";
 }
 

@@ -216,6 +216,18 @@ TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) 
     EXPECT_EQ(merge.stderr_text,
               "error: glint merge: pixel 8,0 is in no tile (the frame is incomplete)\n");
     EXPECT_FALSE(fs::exists(bad.parent_path() / "frame.exr"));
+#if !defined(__SANITIZE_ADDRESS__)
+    // A conversion asks for the whole frame, 4 GB of colour and coverage: under the cap that is a
+    // resource limit (exit 5), not an internal error, and nothing is written.
+    const fs::path png = bad.parent_path() / "frame.png";
+    const Cli convert = run_glint_command(k_memory_cap + glint_command() + "convert '" +
+                                          bad.string() + "' -o '" + png.string() + "'");
+    EXPECT_EQ(convert.exit_code, 5) << convert.stderr_text;
+    EXPECT_TRUE(
+        convert.stderr_text.starts_with("error: out of memory: an allocation failed (peak "))
+        << convert.stderr_text;
+    EXPECT_FALSE(fs::exists(png));
+#endif
 }
 
 } // namespace
