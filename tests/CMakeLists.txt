@@ -37,7 +37,8 @@ target_include_directories(glint_test_paths INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_options(glint_test_paths INTERFACE -include test_paths.h)
 
 file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
-add_executable(glint_tests ${GLINT_TEST_SOURCES} support/leak_check_environment.cpp)
+add_executable(glint_tests ${GLINT_TEST_SOURCES} support/leak_check_environment.cpp
+                           support/private_tmpdir_environment.cpp)
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
                       OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OCIO TinyGLTF::TinyGLTF)
@@ -48,7 +49,8 @@ gtest_discover_tests(glint_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY
 # The extremes suite (docs/extremes.md): numerical edge cases, each against a closed form, a
 # symmetry or a double-precision reference.
 file(GLOB GLINT_EXTREMES_SOURCES CONFIGURE_DEPENDS extremes/*.cpp)
-add_executable(glint_extremes_tests ${GLINT_EXTREMES_SOURCES} support/leak_check_environment.cpp)
+add_executable(glint_extremes_tests ${GLINT_EXTREMES_SOURCES} support/leak_check_environment.cpp
+                           support/private_tmpdir_environment.cpp)
 target_include_directories(glint_extremes_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_extremes_tests PRIVATE glint_core glint_warnings GTest::gtest_main
                       embree TBB::tbb OpenImageIO::OpenImageIO PkgConfig::OCIO)
