@@ -90,7 +90,8 @@ target_link_libraries(glint_oiio PRIVATE glint_warnings OpenImageIO::OpenImageIO
 # libdraco the module is not built and such files are refused with a message saying so.
 pkg_check_modules(DRACO IMPORTED_TARGET draco)
 if(DRACO_FOUND)
-  add_library(glint_draco MODULE src/io/gltf/draco/draco_module.cpp)
+  add_library(glint_draco MODULE src/io/gltf/draco/draco_module.cpp
+                          src/io/gltf/draco/bounded_decoder.cpp)
   set_target_properties(glint_draco PROPERTIES
     PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${GLINT_LIBRARY_DIR} CXX_VISIBILITY_PRESET hidden)
   target_link_libraries(glint_draco PRIVATE glint_warnings PkgConfig::DRACO)

@@ -1,10 +1,15 @@
 // glint_draco.so: decodes KHR_draco_mesh_compression buffers with libdraco (see
 // draco_module.h for why it is a separately loaded module). Draco dequantizes the attributes it
 // quantized (its decoder's default attribute transforms); values are then converted to the
-// glTF accessor's component type by Draco's own GeometryAttribute::ConvertValue.
+// glTF accessor's component type by Draco's own GeometryAttribute::ConvertValue. Edgebreaker
+// bitstreams are decoded by BoundedEdgebreakerDecoder, which checks what the attribute data
+// claims before libdraco loops over it (bounded_decoder.h).
 #include "draco_module.h"
+#include "bounded_decoder.h"
 
+#include <draco/compression/config/compression_shared.h>
 #include <draco/compression/decode.h>
+#include <draco/compression/point_cloud/point_cloud_decoder.h>
 #include <draco/mesh/mesh.h>
 
 #include <cstring>
@@ -68,12 +73,28 @@ std::string decode_mesh(const unsigned char* data, std::size_t size,
         return "not a Draco bitstream (draco: " + type.status().error_msg_string() + ")";
     if (type.value() != draco::TRIANGULAR_MESH)
         return "the Draco bitstream holds a point cloud, not a triangle mesh";
-    draco::Decoder decoder;
-    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok())
-        return "cannot decode the Draco bitstream (draco: " + decoded.status().error_msg_string() +
-               ")";
-    const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+    draco::DecoderBuffer header_buffer = buffer; // the header is read again by the decoder
+    draco::DracoHeader header;
+    const draco::Status read = draco::PointCloudDecoder::DecodeHeader(&header_buffer, &header);
+    if (!read.ok()) return "not a Draco bitstream (draco: " + read.error_msg_string() + ")";
+    std::unique_ptr<draco::Mesh> mesh;
+    if (header.encoder_method == draco::MESH_EDGEBREAKER_ENCODING) {
+        // What draco::Decoder::DecodeMeshFromBuffer does for an edgebreaker mesh, with the
+        // bounds checked between libdraco's stages.
+        glint::draco_module::BoundedEdgebreakerDecoder bounded(max_points, max_faces);
+        mesh = std::make_unique<draco::Mesh>();
+        const draco::Status status = bounded.Decode(draco::DecoderOptions(), &buffer, mesh.get());
+        if (!bounded.refusal().empty()) return bounded.refusal();
+        if (!status.ok())
+            return "cannot decode the Draco bitstream (draco: " + status.error_msg_string() + ")";
+    } else {
+        draco::Decoder decoder;
+        auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+        if (!decoded.ok())
+            return "cannot decode the Draco bitstream (draco: " +
+                   decoded.status().error_msg_string() + ")";
+        mesh = std::move(decoded).value();
+    }
     if (!mesh) return "cannot decode the Draco bitstream (no mesh)";
     const std::size_t points = mesh->num_points();
     const std::size_t faces = mesh->num_faces();
