@@ -1,6 +1,7 @@
 // Hostile glTF files (issue 17): a .glb whose image bufferView runs past its buffer (a heap
 // overflow inside tinygltf 2.7), node chains and JSON nested past the stack, node DAGs whose
-// paths multiply. Each ends in a JSON-path error (README "Limits"), exit 2, nothing written.
+// paths multiply, a Draco bitstream whose counts libdraco would loop over. Each ends in a
+// JSON-path error (README "Limits"), exit 2, nothing written.
 #include "hostile_input.h"
 
 using namespace glint;
@@ -112,4 +113,28 @@ TEST(GltfHostile, GltfNodeDagWhosePathsMultiplyIsALimit) {
                                     "once per path; a limit, see the README's \"Limits\")"),
               std::string::npos)
         << o.diagnostics[0];
+}
+
+TEST(GltfHostile, DracoTexCoordOrientationCountIsCheckedBeforeLibdracoLoopsOverIt) {
+    // tests/fuzz/regressions/gltf/draco-slow-11s.glb: tests/data/gltf/draco_sphere.glb whose
+    // Draco bitstream from byte 1004 on was overwritten by JSON text by the fuzzer. The texture
+    // coordinates' orientation count (an int32 at byte 1054) became "hand" = 1684955496 for 115
+    // values; libdraco 1.5.5 allocated 210 MB and decoded that many bits (10-12 s in glint
+    // check) before failing. At most one orientation per value is used (Draco bitstream
+    // specification, "TexCoords Prediction Decoder"); the sample itself has 113.
+    const std::string file = (fs::path(GLINT_SOURCE_DIR) / "tests" / "fuzz" / "regressions" /
+                              "gltf" / "draco-slow-11s.glb")
+                                 .string();
+    const std::string error =
+        file + ": error: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: "
+               "bufferView 0: Draco attribute 3 (texture coordinates) claims 1684955496 "
+               "predicted orientations (expected at most 115, one per value)";
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    EXPECT_EQ(o.diagnostics, (std::vector<std::string>{error}));
+
+    const test::Cli r = test::run_glint("check '" + file + "' -q");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, error + "\n");
 }
