@@ -3,6 +3,7 @@
 #include <draco/compression/attributes/attributes_decoder_interface.h>
 #include <draco/compression/config/compression_shared.h>
 #include <draco/compression/entropy/symbol_decoding.h>
+#include <draco/core/varint_decoding.h>
 #include <draco/mesh/mesh.h>
 #include <draco/mesh/mesh_attribute_corner_table.h>
 
@@ -37,14 +38,19 @@ bool BoundedEdgebreakerDecoder::DecodeAllAttributes() {
 std::string BoundedEdgebreakerDecoder::check_decoder(int d) {
     // The layout of an attribute's data (Draco bitstream specification, "Sequential Integer
     // Attribute Decoder" and "Rans Decoding", bitstream 2.x): prediction scheme (I8), transform
-    // (I8), compressed (UI8), the entropy-coded values, then the prediction scheme's own data;
-    // for MESH_PREDICTION_TEX_COORDS_PORTABLE that starts with its orientation count (I32),
-    // followed by one orientation bit per count. The texture coordinate predictor takes at most
-    // one orientation per value it predicts ("ComputeOriginalValues", one per entry), so a legit
-    // count is at most the number of values. Only the first attribute of a decoder is reached
-    // without decoding the ones before it, and the number of values is known here only for an
-    // attribute with connectivity of its own (seams, as UVs have): then it is its corner table's
-    // vertex count. Other layouts are left to libdraco unchecked.
+    // (I8), compressed (UI8), the entropy-coded values, then the prediction scheme's own data.
+    // For the texture coordinate schemes that starts with an orientation count, followed by one
+    // orientation bit per count: I32 for MESH_PREDICTION_TEX_COORDS_PORTABLE; for the deprecated
+    // MESH_PREDICTION_TEX_COORDS_DEPRECATED (still decoded by libdraco 1.5.5) UI32 before
+    // bitstream 2.2 and varUI32 from 2.2 (measured: a count of 2^32-1 cost 33 s). The predictor
+    // takes at most one orientation per value it predicts ("ComputeOriginalValues", one per
+    // entry), so a legit count is at most the number of values; libdraco bounds the constrained
+    // multi-parallelogram's crease flags by the corner count the same way, but not these.
+    // Only the first attribute of a decoder is reached without decoding the ones before it, and
+    // the number of values is known here only for an attribute with connectivity of its own
+    // (seams, as UVs have): then it is its corner table's vertex count (measured on 91
+    // edgebreaker files from draco_encoder -cl 1..10: the legit counts are that minus 2). Other
+    // layouts are left to libdraco unchecked.
     const draco::AttributesDecoderInterface* decoder = attributes_decoder(d);
     if (!decoder || decoder->GetNumAttributes() < 1 ||
         bitstream_version() < DRACO_BITSTREAM_VERSION(2, 0))
@@ -56,7 +62,9 @@ std::string BoundedEdgebreakerDecoder::check_decoder(int d) {
     draco::DecoderBuffer in = *buffer(); // a copy: libdraco reads the data again from the start
     std::int8_t scheme = 0, transform = 0;
     std::uint8_t compressed = 0;
-    if (!in.Decode(&scheme) || scheme != draco::MESH_PREDICTION_TEX_COORDS_PORTABLE ||
+    if (!in.Decode(&scheme) ||
+        (scheme != draco::MESH_PREDICTION_TEX_COORDS_PORTABLE &&
+         scheme != draco::MESH_PREDICTION_TEX_COORDS_DEPRECATED) ||
         !in.Decode(&transform) || !in.Decode(&compressed))
         return {};
     const std::size_t entries = static_cast<std::size_t>(table->num_vertices());
@@ -71,10 +79,19 @@ std::string BoundedEdgebreakerDecoder::check_decoder(int d) {
         if (!in.Decode(&bytes) || bytes == 0 || bytes > 4) return {};
         in.Advance(static_cast<std::int64_t>(values * bytes));
     }
-    std::int32_t orientations = 0;
-    if (!in.Decode(&orientations) || orientations < 0 ||
-        static_cast<std::size_t>(orientations) <= entries)
-        return {};
+    std::uint64_t orientations = 0;
+    if (scheme == draco::MESH_PREDICTION_TEX_COORDS_PORTABLE) {
+        std::int32_t count = 0;
+        if (!in.Decode(&count) || count < 0) return {};
+        orientations = static_cast<std::uint64_t>(count);
+    } else {
+        std::uint32_t count = 0;
+        if (bitstream_version() < DRACO_BITSTREAM_VERSION(2, 2) ? !in.Decode(&count)
+                                                                : !draco::DecodeVarint(&count, &in))
+            return {};
+        orientations = count;
+    }
+    if (orientations <= entries) return {};
     return "Draco attribute " + std::to_string(attribute->unique_id()) + " (texture coordinates) " +
            "claims " + std::to_string(orientations) + " predicted orientations (expected at most " +
            std::to_string(entries) + ", one per value)";
