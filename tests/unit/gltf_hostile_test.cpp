@@ -138,3 +138,31 @@ TEST(GltfHostile, DracoTexCoordOrientationCountIsCheckedBeforeLibdracoLoopsOverI
     EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
     EXPECT_EQ(r.stderr_text, error + "\n");
 }
+
+TEST(GltfHostile, DracoDeprecatedTexCoordOrientationCountIsCheckedToo) {
+    // Hand-made from tests/data/gltf/draco_sphere.glb: its texture coordinates switched to
+    // libdraco's deprecated scheme MESH_PREDICTION_TEX_COORDS_DEPRECATED (3, still decoded by
+    // libdraco 1.5.5), whose orientation count is a varUI32 in bitstream 2.2, set to 2^32-1
+    // (then the orientation bits' rANS header as before). libdraco took 33 s to reject it.
+    const fs::path dir = test::hostile_dir("draco-deprecated-tex-coords");
+    std::ifstream in(fs::path(GLINT_SOURCE_DIR) / "tests" / "data" / "gltf" / "draco_sphere.glb",
+                     std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_EQ(bytes.size(), 2332u);
+    // The Draco bufferView starts at byte 1052; the texture coordinates' prediction scheme byte is
+    // at 1873 and their orientation count (I32 113 for the portable scheme) at 2106.
+    ASSERT_EQ(static_cast<unsigned char>(bytes[1873]), 5u);
+    ASSERT_EQ(bytes.substr(2106, 4), std::string("\x71\0\0\0", 4));
+    bytes[1873] = 3;
+    bytes.replace(2106, 9, "\xff\xff\xff\xff\x0f\x01\x02\xa1\x48", 9);
+    const std::string file = (dir / "deprecated.glb").string();
+    test::write_text(file, bytes);
+    const std::string error =
+        file + ": error: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: "
+               "bufferView 0: Draco attribute 3 (texture coordinates) claims 4294967295 "
+               "predicted orientations (expected at most 115, one per value)";
+    const test::Outcome o = test::load_through_commit(file);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    EXPECT_EQ(o.diagnostics, (std::vector<std::string>{error}));
+}
