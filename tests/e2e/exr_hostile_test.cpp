@@ -203,12 +203,14 @@ TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) 
         bad);
     EXPECT_EQ(diff.exit_code, 2) << diff.stderr_text;
     EXPECT_EQ(diff.stderr_text, "error: images differ in size: 16384x16384 and 8x6\n");
+#if !defined(__SANITIZE_ADDRESS__) // 2^28 pixels compared: 3 s, and 80 s under ASan
     // Compared with itself it is 2^28 pixels, almost all of them outside what the file holds, and
     // the comparison runs over them without filling them in.
     const CliOutput same = run_capturing_stdout(k_memory_cap + glint_command() + "diff '" +
                                                 bad.string() + "' '" + bad.string() + "' 2>&1");
     EXPECT_EQ(same.exit_code, 0) << same.output;
     EXPECT_EQ(same.output.substr(0, same.output.find('\n')), "16384x16384") << same.output;
+#endif
     const Cli merge =
         run_glint_command(k_memory_cap + glint_command() + "merge -o '" +
                           (bad.parent_path() / "frame.exr").string() + "' '" + bad.string() + "'");
