@@ -576,7 +576,31 @@ PovExport Exporter::run() {
        << "global_settings { assumed_gamma 1.0 max_trace_level " << max_depth + 1 << " adc_bailout "
        << num(bailout) << " ambient_light " << rgb(ambient) << " }\n"
        << "background { " << rgb(m_scene.background) << " }\n";
-    if (m_scene.sky) {
+    if (m_scene.sky && m_scene.sky->type == "sky_layers") {
+        // Layers are the sky_sphere's pigments, bottom first; POV-Ray composites them over the
+        // scene's background, which takes the place of the texture's own.
+        const ParamValues& q = m_scene.sky->params;
+        if (q.color("background") != m_scene.background)
+            warn(m_scene.sky->loc, "sky",
+                 "sky_layers background differs from the scene's; POV-Ray uses the scene's");
+        os << "sky_sphere {";
+        for (const ColorMapEntry& e : q.color_map("layers")) {
+            if (!e.desc) {
+                os << " pigment { " << rgb(e.color) << " }";
+                continue;
+            }
+            const ParamValues& l = e.desc->params;
+            if (l.given("filter_transmit"))
+                warn(e.desc->loc, "sky layer",
+                     "filter_transmit is not exported; written with filter " +
+                         num(l.number("filter")) + " transmit " + num(l.number("transmit")));
+            os << " "
+               << pigment(l, "pigment", "sky layer",
+                          " filter " + num(l.number("filter")) + " transmit " +
+                              num(l.number("transmit")));
+        }
+        os << " }\n";
+    } else if (m_scene.sky) {
         // The sky texture, looked up at the ray direction, is POV-Ray's sky_sphere pigment.
         auto desc = std::make_shared<TextureDesc>();
         desc->type = m_scene.sky->type;

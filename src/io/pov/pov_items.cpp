@@ -235,13 +235,13 @@ Value Reader::any_value() {
 }
 
 // sky_sphere { pigment {…} … transforms } (reference manual §3.4.3.4 "Sky Sphere"): the
-// pigment is looked up at the ray direction of every ray that hits nothing. Several pigments are
-// layered by their filter/transmit, which glint's single sky texture does not express.
+// pigments are looked up at the ray direction of every ray that hits nothing, the last written on
+// top of the others (pov_to_ir.cpp composites them by their filter and transmit).
 void Reader::sky_sphere_block(const Token& keyword) {
     expect("{", "after sky_sphere");
     begin_item();
-    Pigment sky;
-    int pigments = 0;
+    std::vector<Pigment> sky;
+    bool declared = false; // a declared sky_sphere was named (its feature is reported)
     Mat4d transforms;
     for (;;) {
         const Token t = next();
@@ -260,12 +260,11 @@ void Reader::sky_sphere_block(const Token& keyword) {
             const auto* o = std::get_if<std::shared_ptr<const Object>>(&v);
             if (!o || !*o) fail(t.loc, "expected a sky_sphere identifier, got " + t.describe());
             record((*o)->uses);
+            declared = true;
             continue;
         }
         if (t.is_word("pigment")) {
-            if (++pigments == 2) unsupported(t, "sky_sphere with several pigments");
-            Pigment p = pigment_block(Pigment{});
-            if (pigments == 1) sky = std::move(p);
+            sky.push_back(pigment_block(Pigment{}));
         } else if (t.is_word("emission")) {
             // POV-Ray 3.7.1's brightness factor; 1 (no change) is the only value glint reads.
             const Vector e = color();
@@ -275,11 +274,15 @@ void Reader::sky_sphere_block(const Token& keyword) {
             fail(t.loc, "expected pigment, a transform or '}' in sky_sphere, got " + t.describe());
         }
     }
-    // Later transforms move the pattern with the sphere, as an object's do its texture.
-    sky.transform = sky.transform * transforms;
-    const Uses mine = end_item();
-    sky.uses.insert(sky.uses.end(), mine.begin(), mine.end());
-    record(sky.uses);
+    // POV-Ray 3.7 refuses one too ("Cannot parse input").
+    if (sky.empty() && !declared)
+        fail(keyword.loc, "sky_sphere without a pigment (expected at least one pigment)");
+    // Later transforms move the patterns with the sphere, as an object's do its texture.
+    for (Pigment& p : sky) {
+        p.transform = p.transform * transforms;
+        record(p.uses);
+    }
+    record(end_item());
     m_scene.sky = std::move(sky);
     m_scene.sky_loc = keyword.loc;
 }

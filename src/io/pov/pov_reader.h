@@ -24,8 +24,9 @@ struct PovScene {
     };
     std::vector<Placed> objects;
     Vector background{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
-    // sky_sphere: its pigment (transforms included), seen by rays that hit nothing.
-    std::optional<Pigment> sky;
+    // sky_sphere: its pigments, bottom first (transforms included), seen by rays that hit
+    // nothing; empty without a sky_sphere.
+    std::vector<Pigment> sky;
     SourceLoc sky_loc;
     std::optional<Fog> fog;
     Vector ambient_light{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};

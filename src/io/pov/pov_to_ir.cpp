@@ -86,6 +86,7 @@ class IrBuilder {
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
+    ir::NodePtr sky();
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     static Pigment filter_transmit_pigment(const Pigment& p);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
@@ -197,6 +198,53 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         break;
     }
     if (m != Mat4d()) put(*t, "transform", transform(m, loc));
+    return t;
+}
+
+// The sky_sphere's pigments as the sky texture: one opaque pigment as it is, otherwise the
+// `sky_layers` texture compositing them bottom first over the background by their filter and
+// transmit (plugins/texture/sky_layers.cpp has the measured rule).
+ir::NodePtr IrBuilder::sky() {
+    const SourceLoc& at = m_scene.sky_loc;
+    Vector ft;
+    const Pigment& first = m_scene.sky.front();
+    if (m_scene.sky.size() == 1 && uniform_filter_transmit(first, ft) && ft.c[3] == 0.0 &&
+        ft.c[4] == 0.0) {
+        ir::NodePtr one = pigment(first, at);
+        if (one->kind == ir::NodeKind::map) return one;
+        auto constant = node(ir::NodeKind::map, at); // a plain colour: the constant texture
+        put(*constant, "type", word("constant", at));
+        put(*constant, "color", one);
+        return constant;
+    }
+    auto layers = node(ir::NodeKind::sequence, at);
+    for (std::size_t i = 0; i < m_scene.sky.size(); ++i) {
+        const Pigment& p = m_scene.sky[i];
+        auto l = node(ir::NodeKind::map, at);
+        put(*l, "type", word("povray_layer", at));
+        put(*l, "pigment", pigment(p, at));
+        const bool uniform = uniform_filter_transmit(p, ft);
+        double filter = uniform ? ft.c[3] : 0.0, transmit = uniform ? ft.c[4] : 0.0;
+        // Measured: under #version 3.6 rules POV-Ray 3.7 lets a layer above the first transmit
+        // where it filters (f 0.5, and f 0.3 t 0.2, gave transmit 0.5, f 1 transmit 1); the
+        // bottom layer still filters the background.
+        if (i > 0 && m_scene.version < 3.7) {
+            if (!uniform) unsupported("sky_sphere filter along a pattern under #version 3.6", at);
+            transmit += filter;
+            filter = 0.0;
+        }
+        if (!uniform) put(*l, "filter_transmit", pigment(filter_transmit_pigment(p), at));
+        put(*l, "filter", num(filter, at));
+        put(*l, "transmit", num(transmit, at));
+        auto entry = node(ir::NodeKind::sequence, at);
+        entry->items.push_back(num(0.0, at));
+        entry->items.push_back(l);
+        layers->items.push_back(entry);
+    }
+    auto t = node(ir::NodeKind::map, at);
+    put(*t, "type", word("sky_layers", at));
+    put(*t, "background", rgb(m_scene.background, at));
+    put(*t, "layers", layers);
     return t;
 }
 
@@ -576,16 +624,7 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     put(*doc, "camera", c);
 
     put(*doc, "background", rgb(m_scene.background, top));
-    if (m_scene.sky) {
-        ir::NodePtr sky = pigment(*m_scene.sky, m_scene.sky_loc);
-        if (sky->kind != ir::NodeKind::map) { // a plain colour: the constant texture
-            auto constant = node(ir::NodeKind::map, m_scene.sky_loc);
-            put(*constant, "type", word("constant", m_scene.sky_loc));
-            put(*constant, "color", sky);
-            sky = constant;
-        }
-        put(*doc, "sky", sky);
-    }
+    if (!m_scene.sky.empty()) put(*doc, "sky", sky());
     if (m_scene.fog) {
         const Fog& f = *m_scene.fog;
         auto fog = node(ir::NodeKind::map, f.loc);
