@@ -159,6 +159,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         std::string out = td.type;
         if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
         if (td.type == "spiral1") out += " " + num(q.number("arms"));
+        if (td.type == "agate") out += " agate_turb " + num(q.number("agate_turb"));
         out += pigments ? " pigment_map {" : " color_map {";
         for (const ColorMapEntry& e : map) {
             out += " [" + num(e.value) + " ";
@@ -176,9 +177,9 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         if (turb != Vec3d(0, 0, 0))
             out += " turbulence " + vec(turb) + " octaves " + std::to_string(q.integer("octaves")) +
                    " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
-        if (td.type == "bozo" || td.type == "granite" || td.type == "agate" ||
-            td.type == "ripples" || td.type == "waves" || td.type == "wrinkles" ||
-            turb != Vec3d(0, 0, 0))
+        if (td.type == "bozo" || td.type == "granite" ||
+            (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "ripples" ||
+            td.type == "waves" || td.type == "wrinkles" || turb != Vec3d(0, 0, 0))
             warn(td.loc, what,
                  "texture \"" + td.type +
                      "\" uses glint's noise, which is not POV-Ray's "

@@ -793,9 +793,11 @@ TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
 }
 
 TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { bozo } }\n").at(0),
-              "t.pov:2:1: error: unsupported POV-Ray feature 'pigment pattern bozo without "
-              "color_map (POV-Ray's built-in colour map)' (1 use, first here)");
+    // bozo, wood, marble, radial and agate without a map take POV-Ray's built-in maps
+    // (tests/unit/default_map_test.cpp).
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { crackle } }\n").at(0),
+              "t.pov:2:25: error: unsupported POV-Ray feature 'pigment pattern crackle' (1 use, "
+              "first here)");
     // Colour maps whose filter/transmit differ are read since layered textures (the material's
     // filter_transmit, tests/unit/layers_test.cpp).
     EXPECT_TRUE(

@@ -11,14 +11,34 @@ namespace glint::pov {
 namespace {
 
 // Pigment patterns and modifiers other than a plain colour and checker.
-const std::set<std::string> k_unsupported_patterns = {
-    "agate",           "aoi",       "average", "cells",    "crackle",   "cubic",
-    "density_file",    "dents",     "facets",  "function", "image_map", "image_pattern",
-    "julia",           "magnet",    "mandel",  "object",   "pavement",  "quilted",
-    "ripples",         "slope",     "spiral2", "square",   "tiling",    "triangular",
-    "waves",           "wrinkles",
+const std::set<std::string> k_unsupported_patterns = {"aoi",
+                                                      "average",
+                                                      "cells",
+                                                      "crackle",
+                                                      "cubic",
+                                                      "density_file",
+                                                      "dents",
+                                                      "facets",
+                                                      "function",
+                                                      "image_map",
+                                                      "image_pattern",
+                                                      "julia",
+                                                      "magnet",
+                                                      "mandel",
+                                                      "object",
+                                                      "pavement",
+                                                      "quilted",
+                                                      "ripples",
+                                                      "slope",
+                                                      "spiral2",
+                                                      "square",
+                                                      "tiling",
+                                                      "triangular",
+                                                      "waves",
+                                                      "wrinkles",
 
-    "pigment_pattern", "uv_mapping"};
+                                                      "pigment_pattern",
+                                                      "uv_mapping"};
 
 // SDL pattern keyword -> glint texture plugin (docs/povray-import.md "Patterns").
 const std::map<std::string, std::string> k_patterns = {
@@ -29,7 +49,7 @@ const std::map<std::string, std::string> k_patterns = {
     {"bumps", "bozo"},          {"granite", "granite"},
     {"spiral1", "spiral1"},     {"planar", "planar"},
     {"spherical", "spherical"}, {"cylindrical", "cylindrical"},
-    {"boxed", "boxed"}};
+    {"boxed", "boxed"},         {"agate", "agate"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.
@@ -298,6 +318,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             next();
             p.kind = Pigment::Kind::pattern;
             p.pattern = pat->second;
+            p.keyword = w;
             if (w == "gradient") p.direction = vec3();
             if (w == "spiral1") p.arms = number();
             continue;
@@ -306,6 +327,15 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             const Token t = next();
             p.map = map_block(t, w == "pigment_map");
             p.map_given = true;
+            continue;
+        }
+        if (w == "agate_turb") {
+            const Token t = next();
+            // POV-Ray 3.7: "Keyword 'agate_turb' cannot be used with non-agate."
+            if (p.pattern != "agate")
+                fail(t.loc, "agate_turb cannot be used with a non-agate pattern (expected agate "
+                            "before it)");
+            p.agate_turb = number();
             continue;
         }
         if (w == "turbulence") {

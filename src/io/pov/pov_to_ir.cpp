@@ -2,6 +2,7 @@
 // YAML loader builds, with every node located in the .pov file it came from, so validation
 // reports positions in the user's own file.
 #include "glint/geometry/transform.h"
+#include "pov_default_maps.h"
 #include "pov_reader.h"
 
 #include <algorithm>
@@ -156,9 +157,15 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         put(*t, "type", word(p.pattern, loc));
         if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
         if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
-        if (p.map_given) {
+        if (p.pattern == "agate" && p.agate_turb != 1.0)
+            put(*t, "agate_turb", num(p.agate_turb, loc));
+        // Without a map, POV-Ray's built-in one for the patterns that have one (measured,
+        // pov_default_maps.cpp); the others map to black → white, glint's default map.
+        const std::vector<MapEntry>* entries = p.map_given ? &p.map : nullptr;
+        if (!entries && !p.is_normal) entries = default_color_map(p.keyword);
+        if (entries) {
             auto map = node(ir::NodeKind::sequence, loc);
-            for (const MapEntry& e : p.map) {
+            for (const MapEntry& e : *entries) {
                 auto entry = node(ir::NodeKind::sequence, loc);
                 entry->items.push_back(num(std::clamp(e.value, 0.0, 1.0), loc));
                 entry->items.push_back(slot(e.color, e.pigment));
@@ -167,14 +174,6 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
             // POV-Ray sorts nothing; glint requires non-decreasing values (as POV-Ray's
             // manual writes them), so an out-of-order map is reported by validation.
             put(*t, "color_map", map);
-        } else if (!p.is_normal && p.pattern != "gradient" && p.pattern != "onion" &&
-                   p.pattern != "leopard" && p.pattern != "granite" && p.pattern != "planar" &&
-                   p.pattern != "spherical" && p.pattern != "cylindrical" && p.pattern != "boxed") {
-            // Measured: these eight fall back to black → white, glint's default map; the others
-            // have colour maps of their own (§3.4.7.1), not reproduced.
-            unsupported("pigment pattern " + p.pattern +
-                            " without color_map (POV-Ray's built-in colour map)",
-                        loc);
         }
         if (!p.wave.empty()) put(*t, "wave", word(p.wave, loc));
         if (p.wave == "poly") put(*t, "exponent", num(p.exponent, loc));

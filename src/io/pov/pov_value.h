@@ -55,8 +55,10 @@ struct Pigment {
     bool given = false; // written in the scene (not the default)
     // Patterns and their modifiers (reference §3.4.7.5).
     std::string pattern;
+    std::string keyword;      // the SDL pattern name (spotted and bumps share bozo's plugin)
     Vec3d direction{1, 0, 0}; // gradient
     double arms = 1.0;        // spiral1
+    double agate_turb = 1.0;  // agate's built-in turbulence (measured: `agate` is agate_turb 1)
     std::vector<MapEntry> map;
     bool map_given = false;
     bool is_map = false; // a declared color_map / pigment_map, not a pigment
