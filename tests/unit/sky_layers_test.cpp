@@ -137,3 +137,18 @@ TEST(SkyLayers, BadInputIsReportedWhereItIsWritten) {
                           "sky: {type: sky_layers}\n"),
               "test.yaml:3:6: error: layers: empty (expected at least one layer)");
 }
+
+// A layer whose pattern takes POV-Ray's built-in map (wood) is opaque: it does not inherit the
+// transmit of the layer below.
+TEST(SkyLayers, ALayerWithABuiltInMapIsOpaque) {
+    const ir::NodePtr doc =
+        load_pov_file(write_pov("w.pov", pov_sky("3.7", "pigment { rgbt <0.2, 0.4, 0.6, 0.5> }\n"
+                                                        "pigment { wood }\n"))
+                          .string(),
+                      {}, nullptr);
+    const ir::Node& layers = *doc->find("sky")->value->find("layers")->value;
+    ASSERT_EQ(layers.items.size(), 2u);
+    EXPECT_EQ(layers.items[0]->items[1]->find("transmit")->value->scalar, "0.5");
+    EXPECT_EQ(layers.items[1]->items[1]->find("transmit")->value->scalar, "0");
+    EXPECT_EQ(layers.items[1]->items[1]->find("filter")->value->scalar, "0");
+}

@@ -222,6 +222,7 @@ ir::NodePtr IrBuilder::sky() {
         auto l = node(ir::NodeKind::map, at);
         put(*l, "type", word("povray_layer", at));
         put(*l, "pigment", pigment(p, at));
+        ft = Vector{}; // a pattern with a built-in map has no colours of its own to visit
         const bool uniform = uniform_filter_transmit(p, ft);
         double filter = uniform ? ft.c[3] : 0.0, transmit = uniform ? ft.c[4] : 0.0;
         // Measured: under #version 3.6 rules POV-Ray 3.7 lets a layer above the first transmit
