@@ -152,3 +152,14 @@ TEST(SkyLayers, ALayerWithABuiltInMapIsOpaque) {
     EXPECT_EQ(layers.items[1]->items[1]->find("transmit")->value->scalar, "0");
     EXPECT_EQ(layers.items[1]->items[1]->find("filter")->value->scalar, "0");
 }
+
+// A declared sky_sphere (skies.inc's S_Cloud1 …) named in another gives its pigments as the
+// bottom layers: POV-Ray 3.7 rendered the two-layer sky above, (0.555176, 0.333984, 0.2323), for
+// `#declare S = sky_sphere { bottom }` and `sky_sphere { S top }` too.
+TEST(SkyLayers, ADeclaredSkySphereGivesItsPigmentsAsTheBottomLayers) {
+    test::expect_color(
+        pov_sky_seen(pov_sky("3.7", "S pigment { rgbft <1, 0.5, 0.25, 0.3, 0.2> }\n")
+                         .insert(0, "#declare S = sky_sphere { pigment { rgbf <0.2, 0.4, 0.6, "
+                                    "0.5> } }\n")),
+        0.555176, 0.333984, 0.2323, 1e-3);
+}

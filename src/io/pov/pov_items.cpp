@@ -215,9 +215,21 @@ Value Reader::any_value() {
         return std::make_shared<const Pigment>(std::move(m));
     }
     if (w == "normal") return std::make_shared<const Pigment>(normal_block(Pigment{}));
+    if (w == "sky_sphere") {
+        auto o = std::make_shared<Object>();
+        o->kind = Object::Kind::group;
+        o->loc = k.loc;
+        begin_item();
+        o->sky = sky_sphere_body(k);
+        for (const Pigment& layer : o->sky)
+            o->uses.insert(o->uses.end(), layer.uses.begin(), layer.uses.end());
+        const Uses mine = end_item();
+        o->uses.insert(o->uses.end(), mine.begin(), mine.end());
+        return std::shared_ptr<const Object>(o);
+    }
     if (w == "function" || w == "media" || w == "density" || w == "normal_map" ||
         w == "texture_map" || w == "slope_map" || w == "spline" || w == "interior_texture" ||
-        w == "sky_sphere" || w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
+        w == "fog" || w == "rainbow" || w == "photons" || w == "radiosity") {
         // Kept as an item that reports its feature where it is used.
         begin_item();
         unsupported(k, w);
@@ -238,10 +250,19 @@ Value Reader::any_value() {
 // pigments are looked up at the ray direction of every ray that hits nothing, the last written on
 // top of the others (pov_to_ir.cpp composites them by their filter and transmit).
 void Reader::sky_sphere_block(const Token& keyword) {
-    expect("{", "after sky_sphere");
     begin_item();
+    std::vector<Pigment> sky = sky_sphere_body(keyword);
+    for (const Pigment& p : sky) record(p.uses);
+    record(end_item());
+    m_scene.sky = std::move(sky);
+    m_scene.sky_loc = keyword.loc;
+}
+
+// The block after `sky_sphere`: its pigments, bottom first, with its transforms applied. A
+// declared sky_sphere named first gives the pigments the later ones are layered on.
+std::vector<Pigment> Reader::sky_sphere_body(const Token& keyword) {
+    expect("{", "after sky_sphere");
     std::vector<Pigment> sky;
-    bool declared = false; // a declared sky_sphere was named (its feature is reported)
     Mat4d transforms;
     for (;;) {
         const Token t = next();
@@ -253,14 +274,19 @@ void Reader::sky_sphere_block(const Token& keyword) {
         }
         if (t.kind == TokenKind::identifier && !t.is_word("pigment") && !t.is_word("emission") &&
             find(t.text)) {
-            // A declared sky_sphere (skies.inc's S_Cloud1, …) is kept as an item carrying its
-            // unsupported feature: report that.
+            // A declared sky_sphere (skies.inc's S_Cloud1, …): its pigments, transformed, are
+            // the bottom layers (what the transforms written so far do to them follows).
             push_back(t);
             const Value v = any_value();
             const auto* o = std::get_if<std::shared_ptr<const Object>>(&v);
-            if (!o || !*o) fail(t.loc, "expected a sky_sphere identifier, got " + t.describe());
+            if (!o || !*o || (*o)->sky.empty())
+                fail(t.loc, "expected a sky_sphere identifier, got " + t.describe());
             record((*o)->uses);
-            declared = true;
+            for (Pigment p : (*o)->sky) {
+                p.transform = p.transform * transforms.inverse();
+                p.uses.clear(); // recorded with the identifier's
+                sky.push_back(std::move(p));
+            }
             continue;
         }
         if (t.is_word("pigment")) {
@@ -275,16 +301,11 @@ void Reader::sky_sphere_block(const Token& keyword) {
         }
     }
     // POV-Ray 3.7 refuses one too ("Cannot parse input").
-    if (sky.empty() && !declared)
+    if (sky.empty())
         fail(keyword.loc, "sky_sphere without a pigment (expected at least one pigment)");
     // Later transforms move the patterns with the sphere, as an object's do its texture.
-    for (Pigment& p : sky) {
-        p.transform = p.transform * transforms;
-        record(p.uses);
-    }
-    record(end_item());
-    m_scene.sky = std::move(sky);
-    m_scene.sky_loc = keyword.loc;
+    for (Pigment& p : sky) p.transform = p.transform * transforms;
+    return sky;
 }
 
 // fog { fog_type N distance D COLOR fog_offset O fog_alt A up <v> transforms } (reference

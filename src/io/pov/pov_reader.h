@@ -191,6 +191,7 @@ class Reader {
     Light light_block();
     void global_settings();
     void sky_sphere_block(const Token& keyword);
+    std::vector<Pigment> sky_sphere_body(const Token& keyword);
     void fog_block(const Token& keyword);
     void skip_block(const Token& keyword);
     void skip_rest(const Token& from);

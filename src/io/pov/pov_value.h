@@ -160,6 +160,9 @@ struct Object {
     std::optional<Interior> interior;
     Mat4d transform;  // object -> world (leaves; a union's or csg's go to its children)
     int textures = 0; // texture blocks given: more than one is a layered texture
+    // A declared sky_sphere is held as a group carrying its pigments, bottom first, with its
+    // transforms applied (used only by sky_sphere { Identifier }).
+    std::vector<Pigment> sky;
     Uses uses;
 };
 
