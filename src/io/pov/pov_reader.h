@@ -24,8 +24,9 @@ struct PovScene {
     };
     std::vector<Placed> objects;
     Vector background{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
-    // sky_sphere: its pigment (transforms included), seen by rays that hit nothing.
-    std::optional<Pigment> sky;
+    // sky_sphere: its pigments, bottom first (transforms included), seen by rays that hit
+    // nothing; empty without a sky_sphere.
+    std::vector<Pigment> sky;
     SourceLoc sky_loc;
     std::optional<Fog> fog;
     Vector ambient_light{{1.0, 1.0, 1.0, 0.0, 0.0}, 5, true};
@@ -190,6 +191,7 @@ class Reader {
     Light light_block();
     void global_settings();
     void sky_sphere_block(const Token& keyword);
+    std::vector<Pigment> sky_sphere_body(const Token& keyword);
     void fog_block(const Token& keyword);
     void skip_block(const Token& keyword);
     void skip_rest(const Token& from);
