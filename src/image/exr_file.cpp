@@ -26,6 +26,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <type_traits>
 #include <unistd.h>
@@ -85,9 +86,13 @@ std::string layer_list(const Film& film) {
 
 // The layers named by `list` whose channels are all in the header; without a list, every
 // channel other than R, G, B, A and Y, grouped by the part of its name before the last '.'.
-std::vector<std::vector<std::string>> layers_of(const Imf::Header& h, const std::string* list) {
+std::vector<std::vector<std::string>> layers_of(const Imf::Header& h, const std::string* list,
+                                                const std::string& path) {
     std::vector<std::vector<std::string>> out;
     if (list) {
+        // Each channel is one layer's: a list naming one twice would have every reader allocate
+        // a buffer of the data window per mention, beyond what the file's size bounds.
+        std::set<std::string> listed;
         std::size_t start = 0;
         while (start <= list->size()) {
             const std::size_t end = std::min(list->find(';', start), list->size());
@@ -96,6 +101,11 @@ std::vector<std::vector<std::string>> layers_of(const Imf::Header& h, const std:
             while (c0 < end) {
                 const std::size_t c1 = std::min(list->find(',', c0), end);
                 channels.push_back(list->substr(c0, c1 - c0));
+                if (!listed.insert(channels.back()).second)
+                    throw Error(ErrorKind::scene, "image \"" + path +
+                                                      "\": cannot be read (its layer list names "
+                                                      "channel \"" +
+                                                      channels.back() + "\" twice)");
                 c0 = c1 + 1;
             }
             const bool present =
@@ -374,13 +384,17 @@ void check_part(const PartClaims& part, std::uintmax_t file_bytes, const std::st
     if (!part.has_data || !part.has_display)
         refuse(std::string("the header has no ") +
                (part.has_data ? "displayWindow" : "dataWindow"));
+    // The compression is required too, and missing it OpenEXR assumes ZIP while the size check
+    // below had no method to bound the data window by: a 375-byte file with a 7,077,896 x 6
+    // data window and no compression cost 841 MB and 4.9 s, more than 20 s under ASan (found by
+    // fuzz_exr).
+    if (part.compression < 0) refuse("the header has no compression");
     const long long display = pixels_of(part.display), data = pixels_of(part.data);
     if (display == 0 || data == 0) refuse("empty display or data window");
     if (display > k_max_pixels || data > k_max_pixels)
         refuse("a window of " + std::to_string(std::max(display, data)) +
                " pixels; glint reads at most " + std::to_string(k_max_pixels));
-    const double ratio =
-        part.compression < 0 ? 0.0 : max_expansion(static_cast<Imf::Compression>(part.compression));
+    const double ratio = max_expansion(static_cast<Imf::Compression>(part.compression));
     if (ratio == 0.0) return;
     const double needed = static_cast<double>(data) * static_cast<double>(part.channels) * 2.0;
     if (needed > static_cast<double>(file_bytes) * ratio)
@@ -451,14 +465,16 @@ void check_header(const std::string& path) {
                 std::memcpy(&box.max.y, &value[12], 4);
                 (name == "dataWindow" ? part.has_data : part.has_display) = true;
             } else if (type == "compression" && size == 1) {
-                part.compression = static_cast<unsigned char>(value[0]);
+                const int method = static_cast<unsigned char>(value[0]);
                 // A method OpenEXR does not define would be cast to its enum (UBSan: an invalid
-                // enum value; found by fuzz_exr, compression 115).
-                if (part.compression >= Imf::NUM_COMPRESSION_METHODS)
-                    throw Error(ErrorKind::scene,
-                                "image \"" + path + "\": cannot be read (attribute \"" + name +
-                                    "\": compression method " + std::to_string(part.compression) +
-                                    " does not exist)");
+                // enum value; found by fuzz_exr, compression 115), whatever the attribute's name.
+                if (method >= Imf::NUM_COMPRESSION_METHODS)
+                    throw Error(ErrorKind::scene, "image \"" + path +
+                                                      "\": cannot be read (attribute \"" + name +
+                                                      "\": compression method " +
+                                                      std::to_string(method) + " does not exist)");
+                // Only the attribute of this name is the part's compression.
+                if (name == "compression") part.compression = method;
             } else if (type == "chlist") {
                 std::size_t i = 0;
                 for (; i < value.size() && value[i] != '\0'; ++part.channels) {
@@ -511,7 +527,7 @@ ExrImage read_exr_file(const std::string& path) {
         if (has_alpha) insert_slices(fb, alpha.data(), 1, dw, data.min, {"A"});
         const auto listed = image.attributes.find(k_layers_attribute);
         const auto names =
-            layers_of(h, listed == image.attributes.end() ? nullptr : &listed->second);
+            layers_of(h, listed == image.attributes.end() ? nullptr : &listed->second, path);
         std::vector<std::vector<float>> layers;
         for (const auto& channels : names) {
             layers.emplace_back(static_cast<std::size_t>(dw) * dh * channels.size(), 0.0f);

@@ -56,13 +56,15 @@ void put_int(std::vector<char>& b, std::size_t at, std::int32_t v) {
     std::memcpy(&b[at], &v, 4); // EXR is little-endian, as this machine
 }
 
-// A glint EXR of 8x6 pixels, and `glint diff` of a patched copy against it, capped at 400 MB.
-Cli diff_patched(const std::string& name, void (*patch)(std::vector<char>&), fs::path& bad) {
+// A glint EXR of 8x6 pixels (with the options `extra`, e.g. an AOV), and `glint diff` of a
+// patched copy against it, capped at 400 MB.
+Cli diff_patched(const std::string& name, void (*patch)(std::vector<char>&), fs::path& bad,
+                 const std::string& extra = "") {
     const fs::path dir = glint::test::scratch_dir("glint-exr-hostile-", name);
     const fs::path good = dir / "good.exr";
     bad = dir / "bad.exr";
     EXPECT_EQ(run_glint_command(glint_command() + "render '" + GLINT_SOURCE_DIR +
-                                "/scenes/default.yaml' --width 8 --height 6 -q -o '" +
+                                "/scenes/default.yaml' --width 8 --height 6 -q " + extra + " -o '" +
                                 good.string() + "'")
                   .exit_code,
               0);
@@ -230,6 +232,53 @@ TEST(ExrHostile, AHugeDisplayWindowCostsOnlyTheDataWindowUntilTheFrameIsNeeded) 
         << convert.stderr_text;
     EXPECT_FALSE(fs::exists(png));
 #endif
+}
+
+TEST(ExrHostile, AHeaderWithoutACompressionIsRefused) {
+    // OpenEXR assumes ZIP for a header without its required compression, and the size check had
+    // no method to bound the data window by: a 375-byte file of a 7,077,896 x 6 data window cost
+    // 841 MB and 4.9 s, over 20 s under ASan (found by fuzz_exr; the file is in
+    // tests/fuzz/regressions/exr). Here: the compression's name and type changed, and a data
+    // window of 2^20 x 96, whose buffers exceed the 400 MB cap.
+    fs::path bad;
+    const Cli r = diff_patched(
+        "compression",
+        [](std::vector<char>& b) {
+            for (const char* w : {"dataWindow", "displayWindow"}) {
+                const std::size_t at = size_field_of(b, w, "box2i") + 4;
+                put_int(b, at + 8, (1 << 20) - 1);
+                put_int(b, at + 12, 95);
+            }
+            // "compression\0compression\0" becomes "compressioX\0compressioX\0": an attribute
+            // of an unknown type, which OpenEXR keeps and ignores, as in the fuzzer's file.
+            const std::size_t size = size_field_of(b, "compression", "compression");
+            b[size - 14] = 'X';
+            b[size - 2] = 'X';
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (the header has no compression)\n");
+}
+
+TEST(ExrHostile, ALayerListNamingAChannelTwiceIsRefused) {
+    // glint's list of AOV layers ("glint:layers": channels by ',', layers by ';') names each
+    // channel once; a list naming one N times made every reader allocate N buffers of the data
+    // window, which the file's size does not bound.
+    fs::path bad;
+    const Cli r = diff_patched(
+        "layers",
+        [](std::vector<char>& b) {
+            const std::string list = "N.X,N.Y,N.Z";
+            const auto at = std::search(b.begin(), b.end(), list.begin(), list.end());
+            ASSERT_NE(at, b.end());
+            *(at + 6) = 'X'; // N.X,N.X,N.Z
+        },
+        bad, "--aov normal");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text,
+              "error: image \"" + bad.string() +
+                  "\": cannot be read (its layer list names channel \"N.X\" twice)\n");
 }
 
 } // namespace
