@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <fcntl.h>
@@ -362,11 +363,21 @@ int fixed_size_of(const std::string& type) {
     return it == sizes.end() ? -1 : it->second;
 }
 
-// A window's pixel count without overflow (OpenEXR windows are inclusive int boxes).
-long long pixels_of(const Box2i& b) {
+// A window's pixel count (OpenEXR windows are inclusive int boxes). Each side is at most 2^32,
+// so the count reaches 2^64, one past what 64-bit integers hold: a long double holds every
+// integer up to 2^64 exactly (its significand has 64 bits). A long long product overflowed
+// (UBSan, found by fuzz_exr: 3404952204 x 3688810038).
+long double pixels_of(const Box2i& b) {
     const long long w = static_cast<long long>(b.max.x) - b.min.x + 1;
     const long long h = static_cast<long long>(b.max.y) - b.min.y + 1;
-    return w <= 0 || h <= 0 ? 0 : w * h;
+    return w <= 0 || h <= 0 ? 0.0L : static_cast<long double>(w) * static_cast<long double>(h);
+}
+
+// A pixel count as an integer.
+std::string count_text(long double n) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0Lf", n);
+    return text;
 }
 
 // The windows fit the scene format's image limit (2^28 pixels, docs/scene-format.md "image"),
@@ -389,16 +400,16 @@ void check_part(const PartClaims& part, std::uintmax_t file_bytes, const std::st
     // data window and no compression cost 841 MB and 4.9 s, more than 20 s under ASan (found by
     // fuzz_exr).
     if (part.compression < 0) refuse("the header has no compression");
-    const long long display = pixels_of(part.display), data = pixels_of(part.data);
+    const long double display = pixels_of(part.display), data = pixels_of(part.data);
     if (display == 0 || data == 0) refuse("empty display or data window");
     if (display > k_max_pixels || data > k_max_pixels)
-        refuse("a window of " + std::to_string(std::max(display, data)) +
+        refuse("a window of " + count_text(std::max(display, data)) +
                " pixels; glint reads at most " + std::to_string(k_max_pixels));
     const double ratio = max_expansion(static_cast<Imf::Compression>(part.compression));
     if (ratio == 0.0) return;
     const double needed = static_cast<double>(data) * static_cast<double>(part.channels) * 2.0;
     if (needed > static_cast<double>(file_bytes) * ratio)
-        refuse("the header claims " + std::to_string(data) + " pixels of " +
+        refuse("the header claims " + count_text(data) + " pixels of " +
                std::to_string(part.channels) + " channels, more than " +
                std::to_string(file_bytes) + " bytes can hold");
 }

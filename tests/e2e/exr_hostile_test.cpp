@@ -281,4 +281,27 @@ TEST(ExrHostile, ALayerListNamingAChannelTwiceIsRefused) {
                   "\": cannot be read (its layer list names channel \"N.X\" twice)\n");
 }
 
+TEST(ExrHostile, AWindowOfTwoToTheSixtyFourPixelsIsCountedExactly) {
+    // Windows from -2^31 to 2^31 - 1 on both axes: 2^64 pixels, one past a 64-bit integer. The
+    // count overflowed (UBSan signed overflow, found by fuzz_exr; in a release build it wrapped
+    // to 0 and the message said the window was empty).
+    fs::path bad;
+    const Cli r = diff_patched(
+        "two-to-the-64",
+        [](std::vector<char>& b) {
+            for (const char* w : {"dataWindow", "displayWindow"}) {
+                const std::size_t at = size_field_of(b, w, "box2i") + 4;
+                put_int(b, at, INT32_MIN);
+                put_int(b, at + 4, INT32_MIN);
+                put_int(b, at + 8, INT32_MAX);
+                put_int(b, at + 12, INT32_MAX);
+            }
+        },
+        bad);
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                 "\": cannot be read (a window of 18446744073709551616 pixels; "
+                                 "glint reads at most 268435456)\n");
+}
+
 } // namespace
