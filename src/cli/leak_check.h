@@ -10,7 +10,9 @@
 // failed two CI runs here in a plain PNG render. Checking as main returns, when those threads are
 // alive and idle, finds the same leaks (everything glint allocated and lost is lost by then) and,
 // once done, LSan skips its exit-time check ("__lsan_do_leak_check", sanitizer/lsan_interface.h).
-// Without a sanitizer this is nothing.
+// Without a sanitizer this is nothing. The tracer has a second, independent fault, in how it
+// finds dynamic TLS blocks; `tools/dev asan` turns that scan off (intercept_tls_get_addr=0) and
+// says why.
 
 #if defined(__SANITIZE_ADDRESS__)
 #define GLINT_LEAK_CHECK 1

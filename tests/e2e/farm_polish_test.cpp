@@ -5,6 +5,7 @@
 #include "glint/core/sha256.h"
 #include "glint/image/compare.h"
 
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -35,8 +36,9 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args, bool merge_stderr = false, const std::string& cd = "") {
+    const fs::path err = test::unread_stderr_file();
     const std::string cmd = (cd.empty() ? "" : "cd " + cd + " && ") + std::string(GLINT_BINARY) +
-                            " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+                            " " + args + (merge_stderr ? " 2>&1" : " 2>'" + err.string() + "'");
     CliRun r;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) return r;
@@ -44,6 +46,7 @@ CliRun run(const std::string& args, bool merge_stderr = false, const std::string
     while (std::fgets(buf, sizeof buf, pipe)) r.out += buf;
     const int status = pclose(pipe);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (!merge_stderr) test::show_sanitizer_report(args, err);
     return r;
 }
 

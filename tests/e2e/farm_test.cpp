@@ -2,6 +2,7 @@
 // frame templates, progress lines, signals, checkpoint and resume, skip-existing, stats.
 #include "glint/image/compare.h"
 
+#include "run_glint.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +31,9 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + " " + std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+    const fs::path err = test::unread_stderr_file();
+    const std::string cmd =
+        env + " " + std::string(GLINT_BINARY) + " " + args + " 2>'" + err.string() + "'";
     CliRun r;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) return r;
@@ -38,6 +41,7 @@ CliRun run(const std::string& args, const std::string& env = "") {
     while (std::fgets(buf, sizeof buf, pipe)) r.out += buf;
     const int status = pclose(pipe);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    test::show_sanitizer_report(args, err);
     return r;
 }
 

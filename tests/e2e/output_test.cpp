@@ -2,6 +2,7 @@
 // OCIO display transform of the EXR, failed writes leave no file, exit codes are as documented.
 #include "glint/image/output.h"
 
+#include "run_glint.h"
 #include "scratch_dir.h"
 #include <OpenImageIO/imageio.h>
 
@@ -23,8 +24,10 @@ namespace {
 const std::string k_scene = std::string(GLINT_SOURCE_DIR) + "/scenes/default.yaml";
 
 int run(const std::string& args) {
-    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>/dev/null";
+    const fs::path err = test::unread_stderr_file();
+    const std::string cmd = std::string(GLINT_BINARY) + " " + args + " 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
+    test::show_sanitizer_report(args, err);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
