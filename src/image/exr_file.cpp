@@ -318,8 +318,14 @@ namespace {
 // PXR24) at most 1032:1 (zlib's maximum, "zlib Technical Details", RFC 1951 §3.2.5: a
 // 258-byte match in under two bits); RLE 128 bytes from 2 (OpenEXR "Technical Introduction",
 // data compression); PIZ's Huffman run codes under 500:1 (a run of 255 16-bit symbols in at
-// least 9 bits), bounded here by deflate's figure; B44 32:14 (B44A 32:3). 0 for DWAA/DWAB,
-// whose DCT blocks are deflated again and have no useful bound: only the pixel limit applies.
+// least 9 bits), bounded here by deflate's figure; B44 32:14 (B44A 32:3). DWAA and DWAB
+// ("OpenEXR Technical Introduction", DWA) hold each chunk as four streams: the channels it
+// cannot code lossily deflated; the others' DCT coefficients, AC Huffman-coded or deflated and
+// DC deflated; alpha-like channels run-length coded, then deflated. Every stream is at most
+// deflate's 1032:1, and what it expands to is at most 64 samples per 2 bytes: a DC value
+// stands for an 8 x 8 block of one channel, an RLE run for 128 bytes. So 64 x 1032. Measured:
+// a 4096 x 4096 RGBA half image of one colour (oiiotool --compression dwab) is 13,500:1, more
+// than deflate's bound, so DWA needs its own.
 double max_expansion(Imf::Compression c) {
     switch (c) {
     case Imf::NO_COMPRESSION:
@@ -334,8 +340,10 @@ double max_expansion(Imf::Compression c) {
     case Imf::B44_COMPRESSION:
     case Imf::B44A_COMPRESSION:
         return 32.0 / 3.0;
-    default:
-        return 0.0;
+    case Imf::DWAA_COMPRESSION:
+    case Imf::DWAB_COMPRESSION:
+    default: // a method newer than this list (check_header refuses unknown ones): the largest
+        return 64.0 * 1032.0;
     }
 }
 
@@ -406,7 +414,6 @@ void check_part(const PartClaims& part, std::uintmax_t file_bytes, const std::st
         refuse("a window of " + count_text(std::max(display, data)) +
                " pixels; glint reads at most " + std::to_string(k_max_pixels));
     const double ratio = max_expansion(static_cast<Imf::Compression>(part.compression));
-    if (ratio == 0.0) return;
     const double needed = static_cast<double>(data) * static_cast<double>(part.channels) * 2.0;
     if (needed > static_cast<double>(file_bytes) * ratio)
         refuse("the header claims " + count_text(data) + " pixels of " +

@@ -6,6 +6,7 @@
 #include "run_glint.h"
 #include "scratch_dir.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -302,6 +303,57 @@ TEST(ExrHostile, AWindowOfTwoToTheSixtyFourPixelsIsCountedExactly) {
     EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
                                  "\": cannot be read (a window of 18446744073709551616 pixels; "
                                  "glint reads at most 268435456)\n");
+}
+
+// DWAA and DWAB had no bound (the check was skipped): a header of either could claim 2^28
+// pixels from a few bytes. Here the window of AWindowMoreThanTheFileCanHoldIsRefused, with the
+// compression byte set to each (8, 9): 1e8 pixels of 4 channels exceed even DWA's 66,048:1.
+TEST(ExrHostile, ADwaWindowMoreThanTheFileCanHoldIsRefused) {
+    for (const char method : {char{8}, char{9}}) {
+        static char chosen = 0;
+        chosen = method;
+        fs::path bad;
+        const Cli r = diff_patched(
+            std::string("dwa-") + std::to_string(method),
+            [](std::vector<char>& b) {
+                for (const char* w : {"dataWindow", "displayWindow"}) {
+                    const std::size_t at = size_field_of(b, w, "box2i") + 4;
+                    put_int(b, at + 8, (1 << 20) - 1);
+                    put_int(b, at + 12, 95);
+                }
+                b[size_field_of(b, "compression", "compression") + 4] = chosen;
+            },
+            bad);
+        EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+        EXPECT_EQ(r.stderr_text, "error: image \"" + bad.string() +
+                                     "\": cannot be read (the header claims 100663296 pixels of "
+                                     "4 channels, more than " +
+                                     std::to_string(fs::file_size(bad)) + " bytes can hold)\n");
+    }
+}
+
+// The bound must not refuse what DWA really does: an RGBA half image of one colour, the most
+// it compresses, comes out at about 4,000:1 in DWAB (2048 x 256), beyond deflate's 1032:1, and
+// is read as any other.
+TEST(ExrHostile, ADwabImageOfOneColourBeyondDeflatesRatioIsRead) {
+    const fs::path dir = glint::test::scratch_dir("glint-exr-hostile-", "dwab-flat");
+    const fs::path flat = dir / "flat.exr";
+    const int width = 2048, height = 256;
+    OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::HALF);
+    spec.attribute("compression", "dwab");
+    std::vector<float> pixels(static_cast<std::size_t>(width) * height * 4);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = i % 4 == 3 ? 1.0f : 0.5f;
+    auto out = OIIO::ImageOutput::create(flat.string());
+    ASSERT_TRUE(out && out->open(flat.string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+    ASSERT_TRUE(out->close());
+    const double ratio =
+        static_cast<double>(pixels.size()) * 2.0 / static_cast<double>(fs::file_size(flat));
+    EXPECT_GT(ratio, 1032.0); // the case DWA's own bound is for
+    const Cli r =
+        run_glint_command(glint_command() + "diff '" + flat.string() + "' '" + flat.string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "");
 }
 
 } // namespace
