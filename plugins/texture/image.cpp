@@ -142,8 +142,9 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     hash_file(hash, ocio_config, stop);
     hash.update("|", 1);
     // --texture-cache-size 0: no cache, asked for, so no warning either.
-    const TextureCache cache =
-        ctx.texture_cache_bytes == 0 ? TextureCache{{}, {}} : texture_cache();
+    const TextureCache cache = ctx.texture_cache_bytes == 0
+                                   ? TextureCache{{}, {}}
+                                   : texture_cache(ctx.texture_cache_folder);
     // The source's bytes by their hash, recorded per file version in the cache (a render does
     // not reread every texture to find its entry: glint/image/cache_entries.h).
     if (cache.folder.empty())

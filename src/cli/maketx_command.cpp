@@ -28,11 +28,13 @@ ParamValues image_params(const PluginInfo& image, const std::string& file,
 }
 
 // Converts `input` the way a render's image texture does (the same plugin, so the same cache
-// key); `warnings` receives the plugin's warnings.
+// key) into the cache at `cache_folder` (empty: the user's); `warnings` receives the plugin's
+// warnings.
 void convert(const PluginInfo& image, const std::string& input, const MaketxRequest& request,
-             const StopToken& stop, std::vector<std::string>& warnings) {
+             const StopToken& stop, std::vector<std::string>& warnings,
+             const std::string& cache_folder = "") {
     const CreateContext context{{},    fs::current_path().string(), request.ocio_config, &warnings,
-                                &stop, request.texture_cache_bytes};
+                                &stop, request.texture_cache_bytes, cache_folder};
     (void)image.make_texture(image_params(image, input, request.colorspace), context);
 }
 
@@ -68,22 +70,14 @@ int run_maketx(const MaketxRequest& request, const StopToken& stop, Logger& log)
             fs::remove_all(folder, ec);
         }
     } remove{folder};
-    const char* old = std::getenv("XDG_CACHE_HOME");
-    const std::string previous = old ? old : "";
-    ::setenv("XDG_CACHE_HOME", folder.c_str(), 1);
+    const fs::path own_cache = fs::path(folder) / "textures";
     MaketxRequest own = request;
     own.texture_cache_bytes = -1;
-    try {
-        convert(*image, request.inputs.front(), own, stop, warnings);
-    } catch (...) {
-        old ? ::setenv("XDG_CACHE_HOME", previous.c_str(), 1) : ::unsetenv("XDG_CACHE_HOME");
-        throw;
-    }
-    old ? ::setenv("XDG_CACHE_HOME", previous.c_str(), 1) : ::unsetenv("XDG_CACHE_HOME");
+    convert(*image, request.inputs.front(), own, stop, warnings, own_cache.string());
     for (const std::string& w : warnings) log.warn(w);
     fs::path entry;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(fs::path(folder) / "glint" / "textures", ec))
+    for (const auto& e : fs::directory_iterator(own_cache, ec))
         if (e.is_regular_file() && e.path().extension() == ".exr") entry = e.path();
     if (entry.empty())
         throw Error(ErrorKind::output, "glint maketx: the conversion of " + request.inputs.front() +

@@ -36,16 +36,21 @@ bool make_private_folders(const fs::path& folder) {
     return true;
 }
 
+// $XDG_CACHE_HOME/glint/textures, else $HOME/.cache/glint/textures; empty when neither is set.
+fs::path user_cache_folder() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return fs::path(xdg) / "glint" / "textures";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return fs::path(home) / ".cache" / "glint" / "textures";
+    return {};
+}
+
 } // namespace
 
-TextureCache texture_cache() {
+TextureCache texture_cache(const fs::path& given) {
     TextureCache cache;
-    fs::path folder;
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-        folder = fs::path(xdg) / "glint" / "textures";
-    else if (const char* home = std::getenv("HOME"); home && *home)
-        folder = fs::path(home) / ".cache" / "glint" / "textures";
-    else {
+    const fs::path folder = given.empty() ? user_cache_folder() : given;
+    if (folder.empty()) {
         cache.problem = "no texture cache (neither XDG_CACHE_HOME nor HOME is set)";
         return cache;
     }

@@ -330,10 +330,13 @@ std::unique_ptr<RenderScene> build_render_scene(const SceneDesc& scene,
     rs->render_origin = scene.camera.position;
     rs->camera = std::make_unique<Camera>(scene.camera, scene.image.width, scene.image.height,
                                           rs->render_origin);
-    const CreateContext context{
-        rs->render_origin, std::filesystem::path(scene.file).parent_path().string(),
-        ocio_config,       &rs->warnings,
-        options.stop,      options.texture_cache_bytes};
+    const CreateContext context{rs->render_origin,
+                                std::filesystem::path(scene.file).parent_path().string(),
+                                ocio_config,
+                                &rs->warnings,
+                                options.stop,
+                                options.texture_cache_bytes,
+                                ""}; // the user's texture cache
     if (options.stop) options.stop->check();
     ShadingObjects shading = instantiate_plugins(scene, registry, context, &colours);
     // Plugins convert their textures into the cache while they are created: look again after.

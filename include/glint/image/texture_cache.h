@@ -18,8 +18,9 @@ struct TextureCache {
     std::string problem;          // then why, as the text of the one warning
 };
 
-// Finds, creates (0700) and verifies the cache folder.
-TextureCache texture_cache();
+// Finds, creates (0700) and verifies the cache folder: `folder` when it is given (glint
+// maketx -o converts into a temporary one), else the user's.
+TextureCache texture_cache(const std::filesystem::path& folder = {});
 
 // A fresh private folder (mkdtemp, 0700) under $XDG_RUNTIME_DIR, else /dev/shm, else the system
 // temporary folder, for the textures of a render without a usable cache; its files are removed

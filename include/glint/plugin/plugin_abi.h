@@ -42,7 +42,9 @@ namespace glint {
 //    texture cache's size limit, --texture-cache-size); ray differentials (Ray::differential,
 //    Hit::dpdu/dpdv), their footprint in TextureContext, Texture::uses_differentials and
 //    Material::uses_differentials (filtered textures, issue 14).
-#define GLINT_PLUGIN_ABI 8
+// 9: CreateContext::texture_cache_folder (glint maketx -o converts into a folder of its own
+//    without changing the process's environment).
+#define GLINT_PLUGIN_ABI 9
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };
@@ -63,6 +65,8 @@ struct CreateContext {
     // The texture cache's size limit in bytes (--texture-cache-size): 0 converts for this render
     // only, < 0 is the default (glint/image/cache_entries.h).
     long long texture_cache_bytes = -1;
+    // The texture cache's folder; empty: the user's (glint/image/texture_cache.h).
+    std::string texture_cache_folder;
 };
 
 // Named sets of parameter values: the string parameter "preset" selects one, and its values
