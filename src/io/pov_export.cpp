@@ -150,7 +150,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
     static const std::set<std::string> patterns = {
         "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
         "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",
-        "spiral1",  "planar",  "spherical", "cylindrical", "boxed"};
+        "spiral1",  "planar",  "spherical", "cylindrical", "boxed",   "crackle"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -160,6 +160,11 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
         if (td.type == "spiral1") out += " " + num(q.number("arms"));
         if (td.type == "agate") out += " agate_turb " + num(q.number("agate_turb"));
+        if (td.type == "crackle") {
+            out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) +
+                   " offset " + num(q.number("offset"));
+            if (q.boolean("solid")) out += " solid";
+        }
         out += pigments ? " pigment_map {" : " color_map {";
         for (const ColorMapEntry& e : map) {
             out += " [" + num(e.value) + " ";
@@ -179,7 +184,8 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                    " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
         if (td.type == "bozo" || td.type == "granite" ||
             (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "ripples" ||
-            td.type == "waves" || td.type == "wrinkles" || turb != Vec3d(0, 0, 0))
+            td.type == "waves" || td.type == "wrinkles" || td.type == "crackle" ||
+            turb != Vec3d(0, 0, 0))
             warn(td.loc, what,
                  "texture \"" + td.type +
                      "\" uses glint's noise, which is not POV-Ray's "

@@ -274,12 +274,12 @@ TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
 TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
     // textures.inc declares dozens of patterned textures; only those a scene uses count.
     EXPECT_TRUE(errors_of("#version 3.7;\n#include \"colors.inc\"\n#include \"textures.inc\"\n"
-                          "#declare T = texture { pigment { crackle } }\nsphere { 0, 1 }\n")
+                          "#declare T = texture { pigment { cells } }\nsphere { 0, 1 }\n")
                     .empty());
-    EXPECT_EQ(errors_of("#version 3.7;\n#declare T = texture { pigment { crackle } }\n"
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare T = texture { pigment { cells } }\n"
                         "sphere { 0, 1 texture { T } }\n")
                   .at(0),
-              "t.pov:2:34: error: unsupported POV-Ray feature 'pigment pattern crackle' (1 use, "
+              "t.pov:2:34: error: unsupported POV-Ray feature 'pigment pattern cells' (1 use, "
               "first here)");
 }
 
@@ -795,8 +795,8 @@ TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
 TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
     // bozo, wood, marble, radial and agate without a map take POV-Ray's built-in maps
     // (tests/unit/default_map_test.cpp).
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { crackle } }\n").at(0),
-              "t.pov:2:25: error: unsupported POV-Ray feature 'pigment pattern crackle' (1 use, "
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { cells } }\n").at(0),
+              "t.pov:2:25: error: unsupported POV-Ray feature 'pigment pattern cells' (1 use, "
               "first here)");
     // Colour maps whose filter/transmit differ are read since layered textures (the material's
     // filter_transmit, tests/unit/layers_test.cpp).

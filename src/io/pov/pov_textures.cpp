@@ -14,7 +14,6 @@ namespace {
 const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "average",
                                                       "cells",
-                                                      "crackle",
                                                       "cubic",
                                                       "density_file",
                                                       "dents",
@@ -35,7 +34,6 @@ const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "tiling",
                                                       "triangular",
                                                       "waves",
-                                                      "wrinkles",
 
                                                       "pigment_pattern",
                                                       "uv_mapping"};
@@ -49,7 +47,8 @@ const std::map<std::string, std::string> k_patterns = {
     {"bumps", "bozo"},          {"granite", "granite"},
     {"spiral1", "spiral1"},     {"planar", "planar"},
     {"spherical", "spherical"}, {"cylindrical", "cylindrical"},
-    {"boxed", "boxed"},         {"agate", "agate"}};
+    {"boxed", "boxed"},         {"agate", "agate"},
+    {"wrinkles", "wrinkles"},   {"crackle", "crackle"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.
@@ -336,6 +335,20 @@ void Reader::pigment_body(Pigment& p, const char* close) {
                 fail(t.loc, "agate_turb cannot be used with a non-agate pattern (expected agate "
                             "before it)");
             p.agate_turb = number();
+            continue;
+        }
+        if ((w == "form" || w == "metric" || w == "offset" || w == "solid") &&
+            p.pattern == "crackle") {
+            // crackle's modifiers (§3.4.7.2.3); POV-Ray reads them only after crackle.
+            next();
+            if (w == "form")
+                p.crackle_form = vec3();
+            else if (w == "metric")
+                p.metric = number();
+            else if (w == "offset")
+                p.offset = number();
+            else
+                p.solid = true;
             continue;
         }
         if (w == "turbulence") {

@@ -159,6 +159,12 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
         if (p.pattern == "agate" && p.agate_turb != 1.0)
             put(*t, "agate_turb", num(p.agate_turb, loc));
+        if (p.pattern == "crackle") {
+            put(*t, "form", vec(p.crackle_form, loc));
+            put(*t, "metric", num(p.metric, loc));
+            put(*t, "offset", num(p.offset, loc));
+            put(*t, "solid", word(p.solid ? "true" : "false", loc));
+        }
         // Without a map, POV-Ray's built-in one for the patterns that have one (measured,
         // pov_default_maps.cpp); the others map to black → white, glint's default map.
         const std::vector<MapEntry>* entries = p.map_given ? &p.map : nullptr;

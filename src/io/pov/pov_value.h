@@ -59,6 +59,10 @@ struct Pigment {
     Vec3d direction{1, 0, 0}; // gradient
     double arms = 1.0;        // spiral1
     double agate_turb = 1.0;  // agate's built-in turbulence (measured: `agate` is agate_turb 1)
+    // crackle's modifiers and their defaults (§3.4.7.2.3)
+    Vec3d crackle_form{-1, 1, 0};
+    double metric = 2.0, offset = 0.0;
+    bool solid = false;
     std::vector<MapEntry> map;
     bool map_given = false;
     bool is_map = false; // a declared color_map / pigment_map, not a pigment
