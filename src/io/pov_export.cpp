@@ -147,6 +147,18 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                 " brick_size " + vec(q.vec3("brick_size")) + " mortar " + num(q.number("mortar"));
         return out + place;
     }
+    if (td.type == "average") {
+        // POV-Ray's average over a pigment_map, weights as written (§3.4.7.4.1); its
+        // entries are placed within its transform, as POV-Ray places them.
+        const Mat4d& full = q.transform("transform");
+        std::string out = "average pigment_map {";
+        for (const ColorMapEntry& e : q.color_map("color_map"))
+            out += " [" + num(e.value) + " " +
+                   (e.desc ? pigment_body(TextureDescPtr(e.desc), ft, full, what)
+                           : rgb(e.color) + ft) +
+                   "]";
+        return out + " }" + place;
+    }
     static const std::set<std::string> patterns = {
         "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
         "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",

@@ -182,7 +182,9 @@ class Reader {
     // normal { … } (after the keyword), on top of `base` (a texture's normal, or the default).
     Pigment normal_block(const Pigment& base);
     // color_map / pigment_map { … } (after the keyword): the entries, or a declared map.
-    std::vector<MapEntry> map_block(const Token& keyword, bool pigments);
+    // `weights`: a pigment_map of `average`, whose entries' numbers are optional weights
+    // (default 1, reference manual §3.4.7.4.1).
+    std::vector<MapEntry> map_block(const Token& keyword, bool pigments, bool weights = false);
     void skip_past(const char* close, const Token& from); // past the `close` of this level
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);

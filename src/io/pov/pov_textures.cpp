@@ -140,7 +140,7 @@ void Reader::skip_past(const char* close, const Token& from) {
     }
 }
 
-std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments) {
+std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments, bool weights) {
     const Nesting guard(*this, keyword.loc);
     expect("{", pigments ? "after pigment_map" : "after color_map");
     std::vector<MapEntry> map;
@@ -159,7 +159,7 @@ std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments) {
         }
         if (!t.is("[")) fail(t.loc, "expected '[' to open a map entry or '}', got " + t.describe());
         MapEntry e;
-        e.value = number();
+        e.value = weights && (!starts_value(peek()) || peek().is("<")) ? 1.0 : number();
         optional_comma();
         if (!pigments && peek().kind == TokenKind::number) {
             // [v1, v2 color c1 color c2], the obsolete two-value form (§3.4.6.1.2), is the two
@@ -313,6 +313,14 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             (void)c;
             continue;
         }
+        if (w == "average" && !p.is_normal) {
+            // Not a pattern: the weighted mean of the pigment_map's entries (§3.4.7.4.1).
+            next();
+            p.kind = Pigment::Kind::pattern;
+            p.pattern = "average";
+            p.keyword = w;
+            continue;
+        }
         if (auto pat = k_patterns.find(w); pat != k_patterns.end()) {
             next();
             p.kind = Pigment::Kind::pattern;
@@ -324,8 +332,21 @@ void Reader::pigment_body(Pigment& p, const char* close) {
         }
         if (w == "color_map" || w == "colour_map" || w == "pigment_map") {
             const Token t = next();
-            p.map = map_block(t, w == "pigment_map");
+            const bool average = p.pattern == "average";
+            p.map = map_block(t, w == "pigment_map", average);
             p.map_given = true;
+            if (average) {
+                double total = 0.0;
+                bool negative = false;
+                for (const MapEntry& e : p.map) {
+                    total += e.value;
+                    negative = negative || e.value < 0.0;
+                }
+                // glint's map values are in [0, 1]: positive weights are scaled into it
+                // (pov_to_ir.cpp), others have no form there.
+                if (negative || total <= 0.0)
+                    unsupported(t, "pigment average with a negative or zero weight total");
+            }
             continue;
         }
         if (w == "agate_turb") {

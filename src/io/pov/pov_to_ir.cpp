@@ -87,6 +87,7 @@ class IrBuilder {
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
+    ir::NodePtr average(const Pigment& p, const SourceLoc& loc, const Mat4d& m);
     ir::NodePtr sky();
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     static Pigment filter_transmit_pigment(const Pigment& p);
@@ -116,6 +117,40 @@ ir::NodePtr IrBuilder::transform(const Mat4d& m, const SourceLoc& loc) {
     put(*op, "matrix", rows);
     list->items.push_back(op);
     return list;
+}
+
+// POV-Ray's `average` (§3.4.7.4.1): Σ wᵢ·Cᵢ / Σ wᵢ, glint's texture `average`. Only the ratios of
+// the weights count, so they are divided by the largest (into glint's map range [0, 1]) and the
+// entries sorted by weight (glint's maps are non-decreasing); the sum is the same. Every
+// transform of the average is its entries' (it has no space of its own). The reader reported
+// negative weights and a zero total.
+ir::NodePtr IrBuilder::average(const Pigment& p, const SourceLoc& loc, const Mat4d& m) {
+    auto t = node(ir::NodeKind::map, loc);
+    put(*t, "type", word("average", loc));
+    if (!p.map_given) return t; // POV-Ray requires the map; the reader let it be reported
+    std::vector<const MapEntry*> entries;
+    double largest = 0.0;
+    for (const MapEntry& e : p.map) {
+        entries.push_back(&e);
+        largest = std::max(largest, e.value);
+    }
+    if (largest <= 0.0) return t;
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const MapEntry* a, const MapEntry* b) { return a->value < b->value; });
+    auto map = node(ir::NodeKind::sequence, loc);
+    for (const MapEntry* e : entries) {
+        auto entry = node(ir::NodeKind::sequence, loc);
+        entry->items.push_back(num(std::clamp(e->value / largest, 0.0, 1.0), loc));
+        if (e->pigment) {
+            m_extra.insert(m_extra.end(), e->pigment->uses.begin(), e->pigment->uses.end());
+            entry->items.push_back(pigment(*e->pigment, loc, m));
+        } else {
+            entry->items.push_back(rgb(e->color, loc));
+        }
+        map->items.push_back(entry);
+    }
+    put(*t, "color_map", map);
+    return t;
 }
 
 ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer) {
@@ -154,6 +189,7 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         put(*t, "mortar", num(p.mortar, loc));
         break;
     case Pigment::Kind::pattern: {
+        if (p.pattern == "average") return average(p, loc, m);
         put(*t, "type", word(p.pattern, loc));
         if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
         if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
