@@ -220,7 +220,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
                                                       "waves"};
     static const std::set<std::string> gradient_based = {
         "gradient", "marble",  "wood",   "onion",     "leopard",     "radial", "bozo",
-        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed"};
+        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed",  "crackle"};
     if (!specialised.count(td.type) && !gradient_based.count(td.type)) {
         warn(td.loc, owner + " normal",
              "texture "
@@ -232,6 +232,11 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
     if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
     if (td.type == "spiral1") out += " " + num(q.number("arms"));
     out += " " + num(q.number("amount"));
+    if (td.type == "crackle") {
+        out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) + " offset " +
+               num(q.number("offset"));
+        if (q.boolean("solid")) out += " solid";
+    }
     if (!specialised.count(td.type)) {
         out += " " + q.string("wave") + "_wave";
         if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
@@ -246,7 +251,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
         warn(td.loc, owner + " normal",
              "number_of_waves is global in POV-Ray (global_settings); not exported");
     if (td.type == "bumps" || td.type == "dents" || td.type == "wrinkles" || td.type == "bozo" ||
-        td.type == "granite" || turb != Vec3d(0, 0, 0))
+        td.type == "granite" || td.type == "crackle" || turb != Vec3d(0, 0, 0))
         warn(td.loc, owner + " normal",
              "normal \"" + td.type +
                  "\" is glint's own formula or noise, not POV-Ray's (docs/povray-compat.md "
