@@ -147,10 +147,22 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                 " brick_size " + vec(q.vec3("brick_size")) + " mortar " + num(q.number("mortar"));
         return out + place;
     }
+    if (td.type == "average") {
+        // POV-Ray's average over a pigment_map, weights as written (§3.4.7.4.1); its
+        // entries are placed within its transform, as POV-Ray places them.
+        const Mat4d& full = q.transform("transform");
+        std::string out = "average pigment_map {";
+        for (const ColorMapEntry& e : q.color_map("color_map"))
+            out += " [" + num(e.value) + " " +
+                   (e.desc ? pigment_body(TextureDescPtr(e.desc), ft, full, what)
+                           : rgb(e.color) + ft) +
+                   "]";
+        return out + " }" + place;
+    }
     static const std::set<std::string> patterns = {
         "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
         "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",
-        "spiral1",  "planar",  "spherical", "cylindrical", "boxed"};
+        "spiral1",  "planar",  "spherical", "cylindrical", "boxed",   "crackle"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -160,6 +172,11 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
         if (td.type == "spiral1") out += " " + num(q.number("arms"));
         if (td.type == "agate") out += " agate_turb " + num(q.number("agate_turb"));
+        if (td.type == "crackle") {
+            out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) +
+                   " offset " + num(q.number("offset"));
+            if (q.boolean("solid")) out += " solid";
+        }
         out += pigments ? " pigment_map {" : " color_map {";
         for (const ColorMapEntry& e : map) {
             out += " [" + num(e.value) + " ";
@@ -179,7 +196,8 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
                    " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
         if (td.type == "bozo" || td.type == "granite" ||
             (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "ripples" ||
-            td.type == "waves" || td.type == "wrinkles" || turb != Vec3d(0, 0, 0))
+            td.type == "waves" || td.type == "wrinkles" || td.type == "crackle" ||
+            turb != Vec3d(0, 0, 0))
             warn(td.loc, what,
                  "texture \"" + td.type +
                      "\" uses glint's noise, which is not POV-Ray's "
@@ -202,7 +220,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
                                                       "waves"};
     static const std::set<std::string> gradient_based = {
         "gradient", "marble",  "wood",   "onion",     "leopard",     "radial", "bozo",
-        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed"};
+        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed",  "crackle"};
     if (!specialised.count(td.type) && !gradient_based.count(td.type)) {
         warn(td.loc, owner + " normal",
              "texture "
@@ -214,6 +232,11 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
     if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
     if (td.type == "spiral1") out += " " + num(q.number("arms"));
     out += " " + num(q.number("amount"));
+    if (td.type == "crackle") {
+        out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) + " offset " +
+               num(q.number("offset"));
+        if (q.boolean("solid")) out += " solid";
+    }
     if (!specialised.count(td.type)) {
         out += " " + q.string("wave") + "_wave";
         if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
@@ -228,7 +251,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
         warn(td.loc, owner + " normal",
              "number_of_waves is global in POV-Ray (global_settings); not exported");
     if (td.type == "bumps" || td.type == "dents" || td.type == "wrinkles" || td.type == "bozo" ||
-        td.type == "granite" || turb != Vec3d(0, 0, 0))
+        td.type == "granite" || td.type == "crackle" || turb != Vec3d(0, 0, 0))
         warn(td.loc, owner + " normal",
              "normal \"" + td.type +
                  "\" is glint's own formula or noise, not POV-Ray's (docs/povray-compat.md "
