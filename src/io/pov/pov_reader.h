@@ -10,6 +10,7 @@
 
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace glint::pov {
 
@@ -72,7 +73,11 @@ class Reader {
         // macro may #declare the parameter to hand a value back): the table and the name.
         std::optional<std::pair<std::size_t, std::string>> alias;
     };
-    using Table = std::map<std::string, Symbol>;
+    // Hashed: every identifier token is looked up (is it a macro?) in every table of the stack,
+    // and the global table holds the thousands of names colors.inc and textures.inc declare;
+    // a sorted map made these string comparisons most of a loop-heavy parse. Nothing iterates
+    // a table, so its order does not matter.
+    using Table = std::unordered_map<std::string, Symbol>;
     enum class FrameKind { main, include, macro };
     struct Frame {
         std::shared_ptr<const TokenFile> file;
