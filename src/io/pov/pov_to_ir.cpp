@@ -3,6 +3,7 @@
 // reports positions in the user's own file.
 #include "glint/geometry/transform.h"
 #include "pov_default_maps.h"
+#include "pov_degenerate.h"
 #include "pov_reader.h"
 
 #include <algorithm>
@@ -28,8 +29,8 @@ std::string number_text(double v) {
 
 class IrBuilder {
   public:
-    IrBuilder(const PovScene& scene, const PovOptions& options)
-        : m_scene(scene), m_options(options) {}
+    IrBuilder(const PovScene& scene, const PovOptions& options, Logger* log)
+        : m_scene(scene), m_options(options), m_log(log) {}
     ir::NodePtr run(const std::string& path);
     const Uses& found() const { return m_extra; }
 
@@ -79,8 +80,9 @@ class IrBuilder {
     void flatten(const Object& o, const Texture* inherited, const std::optional<Interior>& interior,
                  const Texture& default_texture, ir::Node& shapes,
                  std::uint8_t visibility = k_seen_by_all);
+    // `shown_alone`: not part of a csg, so a flat box may become a polygon (not a solid).
     ir::NodePtr leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
-                     const Texture& default_texture, bool with_material);
+                     const Texture& default_texture, bool with_material, bool shown_alone = false);
     ir::NodePtr solid(const Object& o, const Texture* inherited,
                       const std::optional<Interior>& interior, const Texture& default_texture,
                       bool with_material);
@@ -95,8 +97,19 @@ class IrBuilder {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
     }
 
+    // True (and warns) when POV-Ray shows nothing of `o` (pov_degenerate.h), so it is left out.
+    bool left_out(const Object& o) {
+        const std::string why = invisible_reason(o);
+        if (why.empty()) return false;
+        if (m_log)
+            m_log->warn(o.loc.to_string() + ": " + why +
+                        ": left out (POV-Ray 3.7 renders nothing of it)");
+        return true;
+    }
+
     const PovScene& m_scene;
     const PovOptions& m_options;
+    Logger* m_log;
     ir::NodePtr m_materials;
     std::map<std::string, std::string> m_material_names; // parameters -> name
     Uses m_extra;                                        // found while mapping
@@ -400,6 +413,7 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
                         const std::optional<Interior>& interior, const Texture& default_texture,
                         ir::Node& shapes, std::uint8_t visibility) {
     visibility &= o.visibility; // a union's no_shadow (etc.) holds for all its parts
+    if (left_out(o)) return;
     const auto shown = [&](ir::NodePtr n) {
         if (visibility != k_seen_by_all) put(*n, "visibility", visibility_map(visibility, o.loc));
         shapes.items.push_back(n);
@@ -417,11 +431,11 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
             flatten(*child, tex, in, default_texture, shapes, visibility);
         return;
     }
-    shown(leaf(o, tex, in, default_texture, true));
+    shown(leaf(o, tex, in, default_texture, true, true));
 }
 
 ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::optional<Interior>& in,
-                            const Texture& default_texture, bool with_material) {
+                            const Texture& default_texture, bool with_material, bool shown_alone) {
     const Texture& t = tex ? *tex : default_texture;
     if (with_material) { // a clipping solid is never shown: its texture does not matter
         for (const Uses* u : {&t.uses, &t.pigment.uses, &t.finish.uses})
@@ -451,6 +465,14 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         break;
     }
     case Object::Kind::box:
+        if (const auto flat = flat_box_rectangle(o.a, o.b); flat && shown_alone) {
+            // POV-Ray renders a box flat in one axis as its rectangle (pov_flat_box.h).
+            put(*s, "type", word("polygon", loc));
+            auto vertices = node(ir::NodeKind::sequence, loc);
+            for (const Vec3d& p : *flat) vertices->items.push_back(vec(p, loc));
+            put(*s, "vertices", vertices);
+            break;
+        }
         // POV-Ray 3.7 manual §3.4.1.1: either pair of opposite corners, in any order.
         put(*s, "type", word("box", loc));
         put(*s, "corner1", vec(o.a, loc));
@@ -583,6 +605,10 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
             // glint sees a csg as one object: its parts cannot hide from rays on their own.
             if (o.children[i]->visibility != k_seen_by_all)
                 unsupported("no_image, no_reflection or no_shadow inside CSG", o.children[i]->loc);
+            // Nothing of a child shows in a union or merge: leaving it out changes nothing (an
+            // intersection or difference keeps it, and glint reports what it cannot build).
+            const bool joins = o.kind == Object::Kind::group || o.csg == Object::Csg::merge;
+            if (joins && left_out(*o.children[i])) continue;
             auto c = solid(*o.children[i], tex, in, default_texture, with_material);
             // A difference without its first child is nothing at all.
             if (!c && i == 0 && o.kind == Object::Kind::csg && o.csg == Object::Csg::difference)
@@ -729,7 +755,7 @@ ir::NodePtr load_pov_file(const std::string& path, const PovOptions& options, Lo
             std::error_code ec;
             files->push_back(std::filesystem::weakly_canonical(f, ec).string());
         }
-    IrBuilder builder(scene, options);
+    IrBuilder builder(scene, options, log);
     ir::NodePtr doc = builder.run(path);
     if (animated) *animated = scene.uses_clock;
     // Every unsupported feature once, in order of first use, with how often it is used.
