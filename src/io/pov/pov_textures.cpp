@@ -1,6 +1,7 @@
 // Textures: pigment, finish, interior, texture and material blocks (the reference manual's
 // "Textures", "Interior" and "Material" sections), parsed into the structures of pov_value.h. A
 // pattern glint cannot express is recorded with unsupported() and the rest of its block skipped.
+#include "pov_map_order.h"
 #include "pov_reader.h"
 
 #include <map>
@@ -194,6 +195,8 @@ std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments) {
     }
     if (map.empty()) fail(keyword.loc, "empty map (expected 2 to 256 entries)");
     if (map.size() > 256) fail(keyword.loc, "more than 256 map entries");
+    // Entries out of order: what POV-Ray's lookup makes of them (pov_map_order.h).
+    if (!pigments) return color_map_in_order(map);
     return map;
 }
 
