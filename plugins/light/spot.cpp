@@ -75,15 +75,19 @@ const std::vector<ParamSpec> k_params = {
      ParamType::number,
      30.0,
      0.0,
-     90.0,
+     180.0,
      "half-angle of the full-intensity cone, degrees",
      {}},
+    // Beyond 90: POV-Ray 3.7.0.10 uses radius and falloff as given, through their cosines
+    // (lights/laser.pov has falloff 100, and radius 100 with falloff 250; measured on a plane
+    // 1 unit away, tightness 0, radius 30: falloff 100 gives 0.5249 where 90 gives 0.4902, 52°
+    // off the axis; glint's renders of both match within 1e-3); the cone still ends at cosθ ≤ 0.
     {"falloff",
      ParamType::number,
      45.0,
      0.0,
-     90.0,
-     "half-angle where the light reaches 0, degrees",
+     360.0,
+     "half-angle where the light reaches 0, degrees (beyond 90: only the smoothstep widens)",
      {}},
     {"tightness", ParamType::number, 0.0, 0.0, 1e4, "exponent k of the cosθ^k factor", {}},
     {"fade", ParamType::boolean, false, 0, 0, "apply POV-Ray's distance fade", {}},
