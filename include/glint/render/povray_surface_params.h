@@ -63,7 +63,10 @@ inline std::vector<ParamSpec> povray_surface_params(PovraySurfaceOf of) {
         number("filter", 0.0, 0.0, 1.0,
                layer ? "pigment filter f: the layers below show through f·C"
                      : "pigment filter f: transmits f·C"),
-        number("transmit", 0.0, 0.0, 1.0,
+        // Over 1 as given: POV-Ray 3.7.0.10 renders transmit 100 (advanced/bwstripe.pov) as
+        // (1 − t)·C·k_a + t·behind, negative where C·k_a·(t − 1) exceeds it (measured:
+        // docs/povray-compat.md).
+        number("transmit", 0.0, 0.0, 1e6,
                layer ? "pigment transmit t: the layers below show through t"
                      : "pigment transmit t: transmits t unfiltered"),
         colour("ambient", 0.1f, -1e6, 1e6, "finish ambient k_a (× ambient light)"),
