@@ -382,3 +382,37 @@ TEST(PovFileIoErrors, WritingMoreThanTheLimitIsAnError) {
                     "are kept in memory; a runaway #while?)");
     EXPECT_EQ(kind, ErrorKind::scene);
 }
+
+// The slow path of camera/mesh_camera/meshcam_*_demo.pov (meshcam_macros.inc): a #while loop
+// in a macro that #locals vertices, makes triangles and #writes them, with colors.inc's
+// hundreds of identifiers in the global table (each identifier token is looked up in every
+// table), then the written mesh read back. Those scenes run 307 200 iterations (~45 s in glint,
+// 190 s parse in POV-Ray 3.7); this is the same code at 24 x 16. The result, not the time, is
+// asserted: all 768 triangles arrive in one mesh both ways.
+TEST(PovFileIo, MeshCameraLoopWritesAndReadsBackItsMesh) {
+    const fs::path dir = scratch("meshcam");
+    const std::string loop =
+        "#include \"colors.inc\"\n"
+        "#macro Grid(W, H, File)\n"
+        " #fopen F File write\n #write (F, \"mesh {\\n\")\n"
+        " mesh {\n #local r = 0;\n #while (r < H)\n  #local c = 0;\n  #while (c < W)\n"
+        "   #local a = <c, r, 1>; #local b = a + x; #local d = a + y;\n"
+        "   triangle { a, b, d } triangle { b, b + y, d }\n"
+        "   #write (F, \"triangle{<\", str(a.x,0,16), \",\", str(a.y,0,16), \",1>,<\",\n"
+        "          str(b.x,0,16), \",\", str(b.y,0,16), \",1>,<\", str(d.x,0,16), \",\",\n"
+        "          str(d.y,0,16), \",1>}\\n\")\n"
+        "   #write (F, \"triangle{<\", vstr(3, b, \",\", 0, 16), \">,<\",\n"
+        "          vstr(3, b + y, \",\", 0, 16), \">,<\", vstr(3, d, \",\", 0, 16), \">}\\n\")\n"
+        "   #local c = c + 1;\n  #end\n  #local r = r + 1;\n #end\n }\n"
+        " #write (F, \"}\\n\")\n #fclose F\n#end\n";
+    const fs::path made = write(dir, "made.pov", loop + "object { Grid(24, 16, \"m.inc\") }\n");
+    const fs::path back = write(dir, "back.pov",
+                                loop + "#declare M = Grid(24, 16, \"m.inc\")\n"
+                                       "object { #include \"m.inc\" }\n");
+    for (const fs::path& p : {made, back}) {
+        ir::NodePtr doc = load_pov_file(p.string(), {}, nullptr);
+        const ir::Node& shapes = *doc->find("shapes")->value;
+        ASSERT_EQ(shapes.items.size(), 1u) << p;
+        EXPECT_EQ(shapes.items[0]->find("triangles")->value->items.size(), 768u) << p;
+    }
+}
