@@ -6,6 +6,7 @@
 #include "glint/plugin/registry.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
+#include "pigment_probe.h"
 
 #include <gtest/gtest.h>
 
@@ -22,16 +23,7 @@ const std::string k_plugins = GLINT_PLUGIN_DIR;
 
 // The pigment of material "m" made from `pigment` (YAML flow map), its grey value at `at`.
 double grey_at(const PluginRegistry& registry, const std::string& pigment, const Vec3d& at) {
-    const SceneDesc s = validate_scene(
-        *parse_yaml_text("glint: 1\nmaterials: {m: {type: povray, pigment: " + pigment + "}}\n",
-                         "p.yaml"),
-        registry);
-    const auto& desc = std::get<TextureDescPtr>(s.materials.at(1).params.value("pigment"));
-    const TexturePtr t(registry.find(PluginKind::texture, desc->type)
-                           ->make_texture(desc->params, CreateContext{}));
-    TextureContext c;
-    c.position = at;
-    const Color v = t->eval(c);
+    const Color v = test::pigment_at(pigment, at, registry);
     EXPECT_FLOAT_EQ(v[0], v[1]);
     EXPECT_FLOAT_EQ(v[1], v[2]);
     return v[0];

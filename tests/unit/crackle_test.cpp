@@ -6,6 +6,7 @@
 #include "glint/render/cellular.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
+#include "pigment_probe.h"
 
 #include <gtest/gtest.h>
 
@@ -51,20 +52,7 @@ double value(const Vec3d& form, double metric, double offset, bool solid = false
     return cellular_value(k_q, CentredPoints{}, f);
 }
 
-// The grey value of a YAML pigment at `at` through the real plugin.
-double grey_at(const std::string& pigment, const Vec3d& at) {
-    PluginRegistry registry({GLINT_PLUGIN_DIR});
-    const SceneDesc s = validate_scene(
-        *parse_yaml_text("glint: 1\nmaterials: {m: {type: povray, pigment: " + pigment + "}}\n",
-                         "p.yaml"),
-        registry);
-    const auto& desc = std::get<TextureDescPtr>(s.materials.at(1).params.value("pigment"));
-    const TexturePtr t(registry.find(PluginKind::texture, desc->type)
-                           ->make_texture(desc->params, CreateContext{}));
-    TextureContext c;
-    c.position = at;
-    return t->eval(c)[0];
-}
+using test::grey_at;
 
 } // namespace
 

@@ -5,6 +5,7 @@
 #include "glint/render/pattern.h"
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
+#include "pigment_probe.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-TexturePtr make(const std::string& pigment, PluginRegistry& registry) {
-    const SceneDesc s = validate_scene(
-        *parse_yaml_text("glint: 1\nmaterials: {m: {type: povray, pigment: " + pigment + "}}\n",
-                         "p.yaml"),
-        registry);
-    const auto& desc = std::get<TextureDescPtr>(s.materials.at(1).params.value("pigment"));
-    return TexturePtr(registry.find(PluginKind::texture, desc->type)
-                          ->make_texture(desc->params, CreateContext{}));
+TexturePtr make(const std::string& pigment, const PluginRegistry& registry) {
+    return test::make_pigment(pigment, registry);
 }
 
 } // namespace
