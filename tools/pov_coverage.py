@@ -107,7 +107,9 @@ def povray_output(path, anim):
 
 def classify(code, err):
     if code is None:
-        return "hang", "no result within the time limit"
+        # Slow, not stuck: the mesh_camera demos parse 307,200 macro iterations (POV-Ray 3.7
+        # itself takes 190 s on meshcam_ortho_demo.pov; glint about 40 s on this machine).
+        return "over 20 s", "no result within the survey's 20 s limit"
     if code == 0:
         return "imports", ""
     features = FEATURE.findall(err)
