@@ -327,6 +327,20 @@ TEST(PovCamera, AngleIsHorizontalAcrossRightAndLookAtKeepsTheLengthsAndHandednes
     expect_vec(vec_of(key(r, "up")), 0, 1, 0);
 }
 
+TEST(PovCamera, AnUpParallelToTheDirectionMirrorsAsInPovRay) {
+    // up <0, 0, 10> is parallel to the default direction z: up × direction = 0. POV-Ray 3.7
+    // renders this camera (looking down, sky z) mirrored, +x on the image's left (measured:
+    // a red sphere at x = 3 on the left, povray +W80 +H80); with up <0, 10, 0> on the right.
+    const ir::NodePtr doc = camera_of("camera { orthographic location <0, 10, 0> right <10, 0, 0> "
+                                      "up <0, 0, 10> sky z look_at <0, 0, 0> }");
+    const ir::Node& c = key(*doc, "camera");
+    expect_vec(vec_of(key(c, "right")), -10, 0, 0);
+    expect_vec(vec_of(key(c, "up")), 0, 0, 10);
+    const ir::NodePtr doc_y = camera_of("camera { orthographic location <0, 10, 0> "
+                                        "right <10, 0, 0> up <0, 10, 0> sky z look_at <0, 0, 0> }");
+    expect_vec(vec_of(key(key(*doc_y, "camera"), "right")), 10, 0, 0);
+}
+
 TEST(PovCamera, TransformsApplyAfterLookAt) {
     const ir::NodePtr doc =
         camera_of("camera { location <0, 0, -5> look_at 0 rotate y * 90 translate x }");

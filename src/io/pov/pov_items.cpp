@@ -1028,7 +1028,10 @@ Camera Reader::camera_block() {
         r.normalize();
         const Vec3d u = d.cross(r);
         c.direction = d * dl;
-        c.right = r * (handed < 0.0 ? -rl : rl);
+        // Left-handed only when up × direction points along right: measured, POV-Ray 3.7 also
+        // mirrors when the product is 0 (an `up` parallel to the default direction, as in
+        // `up <0, 0, 10> sky z` for a camera looking down), not only when it is negative.
+        c.right = r * (handed > 0.0 ? rl : -rl);
         c.up = u * ul;
     }
     if (any_transform) {
