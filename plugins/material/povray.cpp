@@ -120,6 +120,21 @@ struct Reflectivity {
     return r;
 }
 
+// The mirror direction about the perturbed normal n, kept above the raw surface (normal raw,
+// both facing the ray), as POV-Ray 3.7 does (reference §3.3 notes a fix-up; its rule is not in
+// the manual, so it was measured): when d mirrored about n points below the raw surface, it is
+// mirrored back up about the raw surface if it still leaves the perturbed one, and otherwise the
+// ray is mirrored about the raw normal alone. Measured on textures/patterns/gradient.pov at
+// 160×120 against POV-Ray (pixels over 1e-3): no fix-up 20.6 %, always about the raw normal
+// 12.0 %, always mirrored back up 0.77 %, this rule 0.010 % (docs/povray-compat.md).
+inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n, const Vec3d& raw) {
+    const Vec3d r = reflect(d, n);
+    const double below = r.dot(raw);
+    if (below >= 0.0) return r;
+    if (r.dot(n) < 0.0) return reflect(d, raw);
+    return r - raw * (2.0 * below);
+}
+
 // Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
 // (neither scaled by N·L or α) (§3.1), for pigment colour c and shading normal nd.
 [[gnu::always_inline]] inline Color local_terms(const Finish& pf, const Color& c, const Vec3d& d,
@@ -288,17 +303,19 @@ class PovrayMaterial final : public Material {
                            true, -1});
             } else {
                 // Total internal reflection: the mirror ray at 100 %, not filtered by F_t, in
-                // place of the reflection that follows.
+                // place of the reflection that follows (kept above the raw surface by the same
+                // rule as reflection; not measured separately).
                 const int at = static_cast<int>(lobes.size());
-                lobes.add({reflect(d, nd), fade, importance, 1.0f, Lobe::Kind::transmission, false,
-                           true, static_cast<std::int8_t>(at + 1)});
+                lobes.add({povray_reflect(d, nd, to_double(hit.point.normal)), fade, importance,
+                           1.0f, Lobe::Kind::transmission, false, true,
+                           static_cast<std::int8_t>(at + 1)});
             }
         }
         if (r.rho.max_band() > 0.0f) {
             const float power =
                 pf.reflection_exponent != 1.0f ? 1.0f / pf.reflection_exponent : 1.0f;
-            lobes.add(
-                {reflect(d, nd), r.rho, r.weight, power, Lobe::Kind::reflection, false, true, -1});
+            lobes.add({povray_reflect(d, nd, to_double(hit.point.normal)), r.rho, r.weight, power,
+                       Lobe::Kind::reflection, false, true, -1});
         }
         return result;
     }

@@ -329,10 +329,16 @@ Vec3d PatternTexture::perturb(const TextureContext& context, const Vec3d& n) con
 
 Vec3d PatternTexture::perturb_pattern(const Vec3d& q, const Vec3d& n) const {
     // The corners of a regular tetrahedron (unit vectors): Σ d_i d_iᵀ = (4/3)·I, so for a
-    // linear v, Σ v(q + δ·d_i)·d_i = (4/3)·δ·∇v.
-    constexpr double s = 0.57735026918962576; // 1/√3
+    // linear v, Σ v(q + δ·d_i)·d_i = (4/3)·δ·∇v. Its orientation is POV-Ray 3.7's, measured
+    // (docs/povray-compat.md "Pigment patterns as normals"): one corner on +y, one in the xy
+    // plane at +x. Any orientation is exact for a linear v; only this one also reproduces
+    // POV-Ray's normal where v curves or jumps (a sine wave, a ramp's wrap).
+    constexpr double a = 0.94280904158206337; // 2√2/3
+    constexpr double b = 0.47140452079103169; // √2/3
+    constexpr double e = 0.81649658092772603; // √6/3
+    constexpr double t = 1.0 / 3.0;
     static constexpr std::array<std::array<double, 3>, 4> k_corners = {
-        {{s, s, s}, {s, -s, -s}, {-s, s, -s}, {-s, -s, s}}};
+        {{a, -t, 0}, {-b, -t, e}, {-b, -t, -e}, {0, 1, 0}}};
     const double delta = m_normal.accuracy;
     Vec3d g(0, 0, 0);
     for (const auto& c : k_corners) {
