@@ -33,7 +33,13 @@ const std::vector<ParamSpec> k_params = {
      "direction the light travels in (need not be unit length, must not be zero)",
      {},
      true},
-    {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
+    {"intensity",
+     ParamType::color,
+     Color(1.0f),
+     -1e18,
+     1e18,
+     "linear RGB intensity I_j; a negative band takes light away (POV-Ray's negative lights)",
+     {}},
 };
 
 std::unique_ptr<Light> make(const ParamValues& p, const CreateContext&) {

@@ -57,7 +57,13 @@ class PointLight final : public Light {
 
 const std::vector<ParamSpec> k_params = {
     {"position", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "world position", {}},
-    {"intensity", ParamType::color, Color(1.0f), 0.0, 1e18, "linear RGB intensity I_j", {}},
+    {"intensity",
+     ParamType::color,
+     Color(1.0f),
+     -1e18,
+     1e18,
+     "linear RGB intensity I_j; a negative band takes light away (POV-Ray's negative lights)",
+     {}},
     {"falloff",
      ParamType::string,
      std::string("none"),

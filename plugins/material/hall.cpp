@@ -76,7 +76,7 @@ class HallMaterial final : public Material {
         if (terms.ambient) result += diffuse * lights.ambient(); // k_dr·F_dr·I_a
         for (std::size_t j = 0; j < lights.count(); ++j) {
             const LightSample& ls = lights.sample(j);
-            if (ls.intensity.max_band() <= 0.0f) continue;
+            if (ls.intensity.is_black()) continue;
             const float cos_l = n.dot(ls.direction);
             const bool front = cos_l > 0.0f;
             const bool wants_front = front && (terms.diffuse || terms.highlights);
@@ -88,7 +88,7 @@ class HallMaterial final : public Material {
             // on the far side.
             const Color light_in =
                 lights.arriving(j, front ? LightQuery::Side::front : LightQuery::Side::back);
-            if (light_in.max_band() <= 0.0f) continue;
+            if (light_in.is_black()) continue;
             if (front) {
                 if (terms.diffuse) result += light_in * diffuse * cos_l;
                 if (terms.highlights && !ls.shadowless && specular.max_band() > 0.0f) {

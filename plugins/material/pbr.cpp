@@ -209,10 +209,10 @@ class PbrMaterial final : public Material {
             const LightSample& ls = lights.sample(j);
             const Vec3d l = to_double(ls.direction);
             const double n_l = n.dot(l);
-            if (n_l <= 0.0 || ls.intensity.max_band() <= 0.0f) continue;
+            if (n_l <= 0.0 || ls.intensity.is_black()) continue;
             if (!terms.diffuse && !terms.highlights) continue;
             const Color light_in = lights.arriving(j, LightQuery::Side::front);
-            if (light_in.max_band() <= 0.0f) continue;
+            if (light_in.is_black()) continue;
             const Vec3d h = (l + v).normalized();
             const double n_h = std::max(n.dot(h), 0.0);
             const double v_h = v.dot(h);

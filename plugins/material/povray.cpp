@@ -149,9 +149,9 @@ inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n, const Vec3d& raw) {
     for (std::size_t j = 0; j < lights.count(); ++j) {
         const LightSample& ls = lights.sample(j);
         const float cos_l = n.dot(ls.direction);
-        if (cos_l < 1e-10f || ls.intensity.max_band() <= 0.0f) continue; // back-facing light
+        if (cos_l < 1e-10f || ls.intensity.is_black()) continue; // back-facing light
         const Color light_in = lights.arriving(j, LightQuery::Side::front);
-        if (light_in.max_band() <= 0.0f) continue;
+        if (light_in.is_black()) continue;
         if (terms.diffuse && pf.diffuse > 0.0f)
             // Brilliance 1 (the default) skips the pow: pow(x, 1) is x exactly.
             result += light_in * c *

@@ -155,3 +155,32 @@ TEST(Lights, ShadowlessLightsAreNeverShadowedAndAddNoHighlights) {
     EXPECT_NEAR(shiny(light + ", shadowless: true}\n"), 0.5f * 3.0f, 1e-5f);
     EXPECT_NEAR(shiny(light + "}\n"), 0.5f * 3.0f + 3.0f, 1e-4f); // + phong·cos^10·I
 }
+
+// POV-Ray's negative lights (crater_dat.pov's `color -0.9` spotlight cuts out a crater): a
+// negative intensity takes light away in every term, and is shadowed like any light.
+TEST(Lights, NegativeIntensityTakesLightAwayAndIsShadowed) {
+    const std::string blocker = "  - {type: sphere, center: [0.5, 0, 1], radius: 0.3}\n";
+    auto centre = [&](const std::string& lights, const std::string& extra = "") {
+        return test::render_film(plane_scene(lights, extra)).pixel(16, 16);
+    };
+    const std::string bright = "  - {type: point, position: [0, 0, 2], intensity: 3}\n";
+    // Straight above: N·L = 1, so the plane gets I per band; the dark light adds its own I.
+    const Color both =
+        centre(bright + "  - {type: point, position: [0, 0, 2], intensity: [-1, -2, -4]}\n");
+    EXPECT_NEAR(both[0], 2.0f, 1e-6f);
+    EXPECT_NEAR(both[1], 1.0f, 1e-6f);
+    EXPECT_NEAR(both[2], -1.0f, 1e-6f); // below black, as POV-Ray renders it
+    // The dark light at (1, 0, 2) is hidden by the sphere: only the bright one counts.
+    const Color shadowed =
+        centre(bright + "  - {type: point, position: [1, 0, 2], intensity: -1}\n", blocker);
+    EXPECT_NEAR(shadowed[0], 3.0f, 1e-6f);
+    // A POV-Ray material: the dark light's phong highlight is negative too.
+    const std::string scene =
+        "glint: 1\nimage: {resolution: [33, 33]}\n"
+        "camera: {type: orthographic, height: 2, position: [0, 0, 5], look_at: [0, 0, 0]}\n"
+        "materials: {shiny: {type: povray, pigment: 0.5, ambient: 0, diffuse: 1, phong: 1, "
+        "phong_size: 10}}\n"
+        "shapes:\n  - {type: plane, normal: [0, 0, 1], material: shiny}\nlights:\n"
+        "  - {type: point, position: [0, 0, 2], intensity: -2}\n";
+    EXPECT_NEAR(test::render_film(scene).pixel(16, 16)[0], -(0.5f * 2.0f + 2.0f), 1e-4f);
+}

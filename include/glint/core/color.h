@@ -36,6 +36,9 @@ struct Color {
     friend bool operator==(const Color& a, const Color& b) = default;
 
     float max_band() const { return std::max(band[0], std::max(band[1], band[2])); }
+    // No light at all: every band exactly zero (a negative band is light taken away, e.g. a
+    // POV-Ray negative light, and still counts).
+    bool is_black() const { return band[0] == 0.0f && band[1] == 0.0f && band[2] == 0.0f; }
     bool is_finite() const {
         return std::isfinite(band[0]) && std::isfinite(band[1]) && std::isfinite(band[2]);
     }
