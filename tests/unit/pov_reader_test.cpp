@@ -392,6 +392,39 @@ TEST(PovRender, SolidsMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovRender, BlockPatternsOfTexturesMatchPovRay) {
+    // checker, hexagon and brick of textures that share their finish (one entry with a
+    // gradient pigment), transformed, on a plane, spheres and a box: tests/data/pov/
+    // texture_lists.pov read as it is by both renderers. Measured: RMSE 8.7e-5, no pixel over
+    // 1e-3 at 160×120.
+    const fs::path dir = scratch("texture-lists");
+    const std::string scene = (k_data / "texture_lists.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+}
+
+TEST(PovUnsupported, BlockPatternsOfTexturesThatDifferInFinishAreNamed) {
+    EXPECT_EQ(errors_of("#version 3.7;\n"
+                        "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } }\n"
+                        "  texture { pigment { rgb 0 } finish { phong 1 } } } }\n")
+                  .at(0),
+              "t.pov:2:25: error: unsupported POV-Ray feature 'texture pattern checker of "
+              "textures that differ in finish or normal, or are layered' (1 use, first here)");
+    EXPECT_EQ(
+        errors_of("#version 3.7;\nsphere { 0, 1 texture { checker pigment { rgb 1 } } }\n").at(0),
+        "t.pov:2:33: error: expected texture { … } as entry 1 of the checker texture, got "
+        "'pigment'");
+}
+
 TEST(PovRender, PolysMatchPovRay) {
     // quadric (ellipsoid, hyperboloid under clipped_by), shapes.inc's Cylinder_Y in an
     // intersection and Paraboloid_Y under clipped_by, the manual's quartic torus (quartic and
@@ -686,8 +719,8 @@ TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
 // renderers and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3).
 // docs/povray-import.md lists the two that import but fail, and why.
 // The CI gate of the SDL reader (issue 12 item 6): sample scenes of Debian's povray-examples,
-// read as they are by both renderers at 160×120 and held to the QA tolerance. These are the 21
-// that import and pass in docs/povray-coverage.md; one ctest each, so they run in parallel.
+// read as they are by both renderers at 160×120 and held to the QA tolerance: scenes that import
+// and pass (docs/povray-coverage.md); one ctest each, so they run in parallel.
 class PovSamples : public testing::TestWithParam<const char*> {};
 
 TEST_P(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
@@ -724,7 +757,13 @@ INSTANTIATE_TEST_SUITE_P(
         "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
         "language/macros/macro3.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
         "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
-        "templates/Basic_Scenes/pure_white_background.pov", "textures/pigments/spiral1a.pov"),
+        "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
+        "templates/Basic_Scenes/Squared_plane_XY_2D.pov",
+        "templates/Basic_Scenes/Squared_plane_XZ_3D_dark.pov",
+        "templates/Basic_Scenes/pure_white_background.pov", "textures/patterns/gradient.pov",
+        "textures/patterns/leopard.pov", "textures/patterns/marble.pov",
+        "textures/patterns/onion.pov", "textures/patterns/radial.pov",
+        "textures/patterns/spiral1.pov", "textures/pigments/spiral1a.pov"),
     [](const testing::TestParamInfo<const char*>& scene) {
         std::string name = scene.param;
         for (char& c : name)

@@ -194,6 +194,10 @@ class Reader {
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
     Texture texture_block(const Texture& base);
+    // `checker`, `hexagon` or `brick` followed by its textures, inside a texture block: read
+    // into `tx` as that pattern over the textures' pigments (pov_texture_list.cpp); false, the
+    // feature reported, when the textures differ in more than their pigments.
+    bool texture_list_pattern(const Token& keyword, Texture& tx);
     Camera camera_block();
     Light light_block();
     void global_settings();

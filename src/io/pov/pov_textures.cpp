@@ -613,6 +613,7 @@ Interior Reader::interior_block(const Interior& base) {
 Texture Reader::texture_block(const Texture& base) {
     expect("{", "after texture");
     Texture tx = base;
+    bool brick_of_textures = false;
     begin_item();
     for (;;) {
         const Token t = next();
@@ -637,9 +638,21 @@ Texture Reader::texture_block(const Texture& base) {
             tx.normal = normal_block(tx.normal.value_or(Pigment{}));
         } else if (w == "uv_mapping") {
             unsupported(t, w);
-        } else if (w == "material_map" || w == "texture_map" || w == "tiles" || w == "checker" ||
-                   w == "hexagon" || w == "brick" || w == "pigment_pattern" ||
-                   k_unsupported_patterns.count(w) || k_patterns.count(w)) {
+        } else if (w == "checker" || w == "hexagon" || w == "brick") {
+            if (!texture_list_pattern(t, tx)) {
+                skip_rest(t);
+                break;
+            }
+            brick_of_textures = w == "brick";
+        } else if (brick_of_textures && (w == "brick_size" || w == "mortar")) {
+            // A brick of textures takes brick's own modifiers (§3.4.7.1.4).
+            if (w == "brick_size")
+                tx.pigment.brick_size = vec3();
+            else
+                tx.pigment.mortar = number();
+        } else if (w == "material_map" || w == "texture_map" || w == "tiles" ||
+                   w == "pigment_pattern" || k_unsupported_patterns.count(w) ||
+                   k_patterns.count(w)) {
             unsupported(t, "texture pattern " + w);
             skip_rest(t);
             break;
