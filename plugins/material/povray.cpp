@@ -291,7 +291,11 @@ class PovrayMaterial final : public Material {
         if (tau > hit.cutoff) {
             // Fade applies to what is refracted out of the object the ray was inside.
             const Color fade = hit.crossing.entering ? Color(1.0f) : fade_of_arriving(hit);
-            const float importance = std::max({ft[0], ft[1], ft[2]});
+            // The magnitude: a negative transmit (f·C + t < 0) still sends the ray, and what it
+            // brings back is subtracted (transmitfx.pov's inverting disc, rgb 0.5 transmit -1:
+            // 1 − behind).
+            const float importance =
+                std::max({std::fabs(ft[0]), std::fabs(ft[1]), std::fabs(ft[2])});
             const double eta = 1.0 / hit.crossing.relative_ior; // Heckbert's η = n_i / n_t
             if (std::fabs(eta - 1.0) < 1e-10) {
                 // ior 1: the ray continues straight on and does not use up depth (§4.2).

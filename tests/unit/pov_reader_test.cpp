@@ -341,6 +341,48 @@ TEST(PovCamera, AnUpParallelToTheDirectionMirrorsAsInPovRay) {
     expect_vec(vec_of(key(key(*doc_y, "camera"), "right")), 10, 0, 0);
 }
 
+TEST(PovCamera, LookingAlongTheSkyKeepsTheDirectionOfRight) {
+    // Straight down from 6*y (sky y): POV-Ray 3.7 keeps right's direction, up = direction ×
+    // right (measured: +x on the right of the image, +z at its top).
+    const ir::NodePtr doc = camera_of("camera { location 6*y look_at 0 }");
+    const ir::Node& c = key(*doc, "camera");
+    expect_vec(vec_of(key(c, "direction")), 0, -1, 0);
+    expect_vec(vec_of(key(c, "right")), 1.33, 0, 0);
+    expect_vec(vec_of(key(c, "up")), 0, 0, 1);
+    // right -x mirrors as usual: +x still on the right, +z at the bottom.
+    const ir::NodePtr mirrored = camera_of("camera { location 6*y right -x*4/3 look_at 0 }");
+    const ir::Node& m = key(*mirrored, "camera");
+    expect_vec(vec_of(key(m, "right")), 4.0 / 3.0, 0, 0);
+    expect_vec(vec_of(key(m, "up")), 0, 0, -1);
+}
+
+TEST(PovCamera, OrthographicWithoutRightOrUpShowsThePerspectiveImageArea) {
+    // The second mode (§3.4.2.2.2): right and up grow by the look_at distance over
+    // |direction| (measured against POV-Ray 3.7 with markers; every case in
+    // docs/povray-compat.md matched with no pixel over 1e-3).
+    auto view = [](const std::string& camera) {
+        const ir::NodePtr doc = camera_of("camera { orthographic " + camera + " }");
+        const ir::Node& c = key(*doc, "camera");
+        return std::pair{vec_of(key(c, "right")), vec_of(key(c, "up"))};
+    };
+    auto [r, u] = view("location -6*z look_at 0");
+    expect_vec(r, 1.33 * 6, 0, 0);
+    expect_vec(u, 0, 6, 0);
+    expect_vec(view("location -6*z direction 2*z look_at 0").first, 1.33 * 3, 0, 0);
+    // angle 60: 2·6·tan 30° wide.
+    expect_vec(view("location -6*z angle 60 look_at 0").first, 12 * std::tan(radians(30.0)), 0, 0);
+    // No look_at written: the distance is to POV-Ray's default look_at <0, 0, 1>.
+    expect_vec(view("location -6*z").first, 1.33 * 7, 0, 0);
+    // right or up written: the first mode, their lengths are the view.
+    expect_vec(view("location -6*z right 8*x look_at 0").first, 8, 0, 0);
+    expect_vec(view("location -6*z up 6*y look_at 0").first, 1.33, 0, 0);
+    // Sized once: a declared orthographic camera used again keeps its view.
+    const ir::NodePtr declared =
+        camera_of("#declare C = camera { orthographic location -6*z look_at 0 }\ncamera { C }");
+    const ir::Node& again = key(*declared, "camera");
+    expect_vec(vec_of(key(again, "right")), 1.33 * 6, 0, 0);
+}
+
 TEST(PovCamera, TransformsApplyAfterLookAt) {
     const ir::NodePtr doc =
         camera_of("camera { location <0, 0, -5> look_at 0 rotate y * 90 translate x }");

@@ -65,8 +65,9 @@ inline std::vector<ParamSpec> povray_surface_params(PovraySurfaceOf of) {
                      : "pigment filter f: transmits f·C"),
         // Over 1 as given: POV-Ray 3.7.0.10 renders transmit 100 (advanced/bwstripe.pov) as
         // (1 − t)·C·k_a + t·behind, negative where C·k_a·(t − 1) exceeds it (measured:
-        // docs/povray-compat.md).
-        number("transmit", 0.0, 0.0, 1e6,
+        // docs/povray-compat.md); below 0 by the same formula (textures/pigments/transmitfx.pov
+        // uses transmit -1 for a disc that subtracts what lies behind it).
+        number("transmit", 0.0, -1e6, 1e6,
                layer ? "pigment transmit t: the layers below show through t"
                      : "pigment transmit t: transmits t unfiltered"),
         colour("ambient", 0.1f, -1e6, 1e6, "finish ambient k_a (× ambient light)"),

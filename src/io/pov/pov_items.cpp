@@ -996,18 +996,15 @@ Camera Reader::camera_block() {
     if (right) c.right = *right;
     if (direction) c.direction = *direction;
     if (angle && !other_type) {
-        if (c.orthographic) {
-            unsupported(Token{TokenKind::identifier, "angle", 0, c.loc}, "orthographic angle");
-        } else {
-            if (!(*angle > 0.0 && *angle < 180.0))
-                fail(c.loc,
-                     "camera angle must lie in (0, 180) degrees, got " + std::to_string(*angle));
-            const double d = c.direction.length();
-            if (d == 0.0) fail(c.loc, "camera direction is zero");
-            c.direction =
-                c.direction / d *
-                (c.right.length() / (2.0 * std::tan(*angle * 3.14159265358979323846 / 360.0)));
-        }
+        // Perspective, and the orthographic camera's second mode (below): the direction's
+        // length that gives the horizontal angle across right.
+        if (!(*angle > 0.0 && *angle < 180.0))
+            fail(c.loc, "camera angle must lie in (0, 180) degrees, got " + std::to_string(*angle));
+        const double d = c.direction.length();
+        if (d == 0.0) fail(c.loc, "camera direction is zero");
+        c.direction =
+            c.direction / d *
+            (c.right.length() / (2.0 * std::tan(*angle * 3.14159265358979323846 / 360.0)));
     }
     if (up) c.up = *up;
     if (sky) c.sky = *sky;
@@ -1020,10 +1017,17 @@ Camera Reader::camera_block() {
         const Vec3d d = to.normalized();
         Vec3d r = c.sky.cross(d);
         if (r.length() == 0.0) {
-            // POV-Ray renders this without a word; what basis it then uses is not documented.
-            unsupported(Token{TokenKind::identifier, "look_at", 0, c.loc},
-                        "camera look_at along the sky vector");
-            r = std::abs(d.x) < 0.9 ? Vec3d(1, 0, 0).cross(d) : Vec3d(0, 1, 0).cross(d);
+            // Looking along the sky vector (straight down at a floor, a common way to frame a
+            // texture sample): the manual says nothing, and POV-Ray 3.7 renders it keeping the
+            // direction of `right` (measured: from 6*y looking down with the default camera,
+            // +x is on the right and +z at the top; `right -x*4/3` mirrors as usual; the same
+            // looking along sky z). up then follows as direction × right, as below.
+            r = c.right - d * c.right.dot(d); // its part across the view (not measured)
+            if (r.length() == 0.0) {
+                unsupported(Token{TokenKind::identifier, "look_at", 0, c.loc},
+                            "camera look_at along both the sky and the right vector");
+                r = std::abs(d.x) < 0.9 ? Vec3d(1, 0, 0).cross(d) : Vec3d(0, 1, 0).cross(d);
+            }
         }
         r.normalize();
         const Vec3d u = d.cross(r);
@@ -1033,6 +1037,27 @@ Camera Reader::camera_block() {
         // `up <0, 0, 10> sky z` for a camera looking down), not only when it is negative.
         c.right = r * (handed > 0.0 ? rl : -rl);
         c.up = u * ul;
+    }
+    if (right || up) c.right_or_up_written = true;
+    if (look_at) c.look_at = *look_at;
+    if (c.orthographic && !other_type && (angle || !c.right_or_up_written) && !c.ortho_sized) {
+        // The orthographic camera's second mode (reference manual §3.4.2.2.2): with neither
+        // right nor up written, or with angle, it shows the image area the perspective camera
+        // of the same vectors shows at the look_at point, so right and up grow by the look_at
+        // distance over the direction's length. Measured (80×60 and 800×600, markers at known
+        // positions): from -6*z, look_at 0, the view is 8 wide (1.33·6); direction 2*z halves
+        // it; angle 60 makes it 2·6·tan 30°; with no look_at written the distance is to
+        // POV-Ray's default look_at <0, 0, 1> (7 from -6*z, √53 from <2, 0, -6>), though the
+        // view is not turned towards it. With right or up written (and no angle) their lengths
+        // are the view, as before.
+        const double distance = (c.look_at - c.location).length();
+        const double length = c.direction.length();
+        if (distance == 0.0 || length == 0.0)
+            fail(c.loc, "orthographic camera: its look_at point is its location, so the view "
+                        "has no size");
+        c.right = c.right * (distance / length);
+        c.up = c.up * (distance / length);
+        c.ortho_sized = true;
     }
     if (any_transform) {
         c.location = transform_point(transforms, c.location);

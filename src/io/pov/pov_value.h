@@ -173,6 +173,12 @@ struct Object {
 struct Camera {
     bool orthographic = false;
     Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
+    // For the orthographic camera's second mode (pov_items.cpp, camera_block): the look_at
+    // point (POV-Ray's default <0, 0, 1>, kept even when none is written), whether right or up
+    // was ever written, and whether the view has been sized from them already.
+    Vec3d look_at{0, 0, 1};
+    bool right_or_up_written = false;
+    bool ortho_sized = false;
     Uses uses;
     SourceLoc loc;
 };
