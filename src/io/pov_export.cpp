@@ -1,5 +1,7 @@
 #include "glint/io/pov_export.h"
 
+#include "glint/geometry/glyph.h"
+
 #include "glint/geometry/polynomial.h"
 
 #include "glint/geometry/subdivision.h"
@@ -548,6 +550,33 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
            << pov_string(s.text->string) << " " << num(s.text->thickness) << ", "
            << vec(s.text->offset) << xfm << tex << " }\n";
         break;
+    case ShapeKind::prism: {
+        // Validation put the swap of y and z in front of the prism's transform (the outline is
+        // held as a glyph extruded along its z); POV-Ray's prism is in xz, swept along y, so the
+        // swap comes off again (it is its own inverse). Each contour is written closed, its
+        // first point repeated, as linear_spline needs.
+        const Mat4d swap(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+        const Mat4d own = swap * s.transform;
+        const GlyphOutline& g = *s.solid.glyph;
+        std::vector<std::pair<double, double>> points;
+        bool open_contour = false;
+        double sx = 0.0, sy = 0.0;
+        for (const GlyphSegment& seg : g.segments) {
+            if (!open_contour) {
+                points.emplace_back(seg.x0, seg.y0);
+                sx = seg.x0;
+                sy = seg.y0;
+                open_contour = true;
+            }
+            points.emplace_back(seg.x2, seg.y2);
+            if (seg.x2 == sx && seg.y2 == sy) open_contour = false;
+        }
+        os << indent << "prism { linear_spline linear_sweep " << num(g.z0) << ", " << num(g.z1)
+           << ", " << points.size();
+        for (const auto& [x, z] : points) os << ", <" << num(x) << ", " << num(z) << ">";
+        os << (is_identity(own) ? "" : " " + matrix(own)) << tex << " }\n";
+        break;
+    }
     case ShapeKind::instance:
         if (s.material_given) {
             // The instance's material fills the definition's shapes that name none (as a

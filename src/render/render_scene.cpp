@@ -194,6 +194,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::cone:
     case ShapeKind::disc:
     case ShapeKind::torus:
+    case ShapeKind::prism: // an extruded outline, a glyph solid (validate_solid.cpp)
     case ShapeKind::quadric:
     case ShapeKind::poly: {
         // Any affine transform: the solid carries it and is intersected in its own space.

@@ -1,17 +1,19 @@
 #include "validate_solid.h"
 #include "validate_text.h"
 
+#include "glint/geometry/glyph.h"
 #include "glint/geometry/polynomial.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace glint {
 
 namespace {
 
-const char* const k_solid_types[] = {"box",   "cylinder", "cone",    "disc",
-                                     "torus", "text",     "quadric", "poly"};
+const char* const k_solid_types[] = {"box",  "cylinder", "cone",    "disc", "torus",
+                                     "text", "prism",    "quadric", "poly"};
 
 // A required point within the coordinate limit.
 Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
@@ -155,6 +157,111 @@ void read_polynomial(ObjectReader& r, int order, bool quadric, SolidShape& s) {
     s.poly = std::move(poly);
 }
 
+// prism (docs/scene-format.md "prism"; POV-Ray 3.7 manual §3.4.5.1.11 with linear_spline and
+// linear_sweep): closed contours of [x, z] points in the xz plane, swept along y between the
+// two heights; where an even number of contours overlap there is a hole. It is held as the
+// extruded outline of a text glyph (glint/geometry/glyph.h, straight segments, even-odd fill),
+// whose extrusion runs along its own z: `shape.transform` gains the swap of y and z in front,
+// so the glyph's (x, y, z) is the prism's (x, z, y). The exact intersection, inside test and
+// bounds are the glyph solid's.
+void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
+    auto outline = std::make_shared<GlyphOutline>();
+    outline->even_odd = true;
+    const ir::Node* heights = r.get("heights");
+    if (!heights) {
+        r.error("heights", "missing (expected [y1, y2], two different numbers)");
+    } else if (heights->kind != ir::NodeKind::sequence || heights->items.size() != 2) {
+        r.error("heights", "expected [y1, y2], two different numbers, got " + heights->describe());
+    } else {
+        const auto y0 =
+            read_number(*heights->items[0], r.subject("heights") + "[0]", r.diagnostics());
+        const auto y1 =
+            read_number(*heights->items[1], r.subject("heights") + "[1]", r.diagnostics());
+        if (y0 && y1) {
+            if (*y0 == *y1 || std::fabs(*y0) > max_c || std::fabs(*y1) > max_c)
+                r.error("heights", "expected two different heights within +-" +
+                                       format_number(max_c) + ", got " + format_number(*y0) +
+                                       " and " + format_number(*y1));
+            outline->z0 = std::min(*y0, *y1);
+            outline->z1 = std::max(*y0, *y1);
+        }
+    }
+    const ir::Node* contours = r.get("contours");
+    if (!contours || contours->kind != ir::NodeKind::sequence || contours->items.empty()) {
+        r.error("contours", std::string(contours ? "expected" : "missing (expected") +
+                                " a list of contours, each a list of at least 3 [x, z] points" +
+                                (contours ? ", got " + contours->describe() : ")"));
+    } else {
+        bool first = true;
+        for (std::size_t c = 0; c < contours->items.size(); ++c) {
+            const ir::Node& contour = *contours->items[c];
+            const std::string subject = r.subject("contours") + "[" + std::to_string(c) + "]";
+            if (contour.kind != ir::NodeKind::sequence || contour.items.size() < 3) {
+                r.diagnostics().error(contour.loc, subject +
+                                                       ": expected a list of at least 3 "
+                                                       "[x, z] points, got " +
+                                                       contour.describe());
+                continue;
+            }
+            std::vector<std::array<double, 2>> points;
+            bool points_ok = true;
+            for (std::size_t i = 0; i < contour.items.size(); ++i) {
+                const ir::Node& p = *contour.items[i];
+                const std::string at = subject + "[" + std::to_string(i) + "]";
+                std::optional<double> x, z;
+                if (p.kind == ir::NodeKind::sequence && p.items.size() == 2) {
+                    x = read_number(*p.items[0], at + "[0]", r.diagnostics());
+                    z = read_number(*p.items[1], at + "[1]", r.diagnostics());
+                } else {
+                    r.diagnostics().error(p.loc,
+                                          at + ": expected an [x, z] point, got " + p.describe());
+                }
+                if (!x || !z || std::fabs(*x) > max_c || std::fabs(*z) > max_c) {
+                    points_ok = false;
+                    if (!x || !z) continue;
+                    r.diagnostics().error(p.loc, at +
+                                                     ": out of range (expected coordinates "
+                                                     "within +-" +
+                                                     format_number(max_c) + ")");
+                    continue;
+                }
+                points.push_back({*x, *z});
+            }
+            if (!points_ok) continue;
+            // Twice the signed area (the shoelace formula): 0 when every point is on one line.
+            double area = 0.0;
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const auto& a = points[i];
+                const auto& b = points[(i + 1) % points.size()];
+                area += a[0] * b[1] - a[1] * b[0];
+            }
+            if (area == 0.0) {
+                r.diagnostics().error(contour.loc, subject + ": every point lies on one line "
+                                                             "(expected an outline with area)");
+                continue;
+            }
+            // Closed: the last point joins the first (a repeated first point adds nothing).
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const auto& a = points[i];
+                const auto& b = points[(i + 1) % points.size()];
+                if (a == b) continue;
+                // A straight segment is the quadratic Bézier with its control point midway.
+                outline->segments.push_back(
+                    GlyphSegment{a[0], a[1], 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), b[0], b[1]});
+                for (int k = 0; k < 2; ++k) {
+                    outline->lo[k] = first ? a[k] : std::min(outline->lo[k], a[k]);
+                    outline->hi[k] = first ? a[k] : std::max(outline->hi[k], a[k]);
+                }
+                first = false;
+            }
+        }
+    }
+    shape.solid.glyph = std::move(outline);
+    // Row vectors: object (glyph) point · swap = prism point, then the prism's own transform.
+    Mat4d swap(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+    shape.transform = swap * shape.transform;
+}
+
 } // namespace
 
 bool is_solid_type(const std::string& type) {
@@ -208,6 +315,10 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         read_polynomial(r, order, false, s);
         // An order-2 poly is a quadric: the same surface, by the quadratic formula.
         if (order == 2) s.kind = SolidKind::quadric;
+    } else if (type == "prism") {
+        shape.kind = ShapeKind::prism;
+        s.kind = SolidKind::glyph;
+        read_prism(r, max_c, shape);
     } else if (type == "text") {
         shape.kind = ShapeKind::text;
         s.kind = SolidKind::glyph;

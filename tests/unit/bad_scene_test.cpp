@@ -222,6 +222,24 @@ const std::vector<BadCase> k_cases = {
       "numbers for order 3, got 10 numbers)",
       "{file}:11:5: error: shapes[7] key \"coefficients\": missing (expected a list of 10 "
       "numbers)"}},
+    {"prism_bad",
+     ErrorKind::scene,
+     {"{file}:4:28: error: shapes[0] key \"heights\": expected two different heights within "
+      "+-1e+15, got 1 and 1",
+      "{file}:5:47: error: shapes[1] key \"contours\"[0]: expected a list of at least 3 [x, z] "
+      "points, got a list of 2",
+      "{file}:6:28: error: shapes[2] key \"heights\": expected [y1, y2], two different numbers, "
+      "got a list of 1",
+      "{file}:7:5: error: shapes[3] key \"heights\": missing (expected [y1, y2], two different "
+      "numbers)",
+      "{file}:8:56: error: shapes[4] key \"contours\"[0][1]: expected an [x, z] point, got a list "
+      "of 3",
+      "{file}:9:47: error: shapes[5] key \"contours\"[0]: every point lies on one line (expected "
+      "an outline with area)",
+      "{file}:10:56: error: shapes[6] key \"contours\"[0][1]: out of range (expected coordinates "
+      "within +-1e+15)",
+      "{file}:11:5: error: shapes[7] key \"contours\": missing (expected a list of contours, each "
+      "a list of at least 3 [x, z] points)"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "

@@ -467,6 +467,49 @@ TEST(PovUnsupported, BlockPatternsOfTexturesThatDifferInFinishAreNamed) {
         "'pigment'");
 }
 
+TEST(PovRender, PrismsMatchPovRayAndExportBack) {
+    // linear_spline prisms (tests/data/pov/prism.pov): the manual's frame with its hole, an
+    // automatically closed concave outline under rotate and non-uniform scale, one subtracted
+    // from a box, a reflective one. Measured: RMSE 9.0e-5, no pixel over 1e-3 at 160×120; the
+    // scene imported and exported again renders in POV-Ray exactly as the original (RMSE 0).
+    const fs::path dir = scratch("prism");
+    const std::string scene = (k_data / "prism.pov").string();
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
+    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
+                  (dir / "prism.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
+                  (dir / "prism.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
+              0);
+    ASSERT_EQ(run("cd " + dir.string() +
+                  " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
+                  "-GA +FE"),
+              0);
+    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+    EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
+}
+
+TEST(PovUnsupported, PrismsOtherThanLinearAreNamed) {
+    EXPECT_EQ(errors_of("#version 3.7;\nprism { cubic_spline 0, 1, 6, <0,0>, <0,0>, <1,0>, "
+                        "<0,1>, <0,0>, <0,0> }\n")
+                  .at(0),
+              "t.pov:2:9: error: unsupported POV-Ray feature 'prism cubic_spline' (1 use, first "
+              "here)");
+    EXPECT_EQ(errors_of("#version 3.7;\nprism { conic_sweep 0, 1, 4, <0,0>, <1,0>, <0,1>, <0,0> "
+                        "}\n")
+                  .at(0),
+              "t.pov:2:9: error: unsupported POV-Ray feature 'prism conic_sweep' (1 use, first "
+              "here)");
+}
+
 TEST(PovRender, PolysMatchPovRay) {
     // quadric (ellipsoid, hyperboloid under clipped_by), shapes.inc's Cylinder_Y in an
     // intersection and Paraboloid_Y under clipped_by, the manual's quartic torus (quartic and
@@ -793,13 +836,13 @@ INSTANTIATE_TEST_SUITE_P(
         "animations/ambient/ambient.pov", "animations/quilted/plotqlt.pov",
         "animations/reflection/reflection.pov", "camera/orthographic.pov", "camera/perspective.pov",
         "camera/shear.pov", "incdemo/chars.pov", "incdemo/colors.pov", "incdemo/debug.pov",
-        "incdemo/finish.pov", "incdemo/i_internal.pov", "incdemo/metals/brasses.pov",
-        "incdemo/metals/golds.pov", "incdemo/shapes2.pov", "incdemo/strings.pov",
-        "incdemo/transforms.pov", "interior/fog_f.pov", "interior/fog_ft.pov",
-        "language/arrays/array2.pov", "language/macros/local.pov", "language/macros/macro1.pov",
-        "language/macros/macro2.pov", "language/macros/macro3.pov", "lights/fillite.pov",
-        "lights/parallel_lights.pov", "objects/ttf1.pov",
-        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "incdemo/finish.pov", "incdemo/i_internal.pov", "incdemo/logo.pov",
+        "incdemo/metals/brasses.pov", "incdemo/metals/golds.pov", "incdemo/shapes2.pov",
+        "incdemo/strings.pov", "incdemo/transforms.pov", "interior/fog_f.pov",
+        "interior/fog_ft.pov", "language/arrays/array2.pov", "language/macros/local.pov",
+        "language/macros/macro1.pov", "language/macros/macro2.pov", "language/macros/macro3.pov",
+        "lights/fillite.pov", "lights/parallel_lights.pov", "objects/prism3a.pov",
+        "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/Orthographic_isometric.pov",
         "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
         "templates/Basic_Scenes/Squared_plane_XY_2D.pov",

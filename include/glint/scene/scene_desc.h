@@ -100,6 +100,7 @@ enum class ShapeKind {
     disc,
     torus,
     text,
+    prism,
     quadric,
     poly,
     csg
@@ -145,7 +146,8 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
-    // box, cylinder, cone, disc, torus, quadric, poly: the object-space solid (glint/geometry/solid.h); its
+    // box, cylinder, cone, disc, torus, prism, quadric, poly: the object-space solid
+    // (glint/geometry/solid.h; a prism is an extruded outline, SolidKind::glyph); its
     // to_render/to_object stay identity here, the commit stage composes `transform` into them.
     SolidShape solid;
     // text: shared by every copy of the shape
@@ -170,7 +172,7 @@ void inherit_material(ShapeDesc& shape, std::uint32_t material);
 inline bool is_solid_kind(ShapeKind k) {
     return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
            k == ShapeKind::disc || k == ShapeKind::torus || k == ShapeKind::text ||
-           k == ShapeKind::quadric || k == ShapeKind::poly;
+           k == ShapeKind::prism || k == ShapeKind::quadric || k == ShapeKind::poly;
 }
 
 // A named, reusable group of shapes placed by instances.

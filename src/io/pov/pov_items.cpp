@@ -17,9 +17,9 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",         "height_field",   "isosurface", "julia_fractal", "lathe",
-    "lemon",         "mesh2",        "ovus",           "parametric", "polygon",       "prism",
-    "sor",           "sphere_sweep", "superellipsoid", "light_group"};
+    "bicubic_patch", "blob",  "height_field", "isosurface",     "julia_fractal",
+    "lathe",         "lemon", "mesh2",        "ovus",           "parametric",
+    "polygon",       "sor",   "sphere_sweep", "superellipsoid", "light_group"};
 
 // The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
 const std::set<std::string> k_solid_objects = {
@@ -81,9 +81,9 @@ void Reader::skip_rest(const Token& from) {
 
 bool Reader::is_object_keyword(const Token& t) const {
     static const std::set<std::string> objects = {
-        "sphere",   "plane",           "box",        "mesh",
-        "union",    "intersection",    "merge",      "object",
-        "triangle", "smooth_triangle", "difference", "text"};
+        "sphere",       "plane", "box",    "mesh",     "union",
+        "intersection", "merge", "object", "triangle", "smooth_triangle",
+        "difference",   "text",  "prism"};
     return t.kind == TokenKind::identifier &&
            (objects.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -140,7 +140,8 @@ bool Reader::is_item_keyword(const Token& t) const {
                                                 "rainbow",
                                                 "photons",
                                                 "radiosity",
-                                                "text"};
+                                                "text",
+                                                "prism"};
     return t.kind == TokenKind::identifier &&
            (items.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -429,6 +430,13 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         poly_body(t, *o);
     } else if (k_solid_objects.count(w)) {
         solid_body(w, *o);
+    } else if (w == "prism") {
+        if (!prism_body(*o)) {
+            skip_rest(t);
+            o->kind = Object::Kind::group;
+            o->uses = end_item();
+            return o;
+        }
     } else if (w == "text") {
         const Token kind = peek();
         if (kind.is_word("internal")) {

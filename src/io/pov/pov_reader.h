@@ -175,6 +175,9 @@ class Reader {
     std::shared_ptr<const Object> object(const Token& t);
     void solid_body(const std::string& word, Object& o);
     void poly_body(const Token& keyword, Object& o);
+    // prism { … } after its `{` (pov_prism.cpp); false when it uses a spline or sweep glint
+    // does not have (reported), its body then unread.
+    bool prism_body(Object& o);
     void text_body(const Token& keyword, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);

@@ -542,6 +542,26 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "radius", num(o.number, loc));
         if (o.number2 != 0.0) put(*s, "hole_radius", num(o.number2, loc));
         break;
+    case Object::Kind::prism: {
+        put(*s, "type", word("prism", loc));
+        auto heights = node(ir::NodeKind::sequence, loc);
+        heights->items.push_back(num(o.number, loc));
+        heights->items.push_back(num(o.number2, loc));
+        put(*s, "heights", heights);
+        auto contours = node(ir::NodeKind::sequence, loc);
+        for (const auto& contour : o.contours) {
+            auto points = node(ir::NodeKind::sequence, loc);
+            for (const auto& p : contour) {
+                auto xz = node(ir::NodeKind::sequence, loc);
+                xz->items.push_back(num(p[0], loc));
+                xz->items.push_back(num(p[1], loc));
+                points->items.push_back(xz);
+            }
+            contours->items.push_back(points);
+        }
+        put(*s, "contours", contours);
+        break;
+    }
     case Object::Kind::torus:
         put(*s, "type", word("torus", loc));
         put(*s, "major_radius", num(o.number, loc));

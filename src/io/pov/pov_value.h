@@ -135,7 +135,8 @@ struct Object {
         disc,
         torus,
         text,
-        poly, // quadric, cubic, quartic, poly, polynomial: `number` is the order
+        prism, // linear_spline, linear_sweep: `contours`, heights `number` and `number2`
+        poly,  // quadric, cubic, quartic, poly, polynomial: `number` is the order
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
@@ -158,6 +159,8 @@ struct Object {
     std::string font, text;
     // poly: POV-Ray's poly coefficients, in its order (glint/geometry/polynomial.h)
     std::vector<double> coefficients;
+    // prism: its sub-prisms, each a closed outline of <x, z> points (first point not repeated)
+    std::vector<std::vector<std::array<double, 2>>> contours;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
