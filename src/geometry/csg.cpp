@@ -41,6 +41,7 @@ struct CsgTree::Scratch {
         bool inside_before = false; // membership before the first crossing
     };
     std::vector<Leaf> leaves;
+    std::vector<std::uint8_t> bound_met; // per node with a bound: the ray meets it
     Vec3d o, d;
 };
 
@@ -73,6 +74,7 @@ void CsgTree::finish() {
         for (std::uint32_t k = 0; k < node.count; ++k)
             m_nodes[m_children[node.first + k]].parent = static_cast<std::int32_t>(n);
         if (node.clip >= 0) m_nodes[node.clip].parent = static_cast<std::int32_t>(n);
+        if (node.bound >= 0) m_nodes[node.bound].parent = static_cast<std::int32_t>(n);
     }
     for (CsgLeaf& leaf : m_leaves) {
         const SolidShape& s = leaf.shape;
@@ -90,7 +92,8 @@ void CsgTree::finish() {
         leaf.clip_only = false;
         for (std::int32_t n = static_cast<std::int32_t>(leaf.node); m_nodes[n].parent >= 0;
              n = m_nodes[n].parent)
-            if (m_nodes[m_nodes[n].parent].clip == n) leaf.clip_only = true;
+            if (m_nodes[m_nodes[n].parent].clip == n || m_nodes[m_nodes[n].parent].bound == n)
+                leaf.clip_only = true;
     }
 }
 
@@ -147,7 +150,23 @@ bool CsgTree::combine(std::uint32_t n, std::uint32_t child, bool child_state, co
     }
     if (node.inverse) in = !in;
     if (in && node.clip >= 0) in = member(static_cast<std::uint32_t>(node.clip), s, t, after);
+    if (in && node.bound >= 0) in = s.bound_met[n] != 0;
     return in;
+}
+
+// True when the ray is inside the bound somewhere on (tnear, ∞): just after tnear or just after
+// one of the bound's own crossings beyond it (its membership only changes at those).
+bool CsgTree::bound_met(std::uint32_t bound, const Scratch& s, double tnear) const {
+    if (member(bound, s, tnear, true)) return true;
+    for (std::uint32_t i = 0; i < m_leaves.size(); ++i) {
+        std::int32_t n = static_cast<std::int32_t>(m_leaves[i].node);
+        while (n >= 0 && n != static_cast<std::int32_t>(bound)) n = m_nodes[n].parent;
+        if (n < 0) continue; // not below the bound
+        const CrossingList& c = s.leaves[i].crossings;
+        for (int k = 0; k < c.count; ++k)
+            if (c.at[k].t > tnear && member(bound, s, c.at[k].t, true)) return true;
+    }
+    return false;
 }
 
 std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double tnear, double tfar,
@@ -185,6 +204,11 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
             const double t = l.crossings.at[k].t;
             if (t > tnear && t <= tfar) candidates.push_back({t, i, k});
         }
+    }
+    for (std::uint32_t n = 0; n < m_nodes.size(); ++n) {
+        if (m_nodes[n].bound < 0) continue;
+        s.bound_met.resize(m_nodes.size(), 0);
+        s.bound_met[n] = bound_met(static_cast<std::uint32_t>(m_nodes[n].bound), s, tnear);
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.t < b.t; });
@@ -239,6 +263,7 @@ bool CsgTree::node_inside(std::uint32_t n, const Vec3d& p) const {
     }
     if (node.inverse) in = !in;
     if (in && node.clip >= 0) in = node_inside(static_cast<std::uint32_t>(node.clip), p);
+    if (in && node.bound >= 0) in = node_inside(static_cast<std::uint32_t>(node.bound), p);
     return in;
 }
 
@@ -271,9 +296,13 @@ void CsgTree::node_bounds(std::uint32_t n, Vec3d& lo, Vec3d& hi) const {
             }
         }
     }
-    if (node.clip >= 0) { // the clip restricts an inverse too (it applies after it)
+    // The clip restricts an inverse too (it applies after it). A bound gives its box, as
+    // POV-Ray gives a bounded object its bound's box: a surface outside it is seen only by the
+    // rays that reach the box before a nearer hit (csg.h).
+    for (const std::int32_t c : {node.clip, node.bound}) {
+        if (c < 0) continue;
         Vec3d clo, chi;
-        node_bounds(static_cast<std::uint32_t>(node.clip), clo, chi);
+        node_bounds(static_cast<std::uint32_t>(c), clo, chi);
         for (int i = 0; i < 3; ++i) {
             lo[i] = std::max(lo[i], clo[i]);
             hi[i] = std::min(hi[i], chi[i]);
@@ -290,7 +319,7 @@ void CsgTree::node_bounds(std::uint32_t n, Vec3d& lo, Vec3d& hi) const {
 
 bool CsgTree::as_half_space(std::uint32_t n, bool complement, HalfSpace& out) const {
     const CsgNode& node = m_nodes[n];
-    if (node.clip >= 0) return false;
+    if (node.clip >= 0 || node.bound >= 0) return false;
     const bool flip = complement != node.inverse;
     if (node.op != CsgOp::leaf) {
         // A csg of one child is that child (how the scene readers express an inverse plane).
@@ -328,6 +357,7 @@ void CsgTree::half_spaces_holding(std::uint32_t n, std::vector<HalfSpace>& out) 
         return;
     }
     if (node.clip >= 0) half_spaces_holding(static_cast<std::uint32_t>(node.clip), out);
+    if (node.bound >= 0) half_spaces_holding(static_cast<std::uint32_t>(node.bound), out);
     if (node.inverse || node.op == CsgOp::leaf) return;
     if (node.op == CsgOp::intersection) {
         for (std::uint32_t k = 0; k < node.count; ++k)

@@ -417,6 +417,11 @@ void Exporter::csg(const ShapeDesc& s, std::ostream& os, const std::string& inde
         for (const ShapeDesc& c : s.clipped_by) shape(c, os, indent + "    ", false);
         os << indent << "  }\n";
     }
+    if (!s.bounded_by.empty()) {
+        os << indent << "  bounded_by {\n";
+        for (const ShapeDesc& c : s.bounded_by) shape(c, os, indent + "    ", false);
+        os << indent << "  }\n";
+    }
     if (s.inverse) os << indent << "  inverse\n";
     if (s.visibility != k_seen_by_all)
         os << indent << " " << visibility_modifiers(s.visibility) << "\n";

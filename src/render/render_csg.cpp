@@ -67,9 +67,17 @@ std::uint32_t add_node(CsgTree& tree, const ShapeDesc& shape, const Mat4d& place
             clips.push_back(add_node(tree, c, c.transform * placed));
         clip = clips.size() == 1 ? clips[0] : tree.add_node(CsgOp::intersection, clips);
     }
+    std::optional<std::uint32_t> bound;
+    if (!shape.bounded_by.empty()) {
+        std::vector<std::uint32_t> bounds;
+        for (const ShapeDesc& c : shape.bounded_by)
+            bounds.push_back(add_node(tree, c, c.transform * placed));
+        bound = bounds.size() == 1 ? bounds[0] : tree.add_node(CsgOp::intersection, bounds);
+    }
     const std::uint32_t node = tree.add_node(shape.csg_op, children);
     tree.set_inverse(node, shape.inverse);
     if (clip) tree.set_clip(node, *clip);
+    if (bound) tree.set_bound(node, *bound);
     return node;
 }
 

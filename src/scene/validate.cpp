@@ -855,6 +855,7 @@ void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {
         r.get("operation");
         r.get("children");
         r.get("clipped_by");
+        r.get("bounded_by");
         r.get("inverse");
         return;
     }
@@ -877,6 +878,12 @@ void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {
     if (!r.has("children")) r.error("children", "missing (expected a non-empty list of solids)");
     shape.children = read_solids(r, "children");
     shape.clipped_by = read_solids(r, "clipped_by");
+    if (r.has("bounded_by") && m_csg_depth > 1) {
+        r.error("bounded_by", "only on a top-level csg (expected it on the outermost csg)");
+        r.get("bounded_by");
+    } else {
+        shape.bounded_by = read_solids(r, "bounded_by");
+    }
     --m_csg_depth;
     if (m_csg_depth == 0) inherit_material(shape, shape.material);
 }
@@ -897,6 +904,7 @@ void inherit_material(ShapeDesc& shape, std::uint32_t material) {
     if (!shape.material_given) shape.material = material;
     for (ShapeDesc& c : shape.children) inherit_material(c, shape.material);
     for (ShapeDesc& c : shape.clipped_by) inherit_material(c, shape.material);
+    for (ShapeDesc& c : shape.bounded_by) inherit_material(c, shape.material);
 }
 
 } // namespace glint

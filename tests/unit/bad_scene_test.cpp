@@ -91,7 +91,9 @@ const std::vector<BadCase> k_cases = {
       "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
       "or false, got \"1\")",
       "{file}:10:49: error: shapes[0] children[3] key \"children\": not a list of solids "
-      "(expected a non-empty list of shapes such as {type: sphere}, got a list of 0)"}},
+      "(expected a non-empty list of shapes such as {type: sphere}, got a list of 0)",
+      "{file}:11:79: error: shapes[0] children[4] key \"bounded_by\": only on a top-level csg "
+      "(expected it on the outermost csg)"}},
     {"text_no_font",
      ErrorKind::missing_file,
      {"{file}:3:24: error: shapes[0] key \"font\": font \"no_such_font.ttf\" not found (looked "

@@ -225,6 +225,42 @@ TEST(Csg, ClippedByKeepsThePartInsideAndAddsNoSurface) {
     expect_vec(top->normal, Vec3d(0, 1, 0));
 }
 
+TEST(Csg, BoundedByGatesRaysButDoesNotCutTheSurface) {
+    // A sphere of radius 2 bounded by a sphere of radius 1 at the same centre (POV-Ray's
+    // bounded_by, csg.h): a ray that meets the bound sees the whole sphere, whose surface lies
+    // outside the bound; one that misses the bound sees nothing, though it crosses the sphere.
+    CsgTree t;
+    const auto s = t.add_leaf(sphere({0, 0, 0}, 2), 1);
+    const auto g = t.add_node(CsgOp::group, {s});
+    const auto b = t.add_leaf(sphere({0, 0, 0}, 1), 2);
+    t.set_bound(g, b);
+    t.add_node(CsgOp::group, {g});
+    t.finish();
+    // Along z through the centre: the big sphere at z = -2 (t = 3), outside the bound.
+    auto h = t.intersect(Vec3d(0, 0, -5), Vec3d(0, 0, 1), 0.0, INFINITY);
+    ASSERT_TRUE(h);
+    EXPECT_NEAR(h->t, 3.0, 1e-12);
+    EXPECT_EQ(h->leaf, 0u);
+    expect_vec(h->normal, Vec3d(0, 0, -1));
+    // At height 1.5 the line misses the bound (radius 1) but crosses the sphere (radius 2).
+    EXPECT_FALSE(t.intersect(Vec3d(0, 1.5, -5), Vec3d(0, 0, 1), 0.0, INFINITY));
+    // A ray that starts inside the bound sees the sphere: it leaves it at z = 2 (t = 2).
+    auto from_inside = t.intersect(Vec3d(0, 0, 0), Vec3d(0, 0, 1), 0.0, INFINITY);
+    ASSERT_TRUE(from_inside);
+    EXPECT_NEAR(from_inside->t, 2.0, 1e-12);
+    // One that has passed the bound (only behind it, t < tnear) sees nothing, though the
+    // sphere is still ahead of it: the bound is met only ahead of the ray.
+    EXPECT_FALSE(t.intersect(Vec3d(0, 0, 1.5), Vec3d(0, 0, 1), 0.0, INFINITY));
+    // As a point query the bound clips.
+    EXPECT_TRUE(t.inside(Vec3d(0, 0, 0.5)));
+    EXPECT_FALSE(t.inside(Vec3d(0, 0, 1.5)));
+    // The box is the bound's.
+    Vec3d lo, hi;
+    t.bounds(lo, hi);
+    EXPECT_NEAR(hi.x, 1.0, 1e-6);
+    EXPECT_NEAR(lo.y, -1.0, 1e-6);
+}
+
 TEST(Csg, CoincidentFacesOfADifferenceLeaveAHoleNotAFilm) {
     // A cube minus a block whose front face lies exactly on the cube's (z = -1): a pocket.
     CsgTree t;

@@ -447,6 +447,30 @@ TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
               "first here)");
 }
 
+TEST(PovImport, BoundedByOnAPolyIsPovRaysBoundOnTopAndAClipBelowACsg) {
+    // A top-level quartic keeps POV-Ray's rule (a csg with bounded_by); the same quartic inside
+    // an intersection reads its bound as clipped_by (docs/povray-compat.md).
+    const fs::path dir = scratch("poly-bound");
+    const std::string q = "quartic { <1, 0, 0, 0, 2, 0, 0, 2, 0, -104, 0, 0, 0, 0, 0, 0, 0, 0, "
+                          "0, 0, 1, 0, 0, 2, 0, 56, 0, 0, 0, 0, 1, 0, -104, 0, 784> "
+                          "bounded_by { sphere { 0, 20 } } }\n";
+    const fs::path f = write(
+        dir, "p.pov", "#version 3.7;\n" + q + "intersection { " + q + " sphere { 0, 30 } }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 2u);
+    const ir::Node& top = *shapes.items[0];
+    EXPECT_EQ(key(top, "type").scalar, "csg");
+    EXPECT_EQ(key(*key(top, "children").items.at(0), "type").scalar, "poly");
+    EXPECT_EQ(key(*key(top, "bounded_by").items.at(0), "type").scalar, "sphere");
+    EXPECT_EQ(key(*key(top, "bounded_by").items.at(0), "radius").scalar, "20");
+    EXPECT_EQ(top.find("clipped_by"), nullptr);
+    const ir::Node& child = *key(*shapes.items[1], "children").items.at(0);
+    EXPECT_EQ(key(child, "type").scalar, "csg");
+    EXPECT_EQ(key(*key(child, "clipped_by").items.at(0), "radius").scalar, "20");
+    EXPECT_EQ(child.find("bounded_by"), nullptr);
+}
+
 TEST(PovRender, TextMatchesPovRay) {
     // text in timrom (kerning "AV", counters), cyrvetic (vector offset, non-uniform scale,
     // rotation), crystal lying flat, and a box with a text cut out of it (difference): both
@@ -686,7 +710,7 @@ TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
 // renderers and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3).
 // docs/povray-import.md lists the two that import but fail, and why.
 // The CI gate of the SDL reader (issue 12 item 6): sample scenes of Debian's povray-examples,
-// read as they are by both renderers at 160×120 and held to the QA tolerance. These are the 21
+// read as they are by both renderers at 160×120 and held to the QA tolerance. These are the ones
 // that import and pass in docs/povray-coverage.md; one ctest each, so they run in parallel.
 class PovSamples : public testing::TestWithParam<const char*> {};
 
@@ -723,7 +747,9 @@ INSTANTIATE_TEST_SUITE_P(
         "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
         "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
         "language/macros/macro3.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
-        "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "objects/quartic/hyptorus.pov", "objects/quartic/partorus.pov",
+        "objects/quartic/quarcyl.pov", "objects/ttf1.pov",
+        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/pure_white_background.pov", "textures/pigments/spiral1a.pov"),
     [](const testing::TestParamInfo<const char*>& scene) {
         std::string name = scene.param;

@@ -16,6 +16,10 @@
 //   inverse: the complement (the same boundaries, normals turned);
 //   clipped_by: the node's membership and the clipping solid's both (POV-Ray: parts of the
 //     object outside the clip are removed and the clip adds no surface).
+//   bounded_by (POV-Ray 3.7 manual §3.5.5 "Bounded_By"): a ray that meets the bound anywhere
+//     ahead of it (tnear, ∞), or starts inside it, sees the node whole, even where its surface
+//     lies outside the bound; any other ray sees nothing of it. As a point query and for the
+//     box, the bound acts as a clip. docs/povray-compat.md has the measured scenes.
 // Coincident crossings (two children sharing a face) are applied together: a difference whose
 // subtracted child ends exactly on the first child's face leaves a hole, not a film.
 //
@@ -42,6 +46,7 @@ struct CsgNode {
     bool inverse = false;
     std::uint32_t first = 0, count = 0; // children: CsgTree::children[first, first + count)
     std::int32_t clip = -1;             // node whose solid clips this one, or -1
+    std::int32_t bound = -1;            // node whose solid bounds this one (see above), or -1
     std::int32_t parent = -1;
     std::uint32_t leaf = k_no_leaf; // op == leaf: index into CsgTree::leaves
 };
@@ -51,7 +56,7 @@ struct CsgLeaf {
     std::uint32_t material = 0;
     std::uint32_t node = 0;
     bool closed = true;     // membership from the crossings (see above) or the inside test
-    bool clip_only = false; // inside a clipped_by: its surfaces are never shown
+    bool clip_only = false; // inside a clipped_by or bounded_by: its surfaces are never shown
     bool bounded = true;    // lower/upper hold it (not planes and discs: half-spaces)
     Vec3d lower{0.0}, upper{0.0};
 };
@@ -72,6 +77,9 @@ class CsgTree {
     void set_inverse(std::uint32_t node, bool inverse) { m_nodes[node].inverse = inverse; }
     void set_clip(std::uint32_t node, std::uint32_t clip) {
         m_nodes[node].clip = static_cast<std::int32_t>(clip);
+    }
+    void set_bound(std::uint32_t node, std::uint32_t bound) {
+        m_nodes[node].bound = static_cast<std::int32_t>(bound);
     }
     void finish();
 
@@ -108,6 +116,7 @@ class CsgTree {
     void node_bounds(std::uint32_t node, Vec3d& lower, Vec3d& upper) const;
     bool as_half_space(std::uint32_t node, bool complement, HalfSpace& out) const;
     bool node_inside(std::uint32_t node, const Vec3d& p) const;
+    bool bound_met(std::uint32_t bound, const Scratch& s, double tnear) const;
 
     std::vector<CsgNode> m_nodes;
     std::vector<std::uint32_t> m_children;

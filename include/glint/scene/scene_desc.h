@@ -145,8 +145,9 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
-    // box, cylinder, cone, disc, torus, quadric, poly: the object-space solid (glint/geometry/solid.h); its
-    // to_render/to_object stay identity here, the commit stage composes `transform` into them.
+    // box, cylinder, cone, disc, torus, quadric, poly: the object-space solid
+    // (glint/geometry/solid.h); its to_render/to_object stay identity here, the commit stage
+    // composes `transform` into them.
     SolidShape solid;
     // text: shared by every copy of the shape
     std::shared_ptr<const TextDesc> text;
@@ -159,6 +160,7 @@ struct ShapeDesc {
     bool inverse = false;
     std::vector<ShapeDesc> children;
     std::vector<ShapeDesc> clipped_by;
+    std::vector<ShapeDesc> bounded_by; // POV-Ray's bound on a top-level csg (geometry/csg.h)
     bool material_given = false;
 };
 

@@ -747,6 +747,7 @@ void apply_transform(Object& o, const Mat4d& m) {
         }
     };
     move(o.clip); // a transform after clipped_by moves the clipping objects too
+    move(o.bound);
     if (o.kind != Object::Kind::group && o.kind != Object::Kind::csg) {
         o.transform = o.transform * m;
         return;
@@ -881,9 +882,8 @@ bool Reader::object_modifier(const Token& t, Object& o) {
     } else if (w == "bounded_by" && o.kind == Object::Kind::poly) {
         // POV-Ray tests an object only against rays that meet its manual bound, so the bound of
         // an infinite quadric or poly is where its surface ends (shapes.inc's and shapesq.inc's
-        // shapes rely on it). Read as clipped_by, which is the same wherever the surface a ray
-        // meets lies inside the bound; docs/povray-compat.md has the measured difference where
-        // it does not. `bounded_by { clipped_by }` adds nothing.
+        // shapes rely on it), yet a ray that meets the bound sees the surface whole, outside the
+        // bound too (docs/povray-compat.md, measured). `bounded_by { clipped_by }` adds nothing.
         expect("{", "after bounded_by");
         for (;;) {
             const Token k = next();
@@ -892,7 +892,7 @@ bool Reader::object_modifier(const Token& t, Object& o) {
             if (k.is_word("clipped_by")) continue;
             if (!is_object_keyword(k))
                 fail(k.loc, "expected an object or '}' in bounded_by, got " + k.describe());
-            o.clip.push_back(object(k));
+            o.bound.push_back(object(k));
         }
     } else if (w == "bounded_by") {
         // A bound changes speed only (POV-Ray discards manual bounds it does not need).

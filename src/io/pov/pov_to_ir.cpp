@@ -85,7 +85,7 @@ class IrBuilder {
                      const Texture& default_texture, bool with_material, bool shown_alone = false);
     ir::NodePtr solid(const Object& o, const Texture* inherited,
                       const std::optional<Interior>& interior, const Texture& default_texture,
-                      bool with_material);
+                      bool with_material, bool top = false);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
@@ -460,9 +460,9 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
         if (visibility != k_seen_by_all) put(*n, "visibility", visibility_map(visibility, o.loc));
         shapes.items.push_back(n);
     };
-    if (o.kind == Object::Kind::csg || o.inverse || !o.clip.empty()) {
-        // A csg, or a solid made one by inverse or clipped_by: one shape.
-        if (auto n = solid(o, inherited, interior, default_texture, true)) shown(n);
+    if (o.kind == Object::Kind::csg || o.inverse || !o.clip.empty() || !o.bound.empty()) {
+        // A csg, or a solid made one by inverse, clipped_by or bounded_by: one shape.
+        if (auto n = solid(o, inherited, interior, default_texture, true, true)) shown(n);
         return;
     }
     m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
@@ -616,7 +616,7 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
 // solids are never shown.
 ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
                              const std::optional<Interior>& interior,
-                             const Texture& default_texture, bool with_material) {
+                             const Texture& default_texture, bool with_material, bool top) {
     m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
     const Texture* tex = o.texture ? &*o.texture : inherited;
     const std::optional<Interior> in = o.interior ? o.interior : interior;
@@ -629,7 +629,7 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
     }
     if (o.kind != Object::Kind::group && o.kind != Object::Kind::csg) {
         child = leaf(o, tex, in, default_texture, with_material);
-        if (!o.inverse && o.clip.empty()) return child;
+        if (!o.inverse && o.clip.empty() && o.bound.empty()) return child;
     }
     auto s = node(ir::NodeKind::map, loc);
     put(*s, "type", word("csg", loc));
@@ -661,12 +661,19 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
     if (children->items.empty()) return nullptr;
     put(*s, "children", children);
     if (o.inverse) put(*s, "inverse", word("true", loc));
-    if (!o.clip.empty()) {
-        auto clips = node(ir::NodeKind::sequence, loc);
-        for (const auto& c : o.clip)
-            if (auto n = solid(*c, tex, in, default_texture, false)) clips->items.push_back(n);
-        if (!clips->items.empty()) put(*s, "clipped_by", clips);
-    }
+    // glint keeps POV-Ray's rule for a bound (csg.h) on a top-level object only; below a csg
+    // the bound is read as a clip, which agrees wherever the surface lies inside the bound
+    // (docs/povray-compat.md).
+    auto solids = [&](const std::vector<std::shared_ptr<const Object>>& list, const char* key) {
+        auto seq = node(ir::NodeKind::sequence, loc);
+        for (const auto& c : list)
+            if (auto n = solid(*c, tex, in, default_texture, false)) seq->items.push_back(n);
+        if (!seq->items.empty()) put(*s, key, seq);
+    };
+    std::vector<std::shared_ptr<const Object>> clip = o.clip;
+    if (!top) clip.insert(clip.end(), o.bound.begin(), o.bound.end());
+    solids(clip, "clipped_by");
+    if (top) solids(o.bound, "bounded_by");
     return s;
 }
 

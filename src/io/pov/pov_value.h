@@ -144,6 +144,8 @@ struct Object {
     // (core/visibility.h); a union's apply to all its parts.
     std::uint8_t visibility = k_seen_by_all;
     std::vector<std::shared_ptr<const Object>> clip; // `clipped_by { … }`: what is kept
+    // `bounded_by { … }` of a quadric or poly: which rays see it (docs/povray-compat.md)
+    std::vector<std::shared_ptr<const Object>> bound;
     SourceLoc loc;
     // sphere centre; plane normal; box corners; cylinder and cone base and cap; disc centre and
     // normal
