@@ -253,12 +253,17 @@ class PovrayMaterial final : public Material {
                                    : m_finish;
         const Color c = m_pigment->eval(hit.point.texture);
         const Vec3d& d = hit.direction;
+        // POV-Ray turns the object's own normal (for a smooth triangle the interpolated one)
+        // to face the ray, N·d ≤ 0 (povray-3.7.md §3.0). The integrator turns the shading
+        // normal to the side of the geometric one the ray arrives on, which differs only where
+        // an interpolated normal faces away from the ray (silhouettes of smooth meshes):
+        // measured on objects/chesmsh.pov, docs/povray-compat.md "Smooth triangles".
+        Vec3d raw = to_double(hit.point.normal);
+        if (raw.dot(d) > 0.0) raw = -raw;
         // A normal pattern perturbs the normal that faces the ray for every term below: the
         // lights, the highlights, reflection and refraction (§3.4.6.2); offsets and the medium
         // stack keep the geometric one (the integrator's).
-        const Vec3d nd = m_normal
-                             ? m_normal->perturb(hit.point.texture, to_double(hit.point.normal))
-                             : to_double(hit.point.normal);
+        const Vec3d nd = m_normal ? m_normal->perturb(hit.point.texture, raw) : raw;
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
 
         Color result = local_terms(pf, c, d, nd, lights);
@@ -274,8 +279,7 @@ class PovrayMaterial final : public Material {
                 std::optional<Finish> layer_scratch;
                 const Finish& lf = layer_finish(layer, hit.point.texture, layer_scratch);
                 const Color lc = layer.texture->eval(hit.point.texture);
-                const Vec3d ln =
-                    layer.texture->perturb(hit.point.texture, to_double(hit.point.normal));
+                const Vec3d ln = layer.texture->perturb(hit.point.texture, raw);
                 const Reflectivity lr = reflectivity(lf, lc, std::clamp(-d.dot(ln), 0.0, 1.0),
                                                      hit.crossing.relative_ior);
                 const Color lt = layer_transmittance(lf, lc, lr.rho);
@@ -306,16 +310,16 @@ class PovrayMaterial final : public Material {
                 // place of the reflection that follows (kept above the raw surface by the same
                 // rule as reflection; not measured separately).
                 const int at = static_cast<int>(lobes.size());
-                lobes.add({povray_reflect(d, nd, to_double(hit.point.normal)), fade, importance,
-                           1.0f, Lobe::Kind::transmission, false, true,
+                lobes.add({povray_reflect(d, nd, raw), fade, importance, 1.0f,
+                           Lobe::Kind::transmission, false, true,
                            static_cast<std::int8_t>(at + 1)});
             }
         }
         if (r.rho.max_band() > 0.0f) {
             const float power =
                 pf.reflection_exponent != 1.0f ? 1.0f / pf.reflection_exponent : 1.0f;
-            lobes.add({povray_reflect(d, nd, to_double(hit.point.normal)), r.rho, r.weight, power,
-                       Lobe::Kind::reflection, false, true, -1});
+            lobes.add({povray_reflect(d, nd, raw), r.rho, r.weight, power, Lobe::Kind::reflection,
+                       false, true, -1});
         }
         return result;
     }

@@ -134,6 +134,30 @@ TEST(Normal, APovrayMaterialShadesEveryTermWithThePerturbedNormal) {
     EXPECT_NEAR(out.lobes[0].direction.z, 12.0 / 13.0, 1e-6);
 }
 
+TEST(Normal, APovrayMaterialTurnsAnInterpolatedNormalFacingAwayToFaceTheRay) {
+    // POV-Ray turns the object normal to N·d ≤ 0 (povray-3.7.md §3.0), so an interpolated
+    // normal that faces away from the ray at a smooth mesh's silhouette is mirrored: seen along
+    // d = (0, 0, −1), N = (0.6, 0, −0.8) becomes (−0.6, 0, 0.8). Lit from +z: diffuse N·L = 0.8
+    // (0 unturned); the mirror ray d − 2(d·N)N = (−0.96, 0, 0.28).
+    PluginRegistry registry({k_plugins});
+    const SceneDesc s = validate_scene(
+        *parse_yaml_text("glint: 1\nmaterials: {m: {type: povray, pigment: 1, ambient: 0, "
+                         "diffuse: 1, reflection: 0.5}}\n",
+                         "n.yaml"),
+        registry);
+    const auto material = registry.find(PluginKind::material, "povray")
+                              ->make_material(s.materials.at(1).params, CreateContext{});
+    test::FixedLights lights({test::light_from(Vec3f(0, 0, 1))});
+    ShadingHit hit = test::hit_on_plane(Vec3d(0, 0, 1));
+    hit.point.normal = Vec3f(0.6f, 0.0f, -0.8f);
+    const test::Shaded out = test::shade(*material, hit, lights);
+    EXPECT_NEAR(out.local[0], 0.8, 1e-6);
+    ASSERT_EQ(out.lobes.size(), 1u);
+    EXPECT_NEAR(out.lobes[0].direction.x, -0.96, 1e-6);
+    EXPECT_NEAR(out.lobes[0].direction.y, 0.0, 1e-6);
+    EXPECT_NEAR(out.lobes[0].direction.z, 0.28, 1e-6);
+}
+
 TEST(Normal, BadNormalsAreReportedWithTheirPosition) {
     PluginRegistry registry({k_plugins});
     EXPECT_EQ(

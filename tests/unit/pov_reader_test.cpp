@@ -747,7 +747,7 @@ INSTANTIATE_TEST_SUITE_P(
         "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
         "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
         "language/macros/macro3.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
-        "objects/quartic/hyptorus.pov", "objects/quartic/partorus.pov",
+        "objects/chesmsh.pov", "objects/quartic/hyptorus.pov", "objects/quartic/partorus.pov",
         "objects/quartic/quarcyl.pov", "objects/ttf1.pov",
         "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/pure_white_background.pov", "textures/pigments/spiral1a.pov"),
