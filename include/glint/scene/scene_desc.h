@@ -161,6 +161,7 @@ struct ShapeDesc {
     bool inverse = false;
     std::vector<ShapeDesc> children;
     std::vector<ShapeDesc> clipped_by;
+    std::vector<ShapeDesc> bounded_by; // POV-Ray's bound on a top-level csg (geometry/csg.h)
     bool material_given = false;
 };
 
