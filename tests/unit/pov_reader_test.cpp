@@ -575,6 +575,25 @@ TEST(PovImport, AMacroRedeclaringItsParameterChangesTheCallersObjectWithoutASemi
     EXPECT_EQ(rows.items.at(2)->items.at(3)->scalar, "0");
 }
 
+TEST(PovImport, ALocalOfAParameterHandsTheValueBackToALoneIdentifierOnly) {
+    // language/macros/macro4.pov: POV-Ray 3.7 prints Inc(Value)=6 after Inc(Value+0)=5 and
+    // Inc(+Value)=5; a #local of the parameter reaches the caller's identifier as #declare does.
+    const fs::path dir = scratch("macro-local");
+    const fs::path f = write(dir, "m.pov",
+                             "#version 3.7;\n"
+                             "#macro Inc(V) #local V = V + 1; #end\n"
+                             "#declare Value = 5;\n"
+                             "Inc(Value + 0) Inc(+Value)\n"
+                             "sphere { 0, Value }\n"
+                             "Inc(Value)\n"
+                             "sphere { 0, Value }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& shapes = key(*doc, "shapes");
+    ASSERT_EQ(shapes.items.size(), 2u);
+    EXPECT_EQ(key(*shapes.items[0], "radius").scalar, "5");
+    EXPECT_EQ(key(*shapes.items[1], "radius").scalar, "6");
+}
+
 TEST(PovImport, NoShadowNoImageAndNoReflectionBecomeVisibility) {
     const fs::path dir = scratch("visibility-ir");
     const fs::path f = write(dir, "v.pov",
@@ -755,7 +774,9 @@ INSTANTIATE_TEST_SUITE_P(
         "incdemo/shapes2.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
         "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
         "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
-        "language/macros/macro3.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
+        "language/macros/macro3.pov",
+        "language/macros/macro4.pov",
+        "lights/fillite.pov", "lights/parallel_lights.pov",
         "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/pure_white_background.pov", "textures/pigments/spiral1a.pov"),
     [](const testing::TestParamInfo<const char*>& scene) {

@@ -168,7 +168,9 @@ Reader::Symbol* Reader::find(const std::string& name) {
 }
 
 // #local: the current level; #declare: the most local existing one, else the global table.
-// A #declare of a macro parameter that refers to the caller's identifier changes that too.
+// A #declare or #local of a macro parameter that refers to the caller's identifier changes that
+// too (language/macros/macro4.pov: `#macro Inc(V) #local V=V+1; #end`, `Inc(Value)` turns
+// Value 5 into 6 in POV-Ray 3.7, as its comment says; `Inc(Value+0)` and `Inc(+Value)` do not).
 Reader::Targets Reader::targets(const std::string& name, bool local) {
     std::size_t level = local ? m_tables.size() - 1 : 0;
     if (!local)
@@ -178,7 +180,6 @@ Reader::Targets Reader::targets(const std::string& name, bool local) {
                 break;
             }
     Targets out{{level, name}};
-    if (local) return out;
     for (std::size_t guard = 0; guard < m_tables.size(); ++guard) {
         const auto& [k, n] = out.back();
         auto it = m_tables[k].find(n);
@@ -719,7 +720,7 @@ void Reader::invoke_macro(const Token& name, std::shared_ptr<const Macro> macro)
             continue;
         }
         // A bare identifier (the next raw tokens are NAME and ',' or ')'): remember where it
-        // lives, so a #declare of the parameter hands the value back.
+        // lives, so a #declare or #local of the parameter hands the value back.
         // The tokens peeked at are pushed back (the next one last); the rest are the frame's.
         std::optional<std::pair<std::size_t, std::string>> alias;
         const auto ahead = [&](std::size_t n) -> const Token* {
