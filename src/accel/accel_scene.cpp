@@ -316,7 +316,8 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         const double precise =
             rh.hit.geomID == k_sphere_geom
                 ? intersect_sphere(o, d, set->spheres[rh.hit.primID].center,
-                                   set->spheres[rh.hit.primID].radius, 0.0, INFINITY, self)
+                                   set->spheres[rh.hit.primID].radius, 0.0, INFINITY, self,
+                                   set->spheres[rh.hit.primID].graze_tolerance)
                 : intersect_plane(o, d, set->planes[rh.hit.primID].point,
                                   set->planes[rh.hit.primID].normal, 0.0, INFINITY, self);
         // The float ray starts at the offset origin, so its distance differs from the double

@@ -20,7 +20,8 @@ struct SphereShape {
     using Record = SphereRecord;
     static double intersect(const Record& s, const Vec3d& o, const Vec3d& d, double tnear,
                             double tfar, bool from_surface) {
-        return intersect_sphere(o, d, s.center, s.radius, tnear, tfar, from_surface);
+        return intersect_sphere(o, d, s.center, s.radius, tnear, tfar, from_surface,
+                                s.graze_tolerance);
     }
     static float intersect_float(const Record& s, const Vec3f& o, const Vec3f& d, float tnear,
                                  float tfar, bool from_surface) {

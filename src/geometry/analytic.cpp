@@ -15,7 +15,7 @@ template <typename T> T accept(T t, T tnear, T tfar) {
 // `quality.precision: float` knob, whose error docs/speed-accuracy.md measures against double.
 template <typename T>
 T sphere(const Imath::Vec3<T>& o, const Imath::Vec3<T>& d, const Imath::Vec3<T>& c, T r, T tnear,
-         T tfar, bool from_surface) {
+         T tfar, bool from_surface, T graze_tolerance = T(0)) {
     constexpr T miss = std::numeric_limits<T>::infinity();
     const Imath::Vec3<T> f = o - c;
     const T a = d.dot(d);
@@ -27,7 +27,7 @@ T sphere(const Imath::Vec3<T>& o, const Imath::Vec3<T>& d, const Imath::Vec3<T>&
     const Imath::Vec3<T> perpendicular = f - d * (b_half / a);
     const T l = perpendicular.length();
     const T disc = (r - l) * (r + l); // Δ′ / a, see RTG ch. 7 eq. 7
-    if (disc < T(0)) return miss;
+    if (disc < T(0) || (graze_tolerance > T(0) && disc <= graze_tolerance)) return miss;
     const T flen = f.length();
     const T cc = (flen - r) * (flen + r);
     const T sqrt_delta = std::sqrt(a * disc);
@@ -53,8 +53,8 @@ T plane(const Imath::Vec3<T>& o, const Imath::Vec3<T>& d, const Imath::Vec3<T>& 
 } // namespace
 
 double intersect_sphere(const Vec3d& o, const Vec3d& d, const Vec3d& c, double r, double tnear,
-                        double tfar, bool from_surface) {
-    return sphere(o, d, c, r, tnear, tfar, from_surface);
+                        double tfar, bool from_surface, double graze_tolerance) {
+    return sphere(o, d, c, r, tnear, tfar, from_surface, graze_tolerance);
 }
 
 double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n, double tnear,

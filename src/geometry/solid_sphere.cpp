@@ -18,7 +18,7 @@ void sphere_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Cross
     const Vec3d perpendicular = f - d * (b_half / a);
     const double l = perpendicular.length();
     const double disc = (s.r0 - l) * (s.r0 + l);
-    if (disc < 0.0) return;
+    if (disc < 0.0 || (s.r1 > 0.0 && disc <= s.r1)) return; // r1: graze tolerance (solid.h)
     const double flen = f.length();
     const double c = (flen - s.r0) * (flen + s.r0);
     // q = 0: the line through the centre with the origin on it (a = 0 is handled above).

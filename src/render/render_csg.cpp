@@ -9,6 +9,7 @@ std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_t
         s.kind = SolidKind::sphere;
         s.a = shape.center;
         s.r0 = shape.radius;
+        s.r1 = shape.graze_tolerance;
         break;
     case ShapeKind::plane:
         // solid.h: the half-space a·p ≤ r0 (the normal is unit after validation).

@@ -149,6 +149,7 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
         set.spheres.push_back(SphereRecord{transform_point(object_to_render, shape.center),
                                            shape.radius * scale, shape.material});
         set.spheres.back().visibility = shape.visibility;
+        set.spheres.back().graze_tolerance = shape.graze_tolerance * scale * scale;
         return true;
     }
     case ShapeKind::plane: {

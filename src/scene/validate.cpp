@@ -671,6 +671,7 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         shape.center = r.vec3("center", Vec3d(0.0));
         check_coordinate(r, "center", shape.center);
         shape.radius = r.positive_number("radius", 1.0, k_max_coordinate);
+        shape.graze_tolerance = r.number("graze_tolerance", 0.0, 0.0, 1.0);
     } else if (*type == "plane") {
         shape.kind = ShapeKind::plane;
         shape.point = r.vec3("point", Vec3d(0.0));

@@ -34,6 +34,21 @@ TEST(Sphere, MissAndBehind) {
     EXPECT_EQ(intersect_sphere({0, 0, 10}, {0, 0, 1}, {0, 0, 0}, 2.0, 0.0, inf, false), inf);
 }
 
+TEST(Sphere, AGrazeToleranceMissesLinesWithinItOfTangentAsPovRay) {
+    // The line x = 10 - d along z against the sphere of radius 10 at the origin: r² − l² =
+    // d (20 − d). Tangent (d = 0) hits without a tolerance; with POV-Ray's 1e-10 (measured: d =
+    // 3e-12 misses, 5e-12 hits, radius 1, 10 and 100 alike) it misses up to d = 5e-12, and a
+    // line at d = 1e-11 (r² − l² = 2e-10) hits at z = −√(2e-10) from the plane z = 0.
+    const Vec3d c(0, 0, 0);
+    EXPECT_DOUBLE_EQ(intersect_sphere({10, 0, -20}, {0, 0, 1}, c, 10.0, 0.0, inf, false), 20.0);
+    EXPECT_EQ(intersect_sphere({10, 0, -20}, {0, 0, 1}, c, 10.0, 0.0, inf, false, 1e-10), inf);
+    EXPECT_EQ(intersect_sphere({10 - 3e-12, 0, -20}, {0, 0, 1}, c, 10.0, 0.0, inf, false, 1e-10),
+              inf);
+    const double t =
+        intersect_sphere({10 - 1e-11, 0, -20}, {0, 0, 1}, c, 10.0, 0.0, inf, false, 1e-10);
+    EXPECT_NEAR(t, 20.0 - std::sqrt(2e-10), 1e-9);
+}
+
 TEST(Sphere, TfarLimitsTheHit) {
     EXPECT_EQ(intersect_sphere({0, 0, 10}, {0, 0, -1}, {0, 0, 0}, 2.0, 0.0, 7.9, false), inf);
     EXPECT_DOUBLE_EQ(intersect_sphere({0, 0, 10}, {0, 0, -1}, {0, 0, 0}, 2.0, 8.5, inf, false),

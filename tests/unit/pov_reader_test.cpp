@@ -772,6 +772,7 @@ INSTANTIATE_TEST_SUITE_P(
         "incdemo/chars.pov", "incdemo/colors.pov", "incdemo/debug.pov", "incdemo/finish.pov",
         "incdemo/i_internal.pov", "incdemo/metals/brasses.pov", "incdemo/metals/golds.pov",
         "incdemo/shapes2.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
+        "interior/atten1.pov",
         "interior/fog_f.pov", "interior/fog_ft.pov", "language/arrays/array2.pov",
         "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
         "language/macros/macro3.pov",

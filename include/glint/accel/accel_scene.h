@@ -17,8 +17,9 @@ struct SphereRecord {
     Vec3d center;
     double radius = 1.0;
     std::uint32_t material = 0;
-    bool transmissive = false; // its material may transmit light (Material::transmits)
-    bool needs_uv = true;      // hits compute uv (its material reads it: Material::uses_uv)
+    double graze_tolerance = 0.0; // render space: lines with r² − l² ≤ this miss (analytic.h)
+    bool transmissive = false;    // its material may transmit light (Material::transmits)
+    bool needs_uv = true;         // hits compute uv (its material reads it: Material::uses_uv)
     // Hits also compute ∂p/∂u, ∂p/∂v (its material filters textures: uses_differentials).
     bool needs_differentials = false;
     std::uint8_t visibility = k_seen_by_all; // which ray classes see it (ray.h)

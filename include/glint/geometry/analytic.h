@@ -15,8 +15,12 @@ namespace glint {
 // `from_surface`: the ray starts on this sphere (a secondary ray). Then the self-hit is
 // rejected analytically (numerics.md §0 item 3): outward rays miss, inward rays hit the far side
 // of the chord at t = −2 f·d / d·d.
+//
+// `graze_tolerance` g: a line whose squared half-chord r² − l² (l its distance from the centre)
+// is at most g misses, as POV-Ray 3.7's spheres miss with g = 1e-10 (measured,
+// docs/povray-compat.md "Grazing rays miss spheres"); 0 (glint's own) keeps the tangent line.
 double intersect_sphere(const Vec3d& o, const Vec3d& d, const Vec3d& c, double r, double tnear,
-                        double tfar, bool from_surface);
+                        double tfar, bool from_surface, double graze_tolerance = 0.0);
 
 // Ray against the plane n·(p − q) = 0. A ray leaving the plane itself never hits it again.
 double intersect_plane(const Vec3d& o, const Vec3d& d, const Vec3d& q, const Vec3d& n, double tnear,

@@ -33,7 +33,7 @@ enum class SolidKind : std::uint8_t {
 struct SolidShape {
     SolidKind kind = SolidKind::sphere;
     // Object-space parameters; their meaning per kind:
-    //   sphere:   a = centre, r0 = radius
+    //   sphere:   a = centre, r0 = radius, r1 = graze tolerance (analytic.h intersect_sphere)
     //   plane:    a = unit normal, r0 = offset; the solid is the half-space a·p ≤ r0
     //   box:      a = lower corner, b = upper corner (a < b componentwise)
     //   cylinder: a = base centre, b = cap centre, r0 = radius, open = no end caps

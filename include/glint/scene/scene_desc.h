@@ -127,6 +127,7 @@ struct ShapeDesc {
     // sphere
     Vec3d center{0.0};
     double radius = 1.0;
+    double graze_tolerance = 0.0; // object space; a line with r² − l² ≤ this misses (POV-Ray)
     // plane
     Vec3d point{0.0};
     Vec3d normal{0.0, 1.0, 0.0};
@@ -145,8 +146,9 @@ struct ShapeDesc {
     std::optional<SubdivisionDesc> subdivision;
     // instance: index into SceneDesc::definitions
     std::uint32_t definition = 0;
-    // box, cylinder, cone, disc, torus, quadric, poly: the object-space solid (glint/geometry/solid.h); its
-    // to_render/to_object stay identity here, the commit stage composes `transform` into them.
+    // box, cylinder, cone, disc, torus, quadric, poly: the object-space solid
+    // (glint/geometry/solid.h); its to_render/to_object stay identity here, the commit stage
+    // composes `transform` into them.
     SolidShape solid;
     // text: shared by every copy of the shape
     std::shared_ptr<const TextDesc> text;

@@ -499,6 +499,9 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "type", word("sphere", loc));
         put(*s, "center", vec(o.a, loc));
         put(*s, "radius", num(o.number, loc));
+        // POV-Ray 3.7 misses a sphere when the squared half-chord is at most 1e-10 (measured,
+        // docs/povray-compat.md "Grazing rays miss spheres").
+        put(*s, "graze_tolerance", num(1e-10, loc));
         break;
     case Object::Kind::plane: {
         put(*s, "type", word("plane", loc));
