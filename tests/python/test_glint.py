@@ -120,7 +120,8 @@ class GlintModuleTest(unittest.TestCase):
         with self.assertRaises(glint.Error) as caught:
             glint.load(self.broken)
         expected = (self.broken + ":5:39: error: shapes[0] key \"raduis\": unknown (expected "
-                    "one of: center, material, radius, transform, type, visibility)")
+                    "one of: center, graze_tolerance, material, radius, transform, type, "
+                    "visibility)")
         self.assertEqual(str(caught.exception), expected)
         self.assertEqual(caught.exception.kind, "scene")
         self.assertEqual(caught.exception.diagnostics, [expected])

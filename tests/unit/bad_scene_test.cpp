@@ -349,8 +349,8 @@ const std::vector<BadCase> k_cases = {
       "\"abc\")",
       "{file}:9:28: error: shapes[0] key \"radius\": out of range (expected a number > 0 and <= "
       "1e+15, got -1)",
-      "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, material, "
-      "radius, transform, type, visibility)",
+      "{file}:9:32: error: shapes[0] key \"colour\": unknown (expected one of: center, "
+      "graze_tolerance, material, radius, transform, type, visibility)",
       "{file}:10:12: error: shapes[1] key \"type\": unknown shape type \"teapot\" (expected one "
       "of: box, cone, csg, cylinder, disc, gltf, instance, mesh, plane, poly, polygon, quadric, "
       "sphere, spheres, text, torus)",

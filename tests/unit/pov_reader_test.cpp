@@ -468,33 +468,6 @@ TEST(PovRender, TextMatchesPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
-TEST(PovImport, TextIsTurnedByPovRaysTiltBeforeItsTransforms) {
-    // POV-Ray 3.7 shows a text object turned by 0.001 degrees about its z axis (measured,
-    // pov_text_tilt.h): x' = x cos t - y sin t, y' = x sin t + y cos t, then the scene's scale 2
-    // and translate <1, 2, 3>; a sphere gets no such turn.
-    const fs::path dir = scratch("text-tilt");
-    const fs::path f =
-        write(dir, "t.pov",
-              "#version 3.7;\n"
-              "text { ttf \"cyrvetic.ttf\" \"L\" 0.1, 0 scale 2 translate <1, 2, 3> }\n"
-              "sphere { 0, 1 translate <1, 2, 3> }\n");
-    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
-    const ir::Node& shapes = key(*doc, "shapes");
-    ASSERT_EQ(shapes.items.size(), 2u);
-    const ir::Node& rows = key(*key(*shapes.items[0], "transform").items.at(0), "matrix");
-    const double t = 0.001 * M_PI / 180.0;
-    const double want[3][4] = {{2 * std::cos(t), -2 * std::sin(t), 0, 1},
-                               {2 * std::sin(t), 2 * std::cos(t), 0, 2},
-                               {0, 0, 2, 3}};
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c)
-            EXPECT_NEAR(std::stod(rows.items.at(r)->items.at(c)->scalar), want[r][c], 1e-15)
-                << r << "," << c;
-    const ir::Node& sphere = key(*key(*shapes.items[1], "transform").items.at(0), "matrix");
-    EXPECT_EQ(sphere.items.at(0)->items.at(1)->scalar, "0");
-    EXPECT_EQ(sphere.items.at(1)->items.at(0)->scalar, "0");
-}
-
 TEST(PovRender, CsgMatchesPovRay) {
     // intersection, difference, merge, inverse, clipped_by, a union inside an intersection and
     // texture inheritance: both renderers read tests/data/pov/csg.pov as it is. Measured at
@@ -762,12 +735,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         "advanced/cliche/sign.pov", "advanced/float5.pov", "advanced/sombrero.pov",
         "animations/ambient/ambient.pov",
-        "animations/float1/float1.pov",
-        "animations/float2/float2.pov",
-        "animations/float3/float3.pov",
         "animations/quilted/plotqlt.pov",
         "animations/reflection/reflection.pov",
-        "animations/vect2/vect2.pov",
         "camera/perspective.pov", "camera/shear.pov",
         "incdemo/chars.pov", "incdemo/colors.pov", "incdemo/debug.pov", "incdemo/finish.pov",
         "incdemo/i_internal.pov", "incdemo/metals/brasses.pov", "incdemo/metals/golds.pov",

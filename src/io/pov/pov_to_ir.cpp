@@ -5,7 +5,6 @@
 #include "pov_default_maps.h"
 #include "pov_degenerate.h"
 #include "pov_reader.h"
-#include "pov_text_tilt.h"
 
 #include <algorithm>
 #include <cmath>
@@ -610,10 +609,7 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         break;
     }
     if (with_material) put(*s, "material", text(material(t, in, loc), loc));
-    // A text object's glyphs are turned by POV-Ray's tilt before its transforms (pov_text_tilt.h);
-    // its texture is not.
-    const Mat4d m = o.kind == Object::Kind::text ? text_tilt() * o.transform : o.transform;
-    if (m != Mat4d()) put(*s, "transform", transform(m, loc));
+    if (o.transform != Mat4d()) put(*s, "transform", transform(o.transform, loc));
     return s;
 }
 
