@@ -128,6 +128,7 @@ struct ShapeDesc {
     // sphere
     Vec3d center{0.0};
     double radius = 1.0;
+    double graze_tolerance = 0.0; // object space; a line with r² − l² ≤ this misses (POV-Ray)
     // plane
     Vec3d point{0.0};
     Vec3d normal{0.0, 1.0, 0.0};
