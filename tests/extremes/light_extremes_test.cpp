@@ -76,7 +76,7 @@ TEST(LightExtremes, PositionsBeyondTheLimitAndNonFiniteIntensitiesAreRejected) {
                                        "a number (expected a finite number, got \".inf\")"});
     EXPECT_EQ(scene_errors(plane_lit_by("{type: point, intensity: 1e19}")),
               std::vector<std::string>{"test.yaml:6:35: error: lights[0] key \"intensity\": out "
-                                       "of range (expected a number in [0, 1e+18], got 1e+19)"});
+                                       "of range (expected a number in [-1e+18, 1e+18], got 1e+19)"});
 }
 
 // More lights than the integrator caches per hit (8): every one still counts once. Twelve
