@@ -2,6 +2,7 @@
 // rays of unbounded length. POV-Ray stops parallel-light shadow rays at the plane through its
 // light position; glint has no position for this light, so objects "behind" it still shadow.
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/light_params.h"
 
 namespace {
 
@@ -33,13 +34,7 @@ const std::vector<ParamSpec> k_params = {
      "direction the light travels in (need not be unit length, must not be zero)",
      {},
      true},
-    {"intensity",
-     ParamType::color,
-     Color(1.0f),
-     -1e18,
-     1e18,
-     "linear RGB intensity I_j; a negative band takes light away (POV-Ray's negative lights)",
-     {}},
+    light_intensity_param(),
 };
 
 std::unique_ptr<Light> make(const ParamValues& p, const CreateContext&) {

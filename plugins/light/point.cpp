@@ -2,6 +2,7 @@
 // (I·2 / (1 + (d/fade_distance)^fade_power), povray-3.7.md §2) or physical inverse square.
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/light_falloff.h"
+#include "glint/render/light_params.h"
 
 #include <cmath>
 
@@ -57,13 +58,7 @@ class PointLight final : public Light {
 
 const std::vector<ParamSpec> k_params = {
     {"position", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "world position", {}},
-    {"intensity",
-     ParamType::color,
-     Color(1.0f),
-     -1e18,
-     1e18,
-     "linear RGB intensity I_j; a negative band takes light away (POV-Ray's negative lights)",
-     {}},
+    light_intensity_param(),
     {"falloff",
      ParamType::string,
      std::string("none"),

@@ -6,6 +6,7 @@
 // lights, or physical inverse square (1/d², as KHR_lights_punctual's spot lights).
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/light_falloff.h"
+#include "glint/render/light_params.h"
 
 #include <cmath>
 
@@ -70,13 +71,7 @@ class SpotLight final : public Light {
 const std::vector<ParamSpec> k_params = {
     {"position", ParamType::vec3, Vec3d(0.0, 1.0, 0.0), -1e15, 1e15, "world position", {}},
     {"point_at", ParamType::vec3, Vec3d(0.0), -1e15, 1e15, "the point the cone's axis aims at", {}},
-    {"intensity",
-     ParamType::color,
-     Color(1.0f),
-     -1e18,
-     1e18,
-     "linear RGB intensity I_j; a negative band takes light away (POV-Ray's negative lights)",
-     {}},
+    light_intensity_param(),
     {"radius",
      ParamType::number,
      30.0,

@@ -560,8 +560,7 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         // held as a glyph extruded along its z); POV-Ray's prism is in xz, swept along y, so the
         // swap comes off again (it is its own inverse). Each contour is written closed, its
         // first point repeated, as linear_spline needs.
-        const Mat4d swap(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
-        const Mat4d own = swap * s.transform;
+        const Mat4d own = prism_frame() * s.transform;
         const GlyphOutline& g = *s.solid.glyph;
         std::vector<std::pair<double, double>> points;
         bool open_contour = false;

@@ -60,21 +60,15 @@ std::uint32_t add_node(CsgTree& tree, const ShapeDesc& shape, const Mat4d& place
     std::vector<std::uint32_t> children;
     for (const ShapeDesc& c : shape.children)
         children.push_back(add_node(tree, c, c.transform * placed));
-    std::optional<std::uint32_t> clip;
-    if (!shape.clipped_by.empty()) {
-        // clipped_by { A B }: the object keeps what lies inside all of them.
-        std::vector<std::uint32_t> clips;
-        for (const ShapeDesc& c : shape.clipped_by)
-            clips.push_back(add_node(tree, c, c.transform * placed));
-        clip = clips.size() == 1 ? clips[0] : tree.add_node(CsgOp::intersection, clips);
-    }
-    std::optional<std::uint32_t> bound;
-    if (!shape.bounded_by.empty()) {
-        std::vector<std::uint32_t> bounds;
-        for (const ShapeDesc& c : shape.bounded_by)
-            bounds.push_back(add_node(tree, c, c.transform * placed));
-        bound = bounds.size() == 1 ? bounds[0] : tree.add_node(CsgOp::intersection, bounds);
-    }
+    // clipped_by { A B } and bounded_by { A B }: what lies inside all of them.
+    auto intersection_of = [&](const std::vector<ShapeDesc>& list) -> std::optional<std::uint32_t> {
+        if (list.empty()) return std::nullopt;
+        std::vector<std::uint32_t> nodes;
+        for (const ShapeDesc& c : list) nodes.push_back(add_node(tree, c, c.transform * placed));
+        return nodes.size() == 1 ? nodes[0] : tree.add_node(CsgOp::intersection, nodes);
+    };
+    const std::optional<std::uint32_t> clip = intersection_of(shape.clipped_by);
+    const std::optional<std::uint32_t> bound = intersection_of(shape.bounded_by);
     const std::uint32_t node = tree.add_node(shape.csg_op, children);
     tree.set_inverse(node, shape.inverse);
     if (clip) tree.set_clip(node, *clip);

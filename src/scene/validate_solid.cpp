@@ -257,9 +257,8 @@ void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
         }
     }
     shape.solid.glyph = std::move(outline);
-    // Row vectors: object (glyph) point · swap = prism point, then the prism's own transform.
-    Mat4d swap(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
-    shape.transform = swap * shape.transform;
+    // Row vectors: object (glyph) point · frame = prism point, then the prism's own transform.
+    shape.transform = prism_frame() * shape.transform;
 }
 
 } // namespace

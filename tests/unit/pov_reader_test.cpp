@@ -101,6 +101,19 @@ int run(const std::string& command) {
     return WEXITSTATUS(std::system((command + " >/dev/null 2>&1").c_str()));
 }
 
+// Both renderers read the .pov file as it is, at 160×120 (glint into dir/glint.exr, POV-Ray
+// +FE into dir/pov.exr, run in dir): the two images, scene-linear.
+std::pair<Film, Film> render_both(const std::string& scene, const fs::path& dir) {
+    EXPECT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
+                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
+              0);
+    EXPECT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
+                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
+              0);
+    return {read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG),
+            read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG)};
+}
+
 } // namespace
 
 // Every #debug line of tests/data/pov/language.pov (scoping, macros, recursion, loops, #switch,
@@ -399,14 +412,7 @@ TEST(PovRender, MatchesPovRayOnAMixedScene) {
     // angle/look_at: both renderers read tests/data/pov/mixed.pov as it is.
     const fs::path dir = scratch("render");
     const std::string scene = (k_data / "mixed.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     // POV-Ray writes half floats (relative error up to 4.9e-4, povray-3.7.md §5); measured
     // here: RMSE 1.4e-4 and 4 of 43,200 pixels above 1e-3 at 240×180.
     const DiffMetrics m = compare_images(a, b, DiffTolerance{2e-3, 0.002, 5e-4});
@@ -420,14 +426,7 @@ TEST(PovRender, SolidsMatchPovRay) {
     // read tests/data/pov/solids.pov as it is.
     const fs::path dir = scratch("solids");
     const std::string scene = (k_data / "solids.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3; POV-Ray writes half floats).
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
@@ -441,14 +440,7 @@ TEST(PovRender, BlockPatternsOfTexturesMatchPovRay) {
     // 1e-3 at 160×120.
     const fs::path dir = scratch("texture-lists");
     const std::string scene = (k_data / "texture_lists.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
@@ -474,14 +466,7 @@ TEST(PovRender, PrismsMatchPovRayAndExportBack) {
     // scene imported and exported again renders in POV-Ray exactly as the original (RMSE 0).
     const fs::path dir = scratch("prism");
     const std::string scene = (k_data / "prism.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
@@ -597,14 +582,7 @@ TEST(PovRender, TextMatchesPovRay) {
     // RMSE 1.22e-3, 0.28 % of pixels over).
     const fs::path dir = scratch("text");
     const std::string scene = (k_data / "text.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
@@ -616,14 +594,7 @@ TEST(PovRender, CsgMatchesPovRay) {
     // 160×120: no pixel differs by more than 2e-3 (PSNR 86.6 dB against POV-Ray's half floats).
     const fs::path dir = scratch("csg");
     const std::string scene = (k_data / "csg.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
@@ -796,14 +767,7 @@ TEST(PovRender, SkyFogFillLightsAndVisibilityMatchPovRay) {
     for (const char* name : {"sky_fill", "fog", "visibility"}) {
         SCOPED_TRACE(name);
         const std::string scene = (k_data / (std::string(name) + ".pov")).string();
-        ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                      (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-                  0);
-        ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                      (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-                  0);
-        const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-        const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+        const auto [a, b] = render_both(scene, dir);
         const DiffMetrics m = compare_images(a, b, DiffTolerance{2e-3, 0.002, 5e-4});
         EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                             << ", worst pixel " << m.worst_x << "," << m.worst_y;
@@ -1063,14 +1027,7 @@ TEST(PovRender, NormalsMatchPovRay) {
     // tests/data/pov/normals.pov as it is.
     const fs::path dir = scratch("normals");
     const std::string scene = (k_data / "normals.pov").string();
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
-                  (dir / "glint.exr").string() + " --width 160 --height 120 -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + scene + " +O" +
-                  (dir / "pov.exr").string() + " +W160 +H120 -D -A -GA +FE"),
-              0);
-    const Film a = read_linear_image((dir / "glint.exr").string(), GLINT_OCIO_CONFIG);
-    const Film b = read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG);
+    const auto [a, b] = render_both(scene, dir);
     // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3; POV-Ray writes half floats).
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over

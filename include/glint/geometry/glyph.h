@@ -4,6 +4,8 @@
 // em), extruded along z from z0 to z1. The glyph region is the outline's filled area by the fill
 // rule the font states (TrueType: non-zero winding, Apple TrueType Reference Manual ch. 1
 // "Digitizing Letterform Designs"; FreeType's FT_OUTLINE_EVEN_ODD_FILL flag otherwise).
+#include "glint/core/math.h"
+
 #include <vector>
 
 namespace glint {
@@ -20,6 +22,13 @@ struct GlyphOutline {
     double z0 = 0.0, z1 = 1.0;                     // the extrusion, z0 < z1
     bool even_odd = false;                         // fill rule: false = non-zero winding
 };
+
+// A `prism` shape (docs/scene-format.md "prism") is held as a glyph outline extruded along the
+// glyph's z: its frame swaps y and z (row vectors: glyph (x, y, z) · frame = prism (x, z, y)),
+// and is its own inverse.
+inline Mat4d prism_frame() {
+    return Mat4d(1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+}
 
 // The winding number of the outline about the 2D point (x, y), counted with the same crossing
 // rule the ray intersection uses (solid_glyph.cpp), so both agree on every point.
