@@ -133,6 +133,10 @@ foreach(source ${GLINT_PLUGIN_SOURCES})
   target_link_libraries(glint_plugin_${type} PRIVATE glint_core glint_warnings)
   if(type STREQUAL "image")
     target_link_libraries(glint_plugin_${type} PRIVATE OpenImageIO::OpenImageIO PkgConfig::OCIO)
+    # Its MIP-mapped file writer links OpenImageIO, so it is not in glint_core (the tests build
+    # it too: tests/CMakeLists.txt).
+    target_sources(glint_plugin_${type} PRIVATE src/image/oiio/mip_texture.cpp)
+    target_include_directories(glint_plugin_${type} PRIVATE src)
   endif()
   list(APPEND GLINT_PLUGIN_TARGETS glint_plugin_${type})
 endforeach()

@@ -38,7 +38,8 @@ target_compile_options(glint_test_paths INTERFACE -include test_paths.h)
 
 file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp e2e/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES} support/leak_check_environment.cpp
-                           support/private_tmpdir_environment.cpp)
+                           support/private_tmpdir_environment.cpp
+                           ${CMAKE_SOURCE_DIR}/src/image/oiio/mip_texture.cpp)
 target_include_directories(glint_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(glint_tests PRIVATE glint_core glint_warnings GTest::gtest_main embree TBB::tbb
                       OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::OCIO TinyGLTF::TinyGLTF)

@@ -2,7 +2,7 @@
 // (tiled, MIP-mapped, filtered), after conversion to scene-linear by OpenColorIO. The
 // conversion happens once: the file is read, converted with the config's processor from its
 // colour space to scene_linear, and written as a linear, MIP-mapped float texture
-// (ImageBufAlgo::make_texture) into the private texture cache (glint/image/texture_cache.h),
+// (image/oiio/mip_texture.h) into the private texture cache (glint/image/texture_cache.h),
 // keyed by a SHA-256 of the file's bytes, the colour space and the config, so a second render
 // reuses it (trusted by the recorded hash of its bytes, evicted least recently used past the
 // size limit: glint/image/cache_entries.h); without a usable cache, into a private folder
@@ -16,6 +16,7 @@
 #include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
+#include "image/oiio/mip_texture.h"
 
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imagebuf.h>
@@ -137,7 +138,7 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     // The key is the content: the source's bytes and everything the conversion depends on (a
     // changed file of the same name, size and time is a new entry; README "Texture cache").
     Sha256 hash;
-    hash.update(std::string("glint image texture 2|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
+    hash.update(std::string("glint image texture 3|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
                 colours.rendering_space() + "|" + ocio_config + "|");
     hash_file(hash, ocio_config, stop);
     hash.update("|", 1);
@@ -205,16 +206,13 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     }
     // The key goes into the entry: entry_holds() reads it back before the entry is used.
     rgb.specmod().attribute("glint:texture_key", key);
-    OIIO::ImageSpec config(rgb.spec());
-    config.format = OIIO::TypeDesc::FLOAT;
-    // make_texture cannot be interrupted (OpenImageIO 2.4 has no cancel for it): a stop is
-    // seen before it and right after it, before anything is renamed into place.
+    // The MIP levels and the tiled file, a band of rows at a time with the stop checked before
+    // each (OpenImageIO 2.4's make_texture, which did this before, has no cancel: a stop waited
+    // for it, 35 s for an 8192 x 8192 texture; image/oiio/mip_texture.h).
+    std::string write_problem;
     const auto make = [&](const std::string& temporary) {
-        stop.check();
-        const bool made = OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, rgb,
-                                                           temporary, config);
-        stop.check(); // the temporary is removed as the exception passes (temporary_file.h)
-        return made;
+        write_problem = write_mip_texture(rgb, temporary, stop);
+        return write_problem.empty(); // a stop throws; the temporary is removed as it passes
     };
     std::string problem = cache.problem;
     if (!cache.folder.empty()) {
@@ -227,7 +225,8 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         } catch (const Error& e) {
             if (e.kind() == ErrorKind::interrupted) throw;
             (void)OIIO::geterror();
-            problem = e.diagnostics().front().message;
+            problem = e.diagnostics().front().message +
+                      (write_problem.empty() ? "" : " (" + write_problem + ")");
         }
         if (written) {
             // Recorded (the trust check's hash), then the least recently used entries past the
@@ -253,7 +252,10 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         std::error_code ec;
         fs::remove_all(folder, ec);
         if (e.kind() == ErrorKind::interrupted) throw;
-        throw Error(ErrorKind::output, what + ": cannot convert it (" + OIIO::geterror() + ")");
+        throw Error(ErrorKind::output,
+                    what + ": cannot convert it (" +
+                        (write_problem.empty() ? e.diagnostics().front().message : write_problem) +
+                        ")");
     }
     return {(folder / (key + ".exr")).string(), folder};
 }

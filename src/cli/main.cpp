@@ -96,14 +96,25 @@ int main(int argc, char** argv) {
             return run_merge(o.inputs, o.outputs[0], find_ocio_config(o), log);
         case Command::maketx: {
             const StopToken stop(signals.cancel, signals.limit, 0);
-            return run_maketx(MaketxRequest{o.inputs, o.colorspace,
-                                            o.outputs.size() == 1 ? o.outputs[0] : "",
-                                            find_ocio_config(o),
-                                            o.texture_cache_size.empty()
-                                                ? -1
-                                                : parse_bytes(o.texture_cache_size,
-                                                              "--texture-cache-size", true)},
-                              stop, log);
+            try {
+                return run_maketx(MaketxRequest{o.inputs, o.colorspace,
+                                                o.outputs.size() == 1 ? o.outputs[0] : "",
+                                                find_ocio_config(o),
+                                                o.texture_cache_size.empty()
+                                                    ? -1
+                                                    : parse_bytes(o.texture_cache_size,
+                                                                  "--texture-cache-size", true)},
+                                  stop, log);
+            } catch (const Error& e) {
+                // A signal during a conversion: its own message, as a render's (the stage only
+                // says "stopped"); the texture being converted leaves nothing behind.
+                if (!is_stop(e) || signals.signal.load() == 0) throw;
+                throw Error(ErrorKind::interrupted,
+                            "interrupted by signal " + std::to_string(signals.signal.load()) +
+                                (o.outputs.size() == 1
+                                     ? "; no output written"
+                                     : "; the texture being converted is not in the cache"));
+            }
         }
         case Command::render:
         case Command::check:

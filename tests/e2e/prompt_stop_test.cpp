@@ -327,19 +327,20 @@ TEST(PromptStop, MaxMemoryCountsOnlyGlintsOwnPeak) {
 // SIGTERM sent as soon as the handlers are installed lands before or inside the conversion.
 // Without a stop inside the conversion it would finish and put its entry into the cache; with
 // it, nothing is left: no entry, no temporary, no output.
+void write_noise_png(const fs::path& file) {
+    std::vector<unsigned char> grey(4096 * 4096 * 3);
+    for (std::size_t i = 0; i < grey.size(); ++i)
+        grey[i] = static_cast<unsigned char>((i * 2654435761u) >> 24); // not compressible
+    auto out = OIIO::ImageOutput::create(file.string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(file.string(), OIIO::ImageSpec(4096, 4096, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey.data()));
+    out->close();
+}
+
 TEST(PromptStop, SigtermDuringATextureConversionLeavesNoEntry) {
     const fs::path dir = test::scratch_dir("glint_stop_", "texture_term");
-    {
-        std::vector<unsigned char> grey(4096 * 4096 * 3);
-        for (std::size_t i = 0; i < grey.size(); ++i)
-            grey[i] = static_cast<unsigned char>((i * 2654435761u) >> 24); // not compressible
-        auto out = OIIO::ImageOutput::create((dir / "big.png").string());
-        ASSERT_TRUE(out);
-        ASSERT_TRUE(out->open((dir / "big.png").string(),
-                              OIIO::ImageSpec(4096, 4096, 3, OIIO::TypeDesc::UINT8)));
-        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey.data()));
-        out->close();
-    }
+    write_noise_png(dir / "big.png");
     std::ofstream(dir / "big.yaml")
         << "glint: 1\nimage: {resolution: [32, 24]}\n"
            "camera: {position: [0, 0, 5], look_at: [0, 0, 0]}\n"
@@ -362,5 +363,20 @@ TEST(PromptStop, SigtermDuringATextureConversionLeavesNoEntry) {
         for (const auto& e : fs::directory_iterator(sub, ec))
             if (e.is_regular_file()) cached.push_back(e.path().filename().string());
     EXPECT_EQ(cached, std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+// `glint maketx -o` stopped during its conversion (decode, colour conversion, or the MIP levels'
+// banded write: image/oiio/mip_texture.h) says which signal, as a render does, and leaves
+// neither FILE nor a temporary (before, the message was the stage's bare "error: stopped").
+TEST(PromptStop, SigtermDuringMaketxNamesTheSignalAndWritesNothing) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "maketx_term");
+    write_noise_png(dir / "big.png");
+    const Stopped s =
+        run_glint("maketx " + (dir / "big.png").string() + " -o " + (dir / "t.exr").string(),
+                  SIGTERM, "", dir);
+    EXPECT_EQ(s.code, 143) << s.stderr_;
+    EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"big.png"}), std::vector<std::string>{});
     fs::remove_all(dir);
 }
