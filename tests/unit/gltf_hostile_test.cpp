@@ -90,6 +90,57 @@ TEST(GltfHostile, DeeplyNestedGltfJsonIsALimit) {
                                                "\"Limits\")"}));
 }
 
+// tinygltf's parse cannot be stopped and costs about 200 bytes an element: 20 M numbers in a
+// 40 MB file took 17 s and 3.9 GB. One element past the limit is refused before the parse; at
+// the limit the file loads.
+TEST(GltfHostile, GltfJsonOfTooManyElementsIsALimit) {
+    const fs::path dir = test::hostile_dir("json-elements");
+    test::GltfBuilder b = test::quad_model();
+    const std::string good = (dir / "good.gltf").string();
+    ASSERT_TRUE(b.write(good, true, false));
+    std::ifstream in(good);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::size_t brace = text.find('{');
+    ASSERT_NE(brace, std::string::npos);
+    // The file's own elements: its commas and opening brackets (json_shape's count).
+    long long own = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == ',' || c == '[' || c == '{') {
+            ++own;
+        }
+    }
+    // "extras": [0, 0, ..., 0], adds its bracket, n - 1 commas and the comma after it: n + 1.
+    const auto with_extras = [&](long long n) {
+        std::string list = "[0";
+        list.reserve(static_cast<std::size_t>(2 * n + 2));
+        for (long long i = 1; i < n; ++i) list += ",0";
+        std::string t = text;
+        t.insert(brace + 1, "\"extras\": " + list + "],");
+        return t;
+    };
+    const long long at_limit = 5'000'000 - own - 1;
+    const std::string over = (dir / "over.gltf").string();
+    test::write_text(over, with_extras(at_limit + 1));
+    const test::Outcome o = test::load_through_commit(over);
+    ASSERT_TRUE(o.threw);
+    EXPECT_EQ(o.kind, ErrorKind::scene);
+    EXPECT_EQ(o.diagnostics,
+              (std::vector<std::string>{over + ": error: JSON of more than 5000000 elements (a "
+                                               "limit, see the README's \"Limits\")"}));
+    const std::string ok = (dir / "ok.gltf").string();
+    test::write_text(ok, with_extras(at_limit));
+    EXPECT_FALSE(test::load_through_commit(ok).threw);
+}
+
 TEST(GltfHostile, GltfNodeDagWhosePathsMultiplyIsALimit) {
     // Node i has node i+1 twice as its children: 2^40 paths to the mesh at the bottom.
     const fs::path dir = test::hostile_dir("dag");

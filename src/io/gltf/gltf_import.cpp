@@ -126,12 +126,29 @@ std::vector<std::string> lines_of(const std::string& text) {
 // stack frame per level (thousands of nested arrays overflowed the stack); real files nest
 // about ten levels.
 constexpr int k_max_json_depth = 256;
+// README "Limits": JSON elements. tinygltf parses the whole JSON into a DOM (nlohmann::json) in
+// one call that cannot be stopped, at about 200 bytes and 0.85 µs per element: a 40 MB .gltf of
+// 20 M numbers in `extras` took 17 s and 3.9 GB (`glint check`, /usr/bin/time). Real files hold
+// far fewer (a node is about 15 elements, and node paths are limited to 1,000,000 anyway); the
+// limit keeps the parse under about 1 GB and a few seconds.
+constexpr long long k_max_json_elements = 5'000'000;
+constexpr long long k_json_dom_bytes_per_element = 200;
 
-// The depth of the deepest array or object in `json` (strings skipped), stopping past `limit`.
-int json_depth(const char* json, std::size_t size, int limit) {
-    int depth = 0, deepest = 0;
+// What `json` asks of a parser: the depth of its deepest array or object, and its elements
+// (array elements and object members: each comma and each opening bracket outside strings, an
+// upper bound). The scan stops once either passes its limit.
+struct JsonShape {
+    int depth = 0;
+    long long elements = 0;
+};
+
+JsonShape json_shape(const char* json, std::size_t size) {
+    JsonShape shape;
+    int depth = 0;
     bool in_string = false;
-    for (std::size_t i = 0; i < size && deepest <= limit; ++i) {
+    for (std::size_t i = 0;
+         i < size && shape.depth <= k_max_json_depth && shape.elements <= k_max_json_elements;
+         ++i) {
         const char c = json[i];
         if (in_string) {
             if (c == '\\')
@@ -141,12 +158,15 @@ int json_depth(const char* json, std::size_t size, int limit) {
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
+            shape.depth = std::max(shape.depth, ++depth);
+            ++shape.elements;
         } else if (c == ']' || c == '}') {
             --depth;
+        } else if (c == ',') {
+            ++shape.elements;
         }
     }
-    return deepest;
+    return shape;
 }
 
 // The JSON of a .gltf, or the JSON chunk of a .glb (glTF 2.0 §4.4: 12-byte header, then chunk 0
@@ -209,11 +229,19 @@ GltfAsset import_gltf(const std::string& path, const StopToken* stop) {
 
     const bool binary = has_glb_magic(path);
     const std::string json = json_text(path, binary);
-    if (json_depth(json.data(), json.size(), k_max_json_depth) > k_max_json_depth)
+    const JsonShape shape = json_shape(json.data(), json.size());
+    if (shape.depth > k_max_json_depth)
         throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
                     "JSON arrays and objects nested deeper than " +
                         std::to_string(k_max_json_depth) +
                         " levels (a limit, see the README's \"Limits\")");
+    if (shape.elements > k_max_json_elements)
+        throw Error(ErrorKind::scene, SourceLoc{path, 0, 0},
+                    "JSON of more than " + std::to_string(k_max_json_elements) +
+                        " elements (a limit, see the README's \"Limits\")");
+    // --max-memory: the parse's DOM, asked before it is built (validation asked for five times
+    // the file already, which a file of many small elements exceeds).
+    if (stop) stop->reserve(k_json_dom_bytes_per_element * shape.elements);
 
     tinygltf::TinyGLTF loader;
     FileWatch watch;
