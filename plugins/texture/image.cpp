@@ -158,6 +158,10 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     if (!cache.folder.empty() && entry_trusted(cached) && entry_holds(cached, key))
         return {cached.string(), {}};
 
+    // --max-memory, asked before the conversion allocates: the decoded float image, its RGB copy
+    // and the MIP levels, 30 bytes a pixel at its peak (1.98 GB for an 8192 x 8192 PNG, the
+    // whole `glint maketx` process, /usr/bin/time), asked as 32.
+    stop.reserve(32 * pixels);
     // Decoding an 8192x8192 PNG takes seconds: OpenImageIO asks this between scanlines, and a
     // true return abandons the read (imagebuf.h, ImageBuf::read's progress_callback).
     const auto stopped = [](void* token, float) {

@@ -5,6 +5,7 @@
 #include "farm.h"
 #include "farm_files.h"
 #include "leak_check.h"
+#include "limit_watchdog.h"
 #include "maketx_command.h"
 #include "options.h"
 #include "plugin_docs.h"
@@ -19,6 +20,7 @@
 #include "glint/image/output.h"
 #include "glint/plugin/registry.h"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <new>
@@ -95,26 +97,24 @@ int main(int argc, char** argv) {
         case Command::merge:
             return run_merge(o.inputs, o.outputs[0], find_ocio_config(o), log);
         case Command::maketx: {
-            const StopToken stop(signals.cancel, signals.limit, 0);
-            try {
-                return run_maketx(MaketxRequest{o.inputs, o.colorspace,
-                                                o.outputs.size() == 1 ? o.outputs[0] : "",
-                                                find_ocio_config(o),
-                                                o.texture_cache_size.empty()
-                                                    ? -1
-                                                    : parse_bytes(o.texture_cache_size,
-                                                                  "--texture-cache-size", true)},
-                                  stop, log);
-            } catch (const Error& e) {
-                // A signal during a conversion: its own message, as a render's (the stage only
-                // says "stopped"); the texture being converted leaves nothing behind.
-                if (!is_stop(e) || signals.signal.load() == 0) throw;
-                throw Error(ErrorKind::interrupted,
-                            "interrupted by signal " + std::to_string(signals.signal.load()) +
-                                (o.outputs.size() == 1
-                                     ? "; no output written"
-                                     : "; the texture being converted is not in the cache"));
-            }
+            // A signal or a limit during a conversion gets its own message, as a render's does
+            // (the stage only says "stopped"); the texture being converted leaves nothing.
+            const LimitWatchdog limits(o, signals, std::chrono::steady_clock::now());
+            const StopToken stop(signals.cancel, signals.limit, limits.memory_limit());
+            return with_stop_reason(
+                signals, limits,
+                o.outputs.size() == 1 ? "no output written"
+                                      : "the texture being converted is not in the cache",
+                [&] {
+                    return run_maketx(
+                        MaketxRequest{
+                            o.inputs, o.colorspace, o.outputs.size() == 1 ? o.outputs[0] : "",
+                            find_ocio_config(o),
+                            o.texture_cache_size.empty()
+                                ? -1
+                                : parse_bytes(o.texture_cache_size, "--texture-cache-size", true)},
+                        stop, log);
+                });
         }
         case Command::render:
         case Command::check:

@@ -4,6 +4,7 @@
 #include "exit_codes.h"
 #include "farm_files.h"
 #include "input_guard.h"
+#include "limit_watchdog.h"
 
 #include "glint/core/install_paths.h"
 #include "glint/image/colour_config.h"
@@ -18,32 +19,23 @@
 #include "glint/scene/loader.h"
 #include "glint/scene/scene_desc.h"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
 namespace glint::cli {
 
 namespace {
-
-// A command that writes one file at its end (export-pov, import-pov): a signal during its load
-// stops it with the signal's message and code (128 + n), as it stops a render's load.
-template <class Stage> auto unless_signalled(const SignalState& signals, Stage&& stage) {
-    try {
-        return stage();
-    } catch (const Error& e) {
-        if (!is_stop(e)) throw;
-        throw Error(ErrorKind::interrupted, "interrupted by signal " +
-                                                std::to_string(signals.signal.load()) +
-                                                "; no output written");
-    }
-}
-
+constexpr const char* k_no_output = "no output written";
 } // namespace
 
+// export-pov and import-pov write one file at their end: a signal or a limit during their load
+// stops them with its message and code (128 + n, or 5), as it stops a render's load.
 int run_export_pov(const Options& o, StderrLogger& log, SignalState& signals) {
+    const LimitWatchdog limits(o, signals, std::chrono::steady_clock::now());
     PluginRegistry registry(default_plugin_dirs());
-    const StopToken stop(signals.cancel, signals.limit, 0);
-    SceneDesc scene = unless_signalled(signals, [&] {
+    const StopToken stop(signals.cancel, signals.limit, limits.memory_limit());
+    SceneDesc scene = with_stop_reason(signals, limits, k_no_output, [&] {
         return load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov,
                           &stop);
     });
@@ -70,15 +62,17 @@ int run_import_pov(const Options& o, StderrLogger& log, SignalState& signals) {
     if (o.outputs.size() != 1)
         throw Error(ErrorKind::scene, "usage: glint import-pov SCENE.pov -o SCENE.yaml");
     std::vector<std::string> inputs;
-    const StopToken stop(signals.cancel, signals.limit, 0);
+    const LimitWatchdog limits(o, signals, std::chrono::steady_clock::now());
+    const StopToken stop(signals.cancel, signals.limit, limits.memory_limit());
     PovOptions pov = o.pov;
     pov.stop = &stop;
-    ir::NodePtr document = unless_signalled(
-        signals, [&] { return load_pov_file(o.scene, pov, &log, nullptr, &inputs); });
+    ir::NodePtr document = with_stop_reason(signals, limits, k_no_output, [&] {
+        return load_pov_file(o.scene, pov, &log, nullptr, &inputs);
+    });
     refuse_outputs_naming_inputs(inputs, o.outputs, "", {}, false);
     for (const std::string& assignment : o.overrides) apply_override(*document, assignment);
     PluginRegistry registry(default_plugin_dirs());
-    unless_signalled(signals, [&] {
+    with_stop_reason(signals, limits, k_no_output, [&] {
         (void)validate_scene(*document, registry, ValidateOptions{&log, false, &stop});
         return 0;
     });

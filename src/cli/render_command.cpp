@@ -1,5 +1,7 @@
 #include "render_command.h"
 
+#include "limit_watchdog.h"
+
 #include "command_support.h"
 #include "exit_codes.h"
 #include "farm.h"
@@ -128,38 +130,9 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                std::optional<ProgressReporter>& progress) {
     const auto load_start = std::chrono::steady_clock::now();
     // The limits and their watchdog come first: load, check and the Embree build honour them too.
-    const double time_limit = o.time_limit.empty() ? 0.0 : parse_duration(o.time_limit);
-    const long long memory_limit = o.max_memory.empty() ? 0 : parse_bytes(o.max_memory);
     // The watchdog turns a limit into a clean stop (exit 5) before the scheduler's own kill.
-    std::atomic<bool> watching{true};
-    std::thread watchdog;
-    if (time_limit > 0.0 || memory_limit > 0) {
-        watchdog = std::thread([&] {
-            while (watching.load()) {
-                const double elapsed =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start)
-                        .count();
-                const StopLimit kind = time_limit > 0.0 && elapsed > time_limit ? StopLimit::time
-                                       : memory_limit > 0 && peak_memory_bytes() > memory_limit
-                                           ? StopLimit::memory
-                                           : StopLimit::none;
-                if (kind != StopLimit::none) {
-                    signals.limit = static_cast<int>(kind);
-                    signals.cancel = true;
-                    return;
-                }
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            }
-        });
-    }
-    struct StopWatchdog {
-        std::atomic<bool>& watching;
-        std::thread& thread;
-        ~StopWatchdog() {
-            watching = false;
-            if (thread.joinable()) thread.join();
-        }
-    } stop_watchdog{watching, watchdog};
+    const LimitWatchdog limits(o, signals, load_start);
+    const long long memory_limit = limits.memory_limit();
     // Polled by the loader, the SDL reader, validation, the build and the renderer.
     const StopToken stop(signals.cancel, signals.limit, memory_limit);
     // Outputs written so far (earlier frames): what a stop reports instead of "no output".
@@ -171,20 +144,7 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         return "frame " + std::to_string(frame) + " not written; written before: " + list;
     };
     int current_frame = o.frame.value_or(0);
-    auto limit_error = [&]() {
-        if (signals.limit.load() == static_cast<int>(StopLimit::time))
-            return Error(ErrorKind::resource, "time limit of " + o.time_limit + " reached; " +
-                                                  what_was_written(current_frame));
-        // The watchdog stops a process whose peak passed the limit; a stage stops earlier when
-        // what it is about to allocate would pass it (StopToken::reserve, Embree's monitor).
-        const long long peak = peak_memory_bytes();
-        const std::string why = peak > memory_limit
-                                    ? " exceeded (peak " + std::to_string(peak >> 20) + " MiB)"
-                                    : " would be exceeded by the next allocation (peak " +
-                                          std::to_string(peak >> 20) + " MiB so far)";
-        return Error(ErrorKind::resource, "memory limit of " + o.max_memory + why + "; " +
-                                              what_was_written(current_frame));
-    };
+    auto limit_error = [&]() { return limits.limit_error(what_was_written(current_frame)); };
     // A stage that stopped (load, validation, build: they throw k_stop_message) gets the CLI's
     // message: the limit's, or the signal's. Before any pixel of the frame exists, SIGUSR1 has
     // nothing to checkpoint, and says so (exit 75: a rerun starts the frame again).

@@ -190,6 +190,22 @@ TEST(PromptStop, TimeLimitEndsAnEndlessPovWhile) {
     fs::remove_all(dir);
 }
 
+// --time-limit holds for every command that reads a scene, not only render and check: export-pov
+// and import-pov ran an endless #while to its iteration limit (exit 2 after about 10 s).
+TEST(PromptStop, TimeLimitEndsExportPovAndImportPov) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "pov_commands_time");
+    endless_pov(dir);
+    for (const std::string command : {"export-pov", "import-pov"}) {
+        const Stopped s = run_glint(command + " " + (dir / "endless.pov").string() +
+                                        " --time-limit 1 -o " + (dir / "x.out").string(),
+                                    0, "", dir);
+        EXPECT_EQ(s.code, 5) << command << s.stderr_;
+        EXPECT_EQ(s.error, "error: time limit of 1 reached; no output written") << s.stderr_;
+        EXPECT_EQ(files_except(dir, {"endless.pov"}), std::vector<std::string>{});
+    }
+    fs::remove_all(dir);
+}
+
 TEST(PromptStop, SigtermEndsAnIncludeHeavyYamlLoad) {
     const fs::path dir = test::scratch_dir("glint_stop_", "yaml_term");
     const fs::path scene = include_heavy_yaml(dir);
@@ -377,6 +393,26 @@ TEST(PromptStop, SigtermDuringMaketxNamesTheSignalAndWritesNothing) {
                   SIGTERM, "", dir);
     EXPECT_EQ(s.code, 143) << s.stderr_;
     EXPECT_EQ(s.error, "error: interrupted by signal 15; no output written") << s.stderr_;
+    EXPECT_EQ(files_except(dir, {"big.png"}), std::vector<std::string>{});
+    fs::remove_all(dir);
+}
+
+// glint maketx takes --max-memory as a render does (it ignored it, and --time-limit): the
+// conversion of a 4096 x 4096 texture asks for 32 bytes a pixel (512 MiB) before decoding, which
+// a 400M limit refuses at once.
+TEST(PromptStop, MaxMemoryRefusesATextureConversionBeforeDecoding) {
+    const fs::path dir = test::scratch_dir("glint_stop_", "maketx_memory");
+    write_noise_png(dir / "big.png");
+    const Stopped s = run_glint("maketx " + (dir / "big.png").string() + " -o " +
+                                    (dir / "t.exr").string() + " --max-memory 400M",
+                                0, "", dir);
+    EXPECT_EQ(s.code, 5) << s.stderr_;
+    const std::string head = "error: memory limit of 400M would be exceeded by the next "
+                             "allocation (peak ";
+    const std::string tail = " MiB so far); no output written";
+    EXPECT_EQ(s.error.rfind(head, 0), 0u) << s.error;
+    ASSERT_GT(s.error.size(), head.size() + tail.size()) << s.error;
+    EXPECT_EQ(s.error.substr(s.error.size() - tail.size()), tail) << s.error;
     EXPECT_EQ(files_except(dir, {"big.png"}), std::vector<std::string>{});
     fs::remove_all(dir);
 }
