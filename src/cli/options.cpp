@@ -145,6 +145,7 @@ Render farm:
                         scheduler's own limit kills the job
   --max-memory M        stop cleanly with exit 5 when the peak memory exceeds M (512M, 2G),
                         or before an allocation (Embree's, a glTF import) would exceed it
+                        (both limits: render, check, export-pov, import-pov, maketx)
   --texture-cache-size S  the texture cache's size limit (512M, 20G; 0: do not cache, convert
                         for this render only); least recently used entries are removed past
                         it. Default 10G, at most a tenth of the cache's file system
@@ -372,6 +373,17 @@ Options parse_options(int argc, char** argv) {
         throw Error(ErrorKind::scene, "glint export-pov needs exactly one -o FILE.pov");
     if (o.command == Command::check && !o.outputs.empty())
         throw Error(ErrorKind::scene, "option -o: not used by glint check");
+    // The limits are honoured where a stop is polled (README "Farm"); elsewhere a limit that is
+    // silently ignored would let a farm job run past it, so it is refused.
+    const bool takes_limits = o.command == Command::render || o.command == Command::check ||
+                              o.command == Command::export_pov ||
+                              o.command == Command::import_pov || o.command == Command::maketx;
+    if (!takes_limits && (!o.time_limit.empty() || !o.max_memory.empty()))
+        throw Error(ErrorKind::scene,
+                    std::string("option ") +
+                        (o.time_limit.empty() ? "--max-memory" : "--time-limit") +
+                        ": not used by this command (render, check, export-pov, import-pov and "
+                        "maketx take it)");
     return o;
 }
 

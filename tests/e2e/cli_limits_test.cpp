@@ -93,6 +93,26 @@ TEST(CliLimits, UsageErrorsAreExitTwoWithAClearMessage) {
     }
 }
 
+// The commands that poll no stop refuse the limits instead of ignoring them (a farm job would
+// run past a limit it was given); render, check, export-pov, import-pov and maketx take them.
+TEST(CliLimits, CommandsThatCannotStopRefuseTheLimits) {
+    const fs::path dir = scene_dir("limits");
+    const std::string message = ": not used by this command (render, check, export-pov, "
+                                "import-pov and maketx take it)\n";
+    for (const std::string args : {"diff a.exr b.exr --time-limit 1",
+                                   "convert a.exr -o b.png "
+                                   "--max-memory 1G",
+                                   "merge -o f.exr a.exr --time-limit 1h"}) {
+        SCOPED_TRACE(args);
+        const Cli r = run_glint(dir, args);
+        EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+        const std::string option =
+            args.find("--time-limit") != std::string::npos ? "--time-limit" : "--max-memory";
+        EXPECT_EQ(r.stderr_text, "error: option " + option + message);
+        EXPECT_TRUE(empty_but_scene(dir));
+    }
+}
+
 TEST(CliLimits, WideButLegalFrameTokensStillWork) {
     const fs::path dir = scene_dir("token");
     const Cli r =
