@@ -515,6 +515,26 @@ TEST(PovRender, PolysMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
+TEST(PovImport, AColourVectorAfterAColourVectorStartsTheNextColour) {
+    // `checker rgb 0.8 rgb <0.1, 0.3, 0.5>`: two colours without a comma (POV-Ray 3.7 renders
+    // both: a plane of it passes QA at 160x120); glint read one colour, the second overwriting
+    // the first. A modifier (`filter`) still belongs to the colour before it.
+    const fs::path dir = scratch("colour-pair");
+    const fs::path f = write(dir, "c.pov",
+                             "#version 3.7;\n"
+                             "plane { y, 0 pigment { checker rgb 0.8 rgb <0.1, 0.3, 0.5> } }\n"
+                             "plane { y, 1 pigment { checker rgb 0.8 filter 0.5 rgb 0.2 } }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
+    const ir::Node& materials = key(*doc, "materials");
+    ASSERT_EQ(materials.entries.size(), 2u);
+    const ir::Node& a = key(*materials.entries[0].value, "pigment");
+    EXPECT_EQ(key(a, "type").scalar, "checker");
+    expect_vec(vec_of(key(a, "color1")), 0.8, 0.8, 0.8);
+    expect_vec(vec_of(key(a, "color2")), 0.1, 0.3, 0.5);
+    const ir::Node& b = key(*materials.entries[1].value, "pigment");
+    expect_vec(vec_of(key(b, "color2")), 0.2, 0.2, 0.2);
+}
+
 TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
     // quadric <A,B,C>,<D,E,F>,<G,H,I>,J as glint's quadric A … J; quartic and polynomial
     // (unnamed terms 0) as poly order 4 in the manual's order; an order-6 poly is unsupported.

@@ -367,6 +367,10 @@ Vector Reader::color() {
         if (w == "rgbf" || w == "rgbt" || w == "srgbf" || w == "srgbt") comps = 4;
         if (w == "rgbft" || w == "srgbft") comps = 5;
         srgb = w.rfind("srgb", 0) == 0;
+        // A second colour vector starts the next colour: `checker rgb 0.8 rgb 0.5` is two
+        // colours without a comma (measured: POV-Ray 3.7 renders both), where modifiers such
+        // as `filter` still belong to this one.
+        if (comps && any) return c;
         if (comps) {
             const Token k = next();
             Value v = additive();

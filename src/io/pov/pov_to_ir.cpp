@@ -303,43 +303,45 @@ ir::NodePtr IrBuilder::sky() {
     return t;
 }
 
+// Every colour a pigment can take: its own, or those of its pattern's entries and slots, down
+// through nested pigments.
+void for_each_colour(const Pigment& q, const std::function<void(const Vector&)>& take) {
+    auto slot = [&](const Vector& c, const std::shared_ptr<const Pigment>& sub) {
+        if (sub)
+            for_each_colour(*sub, take);
+        else
+            take(c);
+    };
+    switch (q.kind) {
+    case Pigment::Kind::color:
+        take(q.color);
+        break;
+    case Pigment::Kind::hexagon:
+        slot(q.color3, q.slots[2]);
+        [[fallthrough]];
+    case Pigment::Kind::checker:
+    case Pigment::Kind::brick:
+        slot(q.color1, q.slots[0]);
+        slot(q.color2, q.slots[1]);
+        break;
+    case Pigment::Kind::pattern:
+        for (const MapEntry& e : q.map) slot(e.color, e.pigment);
+        break;
+    }
+}
+
 // The filter and transmit of a pigment, when every colour it can take has the same ones (glint's
 // povray material has one filter and one transmit for the whole surface).
 bool IrBuilder::uniform_filter_transmit(const Pigment& p, Vector& ft) {
     bool first = true, same = true;
-    std::function<void(const Pigment&)> visit = [&](const Pigment& q) {
-        auto take = [&](const Vector& c) {
-            if (first) {
-                ft = c;
-                first = false;
-            } else if (c.c[3] != ft.c[3] || c.c[4] != ft.c[4]) {
-                same = false;
-            }
-        };
-        auto slot = [&](const Vector& c, const std::shared_ptr<const Pigment>& sub) {
-            if (sub)
-                visit(*sub);
-            else
-                take(c);
-        };
-        switch (q.kind) {
-        case Pigment::Kind::color:
-            take(q.color);
-            break;
-        case Pigment::Kind::hexagon:
-            slot(q.color3, q.slots[2]);
-            [[fallthrough]];
-        case Pigment::Kind::checker:
-        case Pigment::Kind::brick:
-            slot(q.color1, q.slots[0]);
-            slot(q.color2, q.slots[1]);
-            break;
-        case Pigment::Kind::pattern:
-            for (const MapEntry& e : q.map) slot(e.color, e.pigment);
-            break;
+    for_each_colour(p, [&](const Vector& c) {
+        if (first) {
+            ft = c;
+            first = false;
+        } else if (c.c[3] != ft.c[3] || c.c[4] != ft.c[4]) {
+            same = false;
         }
-    };
-    visit(p);
+    });
     return same;
 }
 
@@ -358,7 +360,11 @@ void IrBuilder::surface(ir::Node& m, const Texture& t, const SourceLoc& loc, boo
         put(m, "filter_transmit", pigment(filter_transmit_pigment(t.pigment), loc));
         ft.c[3] = ft.c[4] = 0.0;
     }
-    if (ft.c[3] != 0.0 && m_scene.version < 3.7)
+    // Any colour with filter, also one entry of a pattern (`checker rgb 0.8 filter 0.5, ...`
+    // rendered with 3.7's rule before: 50 % of a plane's pixels off by up to 0.05).
+    bool any_filter = false;
+    for_each_colour(t.pigment, [&](const Vector& c) { any_filter |= c.c[3] != 0.0; });
+    if (any_filter && m_scene.version < 3.7)
         unsupported("filter under #version 3.6 rules (another alpha)", loc);
     put(m, "filter", num(ft.c[3], loc));
     put(m, "transmit", num(ft.c[4], loc));
