@@ -4,7 +4,12 @@
 
 #include "glint/core/error.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <set>
+
+#include <unistd.h>
 
 namespace glint::cli {
 
@@ -41,6 +46,32 @@ void refuse_outputs_naming_inputs(const std::vector<std::string>& inputs,
         if (pattern.empty()) return;
         if (!numbered) return refuse(pattern, what);
         for (int frame : frames) refuse(expand_frame(pattern, frame), what);
+    };
+    for (const std::string& out : outputs) check(out, "output");
+    check(stats, "option --stats");
+}
+
+void require_output_folders(const std::vector<std::string>& outputs, const std::string& stats,
+                            const std::vector<int>& frames, bool numbered) {
+    std::set<std::string> checked; // one check per folder, not per frame
+    auto require = [&](const std::string& name, const std::string& what) {
+        const fs::path parent = fs::path(name).parent_path();
+        const std::string folder = parent.empty() ? std::string(".") : parent.string();
+        if (!checked.insert(folder).second) return;
+        std::error_code ec;
+        if (!fs::is_directory(folder, ec))
+            throw Error(ErrorKind::output,
+                        what + " \"" + name + "\": folder \"" + folder + "\" does not exist");
+        // Writing needs w and x on the folder (the temporary is created, then renamed).
+        if (::access(folder.c_str(), W_OK | X_OK) != 0)
+            throw Error(ErrorKind::output, what + " \"" + name + "\": folder \"" + folder +
+                                               "\" cannot be written (" + std::strerror(errno) +
+                                               ")");
+    };
+    auto check = [&](const std::string& pattern, const std::string& what) {
+        if (pattern.empty()) return;
+        if (!numbered) return require(pattern, what);
+        for (int frame : frames) require(expand_frame(pattern, frame), what);
     };
     for (const std::string& out : outputs) check(out, "output");
     check(stats, "option --stats");

@@ -1,6 +1,7 @@
 #pragma once
 // Outputs may not replace inputs: `-o` and `--stats` naming the scene file or a file it includes
-// (e.g. `--stats scene.yaml`) are refused before anything renders.
+// (e.g. `--stats scene.yaml`) are refused before anything renders, as are outputs whose folder
+// cannot be written.
 #include <string>
 #include <vector>
 
@@ -12,5 +13,12 @@ namespace glint::cli {
 void refuse_outputs_naming_inputs(const std::vector<std::string>& inputs,
                                   const std::vector<std::string>& outputs, const std::string& stats,
                                   const std::vector<int>& frames, bool numbered);
+
+// Every output's folder (and --stats's) exists and can be written, checked before the render so
+// that a frame is not rendered for hours and then lost (exit 4 at write time). `outputs` and
+// `stats` are templates as above. Throws Error(output) naming the first output whose folder is
+// missing or not writable.
+void require_output_folders(const std::vector<std::string>& outputs, const std::string& stats,
+                            const std::vector<int>& frames, bool numbered);
 
 } // namespace glint::cli

@@ -256,7 +256,12 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
                 throw Error(ErrorKind::scene, "output \"" + out +
                                                   "\": " + std::to_string(frames.size()) +
                                                   " frames but no frame token (use #### or %04d)");
+    if (frames.size() > 1 && !o.stats.empty() && !has_frame_token(o.stats))
+        throw Error(ErrorKind::scene, "option --stats \"" + o.stats +
+                                          "\": " + std::to_string(frames.size()) +
+                                          " frames but no frame token (use #### or %04d)");
     refuse_outputs_naming_inputs(scene.input_files, outputs, o.stats, frames, numbered);
+    require_output_folders(outputs, o.stats, frames, numbered);
 
     // Region: --region, or a tile of a grid (--tile K/N: N horizontal bands; --tiles CxR --tile K).
     const int width = scene.image.width, height = scene.image.height;

@@ -113,6 +113,39 @@ TEST(CliLimits, CommandsThatCannotStopRefuseTheLimits) {
     }
 }
 
+// An output whose folder does not exist is refused before the render (exit 4, nothing written):
+// it used to be found at write time, after the render, and with two outputs the first was
+// written before the second failed.
+TEST(CliLimits, AMissingOutputFolderIsRefusedBeforeTheRender) {
+    const fs::path dir = scene_dir("folders");
+    const Cli r = run_glint(dir, "render scene.yaml -o a.exr -o nosuch/b.exr");
+    EXPECT_EQ(r.exit_code, 4) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: output \"nosuch/b.exr\": folder \"nosuch\" does not exist\n");
+    EXPECT_TRUE(empty_but_scene(dir));
+    const Cli s = run_glint(dir, "render scene.yaml -o a.exr --stats nosuch/s.json");
+    EXPECT_EQ(s.exit_code, 4) << s.stderr_text;
+    EXPECT_EQ(s.stderr_text,
+              "error: option --stats \"nosuch/s.json\": folder \"nosuch\" does not exist\n");
+    EXPECT_TRUE(empty_but_scene(dir));
+    // A folder named by the frame token is checked per frame.
+    fs::create_directories(dir / "f1");
+    const Cli t = run_glint(dir, "render scene.yaml --frames 1-2 -o f#/x.exr");
+    EXPECT_EQ(t.exit_code, 4) << t.stderr_text;
+    EXPECT_EQ(t.stderr_text, "error: output \"f2/x.exr\": folder \"f2\" does not exist\n");
+    EXPECT_TRUE(fs::is_empty(dir / "f1"));
+}
+
+// --stats over several frames needs a frame token, as outputs do (README "Farm"): it kept only
+// the last frame's figures, exit 0.
+TEST(CliLimits, StatsOverSeveralFramesNeedAFrameToken) {
+    const fs::path dir = scene_dir("stats-token");
+    const Cli r = run_glint(dir, "render scene.yaml --frames 1-3 -o f.####.exr --stats st.json");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: option --stats \"st.json\": 3 frames but no frame token (use "
+                             "#### or %04d)\n");
+    EXPECT_TRUE(empty_but_scene(dir));
+}
+
 TEST(CliLimits, WideButLegalFrameTokensStillWork) {
     const fs::path dir = scene_dir("token");
     const Cli r =
