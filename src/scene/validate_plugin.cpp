@@ -199,6 +199,10 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
             break;
         }
         case ParamType::string: {
+            if (spec.required && !reader.has(spec.name)) {
+                (void)reader.required_string(spec.name); // reports `key "NAME" is missing`
+                break;
+            }
             std::string v = reader.string(spec.name, std::get<std::string>(spec.default_value));
             if (!spec.choices.empty() &&
                 std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end()) {

@@ -189,6 +189,13 @@ class IrBuilder final : public YAML::EventHandler {
         top.has_key = false;
         const ir::NodePtr key = std::move(top.key);
         if (top.skip_value) return;
+        // An empty value (`fov:` and a line break) has yaml-cpp's mark of whatever comes next:
+        // the next line, or the end of the file (reported at its last line's column 1). Its
+        // errors point just after its key.
+        if (node->kind == ir::NodeKind::null &&
+            (node->loc.line != key->loc.line || node->loc.column <= key->loc.column))
+            node->loc = SourceLoc{m_file, key->loc.line,
+                                  key->loc.column + static_cast<int>(key->scalar.size()) + 1};
         ir::MapEntry entry;
         entry.key_loc = key->loc;
         entry.key = key->scalar;

@@ -354,6 +354,18 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:7:10: error: shapes[0] key \"transform\"[1]: unknown operation \"shear\" (expected "
       "one of: matrix, rotate, scale, translate)"}},
+    // `glint check` passed it and only `render` failed (issue 17): ParamSpec::required.
+    {"image_texture_no_file",
+     ErrorKind::scene,
+     {"{file}:5:36: error: material \"m\" key \"color\" key \"file\": missing (expected a "
+      "string)"}},
+    // An empty value points just after its key, not at the next line or past the end.
+    {"empty_value",
+     ErrorKind::scene,
+     {"{file}:4:7: error: camera key \"fov\": not a number (expected a finite number, got "
+      "nothing)",
+      "{file}:6:12: error: shapes[0] key \"radius\": not a number (expected a finite number, "
+      "got nothing)"}},
     {"include_missing",
      ErrorKind::missing_file,
      {"{file}:3:10: error: included file \"{dir}/no_such_file.yaml\": does not exist"}},

@@ -59,6 +59,9 @@ struct ParamSpec {
     // color parameters: not a colour (per-band indices, coverage, packed data): kept as written
     // when the scene's colours are converted into the rendering space (docs/colour.md)
     bool data = false;
+    // string parameters: the scene must write it (the image texture's `file`); checked at
+    // validation, so `glint check` reports it as `render` would
+    bool required = false;
 };
 
 // Validated parameters: every name of the schema is present (given or defaulted), types match.

@@ -44,7 +44,8 @@ namespace glint {
 //    Material::uses_differentials (filtered textures, issue 14).
 // 9: CreateContext::texture_cache_folder (glint maketx -o converts into a folder of its own
 //    without changing the process's environment).
-#define GLINT_PLUGIN_ABI 9
+// 10: ParamSpec::required (a parameter the scene must write, checked at validation).
+#define GLINT_PLUGIN_ABI 10
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };
