@@ -35,8 +35,13 @@ int run_export_pov(const Options& o, StderrLogger& log, SignalState& signals) {
     const LimitWatchdog limits(o, signals, std::chrono::steady_clock::now());
     PluginRegistry registry(default_plugin_dirs());
     const StopToken stop(signals.cancel, signals.limit, limits.memory_limit());
+    // One frame: --frame N (keyed values and an SDL scene's clock at N), else frame 0.
+    if (!o.frames.empty())
+        throw Error(ErrorKind::scene, "glint export-pov writes one frame (use --frame N, not "
+                                      "--frames)");
+    const int frame = o.frame.value_or(0);
     SceneDesc scene = with_stop_reason(signals, limits, k_no_output, [&] {
-        return load_scene(o.scene, o.overrides, registry, 0.0, nullptr, &log, o.preset, o.pov,
+        return load_scene(o.scene, o.overrides, registry, frame, nullptr, &log, o.preset, o.pov,
                           &stop);
     });
     refuse_outputs_naming_inputs(scene.input_files, o.outputs, "", {}, false);

@@ -619,9 +619,11 @@ PovExport Exporter::run() {
         m_out.warnings.push_back(integ.loc.to_string() + ": integrator \"" + integ.type +
                                  "\": exported as POV-Ray's recursive tracer");
     }
+    // The hint writes +FE (OpenEXR, half floats): radiance above 1 survives it, where the 16-bit
+    // PNG of +FN16 clamps, and a scene's radiance is not known before it is rendered.
     os << "// Exported by glint " GLINT_VERSION_STRING " from " << m_scene.file << "\n"
        << "// Render: povray +I<this> +W" << m_scene.image.width << " +H" << m_scene.image.height
-       << " -D -A -GA +FN16 File_Gamma=1.0\n";
+       << " -D -A -GA +FE\n";
     if (!m_scene.image.aovs.empty()) {
         // AOVs are outputs, not part of the picture: POV-Ray has none of them (its +UA alpha
         // is the nearest thing), so they are named for the reader and the picture is unchanged.

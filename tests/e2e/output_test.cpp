@@ -193,3 +193,25 @@ TEST(Output, ExportPovStrictRefusesInexactScenes) {
     EXPECT_EQ(run("export-pov " + qa + " --strict -o " + (dir / "q.pov").string()), 0);
     fs::remove_all(dir);
 }
+
+// export-pov writes the frame --frame names (keyed values at that frame): --frame was accepted
+// and ignored, so every frame's export was frame 0's. --frames is refused (one file, one frame).
+TEST(Output, ExportPovWritesTheFrameItIsGiven) {
+    const fs::path dir = fresh_dir("pov-frame");
+    std::ofstream(dir / "k.yaml")
+        << "glint: 1\nimage: {resolution: [16, 16]}\ncamera: {position: [0, 0, 10], look_at: [0, "
+           "0, 0]}\nshapes: [{type: sphere, radius: 0.5, center: {keys: {1: [-3, 0, 0], 10: [3, "
+           "0, 0]}}}]\n";
+    ASSERT_EQ(run("export-pov " + (dir / "k.yaml").string() + " --frame 10 -o " +
+                  (dir / "k10.pov").string()),
+              0);
+    std::ifstream in(dir / "k10.pov");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    // Frame 10 is the last key: x = 3 (POV-Ray's left-handed x is glint's x).
+    EXPECT_NE(text.find("sphere { <3, 0, 0>, 0.5"), std::string::npos) << text;
+    EXPECT_EQ(run("export-pov " + (dir / "k.yaml").string() + " --frames 1-2 -o " +
+                  (dir / "k.pov").string()),
+              2);
+    EXPECT_FALSE(fs::exists(dir / "k.pov"));
+    fs::remove_all(dir);
+}

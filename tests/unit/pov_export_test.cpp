@@ -26,6 +26,8 @@ shapes: [{type: sphere, radius: 1, material: g}]
 lights: [{type: point, position: [1, 2, 3], intensity: 2, falloff: pov, fade_distance: 4, fade_power: 2}]
 )"));
     EXPECT_TRUE(e.warnings.empty());
+    // The render hint asks for OpenEXR, which keeps radiance above 1 (+FN16 clamped it).
+    EXPECT_TRUE(has(e.sdl, "// Render: povray +I<this> +W200 +H100 -D -A -GA +FE\n"));
     EXPECT_TRUE(has(e.sdl, "#version 3.7;"));
     EXPECT_TRUE(has(e.sdl, "global_settings { assumed_gamma 1.0 max_trace_level 8 adc_bailout 0 "
                            "ambient_light rgb <1, 0.5, 0.25> }"));
