@@ -191,7 +191,12 @@ std::string plugin_json_schema(const PluginRegistry& registry,
                                    "colors.colorspace")
                     << "}";
             for (const ParamSpec& p : info->params) out << ", " << json_param(p);
-            out << "}}";
+            out << "}";
+            std::string required;
+            for (const ParamSpec& p : info->params)
+                if (p.required) required += (required.empty() ? "" : ", ") + json_string(p.name);
+            if (!required.empty()) out << ", \"required\": [" << required << "]";
+            out << "}";
             first = false;
         }
         std::string names, branches;
@@ -232,8 +237,10 @@ std::string plugin_listing(const PluginRegistry& registry, const std::string& na
         for (const ParamSpec& p : info->params)
             out << "    " << p.name << ": " << (p.texture_only ? "texture" : to_string(p.type))
                 << (p.texturable && !p.texture_only ? " or texture" : "") << " = "
-                << (p.texture_only ? std::string("none") : value_text(p.default_value)) << "  ("
-                << range_text(p) << ")  " << p.doc << "\n";
+                << (p.texture_only ? std::string("none")
+                    : p.required   ? std::string("required")
+                                   : value_text(p.default_value))
+                << "  (" << range_text(p) << ")  " << p.doc << "\n";
     }
     if (!found)
         throw Error(ErrorKind::scene, "plugin \"" + name +
@@ -248,7 +255,8 @@ std::string plugin_markdown(const PluginRegistry& registry) {
     out << "# glint plugins\n\n"
         << "Generated from the plugins' parameter schemas by `glint plugins --markdown`; a test "
            "fails when this file is stale. Every parameter is optional and takes the default "
-           "shown; an unknown parameter is an error.\n\n"
+           "shown, except those whose default reads `required`; an unknown parameter is an "
+           "error.\n\n"
         << "A material owns its shading model: at each hit the integrator asks it once for its "
            "local response (through a light-query service that traces shadow rays) and the rays "
            "it scatters. The design, and why, is in [material-contract.md](material-contract.md)."
@@ -301,8 +309,10 @@ std::string plugin_markdown(const PluginRegistry& registry) {
         for (const ParamSpec& p : info->params)
             out << "| `" << p.name << "` | " << (p.texture_only ? "texture" : to_string(p.type))
                 << (p.texturable && !p.texture_only ? " or texture" : "") << " | `"
-                << (p.texture_only ? std::string("none") : value_text(p.default_value)) << "` | "
-                << range_text(p) << " | " << p.doc << " |\n";
+                << (p.texture_only ? std::string("none")
+                    : p.required   ? std::string("required")
+                                   : value_text(p.default_value))
+                << "` | " << range_text(p) << " | " << p.doc << " |\n";
         if (!info->presets.empty()) {
             out << "\nPresets (`preset`), applied to the parameters a scene does not write:\n\n";
             for (const auto& [name, values] : info->presets) {
