@@ -79,7 +79,8 @@ add_test(NAME docs_snippets
                  ${CMAKE_SOURCE_DIR} $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/docs-snippets)
 
 # Image-diff QA against POV-Ray 3.7 at half resolution: every scene with the povray material
-# must match (99.5 % of pixels within 1e-3, RMSE <= 1e-3). The full report: tools/dev qa.
+# must match (99.5 % of pixels within 1e-3, RMSE <= 1e-3, and its own limits below). The full
+# report: tools/dev qa.
 find_program(POVRAY_EXECUTABLE povray REQUIRED)
 
 # The OpenJD job template and the Deadline plugin (tools/openjd, tools/deadline): their command
@@ -104,9 +105,12 @@ if(NOT GLINT_SANITIZE)
                    $<TARGET_FILE:glint> ${CMAKE_BINARY_DIR}/slurm-test)
   set_tests_properties(slurm_farm PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 endif()
+# Each scene also within its own limits, about ten times the agreement measured for it
+# (tests/data/qa_tolerances.json, written by tools/qa.py --measure-tolerances at this scale).
 add_test(NAME qa_povray
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/qa.py $<TARGET_FILE:glint>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/qa --scale 0.5 --threads 1)
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/qa --scale 0.5 --threads 1
+                 --tolerances ${CMAKE_SOURCE_DIR}/tests/data/qa_tolerances.json)
 if(GLINT_SANITIZE)
   # The QA gate starts ~50 glint processes that load OpenImageIO (for PNG) with its worker
   # threads; LeakSanitizer's stop-the-world tracer intermittently crashes at exit in such

@@ -10,6 +10,13 @@ use glint's noise, which is not POV-Ray's; they are compared and reported, but d
 run (docs/povray-compat.md explains their differences). Every
 other scene must match: at least 99.5 % of pixels within 1e-3 (linear) and RMSE <= 1e-3.
 Exit 1 if any gating scene fails, 2 if a tool fails. Prints a closing "N passed, N failed".
+
+--tolerances FILE adds each scene's own limits (JSON: {"scene": {"rmse": R, "max_abs": M}}),
+about ten times the agreement measured for it, so that a bug far below the shared gate but far
+above the scene's real agreement still fails (a phong error 2500 times the normal one passed
+the shared gate). --measure-tolerances FILE writes such a file from this run: 10 x each scene's
+RMSE and largest channel difference, at least 2e-5 and 1e-4 (a few steps of POV-Ray's 16-bit
+output), for the same --scale (the test suite's is 0.5).
 """
 import argparse
 import html
@@ -49,7 +56,11 @@ def main() -> int:
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--only", action="append", default=[])
+    ap.add_argument("--tolerances")
+    ap.add_argument("--measure-tolerances")
     args = ap.parse_args()
+    own_limits = json.loads(pathlib.Path(args.tolerances).read_text()) if args.tolerances else {}
+    measured = {}
 
     glint = str(pathlib.Path(args.glint).resolve())
     out = pathlib.Path(args.out).resolve()
@@ -96,13 +107,21 @@ def main() -> int:
             return 2
         m = json.loads(diff.stdout)
         gating = not name.startswith(("hall_", "noise_"))
-        ok = m["pass"] or not gating
+        max_abs = max(m["max_abs"])
+        measured[name] = {"rmse": max(10 * m["rmse"], 2e-5), "max_abs": max(10 * max_abs, 1e-4)}
+        own = own_limits.get(name)
+        beyond_own = own is not None and (m["rmse"] > own["rmse"] or max_abs > own["max_abs"])
+        scene_pass = m["pass"] and not beyond_own
+        ok = scene_pass or not gating
         passed += ok
         failed += not ok
         within = 100.0 * (1.0 - m["fraction_over"])
-        status = "pass" if m["pass"] else ("FAIL" if gating else "differs (report only)")
+        status = "pass" if scene_pass else ("FAIL" if gating else "differs (report only)")
+        if beyond_own and m["pass"]:
+            status += (f" (beyond the scene's own limits: rmse {own['rmse']:.2e}, "
+                       f"max {own['max_abs']:.2e})")
         print(f"{name}: {status}: {within:.3f} % within 1e-3, rmse {m['rmse']:.2e}, "
-              f"max {max(m['max_abs']):.2e}; glint {gl_time:.2f} s, POV-Ray {pov_time:.2f} s")
+              f"max {max_abs:.2e}; glint {gl_time:.2f} s, POV-Ray {pov_time:.2f} s")
         rows.append((name, describe(scene), m, status, gl_time, pov_time, warnings))
 
     with open(out / "index.html", "w") as f:
@@ -129,6 +148,11 @@ def main() -> int:
                     + "</td></tr>")
         f.write("</table>")
     print(f"report: {out / 'index.html'}")
+    if args.measure_tolerances:
+        pathlib.Path(args.measure_tolerances).write_text(
+            json.dumps({k: {kk: float(f"{vv:.3g}") for kk, vv in v.items()}
+                        for k, v in sorted(measured.items())}, indent=1) + "\n")
+        print(f"tolerances: {args.measure_tolerances}")
     print(f"{passed} passed, {failed} failed")
     return 1 if failed else 0
 
