@@ -1,15 +1,16 @@
 #include "glint/core/sha256.h"
 
+#include "sha256_blocks.h"
+
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
 namespace glint {
 
-namespace {
+namespace sha256_detail {
 
-// FIPS 180-4 §4.2.2: the first 32 bits of the fractional parts of the cube roots of the first
-// 64 primes.
-constexpr std::uint32_t k_round[64] = {
+alignas(16) const std::uint32_t k_round[64] = {
     0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
     0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
     0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
@@ -19,20 +20,14 @@ constexpr std::uint32_t k_round[64] = {
     0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
+namespace {
+
 constexpr std::uint32_t rotr(std::uint32_t x, int n) {
     return (x >> n) | (x << (32 - n));
 }
 
-} // namespace
-
-Sha256::Sha256()
-    // FIPS 180-4 §5.3.3: the initial hash value.
-    : m_h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-          0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19},
-      m_buffer{} {}
-
 // FIPS 180-4 §6.2.2: one 512-bit block.
-void Sha256::block(const unsigned char* p) {
+void block(std::uint32_t* state, const unsigned char* p) {
     std::uint32_t w[64];
     for (int t = 0; t < 16; ++t)
         w[t] = std::uint32_t(p[4 * t]) << 24 | std::uint32_t(p[4 * t + 1]) << 16 |
@@ -42,8 +37,8 @@ void Sha256::block(const unsigned char* p) {
         const std::uint32_t s1 = rotr(w[t - 2], 17) ^ rotr(w[t - 2], 19) ^ (w[t - 2] >> 10);
         w[t] = w[t - 16] + s0 + w[t - 7] + s1;
     }
-    std::uint32_t a = m_h[0], b = m_h[1], c = m_h[2], d = m_h[3], e = m_h[4], f = m_h[5],
-                  g = m_h[6], h = m_h[7];
+    std::uint32_t a = state[0], b = state[1], c = state[2], d = state[3], e = state[4],
+                  f = state[5], g = state[6], h = state[7];
     for (int t = 0; t < 64; ++t) {
         const std::uint32_t t1 =
             h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k_round[t] + w[t];
@@ -58,30 +53,50 @@ void Sha256::block(const unsigned char* p) {
         b = a;
         a = t1 + t2;
     }
-    m_h[0] += a;
-    m_h[1] += b;
-    m_h[2] += c;
-    m_h[3] += d;
-    m_h[4] += e;
-    m_h[5] += f;
-    m_h[6] += g;
-    m_h[7] += h;
+    state[0] += a;
+    state[1] += b;
+    state[2] += c;
+    state[3] += d;
+    state[4] += e;
+    state[5] += f;
+    state[6] += g;
+    state[7] += h;
 }
+
+} // namespace
+
+void blocks_portable(std::uint32_t state[8], const unsigned char* data, std::size_t blocks) {
+    for (; blocks > 0; --blocks, data += 64) block(state, data);
+}
+
+} // namespace sha256_detail
+
+Sha256::Sha256()
+    // FIPS 180-4 §5.3.3: the initial hash value.
+    : m_h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+          0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19},
+      m_buffer{}, m_blocks(sha256_detail::sha256_blocks()) {}
 
 void Sha256::update(const void* data, std::size_t size) {
     const auto* p = static_cast<const unsigned char*>(data);
     m_bytes += size;
-    while (size > 0) {
+    if (m_used > 0) { // complete the buffered block first
         const std::size_t n = std::min(size, sizeof m_buffer - m_used);
         std::memcpy(m_buffer + m_used, p, n);
         m_used += n;
         p += n;
         size -= n;
-        if (m_used == sizeof m_buffer) {
-            block(m_buffer);
-            m_used = 0;
-        }
+        if (m_used < sizeof m_buffer) return;
+        m_blocks(m_h, m_buffer, 1);
+        m_used = 0;
     }
+    // Whole blocks straight from the caller's bytes, the rest into the buffer.
+    const std::size_t whole = size / sizeof m_buffer;
+    if (whole > 0) m_blocks(m_h, p, whole);
+    p += whole * sizeof m_buffer;
+    size -= whole * sizeof m_buffer;
+    std::memcpy(m_buffer, p, size);
+    m_used = size;
 }
 
 std::string Sha256::hex() {

@@ -16,9 +16,11 @@ class Sha256 {
     std::string hex();
 
   private:
-    void block(const unsigned char* p);
     std::uint32_t m_h[8];
     unsigned char m_buffer[64];
+    // The compression function over whole blocks: portable, or the CPU's SHA instructions
+    // (src/core/sha256_blocks.h); the digest is the same.
+    void (*m_blocks)(std::uint32_t state[8], const unsigned char* data, std::size_t blocks);
     std::size_t m_used = 0;
     std::uint64_t m_bytes = 0;
 };
