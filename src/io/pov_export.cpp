@@ -14,6 +14,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 namespace glint {
 
@@ -87,9 +89,12 @@ class Exporter {
     }
     // `owner` names what the pigment belongs to in warnings ("material \"glass\"", "sky").
     std::string pigment(const ParamValues& p, const std::string& key, const std::string& owner,
-                        const std::string& filter_transmit);
-    std::string pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
-                             const std::string& what);
+                        const std::string& filter_transmit, const ParamValue* varying = nullptr);
+    // `ft` is the filter and transmit every colour gets (" filter F transmit T"), unless `ftv`
+    // is a filter_transmit value of the same pattern: then each colour gets the one at its
+    // place in `ftv` (red f, green t). A `ftv` of another pattern sets m_ft_unmatched.
+    std::string pigment_body(const ParamValue& v, const std::string& ft, const ParamValue* ftv,
+                             const Mat4d& parent, const std::string& what);
     std::string normal(const ParamValues& p, const std::string& owner);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
@@ -105,12 +110,52 @@ class Exporter {
     // The transforms of the csg nodes being written, innermost first: POV-Ray applies them to
     // the children's textures, which glint keeps in world space.
     Mat4d m_csg_placement;
+    bool m_ft_unmatched = false; // a filter_transmit texture that is not the pigment's pattern
 };
 
+// " filter F transmit T" of a filter_transmit colour (f in red, t in green).
+std::string filter_transmit_of(const Color& c) {
+    return " filter " + num(c[0]) + " transmit " + num(c[1]);
+}
+
+// Whether the filter_transmit texture `f` is the pigment texture `p` with other colours: the
+// same pattern, parameters and placement, and the same colour-map positions, so that POV-Ray's
+// colours can carry both (it keeps filter and transmit in the pigment's colours). Slots that are
+// textures are compared as they are written.
+bool same_pattern(const TextureDesc& p, const TextureDesc& f) {
+    if (p.type != f.type) return false;
+    for (const auto& [name, pv] : p.params.values()) {
+        const auto it = f.params.values().find(name);
+        if (it == f.params.values().end() || pv.index() != it->second.index()) return false;
+        const ParamValue& fv = it->second;
+        const bool same = std::visit(
+            [&](const auto& a) {
+                using T = std::decay_t<decltype(a)>;
+                if constexpr (std::is_same_v<T, Color> || std::is_same_v<T, TextureDescPtr> ||
+                              std::is_same_v<T, TexturePtr>) {
+                    return true; // the colours, and slots compared as they are written
+                } else if constexpr (std::is_same_v<T, ColorMap>) {
+                    const ColorMap& b = std::get<ColorMap>(fv);
+                    if (a.size() != b.size()) return false;
+                    for (std::size_t i = 0; i < a.size(); ++i)
+                        if (a[i].value != b[i].value || !a[i].desc != !b[i].desc) return false;
+                    return true;
+                } else {
+                    return a == std::get<T>(fv);
+                }
+            },
+            pv);
+        if (!same) return false;
+    }
+    return true;
+}
+
 std::string Exporter::pigment(const ParamValues& p, const std::string& key,
-                              const std::string& owner, const std::string& filter_transmit) {
+                              const std::string& owner, const std::string& filter_transmit,
+                              const ParamValue* varying) {
     const std::string what = owner + " " + key;
-    return "pigment { " + pigment_body(p.value(key), filter_transmit, Mat4d(), what) + " }";
+    return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, Mat4d(), what) +
+           " }";
 }
 
 // The inside of a POV-Ray pigment block for a colour or texture value. glint evaluates textures
@@ -118,8 +163,29 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key,
 // applied to it afterwards: `parent` is what POV-Ray will apply after this pigment's own
 // transforms (the enclosing pigment's, for a checker's colours and a pigment_map's entries), so
 // the pigment is written with transform·inverse(parent) and lands where glint has it.
-std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, const Mat4d& parent,
+std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
+                                   const ParamValue* ftv, const Mat4d& parent,
                                    const std::string& what) {
+    // A filter_transmit of one colour (or a constant texture) is the same for every colour.
+    if (ftv) {
+        const auto* ft_texture = std::get_if<TextureDescPtr>(ftv);
+        if (const auto* fc = std::get_if<Color>(ftv))
+            return pigment_body(v, filter_transmit_of(*fc), nullptr, parent, what);
+        if (ft_texture && (*ft_texture)->type == "constant")
+            return pigment_body(v, filter_transmit_of((*ft_texture)->params.color("color")),
+                                nullptr, parent, what);
+        const auto* pt = std::get_if<TextureDescPtr>(&v);
+        if (!ft_texture || !pt || !same_pattern(**pt, **ft_texture)) {
+            m_ft_unmatched = true;
+            ftv = nullptr;
+        }
+    }
+    const ParamValues* fq = ftv ? &std::get<TextureDescPtr>(*ftv)->params : nullptr;
+    // The filter and transmit of a colour whose filter_transmit counterpart is `sub`.
+    auto ft_of = [&](const ParamValue* sub) {
+        const auto* c = sub ? std::get_if<Color>(sub) : nullptr;
+        return c ? filter_transmit_of(*c) : ft;
+    };
     if (auto c = std::get_if<Color>(&v)) return rgb(*c) + ft;
     auto t = std::get_if<TextureDescPtr>(&v);
     if (!t) return "rgb 1" + ft;
@@ -130,8 +196,17 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
     const std::string place = is_identity(own) ? "" : " " + matrix(own);
     auto slot = [&](const std::string& name, const Mat4d& inner_parent) {
         const ParamValue& sv = q.value(name);
-        if (std::holds_alternative<Color>(sv)) return rgb(q.color(name)) + ft;
-        return "pigment { " + pigment_body(sv, ft, inner_parent, what) + " }";
+        const ParamValue* fsv = fq ? &fq->value(name) : nullptr;
+        if (std::holds_alternative<Color>(sv)) return rgb(q.color(name)) + ft_of(fsv);
+        return "pigment { " + pigment_body(sv, ft, fsv, inner_parent, what) + " }";
+    };
+    // Entry i of a colour map: its colour or pigment, with its filter_transmit counterpart.
+    auto entry = [&](const ColorMap& map, std::size_t i, const Mat4d& inner_parent) {
+        const ColorMapEntry& e = map[i];
+        const ColorMapEntry* f = fq ? &fq->color_map("color_map")[i] : nullptr;
+        if (!e.desc) return rgb(e.color) + (f ? filter_transmit_of(f->color) : ft);
+        const ParamValue sub = f ? ParamValue(f->desc) : ParamValue();
+        return pigment_body(TextureDescPtr(e.desc), ft, f ? &sub : nullptr, inner_parent, what);
     };
     if (td.type == "checker" && q.string("mapping") == "solid") {
         // POV-Ray's checker is the same solid pattern, on cells of `size`.
@@ -154,11 +229,9 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
         // entries are placed within its transform, as POV-Ray places them.
         const Mat4d& full = q.transform("transform");
         std::string out = "average pigment_map {";
-        for (const ColorMapEntry& e : q.color_map("color_map"))
-            out += " [" + num(e.value) + " " +
-                   (e.desc ? pigment_body(TextureDescPtr(e.desc), ft, full, what)
-                           : rgb(e.color) + ft) +
-                   "]";
+        const ColorMap& map = q.color_map("color_map");
+        for (std::size_t i = 0; i < map.size(); ++i)
+            out += " [" + num(map[i].value) + " " + entry(map, i, full) + "]";
         return out + " }" + place;
     }
     static const std::set<std::string> patterns = {
@@ -180,15 +253,8 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft, c
             if (q.boolean("solid")) out += " solid";
         }
         out += pigments ? " pigment_map {" : " color_map {";
-        for (const ColorMapEntry& e : map) {
-            out += " [" + num(e.value) + " ";
-            if (pigments)
-                out += e.desc ? pigment_body(TextureDescPtr(e.desc), ft, full, what)
-                              : rgb(e.color) + ft;
-            else
-                out += rgb(e.color) + ft;
-            out += "]";
-        }
+        for (std::size_t i = 0; i < map.size(); ++i)
+            out += " [" + num(map[i].value) + " " + entry(map, i, full) + "]";
         out += " } " + q.string("wave") + "_wave";
         if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
         out += " frequency " + num(q.number("frequency")) + " phase " + num(q.number("phase"));
@@ -276,13 +342,16 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
                                  std::string& layer_pig) {
             const std::string ft =
                 " filter " + num(q.number("filter")) + " transmit " + num(q.number("transmit"));
-            // POV-Ray keeps filter and transmit in the pigment's colours: a separate texture
-            // of them has no SDL form here.
-            if (q.given("filter_transmit"))
+            // POV-Ray keeps filter and transmit in the pigment's colours: a filter_transmit of
+            // the pigment's own pattern goes into its colours; any other has no SDL form.
+            m_ft_unmatched = false;
+            layer_pig = pigment(q, "pigment", owner, ft,
+                                q.given("filter_transmit") ? &q.value("filter_transmit") : nullptr);
+            if (m_ft_unmatched)
                 warn(m.loc, owner,
-                     "filter_transmit is not exported; written with filter " +
+                     "filter_transmit is not the pigment's pattern; not exported, written with "
+                     "filter " +
                          num(q.number("filter")) + " transmit " + num(q.number("transmit")));
-            layer_pig = pigment(q, "pigment", owner, ft);
             const std::string n = normal(q, owner);
             if (!n.empty()) layer_pig += " " + n;
             const bool fresnel = q.boolean("fresnel");
@@ -649,14 +718,17 @@ PovExport Exporter::run() {
                 continue;
             }
             const ParamValues& l = e.desc->params;
-            if (l.given("filter_transmit"))
-                warn(e.desc->loc, "sky layer",
-                     "filter_transmit is not exported; written with filter " +
-                         num(l.number("filter")) + " transmit " + num(l.number("transmit")));
+            m_ft_unmatched = false;
             os << " "
                << pigment(l, "pigment", "sky layer",
                           " filter " + num(l.number("filter")) + " transmit " +
-                              num(l.number("transmit")));
+                              num(l.number("transmit")),
+                          l.given("filter_transmit") ? &l.value("filter_transmit") : nullptr);
+            if (m_ft_unmatched)
+                warn(e.desc->loc, "sky layer",
+                     "filter_transmit is not the pigment's pattern; not exported, written with "
+                     "filter " +
+                         num(l.number("filter")) + " transmit " + num(l.number("transmit")));
         }
         os << " }\n";
     } else if (m_scene.sky) {

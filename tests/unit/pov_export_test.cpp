@@ -137,6 +137,33 @@ shapes:
         << e.sdl;
 }
 
+TEST(PovExport, FilterTransmitOfThePigmentsPatternGoesIntoItsColours) {
+    // POV-Ray keeps filter and transmit in the pigment's colours: a filter_transmit texture of
+    // the same pattern (a checker, a colour map at the same positions) is written into them; one
+    // of another pattern is a warning (it was never exported before).
+    const PovExport e = export_pov(test::scene_desc(R"(glint: 1
+materials:
+  c: {type: povray, pigment: {type: checker, color1: 1, color2: 0}, filter_transmit: {type: checker, color1: [0, 0.6, 0], color2: [0.5, 0, 0]}}
+  g: {type: povray, pigment: {type: gradient, direction: [0, 1, 0], color_map: [[0, 0], [1, 1]]}, filter_transmit: {type: gradient, direction: [0, 1, 0], color_map: [[0, [0.25, 0, 0]], [1, [0, 0.75, 0]]]}}
+  x: {type: povray, pigment: {type: checker, color1: 1, color2: 0}, filter_transmit: {type: checker, color1: [0, 0.6, 0], color2: [0.5, 0, 0], transform: [{scale: 2}]}}
+shapes:
+  - {type: sphere, radius: 1, material: c}
+  - {type: sphere, radius: 1, material: g}
+  - {type: sphere, radius: 1, material: x}
+)"));
+    EXPECT_TRUE(has(e.sdl, "pigment { checker rgb <1, 1, 1> filter 0 transmit 0.60000002384185791, "
+                           "rgb <0, 0, 0> filter 0.5 transmit 0 scale 1 }"))
+        << e.sdl;
+    EXPECT_TRUE(has(e.sdl, "color_map { [0 rgb <0, 0, 0> filter 0.25 transmit 0] [1 rgb <1, 1, 1> "
+                           "filter 0 transmit 0.75] }"))
+        << e.sdl;
+    ASSERT_EQ(e.warnings.size(), 1u);
+    EXPECT_NE(e.warnings[0].find("material \"x\": filter_transmit is not the pigment's pattern; "
+                                 "not exported, written with filter 0 transmit 0"),
+              std::string::npos)
+        << e.warnings[0];
+}
+
 TEST(PovExport, SolidsAreWrittenAsPovRayShapes) {
     const PovExport e = export_pov(test::scene_desc(R"(glint: 1
 definitions:
