@@ -3,6 +3,7 @@
 #include "../unit/test_scene.h"
 
 #include "glint/geometry/analytic.h"
+#include "reference_geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -35,12 +36,12 @@ shapes: [{type: sphere, center: [0, 0, -10], radius: 2}]
 )");
     CameraDesc cam;
     cam.fov_degrees = 30;
-    Camera camera(cam, n, n, Vec3d(0.0));
+    const test::ReferenceCamera camera(cam, n, n, Vec3d(0.0));
     const double half_angle = std::asin(0.2);
     int checked = 0, wrong = 0;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            const Ray ray = camera.generate(x + 0.5, y + 0.5);
+            const test::ReferenceRay ray = camera.ray(x + 0.5, y + 0.5);
             const double angle =
                 std::acos(std::min(1.0, double(-ray.direction.z) / double(ray.direction.length())));
             if (std::fabs(angle - half_angle) < 1e-6) continue; // on the rim to float precision
@@ -114,24 +115,25 @@ TEST(EndToEnd, SphereAndPlaneFarFromTheOriginHaveNoAcneOrHoles) {
     const double offset = 1e4;
     RenderResult r = render_text(far_scene(offset));
     SceneDesc desc = test::scene_desc(far_scene(offset));
-    Camera camera(desc.camera, 96, 64, desc.camera.position);
+    const test::ReferenceCamera camera(desc.camera, 96, 64, desc.camera.position);
     const Vec3d origin = desc.camera.position;
     const Vec3d light = Vec3d(3, 5, 2) + Vec3d(offset);
     const Vec3d centre = Vec3d(0, 1, 0) + Vec3d(offset);
     int plane_pixels = 0, wrong = 0;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 96; ++x) {
-            const Ray ray = camera.generate(x + 0.5, y + 0.5);
-            const Vec3d d = to_double(ray.direction);
-            const double t_sphere = intersect_sphere(origin, d, centre, 1.0, 0.0, INFINITY, false);
+            const test::ReferenceRay ray = camera.ray(x + 0.5, y + 0.5);
+            const Vec3d d = ray.direction;
+            const double t_sphere =
+                test::reference_sphere_hit(origin, d, centre, 1.0, 0.0, INFINITY);
             const double t_plane =
-                intersect_plane(origin, d, Vec3d(offset), Vec3d(0, 1, 0), 0.0, INFINITY, false);
+                test::reference_plane_hit(origin, d, Vec3d(offset), Vec3d(0, 1, 0), 0.0, INFINITY);
             if (!std::isfinite(t_plane) || t_sphere < t_plane) continue;
             const Vec3d p = origin + d * t_plane;
             const Vec3d to_light = light - p;
             const double dist = to_light.length();
             const double t_block =
-                intersect_sphere(p, to_light / dist, centre, 1.0, 0.0, dist, false);
+                test::reference_sphere_hit(p, to_light / dist, centre, 1.0, 0.0, dist);
             // Skip pixels whose shadow ray grazes the sphere to within float precision.
             const Vec3d f = p - centre;
             const Vec3d l = to_light / dist;

@@ -5,6 +5,7 @@
 #include "extremes.h"
 
 #include "glint/geometry/analytic.h"
+#include "reference_geometry.h"
 
 #include <cstring>
 
@@ -59,11 +60,11 @@ TEST(Coincident, PlanesOneMicronApartAtAGrazingAngleFarAway) {
     const RenderResult b = render_yaml(two_planes(cam, true));
     // Every pixel whose centre ray points down sees the plane, and it is the green one.
     const SceneDesc desc = test::scene_desc(two_planes(cam, false));
-    const Camera camera(desc.camera, 24, 16, desc.camera.position);
+    const test::ReferenceCamera camera(desc.camera, 24, 16, desc.camera.position);
     int down = 0;
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 24; ++x) {
-            if (camera.generate(x + 0.5, y + 0.5).precise_direction.y >= 0) continue;
+            if (camera.ray(x + 0.5, y + 0.5).direction.y >= 0) continue;
             ++down;
             test::expect_color(a.film.pixel(x, y), 0, 1, 0, 0);
             test::expect_color(b.film.pixel(x, y), 0, 1, 0, 0);
@@ -82,15 +83,15 @@ TEST(Coincident, SphereRestingOnAPlaneMeetsItWhereTheGeometrySays) {
                              "  - {type: sphere, center: [0, 1, 0], radius: 1, material: red}\n";
     const RenderResult r = render_yaml(yaml);
     const SceneDesc desc = test::scene_desc(yaml);
-    const Camera camera(desc.camera, 32, 32, desc.camera.position);
+    const test::ReferenceCamera camera(desc.camera, 32, 32, desc.camera.position);
     const Vec3d c = Vec3d(0, 1, 0) - desc.camera.position, q = Vec3d(0.0) - desc.camera.position;
     int red = 0, green = 0, sky = 0, skipped = 0;
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
-            const Ray ray = camera.generate(x + 0.5, y + 0.5);
-            const Vec3d o = ray.precise_origin, d = ray.precise_direction;
-            const double ts = intersect_sphere(o, d, c, 1.0, 0, INFINITY, false);
-            const double tp = intersect_plane(o, d, q, Vec3d(0, 1, 0), 0, INFINITY, false);
+            const test::ReferenceRay ray = camera.ray(x + 0.5, y + 0.5);
+            const Vec3d o = ray.origin, d = ray.direction;
+            const double ts = test::reference_sphere_hit(o, d, c, 1.0, 0, INFINITY);
+            const double tp = test::reference_plane_hit(o, d, q, Vec3d(0, 1, 0), 0, INFINITY);
             if (std::isfinite(ts) && std::isfinite(tp) && std::fabs(ts - tp) < 1e-6) {
                 ++skipped;
                 continue;
@@ -168,12 +169,12 @@ TEST(Coincident, ShellOneMicronInsideAnotherIsHiddenFromACameraFarAway) {
                                   "material: red}\n";
         const std::string inner = "  - {type: sphere, center: [0, 0, 0], radius: 0.999999, "
                                   "material: green}\n";
-        const Film f = render_yaml("glint: 1\nimage: {resolution: [32, 32]}\n"
-                                   "camera: {position: [0, 0, 100], look_at: [0, 0, 0], "
-                                   "fov: 1.3}\n" +
-                                   k_materials + "shapes:\n" +
-                                   (inner_first ? inner + outer : outer + inner))
-                           .film;
+        const Film f =
+            render_yaml("glint: 1\nimage: {resolution: [32, 32]}\n"
+                        "camera: {position: [0, 0, 100], look_at: [0, 0, 0], "
+                        "fov: 1.3}\n" +
+                        k_materials + "shapes:\n" + (inner_first ? inner + outer : outer + inner))
+                .film;
         int red = 0, green = 0;
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 32; ++x) {

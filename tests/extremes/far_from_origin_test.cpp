@@ -4,6 +4,7 @@
 #include "extremes.h"
 
 #include "glint/geometry/analytic.h"
+#include "reference_geometry.h"
 
 using namespace glint;
 using namespace glint::extremes;
@@ -42,16 +43,17 @@ TEST(FarFromOrigin, SceneAtTheOriginHasNoAcneOrHolesOnThePlane) {
     // lit with exactly the closed form k_dr·C·I·(N·L) = 0.8·(L_y); every shadowed one black.
     const RenderResult r = render_yaml(scene_at(0.0));
     const SceneDesc desc = test::scene_desc(scene_at(0.0));
-    const Camera camera(desc.camera, 96, 64, Vec3d(0.0));
+    const test::ReferenceCamera camera(desc.camera, 96, 64, Vec3d(0.0));
     const Vec3d light(3, 5, 2), c1(0, 1, 0), c2(-2.2, 0.7, -0.5);
     int lit = 0, dark = 0, wrong = 0;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 96; ++x) {
-            const Ray ray = camera.generate(x + 0.5, y + 0.5);
-            const Vec3d o = ray.precise_origin, d = ray.precise_direction;
-            const double tp = intersect_plane(o, d, Vec3d(0.0), Vec3d(0, 1, 0), 0, INFINITY, false);
-            const double ts = std::min(intersect_sphere(o, d, c1, 1.0, 0, INFINITY, false),
-                                       intersect_sphere(o, d, c2, 0.7, 0, INFINITY, false));
+            const test::ReferenceRay ray = camera.ray(x + 0.5, y + 0.5);
+            const Vec3d o = ray.origin, d = ray.direction;
+            const double tp =
+                test::reference_plane_hit(o, d, Vec3d(0.0), Vec3d(0, 1, 0), 0, INFINITY);
+            const double ts = std::min(test::reference_sphere_hit(o, d, c1, 1.0, 0, INFINITY),
+                                       test::reference_sphere_hit(o, d, c2, 0.7, 0, INFINITY));
             if (!std::isfinite(tp) || ts < tp + 1e-6) continue; // not a direct plane pixel
             const Vec3d p = o + d * tp;
             const Vec3d l = (light - p).normalized();
@@ -62,8 +64,9 @@ TEST(FarFromOrigin, SceneAtTheOriginHasNoAcneOrHolesOnThePlane) {
                 return std::fabs((f - l * f.dot(l)).length() - rad) < 1e-4;
             };
             if (graze(c1, 1.0) || graze(c2, 0.7)) continue;
-            const bool shadowed = std::isfinite(intersect_sphere(p, l, c1, 1.0, 0, dist, false)) ||
-                                  std::isfinite(intersect_sphere(p, l, c2, 0.7, 0, dist, false));
+            const bool shadowed =
+                std::isfinite(test::reference_sphere_hit(p, l, c1, 1.0, 0, dist)) ||
+                std::isfinite(test::reference_sphere_hit(p, l, c2, 0.7, 0, dist));
             const double expected = shadowed ? 0.0 : 0.8 * l.y;
             (shadowed ? dark : lit)++;
             if (std::fabs(r.film.pixel(x, y)[0] - expected) > 2e-6) ++wrong;

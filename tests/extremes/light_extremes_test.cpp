@@ -74,9 +74,10 @@ TEST(LightExtremes, PositionsBeyondTheLimitAndNonFiniteIntensitiesAreRejected) {
     EXPECT_EQ(scene_errors(plane_lit_by("{type: point, intensity: .inf}")),
               std::vector<std::string>{"test.yaml:6:35: error: lights[0] key \"intensity\": not "
                                        "a number (expected a finite number, got \".inf\")"});
-    EXPECT_EQ(scene_errors(plane_lit_by("{type: point, intensity: 1e19}")),
-              std::vector<std::string>{"test.yaml:6:35: error: lights[0] key \"intensity\": out "
-                                       "of range (expected a number in [-1e+18, 1e+18], got 1e+19)"});
+    EXPECT_EQ(
+        scene_errors(plane_lit_by("{type: point, intensity: 1e19}")),
+        std::vector<std::string>{"test.yaml:6:35: error: lights[0] key \"intensity\": out "
+                                 "of range (expected a number in [-1e+18, 1e+18], got 1e+19)"});
 }
 
 // More lights than the integrator caches per hit (8): every one still counts once. Twelve

@@ -4,6 +4,7 @@
 #include "extremes.h"
 
 #include "glint/render/fresnel.h"
+#include "reference_geometry.h"
 
 using namespace glint;
 using namespace glint::extremes;
@@ -124,11 +125,11 @@ shapes: [{type: plane, material: m}]
 image: {resolution: [16, 64]}
 camera: {position: [0, 1, 0], look_at: [0, 0.35, -1], fov: 60}
 )");
-    const Camera camera(desc.camera, 16, 64, desc.camera.position);
+    const test::ReferenceCamera camera(desc.camera, 16, 64, desc.camera.position);
     int floor_pixels = 0;
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 16; ++x) {
-            const Vec3d d = camera.generate(x + 0.5, y + 0.5).precise_direction;
+            const Vec3d d = camera.ray(x + 0.5, y + 0.5).direction;
             if (d.y >= 0) continue;
             ++floor_pixels;
             const double f = fresnel_reference(-d.y, 1000.0);

@@ -8,6 +8,7 @@
 #include "extremes.h"
 
 #include "glint/geometry/analytic.h"
+#include "reference_geometry.h"
 
 using namespace glint;
 using namespace glint::extremes;
@@ -40,15 +41,15 @@ Outcome check(const SphereView& v, int n = 48) {
     const RenderResult r = render_yaml(yaml);
     EXPECT_EQ(nonfinite_values(r.film), 0u);
     const SceneDesc desc = test::scene_desc(yaml);
-    const Camera camera(desc.camera, n, n, desc.camera.position);
+    const test::ReferenceCamera camera(desc.camera, n, n, desc.camera.position);
     const Vec3d c = desc.shapes[0].center - desc.camera.position;
     const Vec3d light = v.light - desc.camera.position;
     const double rad = desc.shapes[0].radius;
     Outcome out;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            const Ray ray = camera.generate(x + 0.5, y + 0.5);
-            const Vec3d o = ray.precise_origin, d = ray.precise_direction;
+            const test::ReferenceRay ray = camera.ray(x + 0.5, y + 0.5);
+            const Vec3d o = ray.origin, d = ray.direction;
             const Vec3d f = o - c;
             const double perp = (f - d * f.dot(d)).length();
             if (std::fabs(perp - rad) < 1e-6 * rad) {
@@ -59,7 +60,7 @@ Outcome check(const SphereView& v, int n = 48) {
             // distance from the centre is below r (for a camera outside, iff the angle to the
             // centre is below asin(r/D), the projected radius); inside, always.
             const bool covers = perp < rad && (f.length() < rad || f.dot(d) < 0.0);
-            const double t = intersect_sphere(o, d, c, rad, 0.0, INFINITY, false);
+            const double t = test::reference_sphere_hit(o, d, c, rad, 0.0, INFINITY);
             EXPECT_EQ(covers, std::isfinite(t)) << x << "," << y; // the reference agrees
             const Color px = r.film.pixel(x, y);
             if (!covers) {
