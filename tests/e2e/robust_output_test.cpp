@@ -2,6 +2,7 @@
 // RLIMIT_FSIZE, which makes write(2) fail with EFBIG exactly as a full disk fails with ENOSPC)
 // exits 4 and leaves nothing under the final name and no temporary; temporaries are unique per
 // writer; stale temporaries of dead writers are removed.
+#include "image/temporary_file.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/file.h>
 #include <sys/resource.h>
@@ -165,6 +167,28 @@ TEST(RobustOutput, TemporaryNamesAreUniqueAcrossWritersWithOnePid) {
     EXPECT_EQ(contents(theirs), "another writer's bytes");
     EXPECT_NE(contents(out).substr(0, 4), "anot");
     EXPECT_EQ(folder_names(dir), (std::vector<std::string>{theirs.filename().string(), "x.exr"}));
+    fs::remove_all(dir);
+}
+
+// Two writers of one output in one process (so with one PID, as two hosts' writers may have):
+// each temporary is its own file, named ".x.tmp-<16 random hex digits>.exr" and reserved with
+// O_EXCL, and neither writer's bytes reach the other's file.
+TEST(RobustOutput, TwoWritersWithOnePidGetTheirOwnTemporaries) {
+    const fs::path dir = fresh_dir("onepid");
+    const std::string out = (dir / "x.exr").string();
+    glint::TemporaryFile a(out), b(out);
+    EXPECT_NE(a.name(), b.name());
+    const std::regex name(R"(\.x\.tmp-[0-9a-f]{16}\.exr)");
+    for (const glint::TemporaryFile* t : {&a, &b})
+        EXPECT_TRUE(std::regex_match(fs::path(t->name()).filename().string(), name)) << t->name();
+    a.write_all("first", 5);
+    b.write_all("second", 6);
+    b.commit();
+    EXPECT_EQ(contents(out), "second");
+    EXPECT_EQ(contents(a.name()), "first");
+    a.commit();
+    EXPECT_EQ(contents(out), "first");
+    EXPECT_EQ(folder_names(dir), std::vector<std::string>{"x.exr"});
     fs::remove_all(dir);
 }
 
