@@ -684,7 +684,11 @@ PovExport Exporter::run() {
     const Vec3d f = (c.look_at - c.position).normalized();
     const Vec3d r = f.cross(c.up).normalized();
     const Vec3d u = r.cross(f);
-    if (c.vectors) {
+    if (c.vectors && c.type == CameraType::cylinder) {
+        os << "camera { cylinder " << c.cylinder << " angle " << num(c.angle_degrees)
+           << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
+           << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";
+    } else if (c.vectors) {
         os << "camera { " << (c.type == CameraType::perspective ? "perspective" : "orthographic")
            << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
            << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";

@@ -20,13 +20,53 @@ Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& rende
         m_aspect = 1.0;
         m_half_height = 1.0;
         if (m_type == CameraType::orthographic) m_forward = m_forward.normalized();
-        return;
+        if (m_type == CameraType::cylinder) {
+            m_cylinder.right_length = desc.vectors->right.length();
+            m_cylinder.up_length = desc.vectors->up.length();
+            m_cylinder.forward = desc.vectors->direction.normalized();
+            m_cylinder.right = desc.vectors->right / m_cylinder.right_length;
+            m_cylinder.up = desc.vectors->up / m_cylinder.up_length;
+        }
+    } else {
+        m_half_height = desc.type == CameraType::perspective
+                            ? std::tan(radians(desc.fov_degrees) / 2.0)
+                            : desc.height / 2.0;
+        // A cylinder camera without vectors (validation refuses one; a CameraDesc built in
+        // code) uses the look_at basis with up 1 and right `aspect` long.
+        m_cylinder.forward = m_forward;
+        m_cylinder.right = m_right;
+        m_cylinder.up = m_up;
+        m_cylinder.right_length = m_aspect;
     }
-    m_half_height = desc.type == CameraType::perspective ? std::tan(radians(desc.fov_degrees) / 2.0)
-                                                         : desc.height / 2.0;
+    m_cylinder.type = desc.cylinder;
+    m_cylinder.angle = radians(desc.angle_degrees);
 }
 
+namespace {
+
+// A cylinder ray (camera_cylinder.h) at pixel position (px, py) of a width × height image.
+CylinderRay cylinder_at(const CylinderProjection& p, double px, double py, double width,
+                        double height) {
+    return cylinder_ray(p, px / width - 0.5, 0.5 - py / height);
+}
+
+} // namespace
+
 Ray Camera::generate(double px, double py) const {
+    Ray ray;
+    ray.has_precise = true;
+    if (m_type == CameraType::cylinder) {
+        const CylinderRay c = cylinder_at(m_cylinder, px, py, m_width, m_height);
+        ray.precise_origin = m_origin + c.offset;
+        ray.precise_direction = c.direction.normalized();
+        ray.origin = to_float(ray.precise_origin);
+        ray.direction = to_float(ray.precise_direction);
+        return ray;
+    }
+    return pinhole(px, py);
+}
+
+Ray Camera::pinhole(double px, double py) const {
     const double ndc_x = 2.0 * px / m_width - 1.0;  // −1 at the left edge, +1 at the right
     const double ndc_y = 1.0 - 2.0 * py / m_height; // +1 at the top edge, −1 at the bottom
     const double y = m_half_height * ndc_y;
@@ -57,6 +97,19 @@ RayDifferential Camera::differential(double px, double py, double step) const {
     const Vec3d along_x = m_right * (2.0 * m_aspect * m_half_height / m_width * step);
     const Vec3d along_y = m_up * (-2.0 * m_half_height / m_height * step);
     RayDifferential rd;
+    if (m_type == CameraType::cylinder) {
+        // x0 = px/width − 1/2 and y0 = 1/2 − py/height; the direction's normalisation as below.
+        const CylinderRay c = cylinder_at(m_cylinder, px, py, m_width, m_height);
+        const double sx = step / m_width, sy = -step / m_height;
+        rd.dodx = c.doffset_dx * sx;
+        rd.dody = c.doffset_dy * sy;
+        const double len = c.direction.length();
+        const Vec3d unit = c.direction / len;
+        const Vec3d ddx = c.ddirection_dx * sx, ddy = c.ddirection_dy * sy;
+        rd.dddx = (ddx - unit * unit.dot(ddx)) / len;
+        rd.dddy = (ddy - unit * unit.dot(ddy)) / len;
+        return rd;
+    }
     if (m_type != CameraType::perspective) {
         rd.dodx = along_x;
         rd.dody = along_y;

@@ -44,6 +44,7 @@ CameraMatrices camera_matrices(const CameraDesc& desc, int width, int height) {
                                 1);
     CameraMatrices m;
     m.world_to_camera = camera_to_world.inverse();
+    if (desc.type == CameraType::cylinder) return m;
     // Camera (x, y, z) to NDC. A world point eye + a·half_right + b·half_up + c·forward has
     // camera coordinates (a·lr, b·lu, c·lf); its image offsets are nx = a/c, ny = b/c
     // (perspective) or a, b (orthographic), and NDC is u = (1 + nx)/2, v = (1 − ny)/2.

@@ -157,6 +157,19 @@ bool read_subdivision_map(ObjectReader& mesh, const ir::Node& node, SubdivisionD
 // length over the size of a pixel at the distance of the edge's midpoint from the camera
 // (2·d·tan(fov/2)/height for perspective, view height/height for orthographic), the distance
 // taken as at least half the edge (a camera touching the surface).
+// The smaller side of a cylinder camera's pixel at distance d (camera_cylinder.h): the angle
+// per pixel times d around the axis; along it |up| or |right| per image, at unit distance
+// (types 1, 2) or in world units (types 3, 4).
+double cylinder_pixel(const CameraDesc& cam, double d, const ImageDesc& image) {
+    if (!cam.vectors) return 0.0;
+    const bool vertical_axis = cam.cylinder == 1 || cam.cylinder == 3;
+    const double around =
+        d * radians(cam.angle_degrees) / (vertical_axis ? image.width : image.height);
+    const double axis = vertical_axis ? cam.vectors->up.length() / image.height
+                                      : cam.vectors->right.length() / image.width;
+    return std::min(around, cam.cylinder <= 2 ? d * axis : axis);
+}
+
 double largest_projected_edge(const std::vector<Vec3d>& vertices, const SubdivisionDesc& desc,
                               const Mat4d& to_world, const SceneDesc& scene) {
     std::vector<Vec3d> world;
@@ -179,10 +192,9 @@ double largest_projected_edge(const std::vector<Vec3d>& vertices, const Subdivis
             const Vec3d& b = world[desc.face_indices[first + (k + 1) % n]];
             const double length = (b - a).length();
             double pixel = view_height / rows;
-            if (cam.type == CameraType::perspective) {
-                const double d = std::max(((a + b) * 0.5 - cam.position).length(), length / 2.0);
-                pixel = 2.0 * d * tan_half / rows;
-            }
+            const double d = std::max(((a + b) * 0.5 - cam.position).length(), length / 2.0);
+            if (cam.type == CameraType::perspective) pixel = 2.0 * d * tan_half / rows;
+            if (cam.type == CameraType::cylinder) pixel = cylinder_pixel(cam, d, scene.image);
             if (pixel > 0.0) largest = std::max(largest, length / pixel);
         }
         first += n;

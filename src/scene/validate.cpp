@@ -380,7 +380,10 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     if (r.has(other) && (type == "perspective" || type == "orthographic"))
         r.error(other, std::string("not used by ") + (type == "orthographic" ? "an " : "a ") +
                            type + " camera (expected \"" + own + "\")");
-    if (type == "perspective") {
+    if (type == "cylinder") {
+        r.error("type", "a cylinder camera needs direction, right and up (POV-Ray's camera "
+                        "vectors; docs/scene-format.md \"Cylindrical camera\")");
+    } else if (type == "perspective") {
         cam.type = CameraType::perspective;
         // Open interval: 0 and 180 degrees have no finite image plane.
         const double fov = r.number("fov", cam.fov_degrees, -1e300, 1e300);
@@ -421,9 +424,27 @@ void SceneValidator::read_camera_vectors(ObjectReader& r, CameraDesc& cam) {
         cam.type = CameraType::perspective;
     else if (type == "orthographic")
         cam.type = CameraType::orthographic;
+    else if (type == "cylinder")
+        cam.type = CameraType::cylinder;
     else
         r.error("type", "unknown camera type \"" + type +
-                            "\" (expected one of: orthographic, perspective)");
+                            "\" (expected one of: cylinder, orthographic, perspective)");
+    if (type == "cylinder") {
+        // POV-Ray's four cylindrical projections and the angle around the axis
+        // (glint/render/camera_cylinder.h); a whole turn is the most a panorama shows.
+        cam.cylinder = r.integer("cylinder", cam.cylinder, 1, 4);
+        const double angle = r.number("angle", cam.angle_degrees, -1e300, 1e300);
+        if (!(angle > 0.0 && angle <= 360.0))
+            r.error("angle", "out of range (expected degrees in (0, 360], got " +
+                                 format_number(angle) + ")");
+        else
+            cam.angle_degrees = angle;
+    } else {
+        for (const char* key : {"cylinder", "angle"})
+            if (r.has(key))
+                r.error(key, std::string("only used by a cylinder camera (remove \"") + key +
+                                 "\" or write type: cylinder)");
+    }
     for (const char* key : {"look_at", "fov", "height", "aspect"})
         if (r.has(key))
             r.error(key, std::string("not used with direction/right/up (the vectors span the "

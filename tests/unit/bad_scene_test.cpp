@@ -124,6 +124,24 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:5:29: error: shapes[0] key \"transform\"[0] translate: out of range (expected "
       "components within +-1e+15)"}},
+    {"camera_cylinder_bad",
+     ErrorKind::scene,
+     {"{file}:5:13: error: camera key \"cylinder\": out of range (expected an integer in [1, 4], "
+      "got 5)",
+      "{file}:6:10: error: camera key \"angle\": out of range (expected degrees in (0, 360], got "
+      "400)",
+      "{file}:7:8: error: camera key \"fov\": not used with direction/right/up (the vectors span "
+      "the view; remove \"fov\")"}},
+    {"camera_cylinder_without_vectors",
+     ErrorKind::scene,
+     {"{file}:4:9: error: camera key \"type\": a cylinder camera needs direction, right and up "
+      "(POV-Ray's camera vectors; docs/scene-format.md \"Cylindrical camera\")"}},
+    {"camera_angle_on_perspective",
+     ErrorKind::scene,
+     {"{file}:6:13: error: camera key \"cylinder\": only used by a cylinder camera (remove "
+      "\"cylinder\" or write type: cylinder)",
+      "{file}:5:10: error: camera key \"angle\": only used by a cylinder camera (remove "
+      "\"angle\" or write type: cylinder)"}},
     {"camera_height_on_perspective",
      ErrorKind::scene,
      {"{file}:5:11: error: camera key \"height\": not used by a perspective camera (expected "

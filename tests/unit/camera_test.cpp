@@ -150,3 +150,73 @@ TEST(Camera, VectorsInYamlRejectLookAtAndCoplanarVectors) {
                   "plane (expected three independent vectors)");
     }
 }
+
+namespace {
+
+// POV-Ray's vectors with lengths that are not 1 (direction 3, right 2, up 1.5) and a 160°
+// cylinder camera of type `type` (glint/render/camera_cylinder.h).
+CameraDesc cylinder_desc(int type) {
+    CameraDesc desc;
+    desc.type = CameraType::cylinder;
+    desc.cylinder = type;
+    desc.angle_degrees = 160.0;
+    desc.vectors = CameraDesc::Vectors{Vec3d(0, 0, 3), Vec3d(2, 0, 0), Vec3d(0, 1.5, 0)};
+    return desc;
+}
+
+void expect_ray(const Ray& ray, const Vec3d& origin, const Vec3d& direction) {
+    const Vec3d d = direction.normalized();
+    EXPECT_NEAR(ray.precise_origin.x, origin.x, 1e-12);
+    EXPECT_NEAR(ray.precise_origin.y, origin.y, 1e-12);
+    EXPECT_NEAR(ray.precise_origin.z, origin.z, 1e-12);
+    EXPECT_NEAR(ray.precise_direction.x, d.x, 1e-12);
+    EXPECT_NEAR(ray.precise_direction.y, d.y, 1e-12);
+    EXPECT_NEAR(ray.precise_direction.z, d.z, 1e-12);
+}
+
+} // namespace
+
+TEST(Camera, CylinderType1TurnsAcrossAndTiltsByUp) {
+    const Camera cam(cylinder_desc(1), 160, 120, Vec3d(0.0));
+    const double a = radians(80.0); // half of 160° at the image's right edge
+    expect_ray(cam.generate(160.0, 60.0), Vec3d(0.0), Vec3d(std::sin(a), 0, std::cos(a)));
+    expect_ray(cam.generate(0.0, 60.0), Vec3d(0.0), Vec3d(-std::sin(a), 0, std::cos(a)));
+    // The top edge: y0 = 1/2, so the ray rises |up|/2 = 0.75 per unit across the axis.
+    expect_ray(cam.generate(80.0, 0.0), Vec3d(0.0), Vec3d(0, 0.75, 1));
+}
+
+TEST(Camera, CylinderType2TurnsDownAndShiftsByRight) {
+    const Camera cam(cylinder_desc(2), 160, 120, Vec3d(0.0));
+    const double a = radians(80.0);
+    expect_ray(cam.generate(80.0, 0.0), Vec3d(0.0), Vec3d(0, std::sin(a), std::cos(a)));
+    expect_ray(cam.generate(80.0, 120.0), Vec3d(0.0), Vec3d(0, -std::sin(a), std::cos(a)));
+    expect_ray(cam.generate(160.0, 60.0), Vec3d(0.0), Vec3d(1, 0, 1)); // |right|/2 = 1
+}
+
+TEST(Camera, CylinderTypes3And4MoveTheEyeAlongTheAxis) {
+    const double a = radians(40.0); // a quarter of the way from the centre: 160°/4
+    const Camera three(cylinder_desc(3), 160, 120, Vec3d(0.0));
+    expect_ray(three.generate(120.0, 0.0), Vec3d(0, 0.75, 0), Vec3d(std::sin(a), 0, std::cos(a)));
+    expect_ray(three.generate(80.0, 120.0), Vec3d(0, -0.75, 0), Vec3d(0, 0, 1));
+    const Camera four(cylinder_desc(4), 160, 120, Vec3d(0.0));
+    expect_ray(four.generate(0.0, 30.0), Vec3d(-1, 0, 0), Vec3d(0, std::sin(a), std::cos(a)));
+}
+
+TEST(Camera, CylinderDifferentialsMatchFiniteDifferences) {
+    // d(ray)/d(pixel) against central differences of generate(), for every type.
+    for (int type = 1; type <= 4; ++type) {
+        const Camera cam(cylinder_desc(type), 160, 120, Vec3d(0.0));
+        const double px = 37.25, py = 91.5, h = 1e-4;
+        const RayDifferential rd = cam.differential(px, py, 1.0);
+        const Ray x0 = cam.generate(px - h, py), x1 = cam.generate(px + h, py);
+        const Ray y0 = cam.generate(px, py - h), y1 = cam.generate(px, py + h);
+        const Vec3d dodx = (x1.precise_origin - x0.precise_origin) / (2 * h);
+        const Vec3d dody = (y1.precise_origin - y0.precise_origin) / (2 * h);
+        const Vec3d dddx = (x1.precise_direction - x0.precise_direction) / (2 * h);
+        const Vec3d dddy = (y1.precise_direction - y0.precise_direction) / (2 * h);
+        EXPECT_LT((rd.dodx - dodx).length(), 1e-7) << "type " << type;
+        EXPECT_LT((rd.dody - dody).length(), 1e-7) << "type " << type;
+        EXPECT_LT((rd.dddx - dddx).length(), 1e-7) << "type " << type;
+        EXPECT_LT((rd.dddy - dddy).length(), 1e-7) << "type " << type;
+    }
+}

@@ -404,7 +404,59 @@ TEST(PovCamera, TransformsApplyAfterLookAt) {
     expect_vec(vec_of(key(c, "direction")), 1, 0, 0);
 }
 
+TEST(PovCamera, CylinderTypeAndAngleAreKept) {
+    // cylinder N and its angle reach the IR as written; the direction keeps its length (the
+    // projection does not use it) and a later `perspective` turns the cylinder off.
+    const ir::NodePtr doc = camera_of("camera { cylinder 3 angle 200 up 20*y look_at <0, 0, 2> }");
+    const ir::Node& c = key(*doc, "camera");
+    EXPECT_EQ(key(c, "type").scalar, "cylinder");
+    EXPECT_EQ(key(c, "cylinder").scalar, "3");
+    EXPECT_EQ(key(c, "angle").scalar, "200");
+    expect_vec(vec_of(key(c, "direction")), 0, 0, 1);
+    expect_vec(vec_of(key(c, "up")), 0, 20, 0);
+    const ir::NodePtr off = camera_of("camera { cylinder 2 perspective }");
+    EXPECT_EQ(key(key(*off, "camera"), "type").scalar, "perspective");
+    EXPECT_EQ(key(*off, "camera").find("cylinder"), nullptr);
+}
+
+TEST(PovCamera, CylinderTypeAndAngleOutOfRangeAreErrors) {
+    EXPECT_EQ(errors_of("#version 3.7;\ncamera { cylinder 5 }\n").at(0),
+              "t.pov:2:19: error: camera cylinder type must be 1, 2, 3 or 4, got 5");
+    EXPECT_EQ(errors_of("#version 3.7;\ncamera { cylinder 1 angle 400 }\n").at(0),
+              "t.pov:2:27: error: camera cylinder angle must lie in (0, 360] degrees, got 400");
+}
+
 // --- whole scenes against POV-Ray 3.7 ---
+
+TEST(PovRender, CylinderCamerasMatchPovRayAndExportBack) {
+    // The four cylinder cameras on tests/data/pov/cylinder_camera.pov (up 1.5, right 2,
+    // direction 3, angle 160). Measured at 160×120: RMSE 1.0e-4 to 1.3e-4, the largest pixel
+    // difference 3.8e-4 (POV-Ray's half floats), none over 1e-3; each imported and exported
+    // again renders in POV-Ray exactly as the original (RMSE 0).
+    for (int type = 1; type <= 4; ++type) {
+        const fs::path dir = scratch("cylinder" + std::to_string(type));
+        const std::string scene =
+            write(dir, "cylinder.pov",
+                  "#declare Cylinder_type = " + std::to_string(type) + ";\n#include \"" +
+                      (k_data / "cylinder_camera.pov").string() + "\"\n")
+                .string();
+        const auto [a, b] = render_both(scene, dir);
+        const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.0, 5e-4});
+        EXPECT_TRUE(m.pass) << "type " << type << ": rmse " << m.rmse << ", fraction over "
+                            << m.fraction_over << ", worst pixel " << m.worst_x << "," << m.worst_y;
+        ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
+                      (dir / "c.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
+                      (dir / "c.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
+                  0);
+        ASSERT_EQ(run("cd " + dir.string() +
+                      " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
+                      "-GA +FE"),
+                  0);
+        const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+        EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0)
+            << "type " << type;
+    }
+}
 
 TEST(PovRender, MatchesPovRayOnAMixedScene) {
     // Macros, #for, #default, a declared material with Fresnel reflection and fade, checker,
@@ -841,14 +893,15 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         "advanced/cliche/sign.pov", "advanced/float5.pov", "advanced/sombrero.pov",
         "animations/ambient/ambient.pov", "animations/quilted/plotqlt.pov",
-        "animations/reflection/reflection.pov", "camera/mesh_camera/baking_repair_seams.pov",
-        "camera/orthographic.pov", "camera/perspective.pov", "camera/shear.pov",
-        "incdemo/chars.pov", "incdemo/colors.pov", "incdemo/debug.pov", "incdemo/finish.pov",
-        "incdemo/i_internal.pov", "incdemo/logo.pov", "incdemo/metals/brasses.pov",
-        "incdemo/metals/chromes.pov", "incdemo/metals/coppers.pov", "incdemo/metals/golds.pov",
-        "incdemo/metals/silvers.pov", "incdemo/shapes2.pov", "incdemo/shapes_old.pov",
-        "incdemo/strings.pov", "incdemo/transforms.pov", "interior/atten1.pov",
-        "interior/fog_f.pov", "interior/fog_ft.pov", "interior/skysph1.pov",
+        "animations/reflection/reflection.pov", "camera/cylinder1.pov", "camera/cylinder2.pov",
+        "camera/cylinder3.pov", "camera/cylinder4.pov",
+        "camera/mesh_camera/baking_repair_seams.pov", "camera/orthographic.pov",
+        "camera/perspective.pov", "camera/shear.pov", "incdemo/chars.pov", "incdemo/colors.pov",
+        "incdemo/debug.pov", "incdemo/finish.pov", "incdemo/i_internal.pov", "incdemo/logo.pov",
+        "incdemo/metals/brasses.pov", "incdemo/metals/chromes.pov", "incdemo/metals/coppers.pov",
+        "incdemo/metals/golds.pov", "incdemo/metals/silvers.pov", "incdemo/shapes2.pov",
+        "incdemo/shapes_old.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
+        "interior/atten1.pov", "interior/fog_f.pov", "interior/fog_ft.pov", "interior/skysph1.pov",
         "language/arrays/array2.pov", "language/macros/local.pov", "language/macros/macro1.pov",
         "language/macros/macro2.pov", "language/macros/macro3.pov", "language/macros/macro4.pov",
         "lights/fillite.pov", "lights/parallel_lights.pov", "objects/chesmsh.pov",

@@ -2,8 +2,10 @@
 // The pinhole camera of the course notes (and an orthographic one). Camera space looks down −z
 // with the view plane at z = −1: a point (x, y) on it has y = tan(fov/2)·ŷ and x = aspect·y·x̂ for
 // normalised image coordinates x̂, ŷ ∈ [−1, 1]. Image coordinates are pixels, (0, 0) at the
-// top-left corner, so pixel (c, r)'s centre is (c + 0.5, r + 0.5).
+// top-left corner, so pixel (c, r)'s centre is (c + 0.5, r + 0.5). The cylinder camera is
+// POV-Ray's (glint/render/camera_cylinder.h).
 #include "glint/accel/ray.h"
+#include "glint/render/camera_cylinder.h"
 #include "glint/scene/scene_desc.h"
 
 namespace glint {
@@ -24,12 +26,14 @@ class Camera {
     const Vec3d& up() const { return m_up; }
 
   private:
+    Ray pinhole(double px, double py) const; // perspective and orthographic
     CameraType m_type;
     Vec3d m_origin; // render space
     Vec3d m_forward, m_right, m_up;
     double m_half_height; // tan(fov/2) for perspective, height/2 for orthographic
     double m_aspect;
     double m_width, m_height;
+    CylinderProjection m_cylinder; // CameraType::cylinder only
 };
 
 } // namespace glint

@@ -5,6 +5,8 @@
 #include "glint/core/math.h"
 #include "glint/scene/scene_desc.h"
 
+#include <optional>
+
 namespace glint {
 
 struct CameraMatrices {
@@ -13,8 +15,9 @@ struct CameraMatrices {
     // front have z > 0), the same as RenderMan's.
     Mat4d world_to_camera;
     // NDC: (0, 0) the top-left and (1, 1) the bottom-right corner of the display window, after
-    // the division by w that Imath's multVecMatrix does; z is to be discarded.
-    Mat4d world_to_ndc;
+    // the division by w that Imath's multVecMatrix does; z is to be discarded. None for the
+    // cylinder camera, whose projection no 4×4 matrix expresses.
+    std::optional<Mat4d> world_to_ndc;
 };
 
 // The matrices of the camera that renders `width`×`height` pixels (camera.cpp's model).

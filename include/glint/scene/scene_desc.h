@@ -58,7 +58,9 @@ struct QualityDesc {
     bool robust = true;
 };
 
-enum class CameraType { perspective, orthographic };
+// cylinder: POV-Ray's cylindrical projection (docs/scene-format.md "Cylindrical camera"); it
+// needs the camera vectors below.
+enum class CameraType { perspective, orthographic, cylinder };
 
 struct CameraDesc {
     CameraType type = CameraType::perspective;
@@ -76,6 +78,12 @@ struct CameraDesc {
         Vec3d direction, right, up;
     };
     std::optional<Vectors> vectors;
+    // The cylinder camera (CameraType::cylinder): POV-Ray's type 1 (vertical axis along up,
+    // fixed viewpoint), 2 (horizontal axis along right, fixed viewpoint), 3 (vertical axis, the
+    // viewpoint moving along it) or 4 (horizontal axis, moving), and the angle in degrees the
+    // image spans around the axis (include/glint/render/camera_cylinder.h).
+    int cylinder = 1;
+    double angle_degrees = 90.0;
 };
 
 struct PluginDesc {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <set>
+#include <sstream>
 
 namespace glint::pov {
 
@@ -931,6 +932,17 @@ bool Reader::object_modifier(const Token& t, Object& o) {
 // The camera in POV-Ray's own model (povray-3.7.md §1): modifiers apply in a fixed order
 // whatever order they are written in: right, direction, angle, up, sky, location, look_at,
 // then the transforms.
+namespace {
+
+// A number as written in an error text: 5, 2.5, 1e+20.
+std::string shown(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+
+} // namespace
+
 Camera Reader::camera_block() {
     expect("{", "after camera");
     Camera c;
@@ -938,6 +950,7 @@ Camera Reader::camera_block() {
     begin_item();
     std::optional<Vec3d> right, direction, up, sky, location, look_at;
     std::optional<double> angle;
+    SourceLoc angle_loc;
     bool other_type = false; // a projection glint does not have (reported)
     Mat4d transforms;
     bool any_transform = false;
@@ -959,8 +972,18 @@ Camera Reader::camera_block() {
             c = **q;
         } else if (w == "perspective") {
             c.orthographic = false;
+            c.cylinder = 0;
         } else if (w == "orthographic") {
             c.orthographic = true;
+            c.cylinder = 0;
+        } else if (w == "cylinder") {
+            // Reference manual §3.4.2.2.8: "An integer value in the range 1 to 4 must follow".
+            const Token at = peek();
+            const double n = number();
+            if (!(n == 1.0 || n == 2.0 || n == 3.0 || n == 4.0))
+                fail(at.loc, "camera cylinder type must be 1, 2, 3 or 4, got " + shown(n));
+            c.orthographic = false;
+            c.cylinder = static_cast<int>(n);
         } else if (w == "location") {
             location = vec3();
         } else if (w == "direction") {
@@ -974,6 +997,7 @@ Camera Reader::camera_block() {
         } else if (w == "look_at") {
             look_at = vec3();
         } else if (w == "angle") {
+            angle_loc = peek().loc;
             angle = number();
             if (peek().is(",")) next();
             if (starts_value(peek())) {
@@ -981,10 +1005,9 @@ Camera Reader::camera_block() {
                 unsupported(t, "camera angle with a vertical angle");
             }
         } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
-                   w == "panoramic" || w == "cylinder" || w == "spherical" || w == "mesh_camera") {
+                   w == "panoramic" || w == "spherical" || w == "mesh_camera") {
             unsupported(t, "camera " + w);
             other_type = true;
-            if (w == "cylinder") (void)number();
             if (w == "mesh_camera") skip_block(t);
         } else if (w == "aperture" || w == "blur_samples" || w == "focal_point" ||
                    w == "confidence" || w == "variance") {
@@ -1003,7 +1026,14 @@ Camera Reader::camera_block() {
     }
     if (right) c.right = *right;
     if (direction) c.direction = *direction;
-    if (angle && !other_type) {
+    if (angle && c.cylinder != 0 && !other_type) {
+        // The cylinder camera spans `angle` around its axis whatever the vectors' lengths
+        // (measured; camera_cylinder.h), up to a whole turn for a panorama.
+        if (!(*angle > 0.0 && *angle <= 360.0))
+            fail(angle_loc,
+                 "camera cylinder angle must lie in (0, 360] degrees, got " + shown(*angle));
+        c.cylinder_angle = *angle;
+    } else if (angle && !other_type) {
         // Perspective, and the orthographic camera's second mode (below): the direction's
         // length that gives the horizontal angle across right.
         if (!(*angle > 0.0 && *angle < 180.0))

@@ -714,7 +714,15 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     const Camera cam = m_scene.camera.value_or(Camera{});
     const SourceLoc cl = m_scene.camera ? cam.loc : top;
     auto c = node(ir::NodeKind::map, cl);
-    put(*c, "type", word(cam.orthographic ? "orthographic" : "perspective", cl));
+    put(*c, "type",
+        word(cam.cylinder       ? "cylinder"
+             : cam.orthographic ? "orthographic"
+                                : "perspective",
+             cl));
+    if (cam.cylinder) {
+        put(*c, "cylinder", num(cam.cylinder, cl));
+        put(*c, "angle", num(cam.cylinder_angle, cl));
+    }
     put(*c, "position", vec(cam.location, cl));
     put(*c, "direction", vec(cam.direction, cl));
     put(*c, "right", vec(cam.right, cl));

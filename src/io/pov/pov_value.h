@@ -177,6 +177,10 @@ struct Object {
 
 struct Camera {
     bool orthographic = false;
+    // `cylinder N` (1–4; 0: not a cylinder camera) and its angle around the axis in degrees,
+    // 90 unless written (measured; glint/render/camera_cylinder.h).
+    int cylinder = 0;
+    double cylinder_angle = 90.0;
     Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
     // For the orthographic camera's second mode (pov_items.cpp, camera_block): the look_at
     // point (POV-Ray's default <0, 0, 1>, kept even when none is written), whether right or up
