@@ -47,6 +47,9 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
     case SolidKind::poly:
         poly_crossings(shape, lo, ld, out);
         break;
+    case SolidKind::superellipsoid:
+        superellipsoid_crossings(shape, lo, ld, out);
+        break;
     }
     std::sort(out.at, out.at + out.count,
               [](const SolidCrossing& a, const SolidCrossing& b) { return a.t < b.t; });
@@ -79,6 +82,8 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
     case SolidKind::quadric:
     case SolidKind::poly:
         return poly_inside(shape, q);
+    case SolidKind::superellipsoid:
+        return superellipsoid_inside(shape, q);
     }
     return false;
 }
@@ -106,6 +111,9 @@ void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
         break;
     case SolidKind::glyph:
         glyph_bounds(shape, lo, hi);
+        break;
+    case SolidKind::superellipsoid:
+        superellipsoid_bounds(shape, lo, hi);
         break;
     case SolidKind::quadric:
         if (quadric_bounds(shape, lo, hi, nullptr)) break;
@@ -160,6 +168,7 @@ bool solid_is_closed(const SolidShape& shape) {
     case SolidKind::box:
     case SolidKind::torus:
     case SolidKind::glyph:
+    case SolidKind::superellipsoid:
         return true;
     case SolidKind::cylinder:
     case SolidKind::cone:
@@ -204,7 +213,8 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
     case SolidKind::plane:
     case SolidKind::quadric:
     case SolidKind::poly:
-        return; // POV-Ray gives polynomial surfaces no uv mapping either
+    case SolidKind::superellipsoid:
+        return; // POV-Ray gives polynomial surfaces (and superellipsoids) no uv mapping either
     case SolidKind::box: {
         // The face is the axis along which p is nearest a side (relative to the extent).
         int face = 0;

@@ -47,4 +47,10 @@ bool quadric_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi, bool* solid);
 void poly_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
 bool poly_inside(const SolidShape& s, const Vec3d& p);
 
+// The superquadric ellipsoid (solid_superellipsoid.cpp).
+void superellipsoid_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d,
+                              CrossingList& out);
+bool superellipsoid_inside(const SolidShape& s, const Vec3d& p);
+void superellipsoid_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
 } // namespace glint::solid_detail

@@ -532,6 +532,10 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << xfm << tex
            << " }\n";
         break;
+    case ShapeKind::superellipsoid:
+        os << indent << "superellipsoid { <" << num(s.solid.r0) << ", " << num(s.solid.r1) << ">"
+           << xfm << tex << " }\n";
+        break;
     case ShapeKind::quadric:
     case ShapeKind::poly: {
         // POV-Ray's own lists (glint/geometry/polynomial.h keeps its order); a quadric's

@@ -13,7 +13,7 @@ namespace glint {
 namespace {
 
 const char* const k_solid_types[] = {"box",  "cylinder", "cone",    "disc", "torus",
-                                     "text", "prism",    "quadric", "poly"};
+                                     "text", "prism",    "quadric", "poly", "superellipsoid"};
 
 // A required point within the coordinate limit.
 Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
@@ -101,6 +101,36 @@ void read_torus(ObjectReader& r, double max_c, SolidShape& s) {
         r.error("minor_radius", "not smaller than major_radius (expected a number in (0, " +
                                     format_number(s.r0) + "), got " + format_number(s.r1) +
                                     "; spindle tori are not supported)");
+}
+
+// superellipsoid {exponents: [e, n]} (solid_superellipsoid.cpp). POV-Ray asks only for e, n > 0;
+// above 10 the shape is a thin star whose cusps the sampled root search would miss.
+void read_superellipsoid(ObjectReader& r, SolidShape& s) {
+    const char* expected = "expected [e, n], two numbers in (0, 10]";
+    const ir::Node* list = r.get("exponents");
+    if (!list) {
+        r.error("exponents", std::string("missing (") + expected + ")");
+        return;
+    }
+    if (list->kind != ir::NodeKind::sequence || list->items.size() != 2) {
+        r.error("exponents", std::string(expected) + ", got " + list->describe());
+        return;
+    }
+    double v[2];
+    for (int i = 0; i < 2; ++i) {
+        const auto x = read_number(*list->items[i], r.subject("exponents"), r.diagnostics());
+        if (!x) return;
+        if (!(*x > 0.0 && *x <= 10.0)) {
+            r.diagnostics().error(list->items[i]->loc, r.subject("exponents") + "[" +
+                                                           std::to_string(i) + "]: out of range (" +
+                                                           expected + ", got " + format_number(*x) +
+                                                           ")");
+            return;
+        }
+        v[i] = *x;
+    }
+    s.r0 = v[0];
+    s.r1 = v[1];
 }
 
 // quadric {coefficients: [A … J]} and poly {order, coefficients}: POV-Ray's lists as written
@@ -314,6 +344,10 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         read_polynomial(r, order, false, s);
         // An order-2 poly is a quadric: the same surface, by the quadratic formula.
         if (order == 2) s.kind = SolidKind::quadric;
+    } else if (type == "superellipsoid") {
+        shape.kind = ShapeKind::superellipsoid;
+        s.kind = SolidKind::superellipsoid;
+        read_superellipsoid(r, s);
     } else if (type == "prism") {
         shape.kind = ShapeKind::prism;
         s.kind = SolidKind::glyph;

@@ -260,6 +260,16 @@ const std::vector<BadCase> k_cases = {
       "within +-1e+15)",
       "{file}:11:5: error: shapes[7] key \"contours\": missing (expected a list of contours, each "
       "a list of at least 3 [x, z] points)"}},
+    {"superellipsoid_bad",
+     ErrorKind::scene,
+     {"{file}:4:40: error: shapes[0] key \"exponents\"[0]: out of range (expected [e, n], two "
+      "numbers in (0, 10], got 0)",
+      "{file}:5:43: error: shapes[1] key \"exponents\"[1]: out of range (expected [e, n], two "
+      "numbers in (0, 10], got 12)",
+      "{file}:6:39: error: shapes[2] key \"exponents\": expected [e, n], two numbers in (0, 10], "
+      "got a list of 1",
+      "{file}:7:5: error: shapes[3] key \"exponents\": missing (expected [e, n], two numbers in "
+      "(0, 10])"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "

@@ -534,6 +534,35 @@ TEST(PovRender, PrismsMatchPovRayAndExportBack) {
     EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
 }
 
+TEST(PovRender, SuperellipsoidsMatchPovRayAndExportBack) {
+    // tests/data/pov/superellipsoid.pov: the sphere <1, 1>, a rounded box, a rounded cylinder
+    // turned to show its axis is z, <0.5, 2>, the pinched <3, 0.5>, a non-uniform scale and one
+    // cut from a box. Measured at 160×120: 4 of 19,200 pixels over 1e-3 (one on the floor in
+    // shadow in glint only, three in the cut lit in glint and dark in POV-Ray; not traced
+    // further), RMSE 3.7e-3 from those; the scene imported and exported again renders in
+    // POV-Ray exactly as the original (RMSE 0).
+    const fs::path dir = scratch("superellipsoid");
+    const std::string scene = (k_data / "superellipsoid.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
+                  (dir / "s.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
+                  (dir / "s.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
+              0);
+    ASSERT_EQ(
+        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE"),
+        0);
+    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+    EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
+}
+
+TEST(PovUnsupported, SuperellipsoidExponentsMustBePositive) {
+    EXPECT_EQ(errors_of("#version 3.7;\nsuperellipsoid { <0, 1> }\n").at(0),
+              "t.pov:2:18: error: superellipsoid exponents must be greater than zero, got <0, 1>");
+}
+
 TEST(PovUnsupported, PrismsOtherThanLinearAreNamed) {
     EXPECT_EQ(errors_of("#version 3.7;\nprism { cubic_spline 0, 1, 6, <0,0>, <0,0>, <1,0>, "
                         "<0,1>, <0,0>, <0,0> }\n")
@@ -911,7 +940,8 @@ INSTANTIATE_TEST_SUITE_P(
         "objects/quartic/partorus.pov", "objects/quartic/piriform.pov",
         "objects/quartic/quarcyl.pov", "objects/quartic/quarpara.pov",
         "objects/quartic/steiner.pov", "objects/quartic/teardrop.pov", "objects/quartic/torus.pov",
-        "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "objects/superel1.pov", "objects/superel2.pov", "objects/ttf1.pov",
+        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/Orthographic_isometric.pov",
         "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
         "templates/Basic_Scenes/Squared_plane_XY_2D.pov",

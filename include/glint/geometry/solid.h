@@ -27,7 +27,8 @@ enum class SolidKind : std::uint8_t {
     torus,
     glyph,
     quadric,
-    poly
+    poly,
+    superellipsoid
 };
 
 struct SolidShape {
@@ -44,6 +45,8 @@ struct SolidShape {
     //   glyph:    one extruded glyph of a text (glint/geometry/glyph.h), shared by every copy
     //   quadric:  `poly` of order 2; poly: `poly` of order 3 or 4 (glint/geometry/polynomial.h),
     //             the solid f < 0, shared by every copy
+    //   superellipsoid: POV-Ray's, in the box [−1, 1]³, r0 = east-west exponent e,
+    //             r1 = north-south exponent n (solid_superellipsoid.cpp)
     Vec3d a{0.0}, b{0.0};
     double r0 = 1.0, r1 = 0.0;
     bool open = false;

@@ -111,6 +111,7 @@ enum class ShapeKind {
     prism,
     quadric,
     poly,
+    superellipsoid,
     csg
 };
 
@@ -182,7 +183,8 @@ void inherit_material(ShapeDesc& shape, std::uint32_t material);
 inline bool is_solid_kind(ShapeKind k) {
     return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
            k == ShapeKind::disc || k == ShapeKind::torus || k == ShapeKind::text ||
-           k == ShapeKind::prism || k == ShapeKind::quadric || k == ShapeKind::poly;
+           k == ShapeKind::prism || k == ShapeKind::quadric || k == ShapeKind::poly ||
+           k == ShapeKind::superellipsoid;
 }
 
 // A named, reusable group of shapes placed by instances.

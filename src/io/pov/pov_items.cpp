@@ -18,13 +18,21 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",  "height_field", "isosurface",     "julia_fractal",
-    "lathe",         "lemon", "mesh2",        "ovus",           "parametric",
-    "polygon",       "sor",   "sphere_sweep", "superellipsoid", "light_group"};
+    "bicubic_patch", "blob",  "height_field", "isosurface", "julia_fractal",
+    "lathe",         "lemon", "mesh2",        "ovus",       "parametric",
+    "polygon",       "sor",   "sphere_sweep", "light_group"};
 
 // The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
-const std::set<std::string> k_solid_objects = {
-    "cone", "cylinder", "disc", "torus", "quadric", "quartic", "cubic", "poly", "polynomial"};
+const std::set<std::string> k_solid_objects = {"cone",       "cylinder",      "disc",  "torus",
+                                               "quadric",    "quartic",       "cubic", "poly",
+                                               "polynomial", "superellipsoid"};
+
+// A number as written in an error text: 5, 2.5, 1e+20.
+std::string shown(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
 
 } // namespace
 
@@ -627,6 +635,16 @@ void Reader::solid_body(const std::string& w, Object& o) {
             next();
             o.number2 = number();
         }
+    } else if (w == "superellipsoid") {
+        // superellipsoid { <e, n> } (§3.4.5.1.14): both exponents must be greater than zero.
+        o.kind = Object::Kind::superellipsoid;
+        const Token at = peek();
+        const Vec3d v = vec3(); // a 2-D vector, its third component 0
+        if (!(v.x > 0.0 && v.y > 0.0))
+            fail(at.loc, "superellipsoid exponents must be greater than zero, got <" + shown(v.x) +
+                             ", " + shown(v.y) + ">");
+        o.number = v.x;
+        o.number2 = v.y;
     } else {
         // torus { Major, Minor [sturm] }
         o.kind = Object::Kind::torus;
@@ -932,17 +950,6 @@ bool Reader::object_modifier(const Token& t, Object& o) {
 // The camera in POV-Ray's own model (povray-3.7.md §1): modifiers apply in a fixed order
 // whatever order they are written in: right, direction, angle, up, sky, location, look_at,
 // then the transforms.
-namespace {
-
-// A number as written in an error text: 5, 2.5, 1e+20.
-std::string shown(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-}
-
-} // namespace
-
 Camera Reader::camera_block() {
     expect("{", "after camera");
     Camera c;

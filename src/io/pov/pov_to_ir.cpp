@@ -565,6 +565,14 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "contours", contours);
         break;
     }
+    case Object::Kind::superellipsoid: {
+        put(*s, "type", word("superellipsoid", loc));
+        auto en = node(ir::NodeKind::sequence, loc);
+        en->items.push_back(num(o.number, loc));
+        en->items.push_back(num(o.number2, loc));
+        put(*s, "exponents", en);
+        break;
+    }
     case Object::Kind::torus:
         put(*s, "type", word("torus", loc));
         put(*s, "major_radius", num(o.number, loc));

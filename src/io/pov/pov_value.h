@@ -134,6 +134,7 @@ struct Object {
         cone,
         disc,
         torus,
+        superellipsoid, // <e, n>: `number`, `number2`
         text,
         prism, // linear_spline, linear_sweep: `contours`, heights `number` and `number2`
         poly,  // quadric, cubic, quartic, poly, polynomial: `number` is the order
