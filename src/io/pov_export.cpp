@@ -601,6 +601,10 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         os << indent << "torus { " << num(s.solid.r0) << ", " << num(s.solid.r1) << xfm << tex
            << " }\n";
         break;
+    case ShapeKind::superellipsoid:
+        os << indent << "superellipsoid { <" << num(s.solid.r0) << ", " << num(s.solid.r1) << ">"
+           << xfm << tex << " }\n";
+        break;
     case ShapeKind::quadric:
     case ShapeKind::poly: {
         // POV-Ray's own lists (glint/geometry/polynomial.h keeps its order); a quadric's
@@ -758,7 +762,11 @@ PovExport Exporter::run() {
     const Vec3d f = (c.look_at - c.position).normalized();
     const Vec3d r = f.cross(c.up).normalized();
     const Vec3d u = r.cross(f);
-    if (c.vectors) {
+    if (c.vectors && c.type == CameraType::cylinder) {
+        os << "camera { cylinder " << c.cylinder << " angle " << num(c.angle_degrees)
+           << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
+           << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";
+    } else if (c.vectors) {
         os << "camera { " << (c.type == CameraType::perspective ? "perspective" : "orthographic")
            << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
            << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";

@@ -124,6 +124,24 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:5:29: error: shapes[0] key \"transform\"[0] translate: out of range (expected "
       "components within +-1e+15)"}},
+    {"camera_cylinder_bad",
+     ErrorKind::scene,
+     {"{file}:5:13: error: camera key \"cylinder\": out of range (expected an integer in [1, 4], "
+      "got 5)",
+      "{file}:6:10: error: camera key \"angle\": out of range (expected degrees in (0, 360], got "
+      "400)",
+      "{file}:7:8: error: camera key \"fov\": not used with direction/right/up (the vectors span "
+      "the view; remove \"fov\")"}},
+    {"camera_cylinder_without_vectors",
+     ErrorKind::scene,
+     {"{file}:4:9: error: camera key \"type\": a cylinder camera needs direction, right and up "
+      "(POV-Ray's camera vectors; docs/scene-format.md \"Cylindrical camera\")"}},
+    {"camera_angle_on_perspective",
+     ErrorKind::scene,
+     {"{file}:6:13: error: camera key \"cylinder\": only used by a cylinder camera (remove "
+      "\"cylinder\" or write type: cylinder)",
+      "{file}:5:10: error: camera key \"angle\": only used by a cylinder camera (remove "
+      "\"angle\" or write type: cylinder)"}},
     {"camera_height_on_perspective",
      ErrorKind::scene,
      {"{file}:5:11: error: camera key \"height\": not used by a perspective camera (expected "
@@ -242,6 +260,16 @@ const std::vector<BadCase> k_cases = {
       "within +-1e+15)",
       "{file}:11:5: error: shapes[7] key \"contours\": missing (expected a list of contours, each "
       "a list of at least 3 [x, z] points)"}},
+    {"superellipsoid_bad",
+     ErrorKind::scene,
+     {"{file}:4:40: error: shapes[0] key \"exponents\"[0]: out of range (expected [e, n], two "
+      "numbers in (0, 10], got 0)",
+      "{file}:5:43: error: shapes[1] key \"exponents\"[1]: out of range (expected [e, n], two "
+      "numbers in (0, 10], got 12)",
+      "{file}:6:39: error: shapes[2] key \"exponents\": expected [e, n], two numbers in (0, 10], "
+      "got a list of 1",
+      "{file}:7:5: error: shapes[3] key \"exponents\": missing (expected [e, n], two numbers in "
+      "(0, 10])"}},
     {"solid_degenerate",
      ErrorKind::scene,
      {"{file}:4:46: error: shapes[0] key \"corner2\": box of zero thickness along y (expected "

@@ -571,6 +571,14 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "contours", contours);
         break;
     }
+    case Object::Kind::superellipsoid: {
+        put(*s, "type", word("superellipsoid", loc));
+        auto en = node(ir::NodeKind::sequence, loc);
+        en->items.push_back(num(o.number, loc));
+        en->items.push_back(num(o.number2, loc));
+        put(*s, "exponents", en);
+        break;
+    }
     case Object::Kind::torus:
         put(*s, "type", word("torus", loc));
         put(*s, "major_radius", num(o.number, loc));
@@ -720,7 +728,15 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     const Camera cam = m_scene.camera.value_or(Camera{});
     const SourceLoc cl = m_scene.camera ? cam.loc : top;
     auto c = node(ir::NodeKind::map, cl);
-    put(*c, "type", word(cam.orthographic ? "orthographic" : "perspective", cl));
+    put(*c, "type",
+        word(cam.cylinder       ? "cylinder"
+             : cam.orthographic ? "orthographic"
+                                : "perspective",
+             cl));
+    if (cam.cylinder) {
+        put(*c, "cylinder", num(cam.cylinder, cl));
+        put(*c, "angle", num(cam.cylinder_angle, cl));
+    }
     put(*c, "position", vec(cam.location, cl));
     put(*c, "direction", vec(cam.direction, cl));
     put(*c, "right", vec(cam.right, cl));
