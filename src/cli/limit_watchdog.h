@@ -3,6 +3,7 @@
 // converts: render and check, export-pov, import-pov and maketx. A thread looks at the clock and
 // the process's peak memory every 20 ms and turns a limit into a stop (the StopToken's flag, so
 // every stage ends as it does for a signal); the command then says which limit, exit 5.
+#include "command_support.h"
 #include "farm.h"
 #include "options.h"
 
@@ -46,9 +47,7 @@ auto with_stop_reason(const SignalState& signals, const LimitWatchdog& limits,
     try {
         return stage();
     } catch (const Error& e) {
-        if (e.kind() != ErrorKind::interrupted || e.diagnostics().size() != 1 ||
-            e.diagnostics().front().message != k_stop_message)
-            throw;
+        if (!is_stop(e)) throw;
         if (signals.limit.load() != 0) throw limits.limit_error(written);
         throw Error(ErrorKind::interrupted, "interrupted by signal " +
                                                 std::to_string(signals.signal.load()) + "; " +
