@@ -11,6 +11,7 @@
 #include "sha256_blocks.h"
 
 #if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -18,9 +19,14 @@ namespace glint::sha256_detail {
 
 #if defined(__x86_64__) || defined(__i386__)
 
+// From CPUID itself (Intel SDM vol. 2, CPUID: leaf 1 ECX bit 9 SSSE3 and bit 19 SSE4.1, leaf 7
+// EBX bit 29 SHA): clang 14 has no "sha" for __builtin_cpu_supports.
 bool has_sha_extensions() {
-    return __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1") &&
-           __builtin_cpu_supports("ssse3");
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+    const bool ssse3 = (c >> 9) & 1u, sse41 = (c >> 19) & 1u;
+    if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+    return ssse3 && sse41 && ((b >> 29) & 1u);
 }
 
 __attribute__((target("sha,sse4.1,ssse3"))) void
