@@ -30,6 +30,20 @@ const std::string* input_named_by(const std::string& path, const std::vector<std
     return nullptr;
 }
 
+// Calls `visit(name, what)` for every file the outputs and --stats name: each template, or its
+// expansion for every frame when `numbered`.
+template <class Visit>
+void for_each_output(const std::vector<std::string>& outputs, const std::string& stats,
+                     const std::vector<int>& frames, bool numbered, Visit&& visit) {
+    auto each = [&](const std::string& pattern, const std::string& what) {
+        if (pattern.empty()) return;
+        if (!numbered) return visit(pattern, what);
+        for (int frame : frames) visit(expand_frame(pattern, frame), what);
+    };
+    for (const std::string& out : outputs) each(out, "output");
+    each(stats, "option --stats");
+}
+
 } // namespace
 
 void refuse_outputs_naming_inputs(const std::vector<std::string>& inputs,
@@ -42,13 +56,7 @@ void refuse_outputs_naming_inputs(const std::vector<std::string>& inputs,
                                               "); refusing to replace it (expected a file the "
                                               "render does not read)");
     };
-    auto check = [&](const std::string& pattern, const std::string& what) {
-        if (pattern.empty()) return;
-        if (!numbered) return refuse(pattern, what);
-        for (int frame : frames) refuse(expand_frame(pattern, frame), what);
-    };
-    for (const std::string& out : outputs) check(out, "output");
-    check(stats, "option --stats");
+    for_each_output(outputs, stats, frames, numbered, refuse);
 }
 
 void require_output_folders(const std::vector<std::string>& outputs, const std::string& stats,
@@ -68,13 +76,7 @@ void require_output_folders(const std::vector<std::string>& outputs, const std::
                                                "\" cannot be written (" + std::strerror(errno) +
                                                ")");
     };
-    auto check = [&](const std::string& pattern, const std::string& what) {
-        if (pattern.empty()) return;
-        if (!numbered) return require(pattern, what);
-        for (int frame : frames) require(expand_frame(pattern, frame), what);
-    };
-    for (const std::string& out : outputs) check(out, "output");
-    check(stats, "option --stats");
+    for_each_output(outputs, stats, frames, numbered, require);
 }
 
 } // namespace glint::cli

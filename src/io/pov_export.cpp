@@ -95,6 +95,9 @@ class Exporter {
     // place in `ftv` (red f, green t). A `ftv` of another pattern sets m_ft_unmatched.
     std::string pigment_body(const ParamValue& v, const std::string& ft, const ParamValue* ftv,
                              const Mat4d& parent, const std::string& what);
+    // The pigment of a povray material, layer or sky layer with its filter and transmit.
+    std::string pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
+                                    const std::string& owner);
     std::string normal(const ParamValues& p, const std::string& owner);
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
@@ -113,9 +116,12 @@ class Exporter {
     bool m_ft_unmatched = false; // a filter_transmit texture that is not the pigment's pattern
 };
 
-// " filter F transmit T" of a filter_transmit colour (f in red, t in green).
+// " filter F transmit T", also of a filter_transmit colour (f in red, t in green).
+std::string filter_transmit_of(double filter, double transmit) {
+    return " filter " + num(filter) + " transmit " + num(transmit);
+}
 std::string filter_transmit_of(const Color& c) {
-    return " filter " + num(c[0]) + " transmit " + num(c[1]);
+    return filter_transmit_of(c[0], c[1]);
 }
 
 // Whether the filter_transmit texture `f` is the pigment texture `p` with other colours: the
@@ -156,6 +162,20 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key,
     const std::string what = owner + " " + key;
     return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, Mat4d(), what) +
            " }";
+}
+
+// POV-Ray keeps filter and transmit in the pigment's colours: a filter_transmit texture of the
+// pigment's own pattern goes into its colours; any other has no SDL form and is warned about.
+std::string Exporter::pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
+                                          const std::string& owner) {
+    const std::string ft = filter_transmit_of(q.number("filter"), q.number("transmit"));
+    m_ft_unmatched = false;
+    std::string out = pigment(q, "pigment", owner, ft,
+                              q.given("filter_transmit") ? &q.value("filter_transmit") : nullptr);
+    if (m_ft_unmatched)
+        warn(loc, owner,
+             "filter_transmit is not the pigment's pattern; not exported, written with" + ft);
+    return out;
 }
 
 // The inside of a POV-Ray pigment block for a colour or texture value. glint evaluates textures
@@ -340,18 +360,7 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         // The pigment and finish of the material, or of one of its layers (the same names).
         const auto surface = [&](const ParamValues& q, const std::string& owner,
                                  std::string& layer_pig) {
-            const std::string ft =
-                " filter " + num(q.number("filter")) + " transmit " + num(q.number("transmit"));
-            // POV-Ray keeps filter and transmit in the pigment's colours: a filter_transmit of
-            // the pigment's own pattern goes into its colours; any other has no SDL form.
-            m_ft_unmatched = false;
-            layer_pig = pigment(q, "pigment", owner, ft,
-                                q.given("filter_transmit") ? &q.value("filter_transmit") : nullptr);
-            if (m_ft_unmatched)
-                warn(m.loc, owner,
-                     "filter_transmit is not the pigment's pattern; not exported, written with "
-                     "filter " +
-                         num(q.number("filter")) + " transmit " + num(q.number("transmit")));
+            layer_pig = pigment_with_filter(q, m.loc, owner);
             const std::string n = normal(q, owner);
             if (!n.empty()) layer_pig += " " + n;
             const bool fresnel = q.boolean("fresnel");
@@ -722,17 +731,7 @@ PovExport Exporter::run() {
                 continue;
             }
             const ParamValues& l = e.desc->params;
-            m_ft_unmatched = false;
-            os << " "
-               << pigment(l, "pigment", "sky layer",
-                          " filter " + num(l.number("filter")) + " transmit " +
-                              num(l.number("transmit")),
-                          l.given("filter_transmit") ? &l.value("filter_transmit") : nullptr);
-            if (m_ft_unmatched)
-                warn(e.desc->loc, "sky layer",
-                     "filter_transmit is not the pigment's pattern; not exported, written with "
-                     "filter " +
-                         num(l.number("filter")) + " transmit " + num(l.number("transmit")));
+            os << " " << pigment_with_filter(l, e.desc->loc, "sky layer");
         }
         os << " }\n";
     } else if (m_scene.sky) {

@@ -70,6 +70,13 @@ class IrBuilder {
         for (int i = 0; i < 3; ++i) n->items.push_back(num(v[i], loc));
         return n;
     }
+    // [a, b]: a prism's heights or outline point, a superellipsoid's exponents.
+    ir::NodePtr pair(double a, double b, const SourceLoc& loc) {
+        auto n = node(ir::NodeKind::sequence, loc);
+        n->items.push_back(num(a, loc));
+        n->items.push_back(num(b, loc));
+        return n;
+    }
     ir::NodePtr rgb(const Vector& c, const SourceLoc& loc) {
         return vec(Vec3d(c.c[0], c.c[1], c.c[2]), loc);
     }
@@ -553,19 +560,11 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         break;
     case Object::Kind::prism: {
         put(*s, "type", word("prism", loc));
-        auto heights = node(ir::NodeKind::sequence, loc);
-        heights->items.push_back(num(o.number, loc));
-        heights->items.push_back(num(o.number2, loc));
-        put(*s, "heights", heights);
+        put(*s, "heights", pair(o.number, o.number2, loc));
         auto contours = node(ir::NodeKind::sequence, loc);
         for (const auto& contour : o.contours) {
             auto points = node(ir::NodeKind::sequence, loc);
-            for (const auto& p : contour) {
-                auto xz = node(ir::NodeKind::sequence, loc);
-                xz->items.push_back(num(p[0], loc));
-                xz->items.push_back(num(p[1], loc));
-                points->items.push_back(xz);
-            }
+            for (const auto& p : contour) points->items.push_back(pair(p[0], p[1], loc));
             contours->items.push_back(points);
         }
         put(*s, "contours", contours);
@@ -573,10 +572,7 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
     }
     case Object::Kind::superellipsoid: {
         put(*s, "type", word("superellipsoid", loc));
-        auto en = node(ir::NodeKind::sequence, loc);
-        en->items.push_back(num(o.number, loc));
-        en->items.push_back(num(o.number2, loc));
-        put(*s, "exponents", en);
+        put(*s, "exponents", pair(o.number, o.number2, loc));
         break;
     }
     case Object::Kind::torus:
