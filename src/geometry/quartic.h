@@ -46,7 +46,7 @@ template <class F> double bracketed_root(const F& f, double lo, double hi, doubl
 // whose ends differ in sign.
 template <class F>
 int roots_between(const F& g, const double* turns, int n_turns, double lo, double hi, double* out) {
-    double edges[5];
+    double edges[8]; // up to 6 turns (a degree-7 g at most) and the two ends
     int n = 0;
     edges[n++] = lo;
     for (int i = 0; i < n_turns; ++i)

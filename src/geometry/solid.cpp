@@ -2,6 +2,7 @@
 // keeps the line parameter t, so object-space t are render-space t), the per-kind function finds
 // the crossings there, and normals come back by the inverse transpose (pbrt-v4 §3.10.3).
 #include "glint/geometry/solid.h"
+#include "glint/geometry/lathe.h"
 #include "glint/geometry/solid_surface.h"
 
 #include "solid_kinds.h"
@@ -50,6 +51,9 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
     case SolidKind::superellipsoid:
         superellipsoid_crossings(shape, lo, ld, out);
         break;
+    case SolidKind::lathe:
+        lathe_crossings(shape, lo, ld, out);
+        break;
     }
     std::sort(out.at, out.at + out.count,
               [](const SolidCrossing& a, const SolidCrossing& b) { return a.t < b.t; });
@@ -84,6 +88,8 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
         return poly_inside(shape, q);
     case SolidKind::superellipsoid:
         return superellipsoid_inside(shape, q);
+    case SolidKind::lathe:
+        return lathe_inside(shape, q);
     }
     return false;
 }
@@ -114,6 +120,9 @@ void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
         break;
     case SolidKind::superellipsoid:
         superellipsoid_bounds(shape, lo, hi);
+        break;
+    case SolidKind::lathe:
+        lathe_bounds(shape, lo, hi);
         break;
     case SolidKind::quadric:
         if (quadric_bounds(shape, lo, hi, nullptr)) break;
@@ -178,6 +187,8 @@ bool solid_is_closed(const SolidShape& shape) {
         bool solid = false;
         return quadric_bounds(shape, lo, hi, &solid) && solid;
     }
+    case SolidKind::lathe:
+        return shape.lathe->closed;
     case SolidKind::plane:
     case SolidKind::disc:
     case SolidKind::poly:
@@ -215,6 +226,8 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
     case SolidKind::poly:
     case SolidKind::superellipsoid:
         return; // POV-Ray gives polynomial surfaces (and superellipsoids) no uv mapping either
+    case SolidKind::lathe:
+        return; // POV-Ray's lathe uv_mapping is not reproduced yet (docs/scene-format.md)
     case SolidKind::box: {
         // The face is the axis along which p is nearest a side (relative to the extent).
         int face = 0;

@@ -53,4 +53,9 @@ void superellipsoid_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& 
 bool superellipsoid_inside(const SolidShape& s, const Vec3d& p);
 void superellipsoid_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
 
+// The lathe (solid_lathe.cpp).
+void lathe_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out);
+bool lathe_inside(const SolidShape& s, const Vec3d& p);
+void lathe_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi);
+
 } // namespace glint::solid_detail

@@ -25,6 +25,7 @@
 #include "quadratic.h"
 #include "quartic.h"
 #include "solid_kinds.h"
+#include "univariate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -55,31 +56,6 @@ void push_at(const SolidShape& s, const Line& l, double sv, CrossingList& out) {
     Vec3d grad;
     poly_value(*s.poly, l.p + l.u * sv, &grad);
     push(out, (l.t0 + sv) / l.dlen, grad);
-}
-
-// All sign-changing roots of Σ c[k] s^k (degree ≤ n) in [lo, hi], ascending, by isolation down
-// the derivative sequence.
-int univariate_roots(const double* c, int n, double lo, double hi, double* roots) {
-    while (n > 0 && c[n] == 0.0) --n;
-    if (n == 0) return 0;
-    if (n == 1) {
-        const double r = -c[0] / c[1];
-        if (!(r >= lo && r <= hi)) return 0;
-        roots[0] = r;
-        return 1;
-    }
-    double dc[k_max_poly_order] = {}, turns[k_max_poly_order + 2] = {};
-    for (int k = 0; k < n; ++k) dc[k] = (k + 1) * c[k + 1];
-    const int n_turns = univariate_roots(dc, n - 1, lo, hi, turns);
-    auto g = [&](double sv, double& v, double& dv) {
-        v = c[n];
-        dv = 0.0;
-        for (int k = n - 1; k >= 0; --k) {
-            dv = dv * sv + v;
-            v = v * sv + c[k];
-        }
-    };
-    return roots_between(g, turns, n_turns, lo, hi, roots);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "glint/io/pov_export.h"
 
 #include "glint/geometry/glyph.h"
+#include "glint/geometry/lathe.h"
 
 #include "glint/geometry/polynomial.h"
 
@@ -614,6 +615,15 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         os << indent << "superellipsoid { <" << num(s.solid.r0) << ", " << num(s.solid.r1) << ">"
            << xfm << tex << " }\n";
         break;
+    case ShapeKind::lathe: {
+        // sturm: glint isolates every root; POV-Ray's faster solver can miss some (manual
+        // §3.4.5.1.8), and the two must draw the same surface.
+        const LatheProfile& l = *s.solid.lathe;
+        os << indent << "lathe { " << lathe_spline_name(l.spline) << "_spline " << l.points.size();
+        for (const auto& [r, y] : l.points) os << ", <" << num(r) << ", " << num(y) << ">";
+        os << " sturm" << xfm << tex << " }\n";
+        break;
+    }
     case ShapeKind::quadric:
     case ShapeKind::poly: {
         // POV-Ray's own lists (glint/geometry/polynomial.h keeps its order); a quadric's

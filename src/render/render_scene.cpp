@@ -198,7 +198,8 @@ bool add_baked(GeometrySet& set, const ShapeDesc& shape, const Mat4d& object_to_
     case ShapeKind::prism: // an extruded outline, a glyph solid (validate_solid.cpp)
     case ShapeKind::quadric:
     case ShapeKind::poly:
-    case ShapeKind::superellipsoid: {
+    case ShapeKind::superellipsoid:
+    case ShapeKind::lathe: {
         // Any affine transform: the solid carries it and is intersected in its own space.
         SolidRecord solid{shape.solid, shape.material};
         solid.visibility = shape.visibility;

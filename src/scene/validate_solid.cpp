@@ -2,6 +2,7 @@
 #include "validate_text.h"
 
 #include "glint/geometry/glyph.h"
+#include "glint/geometry/lathe.h"
 #include "glint/geometry/polynomial.h"
 
 #include <algorithm>
@@ -12,8 +13,8 @@ namespace glint {
 
 namespace {
 
-const char* const k_solid_types[] = {"box",  "cylinder", "cone",    "disc", "torus",
-                                     "text", "prism",    "quadric", "poly", "superellipsoid"};
+const char* const k_solid_types[] = {"box",   "cylinder", "cone", "disc",           "torus", "text",
+                                     "prism", "quadric",  "poly", "superellipsoid", "lathe"};
 
 // A required point within the coordinate limit.
 Vec3d point(ObjectReader& r, const std::string& key, double max_coordinate) {
@@ -187,6 +188,64 @@ void read_polynomial(ObjectReader& r, int order, bool quadric, SolidShape& s) {
     s.poly = std::move(poly);
 }
 
+// lathe {spline, points: [[r, y], ...]} (docs/scene-format.md "lathe"; POV-Ray 3.7 manual
+// §3.4.5.1.8): the spline's point count as POV-Ray requires it (glint/geometry/lathe.h).
+void read_lathe(ObjectReader& r, double max_c, SolidShape& s) {
+    const std::string name = r.string("spline", "linear");
+    LatheSpline spline = LatheSpline::linear;
+    bool known = false;
+    for (LatheSpline k :
+         {LatheSpline::linear, LatheSpline::quadratic, LatheSpline::cubic, LatheSpline::bezier})
+        if (name == lathe_spline_name(k)) {
+            spline = k;
+            known = true;
+        }
+    if (!known)
+        r.error("spline", "expected one of linear, quadratic, cubic, bezier, got '" + name + "'");
+    std::vector<std::array<double, 2>> points;
+    const ir::Node* list = r.get("points");
+    const char* expected = "a list of [r, y] points";
+    if (!list) {
+        r.error("points", std::string("missing (expected ") + expected + ")");
+    } else if (list->kind != ir::NodeKind::sequence) {
+        r.error("points", std::string("expected ") + expected + ", got " + list->describe());
+    } else {
+        bool ok = true;
+        for (std::size_t i = 0; i < list->items.size(); ++i) {
+            const ir::Node& p = *list->items[i];
+            const std::string at = r.subject("points") + "[" + std::to_string(i) + "]";
+            if (p.kind != ir::NodeKind::sequence || p.items.size() != 2) {
+                r.diagnostics().error(p.loc,
+                                      at + ": expected an [r, y] point, got " + p.describe());
+                ok = false;
+                continue;
+            }
+            const auto pr = read_number(*p.items[0], at + "[0]", r.diagnostics());
+            const auto py = read_number(*p.items[1], at + "[1]", r.diagnostics());
+            if (!pr || !py) {
+                ok = false;
+                continue;
+            }
+            if (std::fabs(*pr) > max_c || std::fabs(*py) > max_c) {
+                r.diagnostics().error(p.loc, at + ": out of range (expected coordinates within +-" +
+                                                 format_number(max_c) + ")");
+                ok = false;
+                continue;
+            }
+            points.push_back({*pr, *py});
+        }
+        if (ok && known) {
+            const std::string problem = lathe_point_count_problem(spline, points.size());
+            if (!problem.empty()) r.error("points", problem);
+        }
+    }
+    if (lathe_point_count_problem(spline, points.size()).empty())
+        s.lathe = std::make_shared<LatheProfile>(make_lathe_profile(spline, std::move(points)));
+    else // a stand-in that keeps later stages whole when validation has already failed
+        s.lathe = std::make_shared<LatheProfile>(
+            make_lathe_profile(LatheSpline::linear, {{1.0, 0.0}, {1.0, 1.0}}));
+}
+
 // prism (docs/scene-format.md "prism"; POV-Ray 3.7 manual §3.4.5.1.11 with linear_spline and
 // linear_sweep): closed contours of [x, z] points in the xz plane, swept along y between the
 // two heights; where an even number of contours overlap there is a hole. It is held as the
@@ -348,6 +407,10 @@ void read_solid_shape(ObjectReader& r, const std::string& type, double max_c, Sh
         shape.kind = ShapeKind::superellipsoid;
         s.kind = SolidKind::superellipsoid;
         read_superellipsoid(r, s);
+    } else if (type == "lathe") {
+        shape.kind = ShapeKind::lathe;
+        s.kind = SolidKind::lathe;
+        read_lathe(r, max_c, s);
     } else if (type == "prism") {
         shape.kind = ShapeKind::prism;
         s.kind = SolidKind::glyph;

@@ -260,6 +260,17 @@ const std::vector<BadCase> k_cases = {
       "within +-1e+15)",
       "{file}:11:5: error: shapes[7] key \"contours\": missing (expected a list of contours, each "
       "a list of at least 3 [x, z] points)"}},
+    {"lathe_bad",
+     ErrorKind::scene,
+     {"{file}:4:27: error: shapes[0] key \"spline\": expected one of linear, quadratic, cubic, "
+      "bezier, got 'hermite'",
+      "{file}:5:43: error: shapes[1] key \"points\": a bezier spline needs 4 points per segment (a "
+      "multiple of 4), got 5",
+      "{file}:6:42: error: shapes[2] key \"points\": a cubic spline needs at least 4 points, got 3",
+      "{file}:7:36: error: shapes[3] key \"points\"[1]: expected an [r, y] point, got a list of 1",
+      "{file}:8:36: error: shapes[4] key \"points\"[1]: out of range (expected coordinates within "
+      "+-1e+15)",
+      "{file}:9:5: error: shapes[5] key \"points\": missing (expected a list of [r, y] points)"}},
     {"superellipsoid_bad",
      ErrorKind::scene,
      {"{file}:4:40: error: shapes[0] key \"exponents\"[0]: out of range (expected [e, n], two "

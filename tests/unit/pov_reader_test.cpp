@@ -269,14 +269,14 @@ TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
 
 TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
     const std::string scene = "#version 3.7;\n"
-                              "lathe { 0, y, 1 }\n"
+                              "sor { 0, y, 1 }\n"
                               "sphere { 0, 1 double_illuminate }\n"
-                              "lathe { 0, x, 1 }\n"
+                              "sor { 0, x, 1 }\n"
                               "rainbow { angle 42 }\n";
     EXPECT_EQ(
         errors_of(scene),
         (std::vector<std::string>{
-            "t.pov:2:1: error: unsupported POV-Ray feature 'lathe' (2 uses, first here)",
+            "t.pov:2:1: error: unsupported POV-Ray feature 'sor' (2 uses, first here)",
             "t.pov:3:15: error: unsupported POV-Ray feature 'double_illuminate' (1 use, first "
             "here)",
             "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
@@ -299,7 +299,7 @@ TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
 TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     const fs::path dir = scratch("len");
     const fs::path f = write(
-        dir, "l.pov", "#version 3.7;\nlathe { 0, y, 1 }\nsphere { 0, 1 double_illuminate }\n");
+        dir, "l.pov", "#version 3.7;\nsor { 0, y, 1 }\nsphere { 0, 1 double_illuminate }\n");
     PovOptions o;
     o.lenient = true;
     CapturingLogger log;
@@ -307,7 +307,7 @@ TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     EXPECT_EQ(key(*doc, "shapes").items.size(), 1u); // the sphere
     ASSERT_EQ(log.lines.size(), 2u);
     EXPECT_EQ(log.lines[0], "warning: " + f.string() +
-                                ":2:1: unsupported POV-Ray feature 'lathe' (1 use, first "
+                                ":2:1: unsupported POV-Ray feature 'sor' (1 use, first "
                                 "here): left out (--lenient)");
 }
 
@@ -556,6 +556,41 @@ TEST(PovRender, SuperellipsoidsMatchPovRayAndExportBack) {
         0);
     const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
     EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
+}
+
+TEST(PovRender, LathesMatchPovRayAndExportBack) {
+    // tests/data/pov/lathe.pov: one lathe of each spline, a glass one, one cut from a box, a
+    // non-uniform scale, and the camera at the height of the tube's rim (rays graze it nearly
+    // level). Measured at 160×120: 1 of 19,200 pixels over 1e-3; the scene imported and
+    // exported again renders in POV-Ray exactly as the original (export-pov writes sturm, which
+    // this scene's lathes do not use: POV-Ray draws them the same either way here).
+    const fs::path dir = scratch("lathe");
+    const std::string scene = (k_data / "lathe.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
+                  (dir / "s.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
+                  (dir / "s.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
+              0);
+    ASSERT_EQ(
+        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE"),
+        0);
+    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+    EXPECT_LT(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 1e-4);
+}
+
+TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
+    EXPECT_EQ(errors_of("#version 3.7;\nlathe { bezier_spline 5, <1,0>,<1,1>,<1,2>,<1,3>,<1,4> }\n")
+                  .at(0),
+              "t.pov:2:23: error: lathe with a bezier spline needs 4 points per segment (a "
+              "multiple of 4), got 5");
+    EXPECT_EQ(errors_of("#version 3.7;\nlathe { cubic_spline 3, <1,0>,<1,1>,<1,2> }\n").at(0),
+              "t.pov:2:22: error: lathe with a cubic spline needs at least 4 points, got 3");
+    EXPECT_EQ(errors_of("#version 3.7;\nlathe { 2.5, <1,0>,<1,1>,<1,2> }\n").at(0),
+              "t.pov:2:9: error: lathe number of points 2.5 (expected an integer in [1, "
+              "1000000])");
 }
 
 TEST(PovUnsupported, SuperellipsoidExponentsMustBePositive) {
@@ -904,7 +939,7 @@ TEST(PovImport, TheYamlItWritesRendersTheSamePixels) {
 
 TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
     const fs::path dir = scratch("import-bad");
-    const fs::path f = write(dir, "bad.pov", "#version 3.7;\nlathe { 1, 0.2 }\n");
+    const fs::path f = write(dir, "bad.pov", "#version 3.7;\nsor { 1, 0.2 }\n");
     EXPECT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + f.string() + " -o " +
                   (dir / "bad.yaml").string()),
               2);
@@ -962,6 +997,7 @@ INSTANTIATE_TEST_SUITE_P(
         "language/arrays/array2.pov", "language/macros/local.pov", "language/macros/macro1.pov",
         "language/macros/macro2.pov", "language/macros/macro3.pov", "language/macros/macro4.pov",
         "lights/fillite.pov", "lights/parallel_lights.pov", "objects/chesmsh.pov",
+        "objects/lathe1a.pov", "objects/lathe1b.pov", "objects/lathe1c.pov", "objects/lathe2.pov",
         "objects/prism3a.pov", "objects/quartic/bicube.pov", "objects/quartic/folium.pov",
         "objects/quartic/grafbic.pov", "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov",
         "objects/quartic/lemnisca.pov", "objects/quartic/monkey.pov",

@@ -15,6 +15,7 @@
 namespace glint {
 
 struct GlyphOutline;
+struct LatheProfile;
 struct Polynomial3;
 
 enum class SolidKind : std::uint8_t {
@@ -28,7 +29,8 @@ enum class SolidKind : std::uint8_t {
     glyph,
     quadric,
     poly,
-    superellipsoid
+    superellipsoid,
+    lathe
 };
 
 struct SolidShape {
@@ -47,11 +49,13 @@ struct SolidShape {
     //             the solid f < 0, shared by every copy
     //   superellipsoid: POV-Ray's, in the box [−1, 1]³, r0 = east-west exponent e,
     //             r1 = north-south exponent n (solid_superellipsoid.cpp)
+    //   lathe:    its profile turned about y (glint/geometry/lathe.h), shared by every copy
     Vec3d a{0.0}, b{0.0};
     double r0 = 1.0, r1 = 0.0;
     bool open = false;
     std::shared_ptr<const GlyphOutline> glyph;
     std::shared_ptr<const Polynomial3> poly;
+    std::shared_ptr<const LatheProfile> lathe;
     // Object → render space (row vectors) and its inverse; identity for untransformed shapes.
     Mat4d to_render, to_object;
 };

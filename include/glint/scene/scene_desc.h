@@ -112,6 +112,7 @@ enum class ShapeKind {
     quadric,
     poly,
     superellipsoid,
+    lathe,
     csg
 };
 
@@ -184,7 +185,7 @@ inline bool is_solid_kind(ShapeKind k) {
     return k == ShapeKind::box || k == ShapeKind::cylinder || k == ShapeKind::cone ||
            k == ShapeKind::disc || k == ShapeKind::torus || k == ShapeKind::text ||
            k == ShapeKind::prism || k == ShapeKind::quadric || k == ShapeKind::poly ||
-           k == ShapeKind::superellipsoid;
+           k == ShapeKind::superellipsoid || k == ShapeKind::lathe;
 }
 
 // A named, reusable group of shapes placed by instances.

@@ -178,6 +178,7 @@ class Reader {
     // prism { … } after its `{` (pov_prism.cpp); false when it uses a spline or sweep glint
     // does not have (reported), its body then unread.
     bool prism_body(Object& o);
+    void lathe_body(Object& o);
     void text_body(const Token& keyword, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);

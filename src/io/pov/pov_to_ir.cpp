@@ -570,6 +570,14 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "contours", contours);
         break;
     }
+    case Object::Kind::lathe: {
+        put(*s, "type", word("lathe", loc));
+        put(*s, "spline", word(lathe_spline_name(o.lathe_spline), loc));
+        auto points = node(ir::NodeKind::sequence, loc);
+        for (const auto& p : o.lathe_points) points->items.push_back(pair(p[0], p[1], loc));
+        put(*s, "points", points);
+        break;
+    }
     case Object::Kind::superellipsoid: {
         put(*s, "type", word("superellipsoid", loc));
         put(*s, "exponents", pair(o.number, o.number2, loc));

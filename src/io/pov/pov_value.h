@@ -6,6 +6,7 @@
 #include "glint/core/error.h"
 #include "glint/core/math.h"
 #include "glint/core/visibility.h"
+#include "glint/geometry/lathe.h"
 
 #include <array>
 #include <cstdint>
@@ -135,6 +136,7 @@ struct Object {
         disc,
         torus,
         superellipsoid, // <e, n>: `number`, `number2`
+        lathe,          // `lathe_spline`, `lathe_points`
         text,
         prism, // linear_spline, linear_sweep: `contours`, heights `number` and `number2`
         poly,  // quadric, cubic, quartic, poly, polynomial: `number` is the order
@@ -164,6 +166,9 @@ struct Object {
     std::vector<double> coefficients;
     // prism: its sub-prisms, each a closed outline of <x, z> points (first point not repeated)
     std::vector<std::vector<std::array<double, 2>>> contours;
+    // lathe: its spline and <r, y> points, as written
+    LatheSpline lathe_spline = LatheSpline::linear;
+    std::vector<std::array<double, 2>> lathe_points;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
