@@ -213,11 +213,11 @@ TextLayout layout_text(const std::string& font_path, const std::string& utf8, do
             g->lo[0] = g->lo[1] = INFINITY;
             g->hi[0] = g->hi[1] = -INFINITY;
             for (const GlyphSegment& s : g->segments) {
-                for (const double x : {s.x0, s.x1, s.x2}) {
+                for (const double x : {s.x0, s.x1, s.x2, s.end_x()}) {
                     g->lo[0] = std::min(g->lo[0], x);
                     g->hi[0] = std::max(g->hi[0], x);
                 }
-                for (const double y : {s.y0, s.y1, s.y2}) {
+                for (const double y : {s.y0, s.y1, s.y2, s.end_y()}) {
                     g->lo[1] = std::min(g->lo[1], y);
                     g->hi[1] = std::max(g->hi[1], y);
                 }

@@ -106,6 +106,8 @@ LatheProfile make_lathe_profile(LatheSpline spline, std::vector<Point> points) {
                    const Point& from, const Point& to) {
         LatheSegment s;
         set(s, a, b, c, d);
+        s.from = from;
+        s.to = to;
         p.segments.push_back(s);
         ends.push_back({from, to});
     };

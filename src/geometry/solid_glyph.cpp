@@ -8,6 +8,10 @@
 //     (Farin, "Curves and Surfaces for CAGD", §5 — Bernstein form, convex hull property), solved
 //     with the cancellation-free formula q = −(B + sgn B·√Δ)/2, s = q/A, C/q (numerics.md §1,
 //     RTG ch. 7) inside its sign bracket, bisection where rounding pushes it outside;
+//     A cubic Bézier (a prism's cubic or Bézier spline) gives a cubic f(s) with the Bernstein
+//     coefficients f(P0) … f(P3): split at the roots of f′ (a quadratic, the same stable formula),
+//     f is monotonic on each piece, and a piece whose ends differ in sign class holds exactly one
+//     crossing, found by bisection on that class;
 //  2. each crossing counts ±1 to the winding number by the direction f changes sign, with f = 0
 //     counted as positive, the crossing rule of the point-in-polygon winding test (Hormann &
 //     Agathos, "The point in polygon problem for arbitrary polygons", CGTA 20, 2001) extended to
@@ -69,6 +73,53 @@ double bracketed_root(double f0, double f1, double f2, double a, double b) {
     return 0.5 * (a + b);
 }
 
+inline double bernstein3(double a, double b, double c, double d, double s) {
+    const double u = 1.0 - s;
+    return u * u * u * a + 3.0 * u * s * (u * b + s * c) + s * s * s * d;
+}
+
+// The crossings of a cubic Bézier segment with the line f = 0 (f's Bernstein coefficients f0 …
+// f3): as (param, change of winding) pairs, at most 3.
+int cubic_crossings(const double f[4], double s_out[3], int dw_out[3]) {
+    // f′(s) / 3 has the Bernstein coefficients f1 − f0, f2 − f1, f3 − f2: a quadratic
+    // a s² + b s + c in the power basis.
+    const double d0 = f[1] - f[0], d1 = f[2] - f[1], d2 = f[3] - f[2];
+    const double a = d0 - 2.0 * d1 + d2, b = 2.0 * (d1 - d0), c = d0;
+    double edges[4] = {0.0, 1.0, 1.0, 1.0};
+    int n = 1;
+    double turns[2];
+    int nt = 0;
+    if (a == 0.0) {
+        if (b != 0.0) turns[nt++] = -c / b;
+    } else {
+        const double disc = b * b - 4.0 * a * c;
+        if (disc > 0.0) {
+            const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+            turns[nt++] = q / a;
+            if (q != 0.0) turns[nt++] = c / q;
+        }
+    }
+    std::sort(turns, turns + nt);
+    for (int i = 0; i < nt; ++i)
+        if (turns[i] > 0.0 && turns[i] < 1.0) edges[n++] = turns[i];
+    edges[n++] = 1.0;
+    auto value = [&](double s) { return bernstein3(f[0], f[1], f[2], f[3], s); };
+    int count = 0;
+    for (int i = 0; i + 1 < n; ++i) {
+        double lo = edges[i], hi = edges[i + 1];
+        const bool neg_lo = value(lo) < 0.0, neg_hi = value(hi) < 0.0;
+        if (neg_lo == neg_hi) continue;
+        for (int k = 0; k < 100; ++k) {
+            const double m = 0.5 * (lo + hi);
+            if (m <= lo || m >= hi) break;
+            ((value(m) < 0.0) == neg_lo ? lo : hi) = m;
+        }
+        s_out[count] = 0.5 * (lo + hi);
+        dw_out[count++] = neg_lo ? 1 : -1;
+    }
+    return count;
+}
+
 // Every crossing of the outline with the 2D line (ox, oy) + t·(dx, dy), unsorted.
 void collect_events(const GlyphOutline& g, double ox, double oy, double dx, double dy,
                     std::vector<Event>& events) {
@@ -91,6 +142,29 @@ void collect_events(const GlyphOutline& g, double ox, double oy, double dx, doub
         events.push_back(Event{((px - ox) * dx + (py - oy) * dy) / l2, neg_a ? 1 : -1, ty, -tx});
     };
     for (const GlyphSegment& sg : g.segments) {
+        if (sg.cubic) {
+            const double fc[4] = {f(sg.x0, sg.y0), f(sg.x1, sg.y1), f(sg.x2, sg.y2),
+                                  f(sg.x3, sg.y3)};
+            const bool m0 = fc[0] < 0.0, m1 = fc[1] < 0.0, m2 = fc[2] < 0.0, m3 = fc[3] < 0.0;
+            if (m0 == m1 && m1 == m2 && m2 == m3) continue; // convex hull property
+            double ss[3];
+            int dws[3];
+            const int nc = cubic_crossings(fc, ss, dws);
+            for (int i = 0; i < nc; ++i) {
+                const double s = ss[i];
+                const double px = bernstein3(sg.x0, sg.x1, sg.x2, sg.x3, s);
+                const double py = bernstein3(sg.y0, sg.y1, sg.y2, sg.y3, s);
+                // The tangent: the derivative's Bernstein form, quadratic in s.
+                double tx = bernstein(sg.x1 - sg.x0, sg.x2 - sg.x1, sg.x3 - sg.x2, s);
+                double ty = bernstein(sg.y1 - sg.y0, sg.y2 - sg.y1, sg.y3 - sg.y2, s);
+                if (tx == 0.0 && ty == 0.0) {
+                    tx = sg.x3 - sg.x0;
+                    ty = sg.y3 - sg.y0;
+                }
+                events.push_back(Event{((px - ox) * dx + (py - oy) * dy) / l2, dws[i], ty, -tx});
+            }
+            continue;
+        }
         const double f0 = f(sg.x0, sg.y0), f1 = f(sg.x1, sg.y1), f2 = f(sg.x2, sg.y2);
         const bool n0 = f0 < 0.0, n1 = f1 < 0.0, n2 = f2 < 0.0;
         if (n0 == n1 && n1 == n2) continue; // convex hull property: no sign change

@@ -654,6 +654,25 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         // first point repeated, as linear_spline needs.
         const Mat4d own = prism_frame() * s.transform;
         const GlyphOutline& g = *s.solid.glyph;
+        if (std::any_of(g.segments.begin(), g.segments.end(),
+                        [](const GlyphSegment& seg) { return seg.cubic; })) {
+            // Curved splines as the cubic Béziers glint holds, four points a segment (a straight
+            // one with its control points at the thirds: the same line).
+            os << indent << "prism { bezier_spline linear_sweep " << num(g.z0) << ", " << num(g.z1)
+               << ", " << 4 * g.segments.size();
+            for (const GlyphSegment& seg : g.segments) {
+                const double x3 = seg.end_x(), y3 = seg.end_y();
+                const double x1 = seg.cubic ? seg.x1 : seg.x0 + (x3 - seg.x0) / 3.0;
+                const double y1 = seg.cubic ? seg.y1 : seg.y0 + (y3 - seg.y0) / 3.0;
+                const double x2 = seg.cubic ? seg.x2 : x3 - (x3 - seg.x0) / 3.0;
+                const double y2 = seg.cubic ? seg.y2 : y3 - (y3 - seg.y0) / 3.0;
+                for (const auto& [x, z] : {std::pair{seg.x0, seg.y0}, std::pair{x1, y1},
+                                           std::pair{x2, y2}, std::pair{x3, y3}})
+                    os << ", <" << num(x) << ", " << num(z) << ">";
+            }
+            os << (is_identity(own) ? "" : " " + matrix(own)) << tex << " }\n";
+            break;
+        }
         std::vector<std::pair<double, double>> points;
         bool open_contour = false;
         double sx = 0.0, sy = 0.0;
@@ -664,8 +683,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
                 sy = seg.y0;
                 open_contour = true;
             }
-            points.emplace_back(seg.x2, seg.y2);
-            if (seg.x2 == sx && seg.y2 == sy) open_contour = false;
+            points.emplace_back(seg.end_x(), seg.end_y());
+            if (seg.end_x() == sx && seg.end_y() == sy) open_contour = false;
         }
         os << indent << "prism { linear_spline linear_sweep " << num(g.z0) << ", " << num(g.z1)
            << ", " << points.size();

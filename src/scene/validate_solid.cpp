@@ -190,18 +190,23 @@ void read_polynomial(ObjectReader& r, int order, bool quadric, SolidShape& s) {
 
 // lathe {spline, points: [[r, y], ...]} (docs/scene-format.md "lathe"; POV-Ray 3.7 manual
 // §3.4.5.1.8): the spline's point count as POV-Ray requires it (glint/geometry/lathe.h).
-void read_lathe(ObjectReader& r, double max_c, SolidShape& s) {
+// The `spline` key of a lathe or prism (glint/geometry/lathe.h); false, with the error, for an
+// unknown name.
+bool read_spline(ObjectReader& r, LatheSpline& spline) {
     const std::string name = r.string("spline", "linear");
-    LatheSpline spline = LatheSpline::linear;
-    bool known = false;
     for (LatheSpline k :
          {LatheSpline::linear, LatheSpline::quadratic, LatheSpline::cubic, LatheSpline::bezier})
         if (name == lathe_spline_name(k)) {
             spline = k;
-            known = true;
+            return true;
         }
-    if (!known)
-        r.error("spline", "expected one of linear, quadratic, cubic, bezier, got '" + name + "'");
+    r.error("spline", "expected one of linear, quadratic, cubic, bezier, got '" + name + "'");
+    return false;
+}
+
+void read_lathe(ObjectReader& r, double max_c, SolidShape& s) {
+    LatheSpline spline = LatheSpline::linear;
+    const bool known = read_spline(r, spline);
     std::vector<std::array<double, 2>> points;
     const ir::Node* list = r.get("points");
     const char* expected = "a list of [r, y] points";
@@ -246,16 +251,67 @@ void read_lathe(ObjectReader& r, double max_c, SolidShape& s) {
             make_lathe_profile(LatheSpline::linear, {{1.0, 0.0}, {1.0, 1.0}}));
 }
 
-// prism (docs/scene-format.md "prism"; POV-Ray 3.7 manual §3.4.5.1.11 with linear_spline and
-// linear_sweep): closed contours of [x, z] points in the xz plane, swept along y between the
-// two heights; where an even number of contours overlap there is a hole. It is held as the
-// extruded outline of a text glyph (glint/geometry/glyph.h, straight segments, even-odd fill),
+// One sub-prism of a curved spline: POV-Ray's point list of that spline, control points
+// included (manual §3.4.5.1.11), drawn as the lathe's splines are; each segment as the cubic
+// Bézier of the same curve, its ends exactly the points written.
+void curved_contour(ObjectReader& r, LatheSpline spline,
+                    const std::vector<std::array<double, 2>>& points, const SourceLoc& loc,
+                    const std::string& subject, bool& first, GlyphOutline& outline) {
+    const std::string problem = lathe_point_count_problem(spline, points.size());
+    if (!problem.empty()) {
+        r.diagnostics().error(loc, subject + ": " + problem);
+        return;
+    }
+    const LatheProfile curve = make_lathe_profile(spline, points);
+    const auto& start = curve.segments.front().from;
+    const auto& end = curve.segments.back().to;
+    if (start != end) {
+        r.diagnostics().error(
+            loc, subject + ": the curve ends at [" + format_number(end[0]) + ", " +
+                     format_number(end[1]) + "], not where it starts (expected it closed at [" +
+                     format_number(start[0]) + ", " + format_number(start[1]) + "])");
+        return;
+    }
+    auto grow = [&](double x, double z) {
+        outline.lo[0] = first ? x : std::min(outline.lo[0], x);
+        outline.hi[0] = first ? x : std::max(outline.hi[0], x);
+        outline.lo[1] = first ? z : std::min(outline.lo[1], z);
+        outline.hi[1] = first ? z : std::max(outline.hi[1], z);
+        first = false;
+    };
+    for (const LatheSegment& g : curve.segments) {
+        // Power basis a + b t + c t² + d t³ to Bézier points: P1 = a + b / 3, P2 = P3 − c′(1) / 3
+        // with c′(1) = b + 2c + 3d.
+        GlyphSegment seg{g.from[0],
+                         g.from[1],
+                         g.r[0] + g.r[1] / 3.0,
+                         g.y[0] + g.y[1] / 3.0,
+                         g.to[0] - (g.r[1] + 2.0 * g.r[2] + 3.0 * g.r[3]) / 3.0,
+                         g.to[1] - (g.y[1] + 2.0 * g.y[2] + 3.0 * g.y[3]) / 3.0};
+        seg.x3 = g.to[0];
+        seg.y3 = g.to[1];
+        seg.cubic = true;
+        grow(seg.x0, seg.y0);
+        grow(seg.x1, seg.y1);
+        grow(seg.x2, seg.y2);
+        grow(seg.x3, seg.y3);
+        outline.segments.push_back(seg);
+    }
+}
+
+// prism (docs/scene-format.md "prism"; POV-Ray 3.7 manual §3.4.5.1.11 with linear_sweep):
+// closed contours of [x, z] points in the xz plane, joined by the `spline` (straight segments,
+// or curved_contour above), swept along y between the two heights; where an even number of
+// contours overlap there is a hole. It is held as the extruded outline of a text glyph
+// (glint/geometry/glyph.h, even-odd fill),
 // whose extrusion runs along its own z: `shape.transform` gains the swap of y and z in front,
 // so the glyph's (x, y, z) is the prism's (x, z, y). The exact intersection, inside test and
 // bounds are the glyph solid's.
 void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
     auto outline = std::make_shared<GlyphOutline>();
     outline->even_odd = true;
+    LatheSpline spline = LatheSpline::linear;
+    read_spline(r, spline);
     const ir::Node* heights = r.get("heights");
     if (!heights) {
         r.error("heights", "missing (expected [y1, y2], two different numbers)");
@@ -327,6 +383,10 @@ void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
             if (area == 0.0) {
                 r.diagnostics().error(contour.loc, subject + ": every point lies on one line "
                                                              "(expected an outline with area)");
+                continue;
+            }
+            if (spline != LatheSpline::linear) {
+                curved_contour(r, spline, points, contour.loc, subject, first, *outline);
                 continue;
             }
             // Closed: the last point joins the first (a repeated first point adds nothing).

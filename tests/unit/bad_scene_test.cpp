@@ -242,6 +242,16 @@ const std::vector<BadCase> k_cases = {
       "numbers for order 3, got 10 numbers)",
       "{file}:11:5: error: shapes[7] key \"coefficients\": missing (expected a list of 10 "
       "numbers)"}},
+    {"prism_curve_bad",
+     ErrorKind::scene,
+     {"{file}:4:66: error: shapes[0] key \"contours\"[0]: the curve ends at [0, 8], not where it "
+      "starts (expected it closed at [0, 0])",
+      "{file}:5:63: error: shapes[1] key \"contours\"[0]: a bezier spline needs 4 points per "
+      "segment (a multiple of 4), got 5",
+      "{file}:6:62: error: shapes[2] key \"contours\"[0]: a cubic spline needs at least 4 points, "
+      "got 3",
+      "{file}:7:27: error: shapes[3] key \"spline\": expected one of linear, quadratic, cubic, "
+      "bezier, got 'nurbs'"}},
     {"prism_bad",
      ErrorKind::scene,
      {"{file}:4:28: error: shapes[0] key \"heights\": expected two different heights within "

@@ -11,9 +11,14 @@
 namespace glint {
 
 // A quadratic Bézier p0 → p2 with control point p1; a straight segment has p1 at its midpoint,
-// which is the same curve (degree elevation), so one intersection routine serves both.
+// which is the same curve (degree elevation), so one intersection routine serves both. A cubic
+// one (`cubic`: a prism's cubic or Bézier spline) runs p0 → p3 with control points p1, p2.
 struct GlyphSegment {
     double x0, y0, x1, y1, x2, y2;
+    double x3 = 0.0, y3 = 0.0;
+    bool cubic = false;
+    double end_x() const { return cubic ? x3 : x2; }
+    double end_y() const { return cubic ? y3 : y2; }
 };
 
 struct GlyphOutline {

@@ -28,6 +28,7 @@ struct LatheSegment {
     double r[4], y[4];                          // r(t) = Σ r[k] t^k, y(t) likewise
     double r_max = 0.0, y_lo = 0.0, y_hi = 0.0; // the segment's extent (|r| at most r_max)
     bool joins_next = false;                    // its end is the next segment's start
+    std::array<double, 2> from{}, to{};         // its first and last point, as written
 };
 
 struct LatheProfile {

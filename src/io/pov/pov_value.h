@@ -138,7 +138,7 @@ struct Object {
         superellipsoid, // <e, n>: `number`, `number2`
         lathe,          // `lathe_spline`, `lathe_points`
         text,
-        prism, // linear_spline, linear_sweep: `contours`, heights `number` and `number2`
+        prism, // linear_sweep: `contours` joined by `lathe_spline`, heights `number`, `number2`
         poly,  // quadric, cubic, quartic, poly, polynomial: `number` is the order
         csg
     } kind = Kind::sphere;
@@ -164,9 +164,10 @@ struct Object {
     std::string font, text;
     // poly: POV-Ray's poly coefficients, in its order (glint/geometry/polynomial.h)
     std::vector<double> coefficients;
-    // prism: its sub-prisms, each a closed outline of <x, z> points (first point not repeated)
+    // prism: its sub-prisms, each a closed outline of <x, z> points (linear_spline: first point
+    // not repeated; the curved splines: as written, control points included)
     std::vector<std::vector<std::array<double, 2>>> contours;
-    // lathe: its spline and <r, y> points, as written
+    // lathe: its spline and <r, y> points, as written; prism: its spline
     LatheSpline lathe_spline = LatheSpline::linear;
     std::vector<std::array<double, 2>> lathe_points;
     std::vector<Triangle> triangles;
