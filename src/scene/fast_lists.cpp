@@ -35,64 +35,137 @@ bool key_context(const std::string& text, std::size_t key) {
 struct Numbers {
     std::vector<double> values;
     std::vector<std::uint32_t> lines, columns;
+    std::vector<std::uint32_t> tuple_lines, tuple_columns; // of each tuple's `[`
+    std::size_t arity = 0;                                 // 0: a flat list
 };
 
+template <class T> void put(std::string& out, std::size_t& at, const std::vector<T>& v) {
+    std::memcpy(out.data() + at, v.data(), sizeof(T) * v.size());
+    at += sizeof(T) * v.size();
+}
+
+// The layout of fast_lists.h: arity, item count, values, lines, columns, tuple lines, columns.
 std::string pack(const Numbers& n) {
-    const std::size_t count = n.values.size();
-    std::string out(16 * count, '\0');
-    std::memcpy(out.data(), n.values.data(), 8 * count);
-    std::memcpy(out.data() + 8 * count, n.lines.data(), 4 * count);
-    std::memcpy(out.data() + 12 * count, n.columns.data(), 4 * count);
+    const std::size_t count = n.values.size(), tuples = n.tuple_lines.size();
+    std::string out(8 + 16 * count + 8 * tuples, '\0');
+    const std::uint32_t header[2] = {static_cast<std::uint32_t>(n.arity),
+                                     static_cast<std::uint32_t>(n.arity ? tuples : count)};
+    std::memcpy(out.data(), header, 8);
+    std::size_t at = 8;
+    put(out, at, n.values);
+    put(out, at, n.lines);
+    put(out, at, n.columns);
+    put(out, at, n.tuple_lines);
+    put(out, at, n.tuple_columns);
     return out;
 }
 
-// Parses the flow list whose `[` is at `open`; returns the index of its `]`, or npos (and
-// leaves `out` unspecified) when it is not a plain list of numbers.
-std::size_t parse_list(const std::string& text, std::size_t open, int line, int column,
-                       Numbers& out) {
-    std::size_t i = open + 1;
-    bool want_item = true, first = true;
-    while (i < text.size()) {
-        const char c = text[i];
-        if (c == '\n') {
-            ++line;
-            column = 1;
+// An index as the index keys allow it (fast_lists.h): 1 to 15 decimal digits, no leading zero.
+bool plain_index(const char* begin, const char* end) {
+    const std::size_t n = static_cast<std::size_t>(end - begin);
+    if (n == 0 || n > 15 || (n > 1 && *begin == '0')) return false;
+    for (const char* c = begin; c != end; ++c)
+        if (*c < '0' || *c > '9') return false;
+    return true;
+}
+
+// A cursor over the text that counts lines and columns as yaml-cpp does (1-based, a byte a
+// column).
+struct Cursor {
+    const std::string& text;
+    std::size_t i;
+    int line, column;
+
+    void skip_space() {
+        while (i < text.size() && is_space(text[i])) {
+            if (text[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
             ++i;
-            continue;
         }
-        if (is_space(c)) {
-            ++column;
-            ++i;
-            continue;
+    }
+    bool at(char c) const { return i < text.size() && text[i] == c; }
+    void step() {
+        ++i;
+        ++column;
+    }
+};
+
+// One number at the cursor, recorded in `out`; false when it is not one the reader takes.
+bool parse_number(Cursor& c, bool index, Numbers& out) {
+    std::size_t end = c.i;
+    while (end < c.text.size() && !is_space(c.text[end]) && c.text[end] != ',' &&
+           c.text[end] != ']')
+        ++end;
+    const char* begin = c.text.data() + c.i;
+    const char* stop = c.text.data() + end;
+    if (index && !plain_index(begin, stop)) return false;
+    if (*begin == '+') ++begin; // YAML allows an explicit plus sign (as read_number does)
+    double value = 0.0;
+    const auto r = std::from_chars(begin, stop, value);
+    if (r.ec != std::errc() || r.ptr != stop || !std::isfinite(value)) return false;
+    out.values.push_back(value);
+    out.lines.push_back(static_cast<std::uint32_t>(c.line));
+    out.columns.push_back(static_cast<std::uint32_t>(c.column));
+    c.column += static_cast<int>(end - c.i);
+    c.i = end;
+    return true;
+}
+
+// The items of the list whose `[` the cursor is just past, up to and including its `]`:
+// numbers, or (tuples) lists of numbers, separated by commas; false when it is not a list the
+// reader takes ("[1, ]", "[, 1]", "[1 2]" and an empty tuple are left to yaml-cpp).
+bool parse_items(Cursor& c, bool tuples, bool index, Numbers& out) {
+    bool first = true;
+    while (true) {
+        c.skip_space();
+        if (c.at(']')) {
+            if (!first) return false; // a trailing comma
+            c.step();
+            return true;
         }
-        if (c == ']') return (want_item && !first) ? std::string::npos : i; // no "[1, ]"
-        if (c == ',') {
-            if (want_item) return std::string::npos; // "[, 1]" or "[1,, 2]"
-            want_item = true;
-            ++column;
-            ++i;
-            continue;
+        if (tuples) {
+            if (!c.at('[')) return false;
+            out.tuple_lines.push_back(static_cast<std::uint32_t>(c.line));
+            out.tuple_columns.push_back(static_cast<std::uint32_t>(c.column));
+            c.step();
+            const std::size_t before = out.values.size();
+            if (!parse_items(c, false, index, out)) return false;
+            const std::size_t length = out.values.size() - before;
+            if (length == 0) return false;
+            if (out.arity == 0) out.arity = length;
+            if (length != out.arity) return false;
+        } else if (!parse_number(c, index, out)) {
+            return false;
         }
-        if (!want_item) return std::string::npos; // "1 2": not a YAML list of two numbers
-        std::size_t end = i;
-        while (end < text.size() && !is_space(text[end]) && text[end] != ',' && text[end] != ']')
-            ++end;
-        const char* begin = text.data() + i;
-        if (*begin == '+') ++begin; // YAML allows an explicit plus sign (as read_number does)
-        double value = 0.0;
-        const auto r = std::from_chars(begin, text.data() + end, value);
-        if (r.ec != std::errc() || r.ptr != text.data() + end || !std::isfinite(value))
-            return std::string::npos;
-        out.values.push_back(value);
-        out.lines.push_back(static_cast<std::uint32_t>(line));
-        out.columns.push_back(static_cast<std::uint32_t>(column));
-        column += static_cast<int>(end - i);
-        i = end;
-        want_item = false;
+        c.skip_space();
+        if (c.at(']')) {
+            c.step();
+            return true;
+        }
+        if (!c.at(',')) return false;
+        c.step();
         first = false;
     }
-    return std::string::npos;
 }
+
+// Parses the flow list whose `[` is at `open`; returns the index of its `]`, or npos (and
+// leaves `out` unspecified) when it is not a list the reader takes in `form`.
+std::size_t parse_list(const std::string& text, std::size_t open, int line, int column,
+                       FastListForm form, Numbers& out) {
+    Cursor c{text, open + 1, line, column};
+    const bool tuples = form != FastListForm::flat;
+    if (!parse_items(c, tuples, form == FastListForm::index_tuples, out)) return std::string::npos;
+    return c.i - 1;
+}
+
+// The keys the reader looks for, each with where it was last found.
+constexpr const char* k_keys[] = {"centers", "radii",   "vertices", "triangles",
+                                  "faces",   "normals", "uvs"};
+constexpr std::size_t k_key_count = sizeof k_keys / sizeof k_keys[0];
 
 } // namespace
 
@@ -104,11 +177,20 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
     std::size_t line_start = 0, scanned = 0;
     std::size_t pos = 0;
     int shift_line = 0, shift = 0; // the cut text's columns on shift_line are `shift` less
+    // Each key's next occurrence, found again only once passed: one scan of the text per key,
+    // not one per list (a file of many meshes has many).
+    std::size_t next[k_key_count];
+    for (std::size_t k = 0; k < k_key_count; ++k) next[k] = text.find(k_keys[k]);
     while (true) {
-        const std::size_t a = text.find("centers", pos), b = text.find("radii", pos);
-        const std::size_t key = std::min(a, b);
+        std::size_t which = 0;
+        for (std::size_t k = 0; k < k_key_count; ++k) {
+            if (next[k] < pos) next[k] = text.find(k_keys[k], pos);
+            if (next[k] < next[which]) which = k;
+        }
+        const std::size_t key = next[which];
         if (key == std::string::npos) break;
-        const std::size_t key_len = key == a ? 7 : 5;
+        const std::size_t key_len = std::strlen(k_keys[which]);
+        const FastListForm form = fast_list_form(k_keys[which]);
         pos = key + key_len;
         for (; scanned < key; ++scanned)
             if (text[scanned] == '\n') {
@@ -123,7 +205,7 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         if (i >= text.size() || text[i] != '[' || !key_context(text, key)) continue;
         const int column = static_cast<int>(i - line_start) + 1;
         Numbers list;
-        const std::size_t close = parse_list(text, i, line, column + 1, list);
+        const std::size_t close = parse_list(text, i, line, column + 1, form, list);
         if (close == std::string::npos) continue;
         if (list.values.empty()) continue; // "[]": nothing to gain, and "" means no fast list
         // Cut the items, keep the brackets, the newlines and the last line's indentation:
@@ -168,26 +250,11 @@ std::pair<int, int> FastLists::locate(int line, int column) const {
     return {line, column + add};
 }
 
-bool is_fast_list(const ir::Node& node) {
-    return node.kind == ir::NodeKind::sequence && !node.scalar.empty();
-}
-
-std::size_t fast_list_size(const ir::Node& node) {
-    return node.scalar.size() / 16;
-}
-
-double fast_list_value(const ir::Node& node, std::size_t k) {
-    double v = 0.0;
-    std::memcpy(&v, node.scalar.data() + 8 * k, 8);
-    return v;
-}
-
-SourceLoc fast_list_loc(const ir::Node& node, std::size_t k) {
-    const std::size_t n = fast_list_size(node);
-    std::uint32_t line = 0, column = 0;
-    std::memcpy(&line, node.scalar.data() + 8 * n + 4 * k, 4);
-    std::memcpy(&column, node.scalar.data() + 12 * n + 4 * k, 4);
-    return SourceLoc{node.loc.file, static_cast<int>(line), static_cast<int>(column)};
+FastListForm fast_list_form(const std::string& key) {
+    if (key == "centers" || key == "radii") return FastListForm::flat;
+    if (key == "vertices" || key == "normals" || key == "uvs") return FastListForm::tuples;
+    if (key == "triangles" || key == "faces") return FastListForm::index_tuples;
+    return FastListForm::none;
 }
 
 } // namespace glint

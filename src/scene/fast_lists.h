@@ -7,15 +7,25 @@
 // the loader attaches each list to the empty sequence yaml-cpp found at its `[`. Cut, not
 // blanked with spaces: yaml-cpp scanned 47 MB of spaces of a million spheres in about 4 s.
 //
+// Issue 17 extends them to the mesh keys `vertices`, `normals`, `uvs` (lists of equal-length
+// tuples of numbers, `[[x, y, z], ...]`) and `triangles`, `faces` (the same, of vertex indices):
+// 1.2 KB and 22 µs a triangle through yaml-cpp and the IR.
+//
 // In the IR such a list is a sequence node without items whose `scalar` (unused by sequences)
-// holds the numbers packed: n doubles, then n 32-bit lines and n 32-bit columns, 16 bytes a
-// number where yaml-cpp and the IR spent about 500. Read it only through the functions below.
+// holds the numbers packed: a header (the tuple length, 0 for a flat list, and the item count),
+// n doubles, then n 32-bit lines and n 32-bit columns, and for tuples each tuple's `[` line and
+// column: 16 bytes a number and 8 a tuple where yaml-cpp and the IR spent about 500 a number.
+// Read it only through the functions below; materialise_fast_list() turns it back into items
+// for code that edits the IR (--set overrides).
 //
 // The reader takes a list only when it is sure: the key follows the start of a line (after
 // indentation and an optional "- "), a `{` or a `,` with no quote or `#` earlier on its line,
-// and every item is a number std::from_chars reads whole and finite, separated by commas and
-// whitespace. Anything else (a comment, a nested list, a quoted or non-numeric item) leaves the
-// list to yaml-cpp, whose errors are then the usual ones.
+// and every item is a number std::from_chars reads whole and finite (under the index keys:
+// plain decimal digits without a leading zero, at most 15, so that the double is the integer
+// and its shortest text is the text written, as the messages quote it), separated by commas
+// and whitespace, and for tuples every tuple has as many numbers as the first. Anything else (a
+// comment, a deeper list, a quoted or non-numeric item, "1.5" or "-1" as an index, tuples of
+// mixed lengths) leaves the list to yaml-cpp, whose nodes and errors are then the usual ones.
 #include "glint/scene/ir.h"
 
 #include <map>
@@ -44,10 +54,22 @@ struct FastLists {
 // Reads the fast lists of `text` into `lists` and returns the text with them blanked.
 std::string take_fast_lists(const std::string& text, FastLists& lists);
 
-// Whether a node is a fast list, its size, item k's value and its place in the file.
+// Whether `key` is one whose flow lists the reader takes, and as what.
+enum class FastListForm { none, flat, tuples, index_tuples };
+FastListForm fast_list_form(const std::string& key);
+
+// Whether a node is a fast list; its items (numbers of a flat list, tuples otherwise); the
+// length of its tuples (0: a flat list); number k's value and place in the file (numbers are
+// counted through the tuples: tuple i's number j is number i * arity + j); tuple i's `[`.
 bool is_fast_list(const ir::Node& node);
 std::size_t fast_list_size(const ir::Node& node);
+std::size_t fast_list_arity(const ir::Node& node);
 double fast_list_value(const ir::Node& node, std::size_t k);
 SourceLoc fast_list_loc(const ir::Node& node, std::size_t k);
+SourceLoc fast_tuple_loc(const ir::Node& node, std::size_t i);
+
+// Replaces a fast list's packed numbers by the items yaml-cpp would have made (each number's
+// text the shortest that reads back to it, which for an index is the text written).
+void materialise_fast_list(ir::Node& node);
 
 } // namespace glint

@@ -1,5 +1,7 @@
 #include "glint/scene/ir.h"
 
+#include "fast_lists.h"
+
 namespace glint::ir {
 
 const MapEntry* Node::find(const std::string& key) const {
@@ -19,9 +21,9 @@ std::string Node::describe() const {
     case NodeKind::null:
         return "nothing";
     case NodeKind::sequence:
-        // A fast list (src/scene/fast_lists.h) keeps its numbers packed, 16 bytes each, in
-        // `scalar`.
-        return "a list of " + std::to_string(scalar.empty() ? items.size() : scalar.size() / 16);
+        // A fast list (src/scene/fast_lists.h) keeps its numbers or tuples packed in `scalar`.
+        return "a list of " +
+               std::to_string(is_fast_list(*this) ? fast_list_size(*this) : items.size());
     case NodeKind::map:
         return "a map";
     case NodeKind::scalar:

@@ -58,11 +58,14 @@ void write_flow(std::ostream& os, const ir::Node& n) {
     case ir::NodeKind::sequence:
         os << '[';
         if (is_fast_list(n)) {
-            // Shortest text that reads back to the same double.
+            // Shortest text that reads back to the same double; tuples in brackets.
             char text[32];
-            for (std::size_t i = 0; i < fast_list_size(n); ++i) {
+            const std::size_t arity = fast_list_arity(n), per = arity ? arity : 1;
+            for (std::size_t i = 0; i < per * fast_list_size(n); ++i) {
                 const auto r = std::to_chars(text, text + sizeof text, fast_list_value(n, i));
-                os << (i ? ", " : "") << std::string_view(text, std::size_t(r.ptr - text));
+                os << (i ? ", " : "") << (arity && i % arity == 0 ? "[" : "")
+                   << std::string_view(text, std::size_t(r.ptr - text))
+                   << (arity && i % arity == arity - 1 ? "]" : "");
             }
         }
         for (std::size_t i = 0; i < n.items.size(); ++i) {
@@ -85,8 +88,53 @@ void write_flow(std::ostream& os, const ir::Node& n) {
 
 void write_block(std::ostream& os, const ir::Node& n, int indent);
 
-void write_value(std::ostream& os, const ir::Node& v, int indent) {
-    if (flow(v) && !(v.kind == ir::NodeKind::map && v.entries.empty() && false)) {
+// A list of tuples of numbers (a mesh's vertices or triangles, fast_lists.h), as a flow list of
+// one tuple a line, the form the fast reader takes: block style ("- [x, y, z]" a line) would
+// leave a million of them to yaml-cpp, about 500 bytes a number.
+bool tuple_lines(const ir::Node& v, const std::string& key) {
+    if (fast_list_form(key) != FastListForm::tuples &&
+        fast_list_form(key) != FastListForm::index_tuples)
+        return false;
+    if (v.kind != ir::NodeKind::sequence) return false;
+    if (is_fast_list(v)) return fast_list_arity(v) != 0;
+    if (v.items.size() <= 64) return false; // one line, as flow() writes it
+    for (const auto& t : v.items) {
+        if (t->kind != ir::NodeKind::sequence || t->items.empty()) return false;
+        for (const auto& x : t->items)
+            if (x->kind != ir::NodeKind::scalar || x->quoted) return false;
+    }
+    return true;
+}
+
+void write_tuple_lines(std::ostream& os, const ir::Node& v, int indent) {
+    const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+    os << " [";
+    if (is_fast_list(v)) {
+        char text[32];
+        const std::size_t arity = fast_list_arity(v);
+        for (std::size_t i = 0; i < fast_list_size(v); ++i) {
+            os << (i ? ",\n" + pad : "") << '[';
+            for (std::size_t j = 0; j < arity; ++j) {
+                // Shortest text that reads back to the same double.
+                const auto r =
+                    std::to_chars(text, text + sizeof text, fast_list_value(v, i * arity + j));
+                os << (j ? ", " : "") << std::string_view(text, std::size_t(r.ptr - text));
+            }
+            os << ']';
+        }
+    } else {
+        for (std::size_t i = 0; i < v.items.size(); ++i) {
+            if (i) os << ",\n" << pad;
+            write_flow(os, *v.items[i]);
+        }
+    }
+    os << "]\n";
+}
+
+void write_value(std::ostream& os, const ir::Node& v, int indent, const std::string& key) {
+    if (tuple_lines(v, key)) {
+        write_tuple_lines(os, v, indent);
+    } else if (flow(v) && !(v.kind == ir::NodeKind::map && v.entries.empty() && false)) {
         os << ' ';
         write_flow(os, v);
         os << '\n';
@@ -101,7 +149,7 @@ void write_block(std::ostream& os, const ir::Node& n, int indent) {
     if (n.kind == ir::NodeKind::map) {
         for (const auto& e : n.entries) {
             os << pad << e.key << ':';
-            write_value(os, *e.value, indent);
+            write_value(os, *e.value, indent, e.key);
         }
     } else if (n.kind == ir::NodeKind::sequence) {
         for (const auto& item : n.items) {
@@ -115,7 +163,7 @@ void write_block(std::ostream& os, const ir::Node& n, int indent) {
                 bool first = true;
                 for (const auto& e : item->entries) {
                     os << (first ? " " : pad + "  ") << e.key << ':';
-                    write_value(os, *e.value, indent + 2);
+                    write_value(os, *e.value, indent + 2, e.key);
                     first = false;
                 }
             } else {

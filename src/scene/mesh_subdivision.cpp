@@ -1,5 +1,7 @@
 #include "mesh_subdivision.h"
 
+#include "number_tuples.h"
+
 #include "glint/geometry/polygon.h"
 
 #include <algorithm>
@@ -245,28 +247,42 @@ bool read_mesh_faces(ObjectReader& r, std::size_t vertex_count,
                      std::vector<std::uint32_t>& face_indices) {
     const ir::Node* faces = r.get("faces");
     if (!faces) return false;
-    if (faces->kind != ir::NodeKind::sequence || faces->items.empty()) {
+    if (faces->kind != ir::NodeKind::sequence || NumberTuples(*faces).size() == 0) {
         r.error("faces", "missing or empty (expected a list of [i, j, k, ...] vertex indices)");
         return false;
     }
+    const NumberTuples t(*faces);
     bool ok = true;
-    for (std::size_t i = 0; i < faces->items.size(); ++i) {
-        const ir::Node& f = *faces->items[i];
-        const std::string subject = r.subject("faces") + "[" + std::to_string(i) + "]";
-        if (f.kind != ir::NodeKind::sequence || f.items.size() < 3) {
-            r.diagnostics().error(f.loc, subject +
-                                             ": not a face (expected a list of at least 3 "
-                                             "vertex indices, got " +
-                                             f.describe() + ")");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        // Built only for a problem, or for yaml-cpp's nodes (read_number's subject).
+        auto subject = [&] { return r.subject("faces") + "[" + std::to_string(i) + "]"; };
+        if (t.length(i) < 3) {
+            r.diagnostics().error(t.loc(i), subject() +
+                                                ": not a face (expected a list of at least 3 "
+                                                "vertex indices, got " +
+                                                t.describe(i) + ")");
             ok = false;
             continue;
         }
-        face_sizes.push_back(static_cast<std::uint32_t>(f.items.size()));
-        for (const auto& item : f.items) {
-            if (auto index = read_index(*item, subject, vertex_count, r.diagnostics()))
-                face_indices.push_back(*index);
-            else
+        face_sizes.push_back(static_cast<std::uint32_t>(t.length(i)));
+        for (std::size_t k = 0; k < t.length(i); ++k) {
+            const auto index = t.number(i, k, subject, r.diagnostics());
+            if (!index) {
                 ok = false;
+                continue;
+            }
+            if (std::floor(*index) != *index || *index < 0 ||
+                *index >= static_cast<double>(vertex_count)) {
+                // As read_index reports it.
+                r.diagnostics().error(t.loc(i, k), subject() +
+                                                       ": vertex index out of range (expected "
+                                                       "an integer in [0, " +
+                                                       std::to_string(vertex_count) + "), got " +
+                                                       t.text(i, k) + ")");
+                ok = false;
+                continue;
+            }
+            face_indices.push_back(static_cast<std::uint32_t>(*index));
         }
     }
     return ok;

@@ -2,6 +2,8 @@
 // exactly like values written in the file.
 #include "glint/scene/loader.h"
 
+#include "fast_lists.h"
+
 #include <charconv>
 
 namespace glint {
@@ -94,6 +96,8 @@ void apply_override(ir::Node& document, const std::string& assignment) {
             }
             node = entry->value.get();
         } else if (node->kind == ir::NodeKind::sequence) {
+            // A list the fast reader packed (fast_lists.h) gets its items to be indexed.
+            materialise_fast_list(*node);
             std::size_t index = 0;
             if (!parse_index(part, index) || index >= node->items.size())
                 throw Error(ErrorKind::scene, where,

@@ -7,6 +7,7 @@
 #include "io/gltf/gltf_ir.h"
 #include "mesh_attributes.h"
 #include "mesh_subdivision.h"
+#include "number_tuples.h"
 #include "object_reader.h"
 #include "transform_reader.h"
 #include "validate_gltf.h"
@@ -586,21 +587,40 @@ std::vector<Vec3d> SceneValidator::read_points(ObjectReader& r, const std::strin
                 "not a list (expected a list of [x, y, z] points, got " + list->describe() + ")");
         return points;
     }
+    // Subjects are built only for a problem: a million vertices would build a million.
+    const NumberTuples tuples(*list);
     bool ok = true;
-    for (std::size_t i = 0; i < list->items.size(); ++i) {
-        auto p = read_vec3(*list->items[i], r.subject(key) + "[" + std::to_string(i) + "]",
-                           m_diagnostics);
-        if (!p) {
+    points.reserve(tuples.size());
+    for (std::size_t i = 0; i < tuples.size(); ++i) {
+        auto subject = [&] { return r.subject(key) + "[" + std::to_string(i) + "]"; };
+        if (tuples.length(i) != 3) { // as read_vec3 reports it
+            m_diagnostics.error(tuples.loc(i), subject() +
+                                                   ": not a vector (expected a list of 3 "
+                                                   "numbers, got " +
+                                                   tuples.describe(i) + ")");
             ok = false;
             continue;
         }
-        if (max_abs_component(*p) > k_max_coordinate) {
-            m_diagnostics.error(list->items[i]->loc,
-                                r.subject(key) + "[" + std::to_string(i) +
-                                    "]: out of range (expected coordinates within +-1e+15)");
+        Vec3d p;
+        bool numbers = true;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const auto c = tuples.number(
+                i, k, [&] { return subject() + "[" + std::to_string(k) + "]"; }, m_diagnostics);
+            if (c)
+                p[static_cast<int>(k)] = *c;
+            else
+                numbers = false;
+        }
+        if (!numbers) {
+            ok = false;
+            continue;
+        }
+        if (max_abs_component(p) > k_max_coordinate) {
+            m_diagnostics.error(tuples.loc(i),
+                                subject() + ": out of range (expected coordinates within +-1e+15)");
             ok = false;
         }
-        points.push_back(*p);
+        points.push_back(p);
     }
     if (!ok) points.clear();
     return points;
@@ -734,30 +754,35 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
                 finish_mesh_topology(r, shape, "faces", std::move(sizes), std::move(indices));
             else
                 check_subdivision_keys(r);
-        } else if (!tris || tris->kind != ir::NodeKind::sequence || tris->items.empty()) {
+        } else if (!tris || tris->kind != ir::NodeKind::sequence ||
+                   NumberTuples(*tris).size() == 0) {
             r.error("triangles", "missing or empty (expected a list of [i, j, k] vertex indices)");
         } else {
-            for (std::size_t i = 0; i < tris->items.size(); ++i) {
-                const ir::Node& t = *tris->items[i];
-                const std::string subject = r.subject("triangles") + "[" + std::to_string(i) + "]";
-                if (t.kind != ir::NodeKind::sequence || t.items.size() != 3) {
-                    m_diagnostics.error(t.loc, subject +
-                                                   ": not a triangle (expected 3 vertex "
-                                                   "indices, got " +
-                                                   t.describe() + ")");
+            const NumberTuples t(*tris);
+            const double vertex_count = static_cast<double>(shape.vertices.size());
+            shape.indices.reserve(3 * t.size());
+            for (std::size_t i = 0; i < t.size(); ++i) {
+                // Built only for a problem, or for yaml-cpp's nodes (read_number's subject).
+                auto subject = [&] {
+                    return r.subject("triangles") + "[" + std::to_string(i) + "]";
+                };
+                if (t.length(i) != 3) {
+                    m_diagnostics.error(t.loc(i), subject() +
+                                                      ": not a triangle (expected 3 vertex "
+                                                      "indices, got " +
+                                                      t.describe(i) + ")");
                     continue;
                 }
-                for (const auto& item : t.items) {
-                    auto index = read_number(*item, subject, m_diagnostics);
+                for (std::size_t k = 0; k < 3; ++k) {
+                    auto index = t.number(i, k, subject, m_diagnostics);
                     if (!index) continue;
-                    if (std::floor(*index) != *index || *index < 0 ||
-                        *index >= static_cast<double>(shape.vertices.size())) {
-                        m_diagnostics.error(item->loc,
-                                            subject +
+                    if (std::floor(*index) != *index || *index < 0 || *index >= vertex_count) {
+                        m_diagnostics.error(t.loc(i, k),
+                                            subject() +
                                                 ": vertex index out of range (expected an "
                                                 "integer in [0, " +
                                                 std::to_string(shape.vertices.size()) + "), got " +
-                                                item->scalar + ")");
+                                                t.text(i, k) + ")");
                         continue;
                     }
                     shape.indices.push_back(static_cast<std::uint32_t>(*index));

@@ -201,9 +201,8 @@ class IrBuilder final : public YAML::EventHandler {
         entry.key = key->scalar;
         entry.value = std::move(node);
         // A fast list (fast_lists.h) cut from the text: its numbers belong here.
-        if ((entry.key == "centers" || entry.key == "radii") &&
-            entry.value->kind == ir::NodeKind::sequence && entry.value->items.empty() &&
-            !m_fast.at.empty()) {
+        if (!m_fast.at.empty() && entry.value->kind == ir::NodeKind::sequence &&
+            entry.value->items.empty() && fast_list_form(entry.key) != FastListForm::none) {
             const SourceLoc at = entry.value->loc;
             auto it = m_fast.at.find({at.line, at.column});
             if (it != m_fast.at.end()) {
