@@ -102,11 +102,18 @@ bool parse_number(Cursor& c, bool index, Numbers& out) {
         ++end;
     const char* begin = c.text.data() + c.i;
     const char* stop = c.text.data() + end;
-    if (index && !plain_index(begin, stop)) return false;
-    if (*begin == '+') ++begin; // YAML allows an explicit plus sign (as read_number does)
     double value = 0.0;
-    const auto r = std::from_chars(begin, stop, value);
-    if (r.ec != std::errc() || r.ptr != stop || !std::isfinite(value)) return false;
+    if (index) {
+        if (!plain_index(begin, stop)) return false;
+        // At most 15 digits: exactly the double from_chars would give.
+        std::uint64_t v = 0;
+        for (const char* d = begin; d != stop; ++d) v = 10 * v + std::uint64_t(*d - '0');
+        value = static_cast<double>(v);
+    } else {
+        if (*begin == '+') ++begin; // YAML allows an explicit plus sign (as read_number does)
+        const auto r = std::from_chars(begin, stop, value);
+        if (r.ec != std::errc() || r.ptr != stop || !std::isfinite(value)) return false;
+    }
     out.values.push_back(value);
     out.lines.push_back(static_cast<std::uint32_t>(c.line));
     out.columns.push_back(static_cast<std::uint32_t>(c.column));
@@ -214,12 +221,14 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         const int open_cut = column - (shift_line == line ? shift : 0); // `[` in the cut text
         int close_line = line;
         std::size_t last_start = std::string::npos;
-        for (std::size_t k = i + 1; k < close; ++k)
-            if (text[k] == '\n') {
-                out += '\n';
-                ++close_line;
-                last_start = k + 1;
-            }
+        // The list's newlines, found with memchr (a byte-by-byte loop was 12 % of a mesh's load).
+        for (const char *k = text.data() + i + 1, *end = text.data() + close;
+             (k = static_cast<const char*>(std::memchr(k, '\n', std::size_t(end - k))));) {
+            out += '\n';
+            ++close_line;
+            last_start = static_cast<std::size_t>(k - text.data()) + 1;
+            ++k;
+        }
         int close_cut = open_cut + 1, close_file = column + static_cast<int>(close - i);
         if (last_start != std::string::npos) {
             std::size_t indent = last_start;
