@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <vector>
 
 namespace glint {
@@ -184,6 +185,7 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
     std::size_t line_start = 0, scanned = 0;
     std::size_t pos = 0;
     int shift_line = 0, shift = 0; // the cut text's columns on shift_line are `shift` less
+    int removed = 0;               // newlines cut so far
     // Each key's next occurrence, found again only once passed: one scan of the text per key,
     // not one per list (a file of many meshes has many).
     std::size_t next[k_key_count];
@@ -215,33 +217,31 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         const std::size_t close = parse_list(text, i, line, column + 1, form, list);
         if (close == std::string::npos) continue;
         if (list.values.empty()) continue; // "[]": nothing to gain, and "" means no fast list
-        // Cut the items, keep the brackets, the newlines and the last line's indentation:
-        // yaml-cpp sees an empty list at the same line, and later lines are untouched.
+        // Cut the items and their newlines, keep the brackets: yaml-cpp sees an empty list where
+        // the `[` was, and FastLists::locate maps its marks back (yaml-cpp spent about 600
+        // instructions on each blank line a kept newline left, a quarter of a mesh's load).
         out.append(text, copied, i + 1 - copied);
+        const int open_line_cut = line - removed;
         const int open_cut = column - (shift_line == line ? shift : 0); // `[` in the cut text
         int close_line = line;
         std::size_t last_start = std::string::npos;
-        // The list's newlines, found with memchr (a byte-by-byte loop was 12 % of a mesh's load).
         for (const char *k = text.data() + i + 1, *end = text.data() + close;
              (k = static_cast<const char*>(std::memchr(k, '\n', std::size_t(end - k))));) {
-            out += '\n';
             ++close_line;
             last_start = static_cast<std::size_t>(k - text.data()) + 1;
             ++k;
         }
-        int close_cut = open_cut + 1, close_file = column + static_cast<int>(close - i);
-        if (last_start != std::string::npos) {
-            std::size_t indent = last_start;
-            while (indent < close && (text[indent] == ' ' || text[indent] == '\t')) ++indent;
-            out.append(text, last_start, indent - last_start);
-            close_cut = static_cast<int>(indent - last_start) + 1;
-            close_file = static_cast<int>(close - last_start) + 1;
-        }
+        const int close_cut = open_cut + 1;
+        const int close_file = last_start == std::string::npos
+                                   ? column + static_cast<int>(close - i)
+                                   : static_cast<int>(close - last_start) + 1;
         out += ']';
         copied = close + 1;
+        removed += close_line - line;
         shift_line = close_line;
         shift = close_file - close_cut;
-        lists.shifts[close_line].push_back({close_cut + 1, shift});
+        lists.shifts[open_line_cut].push_back({close_cut + 1, close_line, shift});
+        lists.removed[open_line_cut] = removed;
         lists.at.emplace(std::make_pair(line, column), pack(list));
         pos = close;
     }
@@ -251,12 +251,19 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
 }
 
 std::pair<int, int> FastLists::locate(int line, int column) const {
+    // A cut line starts on the file's line `line` plus the newlines cut from lists opened on
+    // earlier cut lines; after a list's `]` it goes on as the line of the list's `]` did.
+    int file_line = line, file_column = column;
+    const auto before = removed.lower_bound(line);
+    if (before != removed.begin()) file_line += std::prev(before)->second;
     const auto it = shifts.find(line);
-    if (it == shifts.end()) return {line, column};
-    int add = 0;
+    if (it == shifts.end()) return {file_line, file_column};
     for (const Shift& s : it->second)
-        if (column >= s.from) add = s.add; // in order of the line: the last one passed counts
-    return {line, column + add};
+        if (column >= s.from) { // in order of the line: the last one passed counts
+            file_line = s.line;
+            file_column = column + s.add;
+        }
+    return {file_line, file_column};
 }
 
 FastListForm fast_list_form(const std::string& key) {

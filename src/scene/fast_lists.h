@@ -2,10 +2,10 @@
 // Fast lists: the flow lists of plain numbers under `centers:` and `radii:` (the spheres shape),
 // read straight from the YAML text instead of through yaml-cpp, which builds a node of a few
 // hundred bytes per number (issue 15: 8.5 KB and 52 µs per sphere). yaml-cpp then parses the
-// text with those lists cut to `[]` (their newlines kept, so every other node keeps its line;
-// the columns after a list's `]` on its last line are shifted back by FastLists::locate), and
-// the loader attaches each list to the empty sequence yaml-cpp found at its `[`. Cut, not
-// blanked with spaces: yaml-cpp scanned 47 MB of spaces of a million spheres in about 4 s.
+// text with those lists cut to `[]`, their newlines too (FastLists::locate maps every mark of
+// the cut text back to the file's line and column), and the loader attaches each list to the
+// empty sequence yaml-cpp found at its `[`. Cut, not blanked with spaces: yaml-cpp scanned 47 MB
+// of spaces of a million spheres in about 4 s, and about 600 instructions per blank line.
 //
 // Issue 17 extends them to the mesh keys `vertices`, `normals`, `uvs` (lists of equal-length
 // tuples of numbers, `[[x, y, z], ...]`) and `triangles`, `faces` (the same, of vertex indices):
@@ -40,12 +40,15 @@ struct FastLists {
     // packed numbers for the node's `scalar`.
     std::map<std::pair<int, int>, std::string> at;
     std::size_t used = 0; // lists attached to a node; fewer than at.size(): do not trust them
-    // Columns the cutting moved, by line: a mark at or right of column `from` of the cut text
-    // was `add` columns further right in the file.
+    // Where the cutting moved the text after a list's `]`, by the cut text's line: a mark at or
+    // right of column `from` was on the file's line `line`, `add` columns further right.
     struct Shift {
-        int from, add;
+        int from, line, add;
     };
     std::map<int, std::vector<Shift>> shifts;
+    // By the cut text's line of a list's `[`: the newlines cut up to and including that line's
+    // lists (a line after it is that many further down in the file).
+    std::map<int, int> removed;
 
     // The file's line and column of a 1-based position in the cut text.
     std::pair<int, int> locate(int line, int column) const;

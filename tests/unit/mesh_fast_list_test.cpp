@@ -294,6 +294,41 @@ TEST(MeshFastList, KeysAfterAListOnItsLastLineKeepTheirColumns) {
                       "(expected an integer in [0, 3), got 3)"}));
 }
 
+TEST(MeshFastList, LinesAfterListsOverSeveralLinesKeepTheirNumbers) {
+    // The cut lists' newlines are cut too: every later mark is mapped back to the file's line,
+    // on a list's last line and on the lines after it, as yaml-cpp alone places them.
+    const std::string line7 = "      [2, 1, 5]], material: nope}";
+    const std::string line11 = "    triangles: [[0, 1, 2], [0, 1, 3]]";
+    const std::string yaml = k_head +
+                             "  - {type: mesh, vertices: [[0, 0, 0],\n"
+                             "      [1, 0, 0],\n"
+                             "      [0, 1, 0]], triangles: [[0, 1, 2],\n" +
+                             line7 +
+                             "\n"
+                             "  - type: mesh\n"
+                             "    vertices: [[0, 0, 0], [1, 0, 0],\n"
+                             "      [0, 1, 0]]\n" +
+                             line11 +
+                             "\n"
+                             "    bad: 1\n";
+    const ir::NodePtr fast = read(yaml, true);
+    for (std::size_t shape : {0u, 1u})
+        for (const char* key : {"vertices", "triangles"})
+            EXPECT_TRUE(is_fast_list(key_of(*fast, key, shape))) << shape << key;
+    const auto errors = both_errors(yaml);
+    ASSERT_EQ(errors.size(), 4u);
+    EXPECT_EQ(errors[0], "test.yaml:7:" + col(line7, "nope") +
+                             ": error: shapes[0] key \"material\": unknown material \"nope\" "
+                             "(expected one of: <none defined>)");
+    EXPECT_EQ(errors[1], "test.yaml:7:" + col(line7, "5") +
+                             ": error: shapes[0] key \"triangles\"[1]: vertex index out of range "
+                             "(expected an integer in [0, 3), got 5)");
+    EXPECT_EQ(errors[2], "test.yaml:11:" + col(line11, "3]") +
+                             ": error: shapes[1] key \"triangles\"[1]: vertex index out of range "
+                             "(expected an integer in [0, 3), got 3)");
+    EXPECT_EQ(errors[3].substr(0, 42), "test.yaml:12:5: error: shapes[1] key \"bad\"");
+}
+
 TEST(MeshFastList, OverridesIndexIntoAPackedList) {
     const auto dir =
         std::filesystem::temp_directory_path() / ("glint-meshfast-" + std::to_string(::getpid()));
