@@ -33,32 +33,68 @@ bool key_context(const std::string& text, std::size_t key) {
     return before == '-' && (i - 1 == line || text[i - 2] == ' ' || text[i - 2] == '\t');
 }
 
+// The packed numbers of one list (fast_lists.h's layout), written in place: the list's commas
+// and brackets, counted first (count_list), give its sizes, so no vectors of its numbers are
+// grown and then copied (with them, a mesh's load peaked at twice its packed lists).
 struct Numbers {
-    std::vector<double> values;
-    std::vector<std::uint32_t> lines, columns;
-    std::vector<std::uint32_t> tuple_lines, tuple_columns; // of each tuple's `[`
-    std::size_t arity = 0;                                 // 0: a flat list
+    std::string packed;
+    std::size_t capacity = 0, tuple_capacity = 0; // numbers and tuples the counts allow
+    std::size_t count = 0, tuples = 0, arity = 0; // read so far; arity 0: a flat list
+
+    Numbers(std::size_t numbers, std::size_t tuple_count)
+        : packed(8 + 16 * numbers + 8 * tuple_count, '\0'), capacity(numbers),
+          tuple_capacity(tuple_count) {}
+
+    template <class T> void put(std::size_t at, T v) {
+        std::memcpy(packed.data() + at, &v, sizeof v);
+    }
+    bool add(double value, int line, int column) {
+        if (count == capacity) return false;
+        put(8 + 8 * count, value);
+        put(8 + 8 * capacity + 4 * count, static_cast<std::uint32_t>(line));
+        put(8 + 12 * capacity + 4 * count, static_cast<std::uint32_t>(column));
+        ++count;
+        return true;
+    }
+    bool add_tuple(int line, int column) {
+        if (tuples == tuple_capacity) return false;
+        put(8 + 16 * capacity + 4 * tuples, static_cast<std::uint32_t>(line));
+        put(8 + 16 * capacity + 4 * tuple_capacity + 4 * tuples,
+            static_cast<std::uint32_t>(column));
+        ++tuples;
+        return true;
+    }
+    // Writes the header once the list is read; false unless it held what was counted.
+    bool finish() {
+        if (count != capacity || tuples != tuple_capacity) return false;
+        put(0, static_cast<std::uint32_t>(arity));
+        put(4, static_cast<std::uint32_t>(arity ? tuples : count));
+        return true;
+    }
 };
 
-template <class T> void put(std::string& out, std::size_t& at, const std::vector<T>& v) {
-    std::memcpy(out.data() + at, v.data(), sizeof(T) * v.size());
-    at += sizeof(T) * v.size();
-}
-
-// The layout of fast_lists.h: arity, item count, values, lines, columns, tuple lines, columns.
-std::string pack(const Numbers& n) {
-    const std::size_t count = n.values.size(), tuples = n.tuple_lines.size();
-    std::string out(8 + 16 * count + 8 * tuples, '\0');
-    const std::uint32_t header[2] = {static_cast<std::uint32_t>(n.arity),
-                                     static_cast<std::uint32_t>(n.arity ? tuples : count)};
-    std::memcpy(out.data(), header, 8);
-    std::size_t at = 8;
-    put(out, at, n.values);
-    put(out, at, n.lines);
-    put(out, at, n.columns);
-    put(out, at, n.tuple_lines);
-    put(out, at, n.tuple_columns);
-    return out;
+// Counts the commas and `[` of the list whose `[` is at `open`, up to its `]`: a list the reader
+// takes has commas + 1 numbers (flat, or in tuples: "[[1, 2], [3, 4]]" has 3 commas) and one `[`
+// per tuple besides its own. False at a character no number, bracket, comma or space has (the
+// reader would not take the list), or at the end of the text.
+bool count_list(const std::string& text, std::size_t open, std::size_t& commas,
+                std::size_t& opens) {
+    int depth = 0;
+    for (std::size_t i = open; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '[') {
+            ++depth;
+            ++opens;
+        } else if (c == ']') {
+            if (--depth == 0) return true;
+        } else if (c == ',') {
+            ++commas;
+        } else if (!((c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' ||
+                     c == 'E' || is_space(c))) {
+            return false;
+        }
+    }
+    return false;
 }
 
 // An index as the index keys allow it (fast_lists.h): 1 to 15 decimal digits, no leading zero.
@@ -115,9 +151,7 @@ bool parse_number(Cursor& c, bool index, Numbers& out) {
         const auto r = std::from_chars(begin, stop, value);
         if (r.ec != std::errc() || r.ptr != stop || !std::isfinite(value)) return false;
     }
-    out.values.push_back(value);
-    out.lines.push_back(static_cast<std::uint32_t>(c.line));
-    out.columns.push_back(static_cast<std::uint32_t>(c.column));
+    if (!out.add(value, c.line, c.column)) return false;
     c.column += static_cast<int>(end - c.i);
     c.i = end;
     return true;
@@ -137,12 +171,11 @@ bool parse_items(Cursor& c, bool tuples, bool index, Numbers& out) {
         }
         if (tuples) {
             if (!c.at('[')) return false;
-            out.tuple_lines.push_back(static_cast<std::uint32_t>(c.line));
-            out.tuple_columns.push_back(static_cast<std::uint32_t>(c.column));
+            if (!out.add_tuple(c.line, c.column)) return false;
             c.step();
-            const std::size_t before = out.values.size();
+            const std::size_t before = out.count;
             if (!parse_items(c, false, index, out)) return false;
-            const std::size_t length = out.values.size() - before;
+            const std::size_t length = out.count - before;
             if (length == 0) return false;
             if (out.arity == 0) out.arity = length;
             if (length != out.arity) return false;
@@ -213,10 +246,13 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
         if (i >= text.size() || text[i] != '[' || !key_context(text, key)) continue;
         const int column = static_cast<int>(i - line_start) + 1;
-        Numbers list;
+        std::size_t commas = 0, opens = 0;
+        if (!count_list(text, i, commas, opens)) continue;
+        Numbers list(commas + 1, opens - 1);
         const std::size_t close = parse_list(text, i, line, column + 1, form, list);
         if (close == std::string::npos) continue;
-        if (list.values.empty()) continue; // "[]": nothing to gain, and "" means no fast list
+        if (list.count == 0) continue; // "[]": nothing to gain, and "" means no fast list
+        if (!list.finish()) continue;  // not what was counted: not a list the reader takes
         // Cut the items and their newlines, keep the brackets: yaml-cpp sees an empty list where
         // the `[` was, and FastLists::locate maps its marks back (yaml-cpp spent about 600
         // instructions on each blank line a kept newline left, a quarter of a mesh's load).
@@ -242,7 +278,7 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         shift = close_file - close_cut;
         lists.shifts[open_line_cut].push_back({close_cut + 1, close_line, shift});
         lists.removed[open_line_cut] = removed;
-        lists.at.emplace(std::make_pair(line, column), pack(list));
+        lists.at.emplace(std::make_pair(line, column), std::move(list.packed));
         pos = close;
     }
     if (lists.at.empty()) return text;
