@@ -1,11 +1,13 @@
 #include "fast_lists.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <string_view>
 #include <vector>
 
 namespace glint {
@@ -79,18 +81,34 @@ struct Numbers {
 // reader would not take the list), or at the end of the text.
 bool count_list(const std::string& text, std::size_t open, std::size_t& commas,
                 std::size_t& opens) {
+    // A class per byte: one table load a character (a chain of comparisons cost twice as many
+    // instructions, 17 % of a mesh's load).
+    enum : unsigned char { other, plain, open_bracket, close_bracket, comma };
+    static const auto classes = [] {
+        std::array<unsigned char, 256> t{};
+        for (const char c : std::string_view("0123456789+-.eE \t\r\n"))
+            t[static_cast<unsigned char>(c)] = plain;
+        t['['] = open_bracket;
+        t[']'] = close_bracket;
+        t[','] = comma;
+        return t;
+    }();
     int depth = 0;
     for (std::size_t i = open; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c == '[') {
+        switch (classes[static_cast<unsigned char>(text[i])]) {
+        case plain:
+            break;
+        case open_bracket:
             ++depth;
             ++opens;
-        } else if (c == ']') {
+            break;
+        case close_bracket:
             if (--depth == 0) return true;
-        } else if (c == ',') {
+            break;
+        case comma:
             ++commas;
-        } else if (!((c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' ||
-                     c == 'E' || is_space(c))) {
+            break;
+        default:
             return false;
         }
     }
