@@ -10,8 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <random>
 #include <unistd.h>
 
 using namespace glint;
@@ -327,6 +330,132 @@ TEST(MeshFastList, LinesAfterListsOverSeveralLinesKeepTheirNumbers) {
                              ": error: shapes[1] key \"triangles\"[1]: vertex index out of range "
                              "(expected an integer in [0, 3), got 3)");
     EXPECT_EQ(errors[3].substr(0, 42), "test.yaml:12:5: error: shapes[1] key \"bad\"");
+}
+
+// Everything a validated shape holds of a mesh, exactly (hex floats).
+std::string mesh_text(const ir::Node& doc) {
+    std::string out;
+    try {
+        const SceneDesc desc = validate_scene(doc, test::builtin_registry());
+        char text[64];
+        for (const ShapeDesc& s : desc.shapes) {
+            for (const Vec3d& v : s.vertices)
+                for (int k = 0; k < 3; ++k)
+                    out += (std::snprintf(text, sizeof text, "%a,", v[k]), text);
+            for (const std::uint32_t i : s.indices) out += std::to_string(i) + ",";
+            for (const Vec3d& v : s.normals)
+                for (int k = 0; k < 3; ++k)
+                    out += (std::snprintf(text, sizeof text, "%a,", v[k]), text);
+            for (const double u : s.uvs) out += (std::snprintf(text, sizeof text, "%a,", u), text);
+            out += "|";
+        }
+    } catch (const Error& e) {
+        for (const Diagnostic& d : e.diagnostics()) out += d.format() + "\n";
+    }
+    return out;
+}
+
+// What a text gives read one way: a syntax error, or the meshes or the messages.
+std::string outcome(const std::string& yaml, bool fast, bool* packed = nullptr) {
+    try {
+        const ir::NodePtr doc = read(yaml, fast);
+        if (packed) {
+            std::function<void(const ir::Node&)> walk = [&](const ir::Node& n) {
+                *packed |= is_fast_list(n);
+                for (const auto& e : n.entries) walk(*e.value);
+                for (const auto& i : n.items) walk(*i);
+            };
+            walk(*doc);
+        }
+        return mesh_text(*doc);
+    } catch (const Error& e) {
+        // A syntax error: parse_yaml_text reads the text as written again, with yaml-cpp alone.
+        const std::string text = e.diagnostics().front().format();
+        return text.find(": error: syntax: ") != std::string::npos ? "syntax" : "error: " + text;
+    } catch (const std::exception&) { // yaml-cpp's syntax error, from yaml_to_ir
+        return "syntax";
+    }
+}
+
+TEST(MeshFastList, RandomMeshTextsGiveTheSameResultBothWays) {
+    // Meshes of random tuples (bad numbers, odd lengths, line breaks) with random bytes of YAML
+    // syntax inserted: read with the fast lists and by yaml-cpp alone, every one gives the same
+    // meshes, bit for bit, or the same messages. A fixed seed: the same texts on every run.
+    std::mt19937 rng(17);
+    const std::vector<std::string> numbers = {"0",
+                                              "1",
+                                              "2",
+                                              "3",
+                                              "1.5",
+                                              "-1",
+                                              "1e20",
+                                              "01",
+                                              ".nan",
+                                              "x",
+                                              "\"1\"",
+                                              "99",
+                                              "100000000000000",
+                                              "+2",
+                                              "1e-3",
+                                              "0.0",
+                                              "2e15",
+                                              "1.0",
+                                              "inf",
+                                              "0x1",
+                                              "00",
+                                              "7",
+                                              "-0.25"};
+    const std::vector<std::string> junk = {",", "[",   "]",  "\n", "\n      ", " # c\n", "\t",
+                                           " ", ", ]", "[]", "{",  "}",        ": ",     "- "};
+    auto pick = [&](const std::vector<std::string>& v) { return v[rng() % v.size()]; };
+    auto number = [&] { return rng() % 16 == 0 ? pick(numbers) : std::to_string(rng() % 4); };
+    auto tuple = [&](int length) {
+        std::string s = "[";
+        for (int i = 0; i < length; ++i)
+            s += (i ? (rng() % 5 == 0 ? ",\n  " : ", ") : "") + number();
+        return s + "]";
+    };
+    auto list = [&](int length, int n) { // n tuples
+        std::string s = "[";
+        for (int i = 0; i < n; ++i)
+            s += (i ? (rng() % 3 == 0 ? ",\n      " : ", ") : "") +
+                 tuple(rng() % 12 == 0 ? length + 1 - static_cast<int>(rng() % 3) : length);
+        return s + "]";
+    };
+    int packed_texts = 0, valid = 0;
+    for (int c = 0; c < 1500; ++c) {
+        const int vertices = 4 + static_cast<int>(rng() % 5);
+        auto per_vertex = [&] { return rng() % 12 == 0 ? vertices + 1 : vertices; };
+        const std::string indices = rng() % 3 == 0 ? "faces" : "triangles";
+        const int arity = indices == "faces" ? 3 + static_cast<int>(rng() % 2) : 3;
+        std::string yaml = k_head;
+        if (rng() % 2) {
+            yaml += "  - {type: mesh, vertices: " + list(3, vertices) + ", " + indices + ": " +
+                    list(arity, 1 + static_cast<int>(rng() % 5)) +
+                    (rng() % 2 ? ", uvs: " + list(2, per_vertex()) : "") +
+                    (rng() % 2 ? ", normals: " + list(3, per_vertex()) : "") +
+                    (rng() % 2 ? ", bad: 1" : "") + "}\n";
+        } else {
+            yaml += "  - type: mesh\n    vertices: " + list(3, vertices) + "\n    " + indices +
+                    ": " + list(arity, 1 + static_cast<int>(rng() % 5)) + "\n";
+            if (rng() % 2)
+                yaml += "    uvs: " + list(2, per_vertex()) + (rng() % 2 ? "  # c" : "") + "\n";
+            if (rng() % 2) yaml += "    normals: " + list(3, per_vertex()) + "\n";
+        }
+        if (rng() % 4 == 0)
+            yaml +=
+                "  - {type: polygon, vertices: " + list(3, 3 + static_cast<int>(rng() % 3)) + "}\n";
+        for (int i = rng() % 3 == 0 ? 1 + static_cast<int>(rng() % 2) : 0; i > 0; --i)
+            yaml.insert(rng() % yaml.size(), pick(junk));
+        bool packed = false;
+        const std::string fast = outcome(yaml, true, &packed);
+        EXPECT_EQ(fast, outcome(yaml, false)) << yaml;
+        packed_texts += packed;
+        valid += fast.find("error") == std::string::npos && fast != "syntax";
+    }
+    // The texts exercise both: many have packed lists, many are valid meshes.
+    EXPECT_GT(packed_texts, 500) << packed_texts;
+    EXPECT_GT(valid, 50) << valid;
 }
 
 TEST(MeshFastList, OverridesIndexIntoAPackedList) {
