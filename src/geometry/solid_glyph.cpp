@@ -120,11 +120,12 @@ int cubic_crossings(const double f[4], double s_out[3], int dw_out[3]) {
     return count;
 }
 
-// Every crossing of the outline with the 2D line (ox, oy) + t·(dx, dy), unsorted.
-void collect_events(const GlyphOutline& g, double ox, double oy, double dx, double dy,
-                    std::vector<Event>& events) {
-    const double l2 = dx * dx + dy * dy;
-    auto f = [&](double x, double y) { return dx * (y - oy) - dy * (x - ox); };
+// Every crossing of the outline with the 2D line f(x, y) = a x + b y + c = 0, unsorted, each at
+// the t that `param` gives its point.
+template <class Param>
+void collect_line_events(const GlyphOutline& g, double a_, double b_, double c_, const Param& param,
+                         std::vector<Event>& events) {
+    auto f = [&](double x, double y) { return a_ * x + b_ * y + c_; };
     // The whole outline on one side of the line (its box's corners are): nothing to do.
     const bool c0 = f(g.lo[0], g.lo[1]) < 0.0, c1 = f(g.hi[0], g.lo[1]) < 0.0,
                c2 = f(g.lo[0], g.hi[1]) < 0.0, c3 = f(g.hi[0], g.hi[1]) < 0.0;
@@ -139,7 +140,7 @@ void collect_events(const GlyphOutline& g, double ox, double oy, double dx, doub
             ty = sg.y2 - sg.y0;
         }
         const bool neg_a = bernstein(f0, f1, f2, a) < 0.0;
-        events.push_back(Event{((px - ox) * dx + (py - oy) * dy) / l2, neg_a ? 1 : -1, ty, -tx});
+        events.push_back(Event{param(px, py), neg_a ? 1 : -1, ty, -tx});
     };
     for (const GlyphSegment& sg : g.segments) {
         if (sg.cubic) {
@@ -161,7 +162,7 @@ void collect_events(const GlyphOutline& g, double ox, double oy, double dx, doub
                     tx = sg.x3 - sg.x0;
                     ty = sg.y3 - sg.y0;
                 }
-                events.push_back(Event{((px - ox) * dx + (py - oy) * dy) / l2, dws[i], ty, -tx});
+                events.push_back(Event{param(px, py), dws[i], ty, -tx});
             }
             continue;
         }
@@ -183,6 +184,16 @@ void collect_events(const GlyphOutline& g, double ox, double oy, double dx, doub
     }
 }
 
+// Every crossing of the outline with the 2D line (ox, oy) + t·(dx, dy), unsorted: f is the
+// signed distance d × (P − o), positive on the line's left.
+void collect_events(const GlyphOutline& g, double ox, double oy, double dx, double dy,
+                    std::vector<Event>& events) {
+    const double l2 = dx * dx + dy * dy;
+    collect_line_events(
+        g, -dy, dx, dy * ox - dx * oy,
+        [&](double px, double py) { return ((px - ox) * dx + (py - oy) * dy) / l2; }, events);
+}
+
 } // namespace
 
 int glyph_winding_impl(const GlyphOutline& g, double x, double y) {
@@ -195,8 +206,70 @@ int glyph_winding_impl(const GlyphOutline& g, double x, double y) {
     return w;
 }
 
+namespace {
+
+// The conic sweep (a prism's conic_sweep, glint/geometry/glyph.h): the cone over the outline from
+// the origin, {λ·(x, y, 1) : (x, y) in the region, λ ∈ [z0, z1]}. A line o + t·d lies in the
+// plane through the origin with normal n = o × d, which meets the plane z = 1 in the 2D line
+// n·(x, y, 1) = 0: the curve points it crosses there are the directions of the line's wall
+// crossings (a central projection keeps lines straight), and each one's t solves
+// (o + t d) × C = 0 for C = (x, y, 1). On z ∈ [z0, z1] (one side of the apex, validation sees to
+// it) the projection of the line moves monotonically, so the region's even-odd state, known at
+// the slab's first point, flips at each wall crossing.
+void conic_crossings(const GlyphOutline& g, const Vec3d& o, const Vec3d& d, CrossingList& out) {
+    double ta = -INFINITY, tb = INFINITY;
+    if (d.z == 0.0) {
+        if (!(o.z > g.z0 && o.z < g.z1)) return;
+    } else {
+        ta = (g.z0 - o.z) / d.z;
+        tb = (g.z1 - o.z) / d.z;
+        if (ta > tb) std::swap(ta, tb);
+    }
+    const Vec3d n = o.cross(d);
+    thread_local std::vector<Event> events;
+    events.clear();
+    collect_line_events(
+        g, n.x, n.y, n.z,
+        [&](double px, double py) {
+            const Vec3d c(px, py, 1.0), dc = d.cross(c);
+            const double l2 = dc.dot(dc);
+            return l2 > 0.0 ? -o.cross(c).dot(dc) / l2 : NAN;
+        },
+        events);
+    std::sort(events.begin(), events.end(),
+              [](const Event& a, const Event& b) { return a.t < b.t; });
+    // At z = 0 the cap is the apex, a point: the line is outside the cone next to it.
+    auto filled_at = [&](double t) {
+        const Vec3d p = o + d * t;
+        return p.z != 0.0 && glyph_filled(g, glyph_winding_impl(g, p.x / p.z, p.y / p.z));
+    };
+    // Inside just after ta (a cap), or nowhere at t → −∞ (a line parallel to the caps runs to
+    // the outline's outside at both ends).
+    bool inside = d.z != 0.0 && filled_at(ta);
+    if (inside) push(out, ta, Vec3d(0.0, 0.0, d.z > 0.0 ? -1.0 : 1.0));
+    for (const Event& e : events) {
+        if (!(e.t > ta && e.t < tb)) continue;
+        inside = !inside;
+        const Vec3d p = o + d * e.t;
+        const Vec3d c(p.x / p.z, p.y / p.z, 1.0);
+        // The wall through the direction c along the outline's tangent (−ny, nx).
+        Vec3d wall = c.cross(Vec3d(-e.ny, e.nx, 0.0));
+        if ((wall.dot(d) < 0.0) != inside) wall = -wall;
+        push(out, e.t, wall);
+    }
+    // Leaving through the far cap (not the apex: there the walls have closed in already).
+    if (inside && d.z != 0.0 && (d.z > 0.0 ? g.z1 : g.z0) != 0.0)
+        push(out, tb, Vec3d(0.0, 0.0, d.z > 0.0 ? 1.0 : -1.0));
+}
+
+} // namespace
+
 void glyph_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, CrossingList& out) {
     const GlyphOutline& g = *s.glyph;
+    if (g.conic) {
+        conic_crossings(g, o, d, out);
+        return;
+    }
     if (d.z == 0.0 && !(o.z > g.z0 && o.z < g.z1)) return; // parallel to the slab, outside it
     const double l2 = d.x * d.x + d.y * d.y;
     if (l2 == 0.0) {
@@ -247,11 +320,26 @@ void glyph_crossings(const SolidShape& s, const Vec3d& o, const Vec3d& d, Crossi
 
 bool glyph_inside(const SolidShape& s, const Vec3d& p) {
     const GlyphOutline& g = *s.glyph;
+    if (g.conic)
+        return p.z > g.z0 && p.z < g.z1 &&
+               glyph_filled(g, glyph_winding_impl(g, p.x / p.z, p.y / p.z));
     return p.z > g.z0 && p.z < g.z1 && glyph_filled(g, glyph_winding_impl(g, p.x, p.y));
 }
 
 void glyph_bounds(const SolidShape& s, Vec3d& lo, Vec3d& hi) {
     const GlyphOutline& g = *s.glyph;
+    if (g.conic) {
+        // The outline's box scaled by z, at the slab's ends (linear in z).
+        lo = Vec3d(INFINITY, INFINITY, g.z0);
+        hi = Vec3d(-INFINITY, -INFINITY, g.z1);
+        for (double z : {g.z0, g.z1})
+            for (int k = 0; k < 2; ++k)
+                for (double v : {g.lo[k] * z, g.hi[k] * z}) {
+                    lo[k] = std::min(lo[k], v);
+                    hi[k] = std::max(hi[k], v);
+                }
+        return;
+    }
     lo = Vec3d(g.lo[0], g.lo[1], g.z0);
     hi = Vec3d(g.hi[0], g.hi[1], g.z1);
 }

@@ -658,8 +658,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
                         [](const GlyphSegment& seg) { return seg.cubic; })) {
             // Curved splines as the cubic Béziers glint holds, four points a segment (a straight
             // one with its control points at the thirds: the same line).
-            os << indent << "prism { bezier_spline linear_sweep " << num(g.z0) << ", " << num(g.z1)
-               << ", " << 4 * g.segments.size();
+            os << indent << "prism { bezier_spline " << (g.conic ? "conic_sweep " : "linear_sweep ")
+               << num(g.z0) << ", " << num(g.z1) << ", " << 4 * g.segments.size();
             for (const GlyphSegment& seg : g.segments) {
                 const double x3 = seg.end_x(), y3 = seg.end_y();
                 const double x1 = seg.cubic ? seg.x1 : seg.x0 + (x3 - seg.x0) / 3.0;
@@ -686,8 +686,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
             points.emplace_back(seg.end_x(), seg.end_y());
             if (seg.end_x() == sx && seg.end_y() == sy) open_contour = false;
         }
-        os << indent << "prism { linear_spline linear_sweep " << num(g.z0) << ", " << num(g.z1)
-           << ", " << points.size();
+        os << indent << "prism { linear_spline " << (g.conic ? "conic_sweep " : "linear_sweep ")
+           << num(g.z0) << ", " << num(g.z1) << ", " << points.size();
         for (const auto& [x, z] : points) os << ", <" << num(x) << ", " << num(z) << ">";
         os << (is_identity(own) ? "" : " " + matrix(own)) << tex << " }\n";
         break;

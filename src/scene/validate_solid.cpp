@@ -312,6 +312,11 @@ void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
     outline->even_odd = true;
     LatheSpline spline = LatheSpline::linear;
     read_spline(r, spline);
+    const std::string sweep = r.string("sweep", "linear");
+    if (sweep == "conic")
+        outline->conic = true;
+    else if (sweep != "linear")
+        r.error("sweep", "expected linear or conic, got '" + sweep + "'");
     const ir::Node* heights = r.get("heights");
     if (!heights) {
         r.error("heights", "missing (expected [y1, y2], two different numbers)");
@@ -329,6 +334,12 @@ void read_prism(ObjectReader& r, double max_c, ShapeDesc& shape) {
                                        " and " + format_number(*y1));
             outline->z0 = std::min(*y0, *y1);
             outline->z1 = std::max(*y0, *y1);
+            // A conic sweep is the cone from the origin; glint draws one side of its apex (a
+            // height of 0 puts the apex on a cap).
+            if (outline->conic && outline->z0 < 0.0 && outline->z1 > 0.0)
+                r.error("heights", "a conic sweep's heights must lie on one side of 0 (the "
+                                   "apex), got " +
+                                       format_number(*y0) + " and " + format_number(*y1));
         }
     }
     const ir::Node* contours = r.get("contours");

@@ -251,7 +251,10 @@ const std::vector<BadCase> k_cases = {
       "{file}:6:62: error: shapes[2] key \"contours\"[0]: a cubic spline needs at least 4 points, "
       "got 3",
       "{file}:7:27: error: shapes[3] key \"spline\": expected one of linear, quadratic, cubic, "
-      "bezier, got 'nurbs'"}},
+      "bezier, got 'nurbs'",
+      "{file}:8:42: error: shapes[4] key \"heights\": a conic sweep's heights must lie on one side "
+      "of 0 (the apex), got -1 and 1",
+      "{file}:9:26: error: shapes[5] key \"sweep\": expected linear or conic, got 'radial'"}},
     {"prism_bad",
      ErrorKind::scene,
      {"{file}:4:28: error: shapes[0] key \"heights\": expected two different heights within "

@@ -1,6 +1,7 @@
-// Cubic segments of the glyph solid (solid_glyph.cpp), the curves of a prism's cubic and Bézier
-// splines: a straight cubic (control points at the thirds) is the straight segment, and a bulge
-// is crossed where its Bernstein form says, with the winding and the normals that follow.
+// Cubic segments and the conic sweep of the glyph solid (solid_glyph.cpp), the curves of a prism's
+// cubic and Bézier splines: a straight cubic (control points at the thirds) is the straight
+// segment, and a bulge is crossed where its Bernstein form says, with the winding and the normals
+// that follow.
 #include "glint/geometry/glyph.h"
 #include "glint/geometry/solid.h"
 
@@ -85,4 +86,44 @@ TEST(GlyphCubic, BulgeCrossedAtItsBernsteinPoint) {
     // below, so a line just above it misses and one just below crosses twice.
     EXPECT_EQ(solid_crossings(b, {-1.0, 0.75 + 1e-9, 0.5}, {1, 0, 0}).count, 0);
     EXPECT_EQ(solid_crossings(b, {-1.0, 0.75 - 1e-9, 0.5}, {1, 0, 0}).count, 2);
+}
+
+TEST(GlyphConic, SquareConeInClosedForm) {
+    // The conic sweep of the square [−1, 1]² over z in [0.25, 1] (a prism's conic_sweep in
+    // glyph space): at height z the square is [−z, z]², as POV-Ray's trace() measured.
+    SolidShape s =
+        extruded({line(-1, -1, 1, -1), line(1, -1, 1, 1), line(1, 1, -1, 1), line(-1, 1, -1, -1)});
+    auto g = std::make_shared<GlyphOutline>(*s.glyph);
+    g->conic = true;
+    g->z0 = 0.25;
+    g->z1 = 1.0;
+    s.glyph = g;
+    // Across at z = 0.5: the walls x = ±z, normals (±1, 0, −1)/√2.
+    const CrossingList x = solid_crossings(s, {10.0, 0.1, 0.5}, {-1.0, 0.0, 0.0});
+    ASSERT_EQ(x.count, 2);
+    EXPECT_NEAR(x.at[0].t, 9.5, 1e-14);
+    EXPECT_NEAR(x.at[1].t, 10.5, 1e-14);
+    EXPECT_NEAR(x.at[0].normal.x, std::sqrt(0.5), 1e-14);
+    EXPECT_NEAR(x.at[0].normal.z, -std::sqrt(0.5), 1e-14);
+    EXPECT_NEAR(x.at[1].normal.x, -std::sqrt(0.5), 1e-14);
+    // Up through (0.1, 0.1): in at the small cap z = 0.25, out at z = 1.
+    const CrossingList up = solid_crossings(s, {0.1, 0.1, -1.0}, {0.0, 0.0, 1.0});
+    ASSERT_EQ(up.count, 2);
+    EXPECT_NEAR(up.at[0].t, 1.25, 1e-14);
+    EXPECT_EQ(up.at[0].normal, Vec3d(0, 0, -1));
+    EXPECT_NEAR(up.at[1].t, 2.0, 1e-14);
+    // Up through (0.3, 0): outside the small cap (half size 0.25), in through the wall at z = 0.3.
+    const CrossingList wall = solid_crossings(s, {0.3, 0.0, -1.0}, {0.0, 0.0, 1.0});
+    ASSERT_EQ(wall.count, 2);
+    EXPECT_NEAR(wall.at[0].t, 1.3, 1e-14);
+    EXPECT_NEAR(wall.at[1].t, 2.0, 1e-14);
+    EXPECT_TRUE(solid_inside(s, {0.2, 0.0, 0.3}));
+    EXPECT_FALSE(solid_inside(s, {0.4, 0.0, 0.3}));
+    EXPECT_FALSE(solid_inside(s, {0.1, 0.0, 0.2}));
+    // With the apex on a cap (z0 = 0) a line up the axis enters at the apex only by the walls:
+    // a line at 0.3 off it enters at z = 0.3 as before and the apex adds nothing.
+    g->z0 = 0.0;
+    const CrossingList apex = solid_crossings(s, {0.3, 0.0, -1.0}, {0.0, 0.0, 1.0});
+    ASSERT_EQ(apex.count, 2);
+    EXPECT_NEAR(apex.at[0].t, 1.3, 1e-14);
 }

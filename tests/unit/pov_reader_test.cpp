@@ -598,21 +598,13 @@ TEST(PovUnsupported, SuperellipsoidExponentsMustBePositive) {
               "t.pov:2:18: error: superellipsoid exponents must be greater than zero, got <0, 1>");
 }
 
-TEST(PovUnsupported, PrismConicSweepIsNamed) {
-    EXPECT_EQ(errors_of("#version 3.7;\nprism { conic_sweep 0, 1, 4, <0,0>, <1,0>, <0,1>, <0,0> "
-                        "}\n")
-                  .at(0),
-              "t.pov:2:9: error: unsupported POV-Ray feature 'prism conic_sweep' (1 use, first "
-              "here)");
-}
-
 TEST(PovRender, CurvedPrismsMatchPovRayAndExportBack) {
     // tests/data/pov/prism_splines.pov: the manual's quadratic and cubic frames, a Bezier
     // rounded square with holes, a cubic one under rotate and non-uniform scale, a quadratic one
-    // cut from a box. POV-Ray's prism splines are the lathe's (the same curves through the same
-    // points: objects/prism3b and prism3c pass QA with them). Measured at 160×120: no pixel
-    // over 1e-3. export-pov writes every curved prism as bezier_spline (the cubic Béziers glint
-    // holds), which POV-Ray renders as the original.
+    // cut from a box, two conic sweeps (one from the apex). POV-Ray's prism splines are the lathe's
+    // (the same curves through the same points: objects/prism3b and prism3c pass QA with them).
+    // Measured at 160×120: no pixel over 1e-3. export-pov writes every curved prism as
+    // bezier_spline (the cubic Béziers glint holds), which POV-Ray renders as the original.
     const fs::path dir = scratch("prism_splines");
     const std::string scene = (k_data / "prism_splines.pov").string();
     const auto [a, b] = render_both(scene, dir);
@@ -1017,14 +1009,15 @@ INSTANTIATE_TEST_SUITE_P(
         "language/macros/macro2.pov", "language/macros/macro3.pov", "language/macros/macro4.pov",
         "lights/fillite.pov", "lights/parallel_lights.pov", "objects/chesmsh.pov",
         "objects/lathe1a.pov", "objects/lathe1b.pov", "objects/lathe1c.pov", "objects/lathe2.pov",
-        "objects/prism3a.pov", "objects/prism3b.pov", "objects/prism3c.pov",
-        "objects/quartic/bicube.pov", "objects/quartic/folium.pov", "objects/quartic/grafbic.pov",
-        "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov", "objects/quartic/lemnisca.pov",
-        "objects/quartic/monkey.pov", "objects/quartic/partorus.pov",
-        "objects/quartic/piriform.pov", "objects/quartic/quarcyl.pov",
-        "objects/quartic/quarpara.pov", "objects/quartic/steiner.pov",
-        "objects/quartic/teardrop.pov", "objects/quartic/torus.pov", "objects/superel1.pov",
-        "objects/superel2.pov", "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "objects/prism1.pov", "objects/prism2.pov", "objects/prism3a.pov", "objects/prism3b.pov",
+        "objects/prism3c.pov", "objects/quartic/bicube.pov", "objects/quartic/folium.pov",
+        "objects/quartic/grafbic.pov", "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov",
+        "objects/quartic/lemnisca.pov", "objects/quartic/monkey.pov",
+        "objects/quartic/partorus.pov", "objects/quartic/piriform.pov",
+        "objects/quartic/quarcyl.pov", "objects/quartic/quarpara.pov",
+        "objects/quartic/steiner.pov", "objects/quartic/teardrop.pov", "objects/quartic/torus.pov",
+        "objects/superel1.pov", "objects/superel2.pov", "objects/ttf1.pov",
+        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/Orthographic_isometric.pov",
         "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
         "templates/Basic_Scenes/Squared_plane_XY_2D.pov",

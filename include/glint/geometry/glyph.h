@@ -26,6 +26,10 @@ struct GlyphOutline {
     double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0}; // xy box of every control point
     double z0 = 0.0, z1 = 1.0;                     // the extrusion, z0 < z1
     bool even_odd = false;                         // fill rule: false = non-zero winding
+    // A prism's conic_sweep: the outline scaled by z, {z·(x, y) : (x, y) in the region} at each
+    // z in [z0, z1] (both of one sign), the cone from the origin (measured against POV-Ray's
+    // trace(): at height 0.5 of a conic prism the outline is half size).
+    bool conic = false;
 };
 
 // A `prism` shape (docs/scene-format.md "prism") is held as a glyph outline extruded along the

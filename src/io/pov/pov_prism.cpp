@@ -8,8 +8,8 @@
 //   cubic_spline:     the same, and one more control point after the repeated first point;
 //   bezier_spline:    four points per segment; a segment ending at the sub-prism's first point
 //                     closes it.
-// The curves are the lathe's (glint/geometry/lathe.h). conic_sweep (a scaled sweep) is reported
-// unsupported.
+// The curves are the lathe's (glint/geometry/lathe.h); conic_sweep scales the outline by the
+// height (glint/geometry/glyph.h).
 #include "pov_reader.h"
 
 #include <cmath>
@@ -30,8 +30,7 @@ bool Reader::prism_body(Object& o) {
             o.lathe_spline = LatheSpline::bezier;
         } else if (t.is_word("linear_sweep")) {
         } else if (t.is_word("conic_sweep")) {
-            unsupported(t, "prism " + t.text);
-            return false;
+            o.conic = true;
         } else {
             break;
         }

@@ -562,6 +562,7 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "type", word("prism", loc));
         if (o.lathe_spline != LatheSpline::linear)
             put(*s, "spline", word(lathe_spline_name(o.lathe_spline), loc));
+        if (o.conic) put(*s, "sweep", word("conic", loc));
         put(*s, "heights", pair(o.number, o.number2, loc));
         auto contours = node(ir::NodeKind::sequence, loc);
         for (const auto& contour : o.contours) {

@@ -169,6 +169,7 @@ struct Object {
     std::vector<std::vector<std::array<double, 2>>> contours;
     // lathe: its spline and <r, y> points, as written; prism: its spline
     LatheSpline lathe_spline = LatheSpline::linear;
+    bool conic = false; // prism: conic_sweep
     std::vector<std::array<double, 2>> lathe_points;
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg

@@ -30,3 +30,8 @@ difference {
     rotate y*20 }
   translate <0.5, 0, -2.6> pigment { rgb <0.8, 0.4, 0.9> }
 }
+// conic_sweep: the outline scaled by the height, from a cap at 0.3 and from the apex (height 0).
+prism { conic_sweep linear_spline 0.3, 1.2, 5, <-1,-1>, <1,-1>, <1,1>, <-1,1>, <-1,-1>
+  translate <-3.2, 0, -2.6> pigment { rgb <0.9, 0.5, 0.2> } }
+prism { conic_sweep quadratic_spline 0, 1, 6, <-1,1>, <-1,-1>, <1,-1>, <1,1>, <-1,1>, <-1,-1>
+  rotate x*180 translate <3.4, 1, -2.6> pigment { rgb <0.4, 0.5, 0.9> } finish { phong 0.5 } }

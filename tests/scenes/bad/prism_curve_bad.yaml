@@ -5,3 +5,5 @@ shapes:
   - {type: prism, spline: bezier, heights: [0, 1], contours: [[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]]}
   - {type: prism, spline: cubic, heights: [0, 1], contours: [[[0, 0], [1, 0], [1, 1]]]}
   - {type: prism, spline: nurbs, heights: [0, 1], contours: [[[0, 0], [1, 0], [1, 1]]]}
+  - {type: prism, sweep: conic, heights: [-1, 1], contours: [[[0, 0], [1, 0], [1, 1]]]}
+  - {type: prism, sweep: radial, heights: [0, 1], contours: [[[0, 0], [1, 0], [1, 1]]]}
