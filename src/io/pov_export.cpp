@@ -765,6 +765,14 @@ PovExport Exporter::run() {
         os << "camera { cylinder " << c.cylinder << " angle " << num(c.angle_degrees)
            << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
            << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";
+    } else if (c.vectors && is_angular(c.type)) {
+        os << "camera { " << camera_type_name(c.type);
+        if (c.type == CameraType::spherical)
+            os << " angle " << num(c.angle_degrees) << ", " << num(c.vertical_angle_degrees);
+        else if (c.type != CameraType::panoramic)
+            os << " angle " << num(c.angle_degrees);
+        os << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)
+           << " right " << vec(c.vectors->right) << " up " << vec(c.vectors->up) << " }\n";
     } else if (c.vectors) {
         os << "camera { " << (c.type == CameraType::perspective ? "perspective" : "orthographic")
            << " location " << vec(c.position) << " direction " << vec(c.vectors->direction)

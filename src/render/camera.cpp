@@ -1,6 +1,7 @@
 #include "glint/render/camera.h"
 
 #include <cmath>
+#include <optional>
 
 namespace glint {
 
@@ -27,6 +28,12 @@ Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& rende
             m_cylinder.right = desc.vectors->right / m_cylinder.right_length;
             m_cylinder.up = desc.vectors->up / m_cylinder.up_length;
         }
+        m_angular.direction_length = desc.vectors->direction.length();
+        m_angular.right_length = desc.vectors->right.length();
+        m_angular.up_length = desc.vectors->up.length();
+        m_angular.forward = desc.vectors->direction / m_angular.direction_length;
+        m_angular.right = desc.vectors->right / m_angular.right_length;
+        m_angular.up = desc.vectors->up / m_angular.up_length;
     } else {
         m_half_height = desc.type == CameraType::perspective
                             ? std::tan(radians(desc.fov_degrees) / 2.0)
@@ -37,7 +44,14 @@ Camera::Camera(const CameraDesc& desc, int width, int height, const Vec3d& rende
         m_cylinder.right = m_right;
         m_cylinder.up = m_up;
         m_cylinder.right_length = m_aspect;
+        m_angular.forward = m_forward;
+        m_angular.right = m_right;
+        m_angular.up = m_up;
+        m_angular.right_length = m_aspect;
     }
+    m_angular.type = m_type;
+    m_angular.angle = radians(desc.angle_degrees);
+    m_angular.vertical_angle = radians(desc.vertical_angle_degrees);
     m_cylinder.type = desc.cylinder;
     m_cylinder.angle = radians(desc.angle_degrees);
 }
@@ -50,11 +64,32 @@ CylinderRay cylinder_at(const CylinderProjection& p, double px, double py, doubl
     return cylinder_ray(p, px / width - 0.5, 0.5 - py / height);
 }
 
+// The angular projection's offsets (camera_angular.h) of pixel position (px, py).
+double offset_x(double px, double width) {
+    return px / width - 0.5;
+}
+double offset_y(double py, double height) {
+    return 0.5 - py / height;
+}
+
 } // namespace
+
+bool Camera::sees(double px, double py) const {
+    if (!is_angular(m_type)) return true;
+    return angular_direction(m_angular, offset_x(px, m_width), offset_y(py, m_height)).has_value();
+}
 
 Ray Camera::generate(double px, double py) const {
     Ray ray;
     ray.has_precise = true;
+    if (is_angular(m_type)) {
+        const auto d = angular_direction(m_angular, offset_x(px, m_width), offset_y(py, m_height));
+        ray.precise_origin = m_origin;
+        ray.precise_direction = d ? d->normalized() : m_angular.forward;
+        ray.origin = to_float(ray.precise_origin);
+        ray.direction = to_float(ray.precise_direction);
+        return ray;
+    }
     if (m_type == CameraType::cylinder) {
         const CylinderRay c = cylinder_at(m_cylinder, px, py, m_width, m_height);
         ray.precise_origin = m_origin + c.offset;
@@ -108,6 +143,31 @@ RayDifferential Camera::differential(double px, double py, double step) const {
         const Vec3d ddx = c.ddirection_dx * sx, ddy = c.ddirection_dy * sy;
         rd.dddx = (ddx - unit * unit.dot(ddx)) / len;
         rd.dddy = (ddy - unit * unit.dot(ddy)) / len;
+        return rd;
+    }
+    if (is_angular(m_type)) {
+        // Central differences of the unit direction (camera_angular.h's formulas are smooth
+        // inside the projection; h = 1e-6 of the image leaves an error of order h² ≈ 1e-12),
+        // one-sided at the fisheye circle's rim.
+        const double x0 = offset_x(px, m_width), y0 = offset_y(py, m_height), h = 1e-6;
+        auto unit = [&](double x, double y) -> std::optional<Vec3d> {
+            const auto d = angular_direction(m_angular, x, y);
+            if (!d) return std::nullopt;
+            return d->normalized();
+        };
+        // d(unit direction)/d(offset) along (ex, ey).
+        auto derivative = [&](double ex, double ey) {
+            const auto plus = unit(x0 + h * ex, y0 + h * ey);
+            const auto minus = unit(x0 - h * ex, y0 - h * ey);
+            const auto centre = unit(x0, y0);
+            if (plus && minus) return (*plus - *minus) / (2.0 * h);
+            if (plus && centre) return (*plus - *centre) / h;
+            if (minus && centre) return (*centre - *minus) / h;
+            return Vec3d(0.0);
+        };
+        rd.dodx = rd.dody = Vec3d(0.0);
+        rd.dddx = derivative(1.0, 0.0) * (step / m_width);
+        rd.dddy = derivative(0.0, 1.0) * (-step / m_height);
         return rd;
     }
     if (m_type != CameraType::perspective) {

@@ -19,7 +19,7 @@ ViewFrame view_frame(const CameraDesc& desc, int width, int height) {
         // POV-Ray's model (docs/scene-format.md "Camera vectors"): half of right and up reach
         // the edges.
         Vec3d f = desc.vectors->direction;
-        if (desc.type == CameraType::orthographic) f = f.normalized();
+        if (desc.type != CameraType::perspective) f = f.normalized();
         return {f, desc.vectors->right * 0.5, desc.vectors->up * 0.5};
     }
     const Vec3d f = (desc.look_at - desc.position).normalized();
@@ -44,7 +44,7 @@ CameraMatrices camera_matrices(const CameraDesc& desc, int width, int height) {
                                 1);
     CameraMatrices m;
     m.world_to_camera = camera_to_world.inverse();
-    if (desc.type == CameraType::cylinder) return m;
+    if (desc.type != CameraType::perspective && desc.type != CameraType::orthographic) return m;
     // Camera (x, y, z) to NDC. A world point eye + a·half_right + b·half_up + c·forward has
     // camera coordinates (a·lr, b·lu, c·lf); its image offsets are nx = a/c, ny = b/c
     // (perspective) or a, b (orthographic), and NDC is u = (1 + nx)/2, v = (1 − ny)/2.

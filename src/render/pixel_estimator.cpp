@@ -84,6 +84,9 @@ PixelEstimator::PixelEstimator(const RenderScene& scene, std::uint32_t seed,
 template <std::size_t N>
 PixelEstimator::Value<N> PixelEstimator::sample_at(double px, double py, int x, int y,
                                                    RenderStats& stats) const {
+    // Outside the projection (a fisheye's corners) POV-Ray shoots no ray and the pixel is
+    // black; here the sample is black and transparent (docs/povray-compat.md "Angular cameras").
+    if (!m_scene.camera->sees(px, py)) return Value<N>{};
     Ray ray = m_scene.camera->generate(px, py);
     // The footprint of one sample: a pixel at 1 spp, shrinking as 1/√spp with more samples
     // (each covers less of the pixel), never below 1/8 pixel (as pbrt-v4's
@@ -207,8 +210,9 @@ void PixelEstimator::render_values(const Region& block, Film& film, RenderStats&
 
 void PixelEstimator::first_hit(int x, int y, Film& film, int fx, int fy, RenderStats& stats) const {
     const Ray ray = m_scene.camera->generate(x + 0.5, y + 0.5);
-    ++stats.rays.camera;
-    const Hit hit = m_shading.queries->intersect(ray, stats.rays);
+    const bool seen = m_scene.camera->sees(x + 0.5, y + 0.5);
+    if (seen) ++stats.rays.camera;
+    const Hit hit = seen ? m_shading.queries->intersect(ray, stats.rays) : Hit{};
     const Vec3d origin = ray.has_precise ? ray.precise_origin : to_double(ray.origin);
     const Vec3d d = (ray.has_precise ? ray.precise_direction : to_double(ray.direction));
     for (const auto& [aov, layer] : m_first_hit) {
@@ -279,6 +283,7 @@ void PixelEstimator::cryptomatte(int x, int y, Film& film, int fx, int fy,
     for (std::uint32_t s = 0; s < spp; ++s) {
         if (stopped()) break; // the block is thrown away (render_block returns false)
         const SampleOffset o = sample_offset(m_filter, pixel_index, s, spp, m_seed, random);
+        if (!m_scene.camera->sees(x + 0.5 + o.x, y + 0.5 + o.y)) continue; // no ray: no id
         const Ray ray = m_scene.camera->generate(x + 0.5 + o.x, y + 0.5 + o.y);
         ++stats.rays.camera;
         const Hit hit = m_shading.queries->intersect(ray, stats.rays);

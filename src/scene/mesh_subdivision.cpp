@@ -170,6 +170,38 @@ double cylinder_pixel(const CameraDesc& cam, double d, const ImageDesc& image) {
     return std::min(around, cam.cylinder <= 2 ? d * axis : axis);
 }
 
+// The smaller side of an angular camera's pixel at distance d (glint/render/camera_angular.h):
+// d times the smaller angle per pixel across or up the image, as at the image's centre (the
+// fisheye and ultra_wide_angle grow faster towards their edges; not measured).
+double angular_pixel(const CameraDesc& cam, double d, const ImageDesc& image) {
+    if (!cam.vectors) return 0.0;
+    const double w = image.width, h = image.height;
+    const double lr = cam.vectors->right.length(), lu = cam.vectors->up.length();
+    const double a = radians(cam.angle_degrees);
+    double across = 0.0, up = 0.0; // radians per pixel
+    switch (cam.type) {
+    case CameraType::fisheye:
+        across = a * lr / w;
+        up = a * lu / h;
+        break;
+    case CameraType::ultra_wide_angle:
+        across = a / w;
+        up = a * lu / lr / h;
+        break;
+    case CameraType::panoramic:
+        across = k_pi / w;
+        up = k_pi / h;
+        break;
+    case CameraType::spherical:
+        across = a / w;
+        up = radians(cam.vertical_angle_degrees) / h;
+        break;
+    default:
+        return 0.0;
+    }
+    return d * std::min(across, up);
+}
+
 double largest_projected_edge(const std::vector<Vec3d>& vertices, const SubdivisionDesc& desc,
                               const Mat4d& to_world, const SceneDesc& scene) {
     std::vector<Vec3d> world;
@@ -195,6 +227,7 @@ double largest_projected_edge(const std::vector<Vec3d>& vertices, const Subdivis
             const double d = std::max(((a + b) * 0.5 - cam.position).length(), length / 2.0);
             if (cam.type == CameraType::perspective) pixel = 2.0 * d * tan_half / rows;
             if (cam.type == CameraType::cylinder) pixel = cylinder_pixel(cam, d, scene.image);
+            if (is_angular(cam.type)) pixel = angular_pixel(cam, d, scene.image);
             if (pixel > 0.0) largest = std::max(largest, length / pixel);
         }
         first += n;

@@ -383,6 +383,11 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
     if (type == "cylinder") {
         r.error("type", "a cylinder camera needs direction, right and up (POV-Ray's camera "
                         "vectors; docs/scene-format.md \"Cylindrical camera\")");
+    } else if (type == "fisheye" || type == "ultra_wide_angle" || type == "panoramic" ||
+               type == "spherical") {
+        r.error("type", "a " + type +
+                            " camera needs direction, right and up (POV-Ray's camera vectors; "
+                            "docs/scene-format.md \"Angular cameras\")");
     } else if (type == "perspective") {
         cam.type = CameraType::perspective;
         // Open interval: 0 and 180 degrees have no finite image plane.
@@ -420,31 +425,52 @@ void SceneValidator::read_camera(const ir::Node& node, SceneDesc& scene) {
 // (docs/scene-format.md "Camera vectors"; povray-3.7.md §1).
 void SceneValidator::read_camera_vectors(ObjectReader& r, CameraDesc& cam) {
     const std::string type = r.string("type", "perspective");
-    if (type == "perspective")
-        cam.type = CameraType::perspective;
-    else if (type == "orthographic")
-        cam.type = CameraType::orthographic;
-    else if (type == "cylinder")
-        cam.type = CameraType::cylinder;
-    else
+    // The types of POV-Ray's camera vectors; cylinder and the angular ones are POV-Ray's
+    // projections (glint/render/camera_cylinder.h, camera_angular.h).
+    static const std::pair<const char*, CameraType> k_types[] = {
+        {"cylinder", CameraType::cylinder},
+        {"fisheye", CameraType::fisheye},
+        {"orthographic", CameraType::orthographic},
+        {"panoramic", CameraType::panoramic},
+        {"perspective", CameraType::perspective},
+        {"spherical", CameraType::spherical},
+        {"ultra_wide_angle", CameraType::ultra_wide_angle}};
+    bool known = false;
+    for (const auto& [name, value] : k_types)
+        if (type == name) {
+            cam.type = value;
+            known = true;
+        }
+    if (!known)
         r.error("type", "unknown camera type \"" + type +
-                            "\" (expected one of: cylinder, orthographic, perspective)");
-    if (type == "cylinder") {
-        // POV-Ray's four cylindrical projections and the angle around the axis
-        // (glint/render/camera_cylinder.h); a whole turn is the most a panorama shows.
-        cam.cylinder = r.integer("cylinder", cam.cylinder, 1, 4);
-        const double angle = r.number("angle", cam.angle_degrees, -1e300, 1e300);
+                            "\" (expected one of: cylinder, fisheye, orthographic, panoramic, "
+                            "perspective, spherical, ultra_wide_angle)");
+    // angle: the span around the cylinder's axis, the fisheye's angle across its circle, the
+    // ultra_wide_angle's across the image and the spherical camera's horizontal angle, each
+    // at most a whole turn (the manual: "Both values can reach 360" for spherical).
+    const bool has_angle = type == "cylinder" || type == "fisheye" || type == "ultra_wide_angle" ||
+                           type == "spherical";
+    auto angle_key = [&](const char* key, double fallback, double& out) {
+        const double angle = r.number(key, fallback, -1e300, 1e300);
         if (!(angle > 0.0 && angle <= 360.0))
-            r.error("angle", "out of range (expected degrees in (0, 360], got " +
-                                 format_number(angle) + ")");
+            r.error(key, "out of range (expected degrees in (0, 360], got " + format_number(angle) +
+                             ")");
         else
-            cam.angle_degrees = angle;
-    } else {
-        for (const char* key : {"cylinder", "angle"})
-            if (r.has(key))
-                r.error(key, std::string("only used by a cylinder camera (remove \"") + key +
-                                 "\" or write type: cylinder)");
-    }
+            out = angle;
+    };
+    if (type == "cylinder") cam.cylinder = r.integer("cylinder", cam.cylinder, 1, 4);
+    if (has_angle) angle_key("angle", type == "spherical" ? 360.0 : 90.0, cam.angle_degrees);
+    if (type == "spherical")
+        angle_key("vertical_angle", cam.angle_degrees / 2.0, cam.vertical_angle_degrees);
+    if (type != "cylinder" && r.has("cylinder"))
+        r.error("cylinder", "only used by a cylinder camera (remove \"cylinder\" or write "
+                            "type: cylinder)");
+    if (!has_angle && r.has("angle"))
+        r.error("angle", "only used by a cylinder, fisheye, spherical or ultra_wide_angle "
+                         "camera (remove \"angle\")");
+    if (type != "spherical" && r.has("vertical_angle"))
+        r.error("vertical_angle", "only used by a spherical camera (remove \"vertical_angle\" "
+                                  "or write type: spherical)");
     for (const char* key : {"look_at", "fov", "height", "aspect"})
         if (r.has(key))
             r.error(key, std::string("not used with direction/right/up (the vectors span the "

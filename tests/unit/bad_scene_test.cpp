@@ -140,8 +140,26 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:6:13: error: camera key \"cylinder\": only used by a cylinder camera (remove "
       "\"cylinder\" or write type: cylinder)",
-      "{file}:5:10: error: camera key \"angle\": only used by a cylinder camera (remove "
-      "\"angle\" or write type: cylinder)"}},
+      "{file}:5:10: error: camera key \"angle\": only used by a cylinder, fisheye, spherical or "
+      "ultra_wide_angle camera (remove \"angle\")"}},
+    {"camera_angular_bad",
+     ErrorKind::scene,
+     {"{file}:5:10: error: camera key \"angle\": out of range (expected degrees in (0, 360], got "
+      "400)",
+      "{file}:6:19: error: camera key \"vertical_angle\": only used by a spherical camera "
+      "(remove \"vertical_angle\" or write type: spherical)"}},
+    {"camera_spherical_bad",
+     ErrorKind::scene,
+     {"{file}:6:19: error: camera key \"vertical_angle\": out of range (expected degrees in (0, "
+      "360], got 0)"}},
+    {"camera_panoramic_angle",
+     ErrorKind::scene,
+     {"{file}:5:10: error: camera key \"angle\": only used by a cylinder, fisheye, spherical or "
+      "ultra_wide_angle camera (remove \"angle\")"}},
+    {"camera_fisheye_without_vectors",
+     ErrorKind::scene,
+     {"{file}:4:9: error: camera key \"type\": a fisheye camera needs direction, right and up "
+      "(POV-Ray's camera vectors; docs/scene-format.md \"Angular cameras\")"}},
     {"camera_height_on_perspective",
      ErrorKind::scene,
      {"{file}:5:11: error: camera key \"height\": not used by a perspective camera (expected "

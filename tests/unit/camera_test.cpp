@@ -220,3 +220,89 @@ TEST(Camera, CylinderDifferentialsMatchFiniteDifferences) {
         EXPECT_LT((rd.dddy - dddy).length(), 1e-7) << "type " << type;
     }
 }
+
+namespace {
+
+// POV-Ray's vectors with lengths that are not 1 (direction 3, right 2, up 1.5), an angular
+// camera of `type` (glint/render/camera_angular.h) and its angle(s).
+CameraDesc angular_desc(CameraType type, double angle, double vertical = 0.0) {
+    CameraDesc desc;
+    desc.type = type;
+    desc.angle_degrees = angle;
+    desc.vertical_angle_degrees = vertical;
+    desc.vectors = CameraDesc::Vectors{Vec3d(0, 0, 3), Vec3d(2, 0, 0), Vec3d(0, 1.5, 0)};
+    return desc;
+}
+
+} // namespace
+
+TEST(Camera, FisheyeAngleGrowsWithTheRadiusInRightAndUpUnits) {
+    // x = x0·|right|, y = y0·|up|: at 160×120 the circle (radius 1/2) reaches x0 = 1/4 (40
+    // pixels) across and y0 = 1/3 (40 pixels) up, where the ray is 180°/2 from the direction.
+    const Camera cam(angular_desc(CameraType::fisheye, 180.0), 160, 120, Vec3d(0.0));
+    expect_ray(cam.generate(80.0, 60.0), Vec3d(0.0), Vec3d(0, 0, 1));
+    expect_ray(cam.generate(120.0, 60.0), Vec3d(0.0), Vec3d(1, 0, 0));
+    expect_ray(cam.generate(80.0, 20.0), Vec3d(0.0), Vec3d(0, 1, 0));
+    // Half-way out on the diagonal: r = 1/4, so 45° from the direction, towards (1, 1)/√2.
+    const double d = 10.0 * std::sqrt(2.0); // pixels along each axis
+    expect_ray(cam.generate(80.0 + d, 60.0 - d), Vec3d(0.0), Vec3d(0.5, 0.5, std::sqrt(0.5)));
+    EXPECT_TRUE(cam.sees(120.0, 60.0));
+    // Outside the circle: no ray (POV-Ray's black pixel); generate() gives the direction.
+    EXPECT_FALSE(cam.sees(121.0, 60.0));
+    EXPECT_FALSE(cam.sees(0.0, 0.0));
+    expect_ray(cam.generate(0.0, 0.0), Vec3d(0.0), Vec3d(0, 0, 1));
+}
+
+TEST(Camera, UltraWideAngleTurnsEachAxisByItsAngle) {
+    // a = x0·A across; b = y0·A·|up|/|right| up (here 0.75·A): the ray is
+    // sin a·R̂ + sin b·Û + cos a·cos b·D̂.
+    const Camera cam(angular_desc(CameraType::ultra_wide_angle, 180.0), 160, 120, Vec3d(0.0));
+    const double a = radians(45.0), b = radians(67.5);
+    expect_ray(cam.generate(120.0, 60.0), Vec3d(0.0), Vec3d(std::sin(a), 0, std::cos(a)));
+    expect_ray(cam.generate(80.0, 0.0), Vec3d(0.0), Vec3d(0, std::sin(b), std::cos(b)));
+    expect_ray(cam.generate(160.0, 0.0), Vec3d(0.0), Vec3d(1, std::sin(b), 0));
+    EXPECT_TRUE(cam.sees(0.0, 0.0));
+}
+
+TEST(Camera, PanoramicSpansHalfATurnEachWayOnTheVectorsEllipsoid) {
+    // a = x0·180°, b = y0·180°, and the ray cos b·(sin a·R + cos a·D) + sin b·U with the
+    // vectors as written: a quarter across is (2 sin 45°, 0, 3 cos 45°); the angle is unused.
+    const Camera cam(angular_desc(CameraType::panoramic, 30.0), 160, 120, Vec3d(0.0));
+    expect_ray(cam.generate(120.0, 60.0), Vec3d(0.0), Vec3d(2, 0, 3));
+    expect_ray(cam.generate(80.0, 30.0), Vec3d(0.0), Vec3d(0, 1.5, 3));
+    expect_ray(cam.generate(160.0, 60.0), Vec3d(0.0), Vec3d(1, 0, 0));
+    expect_ray(cam.generate(80.0, 0.0), Vec3d(0.0), Vec3d(0, 1, 0));
+}
+
+TEST(Camera, SphericalSpansItsHorizontalAndVerticalAngles) {
+    // Longitude x0·H and latitude y0·V (H = 200°, V = 100°), whatever the vectors' lengths.
+    const Camera cam(angular_desc(CameraType::spherical, 200.0, 100.0), 160, 120, Vec3d(0.0));
+    const double a = radians(50.0), b = radians(25.0);
+    expect_ray(cam.generate(120.0, 60.0), Vec3d(0.0), Vec3d(std::sin(a), 0, std::cos(a)));
+    expect_ray(cam.generate(80.0, 30.0), Vec3d(0.0), Vec3d(0, std::sin(b), std::cos(b)));
+    expect_ray(cam.generate(120.0, 30.0), Vec3d(0.0),
+               Vec3d(std::cos(b) * std::sin(a), std::sin(b), std::cos(b) * std::cos(a)));
+}
+
+TEST(Camera, AngularDifferentialsMatchFiniteDifferences) {
+    const CameraDesc descs[] = {angular_desc(CameraType::fisheye, 200.0),
+                                angular_desc(CameraType::ultra_wide_angle, 250.0),
+                                angular_desc(CameraType::panoramic, 0.0),
+                                angular_desc(CameraType::spherical, 300.0, 170.0)};
+    for (const CameraDesc& desc : descs) {
+        const Camera cam(desc, 160, 120, Vec3d(0.0));
+        const double px = 97.25, py = 51.5, h = 1e-4;
+        ASSERT_TRUE(cam.sees(px, py));
+        const RayDifferential rd = cam.differential(px, py, 1.0);
+        const Ray x0 = cam.generate(px - h, py), x1 = cam.generate(px + h, py);
+        const Ray y0 = cam.generate(px, py - h), y1 = cam.generate(px, py + h);
+        const Vec3d dddx = (x1.precise_direction - x0.precise_direction) / (2 * h);
+        const Vec3d dddy = (y1.precise_direction - y0.precise_direction) / (2 * h);
+        const char* name = camera_type_name(desc.type);
+        EXPECT_EQ(rd.dodx.length(), 0.0) << name;
+        EXPECT_EQ(rd.dody.length(), 0.0) << name;
+        EXPECT_LT((rd.dddx - dddx).length(), 1e-7) << name;
+        EXPECT_LT((rd.dddy - dddy).length(), 1e-7) << name;
+        EXPECT_GT(rd.dddx.length(), 1e-3) << name;
+    }
+}

@@ -426,7 +426,70 @@ TEST(PovCamera, CylinderTypeAndAngleOutOfRangeAreErrors) {
               "t.pov:2:27: error: camera cylinder angle must lie in (0, 360] degrees, got 400");
 }
 
+TEST(PovCamera, AngularTypesAndAnglesAreKept) {
+    // The angle as written (POV-Ray's default otherwise), the vectors as written (angle does
+    // not rescale direction for these types; measured), and a later type replaces the earlier.
+    const ir::NodePtr fisheye = camera_of("camera { fisheye angle 200 direction 2*z }");
+    const ir::Node& f = key(*fisheye, "camera");
+    EXPECT_EQ(key(f, "type").scalar, "fisheye");
+    EXPECT_EQ(key(f, "angle").scalar, "200");
+    expect_vec(vec_of(key(f, "direction")), 0, 0, 2);
+    EXPECT_EQ(key(key(*camera_of("camera { ultra_wide_angle }"), "camera"), "angle").scalar, "90");
+    const ir::NodePtr pano = camera_of("camera { panoramic angle 120 }");
+    EXPECT_EQ(key(key(*pano, "camera"), "type").scalar, "panoramic");
+    EXPECT_EQ(key(*pano, "camera").find("angle"), nullptr);
+    const ir::NodePtr sph = camera_of("camera { spherical }");
+    EXPECT_EQ(key(key(*sph, "camera"), "angle").scalar, "360");
+    EXPECT_EQ(key(key(*sph, "camera"), "vertical_angle").scalar, "180");
+    const ir::NodePtr half = camera_of("camera { spherical angle 200 }");
+    EXPECT_EQ(key(key(*half, "camera"), "vertical_angle").scalar, "100");
+    const ir::NodePtr both = camera_of("camera { spherical angle 120, 300 }");
+    EXPECT_EQ(key(key(*both, "camera"), "angle").scalar, "120");
+    EXPECT_EQ(key(key(*both, "camera"), "vertical_angle").scalar, "300");
+    EXPECT_EQ(key(key(*camera_of("camera { fisheye orthographic }"), "camera"), "type").scalar,
+              "orthographic");
+}
+
+TEST(PovCamera, AngularAnglesOutOfRangeAreErrors) {
+    EXPECT_EQ(errors_of("#version 3.7;\ncamera { fisheye angle 400 }\n").at(0),
+              "t.pov:2:24: error: camera fisheye angle must lie in (0, 360] degrees, got 400");
+    EXPECT_EQ(errors_of("#version 3.7;\ncamera { spherical angle 360, 0 }\n").at(0),
+              "t.pov:2:31: error: camera spherical vertical angle must lie in (0, 360] degrees, "
+              "got 0");
+}
+
 // --- whole scenes against POV-Ray 3.7 ---
+
+TEST(PovRender, AngularCamerasMatchPovRayAndExportBack) {
+    // fisheye, ultra_wide_angle, panoramic and spherical on tests/data/pov/angular_camera.pov
+    // (up 1.5, right 2, direction 3). Measured at 160×120: RMSE 5.2e-5 to 1.1e-4, the largest
+    // pixel difference 4.5e-4 (POV-Ray's half floats), none over 1e-3; each imported and
+    // exported again renders in POV-Ray exactly as the original.
+    const char* names[] = {"fisheye", "ultra_wide_angle", "panoramic", "spherical"};
+    for (int type = 1; type <= 4; ++type) {
+        const char* name = names[type - 1];
+        const fs::path dir = scratch(std::string("angular-") + name);
+        const std::string scene =
+            write(dir, "angular.pov",
+                  "#declare Camera_type = " + std::to_string(type) + ";\n#include \"" +
+                      (k_data / "angular_camera.pov").string() + "\"\n")
+                .string();
+        const auto [a, b] = render_both(scene, dir);
+        const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.0, 5e-4});
+        EXPECT_TRUE(m.pass) << name << ": rmse " << m.rmse << ", fraction over " << m.fraction_over
+                            << ", worst pixel " << m.worst_x << "," << m.worst_y;
+        ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
+                      (dir / "c.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
+                      (dir / "c.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
+                  0);
+        ASSERT_EQ(run("cd " + dir.string() +
+                      " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
+                      "-GA +FE"),
+                  0);
+        const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+        EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0) << name;
+    }
+}
 
 TEST(PovRender, CylinderCamerasMatchPovRayAndExportBack) {
     // The four cylinder cameras on tests/data/pov/cylinder_camera.pov (up 1.5, right 2,
@@ -951,25 +1014,26 @@ INSTANTIATE_TEST_SUITE_P(
         "advanced/cliche/sign.pov", "advanced/float5.pov", "advanced/sombrero.pov",
         "animations/ambient/ambient.pov", "animations/quilted/plotqlt.pov",
         "animations/reflection/reflection.pov", "camera/cylinder1.pov", "camera/cylinder2.pov",
-        "camera/cylinder3.pov", "camera/cylinder4.pov",
+        "camera/cylinder3.pov", "camera/cylinder4.pov", "camera/fisheye.pov",
         "camera/mesh_camera/baking_repair_seams.pov", "camera/orthographic.pov",
-        "camera/perspective.pov", "camera/shear.pov", "incdemo/chars.pov", "incdemo/colors.pov",
-        "incdemo/debug.pov", "incdemo/finish.pov", "incdemo/i_internal.pov", "incdemo/logo.pov",
-        "incdemo/metals/brasses.pov", "incdemo/metals/chromes.pov", "incdemo/metals/coppers.pov",
-        "incdemo/metals/golds.pov", "incdemo/metals/silvers.pov", "incdemo/shapes2.pov",
-        "incdemo/shapes_old.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
-        "interior/atten1.pov", "interior/fog_f.pov", "interior/fog_ft.pov", "interior/skysph1.pov",
-        "language/arrays/array2.pov", "language/macros/local.pov", "language/macros/macro1.pov",
-        "language/macros/macro2.pov", "language/macros/macro3.pov", "language/macros/macro4.pov",
-        "lights/fillite.pov", "lights/parallel_lights.pov", "objects/chesmsh.pov",
-        "objects/prism3a.pov", "objects/quartic/bicube.pov", "objects/quartic/folium.pov",
-        "objects/quartic/grafbic.pov", "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov",
-        "objects/quartic/lemnisca.pov", "objects/quartic/monkey.pov",
-        "objects/quartic/partorus.pov", "objects/quartic/piriform.pov",
-        "objects/quartic/quarcyl.pov", "objects/quartic/quarpara.pov",
-        "objects/quartic/steiner.pov", "objects/quartic/teardrop.pov", "objects/quartic/torus.pov",
-        "objects/superel1.pov", "objects/superel2.pov", "objects/ttf1.pov",
-        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "camera/panoramic.pov", "camera/perspective.pov", "camera/shear.pov",
+        "camera/spherical.pov", "camera/ultra_wide_angle.pov", "incdemo/chars.pov",
+        "incdemo/colors.pov", "incdemo/debug.pov", "incdemo/finish.pov", "incdemo/i_internal.pov",
+        "incdemo/logo.pov", "incdemo/metals/brasses.pov", "incdemo/metals/chromes.pov",
+        "incdemo/metals/coppers.pov", "incdemo/metals/golds.pov", "incdemo/metals/silvers.pov",
+        "incdemo/shapes2.pov", "incdemo/shapes_old.pov", "incdemo/strings.pov",
+        "incdemo/transforms.pov", "interior/atten1.pov", "interior/fog_f.pov",
+        "interior/fog_ft.pov", "interior/skysph1.pov", "language/arrays/array2.pov",
+        "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
+        "language/macros/macro3.pov", "language/macros/macro4.pov", "lights/fillite.pov",
+        "lights/parallel_lights.pov", "objects/chesmsh.pov", "objects/prism3a.pov",
+        "objects/quartic/bicube.pov", "objects/quartic/folium.pov", "objects/quartic/grafbic.pov",
+        "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov", "objects/quartic/lemnisca.pov",
+        "objects/quartic/monkey.pov", "objects/quartic/partorus.pov",
+        "objects/quartic/piriform.pov", "objects/quartic/quarcyl.pov",
+        "objects/quartic/quarpara.pov", "objects/quartic/steiner.pov",
+        "objects/quartic/teardrop.pov", "objects/quartic/torus.pov", "objects/superel1.pov",
+        "objects/superel2.pov", "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/Orthographic_isometric.pov",
         "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
         "templates/Basic_Scenes/Squared_plane_XY_2D.pov",

@@ -58,9 +58,45 @@ struct QualityDesc {
     bool robust = true;
 };
 
-// cylinder: POV-Ray's cylindrical projection (docs/scene-format.md "Cylindrical camera"); it
-// needs the camera vectors below.
-enum class CameraType { perspective, orthographic, cylinder };
+// cylinder: POV-Ray's cylindrical projection (docs/scene-format.md "Cylindrical camera"); the
+// four after it POV-Ray's angular projections (glint/render/camera_angular.h). They need the
+// camera vectors below.
+enum class CameraType {
+    perspective,
+    orthographic,
+    cylinder,
+    fisheye,
+    ultra_wide_angle,
+    panoramic,
+    spherical
+};
+
+// The type's name in a scene file (and POV-Ray's keyword for it).
+inline const char* camera_type_name(CameraType type) {
+    switch (type) {
+    case CameraType::perspective:
+        return "perspective";
+    case CameraType::orthographic:
+        return "orthographic";
+    case CameraType::cylinder:
+        return "cylinder";
+    case CameraType::fisheye:
+        return "fisheye";
+    case CameraType::ultra_wide_angle:
+        return "ultra_wide_angle";
+    case CameraType::panoramic:
+        return "panoramic";
+    case CameraType::spherical:
+        return "spherical";
+    }
+    return "perspective";
+}
+
+// The angular projections (glint/render/camera_angular.h).
+inline bool is_angular(CameraType type) {
+    return type == CameraType::fisheye || type == CameraType::ultra_wide_angle ||
+           type == CameraType::panoramic || type == CameraType::spherical;
+}
 
 struct CameraDesc {
     CameraType type = CameraType::perspective;
@@ -83,7 +119,11 @@ struct CameraDesc {
     // viewpoint moving along it) or 4 (horizontal axis, moving), and the angle in degrees the
     // image spans around the axis (include/glint/render/camera_cylinder.h).
     int cylinder = 1;
+    // The angle the cylinder, fisheye, ultra_wide_angle camera spans (90 unless written), the
+    // spherical camera's horizontal angle and its vertical one (360 and half the horizontal
+    // unless written; glint/render/camera_angular.h).
     double angle_degrees = 90.0;
+    double vertical_angle_degrees = 45.0;
 };
 
 struct PluginDesc {

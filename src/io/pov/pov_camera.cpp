@@ -30,7 +30,12 @@ Camera Reader::camera_block() {
     begin_item();
     std::optional<Vec3d> right, direction, up, sky, location, look_at;
     std::optional<double> angle;
-    SourceLoc angle_loc;
+    // `angle H, V`'s V (a plain double: GCC 12 reports a std::optional<double> here as
+    // maybe-uninitialized).
+    double vertical_angle = 0.0;
+    bool has_vertical = false;
+    SourceLoc angle_loc, vertical_loc;
+    Token vertical_token;    // the `angle` of `angle H, V`
     bool other_type = false; // a projection glint does not have (reported)
     Mat4d transforms;
     bool any_transform = false;
@@ -53,9 +58,17 @@ Camera Reader::camera_block() {
         } else if (w == "perspective") {
             c.orthographic = false;
             c.cylinder = 0;
+            c.angular.clear();
         } else if (w == "orthographic") {
             c.orthographic = true;
             c.cylinder = 0;
+            c.angular.clear();
+        } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "panoramic" ||
+                   w == "spherical") {
+            // Reference manual §3.4.2.2.4–§3.4.2.2.9; the mappings measured (camera_angular.h).
+            c.orthographic = false;
+            c.cylinder = 0;
+            c.angular = w;
         } else if (w == "cylinder") {
             // Reference manual §3.4.2.2.8: "An integer value in the range 1 to 4 must follow".
             const Token at = peek();
@@ -64,6 +77,7 @@ Camera Reader::camera_block() {
                 fail(at.loc, "camera cylinder type must be 1, 2, 3 or 4, got " + shown(n));
             c.orthographic = false;
             c.cylinder = static_cast<int>(n);
+            c.angular.clear();
         } else if (w == "location") {
             location = vec3();
         } else if (w == "direction") {
@@ -80,12 +94,16 @@ Camera Reader::camera_block() {
             angle_loc = peek().loc;
             angle = number();
             if (peek().is(",")) next();
+            has_vertical = false;
             if (starts_value(peek())) {
-                (void)number();
-                unsupported(t, "camera angle with a vertical angle");
+                // `angle H, V`: the spherical camera's vertical angle (§3.4.2.2.9); checked
+                // once the type is known (it may be a declared camera's).
+                vertical_loc = peek().loc;
+                vertical_angle = number();
+                has_vertical = true;
+                vertical_token = t;
             }
-        } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
-                   w == "panoramic" || w == "spherical" || w == "mesh_camera") {
+        } else if (w == "omnimax" || w == "mesh_camera") {
             unsupported(t, "camera " + w);
             other_type = true;
             if (w == "mesh_camera") skip_block(t);
@@ -106,7 +124,27 @@ Camera Reader::camera_block() {
     }
     if (right) c.right = *right;
     if (direction) c.direction = *direction;
-    if (angle && c.cylinder != 0 && !other_type) {
+    if (has_vertical && (c.angular != "spherical" || other_type))
+        unsupported(vertical_token, "camera angle with a vertical angle");
+    if (!c.angular.empty() && !other_type) {
+        // The angular cameras keep direction, right and up as written (measured: `angle` does
+        // not rescale direction as it does for perspective); panoramic has no angle (the
+        // manual: "The angle keyword is irrelevant"; measured).
+        if (angle && c.angular != "panoramic") {
+            if (!(*angle > 0.0 && *angle <= 360.0))
+                fail(angle_loc, "camera " + c.angular +
+                                    " angle must lie in (0, 360] degrees, got " + shown(*angle));
+            c.angular_angle = *angle;
+            c.vertical_angle.reset();
+        }
+        if (has_vertical && c.angular == "spherical") {
+            if (!(vertical_angle > 0.0 && vertical_angle <= 360.0))
+                fail(vertical_loc,
+                     "camera spherical vertical angle must lie in (0, 360] degrees, got " +
+                         shown(vertical_angle));
+            c.vertical_angle = vertical_angle;
+        }
+    } else if (angle && c.cylinder != 0 && !other_type) {
         // The cylinder camera spans `angle` around its axis whatever the vectors' lengths
         // (measured; camera_cylinder.h), up to a whole turn for a panorama.
         if (!(*angle > 0.0 && *angle <= 360.0))

@@ -725,13 +725,21 @@ ir::NodePtr IrBuilder::run(const std::string& path) {
     const SourceLoc cl = m_scene.camera ? cam.loc : top;
     auto c = node(ir::NodeKind::map, cl);
     put(*c, "type",
-        word(cam.cylinder       ? "cylinder"
-             : cam.orthographic ? "orthographic"
-                                : "perspective",
+        word(!cam.angular.empty() ? cam.angular
+             : cam.cylinder       ? "cylinder"
+             : cam.orthographic   ? "orthographic"
+                                  : "perspective",
              cl));
     if (cam.cylinder) {
         put(*c, "cylinder", num(cam.cylinder, cl));
         put(*c, "angle", num(cam.cylinder_angle, cl));
+    }
+    if (!cam.angular.empty() && cam.angular != "panoramic") {
+        // POV-Ray's defaults (measured; glint/render/camera_angular.h).
+        const bool spherical = cam.angular == "spherical";
+        const double angle = cam.angular_angle.value_or(spherical ? 360.0 : 90.0);
+        put(*c, "angle", num(angle, cl));
+        if (spherical) put(*c, "vertical_angle", num(cam.vertical_angle.value_or(angle / 2.0), cl));
     }
     put(*c, "position", vec(cam.location, cl));
     put(*c, "direction", vec(cam.direction, cl));

@@ -182,6 +182,12 @@ struct Camera {
     // 90 unless written (measured; glint/render/camera_cylinder.h).
     int cylinder = 0;
     double cylinder_angle = 90.0;
+    // fisheye, ultra_wide_angle, panoramic or spherical (empty: none of them;
+    // glint/render/camera_angular.h), its angle in degrees as written (POV-Ray's default, 90 or
+    // for spherical 360, applies when none is; panoramic has none) and the spherical camera's
+    // vertical angle as written (half the horizontal one when none is).
+    std::string angular;
+    std::optional<double> angular_angle, vertical_angle;
     Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
     // For the orthographic camera's second mode (pov_items.cpp, camera_block): the look_at
     // point (POV-Ray's default <0, 0, 1>, kept even when none is written), whether right or up
