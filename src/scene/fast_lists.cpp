@@ -228,7 +228,7 @@ constexpr std::size_t k_key_count = sizeof k_keys / sizeof k_keys[0];
 
 } // namespace
 
-std::string take_fast_lists(const std::string& text, FastLists& lists) {
+std::string take_fast_lists(const std::string& text, FastLists& lists, const StopToken* stop) {
     std::string out;
     std::size_t copied = 0;
     // One pass in text order over both keys, tracking line numbers as we go.
@@ -266,6 +266,10 @@ std::string take_fast_lists(const std::string& text, FastLists& lists) {
         const int column = static_cast<int>(i - line_start) + 1;
         std::size_t commas = 0, opens = 0;
         if (!count_list(text, i, commas, opens)) continue;
+        // 16 bytes a number and 8 a tuple, as Numbers packs them (fast_lists.h).
+        if (stop)
+            stop->reserve(8 + 16 * static_cast<long long>(commas + 1) +
+                          8 * static_cast<long long>(opens - 1));
         Numbers list(commas + 1, opens - 1);
         const std::size_t close = parse_list(text, i, line, column + 1, form, list);
         if (close == std::string::npos) continue;

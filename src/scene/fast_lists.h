@@ -26,6 +26,7 @@
 // and whitespace, and for tuples every tuple has as many numbers as the first. Anything else (a
 // comment, a deeper list, a quoted or non-numeric item, "1.5" or "-1" as an index, tuples of
 // mixed lengths) leaves the list to yaml-cpp, whose nodes and errors are then the usual ones.
+#include "glint/core/stop.h"
 #include "glint/scene/ir.h"
 
 #include <map>
@@ -54,8 +55,10 @@ struct FastLists {
     std::pair<int, int> locate(int line, int column) const;
 };
 
-// Reads the fast lists of `text` into `lists` and returns the text with them blanked.
-std::string take_fast_lists(const std::string& text, FastLists& lists);
+// Reads the fast lists of `text` into `lists` and returns the text with them blanked. `stop`
+// (may be null) is asked for each list's packed size before it is allocated (--max-memory).
+std::string take_fast_lists(const std::string& text, FastLists& lists,
+                            const StopToken* stop = nullptr);
 
 // Whether `key` is one whose flow lists the reader takes, and as what.
 enum class FastListForm { none, flat, tuples, index_tuples };
