@@ -236,6 +236,11 @@ void conic_crossings(const GlyphOutline& g, const Vec3d& o, const Vec3d& d, Cros
             return l2 > 0.0 ? -o.cross(c).dot(dc) / l2 : NAN;
         },
         events);
+    // A curve point whose direction from the apex is the line's own gives no t (NaN): the line
+    // runs along that wall's generator and does not cross it. Dropped before sorting.
+    events.erase(std::remove_if(events.begin(), events.end(),
+                                [](const Event& e) { return !std::isfinite(e.t); }),
+                 events.end());
     std::sort(events.begin(), events.end(),
               [](const Event& a, const Event& b) { return a.t < b.t; });
     // At z = 0 the cap is the apex, a point: the line is outside the cone next to it.
