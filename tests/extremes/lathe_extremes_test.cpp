@@ -7,24 +7,6 @@
 using namespace glint;
 using namespace glint::extremes;
 
-namespace {
-
-Ray ray_from(const Vec3d& o, const Vec3d& d) {
-    Ray r = test::make_ray(to_float(o), to_float(d));
-    r.has_precise = true;
-    r.precise_origin = o;
-    r.precise_direction = d;
-    return r;
-}
-
-std::unique_ptr<RenderScene> scene_with(const std::string& shape) {
-    return test::render_scene("glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
-                              "shapes: [" +
-                              shape + "]\n");
-}
-
-} // namespace
-
 TEST(Lathes, AlongTheAxisThroughCapsAndApexes) {
     // A solid cylinder written as a closed profile (<0,0>, <1,0>, <1,2>, <0,2>) and a double cone
     // (<0,0>, <1,1>, <0,2>), standing on y = −12 under the camera: the ray straight down the

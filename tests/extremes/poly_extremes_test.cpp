@@ -9,20 +9,6 @@ using namespace glint::extremes;
 
 namespace {
 
-Ray ray_from(const Vec3d& o, const Vec3d& d) {
-    Ray r = test::make_ray(to_float(o), to_float(d));
-    r.has_precise = true;
-    r.precise_origin = o;
-    r.precise_direction = d;
-    return r;
-}
-
-std::unique_ptr<RenderScene> scene_with(const std::string& shape) {
-    return test::render_scene("glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
-                              "shapes: [" +
-                              shape + "]\n");
-}
-
 const std::string k_unit_sphere = "coefficients: [1, 1, 1, 0, 0, 0, 0, 0, 0, -1]";
 const std::string k_manual_torus =
     "type: poly, order: 4, coefficients: [1, 0, 0, 0, 2, 0, 0, 2, 0, -104, 0, 0, 0, 0, 0, 0, 0, "

@@ -9,21 +9,6 @@ using namespace glint::extremes;
 
 namespace {
 
-// A ray from `o` (render space) along `d`, with its exact double form, as camera rays are.
-Ray ray_from(const Vec3d& o, const Vec3d& d) {
-    Ray r = test::make_ray(to_float(o), to_float(d));
-    r.has_precise = true;
-    r.precise_origin = o;
-    r.precise_direction = d;
-    return r;
-}
-
-std::unique_ptr<RenderScene> scene_with(const std::string& shape) {
-    return test::render_scene("glint: 1\ncamera: {position: [0, 0, 0], look_at: [0, 0, -1]}\n"
-                              "shapes: [" +
-                              shape + "]\n");
-}
-
 std::string v3(double x, double y, double z) {
     return vec(x, y, z);
 }

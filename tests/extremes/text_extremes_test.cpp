@@ -9,14 +9,6 @@ using namespace glint::extremes;
 
 namespace {
 
-Ray ray_from(const Vec3d& o, const Vec3d& d) {
-    Ray r = test::make_ray(to_float(o), to_float(d));
-    r.has_precise = true;
-    r.precise_origin = o;
-    r.precise_direction = d;
-    return r;
-}
-
 std::unique_ptr<RenderScene> text_scene(double thickness, const Vec3d& move = Vec3d(0.0)) {
     char shape[256];
     std::snprintf(shape, sizeof shape,

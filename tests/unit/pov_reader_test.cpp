@@ -114,6 +114,21 @@ std::pair<Film, Film> render_both(const std::string& scene, const fs::path& dir)
             read_linear_image((dir / "pov.exr").string(), GLINT_OCIO_CONFIG)};
 }
 
+// The scene imported (glint import-pov) and exported again (export-pov) to dir/back.pov, as
+// POV-Ray renders that at 160×120: its RMSE against `reference` (POV-Ray's render of the
+// original), or −1 when a step fails.
+double export_back_rmse(const std::string& scene, const fs::path& dir, const Film& reference) {
+    const std::string yaml = (dir / "back.yaml").string();
+    if (run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " + yaml + " -q && " +
+            GLINT_BINARY + " export-pov " + yaml + " -o " + (dir / "back.pov").string() + " -q") !=
+            0 ||
+        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE") !=
+            0)
+        return -1.0;
+    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
+    return compare_images(c, reference, DiffTolerance{1e-3, 0.005, 1e-3}).rmse;
+}
+
 } // namespace
 
 // Every #debug line of tests/data/pov/language.pov (scoping, macros, recursion, loops, #switch,
@@ -478,16 +493,7 @@ TEST(PovRender, AngularCamerasMatchPovRayAndExportBack) {
         const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.0, 5e-4});
         EXPECT_TRUE(m.pass) << name << ": rmse " << m.rmse << ", fraction over " << m.fraction_over
                             << ", worst pixel " << m.worst_x << "," << m.worst_y;
-        ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                      (dir / "c.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                      (dir / "c.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-                  0);
-        ASSERT_EQ(run("cd " + dir.string() +
-                      " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
-                      "-GA +FE"),
-                  0);
-        const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-        EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0) << name;
+        EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0) << name;
     }
 }
 
@@ -507,17 +513,7 @@ TEST(PovRender, CylinderCamerasMatchPovRayAndExportBack) {
         const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.0, 5e-4});
         EXPECT_TRUE(m.pass) << "type " << type << ": rmse " << m.rmse << ", fraction over "
                             << m.fraction_over << ", worst pixel " << m.worst_x << "," << m.worst_y;
-        ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                      (dir / "c.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                      (dir / "c.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-                  0);
-        ASSERT_EQ(run("cd " + dir.string() +
-                      " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
-                      "-GA +FE"),
-                  0);
-        const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-        EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0)
-            << "type " << type;
+        EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0) << "type " << type;
     }
 }
 
@@ -585,16 +581,7 @@ TEST(PovRender, PrismsMatchPovRayAndExportBack) {
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                  (dir / "prism.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                  (dir / "prism.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-              0);
-    ASSERT_EQ(run("cd " + dir.string() +
-                  " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A "
-                  "-GA +FE"),
-              0);
-    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-    EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
 TEST(PovRender, SuperellipsoidsMatchPovRayAndExportBack) {
@@ -610,15 +597,7 @@ TEST(PovRender, SuperellipsoidsMatchPovRayAndExportBack) {
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                  (dir / "s.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                  (dir / "s.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-              0);
-    ASSERT_EQ(
-        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE"),
-        0);
-    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-    EXPECT_EQ(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 0.0);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
 TEST(PovRender, LathesMatchPovRayAndExportBack) {
@@ -633,15 +612,9 @@ TEST(PovRender, LathesMatchPovRayAndExportBack) {
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                  (dir / "s.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                  (dir / "s.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-              0);
-    ASSERT_EQ(
-        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE"),
-        0);
-    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-    EXPECT_LT(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 1e-4);
+    const double back = export_back_rmse(scene, dir, b);
+    EXPECT_GE(back, 0.0);
+    EXPECT_LT(back, 1e-4);
 }
 
 TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
@@ -674,15 +647,9 @@ TEST(PovRender, CurvedPrismsMatchPovRayAndExportBack) {
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
-    ASSERT_EQ(run(std::string(GLINT_BINARY) + " import-pov " + scene + " -o " +
-                  (dir / "s.yaml").string() + " -q && " + GLINT_BINARY + " export-pov " +
-                  (dir / "s.yaml").string() + " -o " + (dir / "back.pov").string() + " -q"),
-              0);
-    ASSERT_EQ(
-        run("cd " + dir.string() + " && povray +Iback.pov +Oback.exr +W160 +H120 -D -A -GA +FE"),
-        0);
-    const Film c = read_linear_image((dir / "back.exr").string(), GLINT_OCIO_CONFIG);
-    EXPECT_LT(compare_images(c, b, DiffTolerance{1e-3, 0.005, 1e-3}).rmse, 1e-4);
+    const double back = export_back_rmse(scene, dir, b);
+    EXPECT_GE(back, 0.0);
+    EXPECT_LT(back, 1e-4);
 }
 
 TEST(PovRender, PolysMatchPovRay) {

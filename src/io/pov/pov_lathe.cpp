@@ -9,23 +9,22 @@
 
 namespace glint::pov {
 
+bool Reader::spline_keyword(LatheSpline& spline) {
+    const Token& t = peek();
+    for (LatheSpline k :
+         {LatheSpline::linear, LatheSpline::quadratic, LatheSpline::cubic, LatheSpline::bezier})
+        if (t.is_word((std::string(lathe_spline_name(k)) + "_spline").c_str())) {
+            spline = k;
+            next();
+            return true;
+        }
+    return false;
+}
+
 void Reader::lathe_body(Object& o) {
     o.kind = Object::Kind::lathe;
     o.lathe_spline = LatheSpline::linear;
-    for (;;) {
-        const Token& t = peek();
-        if (t.is_word("linear_spline")) {
-            o.lathe_spline = LatheSpline::linear;
-        } else if (t.is_word("quadratic_spline")) {
-            o.lathe_spline = LatheSpline::quadratic;
-        } else if (t.is_word("cubic_spline")) {
-            o.lathe_spline = LatheSpline::cubic;
-        } else if (t.is_word("bezier_spline")) {
-            o.lathe_spline = LatheSpline::bezier;
-        } else {
-            break;
-        }
-        next();
+    while (spline_keyword(o.lathe_spline)) {
     }
     const Token at = peek();
     const double n = number();

@@ -19,16 +19,9 @@ namespace glint::pov {
 bool Reader::prism_body(Object& o) {
     o.lathe_spline = LatheSpline::linear;
     for (;;) {
+        if (spline_keyword(o.lathe_spline)) continue;
         const Token& t = peek();
-        if (t.is_word("linear_spline")) {
-            o.lathe_spline = LatheSpline::linear;
-        } else if (t.is_word("quadratic_spline")) {
-            o.lathe_spline = LatheSpline::quadratic;
-        } else if (t.is_word("cubic_spline")) {
-            o.lathe_spline = LatheSpline::cubic;
-        } else if (t.is_word("bezier_spline")) {
-            o.lathe_spline = LatheSpline::bezier;
-        } else if (t.is_word("linear_sweep")) {
+        if (t.is_word("linear_sweep")) {
         } else if (t.is_word("conic_sweep")) {
             o.conic = true;
         } else {

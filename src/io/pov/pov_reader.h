@@ -179,6 +179,9 @@ class Reader {
     // does not have (reported), its body then unread.
     bool prism_body(Object& o);
     void lathe_body(Object& o);
+    // Reads a linear_spline, quadratic_spline, cubic_spline or bezier_spline keyword if one is
+    // next (lathe and prism): true when it did.
+    bool spline_keyword(LatheSpline& spline);
     void text_body(const Token& keyword, Object& o);
     bool object_modifier(const Token& t, Object& o);
     bool transform_modifier(const Token& t, Mat4d& m);
