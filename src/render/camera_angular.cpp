@@ -38,7 +38,12 @@ std::optional<Vec3d> angular_direction(const AngularProjection& p, double x0, do
                p.up * (p.up_length * std::sin(b));
     }
     case CameraType::spherical: {
-        const double a = x0 * p.angle, b = y0 * p.vertical_angle;
+        // POV-Ray turns the whole image by 180° when the vectors are right-handed (right × up ·
+        // direction < 0), measured: a glint scene exported with such vectors renders rotated by
+        // half a turn in POV-Ray 3.7 otherwise, and POV-Ray's own left-handed scenes are
+        // unchanged (docs/povray-compat.md "Angular cameras").
+        const double turn = p.right.cross(p.up).dot(p.forward) < 0.0 ? -1.0 : 1.0;
+        const double a = turn * x0 * p.angle, b = turn * y0 * p.vertical_angle;
         return (p.right * std::sin(a) + p.forward * std::cos(a)) * std::cos(b) + p.up * std::sin(b);
     }
     default:

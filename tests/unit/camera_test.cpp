@@ -284,6 +284,18 @@ TEST(Camera, SphericalSpansItsHorizontalAndVerticalAngles) {
                Vec3d(std::cos(b) * std::sin(a), std::sin(b), std::cos(b) * std::cos(a)));
 }
 
+TEST(Camera, SphericalWithRightHandedVectorsIsTurnedHalfAround) {
+    // direction −z, right +x, up +y (right × up · direction < 0, as a glint scene exports): POV-Ray
+    // 3.7 draws the image turned by 180°, so the pixel right of centre looks left and the one
+    // above the centre looks down.
+    CameraDesc desc = angular_desc(CameraType::spherical, 200.0, 100.0);
+    desc.vectors = CameraDesc::Vectors{Vec3d(0, 0, -1), Vec3d(4.0 / 3.0, 0, 0), Vec3d(0, 1, 0)};
+    const Camera cam(desc, 160, 120, Vec3d(0.0));
+    const double a = radians(50.0), b = radians(25.0);
+    expect_ray(cam.generate(120.0, 60.0), Vec3d(0.0), Vec3d(-std::sin(a), 0, -std::cos(a)));
+    expect_ray(cam.generate(80.0, 30.0), Vec3d(0.0), Vec3d(0, -std::sin(b), -std::cos(b)));
+}
+
 TEST(Camera, AngularDifferentialsMatchFiniteDifferences) {
     const CameraDesc descs[] = {angular_desc(CameraType::fisheye, 200.0),
                                 angular_desc(CameraType::ultra_wide_angle, 250.0),
