@@ -322,10 +322,11 @@ TEST(PromptStop, MaxMemoryRefusesAFileBeforeReadingIt) {
 }
 
 // --max-memory is asked for a fast list's packed numbers (16 bytes each, fast_lists.h) before
-// they are allocated: 8 M numbers written as "0, " (24 MB of text, 128 MB packed) under a 150M
-// limit are refused while the peak is still below it (59 MiB in release; 167 MiB when the
-// lists are packed, measured without a limit), with the message of a refusal made ahead (the
-// packed lists used to be allocated unasked).
+// they are allocated: 31 M numbers written as "0," (63 MB of text, 503 MB packed) under a 420M
+// limit are refused while the peak is still below it (131 MiB in release, 321 MiB under
+// AddressSanitizer; without a limit the check peaks at 551 and 867 MiB), with the message of a
+// refusal made ahead (the packed lists used to be allocated unasked, and the watchdog then
+// reported the limit "exceeded").
 TEST(PromptStop, MaxMemoryIsAskedBeforeAFastListIsPacked) {
     const fs::path dir = test::scratch_dir("glint_stop_", "memory_fast_list");
     const fs::path scene = dir / "spheres.yaml";
@@ -334,19 +335,19 @@ TEST(PromptStop, MaxMemoryIsAskedBeforeAFastListIsPacked) {
         out << "glint: 1\nshapes:\n  - {type: spheres, radii: [1], centers: [";
         const std::string chunk = [] {
             std::string c;
-            for (int i = 0; i < 1024; ++i) c += "0, ";
+            for (int i = 0; i < 1024; ++i) c += "0,";
             return c;
         }();
-        for (int i = 0; i < 8191; ++i) out << chunk;
+        for (int i = 0; i < 30 * 1024 - 1; ++i) out << chunk;
         out << "0, 0, 0]}\n";
     }
-    const Stopped s = run_glint("check " + scene.string() + " --max-memory 150M", 0, "", dir);
+    const Stopped s = run_glint("check " + scene.string() + " --max-memory 420M", 0, "", dir);
     EXPECT_EQ(s.code, 5) << s.stderr_;
-    const std::string head = "error: memory limit of 150M would be exceeded by the next "
+    const std::string head = "error: memory limit of 420M would be exceeded by the next "
                              "allocation (peak ";
-    EXPECT_EQ(s.error.rfind(head, 0), 0u) << s.error;
+    ASSERT_EQ(s.error.rfind(head, 0), 0u) << s.error;
     const int peak = std::stoi(s.error.substr(head.size()));
-    EXPECT_LT(peak, 150) << s.error;
+    EXPECT_LT(peak, 420) << s.error;
     fs::remove_all(dir);
 }
 
