@@ -1,6 +1,8 @@
 // Lathe profiles: spline points to the power basis of each segment (glint/geometry/lathe.h).
 #include "glint/geometry/lathe.h"
 
+#include "quadratic.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -69,18 +71,12 @@ Point lin(double ka, const Point& a, double kb, const Point& b, double kc, const
 // c1 + 2 c2 t + 3 c3 t² vanishes.
 void extent(const double* c, double& lo, double& hi) {
     double ts[4] = {0.0, 1.0, -1.0, -1.0};
-    const double qa = 3.0 * c[3], qb = 2.0 * c[2], qc = c[1];
+    // a t² + 2b t + c with a = 3 c3, b = c2, c = c1: the stable pair of quadratic.h.
+    const double qa = 3.0 * c[3], qb = c[2], qc = c[1];
     if (qa == 0.0) {
-        if (qb != 0.0) ts[2] = -qc / qb;
+        if (qb != 0.0) ts[2] = -qc / (2.0 * qb);
     } else {
-        const double disc = qb * qb - 4.0 * qa * qc;
-        if (disc >= 0.0) {
-            const double sq = std::sqrt(disc);
-            // The stable pair (Numerical Recipes §5.6): no cancellation in either root.
-            const double q = -0.5 * (qb + std::copysign(sq, qb));
-            ts[2] = q / qa;
-            if (q != 0.0) ts[3] = qc / q;
-        }
+        solid_detail::stable_quadratic(qa, qb, qc, qb * qb - qa * qc, ts + 2);
     }
     lo = hi = lathe_eval(c, 0.0);
     for (double t : ts) {

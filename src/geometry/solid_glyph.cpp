@@ -21,6 +21,7 @@
 //     where the fill state changes (so overlapping contours, as non-zero filling allows, have no
 //     inner walls), and the slab planes where the region is filled.
 // All of it in double on the exact outline: no tessellation, so no tessellation error.
+#include "quadratic.h"
 #include "solid_kinds.h"
 
 #include "glint/geometry/glyph.h"
@@ -82,22 +83,17 @@ inline double bernstein3(double a, double b, double c, double d, double s) {
 // f3): as (param, change of winding) pairs, at most 3.
 int cubic_crossings(const double f[4], double s_out[3], int dw_out[3]) {
     // f′(s) / 3 has the Bernstein coefficients f1 − f0, f2 − f1, f3 − f2: a quadratic
-    // a s² + b s + c in the power basis.
+    // a s² + 2 b s + c in the power basis, its turns by the stable pair of quadratic.h.
     const double d0 = f[1] - f[0], d1 = f[2] - f[1], d2 = f[3] - f[2];
-    const double a = d0 - 2.0 * d1 + d2, b = 2.0 * (d1 - d0), c = d0;
+    const double a = d0 - 2.0 * d1 + d2, b = d1 - d0, c = d0;
     double edges[4] = {0.0, 1.0, 1.0, 1.0};
     int n = 1;
     double turns[2];
     int nt = 0;
     if (a == 0.0) {
-        if (b != 0.0) turns[nt++] = -c / b;
-    } else {
-        const double disc = b * b - 4.0 * a * c;
-        if (disc > 0.0) {
-            const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-            turns[nt++] = q / a;
-            if (q != 0.0) turns[nt++] = c / q;
-        }
+        if (b != 0.0) turns[nt++] = -c / (2.0 * b);
+    } else if (b * b - a * c > 0.0) { // a double root is no turn
+        nt = stable_quadratic(a, b, c, b * b - a * c, turns);
     }
     std::sort(turns, turns + nt);
     for (int i = 0; i < nt; ++i)
