@@ -9,6 +9,12 @@
 // removed after the render. A stop (CreateContext::stop) is polled during the conversion. Only
 // scenes with an image texture touch OpenImageIO's (shared) TextureSystem. Without ray
 // differentials lookups use the finest MIP level.
+//
+// Besides the shape's (u, v), the texture can take its coordinates from the point, as POV-Ray's
+// image_map does (reference manual §3.4.7.6 "Image Map", §3.4.7.7 "Bitmap Modifiers"): the
+// `projection` of the pattern-space point onto the image's unit square, `once` for one copy,
+// and, for POV-Ray's filter and transmit, `channels: filter_transmit`. The formulas were
+// measured with POV-Ray 3.7's pigment functions (docs/povray-compat.md "Image maps").
 #include "glint/core/error.h"
 #include "glint/core/read_failure.h"
 #include "glint/core/sha256.h"
@@ -16,6 +22,7 @@
 #include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
 #include "glint/plugin/plugin_abi.h"
+#include "glint/render/pattern.h"
 #include "image/oiio/mip_texture.h"
 
 #include <OpenColorIO/OpenColorIO.h>
@@ -25,9 +32,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <tuple>
 #include <utility>
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -102,8 +111,10 @@ struct LinearTexture {
 
 // Makes (or finds) the linear MIP-mapped copy of `source`. `alpha`: the file's alpha channel in
 // all three bands (coverage data: no colour conversion), 1 where the file has none.
+// `gamma` ≠ 1: the file's values v become v^gamma (a power law given instead of a colour space,
+// with colorspace `data`).
 LinearTexture linear_texture(const fs::path& source, const std::string& colorspace_param,
-                             bool alpha, const CreateContext& ctx) {
+                             bool alpha, double gamma, const CreateContext& ctx) {
     const std::string& ocio_config = ctx.ocio_config;
     std::vector<std::string>* warnings = ctx.warnings;
     const StopToken never;
@@ -138,8 +149,12 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     // The key is the content: the source's bytes and everything the conversion depends on (a
     // changed file of the same name, size and time is a new entry; README "Texture cache").
     Sha256 hash;
+    // The power law only where it is applied (a key of the earlier format otherwise).
+    const bool power_law = gamma != 1.0 && !alpha;
+    char gamma_text[32] = "";
+    if (power_law) std::snprintf(gamma_text, sizeof gamma_text, "gamma %.17g|", gamma);
     hash.update(std::string("glint image texture 3|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
-                colours.rendering_space() + "|" + ocio_config + "|");
+                gamma_text + colours.rendering_space() + "|" + ocio_config + "|");
     hash_file(hash, ocio_config, stop);
     hash.update("|", 1);
     // --texture-cache-size 0: no cache, asked for, so no warning either.
@@ -188,10 +203,19 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         rgb = OIIO::ImageBufAlgo::channels(input, 3, order);
     }
     try {
+        OCIO::ConstCPUProcessorRcPtr processor;
         if (!data) {
-            auto processor =
-                ocio->getProcessor(colorspace.c_str(), colours.rendering_space().c_str())
-                    ->getDefaultCPUProcessor();
+            processor = ocio->getProcessor(colorspace.c_str(), colours.rendering_space().c_str())
+                            ->getDefaultCPUProcessor();
+        } else if (power_law) {
+            // OCIO's exponent (out = in^gamma per channel, alpha untouched; negatives clamped,
+            // as no integer file holds any).
+            auto exponent = OCIO::ExponentTransform::Create();
+            const double value[4] = {gamma, gamma, gamma, 1.0};
+            exponent->setValue(value);
+            processor = ocio->getProcessor(exponent)->getDefaultCPUProcessor();
+        }
+        if (processor) {
             // In bands of rows, so a stop is seen within one band (OCIO has no cancel).
             const OIIO::ImageSpec& spec = rgb.spec();
             constexpr int k_band = 256;
@@ -282,18 +306,74 @@ struct UvTransform {
     }
 };
 
+// Where the texture's (u, v) come from: the shape's parameterisation, or the pattern-space point
+// projected as POV-Ray's image_map does (map_type 0, 1, 2, 5).
+enum class Projection { uv, planar, spherical, cylindrical, torus };
+
+// POV-Ray's image coordinates of the pattern-space point q: u across the image from its left
+// edge, v up from its bottom edge, each repeating with period 1 (reference manual §3.4.7.7.2
+// "The map_type Option"). Measured with POV-Ray 3.7 pigment functions on an 8 x 4 image, nearest
+// and bilinear (docs/povray-compat.md "Image maps"): the angle round the y axis runs from +x
+// towards +z; the sphere's v is linear in the latitude; the torus's in the angle round its tube
+// of major radius 1, from the inner rim (v = 0) over the outer one (v = 0.5).
+std::pair<double, double> project(Projection projection, const Vec3d& q) {
+    constexpr double k_two_pi = 6.283185307179586;
+    constexpr double k_pi = 3.141592653589793;
+    // The angle round y as a fraction of a turn in [0, 1): the image's left edge on +x.
+    const auto around_y = [&] {
+        const double u = std::atan2(q.z, q.x) / k_two_pi;
+        return u < 0.0 ? u + 1.0 : u;
+    };
+    switch (projection) {
+    case Projection::planar:
+        return {q.x, q.y};
+    case Projection::spherical: {
+        const double length = q.length();
+        if (length == 0.0) return {0.0, 0.5};
+        const double latitude = std::asin(std::clamp(q.y / length, -1.0, 1.0));
+        return {around_y(), 0.5 + latitude / k_pi};
+    }
+    case Projection::cylindrical:
+        return {around_y(), q.y};
+    case Projection::torus: {
+        const double rho = std::hypot(q.x, q.z);
+        return {around_y(), (std::atan2(q.y, rho - 1.0) + k_pi) / k_two_pi};
+    }
+    case Projection::uv:
+        break;
+    }
+    return {0.0, 0.0};
+}
+
+// What the texture gives: the colour, the alpha channel in every band, or POV-Ray's filter and
+// transmit as (filter, transmit, 0).
+enum class Channels { rgb, alpha, filter_transmit };
+
+struct ImageOptions {
+    Projection projection = Projection::uv;
+    bool once = false;
+    Channels channels = Channels::rgb;
+    double filter_all = 0.0, transmit_all = 0.0;
+    Mat4d transform; // pattern space to world, for the projections
+};
+
 class ImageTexture final : public Texture {
   public:
     ImageTexture(const LinearTexture& file, const UvTransform& uv, const Color& tint,
                  OIIO::TextureOpt::Wrap wrap_u, OIIO::TextureOpt::Wrap wrap_v,
-                 OIIO::TextureOpt::InterpMode interp, OIIO::TextureOpt::MipMode mip)
+                 OIIO::TextureOpt::InterpMode interp, OIIO::TextureOpt::MipMode mip,
+                 const ImageOptions& image)
         : m_system(OIIO::TextureSystem::create(true)), m_file(file.file),
           m_private_folder(file.private_folder), m_uv(uv), m_tint(tint),
-          m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP) {
-        m_options.swrap = wrap_u; // OIIO's s is u, t is v
-        m_options.twrap = wrap_v;
+          m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP && image.projection == Projection::uv),
+          m_image(image), m_space(image.transform) {
+        // Under `once` both axes clamp: POV-Ray's bilinear lookup next to an edge of a `once`
+        // map, also the seam of a sphere or cylinder, does not blend in the opposite edge
+        // (measured), as a repeating one does.
+        m_options.swrap = image.once ? OIIO::TextureOpt::WrapClamp : wrap_u; // OIIO's s is u
+        m_options.twrap = image.once ? OIIO::TextureOpt::WrapClamp : wrap_v; // and t is v
         m_options.interpmode = interp;
-        m_options.mipmode = mip;
+        m_options.mipmode = m_filtered ? mip : OIIO::TextureOpt::MipModeNoMIP;
     }
     // OpenImageIO's shared TextureSystem: one tile cache for every image texture of the process
     // (a private one per texture would not share memory, and destroying a private one trips a
@@ -313,30 +393,57 @@ class ImageTexture final : public Texture {
     Color eval(const TextureContext& c) const override {
         float rgb[3] = {0.0f, 0.0f, 0.0f};
         OIIO::TextureOpt options = m_options; // per call: lookups run on every render thread
-        const auto [s, t] = m_uv.apply(c.u, c.v);
+        float s = 0.0f, t = 0.0f;
         // The pixel footprint in (s, t): the uv derivatives through the linear part of the uv
         // transform. Zero derivatives (no differentials here) make OIIO read the finest level.
         float dsdx = 0.0f, dtdx = 0.0f, dsdy = 0.0f, dtdy = 0.0f;
-        if (m_filtered) {
-            const auto [sx, tx] = m_uv.apply_linear(c.dudx, c.dvdx);
-            const auto [sy, ty] = m_uv.apply_linear(c.dudy, c.dvdy);
-            dsdx = sx;
-            dtdx = tx;
-            dsdy = sy;
-            dtdy = ty;
+        if (m_image.projection == Projection::uv) {
+            std::tie(s, t) = m_uv.apply(c.u, c.v);
+            if (m_image.once && (s < 0.0f || s > 1.0f || t < 0.0f || t > 1.0f)) return outside();
+            if (m_filtered) {
+                const auto [sx, tx] = m_uv.apply_linear(c.dudx, c.dvdx);
+                const auto [sy, ty] = m_uv.apply_linear(c.dudy, c.dvdy);
+                dsdx = sx;
+                dtdx = tx;
+                dsdy = sy;
+                dtdy = ty;
+            }
+        } else {
+            // POV-Ray samples the image at the point only (its anti-aliasing is supersampling).
+            const auto [u, v] = project(m_image.projection, m_space(c.position));
+            // Outside the unit square (§3.4.7.7.1): for the sphere and the torus never, for the
+            // cylinder above or below its one band.
+            if (m_image.once && (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0)) return outside();
+            s = static_cast<float>(u);
+            t = static_cast<float>(1.0 - v); // OIIO's t runs down the image, POV-Ray's v up
         }
         m_system->texture(m_file, options, s, t, dsdx, dtdx, dsdy, dtdy, 3, rgb);
+        if (m_image.channels == Channels::filter_transmit)
+            // Measured: filter all F gives filter F; transmit is transmit all T plus 1 - alpha
+            // (straight alpha, 1 without a channel), over 1 where both are given.
+            return Color(static_cast<float>(m_image.filter_all),
+                         static_cast<float>(m_image.transmit_all + (1.0 - rgb[0])), 0.0f);
         return Color(rgb[0], rgb[1], rgb[2]) * m_tint;
     }
+    bool uses_uv() const override { return m_image.projection == Projection::uv; }
     bool uses_differentials() const override { return m_filtered; }
 
   private:
+    // Outside a `once` image: POV-Ray's fully transparent white (filter 0, transmit 1).
+    Color outside() const {
+        return m_image.channels == Channels::filter_transmit ? Color(0.0f, 1.0f, 0.0f)
+               : m_image.channels == Channels::alpha         ? Color(0.0f)
+                                                             : Color(1.0f);
+    }
+
     OIIO::TextureSystem* m_system;
     OIIO::ustring m_file;
     fs::path m_private_folder; // empty when the file is a cache entry
     UvTransform m_uv;
     Color m_tint;
     bool m_filtered; // MIP-mapped lookups over the pixel footprint (`mipmap`)
+    ImageOptions m_image;
+    PatternSpace m_space;
     OIIO::TextureOpt m_options;
 };
 
@@ -426,10 +533,65 @@ const std::vector<ParamSpec> k_params = {
      std::string("rgb"),
      0,
      0,
-     "rgb, or alpha: the alpha channel in every band (1 without one; not colour-converted)",
-     {"rgb", "alpha"},
+     "rgb; alpha: the alpha channel in every band (1 without one; not colour-converted); "
+     "filter_transmit: POV-Ray's (filter, transmit, 0) of the image, filter_all and "
+     "transmit_all + 1 - alpha (a povray material's filter_transmit)",
+     {"rgb", "alpha", "filter_transmit"},
      false,
      false},
+    {"filter_all",
+     ParamType::number,
+     0.0,
+     -1e3,
+     1e3,
+     "with channels filter_transmit: the filter of every pixel (POV-Ray's filter all)",
+     {},
+     false,
+     false},
+    {"transmit_all",
+     ParamType::number,
+     0.0,
+     -1e3,
+     1e3,
+     "with channels filter_transmit: the transmit of every pixel, added to 1 - alpha (POV-Ray's "
+     "transmit all)",
+     {},
+     false,
+     false},
+    {"projection",
+     ParamType::string,
+     std::string("uv"),
+     0,
+     0,
+     "where (u, v) come from: uv (the shape's), or the point in the texture's own space as "
+     "POV-Ray's image_map map_type 0, 1, 2, 5: planar (x, y), spherical (round y from +x towards "
+     "+z; latitude), cylindrical (round y; y), torus (round y; round the tube of major radius "
+     "1); these point-sample the finest level",
+     {"uv", "planar", "spherical", "cylindrical", "torus"},
+     false,
+     false},
+    {"once",
+     ParamType::boolean,
+     false,
+     0,
+     0,
+     "one copy of the image (POV-Ray's once): outside the unit square (planar, uv) or height "
+     "(cylindrical) white with transmit 1 (channels filter_transmit: (0, 1, 0); alpha: 0); "
+     "lookups clamp at every edge, also the seam of the angular projections",
+     {},
+     false,
+     false},
+    {"gamma",
+     ParamType::number,
+     1.0,
+     0.01,
+     100.0,
+     "power-law decoding: values v of the file become v^gamma (POV-Ray's image_map gamma); "
+     "instead of a colour space, so only with colorspace data; 1: none",
+     {},
+     false,
+     false},
+    texture_transform_param(),
     {"filter",
      ParamType::string,
      std::string("bilinear"),
@@ -480,16 +642,40 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     uv.sin_r = static_cast<float>(std::sin(radians));
     uv.offset_u = static_cast<float>(p.number("offset_u"));
     uv.offset_v = static_cast<float>(p.number("offset_v"));
+    ImageOptions image;
+    const std::string& projection = p.string("projection");
+    image.projection = projection == "planar"        ? Projection::planar
+                       : projection == "spherical"   ? Projection::spherical
+                       : projection == "cylindrical" ? Projection::cylindrical
+                       : projection == "torus"       ? Projection::torus
+                                                     : Projection::uv;
+    image.once = p.boolean("once");
+    const std::string& channels = p.string("channels");
+    image.channels = channels == "alpha"             ? Channels::alpha
+                     : channels == "filter_transmit" ? Channels::filter_transmit
+                                                     : Channels::rgb;
+    image.filter_all = p.number("filter_all");
+    image.transmit_all = p.number("transmit_all");
+    image.transform = p.transform("transform");
+    const double gamma = p.number("gamma");
+    if (gamma != 1.0 && p.string("colorspace") != "data") {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", gamma);
+        throw Error(ErrorKind::scene, "image texture \"" + path.string() + "\": gamma " + text +
+                                          " needs colorspace data (the power law replaces the "
+                                          "colour-space conversion)");
+    }
     return std::make_unique<ImageTexture>(
-        linear_texture(path, p.string("colorspace"), p.string("channels") == "alpha", ctx), uv,
-        p.color("tint"), wrap_mode(p.string("wrap_u") == "wrap" ? w : p.string("wrap_u")),
+        linear_texture(path, p.string("colorspace"), image.channels != Channels::rgb, gamma, ctx),
+        uv, p.color("tint"), wrap_mode(p.string("wrap_u") == "wrap" ? w : p.string("wrap_u")),
         wrap_mode(p.string("wrap_v") == "wrap" ? w : p.string("wrap_v")),
         f == "closest"   ? OIIO::TextureOpt::InterpClosest
         : f == "bicubic" ? OIIO::TextureOpt::InterpBicubic
                          : OIIO::TextureOpt::InterpBilinear,
         mip == "anisotropic" ? OIIO::TextureOpt::MipModeAniso
         : mip == "trilinear" ? OIIO::TextureOpt::MipModeTrilinear
-                             : OIIO::TextureOpt::MipModeNoMIP);
+                             : OIIO::TextureOpt::MipModeNoMIP,
+        image);
 }
 
 PluginDescriptor descriptor() {

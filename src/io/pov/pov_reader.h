@@ -198,6 +198,9 @@ class Reader {
     // (default 1, reference manual §3.4.7.4.1).
     std::vector<MapEntry> map_block(const Token& keyword, bool pigments, bool weights = false);
     void skip_past(const char* close, const Token& from); // past the `close` of this level
+    // image_map { … } (after the keyword) into `p`; false when a part glint lacks was reported
+    // and the block skipped.
+    bool image_map_block(const Token& keyword, Pigment& p);
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
     Texture texture_block(const Texture& base);

@@ -20,7 +20,6 @@ const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "dents",
                                                       "facets",
                                                       "function",
-                                                      "image_map",
                                                       "image_pattern",
                                                       "julia",
                                                       "magnet",
@@ -270,7 +269,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             }
             if (w == "slope_map" || w == "normal_map" || w == "checker" || w == "hexagon" ||
                 w == "brick" || w == "bump_map" || w == "color_map" || w == "colour_map" ||
-                w == "pigment_map" || k_unsupported_patterns.count(w)) {
+                w == "pigment_map" || w == "image_map" || k_unsupported_patterns.count(w)) {
                 const Token t = next();
                 unsupported(t, w == "slope_map" || w == "normal_map" || w == "bump_map"
                                    ? "normal " + w
@@ -446,13 +445,21 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             }
             continue;
         }
+        if (w == "image_map") {
+            const Token t = next();
+            if (!image_map_block(t, p)) {
+                skip_past(close, t);
+                return;
+            }
+            continue;
+        }
         if (k_unsupported_patterns.count(w) || w == "quick_color" || w == "quick_colour") {
             const Token t = next();
             if (w == "quick_color" || w == "quick_colour") {
                 (void)color();
                 continue;
             }
-            unsupported(t, w == "image_map" ? "image_map" : "pigment pattern " + w);
+            unsupported(t, "pigment pattern " + w);
             // The rest of the pigment means nothing without its pattern: skip to its end.
             skip_past(close, t);
             return;

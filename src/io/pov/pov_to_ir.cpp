@@ -100,6 +100,7 @@ class IrBuilder {
     ir::NodePtr sky();
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     static Pigment filter_transmit_pigment(const Pigment& p);
+    void image_map(ir::Node& t, const ImageMap& im, const SourceLoc& loc);
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
@@ -255,11 +256,52 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         }
         break;
     }
+    case Pigment::Kind::image:
+        image_map(*t, p.image, loc);
+        break;
     case Pigment::Kind::color:
         break;
     }
     if (m != Mat4d()) put(*t, "transform", transform(m, loc));
     return t;
+}
+
+// An image_map as the image texture with POV-Ray's projection (plugins/texture/image.cpp), its
+// file decoded by POV-Ray 3.7's rules for image_map input (tutorial §2.3.4.6 "Gamma in Input
+// Images"): `gamma G` as the power law, `gamma srgb` as sRGB; otherwise OpenEXR and Radiance HDR
+// are linear, PPM and PGM taken as they are, every other format sRGB-encoded (a PNG's gAMA or
+// sRGB chunk is not read: docs/povray-compat.md "Image maps").
+void IrBuilder::image_map(ir::Node& t, const ImageMap& im, const SourceLoc& loc) {
+    if (m_scene.version < 3.7) unsupported("image_map under #version 3.6 gamma rules", loc);
+    put(t, "type", word("image", loc));
+    put(t, "file", text(im.file, loc));
+    put(t, "projection",
+        word(im.map_type == 1   ? "spherical"
+             : im.map_type == 2 ? "cylindrical"
+             : im.map_type == 5 ? "torus"
+                                : "planar",
+             loc));
+    if (im.once) put(t, "once", word("true", loc));
+    // POV-Ray samples the image at the point: no footprint filtering.
+    put(t, "filter", word(im.interpolate == 2 ? "bilinear" : "closest", loc));
+    put(t, "mipmap", word("none", loc));
+    if (im.gamma_srgb) {
+        put(t, "colorspace", word("srgb_encoded", loc));
+    } else if (im.gamma) {
+        put(t, "colorspace", word("data", loc));
+        put(t, "gamma", num(*im.gamma, loc));
+    } else if (im.format == "exr" || im.format == "hdr") {
+        put(t, "colorspace", word("auto", loc));
+    } else if (im.format == "ppm" || im.format == "pgm") {
+        put(t, "colorspace", word("data", loc));
+    } else {
+        put(t, "colorspace", word("srgb_encoded", loc));
+    }
+    if (im.filter_transmit) {
+        put(t, "channels", word("filter_transmit", loc));
+        put(t, "filter_all", num(im.filter_all, loc));
+        put(t, "transmit_all", num(im.transmit_all, loc));
+    }
 }
 
 // The sky_sphere's pigments as the sky texture: one opaque pigment as it is, otherwise the
@@ -334,6 +376,15 @@ void for_each_colour(const Pigment& q, const std::function<void(const Vector&)>&
     case Pigment::Kind::pattern:
         for (const MapEntry& e : q.map) slot(e.color, e.pigment);
         break;
+    case Pigment::Kind::image: {
+        // Its filter and transmit vary with the file's alpha channel and `once`, which only the
+        // texture sees: two different ones, so that the image's filter_transmit copy is used.
+        Vector c{{1.0, 1.0, 1.0, q.image.filter_all, q.image.transmit_all}, 5, true};
+        take(c);
+        c.c[4] += 1.0;
+        take(c);
+        break;
+    }
     }
 }
 
@@ -402,6 +453,7 @@ Pigment IrBuilder::filter_transmit_pigment(const Pigment& p) {
         return v;
     };
     Pigment q = p;
+    q.image.filter_transmit = p.kind == Pigment::Kind::image;
     q.color = ft(p.color);
     q.color1 = ft(p.color1);
     q.color2 = ft(p.color2);

@@ -43,10 +43,26 @@ struct MapEntry {
     std::shared_ptr<const Pigment> pigment; // pigment_map entries
 };
 
+// An image_map (reference §3.4.7.6, §3.4.7.7): the file and its bitmap modifiers.
+struct ImageMap {
+    std::string file;   // as found on the search path (as written when it was not found)
+    std::string format; // the BITMAP_TYPE keyword (png, jpeg, ...), or the file's extension
+    int map_type = 0;   // 0 planar, 1 spherical, 2 cylindrical, 5 torus
+    bool once = false;
+    int interpolate = 0; // 0 none, 2 bilinear, 3 bicubic
+    double filter_all = 0.0, transmit_all = 0.0;
+    std::optional<double> gamma; // `gamma G`
+    bool gamma_srgb = false;     // `gamma srgb`
+    // Set by the filter_transmit copy of a pigment (pov_to_ir.cpp): the image's (f, t, 0).
+    bool filter_transmit = false;
+};
+
 struct Pigment {
     // pattern: a colour-mapped pattern named by `pattern` (gradient, bozo, wood, ...);
-    // checker, hexagon and brick: the colour-list patterns (color1..3 or slot pigments).
-    enum class Kind { color, checker, pattern, hexagon, brick } kind = Kind::color;
+    // checker, hexagon and brick: the colour-list patterns (color1..3 or slot pigments); image:
+    // an image_map.
+    enum class Kind { color, checker, pattern, hexagon, brick, image } kind = Kind::color;
+    ImageMap image;
     Vector color{{0.0, 0.0, 0.0, 0.0, 0.0}, 5, true};  // POV-Ray's default pigment is black
     Vector color1{{0.0, 0.0, 1.0, 0.0, 0.0}, 5, true}; // checker defaults: blue and green
     Vector color2{{0.0, 1.0, 0.0, 0.0, 0.0}, 5, true};
