@@ -120,7 +120,12 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     const StopToken never;
     const StopToken& stop = ctx.stop ? *ctx.stop : never;
     stop.check();
-    OIIO::ImageBuf input(source.string());
+    // The colour as stored, not multiplied by alpha: PNG's alpha is straight (PNG specification
+    // §6.2), as glTF's base colour is, and POV-Ray 3.7 takes PNG colour without it (measured on an
+    // RGBA PNG). OpenImageIO would otherwise premultiply, and in the encoded values at that.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    OIIO::ImageBuf input(source.string(), 0, 0, nullptr, &config);
     if (!input.init_spec(source.string(), 0, 0))
         throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
                                                             "\": cannot be read (" +
@@ -153,7 +158,7 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
     const bool power_law = gamma != 1.0 && !alpha;
     char gamma_text[32] = "";
     if (power_law) std::snprintf(gamma_text, sizeof gamma_text, "gamma %.17g|", gamma);
-    hash.update(std::string("glint image texture 3|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
+    hash.update(std::string("glint image texture 4|") + colorspace + (alpha ? "|alpha|" : "|rgb|") +
                 gamma_text + colours.rendering_space() + "|" + ocio_config + "|");
     hash_file(hash, ocio_config, stop);
     hash.update("|", 1);
