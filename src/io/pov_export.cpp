@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -96,6 +98,7 @@ class Exporter {
     // place in `ftv` (red f, green t). A `ftv` of another pattern sets m_ft_unmatched.
     std::string pigment_body(const ParamValue& v, const std::string& ft, const ParamValue* ftv,
                              const Mat4d& parent, const std::string& what);
+    std::string image_map(const TextureDesc& td, const ParamValues* fq, const std::string& ft);
     // The pigment of a povray material, layer or sky layer with its filter and transmit.
     std::string pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
                                     const std::string& owner);
@@ -131,6 +134,15 @@ std::string filter_transmit_of(const Color& c) {
 // textures are compared as they are written.
 bool same_pattern(const TextureDesc& p, const TextureDesc& f) {
     if (p.type != f.type) return false;
+    if (p.type == "image") {
+        // An image's filter_transmit copy (POV-Ray's filter all / transmit all and the alpha
+        // channel): the same file, projection and placement.
+        const ParamValues &a = p.params, &b = f.params;
+        return b.string("channels") == "filter_transmit" && a.string("file") == b.string("file") &&
+               a.string("projection") == b.string("projection") &&
+               a.boolean("once") == b.boolean("once") &&
+               a.transform("transform") == b.transform("transform");
+    }
     for (const auto& [name, pv] : p.params.values()) {
         const auto it = f.params.values().find(name);
         if (it == f.params.values().end() || pv.index() != it->second.index()) return false;
@@ -155,6 +167,63 @@ bool same_pattern(const TextureDesc& p, const TextureDesc& f) {
         if (!same) return false;
     }
     return true;
+}
+
+// An image texture with a POV-Ray projection as POV-Ray's image_map (reference §3.4.7.6–7), its
+// filter and transmit from its filter_transmit copy `fq` or, when uniform, from `ft`.
+std::string Exporter::image_map(const TextureDesc& td, const ParamValues* fq,
+                                const std::string& ft) {
+    const ParamValues& q = td.params;
+    const std::string& file = q.string("file");
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    static const std::map<std::string, std::string> k_types = {
+        {".png", "png"}, {".jpg", "jpeg"}, {".jpeg", "jpeg"}, {".tif", "tiff"}, {".tiff", "tiff"},
+        {".exr", "exr"}, {".hdr", "hdr"},  {".tga", "tga"},   {".ppm", "ppm"},  {".pgm", "pgm"}};
+    const auto type = k_types.find(ext);
+    if (type == k_types.end()) {
+        warn(td.loc, "image texture",
+             "file \"" + file + "\" is no format POV-Ray's image_map names; exported as grey 0.5");
+        return "rgb 0.5" + ft;
+    }
+    // Relative to its scene's folder in glint; POV-Ray would look in the exported file's.
+    std::filesystem::path path(file);
+    if (path.is_relative() && !td.loc.file.empty())
+        path = std::filesystem::path(td.loc.file).parent_path() / path;
+    std::string out = "image_map { " + type->second + " " + pov_string(path.string());
+    const std::string& space = q.string("colorspace");
+    if (space == "data")
+        out += " gamma " + num(q.number("gamma"));
+    else if (space == "srgb_encoded")
+        out += " gamma srgb";
+    else if (space != "auto")
+        warn(td.loc, "image texture",
+             "colorspace \"" + space + "\" has no image_map gamma; POV-Ray's default is used");
+    const std::string& projection = q.string("projection");
+    out += " map_type " + std::string(projection == "spherical"     ? "1"
+                                      : projection == "cylindrical" ? "2"
+                                      : projection == "torus"       ? "5"
+                                                                    : "0");
+    if (q.boolean("once")) out += " once";
+    const std::string& filter = q.string("filter");
+    if (filter == "bilinear") out += " interpolate 2";
+    if (filter == "bicubic")
+        warn(td.loc, "image texture",
+             "the bicubic filter is exported as POV-Ray's interpolate 3, whose kernel is not "
+             "measured");
+    if (filter == "bicubic") out += " interpolate 3";
+    if (fq) {
+        out += " filter all " + num(fq->number("filter_all")) + " transmit all " +
+               num(fq->number("transmit_all"));
+    } else {
+        // " filter F transmit T" as image_map's "filter all F transmit all T".
+        std::string all = ft;
+        for (const char* word : {" filter ", " transmit "})
+            if (auto at = all.find(word); at != std::string::npos)
+                all.insert(at + std::strlen(word), "all ");
+        out += all;
+    }
+    return out + " }";
 }
 
 std::string Exporter::pigment(const ParamValues& p, const std::string& key,
@@ -255,6 +324,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
             out += " [" + num(map[i].value) + " " + entry(map, i, full) + "]";
         return out + " }" + place;
     }
+    if (td.type == "image" && q.string("projection") != "uv") return image_map(td, fq, ft) + place;
     static const std::set<std::string> patterns = {
         "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
         "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",
