@@ -617,6 +617,49 @@ TEST(PovRender, LathesMatchPovRayAndExportBack) {
     EXPECT_LT(back, 1e-4);
 }
 
+TEST(PovRender, ImageMapsMatchPovRayAndExportBack) {
+    // tests/data/pov/image_map.pov: POV-Ray's own test.png (found at run time in the system
+    // include folder) planar with once (the wall behind shows through outside), spherical and
+    // bilinear, cylindrical with once, torus; plasma3.png, whose palette has transparent entries
+    // (alpha as transmit), with transmit all; plasma2.png with gamma 2.2 and filter all.
+    // Measured at 160x120: no pixel over 1e-3, PSNR 80.9 dB; exported back, POV-Ray renders it
+    // exactly as the original (max abs 0).
+    const fs::path dir = scratch("image_map");
+    const std::string scene = (k_data / "image_map.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
+TEST(PovUnsupported, ImageMapPartsGlintLacksAreNamed) {
+    const auto first = [](const std::string& image_map) {
+        return errors_of("#version 3.7;\nplane { z, 0 pigment { image_map { " + image_map +
+                         " } } }\n")
+            .at(0);
+    };
+    EXPECT_EQ(first("png \"test.png\" interpolate 4"),
+              "t.pov:2:63: error: unsupported POV-Ray feature 'image_map interpolate 4' (1 use, "
+              "first here)");
+    EXPECT_EQ(first("png \"test.png\" map_type 3"),
+              "t.pov:2:60: error: unsupported POV-Ray feature 'image_map map_type 3' (1 use, "
+              "first here)");
+    EXPECT_EQ(first("png \"test.png\" filter 0, 0.5"),
+              "t.pov:2:51: error: unsupported POV-Ray feature 'image_map filter of a palette "
+              "index' (1 use, first here)");
+    EXPECT_EQ(first("gif \"test.gif\""),
+              "t.pov:2:24: error: unsupported POV-Ray feature 'image_map gif file' (1 use, first "
+              "here)");
+    EXPECT_EQ(first("function 10, 10 { x }"),
+              "t.pov:2:36: error: unsupported POV-Ray feature 'image_map function' (1 use, "
+              "first here)");
+    // POV-Ray 3.7 cannot parse a gamma after another modifier (§3.4.7.6.2: it follows the
+    // file name).
+    EXPECT_EQ(first("png \"test.png\" once gamma 2.2"),
+              "t.pov:2:56: error: image_map gamma must follow the file name");
+}
+
 TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
     EXPECT_EQ(errors_of("#version 3.7;\nlathe { bezier_spline 5, <1,0>,<1,1>,<1,2>,<1,3>,<1,4> }\n")
                   .at(0),

@@ -52,11 +52,11 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
         skip_past("}", keyword);
         return false;
     }
+    // gamma and premultiplied come right after the file name (§3.4.7.6.2, §3.4.7.6.4); POV-Ray
+    // 3.7 cannot parse them after another modifier.
     for (;;) {
-        const Token t = next();
-        if (t.is("}")) break;
-        if (t.kind == TokenKind::end) fail(keyword.loc, "image_map is not closed (expected '}')");
-        if (t.is_word("gamma")) {
+        if (peek().is_word("gamma")) {
+            next();
             if (peek().is_word("srgb")) {
                 next();
                 m.gamma_srgb = true;
@@ -65,6 +65,20 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
                 m.gamma = number();
                 if (!(*m.gamma > 0.0)) fail(g.loc, "image_map gamma must be positive (or srgb)");
             }
+        } else if (peek().is_word("premultiplied")) {
+            unsupported(next(), "image_map premultiplied");
+            skip_past("}", keyword);
+            return false;
+        } else {
+            break;
+        }
+    }
+    for (;;) {
+        const Token t = next();
+        if (t.is("}")) break;
+        if (t.kind == TokenKind::end) fail(keyword.loc, "image_map is not closed (expected '}')");
+        if (t.is_word("gamma") || t.is_word("premultiplied")) {
+            fail(t.loc, "image_map " + t.text + " must follow the file name");
         } else if (t.is_word("map_type")) {
             const Token n = peek();
             const double type = number();
@@ -93,7 +107,7 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
             }
             next();
             (t.is_word("filter") ? m.filter_all : m.transmit_all) = number();
-        } else if (t.is_word("premultiplied") || t.is_word("use_alpha")) {
+        } else if (t.is_word("use_alpha")) {
             unsupported(t, "image_map " + t.text);
             skip_past("}", keyword);
             return false;
