@@ -190,7 +190,10 @@ std::string Exporter::image_map(const TextureDesc& td, const ParamValues* fq,
     std::filesystem::path path(file);
     if (path.is_relative() && !td.loc.file.empty())
         path = std::filesystem::path(td.loc.file).parent_path() / path;
-    std::string out = "image_map { " + type->second + " " + pov_string(path.string());
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    std::string out =
+        "image_map { " + type->second + " " + pov_string((ec ? path : absolute).string());
     const std::string& space = q.string("colorspace");
     if (space == "data")
         out += " gamma " + num(q.number("gamma"));
