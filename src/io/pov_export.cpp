@@ -7,6 +7,7 @@
 
 #include "glint/geometry/subdivision.h"
 #include "glint/geometry/transform.h"
+#include "glint/io/pov_text_turn.h"
 #include "glint/scene/sphere_array.h"
 
 #include <algorithm>
@@ -714,12 +715,18 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         os << xfm << tex << " }\n";
         break;
     }
-    case ShapeKind::text:
+    case ShapeKind::text: {
+        // POV-Ray turns a text by 0.001° about x, y, z first (glint/io/pov_text_turn.h): undone
+        // in the reverse order, so that it draws the glyphs where glint has them.
+        const std::string d = num(k_pov_text_turn_degrees);
+        const std::string text_unturn =
+            " rotate -" + d + "*z rotate -" + d + "*y rotate -" + d + "*x";
         // The font by the path glint found, so POV-Ray reads the same file from any folder.
         os << indent << "text { ttf " << pov_string(s.text->font_path) << " "
            << pov_string(s.text->string) << " " << num(s.text->thickness) << ", "
-           << vec(s.text->offset) << xfm << tex << " }\n";
+           << vec(s.text->offset) << text_unturn << xfm << tex << " }\n";
         break;
+    }
     case ShapeKind::prism: {
         // Validation put the swap of y and z in front of the prism's transform (the outline is
         // held as a glyph extruded along its z); POV-Ray's prism is in xz, swept along y, so the

@@ -633,6 +633,26 @@ TEST(PovRender, ImageMapsMatchPovRayAndExportBack) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, TextIsTurnedAsPovRayTurnsIt) {
+    // tests/data/pov/text_turn.pov: the bottom edge of a row of underscores 9 em along, in a
+    // window 2e-4 em high. POV-Ray 3.7 turns a text by 0.001° about x, y, z
+    // (glint/io/pov_text_turn.h), which lifts the edge by 9·π/180000 em there: 0.2 of the
+    // window above it (rows 0-25 of 120) is glyph. Unturned, every row would be.
+    const fs::path dir = scratch("text_turn");
+    const std::string scene = (k_data / "text_turn.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    const double lifted = 9.0 * 3.14159265358979323846 / 180000.0; // em
+    // The window's top is 1e-4 em above the unturned edge: the turned edge is (2e-4 - lifted)
+    // below it, 25.75 of the 120 rows.
+    const double edge_row = (0.0002 - lifted) / 0.0002 * 120.0;
+    EXPECT_NEAR(a.pixel(80, static_cast<int>(edge_row) - 2)[0], 1.0f, 1e-6f);
+    EXPECT_NEAR(a.pixel(80, static_cast<int>(edge_row) + 2)[0], 0.1f, 1e-6f);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
 TEST(PovUnsupported, ImageMapPartsGlintLacksAreNamed) {
     const auto first = [](const std::string& image_map) {
         return errors_of("#version 3.7;\nplane { z, 0 pigment { image_map { " + image_map +

@@ -3,6 +3,7 @@
 // Every feature glint cannot express is recorded with unsupported() and its block skipped, so
 // that one read lists all of them.
 #include "glint/geometry/transform.h"
+#include "glint/io/pov_text_turn.h"
 #include "pov_reader.h"
 
 #include <algorithm>
@@ -765,6 +766,10 @@ void Reader::text_body(const Token& keyword, Object& o) {
     o.number = number();
     optional_comma();
     o.a = vec3();
+    // POV-Ray's own turn of every text (glint/io/pov_text_turn.h), before the modifiers.
+    o.transform = rotation(Vec3d(1, 0, 0), k_pov_text_turn_degrees) *
+                  rotation(Vec3d(0, 1, 0), k_pov_text_turn_degrees) *
+                  rotation(Vec3d(0, 0, 1), k_pov_text_turn_degrees);
     (void)keyword;
 }
 
