@@ -354,7 +354,23 @@ std::pair<double, double> project(Projection projection, const Vec3d& q) {
 // transmit as (filter, transmit, 0).
 enum class Channels { rgb, alpha, filter_transmit };
 
+// The lookups OpenImageIO has no filter for, done here from its nearest-pixel lookups: POV-Ray's
+// image_map `interpolate 3`, Keys' cubic convolution with a = -1/2 (Catmull-Rom; Keys, "Cubic
+// convolution interpolation for digital image processing", IEEE TASSP 29(6), 1981), and
+// `interpolate 4`, "normalized distance": the 2 x 2 pixels around the point weighted by 1/d²
+// (both measured: docs/povray-compat.md "Image maps").
+enum class Kernel { oiio, catmull_rom, inverse_distance };
+
+// Keys' cubic convolution weight at distance d (a = -1/2).
+double keys_weight(double d) {
+    d = std::abs(d);
+    if (d <= 1.0) return (1.5 * d - 2.5) * d * d + 1.0;
+    if (d < 2.0) return ((-0.5 * d + 2.5) * d - 4.0) * d + 2.0;
+    return 0.0;
+}
+
 struct ImageOptions {
+    Kernel kernel = Kernel::oiio;
     Projection projection = Projection::uv;
     bool once = false;
     Channels channels = Channels::rgb;
@@ -370,15 +386,24 @@ class ImageTexture final : public Texture {
                  const ImageOptions& image)
         : m_system(OIIO::TextureSystem::create(true)), m_file(file.file),
           m_private_folder(file.private_folder), m_uv(uv), m_tint(tint),
-          m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP && image.projection == Projection::uv),
+          m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP && image.projection == Projection::uv &&
+                     image.kernel == Kernel::oiio),
           m_image(image), m_space(image.transform) {
         // Under `once` both axes clamp: POV-Ray's bilinear lookup next to an edge of a `once`
         // map, also the seam of a sphere or cylinder, does not blend in the opposite edge
         // (measured), as a repeating one does.
         m_options.swrap = image.once ? OIIO::TextureOpt::WrapClamp : wrap_u; // OIIO's s is u
         m_options.twrap = image.once ? OIIO::TextureOpt::WrapClamp : wrap_v; // and t is v
-        m_options.interpmode = interp;
+        m_options.interpmode =
+            image.kernel == Kernel::oiio ? interp : OIIO::TextureOpt::InterpClosest;
         m_options.mipmode = m_filtered ? mip : OIIO::TextureOpt::MipModeNoMIP;
+        if (image.kernel != Kernel::oiio) {
+            int resolution[2] = {1, 1};
+            m_system->get_texture_info(m_file, 0, OIIO::ustring("resolution"),
+                                       OIIO::TypeDesc(OIIO::TypeDesc::INT, 2), resolution);
+            m_width = std::max(resolution[0], 1);
+            m_height = std::max(resolution[1], 1);
+        }
     }
     // OpenImageIO's shared TextureSystem: one tile cache for every image texture of the process
     // (a private one per texture would not share memory, and destroying a private one trips a
@@ -422,7 +447,10 @@ class ImageTexture final : public Texture {
             s = static_cast<float>(u);
             t = static_cast<float>(1.0 - v); // OIIO's t runs down the image, POV-Ray's v up
         }
-        m_system->texture(m_file, options, s, t, dsdx, dtdx, dsdy, dtdy, 3, rgb);
+        if (m_image.kernel == Kernel::oiio)
+            m_system->texture(m_file, options, s, t, dsdx, dtdx, dsdy, dtdy, 3, rgb);
+        else
+            sample_kernel(options, s, t, rgb);
         if (m_image.channels == Channels::filter_transmit)
             // Measured: filter all F gives filter F; transmit is transmit all T plus 1 - alpha
             // (straight alpha, 1 without a channel), over 1 where both are given.
@@ -434,6 +462,48 @@ class ImageTexture final : public Texture {
     bool uses_differentials() const override { return m_filtered; }
 
   private:
+    // The pixel in column i and row `up` counted from the bottom (POV-Ray's v runs up), through
+    // OpenImageIO's nearest lookup at its centre, which wraps or clamps as the options say.
+    void pixel(OIIO::TextureOpt& options, double i, double up, float out[3]) const {
+        const auto s = static_cast<float>((i + 0.5) / m_width);
+        const auto t = static_cast<float>(1.0 - (up + 0.5) / m_height);
+        m_system->texture(m_file, options, s, t, 0.0f, 0.0f, 0.0f, 0.0f, 3, out);
+    }
+    void sample_kernel(OIIO::TextureOpt& options, float s, float t, float rgb[3]) const {
+        // Pixel centres at whole numbers, rows counted from the bottom: POV-Ray's 2 x 2 block of
+        // `interpolate 4` on a row's centre takes the row above as the second (measured).
+        const double x = static_cast<double>(s) * m_width - 0.5;
+        const double y = (1.0 - static_cast<double>(t)) * m_height - 0.5;
+        const double i0 = std::floor(x), j0 = std::floor(y);
+        double sum[3] = {0.0, 0.0, 0.0}, total = 0.0;
+        float p[3];
+        if (m_image.kernel == Kernel::catmull_rom) {
+            for (int b = -1; b <= 2; ++b) {
+                const double wy = keys_weight(y - (j0 + b));
+                for (int a = -1; a <= 2; ++a) {
+                    const double w = keys_weight(x - (i0 + a)) * wy;
+                    pixel(options, i0 + a, j0 + b, p);
+                    for (int c = 0; c < 3; ++c) sum[c] += w * p[c];
+                }
+            }
+            total = 1.0; // the weights of a row sum to 1
+        } else {
+            for (int b = 0; b <= 1; ++b)
+                for (int a = 0; a <= 1; ++a) {
+                    const double dx = x - (i0 + a), dy = y - (j0 + b);
+                    const double d2 = dx * dx + dy * dy;
+                    pixel(options, i0 + a, j0 + b, p);
+                    if (d2 == 0.0) { // on a pixel centre: that pixel
+                        std::copy(p, p + 3, rgb);
+                        return;
+                    }
+                    for (int c = 0; c < 3; ++c) sum[c] += p[c] / d2;
+                    total += 1.0 / d2;
+                }
+        }
+        for (int c = 0; c < 3; ++c) rgb[c] = static_cast<float>(sum[c] / total);
+    }
+
     // Outside a `once` image: POV-Ray's fully transparent white (filter 0, transmit 1).
     Color outside() const {
         return m_image.channels == Channels::filter_transmit ? Color(0.0f, 1.0f, 0.0f)
@@ -448,6 +518,7 @@ class ImageTexture final : public Texture {
     Color m_tint;
     bool m_filtered; // MIP-mapped lookups over the pixel footprint (`mipmap`)
     ImageOptions m_image;
+    int m_width = 1, m_height = 1; // the image's pixels, for the kernels done here
     PatternSpace m_space;
     OIIO::TextureOpt m_options;
 };
@@ -602,8 +673,10 @@ const std::vector<ParamSpec> k_params = {
      std::string("bilinear"),
      0,
      0,
-     "closest, bilinear, bicubic",
-     {"closest", "bilinear", "bicubic"},
+     "closest, bilinear, bicubic (OpenImageIO's); catmull_rom (Keys' cubic convolution, "
+     "POV-Ray's interpolate 3), inverse_distance (the 2 x 2 pixels around the point by 1/d², "
+     "POV-Ray's interpolate 4): these two on the finest level only",
+     {"closest", "bilinear", "bicubic", "catmull_rom", "inverse_distance"},
      false,
      false},
     {"mipmap",
@@ -648,6 +721,9 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     uv.offset_u = static_cast<float>(p.number("offset_u"));
     uv.offset_v = static_cast<float>(p.number("offset_v"));
     ImageOptions image;
+    image.kernel = f == "catmull_rom"        ? Kernel::catmull_rom
+                   : f == "inverse_distance" ? Kernel::inverse_distance
+                                             : Kernel::oiio;
     const std::string& projection = p.string("projection");
     image.projection = projection == "planar"        ? Projection::planar
                        : projection == "spherical"   ? Projection::spherical

@@ -211,11 +211,14 @@ std::string Exporter::image_map(const TextureDesc& td, const ParamValues* fq,
     if (q.boolean("once")) out += " once";
     const std::string& filter = q.string("filter");
     if (filter == "bilinear") out += " interpolate 2";
-    if (filter == "bicubic")
+    if (filter == "catmull_rom") out += " interpolate 3";
+    if (filter == "inverse_distance") out += " interpolate 4";
+    if (filter == "bicubic") {
+        // OpenImageIO's bicubic is not POV-Ray's (Keys' cubic convolution: catmull_rom).
         warn(td.loc, "image texture",
-             "the bicubic filter is exported as POV-Ray's interpolate 3, whose kernel is not "
-             "measured");
-    if (filter == "bicubic") out += " interpolate 3";
+             "the bicubic filter has no image_map form; exported as interpolate 3 (catmull_rom)");
+        out += " interpolate 3";
+    }
     if (fq) {
         out += " filter all " + num(fq->number("filter_all")) + " transmit all " +
                num(fq->number("transmit_all"));

@@ -108,6 +108,25 @@ TEST_F(ImageProjection, PlanarNearestAndBilinearAreTheMeasuredPixels) {
     expect_rg(*bilinear, 0.03, 0, 0, 74.24, 128);
 }
 
+TEST_F(ImageProjection, CubicAndNormalizedDistanceAreTheMeasuredKernels) {
+    // POV-Ray's interpolate 3 is Keys' cubic convolution (a = -1/2), its interpolate 4 the 2 x 2
+    // pixels around the point weighted by 1/d² (values printed by POV-Ray 3.7).
+    const std::string common = "file: grid.png, colorspace: data, projection: planar, mipmap: none";
+    const TexturePtr cubic = texture(common + ", filter: catmull_rom");
+    expect_rg(*cubic, 0.078125, 0.375, 0, 7.75, 160); // the wrapped last column pulls it down
+    expect_rg(*cubic, 0.09375, 0.375, 0, 6, 160);
+    expect_rg(*cubic, 0.1, 0.3, 0, 6.784, 187.264);
+    expect_rg(*cubic, 0.15, 0.2, 0, 30.336, 223.61601);
+    expect_rg(*cubic, 0.17, 0.45, 0, 41.36243, 140.8);
+    const TexturePtr distance = texture(common + ", filter: inverse_distance");
+    expect_rg(*distance, 0.0625, 0.375, 0, 16, 160); // on a pixel centre: that pixel
+    expect_rg(*distance, 0.078125, 0.375, 0, 16.89624, 158.5153);
+    expect_rg(*distance, 0.125, 0.375, 0, 32, 149.33334); // the row above is the second row
+    expect_rg(*distance, 0.1, 0.3, 0, 24.76131, 177.52263);
+    expect_rg(*distance, 0.15, 0.2, 0, 39.23869, 206.47738);
+    expect_rg(*distance, 0.17, 0.45, 0, 43.0708, 146.4451);
+}
+
 TEST_F(ImageProjection, SphericalCylindricalAndTorusAreTheMeasuredOnes) {
     const std::string common = "file: grid.png, colorspace: data, filter: bilinear, mipmap: none, ";
     const TexturePtr sphere = texture(common + "projection: spherical");

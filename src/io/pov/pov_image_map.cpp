@@ -93,8 +93,8 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
         } else if (t.is_word("interpolate")) {
             const Token n = peek();
             m.interpolate = static_cast<int>(number());
-            if (m.interpolate != 0 && m.interpolate != 2) {
-                // Bicubic (3) and normalized distance (4): POV-Ray's kernels are not measured.
+            if (m.interpolate < 0 || m.interpolate == 1 || m.interpolate > 4) {
+                // 0 none, 2 bilinear, 3 bicubic, 4 normalized distance (§3.4.7.7.3).
                 unsupported(n, "image_map interpolate " + std::to_string(m.interpolate));
                 skip_past("}", keyword);
                 return false;

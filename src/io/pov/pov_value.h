@@ -49,7 +49,7 @@ struct ImageMap {
     std::string format; // the BITMAP_TYPE keyword (png, jpeg, ...), or the file's extension
     int map_type = 0;   // 0 planar, 1 spherical, 2 cylindrical, 5 torus
     bool once = false;
-    int interpolate = 0; // 0 none, 2 bilinear, 3 bicubic
+    int interpolate = 0; // 0 none, 2 bilinear, 3 bicubic, 4 normalized distance
     double filter_all = 0.0, transmit_all = 0.0;
     std::optional<double> gamma; // `gamma G`
     bool gamma_srgb = false;     // `gamma srgb`
