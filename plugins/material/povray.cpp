@@ -32,7 +32,18 @@ struct Finish {
     float reflection_metallic = 0.0f;
     float reflection_exponent = 1.0f;
     bool conserve_energy = false;
+    bool legacy_filter = false; // POV-Ray 3.6's opacity (opacity() below)
 };
+
+// The opacity α of the local terms (ambient, emission, diffuse; not the highlights): 1 − f − t
+// (POV-Ray 3.7), or under POV-Ray 3.6 rules 1 − t − f·max(r, g, b) of the pigment colour C.
+// Measured with POV-Ray 3.7 under #version 3.6 and 3.7: a filtering polygon in ambient light
+// over backgrounds of 4 colours, C and (f, t) varied (docs/povray-compat.md "Filter under
+// #version 3.6"); f·C·behind + t·behind is the same in both.
+[[gnu::always_inline]] inline float opacity(const Finish& pf, const Color& c) {
+    if (!pf.legacy_filter) return 1.0f - pf.filter - pf.transmit;
+    return 1.0f - pf.transmit - pf.filter * std::max({c[0], c[1], c[2]});
+}
 
 // POV-Ray's interior (§4.4): fade instead of Beer–Lambert. It attenuates shadow rays along the
 // way (only with fade_power > 0), and light refracted out at the far surface (fade()), never the
@@ -135,11 +146,11 @@ inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n, const Vec3d& raw) {
     return r - raw * (2.0 * below);
 }
 
-// Local terms with opacity α = 1 − f − t, Phong on the mirrored view ray and Blinn specular
+// Local terms with opacity α (opacity()), Phong on the mirrored view ray and Blinn specular
 // (neither scaled by N·L or α) (§3.1), for pigment colour c and shading normal nd.
 [[gnu::always_inline]] inline Color local_terms(const Finish& pf, const Color& c, const Vec3d& d,
                                                 const Vec3d& nd, LightQuery& lights) {
-    const float alpha = 1.0f - pf.filter - pf.transmit;
+    const float alpha = opacity(pf, c);
     const Vec3f n = to_float(nd);
     const LocalTerms& terms = lights.terms();
     Color result;
@@ -363,8 +374,8 @@ class PovrayMaterial final : public Material {
         std::optional<Finish> scratch;
         const Finish& pf =
             with_filter_transmit(m_finish, m_filter_transmit.get(), point.texture, scratch);
-        Color out =
-            m_pigment->eval(point.texture) * ((1.0f - pf.filter - pf.transmit) * pf.diffuse);
+        const Color c = m_pigment->eval(point.texture);
+        Color out = c * (opacity(pf, c) * pf.diffuse);
         for (const Layer& layer : m_layers) {
             std::optional<Finish> layer_scratch;
             const Finish& lf = layer_finish(layer, point.texture, layer_scratch);
@@ -406,6 +417,16 @@ class PovrayMaterial final : public Material {
 const std::vector<ParamSpec> k_params = [] {
     std::vector<ParamSpec> params = povray_surface_params(PovraySurfaceOf::material);
     const std::vector<ParamSpec> own = {
+        {"legacy_filter",
+         ParamType::boolean,
+         false,
+         0,
+         0,
+         "POV-Ray 3.6's filter (a scene of #version 3.6 or earlier): the local terms' opacity is "
+         "1 − t − f·max(r, g, b) of the pigment instead of 1 − f − t",
+         {},
+         false,
+         false},
         {"reflection_exponent",
          ParamType::number,
          1.0,
@@ -493,6 +514,8 @@ Finish finish_of(const ParamValues& p) {
     if (p.values().count("reflection_exponent"))
         f.reflection_exponent = static_cast<float>(p.number("reflection_exponent"));
     f.conserve_energy = p.boolean("conserve_energy");
+    // A layer has none: the importer reports layered textures under 3.6 filter rules.
+    if (p.values().count("legacy_filter")) f.legacy_filter = p.boolean("legacy_filter");
     return f;
 }
 

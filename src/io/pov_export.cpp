@@ -435,6 +435,11 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
     std::string pig, finish, interior;
     std::string layers; // texture blocks stacked on the first (a layered texture)
     if (m.type == "povray") {
+        // POV-Ray 3.6's opacity is chosen by the file's #version, not per texture.
+        if (m.params.boolean("legacy_filter"))
+            warn(m.loc, "material \"" + m.name + "\"",
+                 "legacy_filter (POV-Ray 3.6's filter) has no form in a #version 3.7 file; "
+                 "exported with 3.7's");
         // The pigment and finish of the material, or of one of its layers (the same names).
         const auto surface = [&](const ParamValues& q, const std::string& owner,
                                  std::string& layer_pig) {

@@ -653,14 +653,31 @@ TEST(PovRender, TextIsTurnedAsPovRayTurnsIt) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, FilterUnderVersion36RulesMatchesPovRay) {
+    // tests/data/pov/filter36.pov (#version 3.6): filtering spheres and a pane, lit and in
+    // ambient light. Measured at 160x120: RMSE 7.2e-5, no pixel over 1e-3; POV-Ray's render of
+    // the same scene under #version 3.7 differs from it in 15 % of the pixels.
+    const fs::path dir = scratch("filter36");
+    const auto [a, b] = render_both((k_data / "filter36.pov").string(), dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    // A layered texture under those rules was not measured.
+    EXPECT_EQ(errors_of("#version 3.6;\nsphere { 0, 1 texture { pigment { rgb 1 } } texture { "
+                        "pigment { rgbf <1, 0, 0, 0.5> } } }\n")
+                  .at(0),
+              "t.pov:2:1: error: unsupported POV-Ray feature 'filter under #version 3.6 rules "
+              "in a layered texture' (1 use, first here)");
+}
+
 TEST(PovUnsupported, ImageMapPartsGlintLacksAreNamed) {
     const auto first = [](const std::string& image_map) {
         return errors_of("#version 3.7;\nplane { z, 0 pigment { image_map { " + image_map +
                          " } } }\n")
             .at(0);
     };
-    EXPECT_EQ(first("png \"test.png\" interpolate 4"),
-              "t.pov:2:63: error: unsupported POV-Ray feature 'image_map interpolate 4' (1 use, "
+    EXPECT_EQ(first("png \"test.png\" interpolate 1"),
+              "t.pov:2:63: error: unsupported POV-Ray feature 'image_map interpolate 1' (1 use, "
               "first here)");
     EXPECT_EQ(first("png \"test.png\" map_type 3"),
               "t.pov:2:60: error: unsupported POV-Ray feature 'image_map map_type 3' (1 use, "

@@ -429,8 +429,14 @@ void IrBuilder::surface(ir::Node& m, const Texture& t, const SourceLoc& loc, boo
     // rendered with 3.7's rule before: 50 % of a plane's pixels off by up to 0.05).
     bool any_filter = false;
     for_each_colour(t.pigment, [&](const Vector& c) { any_filter |= c.c[3] != 0.0; });
-    if (any_filter && m_scene.version < 3.7)
-        unsupported("filter under #version 3.6 rules (another alpha)", loc);
+    // Under #version 3.6 rules the opacity is 1 − t − f·max(C) (the povray material's
+    // legacy_filter, measured); for layers it was not measured.
+    if (any_filter && m_scene.version < 3.7) {
+        if (with_exponent && t.layers.empty())
+            put(m, "legacy_filter", word("true", loc));
+        else
+            unsupported("filter under #version 3.6 rules in a layered texture", loc);
+    }
     put(m, "filter", num(ft.c[3], loc));
     put(m, "transmit", num(ft.c[4], loc));
     put(m, "ambient", rgb(f.ambient, loc));
