@@ -272,9 +272,18 @@ class WhittedIntegrator final : public Integrator {
         RayCounters& m_counters;
         const LocalTerms* m_local = &m_integrator.m_terms.local;
         std::uint32_t m_sampled = 0, m_shadowed = 0; // which cache entries are filled
-        std::array<LightSample, k_cached> m_samples;
-        LightSample m_uncached;
-        std::array<std::array<Color, k_cached>, 2> m_arriving;
+        // Left uninitialised (a union member is constructed only when written): an entry is
+        // read only after its bit above is set, and zeroing the 8 samples and 16 colours at
+        // every hit cost as much as a shadow query's set-up (issue 15).
+        union {
+            std::array<LightSample, k_cached> m_samples;
+        };
+        union {
+            LightSample m_uncached;
+        };
+        union {
+            std::array<std::array<Color, k_cached>, 2> m_arriving;
+        };
     };
 
     // `continued`: continuations (lobes that do not use up depth) so far along this chain of

@@ -213,20 +213,28 @@ Vec3d t1_of(const Vec3d& n) {
     return (axis - n * n.dot(axis)).normalized();
 }
 
+// The Embree form of a ray. Fields Embree does not read before it writes them (the hit's
+// normal, uv and primID; the ray's id) are left unset: zeroing the 80-byte record cost as much
+// as filling it, on every query (issue 15).
+void to_embree(const Ray& ray, const accel::InstanceReach& reach, RTCRay& r) {
+    r.org_x = ray.origin.x;
+    r.org_y = ray.origin.y;
+    r.org_z = ray.origin.z;
+    r.dir_x = ray.direction.x;
+    r.dir_y = ray.direction.y;
+    r.dir_z = ray.direction.z;
+    r.tnear = ray.tnear;
+    r.tfar = ray.tfar;
+    r.mask = accel::ray_mask(ray.surfaces, ray.ray_class) |
+             reach.bits(ray.origin.x, ray.origin.y, ray.origin.z);
+    r.id = 0;
+    r.flags = 0;
+    r.time = 0.0f;
+}
+
 RTCRayHit to_embree(const Ray& ray, const accel::InstanceReach& reach) {
-    RTCRayHit rh{};
-    rh.ray.org_x = ray.origin.x;
-    rh.ray.org_y = ray.origin.y;
-    rh.ray.org_z = ray.origin.z;
-    rh.ray.dir_x = ray.direction.x;
-    rh.ray.dir_y = ray.direction.y;
-    rh.ray.dir_z = ray.direction.z;
-    rh.ray.tnear = ray.tnear;
-    rh.ray.tfar = ray.tfar;
-    rh.ray.mask = accel::ray_mask(ray.surfaces, ray.ray_class) |
-                  reach.bits(ray.origin.x, ray.origin.y, ray.origin.z);
-    rh.ray.flags = 0;
-    rh.ray.time = 0.0f;
+    RTCRayHit rh;
+    to_embree(ray, reach, rh.ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -324,10 +332,16 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         // one by up to that offset as well: without it in the window, secondary rays ~1e4 from
         // the camera (offsets ~1e-3) kept the float distance and missed the chord's end by up
         // to 3e-3 (tests/extremes SelfIntersection).
-        const double offset =
-            (to_double(ray.origin) - ray.precise_origin).length() / ray.precise_direction.length();
-        if (std::isfinite(precise) && std::fabs(precise - t) <= 1e-3 * (1.0 + t) + 2.0 * offset)
-            t = precise;
+        // The offset is computed only when the window without it does not already hold
+        // (adding it can only widen the window: rounding is monotonic), which is nearly always.
+        if (std::isfinite(precise)) {
+            const double gap = std::fabs(precise - t);
+            const double window = 1e-3 * (1.0 + t);
+            if (gap <= window ||
+                gap <= window + 2.0 * ((to_double(ray.origin) - ray.precise_origin).length() /
+                                       ray.precise_direction.length()))
+                t = precise;
+        }
     }
 
     Vec3d p, n;
@@ -612,7 +626,8 @@ SceneQueries::Occlusion AccelScene::Impl::occlusion(const Ray& ray, RayCounters&
     if (counters.record)
         counters.recorded.push_back(
             {ray, probe ? RecordedQuery::Kind::probe : RecordedQuery::Kind::occluded});
-    RTCRay r = to_embree(ray, reach).ray;
+    RTCRay r;
+    to_embree(ray, reach, r);
     accel::IntersectContext ctx;
     init_context(ctx, ray);
     ctx.pass_transmissive = probe;

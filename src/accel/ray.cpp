@@ -1,5 +1,6 @@
 #include "glint/accel/ray.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -64,19 +65,21 @@ Ray leaving_ray(const Hit& hit, const Vec3d& direction) {
 }
 
 bool is_valid_ray(const Ray& ray) {
-    // Run for every query: one comparison per component, combined without branches. |x| < limit
-    // and |x| <= FLT_MAX are false for NaN and ±Inf, so they include the finiteness tests;
-    // tnear <= tfar is false when either is NaN.
-    constexpr float k_embree_limit = 1.844e18f;
-    constexpr float k_max = std::numeric_limits<float>::max();
+    // Run for every query, without branches. On the bit patterns with the sign cleared, the
+    // order of non-negative floats is the order of the integers, and NaN and ±Inf lie at and
+    // above 0x7f800000, so |x| < limit is one integer comparison that includes the finiteness
+    // test; a maximum over the three components needs one comparison in all. tnear <= tfar is
+    // false when either is NaN. The direction's non-zero test stays a float comparison, so a
+    // denormal direction under DAZ (render threads) counts as zero, as Embree sees it.
+    constexpr std::uint32_t k_embree_limit = std::bit_cast<std::uint32_t>(1.844e18f);
+    constexpr std::uint32_t k_inf = 0x7f800000u;
+    const auto magnitude = [](float v) { return std::bit_cast<std::uint32_t>(v) & 0x7fffffffu; };
     const Vec3f& o = ray.origin;
     const Vec3f& d = ray.direction;
-    const bool origin_ok = (std::fabs(o.x) < k_embree_limit) & (std::fabs(o.y) < k_embree_limit) &
-                           (std::fabs(o.z) < k_embree_limit);
-    const bool direction_ok = (std::fabs(d.x) <= k_max) & (std::fabs(d.y) <= k_max) &
-                              (std::fabs(d.z) <= k_max) &
-                              ((d.x != 0.0f) | (d.y != 0.0f) | (d.z != 0.0f));
-    return origin_ok & direction_ok & (ray.tnear >= 0.0f) & (ray.tnear <= ray.tfar);
+    const std::uint32_t o_max = std::max(magnitude(o.x), std::max(magnitude(o.y), magnitude(o.z)));
+    const std::uint32_t d_max = std::max(magnitude(d.x), std::max(magnitude(d.y), magnitude(d.z)));
+    const bool direction_ok = (d_max < k_inf) & ((d.x != 0.0f) | (d.y != 0.0f) | (d.z != 0.0f));
+    return (o_max < k_embree_limit) & direction_ok & (ray.tnear >= 0.0f) & (ray.tnear <= ray.tfar);
 }
 
 } // namespace glint

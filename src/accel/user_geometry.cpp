@@ -74,6 +74,47 @@ template <class Shape> void bounds_callback(const RTCBoundsFunctionArguments* ar
     *args->bounds_o = Shape::bounds(records[args->primID]);
 }
 
+// Ray i of the n in `rays` against one primitive. Inlined twice: for a single ray (n = 1, a
+// constant, so the packet's strided addressing folds away: most queries are single rays, and the
+// generic form cost about 70 instructions more per call, issue 15) and for packets.
+template <class Shape, bool occlusion, bool single>
+[[gnu::always_inline]] inline void
+hit_one(const typename Shape::Record& record, RTCIntersectContext* context, unsigned geom_id,
+        unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n, unsigned i, bool from_surface) {
+    Vec3d o, d;
+    if constexpr (single) {
+        o = ray_origin(rays, n, i);
+        d = ray_direction(rays, n, i);
+    } else {
+        callback_ray(context, rays, n, i, o, d);
+    }
+    float& tfar = RTCRayN_tfar(rays, n, i);
+    double tnear = RTCRayN_tnear(rays, n, i);
+    if (from_surface) {
+        // The origin is the float-rounded hit point, uncertain by a few ulps of its largest
+        // coordinate. A chord shorter than that cannot be told from a ray leaving the
+        // surface tangentially, so it is not a hit (numerics.md §7 case 8 at 1e4).
+        tnear = std::max(tnear, 8.0 * k_float_epsilon * max_abs_component(o) / d.length());
+    }
+    double t;
+    if constexpr (single)
+        t = Shape::intersect_float(record, to_float(o), to_float(d), static_cast<float>(tnear),
+                                   tfar, from_surface);
+    else
+        t = Shape::intersect(record, o, d, tnear,
+                             occlusion ? double(tfar) : search_limit(context, n, tfar),
+                             from_surface);
+    if (!std::isfinite(t)) return;
+    if constexpr (occlusion) {
+        if (passes_through(context, record.transmissive)) return;
+        tfar = -std::numeric_limits<float>::infinity();
+    } else {
+        if (!take_nearer(context, n, t, tfar)) return;
+        const Vec3d ng = Shape::normal_at(record, o, d, t);
+        write_hit(hits, n, i, ng, 0.0f, 0.0f, prim_id, geom_id, context);
+    }
+}
+
 template <class Shape, bool occlusion, bool single>
 void hit_callback(const int* valid, void* user, RTCIntersectContext* context, unsigned geom_id,
                   unsigned prim_id, RTCRayN* rays, RTCHitN* hits, unsigned n) {
@@ -81,41 +122,16 @@ void hit_callback(const int* valid, void* user, RTCIntersectContext* context, un
     const auto& record = records[prim_id];
     if (filtered_out(context, record.transmissive, record.visibility)) return;
     const bool from_surface = is_origin_primitive(context, geom_id, prim_id);
-    for (unsigned i = 0; i < n; ++i) {
-        if (!valid[i]) continue;
-        Vec3d o, d;
-        if constexpr (single) {
-            o = ray_origin(rays, n, i);
-            d = ray_direction(rays, n, i);
-        } else {
-            callback_ray(context, rays, n, i, o, d);
-        }
-        float& tfar = RTCRayN_tfar(rays, n, i);
-        double tnear = RTCRayN_tnear(rays, n, i);
-        if (from_surface) {
-            // The origin is the float-rounded hit point, uncertain by a few ulps of its largest
-            // coordinate. A chord shorter than that cannot be told from a ray leaving the
-            // surface tangentially, so it is not a hit (numerics.md §7 case 8 at 1e4).
-            tnear = std::max(tnear, 8.0 * k_float_epsilon * max_abs_component(o) / d.length());
-        }
-        double t;
-        if constexpr (single)
-            t = Shape::intersect_float(record, to_float(o), to_float(d), static_cast<float>(tnear),
-                                       tfar, from_surface);
-        else
-            t = Shape::intersect(record, o, d, tnear,
-                                 occlusion ? double(tfar) : search_limit(context, n, tfar),
-                                 from_surface);
-        if (!std::isfinite(t)) continue;
-        if constexpr (occlusion) {
-            if (passes_through(context, record.transmissive)) continue;
-            tfar = -std::numeric_limits<float>::infinity();
-        } else {
-            if (!take_nearer(context, n, t, tfar)) continue;
-            const Vec3d ng = Shape::normal_at(record, o, d, t);
-            write_hit(hits, n, i, ng, 0.0f, 0.0f, prim_id, geom_id, context);
-        }
+    if (n == 1) {
+        if (valid[0])
+            hit_one<Shape, occlusion, single>(record, context, geom_id, prim_id, rays, hits, 1u, 0u,
+                                              from_surface);
+        return;
     }
+    for (unsigned i = 0; i < n; ++i)
+        if (valid[i])
+            hit_one<Shape, occlusion, single>(record, context, geom_id, prim_id, rays, hits, n, i,
+                                              from_surface);
 }
 
 template <class Shape, bool single>

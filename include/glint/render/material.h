@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 namespace glint {
 
@@ -105,14 +106,29 @@ class Lobes {
     // Adds a lobe; returns its index (lobes beyond the capacity are ignored: returns -1).
     int add(const Lobe& lobe) {
         if (m_size == k_capacity) return -1;
-        m_items[m_size] = lobe;
+        std::construct_at(&m_items[m_size], lobe);
         return static_cast<int>(m_size++);
     }
     std::size_t size() const { return m_size; }
     const Lobe& operator[](std::size_t i) const { return m_items[i]; }
 
+    Lobes() {} // leaves m_items unconstructed: entries past m_size are never read
+    Lobes(const Lobes& o) : m_size(o.m_size) {
+        for (std::size_t i = 0; i < m_size; ++i) std::construct_at(&m_items[i], o.m_items[i]);
+    }
+    Lobes& operator=(const Lobes& o) {
+        for (std::size_t i = 0; i < o.m_size; ++i) std::construct_at(&m_items[i], o.m_items[i]);
+        m_size = o.m_size;
+        return *this;
+    }
+
   private:
-    std::array<Lobe, k_capacity> m_items;
+    // A union member, so that making the list (once per hit) does not construct its four
+    // entries (issue 15: the integrator's per-hit set-up); add() writes an entry before it is
+    // counted.
+    union {
+        std::array<Lobe, k_capacity> m_items;
+    };
     std::size_t m_size = 0;
 };
 
