@@ -73,7 +73,9 @@ double metallic_fresnel(double theta) {
 }
 
 // 1 + m·(1 − F_m(θ))·(C − 1): highlights and reflections tinted by the pigment.
-Color metallic_tint(float metallic, const Color& pigment, double cos_theta) {
+// Inlined: it is asked per light and hit, and with metallic 0 (the default) returns at once.
+[[gnu::always_inline]] inline Color metallic_tint(float metallic, const Color& pigment,
+                                                  double cos_theta) {
     if (metallic == 0.0f) return Color(1.0f);
     const double f = metallic_fresnel(std::acos(std::clamp(cos_theta, -1.0, 1.0)));
     Color out;

@@ -3,6 +3,7 @@
 #include "csg_geometry.h"
 #include "glint/core/error.h"
 #include "glint/geometry/analytic.h"
+#include "glint/geometry/analytic_kernels.h"
 #include "glint/geometry/solid_surface.h"
 #include "instance_reach.h"
 #include "intersect_context.h"
@@ -323,11 +324,11 @@ Hit AccelScene::Impl::make_hit(const Ray& ray, const RTCRayHit& rh) const {
         const bool self = ray.origin_primitive == hit.primitive;
         const double precise =
             rh.hit.geomID == k_sphere_geom
-                ? intersect_sphere(o, d, set->spheres[rh.hit.primID].center,
-                                   set->spheres[rh.hit.primID].radius, 0.0, INFINITY, self,
+                ? analytic::sphere(o, d, set->spheres[rh.hit.primID].center,
+                                   set->spheres[rh.hit.primID].radius, 0.0, double(INFINITY), self,
                                    set->spheres[rh.hit.primID].graze_tolerance)
-                : intersect_plane(o, d, set->planes[rh.hit.primID].point,
-                                  set->planes[rh.hit.primID].normal, 0.0, INFINITY, self);
+                : analytic::plane(o, d, set->planes[rh.hit.primID].point,
+                                  set->planes[rh.hit.primID].normal, 0.0, double(INFINITY), self);
         // The float ray starts at the offset origin, so its distance differs from the double
         // one by up to that offset as well: without it in the window, secondary rays ~1e4 from
         // the camera (offsets ~1e-3) kept the float distance and missed the chord's end by up

@@ -1,6 +1,7 @@
 #include "user_geometry.h"
 
 #include "glint/geometry/analytic.h"
+#include "glint/geometry/analytic_kernels.h"
 #include "intersect_context.h"
 
 #include <algorithm>
@@ -20,7 +21,7 @@ struct SphereShape {
     using Record = SphereRecord;
     static double intersect(const Record& s, const Vec3d& o, const Vec3d& d, double tnear,
                             double tfar, bool from_surface) {
-        return intersect_sphere(o, d, s.center, s.radius, tnear, tfar, from_surface,
+        return analytic::sphere(o, d, s.center, s.radius, tnear, tfar, from_surface,
                                 s.graze_tolerance);
     }
     static float intersect_float(const Record& s, const Vec3f& o, const Vec3f& d, float tnear,
@@ -48,7 +49,7 @@ struct PlaneShape {
     using Record = PlaneRecord;
     static double intersect(const Record& p, const Vec3d& o, const Vec3d& d, double tnear,
                             double tfar, bool from_surface) {
-        return intersect_plane(o, d, p.point, p.normal, tnear, tfar, from_surface);
+        return analytic::plane(o, d, p.point, p.normal, tnear, tfar, from_surface);
     }
     static float intersect_float(const Record& p, const Vec3f& o, const Vec3f& d, float tnear,
                                  float tfar, bool from_surface) {
