@@ -12,37 +12,39 @@ namespace {
 
 // pbrt-v4 NextFloatUp/NextFloatDown (util/float.h): the neighbouring float by stepping the bit
 // pattern, as std::nextafter does but without its library call (it ran for every secondary
-// and shadow ray). Infinities stay; -0 steps as +0.
-float next_float_up(float v) {
-    if (std::isinf(v) && v > 0.0f) return v;
-    if (v == -0.0f) v = 0.0f;
-    std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
-    bits = v >= 0.0f ? bits + 1 : bits - 1;
-    return std::bit_cast<float>(bits);
+// and shadow ray). Infinities stay; ±0 (and, under DAZ, a denormal, which compares equal to 0)
+// steps to the smallest denormal of the direction of the step. Written with one comparison per
+// case (issue 15): the same results as the earlier isinf/-0 form, NaN included (it steps the
+// bits down, as before).
+inline float next_float_up(float v) {
+    if (v == std::numeric_limits<float>::infinity()) return v;
+    if (v == 0.0f) return std::bit_cast<float>(std::uint32_t(1));
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    return std::bit_cast<float>(v > 0.0f ? bits + 1 : bits - 1);
 }
 
-float next_float_down(float v) {
-    if (std::isinf(v) && v < 0.0f) return v;
-    if (v == 0.0f) v = -0.0f;
-    std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
-    bits = v > 0.0f ? bits - 1 : bits + 1;
-    return std::bit_cast<float>(bits);
+inline float next_float_down(float v) {
+    if (v == -std::numeric_limits<float>::infinity()) return v;
+    if (v == 0.0f) return std::bit_cast<float>(std::uint32_t(0x80000001u));
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    return std::bit_cast<float>(v > 0.0f ? bits - 1 : bits + 1);
 }
 
 } // namespace
 
 Vec3f offset_ray_origin(const Hit& hit, const Vec3f& direction) {
     const Vec3f& n = hit.geometric_normal;
-    const float side = n.dot(direction) >= 0.0f ? 1.0f : -1.0f;
-    const float offset = side * hit.position_error;
-    Vec3f origin = hit.position + n * offset;
+    const float offset =
+        n.dot(direction) >= 0.0f ? hit.position_error : -hit.position_error; // ±1 · error
     // Round each moved component one more ulp away from the surface so the rounding of the
-    // addition above cannot bring the origin back inside the error box (pbrt-v4 ray.h).
+    // addition cannot bring the origin back inside the error box (pbrt-v4 ray.h).
+    Vec3f origin;
     for (int i = 0; i < 3; ++i) {
-        if (n[i] * offset > 0.0f)
-            origin[i] = next_float_up(origin[i]);
-        else if (n[i] * offset < 0.0f)
-            origin[i] = next_float_down(origin[i]);
+        const float step = n[i] * offset;
+        const float moved = hit.position[i] + step;
+        origin[i] = step > 0.0f   ? next_float_up(moved)
+                    : step < 0.0f ? next_float_down(moved)
+                                  : moved;
     }
     return origin;
 }
