@@ -33,6 +33,9 @@ struct Finish {
     float reflection_exponent = 1.0f;
     bool conserve_energy = false;
     bool legacy_filter = false; // POV-Ray 3.6's opacity (opacity() below)
+    // POV-Ray's double_illuminate object modifier (reference §3.4.5.5.9): lights behind the
+    // surface light it too (local_terms()).
+    bool double_illuminate = false;
 };
 
 // The opacity α of the local terms (ambient, emission, diffuse; not the highlights): 1 − f − t
@@ -161,9 +164,17 @@ inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n, const Vec3d& raw) {
     const Vec3f rv = to_float(reflect(d, nd)); // mirrored view ray
     for (std::size_t j = 0; j < lights.count(); ++j) {
         const LightSample& ls = lights.sample(j);
-        const float cos_l = n.dot(ls.direction);
-        if (cos_l < 1e-10f || ls.intensity.is_black()) continue; // back-facing light
-        const Color light_in = lights.arriving(j, LightQuery::Side::front);
+        float cos_l = n.dot(ls.direction);
+        // A light behind the surface lights it only under double_illuminate, through the
+        // surface, with |N·L| for the diffuse term; the highlights are computed as for any
+        // light (measured with POV-Ray 3.7 on a disc lit from behind: diffuse 0.6·C·|N·L|, a
+        // Blinn highlight where N·H > 0, no Phong one since the mirrored view ray leaves on
+        // the viewer's side).
+        const bool behind = cos_l < 1e-10f;
+        if ((behind && !pf.double_illuminate) || ls.intensity.is_black()) continue;
+        if (behind) cos_l = std::max(0.0f, -cos_l);
+        const Color light_in =
+            lights.arriving(j, behind ? LightQuery::Side::back : LightQuery::Side::front);
         if (light_in.is_black()) continue;
         if (terms.diffuse && pf.diffuse > 0.0f)
             // Brilliance 1 (the default) skips the pow: pow(x, 1) is x exactly.
@@ -419,6 +430,16 @@ class PovrayMaterial final : public Material {
 const std::vector<ParamSpec> k_params = [] {
     std::vector<ParamSpec> params = povray_surface_params(PovraySurfaceOf::material);
     const std::vector<ParamSpec> own = {
+        {"double_illuminate",
+         ParamType::boolean,
+         false,
+         0,
+         0,
+         "lights behind the surface light it too (POV-Ray's double_illuminate): diffuse with "
+         "|N·L|, the light arriving through the surface",
+         {},
+         false,
+         false},
         {"legacy_filter",
          ParamType::boolean,
          false,
@@ -518,6 +539,7 @@ Finish finish_of(const ParamValues& p) {
     f.conserve_energy = p.boolean("conserve_energy");
     // A layer has none: the importer reports layered textures under 3.6 filter rules.
     if (p.values().count("legacy_filter")) f.legacy_filter = p.boolean("legacy_filter");
+    if (p.values().count("double_illuminate")) f.double_illuminate = p.boolean("double_illuminate");
     return f;
 }
 
@@ -539,10 +561,13 @@ std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
                                   : nullptr;
         layers.push_back({finish_of(e.desc->params), e.texture, varying});
     }
+    // double_illuminate belongs to the object: every layer of its texture has it.
+    const Finish base = finish_of(p);
+    for (Layer& l : layers) l.finish.double_illuminate = base.double_illuminate;
     const FadeInterior interior(p.number("ior"), p.number("fade_distance"), p.number("fade_power"),
                                 p.color("fade_color"));
     return std::make_unique<PovrayMaterial>(
-        finish_of(p), interior, p.texture("pigment"),
+        base, interior, p.texture("pigment"),
         p.is_texture("normal") ? p.texture("normal") : nullptr,
         p.given("filter_transmit") ? p.texture("filter_transmit") : nullptr, std::move(layers));
 }

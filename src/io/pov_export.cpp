@@ -618,8 +618,15 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
             : " texture { " + m_material_ids.at(s.material) + "_T" + m_texture_suffix + csg_undo +
                   " }" +
                   (m_csg_depth > 0 ? "" : " interior { " + m_material_ids.at(s.material) + "_I }");
-    // no_image etc. go after the texture: `tex` ends every shape's modifiers below.
-    const std::string tex = textured_part + visibility_modifiers(s.visibility);
+    // no_image etc. go after the texture: `tex` ends every shape's modifiers below. A povray
+    // material's double_illuminate is POV-Ray's object modifier.
+    const PluginDesc* shape_material = textured && s.material < m_scene.materials.size()
+                                           ? &m_scene.materials[s.material]
+                                           : nullptr;
+    const bool both_sides = shape_material && shape_material->type == "povray" &&
+                            shape_material->params.boolean("double_illuminate");
+    const std::string tex = textured_part + visibility_modifiers(s.visibility) +
+                            (both_sides ? " double_illuminate" : "");
     const std::string xfm = is_identity(s.transform) ? "" : " " + matrix(s.transform);
     switch (s.kind) {
     case ShapeKind::sphere:

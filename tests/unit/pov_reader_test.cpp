@@ -285,18 +285,17 @@ TEST(PovErrors, AMissingSceneFileIsAMissingInput) {
 TEST(PovUnsupported, EachFeatureIsListedOnceWithItsCount) {
     const std::string scene = "#version 3.7;\n"
                               "sor { 0, y, 1 }\n"
-                              "sphere { 0, 1 double_illuminate }\n"
+                              "sphere { 0, 1 no_radiosity }\n"
                               "sor { 0, x, 1 }\n"
                               "rainbow { angle 42 }\n";
-    EXPECT_EQ(
-        errors_of(scene),
-        (std::vector<std::string>{
-            "t.pov:2:1: error: unsupported POV-Ray feature 'sor' (2 uses, first here)",
-            "t.pov:3:15: error: unsupported POV-Ray feature 'double_illuminate' (1 use, first "
-            "here)",
-            "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
-            "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
-            "warning for each)"}));
+    EXPECT_EQ(errors_of(scene),
+              (std::vector<std::string>{
+                  "t.pov:2:1: error: unsupported POV-Ray feature 'sor' (2 uses, first here)",
+                  "t.pov:3:15: error: unsupported POV-Ray feature 'no_radiosity' (1 use, first "
+                  "here)",
+                  "t.pov:5:1: error: unsupported POV-Ray feature 'rainbow' (1 use, first here)",
+                  "t.pov: error: 3 unsupported features (--lenient renders without them, with a "
+                  "warning for each)"}));
 }
 
 TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
@@ -314,7 +313,7 @@ TEST(PovUnsupported, DeclaredButUnusedFeaturesAreNoError) {
 TEST(PovUnsupported, LenientRendersWithoutThemAndWarnsForEach) {
     const fs::path dir = scratch("len");
     const fs::path f =
-        write(dir, "l.pov", "#version 3.7;\nsor { 0, y, 1 }\nsphere { 0, 1 double_illuminate }\n");
+        write(dir, "l.pov", "#version 3.7;\nsor { 0, y, 1 }\nsphere { 0, 1 no_radiosity }\n");
     PovOptions o;
     o.lenient = true;
     CapturingLogger log;
@@ -668,6 +667,20 @@ TEST(PovRender, FilterUnderVersion36RulesMatchesPovRay) {
                   .at(0),
               "t.pov:2:1: error: unsupported POV-Ray feature 'filter under #version 3.6 rules "
               "in a layered texture' (1 use, first here)");
+}
+
+TEST(PovRender, DoubleIlluminateLightsTheBackAsPovRayDoes) {
+    // tests/data/pov/double_illuminate.pov: a filtering pane and two discs lit from behind with
+    // the modifier (one through a union), a pane and a sphere without. Measured at 160x120:
+    // RMSE 3.1e-4, 4 pixels over 1e-3; POV-Ray's render without the modifiers differs from
+    // glint's in 18.6 % of the pixels. Exported back, POV-Ray renders it as the original.
+    const fs::path dir = scratch("double_illuminate");
+    const std::string scene = (k_data / "double_illuminate.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-3, 1e-3});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
 TEST(PovUnsupported, ImageMapPartsGlintLacksAreNamed) {

@@ -910,8 +910,9 @@ bool Reader::object_modifier(const Token& t, Object& o) {
             o.visibility &= static_cast<std::uint8_t>(~bit);
         else
             o.visibility |= bit;
-    } else if (w == "hollow" || w == "double_illuminate" || w == "sturm" || w == "open" ||
-               w == "no_radiosity") {
+    } else if (w == "double_illuminate") {
+        o.double_illuminate = optional_number(1.0) != 0.0;
+    } else if (w == "hollow" || w == "sturm" || w == "open" || w == "no_radiosity") {
         const double on = optional_number(1.0);
         // hollow only matters for media and sturm only for the polynomial solvers.
         if (on != 0.0 && w != "hollow" && w != "sturm") unsupported(t, w);

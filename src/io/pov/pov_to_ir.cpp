@@ -101,6 +101,17 @@ class IrBuilder {
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     static Pigment filter_transmit_pigment(const Pigment& p);
     void image_map(ir::Node& t, const ImageMap& im, const SourceLoc& loc);
+    // How many enclosing objects (the current one included) have double_illuminate: their
+    // materials get the povray material's double_illuminate.
+    int m_double_illuminate = 0;
+    struct DoubleIlluminate {
+        DoubleIlluminate(int& depth, bool on) : m_depth(depth), m_on(on) { m_depth += m_on; }
+        ~DoubleIlluminate() { m_depth -= m_on; }
+        DoubleIlluminate(const DoubleIlluminate&) = delete;
+        DoubleIlluminate& operator=(const DoubleIlluminate&) = delete;
+        int& m_depth;
+        int m_on;
+    };
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
@@ -508,6 +519,7 @@ std::string IrBuilder::material(const Texture& t, const std::optional<Interior>&
     put(*m, "fade_distance", num(i.fade_distance, loc));
     put(*m, "fade_power", num(i.fade_power, loc));
     put(*m, "fade_color", rgb(i.fade_color, loc));
+    if (m_double_illuminate > 0) put(*m, "double_illuminate", word("true", loc));
     // One material per distinct set of parameters.
     std::ostringstream key;
     std::function<void(const ir::Node&)> dump = [&](const ir::Node& n) {
@@ -534,6 +546,7 @@ void IrBuilder::flatten(const Object& o, const Texture* inherited,
                         ir::Node& shapes, std::uint8_t visibility) {
     visibility &= o.visibility; // a union's no_shadow (etc.) holds for all its parts
     if (left_out(o)) return;
+    const DoubleIlluminate both_sides(m_double_illuminate, o.double_illuminate);
     const auto shown = [&](ir::NodePtr n) {
         if (visibility != k_seen_by_all) put(*n, "visibility", visibility_map(visibility, o.loc));
         shapes.items.push_back(n);
@@ -727,6 +740,7 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
                              const std::optional<Interior>& interior,
                              const Texture& default_texture, bool with_material, bool top) {
     m_extra.insert(m_extra.end(), o.uses.begin(), o.uses.end());
+    const DoubleIlluminate both_sides(m_double_illuminate, o.double_illuminate);
     const Texture* tex = o.texture ? &*o.texture : inherited;
     const std::optional<Interior> in = o.interior ? o.interior : interior;
     const SourceLoc& loc = o.loc;

@@ -163,6 +163,7 @@ struct Object {
     // no_image, no_reflection, no_shadow (reference §3.4.5.5.6–8): the ray classes that see it
     // (core/visibility.h); a union's apply to all its parts.
     std::uint8_t visibility = k_seen_by_all;
+    bool double_illuminate = false; // §3.4.5.5.9; a union's holds for all its parts
     std::vector<std::shared_ptr<const Object>> clip; // `clipped_by { … }`: what is kept
     // `bounded_by { … }` of a quadric or poly: which rays see it (docs/povray-compat.md)
     std::vector<std::shared_ptr<const Object>> bound;
