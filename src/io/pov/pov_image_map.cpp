@@ -4,6 +4,9 @@
 // file is looked for as POV-Ray does: the scene's folder, +L folders, the system include folder.
 #include "pov_reader.h"
 
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -19,6 +22,18 @@ std::string extension_of(const std::string& type) {
     if (type == "jpeg") return ".jpg";
     if (type == "tiff") return ".tif";
     return "." + type;
+}
+
+// A number read as one of the small integer codes (map_type, interpolate); -1 when it is none
+// (not finite, or far outside any code: no float-to-int overflow).
+int code_of(double v) {
+    return std::isfinite(v) && v >= 0.0 && v < 1000.0 ? static_cast<int>(v) : -1;
+}
+
+std::string as_text(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
 }
 
 } // namespace
@@ -81,10 +96,10 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
             fail(t.loc, "image_map " + t.text + " must follow the file name");
         } else if (t.is_word("map_type")) {
             const Token n = peek();
-            const double type = number();
-            m.map_type = static_cast<int>(type);
+            const double v = number();
+            m.map_type = code_of(v);
             if (m.map_type != 0 && m.map_type != 1 && m.map_type != 2 && m.map_type != 5) {
-                unsupported(n, "image_map map_type " + std::to_string(m.map_type));
+                unsupported(n, "image_map map_type " + as_text(v));
                 skip_past("}", keyword);
                 return false;
             }
@@ -92,10 +107,11 @@ bool Reader::image_map_block(const Token& keyword, Pigment& p) {
             m.once = true;
         } else if (t.is_word("interpolate")) {
             const Token n = peek();
-            m.interpolate = static_cast<int>(number());
+            const double v = number();
+            m.interpolate = code_of(v);
             if (m.interpolate < 0 || m.interpolate == 1 || m.interpolate > 4) {
                 // 0 none, 2 bilinear, 3 bicubic, 4 normalized distance (§3.4.7.7.3).
-                unsupported(n, "image_map interpolate " + std::to_string(m.interpolate));
+                unsupported(n, "image_map interpolate " + as_text(v));
                 skip_past("}", keyword);
                 return false;
             }
