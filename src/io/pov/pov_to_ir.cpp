@@ -293,7 +293,6 @@ void IrBuilder::image_map(ir::Node& t, const ImageMap& im, const SourceLoc& loc)
                                 : "planar",
              loc));
     if (im.once) put(t, "once", word("true", loc));
-    // POV-Ray samples the image at the point: no footprint filtering.
     // Measured kernels (docs/povray-compat.md "Image maps"): 3 is Keys' cubic convolution, 4
     // the inverse squared distance over the 2 x 2 pixels around the point.
     put(t, "filter",
@@ -302,6 +301,7 @@ void IrBuilder::image_map(ir::Node& t, const ImageMap& im, const SourceLoc& loc)
              : im.interpolate == 4 ? "inverse_distance"
                                    : "closest",
              loc));
+    // POV-Ray samples the image at the point: no footprint filtering.
     put(t, "mipmap", word("none", loc));
     if (im.gamma_srgb) {
         put(t, "colorspace", word("srgb_encoded", loc));
