@@ -783,14 +783,13 @@ TEST(PovImport, AColourVectorAfterAColourVectorStartsTheNextColour) {
     expect_vec(vec_of(key(a, "color2")), 0.1, 0.3, 0.5);
     const ir::Node& b = key(*materials.entries[1].value, "pigment");
     expect_vec(vec_of(key(b, "color2")), 0.2, 0.2, 0.2);
-    // Under #version 3.6 filter has another rule, which glint does not implement: reported for
-    // a colour of a pattern as for a uniform one (the checker rendered with 3.7's rule: half of
-    // a plane's pixels off by up to 0.05).
-    EXPECT_EQ(errors_of("#version 3.6;\nplane { y, 0 pigment { checker rgb 0.8 filter 0.5, rgb 0.2 "
-                        "} }\n")
-                  .at(0),
-              "t.pov:2:1: error: unsupported POV-Ray feature 'filter under #version 3.6 rules "
-              "(another alpha)' (1 use, first here)");
+    // Under #version 3.6 filter has another opacity (the povray material's legacy_filter),
+    // for a colour of a pattern as for a uniform one.
+    const fs::path legacy = write(dir, "l.pov",
+                                  "#version 3.6;\nplane { y, 0 pigment { checker rgb 0.8 filter "
+                                  "0.5, rgb 0.2 } }\n");
+    const ir::NodePtr old = load_pov_file(legacy.string(), PovOptions{}, nullptr);
+    EXPECT_EQ(key(*key(*old, "materials").entries[0].value, "legacy_filter").scalar, "true");
 }
 
 TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
