@@ -15,6 +15,7 @@
 #include "glint/image/cache_entries.h"
 #include "glint/image/colour_config.h"
 #include "glint/image/texture_cache.h"
+#include "glint/image/texture_limits.h"
 #include "glint/plugin/plugin_abi.h"
 #include "image/oiio/mip_texture.h"
 
@@ -61,11 +62,6 @@ OCIO::ConstConfigRcPtr read_config(const std::string& path) {
         throw Error(ErrorKind::scene, "OCIO config \"" + path + "\": " + e.what());
     }
 }
-
-// README "Limits": 8192 x 8192. The conversion holds the image as float RGBA, its RGB copy and
-// the MIP chain at once (about 40 bytes a pixel); beyond 2^26 pixels OpenImageIO's 32-bit byte
-// counts of a float RGBA image also overflow (a 16k x 16k PNG crashed inside its decoder).
-constexpr long long k_max_texture_pixels = 1LL << 26;
 
 // The bytes of `path` (the source image or the OCIO config), for the content key; a stop is
 // seen per 64 KiB (a 200 MB source takes about 2 s to hash).
@@ -114,16 +110,13 @@ LinearTexture linear_texture(const fs::path& source, const std::string& colorspa
         throw Error(read_failure_kind(source.string()), "image texture \"" + source.string() +
                                                             "\": cannot be read (" +
                                                             input.geterror() + ")");
-    // Checked from the header, before a pixel is decoded.
+    // Checked from the header, before a pixel is decoded (README "Limits").
     const OIIO::ImageSpec& header = input.spec();
     const long long pixels =
         static_cast<long long>(header.width) * header.height * std::max(header.depth, 1);
-    if (pixels > k_max_texture_pixels)
-        throw Error(ErrorKind::scene,
-                    "image texture \"" + source.string() + "\": " + std::to_string(header.width) +
-                        "x" + std::to_string(header.height) +
-                        " pixels is too large (expected at most 67108864 pixels, e.g. "
-                        "8192x8192)");
+    if (const std::string problem = texture_size_problem(header.width, header.height, header.depth);
+        !problem.empty())
+        throw Error(ErrorKind::scene, "image texture \"" + source.string() + "\": " + problem);
     const ColourConfig colours(ocio_config);
     const OCIO::ConstConfigRcPtr ocio = read_config(ocio_config);
     std::string colorspace =

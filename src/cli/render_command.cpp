@@ -15,6 +15,7 @@
 #include "glint/image/colour_config.h"
 #include "glint/image/cryptomatte.h"
 #include "glint/image/output.h"
+#include "glint/image/texture_check.h"
 #include "glint/image/working_space.h"
 #include "glint/plugin/instantiate.h"
 #include "glint/plugin/registry.h"
@@ -186,6 +187,9 @@ int run_render(const Options& o, StderrLogger& log, SignalState& signals,
         plugins += (plugins.empty() ? "" : ", ") + std::filesystem::path(file).stem().string();
     log.info("plugins loaded: " + (plugins.empty() ? std::string("none") : plugins));
     if (o.command == Command::check) {
+        // What render would refuse of an image texture before decoding it (README "What `glint
+        // check` checks"): its file, its header and the pixel limit.
+        staged([&] { check_image_textures(scene, &stop); });
         log.info(o.scene + ": ok (" + std::to_string(scene.shapes.size()) + " shapes, " +
                  std::to_string(scene.lights.size()) + " lights)");
         return k_exit_ok;

@@ -5,7 +5,7 @@
 using namespace glint;
 namespace fs = std::filesystem;
 
-TEST(TextureLimits, HugeTextureIsRefusedFromItsHeader) {
+TEST(TextureLimits, HugeTextureIsRefusedFromItsHeaderByRenderAndCheck) {
     // A 16384 x 16384 PNG (only its header: the limit is checked before decoding) crashed inside
     // the decoder; the limit is 2^26 pixels.
     const fs::path dir = test::hostile_dir("texture");
@@ -48,4 +48,9 @@ TEST(TextureLimits, HugeTextureIsRefusedFromItsHeader) {
                                  "\": 16384x16384 pixels is too large (expected at most "
                                  "67108864 pixels, e.g. 8192x8192)\n");
     EXPECT_FALSE(fs::exists(out));
+    // glint check reads the same header and refuses it the same way (README "What `glint
+    // check` checks").
+    const test::Cli c = test::run_glint("check '" + file.string() + "' -q");
+    EXPECT_EQ(c.exit_code, 2) << c.stderr_text;
+    EXPECT_EQ(c.stderr_text, r.stderr_text);
 }

@@ -3,6 +3,7 @@
 #include "oiio_module.h"
 
 #include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cstdlib>
@@ -72,8 +73,19 @@ std::string read(const std::string& path, ImagePixels& out) {
     return "";
 }
 
+std::string read_header(const std::string& path, glint::oiio_module::ImageHeader& out) {
+    // The calls of plugins/texture/image.cpp's linear_texture(), up to its pixel limit.
+    OIIO::ImageBuf input(path);
+    if (!input.init_spec(path, 0, 0)) return input.geterror();
+    const OIIO::ImageSpec& spec = input.spec();
+    out.width = spec.width;
+    out.height = spec.height;
+    out.depth = spec.depth;
+    return "";
+}
+
 constexpr glint::oiio_module::Functions k_functions{glint::oiio_module::k_abi_version,
-                                                    encode_display, read};
+                                                    encode_display, read, read_header};
 
 } // namespace
 

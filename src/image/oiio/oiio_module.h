@@ -12,13 +12,18 @@
 
 namespace glint::oiio_module {
 
-inline constexpr int k_abi_version = 2;
+inline constexpr int k_abi_version = 3;
 
 struct ImagePixels {
     int width = 0, height = 0, channels = 0;
     bool floating_point = false;  // the file stores float or half samples
     bool declared_linear = false; // the file says its integer samples are linear (gAMA 1.0)
     std::vector<float> pixels;    // width × height × channels, row 0 at the top
+};
+
+// What an image file's header says, read without decoding a pixel.
+struct ImageHeader {
+    int width = 0, height = 0, depth = 1;
 };
 
 struct Functions {
@@ -33,6 +38,10 @@ struct Functions {
                                   std::vector<unsigned char>& bytes);
     // Reads the first subimage as floats. Returns "" on success, else the reason.
     std::string (*read)(const std::string& path, ImagePixels& out);
+    // Reads only the header of the first subimage, as the image texture plugin does before it
+    // decodes (OpenImageIO's ImageBuf::init_spec, so the reason is the plugin's word for word:
+    // `glint check` reports what `render` would). Returns "" on success, else the reason.
+    std::string (*read_header)(const std::string& path, ImageHeader& out);
 };
 
 } // namespace glint::oiio_module
