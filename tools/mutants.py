@@ -7,12 +7,15 @@ worktree, applies the mutant, builds (release, ccache) and runs the test suite; 
 leaves every test green **survived** and is a guarantee no test holds. The score is kept by
 rerunning this after changes: every mutant of the list should be killed.
 
-Usage: tools/dev mutants [--tests REGEX] [--only NAME] [--work DIR] [--list]
+Usage: tools/dev mutants [--tests REGEX] [--only NAME] [--work DIR] [--first-failure] [--list]
   --tests REGEX  ctest -R filter (default: the whole suite except the Slurm, install and Python
                  tests, which exercise no code a mutant touches)
-  --only NAME    run the mutants whose name contains NAME
+  --only NAME    run the mutants whose name contains NAME (or one of NAME,NAME,...)
   --work DIR     scratch folder for the worktree, its build and the log (default
                  /tmp/glint-mutants)
+  --first-failure  end a mutant's run at its first failing test (ctest --stop-on-failure): the
+                 same verdicts, a killed mutant costs less than the whole suite, and the log
+                 names one test that kills each (the unmutated code's run is always whole)
   --list         print the mutants and exit
 Exit status: 0 when every mutant was killed, 1 when one survived (or its run saw a different
 test list: INVALID), 2 when one no longer applies (its text is gone from the code: update the
@@ -67,6 +70,25 @@ MUTANTS = [
      "    if (sin2_t >= 1.0) return 1.0; // total internal reflection, tested before the sqrt",
      "    if (sin2_t >= 1.0) return 0.0; // total internal reflection, tested before the sqrt",
      "total internal reflection past the critical angle"),
+    # Guarantees added since the list was written. (`0 *` and `+ 0 *` keep the replaced call
+    # used: an unused function or variable is an error under -Werror, which would "kill" the
+    # mutant for the wrong reason.)
+    ("univariate-no-isolation", "src/geometry/univariate.cpp",
+     "const int n_turns = univariate_roots(dc, n - 1, lo, hi, turns);",
+     "const int n_turns = 0 * univariate_roots(dc, n - 1, lo, hi, turns);",
+     "every root of the lathe's and poly's polynomials: g' splits [lo, hi] (univariate.h)"),
+    ("lathe-no-level-path", "src/geometry/solid_lathe.cpp",
+     "const bool shallow = std::fabs(l.u.y) < k_shallow;",
+     "const bool shallow = std::fabs(l.u.y) < 0.0 * k_shallow;",
+     "level and nearly level rays meet a lathe: the switch to the level-line form (solid_lathe.cpp)"),
+    ("max-memory-ignores-the-request", "src/core/stop.cpp",
+     "if (resident_memory_bytes() + bytes <= m_memory_limit) return true;",
+     "if (resident_memory_bytes() <= m_memory_limit) return true;",
+     "--max-memory asked before a large allocation, for its size (README \"Limits\")"),
+    ("temporary-name-by-pid", "src/image/temporary_file.cpp",
+     "static_cast<unsigned long long>(random_64()));",
+     "static_cast<unsigned long long>(::getpid() + 0 * random_64()));",
+     "temporary names unique across PID namespaces and hosts (random suffix, O_EXCL)"),
 ]
 
 DEFAULT_EXCLUDE = "slurm_farm|install_tree|python_module"
@@ -92,9 +114,10 @@ def main():
     parser.add_argument("--tests", default=None)
     parser.add_argument("--only", default="")
     parser.add_argument("--work", default="/tmp/glint-mutants")
+    parser.add_argument("--first-failure", action="store_true")
     parser.add_argument("--list", action="store_true")
     args = parser.parse_args()
-    chosen = [m for m in MUTANTS if args.only in m[0]]
+    chosen = [m for m in MUTANTS if any(part in m[0] for part in args.only.split(","))]
     if args.list:
         for name, file, _, _, guarantee in chosen:
             print(f"{name:32} {file:34} {guarantee}")
@@ -155,7 +178,8 @@ def main():
                 elif (seen := count_tests(ctest)) != baseline:
                     verdict = f"INVALID ({seen} of {baseline} tests listed)"
                 else:
-                    verdict = "killed" if run(ctest, ROOT, log) != 0 else "SURVIVED"
+                    fast = ["--stop-on-failure"] if args.first_failure else []
+                    verdict = "killed" if run(ctest + fast, ROOT, log) != 0 else "SURVIVED"
             finally:
                 path.write_text(text)
             if verdict == "SURVIVED" or verdict.startswith("INVALID"):
