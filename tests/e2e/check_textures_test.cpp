@@ -13,8 +13,10 @@ using namespace glint::test;
 namespace {
 
 // `glint ARGS -q` run in `dir`; stderr captured, stdout discarded.
-Cli run_in(const fs::path& dir, const std::string& args) {
-    return run_glint_command("cd '" + dir.string() + "' && '" + GLINT_BINARY + "' " + args + " -q");
+// `env`: variables for that one command.
+Cli run_in(const fs::path& dir, const std::string& args, const std::string& env = "") {
+    return run_glint_command("cd '" + dir.string() + "' && " + env + " '" + GLINT_BINARY + "' " +
+                             args + " -q");
 }
 
 // `glint check` and `glint render` of dir/scene.yaml: the exit code and stderr of each.
@@ -142,7 +144,15 @@ TEST(CheckTextures, OnlyTheHeaderIsRead) {
     write_text(dir / "scene.yaml",
                "glint: 1\nmaterials:\n  m: {type: hall, color: {type: image, file: cut.png}}\n" +
                    k_rest);
-    const Both r = check_and_render(dir);
+    const Cli check = run_in(dir, "check scene.yaml");
+    // Under the ASan suite LeakSanitizer reports 31 bytes allocated in OpenImageIO 2.4's
+    // ImageInput::geterror after this failed PNG read, and turns the exit code into 1: most
+    // likely the per-thread error string OpenImageIO keeps, reachable only from dynamic TLS,
+    // which the suite does not scan (intercept_tls_get_addr=0, tools/dev asan says why). Not
+    // glint's memory, so the leak check is off for this one run.
+    const Cli render = run_in(dir, "render scene.yaml -o out.exr --width 8 --height 8",
+                              "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"");
+    const Both r{check, render};
     EXPECT_EQ(r.check.exit_code, 0) << r.check.stderr_text;
     EXPECT_EQ(r.check.stderr_text, "");
     EXPECT_EQ(r.render.exit_code, 2) << r.render.stderr_text;
