@@ -12,20 +12,13 @@ using namespace glint::test;
 
 namespace {
 
-// `glint ARGS -q` run in `dir`; stderr captured, stdout discarded.
-// `env`: variables for that one command.
-Cli run_in(const fs::path& dir, const std::string& args, const std::string& env = "") {
-    return run_glint_command("cd '" + dir.string() + "' && " + env + " '" + GLINT_BINARY + "' " +
-                             args + " -q");
-}
-
 // `glint check` and `glint render` of dir/scene.yaml: the exit code and stderr of each.
 struct Both {
     Cli check, render;
 };
 Both check_and_render(const fs::path& dir) {
-    return {run_in(dir, "check scene.yaml"),
-            run_in(dir, "render scene.yaml -o out.exr --width 8 --height 8")};
+    return {run_glint_in(dir, "check scene.yaml"),
+            run_glint_in(dir, "render scene.yaml -o out.exr --width 8 --height 8")};
 }
 
 const std::string k_rest = "lights: [{type: point, position: [0, 5, 5]}]\n"
@@ -119,39 +112,20 @@ TEST(CheckTextures, OnlyTheHeaderIsRead) {
     // A PNG whose header is whole and whose pixels are cut off passes check (it decodes
     // nothing) and fails render: README says so.
     const fs::path dir = hostile_dir("check-header-only");
-    std::string png = "\x89PNG\r\n\x1a\n";
-    auto be32 = [](std::string& s, std::uint32_t v) {
-        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
-    };
-    auto crc32 = [](const std::string& bytes) {
-        std::uint32_t c = 0xffffffffu;
-        for (unsigned char b : bytes) {
-            c ^= b;
-            for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-        }
-        return c ^ 0xffffffffu;
-    };
-    std::string ihdr = "IHDR";
-    be32(ihdr, 4);
-    be32(ihdr, 4);
-    ihdr += std::string("\x08\x02\x00\x00\x00", 5); // 8-bit RGB
-    be32(png, 13);
-    png += ihdr;
-    be32(png, crc32(ihdr));
-    be32(png, 2);
-    png += "IDAT\x78\x01"; // the start of a zlib stream, and then the file ends
+    // The start of the zlib stream in its IDAT, and then the file ends.
+    const std::string png = png_up_to_idat_data(4, 4);
     write_text(dir / "cut.png", png);
     write_text(dir / "scene.yaml",
                "glint: 1\nmaterials:\n  m: {type: hall, color: {type: image, file: cut.png}}\n" +
                    k_rest);
-    const Cli check = run_in(dir, "check scene.yaml");
+    const Cli check = run_glint_in(dir, "check scene.yaml");
     // Under the ASan suite LeakSanitizer reports 31 bytes allocated in OpenImageIO 2.4's
     // ImageInput::geterror after this failed PNG read, and turns the exit code into 1: most
     // likely the per-thread error string OpenImageIO keeps, reachable only from dynamic TLS,
     // which the suite does not scan (intercept_tls_get_addr=0, tools/dev asan says why). Not
     // glint's memory, so the leak check is off for this one run.
-    const Cli render = run_in(dir, "render scene.yaml -o out.exr --width 8 --height 8",
-                              "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"");
+    const Cli render = run_glint_in(dir, "render scene.yaml -o out.exr --width 8 --height 8",
+                                    "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"");
     const Both r{check, render};
     EXPECT_EQ(r.check.exit_code, 0) << r.check.stderr_text;
     EXPECT_EQ(r.check.stderr_text, "");

@@ -21,12 +21,6 @@ using namespace glint::test;
 
 namespace {
 
-// `glint ARGS` run in `dir`; stderr captured, stdout discarded.
-Cli run_in(const fs::path& dir, const std::string& args, const std::string& env = "") {
-    return run_glint_command("cd '" + dir.string() + "' && " + env + " '" + GLINT_BINARY + "' " +
-                             args + " -q");
-}
-
 std::string read_all(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -90,13 +84,13 @@ TEST(TrustedInputs, OutputsMayNotReplaceAGltfFileOrATexture) {
                "t.png}}}}\nshapes: [{type: gltf, file: m.gltf}, {type: sphere, material: m}]\n");
     const std::string canonical = fs::canonical(dir).string();
     const std::string gltf_before = read_all(dir / "m.gltf");
-    const Cli stats = run_in(dir, "render scene.yaml -o out.exr --stats m.gltf");
+    const Cli stats = run_glint_in(dir, "render scene.yaml -o out.exr --stats m.gltf");
     EXPECT_EQ(stats.exit_code, 2);
     EXPECT_EQ(stats.stderr_text, "error: option --stats \"m.gltf\": is an input of the scene (" +
                                      canonical +
                                      "/m.gltf); refusing to replace it (expected a file the "
                                      "render does not read)\n");
-    const Cli output = run_in(dir, "render scene.yaml -o t.png");
+    const Cli output = run_glint_in(dir, "render scene.yaml -o t.png");
     EXPECT_EQ(output.exit_code, 2);
     EXPECT_EQ(output.stderr_text, "error: output \"t.png\": is an input of the scene (" +
                                       canonical +
@@ -111,7 +105,7 @@ TEST(TrustedInputs, CorruptInputsAreExitTwoMissingOnesExitThree) {
     const fs::path dir = hostile_dir("corrupt");
     write_text(dir / "t.png", "this is not a PNG file at all");
     write_text(dir / "scene.yaml", textured_plane(dir / "t.png"));
-    const Cli texture = run_in(dir, "render scene.yaml -o out.exr");
+    const Cli texture = run_glint_in(dir, "render scene.yaml -o out.exr");
     EXPECT_EQ(texture.exit_code, 2) << texture.stderr_text;
     EXPECT_EQ(texture.stderr_text.rfind("scene.yaml:4:36: error: image texture \"" +
                                             (dir / "t.png").string() + "\": cannot be read (",
@@ -119,17 +113,17 @@ TEST(TrustedInputs, CorruptInputsAreExitTwoMissingOnesExitThree) {
               0u)
         << texture.stderr_text;
     fs::remove(dir / "t.png");
-    const Cli missing = run_in(dir, "render scene.yaml -o out.exr");
+    const Cli missing = run_glint_in(dir, "render scene.yaml -o out.exr");
     EXPECT_EQ(missing.exit_code, 3);
     EXPECT_EQ(missing.stderr_text, "scene.yaml:4:36: error: image texture \"" +
                                        (dir / "t.png").string() + "\": does not exist\n");
     // A farm tile that is not an EXR, and one that is not there.
     write_text(dir / "tile.exr", "truncated");
-    const Cli tile = run_in(dir, "merge -o merged.exr tile.exr");
+    const Cli tile = run_glint_in(dir, "merge -o merged.exr tile.exr");
     EXPECT_EQ(tile.exit_code, 2) << tile.stderr_text;
     EXPECT_EQ(tile.stderr_text.rfind("error: image \"tile.exr\": cannot be read (", 0), 0u)
         << tile.stderr_text;
-    const Cli absent = run_in(dir, "merge -o merged.exr absent.exr");
+    const Cli absent = run_glint_in(dir, "merge -o merged.exr absent.exr");
     EXPECT_EQ(absent.exit_code, 3) << absent.stderr_text;
     EXPECT_EQ(absent.stderr_text.rfind("error: image \"absent.exr\": cannot be read (", 0), 0u)
         << absent.stderr_text;
@@ -226,8 +220,8 @@ TEST(TextureCache, AnUnwritableCacheIsAWarningAndTheRenderGoesOn) {
     write_png(dir / "t.png", 64, 128, 192);
     write_text(dir / "scene.yaml", textured_plane(dir / "t.png"));
     write_text(dir / "not-a-folder", "XDG_CACHE_HOME names this file");
-    const Cli r = run_in(dir, "render scene.yaml -o out.exr",
-                         "XDG_CACHE_HOME='" + (dir / "not-a-folder").string() + "'");
+    const Cli r = run_glint_in(dir, "render scene.yaml -o out.exr",
+                               "XDG_CACHE_HOME='" + (dir / "not-a-folder").string() + "'");
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
     EXPECT_NE(r.stderr_text.find("warning: texture cache \"" +
                                  (dir / "not-a-folder" / "glint" / "textures").string() +

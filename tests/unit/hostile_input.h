@@ -64,4 +64,41 @@ inline void write_text(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
 
+// `glint ARGS -q` run in `dir`, `env` (variables for that one command) before it; stderr
+// captured, stdout discarded.
+inline Cli run_glint_in(const fs::path& dir, const std::string& args, const std::string& env = "") {
+    return run_glint_command("cd '" + dir.string() + "' && " + env + " '" + GLINT_BINARY + "' " +
+                             args + " -q");
+}
+
+// PNG's pieces (PNG specification §5.3 "Chunk layout", §5.5 "Cyclic redundancy code"): a
+// big-endian 32-bit number appended, and the CRC of a chunk's type and data.
+inline void append_be32(std::string& s, std::uint32_t v) {
+    for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
+}
+inline std::uint32_t png_crc32(const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+}
+
+// The start of an 8-bit RGB PNG of width x height: the signature, its IHDR chunk and a 2-byte
+// IDAT chunk (the start of a zlib stream) without its CRC, for the caller to end or cut.
+inline std::string png_up_to_idat_data(std::uint32_t width, std::uint32_t height) {
+    std::string png = "\x89PNG\r\n\x1a\n";
+    std::string ihdr = "IHDR";
+    append_be32(ihdr, width);
+    append_be32(ihdr, height);
+    ihdr += std::string("\x08\x02\x00\x00\x00", 5); // 8-bit RGB
+    append_be32(png, 13);
+    png += ihdr;
+    append_be32(png, png_crc32(ihdr));
+    append_be32(png, 2);
+    png += "IDAT\x78\x01";
+    return png;
+}
+
 } // namespace glint::test

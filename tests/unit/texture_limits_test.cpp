@@ -9,32 +9,12 @@ TEST(TextureLimits, HugeTextureIsRefusedFromItsHeaderByRenderAndCheck) {
     // A 16384 x 16384 PNG (only its header: the limit is checked before decoding) crashed inside
     // the decoder; the limit is 2^26 pixels.
     const fs::path dir = test::hostile_dir("texture");
-    auto be32 = [](std::string& s, std::uint32_t v) {
-        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
-    };
-    auto crc32 = [](const std::string& bytes) {
-        std::uint32_t c = 0xffffffffu;
-        for (unsigned char b : bytes) {
-            c ^= b;
-            for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
-        }
-        return c ^ 0xffffffffu;
-    };
-    std::string png = "\x89PNG\r\n\x1a\n";
-    std::string ihdr = "IHDR";
-    be32(ihdr, 16384);
-    be32(ihdr, 16384);
-    ihdr += std::string("\x08\x02\x00\x00\x00", 5); // 8-bit RGB
-    be32(png, 13);
-    png += ihdr;
-    be32(png, crc32(ihdr));
     // An IDAT of two bytes: libpng reads the header up to the first IDAT, never its data here.
-    be32(png, 2);
-    png += "IDAT\x78\x01";
-    be32(png, crc32("IDAT\x78\x01"));
-    be32(png, 0);
+    std::string png = test::png_up_to_idat_data(16384, 16384);
+    test::append_be32(png, test::png_crc32("IDAT\x78\x01"));
+    test::append_be32(png, 0);
     png += "IEND";
-    be32(png, crc32("IEND"));
+    test::append_be32(png, test::png_crc32("IEND"));
     test::write_text(dir / "huge.png", png);
     const fs::path file = dir / "huge.yaml";
     test::write_text(file, "glint: 1\nmaterials:\n  m: {type: hall, color: {type: image, file: "
