@@ -18,21 +18,38 @@ bool is_space(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n';
 }
 
-// Whether the key starting at `key` may begin a mapping key here: after the line's indentation
-// (and "- "), or after `{` / `,` of a flow map, with no quote or comment before it on its line
-// that could make it part of a string or a comment.
-bool key_context(const std::string& text, std::size_t key) {
-    std::size_t line = text.rfind('\n', key == 0 ? 0 : key - 1);
-    line = (line == std::string::npos || key == 0) ? 0 : line + 1;
-    for (std::size_t i = line; i < key; ++i)
-        if (text[i] == '"' || text[i] == '\'' || text[i] == '#' || text[i] == '|' || text[i] == '>')
-            return false;
-    std::size_t i = key;
+// Whether `at` (an unquoted key, or a quoted key's opening quote) may begin a mapping key: it
+// follows the start of its line (at `line`) after indentation and an optional "- ", or a flow
+// map's `{` or `,`, with spaces or tabs between.
+bool key_place(const std::string& text, std::size_t line, std::size_t at) {
+    std::size_t i = at;
     while (i > line && (text[i - 1] == ' ' || text[i - 1] == '\t')) --i;
     if (i == line) return true;
     const char before = text[i - 1];
     if (before == '{' || before == ',') return true;
     return before == '-' && (i - 1 == line || text[i - 2] == ' ' || text[i - 2] == '\t');
+}
+
+// Whether the unquoted key at `key`, on the line starting at `line`, may begin a mapping key
+// here: in key_place's places, with no quote or comment before it on its line that could make it
+// part of a string or a comment.
+bool key_context(const std::string& text, std::size_t line, std::size_t key) {
+    for (std::size_t i = line; i < key; ++i)
+        if (text[i] == '"' || text[i] == '\'' || text[i] == '#' || text[i] == '|' || text[i] == '>')
+            return false;
+    return key_place(text, line, key);
+}
+
+// Whether the quoted key whose opening quote is at `quote` may begin a mapping key: in
+// key_place's places, whatever comes earlier on its line. JSON, minified or not, writes many
+// quoted keys and strings on one line, so a quote before the key says nothing. A "key" that is
+// really inside a string or a comment (`"name": "x, \"vertices\": [1]"` is refused by its
+// backslash, but `name: 'x, "vertices": [1]'` is not) has its list cut from inside a scalar;
+// the cut removes only digits, signs, dots, `e`, whitespace, commas and brackets, never a quote,
+// so the scalar stays one and yaml-cpp finds no empty sequence at the list's `[`: the list is
+// not attached, and parse_yaml_text reads the text again without fast lists (FastLists::used).
+bool quoted_key_context(const std::string& text, std::size_t line, std::size_t quote) {
+    return key_place(text, line, quote);
 }
 
 // The packed numbers of one list (fast_lists.h's layout), written in place: the list's commas
@@ -252,17 +269,24 @@ std::string take_fast_lists(const std::string& text, FastLists& lists, const Sto
         const std::size_t key_len = std::strlen(k_keys[which]);
         const FastListForm form = fast_list_form(k_keys[which]);
         pos = key + key_len;
+        // A key quoted as JSON writes it ("vertices", or 'vertices'): the quote right before the
+        // name and the same quote right after it, nothing else between (fast_lists.h).
+        const bool quoted = key > 0 && (text[key - 1] == '"' || text[key - 1] == '\'') &&
+                            pos < text.size() && text[pos] == text[key - 1];
         for (; scanned < key; ++scanned)
             if (text[scanned] == '\n') {
                 ++line;
                 line_start = scanned + 1;
             }
-        std::size_t i = pos;
+        std::size_t i = quoted ? pos + 1 : pos;
         while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
         if (i >= text.size() || text[i] != ':') continue;
         ++i;
         while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-        if (i >= text.size() || text[i] != '[' || !key_context(text, key)) continue;
+        if (i >= text.size() || text[i] != '[') continue;
+        if (quoted ? !quoted_key_context(text, line_start, key - 1)
+                   : !key_context(text, line_start, key))
+            continue;
         const int column = static_cast<int>(i - line_start) + 1;
         std::size_t commas = 0, opens = 0;
         if (!count_list(text, i, commas, opens)) continue;

@@ -20,12 +20,18 @@
 //
 // The reader takes a list only when it is sure: the key follows the start of a line (after
 // indentation and an optional "- "), a `{` or a `,` with no quote or `#` earlier on its line,
-// and every item is a number std::from_chars reads whole and finite (under the index keys:
-// plain decimal digits without a leading zero, at most 15, so that the double is the integer
-// and its shortest text is the text written, as the messages quote it), separated by commas
-// and whitespace, and for tuples every tuple has as many numbers as the first. Anything else (a
-// comment, a deeper list, a quoted or non-numeric item, "1.5" or "-1" as an index, tuples of
-// mixed lengths) leaves the list to yaml-cpp, whose nodes and errors are then the usual ones.
+// or (issue 17, JSON) the key is quoted, `"vertices"` or `'vertices'` exactly (no escapes, the
+// closing quote right after the name), and its opening quote follows one of those places with
+// anything earlier on the line (JSON writes many strings on a line, minified all of them; a
+// quoted "key" that was really inside a string or comment has its list cut from inside a
+// scalar, is attached to no node, and parse_yaml_text reads the file again without fast lists);
+// then spaces or tabs, `:`, spaces or tabs and the list's `[`; and every item is a number
+// std::from_chars reads whole and finite (under the index keys: plain decimal digits without a
+// leading zero, at most 15, so that the double is the integer and its shortest text is the text
+// written, as the messages quote it), separated by commas and whitespace, and for tuples every
+// tuple has as many numbers as the first. Anything else (a comment, a deeper list, a quoted or
+// non-numeric item, "1.5" or "-1" as an index, tuples of mixed lengths) leaves the list to
+// yaml-cpp, whose nodes and errors are then the usual ones.
 #include "glint/core/stop.h"
 #include "glint/scene/ir.h"
 

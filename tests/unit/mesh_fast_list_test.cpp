@@ -3,10 +3,8 @@
 // The same text read by yaml-cpp alone (an empty FastLists) must give the same mesh, the same
 // place for every number and tuple, and the same messages; what the fast reader declines (a
 // non-number, "1.5" as an index, tuples of mixed lengths) is yaml-cpp's, with its usual errors.
+#include "both_readers.h"
 #include "glint/scene/ir_yaml.h"
-#include "scene/fast_lists.h"
-#include "scene/yaml_to_ir.h"
-#include "test_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -25,40 +23,12 @@ const std::string k_head = "glint: 1\n"
                            "camera: {position: [0, 0, 4], look_at: [0, 0, 0], fov: 40}\n"
                            "shapes:\n"; // the mesh starts on line 4
 
-ir::NodePtr read(const std::string& yaml, bool fast) {
-    if (fast) return parse_yaml_text(yaml, "test.yaml");
-    FastLists none; // yaml-cpp reads every list
-    Diagnostics diagnostics;
-    ir::NodePtr doc = yaml_to_ir(yaml, "test.yaml", none, diagnostics, nullptr);
-    diagnostics.throw_if_any();
-    return doc;
-}
-
-const ir::Node& key_of(const ir::Node& doc, const std::string& key, std::size_t shape = 0) {
-    return *doc.find("shapes")->value->items.at(shape)->find(key)->value;
-}
-
-std::vector<std::string> errors_of(const ir::Node& doc) {
-    try {
-        (void)validate_scene(doc, test::builtin_registry());
-    } catch (const Error& e) {
-        std::vector<std::string> out;
-        for (const Diagnostic& d : e.diagnostics()) out.push_back(d.format());
-        return out;
-    }
-    return {"(no error)"};
-}
-
-// The messages of `yaml`, asserting that both readers give them.
-std::vector<std::string> both_errors(const std::string& yaml) {
-    const auto fast = errors_of(*read(yaml, true));
-    EXPECT_EQ(fast, errors_of(*read(yaml, false))) << yaml;
-    return fast;
-}
-
-std::string col(const std::string& line, const std::string& what, std::size_t from = 0) {
-    return std::to_string(line.find(what, from) + 1);
-}
+using test::both_errors;
+using test::col;
+using test::errors_of;
+using test::key_of;
+using test::mesh_text;
+using test::read;
 
 const std::string k_mesh = "  - type: mesh\n"
                            "    vertices: [[-1, -1, 0], [ 1, -1, 0.25],\n"
@@ -330,29 +300,6 @@ TEST(MeshFastList, LinesAfterListsOverSeveralLinesKeepTheirNumbers) {
                              ": error: shapes[1] key \"triangles\"[1]: vertex index out of range "
                              "(expected an integer in [0, 3), got 3)");
     EXPECT_EQ(errors[3].substr(0, 42), "test.yaml:12:5: error: shapes[1] key \"bad\"");
-}
-
-// Everything a validated shape holds of a mesh, exactly (hex floats).
-std::string mesh_text(const ir::Node& doc) {
-    std::string out;
-    try {
-        const SceneDesc desc = validate_scene(doc, test::builtin_registry());
-        char text[64];
-        for (const ShapeDesc& s : desc.shapes) {
-            for (const Vec3d& v : s.vertices)
-                for (int k = 0; k < 3; ++k)
-                    out += (std::snprintf(text, sizeof text, "%a,", v[k]), text);
-            for (const std::uint32_t i : s.indices) out += std::to_string(i) + ",";
-            for (const Vec3d& v : s.normals)
-                for (int k = 0; k < 3; ++k)
-                    out += (std::snprintf(text, sizeof text, "%a,", v[k]), text);
-            for (const double u : s.uvs) out += (std::snprintf(text, sizeof text, "%a,", u), text);
-            out += "|";
-        }
-    } catch (const Error& e) {
-        for (const Diagnostic& d : e.diagnostics()) out += d.format() + "\n";
-    }
-    return out;
 }
 
 // What a text gives read one way: a syntax error, or the meshes or the messages.
