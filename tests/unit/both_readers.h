@@ -79,4 +79,28 @@ inline std::string mesh_text(const ir::Node& doc) {
     return out;
 }
 
+// Whether any node of `doc` is a packed list.
+inline bool any_packed(const ir::Node& doc) {
+    bool packed = is_fast_list(doc);
+    for (const auto& e : doc.entries) packed |= any_packed(*e.value);
+    for (const auto& i : doc.items) packed |= any_packed(*i);
+    return packed;
+}
+
+// What a text gives read one way: a syntax error, or the meshes or the messages; `packed`: set
+// when a list of it was packed.
+inline std::string outcome(const std::string& yaml, bool fast, bool* packed = nullptr) {
+    try {
+        const ir::NodePtr doc = read(yaml, fast);
+        if (packed) *packed |= any_packed(*doc);
+        return mesh_text(*doc);
+    } catch (const Error& e) {
+        // A syntax error: parse_yaml_text reads the text as written again, with yaml-cpp alone.
+        const std::string text = e.diagnostics().front().format();
+        return text.find(": error: syntax: ") != std::string::npos ? "syntax" : "error: " + text;
+    } catch (const std::exception&) { // yaml-cpp's syntax error, from yaml_to_ir
+        return "syntax";
+    }
+}
+
 } // namespace glint::test

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -16,10 +16,12 @@ using namespace glint;
 
 namespace {
 
+using test::any_packed;
 using test::both_errors;
 using test::col;
 using test::key_of;
 using test::mesh_text;
+using test::outcome;
 using test::read;
 
 const std::string k_json_head =
@@ -39,14 +41,6 @@ struct MinifiedParts {
                R"(},{"type":"spheres","centers":[-1.5,0,0,1.5,0.25,-2],"radii":)" + radii + "}]}\n";
     }
 };
-
-// Whether any node of `doc` is a packed list.
-bool any_packed(const ir::Node& doc) {
-    bool packed = is_fast_list(doc);
-    for (const auto& e : doc.entries) packed |= any_packed(*e.value);
-    for (const auto& i : doc.items) packed |= any_packed(*i);
-    return packed;
-}
 
 // A packed list, materialised, is the list yaml-cpp built: the same numbers (its texts are the
 // shortest that read back, "0.001" for "1e-3") and file:line:col for the list, every tuple and
@@ -287,6 +281,97 @@ TEST(MeshFastListJson, QuotedKeysInYamlArePackedToo) {
         (void)take_fast_lists("{" + key + ": [[0, 0, 0]]}\n", lists);
         EXPECT_TRUE(lists.at.empty()) << key;
     }
+}
+
+TEST(MeshFastListJson, RandomJsonTextsGiveTheSameResultBothWays) {
+    // Minified or spaced JSON meshes and spheres of random tuples (bad numbers, odd lengths,
+    // line breaks), with random bytes inserted: quotes, backslashes, quoted keys with lists the
+    // reader takes (landing in a string, a key's place or nowhere sensible), JSON and YAML
+    // syntax. Read with the fast lists and by yaml-cpp alone, every text gives the same meshes,
+    // bit for bit, or the same messages. A fixed seed: the same texts on every run.
+    std::mt19937 rng(1717);
+    const std::vector<std::string> numbers = {"1.5",  "-1",   "1e20", "01",   "x",   "\"1\"", "99",
+                                              "+2",   "1e-3", "0.0",  "2e15", "1.0", "-0.25", "7",
+                                              "true", "null", "0x1",  "1E2",  "-0",  ".5"};
+    const std::vector<std::string> junk = {"\"",
+                                           "'",
+                                           "\\",
+                                           "\\\"",
+                                           ",",
+                                           "[",
+                                           "]",
+                                           "{",
+                                           "}",
+                                           ":",
+                                           " ",
+                                           "\n",
+                                           "\t",
+                                           "#",
+                                           "\"vertices\":[[1,2,3]]",
+                                           ", \"radii\": [1]",
+                                           ",'uvs':[[0,0]]",
+                                           "\"triangles\" : [[0, 1, 2]],",
+                                           "\"x\"",
+                                           "- "};
+    auto pick = [&](const std::vector<std::string>& v) { return v[rng() % v.size()]; };
+    auto number = [&] { return rng() % 16 == 0 ? pick(numbers) : std::to_string(rng() % 4); };
+    bool spaced = false;
+    auto sep = [&] { return spaced ? (rng() % 6 == 0 ? ",\n      " : ", ") : ","; };
+    auto tuple = [&](int length) {
+        std::string t = "[";
+        for (int i = 0; i < length; ++i) t += (i ? sep() : "") + number();
+        return t + "]";
+    };
+    auto list = [&](int length, int n) { // n tuples, or n numbers when length is 0
+        std::string l = "[";
+        for (int i = 0; i < n; ++i)
+            l += (i ? sep() : "") +
+                 (length == 0
+                      ? number()
+                      : tuple(rng() % 12 == 0 ? length + 1 - static_cast<int>(rng() % 3) : length));
+        return l + "]";
+    };
+    int packed_texts = 0, valid = 0, read_again = 0;
+    for (int c = 0; c < 1500; ++c) {
+        spaced = rng() % 2 == 0;
+        const std::string colon = spaced ? ": " : ":";
+        auto key = [&](const std::string& k) {
+            return (rng() % 8 == 0 ? "'" + k + "'" : "\"" + k + "\"") + colon;
+        };
+        const int vertices = 4 + static_cast<int>(rng() % 5);
+        auto per_vertex = [&] { return rng() % 12 == 0 ? vertices + 1 : vertices; };
+        const std::string indices = rng() % 3 == 0 ? "faces" : "triangles";
+        const int arity = indices == "faces" ? 3 + static_cast<int>(rng() % 2) : 3;
+        std::string json = "{" + key("glint") + "1," + key("camera") + "{" + key("position") +
+                           "[0,0,4]," + key("look_at") + "[0,0,0]," + key("fov") + "40}," +
+                           key("materials") + "{" + key("m") + "{" + key("type") + "\"hall\"}}," +
+                           key("shapes") + "[{" + key("type") + "\"mesh\"," + key("material") +
+                           "\"m\"," + key("vertices") + list(3, vertices) + "," + key(indices) +
+                           list(arity, 1 + static_cast<int>(rng() % 5));
+        if (rng() % 2) json += "," + key("uvs") + list(2, per_vertex());
+        if (rng() % 2) json += "," + key("normals") + list(3, per_vertex());
+        json += "}";
+        if (rng() % 3 == 0)
+            json += "," + std::string(spaced ? "\n  " : "") + "{" + key("type") + "\"spheres\"," +
+                    key("centers") + list(0, 6) + "," + key("radii") + list(0, 2) + "}";
+        json += "]}\n";
+        for (int i = rng() % 2 == 0 ? 1 + static_cast<int>(rng() % 2) : 0; i > 0; --i)
+            json.insert(rng() % json.size(), pick(junk));
+        bool packed = false;
+        const std::string fast = outcome(json, true, &packed);
+        EXPECT_EQ(fast, outcome(json, false)) << json;
+        packed_texts += packed;
+        valid += fast.find("error") == std::string::npos && fast != "syntax";
+        FastLists lists; // lists cut, yet none packed: the text was read again
+        (void)take_fast_lists(json, lists);
+        read_again += !lists.at.empty() && !packed && fast != "syntax";
+    }
+    // The texts exercise all three: many have packed lists, many are valid meshes, and some
+    // (33 with this seed) are read as YAML with a list cut where no node took it (in a string,
+    // say), and were read again.
+    EXPECT_GT(packed_texts, 500) << packed_texts;
+    EXPECT_GT(valid, 50) << valid;
+    EXPECT_GT(read_again, 10) << read_again;
 }
 
 } // namespace

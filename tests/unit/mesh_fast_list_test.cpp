@@ -8,10 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <random>
 #include <unistd.h>
 
@@ -28,6 +26,7 @@ using test::col;
 using test::errors_of;
 using test::key_of;
 using test::mesh_text;
+using test::outcome;
 using test::read;
 
 const std::string k_mesh = "  - type: mesh\n"
@@ -300,28 +299,6 @@ TEST(MeshFastList, LinesAfterListsOverSeveralLinesKeepTheirNumbers) {
                              ": error: shapes[1] key \"triangles\"[1]: vertex index out of range "
                              "(expected an integer in [0, 3), got 3)");
     EXPECT_EQ(errors[3].substr(0, 42), "test.yaml:12:5: error: shapes[1] key \"bad\"");
-}
-
-// What a text gives read one way: a syntax error, or the meshes or the messages.
-std::string outcome(const std::string& yaml, bool fast, bool* packed = nullptr) {
-    try {
-        const ir::NodePtr doc = read(yaml, fast);
-        if (packed) {
-            std::function<void(const ir::Node&)> walk = [&](const ir::Node& n) {
-                *packed |= is_fast_list(n);
-                for (const auto& e : n.entries) walk(*e.value);
-                for (const auto& i : n.items) walk(*i);
-            };
-            walk(*doc);
-        }
-        return mesh_text(*doc);
-    } catch (const Error& e) {
-        // A syntax error: parse_yaml_text reads the text as written again, with yaml-cpp alone.
-        const std::string text = e.diagnostics().front().format();
-        return text.find(": error: syntax: ") != std::string::npos ? "syntax" : "error: " + text;
-    } catch (const std::exception&) { // yaml-cpp's syntax error, from yaml_to_ir
-        return "syntax";
-    }
 }
 
 TEST(MeshFastList, RandomMeshTextsGiveTheSameResultBothWays) {
