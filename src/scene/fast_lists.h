@@ -9,7 +9,8 @@
 //
 // Issue 17 extends them to the mesh keys `vertices`, `normals`, `uvs` (lists of equal-length
 // tuples of numbers, `[[x, y, z], ...]`) and `triangles`, `faces` (the same, of vertex indices):
-// 1.2 KB and 22 µs a triangle through yaml-cpp and the IR.
+// 1.2 KB and 22 µs a triangle through yaml-cpp and the IR; and then to keys quoted as JSON
+// writes them (below): a one-line JSON mesh of 1e6 triangles took 13.8 s and 1.7 GB to check.
 //
 // In the IR such a list is a sequence node without items whose `scalar` (unused by sequences)
 // holds the numbers packed: a header (the tuple length, 0 for a flat list, and the item count),

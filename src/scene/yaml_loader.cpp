@@ -204,8 +204,9 @@ ir::NodePtr parse_yaml_text(const std::string& text, const std::string& file_nam
     check_alias_expansion(text, file_name);
     FastLists fast;
     const std::string blanked = take_fast_lists(text, fast, stop);
-    // Twice only when a blanked list was not where a centers/radii list can be (inside a
-    // string, say): then the fast reader guessed wrong and yaml-cpp reads the text as written.
+    // Twice only when a cut list was not where a fast list can be (inside a string, say; a
+    // quoted key is taken whatever precedes it on its line, fast_lists.h): then the fast reader
+    // guessed wrong and yaml-cpp reads the text as written.
     for (bool use_fast : {true, false}) {
         if (!use_fast && fast.at.empty()) break;
         FastLists none;
