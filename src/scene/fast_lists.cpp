@@ -43,11 +43,12 @@ bool key_context(const std::string& text, std::size_t line, std::size_t key) {
 // Whether the quoted key whose opening quote is at `quote` may begin a mapping key: in
 // key_place's places, whatever comes earlier on its line. JSON, minified or not, writes many
 // quoted keys and strings on one line, so a quote before the key says nothing. A "key" that is
-// really inside a string or a comment (`"name": "x, \"vertices\": [1]"` is refused by its
-// backslash, but `name: 'x, "vertices": [1]'` is not) has its list cut from inside a scalar;
-// the cut removes only digits, signs, dots, `e`, whitespace, commas and brackets, never a quote,
-// so the scalar stays one and yaml-cpp finds no empty sequence at the list's `[`: the list is
-// not attached, and parse_yaml_text reads the text again without fast lists (FastLists::used).
+// really inside a string or a comment (`"name": "x, \"vertices\": [[1, 2, 3]]"` is refused by
+// its backslash, but `name: 'x, "vertices": [[1, 2, 3]]'` is not) has its list cut from inside
+// that scalar or comment; the cut removes only digits, signs, dots, e, E, whitespace, commas and
+// brackets, never a quote or a `#`, so the `[` stays inside it and yaml-cpp finds no sequence
+// there: the list is not attached, and parse_yaml_text reads the text again without fast lists
+// (FastLists::used).
 bool quoted_key_context(const std::string& text, std::size_t line, std::size_t quote) {
     return key_place(text, line, quote);
 }
