@@ -24,7 +24,7 @@ class BrickTexture final : public Texture {
     explicit BrickTexture(const ParamValues& p)
         : m_mortar_color(p.texture("color1")), m_brick_color(p.texture("color2")),
           m_size(p.vec3("brick_size")), m_mortar(p.number("mortar")),
-          m_space(p.transform("transform")) {}
+          m_space(p.transform("transform"), p.warps("warps")) {}
 
     Color eval(const TextureContext& c) const override {
         const Vec3d q = m_space(c.position);
@@ -68,6 +68,7 @@ const std::vector<ParamSpec> k_params = {
      false},
     {"mortar", ParamType::number, 0.5, 0.0, 1e15, "thickness of the mortar", {}, false, false},
     texture_transform_param(),
+    texture_warps_param(),
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {

@@ -34,9 +34,9 @@ double box_mean(double x, double r) {
 class CheckerTexture final : public Texture {
   public:
     CheckerTexture(TexturePtr even, TexturePtr odd, double size, bool uv, const Mat4d& transform,
-                   bool filtered)
+                   WarpList warps, bool filtered)
         : m_even(std::move(even)), m_odd(std::move(odd)), m_inv_size(1.0 / size), m_uv(uv),
-          m_space(transform), m_filtered(filtered) {}
+          m_space(transform, std::move(warps)), m_filtered(filtered) {}
 
     Color eval(const TextureContext& c) const override {
         if (m_filtered) {
@@ -145,12 +145,16 @@ const std::vector<ParamSpec> k_params = {
      false,
      false},
     texture_transform_param(),
+    texture_warps_param(),
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
-    return std::make_unique<CheckerTexture>(p.texture("color1"), p.texture("color2"),
-                                            p.number("size"), p.string("mapping") == "uv",
-                                            p.transform("transform"), p.string("filter") == "box");
+    if (p.string("mapping") == "uv" && !p.warps("warps").empty())
+        throw Error(ErrorKind::scene, "checker texture: warps move the point of the solid "
+                                      "checker (mapping solid), not uv");
+    return std::make_unique<CheckerTexture>(
+        p.texture("color1"), p.texture("color2"), p.number("size"), p.string("mapping") == "uv",
+        p.transform("transform"), p.warps("warps"), p.string("filter") == "box");
 }
 
 PluginDescriptor descriptor() {

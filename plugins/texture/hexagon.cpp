@@ -16,7 +16,7 @@ class HexagonTexture final : public Texture {
   public:
     explicit HexagonTexture(const ParamValues& p)
         : m_colors{p.texture("color1"), p.texture("color2"), p.texture("color3")},
-          m_space(p.transform("transform")) {}
+          m_space(p.transform("transform"), p.warps("warps")) {}
 
     Color eval(const TextureContext& c) const override {
         return m_colors[index(m_space(c.position))]->eval(c);
@@ -84,6 +84,7 @@ const std::vector<ParamSpec> k_params = {
      false,
      true},
     texture_transform_param(),
+    texture_warps_param(),
 };
 
 std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {

@@ -369,6 +369,7 @@ struct ImageOptions {
     Channels channels = Channels::rgb;
     double filter_all = 0.0, transmit_all = 0.0;
     Mat4d transform; // pattern space to world, for the projections
+    WarpList warps;  // and the warps after it (glint/render/warp.h)
 };
 
 class ImageTexture final : public Texture {
@@ -381,7 +382,7 @@ class ImageTexture final : public Texture {
           m_private_folder(file.private_folder), m_uv(uv), m_tint(tint),
           m_filtered(mip != OIIO::TextureOpt::MipModeNoMIP && image.projection == Projection::uv &&
                      image.kernel == Kernel::oiio),
-          m_image(image), m_space(image.transform) {
+          m_image(image), m_space(image.transform, image.warps) {
         // Under `once` both axes clamp: POV-Ray's bilinear lookup next to an edge of a `once`
         // map, also the seam of a sphere or cylinder, does not blend in the opposite edge
         // (measured), as a repeating one does.
@@ -661,6 +662,7 @@ const std::vector<ParamSpec> k_params = {
      false,
      false},
     texture_transform_param(),
+    texture_warps_param(),
     {"filter",
      ParamType::string,
      std::string("bilinear"),
@@ -731,6 +733,12 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext& ctx) {
     image.filter_all = p.number("filter_all");
     image.transmit_all = p.number("transmit_all");
     image.transform = p.transform("transform");
+    image.warps = p.warps("warps");
+    if (!image.warps.empty() && image.projection == Projection::uv)
+        throw Error(ErrorKind::scene, "image texture \"" + path.string() +
+                                          "\": warps need a projection of the pattern-space "
+                                          "point (planar, spherical, cylindrical or torus), "
+                                          "not uv");
     const double gamma = p.number("gamma");
     if (gamma != 1.0 && p.string("colorspace") != "data") {
         char text[32];

@@ -28,7 +28,8 @@ std::string value_text(const ParamValue& v) {
     }
     if (auto p = std::get_if<Vec3d>(&v))
         return "[" + number_text(p->x) + ", " + number_text(p->y) + ", " + number_text(p->z) + "]";
-    if (std::holds_alternative<Mat4d>(v)) return "[]"; // only the identity is a default
+    if (std::holds_alternative<Mat4d>(v) || std::holds_alternative<WarpList>(v))
+        return "[]"; // only the identity is a default
     if (auto m = std::get_if<ColorMap>(&v)) {
         std::string out;
         for (const ColorMapEntry& e : *m)
@@ -59,6 +60,8 @@ std::string range_text(const ParamSpec& spec) {
         return "operations";
     case ParamType::color_map:
         return "1 to 256 [value, colour or texture], values in [0, 1], non-decreasing";
+    case ParamType::warps:
+        return "up to 64 warps";
     }
     return "";
 }
@@ -97,7 +100,7 @@ std::string json_value(const ParamValue& v) {
     }
     if (auto p = std::get_if<Vec3d>(&v))
         return "[" + json_number(p->x) + ", " + json_number(p->y) + ", " + json_number(p->z) + "]";
-    if (std::holds_alternative<Mat4d>(v)) return "[]";
+    if (std::holds_alternative<Mat4d>(v) || std::holds_alternative<WarpList>(v)) return "[]";
     if (auto m = std::get_if<ColorMap>(&v)) {
         std::string out;
         for (const ColorMapEntry& e : *m)
@@ -146,6 +149,9 @@ std::string json_param(const ParamSpec& p) {
         break;
     case ParamType::transform:
         type = "\"$ref\": \"#/$defs/transform\"";
+        break;
+    case ParamType::warps:
+        type = "\"$ref\": \"#/$defs/warps\"";
         break;
     case ParamType::color_map: {
         const std::string item = "{\"type\": \"number\"" + json_range(p.min, p.max) + "}";

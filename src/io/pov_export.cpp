@@ -9,6 +9,8 @@
 #include "glint/geometry/transform.h"
 #include "glint/io/pov_text_turn.h"
 #include "glint/scene/sphere_array.h"
+#include "pov_text.h"
+#include "pov_warp_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,15 +27,9 @@ namespace glint {
 
 namespace {
 
-std::string num(double v) {
-    if (v == 0.0) v = 0.0; // no "-0" in the file
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
-std::string vec(const Vec3d& v) {
-    return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">";
-}
+using pov_text::matrix;
+using pov_text::num;
+using pov_text::vec;
 // A POV-Ray string literal (reference §3.3.1.10 "Strings"): backslash escapes for '"' and '\\',
 // and \uXXXX for characters outside ASCII (the scene string is valid UTF-8 after validation).
 std::string pov_string(const std::string& utf8) {
@@ -63,13 +59,6 @@ std::string identifier(const std::string& prefix, const std::string& name, std::
     for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
     return id;
 }
-// POV-Ray's `matrix` takes the row-vector form p' = p·M, which is Imath's layout.
-std::string matrix(const Mat4d& m) {
-    return "matrix <" + num(m[0][0]) + ", " + num(m[0][1]) + ", " + num(m[0][2]) + ", " +
-           num(m[1][0]) + ", " + num(m[1][1]) + ", " + num(m[1][2]) + ", " + num(m[2][0]) + ", " +
-           num(m[2][1]) + ", " + num(m[2][2]) + ", " + num(m[3][0]) + ", " + num(m[3][1]) + ", " +
-           num(m[3][2]) + ">";
-}
 bool is_identity(const Mat4d& m) {
     return m == Mat4d();
 }
@@ -98,7 +87,8 @@ class Exporter {
     // is a filter_transmit value of the same pattern: then each colour gets the one at its
     // place in `ftv` (red f, green t). A `ftv` of another pattern sets m_ft_unmatched.
     std::string pigment_body(const ParamValue& v, const std::string& ft, const ParamValue* ftv,
-                             const Mat4d& parent, const std::string& what);
+                             const Mat4d& parent, const WarpList& parent_warps,
+                             const std::string& what);
     std::string image_map(const TextureDesc& td, const ParamValues* fq, const std::string& ft);
     // The pigment of a povray material, layer or sky layer with its filter and transmit.
     std::string pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
@@ -237,7 +227,7 @@ std::string Exporter::pigment(const ParamValues& p, const std::string& key,
                               const std::string& owner, const std::string& filter_transmit,
                               const ParamValue* varying) {
     const std::string what = owner + " " + key;
-    return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, Mat4d(), what) +
+    return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, Mat4d(), {}, what) +
            " }";
 }
 
@@ -262,15 +252,15 @@ std::string Exporter::pigment_with_filter(const ParamValues& q, const SourceLoc&
 // the pigment is written with transform·inverse(parent) and lands where glint has it.
 std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
                                    const ParamValue* ftv, const Mat4d& parent,
-                                   const std::string& what) {
+                                   const WarpList& parent_warps, const std::string& what) {
     // A filter_transmit of one colour (or a constant texture) is the same for every colour.
     if (ftv) {
         const auto* ft_texture = std::get_if<TextureDescPtr>(ftv);
         if (const auto* fc = std::get_if<Color>(ftv))
-            return pigment_body(v, filter_transmit_of(*fc), nullptr, parent, what);
+            return pigment_body(v, filter_transmit_of(*fc), nullptr, parent, parent_warps, what);
         if (ft_texture && (*ft_texture)->type == "constant")
             return pigment_body(v, filter_transmit_of((*ft_texture)->params.color("color")),
-                                nullptr, parent, what);
+                                nullptr, parent, parent_warps, what);
         const auto* pt = std::get_if<TextureDescPtr>(&v);
         if (!ft_texture || !pt || !same_pattern(**pt, **ft_texture)) {
             m_ft_unmatched = true;
@@ -290,12 +280,29 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
     const ParamValues& q = td.params;
     if (td.type == "constant") return rgb(q.color("color")) + ft;
     const Mat4d own = q.transform("transform") * parent.inverse();
-    const std::string place = is_identity(own) ? "" : " " + matrix(own);
+    // Its warps (written before its own transform, in their order). POV-Ray evaluates a pigment
+    // inside a pattern at the point that pattern's warps leave, so one the SDL reader wrote there
+    // ends with the enclosing chain (pov_to_ir.cpp); what precedes that is its own.
+    const WarpList none;
+    const WarpList& chain = q.values().count("warps") ? q.warps("warps") : none;
+    std::size_t own_count = chain.size();
+    if (!parent_warps.empty()) {
+        if (parent_warps.size() <= chain.size() &&
+            std::equal(parent_warps.rbegin(), parent_warps.rend(), chain.rbegin()))
+            own_count -= parent_warps.size();
+        else
+            warn(td.loc, what,
+                 "inside a pattern with warps, POV-Ray evaluates this texture at the point the "
+                 "warps leave, which glint's texture does not follow; exported as if outside");
+    }
+    const std::string place =
+        pov_warp_text(WarpList(chain.begin(), chain.begin() + static_cast<long>(own_count))) +
+        (is_identity(own) ? "" : " " + matrix(own));
     auto slot = [&](const std::string& name, const Mat4d& inner_parent) {
         const ParamValue& sv = q.value(name);
         const ParamValue* fsv = fq ? &fq->value(name) : nullptr;
         if (std::holds_alternative<Color>(sv)) return rgb(q.color(name)) + ft_of(fsv);
-        return "pigment { " + pigment_body(sv, ft, fsv, inner_parent, what) + " }";
+        return "pigment { " + pigment_body(sv, ft, fsv, inner_parent, chain, what) + " }";
     };
     // Entry i of a colour map: its colour or pigment, with its filter_transmit counterpart.
     auto entry = [&](const ColorMap& map, std::size_t i, const Mat4d& inner_parent) {
@@ -303,7 +310,8 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
         const ColorMapEntry* f = fq ? &fq->color_map("color_map")[i] : nullptr;
         if (!e.desc) return rgb(e.color) + (f ? filter_transmit_of(f->color) : ft);
         const ParamValue sub = f ? ParamValue(f->desc) : ParamValue();
-        return pigment_body(TextureDescPtr(e.desc), ft, f ? &sub : nullptr, inner_parent, what);
+        return pigment_body(TextureDescPtr(e.desc), ft, f ? &sub : nullptr, inner_parent, chain,
+                            what);
     };
     if (td.type == "checker" && q.string("mapping") == "solid") {
         // POV-Ray's checker is the same solid pattern, on cells of `size`.

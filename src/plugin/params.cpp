@@ -20,6 +20,8 @@ const char* to_string(ParamType type) {
         return "transform";
     case ParamType::color_map:
         return "color_map";
+    case ParamType::warps:
+        return "warps";
     }
     return "?";
 }

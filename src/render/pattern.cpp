@@ -207,9 +207,24 @@ ParamSpec texture_transform_param() {
             false};
 }
 
+ParamSpec texture_warps_param() {
+    return {"warps",
+            ParamType::warps,
+            WarpList(),
+            0,
+            0,
+            "POV-Ray's warps and transforms in the order written (each acts on the pattern as the "
+            "ones before left it): repeat, black_hole, turbulence, planar, spherical, "
+            "cylindrical, toroidal, cubic, transform; colours only, not as a normal",
+            {},
+            false,
+            false};
+}
+
 std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap default_map) {
     return {
         texture_transform_param(),
+        texture_warps_param(),
         {"color_map",
          ParamType::color_map,
          std::move(default_map),
@@ -294,7 +309,8 @@ std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap 
 
 PatternTexture::PatternTexture(const ParamValues& p)
     : m_transform(p.transform("transform")), m_inverse(p.transform("transform").inverse()),
-      m_identity(p.transform("transform") == Mat4d()), m_map(p.color_map("color_map")) {
+      m_identity(p.transform("transform") == Mat4d()), m_warps(p.warps("warps")),
+      m_map(p.color_map("color_map")) {
     m_turbulence.amount = p.vec3("turbulence");
     m_turbulence.octaves = static_cast<int>(p.integer("octaves"));
     m_turbulence.omega = p.number("omega");
@@ -310,6 +326,7 @@ PatternTexture::PatternTexture(const ParamValues& p)
 
 double PatternTexture::raw_value(const Vec3d& world) const {
     Vec3d q = m_identity ? world : transform_point(m_inverse, world);
+    if (!m_warps.empty()) q = warp_point(m_warps, q);
     if (m_turbulence.active()) q += turbulence_offset(q, m_turbulence);
     return value(q);
 }

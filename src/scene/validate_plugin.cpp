@@ -1,6 +1,7 @@
 #include "validate_plugin.h"
 
 #include "transform_reader.h"
+#include "warp_reader.h"
 
 #include <algorithm>
 
@@ -146,6 +147,15 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                                                     "texture such as ripples, bumps or marble)");
                         break;
                     }
+                    // Warps move the point a colour is looked up at; where POV-Ray samples a
+                    // warped normal pattern is not measured (docs/povray-compat.md "Warps").
+                    if (spec.texture_only && tex->params.values().count("warps") &&
+                        !tex->params.warps("warps").empty()) {
+                        reader.error(spec.name, "texture type \"" + tex->type +
+                                                    "\" with warps perturbs no normal (glint "
+                                                    "warps colours only; expected no warps)");
+                        break;
+                    }
                     auto td = std::make_shared<TextureDesc>();
                     td->type = tex->type;
                     td->params = std::move(tex->params);
@@ -189,6 +199,13 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
             desc.params.set(spec.name, node ? read_transform_ops(*node, reader.subject(spec.name),
                                                                  reader.diagnostics())
                                             : std::get<Mat4d>(spec.default_value));
+            break;
+        }
+        case ParamType::warps: {
+            const ir::Node* node = reader.get(spec.name);
+            desc.params.set(
+                spec.name, node ? read_warps(*node, reader.subject(spec.name), reader.diagnostics())
+                                : std::get<WarpList>(spec.default_value));
             break;
         }
         case ParamType::color_map: {

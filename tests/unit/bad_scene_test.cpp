@@ -291,6 +291,32 @@ const std::vector<BadCase> k_cases = {
       "within +-1e+15)",
       "{file}:11:5: error: shapes[7] key \"contours\": missing (expected a list of contours, each "
       "a list of at least 3 [x, z] points)"}},
+    {"warps_bad",
+     ErrorKind::scene,
+     {"{file}:4:53: error: material \"a\" key \"pigment\" key \"warps\": not a list (expected "
+      "a list of warps such as {type: repeat, direction: [2, 0, 0]}, got a map)",
+      "{file}:5:80: error: material \"b\" key \"pigment\" key \"warps\"[0] key \"direction\": "
+      "not along one axis (expected a vector with exactly one non-zero component, within "
+      "+-1e+09)",
+      "{file}:5:99: error: material \"b\" key \"pigment\" key \"warps\"[1] key \"type\": "
+      "unknown warp type \"spiral\" (expected one of: transform, repeat, black_hole, "
+      "turbulence, planar, spherical, cylindrical, toroidal, cubic)",
+      "{file}:6:115: error: material \"c\" key \"pigment\" key \"warps\"[0] key \"repeat\": "
+      "the hole leaves its cell along x (expected radius <= center <= repeat - radius, got "
+      "center 0.2, radius 0.4, repeat 1)",
+      "{file}:7:52: error: material \"d\" key \"pigment\" key \"warps\"[0] key \"radius\": "
+      "missing (expected a number > 0)",
+      "{file}:7:122: error: material \"d\" key \"pigment\" key \"warps\"[1] key "
+      "\"orientation\": zero vector (expected a direction)",
+      "{file}:8:66: error: material \"e\" key \"pigment\" key \"warps\"[0] key \"dist_exp\": "
+      "unknown (expected one of: type)",
+      "{file}:8:80: error: material \"e\" key \"pigment\" key \"warps\"[1]: not a warp "
+      "(expected a map with a type, got \"7\")",
+      "{file}:8:83: error: material \"e\" key \"pigment\" key \"warps\"[2] key \"transform\": "
+      "missing (expected a list of operations)",
+      "{file}:9:29: error: material \"f\" key \"normal\": texture type \"marble\" with warps "
+      "perturbs no normal (glint warps colours only; expected no warps)",
+      "10 errors"}},
     {"lathe_bad",
      ErrorKind::scene,
      {"{file}:4:27: error: shapes[0] key \"spline\": expected one of linear, quadratic, cubic, "

@@ -632,6 +632,22 @@ TEST(PovRender, ImageMapsMatchPovRayAndExportBack) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, WarpsMatchPovRayAndExportBack) {
+    // tests/data/pov/warps.pov: repeat with offset and flip, two black holes (one repeated),
+    // the manual's spherical, cylindrical and toroidal hexagons, cubic, planar, and transforms
+    // between warps over a pigment_map (whose inner pigments POV-Ray evaluates at the point the
+    // warps leave). Measured at 160x120: RMSE 9.5e-5 (POV-Ray's half floats), no pixel over
+    // 1e-3; exported back, POV-Ray renders it exactly as the original (max abs 0).
+    const fs::path dir = scratch("warps");
+    const std::string scene = (k_data / "warps.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_LT(m.rmse, 2e-4);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
 TEST(PovRender, TextIsTurnedAsPovRayTurnsIt) {
     // tests/data/pov/text_turn.pov: the bottom edge of a row of underscores 9 em along, in a
     // window 2e-4 em high. POV-Ray 3.7 turns a text by 0.001° about x, y, z
@@ -708,6 +724,25 @@ TEST(PovUnsupported, ImageMapPartsGlintLacksAreNamed) {
     // file name).
     EXPECT_EQ(first("png \"test.png\" once gamma 2.2"),
               "t.pov:2:56: error: image_map gamma must follow the file name");
+}
+
+TEST(PovUnsupported, WarpPartsGlintLacksAreNamed) {
+    const auto first = [](const std::string& pigment) {
+        return errors_of("#version 3.7;\nplane { z, 0 pigment { " + pigment + " } }\n").at(0);
+    };
+    EXPECT_EQ(first("checker warp { black_hole 0, 1 repeat <2, 2, 0> turbulence 0.2 }"),
+              "t.pov:2:72: error: unsupported POV-Ray feature 'warp black_hole turbulence' (1 "
+              "use, first here)");
+    EXPECT_EQ(first("checker warp { repeat <1, 1, 0> }"),
+              "t.pov:2:39: error: warp repeat: can only repeat along one axis (expected a vector "
+              "with one non-zero component)");
+    EXPECT_EQ(first("checker warp { spherical orientation 0 }"),
+              "t.pov:2:49: error: warp spherical: zero orientation");
+    EXPECT_EQ(first("checker warp { }"),
+              "t.pov:2:39: error: empty warp (expected a warp type such as repeat)");
+    EXPECT_EQ(errors_of("#version 3.7;\nplane { z, 0 normal { bumps warp { cubic } } }\n").at(0),
+              "t.pov:2:29: error: unsupported POV-Ray feature 'warp in a normal' (1 use, first "
+              "here)");
 }
 
 TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {

@@ -5,6 +5,7 @@
 #include "glint/core/error.h"
 #include "glint/core/math.h"
 #include "glint/render/texture.h"
+#include "glint/render/warp.h"
 
 #include <limits>
 #include <map>
@@ -20,7 +21,8 @@ namespace glint {
 // transform: a list of transform operations (docs/scene-format.md "Transform operations"), held
 // as the composed matrix (Imath row-vector convention, p' = p·M); the default is the identity.
 // color_map: a list of [value, colour-or-texture] entries (glint/render/pattern.h).
-enum class ParamType { number, integer, boolean, color, vec3, string, transform, color_map };
+// warps: a list of POV-Ray warps and transforms (glint/render/warp.h); the default is none.
+enum class ParamType { number, integer, boolean, color, vec3, string, transform, color_map, warps };
 
 const char* to_string(ParamType type);
 
@@ -40,7 +42,7 @@ struct ColorMapEntry {
 using ColorMap = std::vector<ColorMapEntry>;
 
 using ParamValue = std::variant<double, long long, bool, Color, Vec3d, std::string, TextureDescPtr,
-                                TexturePtr, Mat4d, ColorMap>;
+                                TexturePtr, Mat4d, ColorMap, WarpList>;
 
 struct ParamSpec {
     std::string name;
@@ -102,6 +104,7 @@ class ParamValues {
     const ColorMap& color_map(const std::string& name) const {
         return std::get<ColorMap>(at(name));
     }
+    const WarpList& warps(const std::string& name) const { return std::get<WarpList>(at(name)); }
     const ParamValue& value(const std::string& name) const { return at(name); }
     bool is_texture(const std::string& name) const {
         return std::holds_alternative<TexturePtr>(at(name));

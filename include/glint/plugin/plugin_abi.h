@@ -45,7 +45,8 @@ namespace glint {
 // 9: CreateContext::texture_cache_folder (glint maketx -o converts into a folder of its own
 //    without changing the process's environment).
 // 10: ParamSpec::required (a parameter the scene must write, checked at validation).
-#define GLINT_PLUGIN_ABI 10
+// 11: ParamType::warps and WarpList in ParamValue (POV-Ray's warps, glint/render/warp.h).
+#define GLINT_PLUGIN_ABI 11
 constexpr std::uint32_t k_plugin_abi_version = GLINT_PLUGIN_ABI;
 
 enum class PluginKind { material, light, texture, integrator };

@@ -6,8 +6,9 @@
 // own parameters; everything else is done here, the same way for every pattern.
 //
 // Evaluation at a world point P (POV-Ray's order, §3.4.7.5.5.8 "Turbulence versus Turbulence
-// Warp": turbulence first, then the transforms):
+// Warp": turbulence first, then the warps and transforms in the order written):
 //   q = inverse(transform)·P              the pattern space
+//   q = warp_point(warps, q)              the warps, last first (glint/render/warp.h)
 //   q = q + turbulence(q)                 when turbulence is non-zero (Perlin 1985, §"Turbulence")
 //   v = value(q)                          the pattern, in [0, 1]
 //   v = fmod(v·frequency + phase, 1)      when frequency ≠ 1 or phase ≠ 0 (§3.4.7.5.2), in [0, 1)
@@ -15,6 +16,7 @@
 //   colour = color_map(v)                 linear between the entries around v (§3.4.6.1.2)
 #include "glint/plugin/params.h"
 #include "glint/render/texture.h"
+#include "glint/render/warp.h"
 
 #include <string>
 #include <vector>
@@ -74,8 +76,8 @@ struct WaveForm {
 Color eval_color_map(const ColorMap& map, double v, const TextureContext& context);
 bool color_map_uses_uv(const ColorMap& map);
 
-// The parameters every pattern texture declares after its own: transform, color_map (with the
-// given default), wave (with the given default), exponent, frequency, phase, turbulence,
+// The parameters every pattern texture declares after its own: transform, warps, color_map (with
+// the given default), wave (with the given default), exponent, frequency, phase, turbulence,
 // octaves, omega, lambda, and for its use as a normal amount and accuracy.
 std::vector<ParamSpec> pattern_params(const std::string& default_wave, ColorMap default_map);
 
@@ -125,7 +127,8 @@ class PatternTexture : public Texture {
     bool perturbs() const override { return true; }
     // The pattern's value at a point of pattern space, in [0, 1].
     virtual double value(const Vec3d& p) const = 0;
-    // The pattern value after transform and turbulence, before the wave form (tests use it).
+    // The pattern value after transform, warps and turbulence, before the wave form (tests use
+    // it).
     double raw_value(const Vec3d& world) const;
     // The perturbed normal in pattern space at pattern point q (before turbulence), from the
     // unit pattern-space normal n. Default, POV-Ray's rule for patterns not made for normals
@@ -147,6 +150,7 @@ class PatternTexture : public Texture {
     Mat4d m_transform;
     Mat4d m_inverse;
     bool m_identity = true;
+    WarpList m_warps; // empty for a normal (validation refuses warps there)
     Turbulence m_turbulence;
     WaveForm m_wave;
     ColorMap m_map;
@@ -155,22 +159,27 @@ class PatternTexture : public Texture {
 };
 
 // The pattern space point of a world point under a texture's `transform` parameter (its
-// inverse, precomputed), for textures that are not colour-mapped patterns (checker, hexagon,
-// brick).
+// inverse, precomputed) and its `warps`, for textures that are not colour-mapped patterns
+// (checker, hexagon, brick, image).
 class PatternSpace {
   public:
-    explicit PatternSpace(const Mat4d& transform)
-        : m_inverse(transform.inverse()), m_identity(transform == Mat4d()) {}
+    explicit PatternSpace(const Mat4d& transform, WarpList warps = {})
+        : m_inverse(transform.inverse()), m_identity(transform == Mat4d()),
+          m_warps(std::move(warps)) {}
     Vec3d operator()(const Vec3d& world) const {
-        return m_identity ? world : transform_point(m_inverse, world);
+        const Vec3d q = m_identity ? world : transform_point(m_inverse, world);
+        return m_warps.empty() ? q : warp_point(m_warps, q);
     }
 
   private:
     Mat4d m_inverse;
     bool m_identity;
+    WarpList m_warps;
 };
 
 // The `transform` parameter spec shared by every texture.
 ParamSpec texture_transform_param();
+// The `warps` parameter spec of the textures that take POV-Ray's warps.
+ParamSpec texture_warps_param();
 
 } // namespace glint

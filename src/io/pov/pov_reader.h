@@ -201,6 +201,9 @@ class Reader {
     // image_map { … } (after the keyword) into `p`; false when a part glint lacks was reported
     // and the block skipped.
     bool image_map_block(const Token& keyword, Pigment& p);
+    // warp { … } (after the keyword) appended to `p` (pov_warp.cpp); `classic`: a turbulence
+    // warp here would be classic turbulence (no transform, warp or turbulence before it).
+    void warp_block(const Token& keyword, Pigment& p, bool classic);
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
     Texture texture_block(const Texture& base);

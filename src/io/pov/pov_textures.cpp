@@ -417,32 +417,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
         }
         if (w == "warp") {
             const Token t = next();
-            expect("{", "after warp");
-            if (!peek().is_word("turbulence")) {
-                unsupported(t, "warp " + (peek().kind == TokenKind::identifier ? peek().text
-                                                                               : std::string()));
-                skip_past("}", t);
-                continue;
-            }
-            next();
-            // Before any transform, a turbulence warp is classic turbulence (§3.4.7.5.5.8: that
-            // is applied first); after one it is not, and glint has no warp list yet.
-            if (transformed || p.turbulence != Vec3d(0, 0, 0))
-                unsupported(t, "warp { turbulence } after a transform or with turbulence");
-            p.turbulence = vec3();
-            for (;;) {
-                const Token i = next();
-                if (i.is("}")) break;
-                if (i.is_word("octaves"))
-                    p.octaves = static_cast<int>(number());
-                else if (i.is_word("omega"))
-                    p.omega = number();
-                else if (i.is_word("lambda"))
-                    p.lambda = number();
-                else
-                    fail(i.loc,
-                         "expected octaves, omega, lambda or '}' in warp, got " + i.describe());
-            }
+            warp_block(t, p, !transformed && p.turbulence == Vec3d(0, 0, 0) && p.warps.empty());
             continue;
         }
         if (w == "image_map") {

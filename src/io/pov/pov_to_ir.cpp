@@ -95,8 +95,10 @@ class IrBuilder {
                       bool with_material, bool top = false);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
-    ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d());
-    ir::NodePtr average(const Pigment& p, const SourceLoc& loc, const Mat4d& m);
+    ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d(),
+                        const WarpList& outer_warps = {});
+    ir::NodePtr average(const Pigment& p, const SourceLoc& loc, const Mat4d& m,
+                        const WarpList& chain);
     ir::NodePtr sky();
     static bool uniform_filter_transmit(const Pigment& p, Vector& ft);
     static Pigment filter_transmit_pigment(const Pigment& p);
@@ -113,6 +115,7 @@ class IrBuilder {
         int m_on;
     };
     ir::NodePtr transform(const Mat4d& m, const SourceLoc& loc);
+    ir::NodePtr warps(const WarpList& warps, const SourceLoc& loc);
     void unsupported(const std::string& feature, const SourceLoc& loc) {
         m_extra.push_back(Use{feature, loc, ~std::uint64_t(0)});
     }
@@ -156,7 +159,67 @@ ir::NodePtr IrBuilder::transform(const Mat4d& m, const SourceLoc& loc) {
 // entries sorted by weight (glint's maps are non-decreasing); the sum is the same. Every
 // transform of the average is its entries' (it has no space of its own). The reader reported
 // negative weights and a zero total.
-ir::NodePtr IrBuilder::average(const Pigment& p, const SourceLoc& loc, const Mat4d& m) {
+// A pigment's warps as the IR's `warps` list (docs/scene-format.md "Warps"), in the order written.
+ir::NodePtr IrBuilder::warps(const WarpList& list, const SourceLoc& loc) {
+    auto out = node(ir::NodeKind::sequence, loc);
+    for (const WarpStep& s : list) {
+        auto e = node(ir::NodeKind::map, loc);
+        switch (s.kind) {
+        case WarpStep::Kind::transform:
+            put(*e, "type", word("transform", loc));
+            put(*e, "transform", transform(s.transform, loc));
+            break;
+        case WarpStep::Kind::repeat:
+            put(*e, "type", word("repeat", loc));
+            put(*e, "direction", vec(s.vector, loc));
+            if (s.offset != Vec3d(0, 0, 0)) put(*e, "offset", vec(s.offset, loc));
+            if (s.flip != Vec3d(0, 0, 0)) put(*e, "flip", vec(s.flip, loc));
+            break;
+        case WarpStep::Kind::black_hole:
+            put(*e, "type", word("black_hole", loc));
+            put(*e, "center", vec(s.vector, loc));
+            put(*e, "radius", num(s.radius, loc));
+            if (s.strength != 1.0) put(*e, "strength", num(s.strength, loc));
+            if (s.falloff != 2.0) put(*e, "falloff", num(s.falloff, loc));
+            if (s.inverse_hole) put(*e, "inverse", word("true", loc));
+            if (s.offset != Vec3d(0, 0, 0)) put(*e, "repeat", vec(s.offset, loc));
+            break;
+        case WarpStep::Kind::turbulence:
+            put(*e, "type", word("turbulence", loc));
+            put(*e, "amount", vec(s.vector, loc));
+            put(*e, "octaves", num(s.octaves, loc));
+            put(*e, "omega", num(s.omega, loc));
+            put(*e, "lambda", num(s.lambda, loc));
+            break;
+        case WarpStep::Kind::planar:
+            put(*e, "type", word("planar", loc));
+            put(*e, "normal", vec(s.vector, loc));
+            if (s.distance != 0.0) put(*e, "distance", num(s.distance, loc));
+            break;
+        case WarpStep::Kind::spherical:
+        case WarpStep::Kind::cylindrical:
+        case WarpStep::Kind::toroidal:
+            put(*e, "type",
+                word(s.kind == WarpStep::Kind::spherical     ? "spherical"
+                     : s.kind == WarpStep::Kind::cylindrical ? "cylindrical"
+                                                             : "toroidal",
+                     loc));
+            put(*e, "orientation", vec(s.vector, loc));
+            if (s.dist_exp != 0.0) put(*e, "dist_exp", num(s.dist_exp, loc));
+            if (s.kind == WarpStep::Kind::toroidal && s.major_radius != 1.0)
+                put(*e, "major_radius", num(s.major_radius, loc));
+            break;
+        case WarpStep::Kind::cubic:
+            put(*e, "type", word("cubic", loc));
+            break;
+        }
+        out->items.push_back(e);
+    }
+    return out;
+}
+
+ir::NodePtr IrBuilder::average(const Pigment& p, const SourceLoc& loc, const Mat4d& m,
+                               const WarpList& chain) {
     auto t = node(ir::NodeKind::map, loc);
     put(*t, "type", word("average", loc));
     if (!p.map_given) return t; // POV-Ray requires the map; the reader let it be reported
@@ -175,7 +238,7 @@ ir::NodePtr IrBuilder::average(const Pigment& p, const SourceLoc& loc, const Mat
         entry->items.push_back(num(std::clamp(e->value / largest, 0.0, 1.0), loc));
         if (e->pigment) {
             m_extra.insert(m_extra.end(), e->pigment->uses.begin(), e->pigment->uses.end());
-            entry->items.push_back(pigment(*e->pigment, loc, m));
+            entry->items.push_back(pigment(*e->pigment, loc, m, chain));
         } else {
             entry->items.push_back(rgb(e->color, loc));
         }
@@ -185,18 +248,37 @@ ir::NodePtr IrBuilder::average(const Pigment& p, const SourceLoc& loc, const Mat
     return t;
 }
 
-ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer) {
+ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer,
+                               const WarpList& outer_warps) {
     if (p.kind == Pigment::Kind::color) return rgb(p.color, loc);
     // POV-Ray transforms a pattern with every transform applied to it or, later, to its texture
     // and object (pov_items.cpp, apply_transform); p.transform holds them all, and a pigment
     // inside another (a checker's, a pigment_map's) also follows the outer one's. glint's
     // textures are placed in world space by their own `transform`, so that is what it gets.
-    const Mat4d m = p.transform * outer;
+    // The pigments inside a pattern (a checker's, a pigment_map's) are evaluated at the point
+    // the pattern is, after its transforms and warps: measured, the inner pigment of
+    // `gradient y pigment_map { … } scale 2 warp { repeat 0.4*y } translate x` sees <1.3, 2.2, 3>
+    // at <0.15, 0.1, 1.5>. So this pattern's chain is its own warps then, below an outer pattern
+    // with warps, its transform as a step and the outer chain; `m` is what is left for the
+    // texture's `transform`.
+    WarpList chain = p.warps;
+    Mat4d m = p.transform * outer;
+    if (!outer_warps.empty()) {
+        if (p.transform != Mat4d()) {
+            WarpStep own;
+            own.kind = WarpStep::Kind::transform;
+            own.transform = p.transform;
+            own.inverse = p.transform.inverse();
+            chain.push_back(own);
+        }
+        chain.insert(chain.end(), outer_warps.begin(), outer_warps.end());
+        m = outer;
+    }
     auto t = node(ir::NodeKind::map, loc);
     auto slot = [&](const Vector& c, const std::shared_ptr<const Pigment>& sub) {
         if (!sub) return rgb(c, loc);
         m_extra.insert(m_extra.end(), sub->uses.begin(), sub->uses.end());
-        return pigment(*sub, loc, m);
+        return pigment(*sub, loc, m, chain);
     };
     switch (p.kind) {
     case Pigment::Kind::checker:
@@ -221,7 +303,7 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         put(*t, "mortar", num(p.mortar, loc));
         break;
     case Pigment::Kind::pattern: {
-        if (p.pattern == "average") return average(p, loc, m);
+        if (p.pattern == "average") return average(p, loc, m, chain);
         put(*t, "type", word(p.pattern, loc));
         if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
         if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
@@ -273,6 +355,7 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
     case Pigment::Kind::color:
         break;
     }
+    if (!chain.empty()) put(*t, "warps", warps(chain, loc));
     if (m != Mat4d()) put(*t, "transform", transform(m, loc));
     return t;
 }

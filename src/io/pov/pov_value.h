@@ -7,6 +7,7 @@
 #include "glint/core/math.h"
 #include "glint/core/visibility.h"
 #include "glint/geometry/lathe.h"
+#include "glint/render/warp.h"
 
 #include <array>
 #include <cstdint>
@@ -68,7 +69,10 @@ struct Pigment {
     Vector color2{{0.0, 1.0, 0.0, 0.0, 0.0}, 5, true};
     Vector color3{{1.0, 0.0, 0.0, 0.0, 0.0}, 5, true};
     std::array<std::shared_ptr<const Pigment>, 3> slots; // `checker pigment {…}, pigment {…}`
-    Mat4d transform;    // pattern space -> world (row vectors, p' = p·M)
+    Mat4d transform; // pattern space -> world (row vectors, p' = p·M)
+    // warp { } (reference §3.4.7.5.5) with the transforms between warps, in the order written
+    // (glint/render/warp.h); `transform` then holds only what follows the last one.
+    WarpList warps;
     bool given = false; // written in the scene (not the default)
     // Patterns and their modifiers (reference §3.4.7.5).
     std::string pattern;
