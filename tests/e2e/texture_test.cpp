@@ -76,9 +76,10 @@ TEST(Textures, OnlyTexturableParametersTakeTextures) {
         FAIL() << "a misspelt texture parameter must be rejected";
     } catch (const Error& e) {
         ASSERT_EQ(e.diagnostics().size(), 1u);
-        EXPECT_EQ(e.diagnostics()[0].format(),
-                  "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
-                  "(expected one of: color1, color2, filter, mapping, size, transform, type)");
+        EXPECT_EQ(
+            e.diagnostics()[0].format(),
+            "test.yaml:2:52: error: material \"m\" key \"color\" key \"sise\": unknown "
+            "(expected one of: color1, color2, filter, mapping, size, transform, type, warps)");
     }
 }
 

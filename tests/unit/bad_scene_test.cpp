@@ -315,8 +315,7 @@ const std::vector<BadCase> k_cases = {
       "{file}:8:83: error: material \"e\" key \"pigment\" key \"warps\"[2] key \"transform\": "
       "missing (expected a list of operations)",
       "{file}:9:29: error: material \"f\" key \"normal\": texture type \"marble\" with warps "
-      "perturbs no normal (glint warps colours only; expected no warps)",
-      "10 errors"}},
+      "perturbs no normal (glint warps colours only; expected no warps)"}},
     {"lathe_bad",
      ErrorKind::scene,
      {"{file}:4:27: error: shapes[0] key \"spline\": expected one of linear, quadratic, cubic, "

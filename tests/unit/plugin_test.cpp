@@ -44,7 +44,7 @@ TEST(Plugins, WrongAbiVersionNamesTheFile) {
                   "plugin \"" +
                   k_test_plugins +
                   "/bad_abi.so\": built for plugin ABI version 999 "
-                  "(expected 10; rebuild it against this glint)"});
+                  "(expected 11; rebuild it against this glint)"});
 }
 
 TEST(Plugins, TypeMustMatchTheFileName) {

@@ -1282,11 +1282,28 @@ TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
         errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt <1, 1, 1, "
                   "0.5>] [1 rgb 0] } } }\n")
             .empty());
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { turbulence "
-                        "1 } color_map { [0 rgb 0] [1 rgb 1] } } }\n")
-                  .at(0),
-              "t.pov:2:40: error: unsupported POV-Ray feature 'warp { turbulence } after a "
-              "transform or with turbulence' (1 use, first here)");
+}
+
+TEST(PovPatterns, ATurbulenceWarpAfterATransformIsAWarpStep) {
+    // §3.4.7.5.5.8: after a transform a turbulence warp is no longer classic turbulence; it
+    // becomes a step of the texture's warps after the transform written before it.
+    const fs::path dir = scratch("turbulence_warp");
+    const fs::path f = write(dir, "w.pov",
+                             "#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { "
+                             "turbulence 1 octaves 3 } color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+    const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
+    const ir::Node& t = key(*key(*doc, "materials").entries[0].value, "pigment");
+    EXPECT_EQ(t.find("turbulence"), nullptr);
+    EXPECT_EQ(t.find("transform"), nullptr);
+    const ir::Node& warps = key(t, "warps");
+    ASSERT_EQ(warps.items.size(), 2u);
+    EXPECT_EQ(key(*warps.items[0], "type").scalar, "transform");
+    const ir::Node& m = key(*key(*warps.items[0], "transform").items[0], "matrix");
+    EXPECT_EQ(m.items[0]->items[0]->scalar, "2"); // scale 2
+    EXPECT_EQ(m.items[2]->items[2]->scalar, "2");
+    EXPECT_EQ(key(*warps.items[1], "type").scalar, "turbulence");
+    expect_vec(vec_of(key(*warps.items[1], "amount")), 1, 1, 1);
+    EXPECT_EQ(key(*warps.items[1], "octaves").scalar, "3");
 }
 
 // --- normals (issue 13 item 4): what the reader hands the IR ---
