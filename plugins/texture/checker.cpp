@@ -39,6 +39,21 @@ class CheckerTexture final : public Texture {
           m_space(transform, std::move(warps)), m_filtered(filtered) {}
 
     Color eval(const TextureContext& c) const override {
+        // Twice over, so that a checker without warps pays nothing for them (measured with
+        // callgrind: testing for warps at each of its three lookups cost 25 instructions an
+        // evaluation).
+        if (m_space.has_warps()) [[unlikely]]
+            return eval_in(c, [this](const Vec3d& w) { return m_space(w); });
+        return eval_in(c, [this](const Vec3d& w) { return m_space.plain(w); });
+    }
+    bool uses_uv() const override { return m_uv || m_even->uses_uv() || m_odd->uses_uv(); }
+    bool uses_differentials() const override {
+        return m_filtered || m_even->uses_differentials() || m_odd->uses_differentials();
+    }
+
+  private:
+    template <class Space>
+    [[gnu::always_inline]] Color eval_in(const TextureContext& c, const Space& space) const {
         if (m_filtered) {
             // The product of square waves along each axis is +1 on even cells and −1 on odd
             // ones ((−1)^(⌊x⌋+⌊y⌋+⌊z⌋)); its mean over an axis-aligned box is the product of
@@ -55,10 +70,10 @@ class CheckerTexture final : public Texture {
                 point = ru == 0.0 && rv == 0.0;
                 m = box_mean(c.u * m_inv_size, ru) * box_mean(c.v * m_inv_size, rv);
             } else {
-                const Vec3d p = m_space(c.position);
+                const Vec3d p = space(c.position);
                 // Footprint vectors in pattern space: the transform is affine.
-                const Vec3d ex = m_space(c.position + c.dpdx) - p,
-                            ey = m_space(c.position + c.dpdy) - p;
+                const Vec3d ex = space(c.position + c.dpdx) - p,
+                            ey = space(c.position + c.dpdy) - p;
                 const Vec3d q = p * m_inv_size;
                 for (int i = 0; i < 3; ++i) {
                     const double r = 0.5 * (std::fabs(ex[i]) + std::fabs(ey[i])) * m_inv_size;
@@ -78,17 +93,12 @@ class CheckerTexture final : public Texture {
             cell =
                 static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
         } else {
-            const Vec3d p = m_space(c.position) * m_inv_size;
+            const Vec3d p = space(c.position) * m_inv_size;
             cell = static_cast<long long>(std::floor(p.x) + std::floor(p.y) + std::floor(p.z));
         }
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
     }
-    bool uses_uv() const override { return m_uv || m_even->uses_uv() || m_odd->uses_uv(); }
-    bool uses_differentials() const override {
-        return m_filtered || m_even->uses_differentials() || m_odd->uses_differentials();
-    }
 
-  private:
     TexturePtr m_even, m_odd;
     double m_inv_size;
     bool m_uv;

@@ -207,6 +207,10 @@ ParamSpec texture_transform_param() {
             false};
 }
 
+Vec3d PatternSpace::warped(const Vec3d& world) const {
+    return warp_point(*m_warps, m_identity ? world : transform_point(m_inverse, world));
+}
+
 ParamSpec texture_warps_param() {
     return {"warps",
             ParamType::warps,

@@ -18,6 +18,7 @@
 #include "glint/render/texture.h"
 #include "glint/render/warp.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -165,16 +166,25 @@ class PatternSpace {
   public:
     explicit PatternSpace(const Mat4d& transform, WarpList warps = {})
         : m_inverse(transform.inverse()), m_identity(transform == Mat4d()),
-          m_warps(std::move(warps)) {}
+          m_warps(warps.empty() ? nullptr : std::make_shared<const WarpList>(std::move(warps))) {}
     Vec3d operator()(const Vec3d& world) const {
-        const Vec3d q = m_identity ? world : transform_point(m_inverse, world);
-        return m_warps.empty() ? q : warp_point(m_warps, q);
+        if (m_warps) [[unlikely]]
+            return warped(world);
+        return plain(world);
+    }
+    // For hot paths that test once and then call the plain transform (the checker).
+    bool has_warps() const { return m_warps != nullptr; }
+    Vec3d plain(const Vec3d& world) const {
+        return m_identity ? world : transform_point(m_inverse, world);
     }
 
   private:
+    // Out of line, and the list behind one pointer, so that the plain path stays what it was
+    // before warps (measured with callgrind on scenes/qa/checker.yaml).
+    Vec3d warped(const Vec3d& world) const;
     Mat4d m_inverse;
     bool m_identity;
-    WarpList m_warps;
+    std::shared_ptr<const WarpList> m_warps; // null: none
 };
 
 // The `transform` parameter spec shared by every texture.
