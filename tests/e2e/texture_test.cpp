@@ -208,6 +208,48 @@ TEST(Textures, ACheckerIsEvaluatedAtTheInverseOfItsTransform) {
     EXPECT_GT(checked, 1000);
 }
 
+TEST(Textures, ACheckerThroughARepeatWarpAndATransform) {
+    // warps: [scale 0.25, repeat 0.7 along x with offset (0, 0.1, 0) and y mirrored in odd
+    // copies], then transform: rotate 20° about z. The point goes through the inverse rotation,
+    // then the repeat (the manual's rule, §3.4.7.5.5.2, computed here on its own), then the
+    // inverse scale; the cell is that of the solid checker of size 1.
+    const Film f = test::render_film(
+        plane_with("{type: checker, color1: 1, color2: 0.25, filter: point, "
+                   "warps: [{type: transform, transform: [{scale: 0.25}]}, {type: repeat, "
+                   "direction: [0.7, 0, 0], offset: [0, 0.1, 0], flip: [0, 1, 0]}], "
+                   "transform: [{rotate: [0, 0, 20]}]}"));
+    const Mat4d unrotate = rotation(Vec3d(0, 0, 1), 20.0).inverse();
+    int checked = 0;
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            Vec3d q = transform_point(unrotate, plane_point(c, r));
+            const double n = std::floor(q.x / 0.7);
+            q.x -= n * 0.7;
+            if (static_cast<long long>(n) % 2 != 0) q.y = -q.y;
+            q.y += 0.1 * n;
+            q /= 0.25;
+            const double fx = q.x - std::floor(q.x), fy = q.y - std::floor(q.y);
+            if (std::min({fx, 1 - fx, fy, 1 - fy}) < 1e-4) continue;
+            const long long cell = static_cast<long long>(std::floor(q.x) + std::floor(q.y));
+            EXPECT_NEAR(f.pixel(c, r)[0], (cell & 1) ? 0.25f : 1.0f, 1e-6f) << c << "," << r;
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+}
+
+TEST(Textures, WarpsOnAUvCheckerAreAnErrorAtTheTexture) {
+    try {
+        auto s = test::render_scene("glint: 1\nmaterials:\n  m: {type: hall, color: {type: "
+                                    "checker, mapping: uv, warps: [{type: cubic}]}}\n");
+        FAIL() << "warps on a uv checker must be an error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::scene);
+        EXPECT_EQ(e.diagnostics().at(0).format(),
+                  "test.yaml:3:26: error: checker texture: warps move the point of the solid "
+                  "checker (mapping solid), not uv");
+    }
+}
+
 TEST(Textures, GradientThroughAColorMapWithWaveFrequencyAndTransform) {
     // gradient along (1, 1, 0) (normalised), scaled by 2: v = frac((x + y)/√2 / 2), then
     // frequency 3 and the triangle wave, then [0.25 → 0.2] … [0.75 → 1] clamped outside.
