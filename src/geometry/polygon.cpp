@@ -1,35 +1,49 @@
 #include "glint/geometry/polygon.h"
 
+#include "polygon_2d.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace glint {
 
-namespace {
+using namespace polygon2d;
 
-struct Point2 {
-    double x, y;
-};
+namespace polygon2d {
 
-double cross(const Point2& o, const Point2& a, const Point2& b) {
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+bool clip_ears(const std::vector<Point2>& p, std::vector<std::uint32_t> ring,
+               std::vector<std::uint32_t>& indices) {
+    while (ring.size() > 3) {
+        const std::size_t m = ring.size();
+        bool clipped = false;
+        for (std::size_t i = 0; i < m && !clipped; ++i) {
+            const std::uint32_t ia = ring[(i + m - 1) % m], ib = ring[i], ic = ring[(i + 1) % m];
+            if (cross(p[ia], p[ib], p[ic]) <= 0) continue; // reflex or degenerate corner
+            bool contains = false;
+            for (std::uint32_t other : ring) {
+                // A bridge's two copies of a vertex (polygon_holes.cpp) lie on the ear's corner.
+                if (p[other] == p[ia] || p[other] == p[ib] || p[other] == p[ic]) continue;
+                if (in_triangle(p[other], p[ia], p[ib], p[ic])) {
+                    contains = true;
+                    break;
+                }
+            }
+            if (contains) continue;
+            indices.insert(indices.end(), {ia, ib, ic});
+            ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+            clipped = true;
+        }
+        if (!clipped) {
+            indices.clear();
+            return false;
+        }
+    }
+    indices.insert(indices.end(), {ring[0], ring[1], ring[2]});
+    return true;
 }
 
-// Proper or touching intersection of segments ab and cd, excluding shared endpoints.
-bool segments_intersect(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-    const double d1 = cross(c, d, a), d2 = cross(c, d, b);
-    const double d3 = cross(a, b, c), d4 = cross(a, b, d);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
-           d4 != 0;
-}
-
-// Closed triangle containment; used to reject ears that contain another vertex.
-bool in_triangle(const Point2& p, const Point2& a, const Point2& b, const Point2& c) {
-    return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
-}
-
-} // namespace
+} // namespace polygon2d
 
 Vec3d newell_normal(const std::vector<Vec3d>& v) {
     Vec3d n(0.0);
@@ -107,16 +121,9 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices) {
 
     // Project onto the plane of the two axes other than the normal's dominant one, keeping the
     // orientation counter-clockwise so that ears have positive cross products.
-    int drop = 0;
-    if (std::fabs(unit.y) > std::fabs(unit[drop])) drop = 1;
-    if (std::fabs(unit.z) > std::fabs(unit[drop])) drop = 2;
-    const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
-    const bool flip = unit[drop] < 0;
+    const Projection project(unit);
     std::vector<Point2> p(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        p[i] = {vertices[i][ax], vertices[i][ay]};
-        if (flip) p[i].y = -p[i].y;
-    }
+    for (std::size_t i = 0; i < n; ++i) p[i] = project(vertices[i]);
 
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
@@ -135,35 +142,10 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& vertices) {
         return result;
     }
 
-    std::vector<std::uint32_t> remaining(n);
-    for (std::size_t i = 0; i < n; ++i) remaining[i] = static_cast<std::uint32_t>(i);
-    while (remaining.size() > 3) {
-        const std::size_t m = remaining.size();
-        bool clipped = false;
-        for (std::size_t i = 0; i < m && !clipped; ++i) {
-            const std::uint32_t ia = remaining[(i + m - 1) % m], ib = remaining[i],
-                                ic = remaining[(i + 1) % m];
-            if (cross(p[ia], p[ib], p[ic]) <= 0) continue; // reflex or degenerate corner
-            bool contains = false;
-            for (std::uint32_t other : remaining) {
-                if (other == ia || other == ib || other == ic) continue;
-                if (in_triangle(p[other], p[ia], p[ib], p[ic])) {
-                    contains = true;
-                    break;
-                }
-            }
-            if (contains) continue;
-            result.indices.insert(result.indices.end(), {ia, ib, ic});
-            remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(i));
-            clipped = true;
-        }
-        if (!clipped) {
-            result.indices.clear();
-            result.problem = "cannot be triangulated (no ear found; is the outline simple?)";
-            return result;
-        }
-    }
-    result.indices.insert(result.indices.end(), {remaining[0], remaining[1], remaining[2]});
+    std::vector<std::uint32_t> ring(n);
+    for (std::size_t i = 0; i < n; ++i) ring[i] = static_cast<std::uint32_t>(i);
+    if (!clip_ears(p, std::move(ring), result.indices))
+        result.problem = "cannot be triangulated (no ear found; is the outline simple?)";
     return result;
 }
 

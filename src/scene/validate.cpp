@@ -752,10 +752,50 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         shape.kind = ShapeKind::polygon;
         const std::size_t before = m_diagnostics.list().size();
         shape.vertices = read_points(r, "vertices");
+        // Holes (POV-Ray's sub-polygons inside the outline): each a list of points, bridged into
+        // the outline and triangulated with it (glint/geometry/polygon.h); the vertices are the
+        // outline's followed by each hole's.
+        std::vector<std::vector<Vec3d>> holes;
+        if (const ir::Node* list = r.get("holes")) {
+            if (list->kind != ir::NodeKind::sequence || list->items.size() > 4096) {
+                r.error("holes", "not a list of up to 4096 holes (expected a list of outlines, "
+                                 "each a list of [x, y, z] points, got " +
+                                     list->describe() + ")");
+            } else {
+                for (std::size_t i = 0; i < list->items.size(); ++i) {
+                    const ir::Node& loop = *list->items[i];
+                    const std::string subject = r.subject("holes") + "[" + std::to_string(i) + "]";
+                    if (loop.kind != ir::NodeKind::sequence || loop.items.size() < 3) {
+                        m_diagnostics.error(loop.loc, subject +
+                                                          ": not an outline (expected a list of "
+                                                          "at least 3 [x, y, z] points, got " +
+                                                          loop.describe() + ")");
+                        continue;
+                    }
+                    std::vector<Vec3d> hole;
+                    for (std::size_t j = 0; j < loop.items.size(); ++j) {
+                        const auto v = read_vec3(
+                            *loop.items[j], subject + "[" + std::to_string(j) + "]", m_diagnostics);
+                        if (v && max_abs_component(*v) > k_max_coordinate)
+                            m_diagnostics.error(loop.items[j]->loc,
+                                                subject + "[" + std::to_string(j) +
+                                                    "]: out of range (expected components "
+                                                    "within +-1e+15)");
+                        else if (v)
+                            hole.push_back(*v);
+                    }
+                    holes.push_back(std::move(hole));
+                }
+            }
+        }
         if (m_diagnostics.list().size() == before) {
-            Triangulation tri = triangulate_polygon(shape.vertices);
-            if (!tri.problem.empty()) r.error("vertices", "polygon " + tri.problem);
+            Triangulation tri = holes.empty() ? triangulate_polygon(shape.vertices)
+                                              : triangulate_polygon(shape.vertices, holes);
+            if (!tri.problem.empty())
+                r.error(holes.empty() ? "vertices" : "holes", "polygon " + tri.problem);
             shape.indices = std::move(tri.indices);
+            for (const auto& hole : holes)
+                shape.vertices.insert(shape.vertices.end(), hole.begin(), hole.end());
         }
     } else if (*type == "mesh") {
         shape.kind = ShapeKind::mesh;

@@ -316,6 +316,24 @@ const std::vector<BadCase> k_cases = {
       "missing (expected a list of operations)",
       "{file}:9:29: error: material \"f\" key \"normal\": texture type \"marble\" with warps "
       "perturbs no normal (glint warps colours only; expected no warps)"}},
+    {"polygon_holes_bad",
+     ErrorKind::scene,
+     {"{file}:4:86: error: shapes[0] key \"holes\"[0][0]: not a vector (expected a list of 3 "
+      "numbers, got \"1\")",
+      "{file}:4:89: error: shapes[0] key \"holes\"[0][1]: not a vector (expected a list of 3 "
+      "numbers, got \"1\")",
+      "{file}:4:92: error: shapes[0] key \"holes\"[0][2]: not a vector (expected a list of 3 "
+      "numbers, got \"0\")",
+      "{file}:5:85: error: shapes[1] key \"holes\"[0]: not an outline (expected a list of at "
+      "least 3 [x, y, z] points, got a list of 2)",
+      "{file}:6:84: error: shapes[2] key \"holes\": polygon hole 0 is not strictly inside the "
+      "outline (vertex 1 is not)",
+      "{file}:7:84: error: shapes[3] key \"holes\": polygon hole 1 touches, crosses or nests "
+      "with hole 0 (expected holes apart from each other)",
+      "{file}:8:84: error: shapes[4] key \"holes\": not a list of up to 4096 holes (expected a "
+      "list of outlines, each a list of [x, y, z] points, got a map)",
+      "{file}:9:112: error: shapes[5] key \"holes\"[0][2][1]: not a number (expected a finite "
+      "number, got \"nan\")"}},
     {"lathe_bad",
      ErrorKind::scene,
      {"{file}:4:27: error: shapes[0] key \"spline\": expected one of linear, quadratic, cubic, "

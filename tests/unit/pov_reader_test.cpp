@@ -648,6 +648,21 @@ TEST(PovRender, WarpsMatchPovRayAndExportBack) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, PolygonsWithSubPolygonsMatchPovRayAndExportBack) {
+    // tests/data/pov/polygons.pov: the manual's P and O (an outline with a hole), a V, the
+    // manual's unclosed square, sub-polygons nested three deep beside a separate square (two
+    // outlines: one mesh), and 3-D points turned out of the xy plane. Measured at 160x120: no
+    // pixel over 1e-3; exported back, POV-Ray renders it as the original.
+    const fs::path dir = scratch("polygons");
+    const std::string scene = (k_data / "polygons.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_EQ(m.fraction_over, 0.0);
+    EXPECT_LT(export_back_rmse(scene, dir, b), 1e-4);
+}
+
 TEST(PovRender, TextIsTurnedAsPovRayTurnsIt) {
     // tests/data/pov/text_turn.pov: the bottom edge of a row of underscores 9 em along, in a
     // window 2e-4 em high. POV-Ray 3.7 turns a text by 0.001° about x, y, z
@@ -743,6 +758,22 @@ TEST(PovUnsupported, WarpPartsGlintLacksAreNamed) {
     EXPECT_EQ(errors_of("#version 3.7;\nplane { z, 0 normal { bumps warp { cubic } } }\n").at(0),
               "t.pov:2:29: error: unsupported POV-Ray feature 'warp in a normal' (1 use, first "
               "here)");
+}
+
+TEST(PovUnsupported, PolygonsGlintCannotReadAreNamed) {
+    EXPECT_EQ(errors_of("#version 3.7;\npolygon { 10, <0, 0>, <2, 0>, <2, 2>, <0, 2>, <0, 0>, <1, "
+                        "1>, <3, 1>, <3, 3>, <1, 3>, <1, 1> }\n")
+                  .at(0),
+              "t.pov:2:11: error: unsupported POV-Ray feature 'polygon whose sub-polygons touch "
+              "or cross' (1 use, first here)");
+    EXPECT_EQ(errors_of("#version 3.7;\npolygon { 2.5, <0, 0>, <1, 0>, <0, 1> }\n").at(0),
+              "t.pov:2:11: error: polygon number of points 2.5 (expected an integer in [3, "
+              "1000000])");
+    EXPECT_EQ(errors_of("#version 3.7;\npolygon { 6, <0, 0>, <1, 0>, <0, 0>, <0, 1>, <1, 1>, <0, "
+                        "1> }\n")
+                  .at(0),
+              "t.pov:2:11: error: polygon sub-polygon 0 has 2 distinct points (expected at least "
+              "3)");
 }
 
 TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
@@ -1170,10 +1201,10 @@ INSTANTIATE_TEST_SUITE_P(
         "language/macros/macro1.pov", "language/macros/macro2.pov", "language/macros/macro3.pov",
         "language/macros/macro4.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
         "objects/chesmsh.pov", "objects/lathe1a.pov", "objects/lathe1b.pov", "objects/lathe1c.pov",
-        "objects/lathe2.pov", "objects/prism1.pov", "objects/prism2.pov", "objects/prism3a.pov",
-        "objects/prism3b.pov", "objects/prism3c.pov", "objects/quartic/bicube.pov",
-        "objects/quartic/folium.pov", "objects/quartic/grafbic.pov", "objects/quartic/helix.pov",
-        "objects/quartic/hyptorus.pov", "objects/quartic/lemnisca.pov",
+        "objects/lathe2.pov", "objects/polygon.pov", "objects/prism1.pov", "objects/prism2.pov",
+        "objects/prism3a.pov", "objects/prism3b.pov", "objects/prism3c.pov",
+        "objects/quartic/bicube.pov", "objects/quartic/folium.pov", "objects/quartic/grafbic.pov",
+        "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov", "objects/quartic/lemnisca.pov",
         "objects/quartic/monkey.pov", "objects/quartic/partorus.pov",
         "objects/quartic/piriform.pov", "objects/quartic/quarcyl.pov",
         "objects/quartic/quarpara.pov", "objects/quartic/steiner.pov",

@@ -20,9 +20,8 @@ namespace {
 // Object keywords glint has no shape for yet (issue "The shapes and textures POV-Ray scenes are
 // made of"), reported by name.
 const std::set<std::string> k_unsupported_objects = {
-    "bicubic_patch", "blob",         "height_field", "isosurface", "julia_fractal",
-    "lemon",         "mesh2",        "ovus",         "parametric", "polygon",
-    "sor",           "sphere_sweep", "light_group"};
+    "bicubic_patch", "blob", "height_field", "isosurface", "julia_fractal", "lemon",
+    "mesh2",         "ovus", "parametric",   "sor",        "sphere_sweep",  "light_group"};
 
 // The analytic solids besides sphere, plane and box (glint/geometry/solid.h).
 const std::set<std::string> k_solid_objects = {"cone",       "cylinder",      "disc",  "torus",
@@ -94,7 +93,7 @@ bool Reader::is_object_keyword(const Token& t) const {
     static const std::set<std::string> objects = {
         "sphere",       "plane", "box",    "mesh",     "union",
         "intersection", "merge", "object", "triangle", "smooth_triangle",
-        "difference",   "text",  "prism",  "lathe"};
+        "difference",   "text",  "prism",  "lathe",    "polygon"};
     return t.kind == TokenKind::identifier &&
            (objects.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -153,7 +152,8 @@ bool Reader::is_item_keyword(const Token& t) const {
                                                 "radiosity",
                                                 "text",
                                                 "prism",
-                                                "lathe"};
+                                                "lathe",
+                                                "polygon"};
     return t.kind == TokenKind::identifier &&
            (items.count(t.text) || k_unsupported_objects.count(t.text) ||
             k_solid_objects.count(t.text));
@@ -451,6 +451,8 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
         }
     } else if (w == "lathe") {
         lathe_body(*o);
+    } else if (w == "polygon") {
+        polygon_body(*o);
     } else if (w == "text") {
         const Token kind = peek();
         if (kind.is_word("internal")) {

@@ -179,6 +179,7 @@ class Reader {
     // does not have (reported), its body then unread.
     bool prism_body(Object& o);
     void lathe_body(Object& o);
+    void polygon_body(Object& o); // pov_polygon.cpp
     // Reads a linear_spline, quadratic_spline, cubic_spline or bezier_spline keyword if one is
     // next (lathe and prism): true when it did.
     bool spline_keyword(LatheSpline& spline);

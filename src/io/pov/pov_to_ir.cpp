@@ -773,6 +773,49 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "thickness", num(o.number, loc));
         put(*s, "offset", vec(o.a, loc));
         break;
+    case Object::Kind::polygon: {
+        // One outline: glint's polygon with its holes; several (islands, or separate
+        // sub-polygons): one mesh of their triangles, as glint triangulates them.
+        auto points = [&](const std::vector<Vec3d>& loop) {
+            auto list = node(ir::NodeKind::sequence, loc);
+            for (const Vec3d& p : loop) list->items.push_back(vec(p, loc));
+            return list;
+        };
+        if (o.regions.size() == 1) {
+            put(*s, "type", word("polygon", loc));
+            put(*s, "vertices", points(o.regions[0].outline));
+            if (!o.regions[0].holes.empty()) {
+                auto holes = node(ir::NodeKind::sequence, loc);
+                for (const auto& h : o.regions[0].holes) holes->items.push_back(points(h));
+                put(*s, "holes", holes);
+            }
+            break;
+        }
+        put(*s, "type", word("mesh", loc));
+        auto vertices = node(ir::NodeKind::sequence, loc);
+        auto triangles = node(ir::NodeKind::sequence, loc);
+        std::size_t base = 0;
+        for (const PolygonRegion& r : o.regions) {
+            const Triangulation tri =
+                triangulate_polygon(r.outline, r.holes); // checked by the reader
+            std::size_t count = r.outline.size();
+            for (const Vec3d& p : r.outline) vertices->items.push_back(vec(p, loc));
+            for (const auto& h : r.holes) {
+                count += h.size();
+                for (const Vec3d& p : h) vertices->items.push_back(vec(p, loc));
+            }
+            for (std::size_t i = 0; i + 2 < tri.indices.size(); i += 3) {
+                auto t3 = node(ir::NodeKind::sequence, loc);
+                for (int k = 0; k < 3; ++k)
+                    t3->items.push_back(num(double(base + tri.indices[i + k]), loc));
+                triangles->items.push_back(t3);
+            }
+            base += count;
+        }
+        put(*s, "vertices", vertices);
+        put(*s, "triangles", triangles);
+        break;
+    }
     case Object::Kind::mesh: {
         put(*s, "type", word("mesh", loc));
         auto vertices = node(ir::NodeKind::sequence, loc);

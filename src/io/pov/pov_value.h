@@ -7,6 +7,7 @@
 #include "glint/core/math.h"
 #include "glint/core/visibility.h"
 #include "glint/geometry/lathe.h"
+#include "glint/geometry/polygon.h"
 #include "glint/render/warp.h"
 
 #include <array>
@@ -158,8 +159,9 @@ struct Object {
         superellipsoid, // <e, n>: `number`, `number2`
         lathe,          // `lathe_spline`, `lathe_points`
         text,
-        prism, // linear_sweep: `contours` joined by `lathe_spline`, heights `number`, `number2`
-        poly,  // quadric, cubic, quartic, poly, polynomial: `number` is the order
+        prism,   // linear_sweep: `contours` joined by `lathe_spline`, heights `number`, `number2`
+        poly,    // quadric, cubic, quartic, poly, polynomial: `number` is the order
+        polygon, // its sub-polygons as outlines with holes: `regions`
         csg
     } kind = Kind::sphere;
     enum class Csg { intersection, difference, merge } csg = Csg::intersection;
@@ -192,6 +194,7 @@ struct Object {
     LatheSpline lathe_spline = LatheSpline::linear;
     bool conic = false; // prism: conic_sweep
     std::vector<std::array<double, 2>> lathe_points;
+    std::vector<PolygonRegion> regions; // polygon
     std::vector<Triangle> triangles;
     std::vector<std::shared_ptr<const Object>> children; // union and csg
     std::optional<Texture> texture; // unset: inherit (a union's) or the default texture
