@@ -65,6 +65,22 @@ bool loops_meet(const std::vector<Point2>& p, std::size_t a0, std::size_t an, st
     return false;
 }
 
+// The distance from q to the segment ab.
+double segment_distance(const Point2& q, const Point2& a, const Point2& b) {
+    const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+    const double t =
+        l2 > 0.0 ? std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    return std::hypot(q.x - a.x - t * dx, q.y - a.y - t * dy);
+}
+
+// Whether q is within `tol` of the loop's boundary.
+bool near_loop(const std::vector<Point2>& p, std::size_t first, std::size_t count, const Point2& q,
+               double tol) {
+    for (std::size_t i = 0; i < count; ++i)
+        if (segment_distance(q, p[first + i], p[first + (i + 1) % count]) <= tol) return true;
+    return false;
+}
+
 // Joins the hole ring `hole` (clockwise) into `ring` (counter-clockwise) at a mutually visible
 // pair of vertices (Eberly §5): the hole's rightmost vertex M, and the vertex of `ring` its +x
 // ray sees, or the reflex vertex inside the triangle that would hide it, closest in angle.
@@ -236,22 +252,52 @@ std::vector<PolygonRegion> even_odd_regions(const std::vector<std::vector<Vec3d>
     first.push_back(p.size());
     const auto count = [&](std::size_t i) { return first[i + 1] - first[i]; };
     const std::size_t k = loops.size();
-    for (std::size_t i = 0; i < k; ++i)
-        for (std::size_t j = i + 1; j < k; ++j)
-            if (loops_meet(p, first[i], count(i), first[j], count(j))) {
-                problem = "has sub-polygons " + std::to_string(i) + " and " + std::to_string(j) +
-                          " that touch or cross (glint needs them apart or one inside the other)";
-                return regions;
-            }
-    // contains[i][j]: loop j lies inside loop i (its first vertex does, and no edges meet).
+    // Touching is judged to 1e-9 of the polygon's size: the manual's example puts vertices on
+    // an edge as decimals, (0.7, 0.3) on x + y = 1, which binary doubles miss by 6e-17.
+    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+    for (const Point2& q : p) {
+        lo_x = std::min(lo_x, q.x);
+        hi_x = std::max(hi_x, q.x);
+        lo_y = std::min(lo_y, q.y);
+        hi_y = std::max(hi_y, q.y);
+    }
+    const double tol = 1e-9 * std::hypot(hi_x - lo_x, hi_y - lo_y);
+    // contains[i][j]: loop j lies inside loop i (a vertex of it does, clear of i's boundary;
+    // with no edges crossing, all of it then does).
     std::vector<std::vector<bool>> contains(k, std::vector<bool>(k, false));
     std::vector<int> depth(k, 0);
     for (std::size_t i = 0; i < k; ++i)
-        for (std::size_t j = 0; j < k; ++j)
-            if (i != j && count(i) >= 3 && strictly_inside(p, first[i], count(i), p[first[j]])) {
-                contains[i][j] = true;
-                ++depth[j];
+        for (std::size_t j = 0; j < k; ++j) {
+            if (i == j) continue;
+            for (std::size_t v = first[j]; v < first[j + 1] && !contains[i][j]; ++v)
+                contains[i][j] = !near_loop(p, first[i], count(i), p[v], tol) &&
+                                 strictly_inside(p, first[i], count(i), p[v]);
+            depth[j] += contains[i][j];
+        }
+    // Loops side by side may touch (the manual's own example puts a vertex of three small
+    // triangles on the big one's edge); nested ones must not, since a hole is bridged into its
+    // outline, and none may cross.
+    for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t j = i + 1; j < k; ++j) {
+            if (!loops_meet(p, first[i], count(i), first[j], count(j))) continue;
+            bool crossing = false;
+            for (std::size_t a = 0; a < count(i) && !crossing; ++a)
+                for (std::size_t b = 0; b < count(j) && !crossing; ++b) {
+                    // A crossing with an endpoint within tol of the other edge is a touch.
+                    const Point2 &a0 = p[first[i] + a], &a1 = p[first[i] + (a + 1) % count(i)];
+                    const Point2 &b0 = p[first[j] + b], &b1 = p[first[j] + (b + 1) % count(j)];
+                    crossing =
+                        segments_intersect(a0, a1, b0, b1) && segment_distance(a0, b0, b1) > tol &&
+                        segment_distance(a1, b0, b1) > tol && segment_distance(b0, a0, a1) > tol &&
+                        segment_distance(b1, a0, a1) > tol;
+                }
+            if (crossing || contains[i][j] || contains[j][i]) {
+                problem = "has sub-polygons " + std::to_string(i) + " and " + std::to_string(j) +
+                          (crossing ? " that cross" : " that touch, one inside the other") +
+                          " (glint needs them apart, or one inside the other without touching)";
+                return regions;
             }
+        }
     std::vector<std::size_t> region_of(k, k);
     for (std::size_t i = 0; i < k; ++i)
         if (depth[i] % 2 == 0) {

@@ -115,6 +115,38 @@ TEST(PolygonHoles, SubPolygonsReadByTheEvenOddRule) {
     EXPECT_EQ(regions[2].outline, square(20, 0, 21, 1));
     EXPECT_TRUE(regions[2].holes.empty());
     (void)even_odd_regions({square(0, 0, 2, 2), square(1, 1, 3, 3)}, problem);
-    EXPECT_EQ(problem, "has sub-polygons 0 and 1 that touch or cross (glint needs them apart or "
-                       "one inside the other)");
+    EXPECT_EQ(problem, "has sub-polygons 0 and 1 that cross (glint needs them apart, or one "
+                       "inside the other without touching)");
+    problem.clear();
+    (void)even_odd_regions({square(0, 0, 2, 2), square(0, 0.5, 1, 1.5)}, problem);
+    EXPECT_EQ(problem, "has sub-polygons 0 and 1 that touch, one inside the other (glint needs "
+                       "them apart, or one inside the other without touching)");
+}
+
+TEST(PolygonHoles, TheManualsTriangleWithThreeHolesAndThreeIslands) {
+    // §3.4.5.2.5's "very complex example": three small triangles outside the large one, each
+    // touching its edge x + y = 1 at a vertex, and three inside it (holes). Expected area:
+    // 1/2 - 3 * 0.005 for the outline with its holes, 3 * 0.005 for the islands.
+    const auto tri = [](double x, double y) {
+        return std::vector<Vec3d>{{x, y, 0}, {x + 0.1, y, 0}, {x, y + 0.1, 0}};
+    };
+    std::string problem;
+    const auto regions = even_odd_regions({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+                                           tri(.3, .7),
+                                           tri(.5, .5),
+                                           tri(.7, .3),
+                                           tri(.5, .2),
+                                           tri(.2, .5),
+                                           tri(.1, .1)},
+                                          problem);
+    ASSERT_TRUE(problem.empty()) << problem;
+    ASSERT_EQ(regions.size(), 4u);
+    EXPECT_EQ(regions[0].holes.size(), 3u);
+    double area = 0.0;
+    for (const PolygonRegion& r : regions) {
+        const Triangulation t = triangulate_polygon(r.outline, r.holes);
+        ASSERT_TRUE(t.problem.empty()) << t.problem;
+        area += std::fabs(signed_area(concat(r.outline, r.holes), t.indices));
+    }
+    EXPECT_NEAR(area, 0.5, 1e-12);
 }

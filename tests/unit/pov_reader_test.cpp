@@ -764,8 +764,8 @@ TEST(PovUnsupported, PolygonsGlintCannotReadAreNamed) {
     EXPECT_EQ(errors_of("#version 3.7;\npolygon { 10, <0, 0>, <2, 0>, <2, 2>, <0, 2>, <0, 0>, <1, "
                         "1>, <3, 1>, <3, 3>, <1, 3>, <1, 1> }\n")
                   .at(0),
-              "t.pov:2:11: error: unsupported POV-Ray feature 'polygon whose sub-polygons touch "
-              "or cross' (1 use, first here)");
+              "t.pov:2:11: error: unsupported POV-Ray feature 'polygon whose sub-polygons cross, "
+              "or touch one inside the other' (1 use, first here)");
     EXPECT_EQ(errors_of("#version 3.7;\npolygon { 2.5, <0, 0>, <1, 0>, <0, 1> }\n").at(0),
               "t.pov:2:11: error: polygon number of points 2.5 (expected an integer in [3, "
               "1000000])");

@@ -35,7 +35,8 @@ Triangulation triangulate_polygon(const std::vector<Vec3d>& outline,
 // POV-Ray's polygon of sub-polygons (reference manual §3.4.5.2.5: "In places where an even number
 // of polygons overlaps a hole appears") as outlines with their holes: a loop inside an even
 // number of others is an outline, one inside an odd number a hole of the loop right around it.
-// Loops must be coplanar and apart or nested; `problem` names two that touch or cross.
+// Loops must be coplanar and apart (touching allowed) or nested without touching; `problem`
+// names two that cross, or touch while one is inside the other.
 struct PolygonRegion {
     std::vector<Vec3d> outline;
     std::vector<std::vector<Vec3d>> holes;

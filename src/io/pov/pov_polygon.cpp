@@ -44,7 +44,7 @@ void Reader::polygon_body(Object& o) {
     std::string problem;
     o.regions = even_odd_regions(loops, problem);
     if (!problem.empty()) {
-        unsupported(at, "polygon whose sub-polygons touch or cross");
+        unsupported(at, "polygon whose sub-polygons cross, or touch one inside the other");
         o.regions.clear();
         return;
     }
