@@ -131,12 +131,14 @@ double export_back_rmse(const std::string& scene, const fs::path& dir, const Fil
 
 } // namespace
 
-// Every #debug line of tests/data/pov/language.pov (scoping, macros, recursion, loops, #switch,
-// arrays, promotion, colours, built-ins, strings, #ifdef/#undef) is what POV-Ray 3.7 prints.
-TEST(PovLanguage, DebugOutputMatchesPovRay) {
-    const fs::path dir = scratch("lang");
+namespace {
+
+// The #debug lines POV-Ray 3.7 prints for tests/data/pov/NAME, and glint's for the same file
+// (at least `min_lines` of them).
+void expect_debug_output_matches_povray(const std::string& name, std::size_t min_lines) {
+    const fs::path dir = scratch(name);
     const fs::path pov_debug = dir / "povray.txt";
-    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + (k_data / "language.pov").string() +
+    ASSERT_EQ(run("cd " + dir.string() + " && povray +I" + (k_data / name).string() +
                   " +W1 +H1 -D -F +GDpovray.txt"),
               0)
         << "POV-Ray 3.7 (Debian package povray) must be installed: tools/dev installs it";
@@ -144,16 +146,30 @@ TEST(PovLanguage, DebugOutputMatchesPovRay) {
     std::istringstream in(read_text(pov_debug));
     for (std::string line; std::getline(in, line);)
         if (!line.empty()) expected.push_back(line);
-    ASSERT_GE(expected.size(), 25u);
+    ASSERT_GE(expected.size(), min_lines);
 
     CapturingLogger log;
-    (void)load_pov_file((k_data / "language.pov").string(), {}, &log);
+    (void)load_pov_file((k_data / name).string(), {}, &log);
     std::vector<std::string> actual;
     for (const std::string& l : log.lines) {
         const std::size_t at = l.find(": #debug: ");
         if (at != std::string::npos) actual.push_back(l.substr(at + 10));
     }
     EXPECT_EQ(actual, expected);
+}
+
+} // namespace
+
+// Every #debug line of tests/data/pov/language.pov (scoping, macros, recursion, loops, #switch,
+// arrays, promotion, colours, built-ins, strings, #ifdef/#undef) is what POV-Ray 3.7 prints.
+TEST(PovLanguage, DebugOutputMatchesPovRay) {
+    expect_debug_output_matches_povray("language.pov", 25);
+}
+
+// tests/data/pov/rand.pov: 14 seeds (negative, fractional, beyond 32 bits), two streams drawn in
+// turn, and a position drawn from one, to 16 digits as POV-Ray 3.7 prints them.
+TEST(PovLanguage, RandIsPovRaysSequence) {
+    expect_debug_output_matches_povray("rand.pov", 25);
 }
 
 TEST(PovLanguage, DebugLinesCarryThePositionOfTheirFirstPart) {
@@ -1197,19 +1213,20 @@ INSTANTIATE_TEST_SUITE_P(
         "incdemo/metals/golds.pov", "incdemo/metals/silvers.pov", "incdemo/shapes2.pov",
         "incdemo/shapes_old.pov", "incdemo/strings.pov", "incdemo/transforms.pov",
         "interior/atten1.pov", "interior/fog_f.pov", "interior/fog_ft.pov", "interior/skysph1.pov",
-        "language/arrays/array2.pov", "language/arrays/array3.pov", "language/macros/local.pov",
-        "language/macros/macro1.pov", "language/macros/macro2.pov", "language/macros/macro3.pov",
-        "language/macros/macro4.pov", "lights/fillite.pov", "lights/parallel_lights.pov",
-        "objects/chesmsh.pov", "objects/lathe1a.pov", "objects/lathe1b.pov", "objects/lathe1c.pov",
-        "objects/lathe2.pov", "objects/polygon.pov", "objects/prism1.pov", "objects/prism2.pov",
-        "objects/prism3a.pov", "objects/prism3b.pov", "objects/prism3c.pov",
-        "objects/quartic/bicube.pov", "objects/quartic/folium.pov", "objects/quartic/grafbic.pov",
-        "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov", "objects/quartic/lemnisca.pov",
-        "objects/quartic/monkey.pov", "objects/quartic/partorus.pov",
-        "objects/quartic/piriform.pov", "objects/quartic/quarcyl.pov",
-        "objects/quartic/quarpara.pov", "objects/quartic/steiner.pov",
-        "objects/quartic/teardrop.pov", "objects/quartic/torus.pov", "objects/superel1.pov",
-        "objects/superel2.pov", "objects/ttf1.pov", "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
+        "language/arrays/array1.pov", "language/arrays/array2.pov", "language/arrays/array3.pov",
+        "language/macros/local.pov", "language/macros/macro1.pov", "language/macros/macro2.pov",
+        "language/macros/macro3.pov", "language/macros/macro4.pov", "lights/fillite.pov",
+        "lights/parallel_lights.pov", "objects/chesmsh.pov", "objects/lathe1a.pov",
+        "objects/lathe1b.pov", "objects/lathe1c.pov", "objects/lathe2.pov", "objects/polygon.pov",
+        "objects/prism1.pov", "objects/prism2.pov", "objects/prism3a.pov", "objects/prism3b.pov",
+        "objects/prism3c.pov", "objects/quartic/bicube.pov", "objects/quartic/folium.pov",
+        "objects/quartic/grafbic.pov", "objects/quartic/helix.pov", "objects/quartic/hyptorus.pov",
+        "objects/quartic/lemnisca.pov", "objects/quartic/monkey.pov",
+        "objects/quartic/partorus.pov", "objects/quartic/piriform.pov",
+        "objects/quartic/quarcyl.pov", "objects/quartic/quarpara.pov",
+        "objects/quartic/steiner.pov", "objects/quartic/teardrop.pov", "objects/quartic/torus.pov",
+        "objects/superel1.pov", "objects/superel2.pov", "objects/ttf1.pov",
+        "templates/Basic_Scenes/DarkBlueSky_Axes.pov",
         "templates/Basic_Scenes/Orthographic_isometric.pov",
         "templates/Basic_Scenes/Squared_XY_righthand_z_up.pov",
         "templates/Basic_Scenes/Squared_plane_XY_2D.pov",

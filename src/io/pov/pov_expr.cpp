@@ -638,28 +638,30 @@ Value Reader::call(const Token& name) {
         return static_cast<double>((*a)->dims[d - 1]);
     }
     if (f == "seed") {
-        // POV-Ray's own generator is not documented; glint's streams are its own
-        // (docs/povray-import.md "Random numbers"), so rand() sequences differ from POV-Ray's.
+        // POV-Ray 3.7's generator, measured with #debug (docs/povray-import.md "Random
+        // numbers"): the state is the seed as a 32-bit integer, truncated towards zero; a seed
+        // outside [-2^31, 2^31) (or not a number) gives 2^31, as x86's float-to-int conversion
+        // does (seed(1e10), seed(2^31) and seed(-2^31 - 1) all start like seed(2^31)).
         need(1, 1);
-        std::uint64_t s = static_cast<std::uint64_t>(static_cast<std::int64_t>(num(0)));
-        m_streams.push_back(s * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull);
+        const double v = num(0);
+        const std::uint32_t state = v >= -2147483648.0 && v < 2147483648.0
+                                        ? static_cast<std::uint32_t>(static_cast<std::int32_t>(v))
+                                        : 2147483648u;
+        m_streams.push_back(state);
         return static_cast<double>(m_streams.size());
     }
     if (f == "rand") {
         need(1, 1);
-        // Different numbers than POV-Ray's would move whatever they place: reported, so that
-        // the difference is never silent (--lenient renders with glint's numbers).
-        unsupported(name, "rand (POV-Ray sequence not reproduced)");
         const long i = long(num(0));
         if (i < 1 || std::size_t(i) > m_streams.size())
             fail(name.loc, "rand: the stream was not made by seed()");
-        // SplitMix64 (Steele, Lea & Flood, "Fast splittable pseudorandom number generators",
-        // OOPSLA 2014): 53 bits into [0, 1].
-        std::uint64_t z = (m_streams[std::size_t(i - 1)] += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        z ^= z >> 31;
-        return static_cast<double>(z >> 11) / 9007199254740991.0;
+        // A linear congruential generator (Knuth, TAOCP vol. 2, §3.2.1) modulo 2^32 with
+        // multiplier 1812433253 and increment 12345, the new state over 2^32 - 1: found by
+        // printing POV-Ray's values (seed(0) gives 12345/(2^32 - 1) first, and seed(12345) then
+        // continues seed(0)'s sequence), and checked to 16 digits on 20 values from 13 seeds.
+        std::uint64_t& state = m_streams[std::size_t(i - 1)];
+        state = (1812433253ull * state + 12345ull) & 0xFFFFFFFFull;
+        return static_cast<double>(state) / 4294967295.0;
     }
     if (f == "inside" || f == "min_extent" || f == "max_extent" || f == "trace" ||
         f == "vturbulence" || f == "datetime" || f == "now" || f == "bitwise_and" ||
