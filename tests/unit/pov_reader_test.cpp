@@ -664,6 +664,20 @@ TEST(PovRender, WarpsMatchPovRayAndExportBack) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, AnImageMapThroughACylindricalWarpMatchesPovRay) {
+    // tests/data/pov/image_warp.pov: POV-Ray's test.png (found at run time), planar, scaled,
+    // through warp { cylindrical orientation y dist_exp 1 }, turned after it. Measured at
+    // 160x120: no pixel over 1e-3.
+    const fs::path dir = scratch("image_warp");
+    const std::string scene = (k_data / "image_warp.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_EQ(m.fraction_over, 0.0);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
 TEST(PovRender, PolygonsWithSubPolygonsMatchPovRayAndExportBack) {
     // tests/data/pov/polygons.pov: the manual's P and O (an outline with a hole), a V, the
     // manual's unclosed square, sub-polygons nested three deep beside a separate square (two
