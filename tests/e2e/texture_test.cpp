@@ -186,6 +186,23 @@ Vec3d plane_point(int c, int r) {
 
 } // namespace
 
+// Every pixel of a 33x33 render of plane_with() a checker of 1 and 0.25 is the colour of the
+// unit cell `pattern(c, r)` lies in; pixels within 1e-4 of a cell edge are left out (rounding of
+// the hit point), and over 1000 must be checked.
+template <class PatternPoint> void expect_checker_cells(const Film& f, PatternPoint pattern) {
+    int checked = 0;
+    for (int r = 0; r < 33; ++r)
+        for (int c = 0; c < 33; ++c) {
+            const Vec3d q = pattern(c, r);
+            const double fx = q.x - std::floor(q.x), fy = q.y - std::floor(q.y);
+            if (std::min({fx, 1 - fx, fy, 1 - fy}) < 1e-4) continue;
+            const long long cell = static_cast<long long>(std::floor(q.x) + std::floor(q.y));
+            EXPECT_NEAR(f.pixel(c, r)[0], (cell & 1) ? 0.25f : 1.0f, 1e-6f) << c << "," << r;
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+}
+
 TEST(Textures, ACheckerIsEvaluatedAtTheInverseOfItsTransform) {
     // Turned 30° about z and stretched along x: cell of inverse(T)·p, T = scale then rotate.
     const Film f =
@@ -194,18 +211,8 @@ TEST(Textures, ACheckerIsEvaluatedAtTheInverseOfItsTransform) {
                                      "{rotate: [0, 0, 30]}]}"));
     const Mat4d t = scaling(Vec3d(2, 1, 1)) * rotation(Vec3d(0, 0, 1), 30.0);
     const Mat4d inv = t.inverse();
-    int checked = 0;
-    for (int r = 0; r < 33; ++r)
-        for (int c = 0; c < 33; ++c) {
-            const Vec3d q = transform_point(inv, plane_point(c, r)) / 0.5;
-            // Pixels within 1e-4 of a cell edge are left out (rounding of the hit point).
-            const double fx = q.x - std::floor(q.x), fy = q.y - std::floor(q.y);
-            if (std::min({fx, 1 - fx, fy, 1 - fy}) < 1e-4) continue;
-            const long long cell = static_cast<long long>(std::floor(q.x) + std::floor(q.y));
-            EXPECT_NEAR(f.pixel(c, r)[0], (cell & 1) ? 0.25f : 1.0f, 1e-6f) << c << "," << r;
-            ++checked;
-        }
-    EXPECT_GT(checked, 1000);
+    expect_checker_cells(
+        f, [&](int c, int r) { return transform_point(inv, plane_point(c, r)) / 0.5; });
 }
 
 TEST(Textures, ACheckerThroughARepeatWarpAndATransform) {
@@ -219,22 +226,14 @@ TEST(Textures, ACheckerThroughARepeatWarpAndATransform) {
                    "direction: [0.7, 0, 0], offset: [0, 0.1, 0], flip: [0, 1, 0]}], "
                    "transform: [{rotate: [0, 0, 20]}]}"));
     const Mat4d unrotate = rotation(Vec3d(0, 0, 1), 20.0).inverse();
-    int checked = 0;
-    for (int r = 0; r < 33; ++r)
-        for (int c = 0; c < 33; ++c) {
-            Vec3d q = transform_point(unrotate, plane_point(c, r));
-            const double n = std::floor(q.x / 0.7);
-            q.x -= n * 0.7;
-            if (static_cast<long long>(n) % 2 != 0) q.y = -q.y;
-            q.y += 0.1 * n;
-            q /= 0.25;
-            const double fx = q.x - std::floor(q.x), fy = q.y - std::floor(q.y);
-            if (std::min({fx, 1 - fx, fy, 1 - fy}) < 1e-4) continue;
-            const long long cell = static_cast<long long>(std::floor(q.x) + std::floor(q.y));
-            EXPECT_NEAR(f.pixel(c, r)[0], (cell & 1) ? 0.25f : 1.0f, 1e-6f) << c << "," << r;
-            ++checked;
-        }
-    EXPECT_GT(checked, 1000);
+    expect_checker_cells(f, [&](int c, int r) {
+        Vec3d q = transform_point(unrotate, plane_point(c, r));
+        const double n = std::floor(q.x / 0.7);
+        q.x -= n * 0.7;
+        if (static_cast<long long>(n) % 2 != 0) q.y = -q.y;
+        q.y += 0.1 * n;
+        return q / 0.25;
+    });
 }
 
 TEST(Textures, WarpsOnAUvCheckerAreAnErrorAtTheTexture) {
