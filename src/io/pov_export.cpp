@@ -132,7 +132,8 @@ bool same_pattern(const TextureDesc& p, const TextureDesc& f) {
         return b.string("channels") == "filter_transmit" && a.string("file") == b.string("file") &&
                a.string("projection") == b.string("projection") &&
                a.boolean("once") == b.boolean("once") &&
-               a.transform("transform") == b.transform("transform");
+               a.transform("transform") == b.transform("transform") &&
+               a.warps("warps") == b.warps("warps");
     }
     for (const auto& [name, pv] : p.params.values()) {
         const auto it = f.params.values().find(name);

@@ -173,7 +173,13 @@ Vec3d warp_point(const WarpStep& step, const Vec3d& q) {
 }
 
 Vec3d warp_point(const WarpList& warps, Vec3d q) {
-    for (auto it = warps.rbegin(); it != warps.rend(); ++it) q = warp_point(*it, q);
+    for (auto it = warps.rbegin(); it != warps.rend(); ++it) {
+        // Validation bounds every parameter, but a far point through a large dist_exp, or a
+        // repeat width of 1e-300, can still overflow: such a step leaves the point as it was,
+        // so no pattern ever sees a NaN.
+        const Vec3d w = warp_point(*it, q);
+        if (is_finite(w)) q = w;
+    }
     return q;
 }
 

@@ -443,6 +443,14 @@ TEST(Warp, WarpsAndTransformsApplyInTheOrderWritten) {
     EXPECT_NEAR(glint::warp_point(translate_then_repeat, V(2.2, 0, 0)).x, -0.299999118, 4e-6);
 }
 
+TEST(Warp, AStepThatOverflowsLeavesThePointAsItWas) {
+    // pow(1e200, 2) overflows; 1e10 over a repeat 1e-300 wide is infinite.
+    const glint::WarpList far = {mapping(K::spherical, V(0, 0, 1), 2.0)};
+    EXPECT_EQ(glint::warp_point(far, V(1e200, 0, 0)), V(1e200, 0, 0));
+    const glint::WarpList thin = {repeat(V(1e-300, 0, 0))};
+    EXPECT_EQ(glint::warp_point(thin, V(1e10, 4, 5)), V(1e10, 4, 5));
+}
+
 TEST(Warp, DegeneratePointsStayFinite) {
     // Where POV-Ray's u or v is not a number (the cubic warp at the origin, the torus on its
     // major circle), glint's point is finite: the origin kept, v = 0.5 on the circle.

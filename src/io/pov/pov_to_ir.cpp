@@ -876,6 +876,11 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
         unsupported("mesh inside CSG", loc);
         return nullptr;
     }
+    if (o.kind == Object::Kind::polygon) {
+        // A polygon is no solid; what POV-Ray's CSG makes of its inside is not measured.
+        unsupported("polygon inside CSG", loc);
+        return nullptr;
+    }
     if (o.kind != Object::Kind::group && o.kind != Object::Kind::csg) {
         child = leaf(o, tex, in, default_texture, with_material);
         if (!o.inverse && o.clip.empty() && o.bound.empty()) return child;
