@@ -799,7 +799,7 @@ TEST(PovUnsupported, PolygonsGlintCannotReadAreNamed) {
     EXPECT_EQ(errors_of("#version 3.7;\nintersection { sphere { 0, 1 } polygon { 3, <0, 0>, <1, "
                         "0>, <0, 1> } }\n")
                   .at(0),
-              "t.pov:2:36: error: unsupported POV-Ray feature 'polygon inside CSG' (1 use, first "
+              "t.pov:2:32: error: unsupported POV-Ray feature 'polygon inside CSG' (1 use, first "
               "here)");
     EXPECT_EQ(errors_of("#version 3.7;\npolygon { 2.5, <0, 0>, <1, 0>, <0, 1> }\n").at(0),
               "t.pov:2:11: error: polygon number of points 2.5 (expected an integer in [3, "
