@@ -96,11 +96,10 @@ bool bridge(const std::vector<Point2>& p, std::vector<std::uint32_t>& ring,
     for (std::size_t k = 0; k < ring.size(); ++k) {
         const Point2& a = p[ring[k]];
         const Point2& b = p[ring[(k + 1) % ring.size()]];
-        if ((a.y > m.y) == (b.y > m.y) && a.y != m.y && b.y != m.y) continue;
+        if (std::min(a.y, b.y) > m.y || std::max(a.y, b.y) < m.y) continue; // not at M's height
         if (a.y == b.y) continue; // along the ray: its endpoints are met by the edges around
         const double x = a.x + (m.y - a.y) * (b.x - a.x) / (b.y - a.y);
         if (!(x > m.x) || x >= best_x) continue;
-        if (std::min(a.y, b.y) > m.y || std::max(a.y, b.y) < m.y) continue;
         best_x = x;
         // The endpoint hit, or the endpoint with the larger x.
         if (x == a.x && a.y == m.y)
