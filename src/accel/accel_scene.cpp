@@ -7,6 +7,7 @@
 #include "glint/geometry/solid_surface.h"
 #include "instance_reach.h"
 #include "intersect_context.h"
+#include "mesh_line_query.h"
 #include "solid_geometry.h"
 #include "triangle_error.h"
 #include "user_geometry.h"
@@ -174,6 +175,9 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
     if (s.stop)
         rtcSetDeviceMemoryMonitorFunction(s.device, memory_monitor, const_cast<StopToken*>(s.stop));
 
+    // Mesh leaves of CSG trees get their own Embree scenes before any ray (mesh_line_query.h).
+    accel::attach_mesh_line_queries(s.device, s.top.csgs);
+    for (GeometrySet& proto : s.prototypes) accel::attach_mesh_line_queries(s.device, proto.csgs);
     for (const GeometrySet& proto : s.prototypes) {
         RTCScene scene = s.build_scene(proto, options);
         rtcCommitScene(scene);

@@ -1,5 +1,6 @@
 // CSG by ray classification (Roth 1982 §3; the rules are in include/glint/geometry/csg.h).
 #include "glint/geometry/csg.h"
+#include "glint/geometry/mesh_solid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +39,12 @@ struct CsgTree::Scratch {
     struct Leaf {
         Leaf() {} // user-provided: resize() must not zero the crossing arrays (solid.h)
         CrossingList crossings;
+        // A mesh leaf's crossings, which may be more than a CrossingList holds (mesh_solid.h).
+        std::vector<SolidCrossing> many;
         bool inside_before = false; // membership before the first crossing
+        int count() const { return many.empty() ? crossings.count : static_cast<int>(many.size()); }
+        const SolidCrossing* at() const { return many.empty() ? crossings.at : many.data(); }
+        SolidCrossing* at() { return many.empty() ? crossings.at : many.data(); }
     };
     std::vector<Leaf> leaves;
     std::vector<std::uint8_t> bound_met; // per node with a bound: the ray meets it
@@ -105,12 +111,13 @@ bool CsgTree::member(std::uint32_t n, const Scratch& s, double t, bool after) co
         if (!leaf.closed) return solid_inside(leaf.shape, s.o + s.d * t);
         const Scratch::Leaf& l = s.leaves[node.leaf];
         // The last crossing at or before t decides: inside after it when it enters.
+        const SolidCrossing* at = l.at();
         int last = -1;
-        for (int i = 0; i < l.crossings.count; ++i) {
-            const double tc = l.crossings.at[i].t;
+        for (int i = 0; i < l.count(); ++i) {
+            const double tc = at[i].t;
             if (after ? tc <= t : tc < t) last = i;
         }
-        return last < 0 ? l.inside_before : l.crossings.at[last].normal.dot(s.d) < 0.0;
+        return last < 0 ? l.inside_before : at[last].normal.dot(s.d) < 0.0;
     }
     return combine(n, k_no_leaf, false, s, t, after);
 }
@@ -162,9 +169,9 @@ bool CsgTree::bound_met(std::uint32_t bound, const Scratch& s, double tnear) con
         std::int32_t n = static_cast<std::int32_t>(m_leaves[i].node);
         while (n >= 0 && n != static_cast<std::int32_t>(bound)) n = m_nodes[n].parent;
         if (n < 0) continue; // not below the bound
-        const CrossingList& c = s.leaves[i].crossings;
-        for (int k = 0; k < c.count; ++k)
-            if (c.at[k].t > tnear && member(bound, s, c.at[k].t, true)) return true;
+        const Scratch::Leaf& l = s.leaves[i];
+        for (int k = 0; k < l.count(); ++k)
+            if (l.at()[k].t > tnear && member(bound, s, l.at()[k].t, true)) return true;
     }
     return false;
 }
@@ -186,22 +193,24 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
         const CsgLeaf& leaf = m_leaves[i];
         Scratch::Leaf& l = s.leaves[i];
         if (leaf.bounded && line_misses(leaf.lower, leaf.upper, o, d)) continue; // out all along
-        l.crossings = solid_crossings(leaf.shape, o, d);
-        if (i == origin_leaf && l.crossings.count > 0) {
+        if (leaf.shape.kind == SolidKind::mesh)
+            mesh_solid_crossings(leaf.shape, o, d, l.many);
+        else
+            l.crossings = solid_crossings(leaf.shape, o, d);
+        SolidCrossing* at = l.at();
+        const int count = l.count();
+        if (i == origin_leaf && count > 0) {
             // The crossing the ray starts on (numerics.md §2, self-intersection): nearest t = 0.
             int nearest = 0;
-            for (int k = 1; k < l.crossings.count; ++k)
-                if (std::fabs(l.crossings.at[k].t) < std::fabs(l.crossings.at[nearest].t))
-                    nearest = k;
-            if (std::fabs(l.crossings.at[nearest].t) * speed <= origin_error)
-                l.crossings.at[nearest].t = 0.0;
+            for (int k = 1; k < count; ++k)
+                if (std::fabs(at[k].t) < std::fabs(at[nearest].t)) nearest = k;
+            if (std::fabs(at[nearest].t) * speed <= origin_error) at[nearest].t = 0.0;
         }
         if (!leaf.bounded)
-            l.inside_before = l.crossings.count > 0 ? l.crossings.at[0].normal.dot(d) > 0.0
-                                                    : solid_inside(leaf.shape, o);
+            l.inside_before = count > 0 ? at[0].normal.dot(d) > 0.0 : solid_inside(leaf.shape, o);
         if (leaf.clip_only) continue;
-        for (int k = 0; k < l.crossings.count; ++k) {
-            const double t = l.crossings.at[k].t;
+        for (int k = 0; k < count; ++k) {
+            const double t = at[k].t;
             if (t > tnear && t <= tfar) candidates.push_back({t, i, k});
         }
     }
@@ -213,7 +222,7 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.t < b.t; });
     for (const Candidate& c : candidates) {
-        const SolidCrossing& x = s.leaves[c.leaf].crossings.at[c.index];
+        const SolidCrossing& x = s.leaves[c.leaf].at()[c.index];
         const bool into = x.normal.dot(d) < 0.0;
         bool before = !into, after = into;
         std::uint32_t cur = m_leaves[c.leaf].node;

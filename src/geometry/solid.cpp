@@ -3,6 +3,7 @@
 // the crossings there, and normals come back by the inverse transpose (pbrt-v4 §3.10.3).
 #include "glint/geometry/solid.h"
 #include "glint/geometry/lathe.h"
+#include "glint/geometry/mesh_solid.h"
 #include "glint/geometry/solid_surface.h"
 
 #include "solid_kinds.h"
@@ -16,6 +17,14 @@ namespace glint {
 using namespace solid_detail;
 
 CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d) {
+    if (shape.kind == SolidKind::mesh) {
+        std::vector<SolidCrossing> all;
+        mesh_solid_crossings(shape, o, d, all);
+        CrossingList out;
+        for (const SolidCrossing& c : all) // render space and sorted already
+            if (out.count < k_max_crossings) out.at[out.count++] = c;
+        return out;
+    }
     const Vec3d lo = transform_point(shape.to_object, o);
     const Vec3d ld = transform_vector(shape.to_object, d);
     CrossingList out;
@@ -54,6 +63,8 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
     case SolidKind::lathe:
         lathe_crossings(shape, lo, ld, out);
         break;
+    case SolidKind::mesh:
+        break; // above
     }
     std::sort(out.at, out.at + out.count,
               [](const SolidCrossing& a, const SolidCrossing& b) { return a.t < b.t; });
@@ -90,6 +101,8 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
         return superellipsoid_inside(shape, q);
     case SolidKind::lathe:
         return lathe_inside(shape, q);
+    case SolidKind::mesh:
+        return mesh_solid_inside(shape, p);
     }
     return false;
 }
@@ -97,7 +110,7 @@ bool solid_inside(const SolidShape& shape, const Vec3d& p) {
 void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
     // The whole coordinate range the validator allows (1e15), as the plane fast path uses.
     constexpr double k_everywhere = 4e15;
-    Vec3d lo, hi;
+    Vec3d lo(0.0), hi(0.0);
     switch (shape.kind) {
     case SolidKind::sphere:
         sphere_bounds(shape, lo, hi);
@@ -123,6 +136,10 @@ void solid_bounds(const SolidShape& shape, Vec3d& lower, Vec3d& upper) {
         break;
     case SolidKind::lathe:
         lathe_bounds(shape, lo, hi);
+        break;
+    case SolidKind::mesh:
+        lo = shape.mesh->lower;
+        hi = shape.mesh->upper;
         break;
     case SolidKind::quadric:
         if (quadric_bounds(shape, lo, hi, nullptr)) break;
@@ -178,6 +195,7 @@ bool solid_is_closed(const SolidShape& shape) {
     case SolidKind::torus:
     case SolidKind::glyph:
     case SolidKind::superellipsoid:
+    case SolidKind::mesh: // closed by contract (mesh_solid.h)
         return true;
     case SolidKind::cylinder:
     case SolidKind::cone:
@@ -226,6 +244,8 @@ void solid_uv(const SolidShape& shape, const Vec3d& p_render, double& u, double&
     case SolidKind::poly:
     case SolidKind::superellipsoid:
         return; // POV-Ray gives polynomial surfaces (and superellipsoids) no uv mapping either
+    case SolidKind::mesh:
+        return; // a CSG hit carries no triangle uv (docs/scene-format.md "csg")
     case SolidKind::lathe:
         return; // POV-Ray's lathe uv_mapping is not reproduced yet (docs/scene-format.md)
     case SolidKind::box: {

@@ -681,7 +681,8 @@ void Exporter::shape(const ShapeDesc& s, std::ostream& os, const std::string& in
         }
         // A closed mesh is a solid for POV-Ray only with an inside_vector; without it rays
         // never enter its interior and refraction differs. Polygons stay open surfaces.
-        os << indent << " " << (s.kind == ShapeKind::mesh ? "inside_vector <0, 0, 1>" : "") << xfm
+        os << indent << " "
+           << (s.kind == ShapeKind::mesh ? "inside_vector " + vec(s.inside_vector) : "") << xfm
            << tex << "\n"
            << indent << "}\n";
         break;

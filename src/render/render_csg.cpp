@@ -1,5 +1,7 @@
 #include "render_csg.h"
 
+#include "glint/geometry/mesh_solid.h"
+
 namespace glint {
 
 std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_to_render) {
@@ -16,6 +18,11 @@ std::optional<SolidShape> solid_of(const ShapeDesc& shape, const Mat4d& object_t
         s.kind = SolidKind::plane;
         s.a = shape.normal;
         s.r0 = shape.normal.dot(shape.point);
+        break;
+    case ShapeKind::mesh:
+        // Validation admits a mesh only below a csg, closed (glint/geometry/mesh_solid.h).
+        s.kind = SolidKind::mesh;
+        s.mesh = make_mesh_solid(shape.vertices, shape.indices, shape.inside_vector);
         break;
     default:
         if (!is_solid_kind(shape.kind) || shape.kind == ShapeKind::text) return std::nullopt;

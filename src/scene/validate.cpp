@@ -82,6 +82,8 @@ class SceneValidator {
     std::optional<ShapeDesc> read_shape(const ir::Node& node, const std::string& context,
                                         bool inside_definition);
     void read_csg(ObjectReader& r, ShapeDesc& shape);
+    void read_mesh_inside_vector(ObjectReader& r, ShapeDesc& shape);
+    void check_mesh_solid(const ShapeDesc& mesh, const std::string& ctx);
     std::vector<ShapeDesc> read_solids(ObjectReader& r, const std::string& key);
     Mat4d read_transform(const ir::Node& node, const std::string& context);
     std::vector<Vec3d> read_points(ObjectReader& reader, const std::string& key);
@@ -799,6 +801,7 @@ std::optional<ShapeDesc> SceneValidator::read_shape(const ir::Node& node, const 
         }
     } else if (*type == "mesh") {
         shape.kind = ShapeKind::mesh;
+        read_mesh_inside_vector(r, shape);
         r.has("normals"); // known keys even when the vertices are broken and they go unread
         r.has("uvs");
         declare_mesh_subdivision_keys(r);
@@ -938,14 +941,13 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
         const std::string ctx = r.context() + " " + key + "[" + std::to_string(i) + "]";
         const ir::MapEntry* type = item.kind == ir::NodeKind::map ? item.find("type") : nullptr;
         if (type && type->value->kind == ir::NodeKind::scalar &&
-            (type->value->scalar == "mesh" || type->value->scalar == "polygon" ||
-             type->value->scalar == "instance" || type->value->scalar == "gltf" ||
-             type->value->scalar == "spheres")) {
+            (type->value->scalar == "polygon" || type->value->scalar == "instance" ||
+             type->value->scalar == "gltf" || type->value->scalar == "spheres")) {
             m_diagnostics.error(type->value->loc,
                                 ctx +
                                     " key \"type\": not a solid (expected one of: box, cone, "
-                                    "csg, cylinder, disc, plane, poly, quadric, sphere, text, "
-                                    "torus; got " +
+                                    "csg, cylinder, disc, mesh, plane, poly, quadric, sphere, "
+                                    "text, torus; got " +
                                     type->value->scalar + ")");
             continue;
         }
@@ -955,10 +957,82 @@ std::vector<ShapeDesc> SceneValidator::read_solids(ObjectReader& r, const std::s
             if (child->visibility != k_seen_by_all)
                 m_diagnostics.error(child->loc, ctx + " key \"visibility\": not allowed on a "
                                                       "csg child (expected it on the csg)");
+            if (child->kind == ShapeKind::mesh) check_mesh_solid(*child, ctx);
             out.push_back(std::move(*child));
         }
     }
     return out;
+}
+
+// `inside_vector` (POV-Ray's, glint/geometry/mesh_solid.h): the direction of a mesh's inside
+// test, which only a mesh inside a csg has.
+void SceneValidator::read_mesh_inside_vector(ObjectReader& r, ShapeDesc& shape) {
+    if (!r.has("inside_vector")) return;
+    if (m_csg_depth == 0) {
+        r.error("inside_vector", "only on a mesh inside a csg (a mesh elsewhere is a surface)");
+        return;
+    }
+    const Vec3d v = r.vec3("inside_vector", shape.inside_vector);
+    if (!(v.length() > 0.0) || !std::isfinite(v.length()))
+        r.error("inside_vector", "not a direction (expected a non-zero finite vector)");
+    else
+        shape.inside_vector = v;
+}
+
+// A mesh inside a csg bounds a volume: it has triangles (no subdivision cage) and is closed,
+// every edge (between distinct positions) shared by an even number of triangles, so the parity rule
+// (mesh_solid.h) gives the same inside along every line.
+void SceneValidator::check_mesh_solid(const ShapeDesc& mesh, const std::string& ctx) {
+    if (mesh.subdivision) {
+        m_diagnostics.error(mesh.loc, ctx + ": a subdivision mesh inside a csg (expected "
+                                            "triangles: the cage is refined after csg is built)");
+        return;
+    }
+    // A csg hit carries the leaf and its normal, not the triangle (csg.h): vertex normals and
+    // uvs would go unused, which is a silent change.
+    for (const char* key : {"normals", "uvs"})
+        if (!(key[0] == 'n' ? mesh.normals.empty() : mesh.uvs.empty())) {
+            m_diagnostics.error(mesh.loc, ctx + ": a mesh inside a csg has " + key +
+                                              " (expected none: a csg hit is shaded with the "
+                                              "triangle's own normal and has no uv)");
+            return;
+        }
+    // Vertices are compared by position: POV-Ray's triangles (and many exports) repeat a
+    // shared corner rather than index it.
+    std::vector<std::uint32_t> order(mesh.vertices.size()), same(mesh.vertices.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto before = [&](std::uint32_t a, std::uint32_t b) {
+        const Vec3d &p = mesh.vertices[a], &q = mesh.vertices[b];
+        return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
+    };
+    std::sort(order.begin(), order.end(), before);
+    for (std::size_t i = 0; i < order.size(); ++i)
+        same[order[i]] = i > 0 && mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]
+                             ? same[order[i - 1]]
+                             : order[i];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    edges.reserve(mesh.indices.size());
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = same[mesh.indices[t + k]];
+            const std::uint32_t b = same[mesh.indices[t + (k + 1) % 3]];
+            if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        if ((j - i) % 2 == 1) {
+            m_diagnostics.error(mesh.loc, ctx + ": the mesh is not closed: the edge from vertex " +
+                                              std::to_string(edges[i].first) + " to vertex " +
+                                              std::to_string(edges[i].second) + " has " +
+                                              std::to_string(j - i) +
+                                              " triangle(s) (expected a closed mesh inside a "
+                                              "csg, every edge shared by an even number)");
+            return;
+        }
+        i = j;
+    }
 }
 
 void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {

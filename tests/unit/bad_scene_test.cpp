@@ -84,8 +84,9 @@ const std::vector<BadCase> k_cases = {
      ErrorKind::scene,
      {"{file}:5:16: error: shapes[0] key \"operation\": unknown csg operation \"subtract\" "
       "(expected one of: difference, intersection, merge, union)",
-      "{file}:8:16: error: shapes[0] children[1] key \"type\": not a solid (expected one of: "
-      "box, cone, csg, cylinder, disc, plane, poly, quadric, sphere, text, torus; got mesh)",
+      "{file}:8:9: error: shapes[0] children[1]: the mesh is not closed: the edge from vertex 0 "
+      "to vertex 1 has 1 triangle(s) (expected a closed mesh inside a csg, every edge shared by "
+      "an even number)",
       "{file}:9:9: error: shapes[0] children[2] key \"children\": missing (expected a non-empty "
       "list of solids)",
       "{file}:10:62: error: shapes[0] children[3] key \"inverse\": not a boolean (expected true "
@@ -93,7 +94,18 @@ const std::vector<BadCase> k_cases = {
       "{file}:10:49: error: shapes[0] children[3] key \"children\": not a list of solids "
       "(expected a non-empty list of shapes such as {type: sphere}, got a list of 0)",
       "{file}:11:79: error: shapes[0] children[4] key \"bounded_by\": only on a top-level csg "
-      "(expected it on the outermost csg)"}},
+      "(expected it on the outermost csg)",
+      "{file}:12:16: error: shapes[0] children[5] key \"type\": not a solid (expected one of: "
+      "box, cone, csg, cylinder, disc, mesh, plane, poly, quadric, sphere, text, torus; got "
+      "polygon)",
+      "{file}:13:106: error: shapes[0] children[6] key \"inside_vector\": not a direction "
+      "(expected a non-zero finite vector)",
+      "{file}:14:102: error: shapes[1] key \"inside_vector\": only on a mesh inside a csg (a "
+      "mesh elsewhere is a surface)",
+      "{file}:18:9: error: shapes[2] children[0]: a mesh inside a csg has normals (expected "
+      "none: a csg hit is shaded with the triangle's own normal and has no uv)",
+      "{file}:19:9: error: shapes[2] children[1]: a subdivision mesh inside a csg (expected "
+      "triangles: the cage is refined after csg is built)"}},
     {"text_no_font",
      ErrorKind::missing_file,
      {"{file}:3:24: error: shapes[0] key \"font\": font \"no_such_font.ttf\" not found (looked "

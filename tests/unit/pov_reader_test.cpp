@@ -678,6 +678,21 @@ TEST(PovRender, AnImageMapThroughACylindricalWarpMatchesPovRay) {
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
+TEST(PovRender, ClosedMeshesInsideCsgMatchPovRayAndExportBack) {
+    // tests/data/pov/csg_mesh.pov: meshes with inside_vector as CSG solids (a cube mesh minus a
+    // sphere, a sphere cut by an octahedron mesh, a glass merge refracting as one object, one
+    // mesh minus another under an uneven scale). Measured at 160x120: no pixel over 1e-3, RMSE
+    // 8.1e-5, PSNR 81.8 dB; exported back, POV-Ray renders it exactly as the original.
+    const fs::path dir = scratch("csg_mesh");
+    const std::string scene = (k_data / "csg_mesh.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
+    EXPECT_EQ(m.fraction_over, 0.0);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
 TEST(PovRender, PolygonsWithSubPolygonsMatchPovRayAndExportBack) {
     // tests/data/pov/polygons.pov: the manual's P and O (an outline with a hole), a V, the
     // manual's unclosed square, sub-polygons nested three deep beside a separate square (two

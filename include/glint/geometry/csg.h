@@ -32,6 +32,7 @@
 #include "glint/geometry/solid.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -82,6 +83,10 @@ class CsgTree {
         m_nodes[node].bound = static_cast<std::int32_t>(bound);
     }
     void finish();
+    // The commit stage's BVH for a mesh leaf (glint/geometry/mesh_solid.h).
+    void set_mesh_query(std::uint32_t leaf, std::shared_ptr<const TriangleLineQuery> query) {
+        m_leaves[leaf].shape.mesh_query = std::move(query);
+    }
 
     const std::vector<CsgNode>& nodes() const { return m_nodes; }
     const std::vector<CsgLeaf>& leaves() const { return m_leaves; }

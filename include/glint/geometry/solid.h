@@ -16,6 +16,8 @@ namespace glint {
 
 struct GlyphOutline;
 struct LatheProfile;
+struct MeshSolid;
+class TriangleLineQuery;
 struct Polynomial3;
 
 enum class SolidKind : std::uint8_t {
@@ -30,7 +32,8 @@ enum class SolidKind : std::uint8_t {
     quadric,
     poly,
     superellipsoid,
-    lathe
+    lathe,
+    mesh
 };
 
 struct SolidShape {
@@ -50,12 +53,15 @@ struct SolidShape {
     //   superellipsoid: POV-Ray's, in the box [−1, 1]³, r0 = east-west exponent e,
     //             r1 = north-south exponent n (solid_superellipsoid.cpp)
     //   lathe:    its profile turned about y (glint/geometry/lathe.h), shared by every copy
+    //   mesh:     a closed triangle mesh, a CSG leaf only (glint/geometry/mesh_solid.h), shared
     Vec3d a{0.0}, b{0.0};
     double r0 = 1.0, r1 = 0.0;
     bool open = false;
     std::shared_ptr<const GlyphOutline> glyph;
     std::shared_ptr<const Polynomial3> poly;
     std::shared_ptr<const LatheProfile> lathe;
+    std::shared_ptr<const MeshSolid> mesh;
+    std::shared_ptr<const TriangleLineQuery> mesh_query; // the mesh's BVH, set at commit
     // Object → render space (row vectors) and its inverse; identity for untransformed shapes.
     Mat4d to_render, to_object;
 };
@@ -77,6 +83,8 @@ struct CrossingList {
 };
 
 // All crossings of the line o + t·d (render space, d not necessarily unit) with the boundary.
+// A mesh may have more than k_max_crossings: CSG takes its list from mesh_solid_crossings, and
+// here it is cut to the first k_max_crossings.
 CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d);
 
 // The first crossing with t in (tnear, tfar] of a ray, or count 0 (the Embree user geometry's

@@ -185,6 +185,8 @@ struct ShapeDesc {
     // polygon (vertices) and mesh (vertices + triangles)
     std::vector<Vec3d> vertices;
     std::vector<std::uint32_t> indices; // three per triangle
+    // mesh inside a csg: the direction of the inside test's ray (glint/geometry/mesh_solid.h)
+    Vec3d inside_vector{0.0, 0.0, 1.0};
     // mesh, optional per-vertex attributes: empty, or one entry per vertex. Normals are in object
     // space (transformed by the inverse transpose); uvs are two doubles per vertex (u, v).
     std::vector<Vec3d> normals;

@@ -593,7 +593,7 @@ std::shared_ptr<const Object> Reader::object(const Token& t) {
             continue;
         }
         if (w == "mesh" && m.is_word("inside_vector")) {
-            (void)vec3();
+            o->inside_vector = vec3();
             continue;
         }
         if (w == "mesh" && m.is_word("hierarchy")) {

@@ -847,6 +847,8 @@ ir::NodePtr IrBuilder::leaf(const Object& o, const Texture* tex, const std::opti
         put(*s, "vertices", vertices);
         put(*s, "triangles", triangles);
         if (!normals->items.empty()) put(*s, "normals", normals);
+        // In CSG only (solid()): the mesh is a solid, its inside by POV-Ray's parity rule.
+        if (o.inside_vector && !shown_alone) put(*s, "inside_vector", vec(*o.inside_vector, loc));
         break;
     }
     case Object::Kind::group:
@@ -871,9 +873,18 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
     const std::optional<Interior> in = o.interior ? o.interior : interior;
     const SourceLoc& loc = o.loc;
     ir::NodePtr child;
-    if (o.kind == Object::Kind::mesh) {
-        // POV-Ray's inside_vector rule for meshes in CSG is not implemented (issue 13).
-        unsupported("mesh inside CSG", loc);
+    if (o.kind == Object::Kind::mesh && !o.inside_vector) {
+        // Without inside_vector POV-Ray 3.7 warns "Patch objects not allowed in intersection"
+        // and renders a difference with such a mesh as the intersection (measured): not the
+        // solid glint's mesh leaf is.
+        unsupported("mesh without inside_vector inside CSG", loc);
+        return nullptr;
+    }
+    if (o.kind == Object::Kind::mesh &&
+        std::any_of(o.triangles.begin(), o.triangles.end(),
+                    [](const Triangle& t) { return t.n.has_value(); })) {
+        // glint's csg hit has the triangle's own normal only (validate.cpp, check_mesh_solid).
+        unsupported("smooth_triangle inside CSG", loc);
         return nullptr;
     }
     if (o.kind == Object::Kind::polygon) {

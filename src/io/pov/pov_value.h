@@ -180,8 +180,9 @@ struct Object {
     // sphere, cylinder and disc radius; plane distance along the normal; cone base radius; torus
     // major radius
     double number = 0.0;
-    double number2 = 0.0; // cone cap radius; disc hole radius; torus minor radius
-    bool open = false;    // cylinder, cone
+    double number2 = 0.0;               // cone cap radius; disc hole radius; torus minor radius
+    bool open = false;                  // cylinder, cone
+    std::optional<Vec3d> inside_vector; // mesh: a solid in CSG (§3.4.2.2.3)
     // text: the font file (found on the library path, else as written), the string; its
     // thickness is `number` and its per-character offset `a`
     std::string font, text;
