@@ -28,7 +28,11 @@ void collect(const RTCFilterFunctionNArguments* args) {
 
 class EmbreeTriangleLineQuery final : public TriangleLineQuery {
   public:
-    EmbreeTriangleLineQuery(RTCDevice device, const MeshSolid& mesh) : m_device(device) {
+    // The float vertices are taken about the mesh's centre, so their rounding is relative to
+    // the mesh's size, not to its distance from the origin (numerics.md §1: a mesh at 1e6 would
+    // otherwise move by 1/16 and lines near an edge find the neighbouring face).
+    EmbreeTriangleLineQuery(RTCDevice device, const MeshSolid& mesh)
+        : m_device(device), m_centre((mesh.lower + mesh.upper) * 0.5) {
         rtcRetainDevice(device);
         m_scene = rtcNewScene(device);
         rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST);
@@ -47,7 +51,7 @@ class EmbreeTriangleLineQuery final : public TriangleLineQuery {
         }
         for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
             for (int k = 0; k < 3; ++k)
-                vertices[3 * v + k] = static_cast<float>(mesh.vertices[v][k]);
+                vertices[3 * v + k] = static_cast<float>(mesh.vertices[v][k] - m_centre[k]);
         for (std::size_t k = 0; k < mesh.indices.size(); ++k) indices[k] = mesh.indices[k];
         rtcSetGeometryIntersectFilterFunction(g, collect);
         rtcCommitGeometry(g);
@@ -68,9 +72,9 @@ class EmbreeTriangleLineQuery final : public TriangleLineQuery {
         rtcInitIntersectContext(&ctx.base);
         ctx.out = &out;
         RTCRayHit rh{};
-        rh.ray.org_x = static_cast<float>(o.x);
-        rh.ray.org_y = static_cast<float>(o.y);
-        rh.ray.org_z = static_cast<float>(o.z);
+        rh.ray.org_x = static_cast<float>(o.x - m_centre.x);
+        rh.ray.org_y = static_cast<float>(o.y - m_centre.y);
+        rh.ray.org_z = static_cast<float>(o.z - m_centre.z);
         rh.ray.dir_x = static_cast<float>(d.x);
         rh.ray.dir_y = static_cast<float>(d.y);
         rh.ray.dir_z = static_cast<float>(d.z);
@@ -85,6 +89,7 @@ class EmbreeTriangleLineQuery final : public TriangleLineQuery {
 
   private:
     RTCDevice m_device;
+    Vec3d m_centre;
     RTCScene m_scene = nullptr;
 };
 

@@ -1,6 +1,6 @@
 // A closed triangle mesh as a CSG leaf (glint/geometry/mesh_solid.h): the query names the
-// triangles a line meets, the crossings are computed here in double precision and merged where
-// the line passes through an edge or a vertex several triangles share.
+// triangles a line may meet, and which it crosses is decided here in double precision, with
+// edge tests that agree between neighbouring triangles.
 #include "glint/geometry/mesh_solid.h"
 #include "glint/geometry/solid.h"
 
@@ -41,10 +41,46 @@ bool line_in_box(const Vec3d& lo, const Vec3d& hi, const Vec3d& o, const Vec3d& 
     return s0 <= s1;
 }
 
-// The crossings of o + s·d with s in [s_lo, s_hi] (object space), sorted, merged: the
-// triangles met at one point (to a billionth of the box's size along the line) are one
-// crossing when they face the same way on balance (the line passes through a shared edge or
-// vertex), none when they cancel (it touches a silhouette edge from outside).
+// The line o + s·d about the mesh's centre c, in Plücker form (direction d, moment (o − c) × d),
+// with the two directions of its symbolic perturbation (below).
+struct PluckerLine {
+    Vec3d d, moment, shift1, shift2;
+};
+
+PluckerLine plucker_line(const Vec3d& o, const Vec3d& d, const Vec3d& c) {
+    const Vec3d a = std::fabs(d.x) <= std::fabs(d.y) && std::fabs(d.x) <= std::fabs(d.z)
+                        ? Vec3d(1, 0, 0)
+                    : std::fabs(d.y) <= std::fabs(d.z) ? Vec3d(0, 1, 0)
+                                                       : Vec3d(0, 0, 1);
+    const Vec3d b = d.cross(a);
+    return {d, (o - c).cross(d), a.cross(d), b.cross(d)};
+}
+
+// The side of the line on which the directed edge a → b passes: the sign of the permuted inner
+// product of their Plücker coordinates, d·(p × q) + (q − p)·moment (Shoemake, "Plücker
+// Coordinate Tutorial", Ray Tracing News 11(1), 1998; Amanatides & Choi, "Ray Tracing
+// Triangular Meshes", 1995). It is computed once per welded edge, from its lower corner to its
+// higher, and negated for the other direction, so the two triangles sharing an edge always see
+// opposite sides (the consistency that makes Woop, Benthin & Wald's test watertight, JCGT 2(1),
+// 2013). Where the product is exactly zero (the line meets the edge, e.g. through a vertex of
+// the cube at integer coordinates) the line is taken as moved by ε·a + ε²·b, a and b fixed
+// directions across it, which adds ε·(q − p)·(a × d) + ε²·(q − p)·(b × d): a line through a
+// vertex or along the edge of a silhouette then crosses as a line beside it does.
+bool edge_side(const MeshSolid& m, const Vec3d& c, const PluckerLine& line, std::uint32_t a,
+               std::uint32_t b) {
+    std::uint32_t lo = m.welded[a], hi = m.welded[b];
+    const bool reversed = lo > hi;
+    if (reversed) std::swap(lo, hi);
+    const Vec3d p = m.vertices[lo] - c, q = m.vertices[hi] - c;
+    const Vec3d e = q - p;
+    double side = line.d.dot(p.cross(q)) + e.dot(line.moment);
+    if (side == 0.0) side = e.dot(line.shift1);
+    if (side == 0.0) side = e.dot(line.shift2);
+    return (side >= 0.0) != reversed;
+}
+
+// The crossings of o + s·d with s in [s_lo, s_hi] (object space), sorted: the triangles the
+// line passes through (edge_side on all three edges alike), each at the distance to its plane.
 std::vector<LineHit> line_hits(const MeshSolid& m, const TriangleLineQuery* query, const Vec3d& o,
                                const Vec3d& d, double s_lo, double s_hi) {
     std::vector<LineHit> hits;
@@ -56,43 +92,39 @@ std::vector<LineHit> line_hits(const MeshSolid& m, const TriangleLineQuery* quer
     // Embree's float ray starts at the box, where float rounding is relative to the mesh's
     // size, not the origin's distance.
     const Vec3d start = o + d * b0;
-    std::vector<std::uint32_t> triangles;
-    query->triangles_met(start, d, b1 - b0, triangles);
+    std::vector<std::uint32_t> met, triangles;
+    query->triangles_met(start, d, b1 - b0, met);
+    // Embree decides in float, about 1e-7 of the mesh's size: near an edge it may name the
+    // neighbour of the triangle the line crosses. Every triangle sharing a corner with one it
+    // names is tested again, exactly as above.
+    for (const std::uint32_t tri : met)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t corner = m.welded[m.indices[3 * tri + k]];
+            triangles.insert(triangles.end(), m.around.begin() + m.around_first[corner],
+                             m.around.begin() + m.around_first[corner + 1]);
+        }
     std::sort(triangles.begin(), triangles.end());
     triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+    const Vec3d c = (m.lower + m.upper) * 0.5;
+    const PluckerLine line = plucker_line(o, d, c);
     for (const std::uint32_t tri : triangles) {
-        const Vec3d& v0 = m.vertices[m.indices[3 * tri]];
-        const Vec3d& v1 = m.vertices[m.indices[3 * tri + 1]];
-        const Vec3d& v2 = m.vertices[m.indices[3 * tri + 2]];
-        // The line meets the triangle's plane at s = (v0 − start)·n / d·n (Möller & Trumbore
-        // 1997 solve the same system by Cramer's rule); Embree has decided that it meets the
-        // triangle, so the barycentrics are not tested again: at a shared edge both triangles
-        // give the same s to rounding, and the merge below makes them one.
-        const Vec3d n = (v1 - v0).cross(v2 - v0);
+        const std::uint32_t* corner = &m.indices[3 * tri];
+        const bool s01 = edge_side(m, c, line, corner[0], corner[1]);
+        if (edge_side(m, c, line, corner[1], corner[2]) != s01 ||
+            edge_side(m, c, line, corner[2], corner[0]) != s01)
+            continue;
+        const Vec3d& v0 = m.vertices[corner[0]];
+        const Vec3d n = (m.vertices[corner[1]] - v0).cross(m.vertices[corner[2]] - v0);
         const double dn = d.dot(n);
-        if (dn == 0.0 || !std::isfinite(dn)) continue; // the line lies in the plane: no crossing
-        const double s = b0 + (v0 - start).dot(n) / dn;
+        if (dn == 0.0 || !std::isfinite(dn)) continue; // the line lies in the plane
+        // From o itself: the rounding of `start` would add to s.
+        const double s = (v0 - o).dot(n) / dn;
         if (s < s_lo || s > s_hi) continue;
         hits.push_back({s, n, dn < 0.0 ? -1 : 1});
     }
     std::sort(hits.begin(), hits.end(),
               [](const LineHit& a, const LineHit& b) { return a.s < b.s; });
-    const double together = 1e-9 * (m.upper - m.lower).length() / d.length();
-    std::vector<LineHit> merged;
-    for (std::size_t i = 0; i < hits.size();) {
-        std::size_t j = i + 1;
-        int balance = hits[i].facing;
-        while (j < hits.size() && hits[j].s - hits[j - 1].s <= together)
-            balance += hits[j++].facing;
-        if (balance != 0) {
-            LineHit h = hits[i];
-            for (std::size_t k = i; k < j; ++k) // a triangle facing the way the group does
-                if (hits[k].facing == (balance > 0 ? 1 : -1)) h = hits[k];
-            merged.push_back(h);
-        }
-        i = j;
-    }
-    return merged;
+    return hits;
 }
 
 } // namespace
@@ -112,6 +144,28 @@ std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,
             m->upper[k] = std::max(m->upper[k], v[k]);
         }
     if (m->vertices.empty()) m->lower = m->upper = Vec3d(0.0);
+    // Corners welded by position (POV-Ray's triangles repeat shared corners), then the
+    // triangles around each corner, compressed: around[around_first[c], around_first[c + 1]).
+    const std::size_t count = m->vertices.size();
+    std::vector<std::uint32_t> order(count);
+    for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
+    const auto& p = m->vertices;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return p[a].x != p[b].x   ? p[a].x < p[b].x
+               : p[a].y != p[b].y ? p[a].y < p[b].y
+                                  : p[a].z < p[b].z;
+    });
+    m->welded.assign(count, 0);
+    for (std::size_t i = 0; i < count; ++i)
+        m->welded[order[i]] =
+            i > 0 && p[order[i]] == p[order[i - 1]] ? m->welded[order[i - 1]] : order[i];
+    m->around_first.assign(count + 1, 0);
+    for (const std::uint32_t v : m->indices) ++m->around_first[m->welded[v] + 1];
+    for (std::size_t c = 0; c < count; ++c) m->around_first[c + 1] += m->around_first[c];
+    m->around.resize(m->indices.size());
+    std::vector<std::uint32_t> fill(m->around_first.begin(), m->around_first.end() - 1);
+    for (std::size_t k = 0; k < m->indices.size(); ++k)
+        m->around[fill[m->welded[m->indices[k]]]++] = static_cast<std::uint32_t>(k / 3);
     return m;
 }
 

@@ -194,6 +194,63 @@ TEST(CsgMesh, ATransformedMeshMatchesTheTransformedBox) {
     }
 }
 
+TEST(CsgMesh, AMeshFarFromTheOriginIsAsExactAsTheBox) {
+    // Vertices at 1e6, where a float step is 1/16: the Embree scene takes them about the
+    // mesh's centre, and the crossings are computed in double from the double vertices.
+    const Vec3d far(1e6, -2e6, 3e6);
+    const SolidShape ball = sphere(far + Vec3d(0.5, 0.5, 0.0), 0.9);
+    const Built mesh(cube_mesh(far - Vec3d(1.0), far + Vec3d(1.0)), &ball);
+    const Built exact(box(far - Vec3d(1.0), far + Vec3d(1.0)), &ball);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 1000; ++k) {
+        const Vec3d o = far + Vec3d(u(rng), u(rng), u(rng)) * 4.0;
+        // Aimed within 1e-4 of an edge or a corner of the cube, where a face rounded to float
+        // would be off by 400 times that.
+        Vec3d target(u(rng) > 0.0 ? 1.0 : -1.0, u(rng) > 0.0 ? 1.0 : -1.0, u(rng));
+        target += Vec3d(u(rng), u(rng), 0.0) * 1e-4;
+        const Vec3d d = far + target - o;
+        const auto e = boundaries(exact.tree(), o, d);
+        const auto m = boundaries(mesh.tree(), o, d);
+        ASSERT_EQ(m.size(), e.size()) << "ray " << k;
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            EXPECT_NEAR(m[i].t, e[i].t, 1e-9) << "ray " << k;
+            EXPECT_EQ(m[i].leaf, e[i].leaf) << "ray " << k;
+        }
+    }
+}
+
+TEST(CsgMesh, LinesAimedWithinFloatRoundingOfAnEdgeCrossAsTheBoxDoes) {
+    // Aimed within 1e-9 of the cube's edges and corners, far below Embree's float rounding
+    // (about 1e-7 here): Embree may name the neighbour of the face the exact line crosses;
+    // the faces sharing a corner with it are tested again in double (without that, this
+    // test fails). Every line crosses the closed surface an even number of times.
+    const Built mesh(cube_mesh({-1, -1, -1}, {1, 1, 1}));
+    const Built exact(box({-1, -1, -1}, {1, 1, 1}));
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 4000; ++k) {
+        const Vec3d o(5.0 * u(rng), 5.0 * u(rng), 5.0 * u(rng));
+        Vec3d target(u(rng) > 0.0 ? 1.0 : -1.0, u(rng) > 0.0 ? 1.0 : -1.0, u(rng));
+        if (k % 4 == 0) target.z = target.z > 0.0 ? 1.0 : -1.0; // a corner
+        target += Vec3d(u(rng), u(rng), u(rng)) * 1e-9;
+        const auto e = boundaries(exact.tree(), o, target - o);
+        const auto m = boundaries(mesh.tree(), o, target - o);
+        // At a silhouette the box may report a chord of zero length that the mesh drops:
+        // compare the chords longer than the rounding.
+        auto chords = [](const std::vector<Boundary>& b) {
+            std::vector<double> out;
+            for (std::size_t i = 0; i + 1 < b.size(); i += 2)
+                if (b[i + 1].t - b[i].t > 1e-6) out.push_back(b[i].t);
+            return out;
+        };
+        const auto ce = chords(e), cm = chords(m);
+        ASSERT_EQ(cm.size(), ce.size()) << "ray " << k;
+        EXPECT_EQ(m.size() % 2, 0u) << "ray " << k;
+        for (std::size_t i = 0; i < cm.size(); ++i) EXPECT_NEAR(cm[i], ce[i], 1e-9) << "ray " << k;
+    }
+}
+
 TEST(CsgMesh, AMeshCrossingALineFortyTimesKeepsEveryCrossing) {
     // 20 unit cubes in a row along x, one mesh: the x axis crosses it 40 times, more than the
     // 32 a CrossingList holds.

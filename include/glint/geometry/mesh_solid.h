@@ -8,9 +8,11 @@
 //
 // Finding every triangle a line meets needs a BVH, which Embree builds (src/accel/, where every
 // rtc call lives): the commit stage gives each mesh leaf a TriangleLineQuery before the first
-// ray (SolidShape::mesh_query). The crossings themselves are computed here again in double
-// precision (Möller & Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 2(1), 1997)
-// from the triangles the query names, so their t and normals are as exact as the other solids'.
+// ray (SolidShape::mesh_query). Embree decides in float, so which triangles the line crosses is
+// decided again here, in double, for the triangles it names and their neighbours, with edge
+// tests that agree between the two triangles of every edge (solid_mesh.cpp): the parity is
+// exact, and each crossing's t comes from the triangle's plane in double, as exact as the other
+// solids'.
 #include "glint/core/math.h"
 
 #include <cstdint>
@@ -37,6 +39,10 @@ struct MeshSolid {
     std::vector<std::uint32_t> indices; // three per triangle
     Vec3d inside_vector{0.0, 0.0, 1.0}; // the point query's ray direction (not zero)
     Vec3d lower{0.0}, upper{0.0};       // object-space box of the vertices
+    // Every vertex's representative of its position, and the triangles around each
+    // representative (around[around_first[c], around_first[c + 1])), for the neighbours of a
+    // triangle Embree names (solid_mesh.cpp).
+    std::vector<std::uint32_t> welded, around_first, around;
 };
 
 // The mesh of `vertices` and `indices` with its box computed; no query yet.
@@ -47,7 +53,7 @@ std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,
 // Every crossing of the render-space line o + t·d with the mesh leaf `shape` (kind mesh), sorted,
 // normals render-space and unit, oriented by parity (the first against d). A line through a
 // shared edge or vertex is one crossing, not two; a line touching the surface at an edge from
-// outside (a silhouette) none. Without a query the mesh has no crossings.
+// outside (a silhouette) none, or two at the same t. Without a query the mesh has no crossings.
 void mesh_solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d,
                           std::vector<SolidCrossing>& out);
 
