@@ -181,3 +181,53 @@ TEST(CsgExtremes, LensFarFromTheOriginRendersAsAtTheOrigin) {
     EXPECT_LT(max_abs_diff(origin.film, near.film), 1e-5);
     EXPECT_LT(max_abs_diff(origin.film, far.film), 1e-5);
 }
+
+namespace {
+
+// An absorbing glass (ior 1.5) merge of a cube and a sphere through its corner, turned to show
+// three faces, edges and corners, over a white background; the cube is a `box` or the same cube
+// as a closed mesh of 12 triangles, `offset` from the origin with the camera.
+std::string glass_cube(bool as_mesh, double offset) {
+    const auto at = [&](double x, double y, double z) {
+        return vec(x + offset, y + offset, z + offset);
+    };
+    const std::string cube =
+        as_mesh ? "      - {type: mesh, vertices: [[-0.7, -0.7, -0.7], [0.7, -0.7, -0.7], [-0.7, "
+                  "0.7, -0.7], [0.7, 0.7, -0.7], [-0.7, -0.7, 0.7], [0.7, -0.7, 0.7], [-0.7, 0.7, "
+                  "0.7], [0.7, 0.7, 0.7]], triangles: [[0, 4, 6], [0, 6, 2], [1, 3, 7], [1, 7, "
+                  "5], [0, 1, 5], [0, 5, 4], [2, 6, 7], [2, 7, 3], [0, 2, 3], [0, 3, 1], [4, 5, "
+                  "7], [4, 7, 6]]}\n"
+                : "      - {type: box, corner1: [-0.7, -0.7, -0.7], corner2: [0.7, 0.7, 0.7]}\n";
+    return "glint: 1\nimage: {resolution: [64, 64]}\nbackground: 1\n"
+           "camera: {position: " +
+           at(0.4, 0.9, 3.2) + ", look_at: " + at(0, 0, 0) +
+           ", fov: 45}\n"
+           "integrator: {type: whitted, max_depth: 10}\n"
+           "materials:\n  glass: {type: povray, pigment: 1, transmit: 0.9, ambient: 0, diffuse: 0, "
+           "phong: 0.5, ior: 1.5, fade_distance: 2, fade_power: 1001, fade_color: [0.2, 0.5, "
+           "0.9]}\n"
+           "shapes:\n  - type: csg\n    operation: merge\n    material: glass\n"
+           "    transform: [{rotate: [25, 40, 0]}, {translate: " +
+           at(0, 0, 0) + "}]\n    children:\n" + cube +
+           "      - {type: sphere, center: [0.7, 0.7, 0.7], radius: 0.45}\n"
+           "lights: [{type: point, position: " +
+           at(3, 5, 4) + ", intensity: 1}]\n";
+}
+
+} // namespace
+
+TEST(CsgExtremes, AGlassCubeMeshRendersAsTheGlassBox) {
+    // Refraction, total internal reflection and Beer–Lambert fades through a cube seen across
+    // its edges and corners, up to 10 bounces: the secondary rays leave the mesh's faces as they
+    // leave the box's (the crossing nearest the origin taken as the surface left). Measured:
+    // the images are identical (max difference 0) at the origin and 1e4 from it.
+    for (const double offset : {0.0, 1e4}) {
+        const RenderResult box = render_yaml(glass_cube(false, offset));
+        const RenderResult mesh = render_yaml(glass_cube(true, offset));
+        EXPECT_LT(max_abs_diff(box.film, mesh.film), 1e-5) << "offset " << offset;
+        int glass = 0; // pixels seen through the glass (the background is white)
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) glass += box.film.pixel(x, y)[2] < 0.99f ? 1 : 0;
+        EXPECT_GT(glass, 800) << "offset " << offset;
+    }
+}
