@@ -89,6 +89,15 @@ MUTANTS = [
      "static_cast<unsigned long long>(random_64()));",
      "static_cast<unsigned long long>(::getpid() + 0 * random_64()));",
      "temporary names unique across PID namespaces and hosts (random suffix, O_EXCL)"),
+    ("mesh-edge-side-not-shared", "src/geometry/solid_mesh.cpp",
+     "return (side >= 0.0) != reversed;",
+     "return side >= 0.0;",
+     "a csg mesh's two triangles of an edge see opposite sides (docs/scene-format.md \"csg\")"),
+    ("mesh-no-corner-neighbours", "src/geometry/solid_mesh.cpp",
+     "const std::uint32_t corner = m.welded[m.indices[3 * tri + k]];",
+     "const std::uint32_t corner = m.welded[m.indices[3 * tri + k]];\n"
+     "            if (k >= 0) { triangles.push_back(tri); continue; }",
+     "a csg mesh's crossings decided over Embree's triangles and their corner neighbours"),
 ]
 
 DEFAULT_EXCLUDE = "slurm_farm|install_tree|python_module"
