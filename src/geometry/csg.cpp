@@ -37,14 +37,15 @@ bool line_misses(const Vec3d& lo, const Vec3d& hi, const Vec3d& o, const Vec3d& 
 // The leaves' crossings of one ray, and what the ray starts in.
 struct CsgTree::Scratch {
     struct Leaf {
-        Leaf() {} // user-provided: resize() must not zero the crossing arrays (solid.h)
+        // User-provided: resize() must not zero the crossing arrays (solid.h). A leaf is never
+        // moved after resize(), so `at` may point into it.
+        Leaf() : at(crossings.at) {}
         CrossingList crossings;
         // A mesh leaf's crossings, which may be more than a CrossingList holds (mesh_solid.h).
         std::vector<SolidCrossing> many;
+        SolidCrossing* at; // the leaf's crossings: crossings.at, or many.data() for a mesh
+        int count = 0;
         bool inside_before = false; // membership before the first crossing
-        int count() const { return many.empty() ? crossings.count : static_cast<int>(many.size()); }
-        const SolidCrossing* at() const { return many.empty() ? crossings.at : many.data(); }
-        SolidCrossing* at() { return many.empty() ? crossings.at : many.data(); }
     };
     std::vector<Leaf> leaves;
     std::vector<std::uint8_t> bound_met; // per node with a bound: the ray meets it
@@ -111,9 +112,9 @@ bool CsgTree::member(std::uint32_t n, const Scratch& s, double t, bool after) co
         if (!leaf.closed) return solid_inside(leaf.shape, s.o + s.d * t);
         const Scratch::Leaf& l = s.leaves[node.leaf];
         // The last crossing at or before t decides: inside after it when it enters.
-        const SolidCrossing* at = l.at();
+        const SolidCrossing* at = l.at;
         int last = -1;
-        for (int i = 0; i < l.count(); ++i) {
+        for (int i = 0; i < l.count; ++i) {
             const double tc = at[i].t;
             if (after ? tc <= t : tc < t) last = i;
         }
@@ -170,8 +171,8 @@ bool CsgTree::bound_met(std::uint32_t bound, const Scratch& s, double tnear) con
         while (n >= 0 && n != static_cast<std::int32_t>(bound)) n = m_nodes[n].parent;
         if (n < 0) continue; // not below the bound
         const Scratch::Leaf& l = s.leaves[i];
-        for (int k = 0; k < l.count(); ++k)
-            if (l.at()[k].t > tnear && member(bound, s, l.at()[k].t, true)) return true;
+        for (int k = 0; k < l.count; ++k)
+            if (l.at[k].t > tnear && member(bound, s, l.at[k].t, true)) return true;
     }
     return false;
 }
@@ -193,12 +194,16 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
         const CsgLeaf& leaf = m_leaves[i];
         Scratch::Leaf& l = s.leaves[i];
         if (leaf.bounded && line_misses(leaf.lower, leaf.upper, o, d)) continue; // out all along
-        if (leaf.shape.kind == SolidKind::mesh)
+        if (leaf.shape.kind == SolidKind::mesh) {
             mesh_solid_crossings(leaf.shape, o, d, l.many);
-        else
-            l.crossings = solid_crossings(leaf.shape, o, d);
-        SolidCrossing* at = l.at();
-        const int count = l.count();
+            l.at = l.many.data();
+            l.count = static_cast<int>(l.many.size());
+        } else {
+            solid_crossings_into(leaf.shape, o, d, l.crossings);
+            l.count = l.crossings.count;
+        }
+        SolidCrossing* at = l.at;
+        const int count = l.count;
         if (i == origin_leaf && count > 0) {
             // The crossing the ray starts on (numerics.md §2, self-intersection): nearest t = 0.
             int nearest = 0;
@@ -222,7 +227,7 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.t < b.t; });
     for (const Candidate& c : candidates) {
-        const SolidCrossing& x = s.leaves[c.leaf].at()[c.index];
+        const SolidCrossing& x = s.leaves[c.leaf].at[c.index];
         const bool into = x.normal.dot(d) < 0.0;
         bool before = !into, after = into;
         std::uint32_t cur = m_leaves[c.leaf].node;

@@ -16,18 +16,34 @@ namespace glint {
 
 using namespace solid_detail;
 
+namespace {
+
+// A mesh's crossings (mesh_solid.h), cut to the first k_max_crossings (solid.h), out of line.
+[[gnu::noinline]] void mesh_crossing_list(const SolidShape& shape, const Vec3d& o, const Vec3d& d,
+                                          CrossingList& out) {
+    std::vector<SolidCrossing> all;
+    mesh_solid_crossings(shape, o, d, all);
+    for (const SolidCrossing& c : all) // render space and sorted already
+        if (out.count < k_max_crossings) out.at[out.count++] = c;
+}
+
+} // namespace
+
 CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d) {
+    CrossingList out;
+    solid_crossings_into(shape, o, d, out);
+    return out;
+}
+
+void solid_crossings_into(const SolidShape& shape, const Vec3d& o, const Vec3d& d,
+                          CrossingList& out) {
+    out.count = 0;
     if (shape.kind == SolidKind::mesh) {
-        std::vector<SolidCrossing> all;
-        mesh_solid_crossings(shape, o, d, all);
-        CrossingList out;
-        for (const SolidCrossing& c : all) // render space and sorted already
-            if (out.count < k_max_crossings) out.at[out.count++] = c;
-        return out;
+        mesh_crossing_list(shape, o, d, out);
+        return;
     }
     const Vec3d lo = transform_point(shape.to_object, o);
     const Vec3d ld = transform_vector(shape.to_object, d);
-    CrossingList out;
     switch (shape.kind) {
     case SolidKind::sphere:
         sphere_crossings(shape, lo, ld, out);
@@ -73,7 +89,6 @@ CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3
         const double len = n.length();
         out.at[i].normal = len > 0.0 ? n / len : Vec3d(0.0, 1.0, 0.0);
     }
-    return out;
 }
 
 bool solid_inside(const SolidShape& shape, const Vec3d& p) {

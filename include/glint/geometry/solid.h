@@ -86,6 +86,10 @@ struct CrossingList {
 // A mesh may have more than k_max_crossings: CSG takes its list from mesh_solid_crossings, and
 // here it is cut to the first k_max_crossings.
 CrossingList solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& d);
+// The same into `out`, which CSG keeps per leaf: returning the 1 KB list and assigning it cost
+// a copy per leaf and ray.
+void solid_crossings_into(const SolidShape& shape, const Vec3d& o, const Vec3d& d,
+                          CrossingList& out);
 
 // The first crossing with t in (tnear, tfar] of a ray, or count 0 (the Embree user geometry's
 // question). `from_surface`: the ray leaves this solid's surface (numerics.md §0 item 3), so the
