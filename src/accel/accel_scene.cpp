@@ -176,8 +176,10 @@ AccelScene::AccelScene(const AccelOptions& options, GeometrySet top,
         rtcSetDeviceMemoryMonitorFunction(s.device, memory_monitor, const_cast<StopToken*>(s.stop));
 
     // Mesh leaves of CSG trees get their own Embree scenes before any ray (mesh_line_query.h).
-    accel::attach_mesh_line_queries(s.device, s.top.csgs);
-    for (GeometrySet& proto : s.prototypes) accel::attach_mesh_line_queries(s.device, proto.csgs);
+    accel::attach_mesh_line_queries(s.device, s.top.csgs, s.stop);
+    for (GeometrySet& proto : s.prototypes)
+        accel::attach_mesh_line_queries(s.device, proto.csgs, s.stop);
+    s.check("building a mesh inside a csg");
     for (const GeometrySet& proto : s.prototypes) {
         RTCScene scene = s.build_scene(proto, options);
         rtcCommitScene(scene);

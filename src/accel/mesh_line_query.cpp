@@ -6,6 +6,7 @@
 #include "mesh_line_query.h"
 
 #include "glint/core/error.h"
+#include "glint/core/stop.h"
 #include "glint/geometry/mesh_solid.h"
 
 namespace glint::accel {
@@ -44,10 +45,11 @@ class EmbreeTriangleLineQuery final : public TriangleLineQuery {
             rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                     3 * sizeof(unsigned), mesh.indices.size() / 3));
         if (!vertices || !indices) {
+            // Refused (the memory budget, docs/farm.md): the device has recorded the error and
+            // the caller's check reports it, or the stop; the scene stays empty meanwhile.
             rtcReleaseGeometry(g);
-            rtcReleaseScene(m_scene);
-            rtcReleaseDevice(m_device);
-            throw Error(ErrorKind::render, "allocating a mesh inside a csg");
+            rtcCommitScene(m_scene);
+            return;
         }
         for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
             for (int k = 0; k < 3; ++k)
@@ -95,14 +97,24 @@ class EmbreeTriangleLineQuery final : public TriangleLineQuery {
 
 } // namespace
 
-void attach_mesh_line_queries(RTCDevice device, std::vector<CsgRecord>& csgs) {
+void attach_mesh_line_queries(RTCDevice device, std::vector<CsgRecord>& csgs,
+                              const StopToken* stop) {
     for (CsgRecord& record : csgs)
         for (std::uint32_t i = 0; i < record.tree.leaves().size(); ++i) {
             const SolidShape& shape = record.tree.leaves()[i].shape;
-            if (shape.kind == SolidKind::mesh && !shape.mesh_query)
-                record.tree.set_mesh_query(
-                    i, std::make_shared<EmbreeTriangleLineQuery>(device, *shape.mesh));
+            if (shape.kind != SolidKind::mesh || shape.mesh_query) continue;
+            if (stop && stop->stopped()) throw Error(ErrorKind::interrupted, k_stop_message);
+            record.tree.set_mesh_query(
+                i, std::make_shared<EmbreeTriangleLineQuery>(device, *shape.mesh));
         }
+}
+
+void attach_mesh_line_queries(std::vector<CsgRecord>& csgs) {
+    RTCDevice device = rtcNewDevice(nullptr);
+    if (!device) throw Error(ErrorKind::render, "cannot create an Embree device");
+    // Each query holds the device as long as it lives.
+    attach_mesh_line_queries(device, csgs, nullptr);
+    rtcReleaseDevice(device);
 }
 
 } // namespace glint::accel

@@ -59,13 +59,16 @@ PluckerLine plucker_line(const Vec3d& o, const Vec3d& d, const Vec3d& c) {
 // The side of the line on which the directed edge a → b passes: the sign of the permuted inner
 // product of their Plücker coordinates, d·(p × q) + (q − p)·moment (Shoemake, "Plücker
 // Coordinate Tutorial", Ray Tracing News 11(1), 1998; Amanatides & Choi, "Ray Tracing
-// Triangular Meshes", 1995). It is computed once per welded edge, from its lower corner to its
-// higher, and negated for the other direction, so the two triangles sharing an edge always see
+// Triangular Meshes", 1995). Both triangles of an edge compute it the same way, from the edge's
+// lower welded corner to its higher, and negate it for the other direction, so they always see
 // opposite sides (the consistency that makes Woop, Benthin & Wald's test watertight, JCGT 2(1),
 // 2013). Where the product is exactly zero (the line meets the edge, e.g. through a vertex of
 // the cube at integer coordinates) the line is taken as moved by ε·a + ε²·b, a and b fixed
-// directions across it, which adds ε·(q − p)·(a × d) + ε²·(q − p)·(b × d): a line through a
-// vertex or along the edge of a silhouette then crosses as a line beside it does.
+// directions across it (Edelsbrunner & Mücke's simulation of simplicity, ACM TOG 9(1), 1990),
+// which adds ε·(q − p)·(a × d) + ε²·(q − p)·(b × d): a line through such a vertex or along a
+// silhouette edge then crosses as a line beside it does. A line within rounding of a vertex
+// but not exactly through it may still see its spokes' signs in an order no line gives
+// (docs/extremes.md, "Known limits").
 bool edge_side(const MeshSolid& m, const Vec3d& c, const PluckerLine& line, std::uint32_t a,
                std::uint32_t b) {
     std::uint32_t lo = m.welded[a], hi = m.welded[b];
@@ -85,12 +88,12 @@ std::vector<LineHit> line_hits(const MeshSolid& m, const TriangleLineQuery* quer
                                const Vec3d& d, double s_lo, double s_hi) {
     std::vector<LineHit> hits;
     double b0, b1;
-    if (!query || !line_in_box(m.lower, m.upper, o, d, b0, b1)) return hits;
-    b0 = std::max(b0, s_lo);
-    b1 = std::min(b1, s_hi);
-    if (b0 > b1) return hits;
-    // Embree's float ray starts at the box, where float rounding is relative to the mesh's
-    // size, not the origin's distance.
+    if (!query || !line_in_box(m.lower, m.upper, o, d, b0, b1) || b1 < s_lo || b0 > s_hi)
+        return hits;
+    // Embree's float ray spans the whole box, starting at its side, where float rounding is
+    // relative to the mesh's size, not the origin's distance; [s_lo, s_hi] is applied to the
+    // double distances below (a ray from s_lo itself could lose a crossing just past it to the
+    // rounding of its float origin).
     const Vec3d start = o + d * b0;
     std::vector<std::uint32_t> met, triangles;
     query->triangles_met(start, d, b1 - b0, met);
@@ -117,7 +120,8 @@ std::vector<LineHit> line_hits(const MeshSolid& m, const TriangleLineQuery* quer
         const Vec3d n = (m.vertices[corner[1]] - v0).cross(m.vertices[corner[2]] - v0);
         const double dn = d.dot(n);
         if (dn == 0.0 || !std::isfinite(dn)) continue; // the line lies in the plane
-        // From o itself: the rounding of `start` would add to s.
+        // The line meets the triangle's plane n·(x − v0) = 0 at s = n·(v0 − o) / n·d (pbrt-v4
+        // §6.5.3 solves the same system), from o itself: the rounding of `start` would add to s.
         const double s = (v0 - o).dot(n) / dn;
         if (s < s_lo || s > s_hi) continue;
         hits.push_back({s, n, dn < 0.0 ? -1 : 1});
@@ -135,7 +139,9 @@ std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,
     auto m = std::make_shared<MeshSolid>();
     m->vertices = std::move(vertices);
     m->indices = std::move(indices);
-    m->inside_vector = inside_vector;
+    // Unit, so that Embree's float ray is neither zero nor infinite (1e-50 or 1e300 are
+    // valid directions).
+    m->inside_vector = inside_vector / inside_vector.length();
     m->lower = Vec3d(k_inf);
     m->upper = Vec3d(-k_inf);
     for (const Vec3d& v : m->vertices)
@@ -189,12 +195,23 @@ void mesh_solid_crossings(const SolidShape& shape, const Vec3d& o, const Vec3d& 
 bool mesh_solid_inside(const SolidShape& shape, const Vec3d& p) {
     const Vec3d q = transform_point(shape.to_object, p);
     const MeshSolid& m = *shape.mesh;
-    // A crossing at the point itself (s = 0) is on the surface, which is not strictly inside.
-    const std::vector<LineHit> hits =
-        line_hits(m, shape.mesh_query.get(), q, m.inside_vector, 0.0, k_inf);
-    std::size_t count = 0;
-    for (const LineHit& h : hits) count += h.s > 0.0 ? 1 : 0;
-    return count % 2 == 1;
+    // POV-Ray's rule, the parity along inside_vector, asked along it and two more directions
+    // (turned from it by about 37° in two planes), the majority deciding: for a closed mesh
+    // all three agree, except where one line passes within rounding of a vertex, which it may
+    // count 0 or 2 times (docs/extremes.md, "Known limits"); a point exactly below a mesh's
+    // apex along inside_vector is such a point.
+    const Vec3d v = m.inside_vector;
+    const Vec3d a = std::fabs(v.x) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+    const Vec3d u = (a - v * v.dot(a)).normalized(), w = v.cross(u);
+    int votes = 0;
+    for (const Vec3d& dir : {v, v * 0.8 + u * 0.6, v * 0.8 + w * 0.6}) {
+        // A crossing at the point itself (s = 0) is on the surface, not strictly inside.
+        std::size_t count = 0;
+        for (const LineHit& h : line_hits(m, shape.mesh_query.get(), q, dir, 0.0, k_inf))
+            count += h.s > 0.0 ? 1 : 0;
+        votes += count % 2 == 1 ? 1 : 0;
+    }
+    return votes >= 2;
 }
 
 } // namespace glint

@@ -72,7 +72,6 @@ SolidShape cube_mesh(const Vec3d& lo, const Vec3d& hi, int flip_every = 0) {
 struct Built {
     explicit Built(const SolidShape& first, const SolidShape* second = nullptr,
                    CsgOp op = CsgOp::difference, const Mat4d& place = Mat4d()) {
-        device = rtcNewDevice(nullptr);
         CsgRecord record;
         auto placed = [&](SolidShape s) {
             s.to_render = s.to_render * place;
@@ -84,14 +83,9 @@ struct Built {
         record.tree.add_node(second ? op : CsgOp::group, children);
         record.tree.finish();
         records.push_back(std::move(record));
-        accel::attach_mesh_line_queries(device, records);
-    }
-    ~Built() {
-        records.clear(); // the queries release their scenes before the device
-        rtcReleaseDevice(device);
+        accel::attach_mesh_line_queries(records);
     }
     const CsgTree& tree() const { return records[0].tree; }
-    RTCDevice device;
     std::vector<CsgRecord> records;
 };
 
@@ -268,6 +262,29 @@ TEST(CsgMesh, AMeshCrossingALineFortyTimesKeepsEveryCrossing) {
         EXPECT_EQ(b[2 * k].normal.x, -1.0);
         EXPECT_EQ(b[2 * k + 1].normal.x, 1.0);
     }
+}
+
+TEST(CsgMesh, APointStraightBelowAnApexIsInside) {
+    // A pyramid whose apex has coordinates no double holds exactly (0.1, 0.3, …), and points
+    // straight below it: the inside vector [0, 0, 1] runs exactly through the apex, where the
+    // rounded signs of the spokes around it may count it 0 or 2 times; the inside test asks two
+    // more directions and takes the majority. Measured: along the inside vector alone, 51 of
+    // these 600 points were taken as outside.
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> u(-0.6, 0.6);
+    int inside = 0;
+    for (int k = 0; k < 200; ++k) {
+        const Vec3d apex(u(rng), u(rng), 0.7 + 0.5 * u(rng));
+        std::vector<Vec3d> v{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, apex};
+        std::vector<std::uint32_t> i{0, 2, 1, 0, 3, 2, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+        SolidShape s;
+        s.kind = SolidKind::mesh;
+        s.mesh = make_mesh_solid(v, i, Vec3d(0, 0, 1));
+        const Built mesh(s);
+        for (const double f : {0.1, 0.5, 0.9})
+            inside += mesh.tree().inside({apex.x, apex.y, apex.z * f}) ? 1 : 0;
+    }
+    EXPECT_EQ(inside, 600);
 }
 
 TEST(CsgMesh, TheInsideTestCountsCrossingsAlongTheInsideVector) {
