@@ -3,6 +3,7 @@
 #include "glint/geometry/mesh_solid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,43 @@ bool line_misses(const Vec3d& lo, const Vec3d& hi, const Vec3d& o, const Vec3d& 
     return t0 > t1 * (1.0 + 1e-12) + 1e-300;
 }
 
+// A vector whose first N elements live inline: a CSG ray's leaves and candidate crossings
+// without a heap allocation for trees of up to N leaves (issue 15: operator new and delete were
+// 12 % of the render instructions of scenes/qa/csg_glass.yaml). Elements are constructed in
+// place and never moved once resize() has made them (a Leaf points into itself).
+template <class T, std::size_t N> class InlineVector {
+  public:
+    InlineVector() = default;
+    InlineVector(const InlineVector&) = delete;
+    InlineVector& operator=(const InlineVector&) = delete;
+    void resize(std::size_t n) { // once, on an empty vector
+        if (n > N) m_heap.resize(n);
+        m_data = n > N ? m_heap.data() : m_inline.data();
+        m_size = n;
+    }
+    void push_back(const T& v) {
+        if (m_size < N && m_heap.empty()) {
+            m_inline[m_size++] = v;
+            return;
+        }
+        if (m_heap.empty()) m_heap.assign(m_inline.begin(), m_inline.begin() + m_size);
+        m_heap.push_back(v);
+        m_data = m_heap.data();
+        ++m_size;
+    }
+    T& operator[](std::size_t i) { return m_data[i]; }
+    const T& operator[](std::size_t i) const { return m_data[i]; }
+    T* begin() { return m_data; }
+    T* end() { return m_data + m_size; }
+    std::size_t size() const { return m_size; }
+
+  private:
+    std::array<T, N> m_inline;
+    std::vector<T> m_heap;
+    T* m_data = m_inline.data();
+    std::size_t m_size = 0;
+};
+
 } // namespace
 
 // The leaves' crossings of one ray, and what the ray starts in.
@@ -47,7 +85,7 @@ struct CsgTree::Scratch {
         int count = 0;
         bool inside_before = false; // membership before the first crossing
     };
-    std::vector<Leaf> leaves;
+    InlineVector<Leaf, 4> leaves;
     std::vector<std::uint8_t> bound_met; // per node with a bound: the ray meets it
     Vec3d o, d;
 };
@@ -188,7 +226,7 @@ std::optional<CsgHit> CsgTree::intersect(const Vec3d& o, const Vec3d& d, double 
         std::uint32_t leaf;
         int index;
     };
-    std::vector<Candidate> candidates;
+    InlineVector<Candidate, 32> candidates;
     const double speed = d.length();
     for (std::uint32_t i = 0; i < m_leaves.size(); ++i) {
         const CsgLeaf& leaf = m_leaves[i];
