@@ -133,6 +133,42 @@ std::vector<LineHit> line_hits(const MeshSolid& m, const TriangleLineQuery* quer
 
 } // namespace
 
+std::vector<std::uint32_t> weld_by_position(const std::vector<Vec3d>& p) {
+    std::vector<std::uint32_t> order(p.size()), welded(p.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    // Lexicographic, ties by index: the first of a run of equal positions is its lowest index.
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        if (p[a].x != p[b].x) return p[a].x < p[b].x;
+        if (p[a].y != p[b].y) return p[a].y < p[b].y;
+        if (p[a].z != p[b].z) return p[a].z < p[b].z;
+        return a < b;
+    });
+    for (std::size_t i = 0; i < order.size(); ++i)
+        welded[order[i]] =
+            i > 0 && p[order[i]] == p[order[i - 1]] ? welded[order[i - 1]] : order[i];
+    return welded;
+}
+
+std::optional<OpenEdge> find_open_edge(const std::vector<Vec3d>& vertices,
+                                       const std::vector<std::uint32_t>& indices) {
+    const std::vector<std::uint32_t> same = weld_by_position(vertices);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    edges.reserve(indices.size());
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = same[indices[t + k]], b = same[indices[t + (k + 1) % 3]];
+            if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        if ((j - i) % 2 == 1) return OpenEdge{edges[i].first, edges[i].second, j - i};
+        i = j;
+    }
+    return std::nullopt;
+}
+
 std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,
                                            std::vector<std::uint32_t> indices,
                                            const Vec3d& inside_vector) {
@@ -150,21 +186,10 @@ std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,
             m->upper[k] = std::max(m->upper[k], v[k]);
         }
     if (m->vertices.empty()) m->lower = m->upper = Vec3d(0.0);
-    // Corners welded by position (POV-Ray's triangles repeat shared corners), then the
-    // triangles around each corner, compressed: around[around_first[c], around_first[c + 1]).
+    // The triangles around each welded corner, compressed: around[around_first[c],
+    // around_first[c + 1]).
     const std::size_t count = m->vertices.size();
-    std::vector<std::uint32_t> order(count);
-    for (std::uint32_t i = 0; i < count; ++i) order[i] = i;
-    const auto& p = m->vertices;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return p[a].x != p[b].x   ? p[a].x < p[b].x
-               : p[a].y != p[b].y ? p[a].y < p[b].y
-                                  : p[a].z < p[b].z;
-    });
-    m->welded.assign(count, 0);
-    for (std::size_t i = 0; i < count; ++i)
-        m->welded[order[i]] =
-            i > 0 && p[order[i]] == p[order[i - 1]] ? m->welded[order[i - 1]] : order[i];
+    m->welded = weld_by_position(m->vertices);
     m->around_first.assign(count + 1, 0);
     for (const std::uint32_t v : m->indices) ++m->around_first[m->welded[v] + 1];
     for (std::size_t c = 0; c < count; ++c) m->around_first[c + 1] += m->around_first[c];

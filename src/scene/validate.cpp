@@ -1,5 +1,6 @@
 // Stage 2, validate: IR -> SceneDesc. Reads every section with ObjectReader so that unknown keys,
 // wrong types and out-of-range values are all reported, each with file:line:col.
+#include "glint/geometry/mesh_solid.h"
 #include "glint/geometry/polygon.h"
 #include "glint/geometry/transform.h"
 #include "glint/plugin/registry.h"
@@ -997,42 +998,13 @@ void SceneValidator::check_mesh_solid(const ShapeDesc& mesh, const std::string& 
                                               "triangle's own normal and has no uv)");
             return;
         }
-    // Vertices are compared by position: POV-Ray's triangles (and many exports) repeat a
-    // shared corner rather than index it.
-    std::vector<std::uint32_t> order(mesh.vertices.size()), same(mesh.vertices.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    auto before = [&](std::uint32_t a, std::uint32_t b) {
-        const Vec3d &p = mesh.vertices[a], &q = mesh.vertices[b];
-        return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
-    };
-    std::sort(order.begin(), order.end(), before);
-    for (std::size_t i = 0; i < order.size(); ++i)
-        same[order[i]] = i > 0 && mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]
-                             ? same[order[i - 1]]
-                             : order[i];
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-    edges.reserve(mesh.indices.size());
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = same[mesh.indices[t + k]];
-            const std::uint32_t b = same[mesh.indices[t + (k + 1) % 3]];
-            if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
-        }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        while (j < edges.size() && edges[j] == edges[i]) ++j;
-        if ((j - i) % 2 == 1) {
-            m_diagnostics.error(mesh.loc, ctx + ": the mesh is not closed: the edge from vertex " +
-                                              std::to_string(edges[i].first) + " to vertex " +
-                                              std::to_string(edges[i].second) + " has " +
-                                              std::to_string(j - i) +
-                                              " triangle(s) (expected a closed mesh inside a "
-                                              "csg, every edge shared by an even number)");
-            return;
-        }
-        i = j;
-    }
+    if (const auto open = find_open_edge(mesh.vertices, mesh.indices))
+        m_diagnostics.error(mesh.loc, ctx + ": the mesh is not closed: the edge from vertex " +
+                                          std::to_string(open->from) + " to vertex " +
+                                          std::to_string(open->to) + " has " +
+                                          std::to_string(open->triangles) +
+                                          " triangle(s) (expected a closed mesh inside a csg, "
+                                          "every edge shared by an even number)");
 }
 
 void SceneValidator::read_csg(ObjectReader& r, ShapeDesc& shape) {

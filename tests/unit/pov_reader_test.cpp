@@ -826,30 +826,64 @@ TEST(PovUnsupported, PolygonsGlintCannotReadAreNamed) {
               "3)");
 }
 
-TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
-    EXPECT_EQ(errors_of("#version 3.7;\nlathe { bezier_spline 5, <1,0>,<1,1>,<1,2>,<1,3>,<1,4> }\n")
+TEST(PovUnsupported, MeshesInsideCsgGlintCannotReadAreNamed) {
+    // Without inside_vector POV-Ray renders a difference with the mesh as an intersection
+    // (measured); smooth triangles and open meshes are not glint's closed mesh solid.
+    const std::string head = "#version 3.7;\ndifference { sphere { 0, 1 } mesh { ";
+    const std::string tetra = "triangle { <0, 0, 0>, <0, 1, 0>, <1, 0, 0> } triangle { <0, 0, "
+                              "0>, <1, 0, 0>, <0, 0, 1> } triangle { <1, 0, 0>, <0, 1, 0>, <0, "
+                              "0, 1> } ";
+    const std::string last = "triangle { <0, 0, 0>, <0, 0, 1>, <0, 1, 0> } ";
+    EXPECT_EQ(errors_of(head + tetra + last + "} }\n").at(0),
+              "t.pov:2:30: error: unsupported POV-Ray feature 'mesh without inside_vector inside "
+              "CSG' (1 use, first here)");
+    EXPECT_EQ(errors_of(head + tetra +
+                        "smooth_triangle { <0, 0, 0>, x, <0, 0, 1>, x, <0, 1, 0>, x } "
+                        "inside_vector y } }\n")
                   .at(0),
-              "t.pov:2:23: error: lathe with a bezier spline needs 4 points per segment (a "
+              "t.pov:2:30: error: unsupported POV-Ray feature 'smooth_triangle inside CSG' (1 "
+              "use, first here)");
+    EXPECT_EQ(errors_of(head + tetra + "inside_vector y } }\n").at(0),
+              "t.pov:2:30: error: unsupported POV-Ray feature 'open mesh inside CSG' (1 use, "
+              "first here)");
+    // Closed, with inside_vector: no error.
+    EXPECT_TRUE(errors_of(head + tetra + last + "inside_vector y } }\n").empty());
+}
+
+TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {
+    EXPECT_EQ(errors_of("#version 3.7;\nlathe { bezier_spline 5, "
+                        "<1,0>,<1,1>,<1,2>,<1,3>,<1,4> }\n")
+                  .at(0),
+              "t.pov:2:23: error: lathe with a bezier spline needs "
+              "4 points per segment (a "
               "multiple of 4), got 5");
-    EXPECT_EQ(errors_of("#version 3.7;\nlathe { cubic_spline 3, <1,0>,<1,1>,<1,2> }\n").at(0),
-              "t.pov:2:22: error: lathe with a cubic spline needs at least 4 points, got 3");
+    EXPECT_EQ(errors_of("#version 3.7;\nlathe { cubic_spline 3, "
+                        "<1,0>,<1,1>,<1,2> }\n")
+                  .at(0),
+              "t.pov:2:22: error: lathe with a cubic spline needs "
+              "at least 4 points, got 3");
     EXPECT_EQ(errors_of("#version 3.7;\nlathe { 2.5, <1,0>,<1,1>,<1,2> }\n").at(0),
-              "t.pov:2:9: error: lathe number of points 2.5 (expected an integer in [1, "
+              "t.pov:2:9: error: lathe number of points 2.5 (expected an "
+              "integer in [1, "
               "1000000])");
 }
 
 TEST(PovUnsupported, SuperellipsoidExponentsMustBePositive) {
     EXPECT_EQ(errors_of("#version 3.7;\nsuperellipsoid { <0, 1> }\n").at(0),
-              "t.pov:2:18: error: superellipsoid exponents must be greater than zero, got <0, 1>");
+              "t.pov:2:18: error: superellipsoid exponents must be "
+              "greater than zero, got <0, 1>");
 }
 
 TEST(PovRender, CurvedPrismsMatchPovRayAndExportBack) {
-    // tests/data/pov/prism_splines.pov: the manual's quadratic and cubic frames, a Bezier
-    // rounded square with holes, a cubic one under rotate and non-uniform scale, a quadratic one
-    // cut from a box, two conic sweeps (one from the apex). POV-Ray's prism splines are the lathe's
-    // (the same curves through the same points: objects/prism3b and prism3c pass QA with them).
-    // Measured at 160×120: no pixel over 1e-3. export-pov writes every curved prism as
-    // bezier_spline (the cubic Béziers glint holds), which POV-Ray renders as the original.
+    // tests/data/pov/prism_splines.pov: the manual's quadratic and
+    // cubic frames, a Bezier rounded square with holes, a cubic one
+    // under rotate and non-uniform scale, a quadratic one cut from
+    // a box, two conic sweeps (one from the apex). POV-Ray's prism
+    // splines are the lathe's (the same curves through the same
+    // points: objects/prism3b and prism3c pass QA with them).
+    // Measured at 160×120: no pixel over 1e-3. export-pov writes
+    // every curved prism as bezier_spline (the cubic Béziers glint
+    // holds), which POV-Ray renders as the original.
     const fs::path dir = scratch("prism_splines");
     const std::string scene = (k_data / "prism_splines.pov").string();
     const auto [a, b] = render_both(scene, dir);
@@ -862,10 +896,11 @@ TEST(PovRender, CurvedPrismsMatchPovRayAndExportBack) {
 }
 
 TEST(PovRender, PolysMatchPovRay) {
-    // quadric (ellipsoid, hyperboloid under clipped_by), shapes.inc's Cylinder_Y in an
-    // intersection and Paraboloid_Y under clipped_by, the manual's quartic torus (quartic and
-    // polynomial syntax) and a cubic poly in an intersection: both renderers read
-    // tests/data/pov/polys.pov as it is, at 96×72.
+    // quadric (ellipsoid, hyperboloid under clipped_by),
+    // shapes.inc's Cylinder_Y in an intersection and Paraboloid_Y
+    // under clipped_by, the manual's quartic torus (quartic and
+    // polynomial syntax) and a cubic poly in an intersection: both
+    // renderers read tests/data/pov/polys.pov as it is, at 96×72.
     const fs::path dir = scratch("polys");
     const std::string scene = (k_data / "polys.pov").string();
     ASSERT_EQ(run(std::string(GLINT_BINARY) + " render " + scene + " -o " +
@@ -882,14 +917,18 @@ TEST(PovRender, PolysMatchPovRay) {
 }
 
 TEST(PovImport, AColourVectorAfterAColourVectorStartsTheNextColour) {
-    // `checker rgb 0.8 rgb <0.1, 0.3, 0.5>`: two colours without a comma (POV-Ray 3.7 renders
-    // both: a plane of it passes QA at 160x120); glint read one colour, the second overwriting
-    // the first. A modifier (`filter`) still belongs to the colour before it.
+    // `checker rgb 0.8 rgb <0.1, 0.3, 0.5>`: two colours without a
+    // comma (POV-Ray 3.7 renders both: a plane of it passes QA at
+    // 160x120); glint read one colour, the second overwriting the
+    // first. A modifier (`filter`) still belongs to the colour
+    // before it.
     const fs::path dir = scratch("colour-pair");
     const fs::path f = write(dir, "c.pov",
                              "#version 3.7;\n"
-                             "plane { y, 0 pigment { checker rgb 0.8 rgb <0.1, 0.3, 0.5> } }\n"
-                             "plane { y, 1 pigment { checker rgb 0.8 filter 0.5 rgb 0.2 } }\n");
+                             "plane { y, 0 pigment { checker rgb "
+                             "0.8 rgb <0.1, 0.3, 0.5> } }\n"
+                             "plane { y, 1 pigment { checker rgb "
+                             "0.8 filter 0.5 rgb 0.2 } }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
     const ir::Node& materials = key(*doc, "materials");
     ASSERT_EQ(materials.entries.size(), 2u);
@@ -899,24 +938,29 @@ TEST(PovImport, AColourVectorAfterAColourVectorStartsTheNextColour) {
     expect_vec(vec_of(key(a, "color2")), 0.1, 0.3, 0.5);
     const ir::Node& b = key(*materials.entries[1].value, "pigment");
     expect_vec(vec_of(key(b, "color2")), 0.2, 0.2, 0.2);
-    // Under #version 3.6 filter has another opacity (the povray material's legacy_filter),
-    // for a colour of a pattern as for a uniform one.
+    // Under #version 3.6 filter has another opacity (the povray
+    // material's legacy_filter), for a colour of a pattern as for a
+    // uniform one.
     const fs::path legacy = write(dir, "l.pov",
-                                  "#version 3.6;\nplane { y, 0 pigment { checker rgb 0.8 filter "
+                                  "#version 3.6;\nplane { y, 0 pigment { checker rgb "
+                                  "0.8 filter "
                                   "0.5, rgb 0.2 } }\n");
     const ir::NodePtr old = load_pov_file(legacy.string(), PovOptions{}, nullptr);
     EXPECT_EQ(key(*key(*old, "materials").entries[0].value, "legacy_filter").scalar, "true");
 }
 
 TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
-    // quadric <A,B,C>,<D,E,F>,<G,H,I>,J as glint's quadric A … J; quartic and polynomial
-    // (unnamed terms 0) as poly order 4 in the manual's order; an order-6 poly is unsupported.
+    // quadric <A,B,C>,<D,E,F>,<G,H,I>,J as glint's quadric A … J;
+    // quartic and polynomial (unnamed terms 0) as poly order 4 in
+    // the manual's order; an order-6 poly is unsupported.
     const fs::path dir = scratch("poly-ir");
     const fs::path f = write(dir, "p.pov",
                              "#version 3.7;\n"
                              "quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, 10 }\n"
-                             "polynomial { 4, xyz(0,0,0): -1, xyz(2,2,0): 2, xyz(0,0,4): 3 }\n"
-                             "cubic { <1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, "
+                             "polynomial { 4, xyz(0,0,0): -1, xyz(2,2,0): 2, "
+                             "xyz(0,0,4): 3 }\n"
+                             "cubic { <1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, "
+                             "0, -1, 0, 0, "
                              "0, 0> }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
     const ir::Node& shapes = key(*doc, "shapes");
@@ -938,16 +982,18 @@ TEST(PovImport, PolynomialSolidsKeepPovRaysCoefficients) {
     for (int n = 1; n < 84; ++n) order6 += ", 0";
     const std::vector<std::string> errors = errors_of(order6 + "> }\n");
     ASSERT_FALSE(errors.empty());
-    EXPECT_EQ(errors[0],
-              "t.pov:2:1: error: unsupported POV-Ray feature 'poly of order above 4' (1 use, "
-              "first here)");
+    EXPECT_EQ(errors[0], "t.pov:2:1: error: unsupported POV-Ray "
+                         "feature 'poly of order above 4' (1 use, "
+                         "first here)");
 }
 
 TEST(PovImport, BoundedByOnAPolyIsPovRaysBoundOnTopAndAClipBelowACsg) {
-    // A top-level quartic keeps POV-Ray's rule (a csg with bounded_by); the same quartic inside
-    // an intersection reads its bound as clipped_by (docs/povray-compat.md).
+    // A top-level quartic keeps POV-Ray's rule (a csg with
+    // bounded_by); the same quartic inside an intersection reads
+    // its bound as clipped_by (docs/povray-compat.md).
     const fs::path dir = scratch("poly-bound");
-    const std::string q = "quartic { <1, 0, 0, 0, 2, 0, 0, 2, 0, -104, 0, 0, 0, 0, 0, 0, 0, 0, "
+    const std::string q = "quartic { <1, 0, 0, 0, 2, 0, 0, 2, 0, -104, 0, 0, 0, 0, "
+                          "0, 0, 0, 0, "
                           "0, 0, 1, 0, 0, 2, 0, 56, 0, 0, 0, 0, 1, 0, -104, 0, 784> "
                           "bounded_by { sphere { 0, 20 } } }\n";
     const fs::path f = write(
@@ -968,11 +1014,13 @@ TEST(PovImport, BoundedByOnAPolyIsPovRaysBoundOnTopAndAClipBelowACsg) {
 }
 
 TEST(PovRender, TextMatchesPovRay) {
-    // text in timrom (kerning "AV", counters), cyrvetic (vector offset, non-uniform scale,
-    // rotation), crystal lying flat, and a box with a text cut out of it (difference): both
-    // renderers read tests/data/pov/text.pov as it is. Measured at 160×120: RMSE 9.3e-5, no
-    // pixel over 1e-3 (before the implied on-curve points were computed in double, font.cpp:
-    // RMSE 1.22e-3, 0.28 % of pixels over).
+    // text in timrom (kerning "AV", counters), cyrvetic (vector
+    // offset, non-uniform scale, rotation), crystal lying flat, and
+    // a box with a text cut out of it (difference): both renderers
+    // read tests/data/pov/text.pov as it is. Measured at 160×120:
+    // RMSE 9.3e-5, no pixel over 1e-3 (before the implied on-curve
+    // points were computed in double, font.cpp: RMSE 1.22e-3, 0.28
+    // % of pixels over).
     const fs::path dir = scratch("text");
     const std::string scene = (k_data / "text.pov").string();
     const auto [a, b] = render_both(scene, dir);
@@ -982,9 +1030,11 @@ TEST(PovRender, TextMatchesPovRay) {
 }
 
 TEST(PovRender, CsgMatchesPovRay) {
-    // intersection, difference, merge, inverse, clipped_by, a union inside an intersection and
-    // texture inheritance: both renderers read tests/data/pov/csg.pov as it is. Measured at
-    // 160×120: no pixel differs by more than 2e-3 (PSNR 86.6 dB against POV-Ray's half floats).
+    // intersection, difference, merge, inverse, clipped_by, a union
+    // inside an intersection and texture inheritance: both
+    // renderers read tests/data/pov/csg.pov as it is. Measured at
+    // 160×120: no pixel differs by more than 2e-3 (PSNR 86.6 dB
+    // against POV-Ray's half floats).
     const fs::path dir = scratch("csg");
     const std::string scene = (k_data / "csg.pov").string();
     const auto [a, b] = render_both(scene, dir);
@@ -999,7 +1049,8 @@ TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
                              "#version 3.7;\n"
                              "difference {\n"
                              "  sphere { 0, 1 }\n"
-                             "  union { sphere { x, 0.5 } sphere { -x, 0.5 pigment { rgb 1 } } }\n"
+                             "  union { sphere { x, 0.5 } sphere { -x, 0.5 "
+                             "pigment { rgb 1 } } }\n"
                              "  plane { y, 0.5 inverse }\n"
                              "  pigment { rgb <1, 0, 0> }\n"
                              "  clipped_by { box { -2, 2 } }\n"
@@ -1008,7 +1059,8 @@ TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
                              "union { sphere { 0, 1 } sphere { x, 1 } }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
     const ir::Node& shapes = key(*doc, "shapes");
-    ASSERT_EQ(shapes.items.size(), 3u); // the top-level union is still flattened
+    ASSERT_EQ(shapes.items.size(),
+              3u); // the top-level union is still flattened
     const ir::Node& d = *shapes.items[0];
     EXPECT_EQ(key(d, "type").scalar, "csg");
     EXPECT_EQ(key(d, "operation").scalar, "difference");
@@ -1016,12 +1068,15 @@ TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
     ASSERT_EQ(children.items.size(), 3u);
     const ir::Node& u = *children.items[1];
     EXPECT_EQ(key(u, "type").scalar, "csg");
-    EXPECT_EQ(key(u, "operation").scalar, "union"); // a real node inside a difference
-    // The red pigment reaches the children without one; the white sphere keeps its own.
+    EXPECT_EQ(key(u, "operation").scalar,
+              "union"); // a real node inside a difference
+    // The red pigment reaches the children without one; the white
+    // sphere keeps its own.
     const std::string red = key(*children.items[0], "material").scalar;
     EXPECT_EQ(key(*key(u, "children").items[0], "material").scalar, red);
     EXPECT_NE(key(*key(u, "children").items[1], "material").scalar, red);
-    // `plane { … inverse }` is a one-child inverted node; clipped_by a list of solids.
+    // `plane { … inverse }` is a one-child inverted node;
+    // clipped_by a list of solids.
     const ir::Node& inv = *children.items[2];
     EXPECT_EQ(key(inv, "inverse").scalar, "true");
     EXPECT_EQ(key(*key(inv, "children").items[0], "type").scalar, "plane");
@@ -1032,8 +1087,9 @@ TEST(PovImport, CsgBecomesOneShapeWithPovRaysTextureInheritance) {
 }
 
 TEST(PovImport, AMacroRedeclaringItsParameterChangesTheCallersObjectWithoutASemicolon) {
-    // language/macros/macro2.pov: `#declare Stuff = object { … }` with no `;` before the
-    // macro's #end still hands the object back to the caller's identifier.
+    // language/macros/macro2.pov: `#declare Stuff = object { … }`
+    // with no `;` before the macro's #end still hands the object
+    // back to the caller's identifier.
     const fs::path dir = scratch("macro-ref");
     const fs::path f = write(dir, "m.pov",
                              "#version 3.7;\n"
@@ -1047,7 +1103,8 @@ TEST(PovImport, AMacroRedeclaringItsParameterChangesTheCallersObjectWithoutASemi
     const ir::NodePtr doc = load_pov_file(f.string(), PovOptions{}, nullptr);
     const ir::Node& shapes = key(*doc, "shapes");
     ASSERT_EQ(shapes.items.size(), 1u);
-    // Both moves reached Thing: the translation <1, 2, 0> in the matrix's last column.
+    // Both moves reached Thing: the translation <1, 2, 0> in the
+    // matrix's last column.
     const ir::Node& rows = key(*key(*shapes.items[0], "transform").items.at(0), "matrix");
     EXPECT_EQ(rows.items.at(0)->items.at(3)->scalar, "1");
     EXPECT_EQ(rows.items.at(1)->items.at(3)->scalar, "2");
@@ -1055,8 +1112,9 @@ TEST(PovImport, AMacroRedeclaringItsParameterChangesTheCallersObjectWithoutASemi
 }
 
 TEST(PovImport, ALocalOfAParameterHandsTheValueBackToALoneIdentifierOnly) {
-    // language/macros/macro4.pov: POV-Ray 3.7 prints Inc(Value)=6 after Inc(Value+0)=5 and
-    // Inc(+Value)=5; a #local of the parameter reaches the caller's identifier as #declare does.
+    // language/macros/macro4.pov: POV-Ray 3.7 prints Inc(Value)=6
+    // after Inc(Value+0)=5 and Inc(+Value)=5; a #local of the
+    // parameter reaches the caller's identifier as #declare does.
     const fs::path dir = scratch("macro-local");
     const fs::path f = write(dir, "m.pov",
                              "#version 3.7;\n"
@@ -1080,11 +1138,14 @@ TEST(PovImport, NoShadowNoImageAndNoReflectionBecomeVisibility) {
                              "sphere { 0, 1 no_shadow }\n"
                              "sphere { 0, 1 no_image no_reflection }\n"
                              "sphere { 0, 1 no_shadow no_shadow off }\n"
-                             "union { sphere { 0, 1 no_image } sphere { x, 1 } no_shadow }\n"
-                             "intersection { sphere { 0, 1 no_shadow } sphere { x, 1 } }\n");
+                             "union { sphere { 0, 1 no_image } sphere { x, 1 } "
+                             "no_shadow }\n"
+                             "intersection { sphere { 0, 1 no_shadow } sphere { "
+                             "x, 1 } }\n");
     const std::vector<std::string> errors = errors_of(read_text(f));
     ASSERT_EQ(errors.size(), 2u);
-    EXPECT_EQ(errors[0], "t.pov:6:16: error: unsupported POV-Ray feature 'no_image, no_reflection "
+    EXPECT_EQ(errors[0], "t.pov:6:16: error: unsupported POV-Ray feature "
+                         "'no_image, no_reflection "
                          "or no_shadow inside CSG' (1 use, first here)");
     const fs::path g =
         write(dir, "w.pov", read_text(f).substr(0, read_text(f).rfind("intersection")));
@@ -1100,14 +1161,16 @@ TEST(PovImport, NoShadowNoImageAndNoReflectionBecomeVisibility) {
     };
     EXPECT_EQ(hidden(0), "shadows=false ");
     EXPECT_EQ(hidden(1), "camera=false reflections=false ");
-    EXPECT_EQ(hidden(2), "-");                           // `no_shadow off` undoes it
-    EXPECT_EQ(hidden(3), "camera=false shadows=false "); // the union's no_shadow reaches both
+    EXPECT_EQ(hidden(2), "-"); // `no_shadow off` undoes it
+    EXPECT_EQ(hidden(3),
+              "camera=false shadows=false "); // the union's no_shadow
+                                              // reaches both
     EXPECT_EQ(hidden(4), "shadows=false ");
 }
 
 TEST(PovImport, CsgNestedTooDeepIsAnError) {
-    // 130 nested intersections parse (the reader allows 256 levels) but glint's csg stops at
-    // 128 (docs/scene-format.md "csg").
+    // 130 nested intersections parse (the reader allows 256 levels)
+    // but glint's csg stops at 128 (docs/scene-format.md "csg").
     const fs::path dir = scratch("csg-deep");
     std::string text = "#version 3.7;\n";
     for (int i = 0; i < 130; ++i) text += "intersection { sphere { 0, 1 }\n";
@@ -1121,17 +1184,21 @@ TEST(PovImport, CsgNestedTooDeepIsAnError) {
         for (const Diagnostic& diag : e.diagnostics()) errors.push_back(diag.format());
     }
     ASSERT_EQ(errors.size(), 1u);
-    // At the 129th intersection (line 130), named by its path of 128 children[1] steps.
+    // At the 129th intersection (line 130), named by its path of
+    // 128 children[1] steps.
     std::string path = "shapes[0]";
     for (int i = 0; i < 128; ++i) path += " children[1]";
     EXPECT_EQ(errors[0], f.string() + ":130:1: error: " + path +
-                             " key \"type\": csg nested more than 128 levels deep (a limit, see "
+                             " key \"type\": csg nested more than "
+                             "128 levels deep (a limit, see "
                              "docs/scene-format.md \"csg\")");
 }
 
-// POV-Ray's gamma handling (povray-3.7.md §5): both renderers compute on the numbers as written,
-// and POV-Ray writes v^2.2 for assumed_gamma 2.2 and the sRGB-decoded value for a scene without
-// #version 3.7 and assumed_gamma; glint's image.working_space decodes the same way.
+// POV-Ray's gamma handling (povray-3.7.md §5): both renderers
+// compute on the numbers as written, and POV-Ray writes v^2.2 for
+// assumed_gamma 2.2 and the sRGB-decoded value for a scene without
+// #version 3.7 and assumed_gamma; glint's image.working_space
+// decodes the same way.
 TEST(PovRender, WorkingSpacesOfAssumedGammaAndLegacyScenesMatchPovRay) {
     const fs::path dir = scratch("gamma");
     for (const char* name : {"gamma22", "legacy"}) {
@@ -1150,11 +1217,12 @@ TEST(PovRender, WorkingSpacesOfAssumedGammaAndLegacyScenesMatchPovRay) {
     }
 }
 
-// sky_sphere (a checker seen directly and in a mirror), shadowless lights (no shadow, no
-// highlight) and ground fog with transmit (on camera and reflected rays): both renderers read
+// sky_sphere (a checker seen directly and in a mirror), shadowless
+// lights (no shadow, no highlight) and ground fog with transmit (on
+// camera and reflected rays): both renderers read
 // tests/data/pov/sky_fill.pov and fog.pov as they are.
-// visibility.pov: no_image, no_reflection and no_shadow (also on a union) as POV-Ray renders
-// them.
+// visibility.pov: no_image, no_reflection and no_shadow (also on a
+// union) as POV-Ray renders them.
 TEST(PovRender, SkyFogFillLightsAndVisibilityMatchPovRay) {
     const fs::path dir = scratch("atmosphere");
     for (const char* name : {"sky_fill", "fog", "visibility"}) {
@@ -1199,20 +1267,23 @@ TEST(PovImport, UnsupportedFeaturesExitTwoAndWriteNothing) {
     EXPECT_FALSE(fs::exists(dir / "bad.exr"));
 }
 
-// POV-Ray's own sample scenes (Debian's povray-examples, read where the package installs them,
-// never copied) that use nothing glint lacks: each is rendered straight from its .pov by both
-// renderers and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3).
-// docs/povray-import.md lists the two that import but fail, and why.
-// The CI gate of the SDL reader (issue 12 item 6): sample scenes of Debian's povray-examples,
-// read as they are by both renderers at 160×120 and held to the QA tolerance: scenes that import
-// and pass (docs/povray-coverage.md); one ctest each, so they run in parallel.
+// POV-Ray's own sample scenes (Debian's povray-examples, read where
+// the package installs them, never copied) that use nothing glint
+// lacks: each is rendered straight from its .pov by both renderers
+// and gated at the QA tolerance (99.5 % of pixels within 1e-3, RMSE
+// ≤ 1e-3). docs/povray-import.md lists the two that import but
+// fail, and why. The CI gate of the SDL reader (issue 12 item 6):
+// sample scenes of Debian's povray-examples, read as they are by
+// both renderers at 160×120 and held to the QA tolerance: scenes
+// that import and pass (docs/povray-coverage.md); one ctest each,
+// so they run in parallel.
 class PovSamples : public testing::TestWithParam<const char*> {};
 
 TEST_P(PovSamples, RenderLikePovRayStraightFromTheirFiles) {
     const fs::path examples = "/usr/share/doc/povray/examples";
-    ASSERT_TRUE(fs::is_directory(examples))
-        << "POV-Ray's sample scenes (Debian package povray-examples) must be installed: "
-           "tools/dev installs them";
+    ASSERT_TRUE(fs::is_directory(examples)) << "POV-Ray's sample scenes (Debian package "
+                                               "povray-examples) must be installed: "
+                                               "tools/dev installs them";
     const fs::path file = examples / GetParam();
     std::string stem = GetParam();
     std::replace(stem.begin(), stem.end(), '/', '_');
@@ -1292,7 +1363,8 @@ TEST(WorkingSpace, DecodesGammaAndSrgbKeepingSigns) {
     Film s = f;
     image.working_space = ImageDesc::WorkingSpace::srgb;
     decode_working_space(s, image);
-    // IEC 61966-2-1: linear below 0.04045, ((v + 0.055)/1.055)^2.4 above.
+    // IEC 61966-2-1: linear below 0.04045, ((v + 0.055)/1.055)^2.4
+    // above.
     EXPECT_FLOAT_EQ(s.rgb[0], static_cast<float>(std::pow((0.2 + 0.055) / 1.055, 2.4)));
     EXPECT_FLOAT_EQ(s.rgb[2], static_cast<float>(0.04 / 12.92));
     EXPECT_FLOAT_EQ(s.rgb[3], 1.0f);
@@ -1307,17 +1379,17 @@ TEST(WorkingSpace, BadValuesAreSceneErrors) {
         (void)test::scene_desc("glint: 1\nimage: {working_space: {gamma: 0}}\n");
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_EQ(e.diagnostics().at(0).message,
-                  "image key \"working_space\".gamma: out of range (expected a number in (0, "
-                  "10], got 0)");
+        EXPECT_EQ(e.diagnostics().at(0).message, "image key \"working_space\".gamma: out of range "
+                                                 "(expected a number in (0, "
+                                                 "10], got 0)");
     }
     try {
         (void)test::scene_desc("glint: 1\nimage: {working_space: rec709}\n");
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_EQ(e.diagnostics().at(0).message,
-                  "image key \"working_space\": not a working space (expected linear, srgb or "
-                  "{gamma: G}, got \"rec709\")");
+        EXPECT_EQ(e.diagnostics().at(0).message, "image key \"working_space\": not a working "
+                                                 "space (expected linear, srgb or "
+                                                 "{gamma: G}, got \"rec709\")");
     }
 }
 
@@ -1327,8 +1399,10 @@ TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
     const fs::path dir = scratch("pattern");
     const fs::path f = write(dir, "p.pov",
                              "#version 3.7;\n"
-                             "#declare M = color_map { [0 rgb 1] [0.5, rgb <1, 0, 0>] [1 rgb 0] }\n"
-                             "sphere { 0, 1 pigment { gradient y color_map { M } turbulence 0.5 "
+                             "#declare M = color_map { [0 rgb 1] [0.5, rgb <1, 0, "
+                             "0>] [1 rgb 0] }\n"
+                             "sphere { 0, 1 pigment { gradient y color_map { M } "
+                             "turbulence 0.5 "
                              "octaves 3 frequency 2 sine_wave scale 2 }\n"
                              "  translate <1, 0, 0> }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
@@ -1345,7 +1419,8 @@ TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
     ASSERT_EQ(map.items.size(), 3u);
     EXPECT_EQ(map.items[1]->items[0]->scalar, "0.5");
     expect_vec(vec_of(*map.items[1]->items[1]), 1, 0, 0);
-    // scale 2, then the object's translate: the texture's transform, as a column-vector matrix.
+    // scale 2, then the object's translate: the texture's
+    // transform, as a column-vector matrix.
     const ir::Node& m = key(*key(t, "transform").items[0], "matrix");
     EXPECT_EQ(m.items[0]->items[0]->scalar, "2");
     EXPECT_EQ(m.items[1]->items[1]->scalar, "2");
@@ -1353,26 +1428,31 @@ TEST(PovPatterns, APatternWithItsMapModifiersAndPlacementBecomesATexture) {
 }
 
 TEST(PovPatterns, PatternsStillUnsupportedAreReported) {
-    // bozo, wood, marble, radial and agate without a map take POV-Ray's built-in maps
-    // (tests/unit/default_map_test.cpp).
+    // bozo, wood, marble, radial and agate without a map take
+    // POV-Ray's built-in maps (tests/unit/default_map_test.cpp).
     EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 pigment { cells } }\n").at(0),
-              "t.pov:2:25: error: unsupported POV-Ray feature 'pigment pattern cells' (1 use, "
+              "t.pov:2:25: error: unsupported POV-Ray feature 'pigment "
+              "pattern cells' (1 use, "
               "first here)");
-    // Colour maps whose filter/transmit differ are read since layered textures (the material's
-    // filter_transmit, tests/unit/layers_test.cpp).
-    EXPECT_TRUE(
-        errors_of("#version 3.7;\nsphere { 0, 1 pigment { wood color_map { [0 rgbt <1, 1, 1, "
-                  "0.5>] [1 rgb 0] } } }\n")
-            .empty());
+    // Colour maps whose filter/transmit differ are read since
+    // layered textures (the material's filter_transmit,
+    // tests/unit/layers_test.cpp).
+    EXPECT_TRUE(errors_of("#version 3.7;\nsphere { 0, 1 pigment { "
+                          "wood color_map { [0 rgbt <1, 1, 1, "
+                          "0.5>] [1 rgb 0] } } }\n")
+                    .empty());
 }
 
 TEST(PovPatterns, ATurbulenceWarpAfterATransformIsAWarpStep) {
-    // §3.4.7.5.5.8: after a transform a turbulence warp is no longer classic turbulence; it
-    // becomes a step of the texture's warps after the transform written before it.
+    // §3.4.7.5.5.8: after a transform a turbulence warp is no
+    // longer classic turbulence; it becomes a step of the texture's
+    // warps after the transform written before it.
     const fs::path dir = scratch("turbulence_warp");
     const fs::path f = write(dir, "w.pov",
-                             "#version 3.7;\nsphere { 0, 1 pigment { marble scale 2 warp { "
-                             "turbulence 1 octaves 3 } color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+                             "#version 3.7;\nsphere { 0, 1 pigment "
+                             "{ marble scale 2 warp { "
+                             "turbulence 1 octaves 3 } color_map { "
+                             "[0 rgb 0] [1 rgb 1] } } }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
     const ir::Node& t = key(*key(*doc, "materials").entries[0].value, "pigment");
     EXPECT_EQ(t.find("turbulence"), nullptr);
@@ -1391,16 +1471,21 @@ TEST(PovPatterns, ATurbulenceWarpAfterATransformIsAWarpStep) {
 // --- normals (issue 13 item 4): what the reader hands the IR ---
 
 TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNormal) {
-    // A declared normal scaled again where it is used, inside a texture on a translated sphere:
-    // the pattern's scales and the object's translate compose into the normal's transform, as
-    // for a pigment; bump_size replaces the amount written after the pattern.
+    // A declared normal scaled again where it is used, inside a
+    // texture on a translated sphere: the pattern's scales and the
+    // object's translate compose into the normal's transform, as
+    // for a pigment; bump_size replaces the amount written after
+    // the pattern.
     const fs::path dir = scratch("normal");
     const fs::path f = write(dir, "n.pov",
                              "#version 3.7;\n"
-                             "#declare N = normal { ripples 0.3 frequency 2 scale 0.5 }\n"
-                             "sphere { 0, 1 texture { pigment { rgb 1 } normal { N scale 2 } }\n"
+                             "#declare N = normal { ripples 0.3 "
+                             "frequency 2 scale 0.5 }\n"
+                             "sphere { 0, 1 texture { pigment { "
+                             "rgb 1 } normal { N scale 2 } }\n"
                              "  translate <1, 0, 0> }\n"
-                             "sphere { 0, 1 normal { gradient y, 0.4 bump_size 0.7 triangle_wave "
+                             "sphere { 0, 1 normal { gradient y, "
+                             "0.4 bump_size 0.7 triangle_wave "
                              "accuracy 0.01 } }\n");
     const ir::NodePtr doc = load_pov_file(f.string(), {}, nullptr);
     const ir::Node& materials = key(*doc, "materials");
@@ -1411,7 +1496,8 @@ TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNor
     EXPECT_EQ(key(r, "frequency").scalar, "2");
     const ir::Node& m = key(*key(r, "transform").items[0], "matrix");
     EXPECT_EQ(m.items[0]->items[0]->scalar, "1"); // 0.5 · 2
-    EXPECT_EQ(m.items[0]->items[3]->scalar, "1"); // the object's translate
+    EXPECT_EQ(m.items[0]->items[3]->scalar,
+              "1"); // the object's translate
     const ir::Node& g = key(*materials.entries[1].value, "normal");
     EXPECT_EQ(key(g, "type").scalar, "gradient");
     expect_vec(vec_of(key(g, "direction")), 0, 1, 0);
@@ -1421,34 +1507,45 @@ TEST(PovNormals, ANormalWithItsAmountModifiersAndPlacementBecomesTheMaterialsNor
 }
 
 TEST(PovNormals, NormalFeaturesNotBuiltAreReportedByName) {
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { facets 0.5 } }\n").at(0),
-              "t.pov:2:24: error: unsupported POV-Ray feature 'normal pattern facets' (1 use, "
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { "
+                        "facets 0.5 } }\n")
+                  .at(0),
+              "t.pov:2:24: error: unsupported POV-Ray feature "
+              "'normal pattern facets' (1 use, "
               "first here)");
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { gradient x slope_map { [0 <0, 1>] "
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { "
+                        "gradient x slope_map { [0 <0, 1>] "
                         "[1 <1, 1>] } } }\n")
                   .at(0),
-              "t.pov:2:35: error: unsupported POV-Ray feature 'normal slope_map' (1 use, first "
+              "t.pov:2:35: error: unsupported POV-Ray feature "
+              "'normal slope_map' (1 use, first "
               "here)");
-    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { checker normal { bumps } normal "
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 normal { "
+                        "checker normal { bumps } normal "
                         "{ dents } } }\n")
                   .at(0),
-              "t.pov:2:24: error: unsupported POV-Ray feature 'normal pattern checker' (1 use, "
+              "t.pov:2:24: error: unsupported POV-Ray feature "
+              "'normal pattern checker' (1 use, "
               "first here)");
-    EXPECT_EQ(errors_of("#version 3.7;\n#declare P = pigment { rgb 1 }\nsphere { 0, 1 normal { P "
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare P = pigment { rgb "
+                        "1 }\nsphere { 0, 1 normal { P "
                         "} }\n")
                   .at(0),
               "t.pov:3:24: error: 'P' is a pigment, not a normal");
 }
 
 TEST(PovRender, NormalsMatchPovRay) {
-    // ripples and waves (POV-Ray's ten centres, measured), gradient, marble, onion and wood as
-    // normals with amounts, bump_size, a wave form, frequency, phase, accuracy, a declared normal
-    // scaled again and normals on transformed objects: both renderers read
-    // tests/data/pov/normals.pov as it is.
+    // ripples and waves (POV-Ray's ten centres, measured),
+    // gradient, marble, onion and wood as normals with amounts,
+    // bump_size, a wave form, frequency, phase, accuracy, a
+    // declared normal scaled again and normals on transformed
+    // objects: both renderers read tests/data/pov/normals.pov as it
+    // is.
     const fs::path dir = scratch("normals");
     const std::string scene = (k_data / "normals.pov").string();
     const auto [a, b] = render_both(scene, dir);
-    // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3; POV-Ray writes half floats).
+    // The QA gate (99.5 % of pixels within 1e-3, RMSE ≤ 1e-3;
+    // POV-Ray writes half floats).
     const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 0.005, 1e-3});
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace glint {
@@ -44,6 +45,19 @@ struct MeshSolid {
     // triangle Embree names (solid_mesh.cpp).
     std::vector<std::uint32_t> welded, around_first, around;
 };
+
+// Each vertex's representative among the vertices at its exact position (POV-Ray's triangles,
+// and many exports, repeat a shared corner rather than index it): the lowest index there.
+std::vector<std::uint32_t> weld_by_position(const std::vector<Vec3d>& vertices);
+
+// An edge (between distinct positions, as representatives) that an odd number of triangles
+// share, the first in (from, to) order; none for a closed mesh.
+struct OpenEdge {
+    std::uint32_t from, to;
+    std::size_t triangles;
+};
+std::optional<OpenEdge> find_open_edge(const std::vector<Vec3d>& vertices,
+                                       const std::vector<std::uint32_t>& indices);
 
 // The mesh of `vertices` and `indices` with its box computed; no query yet.
 std::shared_ptr<MeshSolid> make_mesh_solid(std::vector<Vec3d> vertices,

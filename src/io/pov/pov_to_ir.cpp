@@ -1,6 +1,7 @@
 // The read SDL scene as glint's scene IR (docs/povray-import.md "Mapping"): the same tree the
 // YAML loader builds, with every node located in the .pov file it came from, so validation
 // reports positions in the user's own file.
+#include "glint/geometry/mesh_solid.h"
 #include "glint/geometry/transform.h"
 #include "pov_default_maps.h"
 #include "pov_degenerate.h"
@@ -886,6 +887,21 @@ ir::NodePtr IrBuilder::solid(const Object& o, const Texture* inherited,
         // glint's csg hit has the triangle's own normal only (validate.cpp, check_mesh_solid).
         unsupported("smooth_triangle inside CSG", loc);
         return nullptr;
+    }
+    if (o.kind == Object::Kind::mesh) {
+        // POV-Ray renders an open mesh in CSG by its parity rule too, but its inside then
+        // depends on the line; glint's mesh solid is closed (glint/geometry/mesh_solid.h).
+        std::vector<Vec3d> corners;
+        std::vector<std::uint32_t> indices;
+        for (const Triangle& t : o.triangles)
+            for (int k = 0; k < 3; ++k) {
+                indices.push_back(static_cast<std::uint32_t>(corners.size()));
+                corners.push_back(t.p[k]);
+            }
+        if (find_open_edge(corners, indices)) {
+            unsupported("open mesh inside CSG", loc);
+            return nullptr;
+        }
     }
     if (o.kind == Object::Kind::polygon) {
         // A polygon is no solid; what POV-Ray's CSG makes of its inside is not measured.
