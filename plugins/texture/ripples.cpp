@@ -6,9 +6,13 @@
 // As a normal, measured against POV-Ray 3.7.0.10 (the manual gives no formula; fitted to renders
 // of a lit plane, residual 4e-6, i.e. the 16-bit quantisation; docs/povray-compat.md "Normals"):
 //   N' = N + (amount/n) Σ_i sin(2π·(frequency·r_i + phase)) · (q − c_i)/r_i,  r_i = |q − c_i|
-// in pattern space, then normalised. As a pigment (not measured; POV-Ray's differs, §3.4.7.1.23
-// "similar ... but not identical"): v = 0.5 + 0.5·(1/n) Σ_i cos(2π·r_i), then the shared pattern
-// modifiers. The five specialised normals take no wave form (§3.4.6.2).
+// in pattern space, then normalised. As a pigment, measured the same way (#debug of a pigment
+// function at 40 points under three settings; residual 1.5e-5 at frequency 2, phase 0.3, from
+// the centres' six digits; docs/povray-compat.md "Ripples and waves as pigments"):
+//   v = 0.5 + (0.5/10) Σ_{i<10} sin(2π·(frequency·r_i + phase)),
+// over all ten centres whatever number_of_waves says (5 gives the same values), and then
+// frequency and phase once more as the shared pattern modifiers (one keyword, both uses). The
+// five specialised normals take no wave form (§3.4.6.2).
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/pattern.h"
 
@@ -28,8 +32,9 @@ class RipplesTexture final : public PatternTexture {
 
     double value(const Vec3d& q) const override {
         double sum = 0.0;
-        for (int i = 0; i < m_count; ++i) sum += std::cos(k_two_pi * (q - wave_centre(i)).length());
-        return 0.5 + 0.5 * sum / m_count;
+        for (int i = 0; i < k_wave_centres; ++i)
+            sum += std::sin(k_two_pi * (m_frequency * (q - wave_centre(i)).length() + m_phase));
+        return 0.5 + 0.5 * sum / k_wave_centres;
     }
 
     Vec3d perturb_pattern(const Vec3d& q, const Vec3d& n) const override {
@@ -67,10 +72,11 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
 }
 
 PluginDescriptor descriptor() {
-    return texture_plugin("ripples",
-                          "Ripples: circular waves about POV-Ray's wave centres; mainly a normal "
-                          "(its own perturbation, not the gradient).",
-                          k_params, make);
+    return texture_plugin(
+        "ripples",
+        "Ripples: circular waves about POV-Ray's wave centres; as a normal its own "
+        "perturbation (not the gradient).",
+        k_params, make);
 }
 
 } // namespace

@@ -6,8 +6,10 @@
 // of a lit plane, residual 4e-6; docs/povray-compat.md "Normals"): centre i has a frequency
 // factor s_i (wave_frequency(i): 0.919116 for the first), and
 //   N' = N + (amount/n) Σ_i (1/s_i)·sin(2π·(frequency·s_i·r_i + phase)) · (q − c_i)/r_i
-// in pattern space, then normalised. As a pigment (not measured): v = 0.5 + 0.5·(1/n) Σ_i
-// sin(2π·s_i·r_i), then the shared pattern modifiers.
+// in pattern space, then normalised. As a pigment, measured as ripples' (residual 1.5e-5):
+//   v = 0.5 + (0.2/10) Σ_{i<10} (1/s_i)·sin(2π·(frequency·s_i·r_i + phase)),
+// over all ten centres whatever number_of_waves says, then frequency and phase once more as the
+// shared pattern modifiers.
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/pattern.h"
 
@@ -27,9 +29,13 @@ class WavesTexture final : public PatternTexture {
 
     double value(const Vec3d& q) const override {
         double sum = 0.0;
-        for (int i = 0; i < m_count; ++i)
-            sum += std::sin(k_two_pi * wave_frequency(i) * (q - wave_centre(i)).length());
-        return 0.5 + 0.5 * sum / m_count;
+        for (int i = 0; i < k_wave_centres; ++i) {
+            const double s = wave_frequency(i);
+            sum +=
+                std::sin(k_two_pi * (m_frequency * s * (q - wave_centre(i)).length() + m_phase)) /
+                s;
+        }
+        return 0.5 + 0.2 * sum / k_wave_centres;
     }
 
     Vec3d perturb_pattern(const Vec3d& q, const Vec3d& n) const override {

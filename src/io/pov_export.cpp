@@ -283,7 +283,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
     const Mat4d own = q.transform("transform") * parent.inverse();
     // Its warps (written before its own transform, in their order). POV-Ray evaluates a pigment
     // inside a pattern at the point that pattern's warps leave, so one the SDL reader wrote there
-    // ends with the enclosing chain (pov_to_ir.cpp); what precedes that is its own.
+    // ends with the enclosing chain (pov_ir_textures.cpp); what precedes that is its own.
     const WarpList none;
     const WarpList& chain = q.values().count("warps") ? q.warps("warps") : none;
     std::size_t own_count = chain.size();
@@ -370,9 +370,8 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
             out += " turbulence " + vec(turb) + " octaves " + std::to_string(q.integer("octaves")) +
                    " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
         if (td.type == "bozo" || td.type == "granite" ||
-            (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "ripples" ||
-            td.type == "waves" || td.type == "wrinkles" || td.type == "crackle" ||
-            turb != Vec3d(0, 0, 0))
+            (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "wrinkles" ||
+            td.type == "crackle" || turb != Vec3d(0, 0, 0))
             warn(td.loc, what,
                  "texture \"" + td.type +
                      "\" uses glint's noise, which is not POV-Ray's "

@@ -1339,7 +1339,8 @@ INSTANTIATE_TEST_SUITE_P(
         "templates/Basic_Scenes/pure_white_background.pov", "textures/finishes/var_reflection.pov",
         "textures/patterns/gradient.pov", "textures/patterns/leopard.pov",
         "textures/patterns/marble.pov", "textures/patterns/onion.pov",
-        "textures/patterns/radial.pov", "textures/patterns/spiral1.pov",
+        "textures/patterns/radial.pov", "textures/patterns/ripples.pov",
+        "textures/patterns/spiral1.pov", "textures/patterns/waves.pov",
         "textures/pigments/interp.pov", "textures/pigments/mapper.pov",
         "textures/pigments/mappr2.pov", "textures/pigments/spiral1a.pov"),
     [](const testing::TestParamInfo<const char*>& scene) {

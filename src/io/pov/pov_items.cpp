@@ -261,7 +261,7 @@ Value Reader::any_value() {
 
 // sky_sphere { pigment {…} … transforms } (reference manual §3.4.3.4 "Sky Sphere"): the
 // pigments are looked up at the ray direction of every ray that hits nothing, the last written on
-// top of the others (pov_to_ir.cpp composites them by their filter and transmit).
+// top of the others (pov_ir_textures.cpp composites them by their filter and transmit).
 void Reader::sky_sphere_block(const Token& keyword) {
     begin_item();
     std::vector<Pigment> sky = sky_sphere_body(keyword);

@@ -1,7 +1,7 @@
 #pragma once
 // The SDL interpreter: it reads a .pov file and its includes token by token, runs the
 // directives (reference §3.3.2 "Language Directives") as it goes, and collects the scene items
-// the file declares. pov_to_ir.cpp turns the result into glint's scene IR.
+// the file declares. pov_to_ir.cpp (with pov_ir_*.cpp) turns the result into glint's scene IR.
 #include "glint/core/log.h"
 #include "glint/io/pov_import.h"
 #include "pov_file_io.h"

@@ -27,13 +27,11 @@ const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "object",
                                                       "pavement",
                                                       "quilted",
-                                                      "ripples",
                                                       "slope",
                                                       "spiral2",
                                                       "square",
                                                       "tiling",
                                                       "triangular",
-                                                      "waves",
 
                                                       "pigment_pattern",
                                                       "uv_mapping"};
@@ -48,7 +46,8 @@ const std::map<std::string, std::string> k_patterns = {
     {"spiral1", "spiral1"},     {"planar", "planar"},
     {"spherical", "spherical"}, {"cylindrical", "cylindrical"},
     {"boxed", "boxed"},         {"agate", "agate"},
-    {"wrinkles", "wrinkles"},   {"crackle", "crackle"}};
+    {"wrinkles", "wrinkles"},   {"crackle", "crackle"},
+    {"ripples", "ripples"},     {"waves", "waves"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.
@@ -345,7 +344,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
                     negative = negative || e.value < 0.0;
                 }
                 // glint's map values are in [0, 1]: positive weights are scaled into it
-                // (pov_to_ir.cpp), others have no form there.
+                // (pov_ir_textures.cpp), others have no form there.
                 if (negative || total <= 0.0)
                     unsupported(t, "pigment average with a negative or zero weight total");
             }

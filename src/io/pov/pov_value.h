@@ -55,7 +55,7 @@ struct ImageMap {
     double filter_all = 0.0, transmit_all = 0.0;
     std::optional<double> gamma; // `gamma G`
     bool gamma_srgb = false;     // `gamma srgb`
-    // Set by the filter_transmit copy of a pigment (pov_to_ir.cpp): the image's (f, t, 0).
+    // Set by the filter_transmit copy of a pigment (pov_ir_textures.cpp): the image's (f, t, 0).
     bool filter_transmit = false;
 };
 
