@@ -342,9 +342,9 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
     }
     if (td.type == "image" && q.string("projection") != "uv") return image_map(td, fq, ft) + place;
     static const std::set<std::string> patterns = {
-        "gradient", "marble",  "wood",      "onion",       "leopard", "radial",
-        "bozo",     "granite", "agate",     "ripples",     "waves",   "wrinkles",
-        "spiral1",  "planar",  "spherical", "cylindrical", "boxed",   "crackle"};
+        "gradient",  "marble",      "wood",    "onion",   "leopard",  "radial",  "bozo",
+        "granite",   "agate",       "ripples", "waves",   "wrinkles", "spiral1", "planar",
+        "spherical", "cylindrical", "boxed",   "crackle", "dents"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -371,7 +371,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
                    " omega " + num(q.number("omega")) + " lambda " + num(q.number("lambda"));
         if (td.type == "bozo" || td.type == "granite" ||
             (td.type == "agate" && q.number("agate_turb") != 0.0) || td.type == "wrinkles" ||
-            td.type == "crackle" || turb != Vec3d(0, 0, 0))
+            td.type == "crackle" || td.type == "dents" || turb != Vec3d(0, 0, 0))
             warn(td.loc, what,
                  "texture \"" + td.type +
                      "\" uses glint's noise, which is not POV-Ray's "

@@ -17,7 +17,6 @@ const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "cells",
                                                       "cubic",
                                                       "density_file",
-                                                      "dents",
                                                       "facets",
                                                       "function",
                                                       "image_pattern",
@@ -47,7 +46,8 @@ const std::map<std::string, std::string> k_patterns = {
     {"spherical", "spherical"}, {"cylindrical", "cylindrical"},
     {"boxed", "boxed"},         {"agate", "agate"},
     {"wrinkles", "wrinkles"},   {"crackle", "crackle"},
-    {"ripples", "ripples"},     {"waves", "waves"}};
+    {"ripples", "ripples"},     {"waves", "waves"},
+    {"dents", "dents"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.
