@@ -991,13 +991,13 @@ void SceneValidator::check_mesh_solid(const ShapeDesc& mesh, const std::string& 
     }
     // A csg hit carries the leaf and its normal, not the triangle (csg.h): vertex normals and
     // uvs would go unused, which is a silent change.
-    for (const char* key : {"normals", "uvs"})
-        if (!(key[0] == 'n' ? mesh.normals.empty() : mesh.uvs.empty())) {
-            m_diagnostics.error(mesh.loc, ctx + ": a mesh inside a csg has " + key +
-                                              " (expected none: a csg hit is shaded with the "
-                                              "triangle's own normal and has no uv)");
-            return;
-        }
+    const char* unused = !mesh.normals.empty() ? "normals" : !mesh.uvs.empty() ? "uvs" : nullptr;
+    if (unused) {
+        m_diagnostics.error(mesh.loc, ctx + ": a mesh inside a csg has " + unused +
+                                          " (expected none: a csg hit is shaded with the "
+                                          "triangle's own normal and has no uv)");
+        return;
+    }
     if (const auto open = find_open_edge(mesh.vertices, mesh.indices))
         m_diagnostics.error(mesh.loc, ctx + ": the mesh is not closed: the edge from vertex " +
                                           std::to_string(open->from) + " to vertex " +

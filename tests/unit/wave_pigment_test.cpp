@@ -2,28 +2,16 @@
 // the values POV-Ray 3.7 prints for the same points: `#debug` of
 // `function { pigment { ripples MODIFIERS color_map { [0 rgb 0] [1 rgb 1] } } }` (and waves) at
 // points P_k = (2.3 sin 1.7k, 1.9 cos 0.9k, 2.1 sin(0.37k + 1)), printed to 9 digits.
-#include "glint/plugin/registry.h"
-#include "glint/scene/loader.h"
-#include "glint/scene/scene_desc.h"
+#include "pigment_probe.h"
 
 #include <gtest/gtest.h>
 
 using namespace glint;
+using glint::test::make_pigment;
 
 namespace {
 
 const std::string k_plugins = GLINT_PLUGIN_DIR;
-
-// The pigment texture of material "m" (YAML flow map of its parameters).
-TexturePtr pigment_of(const PluginRegistry& registry, const std::string& pigment) {
-    const SceneDesc s = validate_scene(
-        *parse_yaml_text("glint: 1\nmaterials: {m: {type: povray, pigment: " + pigment + "}}\n",
-                         "p.yaml"),
-        registry);
-    const auto& desc = std::get<TextureDescPtr>(s.materials.at(1).params.value("pigment"));
-    return TexturePtr(registry.find(PluginKind::texture, desc->type)
-                          ->make_texture(desc->params, CreateContext{}));
-}
 
 struct Printed {
     Vec3d p;
@@ -32,8 +20,8 @@ struct Printed {
 
 void expect_printed(const std::string& modifiers, const std::vector<Printed>& points) {
     PluginRegistry registry({k_plugins});
-    const TexturePtr ripples = pigment_of(registry, "{type: ripples" + modifiers + "}");
-    const TexturePtr waves = pigment_of(registry, "{type: waves" + modifiers + "}");
+    const TexturePtr ripples = make_pigment("{type: ripples" + modifiers + "}", registry);
+    const TexturePtr waves = make_pigment("{type: waves" + modifiers + "}", registry);
     for (const Printed& x : points) {
         TextureContext c;
         c.position = x.p;

@@ -9,9 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
-#include <map>
-#include <sstream>
 
 namespace glint {
 
