@@ -1,6 +1,8 @@
 // Texture `wood`: POV-Ray's wood pattern (reference manual §3.4.7.1.30). Concentric cylinders about
-// the z axis: r - ⌊r⌋ with r = √(x² + y²), triangle wave by default. The value is then mapped by
-// the shared pattern modifiers (glint/render/pattern.h).
+// the z axis: r = √(x² + y²), triangle wave by default. The raw value is r, unwrapped: frequency
+// and phase act on it so (measured at 200 points under frequency 1.5 and −0.7, within 6e-5;
+// docs/povray-compat.md "Frequency"). The value is then mapped by the shared pattern modifiers
+// (glint/render/pattern.h).
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/pattern.h"
 
@@ -13,10 +15,7 @@ using namespace glint;
 class WoodTexture final : public PatternTexture {
   public:
     explicit WoodTexture(const ParamValues& p) : PatternTexture(p) {}
-    double value(const Vec3d& p) const override {
-        const double r = std::sqrt(p.x * p.x + p.y * p.y);
-        return r - std::floor(r);
-    }
+    double value(const Vec3d& p) const override { return std::sqrt(p.x * p.x + p.y * p.y); }
 };
 
 const std::vector<ParamSpec> k_params = with_pattern_params({}, "triangle");

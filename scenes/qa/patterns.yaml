@@ -1,4 +1,4 @@
-# QA: the deterministic pigment patterns (gradient, marble, wood, onion, leopard, radial, spiral1, hexagon, brick) with colour maps, wave forms, frequency, phase and their own transforms.
+# QA: the deterministic pigment patterns (gradient, marble, wood, onion, leopard, radial, spiral1, spiral2, hexagon, brick) with colour maps, wave forms, frequency, phase and their own transforms.
 glint: 1
 image: {resolution: [200, 150]}
 camera: {position: [0, 3.2, 7], look_at: [0, 0.7, 0], fov: 45}
@@ -12,6 +12,7 @@ materials:
   leopard: {type: povray, pigment: {type: leopard, color_map: [[0, [0.9, 0.7, 0.3]], [0.3, [0.2, 0.1, 0.0]]], transform: [{scale: 0.08}]}}
   radial: {type: povray, pigment: {type: radial, frequency: 6, wave: triangle, color_map: [[0, [0.9, 0.1, 0.1]], [1, [1, 1, 1]]], transform: [{rotate: [90, 0, 0]}, {translate: [0, 0.8, 1.5]}]}}
   spiral: {type: povray, pigment: {type: spiral1, arms: 3, color_map: [[0, [0.1, 0.1, 0.5]], [1, [0.9, 0.9, 1]]], transform: [{scale: 0.5}, {rotate: [90, 0, 0]}, {translate: [2.4, 0.3, 2.2]}]}}
+  spiral2: {type: povray, pigment: {type: spiral2, arms: 2, color_map: [[0, [0.6, 0.1, 0.4]], [1, [1, 0.9, 0.5]]], frequency: 1.5, transform: [{scale: 0.3}, {rotate: [70, 30, 0]}, {translate: [-2.7, 0.45, 1.5]}]}}
   brick: {type: povray, pigment: {type: brick, color1: 0.6, color2: [0.6, 0.2, 0.1], brick_size: [0.8, 0.3, 0.45], mortar: 0.05}}
 shapes:
   - {type: plane, material: floor}
@@ -22,6 +23,7 @@ shapes:
   - {type: sphere, center: [-1.1, 0.35, 2.2], radius: 0.35, material: leopard}
   - {type: sphere, center: [1.2, 0.4, 2.0], radius: 0.4, material: marble, transform: [{scale: [1.5, 1, 1]}]}
   - {type: sphere, center: [2.4, 0.3, 2.2], radius: 0.3, material: spiral}
+  - {type: sphere, center: [-2.7, 0.45, 1.5], radius: 0.45, material: spiral2}
   - type: mesh
     material: brick
     vertices: [[-0.5, 0, -0.5], [0.5, 0, -0.5], [0.5, 1, -0.5], [-0.5, 1, -0.5], [-0.5, 0, 0.5], [0.5, 0, 0.5], [0.5, 1, 0.5], [-0.5, 1, 0.5]]

@@ -344,7 +344,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
     static const std::set<std::string> patterns = {
         "gradient",  "marble",      "wood",    "onion",   "leopard",  "radial",  "bozo",
         "granite",   "agate",       "ripples", "waves",   "wrinkles", "spiral1", "planar",
-        "spherical", "cylindrical", "boxed",   "crackle", "dents"};
+        "spherical", "cylindrical", "boxed",   "crackle", "dents",    "spiral2"};
     if (patterns.count(td.type)) {
         const Mat4d& full = q.transform("transform");
         const ColorMap& map = q.color_map("color_map");
@@ -352,7 +352,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
                                           [](const ColorMapEntry& e) { return e.desc != nullptr; });
         std::string out = td.type;
         if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
-        if (td.type == "spiral1") out += " " + num(q.number("arms"));
+        if (td.type == "spiral1" || td.type == "spiral2") out += " " + num(q.number("arms"));
         if (td.type == "agate") out += " agate_turb " + num(q.number("agate_turb"));
         if (td.type == "crackle") {
             out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) +
@@ -393,8 +393,8 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
     static const std::set<std::string> specialised = {"bumps", "dents", "wrinkles", "ripples",
                                                       "waves"};
     static const std::set<std::string> gradient_based = {
-        "gradient", "marble",  "wood",   "onion",     "leopard",     "radial", "bozo",
-        "granite",  "spiral1", "planar", "spherical", "cylindrical", "boxed",  "crackle"};
+        "gradient", "marble", "wood",      "onion",       "leopard", "radial",  "bozo",   "granite",
+        "spiral1",  "planar", "spherical", "cylindrical", "boxed",   "crackle", "spiral2"};
     if (!specialised.count(td.type) && !gradient_based.count(td.type)) {
         warn(td.loc, owner + " normal",
              "texture "
@@ -404,7 +404,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
     }
     std::string out = "normal { " + td.type;
     if (td.type == "gradient") out += " " + vec(q.vec3("direction"));
-    if (td.type == "spiral1") out += " " + num(q.number("arms"));
+    if (td.type == "spiral1" || td.type == "spiral2") out += " " + num(q.number("arms"));
     out += " " + num(q.number("amount"));
     if (td.type == "crackle") {
         out += " form " + vec(q.vec3("form")) + " metric " + num(q.number("metric")) + " offset " +

@@ -66,6 +66,8 @@ struct WaveForm {
     Wave type = Wave::ramp;
     double exponent = 1.0; // poly_wave
     double frequency = 1.0, phase = 0.0;
+    // v is the pattern's raw value (PatternTexture::value): frequency and phase act on it as it
+    // is, then it wraps into [0, 1) (a value already in [0, 1] is kept when both are neutral).
     double apply(double v) const;
 };
 
@@ -126,7 +128,10 @@ class PatternTexture : public Texture {
     // is, scale <2, 1, 1> on gradient x halves it, as this order gives.
     Vec3d perturb(const TextureContext& context, const Vec3d& n) const override;
     bool perturbs() const override { return true; }
-    // The pattern's value at a point of pattern space, in [0, 1].
+    // The pattern's raw value at a point of pattern space, the value POV-Ray's frequency and
+    // phase multiply and shift. Most patterns lie in [0, 1]; gradient, marble, wood, radial,
+    // spiral1 and spiral2 do not wrap theirs first (measured: frequency 1.5 and −0.7 act on the
+    // unwrapped value, docs/povray-compat.md "Frequency"), and the wave form wraps it.
     virtual double value(const Vec3d& p) const = 0;
     // The pattern value after transform, warps and turbulence, before the wave form (tests use
     // it).

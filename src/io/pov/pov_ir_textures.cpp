@@ -155,7 +155,7 @@ ir::NodePtr IrBuilder::pigment(const Pigment& p, const SourceLoc& loc, const Mat
         if (p.pattern == "average") return average(p, loc, m, chain);
         put(*t, "type", word(p.pattern, loc));
         if (p.pattern == "gradient") put(*t, "direction", vec(p.direction, loc));
-        if (p.pattern == "spiral1") put(*t, "arms", num(p.arms, loc));
+        if (p.pattern == "spiral1" || p.pattern == "spiral2") put(*t, "arms", num(p.arms, loc));
         if (p.pattern == "agate" && p.agate_turb != 1.0)
             put(*t, "agate_turb", num(p.agate_turb, loc));
         if (p.pattern == "crackle") {

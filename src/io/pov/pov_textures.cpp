@@ -27,7 +27,6 @@ const std::set<std::string> k_unsupported_patterns = {"aoi",
                                                       "pavement",
                                                       "quilted",
                                                       "slope",
-                                                      "spiral2",
                                                       "square",
                                                       "tiling",
                                                       "triangular",
@@ -47,7 +46,7 @@ const std::map<std::string, std::string> k_patterns = {
     {"boxed", "boxed"},         {"agate", "agate"},
     {"wrinkles", "wrinkles"},   {"crackle", "crackle"},
     {"ripples", "ripples"},     {"waves", "waves"},
-    {"dents", "dents"}};
+    {"dents", "dents"},         {"spiral2", "spiral2"}};
 
 // Normal patterns with a perturbation of their own (§3.4.6.2: "specialized normals"), each its
 // own plugin.
@@ -251,7 +250,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
                 p.kind = Pigment::Kind::pattern;
                 p.pattern = k_normal_patterns.count(w) ? w : k_patterns.at(w);
                 if (w == "gradient") p.direction = vec3();
-                if (w == "spiral1") p.arms = number();
+                if (w == "spiral1" || w == "spiral2") p.arms = number();
                 optional_comma();
                 if (starts_value(peek())) p.amount = number();
                 continue;
@@ -328,7 +327,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
             p.pattern = pat->second;
             p.keyword = w;
             if (w == "gradient") p.direction = vec3();
-            if (w == "spiral1") p.arms = number();
+            if (w == "spiral1" || w == "spiral2") p.arms = number();
             continue;
         }
         if (w == "color_map" || w == "colour_map" || w == "pigment_map") {

@@ -79,7 +79,7 @@ struct Pigment {
     std::string pattern;
     std::string keyword;      // the SDL pattern name (spotted and bumps share bozo's plugin)
     Vec3d direction{1, 0, 0}; // gradient
-    double arms = 1.0;        // spiral1
+    double arms = 1.0;        // spiral1, spiral2
     double agate_turb = 1.0;  // agate's built-in turbulence (measured: `agate` is agate_turb 1)
     // crackle's modifiers and their defaults (§3.4.7.2.3)
     Vec3d crackle_form{-1, 1, 0};
