@@ -6,6 +6,7 @@
 // where it differs from hall.
 #include "glint/plugin/plugin_abi.h"
 #include "glint/render/fresnel.h"
+#include "glint/render/pattern.h"
 #include "glint/render/povray_layer.h"
 #include "glint/render/povray_surface_params.h"
 
@@ -143,7 +144,8 @@ struct Reflectivity {
 // ray is mirrored about the raw normal alone. Measured on textures/patterns/gradient.pov at
 // 160×120 against POV-Ray (pixels over 1e-3): no fix-up 20.6 %, always about the raw normal
 // 12.0 %, always mirrored back up 0.77 %, this rule 0.010 % (docs/povray-compat.md).
-inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n, const Vec3d& raw) {
+[[gnu::always_inline]] inline Vec3d povray_reflect(const Vec3d& d, const Vec3d& n,
+                                                   const Vec3d& raw) {
     const Vec3d r = reflect(d, n);
     const double below = r.dot(raw);
     if (below >= 0.0) return r;
@@ -240,42 +242,169 @@ const Finish& layer_finish(const Layer& layer, const TextureContext& at,
     return *scratch;
 }
 
+// One POV-Ray texture: the pigment, its filter and transmit, the finish, the normal pattern and
+// the layers stacked on it. A material is one of them, or a texture_map of several.
+struct Surface {
+    Finish finish;
+    TexturePtr pigment;
+    TexturePtr normal;          // nullptr: the normal is not perturbed
+    TexturePtr filter_transmit; // nullptr: `filter` and `transmit` hold everywhere
+    // A texture_map entry's filter and transmit, when they vary (its povray_layer texture)
+    const PovrayLayer* varying = nullptr;
+    std::vector<Layer> layers;
+
+    // The finish at a point: with the filter and transmit there when they vary (made in
+    // `scratch`), else `finish` itself.
+    const Finish& finish_at(const TextureContext& at, std::optional<Finish>& scratch) const {
+        if (varying) {
+            float filter = 0.0f, transmit = 0.0f;
+            varying->filter_transmit(at, filter, transmit);
+            scratch.emplace(finish);
+            scratch->filter = filter;
+            scratch->transmit = transmit;
+            return *scratch;
+        }
+        return with_filter_transmit(finish, filter_transmit.get(), at, scratch);
+    }
+
+    // Whether every layer may transmit (one whose filter/transmit vary is taken to).
+    bool all_transmit() const {
+        const auto transmits = [](const Finish& f) { return f.filter > 0.0f || f.transmit > 0.0f; };
+        return (filter_transmit || varying || transmits(finish)) &&
+               std::all_of(layers.begin(), layers.end(),
+                           [&](const Layer& l) { return l.varying || transmits(l.finish); });
+    }
+    bool uses_uv() const {
+        if (pigment->uses_uv() || (normal && normal->uses_uv()) ||
+            (filter_transmit && filter_transmit->uses_uv()))
+            return true;
+        return std::any_of(layers.begin(), layers.end(),
+                           [](const Layer& l) { return l.texture->uses_uv(); });
+    }
+    // Shaded by the layered code (set by the factory once the parts are in place).
+    bool layered = false;
+};
+
+// The entries of a texture_map that a point blends (POV-Ray's texture_map: each entry's texture
+// is shaded whole and the results are blended with the colour map's weights, measured below).
+struct MapPoint {
+    const Surface* first;
+    const Surface* second; // nullptr: `first` alone
+    float t;               // the weight of `second`
+};
+
 class PovrayMaterial final : public Material {
   public:
-    PovrayMaterial(const Finish& finish, const FadeInterior& interior, TexturePtr pigment,
-                   TexturePtr normal, TexturePtr filter_transmit, std::vector<Layer> layers)
-        : m_finish(finish), m_interior(interior), m_pigment(std::move(pigment)),
-          m_normal(std::move(normal)), m_filter_transmit(std::move(filter_transmit)),
-          m_layers(std::move(layers)) {}
+    // `map_values` holds the texture_map's entry values (its colour map), `map` their textures.
+    PovrayMaterial(Surface surface, const FadeInterior& interior, TexturePtr selector,
+                   ColorMap map_values, std::vector<Surface> map)
+        : m_surface(std::move(surface)), m_interior(interior), m_selector(std::move(selector)),
+          m_map_values(std::move(map_values)), m_map(std::move(map)) {}
 
     // Local terms (§3.1), then the bounce (§3.5): reflectivity constant, falloff or Fresnel with
     // metallic tint and exponent; transmission F_t = f·C + t at every crossing (× (1 − ρ) with
     // conserve_energy), fade only on light refracted out, total internal reflection as a 100 %
     // mirror ray replacing reflection, an ior-1 continuation that does not use up depth, and
     // refraction only when the luminance of F_t passes the cut-off.
+    // Every path ends in a tail call, so that the common one (no footprint, no texture_map)
+    // sets up no frame (measured with callgrind on scenes/qa/checker.yaml: otherwise 13 to 16
+    // instructions more a hit than before texture maps).
     Color shade(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const override {
         const TextureContext& t = hit.point.texture;
         if (t.dudx != 0.0f || t.dvdx != 0.0f || t.dudy != 0.0f || t.dvdy != 0.0f ||
-            t.dpdx != Vec3d(0.0) || t.dpdy != Vec3d(0.0)) {
-            // POV-Ray 3.7 samples pigments at the intersection point (its anti-aliasing is
-            // supersampling), and QA compares this material with it pixel for pixel: its
-            // textures never see the footprint other materials of the scene asked for.
-            ShadingHit point = hit;
-            point.point.texture = TextureContext{t.position, t.u, t.v};
-            return shade(point, lights, lobes);
-        }
+            t.dpdx != Vec3d(0.0) || t.dpdy != Vec3d(0.0)) [[unlikely]]
+            return shade_at_point(hit, lights, lobes);
+        if (m_selector) [[unlikely]]
+            return shade_map(hit, lights, lobes);
         // Two instantiations, so that a single texture runs no code of the layered one.
-        return m_layered ? shade_with<true>(hit, lights, lobes)
-                         : shade_with<false>(hit, lights, lobes);
+        if (m_surface.layered) return shade_with<true>(m_surface, hit, lights, lobes);
+        return shade_with<false>(m_surface, hit, lights, lobes);
+    }
+
+    // POV-Ray 3.7 samples pigments at the intersection point (its anti-aliasing is
+    // supersampling), and QA compares this material with it pixel for pixel: its textures never
+    // see the footprint other materials of the scene asked for.
+    [[gnu::noinline]] Color shade_at_point(const ShadingHit& hit, LightQuery& lights,
+                                           Lobes& lobes) const {
+        const TextureContext& t = hit.point.texture;
+        ShadingHit point = hit;
+        point.point.texture = TextureContext{t.position, t.u, t.v};
+        return shade(point, lights, lobes);
+    }
+
+    // A texture_map: the two entries' textures shaded whole, their light and their lobes
+    // weighted 1 − t and t (POV-Ray 3.7, measured: a plane under gradient x between a matte and
+    // a shiny reflecting texture renders as (1 − x)·first + x·second within its half-float
+    // output, 4e-4; docs/povray-compat.md "Texture maps"). Each entry scatters at most two
+    // lobes, so the two fit the four of a hit. The lights and their shadow rays are the hit's
+    // (LightQuery caches them), asked once for both. Out of line, so that shade() without a
+    // texture_map stays what it was (measured with callgrind on scenes/qa/checker.yaml: inline, 29
+    // more instructions a hit).
+    [[gnu::noinline]] Color shade_map(const ShadingHit& hit, LightQuery& lights,
+                                      Lobes& lobes) const {
+        const MapPoint m = map_point(hit.point.texture);
+        if (!m.second) return shade_surface(*m.first, hit, lights, lobes);
+        Lobes first, second;
+        const Color a = shade_surface(*m.first, hit, lights, first);
+        const Color b = shade_surface(*m.second, hit, lights, second);
+        add_weighted(lobes, first, 1.0f - m.t);
+        add_weighted(lobes, second, m.t);
+        return a * (1.0f - m.t) + b * m.t;
+    }
+
+    // POV-Ray: f·C + t at every crossing, no Fresnel, the product over the layers (measured,
+    // docs/povray-compat.md); opaque without filter and transmit. Under a texture_map, the
+    // entries' filters blended by the map's weights.
+    Color shadow_filter(const SurfacePoint& point, const Crossing&) const override {
+        if (!m_transmits) return Color(0.0f);
+        if (!m_selector) return surface_filter(m_surface, point);
+        const MapPoint m = map_point(point.texture);
+        if (!m.second) return surface_filter(*m.first, point);
+        return surface_filter(*m.first, point) * (1.0f - m.t) +
+               surface_filter(*m.second, point) * m.t;
+    }
+
+    const Medium* interior() const override { return &m_interior; }
+    // Every POV-Ray object has an interior; it transmits when the pigments of all its layers
+    // have filter/transmit (under a texture_map, those of any entry).
+    bool transmits() const override { return m_transmits; }
+    bool uses_uv() const override {
+        if (!m_selector) return m_surface.uses_uv();
+        return m_selector->uses_uv() || std::any_of(m_map.begin(), m_map.end(),
+                                                    [](const Surface& s) { return s.uses_uv(); });
+    }
+    // uses_differentials() stays false: the textures of this material are point-sampled, as
+    // POV-Ray's are (shade()).
+    // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d), through the
+    // layers as shade() composes them, and blended as a texture_map blends.
+    Color albedo(const SurfacePoint& point) const override {
+        if (!m_selector) return surface_albedo(m_surface, point);
+        const MapPoint m = map_point(point.texture);
+        if (!m.second) return surface_albedo(*m.first, point);
+        return surface_albedo(*m.first, point) * (1.0f - m.t) +
+               surface_albedo(*m.second, point) * m.t;
+    }
+
+  private:
+    // The fade of the interior the ray arrives from, over the distance it travelled there: a
+    // POV-Ray interior fades, any other medium (or none) does not here.
+    static Color fade_of_arriving(const ShadingHit& hit) {
+        const auto* interior = dynamic_cast<const FadeInterior*>(hit.arriving_medium);
+        return interior ? interior->fade(hit.arriving_distance) : Color(1.0f);
+    }
+
+    Color shade_surface(const Surface& s, const ShadingHit& hit, LightQuery& lights,
+                        Lobes& lobes) const {
+        return s.layered ? shade_with<true>(s, hit, lights, lobes)
+                         : shade_with<false>(s, hit, lights, lobes);
     }
 
     template <bool Layered>
-    Color shade_with(const ShadingHit& hit, LightQuery& lights, Lobes& lobes) const {
+    Color shade_with(const Surface& s, const ShadingHit& hit, LightQuery& lights,
+                     Lobes& lobes) const {
         std::optional<Finish> scratch;
-        const Finish& pf = Layered ? with_filter_transmit(m_finish, m_filter_transmit.get(),
-                                                          hit.point.texture, scratch)
-                                   : m_finish;
-        const Color c = m_pigment->eval(hit.point.texture);
+        const Finish& pf = Layered ? s.finish_at(hit.point.texture, scratch) : s.finish;
+        const Color c = s.pigment->eval(hit.point.texture);
         const Vec3d& d = hit.direction;
         // POV-Ray turns the object's own normal (for a smooth triangle the interpolated one)
         // to face the ray, N·d ≤ 0 (povray-3.7.md §3.0). The integrator turns the shading
@@ -287,7 +416,7 @@ class PovrayMaterial final : public Material {
         // A normal pattern perturbs the normal that faces the ray for every term below: the
         // lights, the highlights, reflection and refraction (§3.4.6.2); offsets and the medium
         // stack keep the geometric one (the integrator's).
-        const Vec3d nd = m_normal ? m_normal->perturb(hit.point.texture, raw) : raw;
+        const Vec3d nd = s.normal ? s.normal->perturb(hit.point.texture, raw) : raw;
         const double cos_i = std::clamp(-d.dot(nd), 0.0, 1.0);
 
         Color result = local_terms(pf, c, d, nd, lights);
@@ -299,7 +428,7 @@ class PovrayMaterial final : public Material {
         // of all layers add up unattenuated by the layers above; the light transmitted through
         // the surface is filtered by every layer.
         if constexpr (Layered) {
-            for (const Layer& layer : m_layers) {
+            for (const Layer& layer : s.layers) {
                 std::optional<Finish> layer_scratch;
                 const Finish& lf = layer_finish(layer, hit.point.texture, layer_scratch);
                 const Color lc = layer.texture->eval(hit.point.texture);
@@ -352,15 +481,13 @@ class PovrayMaterial final : public Material {
         return result;
     }
 
-    // POV-Ray: f·C + t at every crossing, no Fresnel, the product over the layers (measured,
-    // docs/povray-compat.md); opaque without filter and transmit.
-    Color shadow_filter(const SurfacePoint& point, const Crossing&) const override {
-        if (!m_transmits) return Color(0.0f);
+    // The shadow filter of one texture (inlined: shadow rays ask it at every crossing).
+    [[gnu::always_inline]] static Color surface_filter(const Surface& s,
+                                                       const SurfacePoint& point) {
         std::optional<Finish> scratch;
-        const Finish& pf =
-            with_filter_transmit(m_finish, m_filter_transmit.get(), point.texture, scratch);
-        Color out = m_pigment->eval(point.texture) * pf.filter + Color(pf.transmit);
-        for (const Layer& layer : m_layers) {
+        const Finish& pf = s.finish_at(point.texture, scratch);
+        Color out = s.pigment->eval(point.texture) * pf.filter + Color(pf.transmit);
+        for (const Layer& layer : s.layers) {
             std::optional<Finish> layer_scratch;
             const Finish& lf = layer_finish(layer, point.texture, layer_scratch);
             out = out * (layer.texture->eval(point.texture) * lf.filter + Color(lf.transmit));
@@ -368,28 +495,13 @@ class PovrayMaterial final : public Material {
         return out;
     }
 
-    const Medium* interior() const override { return &m_interior; }
-    // Every POV-Ray object has an interior; it transmits when the pigments of all its layers
-    // have filter/transmit.
-    bool transmits() const override { return m_transmits; }
-    bool uses_uv() const override {
-        if (m_pigment->uses_uv() || (m_normal && m_normal->uses_uv()) ||
-            (m_filter_transmit && m_filter_transmit->uses_uv()))
-            return true;
-        return std::any_of(m_layers.begin(), m_layers.end(),
-                           [](const Layer& l) { return l.texture->uses_uv(); });
-    }
-    // uses_differentials() stays false: the textures of this material are point-sampled, as
-    // POV-Ray's are (shade()).
-    // What the diffuse term multiplies the light by (shade(): C·(1 − f − t)·k_d), through the
-    // layers as shade() composes them.
-    Color albedo(const SurfacePoint& point) const override {
+    // The albedo of one texture.
+    static Color surface_albedo(const Surface& s, const SurfacePoint& point) {
         std::optional<Finish> scratch;
-        const Finish& pf =
-            with_filter_transmit(m_finish, m_filter_transmit.get(), point.texture, scratch);
-        const Color c = m_pigment->eval(point.texture);
+        const Finish& pf = s.finish_at(point.texture, scratch);
+        const Color c = s.pigment->eval(point.texture);
         Color out = c * (opacity(pf, c) * pf.diffuse);
-        for (const Layer& layer : m_layers) {
+        for (const Layer& layer : s.layers) {
             std::optional<Finish> layer_scratch;
             const Finish& lf = layer_finish(layer, point.texture, layer_scratch);
             const Color lc = layer.texture->eval(point.texture);
@@ -399,30 +511,41 @@ class PovrayMaterial final : public Material {
         return out;
     }
 
-  private:
-    // The fade of the interior the ray arrives from, over the distance it travelled there: a
-    // POV-Ray interior fades, any other medium (or none) does not here.
-    static Color fade_of_arriving(const ShadingHit& hit) {
-        const auto* interior = dynamic_cast<const FadeInterior*>(hit.arriving_medium);
-        return interior ? interior->fade(hit.arriving_distance) : Color(1.0f);
+    // The texture_map's entries at a point, by the colour map rule on the selector's value.
+    MapPoint map_point(const TextureContext& at) const {
+        const MapBlend b = color_map_blend(m_map_values, m_selector->select_value(at));
+        if (b.first == b.second || b.t <= 0.0) return {&m_map[b.first], nullptr, 0.0f};
+        if (b.t >= 1.0) return {&m_map[b.second], nullptr, 0.0f};
+        return {&m_map[b.first], &m_map[b.second], static_cast<float>(b.t)};
     }
 
-    // Whether every layer may transmit (one whose filter/transmit vary is taken to).
-    bool all_transmit() const {
-        const auto transmits = [](const Finish& f) { return f.filter > 0.0f || f.transmit > 0.0f; };
-        return (m_filter_transmit || transmits(m_finish)) &&
-               std::all_of(m_layers.begin(), m_layers.end(),
-                           [&](const Layer& l) { return l.varying || transmits(l.finish); });
+    // An entry's lobes into the hit's, their weight scaled by the entry's share; `replaces`
+    // indices move with the lobes. The importance is the entry's own: POV-Ray's adaptive depth
+    // control does not see the share (measured on tests/data/pov/texture_map.pov's glass
+    // sphere at 160×120: scaled by the share, 0.46 % of pixels over 1e-3 where the share of a
+    // ray crosses the cut-off; unscaled, none).
+    static void add_weighted(Lobes& out, const Lobes& entry, float share) {
+        const int offset = static_cast<int>(out.size());
+        for (std::size_t i = 0; i < entry.size(); ++i) {
+            Lobe l = entry[i];
+            l.weight = l.weight * share;
+            if (l.replaces >= 0) l.replaces = static_cast<std::int8_t>(l.replaces + offset);
+            out.add(l);
+        }
     }
 
-    Finish m_finish;
+    bool any_transmits() const {
+        if (!m_selector) return m_surface.all_transmit();
+        return std::any_of(m_map.begin(), m_map.end(),
+                           [](const Surface& s) { return s.all_transmit(); });
+    }
+
+    Surface m_surface; // the texture, when there is no texture_map
     FadeInterior m_interior;
-    TexturePtr m_pigment;
-    TexturePtr m_normal;          // nullptr: the normal is not perturbed
-    TexturePtr m_filter_transmit; // nullptr: `filter` and `transmit` hold everywhere
-    std::vector<Layer> m_layers;
-    bool m_transmits = all_transmit();
-    bool m_layered = !m_layers.empty() || m_filter_transmit != nullptr; // the layered shade()
+    TexturePtr m_selector; // the texture_map's pattern (nullptr: none)
+    ColorMap m_map_values; // the texture_map's entries, whose values color_map_blend reads
+    std::vector<Surface> m_map;
+    bool m_transmits = any_transmits();
 };
 
 // The shared pigment and finish (glint/render/povray_surface_params.h), then what only the
@@ -495,6 +618,30 @@ const std::vector<ParamSpec> k_params = [] {
          {},
          false,
          false},
+        {"texture_pattern",
+         ParamType::color,
+         Color(0.0f),
+         0,
+         0,
+         "POV-Ray's texture_map: the pattern texture whose value picks the entries of "
+         "`texture_map` (its own colour map is not used), or a checker, hexagon or brick, whose "
+         "values are 0 and 1 on the cells of color1 and color2 (a hexagon: 0, 0.5 and 1); none "
+         "when not given",
+         {},
+         false,
+         true,
+         true},
+        {"texture_map",
+         ParamType::color_map,
+         ColorMap{},
+         0.0,
+         1e6,
+         "POV-Ray's texture_map: whole textures [value, {type: povray_layer, ...}] (or [value, "
+         "colour]) picked and blended by `texture_pattern`'s value as a colour map is; replaces "
+         "the material's pigment, finish, normal and layers",
+         {},
+         false,
+         true},
         {"layers",
          ParamType::color_map,
          ColorMap{},
@@ -543,33 +690,90 @@ Finish finish_of(const ParamValues& p) {
     return f;
 }
 
+// The povray_layer texture (or colour) of a `layers` or `texture_map` entry; `what` names the
+// parameter in errors.
+const PovrayLayer* layer_of(const ColorMapEntry& e, const char* what) {
+    if (e.desc->type != "povray_layer")
+        throw Error(ErrorKind::scene, e.desc->loc,
+                    std::string(what) + ": texture type \"" + e.desc->type +
+                        "\" is not a POV-Ray texture (expected povray_layer or a colour)");
+    // The layer's filter/transmit texture, if it has one (the povray_layer plugin's class).
+    return e.desc->params.given("filter_transmit")
+               ? dynamic_cast<const PovrayLayer*>(e.texture.get())
+               : nullptr;
+}
+
+// A texture_map entry as a whole texture: its pigment, filter/transmit, finish and normal (a
+// plain colour: that pigment with POV-Ray's default finish).
+Surface entry_surface(const ColorMapEntry& e, const Finish& base) {
+    Surface s;
+    if (!e.desc) {
+        s.pigment = std::make_shared<ConstantTexture>(e.color);
+    } else {
+        const PovrayLayer* varying = layer_of(e, "texture_map");
+        s.finish = finish_of(e.desc->params);
+        s.pigment = e.texture;
+        // The entry's normal is still a description here (its povray_layer texture is built).
+        if (std::holds_alternative<TextureDescPtr>(e.desc->params.value("normal")))
+            s.normal = e.texture;
+        s.varying = varying;
+    }
+    s.layered = s.varying != nullptr;
+    // What belongs to the object, not to its texture, holds for every entry.
+    s.finish.double_illuminate = base.double_illuminate;
+    s.finish.reflection_exponent = base.reflection_exponent;
+    s.finish.legacy_filter = base.legacy_filter;
+    return s;
+}
+
 std::unique_ptr<Material> make(const ParamValues& p, const CreateContext&) {
-    std::vector<Layer> layers;
+    Surface surface;
     for (const ColorMapEntry& e : p.color_map("layers")) {
         // A plain colour is a layer of that pigment with POV-Ray's default finish.
         if (!e.desc) {
-            layers.push_back({Finish{}, std::make_shared<ConstantTexture>(e.color)});
+            surface.layers.push_back({Finish{}, std::make_shared<ConstantTexture>(e.color)});
             continue;
         }
-        if (e.desc->type != "povray_layer")
-            throw Error(ErrorKind::scene, e.desc->loc,
-                        "layers: texture type \"" + e.desc->type +
-                            "\" is not a layer (expected povray_layer or a colour)");
-        // The layer's filter/transmit texture, if it has one (the povray_layer plugin's class).
-        const auto* varying = e.desc->params.given("filter_transmit")
-                                  ? dynamic_cast<const PovrayLayer*>(e.texture.get())
-                                  : nullptr;
-        layers.push_back({finish_of(e.desc->params), e.texture, varying});
+        const PovrayLayer* varying = layer_of(e, "layers");
+        surface.layers.push_back({finish_of(e.desc->params), e.texture, varying});
     }
     // double_illuminate belongs to the object: every layer of its texture has it.
-    const Finish base = finish_of(p);
-    for (Layer& l : layers) l.finish.double_illuminate = base.double_illuminate;
+    surface.finish = finish_of(p);
+    for (Layer& l : surface.layers) l.finish.double_illuminate = surface.finish.double_illuminate;
+    surface.pigment = p.texture("pigment");
+    if (p.is_texture("normal")) surface.normal = p.texture("normal");
+    if (p.given("filter_transmit")) surface.filter_transmit = p.texture("filter_transmit");
+    surface.layered = !surface.layers.empty() || surface.filter_transmit != nullptr;
     const FadeInterior interior(p.number("ior"), p.number("fade_distance"), p.number("fade_power"),
                                 p.color("fade_color"));
-    return std::make_unique<PovrayMaterial>(
-        base, interior, p.texture("pigment"),
-        p.is_texture("normal") ? p.texture("normal") : nullptr,
-        p.given("filter_transmit") ? p.texture("filter_transmit") : nullptr, std::move(layers));
+
+    // A texture_map replaces the texture: its entries are whole textures.
+    const ColorMap& map = p.color_map("texture_map");
+    const bool has_pattern = p.is_texture("texture_pattern");
+    if (map.empty() && !has_pattern)
+        return std::make_unique<PovrayMaterial>(std::move(surface), interior, nullptr, ColorMap{},
+                                                std::vector<Surface>{});
+    if (map.empty())
+        throw Error(ErrorKind::scene,
+                    "texture_pattern needs a texture_map (the textures it picks)");
+    if (!has_pattern)
+        throw Error(ErrorKind::scene,
+                    "texture_map needs a texture_pattern (what picks its entries)");
+    const TexturePtr selector = p.texture("texture_pattern");
+    if (!selector->selects())
+        throw Error(ErrorKind::scene, "texture_pattern: expected a pattern texture (gradient, "
+                                      "wood, bozo, ...) or checker, hexagon or brick");
+    for (const ParamSpec& spec : povray_surface_params(PovraySurfaceOf::material))
+        if (p.given(spec.name))
+            throw Error(ErrorKind::scene, "texture_map replaces the material's pigment, finish and "
+                                          "normal; give \"" +
+                                              spec.name + "\" in its entries");
+    if (p.given("layers"))
+        throw Error(ErrorKind::scene,
+                    "texture_map and layers cannot both be given (layer the entries' textures)");
+    std::vector<Surface> entries;
+    for (const ColorMapEntry& e : map) entries.push_back(entry_surface(e, surface.finish));
+    return std::make_unique<PovrayMaterial>(Surface{}, interior, selector, map, std::move(entries));
 }
 
 PluginDescriptor descriptor() {

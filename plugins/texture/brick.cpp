@@ -27,12 +27,13 @@ class BrickTexture final : public Texture {
           m_space(p.transform("transform"), p.warps("warps")) {}
 
     Color eval(const TextureContext& c) const override {
-        const Vec3d q = m_space(c.position);
-        const bool odd = static_cast<long long>(std::floor(q.y / m_size.y)) & 1;
-        const bool mortar = in_mortar(q.y, m_size.y, 0.0, m_mortar) ||
-                            in_mortar(q.x, m_size.x, odd ? 0.5 : 0.0, m_mortar) ||
-                            in_mortar(q.z, m_size.z, odd ? 0.0 : 0.5, m_mortar);
-        return (mortar ? m_mortar_color : m_brick_color)->eval(c);
+        return (in_mortar_at(m_space(c.position)) ? m_mortar_color : m_brick_color)->eval(c);
+    }
+    // As a texture_map's pattern (a POV-Ray brick of textures): 0 in the mortar (color1), 1 in
+    // the bricks (color2).
+    bool selects() const override { return true; }
+    double select_value(const TextureContext& c) const override {
+        return in_mortar_at(m_space(c.position)) ? 0.0 : 1.0;
     }
     bool uses_uv() const override { return m_mortar_color->uses_uv() || m_brick_color->uses_uv(); }
     bool uses_differentials() const override {
@@ -40,6 +41,15 @@ class BrickTexture final : public Texture {
     }
 
   private:
+    // Whether pattern-space point q lies in the mortar: at the top of every course, and at the
+    // ends of the bricks, shifted by half a brick along x and z on alternate courses.
+    bool in_mortar_at(const Vec3d& q) const {
+        const bool odd = static_cast<long long>(std::floor(q.y / m_size.y)) & 1;
+        return in_mortar(q.y, m_size.y, 0.0, m_mortar) ||
+               in_mortar(q.x, m_size.x, odd ? 0.5 : 0.0, m_mortar) ||
+               in_mortar(q.z, m_size.z, odd ? 0.0 : 0.5, m_mortar);
+    }
+
     TexturePtr m_mortar_color, m_brick_color;
     Vec3d m_size;
     double m_mortar;

@@ -47,6 +47,12 @@ class CheckerTexture final : public Texture {
         return eval_in(c, [this](const Vec3d& w) { return m_space.plain(w); });
     }
     bool uses_uv() const override { return m_uv || m_even->uses_uv() || m_odd->uses_uv(); }
+    // As a texture_map's pattern (a POV-Ray checker of textures): 0 on the cells of color1, 1
+    // on those of color2, point-sampled as POV-Ray samples.
+    bool selects() const override { return true; }
+    double select_value(const TextureContext& c) const override {
+        return static_cast<double>((m_uv ? uv_cell(c) : solid_cell(m_space(c.position))) & 1);
+    }
     bool uses_differentials() const override {
         return m_filtered || m_even->uses_differentials() || m_odd->uses_differentials();
     }
@@ -88,15 +94,18 @@ class CheckerTexture final : public Texture {
                 return m_even->eval(c) * even + m_odd->eval(c) * (1.0f - even);
             }
         }
-        long long cell = 0;
-        if (m_uv) {
-            cell =
-                static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
-        } else {
-            const Vec3d p = space(c.position) * m_inv_size;
-            cell = static_cast<long long>(std::floor(p.x) + std::floor(p.y) + std::floor(p.z));
-        }
+        const long long cell = m_uv ? uv_cell(c) : solid_cell(space(c.position));
         return (cell & 1) ? m_odd->eval(c) : m_even->eval(c);
+    }
+
+    // The cell of the context's uv, ⌊u/s⌋ + ⌊v/s⌋, and of pattern-space point p,
+    // ⌊x/s⌋ + ⌊y/s⌋ + ⌊z/s⌋: even on color1's cells.
+    [[gnu::always_inline]] long long uv_cell(const TextureContext& c) const {
+        return static_cast<long long>(std::floor(c.u * m_inv_size) + std::floor(c.v * m_inv_size));
+    }
+    [[gnu::always_inline]] long long solid_cell(const Vec3d& p) const {
+        const Vec3d q = p * m_inv_size;
+        return static_cast<long long>(std::floor(q.x) + std::floor(q.y) + std::floor(q.z));
     }
 
     TexturePtr m_even, m_odd;

@@ -24,6 +24,12 @@ class HexagonTexture final : public Texture {
     bool uses_uv() const override {
         return m_colors[0]->uses_uv() || m_colors[1]->uses_uv() || m_colors[2]->uses_uv();
     }
+    // As a texture_map's pattern (a POV-Ray hexagon of textures): 0, ½ or 1 on the cells of
+    // color1, color2 and color3 (a map's values lie in [0, 1]).
+    bool selects() const override { return true; }
+    double select_value(const TextureContext& c) const override {
+        return 0.5 * index(m_space(c.position));
+    }
     bool uses_differentials() const override {
         return m_colors[0]->uses_differentials() || m_colors[1]->uses_differentials() ||
                m_colors[2]->uses_differentials();

@@ -1,6 +1,7 @@
-// Texture `povray_layer`: one layer of a POV-Ray layered texture (reference manual "Layered
-// Textures"), written as an entry of the `povray` material's `layers`. As a texture it is its
-// pigment (eval) and its normal pattern (perturb, for this layer's own terms); its filter,
+// Texture `povray_layer`: one POV-Ray texture, a layer of a layered texture (reference manual
+// "Layered Textures") as an entry of the `povray` material's `layers`, or an entry of its
+// `texture_map` ("Texture Maps"), which the material shades as a whole texture. As a texture it is
+// its pigment (eval) and its normal pattern (perturb, for this layer's own terms); its filter,
 // transmit and finish parameters are read by the `povray` material, which composites the layers
 // as measured against POV-Ray 3.7 (docs/povray-compat.md, "Layered textures"). The names and
 // defaults are those of the `povray` material's pigment and finish.
@@ -56,9 +57,9 @@ std::unique_ptr<Texture> make(const ParamValues& p, const CreateContext&) {
 
 PluginDescriptor descriptor() {
     return texture_plugin("povray_layer",
-                          "One layer of a POV-Ray layered texture: a pigment with its "
-                          "filter/transmit, finish and normal, for the povray material's "
-                          "`layers` (as a colour it is its pigment).",
+                          "One POV-Ray texture: a pigment with its filter/transmit, finish and "
+                          "normal, for the povray material's `layers` (a layer) and "
+                          "`texture_map` (an entry); as a colour it is its pigment.",
                           k_params, make);
 }
 

@@ -81,8 +81,10 @@ class Exporter {
         m_out.warnings.push_back(loc.to_string() + ": " + what + ": " + why);
     }
     // `owner` names what the pigment belongs to in warnings ("material \"glass\"", "sky").
+    // `parent` is what POV-Ray applies after it (pigment_body()).
     std::string pigment(const ParamValues& p, const std::string& key, const std::string& owner,
-                        const std::string& filter_transmit, const ParamValue* varying = nullptr);
+                        const std::string& filter_transmit, const ParamValue* varying = nullptr,
+                        const Mat4d& parent = Mat4d());
     // `ft` is the filter and transmit every colour gets (" filter F transmit T"), unless `ftv`
     // is a filter_transmit value of the same pattern: then each colour gets the one at its
     // place in `ftv` (red f, green t). A `ftv` of another pattern sets m_ft_unmatched.
@@ -92,8 +94,9 @@ class Exporter {
     std::string image_map(const TextureDesc& td, const ParamValues* fq, const std::string& ft);
     // The pigment of a povray material, layer or sky layer with its filter and transmit.
     std::string pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
-                                    const std::string& owner);
-    std::string normal(const ParamValues& p, const std::string& owner);
+                                    const std::string& owner, const Mat4d& parent = Mat4d());
+    std::string normal(const ParamValues& p, const std::string& owner,
+                       const Mat4d& parent = Mat4d());
     void material(std::size_t index, const PluginDesc& m, std::ostream& os);
     void shape(const ShapeDesc& s, std::ostream& os, const std::string& indent,
                bool textured = true);
@@ -109,6 +112,9 @@ class Exporter {
     // the children's textures, which glint keeps in world space.
     Mat4d m_csg_placement;
     bool m_ft_unmatched = false; // a filter_transmit texture that is not the pigment's pattern
+    // While a texture_map's pattern is written: the `texture_map { … }` block its pattern
+    // carries instead of a colour map (empty otherwise).
+    std::string m_texture_map_block;
 };
 
 // " filter F transmit T", also of a filter_transmit colour (f in red, t in green).
@@ -226,20 +232,21 @@ std::string Exporter::image_map(const TextureDesc& td, const ParamValues* fq,
 
 std::string Exporter::pigment(const ParamValues& p, const std::string& key,
                               const std::string& owner, const std::string& filter_transmit,
-                              const ParamValue* varying) {
+                              const ParamValue* varying, const Mat4d& parent) {
     const std::string what = owner + " " + key;
-    return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, Mat4d(), {}, what) +
+    return "pigment { " + pigment_body(p.value(key), filter_transmit, varying, parent, {}, what) +
            " }";
 }
 
 // POV-Ray keeps filter and transmit in the pigment's colours: a filter_transmit texture of the
 // pigment's own pattern goes into its colours; any other has no SDL form and is warned about.
 std::string Exporter::pigment_with_filter(const ParamValues& q, const SourceLoc& loc,
-                                          const std::string& owner) {
+                                          const std::string& owner, const Mat4d& parent) {
     const std::string ft = filter_transmit_of(q.number("filter"), q.number("transmit"));
     m_ft_unmatched = false;
-    std::string out = pigment(q, "pigment", owner, ft,
-                              q.given("filter_transmit") ? &q.value("filter_transmit") : nullptr);
+    std::string out =
+        pigment(q, "pigment", owner, ft,
+                q.given("filter_transmit") ? &q.value("filter_transmit") : nullptr, parent);
     if (m_ft_unmatched)
         warn(loc, owner,
              "filter_transmit is not the pigment's pattern; not exported, written with" + ft);
@@ -359,10 +366,15 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
                    " offset " + num(q.number("offset"));
             if (q.boolean("solid")) out += " solid";
         }
-        out += pigments ? " pigment_map {" : " color_map {";
-        for (std::size_t i = 0; i < map.size(); ++i)
-            out += " [" + num(map[i].value) + " " + entry(map, i, full) + "]";
-        out += " } " + q.string("wave") + "_wave";
+        if (!m_texture_map_block.empty()) {
+            out += " " + m_texture_map_block;
+        } else {
+            out += pigments ? " pigment_map {" : " color_map {";
+            for (std::size_t i = 0; i < map.size(); ++i)
+                out += " [" + num(map[i].value) + " " + entry(map, i, full) + "]";
+            out += " }";
+        }
+        out += " " + q.string("wave") + "_wave";
         if (q.string("wave") == "poly") out += " " + num(q.number("exponent"));
         out += " frequency " + num(q.number("frequency")) + " phase " + num(q.number("phase"));
         const Vec3d turb = q.vec3("turbulence");
@@ -385,7 +397,7 @@ std::string Exporter::pigment_body(const ParamValue& v, const std::string& ft,
 
 // A material's `normal` as POV-Ray's normal { PATTERN Amount modifiers } (reference manual
 // §3.4.6.2), or "" when it has none. The five specialised normals take no wave form there.
-std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
+std::string Exporter::normal(const ParamValues& p, const std::string& owner, const Mat4d& parent) {
     const auto* t = std::get_if<TextureDescPtr>(&p.value("normal"));
     if (!t) return "";
     const TextureDesc& td = **t;
@@ -430,7 +442,7 @@ std::string Exporter::normal(const ParamValues& p, const std::string& owner) {
              "normal \"" + td.type +
                  "\" is glint's own formula or noise, not POV-Ray's (docs/povray-compat.md "
                  "\"Normals\")");
-    const Mat4d& own = q.transform("transform");
+    const Mat4d own = q.transform("transform") * parent.inverse();
     if (!is_identity(own)) out += " " + matrix(own);
     return out + " }";
 }
@@ -441,7 +453,8 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
     if (m.type.empty()) return; // the default material, which no shape uses
     const ParamValues& p = m.params;
     std::string pig, finish, interior;
-    std::string layers; // texture blocks stacked on the first (a layered texture)
+    std::string layers;       // texture blocks stacked on the first (a layered texture)
+    std::string texture_body; // a texture_map's: the whole texture block's inside
     if (m.type == "povray") {
         // POV-Ray 3.6's opacity is chosen by the file's #version, not per texture.
         if (m.params.boolean("legacy_filter"))
@@ -450,9 +463,9 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
                  "exported with 3.7's");
         // The pigment and finish of the material, or of one of its layers (the same names).
         const auto surface = [&](const ParamValues& q, const std::string& owner,
-                                 std::string& layer_pig) {
-            layer_pig = pigment_with_filter(q, m.loc, owner);
-            const std::string n = normal(q, owner);
+                                 std::string& layer_pig, const Mat4d& parent = Mat4d()) {
+            layer_pig = pigment_with_filter(q, m.loc, owner, parent);
+            const std::string n = normal(q, owner, parent);
             if (!n.empty()) layer_pig += " " + n;
             const bool fresnel = q.boolean("fresnel");
             const Color rmax = q.color("reflection");
@@ -472,7 +485,67 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
                    num(p.number("reflection_exponent")) + " }" +
                    (q.boolean("conserve_energy") ? " conserve_energy" : "");
         };
-        finish = surface(p, "material \"" + m.name + "\"", pig);
+        const ColorMap& texture_map = p.color_map("texture_map");
+        if (!texture_map.empty()) {
+            // POV-Ray's texture_map (reference manual "Texture Maps"): the pattern with its
+            // modifiers, each entry a whole texture. POV-Ray applies the pattern's transform to
+            // the entries as well, so they are written relative to it (pigment_body()).
+            const TextureDesc& pattern = *std::get<TextureDescPtr>(p.value("texture_pattern"));
+            const ParamValues& pq = pattern.params;
+            const std::string owner = "material \"" + m.name + "\" texture_map";
+            // Entry i's texture items, placed relative to `parent`.
+            const auto entry = [&](std::size_t i, const Mat4d& parent) {
+                const ColorMapEntry& e = texture_map[i];
+                if (!e.desc) return "pigment { " + rgb(e.color) + " }";
+                std::string entry_pig;
+                const std::string entry_finish = surface(
+                    e.desc->params, owner + " entry " + std::to_string(i + 1), entry_pig, parent);
+                return entry_pig + " finish { " + entry_finish + " }";
+            };
+            if (pattern.type == "checker" || pattern.type == "hexagon" || pattern.type == "brick") {
+                // A block pattern of textures: `checker texture {…} texture {…}`, the entry
+                // that holds at the value of each cell: 0 and 1 (0, ½ and 1 for a hexagon).
+                Mat4d full = pq.transform("transform");
+                if (pattern.type == "checker") {
+                    if (pq.string("mapping") != "solid")
+                        warn(pattern.loc, owner, "a uv-mapped checker is exported as a solid one");
+                    full = scaling(Vec3d(pq.number("size"))) * full;
+                }
+                texture_body = pattern.type;
+                const int cells = pattern.type == "hexagon" ? 3 : 2;
+                for (int k = 0; k < cells; ++k) {
+                    // The colour map rule at the cell's value v: the last entry at or below it.
+                    const double v = static_cast<double>(k) / (cells - 1);
+                    std::size_t at = 0;
+                    while (at + 1 < texture_map.size() && texture_map[at + 1].value <= v) ++at;
+                    if (at + 1 < texture_map.size() && texture_map[at].value < v)
+                        warn(pattern.loc, owner,
+                             "cell " + std::to_string(k) +
+                                 " lies between two entries, which POV-Ray's block pattern "
+                                 "cannot blend; exported as the one below");
+                    texture_body +=
+                        std::string(k ? "," : "") + " texture { " + entry(at, full) + " }";
+                }
+                if (pattern.type == "brick")
+                    texture_body += " brick_size " + vec(pq.vec3("brick_size")) + " mortar " +
+                                    num(pq.number("mortar"));
+                if (pattern.type == "checker") texture_body += " scale " + num(pq.number("size"));
+                const Mat4d& own = pq.transform("transform");
+                texture_body +=
+                    pov_warp_text(pq.warps("warps")) + (is_identity(own) ? "" : " " + matrix(own));
+            } else {
+                const Mat4d& placed = pq.transform("transform");
+                std::string entries;
+                for (std::size_t i = 0; i < texture_map.size(); ++i)
+                    entries += " [" + num(texture_map[i].value) + " " + entry(i, placed) + "]";
+                m_texture_map_block = "texture_map {" + entries + " }";
+                texture_body = pigment_body(p.value("texture_pattern"), "", nullptr, Mat4d(), {},
+                                            owner + " pattern");
+                m_texture_map_block.clear();
+            }
+        } else {
+            finish = surface(p, "material \"" + m.name + "\"", pig);
+        }
         const ColorMap& stack = p.color_map("layers");
         for (std::size_t i = 0; i < stack.size(); ++i) {
             const ColorMapEntry& e = stack[i];
@@ -560,8 +633,11 @@ void Exporter::material(std::size_t index, const PluginDesc& m, std::ostream& os
         pig = "pigment { rgb 0.8 }";
         finish = "ambient 1 emission 0 diffuse 1 brilliance 1 phong 0 specular 0 reflection { 0 }";
     }
-    os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }"
-       << layers << "\n";
+    if (!texture_body.empty())
+        os << "#declare " << id << "_T = texture { " << texture_body << " }\n";
+    else
+        os << "#declare " << id << "_T = texture { " << pig << " finish { " << finish << " } }"
+           << layers << "\n";
     os << "#declare " << id << "_I = interior { " << (interior.empty() ? "ior 1" : interior)
        << " }\n";
 }

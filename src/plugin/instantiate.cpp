@@ -102,6 +102,19 @@ ParamValues prepared(const PluginDesc& desc, const PluginInfo& info, const Scene
                          desc.loc, space, colours);
 }
 
+// What `make` builds for `desc`; a scene error its factory reports without a place (a rule
+// between parameters, e.g. the povray material's texture_map without its texture_pattern) is
+// placed at the plugin's own entry in the scene.
+template <class Make> auto placed(const PluginDesc& desc, Make make) {
+    try {
+        return make();
+    } catch (const Error& e) {
+        const std::vector<Diagnostic>& d = e.diagnostics();
+        if (e.kind() != ErrorKind::scene || d.size() != 1 || !d[0].loc.file.empty()) throw;
+        throw Error(ErrorKind::scene, desc.loc, d[0].message);
+    }
+}
+
 } // namespace
 
 ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry& registry,
@@ -116,8 +129,10 @@ ShadingObjects instantiate_plugins(const SceneDesc& scene, const PluginRegistry&
             continue;
         }
         const PluginInfo& info = lookup(registry, PluginKind::material, m);
-        out.materials.push_back(
-            info.make_material(prepared(m, info, scene, registry, context, colours), context));
+        out.materials.push_back(placed(m, [&] {
+            return info.make_material(prepared(m, info, scene, registry, context, colours),
+                                      context);
+        }));
     }
     for (const PluginDesc& l : scene.lights) {
         const PluginInfo& info = lookup(registry, PluginKind::light, l);

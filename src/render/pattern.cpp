@@ -178,19 +178,31 @@ double WaveForm::apply(double v) const {
     return v;
 }
 
-Color eval_color_map(const ColorMap& map, double v, const TextureContext& context) {
-    if (map.empty()) return Color(0.0f);
-    if (v < map.front().value) return entry_color(map.front(), context);
+MapBlend color_map_blend(const ColorMap& map, double v) {
+    MapBlend out;
+    if (v < map.front().value) return out;
     // The first entry whose value exceeds v: v lies in [entry before, that entry).
     auto hi = std::upper_bound(map.begin(), map.end(), v,
                                [](double x, const ColorMapEntry& e) { return x < e.value; });
-    if (hi == map.end()) return entry_color(map.back(), context);
-    const ColorMapEntry& lo = *(hi - 1);
+    if (hi == map.end()) {
+        out.first = out.second = map.size() - 1;
+        return out;
+    }
+    out.second = static_cast<std::size_t>(hi - map.begin());
+    out.first = out.second - 1;
+    const ColorMapEntry& lo = map[out.first];
     const double span = hi->value - lo.value; // > 0: upper_bound skipped equal values
-    const double t = (v - lo.value) / span;
-    const Color a = entry_color(lo, context), b = entry_color(*hi, context);
+    out.t = (v - lo.value) / span;
+    return out;
+}
+
+Color eval_color_map(const ColorMap& map, double v, const TextureContext& context) {
+    if (map.empty()) return Color(0.0f);
+    const MapBlend b = color_map_blend(map, v);
+    if (b.first == b.second) return entry_color(map[b.first], context);
+    const Color lo = entry_color(map[b.first], context), hi = entry_color(map[b.second], context);
     // (1 - t)·a + t·b, as POV-Ray blends colour map entries (§3.4.6.1.2 "linear interpolation").
-    return a * static_cast<float>(1.0 - t) + b * static_cast<float>(t);
+    return lo * static_cast<float>(1.0 - b.t) + hi * static_cast<float>(b.t);
 }
 
 bool color_map_uses_uv(const ColorMap& map) {

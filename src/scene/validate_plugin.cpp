@@ -137,9 +137,11 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                 ObjectReader texture_reader(*node, reader.subject(spec.name), reader.diagnostics());
                 if (auto tex = validate_plugin(texture_reader, PluginKind::texture, registry)) {
                     // A normal takes the textures that perturb normals: the patterns, which
-                    // declare its `amount` (glint/render/pattern.h).
+                    // declare its `amount` (glint/render/pattern.h). (The other texture-only
+                    // parameter, the povray material's texture_pattern, is checked by it.)
                     const PluginInfo* t = registry.find(PluginKind::texture, tex->type);
-                    if (spec.texture_only &&
+                    const bool normal = spec.name == "normal";
+                    if (normal && spec.texture_only &&
                         std::none_of(t->params.begin(), t->params.end(),
                                      [](const ParamSpec& q) { return q.name == "amount"; })) {
                         reader.error(spec.name, "texture type \"" + tex->type +
@@ -149,7 +151,7 @@ std::optional<PluginDesc> validate_plugin(ObjectReader& reader, PluginKind kind,
                     }
                     // Warps move the point a colour is looked up at; where POV-Ray samples a
                     // warped normal pattern is not measured (docs/povray-compat.md "Warps").
-                    if (spec.texture_only && tex->params.values().count("warps") &&
+                    if (normal && spec.texture_only && tex->params.values().count("warps") &&
                         !tex->params.warps("warps").empty()) {
                         reader.error(spec.name, "texture type \"" + tex->type +
                                                     "\" with warps perturbs no normal (glint "

@@ -572,13 +572,20 @@ TEST(PovRender, BlockPatternsOfTexturesMatchPovRay) {
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
 }
 
-TEST(PovUnsupported, BlockPatternsOfTexturesThatDifferInFinishAreNamed) {
-    EXPECT_EQ(errors_of("#version 3.7;\n"
-                        "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } }\n"
+TEST(PovUnsupported, BlockPatternsOfLayeredTexturesAreNamed) {
+    // Textures that differ in finish are a texture_map over the checker's cells (no error);
+    // layered ones are not read.
+    EXPECT_TRUE(errors_of("#version 3.7;\n"
+                          "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } }\n"
+                          "  texture { pigment { rgb 0 } finish { phong 1 } } } }\n")
+                    .empty());
+    EXPECT_EQ(errors_of("#version 3.7;\n#declare L = texture { pigment { rgb 1 } } texture { "
+                        "pigment { rgb 0 transmit 0.5 } }\n"
+                        "sphere { 0, 1 texture { checker texture { L }\n"
                         "  texture { pigment { rgb 0 } finish { phong 1 } } } }\n")
                   .at(0),
-              "t.pov:2:25: error: unsupported POV-Ray feature 'texture pattern checker of "
-              "textures that differ in finish or normal, or are layered' (1 use, first here)");
+              "t.pov:3:25: error: unsupported POV-Ray feature 'texture pattern checker of layered "
+              "textures or texture_maps' (1 use, first here)");
     EXPECT_EQ(
         errors_of("#version 3.7;\nsphere { 0, 1 texture { checker pigment { rgb 1 } } }\n").at(0),
         "t.pov:2:33: error: expected texture { … } as entry 1 of the checker texture, got "
@@ -690,6 +697,22 @@ TEST(PovRender, ClosedMeshesInsideCsgMatchPovRayAndExportBack) {
     EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
                         << ", worst pixel " << m.worst_x << "," << m.worst_y;
     EXPECT_EQ(m.fraction_over, 0.0);
+    EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
+}
+
+TEST(PovRender, TextureMapsBlendWholeTexturesAsPovRayDoes) {
+    // tests/data/pov/texture_map.pov: texture_maps over gradient, onion (sine wave, frequency)
+    // and radial patterns, between matte and shiny reflecting textures, a ripples normal, glass
+    // and paint (refraction and shadows), declared textures as entries, a jump between two
+    // entries at one value, transforms after the map; a checker and a hexagon of textures that
+    // differ in finish and normal. Measured at 160x120: no pixel over 1e-3, RMSE 8.7e-5, worst
+    // 4.5e-4 (half floats); exported back, POV-Ray renders it as the original.
+    const fs::path dir = scratch("texture_map");
+    const std::string scene = (k_data / "texture_map.pov").string();
+    const auto [a, b] = render_both(scene, dir);
+    const DiffMetrics m = compare_images(a, b, DiffTolerance{1e-3, 5e-4, 5e-4});
+    EXPECT_TRUE(m.pass) << "rmse " << m.rmse << ", fraction over " << m.fraction_over
+                        << ", worst pixel " << m.worst_x << "," << m.worst_y;
     EXPECT_EQ(export_back_rmse(scene, dir, b), 0.0);
 }
 
@@ -848,6 +871,34 @@ TEST(PovUnsupported, MeshesInsideCsgGlintCannotReadAreNamed) {
               "first here)");
     // Closed, with inside_vector: no error.
     EXPECT_TRUE(errors_of(head + tetra + last + "inside_vector y } }\n").empty());
+}
+
+TEST(PovUnsupported, TextureMapsGlintCannotExpressAreNamed) {
+    const std::string head = "#version 3.7;\nsphere { 0, 1 texture { gradient x texture_map { ";
+    EXPECT_EQ(errors_of(head + "[0 pigment { rgb 1 }] [0.5 pigment { rgb 0 }] [0.2 pigment { rgb "
+                               "1 }] } } }\n")
+                  .at(0),
+              "t.pov:2:96: error: unsupported POV-Ray feature 'texture_map entries out of order' "
+              "(1 use, first here)");
+    EXPECT_EQ(errors_of(head + "[0 pigment { rgb 1 }] [1 gradient y texture_map { [0 pigment { "
+                               "rgb 0 }] }] } } }\n")
+                  .at(0),
+              "t.pov:2:72: error: unsupported POV-Ray feature 'a texture_map inside a "
+              "texture_map' (1 use, first here)");
+    // POV-Ray: a texture's pattern needs its texture_map.
+    EXPECT_EQ(errors_of("#version 3.7;\nsphere { 0, 1 texture { gradient x scale 2 } }\n").at(0),
+              "t.pov:2:25: error: expected texture_map after the texture's pattern 'gradient'");
+    EXPECT_EQ(
+        errors_of("#version 3.7;\nsphere { 0, 1 texture { gradient x color_map { [0 rgb 0] [1 "
+                  "rgb 1] } } }\n")
+            .at(0),
+        "t.pov:2:25: error: the pattern of a texture takes a texture_map, not a colour or pigment "
+        "map (expected texture_map)");
+    // A texture_map in order, with declared and inline entries: no error.
+    EXPECT_TRUE(errors_of("#version 3.7;\n#declare T = texture { pigment { rgb 1 } }\nsphere { "
+                          "0, 1 texture { wood texture_map { [0 T] [1 pigment { rgb 0 } finish { "
+                          "phong 1 }] } } }\n")
+                    .empty());
 }
 
 TEST(PovUnsupported, LathePointCountsAsPovRayRequires) {

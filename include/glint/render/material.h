@@ -104,7 +104,9 @@ class Lobes {
   public:
     static constexpr std::size_t k_capacity = 4;
     // Adds a lobe; returns its index (lobes beyond the capacity are ignored: returns -1).
-    int add(const Lobe& lobe) {
+    // Inlined: a material adds its lobes on every hit (measured with callgrind on
+    // scenes/qa/glass_tir.yaml: 0.3 % fewer render instructions than the call GCC made).
+    [[gnu::always_inline]] int add(const Lobe& lobe) {
         if (m_size == k_capacity) return -1;
         std::construct_at(&m_items[m_size], lobe);
         return static_cast<int>(m_size++);

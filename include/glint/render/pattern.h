@@ -77,6 +77,13 @@ struct WaveForm {
 // last colour, between two entries the linear blend; where two entries share a value the later
 // one holds from that value on. Entries may be textures (pigment_map).
 Color eval_color_map(const ColorMap& map, double v, const TextureContext& context);
+// The same rule as which entries v blends and how: entry `first` with weight 1 − t and `second`
+// with weight t (first == second and t = 0 where one entry holds). The map is not empty.
+struct MapBlend {
+    std::size_t first = 0, second = 0;
+    double t = 0.0;
+};
+MapBlend color_map_blend(const ColorMap& map, double v);
 bool color_map_uses_uv(const ColorMap& map);
 
 // The parameters every pattern texture declares after its own: transform, warps, color_map (with
@@ -128,6 +135,12 @@ class PatternTexture : public Texture {
     // is, scale <2, 1, 1> on gradient x halves it, as this order gives.
     Vec3d perturb(const TextureContext& context, const Vec3d& n) const override;
     bool perturbs() const override { return true; }
+    // The value its colour map is looked up with, which a texture_map looks its entries up
+    // with (POV-Ray: a texture_map takes a pattern's modifiers as a colour map does).
+    bool selects() const override { return true; }
+    double select_value(const TextureContext& context) const override {
+        return m_wave.apply(raw_value(context.position));
+    }
     // The pattern's raw value at a point of pattern space, the value POV-Ray's frequency and
     // phase multiply and shift. Most patterns lie in [0, 1]; gradient, marble, wood, radial,
     // spiral1 and spiral2 do not wrap theirs first (measured: frequency 1.5 and −0.7 act on the

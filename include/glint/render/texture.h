@@ -35,6 +35,15 @@ class Texture {
     }
     // True if perturb() changes normals (a pattern texture); materials reject the others.
     virtual bool perturbs() const { return false; }
+    // True if the texture has a value a material can pick the entries of its own map by
+    // (select_value(); the povray material's `texture_pattern`, POV-Ray's texture_map).
+    virtual bool selects() const { return false; }
+    // That value at the context's point: a pattern's value after its wave form, in [0, 1]
+    // (glint/render/pattern.h). Only asked of textures whose selects() is true.
+    virtual double select_value(const TextureContext& context) const {
+        (void)context;
+        return 0.0;
+    }
 };
 
 // A plain colour seen through the texture interface.

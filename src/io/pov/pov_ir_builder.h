@@ -84,6 +84,7 @@ class IrBuilder {
                       bool with_material, bool top = false);
     std::string material(const Texture& t, const std::optional<Interior>& in, const SourceLoc& loc);
     void surface(ir::Node& m, const Texture& t, const SourceLoc& loc, bool with_exponent);
+    void texture_map(ir::Node& m, const TextureMap& map, const SourceLoc& loc);
     ir::NodePtr pigment(const Pigment& p, const SourceLoc& loc, const Mat4d& outer = Mat4d(),
                         const WarpList& outer_warps = {});
     ir::NodePtr average(const Pigment& p, const SourceLoc& loc, const Mat4d& m,

@@ -428,12 +428,40 @@ Pigment IrBuilder::filter_transmit_pigment(const Pigment& p) {
     return q;
 }
 
+// A texture_map as the povray material's texture_pattern (the pattern with its modifiers; its
+// colour map is unused) and texture_map (the entries as povray_layer textures, each a whole
+// texture). The reflection exponent is the material's, so the entries must share it.
+void IrBuilder::texture_map(ir::Node& m, const TextureMap& map, const SourceLoc& loc) {
+    put(m, "texture_pattern", pigment(map.pattern, loc));
+    auto list = node(ir::NodeKind::sequence, loc);
+    const double exponent = map.entries.front().second.finish.reflection_exponent;
+    for (const auto& [value, entry] : map.entries) {
+        auto l = node(ir::NodeKind::map, loc);
+        put(*l, "type", word("povray_layer", loc));
+        surface(*l, entry, loc, false);
+        if (entry.finish.reflection_exponent != exponent)
+            unsupported("reflection_exponent differing between texture_map entries", loc);
+        auto item = node(ir::NodeKind::sequence, loc);
+        item->items.push_back(num(value, loc));
+        item->items.push_back(l);
+        list->items.push_back(item);
+    }
+    put(m, "texture_map", list);
+    put(m, "reflection_exponent", num(exponent, loc));
+}
+
 std::string IrBuilder::material(const Texture& t, const std::optional<Interior>& in,
                                 const SourceLoc& loc) {
     auto m = node(ir::NodeKind::map, loc);
     put(*m, "type", word("povray", loc));
-    surface(*m, t, loc, true);
-    if (!t.layers.empty()) {
+    if (t.map || std::any_of(t.layers.begin(), t.layers.end(),
+                             [](const Texture& l) { return l.map != nullptr; })) {
+        if (!t.layers.empty()) unsupported("a texture_map in a layered texture", loc);
+        if (t.map) texture_map(*m, *t.map, loc);
+    } else {
+        surface(*m, t, loc, true);
+    }
+    if (!t.map && !t.layers.empty()) {
         // Layered texture: entries [0, {type: povray_layer, …}], bottom first (the value is
         // unused; docs/scene-format.md).
         auto list = node(ir::NodeKind::sequence, loc);

@@ -8,6 +8,7 @@
 #include "pov_lexer.h"
 #include "pov_value.h"
 
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -191,7 +192,10 @@ class Reader {
     Material material_block(const Material& base);
     // Reads a pigment's items up to `close` ("}" for a pigment block, "]" for a pigment_map
     // entry) and consumes it.
-    void pigment_body(Pigment& p, const char* close = "}");
+    // A pigment's items up to `close`; `item`, when given, is offered each item first and reads
+    // it when it returns true (a texture_map inside a texture's pattern).
+    using ItemHook = std::function<bool(const Token&)>;
+    void pigment_body(Pigment& p, const char* close = "}", const ItemHook& item = nullptr);
     // normal { … } (after the keyword), on top of `base` (a texture's normal, or the default).
     Pigment normal_block(const Pigment& base);
     // color_map / pigment_map { … } (after the keyword): the entries, or a declared map.
@@ -208,6 +212,11 @@ class Reader {
     Finish finish_block(const Finish& base);
     Interior interior_block(const Interior& base);
     Texture texture_block(const Texture& base);
+    // A texture's items up to `close` ('}' for a block, ']' for a texture_map entry).
+    void texture_body(Texture& tx, const char* close);
+    // `PATTERN modifiers… texture_map { [v texture items] … }`, the rest of a texture up to
+    // `close`, read into tx.map (pov_texture_map.cpp); what glint cannot express is reported.
+    void texture_map_pattern(const Token& keyword, Texture& tx, const char* close);
     // `checker`, `hexagon` or `brick` followed by its textures, inside a texture block: read
     // into `tx` as that pattern over the textures' pigments (pov_texture_list.cpp); false, the
     // feature reported, when the textures differ in more than their pigments.

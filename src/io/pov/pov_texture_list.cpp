@@ -1,10 +1,11 @@
 // A block pattern of textures, `texture { checker texture {A} texture {B} … }` (reference
-// manual "Texture Maps": checker, hexagon and brick take a list of textures). glint's `povray`
-// material has one finish and one normal, so such a texture is read as the same pattern over
-// the textures' pigments when the textures differ only in pigment: each point of a block
-// pattern takes one entry whole (there is no blend between entries), so shading the entry's
-// texture and shading its pigment with the shared finish and normal are the same computation.
-// Textures that differ in finish or normal, or that are layered, are reported unsupported.
+// manual "Texture Maps": checker, hexagon and brick take a list of textures). When the textures
+// differ only in pigment it is read as the same pattern over their pigments: each point of a
+// block pattern takes one entry whole (there is no blend between entries), so shading the
+// entry's texture and shading its pigment with the shared finish are the same computation, and
+// the material stays a single texture. Otherwise it is a texture_map (Texture::map) over the
+// pattern, whose values 0 and 1 (0, ½ and 1 for a hexagon) on the cells of its textures pick
+// those entries whole. Layered textures as entries are reported unsupported.
 #include "pov_reader.h"
 
 namespace glint::pov {
@@ -42,18 +43,32 @@ bool Reader::texture_list_pattern(const Token& keyword, Texture& tx) {
         next();
         entries.push_back(texture_block(m_default_texture));
     }
-    for (const Texture& e : entries)
-        if (!e.layers.empty() || e.normal || !same_finish(e.finish, entries[0].finish)) {
-            unsupported(keyword, "texture pattern " + w +
-                                     " of textures that differ in finish "
-                                     "or normal, or are layered");
-            return false;
-        }
     Pigment p;
     p.kind = w == "checker"   ? Pigment::Kind::checker
              : w == "hexagon" ? Pigment::Kind::hexagon
                               : Pigment::Kind::brick;
     p.given = true;
+    bool whole = false; // the entries differ in more than pigment: a texture_map
+    for (const Texture& e : entries) {
+        if (!e.layers.empty() || e.map) {
+            unsupported(keyword, "texture pattern " + w + " of layered textures or texture_maps");
+            return false;
+        }
+        whole = whole || e.normal || !same_finish(e.finish, entries[0].finish);
+    }
+    if (whole) {
+        auto map = std::make_shared<TextureMap>();
+        map->pattern = std::move(p);
+        for (int i = 0; i < count; ++i) {
+            tx.uses.insert(tx.uses.end(), entries[i].uses.begin(), entries[i].uses.end());
+            entries[i].uses.clear();
+            map->entries.emplace_back(static_cast<double>(i) / (count - 1), std::move(entries[i]));
+        }
+        tx.map = std::move(map);
+        tx.layers.clear();
+        tx.normal.reset();
+        return true;
+    }
     Vector* colours[3] = {&p.color1, &p.color2, &p.color3};
     for (int i = 0; i < count; ++i) {
         Pigment& entry = entries[i].pigment;

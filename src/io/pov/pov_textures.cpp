@@ -58,6 +58,13 @@ void apply_transform(Texture& t, const Mat4d& m) {
     t.pigment.transform = t.pigment.transform * m;
     if (t.normal) t.normal->transform = t.normal->transform * m;
     for (Texture& layer : t.layers) apply_transform(layer, m);
+    if (t.map) {
+        // A texture_map moves with its entries (copied: a declared texture may share it).
+        auto moved = std::make_shared<TextureMap>(*t.map);
+        moved->pattern.transform = moved->pattern.transform * m;
+        for (auto& entry : moved->entries) apply_transform(entry.second, m);
+        t.map = std::move(moved);
+    }
 }
 
 void add_layer(Texture& below, Texture top) {
@@ -196,7 +203,7 @@ std::vector<MapEntry> Reader::map_block(const Token& keyword, bool pigments, boo
     return map;
 }
 
-void Reader::pigment_body(Pigment& p, const char* close) {
+void Reader::pigment_body(Pigment& p, const char* close, const ItemHook& item) {
     bool transformed = false; // a transform read: a later warp { turbulence } is not classic
     for (;;) {
         const Token& k = peek();
@@ -206,6 +213,7 @@ void Reader::pigment_body(Pigment& p, const char* close) {
         }
         if (k.kind == TokenKind::end)
             fail(k.loc, std::string("pigment is not closed (expected '") + close + "')");
+        if (item && item(k)) continue;
         const std::string w = k.kind == TokenKind::identifier ? k.text : "";
         if (Mat4d m; !w.empty() && w != "color" && w != "colour" && [&] {
                 const Token t = next();
@@ -593,17 +601,25 @@ Interior Reader::interior_block(const Interior& base) {
 Texture Reader::texture_block(const Texture& base) {
     expect("{", "after texture");
     Texture tx = base;
-    bool brick_of_textures = false;
     begin_item();
+    texture_body(tx, "}");
+    Uses mine = end_item();
+    tx.uses.insert(tx.uses.end(), mine.begin(), mine.end());
+    return tx;
+}
+
+void Reader::texture_body(Texture& tx, const char* close) {
+    bool brick_of_textures = false;
     for (;;) {
         const Token t = next();
-        if (t.is("}")) break;
+        if (t.is(close)) return;
         if (Mat4d m; transform_modifier(t, m)) {
             apply_transform(tx, m);
             continue;
         }
         if (t.kind != TokenKind::identifier)
-            fail(t.loc, "expected a texture item or '}', got " + t.describe());
+            fail(t.loc,
+                 std::string("expected a texture item or '") + close + "', got " + t.describe());
         const std::string& w = t.text;
         if (Symbol* s = find(w)) {
             const Value v = postfix(s->value);
@@ -620,29 +636,36 @@ Texture Reader::texture_block(const Texture& base) {
             unsupported(t, w);
         } else if (w == "checker" || w == "hexagon" || w == "brick") {
             if (!texture_list_pattern(t, tx)) {
-                skip_rest(t);
-                break;
+                skip_past(close, t);
+                return;
             }
             brick_of_textures = w == "brick";
         } else if (brick_of_textures && (w == "brick_size" || w == "mortar")) {
-            // A brick of textures takes brick's own modifiers (§3.4.7.1.4).
+            // A brick of textures takes brick's own modifiers (§3.4.7.1.4), on its pattern
+            // when it became a texture_map (pov_texture_list.cpp).
+            std::shared_ptr<TextureMap> map =
+                tx.map ? std::make_shared<TextureMap>(*tx.map) : nullptr;
+            Pigment& brick = map ? map->pattern : tx.pigment;
             if (w == "brick_size")
-                tx.pigment.brick_size = vec3();
+                brick.brick_size = vec3();
             else
-                tx.pigment.mortar = number();
+                brick.mortar = number();
+            if (map) tx.map = std::move(map);
+        } else if (k_patterns.count(w)) {
+            // PATTERN … texture_map { … }: the rest of the block (pov_texture_map.cpp).
+            push_back(t);
+            texture_map_pattern(t, tx, close);
+            return;
         } else if (w == "material_map" || w == "texture_map" || w == "tiles" ||
-                   w == "pigment_pattern" || k_unsupported_patterns.count(w) ||
-                   k_patterns.count(w)) {
+                   w == "pigment_pattern" || k_unsupported_patterns.count(w)) {
             unsupported(t, "texture pattern " + w);
-            skip_rest(t);
-            break;
+            skip_past(close, t);
+            return;
         } else {
-            fail(t.loc, "expected pigment, finish, normal or '}' in texture, got " + t.describe());
+            fail(t.loc, std::string("expected pigment, finish, normal or '") + close +
+                            "' in texture, got " + t.describe());
         }
     }
-    Uses mine = end_item();
-    tx.uses.insert(tx.uses.end(), mine.begin(), mine.end());
-    return tx;
 }
 
 } // namespace glint::pov

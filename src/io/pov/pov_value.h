@@ -122,6 +122,8 @@ struct Interior {
     Uses uses;
 };
 
+struct TextureMap;
+
 struct Texture {
     Pigment pigment;
     std::optional<Pigment> normal; // normal { }: a Pigment marked is_normal
@@ -129,7 +131,17 @@ struct Texture {
     // The layers stacked on this one (reference manual "Layered Textures"), bottom first, each
     // without layers of its own.
     std::vector<Texture> layers;
+    // `PATTERN … texture_map { … }` (reference manual "Texture Maps"): when set, the texture is
+    // its entries, and pigment, normal and finish are unused.
+    std::shared_ptr<const TextureMap> map;
     Uses uses;
+};
+
+// A texture_map: the pattern with its modifiers (a pattern pigment whose colour map is unused)
+// and the entries' values and textures, in order.
+struct TextureMap {
+    Pigment pattern;
+    std::vector<std::pair<double, Texture>> entries;
 };
 
 // material { texture {…} interior {…} }: what it sets, applied to an object as written.
