@@ -41,6 +41,22 @@ using Imath::Box2i;
 using Imath::V2f;
 using Imath::V2i;
 
+// The address OpenEXR takes as a slice's pixel (0, 0), for samples `offset` bytes into each
+// pixel of `data`, whose first pixel is at image coordinates `origin`: data + offset −
+// origin.x·xs − origin.y·ys. It lies outside the buffer whenever the data window does not start
+// at (0, 0), so it is formed in wrapping unsigned arithmetic, as OpenEXR adds x·xs + y·ys back:
+// pointer arithmetic out of the buffer is undefined, and a fuzzed data window starting near
+// y = −2^31 made it overflow the address space (UBSan, fuzz_exr;
+// tests/fuzz/regressions/exr/window-origin-pointer-overflow.exr).
+char* slice_base(void* data, std::size_t offset, V2i origin, std::size_t xs, std::size_t ys) {
+    const auto wrapped = [](int v) {
+        return static_cast<std::uintptr_t>(static_cast<std::intptr_t>(v));
+    };
+    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(data) + offset -
+                              wrapped(origin.x) * xs - wrapped(origin.y) * ys;
+    return reinterpret_cast<char*>(at);
+}
+
 // Slices addressing `rgb` (3 samples of type T per pixel, `width` pixels per row, whose pixel
 // (0, 0) is at image coordinates `origin`), as OpenEXR frame buffers want: base + x·xStride +
 // y·yStride for absolute (x, y) (OpenEXR "ReadingAndWritingImageFiles", §Writing an RGBA Image
@@ -49,13 +65,11 @@ template <typename T>
 Imf::FrameBuffer rgb_frame_buffer(T* rgb, int width, V2i origin,
                                   std::initializer_list<const char*> channels = {"R", "G", "B"}) {
     const std::size_t xs = 3 * sizeof(T), ys = xs * static_cast<std::size_t>(width);
-    char* base = reinterpret_cast<char*>(rgb) - static_cast<std::ptrdiff_t>(origin.x * xs) -
-                 static_cast<std::ptrdiff_t>(origin.y * ys);
     Imf::FrameBuffer fb;
     std::size_t offset = 0;
     for (const char* name : channels)
         fb.insert(name, Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
-                                   base + sizeof(T) * offset++, xs, ys));
+                                   slice_base(rgb, sizeof(T) * offset++, origin, xs, ys), xs, ys));
     return fb;
 }
 
@@ -65,11 +79,9 @@ template <typename T>
 void insert_slices(Imf::FrameBuffer& fb, T* data, std::size_t n, int width, V2i origin,
                    const std::vector<std::string>& names) {
     const std::size_t xs = n * sizeof(T), ys = xs * static_cast<std::size_t>(width);
-    char* base = reinterpret_cast<char*>(data) - static_cast<std::ptrdiff_t>(origin.x * xs) -
-                 static_cast<std::ptrdiff_t>(origin.y * ys);
     for (std::size_t c = 0; c < names.size(); ++c)
         fb.insert(names[c], Imf::Slice(std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT,
-                                       base + sizeof(T) * c, xs, ys));
+                                       slice_base(data, sizeof(T) * c, origin, xs, ys), xs, ys));
 }
 
 // The film's AOV layers in the order written, as "Z;P.X,P.Y,P.Z;...": OpenEXR keeps channels

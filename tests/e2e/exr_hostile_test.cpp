@@ -305,6 +305,22 @@ TEST(ExrHostile, AWindowOfTwoToTheSixtyFourPixelsIsCountedExactly) {
                                  "glint reads at most 268435456)\n");
 }
 
+TEST(ExrHostile, ADataWindowFarFromTheOriginIsReadWithoutPointerOverflow) {
+    // tests/fuzz/regressions/exr/window-origin-pointer-overflow.exr (found by fuzz_exr): a
+    // 15421 x 1 data window at (1010565120, 1010580540). Its frame buffer's base, pixel (0, 0),
+    // lay so far before the buffer that forming the pointer overflowed the address space (UBSan:
+    // pointer-overflow in the ASan suite's reads); now it is formed in integers. The pixels are
+    // then what OpenEXR refuses.
+    const std::string file = std::string(GLINT_SOURCE_DIR) +
+                             "/tests/fuzz/regressions/exr/window-origin-pointer-overflow.exr";
+    const Cli r =
+        run_glint_command(k_memory_cap + glint_command() + "diff '" + file + "' '" + file + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text, "error: image \"" + file +
+                                 "\": cannot be read (Error reading pixel data from image file \"" +
+                                 file + "\". Unexpected data block y coordinate.)\n");
+}
+
 // DWAA and DWAB had no bound (the check was skipped): a header of either could claim 2^28
 // pixels from a few bytes. Here the window of AWindowMoreThanTheFileCanHoldIsRefused, with the
 // compression byte set to each (8, 9): 1e8 pixels of 4 channels exceed even DWA's 66,048:1.
